@@ -1,0 +1,79 @@
+cmake_minimum_required(VERSION 3.25)
+project(tessera VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+option(TESSERA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TESSERA_BUILD_TESTS "Build the test suite" ON)
+option(TESSERA_BUILD_BENCH "Build the benchmarks" ON)
+
+include(GNUInstallDirs)
+find_package(glm REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(PNG REQUIRED)
+find_package(TBB REQUIRED)
+find_package(Threads REQUIRED)
+
+# Warnings on; floating-point contraction off so that a build with or without FMA gives the same
+# bits (the determinism tests compare images bit for bit).
+set(TESSERA_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+add_compile_options(-ffp-contract=off)
+if(TESSERA_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# One stage, one file: every .cpp under src/ belongs to the library.
+file(GLOB_RECURSE TESSERA_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(tessera ${TESSERA_SOURCES})
+add_library(tessera::tessera ALIAS tessera)
+target_include_directories(tessera
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_options(tessera PRIVATE ${TESSERA_WARNINGS})
+target_link_libraries(tessera
+  PUBLIC glm::glm
+  PRIVATE nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader fmt::fmt PNG::PNG TBB::tbb Threads::Threads)
+set_target_properties(tessera PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_executable(tessera_cli app/main.cpp app/commands.cpp)
+set_target_properties(tessera_cli PROPERTIES OUTPUT_NAME tessera)
+target_compile_options(tessera_cli PRIVATE ${TESSERA_WARNINGS})
+target_link_libraries(tessera_cli PRIVATE tessera CLI11::CLI11 fmt::fmt)
+
+add_executable(hello_tessera examples/hello_tessera.cpp)
+target_link_libraries(hello_tessera PRIVATE tessera)
+
+if(TESSERA_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TESSERA_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  endif()
+endif()
+
+# Install the library with a package config so that find_package(tessera) works for others.
+include(CMakePackageConfigHelpers)
+install(TARGETS tessera EXPORT tesseraTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS tessera_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/tessera DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT tesseraTargets NAMESPACE tessera:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tessera)
+configure_package_config_file(cmake/tesseraConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/tesseraConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tessera)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/tesseraConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/tesseraConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/tesseraConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tessera)

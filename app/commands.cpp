@@ -1,0 +1,122 @@
+// tessera render and tessera bench.
+#include "commands.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "tessera/tessera.h"
+
+namespace tessera::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool has_extension(const std::string& path, const char* ext) {
+    std::string e = fs::path(path).extension().string();
+    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
+    return e == ext;
+}
+
+void apply(const Overrides& o, Scene& s) {
+    if (o.chunk_size) s.options.chunk_size = *o.chunk_size;
+    if (o.threads) s.options.threads = *o.threads;
+    if (o.clip) s.options.clip = *o.clip;
+    if (o.shading) s.options.shading = *o.shading;
+    if (o.depth_func) s.options.depth_func = *o.depth_func;
+    if (o.cull) s.options.cull = *o.cull;
+}
+
+Scene load_input(const std::string& input, const Overrides& o) {
+    Scene s;
+    if (has_extension(input, ".obj")) {
+        s = load_model_scene(input, o.width.value_or(800), o.height.value_or(600));
+    } else {
+        LoadOptions lo;
+        lo.width = o.width;
+        lo.height = o.height;
+        s = load_scene(input, lo);
+    }
+    apply(o, s);
+    validate(s, input);
+    return s;
+}
+
+void print_stats(const Stats& st, StatsFormat f) {
+    if (f == StatsFormat::Text) fmt::print("{}", format_stats_text(st));
+    if (f == StatsFormat::Json) fmt::print("{}\n", format_stats_json(st));
+}
+
+int render_gallery(const RenderArgs& a) {
+    const fs::path dir = a.output.empty() ? fs::path(".") : fs::path(a.output);
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) throw Error(fmt::format("{}: cannot create folder: {}", dir.string(), ec.message()));
+    Renderer renderer;
+    FrameBuffer fb;
+    for (GalleryScene& g : gallery(a.overrides.width.value_or(640), a.overrides.height.value_or(480))) {
+        apply(a.overrides, g.scene);
+        const Stats& st = renderer.render(g.scene, fb);
+        const std::string path = (dir / (g.name + ".png")).string();
+        write_png(fb, path);
+        if (a.stats != StatsFormat::Json) fmt::print("wrote {} ({})\n", path, g.title);
+        print_stats(st, a.stats);
+    }
+    return 0;
+}
+
+}  // namespace
+
+int render(const RenderArgs& a) {
+    try {
+        if (a.input.empty()) return render_gallery(a);
+        Scene scene = load_input(a.input, a.overrides);
+        Renderer renderer;
+        FrameBuffer fb;
+        const Stats& st = renderer.render(scene, fb);
+        const std::string out = a.output.empty() ? "out.png" : a.output;
+        write_png(fb, out);
+        if (a.stats != StatsFormat::Json) fmt::print("wrote {}\n", out);
+        print_stats(st, a.stats);
+        return 0;
+    } catch (const Error& e) {
+        fmt::print(stderr, "tessera: error: {}\n", e.what());
+        return 2;
+    } catch (const std::bad_alloc&) {
+        fmt::print(stderr, "tessera: error: {}: out of memory\n", a.input.empty() ? "gallery" : a.input);
+        return 2;
+    }
+}
+
+int bench(const BenchArgs& a) {
+    try {
+        if (a.frames < 1 || a.warmup < 0) throw Error("bench: --frames must be >= 1 and --warmup >= 0");
+        Scene scene = load_input(a.input, a.overrides);
+        Renderer renderer;
+        FrameBuffer fb;
+        for (int i = 0; i < a.warmup; ++i) renderer.render(scene, fb);
+        std::vector<Stats> runs;
+        for (int i = 0; i < a.frames; ++i) runs.push_back(renderer.render(scene, fb));
+        std::sort(runs.begin(), runs.end(),
+                  [](const Stats& x, const Stats& y) { return x.frame_ms < y.frame_ms; });
+        const Stats& median = runs[runs.size() / 2];
+        if (a.json) {
+            fmt::print("{}\n", format_stats_json(median));
+        } else {
+            fmt::print("{}: {}x{}, {} triangles, {} frames after {} warm-up, {} threads\n", a.input,
+                       scene.width, scene.height, median.triangles_in, a.frames, a.warmup,
+                       median.threads);
+            fmt::print("median frame {:.3f} ms (min {:.3f}, max {:.3f}); the median frame's split:\n",
+                       median.frame_ms, runs.front().frame_ms, runs.back().frame_ms);
+            fmt::print("{}", format_stats_text(median));
+        }
+        return 0;
+    } catch (const Error& e) {
+        fmt::print(stderr, "tessera: error: {}\n", e.what());
+        return 2;
+    }
+}
+
+}  // namespace tessera::cli

@@ -1,0 +1,42 @@
+// The CLI's commands, apart from argument parsing: render (a scene, a model, or the gallery) and
+// bench. Each returns the process exit status; bad input is reported as one line on stderr.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "tessera/options.h"
+
+namespace tessera::cli {
+
+// Command-line overrides of the scene's viewport and pipeline options.
+struct Overrides {
+    std::optional<int> width, height;
+    std::optional<int> chunk_size, threads;
+    std::optional<ClipMode> clip;
+    std::optional<Shading> shading;
+    std::optional<DepthFunc> depth_func;
+    std::optional<CullMode> cull;
+};
+
+enum class StatsFormat { None, Text, Json };
+
+struct RenderArgs {
+    std::string input;   // scene .json, model .obj, or empty for the gallery
+    std::string output;  // PNG path, or the gallery's folder
+    StatsFormat stats = StatsFormat::None;
+    Overrides overrides;
+};
+
+struct BenchArgs {
+    std::string input;
+    int frames = 10;
+    int warmup = 2;
+    bool json = false;
+    Overrides overrides;
+};
+
+int render(const RenderArgs&);
+int bench(const BenchArgs&);
+
+}  // namespace tessera::cli

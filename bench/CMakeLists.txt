@@ -1,0 +1,3 @@
+add_executable(tessera_bench bench_pipeline.cpp)
+target_link_libraries(tessera_bench PRIVATE tessera benchmark::benchmark)
+target_compile_definitions(tessera_bench PRIVATE TESSERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,44 @@
+// Rendering a frame: the scene in, an RGBA8 image and a depth buffer out. A Renderer keeps the
+// frame's memory (bins, primitives, chunk buffers) and reuses it for the next frame, so a
+// steady-state frame allocates nothing.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tessera/scene.h"
+#include "tessera/stats.h"
+
+namespace tessera {
+
+struct FrameBuffer {
+    int width = 0;
+    int height = 0;
+    std::vector<std::uint8_t> rgba;  // width*height*4, row 0 at the top, sRGB-encoded as given
+    std::vector<float> depth;        // width*height, window depth in [0,1], 1 = far / cleared
+};
+
+class Renderer {
+public:
+    Renderer();
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    // Renders one frame of `scene` into `out` (resized as needed). Throws tessera::Error for an
+    // invalid scene. The returned stats are also kept in stats().
+    const Stats& render(const Scene& scene, FrameBuffer& out);
+    const Stats& stats() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+// Writes the frame's colour as an 8-bit RGBA PNG. Writes to a temporary file beside `path` and
+// renames it, so a failure leaves no half-written image. Throws tessera::Error.
+void write_png(const FrameBuffer&, const std::string& path);
+
+}  // namespace tessera

@@ -1,0 +1,105 @@
+// The retained scene (thesis chapter 2 and section 1.5): objects with shared vertex lists and
+// triangle index lists, materials, lights, a camera and the pipeline options. A scene is built in
+// code or loaded from a scene file (load_scene) or a bare model (load_model_scene).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "tessera/options.h"
+
+namespace tessera {
+
+// One triangle of a mesh: three indices into the mesh's vertex lists, counter-clockwise seen from
+// the front.
+struct Triangle {
+    std::uint32_t v[3];
+};
+
+// Chapter 2's object data: a list each of vertices, colours, normals and texture coordinates, and
+// triangles indexing them. The attribute lists are either empty or as long as `positions`.
+struct Mesh {
+    std::vector<glm::vec3> positions;  // object space
+    std::vector<glm::vec3> normals;    // object space, unit length
+    std::vector<glm::vec4> colours;    // linear RGBA in [0,1]; when present they replace Od
+    std::vector<glm::vec2> texcoords;  // (u, v)
+    std::vector<Triangle> triangles;
+};
+
+// Phong material of equation 3.2: I = Ia ka Od + sum fatt Ip [kd Od cos(theta) + ks Os cos^n(alpha)].
+struct Material {
+    std::string name;
+    float ka = 1.0f;                   // ambient reflection coefficient
+    float kd = 1.0f;                   // diffuse reflection coefficient
+    float ks = 0.0f;                   // specular reflection coefficient W(theta) = ks
+    float n = 1.0f;                    // specular exponent
+    glm::vec3 od{0.8f, 0.8f, 0.8f};    // diffuse (object) colour Od
+    glm::vec3 os{1.0f, 1.0f, 1.0f};    // specular colour Os
+    float alpha = 1.0f;                // opacity; transparency arrives with the A-buffer issue
+};
+
+enum class LightType { Ambient, Point, Directional };
+
+struct Light {
+    LightType type = LightType::Point;
+    glm::vec3 colour{1.0f};      // Ia for ambient lights, Ip (diffuse intensity) otherwise
+    glm::vec3 specular{1.0f};    // Ip used for the specular term (OpenGL keeps it apart)
+    glm::vec3 ambient{0.0f};     // per-light ambient, attenuated like the rest (OpenGL's GL_AMBIENT)
+    glm::vec3 position{0.0f};    // world space, point lights
+    glm::vec3 direction{0.0f, 0.0f, -1.0f};  // world space, direction the light travels
+    glm::vec3 attenuation{1.0f, 0.0f, 0.0f}; // c1, c2, c3 of equation 3.1
+};
+
+enum class Projection { Perspective, Parallel };
+
+// The view volume of sections 3.4-3.5 (Foley et al.): a view reference coordinate system (VRC)
+// given by VRP, VPN and VUP; the projection reference point PRP and the window in VRC; front and
+// back clipping planes as n coordinates in VRC (front > back).
+struct Camera {
+    glm::vec3 vrp{0.0f, 0.0f, 0.0f};
+    glm::vec3 vpn{0.0f, 0.0f, 1.0f};
+    glm::vec3 vup{0.0f, 1.0f, 0.0f};
+    glm::vec3 prp{0.0f, 0.0f, 1.0f};
+    float umin = -1.0f, umax = 1.0f, vmin = -1.0f, vmax = 1.0f;
+    float front = 0.5f;
+    float back = -100.0f;
+    Projection projection = Projection::Perspective;
+};
+
+// The look-at form: the eye at `eye`, looking at `target`; the view plane one unit in front of the
+// eye, so VRP = eye + unit(target - eye), PRP = (0, 0, 1), and the window sized by the vertical
+// field of view and the aspect ratio (width / height).
+Camera look_at(glm::vec3 eye, glm::vec3 target, glm::vec3 up, float fovy_degrees, float aspect,
+               float near_distance, float far_distance);
+
+// The world-space position of the centre of projection (perspective) and the unit direction
+// towards the viewer (parallel); lighting needs the one or the other for its view vector.
+glm::vec3 eye_position(const Camera&);
+
+struct Object {
+    std::string name;
+    std::shared_ptr<const Mesh> mesh;
+    glm::mat4 transform{1.0f};  // object space -> world space, the composite of section 3.1.1
+    std::uint32_t material = 0; // index into Scene::materials
+};
+
+struct Scene {
+    int width = 640;
+    int height = 480;
+    glm::vec3 background{0.0f, 0.0f, 0.0f};
+    Camera camera;
+    std::vector<Light> lights;
+    std::vector<Material> materials{Material{}};
+    std::vector<Object> objects;
+    Options options;
+};
+
+// Throws tessera::Error if anything is inconsistent: an index out of range, NaN or infinite
+// numbers, a degenerate camera, an empty mesh. `where` names the source in messages.
+void validate(const Scene&, const std::string& where = "scene");
+
+}  // namespace tessera

@@ -1,0 +1,49 @@
+// Per-stage figures of one frame, named after the thesis's stages. Always on: each worker counts
+// into its own copy and the copies are summed when the frame ends.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace tessera {
+
+struct StageTimes {
+    // Summed over worker threads: the cost of each stage, not the wall time it took.
+    double modeling = 0, trivial_reject = 0, lighting = 0, viewing = 0, clip = 0, viewport = 0;
+    double setup = 0, bin = 0, depth_check = 0, shade = 0, framebuffer = 0;
+};
+
+struct Stats {
+    // geometry half
+    std::uint64_t objects = 0;
+    std::uint64_t vertices_in = 0;           // vertices of all meshes
+    std::uint64_t vertices_transformed = 0;  // by the modeling transformation
+    std::uint64_t vertices_lit = 0;          // by lighting (only those of accepted triangles)
+    std::uint64_t triangles_in = 0;
+    std::uint64_t triangles_rejected = 0;    // trivially rejected (all vertices outside one plane)
+    std::uint64_t triangles_accepted = 0;    // trivially accepted (wholly inside)
+    std::uint64_t triangles_clipped = 0;     // needed clipping
+    std::uint64_t triangles_clipped_away = 0;// clipped to nothing
+    std::uint64_t triangles_from_clipping = 0; // fan triangles clipping made
+    // rasterization half
+    std::uint64_t triangles_culled = 0;      // back/front faces dropped
+    std::uint64_t triangles_degenerate = 0;  // zero area after snapping to the sub-pixel grid
+    std::uint64_t triangles_offscreen = 0;   // covered no chunk
+    std::uint64_t triangles_binned = 0;      // primitives with at least one chunk entry
+    std::uint64_t bin_entries = 0;           // chunk-list entries made
+    std::uint64_t chunks = 0;                // chunks in the frame
+    std::uint64_t pixels_rasterized = 0;     // pixel centres inside a primitive: depth-tested
+    std::uint64_t pixels_depth_passed = 0;   // of those, passed the depth test
+    std::uint64_t pixels_shaded = 0;         // visible pixels shaded (lazy shading)
+    // wall time, milliseconds
+    double geometry_ms = 0, bin_ms = 0, raster_ms = 0, frame_ms = 0;
+    StageTimes stage_ms;  // per stage, summed over threads
+    int threads = 0;
+
+    Stats& operator+=(const Stats&);
+};
+
+std::string format_stats_text(const Stats&);
+std::string format_stats_json(const Stats&);
+
+}  // namespace tessera

@@ -1,0 +1,9 @@
+// tessera: a software model of the chunked 3D raster pipeline of Brown (1999).
+#pragma once
+
+#include "tessera/error.h"
+#include "tessera/loaders.h"
+#include "tessera/options.h"
+#include "tessera/renderer.h"
+#include "tessera/scene.h"
+#include "tessera/stats.h"

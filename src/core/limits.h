@@ -1,0 +1,41 @@
+// Every fixed limit of the pipeline, each with the reason it has the value it has. The raster half's
+// fixed-point arithmetic is exact only inside these limits; the geometry half guarantees them.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+namespace tessera {
+
+// Sub-pixel precision of the rasterizer: screen positions snap to 1/256 pixel. 8 bits keeps
+// slivers from collapsing and is what the foundation issue asks for at least.
+inline constexpr int kSubpixelBits = 8;
+inline constexpr std::int64_t kSubpixelOne = std::int64_t{1} << kSubpixelBits;
+
+// Largest viewport side in pixels (the 7680x4320 benchmark fits).
+inline constexpr int kMaxViewport = 8192;
+
+// The guard band: after clipping (or, when scissoring, after clipping against these planes alone)
+// every screen coordinate lies in [-kGuardBand, kGuardBand] pixels. Overflow budget of the edge
+// functions, in 1/256 pixel units: a coordinate needs 15 + 8 + 1 = 24 bits, a difference of two 25,
+// a product of two differences 50, the sum of two products 51, and stepping it across the screen
+// another 24 at most: 52 bits < 63. int64 never overflows.
+inline constexpr float kGuardBand = 32768.0f;
+
+// Triangles whose vertices all snap to one sub-pixel line have zero area and are skipped.
+
+// Mesh vertex indices are 32-bit; 2^31 keeps every index arithmetic in int range with room left.
+inline constexpr std::size_t kMaxMeshVertices = std::size_t{1} << 31;
+
+// Chunk sides allowed. Chunks are square; the thesis uses 32 (section 4). Larger than 128 would
+// make the per-thread depth chunk (chunk^2 * 8 bytes) outgrow L2.
+inline constexpr int kMaxChunkSize = 128;
+
+// A Sutherland-Hodgman pass adds at most one vertex per plane: a triangle clipped by six planes
+// has at most 3 + 6 = 9 vertices.
+inline constexpr int kMaxClippedVertices = 9;
+
+// Primitive IDs are 32-bit; this one marks "no primitive" in the depth chunk.
+inline constexpr std::uint32_t kNoPrimitive = 0xffffffffu;
+
+}  // namespace tessera

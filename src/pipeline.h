@@ -1,0 +1,25 @@
+// The whole pipeline for one frame, in the thesis's order (figure 2.1): the geometry half per
+// object, then setup and binning, then the rasterization half per chunk. The memory of a frame
+// lives in FrameMemory and is reused by the next frame.
+#pragma once
+
+#include <memory>
+
+#include "tessera/renderer.h"
+#include "tessera/scene.h"
+#include "tessera/stats.h"
+
+namespace tessera {
+
+struct FrameMemory;
+
+struct FrameMemoryDeleter {
+    void operator()(FrameMemory*) const;
+};
+using FrameMemoryPtr = std::unique_ptr<FrameMemory, FrameMemoryDeleter>;
+FrameMemoryPtr make_frame_memory();
+
+// Renders `scene` (already validated) into `fb`; returns the frame's statistics.
+Stats render_frame(const Scene& scene, FrameMemory& memory, FrameBuffer& fb);
+
+}  // namespace tessera

@@ -1,0 +1,74 @@
+// Depth check (section 4.2.1) by edge functions and a depth plane equation.
+#include "raster/depth_check.h"
+
+#include <algorithm>
+
+namespace tessera {
+
+void clear_depth_chunk(DepthChunk& dc) {
+    const int n = dc.rect.w * dc.rect.h;
+    std::fill(dc.depth, dc.depth + n, 1.0f);
+    std::fill(dc.id, dc.id + n, kNoPrimitive);
+}
+
+namespace {
+
+template <DepthFunc F>
+bool passes(float z, float stored) {
+    if constexpr (F == DepthFunc::Never) return false;
+    if constexpr (F == DepthFunc::Less) return z < stored;
+    if constexpr (F == DepthFunc::Equal) return z == stored;
+    if constexpr (F == DepthFunc::LessEqual) return z <= stored;
+    if constexpr (F == DepthFunc::Greater) return z > stored;
+    if constexpr (F == DepthFunc::NotEqual) return z != stored;
+    if constexpr (F == DepthFunc::GreaterEqual) return z >= stored;
+    return true;
+}
+
+template <DepthFunc F>
+void rasterize(const Primitive& p, std::uint32_t id, bool depth_clip, DepthChunk& dc,
+               DepthCheckCounters& counters) {
+    const ChunkRect& r = dc.rect;
+    const int x0 = std::max(r.x0, p.xmin), x1 = std::min(r.x0 + r.w - 1, p.xmax);
+    const int y0 = std::max(r.y0, p.ymin), y1 = std::min(r.y0 + r.h - 1, p.ymax);
+    std::uint64_t rasterized = 0, passed = 0;
+    for (int y = y0; y <= y1; ++y) {
+        std::int64_t e0 = p.edge[0].at(x0, y), e1 = p.edge[1].at(x0, y), e2 = p.edge[2].at(x0, y);
+        float* depth = dc.depth + (y - r.y0) * r.w - r.x0;
+        std::uint32_t* ids = dc.id + (y - r.y0) * r.w - r.x0;
+        for (int x = x0; x <= x1; ++x) {
+            if ((e0 | e1 | e2) >= 0) {  // all three sign bits clear: inside
+                ++rasterized;
+                const float z = p.eval(p.z, x, y);
+                if ((!depth_clip || (z >= 0.0f && z <= 1.0f)) && passes<F>(z, depth[x])) {
+                    depth[x] = z;
+                    ids[x] = id;
+                    ++passed;
+                }
+            }
+            e0 += p.edge[0].dx;
+            e1 += p.edge[1].dx;
+            e2 += p.edge[2].dx;
+        }
+    }
+    counters.rasterized += rasterized;
+    counters.passed += passed;
+}
+
+}  // namespace
+
+void depth_check(const Primitive& p, std::uint32_t id, DepthFunc func, bool depth_clip,
+                 DepthChunk& dc, DepthCheckCounters& counters) {
+    switch (func) {
+        case DepthFunc::Never: return rasterize<DepthFunc::Never>(p, id, depth_clip, dc, counters);
+        case DepthFunc::Less: return rasterize<DepthFunc::Less>(p, id, depth_clip, dc, counters);
+        case DepthFunc::Equal: return rasterize<DepthFunc::Equal>(p, id, depth_clip, dc, counters);
+        case DepthFunc::LessEqual: return rasterize<DepthFunc::LessEqual>(p, id, depth_clip, dc, counters);
+        case DepthFunc::Greater: return rasterize<DepthFunc::Greater>(p, id, depth_clip, dc, counters);
+        case DepthFunc::NotEqual: return rasterize<DepthFunc::NotEqual>(p, id, depth_clip, dc, counters);
+        case DepthFunc::GreaterEqual: return rasterize<DepthFunc::GreaterEqual>(p, id, depth_clip, dc, counters);
+        case DepthFunc::Always: return rasterize<DepthFunc::Always>(p, id, depth_clip, dc, counters);
+    }
+}
+
+}  // namespace tessera

@@ -1,0 +1,121 @@
+// Triangle setup: fixed-point edge functions with the top-left rule, and plane equations.
+#include "raster/setup.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace tessera {
+
+std::int64_t snap(float coordinate) {
+    return std::llrint(static_cast<double>(coordinate) * static_cast<double>(kSubpixelOne));
+}
+
+namespace {
+
+constexpr std::int64_t kHalf = kSubpixelOne / 2;
+
+std::int64_t floor_div(std::int64_t a, std::int64_t b) {
+    std::int64_t q = a / b;
+    if ((a % b != 0) && ((a < 0) != (b < 0))) --q;
+    return q;
+}
+
+// Edge a -> b of a triangle wound so that the interior lies where E > 0.
+EdgeFunction make_edge(std::int64_t ax, std::int64_t ay, std::int64_t bx, std::int64_t by) {
+    const std::int64_t dx = bx - ax;
+    const std::int64_t dy = by - ay;
+    EdgeFunction e;
+    // E(X, Y) = dx (Y - ay) - dy (X - ax) at the pixel centre X = 256 px + 128, Y = 256 py + 128.
+    e.dx = -dy * kSubpixelOne;
+    e.dy = dx * kSubpixelOne;
+    e.c = dx * (kHalf - ay) - dy * (kHalf - ax);
+    // Top-left rule (y down): a top edge is horizontal with the interior below (dy == 0, dx > 0),
+    // a left edge has the interior to its right (dy < 0). Pixel centres exactly on any other
+    // edge belong to the neighbour, so two triangles sharing an edge never both cover a pixel.
+    const bool top_left = (dy == 0 && dx > 0) || dy < 0;
+    if (!top_left) e.c -= 1;
+    return e;
+}
+
+struct Point {
+    double x, y;
+};
+
+PlaneEquation make_plane(const Point p[3], const double f[3], double det, int ox, int oy) {
+    const double a = ((f[1] - f[0]) * (p[2].y - p[0].y) - (f[2] - f[0]) * (p[1].y - p[0].y)) / det;
+    const double b = ((f[2] - f[0]) * (p[1].x - p[0].x) - (f[1] - f[0]) * (p[2].x - p[0].x)) / det;
+    const double c = f[0] + a * (ox + 0.5 - p[0].x) + b * (oy + 0.5 - p[0].y);
+    return {static_cast<float>(a), static_cast<float>(b), static_cast<float>(c)};
+}
+
+}  // namespace
+
+SetupResult setup_triangle(const ScreenVertex v[3], const VertexAttributes attrs[3],
+                           const glm::vec4* flat_colour, CullMode cull, int width, int height,
+                           Primitive& out) {
+    int order[3] = {0, 1, 2};
+    std::int64_t X[3], Y[3];
+    for (int i = 0; i < 3; ++i) {
+        X[i] = snap(v[i].x);
+        Y[i] = snap(v[i].y);
+    }
+    const std::int64_t area2 = (X[1] - X[0]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (Y[1] - Y[0]);
+    if (area2 == 0) return SetupResult::Degenerate;
+    // With y down, a triangle counter-clockwise as the viewer sees it has negative area2.
+    const bool front = area2 < 0;
+    if ((cull == CullMode::Back && !front) || (cull == CullMode::Front && front))
+        return SetupResult::Culled;
+    if (front) std::swap(order[1], order[2]);  // wind so that the interior is where E > 0
+
+    std::int64_t xs[3], ys[3];
+    for (int i = 0; i < 3; ++i) {
+        xs[i] = X[order[i]];
+        ys[i] = Y[order[i]];
+    }
+    const std::int64_t xmin = std::min({xs[0], xs[1], xs[2]});
+    const std::int64_t xmax = std::max({xs[0], xs[1], xs[2]});
+    const std::int64_t ymin = std::min({ys[0], ys[1], ys[2]});
+    const std::int64_t ymax = std::max({ys[0], ys[1], ys[2]});
+    // Pixels whose centre (256 p + 128) can lie in the box.
+    const std::int64_t px0 = std::max<std::int64_t>(0, floor_div(xmin - kHalf + kSubpixelOne - 1, kSubpixelOne));
+    const std::int64_t px1 = std::min<std::int64_t>(width - 1, floor_div(xmax - kHalf, kSubpixelOne));
+    const std::int64_t py0 = std::max<std::int64_t>(0, floor_div(ymin - kHalf + kSubpixelOne - 1, kSubpixelOne));
+    const std::int64_t py1 = std::min<std::int64_t>(height - 1, floor_div(ymax - kHalf, kSubpixelOne));
+    if (px0 > px1 || py0 > py1) return SetupResult::Offscreen;
+
+    out.xmin = static_cast<std::int32_t>(px0);
+    out.xmax = static_cast<std::int32_t>(px1);
+    out.ymin = static_cast<std::int32_t>(py0);
+    out.ymax = static_cast<std::int32_t>(py1);
+    out.ox = out.xmin;
+    out.oy = out.ymin;
+    for (int i = 0; i < 3; ++i) {
+        const int j = (i + 1) % 3;
+        out.edge[i] = make_edge(xs[i], ys[i], xs[j], ys[j]);
+    }
+
+    // Plane equations from the snapped positions, so that interpolation agrees with coverage.
+    Point p[3];
+    for (int i = 0; i < 3; ++i)
+        p[i] = {static_cast<double>(xs[i]) / kSubpixelOne, static_cast<double>(ys[i]) / kSubpixelOne};
+    const double det = static_cast<double>(std::abs(area2)) / (kSubpixelOne * kSubpixelOne);
+    double f[3];
+    for (int i = 0; i < 3; ++i) f[i] = v[order[i]].z;
+    out.z = make_plane(p, f, det, out.ox, out.oy);
+    for (int i = 0; i < 3; ++i) f[i] = v[order[i]].inv_w;
+    out.inv_w = make_plane(p, f, det, out.ox, out.oy);
+    out.flat = flat_colour != nullptr;
+    if (out.flat) {
+        out.flat_colour = *flat_colour;
+    } else {
+        for (int k = 0; k < 4; ++k) {
+            for (int i = 0; i < 3; ++i)
+                f[i] = static_cast<double>(attrs[order[i]].colour[k]) * v[order[i]].inv_w;
+            out.colour_w[k] = make_plane(p, f, det, out.ox, out.oy);
+        }
+    }
+    return SetupResult::Ok;
+}
+
+}  // namespace tessera

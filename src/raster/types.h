@@ -1,0 +1,66 @@
+// Value types of the rasterization half (thesis chapter 4): the primitives that triangle setup
+// makes once per frame, and the per-chunk buffers a worker fills and drains.
+#pragma once
+
+#include <cstdint>
+
+#include <glm/glm.hpp>
+
+#include "core/limits.h"
+
+namespace tessera {
+
+// An edge function in fixed point, evaluated at pixel centres: E(px, py) = c + px*dx + py*dy for
+// integer pixel coordinates. The top-left fill rule is folded into c, so a pixel centre is inside
+// the edge exactly when E >= 0. Exact integer arithmetic: the same value whatever order or chunk
+// it is evaluated in (overflow budget in limits.h).
+struct EdgeFunction {
+    std::int64_t c, dx, dy;
+    std::int64_t at(int px, int py) const { return c + px * dx + py * dy; }
+};
+
+// A plane equation for an attribute that is affine in screen space (depth, 1/w, attribute/w):
+// f(px, py) = c + a (px - ox) + b (py - oy) at pixel centres, ox, oy the primitive's reference
+// pixel. Evaluated directly, never by stepping, so every chunk size gives the same bits.
+struct PlaneEquation {
+    float a, b, c;
+};
+
+// A triangle after setup (section 4.1's "primitive"): everything the raster stages need, with no
+// pointer back to the geometry.
+struct Primitive {
+    EdgeFunction edge[3];
+    std::int32_t xmin, ymin, xmax, ymax;  // pixel bounding box, inclusive, inside the viewport
+    std::int32_t ox, oy;                  // reference pixel of the plane equations
+    PlaneEquation z;                      // window depth
+    PlaneEquation inv_w;                  // 1/w
+    PlaneEquation colour_w[4];            // RGBA / w (perspective-correct Gouraud)
+    glm::vec4 flat_colour;                // when `flat`
+    std::uint32_t material;
+    bool flat;
+
+    float eval(const PlaneEquation& p, int px, int py) const {
+        return p.c + p.a * static_cast<float>(px - ox) + p.b * static_cast<float>(py - oy);
+    }
+};
+
+// A chunk's rectangle in pixels.
+struct ChunkRect {
+    int x0, y0, w, h;
+};
+
+// The depth chunk of section 4.2: per pixel the depth and the ID of the nearest opaque primitive.
+// Storage is a worker's, sized for the largest chunk, reused chunk after chunk.
+struct DepthChunk {
+    ChunkRect rect;
+    float* depth;        // rect.w * rect.h, row-major
+    std::uint32_t* id;   // kNoPrimitive where nothing was drawn
+};
+
+// Shaded colours of a chunk, linear RGBA, before the frame buffer quantizes them.
+struct ColourChunk {
+    ChunkRect rect;
+    glm::vec4* colour;
+};
+
+}  // namespace tessera

@@ -1,0 +1,129 @@
+// The camera of sections 3.4-3.5 in its two forms (VRP/VPN/VUP/PRP and look-at), and the checks
+// a scene must pass before the pipeline sees it.
+#include <cmath>
+
+#include <fmt/format.h>
+#include <glm/gtc/matrix_inverse.hpp>
+
+#include "core/limits.h"
+#include "geometry/viewing.h"
+#include "tessera/error.h"
+#include "tessera/scene.h"
+
+namespace tessera {
+
+Camera look_at(glm::vec3 eye, glm::vec3 target, glm::vec3 up, float fovy_degrees, float aspect,
+               float near_distance, float far_distance) {
+    Camera c;
+    const glm::vec3 forward = glm::normalize(target - eye);
+    c.vpn = -forward;  // the view plane normal points back at the viewer (Foley et al.)
+    c.vrp = eye + forward;
+    c.vup = up;
+    c.prp = glm::vec3(0.0f, 0.0f, 1.0f);
+    const float half_h = std::tan(glm::radians(fovy_degrees) * 0.5f);
+    const float half_w = half_h * aspect;
+    c.umin = -half_w;
+    c.umax = half_w;
+    c.vmin = -half_h;
+    c.vmax = half_h;
+    // The eye sits at n = 1 in VRC, so a plane at distance d from it is at n = 1 - d.
+    c.front = 1.0f - near_distance;
+    c.back = 1.0f - far_distance;
+    c.projection = Projection::Perspective;
+    return c;
+}
+
+glm::vec3 eye_position(const Camera& c) {
+    const ViewBasis b = view_basis(c);
+    if (c.projection == Projection::Parallel) return b.n;  // a direction: towards the viewer
+    return c.vrp + c.prp.x * b.u + c.prp.y * b.v + c.prp.z * b.n;
+}
+
+namespace {
+
+bool finite(float f) { return std::isfinite(f); }
+bool finite(glm::vec2 v) { return finite(v.x) && finite(v.y); }
+bool finite(glm::vec3 v) { return finite(v.x) && finite(v.y) && finite(v.z); }
+bool finite(glm::vec4 v) { return finite(v.x) && finite(v.y) && finite(v.z) && finite(v.w); }
+
+void require(bool ok, const std::string& where, const std::string& what) {
+    if (!ok) throw Error(fmt::format("{}: {}", where, what));
+}
+
+}  // namespace
+
+void validate(const Scene& s, const std::string& where) {
+    require(s.width >= 1 && s.height >= 1 && s.width <= kMaxViewport && s.height <= kMaxViewport,
+            where, fmt::format("viewport must be 1..{} pixels a side, not {}x{}", kMaxViewport,
+                               s.width, s.height));
+    require(finite(s.background), where, "background is not finite");
+    validate(s.options, where);
+
+    const Camera& c = s.camera;
+    require(finite(c.vrp) && finite(c.vpn) && finite(c.vup) && finite(c.prp) && finite(c.umin) &&
+                finite(c.umax) && finite(c.vmin) && finite(c.vmax) && finite(c.front) &&
+                finite(c.back),
+            where, "camera has a number that is not finite");
+    require(glm::length(c.vpn) > 1e-12f, where, "camera vpn is the zero vector");
+    require(glm::length(glm::cross(c.vup, c.vpn)) > 1e-12f * glm::length(c.vup) * glm::length(c.vpn),
+            where, "camera vup is zero or parallel to vpn");
+    require(c.umax > c.umin && c.vmax > c.vmin, where, "camera window is empty (umax <= umin or vmax <= vmin)");
+    require(c.front > c.back, where, "camera front plane must lie in front of the back plane (front > back)");
+    if (c.projection == Projection::Perspective) {
+        require(c.prp.z > c.front, where,
+                "camera prp must lie in front of the front plane (prp.n > front) for perspective");
+    } else {
+        require(c.prp.z != 0.0f, where, "camera prp must not lie on the view plane for parallel projection");
+    }
+
+    for (std::size_t i = 0; i < s.lights.size(); ++i) {
+        const Light& l = s.lights[i];
+        const std::string lw = fmt::format("{}: lights[{}]", where, i);
+        require(finite(l.colour) && finite(l.specular) && finite(l.ambient) && finite(l.position) &&
+                    finite(l.direction) && finite(l.attenuation),
+                lw, "has a number that is not finite");
+        require(l.attenuation.x >= 0 && l.attenuation.y >= 0 && l.attenuation.z >= 0 &&
+                    l.attenuation.x + l.attenuation.y + l.attenuation.z > 0,
+                lw, "attenuation constants must be >= 0 and not all zero");
+        if (l.type == LightType::Directional)
+            require(glm::length(l.direction) > 0, lw, "direction is the zero vector");
+    }
+    require(!s.materials.empty(), where, "scene has no materials");
+    for (std::size_t i = 0; i < s.materials.size(); ++i) {
+        const Material& m = s.materials[i];
+        const std::string mw = fmt::format("{}: materials[{}]", where, i);
+        require(finite(m.ka) && finite(m.kd) && finite(m.ks) && finite(m.n) && finite(m.od) &&
+                    finite(m.os) && finite(m.alpha),
+                mw, "has a number that is not finite");
+        require(m.n >= 0, mw, "specular exponent must be >= 0");
+        require(m.alpha >= 0 && m.alpha <= 1, mw, "alpha must lie in [0,1]");
+    }
+    for (std::size_t i = 0; i < s.objects.size(); ++i) {
+        const Object& o = s.objects[i];
+        const std::string ow = fmt::format("{}: objects[{}]{}", where, i,
+                                           o.name.empty() ? "" : " (" + o.name + ")");
+        require(o.mesh != nullptr, ow, "has no mesh");
+        require(o.material < s.materials.size(), ow,
+                fmt::format("material index {} out of range (scene has {})", o.material,
+                            s.materials.size()));
+        for (int col = 0; col < 4; ++col) require(finite(o.transform[col]), ow, "transform is not finite");
+        const Mesh& m = *o.mesh;
+        const std::size_t nv = m.positions.size();
+        require(nv > 0 && !m.triangles.empty(), ow, "mesh is empty");
+        require(nv <= kMaxMeshVertices, ow, "mesh has too many vertices");
+        require(m.normals.empty() || m.normals.size() == nv, ow, "normals list length differs from positions");
+        require(m.colours.empty() || m.colours.size() == nv, ow, "colours list length differs from positions");
+        require(m.texcoords.empty() || m.texcoords.size() == nv, ow, "texcoords list length differs from positions");
+        for (const auto& p : m.positions) require(finite(p), ow, "a vertex position is not finite");
+        for (const auto& n : m.normals) require(finite(n), ow, "a normal is not finite");
+        for (const auto& c4 : m.colours) require(finite(c4), ow, "a colour is not finite");
+        for (const auto& t : m.texcoords) require(finite(t), ow, "a texture coordinate is not finite");
+        for (std::size_t t = 0; t < m.triangles.size(); ++t)
+            for (int k = 0; k < 3; ++k)
+                require(m.triangles[t].v[k] < nv, ow,
+                        fmt::format("triangle {} index {} out of range (mesh has {} vertices)", t,
+                                    m.triangles[t].v[k], nv));
+    }
+}
+
+}  // namespace tessera

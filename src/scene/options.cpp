@@ -1,0 +1,65 @@
+// Pipeline option names as the scene format and the CLI spell them.
+#include "tessera/options.h"
+
+#include <array>
+#include <utility>
+
+#include <fmt/format.h>
+
+#include "tessera/error.h"
+
+namespace tessera {
+namespace {
+
+template <typename E, std::size_t N>
+std::string_view name_of(const std::array<std::pair<E, std::string_view>, N>& table, E e) {
+    for (const auto& [value, name] : table)
+        if (value == e) return name;
+    return "?";
+}
+
+template <typename E, std::size_t N>
+std::optional<E> value_of(const std::array<std::pair<E, std::string_view>, N>& table,
+                          std::string_view s) {
+    for (const auto& [value, name] : table)
+        if (name == s) return value;
+    return std::nullopt;
+}
+
+constexpr std::array<std::pair<ClipMode, std::string_view>, 2> kClip{
+    {{ClipMode::Clip, "clip"}, {ClipMode::Scissor, "scissor"}}};
+constexpr std::array<std::pair<Shading, std::string_view>, 2> kShading{
+    {{Shading::Flat, "flat"}, {Shading::Gouraud, "gouraud"}}};
+constexpr std::array<std::pair<DepthFunc, std::string_view>, 8> kDepth{{
+    {DepthFunc::Never, "never"},
+    {DepthFunc::Less, "less"},
+    {DepthFunc::Equal, "equal"},
+    {DepthFunc::LessEqual, "lequal"},
+    {DepthFunc::Greater, "greater"},
+    {DepthFunc::NotEqual, "notequal"},
+    {DepthFunc::GreaterEqual, "gequal"},
+    {DepthFunc::Always, "always"},
+}};
+constexpr std::array<std::pair<CullMode, std::string_view>, 3> kCull{
+    {{CullMode::None, "none"}, {CullMode::Back, "back"}, {CullMode::Front, "front"}}};
+
+}  // namespace
+
+std::string_view to_string(ClipMode v) { return name_of(kClip, v); }
+std::string_view to_string(Shading v) { return name_of(kShading, v); }
+std::string_view to_string(DepthFunc v) { return name_of(kDepth, v); }
+std::string_view to_string(CullMode v) { return name_of(kCull, v); }
+std::optional<ClipMode> parse_clip_mode(std::string_view s) { return value_of(kClip, s); }
+std::optional<Shading> parse_shading(std::string_view s) { return value_of(kShading, s); }
+std::optional<DepthFunc> parse_depth_func(std::string_view s) { return value_of(kDepth, s); }
+std::optional<CullMode> parse_cull_mode(std::string_view s) { return value_of(kCull, s); }
+
+void validate(const Options& o, const std::string& where) {
+    const int c = o.chunk_size;
+    if (c != 8 && c != 16 && c != 32 && c != 64 && c != 128)
+        throw Error(fmt::format("{}: chunk_size must be 8, 16, 32, 64 or 128, not {}", where, c));
+    if (o.threads < 0 || o.threads > 1024)
+        throw Error(fmt::format("{}: threads must be 0 (all cores) to 1024, not {}", where, o.threads));
+}
+
+}  // namespace tessera

@@ -1,0 +1,84 @@
+// Per-stage statistics: summing the workers' copies, and printing them as text or JSON.
+#include "tessera/stats.h"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+namespace tessera {
+
+// Fields listed once, so that +=, the text and the JSON can never disagree.
+#define TESSERA_STATS_COUNTERS(X)                                      \
+    X(objects) X(vertices_in) X(vertices_transformed) X(vertices_lit)   \
+    X(triangles_in) X(triangles_rejected) X(triangles_accepted)         \
+    X(triangles_clipped) X(triangles_clipped_away)                      \
+    X(triangles_from_clipping) X(triangles_culled)                      \
+    X(triangles_degenerate) X(triangles_offscreen) X(triangles_binned)  \
+    X(bin_entries) X(chunks) X(pixels_rasterized) X(pixels_depth_passed) \
+    X(pixels_shaded)
+#define TESSERA_STATS_TIMES(X) X(geometry_ms) X(bin_ms) X(raster_ms) X(frame_ms)
+#define TESSERA_STAGE_TIMES(X)                                                          \
+    X(modeling) X(trivial_reject) X(lighting) X(viewing) X(clip) X(viewport) X(setup) \
+    X(bin) X(depth_check) X(shade) X(framebuffer)
+
+Stats& Stats::operator+=(const Stats& o) {
+#define ADD(f) f += o.f;
+#define ADD_STAGE(f) stage_ms.f += o.stage_ms.f;
+    TESSERA_STATS_COUNTERS(ADD)
+    TESSERA_STATS_TIMES(ADD)
+    TESSERA_STAGE_TIMES(ADD_STAGE)
+#undef ADD
+#undef ADD_STAGE
+    return *this;
+}
+
+std::string format_stats_text(const Stats& s) {
+    std::string out;
+    auto line = [&](const char* stage, const std::string& text) {
+        out += fmt::format("{:<28} {}\n", stage, text);
+    };
+    line("objects", fmt::format("{}", s.objects));
+    line("modeling transformation", fmt::format("{} vertices transformed", s.vertices_transformed));
+    line("trivial accept/reject",
+         fmt::format("{} triangles in: {} rejected, {} accepted, {} to clip", s.triangles_in,
+                     s.triangles_rejected, s.triangles_accepted, s.triangles_clipped));
+    line("lighting", fmt::format("{} vertices lit", s.vertices_lit));
+    line("clipping", fmt::format("{} triangles made by clipping, {} clipped away",
+                                 s.triangles_from_clipping, s.triangles_clipped_away));
+    line("setup", fmt::format("{} culled, {} degenerate, {} off screen", s.triangles_culled,
+                              s.triangles_degenerate, s.triangles_offscreen));
+    line("active primitive determ.",
+         fmt::format("{} triangles binned, {} chunk-list entries, {} chunks", s.triangles_binned,
+                     s.bin_entries, s.chunks));
+    line("depth check", fmt::format("{} pixels depth-tested, {} passed", s.pixels_rasterized,
+                                    s.pixels_depth_passed));
+    const double saved = s.pixels_rasterized
+                             ? 100.0 * (1.0 - double(s.pixels_shaded) / double(s.pixels_rasterized))
+                             : 0.0;
+    line("shading (lazy)", fmt::format("{} pixels shaded ({:.1f}% fewer than rasterized)",
+                                       s.pixels_shaded, saved));
+    out += fmt::format("time (ms, wall): frame {:.3f} = geometry {:.3f} + binning {:.3f} + raster {:.3f}, {} threads\n",
+                       s.frame_ms, s.geometry_ms, s.bin_ms, s.raster_ms, s.threads);
+    const StageTimes& t = s.stage_ms;
+    out += fmt::format(
+        "time (ms, summed over threads): modeling {:.3f}, trivial reject {:.3f}, lighting {:.3f}, "
+        "viewing {:.3f}, clipping {:.3f}, viewport {:.3f}, setup {:.3f}, binning {:.3f}, depth check "
+        "{:.3f}, shading {:.3f}, frame buffer {:.3f}\n",
+        t.modeling, t.trivial_reject, t.lighting, t.viewing, t.clip, t.viewport, t.setup, t.bin,
+        t.depth_check, t.shade, t.framebuffer);
+    return out;
+}
+
+std::string format_stats_json(const Stats& s) {
+    nlohmann::ordered_json j;
+#define PUT(f) j[#f] = s.f;
+#define PUT_STAGE(f) j["stage_ms"][#f] = s.stage_ms.f;
+    TESSERA_STATS_COUNTERS(PUT)
+    TESSERA_STATS_TIMES(PUT)
+    TESSERA_STAGE_TIMES(PUT_STAGE)
+#undef PUT
+#undef PUT_STAGE
+    j["threads"] = s.threads;
+    return j.dump(2);
+}
+
+}  // namespace tessera

@@ -1,0 +1,13 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+# Tests sit in one binary; each file tests one stage or one property.
+file(GLOB TESSERA_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(tessera_tests ${TESSERA_TEST_SOURCES} test_util.cpp)
+target_include_directories(tessera_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tessera_tests PRIVATE tessera GTest::gtest GTest::gtest_main fmt::fmt
+  nlohmann_json::nlohmann_json TBB::tbb)
+target_compile_definitions(tessera_tests PRIVATE
+  TESSERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  TESSERA_CLI="$<TARGET_FILE:tessera_cli>")
+add_dependencies(tessera_tests tessera_cli)
+gtest_discover_tests(tessera_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

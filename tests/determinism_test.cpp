@@ -1,0 +1,45 @@
+// The image is a function of the scene alone: bitwise identical for every chunk size and thread
+// count (chunks share no mutable state; bins keep submission order).
+#include <gtest/gtest.h>
+
+#include "tessera/tessera.h"
+
+namespace tessera {
+namespace {
+
+FrameBuffer render(Scene s, int chunk, int threads) {
+    s.options.chunk_size = chunk;
+    s.options.threads = threads;
+    Renderer r;
+    FrameBuffer fb;
+    r.render(s, fb);
+    return fb;
+}
+
+TEST(Determinism, ChunkSizesAndThreadCountsGiveIdenticalImages) {
+    for (const GalleryScene& g : gallery(203, 141)) {  // odd sizes: partial chunks at the edges
+        const FrameBuffer ref = render(g.scene, 32, 1);
+        for (int chunk : {8, 16, 32, 64}) {
+            for (int threads : {1, 2, 7}) {
+                const FrameBuffer fb = render(g.scene, chunk, threads);
+                ASSERT_EQ(fb.rgba, ref.rgba) << g.name << " chunk " << chunk << " threads " << threads;
+                ASSERT_EQ(fb.depth, ref.depth) << g.name << " chunk " << chunk << " threads " << threads;
+            }
+        }
+    }
+}
+
+TEST(Determinism, ReusedRendererGivesTheSameFrame) {
+    const GalleryScene g = gallery(160, 120).back();
+    Renderer r;
+    FrameBuffer a, b;
+    r.render(g.scene, a);
+    Scene other = gallery(160, 120).front().scene;
+    r.render(other, b);  // a different frame in between: nothing may leak into the next one
+    r.render(g.scene, b);
+    EXPECT_EQ(a.rgba, b.rgba);
+    EXPECT_EQ(a.depth, b.depth);
+}
+
+}  // namespace
+}  // namespace tessera

@@ -1,0 +1,247 @@
+// The geometry stages against values computed by hand or by the thesis's formulas in the test.
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "geometry/lighting.h"
+#include "geometry/modeling.h"
+#include "geometry/trivial_reject.h"
+#include "geometry/viewing.h"
+#include "geometry/viewport.h"
+
+namespace tessera {
+namespace {
+
+void expect_near(glm::vec3 a, glm::vec3 b, float tol = 1e-5f) {
+    EXPECT_NEAR(a.x, b.x, tol);
+    EXPECT_NEAR(a.y, b.y, tol);
+    EXPECT_NEAR(a.z, b.z, tol);
+}
+
+TEST(Modeling, CompositeMatrixAndNormalsByInverseTranspose) {
+    // Scale x by 2, then rotate 90 degrees about z, then translate by (1, 2, 3).
+    glm::mat4 m = glm::translate(glm::mat4(1.0f), glm::vec3(1, 2, 3)) *
+                  glm::rotate(glm::mat4(1.0f), glm::radians(90.0f), glm::vec3(0, 0, 1)) *
+                  glm::scale(glm::mat4(1.0f), glm::vec3(2, 1, 1));
+    Mesh mesh;
+    mesh.positions = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    mesh.normals = {{1, 1, 0}, {1, 1, 0}, {0, 0, 1}};
+    for (auto& n : mesh.normals) n = glm::normalize(n);
+    mesh.triangles = {{{0, 1, 2}}};
+    WorldMesh w;
+    modeling_transform(mesh, modeling_matrices(m), w);
+    // (1,0,0) -> scale (2,0,0) -> rotate (0,2,0) -> translate (1,4,3).
+    expect_near(w.positions[0], {1, 4, 3});
+    // (0,1,0) -> (0,1,0) -> (-1,0,0) -> (0,2,3).
+    expect_near(w.positions[1], {0, 2, 3});
+    expect_near(w.positions[2], {1, 2, 4});
+    // The plane x + y = c (normal (1,1,0)) under scale x by 2 becomes x/2 + y = c: normal (1,2,0)
+    // before rotation, (-2,1,0) after it.
+    expect_near(w.normals[0], glm::normalize(glm::vec3(-2, 1, 0)));
+    expect_near(w.normals[2], {0, 0, 1});
+}
+
+TEST(Viewing, OrientationMapsVrcAxesOntoWorldAxes) {
+    Camera c;
+    c.vrp = {1, 2, 3};
+    c.vpn = {1, 0, 1};
+    c.vup = {0, 1, 0};
+    const glm::mat4 r = view_orientation(c);
+    expect_near(glm::vec3(r * glm::vec4(c.vrp, 1)), {0, 0, 0});
+    // A point one unit along VPN from the VRP lands on +z.
+    expect_near(glm::vec3(r * glm::vec4(c.vrp + glm::normalize(c.vpn), 1)), {0, 0, 1});
+    // VUP lands in the y-z plane with positive y.
+    const glm::vec3 up = glm::vec3(r * glm::vec4(c.vup, 0));
+    EXPECT_NEAR(up.x, 0.0f, 1e-6f);
+    EXPECT_GT(up.y, 0.0f);
+    // u = vup x vpn: here (1/sqrt2)(1,0,-1) maps to +x.
+    expect_near(glm::vec3(r * glm::vec4(glm::normalize(glm::vec3(1, 0, -1)), 0)), {1, 0, 0});
+}
+
+// The eight corners of the view volume of `c`, in VRC: the window's corners projected from the
+// PRP (perspective) or along the direction of projection (parallel) onto the front and back
+// planes.
+std::vector<glm::vec3> view_volume_corners(const Camera& c) {
+    std::vector<glm::vec3> corners;
+    for (float n : {c.front, c.back}) {
+        for (float u : {c.umin, c.umax}) {
+            for (float v : {c.vmin, c.vmax}) {
+                const glm::vec3 w(u, v, 0.0f);
+                glm::vec3 p;
+                if (c.projection == Projection::Perspective) {
+                    const float t = (n - c.prp.z) / (0.0f - c.prp.z);
+                    p = c.prp + t * (w - c.prp);
+                } else {
+                    const glm::vec3 cw((c.umin + c.umax) / 2, (c.vmin + c.vmax) / 2, 0);
+                    const glm::vec3 dop = cw - c.prp;
+                    p = w + dop * (n / dop.z);
+                }
+                corners.push_back(p);
+            }
+        }
+    }
+    return corners;
+}
+
+void expect_canonical_corners(const Camera& c) {
+    const glm::mat4 n = view_normalization(c);
+    int i = 0;
+    for (const glm::vec3& p : view_volume_corners(c)) {
+        const glm::vec4 h = n * glm::vec4(p, 1);
+        ASSERT_GT(h.w, 0.0f);
+        const glm::vec3 q = glm::vec3(h) / h.w;
+        const float ez = i < 4 ? 0.0f : -1.0f;  // front plane -> z = 0, back plane -> z = -1
+        const float ex = (i % 4) < 2 ? -1.0f : 1.0f;
+        const float ey = (i % 2) == 0 ? -1.0f : 1.0f;
+        expect_near(q, {ex, ey, ez}, 1e-4f);
+        ++i;
+    }
+}
+
+TEST(Viewing, PerspectiveNormalizationMapsCornersToCanonicalVolume) {
+    Camera c;
+    c.prp = {0.3f, -0.2f, 2.0f};  // off-centre: exercises the shear
+    c.umin = -1.5f;
+    c.umax = 0.5f;
+    c.vmin = -0.4f;
+    c.vmax = 1.0f;
+    c.front = 1.0f;
+    c.back = -30.0f;
+    expect_canonical_corners(c);
+}
+
+TEST(Viewing, ParallelNormalizationMapsCornersToCanonicalVolume) {
+    Camera c;
+    c.projection = Projection::Parallel;
+    c.prp = {0.5f, 0.25f, 4.0f};  // oblique
+    c.umin = -2.0f;
+    c.umax = 1.0f;
+    c.vmin = -1.0f;
+    c.vmax = 1.5f;
+    c.front = 2.0f;
+    c.back = -5.0f;
+    expect_canonical_corners(c);
+}
+
+TEST(Viewing, LookAtPutsTargetAtScreenCentreAndFrontPlaneAtNear) {
+    const Camera c = look_at({1, 2, 5}, {1, 2, -3}, {0, 1, 0}, 60.0f, 1.5f, 0.5f, 50.0f);
+    const ViewTransform v = view_transform(c);
+    const ScreenVertex s = to_screen(v.world_to_clip * glm::vec4(1, 2, -3, 1), 300, 200);
+    EXPECT_NEAR(s.x, 150.0f, 1e-3f);
+    EXPECT_NEAR(s.y, 100.0f, 1e-3f);
+    // A point at distance `near` straight ahead has depth 0, at `far` depth 1.
+    EXPECT_NEAR(to_screen(v.world_to_clip * glm::vec4(1, 2, 4.5f, 1), 300, 200).z, 0.0f, 1e-5f);
+    EXPECT_NEAR(to_screen(v.world_to_clip * glm::vec4(1, 2, -45.0f, 1), 300, 200).z, 1.0f, 1e-4f);
+    // The top of the field of view at distance 10: tan(30 deg) * 10 above the axis -> row 0.
+    const float top = std::tan(glm::radians(30.0f)) * 10.0f;
+    EXPECT_NEAR(to_screen(v.world_to_clip * glm::vec4(1, 2 + top, -5, 1), 300, 200).y, 0.0f, 1e-3f);
+    // And the right edge: aspect 1.5.
+    EXPECT_NEAR(to_screen(v.world_to_clip * glm::vec4(1 + 1.5f * top, 2, -5, 1), 300, 200).x, 300.0f, 1e-2f);
+    expect_near(eye_position(c), {1, 2, 5});
+}
+
+TEST(TrivialReject, OutcodesClassifyTriangles) {
+    const Camera c = look_at({0, 0, 5}, {0, 0, 0}, {0, 1, 0}, 90.0f, 1.0f, 1.0f, 20.0f);
+    const glm::mat4 m = view_transform(c).world_to_clip;
+    // At z = 0 (distance 5) the view spans x, y in [-5, 5].
+    std::vector<glm::vec3> p = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0},      // inside
+                                {6, 0, 0}, {7, 0, 0}, {6, 1, 0},      // right of the volume
+                                {4, 0, 0}, {6, 0, 0}, {4, 1, 0},      // crosses x = w
+                                {0, 0, 4.5f}, {1, 0, 4.5f}, {0, 1, 4.5f},  // in front of near
+                                {-6, 0, 0}, {6, 0, 0}, {0, 6, 0}};    // outside 3 planes, no common one
+    std::vector<Triangle> t = {{{0, 1, 2}}, {{3, 4, 5}}, {{6, 7, 8}}, {{9, 10, 11}}, {{12, 13, 14}}};
+    std::vector<std::uint8_t> codes(p.size()), used(p.size());
+    std::vector<TriangleClass> cls(t.size());
+    const auto r = trivial_reject(p, t, m, 1.0f, codes, cls, used);
+    EXPECT_EQ(cls[0], TriangleClass::Accept);
+    EXPECT_EQ(cls[1], TriangleClass::Reject);
+    EXPECT_EQ(cls[2], TriangleClass::Clip);
+    EXPECT_EQ(cls[3], TriangleClass::Reject);
+    EXPECT_EQ(cls[4], TriangleClass::Clip);
+    EXPECT_EQ(r.accepted, 1u);
+    EXPECT_EQ(r.rejected, 2u);
+    EXPECT_EQ(r.clipped, 2u);
+    EXPECT_EQ(used[3], 0);  // vertices of rejected triangles are not lit
+    EXPECT_EQ(used[0], 1);
+    EXPECT_EQ(codes[3], kRight);
+    EXPECT_EQ(codes[9], kFront);
+}
+
+// Equations 3.1 and 3.2 evaluated in double precision, independently of the stage.
+glm::dvec3 reference_light(glm::dvec3 p, glm::dvec3 n, glm::dvec3 od, const Material& m,
+                           glm::dvec3 ia, const Light& l, glm::dvec3 eye) {
+    glm::dvec3 c = ia * double(m.ka) * od;
+    const glm::dvec3 lp(l.position);
+    const double d = glm::length(lp - p);
+    const glm::dvec3 L = (lp - p) / d;
+    const glm::dvec3 at(l.attenuation);
+    const double fatt = std::min(1.0 / (at.x + at.y * d + at.z * d * d), 1.0);
+    const double cos_t = glm::dot(n, L);
+    glm::dvec3 term(0.0);
+    if (cos_t > 0) {
+        term += glm::dvec3(l.colour) * double(m.kd) * od * cos_t;
+        const glm::dvec3 R = 2.0 * cos_t * n - L;
+        const double cos_a = glm::dot(R, glm::normalize(eye - p));
+        if (cos_a > 0) term += glm::dvec3(l.specular) * double(m.ks) * glm::dvec3(m.os) * std::pow(cos_a, double(m.n));
+    }
+    return glm::clamp(c + fatt * term, 0.0, 1.0);
+}
+
+TEST(Lighting, MatchesEquations31And32) {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    Material m;
+    m.ka = 0.3f;
+    m.kd = 0.7f;
+    m.ks = 0.6f;
+    m.n = 12.0f;
+    m.od = {0.8f, 0.5f, 0.2f};
+    m.os = {1.0f, 0.9f, 0.8f};
+    Light l;
+    l.position = {2, 3, 4};
+    l.colour = {0.9f, 0.8f, 0.7f};
+    l.specular = {1, 1, 1};
+    l.attenuation = {0.5f, 0.05f, 0.01f};  // min(., 1) clamps near the light
+    LightingEnvironment env;
+    env.ambient = {0.2f, 0.25f, 0.3f};
+    env.lights = {l};
+    env.eye = {0, 0, 6};
+    for (int i = 0; i < 1000; ++i) {
+        const glm::vec3 p(u(rng), u(rng), u(rng));
+        const glm::vec3 n = glm::normalize(glm::vec3(u(rng), u(rng), u(rng)) + glm::vec3(0, 0, 0.01f));
+        const glm::vec4 got = light_point(p, n, glm::vec4(m.od, 1), m, env);
+        const glm::dvec3 want = reference_light(p, n, m.od, m, env.ambient, l, env.eye);
+        for (int k = 0; k < 3; ++k) EXPECT_NEAR(got[k], want[k], 2e-5) << i;
+    }
+}
+
+TEST(Lighting, AttenuationIsClampedAtOne) {
+    EXPECT_FLOAT_EQ(attenuation({1, 0, 0}, 10.0f), 1.0f);
+    EXPECT_FLOAT_EQ(attenuation({0.1f, 0, 0}, 10.0f), 1.0f);  // 1/0.1 = 10 clamps to 1
+    EXPECT_NEAR(attenuation({1, 0.5f, 0.25f}, 2.0f), 1.0 / 3.0, 1e-7);
+}
+
+TEST(Lighting, SpecularPeakAndGrazingIncidence) {
+    Material m;
+    m.ka = 0.0f;
+    m.kd = 0.0f;
+    m.ks = 1.0f;
+    m.n = 50.0f;
+    m.os = {1, 1, 1};
+    LightingEnvironment env;
+    Light l;
+    l.position = {0, 0, 10};
+    l.colour = l.specular = {0.5f, 0.5f, 0.5f};
+    env.lights = {l};
+    env.eye = {0, 0, 10};
+    // Light and eye straight above: R = V, the highlight's peak: ks Ip = 0.5.
+    EXPECT_NEAR(light_point({0, 0, 0}, {0, 0, 1}, {1, 1, 1, 1}, m, env).r, 0.5f, 1e-6f);
+    // A normal perpendicular to the light: no diffuse, no specular.
+    m.kd = 1.0f;
+    EXPECT_NEAR(light_point({0, 0, 0}, {1, 0, 0}, {1, 1, 1, 1}, m, env).r, 0.0f, 1e-6f);
+}
+
+}  // namespace
+}  // namespace tessera
