@@ -107,9 +107,13 @@ TEST(Clip, FrontPlaneInHomogeneousCoordinates) {
         EXPECT_LE(p.v[i].position.z, 1e-6f);
         EXPECT_GT(p.v[i].position.w, 0.0f);
     }
-    // The intersection on edge a-b: t = 1/2, at (0.5, 0, 0, 1.25).
-    EXPECT_NEAR(p.v[1].position.x, 0.5f, 1e-6f);
+    // Walking a -> b -> c -> a: the intersection on a-b (t = 1/2: (0.5, 0, 0, 1.25)), the one on
+    // c-a (t = 1/2 from a: (0, 0.5, 0, 1.25)), then a itself.
+    EXPECT_NEAR(p.v[0].position.x, 0.5f, 1e-6f);
+    EXPECT_NEAR(p.v[0].position.w, 1.25f, 1e-6f);
+    EXPECT_NEAR(p.v[1].position.y, 0.5f, 1e-6f);
     EXPECT_NEAR(p.v[1].position.w, 1.25f, 1e-6f);
+    EXPECT_EQ(p.source[2], 0u);
 }
 
 TEST(Clip, SharedEdgeGetsTheSameIntersectionFromBothSides) {

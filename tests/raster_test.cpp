@@ -1,5 +1,6 @@
 // The rasterizer's exactness: watertight shared edges, the top-left fill rule, exact binning,
 // and the depth check's intersection line, each against an independent computation.
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -60,15 +61,18 @@ int classify(glm::dvec2 p, const std::vector<glm::dvec2>& poly, double eps) {
 
 TEST(Watertight, RandomFansCoverEachPixelExactlyOnce) {
     std::mt19937 rng(3);
-    std::uniform_real_distribution<float> jitter(-0.49f, 0.49f);
+    // Jitter small enough that the rim stays star-shaped around the centre: consecutive rim
+    // angles keep 0.4 of a slot apart, more than a 1-pixel move of the centre can turn them.
+    std::uniform_real_distribution<float> jitter(-0.3f, 0.3f);
+    auto on_grid = [](glm::vec2 p) { return glm::round(p * 256.0f) / 256.0f; };  // as setup snaps
     for (int fan = 0; fan < 30; ++fan) {
         const int w = 96, h = 80, n = 5 + fan % 13;
-        const glm::vec2 centre(48 + jitter(rng) * 10, 40 + jitter(rng) * 10);
+        const glm::vec2 centre = on_grid({48 + jitter(rng) * 3, 40 + jitter(rng) * 3});
         std::vector<glm::vec2> rim;
         std::uniform_real_distribution<float> radius(15.0f, 38.0f);
         for (int i = 0; i < n; ++i) {
             const float a = 2.0f * 3.14159265f * (i + 0.5f + jitter(rng)) / n;
-            rim.push_back(centre + radius(rng) * glm::vec2(std::cos(a), std::sin(a)));
+            rim.push_back(on_grid(centre + radius(rng) * glm::vec2(std::cos(a), std::sin(a))));
         }
         // Snap the rim to 1/4 pixel sometimes, so that edges pass exactly through pixel centres.
         if (fan % 2)
@@ -94,7 +98,9 @@ TEST(Watertight, RandomFansCoverEachPixelExactlyOnce) {
 
 TEST(Watertight, JitteredGridCoversTheRectangleExactlyOnce) {
     std::mt19937 rng(9);
-    std::uniform_real_distribution<float> jitter(-0.4f, 0.4f);
+    // Interior vertices move at most 0.15 of a cell, which keeps every quad convex, so both of
+    // its diagonals split it into two triangles that do not overlap.
+    std::uniform_real_distribution<float> jitter(-0.15f, 0.15f);
     const int n = 12, w = 128, h = 128;
     const float cell = 9.0f, x0 = 6.25f, y0 = 7.5f;  // the outline passes through pixel centres
     std::vector<glm::vec2> g((n + 1) * (n + 1));
@@ -154,7 +160,8 @@ TEST(Bin, ListsATriangleInExactlyTheChunksItOverlaps) {
     for (int size : {8, 16, 32}) {
         const ChunkGrid grid(size, w, h);
         for (int k = 0; k < 300; ++k) {
-            const glm::vec2 a(u(rng), u(rng)), b(u(rng), u(rng)), c(u(rng), u(rng));
+            auto on_grid = [](glm::vec2 q) { return glm::round(q * 256.0f) / 256.0f; };
+            const glm::vec2 a = on_grid({u(rng), u(rng)}), b = on_grid({u(rng), u(rng)}), c = on_grid({u(rng), u(rng)});
             Primitive p;
             if (!setup(a, b, c, w, h, p)) continue;
             SliceBins bins;
@@ -169,24 +176,26 @@ TEST(Bin, ListsATriangleInExactlyTheChunksItOverlaps) {
                     for (int x = r.x0; x < r.x0 + r.w; ++x) covers |= count[std::size_t(y) * w + x] > 0;
                 // Every chunk with a covered pixel is listed ...
                 if (covers) ASSERT_TRUE(listed) << size << " " << k << " " << ch;
-                // ... and a listed chunk's pixel-centre rectangle (shrunk to the triangle's box)
-                // meets the triangle: sample it densely in double precision.
+                // ... and a listed chunk's pixel-centre rectangle (within the triangle's box)
+                // meets the triangle, by the separating axis theorem in double precision (exact
+                // here: every coordinate is a multiple of 1/256 below 2^9).
                 if (listed && !covers) {
                     const double x0 = std::max(r.x0, p.xmin) + 0.5, x1 = std::min(r.x0 + r.w - 1, p.xmax) + 0.5;
                     const double y0 = std::max(r.y0, p.ymin) + 0.5, y1 = std::min(r.y0 + r.h - 1, p.ymax) + 0.5;
                     auto e = [](glm::dvec2 p0, glm::dvec2 p1, glm::dvec2 q) {
                         return (p1.x - p0.x) * (q.y - p0.y) - (p1.y - p0.y) * (q.x - p0.x);
                     };
+                    const glm::dvec2 t[3] = {a, b, c};
                     const double o = e(a, b, c) > 0 ? 1 : -1;
-                    bool meets = false;
-                    for (int i = 0; i <= 64 && !meets; ++i)
-                        for (int j = 0; j <= 64 && !meets; ++j) {
-                            const glm::dvec2 q(x0 + (x1 - x0) * i / 64, y0 + (y1 - y0) * j / 64);
-                            meets = o * e(a, b, q) >= -1e-2 && o * e(b, c, q) >= -1e-2 && o * e(c, a, q) >= -1e-2;
-                        }
-                    // A sliver can meet the rectangle between samples: allow the test's grid
-                    // spacing, and fail only when the triangle is clearly away.
-                    EXPECT_TRUE(meets || (x1 - x0) / 64 > 0.1) << size << " " << k << " " << ch;
+                    bool separated = std::max({t[0].x, t[1].x, t[2].x}) < x0 || std::min({t[0].x, t[1].x, t[2].x}) > x1 ||
+                                     std::max({t[0].y, t[1].y, t[2].y}) < y0 || std::min({t[0].y, t[1].y, t[2].y}) > y1;
+                    for (int i = 0; i < 3 && !separated; ++i) {
+                        double best = -1e300;
+                        for (double qx : {x0, x1})
+                            for (double qy : {y0, y1}) best = std::max(best, o * e(t[i], t[(i + 1) % 3], {qx, qy}));
+                        separated = best < 0;
+                    }
+                    EXPECT_FALSE(separated) << size << " " << k << " " << ch;
                 }
             }
         }
