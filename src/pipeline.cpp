@@ -42,7 +42,7 @@ struct GeometryScratch {
 struct ChunkScratch {
     std::vector<float> depth = std::vector<float>(kMaxChunkSize * kMaxChunkSize);
     std::vector<std::uint32_t> id = std::vector<std::uint32_t>(kMaxChunkSize * kMaxChunkSize);
-    std::vector<glm::vec4> colour = std::vector<glm::vec4>(kMaxChunkSize * kMaxChunkSize);
+    std::vector<std::uint32_t> colour = std::vector<std::uint32_t>(kMaxChunkSize * kMaxChunkSize);
 };
 
 struct FrameMemory {
@@ -233,7 +233,7 @@ void raster_chunk(const FrameMemory& m, const Scene& scene, const ChunkGrid& gri
     }
     {
         ScopedTimer t(st.stage_ms.shade);
-        st.pixels_shaded += shade_chunk(dc, m.primitives, glm::vec4(scene.background, 1.0f), cc);
+        st.pixels_shaded += shade_chunk(dc, m.primitives, pack_rgba8(glm::vec4(scene.background, 1.0f)), cc);
     }
     {
         ScopedTimer t(st.stage_ms.framebuffer);

@@ -11,3 +11,11 @@ target_compile_definitions(tessera_tests PRIVATE
   TESSERA_CLI="$<TARGET_FILE:tessera_cli>")
 add_dependencies(tessera_tests tessera_cli)
 gtest_discover_tests(tessera_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# The installed package works for a project outside this tree (skipped under the sanitizers: the
+# consumer would need the same flags).
+if(NOT TESSERA_SANITIZE)
+  add_test(NAME InstallConsumer.FindPackageBuildsAndRuns
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(InstallConsumer.FindPackageBuildsAndRuns PROPERTIES TIMEOUT 300)
+endif()

@@ -1,6 +1,7 @@
 // The command line as a user meets it: bad input gives one line naming the file and the problem,
 // exit status 2, and no PNG; good input writes the images it says it wrote.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -19,9 +20,12 @@ struct RunResult {
 };
 
 RunResult run(const std::string& args) {
-    const fs::path dir = fs::temp_directory_path() / "tessera_cli_test";
+    // ctest runs each test in its own process, several at once: one folder per process.
+    static int calls = 0;
+    const fs::path dir = fs::temp_directory_path() / ("tessera_cli_test_" + std::to_string(getpid()));
     fs::create_directories(dir);
-    const std::string out = (dir / "stdout.txt").string(), err = (dir / "stderr.txt").string();
+    const std::string stem = (dir / std::to_string(calls++)).string();
+    const std::string out = stem + ".out", err = stem + ".err";
     const std::string cmd = std::string(TESSERA_CLI) + " " + args + " >" + out + " 2>" + err;
     const int raw = std::system(cmd.c_str());
     auto slurp = [](const std::string& p) {
@@ -32,7 +36,7 @@ RunResult run(const std::string& args) {
 }
 
 fs::path scratch(const std::string& name) {
-    const fs::path dir = fs::temp_directory_path() / "tessera_cli_test" / name;
+    const fs::path dir = fs::temp_directory_path() / ("tessera_cli_test_" + std::to_string(getpid())) / name;
     fs::remove_all(dir);
     fs::create_directories(dir);
     return dir;

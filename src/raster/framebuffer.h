@@ -1,6 +1,6 @@
-// Frame buffer (section 4.9): finished chunks -> the image. Colours are quantized to 8 bits with
-// rounding and written as computed (no gamma), as fixed-function OpenGL writes them; depth is
-// copied.
+// Frame buffer (section 4.9): finished chunks -> the image. The frame buffer's format is RGBA8,
+// colours quantized with rounding and stored as computed (no gamma), as fixed-function OpenGL
+// stores them; depth is 32-bit float.
 #pragma once
 
 #include <cstdint>
@@ -10,7 +10,15 @@
 
 namespace tessera {
 
-std::uint8_t quantize(float c);
+// A colour channel in [0,1] to 8 bits, rounding to nearest.
+inline std::uint32_t quantize(float c) {
+    c = c < 0.0f ? 0.0f : (c > 1.0f ? 1.0f : c);
+    return static_cast<std::uint32_t>(c * 255.0f + 0.5f);
+}
+
+inline std::uint32_t pack_rgba8(const glm::vec4& c) {
+    return quantize(c.r) | quantize(c.g) << 8 | quantize(c.b) << 16 | quantize(c.a) << 24;
+}
 
 void write_chunk(const ColourChunk& colour, const DepthChunk& depth, FrameBuffer& fb);
 

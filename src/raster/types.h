@@ -57,10 +57,11 @@ struct DepthChunk {
     std::uint32_t* id;   // kNoPrimitive where nothing was drawn
 };
 
-// Shaded colours of a chunk, linear RGBA, before the frame buffer quantizes them.
+// Shaded colours of a chunk in the frame buffer's format: RGBA8 packed little-endian (R in the
+// low byte), so the frame buffer stage is a copy.
 struct ColourChunk {
     ChunkRect rect;
-    glm::vec4* colour;
+    std::uint32_t* colour;
 };
 
 }  // namespace tessera
