@@ -36,10 +36,12 @@ void rasterize(const Primitive& p, std::uint32_t id, bool depth_clip, DepthChunk
         std::int64_t e0 = p.edge[0].at(x0, y), e1 = p.edge[1].at(x0, y), e2 = p.edge[2].at(x0, y);
         float* depth = dc.depth + (y - r.y0) * r.w - r.x0;
         std::uint32_t* ids = dc.id + (y - r.y0) * r.w - r.x0;
-        for (int x = x0; x <= x1; ++x) {
+        const float z_row = p.z.row(static_cast<float>(y - p.oy));
+        float fx = static_cast<float>(x0 - p.ox);  // exact: integers below 2^24
+        for (int x = x0; x <= x1; ++x, fx += 1.0f) {
             if ((e0 | e1 | e2) >= 0) {  // all three sign bits clear: inside
                 ++rasterized;
-                const float z = p.eval(p.z, x, y);
+                const float z = p.z.at(z_row, fx);
                 if ((!depth_clip || (z >= 0.0f && z <= 1.0f)) && passes<F>(z, depth[x])) {
                     depth[x] = z;
                     ids[x] = id;

@@ -26,15 +26,37 @@ std::uint64_t shade_chunk(const DepthChunk& dc, std::span<const Primitive> primi
     const ChunkRect& r = dc.rect;
     std::uint64_t shaded = 0;
     for (int y = 0; y < r.h; ++y) {
+        // Neighbouring pixels mostly show the same primitive: its row bases are computed once
+        // per run of equal IDs along the row.
+        std::uint32_t current = kNoPrimitive;
+        const Primitive* p = nullptr;
+        float inv_w_row = 0, colour_row[4] = {};
         for (int x = 0; x < r.w; ++x) {
             const int i = y * r.w + x;
             const std::uint32_t id = dc.id[i];
             if (id == kNoPrimitive) {
                 out.colour[i] = background;
-            } else {
-                out.colour[i] = pack_rgba8(gouraud(primitives[id], r.x0 + x, r.y0 + y));
-                ++shaded;
+                continue;
             }
+            ++shaded;
+            if (id != current) {
+                current = id;
+                p = &primitives[id];
+                if (!p->flat) {
+                    const float fy = static_cast<float>(r.y0 + y - p->oy);
+                    inv_w_row = p->inv_w.row(fy);
+                    for (int k = 0; k < 4; ++k) colour_row[k] = p->colour_w[k].row(fy);
+                }
+            }
+            if (p->flat) {
+                out.colour[i] = pack_rgba8(p->flat_colour);
+                continue;
+            }
+            const float fx = static_cast<float>(r.x0 + x - p->ox);
+            const float w = 1.0f / p->inv_w.at(inv_w_row, fx);
+            glm::vec4 c;
+            for (int k = 0; k < 4; ++k) c[k] = p->colour_w[k].at(colour_row[k], fx) * w;
+            out.colour[i] = pack_rgba8(c);
         }
     }
     return shaded;

@@ -20,10 +20,13 @@ struct EdgeFunction {
 };
 
 // A plane equation for an attribute that is affine in screen space (depth, 1/w, attribute/w):
-// f(px, py) = c + a (px - ox) + b (py - oy) at pixel centres, ox, oy the primitive's reference
-// pixel. Evaluated directly, never by stepping, so every chunk size gives the same bits.
+// f(px, py) = (c + b (py - oy)) + a (px - ox) at pixel centres, ox, oy the primitive's reference
+// pixel. Evaluated directly, never by stepping, so every chunk size gives the same bits; the
+// bracket is the row's base, which a loop along a row may compute once (same bits again).
 struct PlaneEquation {
     float a, b, c;
+    float row(float fy) const { return c + b * fy; }
+    float at(float row_base, float fx) const { return row_base + a * fx; }
 };
 
 // A triangle after setup (section 4.1's "primitive"): everything the raster stages need, with no
@@ -40,7 +43,7 @@ struct Primitive {
     bool flat;
 
     float eval(const PlaneEquation& p, int px, int py) const {
-        return p.c + p.a * static_cast<float>(px - ox) + p.b * static_cast<float>(py - oy);
+        return p.at(p.row(static_cast<float>(py - oy)), static_cast<float>(px - ox));
     }
 };
 
