@@ -1,0 +1,316 @@
+// Scene input: Wavefront OBJ/MTL files (through tinyobjloader) -> meshes with shared vertex lists,
+// one per material (chapter 2's object data), and the scene that frames a bare model.
+#include <fmt/format.h>
+#include <tiny_obj_loader.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <string_view>
+#include <unordered_map>
+
+#include "scene/mesh_build.h"
+#include "scene/scene_keys.h"
+#include "tessera/error.h"
+#include "tessera/loaders.h"
+
+namespace tessera {
+namespace {
+
+namespace fs = std::filesystem;
+
+// tinyobj's messages may span lines; ours are one line each.
+std::string one_line(std::string_view s) {
+    std::string out;
+    for (const char c : s) {
+        if (c == '\n' || c == '\r') {
+            if (!out.empty() && out.back() != ' ') out += ' ';
+        } else {
+            out += c;
+        }
+    }
+    while (!out.empty() && out.back() == ' ') out.pop_back();
+    return out;
+}
+
+// The first line of tinyobj's warnings that says a face refers to a missing vertex. tinyobj only
+// warns about these (and drops polygons with such indices); a model with holes is an error here.
+std::string bad_index_warning(const std::string& warn) {
+    std::size_t start = 0;
+    while (start < warn.size()) {
+        std::size_t end = warn.find('\n', start);
+        if (end == std::string::npos) end = warn.size();
+        const std::string_view line(warn.data() + start, end - start);
+        if (line.find("out of bounds") != std::string_view::npos ||
+            line.find("invalid vertex index") != std::string_view::npos)
+            return std::string(line);
+        start = end + 1;
+    }
+    return {};
+}
+
+// tinyobjloader's ear clipping takes up to O(n^3) steps for an n-cornered face; a hostile file
+// with one face of 100,000 corners would never finish. Real models stay far below this.
+constexpr std::size_t kMaxFaceCorners = 1024;
+
+// Streams the file once before tinyobjloader sees it, to refuse faces with too many corners.
+void check_face_sizes(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::string line;
+    for (std::size_t number = 1; std::getline(in, line); ++number) {
+        std::size_t i = line.find_first_not_of(" \t");
+        if (i == std::string::npos || line[i] != 'f' || i + 1 >= line.size() ||
+            (line[i + 1] != ' ' && line[i + 1] != '\t'))
+            continue;
+        std::size_t corners = 0;
+        for (++i; i < line.size();) {
+            i = line.find_first_not_of(" \t\r", i);
+            if (i == std::string::npos) break;
+            ++corners;
+            i = line.find_first_of(" \t\r", i);
+        }
+        if (corners > kMaxFaceCorners)
+            throw Error(fmt::format("{}:{}: a face with {} corners; at most {} are supported", path,
+                                    number, corners, kMaxFaceCorners));
+    }
+}
+
+bool finite3(const float* v) {
+    return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
+}
+
+// MTL -> the Phong material of equation 3.2. MTL colours carry the reflection coefficients in
+// them (Kd = kd Od); tessera keeps colour and coefficient apart, so Od = Kd, kd = 1, and ka is
+// the ambient colour's brightness relative to the diffuse one. tinyobj cannot tell "Ka 0 0 0"
+// from a missing Ka, and exporters write the former by default, so a black Ka counts as absent
+// (ka = 1, as does a black Kd, where ka has nothing to scale).
+Material to_material(const tinyobj::material_t& mt, const std::string& path) {
+    if (!finite3(mt.ambient) || !finite3(mt.diffuse) || !finite3(mt.specular) ||
+        !std::isfinite(mt.shininess) || !std::isfinite(mt.dissolve))
+        throw Error(fmt::format("{}: material '{}' has a number that is not finite", path,
+                                one_line(mt.name)));
+    Material m;
+    m.name = mt.name;
+    const auto clamp01 = [](float v) { return std::clamp(v, 0.0f, 1.0f); };
+    m.od = glm::vec3(clamp01(mt.diffuse[0]), clamp01(mt.diffuse[1]), clamp01(mt.diffuse[2]));
+    m.kd = 1.0f;
+    const float mean_ka = (mt.ambient[0] + mt.ambient[1] + mt.ambient[2]) / 3.0f;
+    const float mean_kd = (m.od.x + m.od.y + m.od.z) / 3.0f;
+    m.ka = mean_ka > 0.0f && mean_kd > 0.0f ? std::min(mean_ka / mean_kd, 1e6f) : 1.0f;
+    const glm::vec3 ks(std::max(mt.specular[0], 0.0f), std::max(mt.specular[1], 0.0f),
+                       std::max(mt.specular[2], 0.0f));
+    m.ks = std::max({ks.x, ks.y, ks.z});
+    m.os = m.ks > 0.0f ? ks / m.ks : glm::vec3(1.0f);
+    m.n = std::max(mt.shininess, 0.0f);
+    m.alpha = clamp01(mt.dissolve);
+    return m;
+}
+
+struct CornerKey {
+    int v, vt, vn;
+    bool operator==(const CornerKey&) const = default;
+};
+struct CornerHash {
+    std::size_t operator()(const CornerKey& k) const {
+        std::size_t h = static_cast<std::size_t>(static_cast<unsigned>(k.v));
+        h = h * 0x9e3779b97f4a7c15ull + static_cast<unsigned>(k.vt);
+        h = h * 0x9e3779b97f4a7c15ull + static_cast<unsigned>(k.vn);
+        return h ^ (h >> 29);
+    }
+};
+
+// One part under construction: the mesh and the map that unifies (v, vt, vn) corners.
+struct PartBuilder {
+    Mesh mesh;
+    std::unordered_map<CornerKey, std::uint32_t, CornerHash> corners;
+    bool all_normals = true;
+    bool any_texcoords = false;
+};
+
+}  // namespace
+
+LoadedModel load_obj(const std::string& path) {
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec) || !std::ifstream(path))
+        throw Error(fmt::format("{}: cannot open file", path));
+
+    check_face_sizes(path);
+
+    tinyobj::ObjReaderConfig config;
+    config.triangulate = true;
+    config.vertex_color = false;  // colours only when every vertex has them
+    tinyobj::ObjReader reader;
+    if (!reader.ParseFromFile(path, config)) {
+        const std::string err = one_line(reader.Error());
+        throw Error(fmt::format("{}: {}", path, err.empty() ? "cannot parse the file" : err));
+    }
+    if (const std::string bad = bad_index_warning(reader.Warning()); !bad.empty())
+        throw Error(fmt::format("{}: {}", path, one_line(bad)));
+
+    const tinyobj::attrib_t& attrib = reader.GetAttrib();
+    const std::size_t nv = attrib.vertices.size() / 3;
+    const std::size_t nn = attrib.normals.size() / 3;
+    const std::size_t nt = attrib.texcoords.size() / 2;
+    const bool has_colours = attrib.colors.size() == attrib.vertices.size();
+    for (std::size_t i = 0; i < attrib.vertices.size(); ++i)
+        if (!std::isfinite(attrib.vertices[i]))
+            throw Error(
+                fmt::format("{}: vertex {} has a coordinate that is not finite", path, i / 3 + 1));
+
+    LoadedModel model;
+    for (const tinyobj::material_t& mt : reader.GetMaterials())
+        model.materials.push_back(to_material(mt, path));
+    const auto mtl_count = static_cast<int>(model.materials.size());
+    int default_index = -1;  // appended when some face names no (known) material
+
+    std::vector<PartBuilder> parts;
+    std::unordered_map<int, std::size_t> part_of_material;  // parts in order of first use
+    std::uint64_t total = 0;
+    for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+        const tinyobj::mesh_t& sm = shape.mesh;
+        std::size_t offset = 0;
+        for (std::size_t f = 0; f < sm.num_face_vertices.size(); ++f) {
+            const std::size_t count = sm.num_face_vertices[f];
+            if (offset + count > sm.indices.size()) break;
+            if (count != 3) {  // triangulation leaves none of these; skip rather than guess
+                offset += count;
+                continue;
+            }
+            if (++total > scene_keys::kMaxSceneTriangles)
+                throw Error(fmt::format("{}: more than {} triangles", path,
+                                        scene_keys::kMaxSceneTriangles));
+            int mat = f < sm.material_ids.size() ? sm.material_ids[f] : -1;
+            if (mat < 0 || mat >= mtl_count) {
+                if (default_index < 0) {
+                    default_index = static_cast<int>(model.materials.size());
+                    model.materials.push_back(Material{.name = "default"});
+                }
+                mat = default_index;
+            }
+            auto [it, fresh] = part_of_material.try_emplace(mat, parts.size());
+            if (fresh) {
+                parts.emplace_back();
+                model.part_material.push_back(static_cast<std::uint32_t>(mat));
+            }
+            PartBuilder& part = parts[it->second];
+            Triangle tri{};
+            for (std::size_t k = 0; k < 3; ++k) {
+                const tinyobj::index_t& idx = sm.indices[offset + k];
+                if (idx.vertex_index < 0 || static_cast<std::size_t>(idx.vertex_index) >= nv)
+                    throw Error(fmt::format("{}: a face refers to vertex {} but the file has {}",
+                                            path, idx.vertex_index + 1, nv));
+                if (idx.normal_index < -1 ||
+                    (idx.normal_index >= 0 && static_cast<std::size_t>(idx.normal_index) >= nn))
+                    throw Error(fmt::format("{}: a face refers to normal {} but the file has {}",
+                                            path, idx.normal_index + 1, nn));
+                if (idx.texcoord_index < -1 ||
+                    (idx.texcoord_index >= 0 && static_cast<std::size_t>(idx.texcoord_index) >= nt))
+                    throw Error(fmt::format(
+                        "{}: a face refers to texture coordinate {} but the file has {}", path,
+                        idx.texcoord_index + 1, nt));
+                const CornerKey key{idx.vertex_index, idx.texcoord_index, idx.normal_index};
+                auto [corner, added] = part.corners.try_emplace(
+                    key, static_cast<std::uint32_t>(part.mesh.positions.size()));
+                if (added) {
+                    const auto v = static_cast<std::size_t>(key.v) * 3;
+                    Mesh& m = part.mesh;
+                    m.positions.emplace_back(attrib.vertices[v], attrib.vertices[v + 1],
+                                             attrib.vertices[v + 2]);
+                    if (has_colours)
+                        m.colours.emplace_back(std::clamp(attrib.colors[v], 0.0f, 1.0f),
+                                               std::clamp(attrib.colors[v + 1], 0.0f, 1.0f),
+                                               std::clamp(attrib.colors[v + 2], 0.0f, 1.0f), 1.0f);
+                    glm::vec3 n(0.0f);
+                    if (key.vn >= 0) {
+                        const auto ni = static_cast<std::size_t>(key.vn) * 3;
+                        n = glm::vec3(attrib.normals[ni], attrib.normals[ni + 1],
+                                      attrib.normals[ni + 2]);
+                    }
+                    const float len = glm::length(n);
+                    if (std::isfinite(len) && len > 0.0f)
+                        n /= len;
+                    else
+                        part.all_normals = false;
+                    m.normals.push_back(n);
+                    glm::vec2 uv(0.0f);
+                    if (key.vt >= 0) {
+                        const auto ti = static_cast<std::size_t>(key.vt) * 2;
+                        uv = glm::vec2(attrib.texcoords[ti], attrib.texcoords[ti + 1]);
+                        part.any_texcoords = true;
+                    }
+                    m.texcoords.push_back(
+                        std::isfinite(uv.x) && std::isfinite(uv.y) ? uv : glm::vec2(0.0f));
+                }
+                tri.v[k] = corner->second;
+            }
+            part.mesh.triangles.push_back(tri);
+            offset += count;
+        }
+    }
+    if (parts.empty())
+        throw Error(fmt::format("{}: no faces (a model needs at least one triangle)", path));
+    for (PartBuilder& part : parts) {
+        // Normals come from the file only if every corner has a usable one.
+        if (!part.all_normals) compute_smooth_normals(part.mesh);
+        if (!part.any_texcoords) part.mesh.texcoords.clear();
+        model.parts.push_back(std::make_shared<const Mesh>(std::move(part.mesh)));
+    }
+    return model;
+}
+
+Scene load_model_scene(const std::string& path, int width, int height) {
+    Scene s;
+    s.width = width;
+    s.height = height;
+    validate(s, path);  // the viewport, before it becomes an aspect ratio
+    LoadedModel model = load_obj(path);
+    const auto base = static_cast<std::uint32_t>(s.materials.size());
+    s.materials.insert(s.materials.end(), model.materials.begin(), model.materials.end());
+
+    const std::string stem = fs::path(path).stem().string();
+    glm::vec3 lo(INFINITY), hi(-INFINITY);
+    for (std::size_t k = 0; k < model.parts.size(); ++k) {
+        Object o;
+        o.name = model.parts.size() == 1 ? stem : fmt::format("{}/part{}", stem, k);
+        o.mesh = model.parts[k];
+        o.material = base + model.part_material[k];
+        for (const glm::vec3& p : o.mesh->positions) {
+            lo = glm::min(lo, p);
+            hi = glm::max(hi, p);
+        }
+        s.objects.push_back(std::move(o));
+    }
+
+    // Frame the bounding sphere (centred on the box, which is close to the smallest sphere and
+    // cheap): at distance r / sin(fovy / 2) the sphere touches the view cone; 10% more leaves a
+    // margin.
+    const glm::vec3 c = 0.5f * (lo + hi);
+    float r = 0.0f;
+    for (const Object& o : s.objects)
+        for (const glm::vec3& p : o.mesh->positions) r = std::max(r, glm::length(p - c));
+    if (!(r > 1e-20f) || !std::isfinite(r)) r = 1.0f;
+    constexpr float kFovy = 45.0f;
+    const float d = r / std::sin(glm::radians(kFovy) * 0.5f) * 1.1f;
+    const glm::vec3 eye = c + glm::vec3(0.0f, 0.0f, d);
+    const float aspect = static_cast<float>(width) / static_cast<float>(height);
+    s.camera = look_at(eye, c, glm::vec3(0.0f, 1.0f, 0.0f), kFovy, aspect,
+                       std::max(d - 2.0f * r, 0.01f * r), d + 2.0f * r);
+
+    Light ambient;
+    ambient.type = LightType::Ambient;
+    ambient.colour = glm::vec3(0.15f);
+    Light key;
+    key.type = LightType::Point;
+    key.position = eye + glm::vec3(-r, r, 0.0f);  // above the camera's left shoulder
+    key.colour = glm::vec3(0.9f);
+    key.specular = glm::vec3(0.9f);
+    key.attenuation = glm::vec3(1.0f, 0.0f, 0.0f);
+    s.lights = {ambient, key};
+    s.options.cull = CullMode::None;  // models are not always closed or consistently wound
+    validate(s, path);
+    return s;
+}
+
+}  // namespace tessera

@@ -1,0 +1,73 @@
+// Scene files (docs/scene-format.md): the keys each kind of JSON object accepts and the format's
+// limits, in one place so that the loader, docs/scene.schema.json and the test comparing the two
+// cannot drift apart.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+
+namespace tessera::scene_keys {
+
+using std::string_view_literals::operator""sv;
+
+inline constexpr std::array kTop{"viewport"sv,  "camera"sv,  "lights"sv,
+                                 "materials"sv, "objects"sv, "options"sv};
+inline constexpr std::array kViewport{"width"sv, "height"sv, "background"sv};
+
+// "camera" holds either the look-at form (the single key "look_at") or the thesis's VRC form.
+inline constexpr std::array kLookAtCamera{"look_at"sv};
+inline constexpr std::array kLookAt{"eye"sv, "target"sv, "up"sv, "fovy"sv, "near"sv, "far"sv};
+inline constexpr std::array kVrcCamera{"vrp"sv,    "vpn"sv,   "vup"sv,  "prp"sv,
+                                       "window"sv, "front"sv, "back"sv, "projection"sv};
+
+inline constexpr std::array kAmbientLight{"type"sv, "colour"sv};
+inline constexpr std::array kPointLight{"type"sv,     "position"sv, "colour"sv,
+                                        "specular"sv, "ambient"sv,  "attenuation"sv};
+inline constexpr std::array kDirectionalLight{"type"sv, "direction"sv, "colour"sv, "specular"sv,
+                                              "ambient"sv};
+
+inline constexpr std::array kMaterial{"name"sv, "ka"sv, "kd"sv, "ks"sv,
+                                      "n"sv,    "od"sv, "os"sv, "alpha"sv};
+// A material given inline in an object: the same without a name.
+inline constexpr std::array kInlineMaterial{"ka"sv, "kd"sv, "ks"sv,   "n"sv,
+                                            "od"sv, "os"sv, "alpha"sv};
+
+inline constexpr std::array kObject{"name"sv,       "mesh"sv,    "material"sv,
+                                    "transforms"sv, "pattern"sv, "colour"sv};
+
+inline constexpr std::array kFileMesh{"file"sv};
+inline constexpr std::array kInlineMesh{"positions"sv, "normals"sv, "colours"sv, "texcoords"sv,
+                                        "triangles"sv};
+inline constexpr std::array kPlaneMesh{"generator"sv, "nx"sv, "ny"sv};
+inline constexpr std::array kCubeMesh{"generator"sv, "subdivisions"sv};
+inline constexpr std::array kSphereMesh{"generator"sv, "radius"sv, "stacks"sv, "slices"sv};
+inline constexpr std::array kConeMesh{"generator"sv, "radius"sv, "height"sv, "slices"sv, "cap"sv};
+inline constexpr std::array kCylinderMesh{"generator"sv, "radius"sv, "height"sv, "slices"sv,
+                                          "caps"sv};
+inline constexpr std::array kTorusMesh{"generator"sv, "major_radius"sv, "minor_radius"sv,
+                                       "major_segments"sv, "minor_segments"sv};
+inline constexpr std::array kGenerators{"plane"sv, "cube"sv,     "sphere"sv,
+                                        "cone"sv,  "cylinder"sv, "torus"sv};
+
+// Each transform is an object with exactly one of these keys.
+inline constexpr std::array kTransform{"translate"sv, "scale"sv,    "rotate_x"sv,
+                                       "rotate_y"sv,  "rotate_z"sv, "matrix"sv};
+
+inline constexpr std::array kOptions{"chunk_size"sv, "clip"sv, "shading"sv,
+                                     "depth_func"sv, "cull"sv, "threads"sv};
+
+inline constexpr std::array kPatterns{"rings"sv, "stone"sv, "checker"sv};
+
+// Tessellation counts of the generators (quads per side, stacks, slices, segments). 4096^2 * 2
+// triangles = 33.5 million, so a single generator at the limit still fits kMaxSceneTriangles.
+inline constexpr int kMaxTessellation = 4096;
+// Triangles a scene may draw in all (each object counted, shared meshes once per use): at ~1.2 GB
+// for 50 million generated triangles with their vertices, a file asking for more is a mistake or
+// an attack. Checked before a generator allocates.
+inline constexpr std::uint64_t kMaxSceneTriangles = 50'000'000;
+// Scene files are read whole into memory.
+inline constexpr std::uintmax_t kMaxSceneFileBytes = std::uintmax_t{1} << 30;
+
+}  // namespace tessera::scene_keys

@@ -1,0 +1,371 @@
+// Scene input: a scene file (JSON, docs/scene-format.md) -> the retained scene of chapter 2 and
+// section 1.5: viewport, camera (section 3.4's VRC form or look-at), lights and materials
+// (equations 3.1 and 3.2), objects with their meshes and modeling transforms (section 3.1),
+// options.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include "core/limits.h"
+#include "scene/json_read.h"
+#include "scene/scene_keys.h"
+#include "scene/scene_mesh.h"
+#include "tessera/error.h"
+#include "tessera/loaders.h"
+
+namespace tessera {
+namespace {
+
+namespace fs = std::filesystem;
+namespace keys = scene_keys;
+using scene_json::Value;
+
+template <std::size_t N>
+bool contains(const std::array<std::string_view, N>& set, std::string_view s) {
+    return std::find(set.begin(), set.end(), s) != set.end();
+}
+
+float positive_or(const Value& obj, std::string_view key, float fallback) {
+    const auto v = obj.find(key);
+    if (!v) return fallback;
+    const float f = v->number();
+    if (!(f > 0.0f)) v->fail(fmt::format("must be greater than 0, got {}", f));
+    return f;
+}
+
+float non_negative_or(const Value& obj, std::string_view key, float fallback) {
+    const auto v = obj.find(key);
+    if (!v) return fallback;
+    const float f = v->number();
+    if (!(f >= 0.0f)) v->fail(fmt::format("must be 0 or more, got {}", f));
+    return f;
+}
+
+class Loader {
+  public:
+    Loader(const std::string& file, const std::string& base_dir) : file_(file), meshes_(base_dir) {}
+
+    Scene load(const scene_json::Json& json, const LoadOptions& overrides) {
+        const Value root(json, "", file_);
+        root.expect_object(keys::kTop);
+        read_viewport(root, overrides);
+        if (const auto v = root.find("options")) read_options(*v);
+        read_camera(root);
+        read_materials(root);
+        read_lights(root);
+        const Value objects = root["objects"];
+        const std::size_t n = objects.array_size();
+        for (std::size_t i = 0; i < n; ++i) read_object(objects.at(i), i);
+        validate(scene_, file_);
+        return std::move(scene_);
+    }
+
+  private:
+    void read_viewport(const Value& root, const LoadOptions& overrides) {
+        if (const auto v = root.find("viewport")) {
+            v->expect_object(keys::kViewport);
+            scene_.width = scene_json::integer_or(*v, "width", 1, kMaxViewport, scene_.width);
+            scene_.height = scene_json::integer_or(*v, "height", 1, kMaxViewport, scene_.height);
+            if (const auto b = v->find("background")) scene_.background = b->rgb();
+        }
+        const auto apply = [&](const std::optional<int>& o, int& field, const char* what) {
+            if (!o) return;
+            if (*o < 1 || *o > kMaxViewport)
+                throw Error(fmt::format("{}: {} override must be 1..{}, got {}", file_, what,
+                                        kMaxViewport, *o));
+            field = *o;
+        };
+        apply(overrides.width, scene_.width, "width");
+        apply(overrides.height, scene_.height, "height");
+    }
+
+    void read_options(const Value& v) {
+        v.expect_object(keys::kOptions);
+        Options& o = scene_.options;
+        if (const auto c = v.find("chunk_size")) {
+            o.chunk_size = c->integer(1, kMaxChunkSize);
+            if (o.chunk_size != 8 && o.chunk_size != 16 && o.chunk_size != 32 &&
+                o.chunk_size != 64 && o.chunk_size != 128)
+                c->fail(fmt::format("must be 8, 16, 32, 64 or 128, got {}", o.chunk_size));
+        }
+        const auto name = [&](std::string_view key, auto parse, auto& field, const char* names) {
+            if (const auto s = v.find(key)) {
+                const auto parsed = parse(s->string());
+                if (!parsed)
+                    s->fail(fmt::format("unknown value {} (expected {})",
+                                        scene_json::quote(s->string()), names));
+                field = *parsed;
+            }
+        };
+        name("clip", parse_clip_mode, o.clip, "clip or scissor");
+        name("shading", parse_shading, o.shading, "flat or gouraud");
+        name("depth_func", parse_depth_func, o.depth_func,
+             "never, less, equal, lequal, greater, notequal, gequal or always");
+        name("cull", parse_cull_mode, o.cull, "none, back or front");
+        o.threads = scene_json::integer_or(v, "threads", 0, 1024, o.threads);
+    }
+
+    void read_camera(const Value& root) {
+        const float aspect = static_cast<float>(scene_.width) / static_cast<float>(scene_.height);
+        const auto c = root.find("camera");
+        if (!c) {
+            scene_.camera = look_at({0, 0, 5}, {0, 0, 0}, {0, 1, 0}, 45.0f, aspect, 0.1f, 100.0f);
+            return;
+        }
+        if (c->is_object() && c->has("look_at")) {
+            for (const auto& item : c->json().items())
+                if (contains(keys::kVrcCamera, item.key()))
+                    c->fail(
+                        fmt::format("mixes the look_at form with the VRC form's key {}: use "
+                                    "one or the other",
+                                    scene_json::quote(item.key())));
+            c->expect_object(keys::kLookAtCamera);
+            read_look_at((*c)["look_at"], aspect);
+            return;
+        }
+        c->expect_object(keys::kVrcCamera);
+        Camera& cam = scene_.camera;
+        if (const auto v = c->find("vrp")) cam.vrp = v->vec3();
+        if (const auto v = c->find("vpn")) cam.vpn = v->vec3();
+        if (const auto v = c->find("vup")) cam.vup = v->vec3();
+        if (const auto v = c->find("prp")) cam.prp = v->vec3();
+        if (const auto v = c->find("window")) {
+            float w[4];
+            v->numbers(w, 4);
+            if (!(w[0] < w[1] && w[2] < w[3]))
+                v->fail("expected [umin, umax, vmin, vmax] with umin < umax and vmin < vmax");
+            cam.umin = w[0], cam.umax = w[1], cam.vmin = w[2], cam.vmax = w[3];
+        }
+        cam.front = scene_json::number_or(*c, "front", cam.front);
+        cam.back = scene_json::number_or(*c, "back", cam.back);
+        if (const auto v = c->find("projection")) {
+            if (v->string() == "perspective")
+                cam.projection = Projection::Perspective;
+            else if (v->string() == "parallel")
+                cam.projection = Projection::Parallel;
+            else
+                v->fail(fmt::format("unknown value {} (expected perspective or parallel)",
+                                    scene_json::quote(v->string())));
+        }
+    }
+
+    void read_look_at(const Value& v, float aspect) {
+        v.expect_object(keys::kLookAt);
+        const glm::vec3 eye = v["eye"].vec3();
+        const glm::vec3 target = v["target"].vec3();
+        const glm::vec3 dir = target - eye;
+        if (!(glm::length(dir) > 0.0f)) v["target"].fail("must differ from eye");
+        glm::vec3 up(0, 1, 0);
+        if (const auto u = v.find("up")) {
+            up = u->vec3();
+            if (!(glm::length(glm::cross(up, dir)) > 1e-6f * glm::length(up) * glm::length(dir)))
+                u->fail("must not be zero or parallel to the viewing direction");
+        } else if (!(glm::length(glm::cross(up, dir)) > 1e-6f * glm::length(dir))) {
+            v.fail("the default up [0, 1, 0] is parallel to the viewing direction: give \"up\"");
+        }
+        const float fovy = scene_json::number_or(v, "fovy", 45.0f);
+        if (!(fovy > 0.0f && fovy < 180.0f))
+            v["fovy"].fail(fmt::format("must lie between 0 and 180 degrees, got {}", fovy));
+        const float near_d = positive_or(v, "near", 0.1f);
+        const float far_d = scene_json::number_or(v, "far", 100.0f);
+        if (!(far_d > near_d))
+            (v.has("far") ? v["far"] : v)
+                .fail(fmt::format("far ({}) must be greater than near ({})", far_d, near_d));
+        scene_.camera = look_at(eye, target, up, fovy, aspect, near_d, far_d);
+    }
+
+    void read_material_fields(const Value& v, Material& m) {
+        m.ka = non_negative_or(v, "ka", m.ka);
+        m.kd = non_negative_or(v, "kd", m.kd);
+        m.ks = non_negative_or(v, "ks", m.ks);
+        m.n = non_negative_or(v, "n", m.n);
+        if (const auto c = v.find("od")) m.od = c->rgb();
+        if (const auto c = v.find("os")) m.os = c->rgb();
+        if (const auto a = v.find("alpha")) {
+            m.alpha = a->number();
+            if (!(m.alpha >= 0.0f && m.alpha <= 1.0f))
+                a->fail(fmt::format("must lie in [0, 1], got {}", m.alpha));
+        }
+    }
+
+    void read_materials(const Value& root) {
+        scene_.materials = {Material{}};
+        scene_.materials[0].name = "default";
+        const auto list = root.find("materials");
+        if (!list) return;
+        const std::size_t n = list->array_size();
+        for (std::size_t i = 0; i < n; ++i) {
+            const Value v = list->at(i);
+            v.expect_object(keys::kMaterial);
+            Material m;
+            const Value name = v["name"];
+            m.name = name.string();
+            if (m.name.empty()) name.fail("must not be empty");
+            if (m.name == "default")
+                name.fail("'default' is the name of the built-in material; choose another");
+            if (materials_.count(m.name))
+                name.fail(fmt::format("material {} is defined twice", scene_json::quote(m.name)));
+            read_material_fields(v, m);
+            materials_[m.name] = static_cast<std::uint32_t>(scene_.materials.size());
+            scene_.materials.push_back(std::move(m));
+        }
+    }
+
+    void read_lights(const Value& root) {
+        const auto list = root.find("lights");
+        if (!list) {
+            Light ambient;
+            ambient.type = LightType::Ambient;
+            ambient.colour = glm::vec3(0.2f);
+            Light sun;
+            sun.type = LightType::Directional;
+            sun.colour = sun.specular = glm::vec3(0.8f);
+            sun.direction = glm::normalize(glm::vec3(-1.0f));
+            scene_.lights = {ambient, sun};
+            return;
+        }
+        const std::size_t n = list->array_size();
+        for (std::size_t i = 0; i < n; ++i) {
+            const Value v = list->at(i);
+            if (!v.is_object())
+                v.fail(fmt::format("expected an object, got {}", scene_json::type_name(v.json())));
+            const Value type = v["type"];
+            Light l;
+            if (type.string() == "ambient") {
+                v.expect_object(keys::kAmbientLight);
+                l.type = LightType::Ambient;
+            } else if (type.string() == "point") {
+                v.expect_object(keys::kPointLight);
+                l.type = LightType::Point;
+                l.position = v["position"].vec3();
+                if (const auto a = v.find("attenuation")) {
+                    l.attenuation = a->vec3();
+                    const glm::vec3 c = l.attenuation;
+                    if (!(c.x >= 0 && c.y >= 0 && c.z >= 0 && c.x + c.y + c.z > 0))
+                        a->fail("expected [c1, c2, c3], each >= 0 and not all 0");
+                }
+            } else if (type.string() == "directional") {
+                v.expect_object(keys::kDirectionalLight);
+                l.type = LightType::Directional;
+                const Value d = v["direction"];
+                l.direction = d.vec3();
+                if (!(glm::length(l.direction) > 0.0f)) d.fail("must not be the zero vector");
+                l.direction = glm::normalize(l.direction);
+            } else {
+                type.fail(
+                    fmt::format("unknown light type {} (expected ambient, point or "
+                                "directional)",
+                                scene_json::quote(type.string())));
+            }
+            l.colour = v["colour"].intensity();
+            l.specular = v.has("specular") ? v["specular"].intensity() : l.colour;
+            l.ambient = v.has("ambient") ? v["ambient"].intensity() : glm::vec3(0.0f);
+            scene_.lights.push_back(l);
+        }
+    }
+
+    void read_object(const Value& v, std::size_t index) {
+        v.expect_object(keys::kObject);
+        const std::string name =
+            v.has("name") ? v["name"].string() : fmt::format("object{}", index);
+        const MeshParts mesh = meshes_.read(v["mesh"]);
+
+        std::optional<std::uint32_t> material;
+        if (const auto m = v.find("material")) {
+            if (m->is_string()) {
+                const std::string& wanted = m->string();
+                const auto it = materials_.find(wanted);
+                if (wanted != "default" && it == materials_.end())
+                    m->fail(fmt::format("unknown material {}", scene_json::quote(wanted)));
+                material = wanted == "default" ? 0u : it->second;
+            } else {
+                if (!m->is_object())
+                    m->fail(fmt::format("expected a material name or an object, got {}",
+                                        scene_json::type_name(m->json())));
+                m->expect_object(keys::kInlineMaterial);
+                Material inline_material;
+                inline_material.name = name;
+                read_material_fields(*m, inline_material);
+                material = static_cast<std::uint32_t>(scene_.materials.size());
+                scene_.materials.push_back(std::move(inline_material));
+            }
+        }
+        const glm::mat4 transform =
+            v.has("transforms") ? read_transforms(v["transforms"]) : glm::mat4(1.0f);
+        std::string pattern;
+        if (const auto p = v.find("pattern")) {
+            pattern = p->string();
+            if (!contains(keys::kPatterns, pattern))
+                p->fail(fmt::format("unknown pattern {} (expected rings, stone or checker)",
+                                    scene_json::quote(pattern)));
+            for (const auto& part : mesh.parts)
+                if (part->texcoords.empty())
+                    p->fail("the mesh has no texture coordinates to place the pattern by");
+        }
+        std::optional<glm::vec4> colour;
+        if (const auto c = v.find("colour")) {
+            if (!pattern.empty()) c->fail("cannot be combined with \"pattern\"");
+            colour = c->rgba();
+        }
+
+        for (std::size_t k = 0; k < mesh.parts.size(); ++k) {
+            Object o;
+            o.name = mesh.parts.size() == 1 ? name : fmt::format("{}/part{}", name, k);
+            o.mesh = mesh.parts[k];
+            if (!pattern.empty() || colour) o.mesh = meshes_.recoloured(mesh, k, pattern, colour);
+            o.transform = transform;
+            o.material = material ? *material : model_material(mesh, k);
+            scene_.objects.push_back(std::move(o));
+        }
+    }
+
+    // The scene material of part k of a mesh: an OBJ model's own, appended to the scene's
+    // materials when an object first uses them, or the default.
+    std::uint32_t model_material(const MeshParts& mesh, std::size_t k) {
+        if (mesh.model == nullptr) return 0;
+        auto [it, fresh] = model_materials_.try_emplace(
+            mesh.model_key, static_cast<std::uint32_t>(scene_.materials.size()));
+        if (fresh)
+            scene_.materials.insert(scene_.materials.end(), mesh.model->materials.begin(),
+                                    mesh.model->materials.end());
+        return it->second + mesh.model->part_material[k];
+    }
+
+    const std::string& file_;
+    Scene scene_;
+    std::map<std::string, std::uint32_t> materials_;        // the file's named materials
+    std::map<std::string, std::uint32_t> model_materials_;  // first of each model's, once added
+    MeshReader meshes_;
+};
+
+}  // namespace
+
+Scene parse_scene(const std::string& json_text, const std::string& name,
+                  const std::string& base_dir, const LoadOptions& overrides) {
+    const scene_json::Json json = scene_json::parse(json_text, name);
+    return Loader(name, base_dir).load(json, overrides);
+}
+
+Scene load_scene(const std::string& path, const LoadOptions& overrides) {
+    std::error_code ec;
+    if (fs::is_directory(path, ec)) throw Error(fmt::format("{}: is a directory", path));
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error(fmt::format("{}: cannot open file", path));
+    // Read in blocks up to the limit, so that a pipe or device cannot make us read forever.
+    std::string text;
+    char block[1 << 16];
+    while (in) {
+        in.read(block, sizeof block);
+        text.append(block, static_cast<std::size_t>(in.gcount()));
+        if (text.size() > keys::kMaxSceneFileBytes)
+            throw Error(
+                fmt::format("{}: file is larger than {} bytes", path, keys::kMaxSceneFileBytes));
+    }
+    if (in.bad()) throw Error(fmt::format("{}: read error", path));
+    return parse_scene(text, path, fs::path(path).parent_path().string(), overrides);
+}
+
+}  // namespace tessera

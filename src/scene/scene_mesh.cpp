@@ -1,0 +1,273 @@
+// Scene files, an object's "mesh" (an OBJ file, a generator or inline lists) -> shared meshes,
+// and its "transforms" -> the composite modeling matrix of section 3.1.
+#include "scene/scene_mesh.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "core/limits.h"
+#include "scene/mesh_build.h"
+#include "scene/scene_keys.h"
+#include "tessera/error.h"
+
+namespace tessera {
+namespace {
+
+namespace fs = std::filesystem;
+namespace keys = scene_keys;
+using scene_json::Value;
+
+int count_or(const Value& v, std::string_view key, int lo, int fallback) {
+    return scene_json::integer_or(v, key, lo, keys::kMaxTessellation, fallback);
+}
+
+float length_or(const Value& v, std::string_view key, float fallback) {
+    const auto f = v.find(key);
+    if (!f) return fallback;
+    const float x = f->number();
+    if (!(x > 0.0f)) f->fail(fmt::format("must be greater than 0, got {}", x));
+    return x;
+}
+
+}  // namespace
+
+void MeshReader::charge(const Value& where, std::uint64_t triangles) {
+    triangles_ += triangles;
+    if (triangles_ > keys::kMaxSceneTriangles)
+        where.fail(fmt::format("the scene would have {} triangles, more than the limit of {}",
+                               triangles_, keys::kMaxSceneTriangles));
+}
+
+MeshParts MeshReader::read(const Value& v) {
+    if (!v.is_object())
+        v.fail(fmt::format("expected an object, got {}", scene_json::type_name(v.json())));
+    if (v.has("generator")) return read_generator(v);
+    if (v.has("file")) return read_file(v);
+    if (v.has("positions") || v.has("triangles")) return read_inline(v);
+    v.fail("expected \"file\", \"generator\" or an inline mesh (\"positions\" and \"triangles\")");
+}
+
+MeshParts MeshReader::read_generator(const Value& v) {
+    const Value g = v["generator"];
+    const std::string& kind = g.string();
+    std::uint64_t triangles = 0;
+    std::function<Mesh()> make;
+    if (kind == "plane") {
+        v.expect_object(keys::kPlaneMesh);
+        const int nx = count_or(v, "nx", 1, 1);
+        const int ny = count_or(v, "ny", 1, nx);
+        triangles = plane_triangles(nx, ny);
+        make = [=] { return make_plane(nx, ny); };
+    } else if (kind == "cube") {
+        v.expect_object(keys::kCubeMesh);
+        const int s = count_or(v, "subdivisions", 1, 1);
+        triangles = cube_triangles(s);
+        make = [=] { return make_cube(s); };
+    } else if (kind == "sphere") {
+        v.expect_object(keys::kSphereMesh);
+        const float r = length_or(v, "radius", 1.0f);
+        const int stacks = count_or(v, "stacks", 2, 16);
+        const int slices = count_or(v, "slices", 3, std::min(2 * stacks, keys::kMaxTessellation));
+        triangles = sphere_triangles(stacks, slices);
+        make = [=] { return make_sphere(r, stacks, slices); };
+    } else if (kind == "cone") {
+        v.expect_object(keys::kConeMesh);
+        const float r = length_or(v, "radius", 1.0f);
+        const float h = length_or(v, "height", 2.0f);
+        const int slices = count_or(v, "slices", 3, 32);
+        const bool cap = scene_json::boolean_or(v, "cap", true);
+        triangles = cone_triangles(slices, cap);
+        make = [=] { return make_cone(r, h, slices, cap); };
+    } else if (kind == "cylinder") {
+        v.expect_object(keys::kCylinderMesh);
+        const float r = length_or(v, "radius", 1.0f);
+        const float h = length_or(v, "height", 2.0f);
+        const int slices = count_or(v, "slices", 3, 32);
+        const bool caps = scene_json::boolean_or(v, "caps", true);
+        triangles = cylinder_triangles(slices, caps);
+        make = [=] { return make_cylinder(r, h, slices, caps); };
+    } else if (kind == "torus") {
+        v.expect_object(keys::kTorusMesh);
+        const float major = length_or(v, "major_radius", 1.0f);
+        const float minor = length_or(v, "minor_radius", 0.25f);
+        if (minor > major)
+            v["minor_radius"].fail(
+                fmt::format("must not exceed major_radius ({}), got {}", major, minor));
+        const int nmajor = count_or(v, "major_segments", 3, 48);
+        const int nminor = count_or(v, "minor_segments", 3, 24);
+        triangles = torus_triangles(nmajor, nminor);
+        make = [=] { return make_torus(major, minor, nmajor, nminor); };
+    } else {
+        g.fail(
+            fmt::format("unknown generator {} (expected plane, cube, sphere, cone, cylinder "
+                        "or torus)",
+                        scene_json::quote(kind)));
+    }
+    charge(v, triangles);
+    // Objects asking for the same generator mesh share it (the benchmark's 144 spheres).
+    MeshParts out;
+    out.key =
+        "generator:" + v.json().dump(-1, ' ', false, scene_json::Json::error_handler_t::replace);
+    auto& cached = meshes_[out.key];
+    if (!cached) {
+        try {
+            cached = std::make_shared<const Mesh>(make());
+        } catch (const Error& e) {
+            meshes_.erase(out.key);
+            v.fail(e.what());
+        }
+    }
+    out.parts = {cached};
+    return out;
+}
+
+MeshParts MeshReader::read_file(const Value& v) {
+    v.expect_object(keys::kFileMesh);
+    const Value f = v["file"];
+    if (f.string().empty()) f.fail("must not be empty");
+    fs::path path(f.string());
+    if (path.is_relative()) path = base_ / path;
+    const std::string key = path.lexically_normal().string();
+    auto it = models_.find(key);
+    if (it == models_.end()) {
+        try {
+            it = models_.emplace(key, load_obj(key)).first;
+        } catch (const Error& e) {
+            throw Error(fmt::format("{} (referenced by {}: {})", e.what(), f.file(), f.path()));
+        }
+    }
+    MeshParts out;
+    out.parts = it->second.parts;
+    out.model = &it->second;
+    out.model_key = key;
+    out.key = "file:" + key;
+    std::uint64_t triangles = 0;
+    for (const auto& part : out.parts) triangles += part->triangles.size();
+    charge(v, triangles);
+    return out;
+}
+
+MeshParts MeshReader::read_inline(const Value& v) {
+    v.expect_object(keys::kInlineMesh);
+    Mesh m;
+    const Value positions = v["positions"];
+    const std::size_t nv = positions.array_size();
+    if (nv == 0) positions.fail("the mesh has no vertices");
+    if (nv > kMaxMeshVertices) positions.fail("the mesh has too many vertices");
+    const Value triangles = v["triangles"];
+    const std::size_t nt = triangles.array_size();
+    if (nt == 0) triangles.fail("the mesh has no triangles");
+    charge(triangles, nt);
+
+    m.positions.reserve(nv);
+    for (std::size_t i = 0; i < nv; ++i) m.positions.push_back(positions.at(i).vec3());
+    const auto same_length = [&](const Value& list) {
+        const std::size_t n = list.array_size();
+        if (n != nv) list.fail(fmt::format("expected one entry per position ({}), got {}", nv, n));
+    };
+    if (const auto list = v.find("normals")) {
+        same_length(*list);
+        m.normals.reserve(nv);
+        for (std::size_t i = 0; i < nv; ++i) {
+            const Value e = list->at(i);
+            const glm::vec3 n = e.vec3();
+            const float len = glm::length(n);
+            if (!(len > 0.0f) || !std::isfinite(len)) e.fail("a normal must not be zero");
+            m.normals.push_back(n / len);
+        }
+    }
+    if (const auto list = v.find("colours")) {
+        same_length(*list);
+        m.colours.reserve(nv);
+        for (std::size_t i = 0; i < nv; ++i) m.colours.push_back(list->at(i).rgba());
+    }
+    if (const auto list = v.find("texcoords")) {
+        same_length(*list);
+        m.texcoords.reserve(nv);
+        for (std::size_t i = 0; i < nv; ++i) m.texcoords.push_back(list->at(i).vec2());
+    }
+    m.triangles.reserve(nt);
+    const int last = static_cast<int>(nv - 1);
+    for (std::size_t t = 0; t < nt; ++t) {
+        const Value tri = triangles.at(t);
+        const std::size_t n = tri.array_size();
+        if (n != 3) tri.fail(fmt::format("expected an array of 3 vertex indices, got {}", n));
+        Triangle out{};
+        for (std::size_t k = 0; k < 3; ++k)
+            out.v[k] = static_cast<std::uint32_t>(tri.at(k).integer(0, last));
+        m.triangles.push_back(out);
+    }
+    if (m.normals.empty()) compute_smooth_normals(m);
+    MeshParts out;
+    out.parts = {std::make_shared<const Mesh>(std::move(m))};
+    return out;
+}
+
+std::shared_ptr<const Mesh> MeshReader::recoloured(const MeshParts& mesh, std::size_t k,
+                                                   const std::string& pattern,
+                                                   const std::optional<glm::vec4>& colour) {
+    std::string key;
+    if (!mesh.key.empty())
+        key = colour ? fmt::format("{}#{}|colour={},{},{},{}", mesh.key, k, colour->x, colour->y,
+                                   colour->z, colour->w)
+                     : fmt::format("{}#{}|pattern={}", mesh.key, k, pattern);
+    if (!key.empty())
+        if (const auto it = meshes_.find(key); it != meshes_.end()) return it->second;
+    Mesh copy = *mesh.parts[k];
+    if (colour)
+        copy.colours.assign(copy.positions.size(), *colour);
+    else
+        apply_pattern(copy, pattern);
+    auto shared = std::make_shared<const Mesh>(std::move(copy));
+    if (!key.empty()) meshes_[key] = shared;
+    return shared;
+}
+
+glm::mat4 read_transforms(const Value& list) {
+    glm::mat4 m(1.0f);
+    const std::size_t n = list.array_size();
+    for (std::size_t i = 0; i < n; ++i) {
+        const Value t = list.at(i);
+        t.expect_object(keys::kTransform);
+        if (t.json().size() != 1)
+            t.fail(fmt::format("expected exactly one of {}, got {} keys",
+                               fmt::join(keys::kTransform, ", "), t.json().size()));
+        const std::string& kind = t.json().begin().key();
+        const Value arg = t[kind];
+        glm::mat4 step(1.0f);
+        if (kind == "translate") {
+            step = glm::translate(glm::mat4(1.0f), arg.vec3());
+        } else if (kind == "scale") {
+            const glm::vec3 s = arg.is_number() ? glm::vec3(arg.number()) : arg.vec3();
+            if (s.x == 0.0f || s.y == 0.0f || s.z == 0.0f) arg.fail("scale factors must not be 0");
+            step = glm::scale(glm::mat4(1.0f), s);
+        } else if (kind == "matrix") {
+            float a[16];
+            arg.numbers(a, 16);
+            if (a[12] != 0.0f || a[13] != 0.0f || a[14] != 0.0f || a[15] != 1.0f)
+                arg.fail("the last row must be [0, 0, 0, 1]: only affine transforms are allowed");
+            for (int r = 0; r < 4; ++r)
+                for (int c = 0; c < 4; ++c) step[c][r] = a[r * 4 + c];  // glm is column-major
+        } else {
+            const glm::vec3 axis = kind == "rotate_x"   ? glm::vec3(1, 0, 0)
+                                   : kind == "rotate_y" ? glm::vec3(0, 1, 0)
+                                                        : glm::vec3(0, 0, 1);
+            step = glm::rotate(glm::mat4(1.0f), glm::radians(arg.number()), axis);
+        }
+        m = step * m;
+    }
+    // Normals go through the inverse transpose (section 3.1): it must exist.
+    const double det = glm::determinant(glm::dmat3(glm::mat3(m)));
+    if (!std::isfinite(det) || std::fabs(det) < 1e-30)
+        list.fail(fmt::format("the composite transform is singular (determinant {})", det));
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r)
+            if (!std::isfinite(m[c][r])) list.fail("the composite transform is not finite");
+    return m;
+}
+
+}  // namespace tessera

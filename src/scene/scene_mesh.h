@@ -1,0 +1,59 @@
+// Scene files, the "mesh" and "transforms" values of an object (docs/scene-format.md) -> shared
+// meshes (chapter 2's object data) and a composite modeling matrix (section 3.1).
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <glm/glm.hpp>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scene/json_read.h"
+#include "tessera/loaders.h"
+#include "tessera/scene.h"
+
+namespace tessera {
+
+// The meshes one "mesh" value stands for: one, or one per material of an OBJ model.
+struct MeshParts {
+    std::vector<std::shared_ptr<const Mesh>> parts;
+    // OBJ models only: the model (for its materials) and each part's index into its materials.
+    const LoadedModel* model = nullptr;
+    std::string model_key;
+    // Identifies the meshes for caching recoloured copies; empty: never cached (inline meshes).
+    std::string key;
+};
+
+// Reads "mesh" values, loading each OBJ file once and generating each distinct generator mesh
+// once, and keeps the scene's triangle count within scene_keys::kMaxSceneTriangles: a mesh is
+// counted (once per object using it) before it is generated.
+class MeshReader {
+  public:
+    MeshReader(std::filesystem::path base_dir) : base_(std::move(base_dir)) {}
+
+    MeshParts read(const scene_json::Value& mesh);
+    // Part k with every vertex colour set to `colour`, or coloured by `pattern` (apply_pattern),
+    // shared between objects that ask for the same.
+    std::shared_ptr<const Mesh> recoloured(const MeshParts& mesh, std::size_t k,
+                                           const std::string& pattern,
+                                           const std::optional<glm::vec4>& colour);
+
+  private:
+    MeshParts read_generator(const scene_json::Value& v);
+    MeshParts read_file(const scene_json::Value& v);
+    MeshParts read_inline(const scene_json::Value& v);
+    void charge(const scene_json::Value& where, std::uint64_t triangles);
+
+    std::filesystem::path base_;
+    std::map<std::string, LoadedModel> models_;                  // by resolved path
+    std::map<std::string, std::shared_ptr<const Mesh>> meshes_;  // generated and recoloured
+    std::uint64_t triangles_ = 0;
+};
+
+// The "transforms" list: the first listed is applied to the mesh first.
+glm::mat4 read_transforms(const scene_json::Value& list);
+
+}  // namespace tessera
