@@ -1,0 +1,96 @@
+// Textures (thesis sections 1.16, 4.3, 4.7): an immutable RGBA8 image with its mip-map chain,
+// built once when the texture is made, and the sampling parameters a material uses it with.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace tessera {
+
+// The thesis's "linear, bilinear, trilinear" (all using mip-maps), plus Talisman's anisotropic:
+// nearest = nearest texel of the nearest level (GL_NEAREST_MIPMAP_NEAREST, magnified GL_NEAREST);
+// bilinear = bilinear in the nearest level (GL_LINEAR_MIPMAP_NEAREST, magnified GL_LINEAR);
+// trilinear = bilinear in the two nearest levels, blended (GL_LINEAR_MIPMAP_LINEAR);
+// anisotropic = up to max_anisotropy trilinear probes along the footprint's major axis.
+enum class TextureFilter { Nearest, Bilinear, Trilinear, Anisotropic };
+// repeat = GL_REPEAT, clamp = GL_CLAMP_TO_EDGE, mirror = GL_MIRRORED_REPEAT.
+enum class TextureWrap { Repeat, Clamp, Mirror };
+// How the texel combines with the shaded colour Cf: off = Cf; replace = texel (colour and alpha);
+// blend = Cf * texel colour, alpha Cf's (the thesis's "blend", a modulate); decal = Cf lerped to
+// the texel colour by the texel's alpha, alpha Cf's.
+enum class TextureMode { Off, Replace, Blend, Decal };
+// Level of detail: pixel = per pixel from the screen-space derivatives of the texture
+// coordinates (OpenGL's lambda = log2 rho); primitive = once per primitive from the ratio of its
+// texel area to its pixel area (thesis section 4.3.1).
+enum class LodRule { Pixel, Primitive };
+
+std::string_view to_string(TextureFilter);
+std::string_view to_string(TextureWrap);
+std::string_view to_string(TextureMode);
+std::string_view to_string(LodRule);
+std::optional<TextureFilter> parse_texture_filter(std::string_view);
+std::optional<TextureWrap> parse_texture_wrap(std::string_view);
+std::optional<TextureMode> parse_texture_mode(std::string_view);
+std::optional<LodRule> parse_lod_rule(std::string_view);
+
+struct Sampler {
+    TextureFilter filter = TextureFilter::Trilinear;
+    TextureWrap wrap_s = TextureWrap::Repeat;  // along u
+    TextureWrap wrap_t = TextureWrap::Repeat;  // along v
+    TextureMode mode = TextureMode::Blend;
+    LodRule lod = LodRule::Pixel;
+    float lod_bias = 0.0f;   // added to lambda
+    float min_lod = 0.0f;    // lambda is clamped to [min_lod, max_lod]
+    float max_lod = 1000.0f;
+    int max_anisotropy = 16; // 1..16 probes
+};
+
+inline constexpr int kMaxTextureSize = 16384;  // texels a side; larger files are refused
+inline constexpr int kMaxMipLevels = 15;       // log2(16384) + 1
+
+class Texture {
+public:
+    // `rgba` holds width*height texels, 4 bytes each, row 0 the top of the picture as image files
+    // store it. Texture coordinate v = 0 is the bottom row (OpenGL's and OBJ's convention), u = 0
+    // the left column, (1, 1) the top-right corner. Builds the mip chain: each level half the
+    // size of the one before (rounded down, at least 1), filtered by a box filter in linear light
+    // (sRGB decoded, averaged, encoded), odd sizes by fractional box weights.
+    // Throws tessera::Error naming `name` when the size is out of range or rgba's length is wrong.
+    static std::shared_ptr<const Texture> create(std::string name, int width, int height,
+                                                 const std::vector<std::uint8_t>& rgba);
+
+    const std::string& name() const { return name_; }
+    int width() const { return width_; }
+    int height() const { return height_; }
+    int levels() const;
+    int level_width(int level) const;
+    int level_height(int level) const;
+    // Texel (x, y) of `level`, 0 <= x < level_width, 0 <= y < level_height, y = 0 at v = 0:
+    // RGBA8 packed, R in the low byte.
+    std::uint32_t texel(int level, int x, int y) const;
+
+    struct Storage;  // the texels of every level, in a cache-friendly layout (docs/textures.md)
+    const Storage& storage() const { return *storage_; }
+
+    Texture(std::string name, int width, int height, std::shared_ptr<const Storage> storage);
+
+private:
+    std::string name_;
+    int width_, height_;
+    std::shared_ptr<const Storage> storage_;
+};
+
+// Reads a PNG or JPEG file (libpng, libjpeg-turbo). Throws tessera::Error "path: what is wrong"
+// for a missing, unreadable, corrupt, empty or too large file (checked from the header, before
+// any texel memory is allocated).
+std::shared_ptr<const Texture> load_texture(const std::string& path);
+
+// Built-in procedural textures, `size` texels a side: "checker" (8x8 squares), "stone" (grey
+// mottled blocks), "rings" (a red ring on white). Throws tessera::Error for an unknown name.
+std::shared_ptr<const Texture> make_procedural_texture(const std::string& pattern, int size);
+
+}  // namespace tessera

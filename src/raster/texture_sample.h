@@ -1,0 +1,34 @@
+// Texture sampling, the inner part of texture mapping (section 4.7): a texture, its sampler, a
+// texture coordinate and a level of detail -> a filtered texel colour. The level of detail comes
+// from the texture level determination stage (section 4.3, raster/texture_level.h).
+#pragma once
+
+#include <cstdint>
+
+#include <glm/glm.hpp>
+
+#include "tessera/texture.h"
+
+namespace tessera {
+
+struct SampleCounters {
+    std::uint64_t texels = 0;                      // texel reads, every probe of every filter
+    std::uint64_t level_reads[kMaxMipLevels] = {}; // texel reads per mip level
+};
+
+// One filtered sample. (u, v) in texture coordinates (1.0 = the texture's width or height);
+// lambda = log2 of texels per pixel, already biased and clamped by the caller. Level selection
+// follows OpenGL (section 8.14 of the 4.6 core spec) with the magnification threshold c = 0:
+// lambda <= 0 magnifies from level 0 (nearest: GL_NEAREST, others GL_LINEAR); above it,
+// nearest and bilinear take level ceil(lambda + 0.5) - 1, trilinear blends floor(lambda) and
+// floor(lambda) + 1 by frac(lambda); levels past the last clamp to it. Texel colours are RGBA8 / 255.
+glm::vec4 sample(const Texture& texture, const Sampler& sampler, float u, float v, float lambda,
+                 SampleCounters& counters);
+
+// Anisotropic filtering: `taps` trilinear probes (1..16) spaced evenly along `axis` (the major
+// axis of the pixel's footprint in texture coordinates, one pixel long), centred on (u, v), each
+// at `lambda` (the caller's log2(rho_max / taps)), averaged.
+glm::vec4 sample_anisotropic(const Texture& texture, const Sampler& sampler, float u, float v,
+                             float lambda, glm::vec2 axis, int taps, SampleCounters& counters);
+
+}  // namespace tessera
