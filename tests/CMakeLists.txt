@@ -5,7 +5,7 @@ file(GLOB TESSERA_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_t
 add_executable(tessera_tests ${TESSERA_TEST_SOURCES} test_util.cpp)
 target_include_directories(tessera_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tessera_tests PRIVATE tessera GTest::gtest GTest::gtest_main fmt::fmt
-  nlohmann_json::nlohmann_json TBB::tbb)
+  nlohmann_json::nlohmann_json TBB::tbb PNG::PNG JPEG::JPEG ZLIB::ZLIB)
 target_compile_definitions(tessera_tests PRIVATE
   TESSERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TESSERA_CLI="$<TARGET_FILE:tessera_cli>")

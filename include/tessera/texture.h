@@ -70,7 +70,8 @@ public:
     int level_width(int level) const;
     int level_height(int level) const;
     // Texel (x, y) of `level`, 0 <= x < level_width, 0 <= y < level_height, y = 0 at v = 0:
-    // RGBA8 packed, R in the low byte.
+    // RGBA8 packed, R in the low byte. For tests and tools (the sampler reads storage()
+    // directly); a level or texel out of range throws std::out_of_range.
     std::uint32_t texel(int level, int x, int y) const;
 
     struct Storage;  // the texels of every level, in a cache-friendly layout (docs/textures.md)

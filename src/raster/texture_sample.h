@@ -22,6 +22,7 @@ struct SampleCounters {
 // lambda <= 0 magnifies from level 0 (nearest: GL_NEAREST, others GL_LINEAR); above it,
 // nearest and bilinear take level ceil(lambda + 0.5) - 1, trilinear blends floor(lambda) and
 // floor(lambda) + 1 by frac(lambda); levels past the last clamp to it. Texel colours are RGBA8 / 255.
+// A sampler whose filter is anisotropic samples as trilinear here: one probe.
 glm::vec4 sample(const Texture& texture, const Sampler& sampler, float u, float v, float lambda,
                  SampleCounters& counters);
 

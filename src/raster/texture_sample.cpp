@@ -1,0 +1,165 @@
+// Texture sampling, the inner loop of texture mapping (section 4.7): texture, sampler, (u, v) and
+// lambda -> filtered RGBA. OpenGL's formulas (4.6 core, section 8.14): level selection, the
+// bilinear footprint i0 = floor(u w - 1/2), and wrap modes applied per texel index.
+#include "raster/texture_sample.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "raster/texture_storage.h"
+
+namespace tessera {
+namespace {
+
+using Storage = Texture::Storage;
+
+// Texel coordinates are clamped to +-2^30 before the conversion to int: far beyond any texture
+// (a float has no fraction left there), and floor(x) + 1 still fits an int. NaN goes to -2^30.
+constexpr float kMaxCoord = 1073741824.0f;
+
+// floor(x) for |x| <= 2^30 by truncation: std::floor is a library call on baseline x86-64.
+inline int floor_int(float x) {
+    const int i = static_cast<int>(x);
+    return x < static_cast<float>(i) ? i - 1 : i;
+}
+
+// x split into floor(x) as an int and the fraction in [0, 1).
+inline int split(float x, float& frac) {
+    if (!(x > -kMaxCoord)) x = -kMaxCoord;
+    if (x > kMaxCoord) x = kMaxCoord;
+    const int i = floor_int(x);
+    frac = x - static_cast<float>(i);
+    return i;
+}
+
+// GL's wrap of a texel index into [0, size): repeat = fmod(i, size), clamp-to-edge =
+// clamp(i, 0, size - 1), mirrored repeat = (size - 1) - mirror(fmod(i, 2 size) - size) with
+// mirror(a) = a >= 0 ? a : -(1 + a).
+inline int wrap(TextureWrap mode, int i, int size) {
+    switch (mode) {
+        case TextureWrap::Repeat: {
+            const int r = i % size;
+            return r < 0 ? r + size : r;
+        }
+        case TextureWrap::Clamp:
+            return i < 0 ? 0 : (i >= size ? size - 1 : i);
+        case TextureWrap::Mirror: {
+            int r = i % (2 * size);
+            if (r < 0) r += 2 * size;
+            r -= size;
+            return size - 1 - (r >= 0 ? r : -(1 + r));
+        }
+    }
+    return 0;
+}
+
+// RGBA in byte units (0..255); the caller divides by 255 once at the end.
+inline glm::vec4 unpack(std::uint32_t t) {
+    return {static_cast<float>(t & 0xffu), static_cast<float>((t >> 8) & 0xffu),
+            static_cast<float>((t >> 16) & 0xffu), static_cast<float>(t >> 24)};
+}
+
+inline void count(SampleCounters& c, int level, std::uint64_t texels) {
+    c.texels += texels;
+    c.level_reads[level] += texels;
+}
+
+// GL_NEAREST in level l: the texel containing (u w, v h).
+glm::vec4 nearest(const Storage& s, const Sampler& sm, int l, float u, float v, SampleCounters& c) {
+    const Storage::Level& lv = s.level[l];
+    float fu, fv;
+    int i = split(u * lv.fwidth, fu), j = split(v * lv.fheight, fv);
+    if (static_cast<unsigned>(i) >= static_cast<unsigned>(lv.width))
+        i = wrap(sm.wrap_s, i, lv.width);
+    if (static_cast<unsigned>(j) >= static_cast<unsigned>(lv.height))
+        j = wrap(sm.wrap_t, j, lv.height);
+    count(c, l, 1);
+    return unpack(s.fetch(l, i, j));
+}
+
+// GL_LINEAR in level l: the 2x2 texels around (u w - 1/2, v h - 1/2), each index wrapped.
+glm::vec4 linear(const Storage& s, const Sampler& sm, int l, float u, float v, SampleCounters& c) {
+    const Storage::Level& lv = s.level[l];
+    float a, b;
+    int i0 = split(u * lv.fwidth - 0.5f, a);
+    int j0 = split(v * lv.fheight - 0.5f, b);
+    int i1 = i0 + 1, j1 = j0 + 1;
+    // Inside the level no index needs wrapping, whatever the mode: the common case.
+    if (i0 < 0 || i1 >= lv.width) {
+        i1 = wrap(sm.wrap_s, i1, lv.width);
+        i0 = wrap(sm.wrap_s, i0, lv.width);
+    }
+    if (j0 < 0 || j1 >= lv.height) {
+        j1 = wrap(sm.wrap_t, j1, lv.height);
+        j0 = wrap(sm.wrap_t, j0, lv.height);
+    }
+    count(c, l, 4);
+    const glm::vec4 t00 = unpack(s.fetch(l, i0, j0)), t10 = unpack(s.fetch(l, i1, j0));
+    const glm::vec4 t01 = unpack(s.fetch(l, i0, j1)), t11 = unpack(s.fetch(l, i1, j1));
+    // (1-a)(1-b) t00 + a(1-b) t10 + (1-a)b t01 + ab t11, as two lerps: equal texels give exactly
+    // themselves back, whatever a and b.
+    const glm::vec4 bottom = t00 + (t10 - t00) * a;
+    const glm::vec4 top = t01 + (t11 - t01) * a;
+    return bottom + (top - bottom) * b;
+}
+
+// GL_LINEAR_MIPMAP_LINEAR (magnified: GL_LINEAR in level 0). A level whose weight is zero is not
+// read.
+glm::vec4 trilinear(const Storage& s, const Sampler& sm, float u, float v, float lambda,
+                    SampleCounters& c) {
+    const int last = s.levels - 1;
+    if (!(lambda > 0.0f)) return linear(s, sm, 0, u, v, c);
+    if (lambda >= static_cast<float>(last)) return linear(s, sm, last, u, v, c);
+    const int d = floor_int(lambda);  // 0 <= lambda < last here
+    const float f = lambda - static_cast<float>(d);
+    const glm::vec4 t1 = linear(s, sm, d, u, v, c);
+    if (f == 0.0f) return t1;
+    const glm::vec4 t2 = linear(s, sm, d + 1, u, v, c);
+    return t1 * (1.0f - f) + t2 * f;
+}
+
+}  // namespace
+
+glm::vec4 sample(const Texture& texture, const Sampler& sampler, float u, float v, float lambda,
+                 SampleCounters& counters) {
+    const Storage& s = texture.storage();
+    glm::vec4 t;
+    switch (sampler.filter) {
+        case TextureFilter::Nearest:
+        case TextureFilter::Bilinear: {
+            // The nearest level: d = ceil(lambda + 1/2) - 1, 0 when magnified, at most the last.
+            int d = 0;
+            if (lambda > 0.0f) {
+                const float l = std::min(lambda, static_cast<float>(s.levels - 1));
+                d = std::min(-floor_int(-(l + 0.5f)) - 1, s.levels - 1);  // ceil = -floor(-x)
+            }
+            t = sampler.filter == TextureFilter::Nearest ? nearest(s, sampler, d, u, v, counters)
+                                                         : linear(s, sampler, d, u, v, counters);
+            break;
+        }
+        case TextureFilter::Trilinear:
+        case TextureFilter::Anisotropic:  // one probe: sample_anisotropic takes more
+        default:
+            t = trilinear(s, sampler, u, v, lambda, counters);
+            break;
+    }
+    return t / 255.0f;
+}
+
+glm::vec4 sample_anisotropic(const Texture& texture, const Sampler& sampler, float u, float v,
+                             float lambda, glm::vec2 axis, int taps, SampleCounters& counters) {
+    const Storage& s = texture.storage();
+    if (taps <= 1) return trilinear(s, sampler, u, v, lambda, counters) / 255.0f;
+    taps = std::min(taps, 16);
+    // Probe k at offset (k + 1/2) / taps - 1/2 of the axis: evenly spread over the one-pixel-long
+    // axis, symmetric about (u, v).
+    glm::vec4 sum(0.0f);
+    const float step = 1.0f / static_cast<float>(taps);
+    for (int k = 0; k < taps; ++k) {
+        const float t = (static_cast<float>(k) + 0.5f) * step - 0.5f;
+        sum += trilinear(s, sampler, u + axis.x * t, v + axis.y * t, lambda, counters);
+    }
+    return sum / (static_cast<float>(taps) * 255.0f);
+}
+
+}  // namespace tessera

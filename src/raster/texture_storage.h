@@ -1,0 +1,57 @@
+// Texture storage (thesis section 1.16, "the most memory-intensive part of the pipeline"): the
+// texels of every mip level in 4x4 tiles of one 64-byte cache line each. Built by texture.cpp,
+// read by texture_sample.cpp; docs/textures.md says why this layout.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "tessera/texture.h"
+
+namespace tessera {
+
+// Texels a side of a tile: 4x4 RGBA8 texels = 64 bytes, one cache line on every x86 and most ARM
+// cores. A bilinear 2x2 footprint then lies in one line 9 times in 16, in two 6 times, in four
+// once.
+inline constexpr int kTileShift = 2;
+inline constexpr int kTileSide = 1 << kTileShift;
+inline constexpr int kTileMask = kTileSide - 1;
+
+// One tile: texel (x, y) of the tile at texel[y * 4 + x], RGBA8 packed with R in the low byte.
+struct alignas(64) TexelTile {
+    std::uint32_t texel[kTileSide * kTileSide];
+};
+static_assert(sizeof(TexelTile) == 64 && alignof(TexelTile) == 64);
+
+struct Texture::Storage {
+    struct Level {
+        int width = 0, height = 0;            // texels
+        float fwidth = 0.0f, fheight = 0.0f;  // the same as floats, for u * width in the sampler
+        int tiles_x = 0;                      // tiles per row of tiles: ceil(width / 4)
+        std::size_t first_tile = 0;           // index of the level's first tile in `tiles`
+    };
+
+    int levels = 0;  // 1..kMaxMipLevels; level `levels - 1` is 1x1
+    Level level[kMaxMipLevels];
+    // Every level, level 0 first, each a row-major grid of tiles (bottom row of tiles first),
+    // padded to whole tiles; the padding texels are zero and never read.
+    std::vector<TexelTile> tiles;
+
+    std::size_t tile_index(int l, int x, int y) const {
+        const Level& lv = level[l];
+        return lv.first_tile + static_cast<std::size_t>(y >> kTileShift) * lv.tiles_x +
+               static_cast<std::size_t>(x >> kTileShift);
+    }
+    // Texel (x, y) of level l; the caller keeps 0 <= x < width, 0 <= y < height.
+    std::uint32_t fetch(int l, int x, int y) const {
+        return tiles[tile_index(l, x, y)].texel[(y & kTileMask) * kTileSide + (x & kTileMask)];
+    }
+    std::uint32_t& at(int l, int x, int y) {
+        return tiles[tile_index(l, x, y)].texel[(y & kTileMask) * kTileSide + (x & kTileMask)];
+    }
+    // Bytes of texel memory, padding included.
+    std::size_t bytes() const { return tiles.size() * sizeof(TexelTile); }
+};
+
+}  // namespace tessera
