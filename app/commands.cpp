@@ -27,11 +27,31 @@ void apply(const Overrides& o, Scene& s) {
     if (o.shading) s.options.shading = *o.shading;
     if (o.depth_func) s.options.depth_func = *o.depth_func;
     if (o.cull) s.options.cull = *o.cull;
+    if (o.profile) s.options.profile = *o.profile;
+    if (o.interpolation) s.options.interpolation = *o.interpolation;
+    if (o.antialias) s.options.antialias = *o.antialias;
+    for (Material& m : s.materials) {
+        if (o.filter) m.sampler.filter = *o.filter;
+        if (o.lod) m.sampler.lod = *o.lod;
+    }
+}
+
+// "gallery:NAME": one scene of the built-in gallery, at --width x --height (default 640x480).
+Scene gallery_scene(const std::string& input, const Overrides& o) {
+    const std::string name = input.substr(input.find(':') + 1);
+    std::string names;
+    for (GalleryScene& g : gallery(o.width.value_or(640), o.height.value_or(480))) {
+        if (g.name == name) return std::move(g.scene);
+        names += (names.empty() ? "" : ", ") + g.name;
+    }
+    throw Error(fmt::format("{}: no gallery scene of that name (expected one of: {})", input, names));
 }
 
 Scene load_input(const std::string& input, const Overrides& o) {
     Scene s;
-    if (has_extension(input, ".obj")) {
+    if (input.rfind("gallery:", 0) == 0) {
+        s = gallery_scene(input, o);
+    } else if (has_extension(input, ".obj")) {
         s = load_model_scene(input, o.width.value_or(800), o.height.value_or(600));
     } else {
         LoadOptions lo;

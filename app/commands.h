@@ -6,6 +6,7 @@
 #include <string>
 
 #include "tessera/options.h"
+#include "tessera/texture.h"
 
 namespace tessera::cli {
 
@@ -17,6 +18,11 @@ struct Overrides {
     std::optional<Shading> shading;
     std::optional<DepthFunc> depth_func;
     std::optional<CullMode> cull;
+    std::optional<Profile> profile;
+    std::optional<Interpolation> interpolation;
+    std::optional<Antialias> antialias;
+    std::optional<TextureFilter> filter;  // every textured material's
+    std::optional<LodRule> lod;           // every textured material's
 };
 
 enum class StatsFormat { None, Text, Json };

@@ -34,6 +34,17 @@ void add_overrides(CLI::App& cmd, cli::Overrides& o) {
              DepthFunc::Greater, DepthFunc::NotEqual, DepthFunc::GreaterEqual, DepthFunc::Always})));
     cmd.add_option("--cull", o.cull, "none | back | front")
         ->transform(CLI::CheckedTransformer(names({CullMode::None, CullMode::Back, CullMode::Front})));
+    cmd.add_option("--antialias", o.antialias, "none | abuffer8 | abuffer16")
+        ->transform(CLI::CheckedTransformer(names({Antialias::None, Antialias::ABuffer8, Antialias::ABuffer16})));
+    cmd.add_option("--interpolation", o.interpolation, "perspective | affine")
+        ->transform(CLI::CheckedTransformer(names({Interpolation::Perspective, Interpolation::Affine})));
+    cmd.add_option("--filter", o.filter, "every texture's filter: nearest | bilinear | trilinear | anisotropic")
+        ->transform(CLI::CheckedTransformer(names({TextureFilter::Nearest, TextureFilter::Bilinear,
+                                                   TextureFilter::Trilinear, TextureFilter::Anisotropic})));
+    cmd.add_option("--lod", o.lod, "every texture's level-of-detail rule: pixel | primitive")
+        ->transform(CLI::CheckedTransformer(names({LodRule::Pixel, LodRule::Primitive})));
+    cmd.add_option("--profile", o.profile, "thesis | gl (OpenGL's lighting and fill rule)")
+        ->transform(CLI::CheckedTransformer(names({Profile::Thesis, Profile::GL})));
 }
 
 }  // namespace
@@ -47,7 +58,8 @@ int main(int argc, char** argv) {
     std::string stats;
     CLI::App* render = app.add_subcommand(
         "render", "render a scene (.json), a model (.obj) or, with no input, the built-in gallery");
-    render->add_option("input", r.input, "scene file (.json) or model (.obj); none = the gallery");
+    render->add_option("input", r.input,
+                       "scene file (.json), model (.obj) or gallery:NAME; none = the whole gallery");
     render->add_option("-o,--output", r.output,
                        "PNG to write (default out.png); for the gallery, the folder (default .)");
     render->add_option("--stats", stats, "print per-stage figures: text (default) or json")
@@ -58,7 +70,7 @@ int main(int argc, char** argv) {
 
     cli::BenchArgs b;
     CLI::App* bench = app.add_subcommand("bench", "render a scene repeatedly and print the median frame time");
-    bench->add_option("input", b.input, "scene file (.json) or model (.obj)")->required();
+    bench->add_option("input", b.input, "scene file (.json), model (.obj) or gallery:NAME")->required();
     bench->add_option("--frames", b.frames, "frames to time (default 10)")->check(CLI::Range(1, 100000));
     bench->add_option("--warmup", b.warmup, "frames rendered first and not timed (default 2)")
         ->check(CLI::Range(0, 1000));

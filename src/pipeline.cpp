@@ -21,10 +21,16 @@
 #include "geometry/viewing.h"
 #include "geometry/viewport.h"
 #include "raster/bin.h"
+#include "raster/blend.h"
+#include "raster/coverage.h"
+#include "raster/fragment.h"
 #include "raster/depth_check.h"
 #include "raster/framebuffer.h"
 #include "raster/setup.h"
 #include "raster/shade.h"
+#include "raster/surface.h"
+#include "raster/texture_level.h"
+#include "raster/texture_map.h"
 
 namespace tessera {
 
@@ -42,7 +48,14 @@ struct GeometryScratch {
 struct ChunkScratch {
     std::vector<float> depth = std::vector<float>(kMaxChunkSize * kMaxChunkSize);
     std::vector<std::uint32_t> id = std::vector<std::uint32_t>(kMaxChunkSize * kMaxChunkSize);
-    std::vector<std::uint32_t> colour = std::vector<std::uint32_t>(kMaxChunkSize * kMaxChunkSize);
+    std::vector<glm::vec4> colour = std::vector<glm::vec4>(kMaxChunkSize * kMaxChunkSize);
+    std::vector<TexelFootprint> footprint = std::vector<TexelFootprint>(kMaxChunkSize * kMaxChunkSize);
+    // The anti-aliased and transparent path: per-sample depth and IDs, the fragment pool, and
+    // the resolved depth per pixel. Sized when first needed.
+    std::vector<float> sample_depth;
+    std::vector<std::uint32_t> sample_id;
+    std::vector<float> resolved_depth = std::vector<float>(kMaxChunkSize * kMaxChunkSize);
+    FragmentPool pool;
 };
 
 struct FrameMemory {
@@ -125,8 +138,10 @@ void geometry(const Object& object, const Material& material, const FrameConstan
     {
         ScopedTimer t(st.stage_ms.clip);
         out.attributes.resize(nv);
+        const bool has_uv = !mesh.texcoords.empty();
         for (std::size_t i = 0; i < nv; ++i)
-            if (s.used[i]) out.attributes[i].colour = s.lit[i];
+            if (s.used[i])
+                out.attributes[i] = {s.lit[i], has_uv ? mesh.texcoords[i] : glm::vec2(0.0f)};
         ClippedPolygon poly;
         for (std::size_t i = 0; i < nt; ++i) {
             const TriangleClass cls = s.classes[i];
@@ -171,9 +186,22 @@ void geometry(const Object& object, const Material& material, const FrameConstan
     }
 }
 
+void add_texture_counters(const SampleCounters& c, Stats& st) {
+    st.texels_fetched += c.texels;
+    st.texture_bytes_read += c.texels * 4;
+    for (int l = 0; l < kMaxMipLevels; ++l) st.mip_level_reads[l] += c.level_reads[l];
+}
+
 // Setup and binning of the frame's triangles [begin, end) (global indices) into one slice.
-void setup_and_bin(FrameMemory& m, const Options& opt, const ChunkGrid& grid, std::size_t begin,
+void setup_and_bin(FrameMemory& m, const Scene& scene, const ChunkGrid& grid, std::size_t begin,
                    std::size_t end, SliceBins& bins, Stats& st) {
+    SetupParams params;
+    params.cull = scene.options.cull;
+    params.interpolation = scene.options.interpolation;
+    params.fill_rule = scene.options.profile == Profile::GL ? FillRule::BottomLeft : FillRule::TopLeft;
+    params.width = grid.width;
+    params.height = grid.height;
+    params.sample_margin = grid.sample_margin;
     bins.clear();
     auto obj = std::upper_bound(m.first_triangle.begin(), m.first_triangle.end(), begin) - 1;
     std::size_t o = static_cast<std::size_t>(obj - m.first_triangle.begin());
@@ -189,8 +217,13 @@ void setup_and_bin(FrameMemory& m, const Options& opt, const ChunkGrid& grid, st
             const VertexAttributes a[3] = {go.attributes[tri.v[0]], go.attributes[tri.v[1]],
                                            go.attributes[tri.v[2]]};
             const glm::vec4* flat = go.face_colours.empty() ? nullptr : &go.face_colours[local];
+            const Material& material = scene.materials[go.material];
+            const bool textured = material.texture && material.sampler.mode != TextureMode::Off;
+            const glm::vec2 texture_size = textured ? glm::vec2(static_cast<float>(material.texture->width()),
+                                                                static_cast<float>(material.texture->height()))
+                                                    : glm::vec2(0.0f);
             Primitive& p = m.primitives[g];
-            switch (setup_triangle(v, a, flat, opt.cull, grid.width, grid.height, p)) {
+            switch (setup_triangle(v, a, flat, textured ? &texture_size : nullptr, params, p)) {
                 case SetupResult::Culled: ++st.triangles_culled; continue;
                 case SetupResult::Degenerate: ++st.triangles_degenerate; continue;
                 case SetupResult::Offscreen: ++st.triangles_offscreen; continue;
@@ -213,13 +246,14 @@ void setup_and_bin(FrameMemory& m, const Options& opt, const ChunkGrid& grid, st
     st.stage_ms.bin += bin_ms;
 }
 
-// Chapter 4 for one chunk: depth check of every listed primitive, lazy shading of the survivors,
-// and the frame buffer write.
-void raster_chunk(const FrameMemory& m, const Scene& scene, const ChunkGrid& grid, int chunk,
-                  ChunkScratch& cs, FrameBuffer& fb, Stats& st) {
-    const ChunkRect rect = grid.rect(chunk);
-    DepthChunk dc{rect, cs.depth.data(), cs.id.data()};
+// Chapter 4 for one chunk without anti-aliasing or transparency: depth check of every listed
+// primitive, then for the survivors only (lazy): texture level determination, shading, texture
+// mapping; then the frame buffer write.
+void raster_chunk_opaque(const FrameMemory& m, const Scene& scene, const ChunkRect& rect, int chunk,
+                         ChunkScratch& cs, FrameBuffer& fb, Stats& st) {
+    DepthChunk dc{rect, cs.depth.data(), cs.id.data(), 1};
     ColourChunk cc{rect, cs.colour.data()};
+    FootprintChunk fc{rect, cs.footprint.data()};
     const bool depth_clip = scene.options.clip == ClipMode::Scissor;
     {
         ScopedTimer t(st.stage_ms.depth_check);
@@ -231,14 +265,122 @@ void raster_chunk(const FrameMemory& m, const Scene& scene, const ChunkGrid& gri
         st.pixels_rasterized += counters.rasterized;
         st.pixels_depth_passed += counters.passed;
     }
+    std::uint64_t textured = 0;
+    {
+        ScopedTimer t(st.stage_ms.texture_level);
+        textured = texture_level(dc, m.primitives, scene.materials, fc);
+        st.pixels_textured += textured;
+    }
     {
         ScopedTimer t(st.stage_ms.shade);
-        st.pixels_shaded += shade_chunk(dc, m.primitives, pack_rgba8(glm::vec4(scene.background, 1.0f)), cc);
+        st.pixels_shaded += shade_chunk(dc, m.primitives, glm::vec4(scene.background, 1.0f), cc);
+    }
+    if (textured) {
+        ScopedTimer t(st.stage_ms.texture_map);
+        SampleCounters counters;
+        texture_map(dc, fc, m.primitives, scene.materials, cc, counters);
+        add_texture_counters(counters, st);
     }
     {
         ScopedTimer t(st.stage_ms.framebuffer);
         write_chunk(cc, dc, fb);
     }
+}
+
+// Chapter 4 for a chunk with anti-aliasing or transparent primitives: the opaque primitives into
+// the per-sample depth chunk, then the transparent ones into fragments, then the resolve. When
+// the fragment pool runs out, the chunk's two halves are rendered one after the other, each
+// with the whole pool: no fragment is lost.
+void raster_chunk_fragments(const FrameMemory& m, const Scene& scene, const ChunkRect& rect,
+                            int chunk, ChunkScratch& cs, FrameBuffer& fb, Stats& st) {
+    const SamplePattern& pattern = sample_pattern(scene.options.antialias);
+    const int n = pattern.count;
+    const int pixels = rect.w * rect.h;
+    DepthChunk dc{rect, cs.sample_depth.data(), cs.sample_id.data(), n};
+    const bool depth_clip = scene.options.clip == ClipMode::Scissor;
+    const DepthFunc func = scene.options.depth_func;
+    SampleCounters texture_counters;
+    bool fits = true;
+    {
+        ScopedTimer t(st.stage_ms.depth_check);
+        clear_depth_chunk(dc);
+        DepthCheckCounters counters;
+        for (const SliceBins& slice : m.slices)
+            for (std::uint32_t id : slice.chunk(chunk))
+                if (!m.primitives[id].transparent)
+                    depth_check_samples(m.primitives[id], id, func, depth_clip, pattern, dc, counters);
+        const int capacity = kFragmentPoolPerPixel * scene.options.chunk_size * scene.options.chunk_size;
+        cs.pool.reset(pixels, capacity);
+        FragmentCounters fragments;
+        const auto shade = [&](Fragment& f, int x, int y) {
+            f.colour = surface_colour(m.primitives[f.prim], x, y, scene.materials, texture_counters);
+            f.shaded = true;
+        };
+        for (const SliceBins& slice : m.slices) {
+            for (std::uint32_t id : slice.chunk(chunk)) {
+                if (!m.primitives[id].transparent) continue;
+                fits = depth_check_transparent(m.primitives[id], id, func, depth_clip, pattern, dc, cs.pool,
+                                               shade, counters, fragments);
+                if (!fits) break;
+            }
+            if (!fits) break;
+        }
+        st.pixels_rasterized += counters.rasterized;
+        st.pixels_depth_passed += counters.passed;
+        st.fragments_made += fragments.made;
+        st.fragments_merged += fragments.merged;
+        st.fragments_discarded_early += fragments.discarded_early;
+        st.peak_fragments_per_pixel = std::max(st.peak_fragments_per_pixel, fragments.peak_per_pixel);
+        st.peak_fragments_per_chunk = std::max(st.peak_fragments_per_chunk, fragments.peak_per_chunk);
+        st.fragment_pool_bytes = cs.pool.bytes();
+    }
+    if (!fits) {
+        ++st.chunk_splits;
+        ChunkRect a = rect, b = rect;
+        if (rect.w >= rect.h) {
+            a.w = rect.w / 2;
+            b.x0 = rect.x0 + a.w;
+            b.w = rect.w - a.w;
+        } else {
+            a.h = rect.h / 2;
+            b.y0 = rect.y0 + a.h;
+            b.h = rect.h - a.h;
+        }
+        raster_chunk_fragments(m, scene, a, chunk, cs, fb, st);
+        raster_chunk_fragments(m, scene, b, chunk, cs, fb, st);
+        return;
+    }
+    ColourChunk cc{rect, cs.colour.data()};
+    {
+        ScopedTimer t(st.stage_ms.blend);
+        BlendCounters counters;
+        blend_chunk(dc, cs.pool, pattern, m.primitives, scene.materials, glm::vec4(scene.background, 1.0f), cc,
+                    cs.resolved_depth.data(), texture_counters, counters);
+        st.pixels_shaded += counters.surfaces_shaded;
+        st.fragments_shaded += counters.fragments_shaded;
+    }
+    add_texture_counters(texture_counters, st);
+    {
+        ScopedTimer t(st.stage_ms.framebuffer);
+        write_chunk(cc, DepthChunk{rect, cs.resolved_depth.data(), nullptr, 1}, fb);
+    }
+}
+
+void raster_chunk(const FrameMemory& m, const Scene& scene, const ChunkGrid& grid, int chunk,
+                  ChunkScratch& cs, FrameBuffer& fb, Stats& st) {
+    const ChunkRect rect = grid.rect(chunk);
+    bool transparent = false;
+    for (const SliceBins& slice : m.slices)
+        for (std::uint32_t id : slice.chunk(chunk)) transparent |= m.primitives[id].transparent;
+    if (!transparent && scene.options.antialias == Antialias::None)
+        return raster_chunk_opaque(m, scene, rect, chunk, cs, fb, st);
+    const std::size_t samples = static_cast<std::size_t>(sample_pattern(scene.options.antialias).count);
+    const std::size_t need = static_cast<std::size_t>(grid.chunk_size) * grid.chunk_size * samples;
+    if (cs.sample_depth.size() < need) {
+        cs.sample_depth.resize(need);
+        cs.sample_id.resize(need);
+    }
+    raster_chunk_fragments(m, scene, rect, chunk, cs, fb, st);
 }
 
 int hardware_threads() { return std::max(1, tbb::info::default_concurrency()); }
@@ -265,7 +407,7 @@ Stats render_frame(const Scene& scene, FrameMemory& m, FrameBuffer& fb) {
     FrameConstants fc{view_transform(scene.camera), lighting_environment(scene),
                       clip_planes(opt.clip, scene.width, scene.height), scene.width, scene.height,
                       opt.shading};
-    const ChunkGrid grid(opt.chunk_size, scene.width, scene.height);
+    const ChunkGrid grid(opt.chunk_size, scene.width, scene.height, sample_margin(opt.antialias));
 
     m.arena->execute([&] {
         // Geometry half, per object.
@@ -290,7 +432,7 @@ Stats render_frame(const Scene& scene, FrameMemory& m, FrameBuffer& fb) {
                 static_cast<std::size_t>(threads) * 4, std::max<std::size_t>(1, n / 4096 + 1));
             m.slices.resize(slices);
             tbb::parallel_for(std::size_t{0}, slices, [&](std::size_t s) {
-                setup_and_bin(m, opt, grid, n * s / slices, n * (s + 1) / slices, m.slices[s],
+                setup_and_bin(m, scene, grid, n * s / slices, n * (s + 1) / slices, m.slices[s],
                               m.stats.local());
             });
         }

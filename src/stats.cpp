@@ -1,6 +1,8 @@
 // Per-stage statistics: summing the workers' copies, and printing them as text or JSON.
 #include "tessera/stats.h"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -14,11 +16,15 @@ namespace tessera {
     X(triangles_from_clipping) X(triangles_culled)                      \
     X(triangles_degenerate) X(triangles_offscreen) X(triangles_binned)  \
     X(bin_entries) X(chunks) X(pixels_rasterized) X(pixels_depth_passed) \
-    X(pixels_shaded)
+    X(pixels_shaded) X(pixels_textured) X(texels_fetched) X(texture_bytes_read)  \
+    X(fragments_made) X(fragments_merged) X(fragments_discarded_early)               \
+    X(fragments_shaded) X(chunk_splits)
+// Maxima, combined by max rather than summed.
+#define TESSERA_STATS_PEAKS(X) X(peak_fragments_per_pixel) X(peak_fragments_per_chunk) X(fragment_pool_bytes)
 #define TESSERA_STATS_TIMES(X) X(geometry_ms) X(bin_ms) X(raster_ms) X(frame_ms)
 #define TESSERA_STAGE_TIMES(X)                                                          \
     X(modeling) X(trivial_reject) X(lighting) X(viewing) X(clip) X(viewport) X(setup) \
-    X(bin) X(depth_check) X(shade) X(framebuffer)
+    X(bin) X(depth_check) X(texture_level) X(shade) X(texture_map) X(blend) X(framebuffer)
 
 Stats& Stats::operator+=(const Stats& o) {
 #define ADD(f) f += o.f;
@@ -26,8 +32,12 @@ Stats& Stats::operator+=(const Stats& o) {
     TESSERA_STATS_COUNTERS(ADD)
     TESSERA_STATS_TIMES(ADD)
     TESSERA_STAGE_TIMES(ADD_STAGE)
+#define MAX(f) f = std::max(f, o.f);
+    TESSERA_STATS_PEAKS(MAX)
+#undef MAX
 #undef ADD
 #undef ADD_STAGE
+    for (std::size_t i = 0; i < std::size(mip_level_reads); ++i) mip_level_reads[i] += o.mip_level_reads[i];
     return *this;
 }
 
@@ -56,15 +66,31 @@ std::string format_stats_text(const Stats& s) {
                              : 0.0;
     line("shading (lazy)", fmt::format("{} pixels shaded ({:.1f}% fewer than rasterized)",
                                        s.pixels_shaded, saved));
+    if (s.pixels_textured) {
+        std::string levels;
+        for (std::size_t i = 0; i < std::size(s.mip_level_reads); ++i)
+            if (s.mip_level_reads[i]) levels += fmt::format(" L{}:{}", i, s.mip_level_reads[i]);
+        line("texture level/mapping",
+             fmt::format("{} pixels textured, {} texels fetched ({} bytes), reads per level:{}",
+                         s.pixels_textured, s.texels_fetched, s.texture_bytes_read, levels));
+    }
+    if (s.fragments_made || s.fragments_discarded_early) {
+        line("fragments",
+             fmt::format("{} made, {} merged, {} discarded early, {} shaded; peak {} per pixel, {} per "
+                         "chunk; pool {} bytes per chunk; {} chunk splits",
+                         s.fragments_made, s.fragments_merged, s.fragments_discarded_early, s.fragments_shaded,
+                         s.peak_fragments_per_pixel, s.peak_fragments_per_chunk, s.fragment_pool_bytes,
+                         s.chunk_splits));
+    }
     out += fmt::format("time (ms, wall): frame {:.3f} = geometry {:.3f} + binning {:.3f} + raster {:.3f}, {} threads\n",
                        s.frame_ms, s.geometry_ms, s.bin_ms, s.raster_ms, s.threads);
     const StageTimes& t = s.stage_ms;
     out += fmt::format(
         "time (ms, summed over threads): modeling {:.3f}, trivial reject {:.3f}, lighting {:.3f}, "
         "viewing {:.3f}, clipping {:.3f}, viewport {:.3f}, setup {:.3f}, binning {:.3f}, depth check "
-        "{:.3f}, shading {:.3f}, frame buffer {:.3f}\n",
+        "{:.3f}, texture level {:.3f}, shading {:.3f}, texture mapping {:.3f}, blending {:.3f}, frame buffer {:.3f}\n",
         t.modeling, t.trivial_reject, t.lighting, t.viewing, t.clip, t.viewport, t.setup, t.bin,
-        t.depth_check, t.shade, t.framebuffer);
+        t.depth_check, t.texture_level, t.shade, t.texture_map, t.blend, t.framebuffer);
     return out;
 }
 
@@ -74,10 +100,12 @@ std::string format_stats_json(const Stats& s) {
 #define PUT_STAGE(f) j["stage_ms"][#f] = s.stage_ms.f;
     TESSERA_STATS_COUNTERS(PUT)
     TESSERA_STATS_TIMES(PUT)
+    TESSERA_STATS_PEAKS(PUT)
     TESSERA_STAGE_TIMES(PUT_STAGE)
 #undef PUT
 #undef PUT_STAGE
     j["threads"] = s.threads;
+    j["mip_level_reads"] = s.mip_level_reads;
     return j.dump(2);
 }
 

@@ -19,3 +19,6 @@ if(NOT TESSERA_SANITIZE)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   set_tests_properties(InstallConsumer.FindPackageBuildsAndRuns PROPERTIES TIMEOUT 300)
 endif()
+
+# Differential tests against Mesa's llvmpipe (built when OSMesa is installed).
+add_subdirectory(reference)

@@ -93,7 +93,7 @@ TEST(Cli, HelpListsThePipelineOptions) {
     const RunResult r = run("render --help");
     EXPECT_EQ(r.status, 0);
     for (const char* flag : {"--chunk-size", "--threads", "--clip", "--shading", "--depth-func", "--cull",
-                             "--stats", "--width", "--height"})
+                             "--profile", "--stats", "--width", "--height"})
         EXPECT_NE(r.out.find(flag), std::string::npos) << flag;
 }
 
@@ -115,6 +115,20 @@ TEST(Cli, GalleryWritesOnePngPerScene) {
     for (const auto& e : fs::directory_iterator(dir)) pngs += e.path().extension() == ".png";
     EXPECT_GE(pngs, 3);
     EXPECT_NE(r.out.find("wrote"), std::string::npos);
+}
+
+TEST(Cli, RendersOneGallerySceneByNameUnderEitherProfile) {
+    const fs::path dir = scratch("gallery_one");
+    const std::string png = (dir / "cone.png").string();
+    RunResult r = run("render gallery:fig5_2_cone -o " + png + " --width 64 --height 48 --profile gl");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(fs::exists(png));
+    r = run("bench gallery:fig5_2_cone --frames 1 --warmup 0 --width 32 --height 24 --profile thesis");
+    EXPECT_EQ(r.status, 0) << r.err;
+    r = run("render gallery:no_such_scene -o " + png);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("gallery:no_such_scene: no gallery scene of that name"), std::string::npos) << r.err;
+    EXPECT_EQ(run("render gallery:fig5_2_cone --profile opengl -o " + png).status, 2);
 }
 
 }  // namespace

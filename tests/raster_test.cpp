@@ -25,7 +25,8 @@ struct Canvas {
 bool setup(glm::vec2 a, glm::vec2 b, glm::vec2 c, int w, int h, Primitive& p, glm::vec3 z = {0.5f, 0.5f, 0.5f}) {
     const ScreenVertex v[3] = {{a.x, a.y, z[0], 1}, {b.x, b.y, z[1], 1}, {c.x, c.y, z[2], 1}};
     VertexAttributes attr[3] = {};
-    return setup_triangle(v, attr, nullptr, CullMode::None, w, h, p) == SetupResult::Ok;
+    return setup_triangle(v, attr, nullptr, nullptr, {.cull = CullMode::None, .width = w, .height = h}, p) ==
+           SetupResult::Ok;
 }
 
 // Per pixel, how many of `tris` cover its centre, through the depth check stage (depth func
@@ -241,13 +242,13 @@ TEST(Setup, CullsByWindingAndSkipsDegenerates) {
     // Counter-clockwise as the viewer sees it (y down on screen): front facing.
     const ScreenVertex ccw[3] = {{10, 10, 0.5f, 1}, {10, 30, 0.5f, 1}, {30, 30, 0.5f, 1}};
     const ScreenVertex cw[3] = {ccw[0], ccw[2], ccw[1]};
-    EXPECT_EQ(setup_triangle(ccw, attr, nullptr, CullMode::Back, 64, 64, p), SetupResult::Ok);
-    EXPECT_EQ(setup_triangle(cw, attr, nullptr, CullMode::Back, 64, 64, p), SetupResult::Culled);
-    EXPECT_EQ(setup_triangle(ccw, attr, nullptr, CullMode::Front, 64, 64, p), SetupResult::Culled);
+    EXPECT_EQ(setup_triangle(ccw, attr, nullptr, nullptr, {.cull = CullMode::Back, .width = 64, .height = 64}, p), SetupResult::Ok);
+    EXPECT_EQ(setup_triangle(cw, attr, nullptr, nullptr, {.cull = CullMode::Back, .width = 64, .height = 64}, p), SetupResult::Culled);
+    EXPECT_EQ(setup_triangle(ccw, attr, nullptr, nullptr, {.cull = CullMode::Front, .width = 64, .height = 64}, p), SetupResult::Culled);
     const ScreenVertex line[3] = {{1, 1, 0, 1}, {2, 2, 0, 1}, {3, 3, 0, 1}};
-    EXPECT_EQ(setup_triangle(line, attr, nullptr, CullMode::None, 64, 64, p), SetupResult::Degenerate);
+    EXPECT_EQ(setup_triangle(line, attr, nullptr, nullptr, {.cull = CullMode::None, .width = 64, .height = 64}, p), SetupResult::Degenerate);
     const ScreenVertex away[3] = {{-30, 1, 0, 1}, {-20, 1, 0, 1}, {-25, 9, 0, 1}};
-    EXPECT_EQ(setup_triangle(away, attr, nullptr, CullMode::None, 64, 64, p), SetupResult::Offscreen);
+    EXPECT_EQ(setup_triangle(away, attr, nullptr, nullptr, {.cull = CullMode::None, .width = 64, .height = 64}, p), SetupResult::Offscreen);
 }
 
 }  // namespace

@@ -87,7 +87,7 @@ const char* kEveryKey = R"({
     {"name": "model", "mesh": {"file": "box.obj"}}
   ],
   "options": {"chunk_size": 16, "clip": "scissor", "shading": "flat", "depth_func": "gequal",
-              "cull": "front", "threads": 3}
+              "cull": "front", "profile": "gl", "threads": 3}
 })";
 
 TEST(SceneLoaderTest, EveryKeyLandsInItsField) {
@@ -208,6 +208,7 @@ TEST(SceneLoaderTest, EveryKeyLandsInItsField) {
     EXPECT_EQ(s.options.shading, Shading::Flat);
     EXPECT_EQ(s.options.depth_func, DepthFunc::GreaterEqual);
     EXPECT_EQ(s.options.cull, CullMode::Front);
+    EXPECT_EQ(s.options.profile, Profile::GL);
     EXPECT_EQ(s.options.threads, 3);
 }
 
@@ -232,6 +233,7 @@ TEST(SceneLoaderTest, DefaultsWhenKeysAreAbsent) {
     EXPECT_TRUE(s.objects.empty());
     EXPECT_EQ(s.options.chunk_size, Options{}.chunk_size);
     EXPECT_EQ(s.options.cull, Options{}.cull);
+    EXPECT_EQ(s.options.profile, Profile::Thesis);
 
     EXPECT_TRUE(parse(R"({"lights": [], "objects": []})").lights.empty());
     // A sphere's defaults: radius 1, 16 stacks, 32 slices.
@@ -479,6 +481,8 @@ TEST(SceneLoaderTest, BadInputNamesFileAndKey) {
          "bad.json: options.depth_func: unknown value 'lessequal'"},
         {R"({"objects": [], "options": {"cull": true}})",
          "bad.json: options.cull: expected a string, got a boolean"},
+        {R"({"objects": [], "options": {"profile": "opengl"}})",
+         "bad.json: options.profile: unknown value 'opengl' (expected thesis or gl)"},
         {R"({"objects": [], "options": {"threads": -1}})",
          "bad.json: options.threads: must be an integer in 0..1024, got -1"},
         {R"({"objects": [], "options": {"shading": "phong\n"}})",

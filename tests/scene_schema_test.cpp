@@ -90,6 +90,9 @@ TEST(SceneSchemaTest, EnumsMatchTheLoader) {
     EXPECT_EQ(o.at("shading").at("enum").size(), 2u);
     EXPECT_EQ(o.at("depth_func").at("enum").size(), 8u);
     EXPECT_EQ(o.at("cull").at("enum").size(), 3u);
+    for (const json& v : o.at("profile").at("enum"))
+        EXPECT_TRUE(parse_profile(v.get<std::string>()));
+    EXPECT_EQ(o.at("profile").at("enum").size(), 2u);
     EXPECT_EQ(o.at("chunk_size").at("enum"), json::parse("[8, 16, 32, 64, 128]"));
 
     std::set<std::string> patterns;

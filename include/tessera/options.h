@@ -18,8 +18,23 @@ enum class Shading { Flat, Gouraud };
 // The eight OpenGL depth functions (Tayra offers all of them, section 1.14.4).
 enum class DepthFunc { Never, Less, Equal, LessEqual, Greater, NotEqual, GreaterEqual, Always };
 
+// How attributes are interpolated across a triangle: perspective-correct (attribute/w and 1/w,
+// as OpenGL does) or affine in screen space (what the thesis's pipeline did, chapter 6).
+enum class Interpolation { Perspective, Affine };
+
+// Anti-aliasing (section 4.6): none (one sample at the pixel centre), or the 4x4 coverage masks
+// of the modified A-buffer, sampling 8 of the 16 positions (Winner et al. 1997) or all 16.
+enum class Antialias { None, ABuffer8, ABuffer16 };
+
 // Which faces to drop. Front faces wind counter-clockwise on screen, as in OpenGL.
 enum class CullMode { None, Back, Front };
+
+// Whose equations the pipeline follows. Thesis: equations 3.1 and 3.2 as the thesis writes them
+// (attenuation clamped at 1, Phong's reflection vector), the top-left fill rule. GL: OpenGL's
+// fixed-function pipeline as Mesa implements it, for comparison with a GL reference
+// (docs/testing.md): attenuation 1/(kc + kl d + kq d^2) unclamped, Blinn's half vector, and the
+// fill rule llvmpipe uses for a window with y up (left and, in tessera's y-down image, bottom edges).
+enum class Profile { Thesis, GL };
 
 struct Options {
     int chunk_size = 32;  // pixels per chunk side: 8, 16, 32, 64 or 128 (section 4: 32)
@@ -27,6 +42,9 @@ struct Options {
     Shading shading = Shading::Gouraud;
     DepthFunc depth_func = DepthFunc::Less;
     CullMode cull = CullMode::None;
+    Interpolation interpolation = Interpolation::Perspective;
+    Antialias antialias = Antialias::None;
+    Profile profile = Profile::Thesis;
     int threads = 0;  // worker threads for the frame; 0 = every core
 };
 
@@ -35,10 +53,16 @@ std::string_view to_string(ClipMode);
 std::string_view to_string(Shading);
 std::string_view to_string(DepthFunc);
 std::string_view to_string(CullMode);
+std::string_view to_string(Profile);
+std::string_view to_string(Interpolation);
+std::string_view to_string(Antialias);
 std::optional<ClipMode> parse_clip_mode(std::string_view);
 std::optional<Shading> parse_shading(std::string_view);
 std::optional<DepthFunc> parse_depth_func(std::string_view);
 std::optional<CullMode> parse_cull_mode(std::string_view);
+std::optional<Profile> parse_profile(std::string_view);
+std::optional<Interpolation> parse_interpolation(std::string_view);
+std::optional<Antialias> parse_antialias(std::string_view);
 
 // Checks ranges (chunk size, thread count); throws tessera::Error naming `where`.
 void validate(const Options&, const std::string& where);

@@ -11,6 +11,7 @@
 #include <glm/glm.hpp>
 
 #include "tessera/options.h"
+#include "tessera/texture.h"
 
 namespace tessera {
 
@@ -39,7 +40,9 @@ struct Material {
     float n = 1.0f;                    // specular exponent
     glm::vec3 od{0.8f, 0.8f, 0.8f};    // diffuse (object) colour Od
     glm::vec3 os{1.0f, 1.0f, 1.0f};    // specular colour Os
-    float alpha = 1.0f;                // opacity; transparency arrives with the A-buffer issue
+    float alpha = 1.0f;                // opacity: below 1, transparent (drawn as fragments)
+    std::shared_ptr<const Texture> texture;  // none: untextured
+    Sampler sampler;                         // how `texture` is filtered, wrapped and combined
 };
 
 enum class LightType { Ambient, Point, Directional };

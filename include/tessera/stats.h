@@ -10,7 +10,8 @@ namespace tessera {
 struct StageTimes {
     // Summed over worker threads: the cost of each stage, not the wall time it took.
     double modeling = 0, trivial_reject = 0, lighting = 0, viewing = 0, clip = 0, viewport = 0;
-    double setup = 0, bin = 0, depth_check = 0, shade = 0, framebuffer = 0;
+    double setup = 0, bin = 0, depth_check = 0, texture_level = 0, shade = 0, texture_map = 0,
+           blend = 0, framebuffer = 0;
 };
 
 struct Stats {
@@ -35,6 +36,19 @@ struct Stats {
     std::uint64_t pixels_rasterized = 0;     // pixel centres inside a primitive: depth-tested
     std::uint64_t pixels_depth_passed = 0;   // of those, passed the depth test
     std::uint64_t pixels_shaded = 0;         // visible pixels shaded (lazy shading)
+    std::uint64_t pixels_textured = 0;       // visible pixels of textured primitives
+    std::uint64_t texels_fetched = 0;        // texel reads by every filter probe
+    std::uint64_t texture_bytes_read = 0;    // texels_fetched * 4 (RGBA8)
+    std::uint64_t mip_level_reads[15] = {};  // texel reads per mip level (histogram)
+    // anti-aliasing and transparency (fragments, section 4.2; resolve, section 4.8)
+    std::uint64_t fragments_made = 0;
+    std::uint64_t fragments_merged = 0;          // merges of a pixel's two nearest fragments
+    std::uint64_t fragments_discarded_early = 0; // hidden by the opaque surface at every sample
+    std::uint64_t fragments_shaded = 0;          // reached by the resolve and shaded
+    std::uint64_t peak_fragments_per_pixel = 0;  // the frame's maximum (not a sum)
+    std::uint64_t peak_fragments_per_chunk = 0;  // the frame's maximum (not a sum)
+    std::uint64_t fragment_pool_bytes = 0;       // one chunk's pool (not a sum)
+    std::uint64_t chunk_splits = 0;              // chunks rendered in halves: pool exhausted
     // wall time, milliseconds
     double geometry_ms = 0, bin_ms = 0, raster_ms = 0, frame_ms = 0;
     StageTimes stage_ms;  // per stage, summed over threads

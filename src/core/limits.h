@@ -35,6 +35,15 @@ inline constexpr int kMaxChunkSize = 128;
 // has at most 3 + 6 = 9 vertices.
 inline constexpr int kMaxClippedVertices = 9;
 
+// The fragment pool of a chunk (section 4.2's transparent chunk): a fixed number of fragments
+// per pixel of the chunk on average, so its memory is fixed per chunk whatever the screen size
+// (as the thesis and Talisman intend). A chunk that needs more is rendered again in two halves,
+// each with the whole pool (docs/architecture.md). 4 per pixel: 32x32 chunk, 4096 fragments of
+// 32 bytes = 128 KiB, within L2.
+inline constexpr int kFragmentPoolPerPixel = 4;
+// The most fragments one pixel keeps: past it, the two nearest in depth are merged into one.
+inline constexpr int kMaxFragmentsPerPixel = 16;
+
 // Primitive IDs are 32-bit; this one marks "no primitive" in the depth chunk.
 inline constexpr std::uint32_t kNoPrimitive = 0xffffffffu;
 

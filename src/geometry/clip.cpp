@@ -33,6 +33,7 @@ ClipVertex lerp(const ClipVertex& a, const ClipVertex& b, float t) {
     ClipVertex r;
     r.position = a.position + t * (b.position - a.position);
     r.attr.colour = a.attr.colour + t * (b.attr.colour - a.attr.colour);
+    r.attr.uv = a.attr.uv + t * (b.attr.uv - a.attr.uv);
     return r;
 }
 

@@ -19,6 +19,7 @@ LightingEnvironment lighting_environment(const Scene& scene) {
     }
     env.eye_at_infinity = scene.camera.projection == Projection::Parallel;
     env.eye = eye_position(scene.camera);
+    env.profile = scene.options.profile;
     return env;
 }
 
@@ -26,11 +27,14 @@ float attenuation(const glm::vec3& c, float d) {
     return std::min(1.0f / (c.x + c.y * d + c.z * d * d), 1.0f);
 }
 
+float attenuation_gl(const glm::vec3& c, float d) { return 1.0f / (c.x + c.y * d + c.z * d * d); }
+
 glm::vec4 light_point(const glm::vec3& p, const glm::vec3& n, const glm::vec4& od,
                       const Material& m, const LightingEnvironment& env) {
     const glm::vec3 base(od);
     glm::vec3 sum = env.ambient * m.ka * base;
     const glm::vec3 v = env.eye_at_infinity ? env.eye : glm::normalize(env.eye - p);
+    const bool gl = env.profile == Profile::GL;
     for (const Light& light : env.lights) {
         glm::vec3 l;
         float f_att = 1.0f;
@@ -38,7 +42,7 @@ glm::vec4 light_point(const glm::vec3& p, const glm::vec3& n, const glm::vec4& o
             const glm::vec3 to_light = light.position - p;
             const float d = glm::length(to_light);
             l = d > 0.0f ? to_light / d : n;
-            f_att = attenuation(light.attenuation, d);
+            f_att = gl ? attenuation_gl(light.attenuation, d) : attenuation(light.attenuation, d);
         } else {
             l = -light.direction;
         }
@@ -46,9 +50,16 @@ glm::vec4 light_point(const glm::vec3& p, const glm::vec3& n, const glm::vec4& o
         const float cos_theta = glm::dot(n, l);
         if (cos_theta > 0.0f) {
             term += light.colour * m.kd * base * cos_theta;
-            // R = 2 (N.L) N - L, the mirror direction of L about N (figure 1.5).
-            const glm::vec3 r = 2.0f * cos_theta * n - l;
-            const float cos_alpha = glm::dot(r, v);
+            // Thesis: R = 2 (N.L) N - L, the mirror direction of L about N (figure 1.5).
+            // GL: Blinn's half vector H = unit(L + V) in place of R, and N in place of V.
+            float cos_alpha;
+            if (gl) {
+                const glm::vec3 h = l + v;
+                const float len = glm::length(h);
+                cos_alpha = len > 0.0f ? glm::dot(n, h) / len : 0.0f;
+            } else {
+                cos_alpha = glm::dot(2.0f * cos_theta * n - l, v);
+            }
             if (cos_alpha > 0.0f && m.ks > 0.0f)
                 term += light.specular * m.ks * m.os * std::pow(cos_alpha, m.n);
         }

@@ -19,13 +19,19 @@ struct LightingEnvironment {
     std::vector<Light> lights;    // point and directional lights only
     glm::vec3 eye{0.0f};          // world-space centre of projection (local viewer)
     bool eye_at_infinity = false; // parallel projection: `eye` is the unit direction to the viewer
+    Profile profile = Profile::Thesis;  // whose lighting equation (options.h)
 };
 LightingEnvironment lighting_environment(const Scene& scene);
 
 // Equation 3.1: min(1 / (c1 + c2 d + c3 d^2), 1).
 float attenuation(const glm::vec3& c, float distance);
+// OpenGL's attenuation (GL 2.1 section 2.14.1): 1 / (kc + kl d + kq d^2), not clamped, so a light
+// closer than where the denominator reaches 1 brightens beyond its intensity.
+float attenuation_gl(const glm::vec3& c, float distance);
 
-// Equation 3.2 at one point: position p, unit normal n, object colour od (alpha in .a).
+// Equation 3.2 at one point: position p, unit normal n, object colour od (alpha in .a). Under
+// Profile::GL the same sum with OpenGL's terms: attenuation_gl, and the specular term
+// ks Os (N.H)^n with H = unit(L + V), gated by N.L > 0 as the thesis's is.
 glm::vec4 light_point(const glm::vec3& p, const glm::vec3& n, const glm::vec4& od,
                       const Material& m, const LightingEnvironment& env);
 

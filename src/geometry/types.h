@@ -16,6 +16,7 @@ namespace tessera {
 // (textures, per-pixel lighting) add their attributes here.
 struct VertexAttributes {
     glm::vec4 colour;  // lit colour, linear RGBA in [0,1]
+    glm::vec2 uv;      // texture coordinates (0 when the mesh has none)
 };
 
 // Output of the modeling transformation (section 3.1).

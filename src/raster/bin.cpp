@@ -2,16 +2,19 @@
 #include "raster/bin.h"
 
 #include <algorithm>
+#include <cstdlib>
 
 namespace tessera {
 
-bool overlaps(const Primitive& p, const ChunkRect& r) {
+bool overlaps(const Primitive& p, const ChunkRect& r, int margin) {
     const int x1 = r.x0 + r.w - 1, y1 = r.y0 + r.h - 1;
     for (const EdgeFunction& e : p.edge) {
-        // E is linear: its largest value over the rectangle is at the corner it grows towards.
+        // E is linear: its largest value over the rectangle is at the corner it grows towards;
+        // the margin adds its gradient (per 1/256 pixel: dx / 256) times the margin, each axis.
         const int px = e.dx > 0 ? x1 : r.x0;
         const int py = e.dy > 0 ? y1 : r.y0;
-        if (e.at(px, py) < 0) return false;
+        const std::int64_t grow = (std::abs(e.dx) + std::abs(e.dy)) / kSubpixelOne * margin;
+        if (e.at(px, py) + grow < 0) return false;
     }
     return true;
 }
@@ -33,7 +36,7 @@ int SliceBins::add(const Primitive& p, std::uint32_t id, const ChunkGrid& grid) 
             const int x0 = std::max(r.x0, p.xmin), x1 = std::min(r.x0 + r.w - 1, p.xmax);
             const int y0 = std::max(r.y0, p.ymin), y1 = std::min(r.y0 + r.h - 1, p.ymax);
             r = {x0, y0, x1 - x0 + 1, y1 - y0 + 1};
-            if (!overlaps(p, r)) continue;
+            if (!overlaps(p, r, grid.sample_margin)) continue;
             entry_chunk.push_back(static_cast<std::uint32_t>(c));
             entry_prim.push_back(id);
             ++added;

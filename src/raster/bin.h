@@ -16,10 +16,11 @@ struct ChunkGrid {
     int chunk_size;
     int columns, rows;  // chunks across and down
     int width, height;  // viewport, pixels
+    int sample_margin;  // 1/256 pixel: how far a sample lies from its pixel centre at most
 
-    ChunkGrid(int size, int w, int h)
+    ChunkGrid(int size, int w, int h, int margin = 0)
         : chunk_size(size), columns((w + size - 1) / size), rows((h + size - 1) / size), width(w),
-          height(h) {}
+          height(h), sample_margin(margin) {}
     int count() const { return columns * rows; }
     ChunkRect rect(int chunk) const {
         const int cx = chunk % columns, cy = chunk / columns;
@@ -28,8 +29,9 @@ struct ChunkGrid {
     }
 };
 
-// Whether the primitive's edges leave some point of the rectangle of pixel centres inside.
-bool overlaps(const Primitive& p, const ChunkRect& r);
+// Whether the primitive's edges leave some point of the rectangle of pixel centres, grown by
+// `margin` (1/256 pixel) on every side for the samples around them, inside.
+bool overlaps(const Primitive& p, const ChunkRect& r, int margin = 0);
 
 // The bins of one slice of the frame's primitives, built by one worker. Entries keep the
 // primitives' submission order within each chunk, so depth ties resolve the same way for every

@@ -6,7 +6,7 @@
 namespace tessera {
 
 void clear_depth_chunk(DepthChunk& dc) {
-    const int n = dc.rect.w * dc.rect.h;
+    const int n = dc.rect.w * dc.rect.h * dc.samples;
     std::fill(dc.depth, dc.depth + n, 1.0f);
     std::fill(dc.id, dc.id + n, kNoPrimitive);
 }
@@ -58,6 +58,50 @@ void rasterize(const Primitive& p, std::uint32_t id, bool depth_clip, DepthChunk
 }
 
 }  // namespace
+
+bool depth_passes(DepthFunc func, float z, float stored) {
+    switch (func) {
+        case DepthFunc::Never: return passes<DepthFunc::Never>(z, stored);
+        case DepthFunc::Less: return passes<DepthFunc::Less>(z, stored);
+        case DepthFunc::Equal: return passes<DepthFunc::Equal>(z, stored);
+        case DepthFunc::LessEqual: return passes<DepthFunc::LessEqual>(z, stored);
+        case DepthFunc::Greater: return passes<DepthFunc::Greater>(z, stored);
+        case DepthFunc::NotEqual: return passes<DepthFunc::NotEqual>(z, stored);
+        case DepthFunc::GreaterEqual: return passes<DepthFunc::GreaterEqual>(z, stored);
+        case DepthFunc::Always: return true;
+    }
+    return false;
+}
+
+void depth_check_samples(const Primitive& p, std::uint32_t id, DepthFunc func, bool depth_clip,
+                         const SamplePattern& pattern, DepthChunk& dc, DepthCheckCounters& counters) {
+    const ChunkRect& r = dc.rect;
+    const int x0 = std::max(r.x0, p.xmin), x1 = std::min(r.x0 + r.w - 1, p.xmax);
+    const int y0 = std::max(r.y0, p.ymin), y1 = std::min(r.y0 + r.h - 1, p.ymax);
+    const int n = dc.samples;
+    for (int y = y0; y <= y1; ++y) {
+        const float fy = static_cast<float>(y - p.oy);
+        for (int x = x0; x <= x1; ++x) {
+            const CoverageMask mask =
+                coverage(p, pattern, p.edge[0].at(x, y), p.edge[1].at(x, y), p.edge[2].at(x, y));
+            if (!mask) continue;
+            ++counters.rasterized;
+            const int base = ((y - r.y0) * r.w + (x - r.x0)) * n;
+            const float fx = static_cast<float>(x - p.ox);
+            bool any = false;
+            for (int s = 0; s < n; ++s) {
+                if (!(mask & (1u << s))) continue;
+                const float z = p.z.at(p.z.row(fy + pattern.fy[s]), fx + pattern.fx[s]);
+                if ((!depth_clip || (z >= 0.0f && z <= 1.0f)) && depth_passes(func, z, dc.depth[base + s])) {
+                    dc.depth[base + s] = z;
+                    dc.id[base + s] = id;
+                    any = true;
+                }
+            }
+            counters.passed += any;
+        }
+    }
+}
 
 void depth_check(const Primitive& p, std::uint32_t id, DepthFunc func, bool depth_clip,
                  DepthChunk& dc, DepthCheckCounters& counters) {

@@ -3,8 +3,11 @@
 // the survivors are, afterwards (lazy shading).
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 
+#include "raster/coverage.h"
+#include "raster/fragment.h"
 #include "raster/types.h"
 #include "tessera/options.h"
 
@@ -23,5 +26,58 @@ void clear_depth_chunk(DepthChunk& dc);
 // ID. `depth_clip` discards depths outside [0,1] (scissor mode does not clip the back plane).
 void depth_check(const Primitive& p, std::uint32_t id, DepthFunc func, bool depth_clip,
                  DepthChunk& dc, DepthCheckCounters& counters);
+
+// With anti-aliasing (dc.samples > 1): the opaque primitive's coverage mask at each pixel, and the
+// depth test per covered sample, with the depth plane evaluated at the sample's own position.
+void depth_check_samples(const Primitive& p, std::uint32_t id, DepthFunc func, bool depth_clip,
+                         const SamplePattern& pattern, DepthChunk& dc, DepthCheckCounters& counters);
+
+// A transparent primitive, after every opaque one: the samples it covers that pass the depth test
+// against the opaque surface become one fragment per pixel; a pixel where none pass is discarded
+// early. Returns false when the fragment pool runs out. `shade` colours fragments a merge needs.
+template <typename Shade>
+bool depth_check_transparent(const Primitive& p, std::uint32_t id, DepthFunc func, bool depth_clip,
+                             const SamplePattern& pattern, const DepthChunk& dc, FragmentPool& pool,
+                             Shade&& shade, DepthCheckCounters& counters, FragmentCounters& fragments);
+
+// The depth test itself.
+bool depth_passes(DepthFunc func, float z, float stored);
+
+template <typename Shade>
+bool depth_check_transparent(const Primitive& p, std::uint32_t id, DepthFunc func, bool depth_clip,
+                             const SamplePattern& pattern, const DepthChunk& dc, FragmentPool& pool,
+                             Shade&& shade, DepthCheckCounters& counters, FragmentCounters& fragments) {
+    const ChunkRect& r = dc.rect;
+    const int x0 = std::max(r.x0, p.xmin), x1 = std::min(r.x0 + r.w - 1, p.xmax);
+    const int y0 = std::max(r.y0, p.ymin), y1 = std::min(r.y0 + r.h - 1, p.ymax);
+    const int n = dc.samples;
+    for (int y = y0; y <= y1; ++y) {
+        const float fy = static_cast<float>(y - p.oy);
+        for (int x = x0; x <= x1; ++x) {
+            const std::int64_t e0 = p.edge[0].at(x, y), e1 = p.edge[1].at(x, y), e2 = p.edge[2].at(x, y);
+            const CoverageMask mask = n == 1 ? CoverageMask((e0 | e1 | e2) >= 0) : coverage(p, pattern, e0, e1, e2);
+            if (!mask) continue;
+            ++counters.rasterized;
+            const int pixel = (y - r.y0) * r.w + (x - r.x0);
+            const float fx = static_cast<float>(x - p.ox);
+            CoverageMask visible = 0;
+            for (int s = 0; s < n; ++s) {
+                if (!(mask & (1u << s))) continue;
+                const float z = p.z.at(p.z.row(fy + pattern.fy[s]), fx + pattern.fx[s]);
+                if ((!depth_clip || (z >= 0.0f && z <= 1.0f)) && depth_passes(func, z, dc.depth[pixel * n + s]))
+                    visible = static_cast<CoverageMask>(visible | (1u << s));
+            }
+            if (!visible) {
+                ++fragments.discarded_early;
+                continue;
+            }
+            ++counters.passed;
+            if (!pool.add(pixel, id, p.z.at(p.z.row(fy), fx), visible,
+                          [&](Fragment& f) { shade(f, x, y); }, fragments))
+                return false;
+        }
+    }
+    return true;
+}
 
 }  // namespace tessera

@@ -22,7 +22,8 @@ std::int64_t floor_div(std::int64_t a, std::int64_t b) {
 }
 
 // Edge a -> b of a triangle wound so that the interior lies where E > 0.
-EdgeFunction make_edge(std::int64_t ax, std::int64_t ay, std::int64_t bx, std::int64_t by) {
+EdgeFunction make_edge(std::int64_t ax, std::int64_t ay, std::int64_t bx, std::int64_t by,
+                       FillRule rule) {
     const std::int64_t dx = bx - ax;
     const std::int64_t dy = by - ay;
     EdgeFunction e;
@@ -33,8 +34,10 @@ EdgeFunction make_edge(std::int64_t ax, std::int64_t ay, std::int64_t bx, std::i
     // Top-left rule (y down): a top edge is horizontal with the interior below (dy == 0, dx > 0),
     // a left edge has the interior to its right (dy < 0). Pixel centres exactly on any other
     // edge belong to the neighbour, so two triangles sharing an edge never both cover a pixel.
-    const bool top_left = (dy == 0 && dx > 0) || dy < 0;
-    if (!top_left) e.c -= 1;
+    // The bottom-left rule takes horizontal edges with the interior above (dx < 0) instead.
+    const bool horizontal_owned = rule == FillRule::TopLeft ? dx > 0 : dx < 0;
+    const bool owned = (dy == 0 && horizontal_owned) || dy < 0;
+    if (!owned) e.c -= 1;
     return e;
 }
 
@@ -52,8 +55,10 @@ PlaneEquation make_plane(const Point p[3], const double f[3], double det, int ox
 }  // namespace
 
 SetupResult setup_triangle(const ScreenVertex v[3], const VertexAttributes attrs[3],
-                           const glm::vec4* flat_colour, CullMode cull, int width, int height,
-                           Primitive& out) {
+                           const glm::vec4* flat_colour, const glm::vec2* texture_size,
+                           const SetupParams& params, Primitive& out) {
+    const CullMode cull = params.cull;
+    const int width = params.width, height = params.height;
     int order[3] = {0, 1, 2};
     std::int64_t X[3], Y[3];
     for (int i = 0; i < 3; ++i) {
@@ -78,10 +83,13 @@ SetupResult setup_triangle(const ScreenVertex v[3], const VertexAttributes attrs
     const std::int64_t ymin = std::min({ys[0], ys[1], ys[2]});
     const std::int64_t ymax = std::max({ys[0], ys[1], ys[2]});
     // Pixels whose centre (256 p + 128) can lie in the box.
-    const std::int64_t px0 = std::max<std::int64_t>(0, floor_div(xmin - kHalf + kSubpixelOne - 1, kSubpixelOne));
-    const std::int64_t px1 = std::min<std::int64_t>(width - 1, floor_div(xmax - kHalf, kSubpixelOne));
-    const std::int64_t py0 = std::max<std::int64_t>(0, floor_div(ymin - kHalf + kSubpixelOne - 1, kSubpixelOne));
-    const std::int64_t py1 = std::min<std::int64_t>(height - 1, floor_div(ymax - kHalf, kSubpixelOne));
+    // A pixel p is in the box when one of its samples, within `margin` of its centre
+    // 256 p + 128, can lie in [min, max].
+    const std::int64_t margin = params.sample_margin;
+    const std::int64_t px0 = std::max<std::int64_t>(0, floor_div(xmin - kHalf - margin + kSubpixelOne - 1, kSubpixelOne));
+    const std::int64_t px1 = std::min<std::int64_t>(width - 1, floor_div(xmax - kHalf + margin, kSubpixelOne));
+    const std::int64_t py0 = std::max<std::int64_t>(0, floor_div(ymin - kHalf - margin + kSubpixelOne - 1, kSubpixelOne));
+    const std::int64_t py1 = std::min<std::int64_t>(height - 1, floor_div(ymax - kHalf + margin, kSubpixelOne));
     if (px0 > px1 || py0 > py1) return SetupResult::Offscreen;
 
     out.xmin = static_cast<std::int32_t>(px0);
@@ -92,7 +100,7 @@ SetupResult setup_triangle(const ScreenVertex v[3], const VertexAttributes attrs
     out.oy = out.ymin;
     for (int i = 0; i < 3; ++i) {
         const int j = (i + 1) % 3;
-        out.edge[i] = make_edge(xs[i], ys[i], xs[j], ys[j]);
+        out.edge[i] = make_edge(xs[i], ys[i], xs[j], ys[j], params.fill_rule);
     }
 
     // Plane equations from the snapped positions, so that interpolation agrees with coverage.
@@ -103,17 +111,34 @@ SetupResult setup_triangle(const ScreenVertex v[3], const VertexAttributes attrs
     double f[3];
     for (int i = 0; i < 3; ++i) f[i] = v[order[i]].z;
     out.z = make_plane(p, f, det, out.ox, out.oy);
-    for (int i = 0; i < 3; ++i) f[i] = v[order[i]].inv_w;
-    out.inv_w = make_plane(p, f, det, out.ox, out.oy);
+    // Perspective-correct interpolation weights each attribute by 1/w and divides by the
+    // interpolated 1/w; affine interpolation is the same with w = 1 everywhere.
+    const bool affine = params.interpolation == Interpolation::Affine;
+    double q[3];
+    for (int i = 0; i < 3; ++i) q[i] = affine ? 1.0 : v[order[i]].inv_w;
+    out.inv_w = make_plane(p, q, det, out.ox, out.oy);
     out.flat = flat_colour != nullptr;
+    out.transparent = out.flat ? flat_colour->a < 1.0f
+                               : std::min({attrs[0].colour.a, attrs[1].colour.a, attrs[2].colour.a}) < 1.0f;
     if (out.flat) {
         out.flat_colour = *flat_colour;
     } else {
         for (int k = 0; k < 4; ++k) {
-            for (int i = 0; i < 3; ++i)
-                f[i] = static_cast<double>(attrs[order[i]].colour[k]) * v[order[i]].inv_w;
+            for (int i = 0; i < 3; ++i) f[i] = static_cast<double>(attrs[order[i]].colour[k]) * q[i];
             out.colour_w[k] = make_plane(p, f, det, out.ox, out.oy);
         }
+    }
+    out.textured = texture_size != nullptr;
+    if (out.textured) {
+        for (int k = 0; k < 2; ++k) {
+            for (int i = 0; i < 3; ++i) f[i] = static_cast<double>(attrs[order[i]].uv[k]) * q[i];
+            out.uv_w[k] = make_plane(p, f, det, out.ox, out.oy);
+        }
+        // The primitive rule of section 4.3.1: the ratio of the triangle's area in level-0
+        // texels to its area in pixels.
+        const glm::dvec2 t0(attrs[order[0]].uv), t1(attrs[order[1]].uv), t2(attrs[order[2]].uv);
+        const double uv_area2 = std::abs((t1.x - t0.x) * (t2.y - t0.y) - (t2.x - t0.x) * (t1.y - t0.y));
+        out.texel_area_ratio = static_cast<float>(uv_area2 * texture_size->x * texture_size->y / det);
     }
     return SetupResult::Ok;
 }

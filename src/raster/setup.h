@@ -12,10 +12,27 @@ namespace tessera {
 
 enum class SetupResult { Ok, Culled, Degenerate, Offscreen };
 
-// `attrs` are the vertices' attributes; `flat_colour` is used instead when non-null.
+// Which triangle owns a pixel centre lying exactly on an edge, in the image's y-down frame: both
+// rules give it to the triangle on the edge's right (left edges); of a horizontal edge, TopLeft
+// gives it to the triangle below (the thesis profile), BottomLeft to the one above (Profile::GL:
+// what llvmpipe does in GL's y-up window, docs/testing.md).
+enum class FillRule { TopLeft, BottomLeft };
+
+struct SetupParams {
+    CullMode cull = CullMode::None;
+    FillRule fill_rule = FillRule::TopLeft;
+    Interpolation interpolation = Interpolation::Perspective;
+    int width = 0, height = 0;  // viewport
+    // How far (1/256 pixel) a sample may lie from its pixel centre: the bounding box takes every
+    // pixel with a sample that may be inside (0 without anti-aliasing; 96 for the 4x4 grid).
+    int sample_margin = 0;
+};
+
+// `attrs` are the vertices' attributes; `flat_colour` is used instead of their colours when
+// non-null; `texture_size` (level 0, texels) when the triangle is textured, else null.
 SetupResult setup_triangle(const ScreenVertex v[3], const VertexAttributes attrs[3],
-                           const glm::vec4* flat_colour, CullMode cull, int width, int height,
-                           Primitive& out);
+                           const glm::vec4* flat_colour, const glm::vec2* texture_size,
+                           const SetupParams& params, Primitive& out);
 
 // Snapping to the sub-pixel grid (round to nearest).
 std::int64_t snap(float coordinate);

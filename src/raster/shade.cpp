@@ -1,8 +1,6 @@
 // Lazy Gouraud and flat shading of a chunk (sections 4.4 and 1.12.1).
 #include "raster/shade.h"
 
-#include "raster/framebuffer.h"
-
 namespace tessera {
 
 namespace {
@@ -22,7 +20,7 @@ glm::vec4 shade_pixel(const Primitive& p, int px, int py) {
 }
 
 std::uint64_t shade_chunk(const DepthChunk& dc, std::span<const Primitive> primitives,
-                          std::uint32_t background, ColourChunk& out) {
+                          const glm::vec4& background, ColourChunk& out) {
     const ChunkRect& r = dc.rect;
     std::uint64_t shaded = 0;
     for (int y = 0; y < r.h; ++y) {
@@ -49,14 +47,14 @@ std::uint64_t shade_chunk(const DepthChunk& dc, std::span<const Primitive> primi
                 }
             }
             if (p->flat) {
-                out.colour[i] = pack_rgba8(p->flat_colour);
+                out.colour[i] = p->flat_colour;
                 continue;
             }
             const float fx = static_cast<float>(r.x0 + x - p->ox);
             const float w = 1.0f / p->inv_w.at(inv_w_row, fx);
             glm::vec4 c;
             for (int k = 0; k < 4; ++k) c[k] = p->colour_w[k].at(colour_row[k], fx) * w;
-            out.colour[i] = pack_rgba8(c);
+            out.colour[i] = glm::clamp(c, 0.0f, 1.0f);
         }
     }
     return shaded;

@@ -16,9 +16,9 @@ namespace tessera {
 // The colour of primitive p at pixel (px, py).
 glm::vec4 shade_pixel(const Primitive& p, int px, int py);
 
-// Shades every pixel of the chunk that has a primitive; the rest get `background` (RGBA8).
+// Shades every pixel of the chunk that has a primitive; the rest get `background`.
 // Returns the number of pixels shaded.
 std::uint64_t shade_chunk(const DepthChunk& dc, std::span<const Primitive> primitives,
-                          std::uint32_t background, ColourChunk& out);
+                          const glm::vec4& background, ColourChunk& out);
 
 }  // namespace tessera

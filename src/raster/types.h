@@ -36,11 +36,15 @@ struct Primitive {
     std::int32_t xmin, ymin, xmax, ymax;  // pixel bounding box, inclusive, inside the viewport
     std::int32_t ox, oy;                  // reference pixel of the plane equations
     PlaneEquation z;                      // window depth
-    PlaneEquation inv_w;                  // 1/w
+    PlaneEquation inv_w;                  // 1/w; the constant 1 when interpolation is affine
     PlaneEquation colour_w[4];            // RGBA / w (perspective-correct Gouraud)
+    PlaneEquation uv_w[2];                // u/w, v/w, when `textured`
     glm::vec4 flat_colour;                // when `flat`
+    float texel_area_ratio;               // level-0 texels per pixel of area, when `textured`
     std::uint32_t material;
     bool flat;
+    bool textured;
+    bool transparent;                     // some alpha below 1: drawn as fragments (section 4.2)
 
     float eval(const PlaneEquation& p, int px, int py) const {
         return p.at(p.row(static_cast<float>(py - oy)), static_cast<float>(px - ox));
@@ -54,17 +58,33 @@ struct ChunkRect {
 
 // The depth chunk of section 4.2: per pixel the depth and the ID of the nearest opaque primitive.
 // Storage is a worker's, sized for the largest chunk, reused chunk after chunk.
+// With anti-aliasing each pixel holds one depth and one ID per sample (pixel-major:
+// [pixel * samples + sample]); without, one sample at the pixel centre, the same layout.
 struct DepthChunk {
     ChunkRect rect;
-    float* depth;        // rect.w * rect.h, row-major
+    float* depth;        // rect.w * rect.h * samples
     std::uint32_t* id;   // kNoPrimitive where nothing was drawn
+    int samples = 1;
 };
 
-// Shaded colours of a chunk in the frame buffer's format: RGBA8 packed little-endian (R in the
-// low byte), so the frame buffer stage is a copy.
+// Shaded (and textured) colours of a chunk, RGBA in [0,1], before the frame buffer quantizes them.
 struct ColourChunk {
     ChunkRect rect;
-    std::uint32_t* colour;
+    glm::vec4* colour;
+};
+
+// Output of texture level determination (section 4.3) for one visible pixel: where it samples
+// and at which level of detail.
+struct TexelFootprint {
+    float u, v;     // texture coordinates at the pixel centre
+    float lambda;   // level of detail, biased and clamped: log2 of texels per pixel
+    float axis_u, axis_v;  // anisotropic filtering: the footprint's major axis, per pixel
+    int taps;       // anisotropic probes along the axis (1 = isotropic)
+};
+
+struct FootprintChunk {
+    ChunkRect rect;
+    TexelFootprint* footprint;  // valid where the pixel's primitive is textured
 };
 
 }  // namespace tessera

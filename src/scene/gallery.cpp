@@ -1,6 +1,7 @@
 // The built-in gallery: the thesis's comparison figures 5.1-5.4 rebuilt as far as the features
-// implemented so far reach (vertex colours stand in for textures until the texture issue, and
-// figure 5.3's transparency waits for the A-buffer issue), plus the benchmark's sphere grid.
+// implemented so far reach (figure 5.3's transparency waits for the A-buffer issue), a receding
+// checkerboard for minification, and the benchmark's sphere grid. Textures are procedural, so the
+// gallery needs no files.
 #include <memory>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -26,6 +27,7 @@ Scene base_scene(int width, int height, glm::vec3 eye, glm::vec3 target) {
     key.specular = {1.0f, 1.0f, 1.0f};
     key.attenuation = {1.0f, 0.01f, 0.001f};
     s.lights = {ambient, key};
+    s.options.antialias = Antialias::ABuffer8;  // the thesis's modified A-buffer
     return s;
 }
 
@@ -38,19 +40,32 @@ Object object(const std::string& name, Mesh mesh, glm::mat4 transform, std::uint
     return {name, std::make_shared<const Mesh>(std::move(mesh)), transform, material};
 }
 
-// Figure 5.1: a quad of two triangles. Its four corners differ in colour, so any error along the
-// shared diagonal (the thesis's seam) would show as a line.
+// Figure 5.1: the stone-faced quad, two triangles with a stone texture. The thesis's own render
+// showed a seam on the shared diagonal; exact edge functions leave none.
 GalleryScene stone_quad(int w, int h) {
     Scene s = base_scene(w, h, {0, 0, 3.2f}, {0, 0, 0});
-    Mesh quad = make_plane(1, 1);
-    quad.colours = {{0.55f, 0.52f, 0.48f, 1}, {0.75f, 0.72f, 0.66f, 1},
-                    {0.40f, 0.38f, 0.36f, 1}, {0.68f, 0.62f, 0.55f, 1}};
     Material stone;
     stone.name = "stone";
-    stone.ka = 1.0f;
     stone.kd = 0.9f;
-    s.objects.push_back(object("stone_quad", std::move(quad), glm::mat4(1.0f), add_material(s, stone)));
-    return {"fig5_1_stone_quad", "figure 5.1: a quad of two triangles, no seam on the diagonal", s};
+    stone.od = {1, 1, 1};
+    stone.texture = make_procedural_texture("stone", 256);
+    s.objects.push_back(object("stone_quad", make_plane(1, 1), glm::mat4(1.0f), add_material(s, stone)));
+    return {"fig5_1_stone_quad", "figure 5.1: a stone-faced quad of two triangles, no seam", s};
+}
+
+// Figure 5.3: a transparent quad over the stone face.
+GalleryScene transparent_quad(int w, int h) {
+    GalleryScene g = stone_quad(w, h);
+    Scene& s = g.scene;
+    Material glass;
+    glass.name = "glass";
+    glass.od = {0.2f, 0.5f, 1.0f};
+    glass.alpha = 0.5f;
+    const glm::mat4 t = glm::rotate(glm::translate(glm::mat4(1.0f), {0.45f, -0.35f, 0.4f}),
+                                    glm::radians(25.0f), glm::vec3(0, 0, 1)) *
+                        glm::scale(glm::mat4(1.0f), {0.7f, 0.7f, 1.0f});
+    s.objects.push_back(object("glass_quad", make_plane(1, 1), t, add_material(s, glass)));
+    return {"fig5_3_transparent_quad", "figure 5.3: a transparent quad over the stone face", s};
 }
 
 // Figure 5.2: a lit cone.
@@ -67,18 +82,73 @@ GalleryScene cone(int w, int h) {
     return {"fig5_2_cone", "figure 5.2: a Gouraud-shaded cone", s};
 }
 
-// Figure 5.4: a cube with a red ring on each face (vertex colours on a finely tessellated cube).
+// Figure 5.4: a cube with a red ring on each face, textured.
 GalleryScene ring_cube(int w, int h) {
     Scene s = base_scene(w, h, {2.6f, 2.2f, 3.4f}, {0, 0, 0});
-    Mesh cube = make_cube(48);
-    apply_pattern(cube, "rings");
     Material m;
     m.name = "ring";
+    m.od = {1, 1, 1};
     m.ks = 0.3f;
     m.n = 20.0f;
-    s.objects.push_back(object("ring_cube", std::move(cube), glm::mat4(1.0f), add_material(s, m)));
+    m.texture = make_procedural_texture("rings", 256);
+    s.objects.push_back(object("ring_cube", make_cube(1), glm::mat4(1.0f), add_material(s, m)));
     s.options.cull = CullMode::Back;
     return {"fig5_4_ring_cube", "figure 5.4: a cube with a red ring", s};
+}
+
+// Figure 5.4 with its transparent polygons: three overlapping coloured panes in front of the
+// ring cube, one of them cutting through another. `order` 0 gives them back to front, 1 front to
+// back, 2 shuffled; the thesis's reference pipeline needed back to front, ours gives the same
+// image for all three.
+GalleryScene ring_cube_transparent(int w, int h, int order) {
+    GalleryScene g = ring_cube(w, h);
+    Scene& s = g.scene;
+    s.options.cull = CullMode::None;  // the panes are seen from either side
+    struct Pane {
+        glm::vec3 colour, position;
+        float angle;
+    };
+    const Pane panes[3] = {{{1.0f, 0.2f, 0.2f}, {-0.6f, 0.3f, 1.6f}, 20.0f},   // far
+                           {{0.2f, 1.0f, 0.3f}, {0.1f, -0.2f, 2.0f}, -35.0f},  // middle, crosses the far one
+                           {{0.3f, 0.4f, 1.0f}, {0.5f, 0.4f, 2.5f}, 60.0f}};   // near
+    const int orders[3][3] = {{0, 1, 2}, {2, 1, 0}, {1, 2, 0}};
+    const glm::vec3 eye(2.6f, 2.2f, 3.4f);
+    for (int k : orders[order]) {
+        Material m;
+        m.name = "pane";
+        m.od = panes[k].colour;
+        m.alpha = 0.45f;
+        // Each pane faces the camera, turned about its own axis by `angle`.
+        const glm::mat4 face = glm::inverse(glm::lookAt(panes[k].position, eye, glm::vec3(0, 1, 0)));
+        const glm::mat4 t = face * glm::rotate(glm::mat4(1.0f), glm::radians(panes[k].angle), glm::vec3(0, 1, 0)) *
+                            glm::scale(glm::mat4(1.0f), {0.8f, 0.6f, 1.0f});
+        s.objects.push_back(object("pane", make_plane(1, 1), t, add_material(s, m)));
+    }
+    static const char* names[3] = {"fig5_4_transparent_back_to_front", "fig5_4_transparent_front_to_back",
+                                   "fig5_4_transparent_shuffled"};
+    static const char* titles[3] = {"figure 5.4: transparent panes given back to front",
+                                    "figure 5.4: transparent panes given front to back",
+                                    "figure 5.4: transparent panes given shuffled"};
+    return {names[order], titles[order], s};
+}
+
+// A checkerboard plane receding to the horizon: trilinear mip-mapping keeps the far squares from
+// aliasing into moire.
+GalleryScene checker_plane(int w, int h) {
+    Scene s = base_scene(w, h, {0, 1.0f, 4.0f}, {0, 0.6f, -10.0f});
+    s.background = {0.55f, 0.65f, 0.8f};
+    Mesh plane = make_plane(8, 8);
+    for (glm::vec2& t : plane.texcoords) t *= 24.0f;  // 24 repeats of the 8x8 checker
+    Material m;
+    m.name = "checker";
+    m.od = {1, 1, 1};
+    m.texture = make_procedural_texture("checker", 256);
+    const glm::mat4 t = glm::rotate(glm::scale(glm::mat4(1.0f), {60, 1, 60}), glm::radians(-90.0f),
+                                    glm::vec3(1, 0, 0));
+    s.lights[1].position = {0, 6, 2};
+    s.lights[1].attenuation = {1, 0, 0};
+    s.objects.push_back(object("checker_plane", std::move(plane), t, add_material(s, m)));
+    return {"checker_plane", "a receding checkerboard: minification without aliasing", s};
 }
 
 // The benchmark's grid of overlapping spheres (../bench/spheres_*.json), small.
@@ -106,7 +176,14 @@ GalleryScene spheres(int w, int h) {
 }  // namespace
 
 std::vector<GalleryScene> gallery(int width, int height) {
-    return {stone_quad(width, height), cone(width, height), ring_cube(width, height),
+    return {stone_quad(width, height),
+            transparent_quad(width, height),
+            cone(width, height),
+            ring_cube(width, height),
+            ring_cube_transparent(width, height, 0),
+            ring_cube_transparent(width, height, 1),
+            ring_cube_transparent(width, height, 2),
+            checker_plane(width, height),
             spheres(width, height)};
 }
 

@@ -105,6 +105,17 @@ Material to_material(const tinyobj::material_t& mt, const std::string& path) {
     m.os = m.ks > 0.0f ? ks / m.ks : glm::vec3(1.0f);
     m.n = std::max(mt.shininess, 0.0f);
     m.alpha = clamp01(mt.dissolve);
+    // map_Kd: the diffuse colour's texture, modulating the lit colour (mode blend), trilinear,
+    // repeat, relative to the OBJ's folder as MTL files mean it.
+    if (!mt.diffuse_texname.empty()) {
+        const std::string file =
+            (std::filesystem::path(path).parent_path() / mt.diffuse_texname).string();
+        try {
+            m.texture = load_texture(file);
+        } catch (const Error& e) {
+            throw Error(fmt::format("{} (map_Kd of material '{}' in {})", e.what(), one_line(mt.name), path));
+        }
+    }
     return m;
 }
 
@@ -185,7 +196,7 @@ LoadedModel load_obj(const std::string& path) {
             if (mat < 0 || mat >= mtl_count) {
                 if (default_index < 0) {
                     default_index = static_cast<int>(model.materials.size());
-                    model.materials.push_back(Material{.name = "default"});
+                    { Material d; d.name = "default"; model.materials.push_back(d); }
                 }
                 mat = default_index;
             }

@@ -42,17 +42,31 @@ constexpr std::array<std::pair<DepthFunc, std::string_view>, 8> kDepth{{
 }};
 constexpr std::array<std::pair<CullMode, std::string_view>, 3> kCull{
     {{CullMode::None, "none"}, {CullMode::Back, "back"}, {CullMode::Front, "front"}}};
+constexpr std::array<std::pair<Profile, std::string_view>, 2> kProfile{
+    {{Profile::Thesis, "thesis"}, {Profile::GL, "gl"}}};
+
+constexpr std::array<std::pair<Interpolation, std::string_view>, 2> kInterpolation{
+    {{Interpolation::Perspective, "perspective"}, {Interpolation::Affine, "affine"}}};
+
+constexpr std::array<std::pair<Antialias, std::string_view>, 3> kAntialias{
+    {{Antialias::None, "none"}, {Antialias::ABuffer8, "abuffer8"}, {Antialias::ABuffer16, "abuffer16"}}};
 
 }  // namespace
 
+std::string_view to_string(Antialias v) { return name_of(kAntialias, v); }
+std::optional<Antialias> parse_antialias(std::string_view s) { return value_of(kAntialias, s); }
+std::string_view to_string(Interpolation v) { return name_of(kInterpolation, v); }
+std::optional<Interpolation> parse_interpolation(std::string_view s) { return value_of(kInterpolation, s); }
 std::string_view to_string(ClipMode v) { return name_of(kClip, v); }
 std::string_view to_string(Shading v) { return name_of(kShading, v); }
 std::string_view to_string(DepthFunc v) { return name_of(kDepth, v); }
 std::string_view to_string(CullMode v) { return name_of(kCull, v); }
+std::string_view to_string(Profile v) { return name_of(kProfile, v); }
 std::optional<ClipMode> parse_clip_mode(std::string_view s) { return value_of(kClip, s); }
 std::optional<Shading> parse_shading(std::string_view s) { return value_of(kShading, s); }
 std::optional<DepthFunc> parse_depth_func(std::string_view s) { return value_of(kDepth, s); }
 std::optional<CullMode> parse_cull_mode(std::string_view s) { return value_of(kCull, s); }
+std::optional<Profile> parse_profile(std::string_view s) { return value_of(kProfile, s); }
 
 void validate(const Options& o, const std::string& where) {
     const int c = o.chunk_size;

@@ -12,8 +12,15 @@ namespace tessera::scene_keys {
 
 using std::string_view_literals::operator""sv;
 
-inline constexpr std::array kTop{"viewport"sv,  "camera"sv,  "lights"sv,
+inline constexpr std::array kTop{"viewport"sv, "camera"sv,  "lights"sv,  "textures"sv,
                                  "materials"sv, "objects"sv, "options"sv};
+
+// A texture: an image file or a built-in procedural one, and how materials sample it.
+inline constexpr std::array kTexture{"name"sv,      "file"sv,       "procedural"sv, "size"sv,
+                                     "filter"sv,    "wrap"sv,       "wrap_s"sv,     "wrap_t"sv,
+                                     "mode"sv,      "lod"sv,        "lod_bias"sv,   "min_lod"sv,
+                                     "max_lod"sv,   "max_anisotropy"sv};
+inline constexpr std::array kProceduralTextures{"checker"sv, "stone"sv, "rings"sv};
 inline constexpr std::array kViewport{"width"sv, "height"sv, "background"sv};
 
 // "camera" holds either the look-at form (the single key "look_at") or the thesis's VRC form.
@@ -28,11 +35,11 @@ inline constexpr std::array kPointLight{"type"sv,     "position"sv, "colour"sv,
 inline constexpr std::array kDirectionalLight{"type"sv, "direction"sv, "colour"sv, "specular"sv,
                                               "ambient"sv};
 
-inline constexpr std::array kMaterial{"name"sv, "ka"sv, "kd"sv, "ks"sv,
-                                      "n"sv,    "od"sv, "os"sv, "alpha"sv};
+inline constexpr std::array kMaterial{"name"sv, "ka"sv, "kd"sv,    "ks"sv,     "n"sv,
+                                      "od"sv,   "os"sv, "alpha"sv, "texture"sv};
 // A material given inline in an object: the same without a name.
-inline constexpr std::array kInlineMaterial{"ka"sv, "kd"sv, "ks"sv,   "n"sv,
-                                            "od"sv, "os"sv, "alpha"sv};
+inline constexpr std::array kInlineMaterial{"ka"sv, "kd"sv, "ks"sv,    "n"sv,
+                                            "od"sv, "os"sv, "alpha"sv, "texture"sv};
 
 inline constexpr std::array kObject{"name"sv,       "mesh"sv,    "material"sv,
                                     "transforms"sv, "pattern"sv, "colour"sv};
@@ -55,8 +62,9 @@ inline constexpr std::array kGenerators{"plane"sv, "cube"sv,     "sphere"sv,
 inline constexpr std::array kTransform{"translate"sv, "scale"sv,    "rotate_x"sv,
                                        "rotate_y"sv,  "rotate_z"sv, "matrix"sv};
 
-inline constexpr std::array kOptions{"chunk_size"sv, "clip"sv, "shading"sv,
-                                     "depth_func"sv, "cull"sv, "threads"sv};
+inline constexpr std::array kOptions{"chunk_size"sv, "clip"sv,    "shading"sv, "depth_func"sv,
+                                     "cull"sv,       "profile"sv, "interpolation"sv, "antialias"sv,
+                                     "threads"sv};
 
 inline constexpr std::array kPatterns{"rings"sv, "stone"sv, "checker"sv};
 
@@ -68,6 +76,8 @@ inline constexpr int kMaxTessellation = 4096;
 // an attack. Checked before a generator allocates.
 inline constexpr std::uint64_t kMaxSceneTriangles = 50'000'000;
 // Scene files are read whole into memory.
+// A procedural texture's side, texels.
+inline constexpr int kMaxProceduralTextureSize = 4096;
 inline constexpr std::uintmax_t kMaxSceneFileBytes = std::uintmax_t{1} << 30;
 
 }  // namespace tessera::scene_keys

@@ -46,7 +46,8 @@ float non_negative_or(const Value& obj, std::string_view key, float fallback) {
 
 class Loader {
   public:
-    Loader(const std::string& file, const std::string& base_dir) : file_(file), meshes_(base_dir) {}
+    Loader(const std::string& file, const std::string& base_dir)
+        : file_(file), base_dir_(base_dir), meshes_(base_dir) {}
 
     Scene load(const scene_json::Json& json, const LoadOptions& overrides) {
         const Value root(json, "", file_);
@@ -54,6 +55,7 @@ class Loader {
         read_viewport(root, overrides);
         if (const auto v = root.find("options")) read_options(*v);
         read_camera(root);
+        read_textures(root);
         read_materials(root);
         read_lights(root);
         const Value objects = root["objects"];
@@ -105,6 +107,9 @@ class Loader {
         name("depth_func", parse_depth_func, o.depth_func,
              "never, less, equal, lequal, greater, notequal, gequal or always");
         name("cull", parse_cull_mode, o.cull, "none, back or front");
+        name("profile", parse_profile, o.profile, "thesis or gl");
+        name("interpolation", parse_interpolation, o.interpolation, "perspective or affine");
+        name("antialias", parse_antialias, o.antialias, "none, abuffer8 or abuffer16");
         o.threads = scene_json::integer_or(v, "threads", 0, 1024, o.threads);
     }
 
@@ -177,7 +182,76 @@ class Loader {
         scene_.camera = look_at(eye, target, up, fovy, aspect, near_d, far_d);
     }
 
+    // "textures": each an image file or a procedural texture, with the sampler its materials use.
+    void read_textures(const Value& root) {
+        const auto list = root.find("textures");
+        if (!list) return;
+        const std::size_t n = list->array_size();
+        for (std::size_t i = 0; i < n; ++i) {
+            const Value v = list->at(i);
+            v.expect_object(keys::kTexture);
+            const Value name = v["name"];
+            if (textures_.count(name.string()))
+                name.fail(fmt::format("texture {} is defined twice", scene_json::quote(name.string())));
+            const bool has_file = v.has("file"), has_procedural = v.has("procedural");
+            if (has_file == has_procedural) v.fail("needs exactly one of \"file\" and \"procedural\"");
+            TextureEntry entry;
+            if (has_file) {
+                if (v.has("size")) v["size"].fail("applies to procedural textures only");
+                const Value file = v["file"];
+                const std::string path = (fs::path(base_dir_) / file.string()).string();
+                auto& cached = texture_files_[path];
+                if (!cached) {
+                    try {
+                        cached = load_texture(path);
+                    } catch (const Error& e) {
+                        throw Error(fmt::format("{} (referenced by {}: {})", e.what(), file_, file.path()));
+                    }
+                }
+                entry.texture = cached;
+            } else {
+                const Value pattern = v["procedural"];
+                if (!contains(keys::kProceduralTextures, pattern.string()))
+                    pattern.fail(fmt::format("unknown procedural texture {} (expected checker, stone or rings)",
+                                             scene_json::quote(pattern.string())));
+                const int size = scene_json::integer_or(v, "size", 1, keys::kMaxProceduralTextureSize, 256);
+                entry.texture = make_procedural_texture(pattern.string(), size);
+            }
+            read_sampler(v, entry.sampler);
+            textures_[name.string()] = std::move(entry);
+        }
+    }
+
+    void read_sampler(const Value& v, Sampler& s) {
+        const auto name = [&](std::string_view key, auto parse, auto& field, const char* names) {
+            if (const auto e = v.find(key)) {
+                const auto parsed = parse(e->string());
+                if (!parsed)
+                    e->fail(fmt::format("unknown value {} (expected {})", scene_json::quote(e->string()), names));
+                field = *parsed;
+            }
+        };
+        name("filter", parse_texture_filter, s.filter, "nearest, bilinear, trilinear or anisotropic");
+        name("wrap", parse_texture_wrap, s.wrap_s, "repeat, clamp or mirror");
+        s.wrap_t = s.wrap_s;
+        name("wrap_s", parse_texture_wrap, s.wrap_s, "repeat, clamp or mirror");
+        name("wrap_t", parse_texture_wrap, s.wrap_t, "repeat, clamp or mirror");
+        name("mode", parse_texture_mode, s.mode, "off, replace, blend or decal");
+        name("lod", parse_lod_rule, s.lod, "pixel or primitive");
+        s.lod_bias = scene_json::number_or(v, "lod_bias", s.lod_bias);
+        s.min_lod = scene_json::number_or(v, "min_lod", s.min_lod);
+        s.max_lod = scene_json::number_or(v, "max_lod", s.max_lod);
+        if (!(s.min_lod <= s.max_lod)) v.fail(fmt::format("min_lod ({}) must not exceed max_lod ({})", s.min_lod, s.max_lod));
+        s.max_anisotropy = scene_json::integer_or(v, "max_anisotropy", 1, 16, s.max_anisotropy);
+    }
+
     void read_material_fields(const Value& v, Material& m) {
+        if (const auto t = v.find("texture")) {
+            const auto it = textures_.find(t->string());
+            if (it == textures_.end()) t->fail(fmt::format("unknown texture {}", scene_json::quote(t->string())));
+            m.texture = it->second.texture;
+            m.sampler = it->second.sampler;
+        }
         m.ka = non_negative_or(v, "ka", m.ka);
         m.kd = non_negative_or(v, "kd", m.kd);
         m.ks = non_negative_or(v, "ks", m.ks);
@@ -334,8 +408,16 @@ class Loader {
         return it->second + mesh.model->part_material[k];
     }
 
+    struct TextureEntry {
+        std::shared_ptr<const Texture> texture;
+        Sampler sampler;
+    };
+
     const std::string& file_;
+    const std::string base_dir_;
     Scene scene_;
+    std::map<std::string, TextureEntry> textures_;                            // by name
+    std::map<std::string, std::shared_ptr<const Texture>> texture_files_;    // by path, loaded once
     std::map<std::string, std::uint32_t> materials_;        // the file's named materials
     std::map<std::string, std::uint32_t> model_materials_;  // first of each model's, once added
     MeshReader meshes_;

@@ -1,0 +1,115 @@
+// Alpha blending (section 4.8): the per-sample, front-to-back resolve.
+#include "raster/blend.h"
+
+#include <algorithm>
+
+#include "raster/surface.h"
+
+namespace tessera {
+namespace {
+
+// Fragments meet at a sample in depth order; equal depths are ordered by colour, never by
+// submission, so that the result does not depend on the order primitives arrive in.
+bool before(float da, const glm::vec4& ca, float db, const glm::vec4& cb) {
+    if (da != db) return da < db;
+    for (int k = 0; k < 4; ++k)
+        if (ca[k] != cb[k]) return ca[k] < cb[k];
+    return false;
+}
+
+}  // namespace
+
+void blend_chunk(const DepthChunk& dc, FragmentPool& pool, const SamplePattern& pattern,
+                 std::span<const Primitive> primitives, std::span<const Material> materials,
+                 const glm::vec4& background, ColourChunk& out, float* depth_out,
+                 SampleCounters& samples, BlendCounters& counters) {
+    const ChunkRect& r = dc.rect;
+    const int n = dc.samples;
+    for (int y = 0; y < r.h; ++y) {
+        for (int x = 0; x < r.w; ++x) {
+            const int pixel = y * r.w + x;
+            const int px = r.x0 + x, py = r.y0 + y;
+            // The opaque surface: each distinct primitive among the samples shaded once.
+            std::uint32_t ids[16];
+            glm::vec4 colours[16];
+            int distinct = 0;
+            glm::vec4 opaque[16];
+            float nearest = 1.0f;
+            for (int s = 0; s < n; ++s) {
+                const std::uint32_t id = dc.id[pixel * n + s];
+                nearest = std::min(nearest, dc.depth[pixel * n + s]);
+                if (id == kNoPrimitive) {
+                    opaque[s] = background;
+                    continue;
+                }
+                int k = 0;
+                while (k < distinct && ids[k] != id) ++k;
+                if (k == distinct) {
+                    ids[k] = id;
+                    colours[k] = surface_colour(primitives[id], px, py, materials, samples);
+                    ++distinct;
+                    ++counters.surfaces_shaded;
+                }
+                opaque[s] = colours[k];
+            }
+            depth_out[pixel] = nearest;
+
+            // The transparent fragments, gathered (at most kMaxFragmentsPerPixel).
+            std::uint32_t frag[kMaxFragmentsPerPixel];
+            int nf = 0;
+            for (std::uint32_t f = pool.head(pixel); f != kNoFragment; f = pool.at(f).next) frag[nf++] = f;
+            auto colour_of = [&](Fragment& f) -> const glm::vec4& {
+                if (!f.shaded) {
+                    f.colour = surface_colour(primitives[f.prim], px, py, materials, samples);
+                    f.shaded = true;
+                    ++counters.surfaces_shaded;
+                    ++counters.fragments_shaded;
+                }
+                return f.colour;
+            };
+
+            glm::vec4 sum(0.0f);
+            for (int s = 0; s < n; ++s) {
+                glm::vec3 c(0.0f);
+                float a = 0.0f;
+                if (nf > 0) {
+                    // This sample's fragments by depth at the sample position.
+                    float depth[kMaxFragmentsPerPixel];
+                    std::uint32_t order[kMaxFragmentsPerPixel];
+                    int m = 0;
+                    for (int i = 0; i < nf; ++i) {
+                        Fragment& f = pool.at(frag[i]);
+                        if (!(f.mask & (1u << s))) continue;
+                        float z = f.depth;
+                        if (f.prim != kNoPrimitive) {
+                            const Primitive& p = primitives[f.prim];
+                            z = p.z.at(p.z.row(static_cast<float>(py - p.oy) + pattern.fy[s]),
+                                       static_cast<float>(px - p.ox) + pattern.fx[s]);
+                        }
+                        int j = m++;
+                        // Insertion by (depth, colour): colours only when depths tie.
+                        while (j > 0 && (z < depth[j - 1] ||
+                                         (z == depth[j - 1] &&
+                                          before(z, colour_of(f), depth[j - 1], colour_of(pool.at(order[j - 1])))))) {
+                            depth[j] = depth[j - 1];
+                            order[j] = order[j - 1];
+                            --j;
+                        }
+                        depth[j] = z;
+                        order[j] = frag[i];
+                    }
+                    for (int i = 0; i < m && a < 1.0f; ++i) {
+                        const glm::vec4& fc = colour_of(pool.at(order[i]));
+                        c += (1.0f - a) * fc.a * glm::vec3(fc);
+                        a += (1.0f - a) * fc.a;
+                    }
+                }
+                c += (1.0f - a) * glm::vec3(opaque[s]);
+                sum += glm::vec4(c, 1.0f);
+            }
+            out.colour[pixel] = glm::clamp(sum / static_cast<float>(n), 0.0f, 1.0f);
+        }
+    }
+}
+
+}  // namespace tessera

@@ -1,0 +1,127 @@
+// Fragments (sections 4.2 and 4.6): what the depth check makes of transparent primitives. A
+// fragment is one primitive's share of one pixel: its coverage mask, its depth, and (lazily,
+// only when it is needed) its colour. Fragments live in a per-chunk pool of fixed size, each
+// pixel's in a list; a pixel that would hold more than kMaxFragmentsPerPixel merges its two
+// fragments nearest in depth, so nothing is dropped silently.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "core/limits.h"
+#include "raster/coverage.h"
+
+namespace tessera {
+
+inline constexpr std::uint32_t kNoFragment = 0xffffffffu;
+
+struct Fragment {
+    std::uint32_t prim;   // primitive ID; kNoPrimitive for a merged fragment, whose colour is set
+    std::uint32_t next;   // the pixel's next fragment, kNoFragment at the end
+    float depth;          // at the pixel centre (merged: the nearer one's)
+    CoverageMask mask;    // samples it covers that were not hidden by the opaque surface
+    bool shaded;          // colour is valid
+    glm::vec4 colour;     // straight (not premultiplied) RGBA
+};
+
+struct FragmentCounters {
+    std::uint64_t made = 0, merged = 0, discarded_early = 0;
+    std::uint64_t peak_per_pixel = 0, peak_per_chunk = 0;
+};
+
+class FragmentPool {
+public:
+    // Prepares for a chunk of `pixels` pixels with a pool of `capacity` fragments.
+    void reset(int pixels, int capacity);
+    // Adds a fragment to pixel i. Returns false when the pool is exhausted (the chunk must be
+    // rendered in parts). `shade` fills in a fragment's colour when a merge needs it.
+    template <typename Shade>
+    bool add(int pixel, std::uint32_t prim, float depth, CoverageMask mask, Shade&& shade,
+             FragmentCounters& counters);
+    std::uint32_t head(int pixel) const { return head_[pixel]; }
+    int count(int pixel) const { return count_[pixel]; }
+    Fragment& at(std::uint32_t i) { return frags_[i]; }
+    const Fragment& at(std::uint32_t i) const { return frags_[i]; }
+    int used() const { return used_; }
+    int capacity() const { return capacity_; }
+    std::size_t bytes() const { return static_cast<std::size_t>(capacity_) * sizeof(Fragment); }
+
+private:
+    template <typename Shade>
+    void merge_nearest(int pixel, Shade&& shade);
+
+    std::vector<Fragment> frags_;
+    std::vector<std::uint32_t> head_;
+    std::vector<std::uint8_t> count_;
+    std::uint32_t free_ = kNoFragment;  // fragments freed by merges
+    int used_ = 0, capacity_ = 0;
+};
+
+// Front-over-back composition of two fragments where both cover a sample, weighted by how many
+// samples each covers alone where they do not: the merged fragment's colour.
+glm::vec4 merge_colours(const glm::vec4& front, CoverageMask front_mask, const glm::vec4& back,
+                        CoverageMask back_mask);
+
+template <typename Shade>
+bool FragmentPool::add(int pixel, std::uint32_t prim, float depth, CoverageMask mask, Shade&& shade,
+                       FragmentCounters& counters) {
+    if (count_[pixel] >= kMaxFragmentsPerPixel) {
+        merge_nearest(pixel, shade);
+        ++counters.merged;
+    }
+    std::uint32_t slot;
+    if (free_ != kNoFragment) {
+        slot = free_;
+        free_ = frags_[slot].next;
+    } else {
+        if (used_ == capacity_) return false;
+        slot = static_cast<std::uint32_t>(used_++);
+    }
+    frags_[slot] = {prim, head_[pixel], depth, mask, false, glm::vec4(0.0f)};
+    head_[pixel] = slot;
+    ++count_[pixel];
+    ++counters.made;
+    counters.peak_per_pixel = std::max<std::uint64_t>(counters.peak_per_pixel, count_[pixel]);
+    counters.peak_per_chunk = std::max<std::uint64_t>(counters.peak_per_chunk, static_cast<std::uint64_t>(used_));
+    return true;
+}
+
+template <typename Shade>
+void FragmentPool::merge_nearest(int pixel, Shade&& shade) {
+    // The list is short (kMaxFragmentsPerPixel): order it by depth, find the adjacent pair
+    // closest in depth, merge the farther into the nearer.
+    std::uint32_t order[kMaxFragmentsPerPixel] = {};
+    int n = 0;
+    for (std::uint32_t f = head_[pixel]; f != kNoFragment; f = frags_[f].next) order[n++] = f;
+    for (int i = 1; i < n; ++i)
+        for (int j = i; j > 0 && frags_[order[j]].depth < frags_[order[j - 1]].depth; --j)
+            std::swap(order[j], order[j - 1]);
+    int best = 0;
+    for (int i = 1; i + 1 < n; ++i)
+        if (frags_[order[i + 1]].depth - frags_[order[i]].depth <
+            frags_[order[best + 1]].depth - frags_[order[best]].depth)
+            best = i;
+    Fragment& front = frags_[order[best]];
+    Fragment& back = frags_[order[best + 1]];
+    if (!front.shaded) shade(front);
+    if (!back.shaded) shade(back);
+    front.colour = merge_colours(front.colour, front.mask, back.colour, back.mask);
+    front.mask = static_cast<CoverageMask>(front.mask | back.mask);
+    front.prim = kNoPrimitive;
+    // Unlink `back` and put it on the free list.
+    const std::uint32_t gone = order[best + 1];
+    if (head_[pixel] == gone) {
+        head_[pixel] = frags_[gone].next;
+    } else {
+        std::uint32_t f = head_[pixel];
+        while (frags_[f].next != gone) f = frags_[f].next;
+        frags_[f].next = frags_[gone].next;
+    }
+    frags_[gone].next = free_;
+    free_ = gone;
+    --count_[pixel];
+}
+
+}  // namespace tessera

@@ -1,0 +1,24 @@
+// One primitive's colour at one pixel: shade, then texture.
+#include "raster/surface.h"
+
+#include "raster/shade.h"
+#include "raster/texture_level.h"
+#include "raster/texture_map.h"
+
+namespace tessera {
+
+glm::vec4 surface_colour(const Primitive& p, int px, int py, std::span<const Material> materials,
+                         SampleCounters& counters) {
+    const glm::vec4 shaded = shade_pixel(p, px, py);
+    if (!p.textured) return shaded;
+    const Material& m = materials[p.material];
+    const glm::vec2 size(static_cast<float>(m.texture->width()), static_cast<float>(m.texture->height()));
+    const TexelFootprint f = texel_footprint(p, px, py, m.sampler, size);
+    const glm::vec4 texel =
+        f.taps > 1 ? sample_anisotropic(*m.texture, m.sampler, f.u, f.v, f.lambda, {f.axis_u, f.axis_v},
+                                        f.taps, counters)
+                   : sample(*m.texture, m.sampler, f.u, f.v, f.lambda, counters);
+    return combine(m.sampler.mode, shaded, texel);
+}
+
+}  // namespace tessera

@@ -1,0 +1,25 @@
+// Texture level determination (section 4.3, figure 4.4): between the depth check and shading,
+// for the visible pixels of textured primitives only (lazy, like shading): the texture
+// coordinates at the pixel centre and the level of detail, lambda = log2 of texels per pixel.
+// Per pixel from the screen-space derivatives of the texture coordinates (OpenGL's rule), or once
+// per primitive from its texel-to-pixel area ratio (the thesis's rule, section 4.3.1).
+#pragma once
+
+#include <cstdint>
+#include <span>
+
+#include "raster/types.h"
+#include "tessera/scene.h"
+
+namespace tessera {
+
+// The footprint of primitive p at pixel (px, py), for `sampler` on a texture of level-0 size
+// `size` (texels).
+TexelFootprint texel_footprint(const Primitive& p, int px, int py, const Sampler& sampler,
+                               glm::vec2 size);
+
+// Fills `out` for every pixel of the chunk whose primitive is textured; returns their number.
+std::uint64_t texture_level(const DepthChunk& dc, std::span<const Primitive> primitives,
+                            std::span<const Material> materials, FootprintChunk& out);
+
+}  // namespace tessera

@@ -1,0 +1,21 @@
+// Texture mapping (section 4.7, figure 4.11): after shading, each visible pixel of a textured
+// primitive fetches its filtered texel at the footprint the texture level stage found, and
+// combines it with the shaded colour by the sampler's mode (off, replace, blend, decal).
+#pragma once
+
+#include <span>
+
+#include "raster/texture_sample.h"
+#include "raster/types.h"
+#include "tessera/scene.h"
+
+namespace tessera {
+
+// The texture environment: shaded colour `cf` and texel `ct` -> the pixel's colour.
+glm::vec4 combine(TextureMode mode, const glm::vec4& cf, const glm::vec4& ct);
+
+void texture_map(const DepthChunk& dc, const FootprintChunk& footprints,
+                 std::span<const Primitive> primitives, std::span<const Material> materials,
+                 ColourChunk& colour, SampleCounters& counters);
+
+}  // namespace tessera

@@ -1,0 +1,30 @@
+# The reference renderer (Mesa's llvmpipe through OSMesa) and the differential tests against it
+# (docs/testing.md). Built only where OSMesa is found.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(OSMESA QUIET IMPORTED_TARGET osmesa)
+endif()
+if(NOT OSMESA_FOUND)
+  message(STATUS "OSMesa not found: the reference renderer and its tests are not built")
+  return()
+endif()
+
+add_library(tessera_reference_lib STATIC reference.cpp)
+target_include_directories(tessera_reference_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(tessera_reference_lib PRIVATE ${TESSERA_WARNINGS})
+target_link_libraries(tessera_reference_lib PUBLIC tessera PkgConfig::OSMESA PRIVATE fmt::fmt)
+
+add_executable(tessera_reference main.cpp)
+target_compile_options(tessera_reference PRIVATE ${TESSERA_WARNINGS})
+target_link_libraries(tessera_reference PRIVATE tessera_reference_lib CLI11::CLI11 fmt::fmt)
+
+add_executable(tessera_reference_tests reference_test.cpp)
+target_include_directories(tessera_reference_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_options(tessera_reference_tests PRIVATE ${TESSERA_WARNINGS})
+target_link_libraries(tessera_reference_tests PRIVATE tessera_reference_lib GTest::gtest fmt::fmt)
+target_compile_definitions(tessera_reference_tests PRIVATE
+  TESSERA_REFERENCE_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
+# Under the sanitizers llvmpipe's JIT runs fine; OSMesa's own process-lifetime allocations are
+# kept out of LeakSanitizer's report (lsan.supp, docs/testing.md).
+gtest_discover_tests(tessera_reference_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 300 ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")

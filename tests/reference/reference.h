@@ -1,0 +1,74 @@
+// The reference renderer: a tessera scene drawn by Mesa's llvmpipe through OSMesa with the
+// fixed-function OpenGL 1.x state equivalent to the scene's, into an offscreen RGBA8 buffer; and
+// the image comparison the differential tests use (docs/testing.md). Not part of the library.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "tessera/renderer.h"
+#include "tessera/scene.h"
+
+namespace tessera::reference {
+
+// The GL projection matrix for tessera's camera, built from the camera's parameters (glFrustum's
+// or glOrtho's matrix, with the oblique shear), not from tessera's own matrices, so that the two
+// are independent. It applies to eye coordinates: `eye_from_world` is the modelview, a rigid map
+// putting the centre of projection (PRP) at the origin with the VRC axes u, v, n as x, y, z.
+struct GLCamera {
+    glm::mat4 eye_from_world;
+    glm::mat4 projection;
+    bool local_viewer;  // perspective: the viewer at the eye; parallel: at infinity along +z (VPN)
+};
+GLCamera gl_camera(const Camera&);
+
+// Owns one OSMesa context (llvmpipe). Create one per process and reuse it: llvmpipe compiles its
+// shaders per state the first time it sees them. The thread count is llvmpipe's, read from
+// LP_NUM_THREADS when the first context is created.
+class ReferenceRenderer {
+public:
+    ReferenceRenderer();
+    ~ReferenceRenderer();
+    ReferenceRenderer(const ReferenceRenderer&) = delete;
+    ReferenceRenderer& operator=(const ReferenceRenderer&) = delete;
+
+    // Draws `scene` and reads it back into `out` (row 0 at the top, as tessera's; depth left
+    // empty). Throws tessera::Error for what fixed-function GL cannot express (more than
+    // GL_MAX_LIGHTS point and directional lights) and for textured materials (not drawn yet).
+    void render(const Scene& scene, FrameBuffer& out);
+
+    // Draws the scene `frames` times after `warmup` untimed frames, glFinish before each clock
+    // stop, and returns each timed frame's milliseconds.
+    std::vector<double> bench(const Scene& scene, int frames, int warmup);
+
+    std::string renderer_name() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+// One-shot form for tests: renders with a process-wide ReferenceRenderer.
+FrameBuffer render_reference(const Scene& scene);
+
+// Two RGBA8 images compared over their RGB channels (alpha is not compared: the opaque path's
+// alpha is the material's, which GL does not write the same way without blending).
+struct Comparison {
+    double psnr = 0;             // dB over R, G, B; infinity for identical images
+    std::size_t pixels = 0;      // width * height
+    std::size_t over = 0;        // pixels with a channel differing by more than `tolerance`
+    int max_difference = 0;      // the largest channel difference, 0..255
+    double over_fraction() const { return pixels ? double(over) / double(pixels) : 0.0; }
+};
+Comparison compare(const FrameBuffer& a, const FrameBuffer& b, int tolerance = 2);
+
+// An image showing where a and b differ: black where equal, grey to white with the largest
+// channel difference (scaled by `gain`), red where it exceeds `tolerance`.
+FrameBuffer difference_image(const FrameBuffer& a, const FrameBuffer& b, int tolerance = 2,
+                             int gain = 16);
+
+}  // namespace tessera::reference

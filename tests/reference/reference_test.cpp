@@ -1,0 +1,323 @@
+// Differential tests: tessera under the gl profile against Mesa's llvmpipe drawing the same scene
+// with fixed-function OpenGL (reference.cpp). Every gallery scene and the dedicated scenes of
+// scenes/; thresholds per scene, justified in docs/testing.md. On a failure the three images
+// (tessera, llvmpipe, difference) are written to $TESSERA_REFERENCE_OUT or a temporary folder.
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <limits>
+#include <string>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "geometry/viewing.h"
+#include "reference.h"
+#include "tessera/tessera.h"
+
+namespace tessera::reference {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kWidth = 256, kHeight = 192;
+constexpr double kExact = std::numeric_limits<double>::infinity();
+
+// A scene's thresholds: PSNR over RGB at least `min_psnr` dB, and at most `max_over` of the
+// pixels differing by more than 2/255 in a channel.
+struct Threshold {
+    double min_psnr;
+    double max_over;  // fraction of the pixels
+};
+// Gouraud-lit opaque scenes (docs/testing.md: where their few differing pixels come from).
+constexpr Threshold kLit{55.0, 0.0002};
+// Scenes without specular highlights or depth ties (flat faces whose centroid and provoking
+// vertex get the same colour; unlit meshes): no pixel over 2/255.
+constexpr Threshold kNoOutliers{55.0, 0.0};
+// Coverage and constant colours only: the same pixels, the same bits.
+constexpr Threshold kIdentical{kExact, 0.0};
+
+Scene load(const std::string& name) {
+    LoadOptions lo;
+    lo.width = kWidth;
+    lo.height = kHeight;
+    return load_scene(std::string(TESSERA_REFERENCE_SCENES) + "/" + name + ".json", lo);
+}
+
+bool textured(const Scene& s) {
+    for (const Object& o : s.objects)
+        if (s.materials[o.material].texture) return true;
+    return false;
+}
+
+bool transparent(const Scene& s) {
+    for (const Object& o : s.objects) {
+        if (s.materials[o.material].alpha < 1.0f) return true;
+        for (const glm::vec4& c : o.mesh->colours)
+            if (c.a < 1.0f) return true;
+    }
+    return false;
+}
+
+// The scene under the gl profile with only the options the reference models (clip, shading,
+// depth function, culling); every other option at its default, so anti-aliasing is off
+// (TODO(#4): compare the anti-aliased gallery against llvmpipe's multisampling).
+Scene gl_profile(const Scene& in) {
+    Scene s = in;
+    Options o;
+    o.chunk_size = in.options.chunk_size;
+    o.clip = in.options.clip;
+    o.shading = in.options.shading;
+    o.depth_func = in.options.depth_func;
+    o.cull = in.options.cull;
+    o.profile = Profile::GL;
+    s.options = o;
+    return s;
+}
+
+fs::path artefact_dir() {
+    const char* env = std::getenv("TESSERA_REFERENCE_OUT");
+    fs::path dir = env && *env ? fs::path(env) : fs::temp_directory_path() / "tessera_reference";
+    fs::create_directories(dir);
+    return dir;
+}
+
+Comparison render_and_compare(const Scene& scene, const std::string& label, FrameBuffer* ours_out = nullptr) {
+    Scene s = scene;
+    s.options.threads = 1;  // ctest runs tests side by side; the image is the same for any count
+    Renderer renderer;
+    FrameBuffer ours;
+    renderer.render(s, ours);
+    const FrameBuffer ref = render_reference(s);
+    const Comparison c = compare(ours, ref);
+    // The figures docs/testing.md quotes.
+    std::cout << fmt::format("[reference] {}: PSNR {:.2f} dB, {} of {} pixels over 2/255, largest "
+                             "difference {}\n",
+                             label, c.psnr, c.over, c.pixels, c.max_difference);
+    if (ours_out) *ours_out = ours;
+    return c;
+}
+
+void expect_within(const Scene& scene, const std::string& label, Threshold t) {
+    FrameBuffer ours;
+    const Comparison c = render_and_compare(scene, label, &ours);
+    const bool ok = c.psnr >= t.min_psnr && c.over_fraction() <= t.max_over;
+    EXPECT_GE(c.psnr, t.min_psnr) << label;
+    EXPECT_LE(c.over_fraction(), t.max_over) << label << ": " << c.over << " pixels over 2/255";
+    if (!ok) {
+        Scene s = scene;
+        s.options.threads = 1;
+        const FrameBuffer ref = render_reference(s);
+        std::string stem = label;
+        for (char& ch : stem)
+            if (ch == '/' || ch == ' ' || ch == ':') ch = '_';
+        const fs::path dir = artefact_dir();
+        write_png(ours, (dir / (stem + ".tessera.png")).string());
+        write_png(ref, (dir / (stem + ".llvmpipe.png")).string());
+        write_png(difference_image(ours, ref), (dir / (stem + ".diff.png")).string());
+        ADD_FAILURE() << "images written to " << (dir / stem).string() << ".{tessera,llvmpipe,diff}.png";
+    }
+}
+
+// ---- the gallery -------------------------------------------------------------------------------
+
+class Gallery : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Gallery, MatchesLlvmpipe) {
+    for (GalleryScene& g : gallery(kWidth, kHeight)) {
+        if (g.name != GetParam()) continue;
+        // TODO(#6): textures and blending in the reference. Until then such scenes compare
+        // without their textures and with every surface opaque: still their geometry, lighting
+        // and visibility.
+        std::string label = "gallery/" + g.name;
+        Scene s = gl_profile(g.scene);
+        if (textured(s) || transparent(s)) {
+            label += " (untextured, opaque)";
+            for (Material& m : s.materials) {
+                m.texture = nullptr;
+                m.alpha = 1.0f;
+            }
+            for (Object& o : s.objects) {
+                if (o.mesh->colours.empty()) continue;
+                Mesh m = *o.mesh;
+                for (glm::vec4& c : m.colours) c.a = 1.0f;
+                o.mesh = std::make_shared<const Mesh>(std::move(m));
+            }
+        }
+        expect_within(s, label, kLit);
+        return;
+    }
+    FAIL() << "no gallery scene " << GetParam();
+}
+
+std::vector<std::string> gallery_names() {
+    std::vector<std::string> names;
+    for (const GalleryScene& g : gallery(16, 16)) names.push_back(g.name);
+    return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(Reference, Gallery, ::testing::ValuesIn(gallery_names()),
+                         [](const auto& p) { return p.param; });
+
+// ---- dedicated scenes --------------------------------------------------------------------------
+
+TEST(Reference, GouraudWithSeveralPointAndDirectionalLights) {
+    expect_within(load("lights"), "lights", kLit);
+}
+
+class DepthFuncs : public ::testing::TestWithParam<DepthFunc> {};
+
+TEST_P(DepthFuncs, MatchLlvmpipe) {
+    Scene s = load("depth");
+    s.options.depth_func = GetParam();
+    expect_within(s, fmt::format("depth/{}", to_string(GetParam())), kLit);
+}
+
+INSTANTIATE_TEST_SUITE_P(Reference, DepthFuncs,
+                         ::testing::Values(DepthFunc::Never, DepthFunc::Less, DepthFunc::Equal,
+                                           DepthFunc::LessEqual, DepthFunc::Greater,
+                                           DepthFunc::NotEqual, DepthFunc::GreaterEqual,
+                                           DepthFunc::Always),
+                         [](const auto& p) { return std::string(to_string(p.param)); });
+
+class Culling : public ::testing::TestWithParam<CullMode> {};
+
+TEST_P(Culling, MatchesLlvmpipe) {
+    Scene s = load("cull");
+    s.options.cull = GetParam();
+    expect_within(s, fmt::format("cull/{}", to_string(GetParam())), kLit);
+}
+
+INSTANTIATE_TEST_SUITE_P(Reference, Culling,
+                         ::testing::Values(CullMode::None, CullMode::Back, CullMode::Front),
+                         [](const auto& p) { return std::string(to_string(p.param)); });
+
+class Clipping : public ::testing::TestWithParam<ClipMode> {};
+
+// Objects through each of the six planes and a triangle through the eye plane (w changes sign).
+TEST_P(Clipping, AllSixPlanesAndTheEyePlane) {
+    Scene s = load("clip");
+    s.options.clip = GetParam();
+    expect_within(s, fmt::format("clip/{}", to_string(GetParam())), kLit);
+}
+
+INSTANTIATE_TEST_SUITE_P(Reference, Clipping, ::testing::Values(ClipMode::Clip, ClipMode::Scissor),
+                         [](const auto& p) { return std::string(to_string(p.param)); });
+
+TEST(Reference, ParallelProjectionViewerAtInfinity) {
+    expect_within(load("parallel"), "parallel", kLit);
+}
+
+TEST(Reference, ObliquePerspectiveVrcCamera) { expect_within(load("oblique"), "oblique", kLit); }
+
+// Flat faces lit by directional lights without specular: the centroid (tessera) and the
+// provoking vertex (GL) get the same colour, up to float rounding.
+TEST(Reference, FlatShadingOfFacetedMeshes) { expect_within(load("flat"), "flat", kNoOutliers); }
+
+// Unlit triangles with vertices and edges on pixel centres: the fill rule decides every such
+// pixel, and the gl profile's rule must decide it as llvmpipe does.
+TEST(Reference, EdgesThroughPixelCentresFollowTheFillRule) {
+    expect_within(load("edges"), "edges", kIdentical);
+}
+
+// Meshes built in code may come without normals: tessera lights them by the ambient term alone,
+// which the reference draws unlit with those colours (docs/testing.md).
+TEST(Reference, MeshesWithoutNormalsGetTheAmbientTermAlone) {
+    Scene s = load("cull");
+    for (Object& o : s.objects) {
+        Mesh m = *o.mesh;
+        m.normals.clear();
+        o.mesh = std::make_shared<const Mesh>(std::move(m));
+    }
+    expect_within(s, "cull without normals", kNoOutliers);
+}
+
+// ---- the comparison has teeth ------------------------------------------------------------------
+
+// The thesis profile (clamped attenuation, Phong's R.V) must fail the threshold the gl profile
+// passes on the same scene: the test can tell the two lighting equations apart.
+TEST(Reference, ThesisLightingIsDistinguishedFromGL) {
+    Scene s = load("lights");
+    s.options.profile = Profile::Thesis;
+    const Comparison c = render_and_compare(s, "lights under the thesis profile");
+    EXPECT_TRUE(c.psnr < kLit.min_psnr || c.over_fraction() > kLit.max_over) << c.psnr;
+}
+
+TEST(Reference, ThesisFillRuleIsDistinguishedFromGL) {
+    Scene s = load("edges");
+    s.options.profile = Profile::Thesis;
+    const Comparison c = render_and_compare(s, "edges under the thesis profile");
+    EXPECT_GT(c.over, 100u);
+}
+
+// The depth scene draws one ball twice at the same depth: less keeps the first, lequal the
+// second, notequal the first; so the eight functions are told apart by the scene itself.
+TEST(Reference, DepthSceneSeparatesTheFunctions) {
+    auto render = [](DepthFunc f) {
+        Scene s = load("depth");
+        s.options.depth_func = f;
+        return render_reference(s);
+    };
+    const FrameBuffer less = render(DepthFunc::Less), lequal = render(DepthFunc::LessEqual);
+    const FrameBuffer always = render(DepthFunc::Always), notequal = render(DepthFunc::NotEqual);
+    EXPECT_GT(compare(less, lequal).over, 1000u);
+    EXPECT_GT(compare(lequal, always).over, 1000u);
+    EXPECT_GT(compare(less, notequal).over, 1000u);
+}
+
+// ---- the GL camera ----------------------------------------------------------------------------
+
+// The reference's projection (glFrustum/glOrtho from the camera's parameters) and tessera's
+// viewing matrices (section 3.5.1) with the affine z remap z_gl = -2 z - w must be the same
+// projective map: equal up to a positive factor, so that both clip against the same planes.
+TEST(GLCameraTest, AgreesWithTesseraViewingUpToScale) {
+    std::vector<Camera> cameras;
+    cameras.push_back(look_at({0, 0, 5}, {0, 0, 0}, {0, 1, 0}, 45, 4.0f / 3.0f, 0.5f, 100));
+    cameras.push_back(look_at({3, 2, -4}, {0.5f, 0, 1}, {0, 1, 0.2f}, 70, 2.0f, 0.1f, 20));
+    Camera c;
+    c.vrp = {0, 0, 2};
+    c.vpn = {0, 0.2f, 1};
+    c.prp = {0.6f, -0.3f, 3};
+    c.umin = -1.2f, c.umax = 1.6f, c.vmin = -0.9f, c.vmax = 1.2f;
+    c.front = 1;
+    c.back = -8;
+    cameras.push_back(c);
+    c.projection = Projection::Parallel;
+    cameras.push_back(c);
+    c.prp = {0, 0, 10};
+    cameras.push_back(c);
+    glm::mat4 remap(1.0f);
+    remap[2][2] = -2.0f;
+    remap[3][2] = -1.0f;  // z_gl = -2 z - w, so depth (z_gl/w + 1)/2 = -z/w
+    for (std::size_t i = 0; i < cameras.size(); ++i) {
+        SCOPED_TRACE(i);
+        const glm::dmat4 ours(remap * view_transform(cameras[i]).world_to_clip);
+        const GLCamera g = gl_camera(cameras[i]);
+        const glm::dmat4 theirs = glm::dmat4(g.projection) * glm::dmat4(g.eye_from_world);
+        // The factor from the largest entry; every entry must then agree.
+        double k = 0, largest = 0;
+        for (int col = 0; col < 4; ++col)
+            for (int row = 0; row < 4; ++row)
+                if (std::abs(theirs[col][row]) > largest) {
+                    largest = std::abs(theirs[col][row]);
+                    k = ours[col][row] / theirs[col][row];
+                }
+        EXPECT_GT(k, 0.0);
+        for (int col = 0; col < 4; ++col)
+            for (int row = 0; row < 4; ++row)
+                EXPECT_NEAR(ours[col][row], k * theirs[col][row], 1e-5 * std::abs(k) * largest)
+                    << col << "," << row;
+    }
+}
+
+}  // namespace
+}  // namespace tessera::reference
+
+int main(int argc, char** argv) {
+    // One llvmpipe thread per test process: ctest runs the tests side by side. Read when the
+    // first OSMesa context is made.
+    setenv("LP_NUM_THREADS", "1", 0);
+    ::testing::InitGoogleTest(&argc, argv);
+    return RUN_ALL_TESTS();
+}
