@@ -6,7 +6,7 @@
 #             malloc and once with GLIBC_TUNABLES that keep freed memory (llvmpipe loses to page
 #             faults when glibc hands its per-frame memory back); the faster of the two is quoted.
 # Prints a Markdown table: median ms of each, and the ratio tessera / llvmpipe (< 1: tessera is
-# faster). Textured scenes get no llvmpipe figure: the reference draws no textures yet.
+# faster). Textured and transparent scenes get no llvmpipe figure: the reference draws neither yet.
 #
 # Usage: bench/compare_llvmpipe.sh [build-dir]     (default: build)
 # Environment: FRAMES (default 10), WARMUP (default 2), THREADS (default "1 2"),
@@ -36,6 +36,11 @@ else
   for png in "$tmp"/*.png; do scenes+=("gallery:$(basename "$png" .png)"); done
 fi
 
+# The gallery turns on anti-aliasing; llvmpipe is measured without multisampling, so tessera is
+# too (the anti-aliased comparison, against llvmpipe's 4x MSAA, comes with issue #4).
+no_aa=()
+if "$tessera" bench --help | grep -q -- --antialias; then no_aa=(--antialias none); fi
+
 # The median from a "median frame X ms" line.
 median() { sed -n 's/^median frame \([0-9.]*\) ms.*/\1/p'; }
 
@@ -48,7 +53,7 @@ echo "|---|---:|---:|---:|---:|---:|---:|"
 for scene in "${scenes[@]}"; do
   for t in $threads; do
     out=$("$tessera" bench "$scene" --threads "$t" --frames "$frames" --warmup "$warmup" \
-          --width "$width" --height "$height")
+          --width "$width" --height "$height" "${no_aa[@]}")
     ours=$(median <<< "$out")
     tris=$(sed -n '1s/.*, \([0-9]*\) triangles.*/\1/p' <<< "$out")
     if plain=$(LP_NUM_THREADS=$t "$reference" "$scene" --bench "$frames" --warmup "$warmup" \
@@ -61,7 +66,7 @@ for scene in "${scenes[@]}"; do
       # The faster llvmpipe figure, the one the ratio uses, in bold.
       if awk -v a="$plain" -v b="$tuned" 'BEGIN { exit !(a < b) }'; then plain_cell="**$plain**"; else tuned_cell="**$tuned**"; fi
     else
-      plain_cell="n/a (textured)" tuned_cell="n/a" ratio="n/a"
+      plain_cell="n/a (textured or transparent)" tuned_cell="n/a" ratio="n/a"
     fi
     echo "| ${scene#bench/} | $tris | $t | $ours | $plain_cell | $tuned_cell | $ratio |"
   done
