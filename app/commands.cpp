@@ -24,7 +24,11 @@ void apply(const Overrides& o, Scene& s) {
     if (o.chunk_size) s.options.chunk_size = *o.chunk_size;
     if (o.threads) s.options.threads = *o.threads;
     if (o.clip) s.options.clip = *o.clip;
-    if (o.shading) s.options.shading = *o.shading;
+    if (o.shading) {
+        // The flag is for the whole scene: it replaces the materials' own choices too.
+        s.options.shading = *o.shading;
+        for (Material& m : s.materials) m.shading.reset();
+    }
     if (o.depth_func) s.options.depth_func = *o.depth_func;
     if (o.cull) s.options.cull = *o.cull;
     if (o.profile) s.options.profile = *o.profile;

@@ -25,8 +25,10 @@ void add_overrides(CLI::App& cmd, cli::Overrides& o) {
     cmd.add_option("--threads", o.threads, "worker threads (0 = every core)")->check(CLI::Range(0, 1024));
     cmd.add_option("--clip", o.clip, "clip | scissor")
         ->transform(CLI::CheckedTransformer(names({ClipMode::Clip, ClipMode::Scissor})));
-    cmd.add_option("--shading", o.shading, "flat | gouraud")
-        ->transform(CLI::CheckedTransformer(names({Shading::Flat, Shading::Gouraud})));
+    cmd.add_option("--shading", o.shading,
+                   "flat | gouraud | phong | fast_phong (for every material, overriding theirs)")
+        ->transform(CLI::CheckedTransformer(
+            names({Shading::Flat, Shading::Gouraud, Shading::Phong, Shading::FastPhong})));
     cmd.add_option("--depth-func", o.depth_func,
                    "never | less | equal | lequal | greater | notequal | gequal | always")
         ->transform(CLI::CheckedTransformer(names(

@@ -24,6 +24,7 @@
 #include "raster/blend.h"
 #include "raster/coverage.h"
 #include "raster/fragment.h"
+#include "raster/pixel_lighting.h"
 #include "raster/depth_check.h"
 #include "raster/framebuffer.h"
 #include "raster/setup.h"
@@ -62,6 +63,11 @@ struct FrameMemory {
     std::vector<GeometryOutput> objects;        // one per scene object
     std::vector<std::size_t> first_triangle;    // prefix sums of objects' triangle counts
     std::vector<Primitive> primitives;          // frame-wide; the depth chunk's IDs index it
+    // Per-pixel lighting beside the primitives, indexed like them; sized only in frames that
+    // have Phong (lit_planes) or Fast Phong (both) primitives, so Gouraud frames pay nothing.
+    std::vector<LitPlanes> lit_planes;
+    std::vector<FastPhongTerms> fast_terms;
+    std::vector<SpecularTable> specular_tables;  // by material; filled for Fast Phong materials
     std::vector<SliceBins> slices;              // bins, one set per slice of primitives
     tbb::enumerable_thread_specific<GeometryScratch> geometry_scratch;
     tbb::enumerable_thread_specific<ChunkScratch> chunk_scratch;
@@ -84,8 +90,17 @@ struct FrameConstants {
     Shading shading;
 };
 
+// The shading an object gets: its material's, else the scene's. Per-pixel shading needs
+// normals; a mesh without them is Gouraud shaded (lit by the ambient term alone).
+Shading object_shading(const Material& material, const Mesh& mesh, Shading scene_default) {
+    const Shading s = material.shading.value_or(scene_default);
+    const bool per_pixel = s == Shading::Phong || s == Shading::FastPhong;
+    return per_pixel && mesh.normals.empty() ? Shading::Gouraud : s;
+}
+
 // Chapter 3 for one object: modeling, trivial accept/reject, lighting, viewing, clipping,
-// division by w and viewport mapping.
+// division by w and viewport mapping. Under Phong and Fast Phong shading, lighting moves to the
+// raster half: the vertices carry their unlit Od, world-space normal and position instead.
 void geometry(const Object& object, const Material& material, const FrameConstants& fc,
               GeometryScratch& s, GeometryOutput& out, Stats& st) {
     const Mesh& mesh = *object.mesh;
@@ -113,7 +128,10 @@ void geometry(const Object& object, const Material& material, const FrameConstan
         st.triangles_accepted += r.accepted;
         st.triangles_clipped += r.clipped;
     }
-    const bool flat = fc.shading == Shading::Flat;
+    const Shading shading = object_shading(material, mesh, fc.shading);
+    out.shading = shading;
+    const bool flat = shading == Shading::Flat;
+    const bool per_pixel = shading == Shading::Phong || shading == Shading::FastPhong;
     {
         ScopedTimer t(st.stage_ms.lighting);
         if (flat) {
@@ -124,7 +142,7 @@ void geometry(const Object& object, const Material& material, const FrameConstan
                         fc.lighting, s.face_lit);
         }
         s.lit.resize(nv);
-        if (!flat) {
+        if (!flat && !per_pixel) {
             light_vertices(s.world.positions, s.world.normals, mesh.colours, s.used, material,
                            fc.lighting, s.lit);
             for (std::size_t i = 0; i < nv; ++i) st.vertices_lit += s.used[i];
@@ -139,9 +157,18 @@ void geometry(const Object& object, const Material& material, const FrameConstan
         ScopedTimer t(st.stage_ms.clip);
         out.attributes.resize(nv);
         const bool has_uv = !mesh.texcoords.empty();
-        for (std::size_t i = 0; i < nv; ++i)
-            if (s.used[i])
-                out.attributes[i] = {s.lit[i], has_uv ? mesh.texcoords[i] : glm::vec2(0.0f)};
+        const glm::vec4 material_od(material.od, 1.0f);
+        for (std::size_t i = 0; i < nv; ++i) {
+            if (!s.used[i]) continue;
+            const glm::vec2 uv = has_uv ? mesh.texcoords[i] : glm::vec2(0.0f);
+            if (per_pixel) {
+                glm::vec4 od = mesh.colours.empty() ? material_od : mesh.colours[i];
+                od.a = std::clamp(od.a * material.alpha, 0.0f, 1.0f);
+                out.attributes[i] = {od, uv, s.world.normals[i], s.world.positions[i]};
+            } else {
+                out.attributes[i] = {s.lit[i], uv, glm::vec3(0.0f), glm::vec3(0.0f)};
+            }
+        }
         ClippedPolygon poly;
         for (std::size_t i = 0; i < nt; ++i) {
             const TriangleClass cls = s.classes[i];
@@ -193,8 +220,9 @@ void add_texture_counters(const SampleCounters& c, Stats& st) {
 }
 
 // Setup and binning of the frame's triangles [begin, end) (global indices) into one slice.
-void setup_and_bin(FrameMemory& m, const Scene& scene, const ChunkGrid& grid, std::size_t begin,
-                   std::size_t end, SliceBins& bins, Stats& st) {
+void setup_and_bin(FrameMemory& m, const Scene& scene, const LightingEnvironment& env,
+                   const ChunkGrid& grid, std::size_t begin, std::size_t end, SliceBins& bins,
+                   Stats& st) {
     SetupParams params;
     params.cull = scene.options.cull;
     params.interpolation = scene.options.interpolation;
@@ -223,13 +251,18 @@ void setup_and_bin(FrameMemory& m, const Scene& scene, const ChunkGrid& grid, st
                                                                 static_cast<float>(material.texture->height()))
                                                     : glm::vec2(0.0f);
             Primitive& p = m.primitives[g];
-            switch (setup_triangle(v, a, flat, textured ? &texture_size : nullptr, params, p)) {
+            const bool per_pixel = go.shading == Shading::Phong || go.shading == Shading::FastPhong;
+            LitPlanes* lit = per_pixel ? &m.lit_planes[g] : nullptr;
+            switch (setup_triangle(v, a, flat, textured ? &texture_size : nullptr, params, p, lit)) {
                 case SetupResult::Culled: ++st.triangles_culled; continue;
                 case SetupResult::Degenerate: ++st.triangles_degenerate; continue;
                 case SetupResult::Offscreen: ++st.triangles_offscreen; continue;
                 case SetupResult::Ok: break;
             }
             p.material = go.material;
+            if (go.shading == Shading::FastPhong &&
+                fast_phong_setup(v, a, p, *lit, material, env, m.fast_terms[g]))
+                p.lit = PixelLit::FastPhong;
             const int entries = bins.add(p, static_cast<std::uint32_t>(g), grid);
             if (entries == 0) ++st.triangles_offscreen;
             else ++st.triangles_binned;
@@ -249,8 +282,9 @@ void setup_and_bin(FrameMemory& m, const Scene& scene, const ChunkGrid& grid, st
 // Chapter 4 for one chunk without anti-aliasing or transparency: depth check of every listed
 // primitive, then for the survivors only (lazy): texture level determination, shading, texture
 // mapping; then the frame buffer write.
-void raster_chunk_opaque(const FrameMemory& m, const Scene& scene, const ChunkRect& rect, int chunk,
-                         ChunkScratch& cs, FrameBuffer& fb, Stats& st) {
+void raster_chunk_opaque(const FrameMemory& m, const Scene& scene, const ShadingContext& shading,
+                         const ChunkRect& rect, int chunk, ChunkScratch& cs, FrameBuffer& fb,
+                         Stats& st) {
     DepthChunk dc{rect, cs.depth.data(), cs.id.data(), 1};
     ColourChunk cc{rect, cs.colour.data()};
     FootprintChunk fc{rect, cs.footprint.data()};
@@ -273,7 +307,10 @@ void raster_chunk_opaque(const FrameMemory& m, const Scene& scene, const ChunkRe
     }
     {
         ScopedTimer t(st.stage_ms.shade);
-        st.pixels_shaded += shade_chunk(dc, m.primitives, glm::vec4(scene.background, 1.0f), cc);
+        const ShadeCounters counters =
+            shade_chunk(dc, m.primitives, shading, glm::vec4(scene.background, 1.0f), cc);
+        st.pixels_shaded += counters.shaded;
+        st.pixels_lit_per_pixel += counters.lit_per_pixel;
     }
     if (textured) {
         ScopedTimer t(st.stage_ms.texture_map);
@@ -291,8 +328,9 @@ void raster_chunk_opaque(const FrameMemory& m, const Scene& scene, const ChunkRe
 // the per-sample depth chunk, then the transparent ones into fragments, then the resolve. When
 // the fragment pool runs out, the chunk's two halves are rendered one after the other, each
 // with the whole pool: no fragment is lost.
-void raster_chunk_fragments(const FrameMemory& m, const Scene& scene, const ChunkRect& rect,
-                            int chunk, ChunkScratch& cs, FrameBuffer& fb, Stats& st) {
+void raster_chunk_fragments(const FrameMemory& m, const Scene& scene, const ShadingContext& shading,
+                            const ChunkRect& rect, int chunk, ChunkScratch& cs, FrameBuffer& fb,
+                            Stats& st) {
     const SamplePattern& pattern = sample_pattern(scene.options.antialias);
     const int n = pattern.count;
     const int pixels = rect.w * rect.h;
@@ -313,8 +351,9 @@ void raster_chunk_fragments(const FrameMemory& m, const Scene& scene, const Chun
         cs.pool.reset(pixels, capacity);
         FragmentCounters fragments;
         const auto shade = [&](Fragment& f, int x, int y) {
-            f.colour = surface_colour(m.primitives[f.prim], x, y, scene.materials, texture_counters);
+            f.colour = surface_colour(m.primitives[f.prim], f.prim, x, y, shading, texture_counters);
             f.shaded = true;
+            st.pixels_lit_per_pixel += m.primitives[f.prim].lit != PixelLit::None;
         };
         for (const SliceBins& slice : m.slices) {
             for (std::uint32_t id : slice.chunk(chunk)) {
@@ -346,18 +385,19 @@ void raster_chunk_fragments(const FrameMemory& m, const Scene& scene, const Chun
             b.y0 = rect.y0 + a.h;
             b.h = rect.h - a.h;
         }
-        raster_chunk_fragments(m, scene, a, chunk, cs, fb, st);
-        raster_chunk_fragments(m, scene, b, chunk, cs, fb, st);
+        raster_chunk_fragments(m, scene, shading, a, chunk, cs, fb, st);
+        raster_chunk_fragments(m, scene, shading, b, chunk, cs, fb, st);
         return;
     }
     ColourChunk cc{rect, cs.colour.data()};
     {
         ScopedTimer t(st.stage_ms.blend);
         BlendCounters counters;
-        blend_chunk(dc, cs.pool, pattern, m.primitives, scene.materials, glm::vec4(scene.background, 1.0f), cc,
+        blend_chunk(dc, cs.pool, pattern, m.primitives, shading, glm::vec4(scene.background, 1.0f), cc,
                     cs.resolved_depth.data(), texture_counters, counters);
         st.pixels_shaded += counters.surfaces_shaded;
         st.fragments_shaded += counters.fragments_shaded;
+        st.pixels_lit_per_pixel += counters.lit_per_pixel;
     }
     add_texture_counters(texture_counters, st);
     {
@@ -366,21 +406,21 @@ void raster_chunk_fragments(const FrameMemory& m, const Scene& scene, const Chun
     }
 }
 
-void raster_chunk(const FrameMemory& m, const Scene& scene, const ChunkGrid& grid, int chunk,
-                  ChunkScratch& cs, FrameBuffer& fb, Stats& st) {
+void raster_chunk(const FrameMemory& m, const Scene& scene, const ShadingContext& shading,
+                  const ChunkGrid& grid, int chunk, ChunkScratch& cs, FrameBuffer& fb, Stats& st) {
     const ChunkRect rect = grid.rect(chunk);
     bool transparent = false;
     for (const SliceBins& slice : m.slices)
         for (std::uint32_t id : slice.chunk(chunk)) transparent |= m.primitives[id].transparent;
     if (!transparent && scene.options.antialias == Antialias::None)
-        return raster_chunk_opaque(m, scene, rect, chunk, cs, fb, st);
+        return raster_chunk_opaque(m, scene, shading, rect, chunk, cs, fb, st);
     const std::size_t samples = static_cast<std::size_t>(sample_pattern(scene.options.antialias).count);
     const std::size_t need = static_cast<std::size_t>(grid.chunk_size) * grid.chunk_size * samples;
     if (cs.sample_depth.size() < need) {
         cs.sample_depth.resize(need);
         cs.sample_id.resize(need);
     }
-    raster_chunk_fragments(m, scene, rect, chunk, cs, fb, st);
+    raster_chunk_fragments(m, scene, shading, rect, chunk, cs, fb, st);
 }
 
 int hardware_threads() { return std::max(1, tbb::info::default_concurrency()); }
@@ -428,19 +468,34 @@ Stats render_frame(const Scene& scene, FrameMemory& m, FrameBuffer& fb) {
                 m.first_triangle.push_back(m.first_triangle.back() + go.triangles.size());
             const std::size_t n = m.first_triangle.back();
             if (m.primitives.size() < n) m.primitives.resize(n);
+            bool phong = false, fast = false;
+            for (const GeometryOutput& go : m.objects) {
+                phong |= go.shading == Shading::Phong || go.shading == Shading::FastPhong;
+                fast |= go.shading == Shading::FastPhong;
+            }
+            if (phong && m.lit_planes.size() < n) m.lit_planes.resize(n);
+            if (fast && m.fast_terms.size() < n) m.fast_terms.resize(n);
+            m.specular_tables.resize(scene.materials.size());
+            for (const GeometryOutput& go : m.objects) {
+                SpecularTable& table = m.specular_tables[go.material];
+                if (go.shading == Shading::FastPhong && table.n != scene.materials[go.material].n)
+                    table = make_specular_table(scene.materials[go.material].n);
+            }
             const std::size_t slices = std::min<std::size_t>(
                 static_cast<std::size_t>(threads) * 4, std::max<std::size_t>(1, n / 4096 + 1));
             m.slices.resize(slices);
             tbb::parallel_for(std::size_t{0}, slices, [&](std::size_t s) {
-                setup_and_bin(m, scene, grid, n * s / slices, n * (s + 1) / slices, m.slices[s],
+                setup_and_bin(m, scene, fc.lighting, grid, n * s / slices, n * (s + 1) / slices, m.slices[s],
                               m.stats.local());
             });
         }
         // Rasterization half, per chunk.
         {
             ScopedTimer t(total.raster_ms);
+            const ShadingContext shading{scene.materials, &fc.lighting, m.lit_planes, m.fast_terms,
+                                         m.specular_tables};
             tbb::parallel_for(0, grid.count(), [&](int c) {
-                raster_chunk(m, scene, grid, c, m.chunk_scratch.local(), fb, m.stats.local());
+                raster_chunk(m, scene, shading, grid, c, m.chunk_scratch.local(), fb, m.stats.local());
             });
         }
     });

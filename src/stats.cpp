@@ -16,7 +16,7 @@ namespace tessera {
     X(triangles_from_clipping) X(triangles_culled)                      \
     X(triangles_degenerate) X(triangles_offscreen) X(triangles_binned)  \
     X(bin_entries) X(chunks) X(pixels_rasterized) X(pixels_depth_passed) \
-    X(pixels_shaded) X(pixels_textured) X(texels_fetched) X(texture_bytes_read)  \
+    X(pixels_shaded) X(pixels_lit_per_pixel) X(pixels_textured) X(texels_fetched) X(texture_bytes_read)  \
     X(fragments_made) X(fragments_merged) X(fragments_discarded_early)               \
     X(fragments_shaded) X(chunk_splits)
 // Maxima, combined by max rather than summed.
@@ -66,6 +66,9 @@ std::string format_stats_text(const Stats& s) {
                              : 0.0;
     line("shading (lazy)", fmt::format("{} pixels shaded ({:.1f}% fewer than rasterized)",
                                        s.pixels_shaded, saved));
+    if (s.pixels_lit_per_pixel)
+        line("lighting at pixels", fmt::format("{} pixels and fragments lit (Phong, Fast Phong)",
+                                               s.pixels_lit_per_pixel));
     if (s.pixels_textured) {
         std::string levels;
         for (std::size_t i = 0; i < std::size(s.mip_level_reads); ++i)

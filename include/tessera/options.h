@@ -12,8 +12,17 @@ namespace tessera {
 // viewport are simply never produced).
 enum class ClipMode { Clip, Scissor };
 
-// Section 1.15. Flat lights each triangle once, at its centroid with its face normal.
-enum class Shading { Flat, Gouraud };
+// Section 1.15. Flat lights each triangle once, at its centroid with its face normal; Gouraud
+// lights the vertices and interpolates colours; Phong interpolates normals and positions and
+// lights every visible pixel; FastPhong is Bishop and Weimer's (1986) Taylor expansion of the
+// lighting about the triangle's centre, evaluated by forward differences (docs/shading.md).
+enum class Shading { Flat, Gouraud, Phong, FastPhong };
+
+// Section 1.8: the reflection model a material is lit with (docs/shading.md gives the formulas).
+// Phong: equation 3.2 with the reflection vector R; Blinn: the same with the half vector H;
+// CookTorrance: Beckmann microfacets, geometric attenuation and the full Fresnel term (1.14);
+// Strauss: the BAGS model of Strauss (1990), equations 1.15-1.25.
+enum class LightingModel { Phong, Blinn, CookTorrance, Strauss };
 
 // The eight OpenGL depth functions (Tayra offers all of them, section 1.14.4).
 enum class DepthFunc { Never, Less, Equal, LessEqual, Greater, NotEqual, GreaterEqual, Always };
@@ -51,6 +60,7 @@ struct Options {
 // Names as the scene format and the CLI spell them. parse_* return nullopt for an unknown name.
 std::string_view to_string(ClipMode);
 std::string_view to_string(Shading);
+std::string_view to_string(LightingModel);
 std::string_view to_string(DepthFunc);
 std::string_view to_string(CullMode);
 std::string_view to_string(Profile);
@@ -58,6 +68,7 @@ std::string_view to_string(Interpolation);
 std::string_view to_string(Antialias);
 std::optional<ClipMode> parse_clip_mode(std::string_view);
 std::optional<Shading> parse_shading(std::string_view);
+std::optional<LightingModel> parse_lighting_model(std::string_view);
 std::optional<DepthFunc> parse_depth_func(std::string_view);
 std::optional<CullMode> parse_cull_mode(std::string_view);
 std::optional<Profile> parse_profile(std::string_view);

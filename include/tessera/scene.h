@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,7 +32,11 @@ struct Mesh {
     std::vector<Triangle> triangles;
 };
 
-// Phong material of equation 3.2: I = Ia ka Od + sum fatt Ip [kd Od cos(theta) + ks Os cos^n(alpha)].
+// A material: its reflection model and that model's parameters (section 1.8, docs/shading.md),
+// and how it is shaded. Phong and Blinn follow equation 3.2,
+// I = Ia ka Od + sum fatt Ip [kd Od cos(theta) + ks Os cos^n(alpha)]; Cook-Torrance uses ka, kd,
+// ks, Od, Os, roughness and ior; Strauss uses Od as its colour C, smoothness, metalness,
+// transparency and ior.
 struct Material {
     std::string name;
     float ka = 1.0f;                   // ambient reflection coefficient
@@ -41,6 +46,13 @@ struct Material {
     glm::vec3 od{0.8f, 0.8f, 0.8f};    // diffuse (object) colour Od
     glm::vec3 os{1.0f, 1.0f, 1.0f};    // specular colour Os
     float alpha = 1.0f;                // opacity: below 1, transparent (drawn as fragments)
+    std::optional<Shading> shading;    // none: the scene's Options::shading
+    LightingModel model = LightingModel::Phong;
+    float roughness = 0.3f;     // Cook-Torrance m: RMS slope of the microfacets, (0, 1]
+    float ior = 1.5f;           // index of refraction, >= 1: Cook-Torrance's Fresnel term, Strauss n
+    float smoothness = 0.5f;    // Strauss s in [0, 1]: 0 perfectly diffuse, 1 perfectly specular
+    float metalness = 0.0f;     // Strauss m in [0, 1]: 1 a metal
+    float transparency = 0.0f;  // Strauss t in [0, 1]: enters the reflectances only (see alpha)
     std::shared_ptr<const Texture> texture;  // none: untextured
     Sampler sampler;                         // how `texture` is filtered, wrapped and combined
 };

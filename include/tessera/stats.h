@@ -36,6 +36,8 @@ struct Stats {
     std::uint64_t pixels_rasterized = 0;     // pixel centres inside a primitive: depth-tested
     std::uint64_t pixels_depth_passed = 0;   // of those, passed the depth test
     std::uint64_t pixels_shaded = 0;         // visible pixels shaded (lazy shading)
+    std::uint64_t pixels_lit_per_pixel = 0;  // lighting evaluations at pixels and fragments
+                                             // (Phong, Fast Phong): visible ones only
     std::uint64_t pixels_textured = 0;       // visible pixels of textured primitives
     std::uint64_t texels_fetched = 0;        // texel reads by every filter probe
     std::uint64_t texture_bytes_read = 0;    // texels_fetched * 4 (RGBA8)

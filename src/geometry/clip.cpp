@@ -34,6 +34,8 @@ ClipVertex lerp(const ClipVertex& a, const ClipVertex& b, float t) {
     r.position = a.position + t * (b.position - a.position);
     r.attr.colour = a.attr.colour + t * (b.attr.colour - a.attr.colour);
     r.attr.uv = a.attr.uv + t * (b.attr.uv - a.attr.uv);
+    r.attr.normal = a.attr.normal + t * (b.attr.normal - a.attr.normal);
+    r.attr.position = a.attr.position + t * (b.attr.position - a.attr.position);
     return r;
 }
 

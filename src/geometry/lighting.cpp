@@ -1,8 +1,11 @@
-// Lighting at vertices (section 3.3, equations 3.1 and 3.2).
+// Lighting at vertices (section 3.3, equations 3.1 and 3.2), with the material's reflection
+// model of section 1.8 (reflectance.cpp).
 #include "geometry/lighting.h"
 
 #include <algorithm>
 #include <cmath>
+
+#include "geometry/reflectance.h"
 
 namespace tessera {
 
@@ -32,7 +35,7 @@ float attenuation_gl(const glm::vec3& c, float d) { return 1.0f / (c.x + c.y * d
 glm::vec4 light_point(const glm::vec3& p, const glm::vec3& n, const glm::vec4& od,
                       const Material& m, const LightingEnvironment& env) {
     const glm::vec3 base(od);
-    glm::vec3 sum = env.ambient * m.ka * base;
+    glm::vec3 sum = ambient_light(env.ambient, m, base);
     const glm::vec3 v = env.eye_at_infinity ? env.eye : glm::normalize(env.eye - p);
     const bool gl = env.profile == Profile::GL;
     for (const Light& light : env.lights) {
@@ -46,23 +49,11 @@ glm::vec4 light_point(const glm::vec3& p, const glm::vec3& n, const glm::vec4& o
         } else {
             l = -light.direction;
         }
-        glm::vec3 term = light.ambient * m.ka * base;
-        const float cos_theta = glm::dot(n, l);
-        if (cos_theta > 0.0f) {
-            term += light.colour * m.kd * base * cos_theta;
-            // Thesis: R = 2 (N.L) N - L, the mirror direction of L about N (figure 1.5).
-            // GL: Blinn's half vector H = unit(L + V) in place of R, and N in place of V.
-            float cos_alpha;
-            if (gl) {
-                const glm::vec3 h = l + v;
-                const float len = glm::length(h);
-                cos_alpha = len > 0.0f ? glm::dot(n, h) / len : 0.0f;
-            } else {
-                cos_alpha = glm::dot(2.0f * cos_theta * n - l, v);
-            }
-            if (cos_alpha > 0.0f && m.ks > 0.0f)
-                term += light.specular * m.ks * m.os * std::pow(cos_alpha, m.n);
-        }
+        // The material's model (reflectance.h); its two parts are added in equation 3.2's order.
+        glm::vec3 term = ambient_light(light.ambient, m, base);
+        const Reflected r = reflect_light(m, base, n, l, v, light.colour, light.specular, env.profile);
+        term += r.diffuse;
+        term += r.specular;
         sum += f_att * term;
     }
     return glm::vec4(glm::clamp(sum, 0.0f, 1.0f), std::clamp(od.a * m.alpha, 0.0f, 1.0f));

@@ -29,7 +29,8 @@ float attenuation(const glm::vec3& c, float distance);
 // closer than where the denominator reaches 1 brightens beyond its intensity.
 float attenuation_gl(const glm::vec3& c, float distance);
 
-// Equation 3.2 at one point: position p, unit normal n, object colour od (alpha in .a). Under
+// Equation 3.2 at one point, with the material's reflection model (reflectance.h) in place of
+// its diffuse and specular terms: position p, unit normal n, object colour od (alpha in .a). Under
 // Profile::GL the same sum with OpenGL's terms: attenuation_gl, and the specular term
 // ks Os (N.H)^n with H = unit(L + V), gated by N.L > 0 as the thesis's is.
 glm::vec4 light_point(const glm::vec3& p, const glm::vec3& n, const glm::vec4& od,

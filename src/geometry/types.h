@@ -15,8 +15,10 @@ namespace tessera {
 // What every vertex carries besides its position, and what clipping interpolates. Later stages
 // (textures, per-pixel lighting) add their attributes here.
 struct VertexAttributes {
-    glm::vec4 colour;  // lit colour, linear RGBA in [0,1]
-    glm::vec2 uv;      // texture coordinates (0 when the mesh has none)
+    glm::vec4 colour;    // lit colour, linear RGBA in [0,1]; per-pixel shading: the unlit Od
+    glm::vec2 uv;        // texture coordinates (0 when the mesh has none)
+    glm::vec3 normal;    // world space, per-pixel shading only (else 0): not unit after clipping
+    glm::vec3 position;  // world space, per-pixel shading only (else 0)
 };
 
 // Output of the modeling transformation (section 3.1).
@@ -49,6 +51,7 @@ struct GeometryOutput {
     std::vector<Triangle> triangles;           // accepted and clipped-fan triangles
     std::vector<glm::vec4> face_colours;       // one per triangle when flat shaded, else empty
     std::uint32_t material = 0;
+    Shading shading = Shading::Gouraud;        // the material's, or the scene's
 
     void clear() {
         vertices.clear();

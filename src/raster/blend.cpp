@@ -20,7 +20,7 @@ bool before(float da, const glm::vec4& ca, float db, const glm::vec4& cb) {
 }  // namespace
 
 void blend_chunk(const DepthChunk& dc, FragmentPool& pool, const SamplePattern& pattern,
-                 std::span<const Primitive> primitives, std::span<const Material> materials,
+                 std::span<const Primitive> primitives, const ShadingContext& shading,
                  const glm::vec4& background, ColourChunk& out, float* depth_out,
                  SampleCounters& samples, BlendCounters& counters) {
     const ChunkRect& r = dc.rect;
@@ -46,9 +46,10 @@ void blend_chunk(const DepthChunk& dc, FragmentPool& pool, const SamplePattern& 
                 while (k < distinct && ids[k] != id) ++k;
                 if (k == distinct) {
                     ids[k] = id;
-                    colours[k] = surface_colour(primitives[id], px, py, materials, samples);
+                    colours[k] = surface_colour(primitives[id], id, px, py, shading, samples);
                     ++distinct;
                     ++counters.surfaces_shaded;
+                    counters.lit_per_pixel += primitives[id].lit != PixelLit::None;
                 }
                 opaque[s] = colours[k];
             }
@@ -60,15 +61,18 @@ void blend_chunk(const DepthChunk& dc, FragmentPool& pool, const SamplePattern& 
             for (std::uint32_t f = pool.head(pixel); f != kNoFragment; f = pool.at(f).next) frag[nf++] = f;
             auto colour_of = [&](Fragment& f) -> const glm::vec4& {
                 if (!f.shaded) {
-                    f.colour = surface_colour(primitives[f.prim], px, py, materials, samples);
+                    f.colour = surface_colour(primitives[f.prim], f.prim, px, py, shading, samples);
                     f.shaded = true;
                     ++counters.surfaces_shaded;
+                    counters.lit_per_pixel += primitives[f.prim].lit != PixelLit::None;
                     ++counters.fragments_shaded;
                 }
                 return f.colour;
             };
 
             glm::vec4 sum(0.0f);
+            glm::vec3 first(0.0f);
+            bool uniform = true;  // every sample the same colour: the pixel is that colour, exactly
             for (int s = 0; s < n; ++s) {
                 glm::vec3 c(0.0f);
                 float a = 0.0f;
@@ -105,9 +109,12 @@ void blend_chunk(const DepthChunk& dc, FragmentPool& pool, const SamplePattern& 
                     }
                 }
                 c += (1.0f - a) * glm::vec3(opaque[s]);
+                if (s == 0) first = c;
+                uniform = uniform && c == first;
                 sum += glm::vec4(c, 1.0f);
             }
-            out.colour[pixel] = glm::clamp(sum / static_cast<float>(n), 0.0f, 1.0f);
+            out.colour[pixel] =
+                glm::clamp(uniform ? glm::vec4(first, 1.0f) : sum / static_cast<float>(n), 0.0f, 1.0f);
         }
     }
 }

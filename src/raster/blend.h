@@ -10,6 +10,7 @@
 
 #include "raster/coverage.h"
 #include "raster/fragment.h"
+#include "raster/pixel_lighting.h"
 #include "raster/texture_sample.h"
 #include "raster/types.h"
 #include "tessera/scene.h"
@@ -19,12 +20,13 @@ namespace tessera {
 struct BlendCounters {
     std::uint64_t surfaces_shaded = 0;   // (primitive, pixel) colours computed
     std::uint64_t fragments_shaded = 0;  // of those, transparent fragments
+    std::uint64_t lit_per_pixel = 0;     // of those, lit per pixel (Phong, Fast Phong)
 };
 
 // Resolves every pixel of the chunk into `out`; writes each pixel's nearest opaque sample depth
 // into `depth_out` (w * h, 1 where no opaque surface).
 void blend_chunk(const DepthChunk& dc, FragmentPool& pool, const SamplePattern& pattern,
-                 std::span<const Primitive> primitives, std::span<const Material> materials,
+                 std::span<const Primitive> primitives, const ShadingContext& shading,
                  const glm::vec4& background, ColourChunk& out, float* depth_out,
                  SampleCounters& samples, BlendCounters& counters);
 

@@ -90,19 +90,18 @@ bool FragmentPool::add(int pixel, std::uint32_t prim, float depth, CoverageMask 
 
 template <typename Shade>
 void FragmentPool::merge_nearest(int pixel, Shade&& shade) {
-    // The list is short (kMaxFragmentsPerPixel): order it by depth, find the adjacent pair
-    // closest in depth, merge the farther into the nearer.
+    // The list is short (kMaxFragmentsPerPixel): order it by depth and merge an adjacent pair,
+    // the farther into the nearer.
     std::uint32_t order[kMaxFragmentsPerPixel] = {};
     int n = 0;
     for (std::uint32_t f = head_[pixel]; f != kNoFragment; f = frags_[f].next) order[n++] = f;
     for (int i = 1; i < n; ++i)
         for (int j = i; j > 0 && frags_[order[j]].depth < frags_[order[j - 1]].depth; --j)
             std::swap(order[j], order[j - 1]);
-    int best = 0;
-    for (int i = 1; i + 1 < n; ++i)
-        if (frags_[order[i + 1]].depth - frags_[order[i]].depth <
-            frags_[order[best + 1]].depth - frags_[order[best]].depth)
-            best = i;
+    // Merge the farthest adjacent pair: whatever lies in front attenuates the error a merge
+    // makes (a merged pair stands for a depth range that later fragments may fall inside), so
+    // the back is where merging costs least.
+    const int best = n - 2;
     Fragment& front = frags_[order[best]];
     Fragment& back = frags_[order[best + 1]];
     if (!front.shaded) shade(front);

@@ -56,7 +56,7 @@ PlaneEquation make_plane(const Point p[3], const double f[3], double det, int ox
 
 SetupResult setup_triangle(const ScreenVertex v[3], const VertexAttributes attrs[3],
                            const glm::vec4* flat_colour, const glm::vec2* texture_size,
-                           const SetupParams& params, Primitive& out) {
+                           const SetupParams& params, Primitive& out, LitPlanes* lit) {
     const CullMode cull = params.cull;
     const int width = params.width, height = params.height;
     int order[3] = {0, 1, 2};
@@ -126,6 +126,15 @@ SetupResult setup_triangle(const ScreenVertex v[3], const VertexAttributes attrs
         for (int k = 0; k < 4; ++k) {
             for (int i = 0; i < 3; ++i) f[i] = static_cast<double>(attrs[order[i]].colour[k]) * q[i];
             out.colour_w[k] = make_plane(p, f, det, out.ox, out.oy);
+        }
+    }
+    out.lit = lit ? PixelLit::Phong : PixelLit::None;
+    if (lit) {
+        for (int k = 0; k < 3; ++k) {
+            for (int i = 0; i < 3; ++i) f[i] = static_cast<double>(attrs[order[i]].normal[k]) * q[i];
+            lit->normal_w[k] = make_plane(p, f, det, out.ox, out.oy);
+            for (int i = 0; i < 3; ++i) f[i] = static_cast<double>(attrs[order[i]].position[k]) * q[i];
+            lit->position_w[k] = make_plane(p, f, det, out.ox, out.oy);
         }
     }
     out.textured = texture_size != nullptr;

@@ -29,10 +29,12 @@ struct SetupParams {
 };
 
 // `attrs` are the vertices' attributes; `flat_colour` is used instead of their colours when
-// non-null; `texture_size` (level 0, texels) when the triangle is textured, else null.
+// non-null; `texture_size` (level 0, texels) when the triangle is textured, else null; `lit`
+// when it is lit per pixel: its normal and position planes are written there and `out.lit` is
+// PixelLit::Phong (the caller may make it FastPhong).
 SetupResult setup_triangle(const ScreenVertex v[3], const VertexAttributes attrs[3],
                            const glm::vec4* flat_colour, const glm::vec2* texture_size,
-                           const SetupParams& params, Primitive& out);
+                           const SetupParams& params, Primitive& out, LitPlanes* lit = nullptr);
 
 // Snapping to the sub-pixel grid (round to nearest).
 std::int64_t snap(float coordinate);

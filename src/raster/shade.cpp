@@ -1,4 +1,4 @@
-// Lazy Gouraud and flat shading of a chunk (sections 4.4 and 1.12.1).
+// Lazy Gouraud, flat and per-pixel shading of a chunk (sections 4.4, 4.5 and 1.12.1).
 #include "raster/shade.h"
 
 namespace tessera {
@@ -19,10 +19,11 @@ glm::vec4 shade_pixel(const Primitive& p, int px, int py) {
     return glm::clamp(gouraud(p, px, py), 0.0f, 1.0f);
 }
 
-std::uint64_t shade_chunk(const DepthChunk& dc, std::span<const Primitive> primitives,
-                          const glm::vec4& background, ColourChunk& out) {
+ShadeCounters shade_chunk(const DepthChunk& dc, std::span<const Primitive> primitives,
+                          const ShadingContext& ctx, const glm::vec4& background, ColourChunk& out) {
     const ChunkRect& r = dc.rect;
-    std::uint64_t shaded = 0;
+    std::uint64_t shaded = 0, lit = 0;
+    FastPhongState fast;
     for (int y = 0; y < r.h; ++y) {
         // Neighbouring pixels mostly show the same primitive: its row bases are computed once
         // per run of equal IDs along the row.
@@ -50,6 +51,20 @@ std::uint64_t shade_chunk(const DepthChunk& dc, std::span<const Primitive> primi
                 out.colour[i] = p->flat_colour;
                 continue;
             }
+            if (p->lit == PixelLit::FastPhong) {
+                // The state carries over while the same primitive continues along the row.
+                if (x == 0 || dc.id[i - 1] != id) fast.y = -1;
+                fast_phong_advance(ctx.fast[id], r.x0 + x, r.y0 + y, fast);
+                out.colour[i] = fast_phong_colour(*p, ctx.fast[id], ctx.tables[p->material], fast);
+                ++lit;
+                continue;
+            }
+            if (p->lit == PixelLit::Phong) {
+                out.colour[i] = phong_pixel(*p, ctx.planes[id], r.x0 + x, r.y0 + y,
+                                            ctx.materials[p->material], *ctx.lighting);
+                ++lit;
+                continue;
+            }
             const float fx = static_cast<float>(r.x0 + x - p->ox);
             const float w = 1.0f / p->inv_w.at(inv_w_row, fx);
             glm::vec4 c;
@@ -57,7 +72,7 @@ std::uint64_t shade_chunk(const DepthChunk& dc, std::span<const Primitive> primi
             out.colour[i] = glm::clamp(c, 0.0f, 1.0f);
         }
     }
-    return shaded;
+    return {shaded, lit};
 }
 
 }  // namespace tessera

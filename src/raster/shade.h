@@ -1,4 +1,5 @@
-// Gouraud shading (section 4.4), lazily: after the depth check, each pixel's colour is
+// Gouraud shading (section 4.4), and the per-pixel lighting of Phong and Fast Phong shading
+// (4.5, pixel_lighting.h), lazily: after the depth check, each pixel's colour is
 // interpolated from the one primitive its ID names, so hidden pixels are never shaded (Heresy's
 // lazy shading, section 1.12.1). Interpolation is perspective-correct: colour/w and 1/w are
 // affine in screen space, their ratio is the colour.
@@ -9,6 +10,7 @@
 
 #include <glm/glm.hpp>
 
+#include "raster/pixel_lighting.h"
 #include "raster/types.h"
 
 namespace tessera {
@@ -16,9 +18,14 @@ namespace tessera {
 // The colour of primitive p at pixel (px, py).
 glm::vec4 shade_pixel(const Primitive& p, int px, int py);
 
-// Shades every pixel of the chunk that has a primitive; the rest get `background`.
-// Returns the number of pixels shaded.
-std::uint64_t shade_chunk(const DepthChunk& dc, std::span<const Primitive> primitives,
-                          const glm::vec4& background, ColourChunk& out);
+struct ShadeCounters {
+    std::uint64_t shaded = 0;         // visible pixels shaded
+    std::uint64_t lit_per_pixel = 0;  // of those, lit per pixel (Phong, Fast Phong)
+};
+
+// Shades every pixel of the chunk that has a primitive; the rest get `background`. Primitives
+// with p.lit != None are lit per pixel through `ctx` (pixel_lighting.h).
+ShadeCounters shade_chunk(const DepthChunk& dc, std::span<const Primitive> primitives,
+                          const ShadingContext& ctx, const glm::vec4& background, ColourChunk& out);
 
 }  // namespace tessera

@@ -7,11 +7,11 @@
 
 namespace tessera {
 
-glm::vec4 surface_colour(const Primitive& p, int px, int py, std::span<const Material> materials,
-                         SampleCounters& counters) {
-    const glm::vec4 shaded = shade_pixel(p, px, py);
+glm::vec4 surface_colour(const Primitive& p, std::uint32_t id, int px, int py,
+                         const ShadingContext& ctx, SampleCounters& counters) {
+    const glm::vec4 shaded = p.lit != PixelLit::None ? lit_pixel(p, id, px, py, ctx) : shade_pixel(p, px, py);
     if (!p.textured) return shaded;
-    const Material& m = materials[p.material];
+    const Material& m = ctx.materials[p.material];
     const glm::vec2 size(static_cast<float>(m.texture->width()), static_cast<float>(m.texture->height()));
     const TexelFootprint f = texel_footprint(p, px, py, m.sampler, size);
     const glm::vec4 texel =

@@ -5,13 +5,15 @@
 
 #include <span>
 
+#include "raster/pixel_lighting.h"
 #include "raster/texture_sample.h"
 #include "raster/types.h"
 #include "tessera/scene.h"
 
 namespace tessera {
 
-glm::vec4 surface_colour(const Primitive& p, int px, int py, std::span<const Material> materials,
-                         SampleCounters& counters);
+// `id` is p's index (for the per-pixel lighting data in `ctx`).
+glm::vec4 surface_colour(const Primitive& p, std::uint32_t id, int px, int py,
+                         const ShadingContext& ctx, SampleCounters& counters);
 
 }  // namespace tessera

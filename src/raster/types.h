@@ -29,6 +29,17 @@ struct PlaneEquation {
     float at(float row_base, float fx) const { return row_base + a * fx; }
 };
 
+// How a primitive's pixels are lit: not at all (their colour is interpolated or flat), or per
+// pixel by Phong or Fast Phong shading (raster/pixel_lighting.h).
+enum class PixelLit : std::uint8_t { None, Phong, FastPhong };
+
+// The planes per-pixel lighting interpolates. They are kept beside the primitives, in an array
+// indexed like them, rather than in Primitive: a Gouraud primitive stays at its size.
+struct LitPlanes {
+    PlaneEquation normal_w[3];    // world-space normal / w (renormalized per pixel)
+    PlaneEquation position_w[3];  // world-space position / w
+};
+
 // A triangle after setup (section 4.1's "primitive"): everything the raster stages need, with no
 // pointer back to the geometry.
 struct Primitive {
@@ -37,7 +48,8 @@ struct Primitive {
     std::int32_t ox, oy;                  // reference pixel of the plane equations
     PlaneEquation z;                      // window depth
     PlaneEquation inv_w;                  // 1/w; the constant 1 when interpolation is affine
-    PlaneEquation colour_w[4];            // RGBA / w (perspective-correct Gouraud)
+    PlaneEquation colour_w[4];            // RGBA / w (perspective-correct Gouraud); lit per
+                                          // pixel: the unlit Od / w
     PlaneEquation uv_w[2];                // u/w, v/w, when `textured`
     glm::vec4 flat_colour;                // when `flat`
     float texel_area_ratio;               // level-0 texels per pixel of area, when `textured`
@@ -45,6 +57,7 @@ struct Primitive {
     bool flat;
     bool textured;
     bool transparent;                     // some alpha below 1: drawn as fragments (section 4.2)
+    PixelLit lit;                         // not None: LitPlanes beside it, same index
 
     float eval(const PlaneEquation& p, int px, int py) const {
         return p.at(p.row(static_cast<float>(py - oy)), static_cast<float>(px - ox));

@@ -97,6 +97,14 @@ void validate(const Scene& s, const std::string& where) {
                 mw, "has a number that is not finite");
         require(m.n >= 0, mw, "specular exponent must be >= 0");
         require(m.alpha >= 0 && m.alpha <= 1, mw, "alpha must lie in [0,1]");
+        require(finite(m.roughness) && finite(m.ior) && finite(m.smoothness) &&
+                    finite(m.metalness) && finite(m.transparency),
+                mw, "has a lighting-model parameter that is not finite");
+        require(m.roughness > 0 && m.roughness <= 1, mw, "roughness must lie in (0,1]");
+        require(m.ior >= 1, mw, "index of refraction must be >= 1");
+        require(m.smoothness >= 0 && m.smoothness <= 1, mw, "smoothness must lie in [0,1]");
+        require(m.metalness >= 0 && m.metalness <= 1, mw, "metalness must lie in [0,1]");
+        require(m.transparency >= 0 && m.transparency <= 1, mw, "transparency must lie in [0,1]");
     }
     for (std::size_t i = 0; i < s.objects.size(); ++i) {
         const Object& o = s.objects[i];

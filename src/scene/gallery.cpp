@@ -104,24 +104,29 @@ GalleryScene ring_cube_transparent(int w, int h, int order) {
     GalleryScene g = ring_cube(w, h);
     Scene& s = g.scene;
     s.options.cull = CullMode::None;  // the panes are seen from either side
+    // Pane centres between the eye and the cube, placed in the camera's own axes.
+    const glm::vec3 eye(2.6f, 2.2f, 3.4f);
+    const glm::vec3 forward = glm::normalize(-eye);
+    const glm::vec3 right = glm::normalize(glm::cross(forward, glm::vec3(0, 1, 0)));
+    const glm::vec3 up = glm::cross(right, forward);
     struct Pane {
         glm::vec3 colour, position;
         float angle;
     };
-    const Pane panes[3] = {{{1.0f, 0.2f, 0.2f}, {-0.6f, 0.3f, 1.6f}, 20.0f},   // far
-                           {{0.2f, 1.0f, 0.3f}, {0.1f, -0.2f, 2.0f}, -35.0f},  // middle, crosses the far one
-                           {{0.3f, 0.4f, 1.0f}, {0.5f, 0.4f, 2.5f}, 60.0f}};   // near
+    const Pane panes[3] = {{{1.0f, 0.25f, 0.2f}, eye * 0.62f - 0.35f * right + 0.25f * up, 25.0f},  // far
+                           {{0.2f, 1.0f, 0.3f}, eye * 0.66f + 0.05f * right - 0.2f * up, -40.0f},   // crosses it
+                           {{0.3f, 0.45f, 1.0f}, eye * 0.75f + 0.3f * right + 0.1f * up, 10.0f}};   // near
     const int orders[3][3] = {{0, 1, 2}, {2, 1, 0}, {1, 2, 0}};
-    const glm::vec3 eye(2.6f, 2.2f, 3.4f);
     for (int k : orders[order]) {
         Material m;
         m.name = "pane";
         m.od = panes[k].colour;
         m.alpha = 0.45f;
+        m.ka = 2.0f;  // the panes face the camera, away from the key light: lift them by ambient
         // Each pane faces the camera, turned about its own axis by `angle`.
         const glm::mat4 face = glm::inverse(glm::lookAt(panes[k].position, eye, glm::vec3(0, 1, 0)));
         const glm::mat4 t = face * glm::rotate(glm::mat4(1.0f), glm::radians(panes[k].angle), glm::vec3(0, 1, 0)) *
-                            glm::scale(glm::mat4(1.0f), {0.8f, 0.6f, 1.0f});
+                            glm::scale(glm::mat4(1.0f), {0.36f, 0.26f, 1.0f});
         s.objects.push_back(object("pane", make_plane(1, 1), t, add_material(s, m)));
     }
     static const char* names[3] = {"fig5_4_transparent_back_to_front", "fig5_4_transparent_front_to_back",

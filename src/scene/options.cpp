@@ -28,8 +28,12 @@ std::optional<E> value_of(const std::array<std::pair<E, std::string_view>, N>& t
 
 constexpr std::array<std::pair<ClipMode, std::string_view>, 2> kClip{
     {{ClipMode::Clip, "clip"}, {ClipMode::Scissor, "scissor"}}};
-constexpr std::array<std::pair<Shading, std::string_view>, 2> kShading{
-    {{Shading::Flat, "flat"}, {Shading::Gouraud, "gouraud"}}};
+constexpr std::array<std::pair<Shading, std::string_view>, 4> kShading{
+    {{Shading::Flat, "flat"}, {Shading::Gouraud, "gouraud"}, {Shading::Phong, "phong"},
+     {Shading::FastPhong, "fast_phong"}}};
+constexpr std::array<std::pair<LightingModel, std::string_view>, 4> kLightingModel{
+    {{LightingModel::Phong, "phong"}, {LightingModel::Blinn, "blinn"},
+     {LightingModel::CookTorrance, "cook_torrance"}, {LightingModel::Strauss, "strauss"}}};
 constexpr std::array<std::pair<DepthFunc, std::string_view>, 8> kDepth{{
     {DepthFunc::Never, "never"},
     {DepthFunc::Less, "less"},
@@ -59,11 +63,15 @@ std::string_view to_string(Interpolation v) { return name_of(kInterpolation, v);
 std::optional<Interpolation> parse_interpolation(std::string_view s) { return value_of(kInterpolation, s); }
 std::string_view to_string(ClipMode v) { return name_of(kClip, v); }
 std::string_view to_string(Shading v) { return name_of(kShading, v); }
+std::string_view to_string(LightingModel v) { return name_of(kLightingModel, v); }
 std::string_view to_string(DepthFunc v) { return name_of(kDepth, v); }
 std::string_view to_string(CullMode v) { return name_of(kCull, v); }
 std::string_view to_string(Profile v) { return name_of(kProfile, v); }
 std::optional<ClipMode> parse_clip_mode(std::string_view s) { return value_of(kClip, s); }
 std::optional<Shading> parse_shading(std::string_view s) { return value_of(kShading, s); }
+std::optional<LightingModel> parse_lighting_model(std::string_view s) {
+    return value_of(kLightingModel, s);
+}
 std::optional<DepthFunc> parse_depth_func(std::string_view s) { return value_of(kDepth, s); }
 std::optional<CullMode> parse_cull_mode(std::string_view s) { return value_of(kCull, s); }
 std::optional<Profile> parse_profile(std::string_view s) { return value_of(kProfile, s); }

@@ -1,0 +1,48 @@
+// The reflection models of section 1.8 at one point, for one light: Phong (equation 3.2), Blinn,
+// Cook-Torrance (1.8.2) and Strauss's BAGS model (1.8.3). Shared by lighting at vertices and
+// faces (lighting.cpp) and lighting at pixels (raster/pixel_lighting.cpp); docs/shading.md has
+// the formulas and the parameters' ranges.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include "tessera/scene.h"
+
+namespace tessera {
+
+// Strauss's constants (1990): the Fresnel and shadowing approximations' poles and the
+// off-specular peak.
+inline constexpr float kStraussKf = 1.12f;
+inline constexpr float kStraussKg = 1.01f;
+inline constexpr float kStraussKj = 0.1f;
+
+// One light's reflected intensity, before attenuation, in two parts so that callers add them in
+// the order equation 3.2 is written.
+struct Reflected {
+    glm::vec3 diffuse{0.0f};
+    glm::vec3 specular{0.0f};
+};
+
+// n, l, v unit: the normal, the direction to the light, the direction to the viewer. od is the
+// object colour (Strauss's C); ip and is the light's diffuse and specular intensities. Zero where
+// the light is behind the surface (n.l <= 0). Under Profile::GL the Phong model takes Blinn's
+// half vector, as fixed-function OpenGL does.
+Reflected reflect_light(const Material& m, const glm::vec3& od, const glm::vec3& n,
+                        const glm::vec3& l, const glm::vec3& v, const glm::vec3& ip,
+                        const glm::vec3& is, Profile profile);
+
+// The light an ambient intensity ia reflects: ia ka Od, or for Strauss ia d rd C (equations
+// 1.16-1.18 without the cosine).
+glm::vec3 ambient_light(const glm::vec3& ia, const Material& m, const glm::vec3& od);
+
+// Cook-Torrance's Fresnel term for unpolarized light (equation 1.14 in the c, g form of Cook and
+// Torrance 1982): c = cos of the angle of incidence to H, eta the relative index of refraction.
+float fresnel(float c, float eta);
+// The index of refraction whose Fresnel reflectance at normal incidence is f0 (in [0, 1)).
+float ior_from_f0(float f0);
+
+// Strauss's one-parameter approximations (equations 1.24 and 1.25), x = angle / (pi/2) in [0, 1].
+float strauss_fresnel(float x);
+float strauss_shadow(float x);
+
+}  // namespace tessera
