@@ -75,6 +75,21 @@ TEST(Cli, BadInputGivesOneLineAndExitStatus2) {
     expect_bad_input("bad_option", R"({"objects": [], "options": {"depth_func": "sometimes"}})", "depth_func");
 }
 
+TEST(Cli, BadTexturesGiveOneLineAndExitStatus2) {
+    expect_bad_input("missing_texture",
+                     R"({"textures": [{"name": "t", "file": "nothere.png"}], "objects": []})", "nothere.png");
+    // A PNG signature followed by garbage.
+    const fs::path dir = scratch("corrupt_png");
+    write(dir / "bad.png", std::string("\x89PNG\r\n\x1a\n", 8) + std::string(200, 'x'));
+    const std::string scene = write(dir / "corrupt_png.json",
+                                    R"({"textures": [{"name": "t", "file": "bad.png"}], "objects": []})");
+    const RunResult r = run("render " + scene + " -o " + (dir / "out.png").string());
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_NE(r.err.find("bad.png"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "out.png"));
+}
+
 TEST(Cli, MissingSceneFile) {
     const RunResult r = run("render /nonexistent/scene.json -o /tmp/never.png");
     EXPECT_EQ(r.status, 2);

@@ -29,6 +29,30 @@ void blend_chunk(const DepthChunk& dc, FragmentPool& pool, const SamplePattern& 
         for (int x = 0; x < r.w; ++x) {
             const int pixel = y * r.w + x;
             const int px = r.x0 + x, py = r.y0 + y;
+            // Most pixels: no fragment, and one primitive (or none) at every sample.
+            if (pool.head(pixel) == kNoFragment) {
+                const std::uint32_t* sid = dc.id + pixel * n;
+                const float* sdepth = dc.depth + pixel * n;
+                bool single = true;
+                float nearest = sdepth[0];
+                for (int s = 1; s < n; ++s) {
+                    single = single && sid[s] == sid[0];
+                    nearest = std::min(nearest, sdepth[s]);
+                }
+                if (single) {
+                    depth_out[pixel] = nearest;
+                    if (sid[0] == kNoPrimitive) {
+                        out.colour[pixel] = background;
+                    } else {
+                        out.colour[pixel] = glm::clamp(
+                            glm::vec4(glm::vec3(surface_colour(primitives[sid[0]], sid[0], px, py, shading, samples)), 1.0f),
+                            0.0f, 1.0f);
+                        ++counters.surfaces_shaded;
+                        counters.lit_per_pixel += primitives[sid[0]].lit != PixelLit::None;
+                    }
+                    continue;
+                }
+            }
             // The opaque surface: each distinct primitive among the samples shaded once.
             std::uint32_t ids[16];
             glm::vec4 colours[16];

@@ -41,11 +41,6 @@ const SamplePattern& sample_pattern(Antialias mode) {
     return one;
 }
 
-int sample_margin(Antialias mode) {
-    const SamplePattern& p = sample_pattern(mode);
-    int m = 0;
-    for (int i = 0; i < p.count; ++i) m = std::max({m, std::abs(p.dx[i]), std::abs(p.dy[i])});
-    return m;
-}
+int sample_margin(Antialias mode) { return sample_margin_of(sample_pattern(mode)); }
 
 }  // namespace tessera

@@ -28,6 +28,16 @@ struct SamplePattern {
 
 const SamplePattern& sample_pattern(Antialias mode);
 
+// The farthest a sample of the pattern lies from its pixel centre along x or y, 1/256 pixel.
+inline int sample_margin_of(const SamplePattern& p) {
+    int m = 0;
+    for (int i = 0; i < p.count; ++i) {
+        m = p.dx[i] > m ? p.dx[i] : (-p.dx[i] > m ? -p.dx[i] : m);
+        m = p.dy[i] > m ? p.dy[i] : (-p.dy[i] > m ? -p.dy[i] : m);
+    }
+    return m;
+}
+
 // The farthest a sample of the mode lies from its pixel centre along x or y, 1/256 pixel.
 int sample_margin(Antialias mode);
 

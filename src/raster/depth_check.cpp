@@ -2,6 +2,7 @@
 #include "raster/depth_check.h"
 
 #include <algorithm>
+#include <cstdlib>
 
 namespace tessera {
 
@@ -73,33 +74,67 @@ bool depth_passes(DepthFunc func, float z, float stored) {
     return false;
 }
 
-void depth_check_samples(const Primitive& p, std::uint32_t id, DepthFunc func, bool depth_clip,
-                         const SamplePattern& pattern, DepthChunk& dc, DepthCheckCounters& counters) {
+namespace {
+
+template <DepthFunc F>
+void rasterize_samples(const Primitive& p, std::uint32_t id, bool depth_clip, const SamplePattern& pattern,
+                       DepthChunk& dc, DepthCheckCounters& counters) {
     const ChunkRect& r = dc.rect;
     const int x0 = std::max(r.x0, p.xmin), x1 = std::min(r.x0 + r.w - 1, p.xmax);
     const int y0 = std::max(r.y0, p.ymin), y1 = std::min(r.y0 + r.h - 1, p.ymax);
     const int n = dc.samples;
+    const CoverageMask all = pattern.all();
+    // A pixel whose centre lies this far inside every edge has all its samples inside: the
+    // edge's change over the samples' reach (|dE/dx| + |dE/dy| per 1/256 pixel, times the reach).
+    std::int64_t inner[3];
+    const int reach = sample_margin_of(pattern);
+    for (int k = 0; k < 3; ++k)
+        inner[k] = (std::abs(p.edge[k].dx) + std::abs(p.edge[k].dy)) / kSubpixelOne * reach;
+    std::uint64_t rasterized = 0, passed = 0;
     for (int y = y0; y <= y1; ++y) {
         const float fy = static_cast<float>(y - p.oy);
+        float z_rows[16];
+        for (int s = 0; s < n; ++s) z_rows[s] = p.z.row(fy + pattern.fy[s]);
         for (int x = x0; x <= x1; ++x) {
-            const CoverageMask mask =
-                coverage(p, pattern, p.edge[0].at(x, y), p.edge[1].at(x, y), p.edge[2].at(x, y));
+            const std::int64_t e0 = p.edge[0].at(x, y), e1 = p.edge[1].at(x, y), e2 = p.edge[2].at(x, y);
+            // Far outside an edge: no sample can be inside (most of a triangle's box).
+            if (e0 < -inner[0] || e1 < -inner[1] || e2 < -inner[2]) continue;
+            const bool whole = e0 >= inner[0] && e1 >= inner[1] && e2 >= inner[2];
+            const CoverageMask mask = whole ? all : coverage(p, pattern, e0, e1, e2);
             if (!mask) continue;
-            ++counters.rasterized;
+            ++rasterized;
             const int base = ((y - r.y0) * r.w + (x - r.x0)) * n;
             const float fx = static_cast<float>(x - p.ox);
             bool any = false;
             for (int s = 0; s < n; ++s) {
                 if (!(mask & (1u << s))) continue;
-                const float z = p.z.at(p.z.row(fy + pattern.fy[s]), fx + pattern.fx[s]);
-                if ((!depth_clip || (z >= 0.0f && z <= 1.0f)) && depth_passes(func, z, dc.depth[base + s])) {
+                const float z = p.z.at(z_rows[s], fx + pattern.fx[s]);
+                if ((!depth_clip || (z >= 0.0f && z <= 1.0f)) && passes<F>(z, dc.depth[base + s])) {
                     dc.depth[base + s] = z;
                     dc.id[base + s] = id;
                     any = true;
                 }
             }
-            counters.passed += any;
+            passed += any;
         }
+    }
+    counters.rasterized += rasterized;
+    counters.passed += passed;
+}
+
+}  // namespace
+
+void depth_check_samples(const Primitive& p, std::uint32_t id, DepthFunc func, bool depth_clip,
+                         const SamplePattern& pattern, DepthChunk& dc, DepthCheckCounters& counters) {
+    switch (func) {
+        case DepthFunc::Never: return rasterize_samples<DepthFunc::Never>(p, id, depth_clip, pattern, dc, counters);
+        case DepthFunc::Less: return rasterize_samples<DepthFunc::Less>(p, id, depth_clip, pattern, dc, counters);
+        case DepthFunc::Equal: return rasterize_samples<DepthFunc::Equal>(p, id, depth_clip, pattern, dc, counters);
+        case DepthFunc::LessEqual: return rasterize_samples<DepthFunc::LessEqual>(p, id, depth_clip, pattern, dc, counters);
+        case DepthFunc::Greater: return rasterize_samples<DepthFunc::Greater>(p, id, depth_clip, pattern, dc, counters);
+        case DepthFunc::NotEqual: return rasterize_samples<DepthFunc::NotEqual>(p, id, depth_clip, pattern, dc, counters);
+        case DepthFunc::GreaterEqual: return rasterize_samples<DepthFunc::GreaterEqual>(p, id, depth_clip, pattern, dc, counters);
+        case DepthFunc::Always: return rasterize_samples<DepthFunc::Always>(p, id, depth_clip, pattern, dc, counters);
     }
 }
 
