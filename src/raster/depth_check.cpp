@@ -2,6 +2,7 @@
 #include "raster/depth_check.h"
 
 #include <algorithm>
+#include <type_traits>
 #include <cstdlib>
 
 namespace tessera {
@@ -24,6 +25,24 @@ bool passes(float z, float stored) {
     if constexpr (F == DepthFunc::NotEqual) return z != stored;
     if constexpr (F == DepthFunc::GreaterEqual) return z >= stored;
     return true;
+}
+
+// Calls fn with the depth function as a compile-time constant, so that each inner loop is
+// compiled once per function with the comparison inlined.
+template <typename Fn>
+decltype(auto) with_depth_func(DepthFunc func, Fn&& fn) {
+    using F = DepthFunc;
+    switch (func) {
+        case F::Never: return fn(std::integral_constant<F, F::Never>{});
+        case F::Less: return fn(std::integral_constant<F, F::Less>{});
+        case F::Equal: return fn(std::integral_constant<F, F::Equal>{});
+        case F::LessEqual: return fn(std::integral_constant<F, F::LessEqual>{});
+        case F::Greater: return fn(std::integral_constant<F, F::Greater>{});
+        case F::NotEqual: return fn(std::integral_constant<F, F::NotEqual>{});
+        case F::GreaterEqual: return fn(std::integral_constant<F, F::GreaterEqual>{});
+        case F::Always: break;
+    }
+    return fn(std::integral_constant<F, F::Always>{});
 }
 
 template <DepthFunc F>
@@ -61,17 +80,7 @@ void rasterize(const Primitive& p, std::uint32_t id, bool depth_clip, DepthChunk
 }  // namespace
 
 bool depth_passes(DepthFunc func, float z, float stored) {
-    switch (func) {
-        case DepthFunc::Never: return passes<DepthFunc::Never>(z, stored);
-        case DepthFunc::Less: return passes<DepthFunc::Less>(z, stored);
-        case DepthFunc::Equal: return passes<DepthFunc::Equal>(z, stored);
-        case DepthFunc::LessEqual: return passes<DepthFunc::LessEqual>(z, stored);
-        case DepthFunc::Greater: return passes<DepthFunc::Greater>(z, stored);
-        case DepthFunc::NotEqual: return passes<DepthFunc::NotEqual>(z, stored);
-        case DepthFunc::GreaterEqual: return passes<DepthFunc::GreaterEqual>(z, stored);
-        case DepthFunc::Always: return true;
-    }
-    return false;
+    return with_depth_func(func, [&](auto f) { return passes<decltype(f)::value>(z, stored); });
 }
 
 namespace {
@@ -126,30 +135,14 @@ void rasterize_samples(const Primitive& p, std::uint32_t id, bool depth_clip, co
 
 void depth_check_samples(const Primitive& p, std::uint32_t id, DepthFunc func, bool depth_clip,
                          const SamplePattern& pattern, DepthChunk& dc, DepthCheckCounters& counters) {
-    switch (func) {
-        case DepthFunc::Never: return rasterize_samples<DepthFunc::Never>(p, id, depth_clip, pattern, dc, counters);
-        case DepthFunc::Less: return rasterize_samples<DepthFunc::Less>(p, id, depth_clip, pattern, dc, counters);
-        case DepthFunc::Equal: return rasterize_samples<DepthFunc::Equal>(p, id, depth_clip, pattern, dc, counters);
-        case DepthFunc::LessEqual: return rasterize_samples<DepthFunc::LessEqual>(p, id, depth_clip, pattern, dc, counters);
-        case DepthFunc::Greater: return rasterize_samples<DepthFunc::Greater>(p, id, depth_clip, pattern, dc, counters);
-        case DepthFunc::NotEqual: return rasterize_samples<DepthFunc::NotEqual>(p, id, depth_clip, pattern, dc, counters);
-        case DepthFunc::GreaterEqual: return rasterize_samples<DepthFunc::GreaterEqual>(p, id, depth_clip, pattern, dc, counters);
-        case DepthFunc::Always: return rasterize_samples<DepthFunc::Always>(p, id, depth_clip, pattern, dc, counters);
-    }
+    with_depth_func(func, [&](auto f) {
+        rasterize_samples<decltype(f)::value>(p, id, depth_clip, pattern, dc, counters);
+    });
 }
 
 void depth_check(const Primitive& p, std::uint32_t id, DepthFunc func, bool depth_clip,
                  DepthChunk& dc, DepthCheckCounters& counters) {
-    switch (func) {
-        case DepthFunc::Never: return rasterize<DepthFunc::Never>(p, id, depth_clip, dc, counters);
-        case DepthFunc::Less: return rasterize<DepthFunc::Less>(p, id, depth_clip, dc, counters);
-        case DepthFunc::Equal: return rasterize<DepthFunc::Equal>(p, id, depth_clip, dc, counters);
-        case DepthFunc::LessEqual: return rasterize<DepthFunc::LessEqual>(p, id, depth_clip, dc, counters);
-        case DepthFunc::Greater: return rasterize<DepthFunc::Greater>(p, id, depth_clip, dc, counters);
-        case DepthFunc::NotEqual: return rasterize<DepthFunc::NotEqual>(p, id, depth_clip, dc, counters);
-        case DepthFunc::GreaterEqual: return rasterize<DepthFunc::GreaterEqual>(p, id, depth_clip, dc, counters);
-        case DepthFunc::Always: return rasterize<DepthFunc::Always>(p, id, depth_clip, dc, counters);
-    }
+    with_depth_func(func, [&](auto f) { rasterize<decltype(f)::value>(p, id, depth_clip, dc, counters); });
 }
 
 }  // namespace tessera
