@@ -87,7 +87,15 @@ TEST(SceneSchemaTest, EnumsMatchTheLoader) {
     for (const json& v : o.at("cull").at("enum"))
         EXPECT_TRUE(parse_cull_mode(v.get<std::string>()));
     EXPECT_EQ(o.at("clip").at("enum").size(), 2u);
-    EXPECT_EQ(o.at("shading").at("enum").size(), 2u);
+    EXPECT_EQ(o.at("shading").at("enum").size(), 4u);
+    for (const char* material : {"/$defs/material/properties", "/$defs/inline_material/properties"}) {
+        const json& m = s.at(json::json_pointer(material));
+        for (const json& v : m.at("shading").at("enum")) EXPECT_TRUE(parse_shading(v.get<std::string>()));
+        for (const json& v : m.at("lighting_model").at("enum"))
+            EXPECT_TRUE(parse_lighting_model(v.get<std::string>()));
+        EXPECT_EQ(m.at("shading").at("enum").size(), 4u);
+        EXPECT_EQ(m.at("lighting_model").at("enum").size(), 4u);
+    }
     EXPECT_EQ(o.at("depth_func").at("enum").size(), 8u);
     EXPECT_EQ(o.at("cull").at("enum").size(), 3u);
     for (const json& v : o.at("profile").at("enum"))

@@ -6,6 +6,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "scene/gallery_shading.h"
 #include "tessera/loaders.h"
 
 namespace tessera {
@@ -189,7 +190,9 @@ std::vector<GalleryScene> gallery(int width, int height) {
             ring_cube_transparent(width, height, 1),
             ring_cube_transparent(width, height, 2),
             checker_plane(width, height),
-            spheres(width, height)};
+            spheres(width, height),
+            lighting_models(width, height),
+            highlight_gouraud_phong(width, height)};
 }
 
 }  // namespace tessera

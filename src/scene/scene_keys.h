@@ -35,11 +35,15 @@ inline constexpr std::array kPointLight{"type"sv,     "position"sv, "colour"sv,
 inline constexpr std::array kDirectionalLight{"type"sv, "direction"sv, "colour"sv, "specular"sv,
                                               "ambient"sv};
 
-inline constexpr std::array kMaterial{"name"sv, "ka"sv, "kd"sv,    "ks"sv,     "n"sv,
-                                      "od"sv,   "os"sv, "alpha"sv, "texture"sv};
+inline constexpr std::array kMaterial{
+    "name"sv,      "ka"sv,         "kd"sv,        "ks"sv,   "n"sv,         "od"sv,
+    "os"sv,        "alpha"sv,      "texture"sv,   "shading"sv, "lighting_model"sv, "roughness"sv,
+    "f0"sv,        "ior"sv,        "smoothness"sv, "metalness"sv, "transparency"sv};
 // A material given inline in an object: the same without a name.
-inline constexpr std::array kInlineMaterial{"ka"sv, "kd"sv, "ks"sv,    "n"sv,
-                                            "od"sv, "os"sv, "alpha"sv, "texture"sv};
+inline constexpr std::array kInlineMaterial{
+    "ka"sv,        "kd"sv,         "ks"sv,        "n"sv,    "od"sv,        "os"sv,
+    "alpha"sv,     "texture"sv,    "shading"sv,   "lighting_model"sv, "roughness"sv, "f0"sv,
+    "ior"sv,       "smoothness"sv, "metalness"sv, "transparency"sv};
 
 inline constexpr std::array kObject{"name"sv,       "mesh"sv,    "material"sv,
                                     "transforms"sv, "pattern"sv, "colour"sv};

@@ -10,6 +10,7 @@
 #include <map>
 
 #include "core/limits.h"
+#include "geometry/reflectance.h"
 #include "scene/json_read.h"
 #include "scene/scene_keys.h"
 #include "scene/scene_mesh.h"
@@ -103,7 +104,7 @@ class Loader {
             }
         };
         name("clip", parse_clip_mode, o.clip, "clip or scissor");
-        name("shading", parse_shading, o.shading, "flat or gouraud");
+        name("shading", parse_shading, o.shading, "flat, gouraud, phong or fast_phong");
         name("depth_func", parse_depth_func, o.depth_func,
              "never, less, equal, lequal, greater, notequal, gequal or always");
         name("cull", parse_cull_mode, o.cull, "none, back or front");
@@ -263,6 +264,45 @@ class Loader {
             if (!(m.alpha >= 0.0f && m.alpha <= 1.0f))
                 a->fail(fmt::format("must lie in [0, 1], got {}", m.alpha));
         }
+        if (const auto s = v.find("shading")) {
+            m.shading = parse_shading(s->string());
+            if (!m.shading)
+                s->fail(fmt::format("unknown value {} (expected flat, gouraud, phong or fast_phong)",
+                                    scene_json::quote(s->string())));
+        }
+        if (const auto s = v.find("lighting_model")) {
+            const auto model = parse_lighting_model(s->string());
+            if (!model)
+                s->fail(fmt::format(
+                    "unknown value {} (expected phong, blinn, cook_torrance or strauss)",
+                    scene_json::quote(s->string())));
+            m.model = *model;
+        }
+        const auto unit = [&](std::string_view key, float& field) {
+            if (const auto x = v.find(key)) {
+                field = x->number();
+                if (!(field >= 0.0f && field <= 1.0f))
+                    x->fail(fmt::format("must lie in [0, 1], got {}", field));
+            }
+        };
+        if (const auto r = v.find("roughness")) {
+            m.roughness = r->number();
+            if (!(m.roughness > 0.0f && m.roughness <= 1.0f))
+                r->fail(fmt::format("must lie in (0, 1], got {}", m.roughness));
+        }
+        if (v.find("f0") && v.find("ior")) v["f0"].fail("give f0 or ior, not both");
+        if (const auto f = v.find("f0")) {
+            const float f0 = f->number();
+            if (!(f0 >= 0.0f && f0 < 1.0f)) f->fail(fmt::format("must lie in [0, 1), got {}", f0));
+            m.ior = ior_from_f0(f0);
+        }
+        if (const auto n = v.find("ior")) {
+            m.ior = n->number();
+            if (!(m.ior >= 1.0f)) n->fail(fmt::format("must be 1 or more, got {}", m.ior));
+        }
+        unit("smoothness", m.smoothness);
+        unit("metalness", m.metalness);
+        unit("transparency", m.transparency);
     }
 
     void read_materials(const Value& root) {
