@@ -353,6 +353,8 @@ void raster_chunk_fragments(const FrameMemory& m, const Scene& scene, const Shad
         const auto shade = [&](Fragment& f, int x, int y) {
             f.colour = surface_colour(m.primitives[f.prim], f.prim, x, y, shading, texture_counters);
             f.shaded = true;
+            ++st.pixels_shaded;       // a merge needs its colour now, so it counts as shaded
+            ++st.fragments_shaded;
             st.pixels_lit_per_pixel += m.primitives[f.prim].lit != PixelLit::None;
         };
         for (const SliceBins& slice : m.slices) {
