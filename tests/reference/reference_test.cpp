@@ -145,6 +145,21 @@ TEST_P(Gallery, MatchesLlvmpipe) {
                 o.mesh = std::make_shared<const Mesh>(std::move(m));
             }
         }
+        // Per-pixel shading and the lighting models past Phong's have no fixed-function
+        // counterpart: such scenes compare Gouraud-shaded with the Phong model (in the gl
+        // profile, Blinn's), which still checks their geometry and visibility.
+        bool fixed_function = s.options.shading == Shading::Flat || s.options.shading == Shading::Gouraud;
+        for (const Material& m : s.materials)
+            fixed_function = fixed_function && m.model == LightingModel::Phong &&
+                             (!m.shading || *m.shading == Shading::Flat || *m.shading == Shading::Gouraud);
+        if (!fixed_function) {
+            label += " (gouraud, phong model)";
+            s.options.shading = Shading::Gouraud;
+            for (Material& m : s.materials) {
+                m.shading.reset();
+                m.model = LightingModel::Phong;
+            }
+        }
         expect_within(s, label, kLit);
         return;
     }
