@@ -6,7 +6,8 @@
 #             malloc and once with GLIBC_TUNABLES that keep freed memory (llvmpipe loses to page
 #             faults when glibc hands its per-frame memory back); the faster of the two is quoted.
 # Prints a Markdown table: median ms of each, and the ratio tessera / llvmpipe (< 1: tessera is
-# faster). Textured and transparent scenes get no llvmpipe figure: the reference draws neither yet.
+# faster). Scenes the reference refuses (textured, transparent, per-pixel shading, lighting models
+# past Phong's: tests/reference/reference.h) get no llvmpipe figure; the reasons follow the table.
 #
 # Usage: bench/compare_llvmpipe.sh [build-dir]     (default: build)
 # Environment: FRAMES (default 10), WARMUP (default 2), THREADS (default "1 2"),
@@ -17,14 +18,18 @@ build=${1:-build}
 tessera=$build/tessera
 reference=$build/tests/reference/tessera_reference
 for exe in "$tessera" "$reference"; do
-  [ -x "$exe" ] || { echo "compare_llvmpipe: $exe not found (build first; OSMesa needed)" >&2; exit 2; }
+  if [ ! -x "$exe" ]; then
+    echo "compare_llvmpipe: $exe not found (build first; OSMesa needed)" >&2
+    exit 2
+  fi
 done
 frames=${FRAMES:-10}
 warmup=${WARMUP:-2}
 threads=${THREADS:-"1 2"}
 width=${WIDTH:-1920}
 height=${HEIGHT:-1080}
-tunables="glibc.malloc.trim_threshold=2147483647:glibc.malloc.mmap_threshold=1073741824:glibc.malloc.top_pad=268435456"
+tunables="glibc.malloc.trim_threshold=2147483647:glibc.malloc.mmap_threshold=1073741824"
+tunables+=":glibc.malloc.top_pad=268435456"
 if [ -n "${SCENES:-}" ]; then
   read -r -a scenes <<< "$SCENES"
 else
@@ -46,9 +51,11 @@ median() { sed -n 's/^median frame \([0-9.]*\) ms.*/\1/p'; }
 
 echo "tessera: $("$tessera" --version); llvmpipe: $(LP_NUM_THREADS=1 "$reference" bench/spheres_10k.json \
   --bench 1 --warmup 0 --width 64 --height 64 | sed -n '1s/.*warm-up, //p')"
-echo "${width}x${height}, median of $frames frames after $warmup warm-up; $(nproc) cores: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
+cpu=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')
+echo "${width}x${height}, median of $frames frames after $warmup warm-up; $(nproc) cores: $cpu"
 echo
-echo "| scene | triangles | threads | tessera (ms) | llvmpipe (ms) | llvmpipe, tuned malloc (ms) | tessera / llvmpipe |"
+echo -n "| scene | triangles | threads | tessera (ms) | llvmpipe (ms) "
+echo "| llvmpipe, tuned malloc (ms) | tessera / llvmpipe |"
 echo "|---|---:|---:|---:|---:|---:|---:|"
 for scene in "${scenes[@]}"; do
   for t in $threads; do
@@ -57,17 +64,28 @@ for scene in "${scenes[@]}"; do
     ours=$(median <<< "$out")
     tris=$(sed -n '1s/.*, \([0-9]*\) triangles.*/\1/p' <<< "$out")
     if plain=$(LP_NUM_THREADS=$t "$reference" "$scene" --bench "$frames" --warmup "$warmup" \
-                 --width "$width" --height "$height" 2> /dev/null | median) && [ -n "$plain" ]; then
+                 --width "$width" --height "$height" "${no_aa[@]}" 2> /dev/null | median) &&
+       [ -n "$plain" ]; then
       tuned=$(GLIBC_TUNABLES=$tunables LP_NUM_THREADS=$t "$reference" "$scene" --bench "$frames" \
-                --warmup "$warmup" --width "$width" --height "$height" | median)
+                --warmup "$warmup" --width "$width" --height "$height" "${no_aa[@]}" | median)
       best=$(awk -v a="$plain" -v b="$tuned" 'BEGIN { print (a < b) ? a : b }')
       ratio=$(awk -v a="$ours" -v b="$best" 'BEGIN { printf "%.2f", a / b }')
       plain_cell=$plain tuned_cell=$tuned
       # The faster llvmpipe figure, the one the ratio uses, in bold.
-      if awk -v a="$plain" -v b="$tuned" 'BEGIN { exit !(a < b) }'; then plain_cell="**$plain**"; else tuned_cell="**$tuned**"; fi
+      if awk -v a="$plain" -v b="$tuned" 'BEGIN { exit !(a < b) }'; then
+        plain_cell="**$plain**"
+      else
+        tuned_cell="**$tuned**"
+      fi
     else
-      plain_cell="n/a (textured or transparent)" tuned_cell="n/a" ratio="n/a"
+      plain_cell="n/a (see below)" tuned_cell="n/a" ratio="n/a"
     fi
     echo "| ${scene#bench/} | $tris | $t | $ours | $plain_cell | $tuned_cell | $ratio |"
   done
+done
+echo
+for scene in "${scenes[@]}"; do
+  why=$(LP_NUM_THREADS=1 "$reference" "$scene" --bench 1 --warmup 0 --width 64 --height 64 \
+        "${no_aa[@]}" 2>&1 > /dev/null) ||
+    echo "- ${scene#bench/}: ${why#tessera_reference: error: reference: }"
 done

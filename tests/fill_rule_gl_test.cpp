@@ -21,8 +21,8 @@ std::vector<int> coverage(const std::vector<Tri>& tris, int w, int h, FillRule r
     std::vector<float> depth(count.size());
     std::vector<std::uint32_t> id(count.size());
     for (const Tri& t : tris) {
-        const ScreenVertex v[3] = {{t[0].x, t[0].y, 0.5f, 1}, {t[1].x, t[1].y, 0.5f, 1},
-                                   {t[2].x, t[2].y, 0.5f, 1}};
+        const ScreenVertex v[3] = {
+            {t[0].x, t[0].y, 0.5f, 1}, {t[1].x, t[1].y, 0.5f, 1}, {t[2].x, t[2].y, 0.5f, 1}};
         VertexAttributes attr[3] = {};
         SetupParams params;
         params.fill_rule = rule;
@@ -42,20 +42,25 @@ std::vector<int> coverage(const std::vector<Tri>& tris, int w, int h, FillRule r
 TEST(FillRuleGL, PixelCentreExactEdgesFollowBottomLeft) {
     // The square [2.5, 6.5]^2 of raster_test's top-left case: now its left and bottom edges are
     // drawn, its right and top edges not: columns 2..5, rows 3..6.
-    const std::vector<Tri> tris = {{glm::vec2(2.5f, 2.5f), glm::vec2(6.5f, 2.5f), glm::vec2(6.5f, 6.5f)},
-                                   {glm::vec2(2.5f, 2.5f), glm::vec2(6.5f, 6.5f), glm::vec2(2.5f, 6.5f)}};
+    const std::vector<Tri> tris = {
+        {glm::vec2(2.5f, 2.5f), glm::vec2(6.5f, 2.5f), glm::vec2(6.5f, 6.5f)},
+        {glm::vec2(2.5f, 2.5f), glm::vec2(6.5f, 6.5f), glm::vec2(2.5f, 6.5f)}};
     const std::vector<int> count = coverage(tris, 10, 10, FillRule::BottomLeft);
     for (int y = 0; y < 10; ++y)
         for (int x = 0; x < 10; ++x)
-            EXPECT_EQ(count[std::size_t(y) * 10 + x], (x >= 2 && x <= 5 && y >= 3 && y <= 6) ? 1 : 0)
+            EXPECT_EQ(count[std::size_t(y) * 10 + x],
+                      (x >= 2 && x <= 5 && y >= 3 && y <= 6) ? 1 : 0)
                 << x << "," << y;
     // The single-pixel triangles of the top-left case, the other way round.
     EXPECT_EQ(coverage({{glm::vec2(0, 0), glm::vec2(4, 0.5f), glm::vec2(0, 0.5f)}}, 4, 4,
-                       FillRule::BottomLeft)[0], 1);
+                       FillRule::BottomLeft)[0],
+              1);
     EXPECT_EQ(coverage({{glm::vec2(0, 0.5f), glm::vec2(4, 0.5f), glm::vec2(0, 1.0f)}}, 4, 4,
-                       FillRule::BottomLeft)[0], 0);
+                       FillRule::BottomLeft)[0],
+              0);
     // Vertical edges are decided as by the top-left rule: the left one is in, the right one out.
-    const std::vector<Tri> tall = {{glm::vec2(1.5f, 0.0f), glm::vec2(1.5f, 4.0f), glm::vec2(3.5f, 2.0f)}};
+    const std::vector<Tri> tall = {
+        {glm::vec2(1.5f, 0.0f), glm::vec2(1.5f, 4.0f), glm::vec2(3.5f, 2.0f)}};
     const std::vector<int> a = coverage(tall, 6, 4, FillRule::BottomLeft);
     const std::vector<int> b = coverage(tall, 6, 4, FillRule::TopLeft);
     EXPECT_EQ(a, b);

@@ -85,7 +85,8 @@ TEST(LightingGL, MatchesOpenGLEquationLocalViewer) {
     env.profile = Profile::GL;
     for (int i = 0; i < 2000; ++i) {
         const glm::vec3 p(u(rng), u(rng), u(rng));
-        const glm::vec3 n = glm::normalize(glm::vec3(u(rng), u(rng), u(rng)) + glm::vec3(0, 0, 0.01f));
+        const glm::vec3 n =
+            glm::normalize(glm::vec3(u(rng), u(rng), u(rng)) + glm::vec3(0, 0, 0.01f));
         const glm::vec4 got = light_point(p, n, glm::vec4(m.od, 1), m, env);
         const glm::dvec3 want = gl_light(p, n, m.od, m, env.ambient, env.lights, env.eye, false);
         for (int k = 0; k < 3; ++k) EXPECT_NEAR(got[k], want[k], 2e-5) << i;
@@ -103,7 +104,8 @@ TEST(LightingGL, MatchesOpenGLEquationViewerAtInfinity) {
     env.profile = Profile::GL;
     for (int i = 0; i < 2000; ++i) {
         const glm::vec3 p(u(rng), u(rng), u(rng));
-        const glm::vec3 n = glm::normalize(glm::vec3(u(rng), u(rng), u(rng)) + glm::vec3(0, 0, 0.01f));
+        const glm::vec3 n =
+            glm::normalize(glm::vec3(u(rng), u(rng), u(rng)) + glm::vec3(0, 0, 0.01f));
         const glm::vec4 got = light_point(p, n, glm::vec4(m.od, 1), m, env);
         const glm::dvec3 want = gl_light(p, n, m.od, m, env.ambient, env.lights, env.eye, true);
         for (int k = 0; k < 3; ++k) EXPECT_NEAR(got[k], want[k], 2e-5) << i;

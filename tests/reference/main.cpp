@@ -24,7 +24,8 @@ Scene load(const std::string& input, std::optional<int> width, std::optional<int
             if (g.name == name) return std::move(g.scene);
             names += (names.empty() ? "" : ", ") + g.name;
         }
-        throw Error(fmt::format("{}: no gallery scene of that name (expected one of: {})", input, names));
+        throw Error(
+            fmt::format("{}: no gallery scene of that name (expected one of: {})", input, names));
     }
     LoadOptions lo;
     lo.width = width;
@@ -70,14 +71,15 @@ Scene id_scene(const Scene& in) {
 }
 
 std::string triangle_name(const Scene& s, const FrameBuffer& ids, std::size_t pixel) {
-    const std::uint32_t id = ids.rgba[pixel * 4] | ids.rgba[pixel * 4 + 1] << 8 |
-                             ids.rgba[pixel * 4 + 2] << 16;
+    const std::uint32_t id =
+        ids.rgba[pixel * 4] | ids.rgba[pixel * 4 + 1] << 8 | ids.rgba[pixel * 4 + 2] << 16;
     if (id == 0xffffffu) return "background";
     std::uint32_t first = 0;
     for (std::size_t i = 0; i < s.objects.size(); ++i) {
         const Object& o = s.objects[i];
         const auto n = static_cast<std::uint32_t>(o.mesh->triangles.size());
-        if (id < first + n) return fmt::format("objects[{}] ({}) triangle {}", i, o.name, id - first);
+        if (id < first + n)
+            return fmt::format("objects[{}] ({}) triangle {}", i, o.name, id - first);
         first += n;
     }
     return fmt::format("id {}?", id);
@@ -86,11 +88,12 @@ std::string triangle_name(const Scene& s, const FrameBuffer& ids, std::size_t pi
 }  // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app{"tessera_reference: a tessera scene drawn by Mesa's llvmpipe (OSMesa), "
-                 "for comparison with tessera"};
+    CLI::App app{
+        "tessera_reference: a tessera scene drawn by Mesa's llvmpipe (OSMesa), "
+        "for comparison with tessera"};
     std::string input, output, tessera_output, diff_output;
     std::optional<int> width, height;
-    std::optional<std::string> profile;
+    std::optional<std::string> profile, antialias;
     int bench_frames = 0, warmup = 2, threads = 0, tolerance = 2;
     bool compare = false;
     int explain = 0;
@@ -100,16 +103,23 @@ int main(int argc, char** argv) {
     app.add_option("--height", height, "viewport height")->check(CLI::Range(1, 8192));
     app.add_option("--profile", profile, "override the scene's profile: thesis | gl")
         ->check(CLI::IsMember({"thesis", "gl"}));
-    app.add_flag("--compare", compare, "render with tessera too and print PSNR and pixels over tolerance");
-    app.add_option("--tolerance", tolerance, "per-channel difference allowed by --compare (default 2)");
+    app.add_option("--antialias", antialias,
+                   "none: turn the scene's anti-aliasing off (llvmpipe draws one sample a pixel)")
+        ->check(CLI::IsMember({"none"}));
+    app.add_flag("--compare", compare,
+                 "render with tessera too and print PSNR and pixels over tolerance");
+    app.add_option("--tolerance", tolerance,
+                   "per-channel difference allowed by --compare (default 2)");
     app.add_option("--tessera-output", tessera_output, "with --compare: PNG of tessera's image");
     app.add_option("--diff", diff_output, "with --compare: PNG of the difference");
     app.add_option("--explain", explain,
-                   "with --compare: for the first N pixels over tolerance, the triangle each renderer drew there");
+                   "with --compare: for the first N pixels over tolerance, the triangle each "
+                   "renderer drew there");
     app.add_option("--threads", threads, "tessera's threads with --compare (0 = all)");
     app.add_option("--bench", bench_frames, "time N frames of llvmpipe and print the median")
         ->check(CLI::Range(1, 100000));
-    app.add_option("--warmup", warmup, "untimed frames before --bench (default 2)")->check(CLI::Range(0, 1000));
+    app.add_option("--warmup", warmup, "untimed frames before --bench (default 2)")
+        ->check(CLI::Range(0, 1000));
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -120,6 +130,7 @@ int main(int argc, char** argv) {
     try {
         Scene scene = load(input, width, height);
         if (profile) scene.options.profile = *parse_profile(*profile);
+        if (antialias) scene.options.antialias = Antialias::None;
         scene.options.threads = threads;
         reference::ReferenceRenderer gl;
         if (bench_frames > 0) {
@@ -128,7 +139,8 @@ int main(int argc, char** argv) {
             std::size_t triangles = 0;
             for (const Object& o : scene.objects) triangles += o.mesh->triangles.size();
             fmt::print("{}: {}x{}, {} triangles, {} frames after {} warm-up, {}\n", input,
-                       scene.width, scene.height, triangles, bench_frames, warmup, gl.renderer_name());
+                       scene.width, scene.height, triangles, bench_frames, warmup,
+                       gl.renderer_name());
             fmt::print("median frame {:.3f} ms (min {:.3f}, max {:.3f})\n", ms[ms.size() / 2],
                        ms.front(), ms.back());
             return 0;
@@ -141,12 +153,14 @@ int main(int argc, char** argv) {
             FrameBuffer ours;
             renderer.render(scene, ours);
             const reference::Comparison c = reference::compare(ours, ref, tolerance);
-            fmt::print("{}: {}x{} profile {}: PSNR {:.2f} dB, {} of {} pixels ({:.4f}%) differ by "
-                       "more than {}/255, largest difference {}\n",
-                       input, scene.width, scene.height, to_string(scene.options.profile), c.psnr,
-                       c.over, c.pixels, 100.0 * c.over_fraction(), tolerance, c.max_difference);
+            fmt::print(
+                "{}: {}x{} profile {}: PSNR {:.2f} dB, {} of {} pixels ({:.4f}%) differ by "
+                "more than {}/255, largest difference {}\n",
+                input, scene.width, scene.height, to_string(scene.options.profile), c.psnr, c.over,
+                c.pixels, 100.0 * c.over_fraction(), tolerance, c.max_difference);
             if (!tessera_output.empty()) write_png(ours, tessera_output);
-            if (!diff_output.empty()) write_png(reference::difference_image(ours, ref, tolerance), diff_output);
+            if (!diff_output.empty())
+                write_png(reference::difference_image(ours, ref, tolerance), diff_output);
             if (explain > 0 && c.over > 0) {
                 const Scene ids = id_scene(scene);
                 FrameBuffer ours_ids, ref_ids;
@@ -156,13 +170,15 @@ int main(int argc, char** argv) {
                 for (std::size_t i = 0; i < c.pixels && shown < explain; ++i) {
                     int worst = 0;
                     for (int k = 0; k < 3; ++k)
-                        worst = std::max(worst, std::abs(int(ours.rgba[i * 4 + k]) - int(ref.rgba[i * 4 + k])));
+                        worst = std::max(
+                            worst, std::abs(int(ours.rgba[i * 4 + k]) - int(ref.rgba[i * 4 + k])));
                     if (worst <= tolerance) continue;
                     ++shown;
-                    fmt::print("  pixel ({}, {}): tessera ({}, {}, {}) {}; llvmpipe ({}, {}, {}) {}\n",
-                               i % scene.width, i / scene.width, ours.rgba[i * 4], ours.rgba[i * 4 + 1],
-                               ours.rgba[i * 4 + 2], triangle_name(scene, ours_ids, i), ref.rgba[i * 4],
-                               ref.rgba[i * 4 + 1], ref.rgba[i * 4 + 2], triangle_name(scene, ref_ids, i));
+                    fmt::print(
+                        "  pixel ({}, {}): tessera ({}, {}, {}) {}; llvmpipe ({}, {}, {}) {}\n",
+                        i % scene.width, i / scene.width, ours.rgba[i * 4], ours.rgba[i * 4 + 1],
+                        ours.rgba[i * 4 + 2], triangle_name(scene, ours_ids, i), ref.rgba[i * 4],
+                        ref.rgba[i * 4 + 1], ref.rgba[i * 4 + 2], triangle_name(scene, ref_ids, i));
                 }
             }
         }

@@ -81,14 +81,22 @@ namespace {
 
 GLenum gl_depth_func(DepthFunc f) {
     switch (f) {
-        case DepthFunc::Never: return GL_NEVER;
-        case DepthFunc::Less: return GL_LESS;
-        case DepthFunc::Equal: return GL_EQUAL;
-        case DepthFunc::LessEqual: return GL_LEQUAL;
-        case DepthFunc::Greater: return GL_GREATER;
-        case DepthFunc::NotEqual: return GL_NOTEQUAL;
-        case DepthFunc::GreaterEqual: return GL_GEQUAL;
-        case DepthFunc::Always: return GL_ALWAYS;
+        case DepthFunc::Never:
+            return GL_NEVER;
+        case DepthFunc::Less:
+            return GL_LESS;
+        case DepthFunc::Equal:
+            return GL_EQUAL;
+        case DepthFunc::LessEqual:
+            return GL_LEQUAL;
+        case DepthFunc::Greater:
+            return GL_GREATER;
+        case DepthFunc::NotEqual:
+            return GL_NOTEQUAL;
+        case DepthFunc::GreaterEqual:
+            return GL_GEQUAL;
+        case DepthFunc::Always:
+            return GL_ALWAYS;
     }
     return GL_LESS;
 }
@@ -109,7 +117,7 @@ struct ReferenceRenderer::Impl {
     OSMesaContext ctx = nullptr;
     std::vector<std::uint8_t> buffer;  // OSMesa's colour buffer, row 0 at the bottom
     int width = 0, height = 0;
-    std::vector<glm::vec4> unlit;      // scratch: colours of meshes without normals
+    std::vector<glm::vec4> unlit;  // scratch: colours of meshes without normals
     GLint max_lights = 8;
 
     void make_current(int w, int h) {
@@ -152,12 +160,34 @@ void ReferenceRenderer::Impl::draw(const Scene& scene) {
     for (const Object& o : scene.objects) {
         const Material& m = scene.materials[o.material];
         if (m.texture)
-            throw Error(fmt::format("reference: {}: material '{}' is textured; the reference "
-                                    "draws no textures yet", o.name, m.name));
+            throw Error(
+                fmt::format("reference: object '{}': material '{}' is textured; the reference "
+                            "draws no textures yet",
+                            o.name, m.name));
         if (m.alpha < 1.0f)
-            throw Error(fmt::format("reference: {}: material '{}' is transparent; the reference "
-                                    "does not blend yet", o.name, m.name));
+            throw Error(
+                fmt::format("reference: object '{}': material '{}' is transparent; the reference "
+                            "does not blend yet",
+                            o.name, m.name));
+        // Fixed-function GL lights at the vertices with one model: Phong's (Blinn's half vector,
+        // which is what tessera's Phong model is under the gl profile).
+        const Shading shading = m.shading.value_or(scene.options.shading);
+        if (shading != Shading::Flat && shading != Shading::Gouraud)
+            throw Error(
+                fmt::format("reference: object '{}': {} shading has no fixed-function counterpart",
+                            o.name, to_string(shading)));
+        if (m.model != LightingModel::Phong)
+            throw Error(
+                fmt::format("reference: object '{}': material '{}': the {} model has no "
+                            "fixed-function counterpart",
+                            o.name, m.name, to_string(m.model)));
     }
+    // TODO(#4): anti-aliasing against llvmpipe's multisampling.
+    if (scene.options.antialias != Antialias::None)
+        throw Error(
+            "reference: the scene is anti-aliased; the reference draws one sample per pixel");
+    if (scene.options.interpolation != Interpolation::Perspective)
+        throw Error("reference: GL interpolates perspective-correctly; the scene asks for affine");
     glViewport(0, 0, scene.width, scene.height);
     glDisable(GL_DITHER);
     glDisable(GL_BLEND);
@@ -199,8 +229,10 @@ void ReferenceRenderer::Impl::draw(const Scene& scene) {
             lights.push_back(&l);
     }
     if (static_cast<GLint>(lights.size()) > max_lights)
-        throw Error(fmt::format("reference: the scene has {} point and directional lights; "
-                                "fixed-function GL has {}", lights.size(), max_lights));
+        throw Error(
+            fmt::format("reference: the scene has {} point and directional lights; "
+                        "fixed-function GL has {}",
+                        lights.size(), max_lights));
     glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, cam.local_viewer ? GL_TRUE : GL_FALSE);
     glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
     glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SINGLE_COLOR);
@@ -353,8 +385,8 @@ Comparison compare(const FrameBuffer& a, const FrameBuffer& b, int tolerance) {
         c.max_difference = std::max(c.max_difference, worst);
     }
     const double mse = squared / (3.0 * double(c.pixels));
-    c.psnr = mse == 0 ? std::numeric_limits<double>::infinity()
-                      : 10.0 * std::log10(255.0 * 255.0 / mse);
+    c.psnr =
+        mse == 0 ? std::numeric_limits<double>::infinity() : 10.0 * std::log10(255.0 * 255.0 / mse);
     return c;
 }
 

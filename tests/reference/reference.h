@@ -30,7 +30,7 @@ GLCamera gl_camera(const Camera&);
 // shaders per state the first time it sees them. The thread count is llvmpipe's, read from
 // LP_NUM_THREADS when the first context is created.
 class ReferenceRenderer {
-public:
+  public:
     ReferenceRenderer();
     ~ReferenceRenderer();
     ReferenceRenderer(const ReferenceRenderer&) = delete;
@@ -38,7 +38,9 @@ public:
 
     // Draws `scene` and reads it back into `out` (row 0 at the top, as tessera's; depth left
     // empty). Throws tessera::Error for what fixed-function GL cannot express (more than
-    // GL_MAX_LIGHTS point and directional lights) and for textured materials (not drawn yet).
+    // GL_MAX_LIGHTS point and directional lights, per-pixel shading, lighting models other than
+    // Phong's, affine interpolation) and for what the reference does not draw yet (textures,
+    // transparency, anti-aliasing).
     void render(const Scene& scene, FrameBuffer& out);
 
     // Draws the scene `frames` times after `warmup` untimed frames, glFinish before each clock
@@ -47,7 +49,7 @@ public:
 
     std::string renderer_name() const;
 
-private:
+  private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };
@@ -58,10 +60,10 @@ FrameBuffer render_reference(const Scene& scene);
 // Two RGBA8 images compared over their RGB channels (alpha is not compared: the opaque path's
 // alpha is the material's, which GL does not write the same way without blending).
 struct Comparison {
-    double psnr = 0;             // dB over R, G, B; infinity for identical images
-    std::size_t pixels = 0;      // width * height
-    std::size_t over = 0;        // pixels with a channel differing by more than `tolerance`
-    int max_difference = 0;      // the largest channel difference, 0..255
+    double psnr = 0;         // dB over R, G, B; infinity for identical images
+    std::size_t pixels = 0;  // width * height
+    std::size_t over = 0;    // pixels with a channel differing by more than `tolerance`
+    int max_difference = 0;  // the largest channel difference, 0..255
     double over_fraction() const { return pixels ? double(over) / double(pixels) : 0.0; }
 };
 Comparison compare(const FrameBuffer& a, const FrameBuffer& b, int tolerance = 2);

@@ -83,7 +83,8 @@ fs::path artefact_dir() {
     return dir;
 }
 
-Comparison render_and_compare(const Scene& scene, const std::string& label, FrameBuffer* ours_out = nullptr) {
+Comparison render_and_compare(const Scene& scene, const std::string& label,
+                              FrameBuffer* ours_out = nullptr) {
     Scene s = scene;
     s.options.threads = 1;  // ctest runs tests side by side; the image is the same for any count
     Renderer renderer;
@@ -92,9 +93,10 @@ Comparison render_and_compare(const Scene& scene, const std::string& label, Fram
     const FrameBuffer ref = render_reference(s);
     const Comparison c = compare(ours, ref);
     // The figures docs/testing.md quotes.
-    std::cout << fmt::format("[reference] {}: PSNR {:.2f} dB, {} of {} pixels over 2/255, largest "
-                             "difference {}\n",
-                             label, c.psnr, c.over, c.pixels, c.max_difference);
+    std::cout << fmt::format(
+        "[reference] {}: PSNR {:.2f} dB, {} of {} pixels over 2/255, largest "
+        "difference {}\n",
+        label, c.psnr, c.over, c.pixels, c.max_difference);
     if (ours_out) *ours_out = ours;
     return c;
 }
@@ -116,7 +118,8 @@ void expect_within(const Scene& scene, const std::string& label, Threshold t) {
         write_png(ours, (dir / (stem + ".tessera.png")).string());
         write_png(ref, (dir / (stem + ".llvmpipe.png")).string());
         write_png(difference_image(ours, ref), (dir / (stem + ".diff.png")).string());
-        ADD_FAILURE() << "images written to " << (dir / stem).string() << ".{tessera,llvmpipe,diff}.png";
+        ADD_FAILURE() << "images written to " << (dir / stem).string()
+                      << ".{tessera,llvmpipe,diff}.png";
     }
 }
 
@@ -148,10 +151,12 @@ TEST_P(Gallery, MatchesLlvmpipe) {
         // Per-pixel shading and the lighting models past Phong's have no fixed-function
         // counterpart: such scenes compare Gouraud-shaded with the Phong model (in the gl
         // profile, Blinn's), which still checks their geometry and visibility.
-        bool fixed_function = s.options.shading == Shading::Flat || s.options.shading == Shading::Gouraud;
+        bool fixed_function =
+            s.options.shading == Shading::Flat || s.options.shading == Shading::Gouraud;
         for (const Material& m : s.materials)
-            fixed_function = fixed_function && m.model == LightingModel::Phong &&
-                             (!m.shading || *m.shading == Shading::Flat || *m.shading == Shading::Gouraud);
+            fixed_function =
+                fixed_function && m.model == LightingModel::Phong &&
+                (!m.shading || *m.shading == Shading::Flat || *m.shading == Shading::Gouraud);
         if (!fixed_function) {
             label += " (gouraud, phong model)";
             s.options.shading = Shading::Gouraud;
