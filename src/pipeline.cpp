@@ -74,6 +74,7 @@ struct FrameMemory {
     tbb::enumerable_thread_specific<Stats> stats;
     std::unique_ptr<tbb::task_arena> arena;
     int arena_threads = -1;
+    bool any_texture = false;  // this frame has a textured material: else texture stages are skipped
 };
 
 void FrameMemoryDeleter::operator()(FrameMemory* m) const { delete m; }
@@ -300,7 +301,7 @@ void raster_chunk_opaque(const FrameMemory& m, const Scene& scene, const Shading
         st.pixels_depth_passed += counters.passed;
     }
     std::uint64_t textured = 0;
-    {
+    if (m.any_texture) {
         ScopedTimer t(st.stage_ms.texture_level);
         textured = texture_level(dc, m.primitives, scene.materials, fc);
         st.pixels_textured += textured;
@@ -439,6 +440,9 @@ Stats render_frame(const Scene& scene, FrameMemory& m, FrameBuffer& fb) {
         m.arena_threads = threads;
     }
     for (Stats& s : m.stats) s = Stats{};
+    m.any_texture = std::any_of(scene.materials.begin(), scene.materials.end(), [](const Material& mat) {
+        return mat.texture && mat.sampler.mode != TextureMode::Off;
+    });
 
     fb.width = scene.width;
     fb.height = scene.height;

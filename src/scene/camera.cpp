@@ -1,6 +1,9 @@
 // The camera of sections 3.4-3.5 in its two forms (VRP/VPN/VUP/PRP and look-at), and the checks
 // a scene must pass before the pipeline sees it.
 #include <cmath>
+#include <vector>
+#include <string_view>
+#include <algorithm>
 
 #include <fmt/format.h>
 #include <glm/gtc/matrix_inverse.hpp>
@@ -46,7 +49,7 @@ bool finite(glm::vec2 v) { return finite(v.x) && finite(v.y); }
 bool finite(glm::vec3 v) { return finite(v.x) && finite(v.y) && finite(v.z); }
 bool finite(glm::vec4 v) { return finite(v.x) && finite(v.y) && finite(v.z) && finite(v.w); }
 
-void require(bool ok, const std::string& where, const std::string& what) {
+void require(bool ok, const std::string& where, std::string_view what) {
     if (!ok) throw Error(fmt::format("{}: {}", where, what));
 }
 
@@ -106,31 +109,48 @@ void validate(const Scene& s, const std::string& where) {
         require(m.metalness >= 0 && m.metalness <= 1, mw, "metalness must lie in [0,1]");
         require(m.transparency >= 0 && m.transparency <= 1, mw, "transparency must lie in [0,1]");
     }
+    // Validation runs every frame: messages are formatted only on failure, and a mesh shared by
+    // many objects is checked once.
+    std::vector<const Mesh*> meshes;
+    meshes.reserve(s.objects.size());
+    for (const Object& o : s.objects) meshes.push_back(o.mesh.get());
+    std::sort(meshes.begin(), meshes.end());
+    meshes.erase(std::unique(meshes.begin(), meshes.end()), meshes.end());
+    std::vector<std::uint8_t> checked(meshes.size(), 0);
     for (std::size_t i = 0; i < s.objects.size(); ++i) {
         const Object& o = s.objects[i];
-        const std::string ow = fmt::format("{}: objects[{}]{}", where, i,
-                                           o.name.empty() ? "" : " (" + o.name + ")");
-        require(o.mesh != nullptr, ow, "has no mesh");
-        require(o.material < s.materials.size(), ow,
-                fmt::format("material index {} out of range (scene has {})", o.material,
-                            s.materials.size()));
-        for (int col = 0; col < 4; ++col) require(finite(o.transform[col]), ow, "transform is not finite");
+        const auto fail = [&](std::string_view what) {
+            throw Error(fmt::format("{}: objects[{}]{}: {}", where, i, o.name.empty() ? "" : " (" + o.name + ")", what));
+        };
+        if (o.mesh == nullptr) fail("has no mesh");
+        if (o.material >= s.materials.size())
+            fail(fmt::format("material index {} out of range (scene has {})", o.material, s.materials.size()));
+        for (int col = 0; col < 4; ++col)
+            if (!finite(o.transform[col])) fail("transform is not finite");
+        const std::size_t slot = static_cast<std::size_t>(
+            std::lower_bound(meshes.begin(), meshes.end(), o.mesh.get()) - meshes.begin());
+        if (checked[slot]) continue;
+        checked[slot] = 1;
         const Mesh& m = *o.mesh;
         const std::size_t nv = m.positions.size();
-        require(nv > 0 && !m.triangles.empty(), ow, "mesh is empty");
-        require(nv <= kMaxMeshVertices, ow, "mesh has too many vertices");
-        require(m.normals.empty() || m.normals.size() == nv, ow, "normals list length differs from positions");
-        require(m.colours.empty() || m.colours.size() == nv, ow, "colours list length differs from positions");
-        require(m.texcoords.empty() || m.texcoords.size() == nv, ow, "texcoords list length differs from positions");
-        for (const auto& p : m.positions) require(finite(p), ow, "a vertex position is not finite");
-        for (const auto& n : m.normals) require(finite(n), ow, "a normal is not finite");
-        for (const auto& c4 : m.colours) require(finite(c4), ow, "a colour is not finite");
-        for (const auto& t : m.texcoords) require(finite(t), ow, "a texture coordinate is not finite");
+        if (nv == 0 || m.triangles.empty()) fail("mesh is empty");
+        if (nv > kMaxMeshVertices) fail("mesh has too many vertices");
+        if (!m.normals.empty() && m.normals.size() != nv) fail("normals list length differs from positions");
+        if (!m.colours.empty() && m.colours.size() != nv) fail("colours list length differs from positions");
+        if (!m.texcoords.empty() && m.texcoords.size() != nv) fail("texcoords list length differs from positions");
+        for (const auto& p : m.positions)
+            if (!finite(p)) fail("a vertex position is not finite");
+        for (const auto& n : m.normals)
+            if (!finite(n)) fail("a normal is not finite");
+        for (const auto& c4 : m.colours)
+            if (!finite(c4)) fail("a colour is not finite");
+        for (const auto& t : m.texcoords)
+            if (!finite(t)) fail("a texture coordinate is not finite");
         for (std::size_t t = 0; t < m.triangles.size(); ++t)
             for (int k = 0; k < 3; ++k)
-                require(m.triangles[t].v[k] < nv, ow,
-                        fmt::format("triangle {} index {} out of range (mesh has {} vertices)", t,
-                                    m.triangles[t].v[k], nv));
+                if (m.triangles[t].v[k] >= nv)
+                    fail(fmt::format("triangle {} index {} out of range (mesh has {} vertices)", t,
+                                     m.triangles[t].v[k], nv));
     }
 }
 
