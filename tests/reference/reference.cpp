@@ -6,9 +6,11 @@
 #include <GL/osmesa.h>
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include <fmt/format.h>
 #include <glm/gtc/type_ptr.hpp>
@@ -111,6 +113,18 @@ void material4(GLenum what, glm::vec3 v, float a) {
     glMaterialfv(GL_FRONT_AND_BACK, what, f);
 }
 
+GLint gl_wrap(TextureWrap w) {
+    switch (w) {
+        case TextureWrap::Repeat:
+            return GL_REPEAT;
+        case TextureWrap::Clamp:
+            return GL_CLAMP_TO_EDGE;
+        case TextureWrap::Mirror:
+            return GL_MIRRORED_REPEAT;
+    }
+    return GL_REPEAT;
+}
+
 }  // namespace
 
 struct ReferenceRenderer::Impl {
@@ -119,6 +133,12 @@ struct ReferenceRenderer::Impl {
     int width = 0, height = 0;
     std::vector<glm::vec4> unlit;  // scratch: colours of meshes without normals
     GLint max_lights = 8;
+    // GL texture objects holding tessera's own mip chains, one per texture (the shared_ptr keeps
+    // the key alive, so a pointer is never reused for another texture).
+    std::map<const Texture*, std::pair<std::shared_ptr<const Texture>, GLuint>> textures;
+    std::vector<std::uint32_t> level_scratch;
+
+    GLuint texture_object(const std::shared_ptr<const Texture>& t);
 
     void make_current(int w, int h) {
         if (w != width || h != height || buffer.empty()) {
@@ -143,7 +163,41 @@ ReferenceRenderer::ReferenceRenderer() : impl_(std::make_unique<Impl>()) {
 }
 
 ReferenceRenderer::~ReferenceRenderer() {
-    if (impl_->ctx) OSMesaDestroyContext(impl_->ctx);
+    if (impl_->ctx) {
+        if (!impl_->textures.empty() && impl_->width > 0 &&
+            OSMesaMakeCurrent(impl_->ctx, impl_->buffer.data(), GL_UNSIGNED_BYTE, impl_->width,
+                              impl_->height))
+            for (auto& [key, entry] : impl_->textures) glDeleteTextures(1, &entry.second);
+        OSMesaDestroyContext(impl_->ctx);
+    }
+}
+
+// Uploads tessera's mip chain level by level (not glGenerateMipmap: tessera averages in linear
+// light), so that both sides filter the same texels. texel(level, x, y) has y = 0 at v = 0, which
+// is GL's first row (t = 0); RGBA8 packed with R in the low byte is GL_RGBA / GL_UNSIGNED_BYTE
+// on a little-endian machine.
+GLuint ReferenceRenderer::Impl::texture_object(const std::shared_ptr<const Texture>& t) {
+    const auto it = textures.find(t.get());
+    if (it != textures.end()) return it->second.second;
+    static_assert(std::endian::native == std::endian::little);
+    GLuint id = 0;
+    glGenTextures(1, &id);
+    glBindTexture(GL_TEXTURE_2D, id);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    for (int level = 0; level < t->levels(); ++level) {
+        const int w = t->level_width(level), h = t->level_height(level);
+        level_scratch.resize(static_cast<std::size_t>(w) * h);
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x)
+                level_scratch[static_cast<std::size_t>(y) * w + x] = t->texel(level, x, y);
+        glTexImage2D(GL_TEXTURE_2D, level, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                     level_scratch.data());
+    }
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 0);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, t->levels() - 1);
+    textures.emplace(t.get(), std::make_pair(t, id));
+    return id;
 }
 
 std::string ReferenceRenderer::renderer_name() const {
@@ -154,16 +208,30 @@ std::string ReferenceRenderer::renderer_name() const {
 }
 
 void ReferenceRenderer::Impl::draw(const Scene& scene) {
-    // TODO(#6): textures as GL_REPLACE / GL_MODULATE / GL_DECAL with the sampler's filters.
     // TODO(#6): transparency, blended in submission order as GL does (tessera's A-buffer is
     // order-independent, so only scenes given back to front would compare).
     for (const Object& o : scene.objects) {
         const Material& m = scene.materials[o.material];
-        if (m.texture)
-            throw Error(
-                fmt::format("reference: object '{}': material '{}' is textured; the reference "
-                            "draws no textures yet",
-                            o.name, m.name));
+        if (m.texture && m.sampler.mode != TextureMode::Off) {
+            // Anisotropic filtering: llvmpipe's GL_EXT_texture_filter_anisotropic takes its
+            // probes along a different footprint than tessera's (docs/testing.md); refused
+            // rather than compared against something else.
+            if (m.sampler.filter == TextureFilter::Anisotropic)
+                throw Error(fmt::format(
+                    "reference: object '{}': material '{}': anisotropic filtering is not "
+                    "compared (no fixed-function counterpart that samples alike)",
+                    o.name, m.name));
+            if (m.sampler.lod == LodRule::Primitive)
+                throw Error(fmt::format(
+                    "reference: object '{}': material '{}': the per-primitive level of detail "
+                    "has no GL counterpart",
+                    o.name, m.name));
+            if (o.mesh->texcoords.size() != o.mesh->positions.size())
+                throw Error(fmt::format(
+                    "reference: object '{}': material '{}' is textured but the mesh has no "
+                    "texture coordinates",
+                    o.name, m.name));
+        }
         if (m.alpha < 1.0f)
             throw Error(
                 fmt::format("reference: object '{}': material '{}' is transparent; the reference "
@@ -212,6 +280,8 @@ void ReferenceRenderer::Impl::draw(const Scene& scene) {
     glShadeModel(o.shading == Shading::Flat ? GL_FLAT : GL_SMOOTH);
     // Tessera renormalizes normals after the modeling transformation's inverse transpose.
     glEnable(GL_NORMALIZE);
+    // Tessera interpolates texture coordinates perspective-correctly (affine is refused above).
+    glHint(GL_PERSPECTIVE_CORRECTION_HINT, GL_NICEST);
 
     const GLCamera cam = gl_camera(scene.camera);
     glMatrixMode(GL_PROJECTION);
@@ -314,11 +384,45 @@ void ReferenceRenderer::Impl::draw(const Scene& scene) {
                 light_colours(1.0f, 1.0f);
             }
         }
+        const bool textured = m.texture && m.sampler.mode != TextureMode::Off;
+        if (textured) {
+            const Sampler& sm = m.sampler;
+            glBindTexture(GL_TEXTURE_2D, texture_object(m.texture));
+            GLint min_filter = GL_LINEAR_MIPMAP_LINEAR, mag_filter = GL_LINEAR;
+            if (sm.filter == TextureFilter::Nearest) {
+                min_filter = GL_NEAREST_MIPMAP_NEAREST;
+                mag_filter = GL_NEAREST;
+            } else if (sm.filter == TextureFilter::Bilinear) {
+                min_filter = GL_LINEAR_MIPMAP_NEAREST;
+            }
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, min_filter);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, mag_filter);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, gl_wrap(sm.wrap_s));
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, gl_wrap(sm.wrap_t));
+            glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, sm.lod_bias);
+            glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MIN_LOD, sm.min_lod);
+            glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_LOD, sm.max_lod);
+            // replace: the texel (colour and alpha); blend (tessera: Cf times the texel colour,
+            // alpha Cf's) -> GL_MODULATE, whose alpha is Af At: the same for opaque textures,
+            // and alpha is not compared; decal: Cf lerped to Ct by At, alpha Cf's, as GL_DECAL.
+            const GLint env = sm.mode == TextureMode::Replace ? GL_REPLACE
+                              : sm.mode == TextureMode::Decal ? GL_DECAL
+                                                              : GL_MODULATE;
+            glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, env);
+            glEnable(GL_TEXTURE_2D);
+            glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+            glTexCoordPointer(2, GL_FLOAT, 0, mesh.texcoords.data());
+        } else {
+            glDisable(GL_TEXTURE_2D);
+            glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+        }
         static_assert(sizeof(Triangle) == 3 * sizeof(GLuint));
         glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(mesh.triangles.size() * 3),
                        GL_UNSIGNED_INT, mesh.triangles.data());
         if (glIsEnabled(GL_COLOR_MATERIAL)) glDisable(GL_COLOR_MATERIAL);
     }
+    glDisable(GL_TEXTURE_2D);
+    glDisableClientState(GL_TEXTURE_COORD_ARRAY);
     glDisableClientState(GL_COLOR_ARRAY);
     glDisableClientState(GL_NORMAL_ARRAY);
     glDisableClientState(GL_VERTEX_ARRAY);

@@ -39,8 +39,8 @@ class ReferenceRenderer {
     // Draws `scene` and reads it back into `out` (row 0 at the top, as tessera's; depth left
     // empty). Throws tessera::Error for what fixed-function GL cannot express (more than
     // GL_MAX_LIGHTS point and directional lights, per-pixel shading, lighting models other than
-    // Phong's, affine interpolation) and for what the reference does not draw yet (textures,
-    // transparency, anti-aliasing).
+    // Phong's, affine interpolation, anisotropic filtering, the per-primitive level of detail)
+    // and for what the reference does not draw yet (transparency, anti-aliasing).
     void render(const Scene& scene, FrameBuffer& out);
 
     // Draws the scene `frames` times after `warmup` untimed frames, glFinish before each clock

@@ -12,6 +12,8 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "geometry/viewing.h"
 #include "reference.h"
 #include "tessera/tessera.h"
@@ -43,12 +45,6 @@ Scene load(const std::string& name) {
     lo.width = kWidth;
     lo.height = kHeight;
     return load_scene(std::string(TESSERA_REFERENCE_SCENES) + "/" + name + ".json", lo);
-}
-
-bool textured(const Scene& s) {
-    for (const Object& o : s.objects)
-        if (s.materials[o.material].texture) return true;
-    return false;
 }
 
 bool transparent(const Scene& s) {
@@ -123,6 +119,42 @@ void expect_within(const Scene& scene, const std::string& label, Threshold t) {
     }
 }
 
+Scene gallery_scene(const std::string& name) {
+    for (GalleryScene& g : gallery(kWidth, kHeight))
+        if (g.name == name) return gl_profile(g.scene);
+    throw Error("no gallery scene " + name);
+}
+
+// Textured scenes: measured, then set a little below (docs/testing.md, "Textures", gives each
+// figure and where its differences come from). Level selection: llvmpipe computes lambda once per
+// 2x2 quad from finite differences, tessera per pixel from the analytic derivatives, so pixels
+// near a level boundary read different levels (large differences, few pixels). Filtering:
+// llvmpipe's bilinear weights are 8-bit fixed point, and minified far texels are sensitive to the
+// different interpolation set-up (snapped or unsnapped vertices).
+Threshold textured_plane_threshold(TextureFilter f) {
+    switch (f) {
+        case TextureFilter::Nearest:
+            return {45.0, 0.001};  // 47.76 dB, 24 pixels over (level boundaries)
+        case TextureFilter::Bilinear:
+            return {42.0, 0.008};  // 44.81 dB, 289 pixels over (level boundaries)
+        default:
+            return {50.0, 0.04};  // 52.11 dB, 1,526 pixels over (blend weight frac(lambda))
+    }
+}
+Threshold level0_threshold(TextureFilter f) {
+    if (f == TextureFilter::Nearest) return kNoOutliers;  // 81.13 dB, none over
+    return {53.0, 0.0125};  // 56.25 dB, 506 pixels over, all near the horizon
+}
+Threshold wrap_threshold(TextureFilter) { return kNoOutliers; }  // 58.5-99.8 dB, none over
+Threshold steep_threshold() { return {50.0, 0.005}; }  // 52.97 dB, 169 pixels over (levels)
+
+// The gallery: the textured scenes with their own thresholds.
+Threshold gallery_threshold(const std::string& name) {
+    if (name == "checker_plane") return textured_plane_threshold(TextureFilter::Trilinear);
+    if (name == "fig5_4_ring_cube") return {58.0, 0.0005};  // 63.26 dB, 12 over by 3/255
+    return kLit;
+}
+
 // ---- the gallery -------------------------------------------------------------------------------
 
 class Gallery : public ::testing::TestWithParam<std::string> {};
@@ -130,17 +162,14 @@ class Gallery : public ::testing::TestWithParam<std::string> {};
 TEST_P(Gallery, MatchesLlvmpipe) {
     for (GalleryScene& g : gallery(kWidth, kHeight)) {
         if (g.name != GetParam()) continue;
-        // TODO(#6): textures and blending in the reference. Until then such scenes compare
-        // without their textures and with every surface opaque: still their geometry, lighting
-        // and visibility.
+        // TODO(#6): blending in the reference. Until then transparent scenes compare with every
+        // surface opaque (textures kept): still their geometry, lighting, texturing and
+        // visibility.
         std::string label = "gallery/" + g.name;
         Scene s = gl_profile(g.scene);
-        if (textured(s) || transparent(s)) {
-            label += " (untextured, opaque)";
-            for (Material& m : s.materials) {
-                m.texture = nullptr;
-                m.alpha = 1.0f;
-            }
+        if (transparent(s)) {
+            label += " (opaque)";
+            for (Material& m : s.materials) m.alpha = 1.0f;
             for (Object& o : s.objects) {
                 if (o.mesh->colours.empty()) continue;
                 Mesh m = *o.mesh;
@@ -165,7 +194,7 @@ TEST_P(Gallery, MatchesLlvmpipe) {
                 m.model = LightingModel::Phong;
             }
         }
-        expect_within(s, label, kLit);
+        expect_within(s, label, gallery_threshold(g.name));
         return;
     }
     FAIL() << "no gallery scene " << GetParam();
@@ -251,6 +280,112 @@ TEST(Reference, MeshesWithoutNormalsGetTheAmbientTermAlone) {
         o.mesh = std::make_shared<const Mesh>(std::move(m));
     }
     expect_within(s, "cull without normals", kNoOutliers);
+}
+
+// ---- textures ----------------------------------------------------------------------------------
+
+// The gallery's receding checkerboard (24 repeats of an 8x8 checker on a 60x60 plane) under each
+// filter: magnified near the eye, minified through every level towards the horizon.
+class TexturedPlane : public ::testing::TestWithParam<TextureFilter> {};
+
+TEST_P(TexturedPlane, MatchesLlvmpipe) {
+    Scene s = gallery_scene("checker_plane");
+    for (Material& m : s.materials) m.sampler.filter = GetParam();
+    expect_within(s, fmt::format("textured plane/{}", to_string(GetParam())),
+                  textured_plane_threshold(GetParam()));
+}
+
+INSTANTIATE_TEST_SUITE_P(Reference, TexturedPlane,
+                         ::testing::Values(TextureFilter::Nearest, TextureFilter::Bilinear,
+                                           TextureFilter::Trilinear),
+                         [](const auto& p) { return std::string(to_string(p.param)); });
+
+// The same plane with the level of detail clamped to level 0 (max_lod 0): every pixel samples
+// level 0, so the filters and texture coordinates are compared without the level selection.
+class TexturedPlaneLevel0 : public ::testing::TestWithParam<TextureFilter> {};
+
+TEST_P(TexturedPlaneLevel0, MatchesLlvmpipe) {
+    Scene s = gallery_scene("checker_plane");
+    for (Material& m : s.materials) {
+        m.sampler.filter = GetParam();
+        m.sampler.max_lod = 0.0f;
+    }
+    expect_within(s, fmt::format("textured plane, level 0/{}", to_string(GetParam())),
+                  level0_threshold(GetParam()));
+}
+
+INSTANTIATE_TEST_SUITE_P(Reference, TexturedPlaneLevel0,
+                         ::testing::Values(TextureFilter::Nearest, TextureFilter::Bilinear,
+                                           TextureFilter::Trilinear),
+                         [](const auto& p) { return std::string(to_string(p.param)); });
+
+// The stone quad facing the camera with texture coordinates -1.5..2.5 on both axes: four
+// repeats, mirrored, or the edge texels smeared, magnified bilinearly (and nearest).
+struct WrapCase {
+    TextureWrap wrap;
+    TextureFilter filter;
+};
+class TextureWraps : public ::testing::TestWithParam<WrapCase> {};
+
+TEST_P(TextureWraps, MatchLlvmpipe) {
+    Scene s = gallery_scene("fig5_1_stone_quad");
+    for (Material& m : s.materials) {
+        m.sampler.wrap_s = m.sampler.wrap_t = GetParam().wrap;
+        m.sampler.filter = GetParam().filter;
+    }
+    for (Object& o : s.objects) {
+        Mesh m = *o.mesh;
+        for (glm::vec2& t : m.texcoords) t = t * 4.0f - 1.5f;
+        o.mesh = std::make_shared<const Mesh>(std::move(m));
+    }
+    expect_within(s,
+                  fmt::format("wrap/{} {}", to_string(GetParam().wrap),
+                              to_string(GetParam().filter)),
+                  wrap_threshold(GetParam().filter));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Reference, TextureWraps,
+    ::testing::Values(WrapCase{TextureWrap::Repeat, TextureFilter::Bilinear},
+                      WrapCase{TextureWrap::Clamp, TextureFilter::Bilinear},
+                      WrapCase{TextureWrap::Mirror, TextureFilter::Bilinear},
+                      WrapCase{TextureWrap::Repeat, TextureFilter::Nearest},
+                      WrapCase{TextureWrap::Clamp, TextureFilter::Nearest},
+                      WrapCase{TextureWrap::Mirror, TextureFilter::Nearest}),
+    [](const auto& p) {
+        return fmt::format("{}_{}", to_string(p.param.wrap), to_string(p.param.filter));
+    });
+
+// The stone quad (two triangles) turned 75 degrees away from the camera: affine interpolation
+// would bend the texture along the diagonal; both sides must interpolate perspective-correctly.
+TEST(Reference, PerspectiveCorrectTexturedQuadAtASteepAngle) {
+    Scene s = gallery_scene("fig5_1_stone_quad");
+    for (Object& o : s.objects)
+        o.transform = glm::rotate(glm::scale(glm::mat4(1.0f), {1.6f, 1.6f, 1.0f}),
+                                  glm::radians(-75.0f), glm::vec3(1, 0, 0)) *
+                      o.transform;
+    for (Material& m : s.materials) m.sampler.filter = TextureFilter::Bilinear;
+    expect_within(s, "steep textured quad", steep_threshold());
+}
+
+// The three wraps give three different pictures on the quad of the wrap tests (so that each
+// test checks its own mode).
+TEST(Reference, WrapModesAreToldApart) {
+    auto render = [](TextureWrap w) {
+        Scene s = gallery_scene("fig5_1_stone_quad");
+        for (Material& m : s.materials) m.sampler.wrap_s = m.sampler.wrap_t = w;
+        for (Object& o : s.objects) {
+            Mesh m = *o.mesh;
+            for (glm::vec2& t : m.texcoords) t = t * 4.0f - 1.5f;
+            o.mesh = std::make_shared<const Mesh>(std::move(m));
+        }
+        return render_reference(s);
+    };
+    const FrameBuffer repeat = render(TextureWrap::Repeat), clamp = render(TextureWrap::Clamp),
+                      mirror = render(TextureWrap::Mirror);
+    EXPECT_GT(compare(repeat, clamp).over, 1000u);
+    EXPECT_GT(compare(repeat, mirror).over, 1000u);
+    EXPECT_GT(compare(clamp, mirror).over, 1000u);
 }
 
 // ---- the comparison has teeth ------------------------------------------------------------------
