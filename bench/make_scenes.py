@@ -1,0 +1,106 @@
+#!/usr/bin/env python3
+"""Writes bench/textured.json and bench/transparent.json, the benchmark scenes of
+shared/bench-scenes.md that tessera's generators cannot express directly (a ground plane whose
+texture coordinates follow world x and z; a seeded random placement of cubes, quads and spheres).
+Deterministic: rerunning it rewrites the same files."""
+import json, math, os, random
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def ground(x0, x1, z0, z1, n, uv_scale):
+    """A plane at y = 0 from x0..x1, z0..z1, n x n quads, facing +Y, uv = world (x, z) * uv_scale."""
+    pos, uv, tris = [], [], []
+    for j in range(n + 1):
+        for i in range(n + 1):
+            x = x0 + (x1 - x0) * i / n
+            z = z0 + (z1 - z0) * j / n
+            pos.append([round(x, 4), 0, round(z, 4)])
+            uv.append([round(x * uv_scale, 4), round(z * uv_scale, 4)])
+    for j in range(n):
+        for i in range(n):
+            a = j * (n + 1) + i
+            b, c, d = a + 1, a + n + 1, a + n + 2
+            # counter-clockwise seen from above (+Y)
+            tris += [[a, c, b], [b, c, d]]
+    return {"positions": pos, "normals": [[0, 1, 0]] * len(pos), "texcoords": uv, "triangles": tris}
+
+
+def camera(eye, target):
+    return {"look_at": {"eye": eye, "target": target, "up": [0, 1, 0], "fovy": 45, "near": 0.5, "far": 500}}
+
+
+def textured():
+    rnd = random.Random(1)
+    objects = [{"name": "ground", "mesh": ground(-150, 150, -300, 20, 64, 0.25), "material": "ground"}]
+    for k in range(20):
+        s = rnd.uniform(0.7, 1.6)
+        x, z = rnd.uniform(-8, 8), rnd.uniform(-14, 2)
+        objects.append({"name": f"cube{k}", "mesh": {"generator": "cube", "subdivisions": 1},
+                        "material": "ground",
+                        "transforms": [{"scale": s}, {"rotate_y": round(rnd.uniform(0, 90), 2)},
+                                       {"translate": [round(x, 3), round(s, 3), round(z, 3)]}]})
+    return {
+        "viewport": {"width": 1920, "height": 1080, "background": [0.55, 0.65, 0.8]},
+        "camera": camera([0, 4, 10], [0, 0, -6]),
+        "lights": [{"type": "ambient", "colour": [0.2, 0.2, 0.2]},
+                   {"type": "point", "position": [4, 12, 6], "colour": [0.9, 0.9, 0.85],
+                    "attenuation": [1, 0.004, 0.00002]}],
+        # bench-scenes.md asks for a 64-texel checker modulated by noise; tessera's procedural
+        # checker is 8x8 squares (128 texels at 1024) without noise: same size, same filtering work.
+        "textures": [{"name": "checker", "procedural": "checker", "size": 1024, "filter": "trilinear",
+                      "wrap": "repeat", "mode": "blend"}],
+        "materials": [{"name": "ground", "od": [1, 1, 1], "texture": "checker"}],
+        "objects": objects,
+        "options": {"cull": "back"},
+    }
+
+
+def transparent():
+    rnd = random.Random(2)
+    mats = [{"name": "grey", "od": [0.5, 0.5, 0.5]}]
+    objects = [{"name": "ground", "mesh": {"generator": "plane", "nx": 1, "ny": 1}, "material": "grey",
+                "transforms": [{"rotate_x": -90}, {"scale": [12, 1, 12]}, {"translate": [0, -4.8, 0]}]}]
+    for r in range(9):
+        for c in range(16):
+            name = f"sphere_{r}_{c}"
+            mats.append({"name": name, "ks": 0.8, "n": 40,
+                         "od": [round(0.3 + 0.7 * c / 15, 4), round(0.3 + 0.6 * r / 8, 4), round(0.9 - 0.6 * c / 15, 4)]})
+            objects.append({"name": name, "mesh": {"generator": "sphere", "radius": 0.62, "stacks": 8, "slices": 16},
+                            "material": name,
+                            "transforms": [{"translate": [c - 7.5, r - 4, 0.3 if (r + c) % 2 else -0.3]}]})
+    panes = []
+    for k in range(10):
+        w = rnd.uniform(4, 9)
+        colour = [round(rnd.uniform(0.2, 1), 3) for _ in range(3)]
+        mats.append({"name": f"pane{k}", "od": colour, "alpha": 0.5})
+        panes.append({"name": f"pane{k}", "mesh": {"generator": "plane", "nx": 1, "ny": 1}, "material": f"pane{k}",
+                      "transforms": [{"scale": [w / 2, w / 2 * rnd.uniform(0.5, 1), 1]},
+                                     {"rotate_z": round(rnd.uniform(0, 90), 2)},
+                                     {"translate": [round(rnd.uniform(-6, 6), 3), round(rnd.uniform(-3, 3), 3),
+                                                    round(rnd.uniform(1, 5), 3)]}]})
+    for k in range(10):
+        radius = rnd.uniform(0.75, 2)
+        colour = [round(rnd.uniform(0.2, 1), 3) for _ in range(3)]
+        mats.append({"name": f"glass{k}", "od": colour, "ks": 0.5, "n": 30, "alpha": 0.5})
+        panes.append({"name": f"glass{k}", "mesh": {"generator": "sphere", "radius": round(radius, 3), "stacks": 16},
+                      "material": f"glass{k}",
+                      "transforms": [{"translate": [round(rnd.uniform(-6, 6), 3), round(rnd.uniform(-3, 3), 3),
+                                                    round(rnd.uniform(0.5, 4), 3)]}]})
+    rnd.shuffle(panes)  # "given in no particular order"
+    return {
+        "viewport": {"width": 1920, "height": 1080, "background": [0.05, 0.05, 0.08]},
+        "camera": camera([0, 0, 11.11], [0, 0, 0]),
+        "lights": [{"type": "ambient", "colour": [0.15, 0.15, 0.18]},
+                   {"type": "point", "position": [-3, 4, 6], "ambient": [0.1, 0.1, 0.1], "colour": [1.0, 0.95, 0.9],
+                    "specular": [1, 1, 1], "attenuation": [1, 0.02, 0.002]}],
+        "materials": mats,
+        "objects": objects + panes,
+        # Transparent surfaces are seen from both sides: no culling.
+        "options": {"cull": "none"},
+    }
+
+
+for name, scene in [("textured", textured()), ("transparent", transparent())]:
+    with open(os.path.join(HERE, name + ".json"), "w") as f:
+        json.dump(scene, f, separators=(",", ":"))
