@@ -33,7 +33,8 @@ tunables+=":glibc.malloc.top_pad=268435456"
 if [ -n "${SCENES:-}" ]; then
   read -r -a scenes <<< "$SCENES"
 else
-  scenes=(bench/spheres_10k.json bench/spheres_100k.json bench/spheres_1m.json)
+  scenes=(bench/spheres_10k.json bench/spheres_100k.json bench/spheres_1m.json
+          bench/textured.json bench/transparent.json)
   # The gallery's scene names, from the PNGs `tessera render` writes for it (tiny, so it is quick).
   tmp=$(mktemp -d)
   trap 'rm -rf "$tmp"' EXIT
