@@ -412,9 +412,16 @@ void raster_chunk_fragments(const FrameMemory& m, const Scene& scene, const Shad
 void raster_chunk(const FrameMemory& m, const Scene& scene, const ShadingContext& shading,
                   const ChunkGrid& grid, int chunk, ChunkScratch& cs, FrameBuffer& fb, Stats& st) {
     const ChunkRect rect = grid.rect(chunk);
-    bool transparent = false;
-    for (const SliceBins& slice : m.slices)
+    bool transparent = false, empty = true;
+    for (const SliceBins& slice : m.slices) {
+        empty = empty && slice.chunk(chunk).empty();
         for (std::uint32_t id : slice.chunk(chunk)) transparent |= m.primitives[id].transparent;
+    }
+    if (empty) {  // nothing to depth-test, shade or blend: the background, at frame-buffer speed
+        ScopedTimer t(st.stage_ms.framebuffer);
+        write_empty_chunk(rect, glm::vec4(scene.background, 1.0f), fb);
+        return;
+    }
     if (!transparent && scene.options.antialias == Antialias::None)
         return raster_chunk_opaque(m, scene, shading, rect, chunk, cs, fb, st);
     const std::size_t samples = static_cast<std::size_t>(sample_pattern(scene.options.antialias).count);

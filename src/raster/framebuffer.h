@@ -22,4 +22,7 @@ inline std::uint32_t pack_rgba8(const glm::vec4& c) {
 
 void write_chunk(const ColourChunk& colour, const DepthChunk& depth, FrameBuffer& fb);
 
+// A chunk no primitive touches: the background colour and the cleared depth (1), directly.
+void write_empty_chunk(const ChunkRect& rect, const glm::vec4& background, FrameBuffer& fb);
+
 }  // namespace tessera
