@@ -14,11 +14,7 @@ glm::vec4 surface_colour(const Primitive& p, std::uint32_t id, int px, int py,
     const Material& m = ctx.materials[p.material];
     const glm::vec2 size(static_cast<float>(m.texture->width()), static_cast<float>(m.texture->height()));
     const TexelFootprint f = texel_footprint(p, px, py, m.sampler, size);
-    const glm::vec4 texel =
-        f.taps > 1 ? sample_anisotropic(*m.texture, m.sampler, f.u, f.v, f.lambda, {f.axis_u, f.axis_v},
-                                        f.taps, counters)
-                   : sample(*m.texture, m.sampler, f.u, f.v, f.lambda, counters);
-    return combine(m.sampler.mode, shaded, texel);
+    return map_texel(m, f, shaded, counters);
 }
 
 }  // namespace tessera

@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "core/enum_names.h"
 #include "raster/texture_storage.h"
 #include "tessera/error.h"
 
@@ -20,24 +21,17 @@ namespace {
 
 // ---- names ----------------------------------------------------------------------------------
 
-constexpr std::array<std::string_view, 4> kFilterNames{"nearest", "bilinear", "trilinear",
-                                                       "anisotropic"};
-constexpr std::array<std::string_view, 3> kWrapNames{"repeat", "clamp", "mirror"};
-constexpr std::array<std::string_view, 4> kModeNames{"off", "replace", "blend", "decal"};
-constexpr std::array<std::string_view, 2> kLodNames{"pixel", "primitive"};
-
-template <typename E, std::size_t N>
-std::optional<E> parse(const std::array<std::string_view, N>& names, std::string_view s) {
-    for (std::size_t i = 0; i < N; ++i)
-        if (names[i] == s) return static_cast<E>(i);
-    return std::nullopt;
-}
-
-template <typename E, std::size_t N>
-std::string_view name_of(const std::array<std::string_view, N>& names, E e) {
-    const auto i = static_cast<std::size_t>(e);
-    return i < N ? names[i] : std::string_view("?");
-}
+constexpr NameTable<TextureFilter, 4> kFilterNames{{{TextureFilter::Nearest, "nearest"},
+                                                    {TextureFilter::Bilinear, "bilinear"},
+                                                    {TextureFilter::Trilinear, "trilinear"},
+                                                    {TextureFilter::Anisotropic, "anisotropic"}}};
+constexpr NameTable<TextureWrap, 3> kWrapNames{
+    {{TextureWrap::Repeat, "repeat"}, {TextureWrap::Clamp, "clamp"}, {TextureWrap::Mirror, "mirror"}}};
+constexpr NameTable<TextureMode, 4> kModeNames{{{TextureMode::Off, "off"},
+                                                {TextureMode::Replace, "replace"},
+                                                {TextureMode::Blend, "blend"},
+                                                {TextureMode::Decal, "decal"}}};
+constexpr NameTable<LodRule, 2> kLodNames{{{LodRule::Pixel, "pixel"}, {LodRule::Primitive, "primitive"}}};
 
 // ---- sRGB -----------------------------------------------------------------------------------
 
@@ -229,15 +223,15 @@ std::string_view to_string(TextureWrap w) { return name_of(kWrapNames, w); }
 std::string_view to_string(TextureMode m) { return name_of(kModeNames, m); }
 std::string_view to_string(LodRule r) { return name_of(kLodNames, r); }
 std::optional<TextureFilter> parse_texture_filter(std::string_view s) {
-    return parse<TextureFilter>(kFilterNames, s);
+    return value_of(kFilterNames, s);
 }
 std::optional<TextureWrap> parse_texture_wrap(std::string_view s) {
-    return parse<TextureWrap>(kWrapNames, s);
+    return value_of(kWrapNames, s);
 }
 std::optional<TextureMode> parse_texture_mode(std::string_view s) {
-    return parse<TextureMode>(kModeNames, s);
+    return value_of(kModeNames, s);
 }
-std::optional<LodRule> parse_lod_rule(std::string_view s) { return parse<LodRule>(kLodNames, s); }
+std::optional<LodRule> parse_lod_rule(std::string_view s) { return value_of(kLodNames, s); }
 
 std::shared_ptr<const Texture> Texture::create(std::string name, int width, int height,
                                                const std::vector<std::uint8_t>& rgba) {

@@ -13,6 +13,15 @@ glm::vec4 combine(TextureMode mode, const glm::vec4& cf, const glm::vec4& ct) {
     return cf;
 }
 
+glm::vec4 map_texel(const Material& m, const TexelFootprint& f, const glm::vec4& cf,
+                    SampleCounters& counters) {
+    const glm::vec4 texel =
+        f.taps > 1 ? sample_anisotropic(*m.texture, m.sampler, f.u, f.v, f.lambda, {f.axis_u, f.axis_v},
+                                        f.taps, counters)
+                   : sample(*m.texture, m.sampler, f.u, f.v, f.lambda, counters);
+    return combine(m.sampler.mode, cf, texel);
+}
+
 void texture_map(const DepthChunk& dc, const FootprintChunk& footprints,
                  std::span<const Primitive> primitives, std::span<const Material> materials,
                  ColourChunk& colour, SampleCounters& counters) {
@@ -22,12 +31,7 @@ void texture_map(const DepthChunk& dc, const FootprintChunk& footprints,
         if (id == kNoPrimitive || !primitives[id].textured) continue;
         const Material& m = materials[primitives[id].material];
         if (m.sampler.mode == TextureMode::Off) continue;
-        const TexelFootprint& f = footprints.footprint[i];
-        const glm::vec4 texel =
-            f.taps > 1 ? sample_anisotropic(*m.texture, m.sampler, f.u, f.v, f.lambda,
-                                            {f.axis_u, f.axis_v}, f.taps, counters)
-                       : sample(*m.texture, m.sampler, f.u, f.v, f.lambda, counters);
-        colour.colour[i] = combine(m.sampler.mode, colour.colour[i], texel);
+        colour.colour[i] = map_texel(m, footprints.footprint[i], colour.colour[i], counters);
     }
 }
 

@@ -14,6 +14,11 @@ namespace tessera {
 // The texture environment: shaded colour `cf` and texel `ct` -> the pixel's colour.
 glm::vec4 combine(TextureMode mode, const glm::vec4& cf, const glm::vec4& ct);
 
+// One pixel: the texel at footprint `f` of material m's texture, filtered by its sampler and
+// combined with the shaded colour `cf`.
+glm::vec4 map_texel(const Material& m, const TexelFootprint& f, const glm::vec4& cf,
+                    SampleCounters& counters);
+
 void texture_map(const DepthChunk& dc, const FootprintChunk& footprints,
                  std::span<const Primitive> primitives, std::span<const Material> materials,
                  ColourChunk& colour, SampleCounters& counters);

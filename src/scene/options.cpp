@@ -6,25 +6,11 @@
 
 #include <fmt/format.h>
 
+#include "core/enum_names.h"
 #include "tessera/error.h"
 
 namespace tessera {
 namespace {
-
-template <typename E, std::size_t N>
-std::string_view name_of(const std::array<std::pair<E, std::string_view>, N>& table, E e) {
-    for (const auto& [value, name] : table)
-        if (value == e) return name;
-    return "?";
-}
-
-template <typename E, std::size_t N>
-std::optional<E> value_of(const std::array<std::pair<E, std::string_view>, N>& table,
-                          std::string_view s) {
-    for (const auto& [value, name] : table)
-        if (name == s) return value;
-    return std::nullopt;
-}
 
 constexpr std::array<std::pair<ClipMode, std::string_view>, 2> kClip{
     {{ClipMode::Clip, "clip"}, {ClipMode::Scissor, "scissor"}}};
