@@ -94,7 +94,8 @@ int main(int argc, char** argv) {
     std::string input, output, tessera_output, diff_output;
     std::optional<int> width, height;
     std::optional<std::string> profile, antialias;
-    int bench_frames = 0, warmup = 2, threads = 0, tolerance = 2;
+    int bench_frames = 0, warmup = 2, threads = 0, tolerance = 2, msaa = 0;
+    std::string transparency = "layers";
     bool compare = false;
     int explain = 0;
     app.add_option("input", input, "scene file (.json) or gallery:NAME")->required();
@@ -106,6 +107,14 @@ int main(int argc, char** argv) {
     app.add_option("--antialias", antialias,
                    "none: turn the scene's anti-aliasing off (llvmpipe draws one sample a pixel)")
         ->check(CLI::IsMember({"none"}));
+    app.add_option("--transparency", transparency,
+                   "layers: each transparent triangle drawn alone and composited by depth (exact, "
+                   "the default); submission: blended by GL in the order given (the benchmark)")
+        ->check(CLI::IsMember({"layers", "submission"}));
+    app.add_option("--msaa", msaa,
+                   "llvmpipe's own multisampling with N samples (instead of supersampling "
+                   "tessera's sample positions when the scene is anti-aliased)")
+        ->check(CLI::Range(0, 16));
     app.add_flag("--compare", compare,
                  "render with tessera too and print PSNR and pixels over tolerance");
     app.add_option("--tolerance", tolerance,
@@ -133,8 +142,12 @@ int main(int argc, char** argv) {
         if (antialias) scene.options.antialias = Antialias::None;
         scene.options.threads = threads;
         reference::ReferenceRenderer gl;
+        reference::ReferenceOptions ro;
+        ro.transparency = transparency == "submission" ? reference::Transparency::Submission
+                                                       : reference::Transparency::Layers;
+        ro.msaa = msaa;
         if (bench_frames > 0) {
-            std::vector<double> ms = gl.bench(scene, bench_frames, warmup);
+            std::vector<double> ms = gl.bench(scene, bench_frames, warmup, ro);
             std::sort(ms.begin(), ms.end());
             std::size_t triangles = 0;
             for (const Object& o : scene.objects) triangles += o.mesh->triangles.size();
@@ -146,7 +159,7 @@ int main(int argc, char** argv) {
             return 0;
         }
         FrameBuffer ref;
-        gl.render(scene, ref);
+        gl.render(scene, ref, ro);
         if (!output.empty()) write_png(ref, output);
         if (compare) {
             Renderer renderer;
@@ -165,7 +178,7 @@ int main(int argc, char** argv) {
                 const Scene ids = id_scene(scene);
                 FrameBuffer ours_ids, ref_ids;
                 renderer.render(ids, ours_ids);
-                gl.render(ids, ref_ids);
+                gl.render(ids, ref_ids, ro);
                 int shown = 0;
                 for (std::size_t i = 0; i < c.pixels && shown < explain; ++i) {
                     int worst = 0;

@@ -4,6 +4,7 @@
 #include "reference.h"
 
 #include <GL/osmesa.h>
+#include <GL/glext.h>
 
 #include <algorithm>
 #include <bit>
@@ -15,6 +16,7 @@
 #include <fmt/format.h>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "resolve.h"
 #include "tessera/error.h"
 
 namespace tessera::reference {
@@ -125,50 +127,158 @@ GLint gl_wrap(TextureWrap w) {
     return GL_REPEAT;
 }
 
+// The entry points past OpenGL 1.x that the multisampled benchmark variant needs, from OSMesa.
+struct FramebufferApi {
+    PFNGLGENFRAMEBUFFERSPROC gen_framebuffers = nullptr;
+    PFNGLDELETEFRAMEBUFFERSPROC delete_framebuffers = nullptr;
+    PFNGLBINDFRAMEBUFFERPROC bind_framebuffer = nullptr;
+    PFNGLCHECKFRAMEBUFFERSTATUSPROC check_framebuffer_status = nullptr;
+    PFNGLFRAMEBUFFERRENDERBUFFERPROC framebuffer_renderbuffer = nullptr;
+    PFNGLGENRENDERBUFFERSPROC gen_renderbuffers = nullptr;
+    PFNGLDELETERENDERBUFFERSPROC delete_renderbuffers = nullptr;
+    PFNGLBINDRENDERBUFFERPROC bind_renderbuffer = nullptr;
+    PFNGLRENDERBUFFERSTORAGEMULTISAMPLEPROC renderbuffer_storage_multisample = nullptr;
+    PFNGLBLITFRAMEBUFFERPROC blit_framebuffer = nullptr;
+
+    template <class F>
+    static void get(F& f, const char* name) {
+        f = reinterpret_cast<F>(OSMesaGetProcAddress(name));
+        if (!f) throw Error(fmt::format("reference: OSMesa has no {}", name));
+    }
+    void load() {
+        if (blit_framebuffer) return;
+        get(gen_framebuffers, "glGenFramebuffers");
+        get(delete_framebuffers, "glDeleteFramebuffers");
+        get(bind_framebuffer, "glBindFramebuffer");
+        get(check_framebuffer_status, "glCheckFramebufferStatus");
+        get(framebuffer_renderbuffer, "glFramebufferRenderbuffer");
+        get(gen_renderbuffers, "glGenRenderbuffers");
+        get(delete_renderbuffers, "glDeleteRenderbuffers");
+        get(bind_renderbuffer, "glBindRenderbuffer");
+        get(renderbuffer_storage_multisample, "glRenderbufferStorageMultisample");
+        get(blit_framebuffer, "glBlitFramebuffer");
+    }
+};
+
+// The factor the reference supersamples an anti-aliased scene by: tessera's samples are the
+// 4x4 grid's (or its checkerboard), which are the pixel centres of an image 4 times as wide and
+// as high.
+constexpr int kSupersample = 4;
+
 }  // namespace
 
 struct ReferenceRenderer::Impl {
     OSMesaContext ctx = nullptr;
     std::vector<std::uint8_t> buffer;  // OSMesa's colour buffer, row 0 at the bottom
-    int width = 0, height = 0;
-    std::vector<glm::vec4> unlit;  // scratch: colours of meshes without normals
+    int width = 0, height = 0;         // of the drawing buffer: the scene's times `factor`
+    int factor = 1;                    // this frame's supersampling factor
+    Antialias antialias = Antialias::None;  // this frame's: which of a block's samples count
     GLint max_lights = 8;
     // GL texture objects holding tessera's own mip chains, one per texture (the shared_ptr keeps
     // the key alive, so a pointer is never reused for another texture).
     std::map<const Texture*, std::pair<std::shared_ptr<const Texture>, GLuint>> textures;
     std::vector<std::uint32_t> level_scratch;
 
+    // The multisampled framebuffer of ReferenceOptions::msaa, for one size and sample count.
+    FramebufferApi fb;
+    GLuint msaa_fbo = 0, msaa_colour = 0, msaa_depth = 0;
+    int msaa_width = 0, msaa_height = 0, msaa_samples = 0;
+
+    // This frame's camera and lights.
+    GLCamera cam;
+    glm::vec3 ambient_sum{0.0f};
+    std::vector<const Light*> lights;
+    float lod_shift = 0;  // log2(factor): the level of detail the supersampled pixels lose
+
+    // Scratch, kept between frames.
+    std::vector<glm::vec4> colours;  // per-vertex colours the mesh does not hold as GL wants them
+    std::vector<GLuint> opaque_indices, transparent_indices;
+    std::vector<Layer> layers;
+    std::vector<std::uint8_t> triangle_colour, triangle_stencil;
+    std::vector<float> opaque_depth, triangle_depth;
+
     GLuint texture_object(const std::shared_ptr<const Texture>& t);
-
-    void make_current(int w, int h) {
-        if (w != width || h != height || buffer.empty()) {
-            buffer.assign(static_cast<std::size_t>(w) * h * 4, 0);
-            width = w;
-            height = h;
-        }
-        if (!OSMesaMakeCurrent(ctx, buffer.data(), GL_UNSIGNED_BYTE, w, h))
-            throw Error("reference: OSMesaMakeCurrent failed");
-        glGetIntegerv(GL_MAX_LIGHTS, &max_lights);
-    }
-
-    void draw(const Scene& scene);
+    void make_current(int w, int h);
+    void bind_msaa(int samples);
+    void check(const Scene& scene, const ReferenceOptions& options) const;
+    void begin_frame(const Scene& scene);
+    void light_colours(float sa, float sd) const;
+    void bind(const Scene& scene, const Object& obj);
+    void draw_triangles(const Scene& scene, const Object& obj, const GLuint* indices,
+                        std::size_t count);
+    void draw_layers(const Scene& scene);
+    void draw(const Scene& scene, const ReferenceOptions& options);
     void read_back(FrameBuffer& out) const;
 };
 
+void ReferenceRenderer::Impl::make_current(int w, int h) {
+    if (w != width || h != height || buffer.empty()) {
+        buffer.assign(static_cast<std::size_t>(w) * h * 4, 0);
+        width = w;
+        height = h;
+    }
+    if (!OSMesaMakeCurrent(ctx, buffer.data(), GL_UNSIGNED_BYTE, w, h))
+        throw Error("reference: OSMesaMakeCurrent failed");
+    glGetIntegerv(GL_MAX_LIGHTS, &max_lights);
+}
+
+// Binds (making it first if the size or count changed) a framebuffer of `samples` samples a
+// pixel, colour RGBA8 and depth 24 + stencil 8, the size of the drawing buffer.
+void ReferenceRenderer::Impl::bind_msaa(int samples) {
+    fb.load();
+    if (msaa_fbo == 0 || msaa_width != width || msaa_height != height || msaa_samples != samples) {
+        if (msaa_fbo) {
+            fb.delete_framebuffers(1, &msaa_fbo);
+            fb.delete_renderbuffers(1, &msaa_colour);
+            fb.delete_renderbuffers(1, &msaa_depth);
+        }
+        GLint max_samples = 0;
+        glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+        if (samples > max_samples)
+            throw Error(fmt::format("reference: llvmpipe has at most {} samples a pixel, not {}",
+                                    max_samples, samples));
+        fb.gen_framebuffers(1, &msaa_fbo);
+        fb.gen_renderbuffers(1, &msaa_colour);
+        fb.gen_renderbuffers(1, &msaa_depth);
+        fb.bind_renderbuffer(GL_RENDERBUFFER, msaa_colour);
+        fb.renderbuffer_storage_multisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
+        fb.bind_renderbuffer(GL_RENDERBUFFER, msaa_depth);
+        fb.renderbuffer_storage_multisample(GL_RENDERBUFFER, samples, GL_DEPTH24_STENCIL8, width,
+                                            height);
+        fb.bind_framebuffer(GL_FRAMEBUFFER, msaa_fbo);
+        fb.framebuffer_renderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                                    msaa_colour);
+        fb.framebuffer_renderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                                    msaa_depth);
+        if (fb.check_framebuffer_status(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+            throw Error(fmt::format("reference: a {}-sample framebuffer is not complete", samples));
+        msaa_width = width;
+        msaa_height = height;
+        msaa_samples = samples;
+    }
+    fb.bind_framebuffer(GL_FRAMEBUFFER, msaa_fbo);
+}
+
 ReferenceRenderer::ReferenceRenderer() : impl_(std::make_unique<Impl>()) {
     // 24-bit depth: the most OSMesa gives (asking for 32 gets 24); tessera's is float
-    // (docs/testing.md).
-    impl_->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+    // (docs/testing.md). 8-bit stencil: the transparent layers' coverage.
+    impl_->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
     if (!impl_->ctx) throw Error("reference: cannot create an OSMesa context");
 }
 
 ReferenceRenderer::~ReferenceRenderer() {
-    if (impl_->ctx) {
-        if (!impl_->textures.empty() && impl_->width > 0 &&
-            OSMesaMakeCurrent(impl_->ctx, impl_->buffer.data(), GL_UNSIGNED_BYTE, impl_->width,
-                              impl_->height))
-            for (auto& [key, entry] : impl_->textures) glDeleteTextures(1, &entry.second);
-        OSMesaDestroyContext(impl_->ctx);
+    Impl& m = *impl_;
+    if (m.ctx) {
+        if ((!m.textures.empty() || m.msaa_fbo) && m.width > 0 &&
+            OSMesaMakeCurrent(m.ctx, m.buffer.data(), GL_UNSIGNED_BYTE, m.width, m.height)) {
+            for (auto& [key, entry] : m.textures) glDeleteTextures(1, &entry.second);
+            if (m.msaa_fbo) {
+                m.fb.delete_framebuffers(1, &m.msaa_fbo);
+                m.fb.delete_renderbuffers(1, &m.msaa_colour);
+                m.fb.delete_renderbuffers(1, &m.msaa_depth);
+            }
+        }
+        OSMesaDestroyContext(m.ctx);
     }
 }
 
@@ -207,36 +317,17 @@ std::string ReferenceRenderer::renderer_name() const {
                        v ? reinterpret_cast<const char*>(v) : "?");
 }
 
-void ReferenceRenderer::Impl::draw(const Scene& scene) {
-    // TODO(#6): transparency, blended in submission order as GL does (tessera's A-buffer is
-    // order-independent, so only scenes given back to front would compare).
+// What fixed-function GL (or this reference) cannot express is refused, never drawn as
+// something else.
+void ReferenceRenderer::Impl::check(const Scene& scene, const ReferenceOptions& options) const {
     for (const Object& o : scene.objects) {
         const Material& m = scene.materials[o.material];
-        if (m.texture && m.sampler.mode != TextureMode::Off) {
-            // Anisotropic filtering: llvmpipe's GL_EXT_texture_filter_anisotropic takes its
-            // probes along a different footprint than tessera's (docs/testing.md); refused
-            // rather than compared against something else.
-            if (m.sampler.filter == TextureFilter::Anisotropic)
-                throw Error(fmt::format(
-                    "reference: object '{}': material '{}': anisotropic filtering is not "
-                    "compared (no fixed-function counterpart that samples alike)",
-                    o.name, m.name));
-            if (m.sampler.lod == LodRule::Primitive)
-                throw Error(fmt::format(
-                    "reference: object '{}': material '{}': the per-primitive level of detail "
-                    "has no GL counterpart",
-                    o.name, m.name));
-            if (o.mesh->texcoords.size() != o.mesh->positions.size())
-                throw Error(fmt::format(
-                    "reference: object '{}': material '{}' is textured but the mesh has no "
-                    "texture coordinates",
-                    o.name, m.name));
-        }
-        if (m.alpha < 1.0f)
-            throw Error(
-                fmt::format("reference: object '{}': material '{}' is transparent; the reference "
-                            "does not blend yet",
-                            o.name, m.name));
+        if (m.texture && m.sampler.mode != TextureMode::Off &&
+            o.mesh->texcoords.size() != o.mesh->positions.size())
+            throw Error(fmt::format(
+                "reference: object '{}': material '{}' is textured but the mesh has no "
+                "texture coordinates",
+                o.name, m.name));
         // Fixed-function GL lights at the vertices with one model: Phong's (Blinn's half vector,
         // which is what tessera's Phong model is under the gl profile).
         const Shading shading = m.shading.value_or(scene.options.shading);
@@ -250,20 +341,33 @@ void ReferenceRenderer::Impl::draw(const Scene& scene) {
                             "fixed-function counterpart",
                             o.name, m.name, to_string(m.model)));
     }
-    // TODO(#4): anti-aliasing against llvmpipe's multisampling.
-    if (scene.options.antialias != Antialias::None)
-        throw Error(
-            "reference: the scene is anti-aliased; the reference draws one sample per pixel");
     if (scene.options.interpolation != Interpolation::Perspective)
         throw Error("reference: GL interpolates perspective-correctly; the scene asks for affine");
-    glViewport(0, 0, scene.width, scene.height);
+    if (options.msaa > 0 && options.transparency == Transparency::Layers) {
+        bool any = false;
+        for (const Object& o : scene.objects) {
+            any = any || scene.materials[o.material].alpha < 1.0f;
+            for (const glm::vec4& c : o.mesh->colours) any = any || c.a < 1.0f;
+        }
+        if (any)
+            throw Error(
+                "reference: transparent layers are read back one sample a pixel; with "
+                "multisampling, blend in submission order");
+    }
+}
+
+// The frame's fixed state: viewport, clear, depth, culling, camera and lights.
+void ReferenceRenderer::Impl::begin_frame(const Scene& scene) {
+    glViewport(0, 0, width, height);
     glDisable(GL_DITHER);
     glDisable(GL_BLEND);
     glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_STENCIL_TEST);
     glClearColor(scene.background.r, scene.background.g, scene.background.b, 1.0f);
     glClearDepth(1.0);
+    glClearStencil(0);
     glDepthMask(GL_TRUE);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
 
     const Options& o = scene.options;
     glEnable(GL_DEPTH_TEST);
@@ -280,18 +384,18 @@ void ReferenceRenderer::Impl::draw(const Scene& scene) {
     glShadeModel(o.shading == Shading::Flat ? GL_FLAT : GL_SMOOTH);
     // Tessera renormalizes normals after the modeling transformation's inverse transpose.
     glEnable(GL_NORMALIZE);
-    // Tessera interpolates texture coordinates perspective-correctly (affine is refused above).
+    // Tessera interpolates texture coordinates perspective-correctly (affine is refused).
     glHint(GL_PERSPECTIVE_CORRECTION_HINT, GL_NICEST);
 
-    const GLCamera cam = gl_camera(scene.camera);
+    cam = gl_camera(scene.camera);
     glMatrixMode(GL_PROJECTION);
     glLoadMatrixf(glm::value_ptr(cam.projection));
     glMatrixMode(GL_MODELVIEW);
     glLoadMatrixf(glm::value_ptr(cam.eye_from_world));
 
     // Lights: positions go through the modelview current now (world -> eye).
-    glm::vec3 ambient_sum(0.0f);
-    std::vector<const Light*> lights;
+    ambient_sum = glm::vec3(0.0f);
+    lights.clear();
     for (const Light& l : scene.lights) {
         if (l.type == LightType::Ambient)
             ambient_sum += l.colour;
@@ -328,146 +432,346 @@ void ReferenceRenderer::Impl::draw(const Scene& scene) {
         glLightf(id, GL_SPOT_CUTOFF, 180.0f);
         set4(id, GL_SPECULAR, l.specular);
     }
-    // Light colours scaled per object (see below): ambient by sa, diffuse by sd.
-    const auto light_colours = [&](float sa, float sd) {
-        const GLfloat model[4] = {sa * ambient_sum.r, sa * ambient_sum.g, sa * ambient_sum.b, 1.0f};
-        glLightModelfv(GL_LIGHT_MODEL_AMBIENT, model);
-        for (std::size_t i = 0; i < lights.size(); ++i) {
-            const GLenum id = GL_LIGHT0 + static_cast<GLenum>(i);
-            set4(id, GL_AMBIENT, sa * lights[i]->ambient);
-            set4(id, GL_DIFFUSE, sd * lights[i]->colour);
-        }
-    };
-
     glEnableClientState(GL_VERTEX_ARRAY);
+}
+
+// Light colours scaled for one object: ambient by sa, diffuse by sd.
+void ReferenceRenderer::Impl::light_colours(float sa, float sd) const {
+    const GLfloat model[4] = {sa * ambient_sum.r, sa * ambient_sum.g, sa * ambient_sum.b, 1.0f};
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, model);
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+        const GLenum id = GL_LIGHT0 + static_cast<GLenum>(i);
+        set4(id, GL_AMBIENT, sa * lights[i]->ambient);
+        set4(id, GL_DIFFUSE, sd * lights[i]->colour);
+    }
+}
+
+// One object's state: modelview, vertex arrays, material (or unlit colours), texture.
+void ReferenceRenderer::Impl::bind(const Scene& scene, const Object& obj) {
+    const Mesh& mesh = *obj.mesh;
+    const Material& m = scene.materials[obj.material];
+    glLoadMatrixf(glm::value_ptr(cam.eye_from_world * obj.transform));
+    glVertexPointer(3, GL_FLOAT, 0, mesh.positions.data());
+    const bool has_colours = !mesh.colours.empty();
+    if (glIsEnabled(GL_COLOR_MATERIAL)) glDisable(GL_COLOR_MATERIAL);
+    if (mesh.normals.empty()) {
+        // Tessera lights a mesh without normals by its ambient term alone, Ia ka Od.
+        glDisable(GL_LIGHTING);
+        glDisableClientState(GL_NORMAL_ARRAY);
+        colours.resize(mesh.positions.size());
+        const glm::vec4 od(m.od, 1.0f);
+        for (std::size_t i = 0; i < colours.size(); ++i) {
+            const glm::vec4 c = has_colours ? mesh.colours[i] : od;
+            colours[i] = glm::vec4(glm::clamp(ambient_sum * m.ka * glm::vec3(c), 0.0f, 1.0f),
+                                   c.a * m.alpha);
+        }
+        glEnableClientState(GL_COLOR_ARRAY);
+        glColorPointer(4, GL_FLOAT, 0, colours.data());
+    } else {
+        glEnable(GL_LIGHTING);
+        glEnableClientState(GL_NORMAL_ARRAY);
+        glNormalPointer(GL_FLOAT, 0, mesh.normals.data());
+        material4(GL_SPECULAR, m.ks * m.os, 1.0f);
+        material4(GL_EMISSION, glm::vec3(0.0f), 1.0f);
+        // GL limits the shininess to [0, 128] (docs/testing.md).
+        glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, std::min(m.n, 128.0f));
+        if (has_colours) {
+            // Vertex colours replace Od. glColorMaterial sets the ambient and the diffuse
+            // material to the same colour, so ka and kd move onto the lights instead:
+            // (ka Od) Ia = Od (ka Ia), (kd Od) Ip = Od (kd Ip). GL's alpha is the diffuse
+            // material's, the vertex colour's: tessera's is that times the material's.
+            glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+            glEnable(GL_COLOR_MATERIAL);
+            glEnableClientState(GL_COLOR_ARRAY);
+            const glm::vec4* vertex_colours = mesh.colours.data();
+            if (m.alpha < 1.0f) {
+                colours.resize(mesh.colours.size());
+                for (std::size_t i = 0; i < colours.size(); ++i)
+                    colours[i] = glm::vec4(glm::vec3(mesh.colours[i]), mesh.colours[i].a * m.alpha);
+                vertex_colours = colours.data();
+            }
+            glColorPointer(4, GL_FLOAT, 0, vertex_colours);
+            light_colours(m.ka, m.kd);
+        } else {
+            glDisableClientState(GL_COLOR_ARRAY);
+            material4(GL_AMBIENT, m.ka * m.od, m.alpha);
+            material4(GL_DIFFUSE, m.kd * m.od, m.alpha);
+            light_colours(1.0f, 1.0f);
+        }
+    }
+    const bool textured = m.texture && m.sampler.mode != TextureMode::Off;
+    if (!textured) {
+        glDisable(GL_TEXTURE_2D);
+        glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+        return;
+    }
+    const Sampler& sm = m.sampler;
+    glBindTexture(GL_TEXTURE_2D, texture_object(m.texture));
+    GLint min_filter = GL_LINEAR_MIPMAP_LINEAR, mag_filter = GL_LINEAR;
+    if (sm.filter == TextureFilter::Nearest) {
+        min_filter = GL_NEAREST_MIPMAP_NEAREST;
+        mag_filter = GL_NEAREST;
+    } else if (sm.filter == TextureFilter::Bilinear) {
+        min_filter = GL_LINEAR_MIPMAP_NEAREST;
+    }
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, min_filter);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, mag_filter);
+    // EXT_texture_filter_anisotropic: llvmpipe's probes are its own (docs/testing.md).
+    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT,
+                    sm.filter == TextureFilter::Anisotropic ? float(sm.max_anisotropy) : 1.0f);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, gl_wrap(sm.wrap_s));
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, gl_wrap(sm.wrap_t));
+    // A supersampled pixel is 1/factor of the scene's on a side: lambda is log2(factor) lower,
+    // which the bias gives back so that both sides read the same levels. The per-primitive rule
+    // sets the level per triangle instead (draw_triangles).
+    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, sm.lod_bias + lod_shift);
+    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MIN_LOD, sm.min_lod);
+    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_LOD, sm.max_lod);
+    // replace: the texel (colour and alpha); blend (tessera: Cf times the texel colour,
+    // alpha Cf's) -> GL_MODULATE, whose alpha is Af At: the same for opaque textures,
+    // and alpha is not compared; decal: Cf lerped to Ct by At, alpha Cf's, as GL_DECAL.
+    const GLint env = sm.mode == TextureMode::Replace ? GL_REPLACE
+                      : sm.mode == TextureMode::Decal ? GL_DECAL
+                                                      : GL_MODULATE;
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, env);
+    glEnable(GL_TEXTURE_2D);
+    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+    glTexCoordPointer(2, GL_FLOAT, 0, mesh.texcoords.data());
+}
+
+// Draws `count` indices (whole triangles) of the bound object. Under the per-primitive level of
+// detail (section 4.3.1: lambda = log2 sqrt(texel area / pixel area), one value a triangle) each
+// triangle goes alone with GL's lambda clamped to that value (MIN_LOD = MAX_LOD), computed here
+// from the triangle's window area under the GL camera and its texture-coordinate area.
+void ReferenceRenderer::Impl::draw_triangles(const Scene& scene, const Object& obj,
+                                             const GLuint* indices, std::size_t count) {
+    if (count == 0) return;
+    const Material& m = scene.materials[obj.material];
+    const bool per_primitive = m.texture && m.sampler.mode != TextureMode::Off &&
+                               m.sampler.lod == LodRule::Primitive;
+    if (!per_primitive) {
+        glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(count), GL_UNSIGNED_INT, indices);
+        return;
+    }
+    const Mesh& mesh = *obj.mesh;
+    const glm::mat4 clip_from_object = cam.projection * cam.eye_from_world * obj.transform;
+    const glm::dvec2 size(m.texture->width(), m.texture->height());
+    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, 0.0f);
+    for (std::size_t i = 0; i + 2 < count; i += 3) {
+        glm::dvec2 win[3], uv[3];
+        for (int k = 0; k < 3; ++k) {
+            const glm::dvec4 c(clip_from_object * glm::vec4(mesh.positions[indices[i + k]], 1.0f));
+            if (c.w <= 0)
+                throw Error(fmt::format(
+                    "reference: object '{}': the per-primitive level of detail of a triangle "
+                    "crossing the eye plane (tessera takes it per clipped piece)",
+                    obj.name));
+            win[k] = glm::dvec2((c.x / c.w + 1) * 0.5 * width, (c.y / c.w + 1) * 0.5 * height);
+            uv[k] = glm::dvec2(mesh.texcoords[indices[i + k]]) * size;
+        }
+        const auto area2 = [](const glm::dvec2* p) {
+            return std::abs((p[1].x - p[0].x) * (p[2].y - p[0].y) -
+                            (p[2].x - p[0].x) * (p[1].y - p[0].y));
+        };
+        const double pixels = area2(win), texels = area2(uv);
+        if (pixels <= 0) continue;  // no area, no pixel
+        const double lambda = 0.5 * std::log2(std::max(texels / pixels, 1e-30)) + lod_shift;
+        const float level = std::clamp(static_cast<float>(lambda) + m.sampler.lod_bias,
+                                       m.sampler.min_lod, m.sampler.max_lod);
+        glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MIN_LOD, level);
+        glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_LOD, level);
+        glDrawElements(GL_TRIANGLES, 3, GL_UNSIGNED_INT, indices + i);
+    }
+}
+
+// Transparency, exactly: the opaque image and depth are kept; then each transparent triangle is
+// drawn alone into a cleared buffer (stencil marks what it covers, depth what it is at), read
+// back, and kept at each pixel where it passes the depth function against the opaque depth. The
+// layers are then composited by depth on the CPU (resolve.cpp), as tessera's A-buffer resolves
+// its fragments, whatever order they came in, and through each other where they intersect.
+void ReferenceRenderer::Impl::draw_layers(const Scene& scene) {
+    const std::size_t pixels = static_cast<std::size_t>(width) * height;
+    glFinish();
+    opaque_depth.resize(pixels);
+    triangle_depth.resize(pixels);
+    triangle_stencil.resize(pixels);
+    triangle_colour.resize(pixels * 4);
+    std::vector<std::uint8_t> opaque_colour = buffer;
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width, height, GL_DEPTH_COMPONENT, GL_FLOAT, opaque_depth.data());
+    layers.clear();
+
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_ALWAYS, 1, 0xff);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+    glDepthFunc(GL_ALWAYS);  // one triangle does not hide itself; its depth is written
+    glDepthMask(GL_TRUE);
+    for (const Object& obj : scene.objects) {
+        transparent_indices.clear();
+        const Material& m = scene.materials[obj.material];
+        for (const Triangle& t : obj.mesh->triangles) {
+            float a = m.alpha;
+            if (!obj.mesh->colours.empty())
+                for (std::uint32_t v : t.v) a = std::min(a, obj.mesh->colours[v].a * m.alpha);
+            if (a < 1.0f) transparent_indices.insert(transparent_indices.end(), t.v, t.v + 3);
+        }
+        if (transparent_indices.empty()) continue;
+        bind(scene, obj);
+        for (std::size_t i = 0; i < transparent_indices.size(); i += 3) {
+            glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+            draw_triangles(scene, obj, transparent_indices.data() + i, 3);
+            glReadPixels(0, 0, width, height, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE,
+                         triangle_stencil.data());
+            glReadPixels(0, 0, width, height, GL_DEPTH_COMPONENT, GL_FLOAT,
+                         triangle_depth.data());
+            glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, triangle_colour.data());
+            for (std::size_t p = 0; p < pixels; ++p) {
+                if (!triangle_stencil[p] ||
+                    !depth_passes(scene.options.depth_func, triangle_depth[p], opaque_depth[p]))
+                    continue;
+                Layer l{static_cast<std::uint32_t>(p), triangle_depth[p], {}};
+                std::copy_n(triangle_colour.data() + p * 4, 4, l.rgba);
+                layers.push_back(l);
+            }
+        }
+    }
+    glDisable(GL_STENCIL_TEST);
+    glDepthFunc(gl_depth_func(scene.options.depth_func));
+    glFinish();
+    // Back into OSMesa's own buffer (the same memory it draws into).
+    std::copy(opaque_colour.begin(), opaque_colour.end(), buffer.begin());
+    composite_layers(layers, buffer);
+}
+
+void ReferenceRenderer::Impl::draw(const Scene& scene, const ReferenceOptions& options) {
+    check(scene, options);
+    factor = options.msaa == 0 && scene.options.antialias != Antialias::None ? kSupersample : 1;
+    antialias = factor > 1 ? scene.options.antialias : Antialias::None;
+    lod_shift = std::log2(static_cast<float>(factor));
+    make_current(scene.width * factor, scene.height * factor);
+    if (options.msaa > 0) bind_msaa(options.msaa);
+    begin_frame(scene);
+    if (options.msaa > 0) glEnable(GL_MULTISAMPLE);
+
+    // Opaque triangles first, in submission order, as an application would draw them; the
+    // transparent ones after (a triangle is transparent where a vertex's alpha is below 1, as in
+    // tessera's set-up).
+    bool any_transparent = false;
+    std::vector<std::pair<const Object*, std::size_t>> blended;  // objects with transparency
     for (const Object& obj : scene.objects) {
         const Mesh& mesh = *obj.mesh;
         const Material& m = scene.materials[obj.material];
-        glLoadMatrixf(glm::value_ptr(cam.eye_from_world * obj.transform));
-        glVertexPointer(3, GL_FLOAT, 0, mesh.positions.data());
-        const bool has_colours = !mesh.colours.empty();
-        if (mesh.normals.empty()) {
-            // Tessera lights a mesh without normals by its ambient term alone, Ia ka Od.
-            glDisable(GL_LIGHTING);
-            glDisableClientState(GL_NORMAL_ARRAY);
-            unlit.resize(mesh.positions.size());
-            const glm::vec4 od(m.od, 1.0f);
-            for (std::size_t i = 0; i < unlit.size(); ++i) {
-                const glm::vec4 c = has_colours ? mesh.colours[i] : od;
-                unlit[i] = glm::vec4(glm::clamp(ambient_sum * m.ka * glm::vec3(c), 0.0f, 1.0f),
-                                     c.a * m.alpha);
-            }
-            glEnableClientState(GL_COLOR_ARRAY);
-            glColorPointer(4, GL_FLOAT, 0, unlit.data());
-        } else {
-            glEnable(GL_LIGHTING);
-            glEnableClientState(GL_NORMAL_ARRAY);
-            glNormalPointer(GL_FLOAT, 0, mesh.normals.data());
-            material4(GL_SPECULAR, m.ks * m.os, 1.0f);
-            material4(GL_EMISSION, glm::vec3(0.0f), 1.0f);
-            // GL limits the shininess to [0, 128] (docs/testing.md).
-            glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, std::min(m.n, 128.0f));
-            if (has_colours) {
-                // Vertex colours replace Od. glColorMaterial sets the ambient and the diffuse
-                // material to the same colour, so ka and kd move onto the lights instead:
-                // (ka Od) Ia = Od (ka Ia), (kd Od) Ip = Od (kd Ip).
-                glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
-                glEnable(GL_COLOR_MATERIAL);
-                glEnableClientState(GL_COLOR_ARRAY);
-                glColorPointer(4, GL_FLOAT, 0, mesh.colours.data());
-                light_colours(m.ka, m.kd);
-            } else {
-                glDisable(GL_COLOR_MATERIAL);
-                glDisableClientState(GL_COLOR_ARRAY);
-                material4(GL_AMBIENT, m.ka * m.od, m.alpha);
-                material4(GL_DIFFUSE, m.kd * m.od, m.alpha);
-                light_colours(1.0f, 1.0f);
-            }
-        }
-        const bool textured = m.texture && m.sampler.mode != TextureMode::Off;
-        if (textured) {
-            const Sampler& sm = m.sampler;
-            glBindTexture(GL_TEXTURE_2D, texture_object(m.texture));
-            GLint min_filter = GL_LINEAR_MIPMAP_LINEAR, mag_filter = GL_LINEAR;
-            if (sm.filter == TextureFilter::Nearest) {
-                min_filter = GL_NEAREST_MIPMAP_NEAREST;
-                mag_filter = GL_NEAREST;
-            } else if (sm.filter == TextureFilter::Bilinear) {
-                min_filter = GL_LINEAR_MIPMAP_NEAREST;
-            }
-            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, min_filter);
-            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, mag_filter);
-            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, gl_wrap(sm.wrap_s));
-            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, gl_wrap(sm.wrap_t));
-            glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, sm.lod_bias);
-            glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MIN_LOD, sm.min_lod);
-            glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_LOD, sm.max_lod);
-            // replace: the texel (colour and alpha); blend (tessera: Cf times the texel colour,
-            // alpha Cf's) -> GL_MODULATE, whose alpha is Af At: the same for opaque textures,
-            // and alpha is not compared; decal: Cf lerped to Ct by At, alpha Cf's, as GL_DECAL.
-            const GLint env = sm.mode == TextureMode::Replace ? GL_REPLACE
-                              : sm.mode == TextureMode::Decal ? GL_DECAL
-                                                              : GL_MODULATE;
-            glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, env);
-            glEnable(GL_TEXTURE_2D);
-            glEnableClientState(GL_TEXTURE_COORD_ARRAY);
-            glTexCoordPointer(2, GL_FLOAT, 0, mesh.texcoords.data());
-        } else {
-            glDisable(GL_TEXTURE_2D);
-            glDisableClientState(GL_TEXTURE_COORD_ARRAY);
-        }
+        bool opaque = m.alpha >= 1.0f;
+        for (const glm::vec4& c : mesh.colours) opaque = opaque && c.a >= 1.0f;
+        const auto* all = reinterpret_cast<const GLuint*>(mesh.triangles.data());
         static_assert(sizeof(Triangle) == 3 * sizeof(GLuint));
-        glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(mesh.triangles.size() * 3),
-                       GL_UNSIGNED_INT, mesh.triangles.data());
-        if (glIsEnabled(GL_COLOR_MATERIAL)) glDisable(GL_COLOR_MATERIAL);
+        if (opaque) {
+            bind(scene, obj);
+            draw_triangles(scene, obj, all, mesh.triangles.size() * 3);
+            continue;
+        }
+        any_transparent = true;
+        opaque_indices.clear();
+        if (m.alpha >= 1.0f)
+            for (const Triangle& t : mesh.triangles) {
+                bool solid = true;
+                for (std::uint32_t v : t.v) solid = solid && mesh.colours[v].a >= 1.0f;
+                if (solid) opaque_indices.insert(opaque_indices.end(), t.v, t.v + 3);
+            }
+        if (!opaque_indices.empty()) {
+            bind(scene, obj);
+            draw_triangles(scene, obj, opaque_indices.data(), opaque_indices.size());
+        }
     }
+    if (any_transparent) {
+        if (options.transparency == Transparency::Layers) {
+            draw_layers(scene);
+        } else {
+            // What an OpenGL application does: blend the transparent triangles over what is
+            // drawn, in the order given, without writing depth. Wrong wherever they overlap out
+            // of order; the benchmark's llvmpipe side.
+            glEnable(GL_BLEND);
+            glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+            glDepthMask(GL_FALSE);
+            for (const Object& obj : scene.objects) {
+                const Mesh& mesh = *obj.mesh;
+                const Material& m = scene.materials[obj.material];
+                transparent_indices.clear();
+                for (const Triangle& t : mesh.triangles) {
+                    float a = m.alpha;
+                    for (std::uint32_t v : t.v)
+                        if (!mesh.colours.empty()) a = std::min(a, mesh.colours[v].a * m.alpha);
+                    if (a < 1.0f) transparent_indices.insert(transparent_indices.end(), t.v, t.v + 3);
+                }
+                if (transparent_indices.empty()) continue;
+                bind(scene, obj);
+                draw_triangles(scene, obj, transparent_indices.data(), transparent_indices.size());
+            }
+            glDepthMask(GL_TRUE);
+            glDisable(GL_BLEND);
+        }
+    }
+    if (glIsEnabled(GL_COLOR_MATERIAL)) glDisable(GL_COLOR_MATERIAL);
     glDisable(GL_TEXTURE_2D);
     glDisableClientState(GL_TEXTURE_COORD_ARRAY);
     glDisableClientState(GL_COLOR_ARRAY);
     glDisableClientState(GL_NORMAL_ARRAY);
     glDisableClientState(GL_VERTEX_ARRAY);
+    if (options.msaa > 0) {
+        // The resolve: llvmpipe averages each pixel's samples into OSMesa's buffer.
+        glDisable(GL_MULTISAMPLE);
+        fb.bind_framebuffer(GL_READ_FRAMEBUFFER, msaa_fbo);
+        fb.bind_framebuffer(GL_DRAW_FRAMEBUFFER, 0);
+        fb.blit_framebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT,
+                            GL_NEAREST);
+        fb.bind_framebuffer(GL_FRAMEBUFFER, 0);
+    }
     glFinish();
     const GLenum err = glGetError();
     if (err != GL_NO_ERROR) throw Error(fmt::format("reference: GL error 0x{:x}", err));
 }
 
 void ReferenceRenderer::Impl::read_back(FrameBuffer& out) const {
-    out.width = width;
-    out.height = height;
-    out.rgba.resize(buffer.size());
+    out.width = width / factor;
+    out.height = height / factor;
     out.depth.clear();
+    if (factor > 1) {
+        out.rgba = downsample(buffer, out.width, out.height, factor, antialias);
+        return;
+    }
+    out.rgba.resize(buffer.size());
     const std::size_t row = static_cast<std::size_t>(width) * 4;
     for (int y = 0; y < height; ++y)
         std::copy_n(buffer.data() + static_cast<std::size_t>(height - 1 - y) * row, row,
                     out.rgba.data() + static_cast<std::size_t>(y) * row);
 }
 
-void ReferenceRenderer::render(const Scene& scene, FrameBuffer& out) {
+void ReferenceRenderer::render(const Scene& scene, FrameBuffer& out,
+                               const ReferenceOptions& options) {
     validate(scene, "reference");
-    impl_->make_current(scene.width, scene.height);
-    impl_->draw(scene);
+    impl_->draw(scene, options);
     impl_->read_back(out);
 }
 
-std::vector<double> ReferenceRenderer::bench(const Scene& scene, int frames, int warmup) {
+std::vector<double> ReferenceRenderer::bench(const Scene& scene, int frames, int warmup,
+                                             const ReferenceOptions& options) {
     validate(scene, "reference");
-    impl_->make_current(scene.width, scene.height);
-    for (int i = 0; i < warmup; ++i) impl_->draw(scene);
+    for (int i = 0; i < warmup; ++i) impl_->draw(scene, options);
     std::vector<double> ms;
     for (int i = 0; i < frames; ++i) {
         const auto t0 = std::chrono::steady_clock::now();
-        impl_->draw(scene);  // ends with glFinish
+        impl_->draw(scene, options);  // ends with glFinish
         const auto t1 = std::chrono::steady_clock::now();
         ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
     }
     return ms;
 }
 
-FrameBuffer render_reference(const Scene& scene) {
+FrameBuffer render_reference(const Scene& scene, const ReferenceOptions& options) {
     // Never destroyed: llvmpipe's threads and JIT are torn down with the process.
     static ReferenceRenderer* renderer = new ReferenceRenderer;
     FrameBuffer out;
-    renderer->render(scene, out);
+    renderer->render(scene, out, options);
     return out;
 }
 

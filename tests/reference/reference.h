@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -26,6 +27,28 @@ struct GLCamera {
 };
 GLCamera gl_camera(const Camera&);
 
+// How the reference draws transparent triangles (alpha below 1 at a vertex).
+enum class Transparency {
+    // Each alone into a cleared buffer, read back and composited per pixel by depth on the CPU
+    // (resolve.h): exact and order-independent, intersections included; what tessera's A-buffer
+    // is compared with. One read-back a triangle: for small scenes.
+    Layers,
+    // Blended by GL (SRC_ALPHA, ONE_MINUS_SRC_ALPHA) after the opaque ones, in the order given,
+    // depth writes off: what an OpenGL application does, wrong where surfaces overlap out of
+    // order; the benchmark's llvmpipe side.
+    Submission,
+};
+
+struct ReferenceOptions {
+    Transparency transparency = Transparency::Layers;
+    // 0: the scene's anti-aliasing decides: none draws one sample a pixel; abuffer8 and abuffer16
+    // draw the scene 4 times as wide and high (the level of detail biased back by 2) and average
+    // each 4x4 block over tessera's samples, which are that block's pixel centres. Above 0:
+    // llvmpipe's own multisampling with this many samples a pixel (the benchmark's anti-aliased
+    // variant; its sample positions are not tessera's).
+    int msaa = 0;
+};
+
 // Owns one OSMesa context (llvmpipe). Create one per process and reuse it: llvmpipe compiles its
 // shaders per state the first time it sees them. The thread count is llvmpipe's, read from
 // LP_NUM_THREADS when the first context is created.
@@ -39,13 +62,14 @@ class ReferenceRenderer {
     // Draws `scene` and reads it back into `out` (row 0 at the top, as tessera's; depth left
     // empty). Throws tessera::Error for what fixed-function GL cannot express (more than
     // GL_MAX_LIGHTS point and directional lights, per-pixel shading, lighting models other than
-    // Phong's, affine interpolation, anisotropic filtering, the per-primitive level of detail)
-    // and for what the reference does not draw yet (transparency, anti-aliasing).
-    void render(const Scene& scene, FrameBuffer& out);
+    // Phong's, affine interpolation), for the per-primitive level of detail of a triangle
+    // crossing the eye plane, and for transparent layers under multisampling.
+    void render(const Scene& scene, FrameBuffer& out, const ReferenceOptions& options = {});
 
     // Draws the scene `frames` times after `warmup` untimed frames, glFinish before each clock
     // stop, and returns each timed frame's milliseconds.
-    std::vector<double> bench(const Scene& scene, int frames, int warmup);
+    std::vector<double> bench(const Scene& scene, int frames, int warmup,
+                              const ReferenceOptions& options = {});
 
     std::string renderer_name() const;
 
@@ -55,7 +79,7 @@ class ReferenceRenderer {
 };
 
 // One-shot form for tests: renders with a process-wide ReferenceRenderer.
-FrameBuffer render_reference(const Scene& scene);
+FrameBuffer render_reference(const Scene& scene, const ReferenceOptions& options = {});
 
 // Two RGBA8 images compared over their RGB channels (alpha is not compared: the opaque path's
 // alpha is the material's, which GL does not write the same way without blending).
