@@ -6,8 +6,12 @@
 #             malloc and once with GLIBC_TUNABLES that keep freed memory (llvmpipe loses to page
 #             faults when glibc hands its per-frame memory back); the faster of the two is quoted.
 # Prints a Markdown table: median ms of each, and the ratio tessera / llvmpipe (< 1: tessera is
-# faster). Scenes the reference refuses (textured, transparent, per-pixel shading, lighting models
-# past Phong's: tests/reference/reference.h) get no llvmpipe figure; the reasons follow the table.
+# faster). Scenes the reference refuses (per-pixel shading, lighting models past Phong's:
+# tests/reference/reference.h) get no llvmpipe figure; the reasons follow the table.
+# Anti-aliased scenes (bench/*_aa.json) run with tessera's A-buffer against llvmpipe's 4x MSAA
+# (its best); every other scene runs without anti-aliasing on both sides. llvmpipe blends
+# transparent surfaces in submission order, as an OpenGL application without sorting would
+# (tessera_reference --transparency submission); tessera resolves them in depth order.
 #
 # Usage: bench/compare_llvmpipe.sh [build-dir]     (default: build)
 # Environment: FRAMES (default 10), WARMUP (default 2), THREADS (default "1 2"),
@@ -34,6 +38,7 @@ if [ -n "${SCENES:-}" ]; then
   read -r -a scenes <<< "$SCENES"
 else
   scenes=(bench/spheres_10k.json bench/spheres_100k.json bench/spheres_1m.json
+          bench/spheres_10k_aa.json bench/spheres_100k_aa.json bench/spheres_1m_aa.json
           bench/textured.json bench/transparent.json)
   # The gallery's scene names, from the PNGs `tessera render` writes for it (tiny, so it is quick).
   tmp=$(mktemp -d)
@@ -42,10 +47,13 @@ else
   for png in "$tmp"/*.png; do scenes+=("gallery:$(basename "$png" .png)"); done
 fi
 
-# The gallery turns on anti-aliasing; llvmpipe is measured without multisampling, so tessera is
-# too (the anti-aliased comparison, against llvmpipe's 4x MSAA, comes with issue #4).
-no_aa=()
-if "$tessera" bench --help | grep -q -- --antialias; then no_aa=(--antialias none); fi
+# Per scene: the options of each side. The gallery turns on anti-aliasing; outside the *_aa
+# scenes both sides draw one sample a pixel.
+ours_opts() { case "$1" in *_aa.json) ;; *) echo "--antialias none" ;; esac; }
+theirs_opts() {
+  echo -n "--transparency submission "
+  case "$1" in *_aa.json) echo "--msaa 4" ;; *) echo "--antialias none" ;; esac
+}
 
 # The median from a "median frame X ms" line.
 median() { sed -n 's/^median frame \([0-9.]*\) ms.*/\1/p'; }
@@ -60,15 +68,17 @@ echo "| llvmpipe, tuned malloc (ms) | tessera / llvmpipe |"
 echo "|---|---:|---:|---:|---:|---:|---:|"
 for scene in "${scenes[@]}"; do
   for t in $threads; do
+    read -r -a ours_args <<< "$(ours_opts "$scene")"
+    read -r -a theirs_args <<< "$(theirs_opts "$scene")"
     out=$("$tessera" bench "$scene" --threads "$t" --frames "$frames" --warmup "$warmup" \
-          --width "$width" --height "$height" "${no_aa[@]}")
+          --width "$width" --height "$height" "${ours_args[@]}")
     ours=$(median <<< "$out")
     tris=$(sed -n '1s/.*, \([0-9]*\) triangles.*/\1/p' <<< "$out")
     if plain=$(LP_NUM_THREADS=$t "$reference" "$scene" --bench "$frames" --warmup "$warmup" \
-                 --width "$width" --height "$height" "${no_aa[@]}" 2> /dev/null | median) &&
+                 --width "$width" --height "$height" "${theirs_args[@]}" 2> /dev/null | median) &&
        [ -n "$plain" ]; then
       tuned=$(GLIBC_TUNABLES=$tunables LP_NUM_THREADS=$t "$reference" "$scene" --bench "$frames" \
-                --warmup "$warmup" --width "$width" --height "$height" "${no_aa[@]}" | median)
+                --warmup "$warmup" --width "$width" --height "$height" "${theirs_args[@]}" | median)
       best=$(awk -v a="$plain" -v b="$tuned" 'BEGIN { print (a < b) ? a : b }')
       ratio=$(awk -v a="$ours" -v b="$best" 'BEGIN { printf "%.2f", a / b }')
       plain_cell=$plain tuned_cell=$tuned
@@ -86,7 +96,8 @@ for scene in "${scenes[@]}"; do
 done
 echo
 for scene in "${scenes[@]}"; do
+  read -r -a theirs_args <<< "$(theirs_opts "$scene")"
   why=$(LP_NUM_THREADS=1 "$reference" "$scene" --bench 1 --warmup 0 --width 64 --height 64 \
-        "${no_aa[@]}" 2>&1 > /dev/null) ||
+        "${theirs_args[@]}" 2>&1 > /dev/null) ||
     echo "- ${scene#bench/}: ${why#tessera_reference: error: reference: }"
 done

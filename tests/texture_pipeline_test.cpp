@@ -68,6 +68,23 @@ TEST(TextureLevel, BiasAndClampApply) {
     EXPECT_NEAR(texel_footprint(p, 40, 40, s, {64, 64}).lambda, 0.5f, 1e-4f);
 }
 
+// Anisotropic filtering spreads probes only over a minified footprint: a texture of 256 x 64
+// texels over the 64-pixel square is 4 texels a pixel across and 1 down, so 4 probes at level 0;
+// 32 x 8 texels is magnified both ways (1/2 and 1/8 texel a pixel), one probe at the major
+// axis's level, log2(1/2) = -1: OpenGL's magnification, where more probes would only blur.
+TEST(TextureLevel, AnisotropicProbesOnlyWhereMinified) {
+    Sampler s;
+    s.filter = TextureFilter::Anisotropic;
+    s.min_lod = -1000.0f;  // OpenGL's default, so that lambda below 0 shows
+    const Primitive p = screen_square_half(64.0f, true);
+    const TexelFootprint minified = texel_footprint(p, 40, 40, s, {256, 64});
+    EXPECT_EQ(minified.taps, 4);
+    EXPECT_NEAR(minified.lambda, 0.0f, 1e-4f);
+    const TexelFootprint magnified = texel_footprint(p, 40, 40, s, {32, 8});
+    EXPECT_EQ(magnified.taps, 1);
+    EXPECT_NEAR(magnified.lambda, -1.0f, 1e-4f);
+}
+
 // A quad at a steep angle to the view: the floor y = -1, x in [-2, 2], z in [-30, -2], with
 // u = (x + 2) / 4 and v = (z + 30) / 28.
 struct Floor {

@@ -23,9 +23,11 @@ TexelFootprint texel_footprint(const Primitive& p, int px, int py, const Sampler
         const glm::vec2 dy((p.uv_w[0].b - u * p.inv_w.b) / q, (p.uv_w[1].b - v * p.inv_w.b) / q);
         const float rx = glm::length(dx * size), ry = glm::length(dy * size);
         float rho = std::max(rx, ry);
-        if (sampler.filter == TextureFilter::Anisotropic) {
+        if (sampler.filter == TextureFilter::Anisotropic && rho > 1.0f) {
             // EXT_texture_filter_anisotropic: N probes along the major axis, each at the level
-            // of the footprint's width along it divided by N.
+            // of the footprint's width along it divided by N. Only when minified: a footprint
+            // under a texel along both axes is magnified, one bilinear probe (OpenGL's
+            // lambda <= 0), as llvmpipe does; spreading probes there would only blur.
             const float minor = std::max(std::min(rx, ry), 1e-30f);
             const int taps = static_cast<int>(std::min<float>(std::ceil(rho / minor),
                                                               static_cast<float>(sampler.max_anisotropy)));

@@ -105,8 +105,9 @@ int main(int argc, char** argv) {
     app.add_option("--profile", profile, "override the scene's profile: thesis | gl")
         ->check(CLI::IsMember({"thesis", "gl"}));
     app.add_option("--antialias", antialias,
-                   "none: turn the scene's anti-aliasing off (llvmpipe draws one sample a pixel)")
-        ->check(CLI::IsMember({"none"}));
+                   "override the scene's anti-aliasing: none | abuffer8 | abuffer16 (llvmpipe "
+                   "then draws 4x4 supersampled at tessera's sample positions, or --msaa)")
+        ->check(CLI::IsMember({"none", "abuffer8", "abuffer16"}));
     app.add_option("--transparency", transparency,
                    "layers: each transparent triangle drawn alone and composited by depth (exact, "
                    "the default); submission: blended by GL in the order given (the benchmark)")
@@ -139,7 +140,7 @@ int main(int argc, char** argv) {
     try {
         Scene scene = load(input, width, height);
         if (profile) scene.options.profile = *parse_profile(*profile);
-        if (antialias) scene.options.antialias = Antialias::None;
+        if (antialias) scene.options.antialias = *parse_antialias(*antialias);
         scene.options.threads = threads;
         reference::ReferenceRenderer gl;
         reference::ReferenceOptions ro;

@@ -1,7 +1,8 @@
 // Differential tests: tessera under the gl profile against Mesa's llvmpipe drawing the same scene
 // with fixed-function OpenGL (reference.cpp). Every gallery scene and the dedicated scenes of
 // scenes/; thresholds per scene, justified in docs/testing.md. On a failure the three images
-// (tessera, llvmpipe, difference) are written to $TESSERA_REFERENCE_OUT or a temporary folder.
+// (tessera, llvmpipe, difference) are written to $TESSERA_REFERENCE_OUT or a temporary folder;
+// with TESSERA_REFERENCE_OUT set, every comparison's are.
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -16,6 +17,7 @@
 
 #include "geometry/viewing.h"
 #include "reference.h"
+#include "resolve.h"
 #include "tessera/tessera.h"
 
 namespace tessera::reference {
@@ -47,18 +49,9 @@ Scene load(const std::string& name) {
     return load_scene(std::string(TESSERA_REFERENCE_SCENES) + "/" + name + ".json", lo);
 }
 
-bool transparent(const Scene& s) {
-    for (const Object& o : s.objects) {
-        if (s.materials[o.material].alpha < 1.0f) return true;
-        for (const glm::vec4& c : o.mesh->colours)
-            if (c.a < 1.0f) return true;
-    }
-    return false;
-}
-
 // The scene under the gl profile with only the options the reference models (clip, shading,
-// depth function, culling); every other option at its default, so anti-aliasing is off
-// (TODO(#4): compare the anti-aliased gallery against llvmpipe's multisampling).
+// depth function, culling); every other option at its default, so anti-aliasing is off (the
+// anti-aliased comparisons turn it on themselves).
 Scene gl_profile(const Scene& in) {
     Scene s = in;
     Options o;
@@ -80,13 +73,13 @@ fs::path artefact_dir() {
 }
 
 Comparison render_and_compare(const Scene& scene, const std::string& label,
-                              FrameBuffer* ours_out = nullptr) {
+                              FrameBuffer* ours_out = nullptr, const ReferenceOptions& ro = {}) {
     Scene s = scene;
     s.options.threads = 1;  // ctest runs tests side by side; the image is the same for any count
     Renderer renderer;
     FrameBuffer ours;
     renderer.render(s, ours);
-    const FrameBuffer ref = render_reference(s);
+    const FrameBuffer ref = render_reference(s, ro);
     const Comparison c = compare(ours, ref);
     // The figures docs/testing.md quotes.
     std::cout << fmt::format(
@@ -97,16 +90,19 @@ Comparison render_and_compare(const Scene& scene, const std::string& label,
     return c;
 }
 
-void expect_within(const Scene& scene, const std::string& label, Threshold t) {
+void expect_within(const Scene& scene, const std::string& label, Threshold t,
+                   const ReferenceOptions& ro = {}) {
     FrameBuffer ours;
-    const Comparison c = render_and_compare(scene, label, &ours);
+    const Comparison c = render_and_compare(scene, label, &ours, ro);
     const bool ok = c.psnr >= t.min_psnr && c.over_fraction() <= t.max_over;
     EXPECT_GE(c.psnr, t.min_psnr) << label;
     EXPECT_LE(c.over_fraction(), t.max_over) << label << ": " << c.over << " pixels over 2/255";
-    if (!ok) {
+    // With TESSERA_REFERENCE_OUT set, every comparison leaves its images (to look at them).
+    const char* keep = std::getenv("TESSERA_REFERENCE_OUT");
+    if (!ok || (keep && *keep)) {
         Scene s = scene;
         s.options.threads = 1;
-        const FrameBuffer ref = render_reference(s);
+        const FrameBuffer ref = render_reference(s, ro);
         std::string stem = label;
         for (char& ch : stem)
             if (ch == '/' || ch == ' ' || ch == ':') ch = '_';
@@ -114,8 +110,9 @@ void expect_within(const Scene& scene, const std::string& label, Threshold t) {
         write_png(ours, (dir / (stem + ".tessera.png")).string());
         write_png(ref, (dir / (stem + ".llvmpipe.png")).string());
         write_png(difference_image(ours, ref), (dir / (stem + ".diff.png")).string());
-        ADD_FAILURE() << "images written to " << (dir / stem).string()
-                      << ".{tessera,llvmpipe,diff}.png";
+        if (!ok)
+            ADD_FAILURE() << "images written to " << (dir / stem).string()
+                          << ".{tessera,llvmpipe,diff}.png";
     }
 }
 
@@ -147,6 +144,8 @@ Threshold level0_threshold(TextureFilter f) {
 }
 Threshold wrap_threshold(TextureFilter) { return kNoOutliers; }  // 58.5-99.8 dB, none over
 Threshold steep_threshold() { return {50.0, 0.005}; }  // 52.97 dB, 169 pixels over (levels)
+// Anisotropic filtering: set from the measurement (docs/testing.md).
+constexpr Threshold kAnisotropic{33.0, 0.21};  // 34.56 dB, 9,512 pixels (19.4%) over
 
 // The gallery: the textured scenes with their own thresholds.
 Threshold gallery_threshold(const std::string& name) {
@@ -162,21 +161,9 @@ class Gallery : public ::testing::TestWithParam<std::string> {};
 TEST_P(Gallery, MatchesLlvmpipe) {
     for (GalleryScene& g : gallery(kWidth, kHeight)) {
         if (g.name != GetParam()) continue;
-        // TODO(#6): blending in the reference. Until then transparent scenes compare with every
-        // surface opaque (textures kept): still their geometry, lighting, texturing and
-        // visibility.
+        // Transparent scenes as they are: the reference composites their layers by depth.
         std::string label = "gallery/" + g.name;
         Scene s = gl_profile(g.scene);
-        if (transparent(s)) {
-            label += " (opaque)";
-            for (Material& m : s.materials) m.alpha = 1.0f;
-            for (Object& o : s.objects) {
-                if (o.mesh->colours.empty()) continue;
-                Mesh m = *o.mesh;
-                for (glm::vec4& c : m.colours) c.a = 1.0f;
-                o.mesh = std::make_shared<const Mesh>(std::move(m));
-            }
-        }
         // Per-pixel shading and the lighting models past Phong's have no fixed-function
         // counterpart: such scenes compare Gouraud-shaded with the Phong model (in the gl
         // profile, Blinn's), which still checks their geometry and visibility.
@@ -419,6 +406,282 @@ TEST(Reference, DepthSceneSeparatesTheFunctions) {
     EXPECT_GT(compare(less, lequal).over, 1000u);
     EXPECT_GT(compare(lequal, always).over, 1000u);
     EXPECT_GT(compare(less, notequal).over, 1000u);
+}
+
+// ---- transparency ------------------------------------------------------------------------------
+
+// A see-through ball drawn with both faces, an opaque ring through it, a tinted quad cutting into
+// it, a checkered film in front, given in no depth order: the reference composites each pixel's
+// layers by depth (intersections included), as tessera's A-buffer does.
+TEST(Reference, TransparentSurfacesThroughEachOtherInAnyOrder) {
+    expect_within(load("transparent"), "transparent", kLit);
+}
+
+// The comparison has teeth: GL blending in submission order (what an application without
+// sorting gets) is wrong where surfaces overlap out of order, and fails the same threshold.
+TEST(Reference, BlendingInSubmissionOrderIsToldApart) {
+    ReferenceOptions submission;
+    submission.transparency = Transparency::Submission;
+    for (const char* name : {"fig5_4_transparent_front_to_back", "fig5_4_transparent_shuffled"}) {
+        const Comparison c = render_and_compare(gallery_scene(name),
+                                                fmt::format("{} blended in submission order", name),
+                                                nullptr, submission);
+        EXPECT_TRUE(c.psnr < kLit.min_psnr || c.over_fraction() > kLit.max_over) << name;
+    }
+    const Comparison c = render_and_compare(load("transparent"),
+                                            "transparent blended in submission order", nullptr,
+                                            submission);
+    EXPECT_TRUE(c.psnr < kLit.min_psnr || c.over_fraction() > kLit.max_over);
+}
+
+// The oracle itself: the reference's layers give the same bits whatever order the panes come in,
+// and GL's own blending agrees with them when the panes are given back to front.
+TEST(Reference, ReferenceLayersDoNotDependOnOrder) {
+    const FrameBuffer a = render_reference(gallery_scene("fig5_4_transparent_back_to_front"));
+    const FrameBuffer b = render_reference(gallery_scene("fig5_4_transparent_front_to_back"));
+    const FrameBuffer c = render_reference(gallery_scene("fig5_4_transparent_shuffled"));
+    EXPECT_EQ(a.rgba, b.rgba);
+    EXPECT_EQ(a.rgba, c.rgba);
+    ReferenceOptions submission;
+    submission.transparency = Transparency::Submission;
+    const FrameBuffer blended =
+        render_reference(gallery_scene("fig5_4_transparent_back_to_front"), submission);
+    const Comparison d = compare(a, blended);
+    EXPECT_GE(d.psnr, kLit.min_psnr);
+    EXPECT_LE(d.over_fraction(), kLit.max_over);
+}
+
+// The compositing arithmetic on hand-made layers: two layers over an opaque pixel, given in
+// either order, against the over operator written out.
+TEST(ReferenceResolve, CompositesLayersNearestFirst) {
+    const std::uint8_t base[4] = {200, 100, 0, 255};
+    const Layer near{0, 0.25f, {255, 0, 0, 128}}, far{0, 0.5f, {0, 0, 255, 64}};
+    for (bool reversed : {false, true}) {
+        std::vector<Layer> layers = reversed ? std::vector<Layer>{far, near}
+                                             : std::vector<Layer>{near, far};
+        std::vector<std::uint8_t> pixel(base, base + 4);
+        composite_layers(layers, pixel);
+        const double an = 128 / 255.0, af = 64 / 255.0;
+        for (int k = 0; k < 3; ++k) {
+            const double expected = an * near.rgba[k] + (1 - an) * af * far.rgba[k] +
+                                    (1 - an) * (1 - af) * base[k];
+            EXPECT_NEAR(pixel[k], expected, 0.5 + 1e-9) << k;
+        }
+        EXPECT_EQ(pixel[3], 255);
+    }
+}
+
+// The downsample averages the 16 samples of each block, or the 8 of its checkerboard whose
+// (column + row from the top) is even; GL's rows count from the bottom.
+TEST(ReferenceResolve, DownsampleAveragesTesserasSamples) {
+    constexpr int f = 4;
+    std::vector<std::uint8_t> src(f * f * 4, 0);
+    for (int j = 0; j < f; ++j)      // row from the top
+        for (int i = 0; i < f; ++i)  // column
+            src[((f - 1 - j) * f + i) * 4] = (i + j) % 2 == 0 ? 200 : 40;
+    EXPECT_EQ(downsample(src, 1, 1, f, Antialias::ABuffer16)[0], 120);
+    EXPECT_EQ(downsample(src, 1, 1, f, Antialias::ABuffer8)[0], 200);
+}
+
+// ---- anti-aliasing -----------------------------------------------------------------------------
+
+// The reference draws an anti-aliased scene 4 times as wide and high and averages each 4x4 block
+// over tessera's samples: the block's pixel centres are tessera's sample positions, GL's fill
+// rule decides the ties at them, so coverage can be compared exactly.
+Scene antialiased(Scene s, Antialias a) {
+    s.options.antialias = a;
+    return s;
+}
+
+// Every triangle one constant, unlit colour: what each pixel shows is then its samples' coverage
+// alone, and the two sides must agree to rounding.
+Scene constant_colours(const Scene& in) {
+    Scene s = in;
+    Light ambient;
+    ambient.type = LightType::Ambient;
+    ambient.colour = glm::vec3(1.0f);
+    s.lights = {ambient};
+    Material unlit;
+    unlit.name = "unlit";
+    unlit.ka = 1.0f;
+    unlit.kd = 0.0f;
+    unlit.ks = 0.0f;
+    s.materials = {unlit};
+    std::uint32_t id = 0;
+    for (Object& o : s.objects) {
+        Mesh m;
+        const Mesh& src = *o.mesh;
+        for (const Triangle& t : src.triangles) {
+            const std::uint32_t h = (id + 1) * 2654435761u;
+            ++id;
+            const glm::vec4 c(float(h & 255) / 255.0f, float((h >> 8) & 255) / 255.0f,
+                              float((h >> 16) & 255) / 255.0f, 1.0f);
+            Triangle nt;
+            for (int k = 0; k < 3; ++k) {
+                nt.v[k] = static_cast<std::uint32_t>(m.positions.size());
+                m.positions.push_back(src.positions[t.v[k]]);
+                m.colours.push_back(c);
+            }
+            m.triangles.push_back(nt);
+        }
+        o.mesh = std::make_shared<const Mesh>(std::move(m));
+        o.material = 0;
+    }
+    return s;
+}
+
+// Triangles of every slope and size, overlapping at distinct constant depths, with their vertices
+// on the 1/256-pixel grid under a parallel camera whose window is the viewport (one unit, one
+// pixel). Both sides then snap every vertex to itself (tessera to 1/256 of a pixel, llvmpipe to
+// 1/256 of a supersampled pixel, a finer grid holding the same points), edges pass exactly
+// through sample positions where the fill rule decides, and coverage must agree to the sample.
+Scene snapped_triangles(int count) {
+    Scene s = load("edges");
+    s.objects.clear();
+    Mesh m;
+    std::uint32_t state = 12345;
+    const auto next = [&state](int n) {
+        state = state * 1664525u + 1013904223u;
+        return static_cast<int>((state >> 8) % static_cast<std::uint32_t>(n));
+    };
+    for (int i = 0; i < count; ++i) {
+        const int size = 5 + next(56);  // pixels
+        const int cx = 8 + next(240), cy = 8 + next(176);
+        const float z = -4.0f + 8.0f * (float(next(count * 4)) + 0.5f) / float(count * 4);
+        for (int k = 0; k < 3; ++k) {
+            const int x = std::clamp(cx * 256 + next(2 * size * 256) - size * 256, 0, 256 * 256);
+            const int y = std::clamp(cy * 256 + next(2 * size * 256) - size * 256, 0, 192 * 256);
+            m.positions.push_back({float(x) / 256.0f, float(y) / 256.0f, z});
+        }
+        const auto v = static_cast<std::uint32_t>(3 * i);
+        m.triangles.push_back({{v, v + 1, v + 2}});
+    }
+    s.objects.push_back({"snapped triangles", std::make_shared<const Mesh>(std::move(m)),
+                         glm::mat4(1.0f), 0});
+    return s;
+}
+
+struct CoverageCase {
+    const char* scene;  // a gallery scene, "edges", or "snapped"
+    Antialias antialias;
+    Threshold threshold;
+};
+class AntialiasedCoverage : public ::testing::TestWithParam<CoverageCase> {};
+
+TEST_P(AntialiasedCoverage, MatchesSupersampledLlvmpipe) {
+    const CoverageCase& p = GetParam();
+    const std::string name = p.scene;
+    const Scene base = name == "edges"     ? load(name)
+                       : name == "snapped" ? snapped_triangles(400)
+                                           : gallery_scene(name);
+    expect_within(antialiased(constant_colours(base), p.antialias),
+                  fmt::format("coverage/{} {}", name, to_string(p.antialias)), p.threshold);
+}
+
+// Perspective scenes: their vertices land off the 1/256 grid, and llvmpipe snaps them to a grid
+// 4 times finer than tessera's, so an edge can sit up to 1/512 pixel apart on the two sides and a
+// sample that close to it flips (docs/testing.md). Measured, then set a little above.
+INSTANTIATE_TEST_SUITE_P(
+    Reference, AntialiasedCoverage,
+    ::testing::Values(CoverageCase{"edges", Antialias::ABuffer16, kNoOutliers},
+                      CoverageCase{"edges", Antialias::ABuffer8, kNoOutliers},
+                      CoverageCase{"snapped", Antialias::ABuffer16, kNoOutliers},
+                      CoverageCase{"snapped", Antialias::ABuffer8, kNoOutliers},
+                      CoverageCase{"fig5_2_cone", Antialias::ABuffer16, {58.0, 0.001}},
+                      CoverageCase{"fig5_2_cone", Antialias::ABuffer8, {55.0, 0.0005}},
+                      CoverageCase{"fig5_4_ring_cube", Antialias::ABuffer16, {58.0, 0.001}},
+                      CoverageCase{"spheres", Antialias::ABuffer16, {45.0, 0.03}},
+                      CoverageCase{"spheres", Antialias::ABuffer8, {42.0, 0.018}}),
+    [](const auto& p) { return fmt::format("{}_{}", p.param.scene, to_string(p.param.antialias)); });
+
+// Lit and textured, anti-aliased: tessera shades a primitive once a pixel (lazily, at the pixel
+// centre) where the supersampled reference shades each of its 16 samples, and filters a texture
+// once at level lambda where the reference averages 16 probes two levels finer. The thresholds
+// are set from those differences (docs/testing.md, "Anti-aliasing").
+struct LitCase {
+    const char* scene;
+    Antialias antialias;
+    Threshold threshold;
+};
+class AntialiasedLit : public ::testing::TestWithParam<LitCase> {};
+
+TEST_P(AntialiasedLit, MatchesSupersampledLlvmpipe) {
+    const LitCase& p = GetParam();
+    const std::string name = p.scene;
+    const Scene base = name == "transparent" || name == "lights" ? load(name) : gallery_scene(name);
+    expect_within(antialiased(base, p.antialias),
+                  fmt::format("antialiased/{} {}", name, to_string(p.antialias)), p.threshold);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Reference, AntialiasedLit,
+    ::testing::Values(LitCase{"fig5_2_cone", Antialias::ABuffer16, {60.0, 0.001}},
+                      LitCase{"lights", Antialias::ABuffer16, {50.0, 0.02}},
+                      LitCase{"spheres", Antialias::ABuffer16, {42.0, 0.13}},
+                      LitCase{"transparent", Antialias::ABuffer16, {53.0, 0.012}},
+                      LitCase{"fig5_4_transparent_shuffled", Antialias::ABuffer16, {53.0, 0.006}},
+                      LitCase{"fig5_4_ring_cube", Antialias::ABuffer16, {52.0, 0.016}}),
+    [](const auto& p) { return fmt::format("{}_{}", p.param.scene, to_string(p.param.antialias)); });
+
+// ---- more texture filters ----------------------------------------------------------------------
+
+// The per-primitive level of detail (section 4.3.1): one lambda a triangle. The reference draws
+// each triangle with GL's lambda clamped to the value it computes from the triangle's window and
+// texture areas, so the filters compare without the per-pixel level selection's differences.
+class PrimitiveLod : public ::testing::TestWithParam<TextureFilter> {};
+
+TEST_P(PrimitiveLod, MatchesLlvmpipe) {
+    // A receding plane wholly in front of the eye, 16 x 40 units from 2 to 42 units away,
+    // tessellated finely enough that the level steps from triangle to triangle. Scissoring
+    // rather than clipping: tessera takes the level of a clipped triangle per clipped piece,
+    // whose texel-to-pixel ratio differs under perspective from the whole triangle's.
+    Scene s = gallery_scene("checker_plane");
+    Mesh plane = make_plane(16, 24);
+    for (glm::vec2& t : plane.texcoords) t *= glm::vec2(8.0f, 20.0f);
+    s.objects[0].mesh = std::make_shared<const Mesh>(std::move(plane));
+    s.objects[0].transform =
+        glm::translate(glm::mat4(1.0f), {0, 0, -18}) *
+        glm::rotate(glm::scale(glm::mat4(1.0f), {8, 1, 20}), glm::radians(-90.0f),
+                    glm::vec3(1, 0, 0));
+    s.options.clip = ClipMode::Scissor;
+    for (Material& m : s.materials) {
+        m.sampler.filter = GetParam();
+        m.sampler.lod = LodRule::Primitive;
+    }
+    // Nearest: a pixel centre within rounding of a texel boundary can pick the neighbour (2
+    // pixels measured).
+    const Threshold t = GetParam() == TextureFilter::Nearest ? Threshold{48.0, 0.0001} : kNoOutliers;
+    expect_within(s, fmt::format("per-primitive lod/{}", to_string(GetParam())), t);
+}
+
+INSTANTIATE_TEST_SUITE_P(Reference, PrimitiveLod,
+                         ::testing::Values(TextureFilter::Nearest, TextureFilter::Bilinear,
+                                           TextureFilter::Trilinear),
+                         [](const auto& p) { return std::string(to_string(p.param)); });
+
+// Anisotropic filtering: llvmpipe's is an elliptical weighted average (Gaussian weights over the
+// footprint's ellipse, after softpipe's), tessera's N trilinear probes along the major axis
+// (EXT_texture_filter_anisotropic's outline). They keep the same detail sharp but do not agree
+// texel for texel: the threshold is measured (docs/testing.md), and the comparison must show
+// tessera's anisotropic image nearer llvmpipe's than tessera's trilinear image is.
+TEST(Reference, AnisotropicFilteringOnTheRecedingPlane) {
+    Scene s = gallery_scene("checker_plane");
+    for (Material& m : s.materials) m.sampler.filter = TextureFilter::Anisotropic;
+    expect_within(s, "textured plane/anisotropic", kAnisotropic);
+    Scene trilinear = s;
+    for (Material& m : trilinear.materials) m.sampler.filter = TextureFilter::Trilinear;
+    trilinear.options.threads = s.options.threads = 1;
+    Renderer renderer;
+    FrameBuffer ours_anisotropic, ours_trilinear;
+    renderer.render(s, ours_anisotropic);
+    renderer.render(trilinear, ours_trilinear);
+    const FrameBuffer theirs = render_reference(s);
+    const Comparison near = compare(ours_anisotropic, theirs), far = compare(ours_trilinear, theirs);
+    std::cout << fmt::format("[reference] textured plane: trilinear against llvmpipe's anisotropic: "
+                             "PSNR {:.2f} dB, {} pixels over 2/255\n",
+                             far.psnr, far.over);
+    EXPECT_GT(near.psnr, far.psnr + 2.0);
+    EXPECT_LT(near.over, far.over);
 }
 
 // ---- the GL camera ----------------------------------------------------------------------------
