@@ -160,6 +160,21 @@ struct FramebufferApi {
     }
 };
 
+// The indices of the object's transparent (or opaque) triangles into `out`: a triangle is
+// transparent where a vertex's alpha times the material's is below 1, as in tessera's set-up.
+void select_triangles(const Scene& scene, const Object& obj, bool transparent,
+                      std::vector<GLuint>& out) {
+    out.clear();
+    const Mesh& mesh = *obj.mesh;
+    const float material_alpha = scene.materials[obj.material].alpha;
+    for (const Triangle& t : mesh.triangles) {
+        float a = material_alpha;
+        if (!mesh.colours.empty())
+            for (std::uint32_t v : t.v) a = std::min(a, mesh.colours[v].a * material_alpha);
+        if ((a < 1.0f) == transparent) out.insert(out.end(), t.v, t.v + 3);
+    }
+}
+
 // The factor the reference supersamples an anti-aliased scene by: tessera's samples are the
 // 4x4 grid's (or its checkerboard), which are the pixel centres of an image 4 times as wide and
 // as high.
@@ -607,14 +622,7 @@ void ReferenceRenderer::Impl::draw_layers(const Scene& scene) {
     glDepthFunc(GL_ALWAYS);  // one triangle does not hide itself; its depth is written
     glDepthMask(GL_TRUE);
     for (const Object& obj : scene.objects) {
-        transparent_indices.clear();
-        const Material& m = scene.materials[obj.material];
-        for (const Triangle& t : obj.mesh->triangles) {
-            float a = m.alpha;
-            if (!obj.mesh->colours.empty())
-                for (std::uint32_t v : t.v) a = std::min(a, obj.mesh->colours[v].a * m.alpha);
-            if (a < 1.0f) transparent_indices.insert(transparent_indices.end(), t.v, t.v + 3);
-        }
+        select_triangles(scene, obj, true, transparent_indices);
         if (transparent_indices.empty()) continue;
         bind(scene, obj);
         for (std::size_t i = 0; i < transparent_indices.size(); i += 3) {
@@ -657,7 +665,6 @@ void ReferenceRenderer::Impl::draw(const Scene& scene, const ReferenceOptions& o
     // transparent ones after (a triangle is transparent where a vertex's alpha is below 1, as in
     // tessera's set-up).
     bool any_transparent = false;
-    std::vector<std::pair<const Object*, std::size_t>> blended;  // objects with transparency
     for (const Object& obj : scene.objects) {
         const Mesh& mesh = *obj.mesh;
         const Material& m = scene.materials[obj.material];
@@ -671,13 +678,7 @@ void ReferenceRenderer::Impl::draw(const Scene& scene, const ReferenceOptions& o
             continue;
         }
         any_transparent = true;
-        opaque_indices.clear();
-        if (m.alpha >= 1.0f)
-            for (const Triangle& t : mesh.triangles) {
-                bool solid = true;
-                for (std::uint32_t v : t.v) solid = solid && mesh.colours[v].a >= 1.0f;
-                if (solid) opaque_indices.insert(opaque_indices.end(), t.v, t.v + 3);
-            }
+        select_triangles(scene, obj, false, opaque_indices);
         if (!opaque_indices.empty()) {
             bind(scene, obj);
             draw_triangles(scene, obj, opaque_indices.data(), opaque_indices.size());
@@ -694,15 +695,7 @@ void ReferenceRenderer::Impl::draw(const Scene& scene, const ReferenceOptions& o
             glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
             glDepthMask(GL_FALSE);
             for (const Object& obj : scene.objects) {
-                const Mesh& mesh = *obj.mesh;
-                const Material& m = scene.materials[obj.material];
-                transparent_indices.clear();
-                for (const Triangle& t : mesh.triangles) {
-                    float a = m.alpha;
-                    for (std::uint32_t v : t.v)
-                        if (!mesh.colours.empty()) a = std::min(a, mesh.colours[v].a * m.alpha);
-                    if (a < 1.0f) transparent_indices.insert(transparent_indices.end(), t.v, t.v + 3);
-                }
+                select_triangles(scene, obj, true, transparent_indices);
                 if (transparent_indices.empty()) continue;
                 bind(scene, obj);
                 draw_triangles(scene, obj, transparent_indices.data(), transparent_indices.size());
