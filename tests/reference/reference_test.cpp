@@ -142,7 +142,19 @@ Threshold level0_threshold(TextureFilter f) {
     if (f == TextureFilter::Nearest) return kNoOutliers;  // 81.13 dB, none over
     return {53.0, 0.0125};  // 56.25 dB, 506 pixels over, all near the horizon
 }
-Threshold wrap_threshold(TextureFilter) { return kNoOutliers; }  // 58.5-99.8 dB, none over
+Threshold wrap_threshold(TextureFilter) { return kNoOutliers; }
+// The receding plane with four repeats, each wrap: measured over the three wraps, then set a
+// little below; the differences are the level selection's (docs/testing.md, item 11).
+Threshold receding_threshold(TextureFilter f) {
+    switch (f) {
+        case TextureFilter::Nearest:
+            return kNoOutliers;  // 81.56-81.96 dB, none over
+        case TextureFilter::Bilinear:
+            return {44.0, 0.01};  // 45.70-46.78 dB, 390-399 pixels over (level boundaries)
+        default:
+            return {50.0, 0.02};  // 52.07-54.00 dB, 827-846 pixels over (frac(lambda))
+    }
+}  // 58.5-99.8 dB, none over
 Threshold steep_threshold() { return {50.0, 0.005}; }  // 52.97 dB, 169 pixels over (levels)
 // Anisotropic filtering: set from the measurement (docs/testing.md).
 constexpr Threshold kAnisotropic{33.0, 0.21};  // 34.56 dB, 9,512 pixels (19.4%) over
@@ -305,6 +317,47 @@ INSTANTIATE_TEST_SUITE_P(Reference, TexturedPlaneLevel0,
                          ::testing::Values(TextureFilter::Nearest, TextureFilter::Bilinear,
                                            TextureFilter::Trilinear),
                          [](const auto& p) { return std::string(to_string(p.param)); });
+
+// Each wrap under each filter on the receding plane: texture coordinates -1.5..2.5 across it
+// (four repeats of the 8x8 checker, mirrored, or the edge texels smeared), magnified near the
+// eye and minified through the levels towards the horizon.
+struct RecedingCase {
+    TextureWrap wrap;
+    TextureFilter filter;
+};
+class RecedingWraps : public ::testing::TestWithParam<RecedingCase> {};
+
+TEST_P(RecedingWraps, MatchLlvmpipe) {
+    Scene s = gallery_scene("checker_plane");
+    for (Material& m : s.materials) {
+        m.sampler.wrap_s = m.sampler.wrap_t = GetParam().wrap;
+        m.sampler.filter = GetParam().filter;
+    }
+    for (Object& o : s.objects) {
+        Mesh m = *o.mesh;
+        for (glm::vec2& t : m.texcoords) t = t / 24.0f * 4.0f - 1.5f;  // the gallery's 0..24
+        o.mesh = std::make_shared<const Mesh>(std::move(m));
+    }
+    expect_within(s,
+                  fmt::format("receding wrap/{} {}", to_string(GetParam().wrap),
+                              to_string(GetParam().filter)),
+                  receding_threshold(GetParam().filter));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Reference, RecedingWraps,
+    ::testing::Values(RecedingCase{TextureWrap::Repeat, TextureFilter::Nearest},
+                      RecedingCase{TextureWrap::Clamp, TextureFilter::Nearest},
+                      RecedingCase{TextureWrap::Mirror, TextureFilter::Nearest},
+                      RecedingCase{TextureWrap::Repeat, TextureFilter::Bilinear},
+                      RecedingCase{TextureWrap::Clamp, TextureFilter::Bilinear},
+                      RecedingCase{TextureWrap::Mirror, TextureFilter::Bilinear},
+                      RecedingCase{TextureWrap::Repeat, TextureFilter::Trilinear},
+                      RecedingCase{TextureWrap::Clamp, TextureFilter::Trilinear},
+                      RecedingCase{TextureWrap::Mirror, TextureFilter::Trilinear}),
+    [](const auto& p) {
+        return fmt::format("{}_{}", to_string(p.param.wrap), to_string(p.param.filter));
+    });
 
 // The stone quad facing the camera with texture coordinates -1.5..2.5 on both axes: four
 // repeats, mirrored, or the edge texels smeared, magnified bilinearly (and nearest).
