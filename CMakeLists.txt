@@ -25,9 +25,12 @@ find_package(TBB REQUIRED)
 find_package(Threads REQUIRED)
 
 # Warnings on; floating-point contraction off so that a build with or without FMA gives the same
-# bits (the determinism tests compare images bit for bit).
+# bits (the determinism tests compare images bit for bit). -fno-trapping-math: tessera never
+# unmasks floating-point exceptions, and without the flag GCC keeps every float-to-int conversion
+# scalar (a conversion "might trap"), which leaves the frame buffer's quantization and the raster
+# loops unvectorized; it permits no reassociation, so the bits stay the same.
 set(TESSERA_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
-add_compile_options(-ffp-contract=off)
+add_compile_options(-ffp-contract=off -fno-trapping-math)
 if(TESSERA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)

@@ -45,33 +45,68 @@ decltype(auto) with_depth_func(DepthFunc func, Fn&& fn) {
     return fn(std::integral_constant<F, F::Always>{});
 }
 
+// The offsets n in [0, last] along a row where an edge function e + n dx is >= 0 (inside), as
+// [first, end) with end <= first when there are none. Found by a division in double (the edge
+// values are integers below 2^53, so the quotient is within one of the true one) and settled
+// exactly in integers: the span holds the same pixels as testing every one of them.
+struct Span {
+    std::int64_t first, end;
+};
+
+inline Span inside_span(std::int64_t e, std::int64_t dx, std::int64_t last) {
+    if (dx == 0) return e >= 0 ? Span{0, last + 1} : Span{0, 0};
+    if (dx > 0) {  // entering: the first n with e + n dx >= 0
+        if (e >= 0) return {0, last + 1};
+        const double q = static_cast<double>(-e) / static_cast<double>(dx);
+        if (q > static_cast<double>(last) + 1.0) return {0, 0};
+        std::int64_t n = static_cast<std::int64_t>(q);
+        while (e + n * dx < 0) ++n;
+        while (n > 0 && e + (n - 1) * dx >= 0) --n;
+        return {n, last + 1};
+    }
+    // leaving: the last n with e + n dx >= 0
+    if (e < 0) return {0, 0};
+    const double q = static_cast<double>(e) / static_cast<double>(-dx);
+    if (q >= static_cast<double>(last)) return {0, last + 1};
+    std::int64_t n = static_cast<std::int64_t>(q);
+    while (e + n * dx < 0) --n;
+    while (e + (n + 1) * dx >= 0) ++n;
+    return {0, n + 1};
+}
+
 template <DepthFunc F>
 void rasterize(const Primitive& p, std::uint32_t id, bool depth_clip, DepthChunk& dc,
                DepthCheckCounters& counters) {
     const ChunkRect& r = dc.rect;
     const int x0 = std::max(r.x0, p.xmin), x1 = std::min(r.x0 + r.w - 1, p.xmax);
     const int y0 = std::max(r.y0, p.ymin), y1 = std::min(r.y0 + r.h - 1, p.ymax);
+    if (x1 < x0) return;
     std::uint64_t rasterized = 0, passed = 0;
     for (int y = y0; y <= y1; ++y) {
-        std::int64_t e0 = p.edge[0].at(x0, y), e1 = p.edge[1].at(x0, y), e2 = p.edge[2].at(x0, y);
+        // The row's pixels inside all three edges, one span (a triangle is convex).
+        std::int64_t first = 0, end = x1 - x0 + 1;
+        for (int k = 0; k < 3 && first < end; ++k) {
+            const Span s = inside_span(p.edge[k].at(x0, y), p.edge[k].dx, x1 - x0);
+            first = std::max(first, s.first);
+            end = std::min(end, s.end);
+        }
+        if (first >= end) continue;
+        const int xs = x0 + static_cast<int>(first), xe = x0 + static_cast<int>(end);
+        rasterized += static_cast<std::uint64_t>(xe - xs);
         float* depth = dc.depth + (y - r.y0) * r.w - r.x0;
         std::uint32_t* ids = dc.id + (y - r.y0) * r.w - r.x0;
         const float z_row = p.z.row(static_cast<float>(y - p.oy));
-        float fx = static_cast<float>(x0 - p.ox);  // exact: integers below 2^24
-        for (int x = x0; x <= x1; ++x, fx += 1.0f) {
-            if ((e0 | e1 | e2) >= 0) {  // all three sign bits clear: inside
-                ++rasterized;
-                const float z = p.z.at(z_row, fx);
-                if ((!depth_clip || (z >= 0.0f && z <= 1.0f)) && passes<F>(z, depth[x])) {
-                    depth[x] = z;
-                    ids[x] = id;
-                    ++passed;
-                }
-            }
-            e0 += p.edge[0].dx;
-            e1 += p.edge[1].dx;
-            e2 += p.edge[2].dx;
+        // Branch-free, so that the compiler can run it four pixels at a time.
+        unsigned row_passed = 0;
+        for (int x = xs; x < xe; ++x) {
+            const float z = p.z.at(z_row, static_cast<float>(x - p.ox));  // exact: integers < 2^24
+            const bool in_range = !depth_clip || ((z >= 0.0f) & (z <= 1.0f));
+            const bool pass = in_range & passes<F>(z, depth[x]);
+            depth[x] = pass ? z : depth[x];
+            ids[x] = pass ? id : ids[x];
+            row_passed += pass;
         }
+        passed += row_passed;
     }
     counters.rasterized += rasterized;
     counters.passed += passed;

@@ -1,6 +1,8 @@
 // Lazy Gouraud, flat and per-pixel shading of a chunk (sections 4.4, 4.5 and 1.12.1).
 #include "raster/shade.h"
 
+#include <algorithm>
+
 namespace tessera {
 
 namespace {
@@ -11,6 +13,20 @@ inline glm::vec4 gouraud(const Primitive& p, int px, int py) {
     glm::vec4 c;
     for (int k = 0; k < 4; ++k) c[k] = p.eval(p.colour_w[k], px, py) * w;
     return c;
+}
+
+// Pixels fx0 .. fx0 + n - 1 (relative to the primitive's reference pixel) of one row, RGBA
+// floats to `out`, clamped to [0, 1].
+void gouraud_run(const Primitive& p, float inv_w_row, const float colour_row[4], int fx0, int n,
+                 float* out) {
+    for (int j = 0; j < n; ++j) {
+        const float fx = static_cast<float>(fx0 + j);  // exact: integers below 2^24
+        const float w = 1.0f / p.inv_w.at(inv_w_row, fx);
+        for (int k = 0; k < 4; ++k) {
+            const float c = p.colour_w[k].at(colour_row[k], fx) * w;
+            out[4 * j + k] = std::min(std::max(c, 0.0f), 1.0f);
+        }
+    }
 }
 
 }  // namespace
@@ -65,11 +81,13 @@ ShadeCounters shade_chunk(const DepthChunk& dc, std::span<const Primitive> primi
                 ++lit;
                 continue;
             }
-            const float fx = static_cast<float>(r.x0 + x - p->ox);
-            const float w = 1.0f / p->inv_w.at(inv_w_row, fx);
-            glm::vec4 c;
-            for (int k = 0; k < 4; ++k) c[k] = p->colour_w[k].at(colour_row[k], fx) * w;
-            out.colour[i] = glm::clamp(c, 0.0f, 1.0f);
+            // Gouraud: the whole run of this primitive along the row at once, in a loop the
+            // compiler can run four pixels at a time (the same arithmetic as shade_pixel).
+            int end = x + 1;
+            while (end < r.w && dc.id[y * r.w + end] == id) ++end;
+            gouraud_run(*p, inv_w_row, colour_row, r.x0 + x - p->ox, end - x, &out.colour[i].x);
+            shaded += static_cast<std::uint64_t>(end - x - 1);
+            x = end - 1;
         }
     }
     return {shaded, lit};

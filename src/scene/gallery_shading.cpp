@@ -67,7 +67,7 @@ GalleryScene lighting_models(int width, int height) {
     const Material materials[4] = {phong, blinn, cook, strauss};
     for (int i = 0; i < 4; ++i) {
         s.materials.push_back(materials[i]);
-        const glm::mat4 t = glm::translate(glm::mat4(1.0f), {2.1f * (i - 1.5f), 0.0f, 0.0f});
+        const glm::mat4 t = glm::translate(glm::mat4(1.0f), {2.1f * (static_cast<float>(i) - 1.5f), 0.0f, 0.0f});
         s.objects.push_back({materials[i].name, sphere, t,
                              static_cast<std::uint32_t>(s.materials.size() - 1)});
     }
@@ -94,7 +94,7 @@ GalleryScene highlight_gouraud_phong(int width, int height) {
         m.n = 60.0f;
         m.shading = shadings[i];
         s.materials.push_back(m);
-        const glm::mat4 t = glm::translate(glm::mat4(1.0f), {3.0f * (i - 1), 0.0f, 0.0f});
+        const glm::mat4 t = glm::translate(glm::mat4(1.0f), {3.0f * static_cast<float>(i - 1), 0.0f, 0.0f});
         s.objects.push_back({m.name, sphere, t, static_cast<std::uint32_t>(s.materials.size() - 1)});
     }
     return {"highlight_gouraud_phong",
