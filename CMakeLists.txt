@@ -28,9 +28,11 @@ find_package(Threads REQUIRED)
 # bits (the determinism tests compare images bit for bit). -fno-trapping-math: tessera never
 # unmasks floating-point exceptions, and without the flag GCC keeps every float-to-int conversion
 # scalar (a conversion "might trap"), which leaves the frame buffer's quantization and the raster
-# loops unvectorized; it permits no reassociation, so the bits stay the same.
+# loops unvectorized; it permits no reassociation, so the bits stay the same. -fno-math-errno:
+# tessera never reads errno after a math function, and with it sqrt is one instruction (scalar or
+# vector) instead of a call guarded for negative arguments; results are unchanged.
 set(TESSERA_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
-add_compile_options(-ffp-contract=off -fno-trapping-math)
+add_compile_options(-ffp-contract=off -fno-trapping-math -fno-math-errno)
 if(TESSERA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)

@@ -43,22 +43,65 @@ TexelFootprint texel_footprint(const Primitive& p, int px, int py, const Sampler
     return f;
 }
 
+namespace {
+
+// texel_footprint's pixel rule for `n` consecutive pixels of one row of one primitive (n <= 64),
+// isotropic filters only: the same operations in the same order, arranged so that the compiler
+// can run the divisions and square roots four pixels at a time (IEEE division and square root
+// round alike in vector and scalar code, so the bits are texel_footprint's).
+void footprint_run(const Primitive& p, int px0, int py, int n, const Sampler& sampler,
+                   glm::vec2 size, TexelFootprint* out) {
+    const float fy = static_cast<float>(py - p.oy);
+    const float q_row = p.inv_w.row(fy), u_row = p.uv_w[0].row(fy), v_row = p.uv_w[1].row(fy);
+    const PlaneEquation &Q = p.inv_w, &U = p.uv_w[0], &V = p.uv_w[1];
+    float us[64], vs[64], rho[64];
+    for (int j = 0; j < n; ++j) {
+        const float fx = static_cast<float>(px0 + j - p.ox);  // exact: integers below 2^24
+        const float q = Q.at(q_row, fx);
+        const float u = U.at(u_row, fx) / q, v = V.at(v_row, fx) / q;
+        const float dxu = (U.a - u * Q.a) / q * size.x, dxv = (V.a - v * Q.a) / q * size.y;
+        const float dyu = (U.b - u * Q.b) / q * size.x, dyv = (V.b - v * Q.b) / q * size.y;
+        const float rx = std::sqrt(dxu * dxu + dxv * dxv), ry = std::sqrt(dyu * dyu + dyv * dyv);
+        us[j] = u;
+        vs[j] = v;
+        rho[j] = std::max(rx, ry);
+    }
+    for (int j = 0; j < n; ++j) {
+        const float lambda = std::log2(std::max(rho[j], 1e-30f));
+        out[j] = {us[j], vs[j], std::clamp(lambda + sampler.lod_bias, sampler.min_lod, sampler.max_lod),
+                  0.0f, 0.0f, 1};
+    }
+}
+
+}  // namespace
+
 std::uint64_t texture_level(const DepthChunk& dc, std::span<const Primitive> primitives,
                             std::span<const Material> materials, FootprintChunk& out) {
     const ChunkRect& r = dc.rect;
     std::uint64_t done = 0;
     for (int y = 0; y < r.h; ++y) {
-        for (int x = 0; x < r.w; ++x) {
+        for (int x = 0; x < r.w;) {
             const int i = y * r.w + x;
             const std::uint32_t id = dc.id[i];
-            if (id == kNoPrimitive) continue;
+            if (id == kNoPrimitive || !primitives[id].textured) {
+                ++x;
+                continue;
+            }
             const Primitive& p = primitives[id];
-            if (!p.textured) continue;
             const Material& m = materials[p.material];
             const glm::vec2 size(static_cast<float>(m.texture->width()),
                                  static_cast<float>(m.texture->height()));
-            out.footprint[i] = texel_footprint(p, r.x0 + x, r.y0 + y, m.sampler, size);
-            ++done;
+            // The run of this primitive along the row (neighbours mostly show the same one).
+            int end = x + 1;
+            while (end < r.w && end - x < 64 && dc.id[y * r.w + end] == id) ++end;
+            if (m.sampler.lod == LodRule::Pixel && m.sampler.filter != TextureFilter::Anisotropic) {
+                footprint_run(p, r.x0 + x, r.y0 + y, end - x, m.sampler, size, out.footprint + i);
+            } else {
+                for (int k = x; k < end; ++k)
+                    out.footprint[y * r.w + k] = texel_footprint(p, r.x0 + k, r.y0 + y, m.sampler, size);
+            }
+            done += static_cast<std::uint64_t>(end - x);
+            x = end;
         }
     }
     return done;

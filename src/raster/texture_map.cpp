@@ -3,16 +3,6 @@
 
 namespace tessera {
 
-glm::vec4 combine(TextureMode mode, const glm::vec4& cf, const glm::vec4& ct) {
-    switch (mode) {
-        case TextureMode::Off: return cf;
-        case TextureMode::Replace: return ct;
-        case TextureMode::Blend: return {glm::vec3(cf) * glm::vec3(ct), cf.a};
-        case TextureMode::Decal: return {glm::mix(glm::vec3(cf), glm::vec3(ct), ct.a), cf.a};
-    }
-    return cf;
-}
-
 glm::vec4 map_texel(const Material& m, const TexelFootprint& f, const glm::vec4& cf,
                     SampleCounters& counters) {
     const glm::vec4 texel =
@@ -26,12 +16,22 @@ void texture_map(const DepthChunk& dc, const FootprintChunk& footprints,
                  std::span<const Primitive> primitives, std::span<const Material> materials,
                  ColourChunk& colour, SampleCounters& counters) {
     const int n = dc.rect.w * dc.rect.h;
-    for (int i = 0; i < n; ++i) {
+    glm::vec4 texels[64];
+    for (int i = 0; i < n;) {
         const std::uint32_t id = dc.id[i];
-        if (id == kNoPrimitive || !primitives[id].textured) continue;
+        if (id == kNoPrimitive || !primitives[id].textured ||
+            materials[primitives[id].material].sampler.mode == TextureMode::Off) {
+            ++i;
+            continue;
+        }
+        // The run of this primitive (in the chunk's pixel order): one texture, one sampler.
+        int end = i + 1;
+        while (end < n && end - i < 64 && dc.id[end] == id) ++end;
         const Material& m = materials[primitives[id].material];
-        if (m.sampler.mode == TextureMode::Off) continue;
-        colour.colour[i] = map_texel(m, footprints.footprint[i], colour.colour[i], counters);
+        sample_run(*m.texture, m.sampler, footprints.footprint + i, end - i, texels, counters);
+        for (int k = i; k < end; ++k)
+            colour.colour[k] = combine(m.sampler.mode, colour.colour[k], texels[k - i]);
+        i = end;
     }
 }
 

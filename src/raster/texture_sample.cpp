@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "raster/texture_storage.h"
 
@@ -53,11 +54,20 @@ inline int wrap(TextureWrap mode, int i, int size) {
     return 0;
 }
 
+// R, G, B, A as one vector of four floats (GCC's and Clang's vector extension: SSE2 on x86-64,
+// NEON on ARM), so that a texel is unpacked and filtered in a few instructions. Each lane is IEEE
+// single precision, as scalar code is: the same bits.
+using Lanes = float __attribute__((vector_size(16)));
+using Bytes = std::uint8_t __attribute__((vector_size(4)));
+
 // RGBA in byte units (0..255); the caller divides by 255 once at the end.
-inline glm::vec4 unpack(std::uint32_t t) {
-    return {static_cast<float>(t & 0xffu), static_cast<float>((t >> 8) & 0xffu),
-            static_cast<float>((t >> 16) & 0xffu), static_cast<float>(t >> 24)};
+inline Lanes unpack(std::uint32_t t) {
+    Bytes b;
+    std::memcpy(&b, &t, sizeof b);  // R in the low byte
+    return __builtin_convertvector(b, Lanes);
 }
+
+inline glm::vec4 to_vec4(Lanes v) { return {v[0], v[1], v[2], v[3]}; }
 
 inline void count(SampleCounters& c, int level, std::uint64_t texels) {
     c.texels += texels;
@@ -65,7 +75,7 @@ inline void count(SampleCounters& c, int level, std::uint64_t texels) {
 }
 
 // GL_NEAREST in level l: the texel containing (u w, v h).
-glm::vec4 nearest(const Storage& s, const Sampler& sm, int l, float u, float v, SampleCounters& c) {
+Lanes nearest(const Storage& s, const Sampler& sm, int l, float u, float v, SampleCounters& c) {
     const Storage::Level& lv = s.level[l];
     float fu, fv;
     int i = split(u * lv.fwidth, fu), j = split(v * lv.fheight, fv);
@@ -78,7 +88,7 @@ glm::vec4 nearest(const Storage& s, const Sampler& sm, int l, float u, float v, 
 }
 
 // GL_LINEAR in level l: the 2x2 texels around (u w - 1/2, v h - 1/2), each index wrapped.
-glm::vec4 linear(const Storage& s, const Sampler& sm, int l, float u, float v, SampleCounters& c) {
+inline Lanes linear(const Storage& s, const Sampler& sm, int l, float u, float v, SampleCounters& c) {
     const Storage::Level& lv = s.level[l];
     float a, b;
     int i0 = split(u * lv.fwidth - 0.5f, a);
@@ -94,27 +104,33 @@ glm::vec4 linear(const Storage& s, const Sampler& sm, int l, float u, float v, S
         j0 = wrap(sm.wrap_t, j0, lv.height);
     }
     count(c, l, 4);
-    const glm::vec4 t00 = unpack(s.fetch(l, i0, j0)), t10 = unpack(s.fetch(l, i1, j0));
-    const glm::vec4 t01 = unpack(s.fetch(l, i0, j1)), t11 = unpack(s.fetch(l, i1, j1));
+    // The four texels' rows of tiles and places in them, computed once for both rows and columns.
+    const TexelTile* row0 = &s.tiles[lv.first_tile + static_cast<std::size_t>(j0 >> kTileShift) * lv.tiles_x];
+    const TexelTile* row1 = &s.tiles[lv.first_tile + static_cast<std::size_t>(j1 >> kTileShift) * lv.tiles_x];
+    const int c0 = i0 >> kTileShift, c1 = i1 >> kTileShift;
+    const int in0 = i0 & kTileMask, in1 = i1 & kTileMask;
+    const int r0 = (j0 & kTileMask) * kTileSide, r1 = (j1 & kTileMask) * kTileSide;
+    const Lanes t00 = unpack(row0[c0].texel[r0 + in0]), t10 = unpack(row0[c1].texel[r0 + in1]);
+    const Lanes t01 = unpack(row1[c0].texel[r1 + in0]), t11 = unpack(row1[c1].texel[r1 + in1]);
     // (1-a)(1-b) t00 + a(1-b) t10 + (1-a)b t01 + ab t11, as two lerps: equal texels give exactly
     // themselves back, whatever a and b.
-    const glm::vec4 bottom = t00 + (t10 - t00) * a;
-    const glm::vec4 top = t01 + (t11 - t01) * a;
+    const Lanes bottom = t00 + (t10 - t00) * a;
+    const Lanes top = t01 + (t11 - t01) * a;
     return bottom + (top - bottom) * b;
 }
 
 // GL_LINEAR_MIPMAP_LINEAR (magnified: GL_LINEAR in level 0). A level whose weight is zero is not
 // read.
-glm::vec4 trilinear(const Storage& s, const Sampler& sm, float u, float v, float lambda,
-                    SampleCounters& c) {
+inline Lanes trilinear(const Storage& s, const Sampler& sm, float u, float v, float lambda,
+                       SampleCounters& c) {
     const int last = s.levels - 1;
     if (!(lambda > 0.0f)) return linear(s, sm, 0, u, v, c);
     if (lambda >= static_cast<float>(last)) return linear(s, sm, last, u, v, c);
     const int d = floor_int(lambda);  // 0 <= lambda < last here
     const float f = lambda - static_cast<float>(d);
-    const glm::vec4 t1 = linear(s, sm, d, u, v, c);
+    const Lanes t1 = linear(s, sm, d, u, v, c);
     if (f == 0.0f) return t1;
-    const glm::vec4 t2 = linear(s, sm, d + 1, u, v, c);
+    const Lanes t2 = linear(s, sm, d + 1, u, v, c);
     return t1 * (1.0f - f) + t2 * f;
 }
 
@@ -123,7 +139,7 @@ glm::vec4 trilinear(const Storage& s, const Sampler& sm, float u, float v, float
 glm::vec4 sample(const Texture& texture, const Sampler& sampler, float u, float v, float lambda,
                  SampleCounters& counters) {
     const Storage& s = texture.storage();
-    glm::vec4 t;
+    Lanes t;
     switch (sampler.filter) {
         case TextureFilter::Nearest:
         case TextureFilter::Bilinear: {
@@ -143,23 +159,62 @@ glm::vec4 sample(const Texture& texture, const Sampler& sampler, float u, float 
             t = trilinear(s, sampler, u, v, lambda, counters);
             break;
     }
-    return t / 255.0f;
+    return to_vec4(t / 255.0f);
+}
+
+void sample_run(const Texture& texture, const Sampler& sampler, const TexelFootprint* f, int n,
+                glm::vec4* texels, SampleCounters& total) {
+    const Storage& s = texture.storage();
+    // Counted here and added once: the caller's counters may alias anything, a local may not.
+    SampleCounters counters;
+    struct Merge {
+        SampleCounters& from;
+        SampleCounters& to;
+        ~Merge() {
+            to.texels += from.texels;
+            for (int l = 0; l < kMaxMipLevels; ++l) to.level_reads[l] += from.level_reads[l];
+        }
+    } merge{counters, total};
+    bool anisotropic = false;
+    for (int j = 0; j < n; ++j) anisotropic = anisotropic || f[j].taps > 1;
+    if (anisotropic) {
+        for (int j = 0; j < n; ++j)
+            texels[j] = f[j].taps > 1
+                            ? sample_anisotropic(texture, sampler, f[j].u, f[j].v, f[j].lambda,
+                                                 {f[j].axis_u, f[j].axis_v}, f[j].taps, counters)
+                            : sample(texture, sampler, f[j].u, f[j].v, f[j].lambda, counters);
+        return;
+    }
+    switch (sampler.filter) {
+        case TextureFilter::Nearest:
+        case TextureFilter::Bilinear:
+            for (int j = 0; j < n; ++j)
+                texels[j] = sample(texture, sampler, f[j].u, f[j].v, f[j].lambda, counters);
+            return;
+        case TextureFilter::Trilinear:
+        case TextureFilter::Anisotropic:
+        default:
+            // The common case, inlined: trilinear (or its magnified bilinear) per pixel.
+            for (int j = 0; j < n; ++j)
+                texels[j] = to_vec4(trilinear(s, sampler, f[j].u, f[j].v, f[j].lambda, counters) / 255.0f);
+            return;
+    }
 }
 
 glm::vec4 sample_anisotropic(const Texture& texture, const Sampler& sampler, float u, float v,
                              float lambda, glm::vec2 axis, int taps, SampleCounters& counters) {
     const Storage& s = texture.storage();
-    if (taps <= 1) return trilinear(s, sampler, u, v, lambda, counters) / 255.0f;
+    if (taps <= 1) return to_vec4(trilinear(s, sampler, u, v, lambda, counters) / 255.0f);
     taps = std::min(taps, 16);
     // Probe k at offset (k + 1/2) / taps - 1/2 of the axis: evenly spread over the one-pixel-long
     // axis, symmetric about (u, v).
-    glm::vec4 sum(0.0f);
+    Lanes sum = {0.0f, 0.0f, 0.0f, 0.0f};
     const float step = 1.0f / static_cast<float>(taps);
     for (int k = 0; k < taps; ++k) {
         const float t = (static_cast<float>(k) + 0.5f) * step - 0.5f;
         sum += trilinear(s, sampler, u + axis.x * t, v + axis.y * t, lambda, counters);
     }
-    return sum / (static_cast<float>(taps) * 255.0f);
+    return to_vec4(sum / (static_cast<float>(taps) * 255.0f));
 }
 
 }  // namespace tessera

@@ -7,6 +7,7 @@
 
 #include <glm/glm.hpp>
 
+#include "raster/types.h"
 #include "tessera/texture.h"
 
 namespace tessera {
@@ -31,5 +32,11 @@ glm::vec4 sample(const Texture& texture, const Sampler& sampler, float u, float 
 // at `lambda` (the caller's log2(rho_max / taps)), averaged.
 glm::vec4 sample_anisotropic(const Texture& texture, const Sampler& sampler, float u, float v,
                              float lambda, glm::vec2 axis, int taps, SampleCounters& counters);
+
+// sample, or sample_anisotropic where a footprint has more than one tap, for `n` pixels of one
+// primitive (one texture, one sampler): texels[j] for footprints[j]. The same values as calling
+// them one by one; the filter is chosen once for the run.
+void sample_run(const Texture& texture, const Sampler& sampler, const TexelFootprint* footprints,
+                int n, glm::vec4* texels, SampleCounters& counters);
 
 }  // namespace tessera
