@@ -25,33 +25,53 @@ void blend_chunk(const DepthChunk& dc, FragmentPool& pool, const SamplePattern& 
                  SampleCounters& samples, BlendCounters& counters) {
     const ChunkRect& r = dc.rect;
     const int n = dc.samples;
+    // A pixel with no fragment whose samples all name one primitive (or none): its ID and the
+    // nearest of its sample depths.
+    const auto simple = [&](int pixel, std::uint32_t& id, float& nearest) {
+        if (pool.head(pixel) != kNoFragment) return false;
+        const std::uint32_t* sid = dc.id + pixel * n;
+        const float* sdepth = dc.depth + pixel * n;
+        bool single = true;
+        nearest = sdepth[0];
+        for (int s = 1; s < n; ++s) {
+            single = single && sid[s] == sid[0];
+            nearest = std::min(nearest, sdepth[s]);
+        }
+        id = sid[0];
+        return single;
+    };
+    glm::vec4 run_colours[64];
     for (int y = 0; y < r.h; ++y) {
         for (int x = 0; x < r.w; ++x) {
             const int pixel = y * r.w + x;
             const int px = r.x0 + x, py = r.y0 + y;
-            // Most pixels: no fragment, and one primitive (or none) at every sample.
-            if (pool.head(pixel) == kNoFragment) {
-                const std::uint32_t* sid = dc.id + pixel * n;
-                const float* sdepth = dc.depth + pixel * n;
-                bool single = true;
-                float nearest = sdepth[0];
-                for (int s = 1; s < n; ++s) {
-                    single = single && sid[s] == sid[0];
-                    nearest = std::min(nearest, sdepth[s]);
+            // Most pixels: no fragment, and one primitive (or none) at every sample; runs of them
+            // showing the same primitive are shaded together.
+            std::uint32_t run_id;
+            float run_nearest;
+            if (simple(pixel, run_id, run_nearest)) {
+                depth_out[pixel] = run_nearest;
+                int end = x + 1;
+                std::uint32_t next_id;
+                float next_nearest;
+                while (end < r.w && end - x < 64 && simple(y * r.w + end, next_id, next_nearest) &&
+                       next_id == run_id) {
+                    depth_out[y * r.w + end] = next_nearest;
+                    ++end;
                 }
-                if (single) {
-                    depth_out[pixel] = nearest;
-                    if (sid[0] == kNoPrimitive) {
-                        out.colour[pixel] = background;
-                    } else {
-                        out.colour[pixel] = glm::clamp(
-                            glm::vec4(glm::vec3(surface_colour(primitives[sid[0]], sid[0], px, py, shading, samples)), 1.0f),
-                            0.0f, 1.0f);
-                        ++counters.surfaces_shaded;
-                        counters.lit_per_pixel += primitives[sid[0]].lit != PixelLit::None;
-                    }
-                    continue;
+                const int count = end - x;
+                if (run_id == kNoPrimitive) {
+                    for (int k = 0; k < count; ++k) out.colour[pixel + k] = background;
+                } else {
+                    const Primitive& p = primitives[run_id];
+                    surface_run(p, run_id, px, py, count, shading, samples, run_colours);
+                    for (int k = 0; k < count; ++k)
+                        out.colour[pixel + k] = glm::clamp(glm::vec4(glm::vec3(run_colours[k]), 1.0f), 0.0f, 1.0f);
+                    counters.surfaces_shaded += static_cast<std::uint64_t>(count);
+                    counters.lit_per_pixel += p.lit != PixelLit::None ? static_cast<std::uint64_t>(count) : 0u;
                 }
+                x = end - 1;
+                continue;
             }
             // The opaque surface: each distinct primitive among the samples shaded once.
             std::uint32_t ids[16];

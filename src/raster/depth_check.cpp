@@ -120,44 +120,71 @@ bool depth_passes(DepthFunc func, float z, float stored) {
 
 namespace {
 
+// The row's span [first, end) of offsets from x0 where all three edge values plus `shift[k]`
+// are >= 0.
+inline Span row_span(const Primitive& p, int x0, int y, std::int64_t last, const std::int64_t shift[3]) {
+    Span span{0, last + 1};
+    for (int k = 0; k < 3 && span.first < span.end; ++k) {
+        const Span s = inside_span(p.edge[k].at(x0, y) + shift[k], p.edge[k].dx, last);
+        span.first = std::max(span.first, s.first);
+        span.end = std::min(span.end, s.end);
+    }
+    return span;
+}
+
 template <DepthFunc F>
 void rasterize_samples(const Primitive& p, std::uint32_t id, bool depth_clip, const SamplePattern& pattern,
                        DepthChunk& dc, DepthCheckCounters& counters) {
     const ChunkRect& r = dc.rect;
     const int x0 = std::max(r.x0, p.xmin), x1 = std::min(r.x0 + r.w - 1, p.xmax);
     const int y0 = std::max(r.y0, p.ymin), y1 = std::min(r.y0 + r.h - 1, p.ymax);
+    if (x1 < x0) return;
     const int n = dc.samples;
     const CoverageMask all = pattern.all();
     // A pixel whose centre lies this far inside every edge has all its samples inside: the
-    // edge's change over the samples' reach (|dE/dx| + |dE/dy| per 1/256 pixel, times the reach).
-    std::int64_t inner[3];
+    // edge's change over the samples' reach (|dE/dx| + |dE/dy| per 1/256 pixel, times the reach);
+    // one farther than that outside any edge has none.
+    std::int64_t inner[3], outer[3];
     const int reach = sample_margin_of(pattern);
-    for (int k = 0; k < 3; ++k)
+    for (int k = 0; k < 3; ++k) {
         inner[k] = (std::abs(p.edge[k].dx) + std::abs(p.edge[k].dy)) / kSubpixelOne * reach;
+        outer[k] = inner[k];
+        inner[k] = -inner[k];
+    }
+    const std::int64_t last = x1 - x0;
+    std::uint32_t bit[16];  // sample s's bit of a mask, as data (vector code has no per-lane shift)
+    for (int s = 0; s < 16; ++s) bit[s] = 1u << s;
     std::uint64_t rasterized = 0, passed = 0;
     for (int y = y0; y <= y1; ++y) {
+        // Pixels that may have a sample inside (centre not farther than the reach outside any
+        // edge), and among them those wholly inside: two spans, since a triangle is convex.
+        const Span maybe = row_span(p, x0, y, last, outer);
+        if (maybe.first >= maybe.end) continue;
+        const Span whole = row_span(p, x0, y, last, inner);
         const float fy = static_cast<float>(y - p.oy);
         float z_rows[16];
         for (int s = 0; s < n; ++s) z_rows[s] = p.z.row(fy + pattern.fy[s]);
-        for (int x = x0; x <= x1; ++x) {
-            const std::int64_t e0 = p.edge[0].at(x, y), e1 = p.edge[1].at(x, y), e2 = p.edge[2].at(x, y);
-            // Far outside an edge: no sample can be inside (most of a triangle's box).
-            if (e0 < -inner[0] || e1 < -inner[1] || e2 < -inner[2]) continue;
-            const bool whole = e0 >= inner[0] && e1 >= inner[1] && e2 >= inner[2];
-            const CoverageMask mask = whole ? all : coverage(p, pattern, e0, e1, e2);
-            if (!mask) continue;
+        for (std::int64_t o = maybe.first; o < maybe.end; ++o) {
+            const int x = x0 + static_cast<int>(o);
+            CoverageMask mask = all;
+            if (o < whole.first || o >= whole.end) {
+                mask = coverage(p, pattern, p.edge[0].at(x, y), p.edge[1].at(x, y), p.edge[2].at(x, y));
+                if (!mask) continue;
+            }
             ++rasterized;
             const int base = ((y - r.y0) * r.w + (x - r.x0)) * n;
+            float* depth = dc.depth + base;
+            std::uint32_t* ids = dc.id + base;
             const float fx = static_cast<float>(x - p.ox);
-            bool any = false;
+            // Branch-free over the samples, so that the compiler can take four at a time.
+            unsigned any = 0;
             for (int s = 0; s < n; ++s) {
-                if (!(mask & (1u << s))) continue;
                 const float z = p.z.at(z_rows[s], fx + pattern.fx[s]);
-                if ((!depth_clip || (z >= 0.0f && z <= 1.0f)) && passes<F>(z, dc.depth[base + s])) {
-                    dc.depth[base + s] = z;
-                    dc.id[base + s] = id;
-                    any = true;
-                }
+                const bool in_range = !depth_clip || ((z >= 0.0f) & (z <= 1.0f));
+                const bool pass = ((mask & bit[s]) != 0) & in_range & passes<F>(z, depth[s]);
+                depth[s] = pass ? z : depth[s];
+                ids[s] = pass ? id : ids[s];
+                any |= pass;
             }
             passed += any;
         }

@@ -35,6 +35,17 @@ glm::vec4 shade_pixel(const Primitive& p, int px, int py) {
     return glm::clamp(gouraud(p, px, py), 0.0f, 1.0f);
 }
 
+void shade_run(const Primitive& p, int px0, int py, int n, glm::vec4* out) {
+    if (p.flat) {
+        for (int j = 0; j < n; ++j) out[j] = shade_pixel(p, px0 + j, py);
+        return;
+    }
+    const float fy = static_cast<float>(py - p.oy);
+    float colour_row[4];
+    for (int k = 0; k < 4; ++k) colour_row[k] = p.colour_w[k].row(fy);
+    gouraud_run(p, p.inv_w.row(fy), colour_row, px0 - p.ox, n, &out[0].x);
+}
+
 ShadeCounters shade_chunk(const DepthChunk& dc, std::span<const Primitive> primitives,
                           const ShadingContext& ctx, const glm::vec4& background, ColourChunk& out) {
     const ChunkRect& r = dc.rect;

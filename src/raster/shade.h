@@ -18,6 +18,10 @@ namespace tessera {
 // The colour of primitive p at pixel (px, py).
 glm::vec4 shade_pixel(const Primitive& p, int px, int py);
 
+// shade_pixel for pixels px0 .. px0 + n - 1 of row py, into out[0 .. n-1]: the same values, in
+// vector code where p is Gouraud-shaded (not flat).
+void shade_run(const Primitive& p, int px0, int py, int n, glm::vec4* out);
+
 struct ShadeCounters {
     std::uint64_t shaded = 0;         // visible pixels shaded
     std::uint64_t lit_per_pixel = 0;  // of those, lit per pixel (Phong, Fast Phong)

@@ -16,4 +16,9 @@ namespace tessera {
 glm::vec4 surface_colour(const Primitive& p, std::uint32_t id, int px, int py,
                          const ShadingContext& ctx, SampleCounters& counters);
 
+// surface_colour for pixels px0 .. px0 + n - 1 of row py (n <= 64), into out[0 .. n-1]: the same
+// values, by the stages' run functions (vector code) where p is lit per vertex.
+void surface_run(const Primitive& p, std::uint32_t id, int px0, int py, int n,
+                 const ShadingContext& ctx, SampleCounters& counters, glm::vec4* out);
+
 }  // namespace tessera

@@ -49,7 +49,7 @@ namespace {
 // isotropic filters only: the same operations in the same order, arranged so that the compiler
 // can run the divisions and square roots four pixels at a time (IEEE division and square root
 // round alike in vector and scalar code, so the bits are texel_footprint's).
-void footprint_run(const Primitive& p, int px0, int py, int n, const Sampler& sampler,
+void isotropic_run(const Primitive& p, int px0, int py, int n, const Sampler& sampler,
                    glm::vec2 size, TexelFootprint* out) {
     const float fy = static_cast<float>(py - p.oy);
     const float q_row = p.inv_w.row(fy), u_row = p.uv_w[0].row(fy), v_row = p.uv_w[1].row(fy);
@@ -75,6 +75,15 @@ void footprint_run(const Primitive& p, int px0, int py, int n, const Sampler& sa
 
 }  // namespace
 
+void footprint_run(const Primitive& p, int px0, int py, int n, const Sampler& sampler,
+                   glm::vec2 size, TexelFootprint* out) {
+    if (sampler.lod == LodRule::Pixel && sampler.filter != TextureFilter::Anisotropic) {
+        isotropic_run(p, px0, py, n, sampler, size, out);
+        return;
+    }
+    for (int j = 0; j < n; ++j) out[j] = texel_footprint(p, px0 + j, py, sampler, size);
+}
+
 std::uint64_t texture_level(const DepthChunk& dc, std::span<const Primitive> primitives,
                             std::span<const Material> materials, FootprintChunk& out) {
     const ChunkRect& r = dc.rect;
@@ -94,12 +103,7 @@ std::uint64_t texture_level(const DepthChunk& dc, std::span<const Primitive> pri
             // The run of this primitive along the row (neighbours mostly show the same one).
             int end = x + 1;
             while (end < r.w && end - x < 64 && dc.id[y * r.w + end] == id) ++end;
-            if (m.sampler.lod == LodRule::Pixel && m.sampler.filter != TextureFilter::Anisotropic) {
-                footprint_run(p, r.x0 + x, r.y0 + y, end - x, m.sampler, size, out.footprint + i);
-            } else {
-                for (int k = x; k < end; ++k)
-                    out.footprint[y * r.w + k] = texel_footprint(p, r.x0 + k, r.y0 + y, m.sampler, size);
-            }
+            footprint_run(p, r.x0 + x, r.y0 + y, end - x, m.sampler, size, out.footprint + i);
             done += static_cast<std::uint64_t>(end - x);
             x = end;
         }

@@ -18,6 +18,11 @@ namespace tessera {
 TexelFootprint texel_footprint(const Primitive& p, int px, int py, const Sampler& sampler,
                                glm::vec2 size);
 
+// texel_footprint for pixels px0 .. px0 + n - 1 of row py (n <= 64), into out[0 .. n-1]: the same
+// values, in vector code for the per-pixel rule with an isotropic filter.
+void footprint_run(const Primitive& p, int px0, int py, int n, const Sampler& sampler,
+                   glm::vec2 size, TexelFootprint* out);
+
 // Fills `out` for every pixel of the chunk whose primitive is textured; returns their number.
 std::uint64_t texture_level(const DepthChunk& dc, std::span<const Primitive> primitives,
                             std::span<const Material> materials, FootprintChunk& out);
