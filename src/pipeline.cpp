@@ -325,31 +325,23 @@ void raster_chunk_opaque(const FrameMemory& m, const Scene& scene, const Shading
     }
 }
 
-// Chapter 4 for a chunk with anti-aliasing or transparent primitives: the opaque primitives into
-// the per-sample depth chunk, then the transparent ones into fragments, then the resolve. When
-// the fragment pool runs out, the chunk's two halves are rendered one after the other, each
-// with the whole pool: no fragment is lost.
-void raster_chunk_fragments(const FrameMemory& m, const Scene& scene, const ShadingContext& shading,
-                            const ChunkRect& rect, int chunk, ChunkScratch& cs, FrameBuffer& fb,
-                            Stats& st) {
+// The transparent primitives of a chunk over `region` of it, into fragments, then the resolve of
+// the region. When the fragment pool runs out, the region's two halves are done one after the
+// other, each with the whole pool: no fragment is lost, and the opaque depth chunk, already
+// complete, is reused.
+void resolve_region(const FrameMemory& m, const Scene& scene, const ShadingContext& shading,
+                    const DepthChunk& dc, const ChunkRect& region, int chunk, ChunkScratch& cs,
+                    ColourChunk& cc, Stats& st) {
     const SamplePattern& pattern = sample_pattern(scene.options.antialias);
-    const int n = pattern.count;
-    const int pixels = rect.w * rect.h;
-    DepthChunk dc{rect, cs.sample_depth.data(), cs.sample_id.data(), n};
     const bool depth_clip = scene.options.clip == ClipMode::Scissor;
     const DepthFunc func = scene.options.depth_func;
     SampleCounters texture_counters;
     bool fits = true;
     {
         ScopedTimer t(st.stage_ms.depth_check);
-        clear_depth_chunk(dc);
-        DepthCheckCounters counters;
-        for (const SliceBins& slice : m.slices)
-            for (std::uint32_t id : slice.chunk(chunk))
-                if (!m.primitives[id].transparent)
-                    depth_check_samples(m.primitives[id], id, func, depth_clip, pattern, dc, counters);
         const int capacity = kFragmentPoolPerPixel * scene.options.chunk_size * scene.options.chunk_size;
-        cs.pool.reset(pixels, capacity);
+        cs.pool.reset(dc.rect.w * dc.rect.h, capacity);
+        DepthCheckCounters counters;
         FragmentCounters fragments;
         const auto shade = [&](Fragment& f, int x, int y) {
             f.colour = surface_colour(m.primitives[f.prim], f.prim, x, y, shading, texture_counters);
@@ -361,8 +353,8 @@ void raster_chunk_fragments(const FrameMemory& m, const Scene& scene, const Shad
         for (const SliceBins& slice : m.slices) {
             for (std::uint32_t id : slice.chunk(chunk)) {
                 if (!m.primitives[id].transparent) continue;
-                fits = depth_check_transparent(m.primitives[id], id, func, depth_clip, pattern, dc, cs.pool,
-                                               shade, counters, fragments);
+                fits = depth_check_transparent(m.primitives[id], id, func, depth_clip, pattern, dc, region,
+                                               cs.pool, shade, counters, fragments);
                 if (!fits) break;
             }
             if (!fits) break;
@@ -378,31 +370,62 @@ void raster_chunk_fragments(const FrameMemory& m, const Scene& scene, const Shad
     }
     if (!fits) {
         ++st.chunk_splits;
-        ChunkRect a = rect, b = rect;
-        if (rect.w >= rect.h) {
-            a.w = rect.w / 2;
-            b.x0 = rect.x0 + a.w;
-            b.w = rect.w - a.w;
+        ChunkRect a = region, b = region;
+        if (region.w >= region.h) {
+            a.w = region.w / 2;
+            b.x0 = region.x0 + a.w;
+            b.w = region.w - a.w;
         } else {
-            a.h = rect.h / 2;
-            b.y0 = rect.y0 + a.h;
-            b.h = rect.h - a.h;
+            a.h = region.h / 2;
+            b.y0 = region.y0 + a.h;
+            b.h = region.h - a.h;
         }
-        raster_chunk_fragments(m, scene, shading, a, chunk, cs, fb, st);
-        raster_chunk_fragments(m, scene, shading, b, chunk, cs, fb, st);
+        add_texture_counters(texture_counters, st);
+        resolve_region(m, scene, shading, dc, a, chunk, cs, cc, st);
+        resolve_region(m, scene, shading, dc, b, chunk, cs, cc, st);
         return;
     }
-    ColourChunk cc{rect, cs.colour.data()};
     {
         ScopedTimer t(st.stage_ms.blend);
         BlendCounters counters;
-        blend_chunk(dc, cs.pool, pattern, m.primitives, shading, glm::vec4(scene.background, 1.0f), cc,
+        blend_chunk(dc, region, cs.pool, pattern, m.primitives, shading, glm::vec4(scene.background, 1.0f), cc,
                     cs.resolved_depth.data(), texture_counters, counters);
         st.pixels_shaded += counters.surfaces_shaded;
         st.fragments_shaded += counters.fragments_shaded;
         st.pixels_lit_per_pixel += counters.lit_per_pixel;
     }
     add_texture_counters(texture_counters, st);
+}
+
+// Chapter 4 for a chunk with anti-aliasing or transparent primitives: the opaque primitives into
+// the per-sample depth chunk, then the transparent ones into fragments and the resolve
+// (resolve_region), then the frame buffer.
+void raster_chunk_fragments(const FrameMemory& m, const Scene& scene, const ShadingContext& shading,
+                            const ChunkRect& rect, int chunk, ChunkScratch& cs, FrameBuffer& fb,
+                            Stats& st) {
+    const SamplePattern& pattern = sample_pattern(scene.options.antialias);
+    DepthChunk dc{rect, cs.sample_depth.data(), cs.sample_id.data(), pattern.count};
+    {
+        ScopedTimer t(st.stage_ms.depth_check);
+        clear_depth_chunk(dc);
+        DepthCheckCounters counters;
+        const bool depth_clip = scene.options.clip == ClipMode::Scissor;
+        // One sample a pixel (transparency without anti-aliasing) is the opaque path's depth
+        // check: the same positions, the same bits.
+        for (const SliceBins& slice : m.slices)
+            for (std::uint32_t id : slice.chunk(chunk))
+                if (!m.primitives[id].transparent) {
+                    if (pattern.count == 1)
+                        depth_check(m.primitives[id], id, scene.options.depth_func, depth_clip, dc, counters);
+                    else
+                        depth_check_samples(m.primitives[id], id, scene.options.depth_func, depth_clip,
+                                            pattern, dc, counters);
+                }
+        st.pixels_rasterized += counters.rasterized;
+        st.pixels_depth_passed += counters.passed;
+    }
+    ColourChunk cc{rect, cs.colour.data()};
+    resolve_region(m, scene, shading, dc, rect, chunk, cs, cc, st);
     {
         ScopedTimer t(st.stage_ms.framebuffer);
         write_chunk(cc, DepthChunk{rect, cs.resolved_depth.data(), nullptr, 1}, fb);

@@ -19,7 +19,7 @@ bool before(float da, const glm::vec4& ca, float db, const glm::vec4& cb) {
 
 }  // namespace
 
-void blend_chunk(const DepthChunk& dc, FragmentPool& pool, const SamplePattern& pattern,
+void blend_chunk(const DepthChunk& dc, const ChunkRect& region, FragmentPool& pool, const SamplePattern& pattern,
                  std::span<const Primitive> primitives, const ShadingContext& shading,
                  const glm::vec4& background, ColourChunk& out, float* depth_out,
                  SampleCounters& samples, BlendCounters& counters) {
@@ -41,8 +41,9 @@ void blend_chunk(const DepthChunk& dc, FragmentPool& pool, const SamplePattern& 
         return single;
     };
     glm::vec4 run_colours[64];
-    for (int y = 0; y < r.h; ++y) {
-        for (int x = 0; x < r.w; ++x) {
+    const int xa = region.x0 - r.x0, xb = xa + region.w;  // the region's columns in the chunk
+    for (int y = region.y0 - r.y0; y < region.y0 - r.y0 + region.h; ++y) {
+        for (int x = xa; x < xb; ++x) {
             const int pixel = y * r.w + x;
             const int px = r.x0 + x, py = r.y0 + y;
             // Most pixels: no fragment, and one primitive (or none) at every sample; runs of them
@@ -54,7 +55,7 @@ void blend_chunk(const DepthChunk& dc, FragmentPool& pool, const SamplePattern& 
                 int end = x + 1;
                 std::uint32_t next_id;
                 float next_nearest;
-                while (end < r.w && end - x < 64 && simple(y * r.w + end, next_id, next_nearest) &&
+                while (end < xb && end - x < 64 && simple(y * r.w + end, next_id, next_nearest) &&
                        next_id == run_id) {
                     depth_out[y * r.w + end] = next_nearest;
                     ++end;

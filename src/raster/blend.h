@@ -23,9 +23,10 @@ struct BlendCounters {
     std::uint64_t lit_per_pixel = 0;     // of those, lit per pixel (Phong, Fast Phong)
 };
 
-// Resolves every pixel of the chunk into `out`; writes each pixel's nearest opaque sample depth
-// into `depth_out` (w * h, 1 where no opaque surface).
-void blend_chunk(const DepthChunk& dc, FragmentPool& pool, const SamplePattern& pattern,
+// Resolves every pixel of `region` (a part of dc.rect, or all of it) into `out`; writes each
+// pixel's nearest opaque sample depth into `depth_out`. `out` and `depth_out` are laid out as the
+// chunk is (dc.rect.w a row).
+void blend_chunk(const DepthChunk& dc, const ChunkRect& region, FragmentPool& pool, const SamplePattern& pattern,
                  std::span<const Primitive> primitives, const ShadingContext& shading,
                  const glm::vec4& background, ColourChunk& out, float* depth_out,
                  SampleCounters& samples, BlendCounters& counters);

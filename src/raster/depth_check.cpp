@@ -1,6 +1,8 @@
 // Depth check (section 4.2.1) by edge functions and a depth plane equation.
 #include "raster/depth_check.h"
 
+#include "raster/edge_span.h"
+
 #include <algorithm>
 #include <type_traits>
 #include <cstdlib>
@@ -45,35 +47,6 @@ decltype(auto) with_depth_func(DepthFunc func, Fn&& fn) {
     return fn(std::integral_constant<F, F::Always>{});
 }
 
-// The offsets n in [0, last] along a row where an edge function e + n dx is >= 0 (inside), as
-// [first, end) with end <= first when there are none. Found by a division in double (the edge
-// values are integers below 2^53, so the quotient is within one of the true one) and settled
-// exactly in integers: the span holds the same pixels as testing every one of them.
-struct Span {
-    std::int64_t first, end;
-};
-
-inline Span inside_span(std::int64_t e, std::int64_t dx, std::int64_t last) {
-    if (dx == 0) return e >= 0 ? Span{0, last + 1} : Span{0, 0};
-    if (dx > 0) {  // entering: the first n with e + n dx >= 0
-        if (e >= 0) return {0, last + 1};
-        const double q = static_cast<double>(-e) / static_cast<double>(dx);
-        if (q > static_cast<double>(last) + 1.0) return {0, 0};
-        std::int64_t n = static_cast<std::int64_t>(q);
-        while (e + n * dx < 0) ++n;
-        while (n > 0 && e + (n - 1) * dx >= 0) --n;
-        return {n, last + 1};
-    }
-    // leaving: the last n with e + n dx >= 0
-    if (e < 0) return {0, 0};
-    const double q = static_cast<double>(e) / static_cast<double>(-dx);
-    if (q >= static_cast<double>(last)) return {0, last + 1};
-    std::int64_t n = static_cast<std::int64_t>(q);
-    while (e + n * dx < 0) --n;
-    while (e + (n + 1) * dx >= 0) ++n;
-    return {0, n + 1};
-}
-
 template <DepthFunc F>
 void rasterize(const Primitive& p, std::uint32_t id, bool depth_clip, DepthChunk& dc,
                DepthCheckCounters& counters) {
@@ -81,17 +54,13 @@ void rasterize(const Primitive& p, std::uint32_t id, bool depth_clip, DepthChunk
     const int x0 = std::max(r.x0, p.xmin), x1 = std::min(r.x0 + r.w - 1, p.xmax);
     const int y0 = std::max(r.y0, p.ymin), y1 = std::min(r.y0 + r.h - 1, p.ymax);
     if (x1 < x0) return;
+    const std::int64_t none[3] = {0, 0, 0};
     std::uint64_t rasterized = 0, passed = 0;
     for (int y = y0; y <= y1; ++y) {
-        // The row's pixels inside all three edges, one span (a triangle is convex).
-        std::int64_t first = 0, end = x1 - x0 + 1;
-        for (int k = 0; k < 3 && first < end; ++k) {
-            const Span s = inside_span(p.edge[k].at(x0, y), p.edge[k].dx, x1 - x0);
-            first = std::max(first, s.first);
-            end = std::min(end, s.end);
-        }
-        if (first >= end) continue;
-        const int xs = x0 + static_cast<int>(first), xe = x0 + static_cast<int>(end);
+        // The row's pixels inside all three edges.
+        const Span span = row_span(p, x0, y, x1 - x0, none);
+        if (span.first >= span.end) continue;
+        const int xs = x0 + static_cast<int>(span.first), xe = x0 + static_cast<int>(span.end);
         rasterized += static_cast<std::uint64_t>(xe - xs);
         float* depth = dc.depth + (y - r.y0) * r.w - r.x0;
         std::uint32_t* ids = dc.id + (y - r.y0) * r.w - r.x0;
@@ -114,23 +83,7 @@ void rasterize(const Primitive& p, std::uint32_t id, bool depth_clip, DepthChunk
 
 }  // namespace
 
-bool depth_passes(DepthFunc func, float z, float stored) {
-    return with_depth_func(func, [&](auto f) { return passes<decltype(f)::value>(z, stored); });
-}
-
 namespace {
-
-// The row's span [first, end) of offsets from x0 where all three edge values plus `shift[k]`
-// are >= 0.
-inline Span row_span(const Primitive& p, int x0, int y, std::int64_t last, const std::int64_t shift[3]) {
-    Span span{0, last + 1};
-    for (int k = 0; k < 3 && span.first < span.end; ++k) {
-        const Span s = inside_span(p.edge[k].at(x0, y) + shift[k], p.edge[k].dx, last);
-        span.first = std::max(span.first, s.first);
-        span.end = std::min(span.end, s.end);
-    }
-    return span;
-}
 
 template <DepthFunc F>
 void rasterize_samples(const Primitive& p, std::uint32_t id, bool depth_clip, const SamplePattern& pattern,
@@ -141,16 +94,8 @@ void rasterize_samples(const Primitive& p, std::uint32_t id, bool depth_clip, co
     if (x1 < x0) return;
     const int n = dc.samples;
     const CoverageMask all = pattern.all();
-    // A pixel whose centre lies this far inside every edge has all its samples inside: the
-    // edge's change over the samples' reach (|dE/dx| + |dE/dy| per 1/256 pixel, times the reach);
-    // one farther than that outside any edge has none.
     std::int64_t inner[3], outer[3];
-    const int reach = sample_margin_of(pattern);
-    for (int k = 0; k < 3; ++k) {
-        inner[k] = (std::abs(p.edge[k].dx) + std::abs(p.edge[k].dy)) / kSubpixelOne * reach;
-        outer[k] = inner[k];
-        inner[k] = -inner[k];
-    }
+    sample_reach_shifts(p, pattern, inner, outer);
     const std::int64_t last = x1 - x0;
     std::uint32_t bit[16];  // sample s's bit of a mask, as data (vector code has no per-lane shift)
     for (int s = 0; s < 16; ++s) bit[s] = 1u << s;

@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "raster/coverage.h"
+#include "raster/edge_span.h"
 #include "raster/fragment.h"
 #include "raster/types.h"
 #include "tessera/options.h"
@@ -34,29 +35,56 @@ void depth_check_samples(const Primitive& p, std::uint32_t id, DepthFunc func, b
 
 // A transparent primitive, after every opaque one: the samples it covers that pass the depth test
 // against the opaque surface become one fragment per pixel; a pixel where none pass is discarded
-// early. Returns false when the fragment pool runs out. `shade` colours fragments a merge needs.
+// early. Only the pixels of `region` (a part of dc.rect, or all of it) are visited. Returns false
+// when the fragment pool runs out. `shade` colours fragments a merge needs.
 template <typename Shade>
 bool depth_check_transparent(const Primitive& p, std::uint32_t id, DepthFunc func, bool depth_clip,
-                             const SamplePattern& pattern, const DepthChunk& dc, FragmentPool& pool,
-                             Shade&& shade, DepthCheckCounters& counters, FragmentCounters& fragments);
+                             const SamplePattern& pattern, const DepthChunk& dc, const ChunkRect& region,
+                             FragmentPool& pool, Shade&& shade, DepthCheckCounters& counters,
+                             FragmentCounters& fragments);
 
-// The depth test itself.
-bool depth_passes(DepthFunc func, float z, float stored);
+// The depth test itself (inline: the transparent depth check calls it per sample).
+inline bool depth_passes(DepthFunc func, float z, float stored) {
+    switch (func) {
+        case DepthFunc::Never: return false;
+        case DepthFunc::Less: return z < stored;
+        case DepthFunc::Equal: return z == stored;
+        case DepthFunc::LessEqual: return z <= stored;
+        case DepthFunc::Greater: return z > stored;
+        case DepthFunc::NotEqual: return z != stored;
+        case DepthFunc::GreaterEqual: return z >= stored;
+        case DepthFunc::Always: return true;
+    }
+    return true;
+}
 
 template <typename Shade>
 bool depth_check_transparent(const Primitive& p, std::uint32_t id, DepthFunc func, bool depth_clip,
-                             const SamplePattern& pattern, const DepthChunk& dc, FragmentPool& pool,
-                             Shade&& shade, DepthCheckCounters& counters, FragmentCounters& fragments) {
+                             const SamplePattern& pattern, const DepthChunk& dc, const ChunkRect& region,
+                             FragmentPool& pool, Shade&& shade, DepthCheckCounters& counters,
+                             FragmentCounters& fragments) {
     const ChunkRect& r = dc.rect;
-    const int x0 = std::max(r.x0, p.xmin), x1 = std::min(r.x0 + r.w - 1, p.xmax);
-    const int y0 = std::max(r.y0, p.ymin), y1 = std::min(r.y0 + r.h - 1, p.ymax);
+    const int x0 = std::max(region.x0, p.xmin), x1 = std::min(region.x0 + region.w - 1, p.xmax);
+    const int y0 = std::max(region.y0, p.ymin), y1 = std::min(region.y0 + region.h - 1, p.ymax);
+    if (x1 < x0) return true;
     const int n = dc.samples;
+    const CoverageMask all = pattern.all();
+    std::int64_t whole_shift[3], maybe_shift[3];
+    sample_reach_shifts(p, pattern, whole_shift, maybe_shift);
+    const std::int64_t last = x1 - x0;
     for (int y = y0; y <= y1; ++y) {
+        // Pixels that may have a covered sample, and those with every sample covered.
+        const Span maybe = row_span(p, x0, y, last, maybe_shift);
+        if (maybe.first >= maybe.end) continue;
+        const Span whole = row_span(p, x0, y, last, whole_shift);
         const float fy = static_cast<float>(y - p.oy);
-        for (int x = x0; x <= x1; ++x) {
-            const std::int64_t e0 = p.edge[0].at(x, y), e1 = p.edge[1].at(x, y), e2 = p.edge[2].at(x, y);
-            const CoverageMask mask = n == 1 ? CoverageMask((e0 | e1 | e2) >= 0) : coverage(p, pattern, e0, e1, e2);
-            if (!mask) continue;
+        for (std::int64_t o = maybe.first; o < maybe.end; ++o) {
+            const int x = x0 + static_cast<int>(o);
+            CoverageMask mask = all;
+            if (o < whole.first || o >= whole.end) {
+                mask = coverage(p, pattern, p.edge[0].at(x, y), p.edge[1].at(x, y), p.edge[2].at(x, y));
+                if (!mask) continue;
+            }
             ++counters.rasterized;
             const int pixel = (y - r.y0) * r.w + (x - r.x0);
             const float fx = static_cast<float>(x - p.ox);
