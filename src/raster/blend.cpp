@@ -41,6 +41,39 @@ void blend_chunk(const DepthChunk& dc, const ChunkRect& region, FragmentPool& po
         return single;
     };
     glm::vec4 run_colours[64];
+    // The transparent fragments first, in runs: the pool holds them as the depth check made them,
+    // primitive by primitive and row by row from left to right, so consecutive fragments of one
+    // primitive on neighbouring pixels of a row are shaded together (surface_run). Every fragment
+    // here passed the depth test against the opaque surface; only one hidden behind nearer
+    // fragments that are together opaque would have been left unshaded by the walk below.
+    for (int i = 0; i < pool.used();) {
+        const Fragment& f = pool.at(static_cast<std::uint32_t>(i));
+        if (f.shaded || f.prim == kNoPrimitive) {
+            ++i;
+            continue;
+        }
+        int end = i + 1;
+        while (end < pool.used() && end - i < 64) {
+            const Fragment& g = pool.at(static_cast<std::uint32_t>(end));
+            if (g.shaded || g.prim != f.prim || g.pixel != f.pixel + (end - i) ||
+                g.pixel / r.w != f.pixel / r.w)
+                break;
+            ++end;
+        }
+        const Primitive& p = primitives[f.prim];
+        surface_run(p, f.prim, r.x0 + f.pixel % r.w, r.y0 + f.pixel / r.w, end - i, shading, samples,
+                    run_colours);
+        const auto count = static_cast<std::uint64_t>(end - i);
+        for (int k = i; k < end; ++k) {
+            Fragment& g = pool.at(static_cast<std::uint32_t>(k));
+            g.colour = run_colours[k - i];
+            g.shaded = true;
+        }
+        counters.surfaces_shaded += count;
+        counters.fragments_shaded += count;
+        counters.lit_per_pixel += p.lit != PixelLit::None ? count : 0u;
+        i = end;
+    }
     const int xa = region.x0 - r.x0, xb = xa + region.w;  // the region's columns in the chunk
     for (int y = region.y0 - r.y0; y < region.y0 - r.y0 + region.h; ++y) {
         for (int x = xa; x < xb; ++x) {

@@ -22,6 +22,7 @@ struct Fragment {
     std::uint32_t next;   // the pixel's next fragment, kNoFragment at the end
     float depth;          // at the pixel centre (merged: the nearer one's)
     CoverageMask mask;    // samples it covers that were not hidden by the opaque surface
+    std::uint16_t pixel;  // its pixel's index in the chunk, y * width + x (chunks are at most 128 x 128)
     bool shaded;          // colour is valid
     glm::vec4 colour;     // straight (not premultiplied) RGBA
 };
@@ -79,7 +80,7 @@ bool FragmentPool::add(int pixel, std::uint32_t prim, float depth, CoverageMask 
         if (used_ == capacity_) return false;
         slot = static_cast<std::uint32_t>(used_++);
     }
-    frags_[slot] = {prim, head_[pixel], depth, mask, false, glm::vec4(0.0f)};
+    frags_[slot] = {prim, head_[pixel], depth, mask, static_cast<std::uint16_t>(pixel), false, glm::vec4(0.0f)};
     head_[pixel] = slot;
     ++count_[pixel];
     ++counters.made;
@@ -119,6 +120,8 @@ void FragmentPool::merge_nearest(int pixel, Shade&& shade) {
         frags_[f].next = frags_[gone].next;
     }
     frags_[gone].next = free_;
+    frags_[gone].prim = kNoPrimitive;  // free: nothing to shade
+    frags_[gone].shaded = true;
     free_ = gone;
     --count_[pixel];
 }
