@@ -1,0 +1,143 @@
+// The raster loops that work on a run of pixels (or a row's span) at once, written so that the
+// compiler vectorizes them, against the per-pixel reference functions they stand beside: the
+// same bits, on random triangles, textures and samplers (DESIGN.md: a vector version is tested
+// against its scalar reference bit for bit).
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstring>
+#include <random>
+
+#include "raster/edge_span.h"
+#include "raster/setup.h"
+#include "raster/shade.h"
+#include "raster/texture_level.h"
+#include "raster/texture_sample.h"
+#include "tessera/tessera.h"
+
+namespace tessera {
+namespace {
+
+bool same_bits(const void* a, const void* b, std::size_t n) { return std::memcmp(a, b, n) == 0; }
+
+// Random perspective triangles over a 256x256 viewport (w from 0.5 to 20, so 1/w varies across
+// them), with random colours and texture coordinates.
+struct RandomTriangles {
+    std::mt19937 rng{20261213};
+    std::uniform_real_distribution<float> pos{-40.0f, 296.0f}, unit{0.0f, 1.0f}, tex{-3.0f, 5.0f},
+        w{0.5f, 20.0f};
+
+    bool next(Primitive& p, bool textured, glm::vec2 size) {
+        ScreenVertex v[3];
+        VertexAttributes a[3];
+        for (int i = 0; i < 3; ++i) {
+            v[i] = {pos(rng), pos(rng), unit(rng), 1.0f / w(rng)};
+            // Colours a little outside [0, 1] too, so that the clamp is exercised.
+            a[i].colour = {unit(rng) * 1.2f - 0.1f, unit(rng) * 1.2f - 0.1f, unit(rng), unit(rng)};
+            a[i].uv = {tex(rng), tex(rng)};
+        }
+        SetupParams params;
+        params.width = params.height = 256;
+        return setup_triangle(v, a, nullptr, textured ? &size : nullptr, params, p) == SetupResult::Ok;
+    }
+};
+
+TEST(RowSpans, InsideSpanHoldsExactlyThePixelsWhoseEdgeValueIsNonNegative) {
+    std::mt19937_64 rng(7);
+    std::uniform_int_distribution<std::int64_t> big(-(std::int64_t{1} << 46), std::int64_t{1} << 46);
+    std::uniform_int_distribution<std::int64_t> step(-(std::int64_t{1} << 30), std::int64_t{1} << 30);
+    std::uniform_int_distribution<int> small(-3, 3), len(0, 300);
+    for (int trial = 0; trial < 20000; ++trial) {
+        const std::int64_t last = len(rng);
+        std::int64_t dx = trial % 3 == 0 ? small(rng) * 256 : step(rng);
+        // Edge values near the span's ends as well as far off.
+        std::int64_t e = trial % 2 ? big(rng) : -dx * (last / 2) + small(rng);
+        const Span s = inside_span(e, dx, last);
+        for (std::int64_t n = 0; n <= last; ++n) {
+            const bool inside = e + n * dx >= 0;
+            ASSERT_EQ(inside, n >= s.first && n < s.end)
+                << "e " << e << " dx " << dx << " last " << last << " n " << n;
+        }
+    }
+}
+
+TEST(RunPaths, ShadeRunIsShadePixelBitForBit) {
+    RandomTriangles t;
+    int runs = 0;
+    for (int trial = 0; trial < 400; ++trial) {
+        Primitive p;
+        if (!t.next(p, false, {})) continue;
+        const int py = (p.ymin + p.ymax) / 2, px0 = p.xmin, n = std::min(64, p.xmax - p.xmin + 1);
+        glm::vec4 run[64];
+        shade_run(p, px0, py, n, run);
+        for (int j = 0; j < n; ++j) {
+            const glm::vec4 one = shade_pixel(p, px0 + j, py);
+            ASSERT_TRUE(same_bits(&one, &run[j], sizeof one)) << "trial " << trial << " pixel " << j;
+        }
+        ++runs;
+    }
+    EXPECT_GT(runs, 300);
+}
+
+TEST(RunPaths, FootprintRunIsTexelFootprintBitForBit) {
+    RandomTriangles t;
+    const glm::vec2 size(256, 128);
+    int runs = 0;
+    for (int trial = 0; trial < 400; ++trial) {
+        Primitive p;
+        if (!t.next(p, true, size)) continue;
+        Sampler s;
+        s.lod_bias = trial % 4 == 0 ? 0.75f : 0.0f;
+        s.min_lod = trial % 5 == 0 ? -2.0f : 0.0f;
+        s.filter = trial % 7 == 0 ? TextureFilter::Anisotropic : TextureFilter::Trilinear;
+        s.lod = trial % 11 == 0 ? LodRule::Primitive : LodRule::Pixel;
+        const int py = (p.ymin + p.ymax) / 2, px0 = p.xmin, n = std::min(64, p.xmax - p.xmin + 1);
+        TexelFootprint run[64];
+        footprint_run(p, px0, py, n, s, size, run);
+        for (int j = 0; j < n; ++j) {
+            const TexelFootprint one = texel_footprint(p, px0 + j, py, s, size);
+            ASSERT_TRUE(same_bits(&one, &run[j], sizeof one)) << "trial " << trial << " pixel " << j;
+        }
+        ++runs;
+    }
+    EXPECT_GT(runs, 300);
+}
+
+TEST(RunPaths, SampleRunIsSampleBitForBit) {
+    std::mt19937 rng(99);
+    std::uniform_real_distribution<float> coord(-4.0f, 4.0f), lambda(-1.5f, 10.0f), axis(-0.05f, 0.05f);
+    std::uniform_int_distribution<int> taps(1, 6);
+    const auto checker = make_procedural_texture("checker", 256);
+    const auto stone = make_procedural_texture("stone", 96);  // not a power of two
+    for (const auto& texture : {checker, stone}) {
+        for (TextureFilter filter : {TextureFilter::Nearest, TextureFilter::Bilinear, TextureFilter::Trilinear,
+                                     TextureFilter::Anisotropic}) {
+            for (TextureWrap wrap : {TextureWrap::Repeat, TextureWrap::Clamp, TextureWrap::Mirror}) {
+                Sampler s;
+                s.filter = filter;
+                s.wrap_s = wrap;
+                s.wrap_t = wrap == TextureWrap::Repeat ? TextureWrap::Mirror : wrap;
+                TexelFootprint f[64];
+                for (TexelFootprint& one : f) {
+                    one = {coord(rng), coord(rng), lambda(rng), axis(rng), axis(rng), 1};
+                    if (filter == TextureFilter::Anisotropic) one.taps = taps(rng);
+                }
+                glm::vec4 run[64];
+                SampleCounters run_counters, one_counters;
+                sample_run(*texture, s, f, 64, run, run_counters);
+                for (int j = 0; j < 64; ++j) {
+                    const glm::vec4 one =
+                        f[j].taps > 1 ? sample_anisotropic(*texture, s, f[j].u, f[j].v, f[j].lambda,
+                                                           {f[j].axis_u, f[j].axis_v}, f[j].taps, one_counters)
+                                      : sample(*texture, s, f[j].u, f[j].v, f[j].lambda, one_counters);
+                    ASSERT_TRUE(same_bits(&one, &run[j], sizeof one))
+                        << to_string(filter) << " " << to_string(wrap) << " pixel " << j;
+                }
+                EXPECT_EQ(run_counters.texels, one_counters.texels);
+            }
+        }
+    }
+}
+
+}  // namespace
+}  // namespace tessera
