@@ -38,9 +38,11 @@ inline constexpr int kMaxClippedVertices = 9;
 // The fragment pool of a chunk (section 4.2's transparent chunk): a fixed number of fragments
 // per pixel of the chunk on average, so its memory is fixed per chunk whatever the screen size
 // (as the thesis and Talisman intend). A chunk that needs more is rendered again in two halves,
-// each with the whole pool (docs/architecture.md). 4 per pixel: 32x32 chunk, 4096 fragments of
-// 32 bytes = 128 KiB, within L2.
+// each with the whole pool (docs/antialiasing.md). 4 per pixel: 32x32 chunk, 4096 fragments of
+// 36 bytes = 144 KiB, within L2.
 inline constexpr int kFragmentPoolPerPixel = 4;
+// The widest chunk (options.cpp accepts sides of 8 to 128): per-row scratch arrays are this long.
+inline constexpr int kMaxChunkSide = 128;
 // The most fragments one pixel keeps: past it, the two nearest in depth are merged into one.
 inline constexpr int kMaxFragmentsPerPixel = 16;
 

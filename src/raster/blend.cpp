@@ -25,21 +25,6 @@ void blend_chunk(const DepthChunk& dc, const ChunkRect& region, FragmentPool& po
                  SampleCounters& samples, BlendCounters& counters) {
     const ChunkRect& r = dc.rect;
     const int n = dc.samples;
-    // A pixel with no fragment whose samples all name one primitive (or none): its ID and the
-    // nearest of its sample depths.
-    const auto simple = [&](int pixel, std::uint32_t& id, float& nearest) {
-        if (pool.head(pixel) != kNoFragment) return false;
-        const std::uint32_t* sid = dc.id + pixel * n;
-        const float* sdepth = dc.depth + pixel * n;
-        bool single = true;
-        nearest = sdepth[0];
-        for (int s = 1; s < n; ++s) {
-            single = single && sid[s] == sid[0];
-            nearest = std::min(nearest, sdepth[s]);
-        }
-        id = sid[0];
-        return single;
-    };
     glm::vec4 run_colours[64];
     // The transparent fragments first, in runs: the pool holds them as the depth check made them,
     // primitive by primitive and row by row from left to right, so consecutive fragments of one
@@ -75,38 +60,59 @@ void blend_chunk(const DepthChunk& dc, const ChunkRect& region, FragmentPool& po
         i = end;
     }
     const int xa = region.x0 - r.x0, xb = xa + region.w;  // the region's columns in the chunk
+    // Per row: the primitive each pixel's samples all name (kMixed where they differ), and that
+    // primitive's colour, shaded for runs of neighbours at once, fragments or not.
+    constexpr std::uint32_t kMixed = kNoPrimitive - 1;
+    std::uint32_t row_id[kMaxChunkSide];
+    float row_nearest[kMaxChunkSide];
+    glm::vec4 row_colour[kMaxChunkSide];
     for (int y = region.y0 - r.y0; y < region.y0 - r.y0 + region.h; ++y) {
         for (int x = xa; x < xb; ++x) {
             const int pixel = y * r.w + x;
-            const int px = r.x0 + x, py = r.y0 + y;
-            // Most pixels: no fragment, and one primitive (or none) at every sample; runs of them
-            // showing the same primitive are shaded together.
-            std::uint32_t run_id;
-            float run_nearest;
-            if (simple(pixel, run_id, run_nearest)) {
-                depth_out[pixel] = run_nearest;
-                int end = x + 1;
-                std::uint32_t next_id;
-                float next_nearest;
-                while (end < xb && end - x < 64 && simple(y * r.w + end, next_id, next_nearest) &&
-                       next_id == run_id) {
-                    depth_out[y * r.w + end] = next_nearest;
-                    ++end;
-                }
-                const int count = end - x;
-                if (run_id == kNoPrimitive) {
-                    for (int k = 0; k < count; ++k) out.colour[pixel + k] = background;
-                } else {
-                    const Primitive& p = primitives[run_id];
-                    surface_run(p, run_id, px, py, count, shading, samples, run_colours);
-                    for (int k = 0; k < count; ++k)
-                        out.colour[pixel + k] = glm::clamp(glm::vec4(glm::vec3(run_colours[k]), 1.0f), 0.0f, 1.0f);
-                    counters.surfaces_shaded += static_cast<std::uint64_t>(count);
-                    counters.lit_per_pixel += p.lit != PixelLit::None ? static_cast<std::uint64_t>(count) : 0u;
-                }
-                x = end - 1;
-                continue;
+            const std::uint32_t* sid = dc.id + pixel * n;
+            const float* sdepth = dc.depth + pixel * n;
+            std::uint32_t differ = 0;  // branch-free: any bit set where an ID differs from the first
+            float nearest = sdepth[0];
+            for (int s = 1; s < n; ++s) {
+                differ |= sid[s] ^ sid[0];
+                nearest = std::min(nearest, sdepth[s]);
             }
+            row_id[x] = differ == 0 ? sid[0] : kMixed;
+            row_nearest[x] = nearest;
+        }
+        bool done[kMaxChunkSide];  // resolved with the run: one primitive, no fragment
+        for (int x = xa; x < xb;) {
+            const std::uint32_t id = row_id[x];
+            int end = x + 1;
+            while (end < xb && end - x < 64 && row_id[end] == id) ++end;
+            const int count = end - x;
+            bool fragments = false;
+            for (int k = x; k < end; ++k) fragments = fragments || pool.head(y * r.w + k) != kNoFragment;
+            for (int k = x; k < end; ++k) done[k] = id != kMixed && !fragments;
+            if (id == kNoPrimitive) {
+                for (int k = x; k < end; ++k) row_colour[k] = background;
+            } else if (id != kMixed) {
+                const Primitive& p = primitives[id];
+                surface_run(p, id, r.x0 + x, r.y0 + y, count, shading, samples, row_colour + x);
+                counters.surfaces_shaded += static_cast<std::uint64_t>(count);
+                counters.lit_per_pixel += p.lit != PixelLit::None ? static_cast<std::uint64_t>(count) : 0u;
+            }
+            if (done[x]) {  // most pixels: written here, in a loop the compiler vectorizes
+                glm::vec4* o = out.colour + y * r.w;
+                float* d = depth_out + y * r.w;
+                if (id == kNoPrimitive)
+                    for (int k = x; k < end; ++k) o[k] = background;
+                else
+                    for (int k = x; k < end; ++k)
+                        o[k] = glm::clamp(glm::vec4(glm::vec3(row_colour[k]), 1.0f), 0.0f, 1.0f);
+                for (int k = x; k < end; ++k) d[k] = row_nearest[k];
+            }
+            x = end;
+        }
+        for (int x = xa; x < xb; ++x) {
+            if (done[x]) continue;
+            const int pixel = y * r.w + x;
+            const int px = r.x0 + x, py = r.y0 + y;
             // The opaque surface: each distinct primitive among the samples shaded once.
             std::uint32_t ids[16];
             glm::vec4 colours[16];
@@ -118,6 +124,10 @@ void blend_chunk(const DepthChunk& dc, const ChunkRect& region, FragmentPool& po
                 nearest = std::min(nearest, dc.depth[pixel * n + s]);
                 if (id == kNoPrimitive) {
                     opaque[s] = background;
+                    continue;
+                }
+                if (row_id[x] == id) {  // shaded with its row's run above
+                    opaque[s] = row_colour[x];
                     continue;
                 }
                 int k = 0;

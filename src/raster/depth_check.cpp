@@ -118,8 +118,8 @@ void rasterize_samples(const Primitive& p, std::uint32_t id, bool depth_clip, co
             }
             ++rasterized;
             const int base = ((y - r.y0) * r.w + (x - r.x0)) * n;
-            float* depth = dc.depth + base;
-            std::uint32_t* ids = dc.id + base;
+            float* __restrict depth = dc.depth + base;
+            std::uint32_t* __restrict ids = dc.id + base;
             const float fx = static_cast<float>(x - p.ox);
             // Branch-free over the samples, so that the compiler can take four at a time.
             unsigned any = 0;
