@@ -62,8 +62,8 @@ void rasterize(const Primitive& p, std::uint32_t id, bool depth_clip, DepthChunk
         if (span.first >= span.end) continue;
         const int xs = x0 + static_cast<int>(span.first), xe = x0 + static_cast<int>(span.end);
         rasterized += static_cast<std::uint64_t>(xe - xs);
-        float* depth = dc.depth + (y - r.y0) * r.w - r.x0;
-        std::uint32_t* ids = dc.id + (y - r.y0) * r.w - r.x0;
+        float* __restrict depth = dc.depth + (y - r.y0) * r.w - r.x0;
+        std::uint32_t* __restrict ids = dc.id + (y - r.y0) * r.w - r.x0;
         const float z_row = p.z.row(static_cast<float>(y - p.oy));
         // Branch-free, so that the compiler can run it four pixels at a time.
         unsigned row_passed = 0;
