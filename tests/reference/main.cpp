@@ -36,37 +36,12 @@ Scene load(const std::string& input, std::optional<int> width, std::optional<int
 // The scene with every triangle coloured by its index in the frame (24 bits in R, G, B), unlit:
 // the two renderers' images then say which triangle owns each pixel.
 Scene id_scene(const Scene& in) {
-    Scene s = in;
-    Light ambient;
-    ambient.type = LightType::Ambient;
-    ambient.colour = glm::vec3(1.0f);
-    s.lights = {ambient};
+    Scene s = reference::unlit_triangles(in, [](std::uint32_t id) {
+        return glm::vec4(float(id & 255) / 255.0f, float((id >> 8) & 255) / 255.0f,
+                         float((id >> 16) & 255) / 255.0f, 1.0f);
+    });
     s.background = glm::vec3(1.0f);  // 0xffffff: no triangle
-    Material unlit;
-    unlit.ka = 1.0f;
-    unlit.kd = 0.0f;
-    unlit.ks = 0.0f;
-    s.materials = {unlit};
-    std::uint32_t id = 0;
-    for (Object& o : s.objects) {
-        Mesh m;
-        const Mesh& src = *o.mesh;
-        for (const Triangle& t : src.triangles) {
-            const glm::vec4 c(float(id & 255) / 255.0f, float((id >> 8) & 255) / 255.0f,
-                              float((id >> 16) & 255) / 255.0f, 1.0f);
-            Triangle nt;
-            for (int k = 0; k < 3; ++k) {
-                nt.v[k] = static_cast<std::uint32_t>(m.positions.size());
-                m.positions.push_back(src.positions[t.v[k]]);
-                m.normals.push_back(src.normals.empty() ? glm::vec3(0, 0, 1) : src.normals[t.v[k]]);
-                m.colours.push_back(c);
-            }
-            m.triangles.push_back(nt);
-            ++id;
-        }
-        o.mesh = std::make_shared<const Mesh>(std::move(m));
-        o.material = 0;
-    }
+    s.options.antialias = Antialias::None;  // an ID must not be averaged: the triangle at the centre
     return s;
 }
 

@@ -760,6 +760,38 @@ std::vector<double> ReferenceRenderer::bench(const Scene& scene, int frames, int
     return ms;
 }
 
+Scene unlit_triangles(const Scene& in, const std::function<glm::vec4(std::uint32_t)>& colour) {
+    Scene s = in;
+    Light ambient;
+    ambient.type = LightType::Ambient;
+    ambient.colour = glm::vec3(1.0f);
+    s.lights = {ambient};
+    Material unlit;
+    unlit.name = "unlit";
+    unlit.ka = 1.0f;
+    unlit.kd = 0.0f;
+    unlit.ks = 0.0f;
+    s.materials = {unlit};
+    std::uint32_t id = 0;
+    for (Object& o : s.objects) {
+        Mesh m;
+        const Mesh& src = *o.mesh;
+        for (const Triangle& t : src.triangles) {
+            const glm::vec4 c = colour(id++);
+            Triangle nt;
+            for (int k = 0; k < 3; ++k) {
+                nt.v[k] = static_cast<std::uint32_t>(m.positions.size());
+                m.positions.push_back(src.positions[t.v[k]]);
+                m.colours.push_back(c);
+            }
+            m.triangles.push_back(nt);
+        }
+        o.mesh = std::make_shared<const Mesh>(std::move(m));
+        o.material = 0;
+    }
+    return s;
+}
+
 FrameBuffer render_reference(const Scene& scene, const ReferenceOptions& options) {
     // Never destroyed: llvmpipe's threads and JIT are torn down with the process.
     static ReferenceRenderer* renderer = new ReferenceRenderer;

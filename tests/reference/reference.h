@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -77,6 +78,11 @@ class ReferenceRenderer {
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };
+
+// The scene with every triangle one unlit colour, colour(i) for the frame's i-th triangle (one
+// ambient light of 1, ka 1, nothing else): a pixel then shows only which triangle won it, or with
+// anti-aliasing how many of its samples each won.
+Scene unlit_triangles(const Scene& in, const std::function<glm::vec4(std::uint32_t)>& colour);
 
 // One-shot form for tests: renders with a process-wide ReferenceRenderer.
 FrameBuffer render_reference(const Scene& scene, const ReferenceOptions& options = {});

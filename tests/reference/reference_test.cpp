@@ -549,38 +549,11 @@ Scene antialiased(Scene s, Antialias a) {
 // Every triangle one constant, unlit colour: what each pixel shows is then its samples' coverage
 // alone, and the two sides must agree to rounding.
 Scene constant_colours(const Scene& in) {
-    Scene s = in;
-    Light ambient;
-    ambient.type = LightType::Ambient;
-    ambient.colour = glm::vec3(1.0f);
-    s.lights = {ambient};
-    Material unlit;
-    unlit.name = "unlit";
-    unlit.ka = 1.0f;
-    unlit.kd = 0.0f;
-    unlit.ks = 0.0f;
-    s.materials = {unlit};
-    std::uint32_t id = 0;
-    for (Object& o : s.objects) {
-        Mesh m;
-        const Mesh& src = *o.mesh;
-        for (const Triangle& t : src.triangles) {
-            const std::uint32_t h = (id + 1) * 2654435761u;
-            ++id;
-            const glm::vec4 c(float(h & 255) / 255.0f, float((h >> 8) & 255) / 255.0f,
-                              float((h >> 16) & 255) / 255.0f, 1.0f);
-            Triangle nt;
-            for (int k = 0; k < 3; ++k) {
-                nt.v[k] = static_cast<std::uint32_t>(m.positions.size());
-                m.positions.push_back(src.positions[t.v[k]]);
-                m.colours.push_back(c);
-            }
-            m.triangles.push_back(nt);
-        }
-        o.mesh = std::make_shared<const Mesh>(std::move(m));
-        o.material = 0;
-    }
-    return s;
+    return unlit_triangles(in, [](std::uint32_t id) {
+        const std::uint32_t h = (id + 1) * 2654435761u;
+        return glm::vec4(float(h & 255) / 255.0f, float((h >> 8) & 255) / 255.0f,
+                         float((h >> 16) & 255) / 255.0f, 1.0f);
+    });
 }
 
 // Triangles of every slope and size, overlapping at distinct constant depths, with their vertices
