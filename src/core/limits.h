@@ -41,8 +41,6 @@ inline constexpr int kMaxClippedVertices = 9;
 // each with the whole pool (docs/antialiasing.md). 4 per pixel: 32x32 chunk, 4096 fragments of
 // 36 bytes = 144 KiB, within L2.
 inline constexpr int kFragmentPoolPerPixel = 4;
-// The widest chunk (options.cpp accepts sides of 8 to 128): per-row scratch arrays are this long.
-inline constexpr int kMaxChunkSide = 128;
 // The most fragments one pixel keeps: past it, the two nearest in depth are merged into one.
 inline constexpr int kMaxFragmentsPerPixel = 16;
 

@@ -63,9 +63,9 @@ void blend_chunk(const DepthChunk& dc, const ChunkRect& region, FragmentPool& po
     // Per row: the primitive each pixel's samples all name (kMixed where they differ), and that
     // primitive's colour, shaded for runs of neighbours at once, fragments or not.
     constexpr std::uint32_t kMixed = kNoPrimitive - 1;
-    std::uint32_t row_id[kMaxChunkSide];
-    float row_nearest[kMaxChunkSide];
-    glm::vec4 row_colour[kMaxChunkSide];
+    std::uint32_t row_id[kMaxChunkSize];
+    float row_nearest[kMaxChunkSize];
+    glm::vec4 row_colour[kMaxChunkSize];
     for (int y = region.y0 - r.y0; y < region.y0 - r.y0 + region.h; ++y) {
         for (int x = xa; x < xb; ++x) {
             const int pixel = y * r.w + x;
@@ -80,7 +80,7 @@ void blend_chunk(const DepthChunk& dc, const ChunkRect& region, FragmentPool& po
             row_id[x] = differ == 0 ? sid[0] : kMixed;
             row_nearest[x] = nearest;
         }
-        bool done[kMaxChunkSide];  // resolved with the run: one primitive, no fragment
+        bool done[kMaxChunkSize];  // resolved with the run: one primitive, no fragment
         for (int x = xa; x < xb;) {
             const std::uint32_t id = row_id[x];
             int end = x + 1;
