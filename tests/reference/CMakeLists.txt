@@ -18,7 +18,8 @@ add_executable(tessera_reference main.cpp)
 target_compile_options(tessera_reference PRIVATE ${TESSERA_WARNINGS})
 target_link_libraries(tessera_reference PRIVATE tessera_reference_lib CLI11::CLI11 fmt::fmt)
 
-add_executable(tessera_reference_tests reference_test.cpp)
+add_executable(tessera_reference_tests reference_test.cpp texture_reference_test.cpp
+  blend_reference_test.cpp differential.cpp)
 target_include_directories(tessera_reference_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_options(tessera_reference_tests PRIVATE ${TESSERA_WARNINGS})
 target_link_libraries(tessera_reference_tests PRIVATE tessera_reference_lib GTest::gtest fmt::fmt)

@@ -1,7 +1,7 @@
 // What the reference does on the CPU after llvmpipe has drawn: composite the transparent layers
 // it drew one triangle at a time, and average a supersampled image down to the scene's size.
 // Both are a few lines of arithmetic, kept apart from the GL state so that tests can check them
-// on hand-made inputs (reference_test.cpp).
+// on hand-made inputs (blend_reference_test.cpp).
 #pragma once
 
 #include <cstdint>

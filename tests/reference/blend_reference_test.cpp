@@ -1,0 +1,209 @@
+// Differential tests of transparency and anti-aliasing: the reference's exact per-pixel layers
+// and its supersampling at tessera's sample positions (reference.cpp, resolve.cpp). Thresholds
+// in docs/testing.md.
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "differential.h"
+#include "resolve.h"
+
+namespace tessera::reference {
+namespace {
+
+// ---- transparency ------------------------------------------------------------------------------
+
+// A see-through ball drawn with both faces, an opaque ring through it, a tinted quad cutting into
+// it, a checkered film in front, given in no depth order: the reference composites each pixel's
+// layers by depth (intersections included), as tessera's A-buffer does.
+TEST(Reference, TransparentSurfacesThroughEachOtherInAnyOrder) {
+    expect_within(load("transparent"), "transparent", kLit);
+}
+
+// The comparison has teeth: GL blending in submission order (what an application without
+// sorting gets) is wrong where surfaces overlap out of order, and fails the same threshold.
+TEST(Reference, BlendingInSubmissionOrderIsToldApart) {
+    ReferenceOptions submission;
+    submission.transparency = Transparency::Submission;
+    for (const char* name : {"fig5_4_transparent_front_to_back", "fig5_4_transparent_shuffled"}) {
+        const Comparison c = render_and_compare(gallery_scene(name),
+                                                fmt::format("{} blended in submission order", name),
+                                                nullptr, submission);
+        EXPECT_TRUE(c.psnr < kLit.min_psnr || c.over_fraction() > kLit.max_over) << name;
+    }
+    const Comparison c = render_and_compare(load("transparent"),
+                                            "transparent blended in submission order", nullptr,
+                                            submission);
+    EXPECT_TRUE(c.psnr < kLit.min_psnr || c.over_fraction() > kLit.max_over);
+}
+
+// The oracle itself: the reference's layers give the same bits whatever order the panes come in,
+// and GL's own blending agrees with them when the panes are given back to front.
+TEST(Reference, ReferenceLayersDoNotDependOnOrder) {
+    const FrameBuffer a = render_reference(gallery_scene("fig5_4_transparent_back_to_front"));
+    const FrameBuffer b = render_reference(gallery_scene("fig5_4_transparent_front_to_back"));
+    const FrameBuffer c = render_reference(gallery_scene("fig5_4_transparent_shuffled"));
+    EXPECT_EQ(a.rgba, b.rgba);
+    EXPECT_EQ(a.rgba, c.rgba);
+    ReferenceOptions submission;
+    submission.transparency = Transparency::Submission;
+    const FrameBuffer blended =
+        render_reference(gallery_scene("fig5_4_transparent_back_to_front"), submission);
+    const Comparison d = compare(a, blended);
+    EXPECT_GE(d.psnr, kLit.min_psnr);
+    EXPECT_LE(d.over_fraction(), kLit.max_over);
+}
+
+// The compositing arithmetic on hand-made layers: two layers over an opaque pixel, given in
+// either order, against the over operator written out.
+TEST(ReferenceResolve, CompositesLayersNearestFirst) {
+    const std::uint8_t base[4] = {200, 100, 0, 255};
+    const Layer near{0, 0.25f, {255, 0, 0, 128}}, far{0, 0.5f, {0, 0, 255, 64}};
+    for (bool reversed : {false, true}) {
+        std::vector<Layer> layers = reversed ? std::vector<Layer>{far, near}
+                                             : std::vector<Layer>{near, far};
+        std::vector<std::uint8_t> pixel(base, base + 4);
+        composite_layers(layers, pixel);
+        const double an = 128 / 255.0, af = 64 / 255.0;
+        for (int k = 0; k < 3; ++k) {
+            const double expected = an * near.rgba[k] + (1 - an) * af * far.rgba[k] +
+                                    (1 - an) * (1 - af) * base[k];
+            EXPECT_NEAR(pixel[k], expected, 0.5 + 1e-9) << k;
+        }
+        EXPECT_EQ(pixel[3], 255);
+    }
+}
+
+// The downsample averages the 16 samples of each block, or the 8 of its checkerboard whose
+// (column + row from the top) is even; GL's rows count from the bottom.
+TEST(ReferenceResolve, DownsampleAveragesTesserasSamples) {
+    constexpr int f = 4;
+    std::vector<std::uint8_t> src(f * f * 4, 0);
+    for (int j = 0; j < f; ++j)      // row from the top
+        for (int i = 0; i < f; ++i)  // column
+            src[((f - 1 - j) * f + i) * 4] = (i + j) % 2 == 0 ? 200 : 40;
+    EXPECT_EQ(downsample(src, 1, 1, f, Antialias::ABuffer16)[0], 120);
+    EXPECT_EQ(downsample(src, 1, 1, f, Antialias::ABuffer8)[0], 200);
+}
+
+// ---- anti-aliasing -----------------------------------------------------------------------------
+
+// The reference draws an anti-aliased scene 4 times as wide and high and averages each 4x4 block
+// over tessera's samples: the block's pixel centres are tessera's sample positions, GL's fill
+// rule decides the ties at them, so coverage can be compared exactly.
+Scene antialiased(Scene s, Antialias a) {
+    s.options.antialias = a;
+    return s;
+}
+
+// Every triangle one constant, unlit colour: what each pixel shows is then its samples' coverage
+// alone, and the two sides must agree to rounding.
+Scene constant_colours(const Scene& in) {
+    return unlit_triangles(in, [](std::uint32_t id) {
+        const std::uint32_t h = (id + 1) * 2654435761u;
+        return glm::vec4(float(h & 255) / 255.0f, float((h >> 8) & 255) / 255.0f,
+                         float((h >> 16) & 255) / 255.0f, 1.0f);
+    });
+}
+
+// Triangles of every slope and size, overlapping at distinct constant depths, with their vertices
+// on the 1/256-pixel grid under a parallel camera whose window is the viewport (one unit, one
+// pixel). Both sides then snap every vertex to itself (tessera to 1/256 of a pixel, llvmpipe to
+// 1/256 of a supersampled pixel, a finer grid holding the same points), edges pass exactly
+// through sample positions where the fill rule decides, and coverage must agree to the sample.
+Scene snapped_triangles(int count) {
+    Scene s = load("edges");
+    s.objects.clear();
+    Mesh m;
+    std::uint32_t state = 12345;
+    const auto next = [&state](int n) {
+        state = state * 1664525u + 1013904223u;
+        return static_cast<int>((state >> 8) % static_cast<std::uint32_t>(n));
+    };
+    for (int i = 0; i < count; ++i) {
+        const int size = 5 + next(56);  // pixels
+        const int cx = 8 + next(240), cy = 8 + next(176);
+        const float z = -4.0f + 8.0f * (float(next(count * 4)) + 0.5f) / float(count * 4);
+        for (int k = 0; k < 3; ++k) {
+            const int x = std::clamp(cx * 256 + next(2 * size * 256) - size * 256, 0, 256 * 256);
+            const int y = std::clamp(cy * 256 + next(2 * size * 256) - size * 256, 0, 192 * 256);
+            m.positions.push_back({float(x) / 256.0f, float(y) / 256.0f, z});
+        }
+        const auto v = static_cast<std::uint32_t>(3 * i);
+        m.triangles.push_back({{v, v + 1, v + 2}});
+    }
+    s.objects.push_back({"snapped triangles", std::make_shared<const Mesh>(std::move(m)),
+                         glm::mat4(1.0f), 0});
+    return s;
+}
+
+struct CoverageCase {
+    const char* scene;  // a gallery scene, "edges", or "snapped"
+    Antialias antialias;
+    Threshold threshold;
+};
+class AntialiasedCoverage : public ::testing::TestWithParam<CoverageCase> {};
+
+TEST_P(AntialiasedCoverage, MatchesSupersampledLlvmpipe) {
+    const CoverageCase& p = GetParam();
+    const std::string name = p.scene;
+    const Scene base = name == "edges"     ? load(name)
+                       : name == "snapped" ? snapped_triangles(400)
+                                           : gallery_scene(name);
+    expect_within(antialiased(constant_colours(base), p.antialias),
+                  fmt::format("coverage/{} {}", name, to_string(p.antialias)), p.threshold);
+}
+
+// Perspective scenes: their vertices land off the 1/256 grid, and llvmpipe snaps them to a grid
+// 4 times finer than tessera's, so an edge can sit up to 1/512 pixel apart on the two sides and a
+// sample that close to it flips (docs/testing.md). Measured, then set a little above.
+INSTANTIATE_TEST_SUITE_P(
+    Reference, AntialiasedCoverage,
+    ::testing::Values(CoverageCase{"edges", Antialias::ABuffer16, kNoOutliers},
+                      CoverageCase{"edges", Antialias::ABuffer8, kNoOutliers},
+                      CoverageCase{"snapped", Antialias::ABuffer16, kNoOutliers},
+                      CoverageCase{"snapped", Antialias::ABuffer8, kNoOutliers},
+                      CoverageCase{"fig5_2_cone", Antialias::ABuffer16, {58.0, 0.001}},
+                      CoverageCase{"fig5_2_cone", Antialias::ABuffer8, {55.0, 0.0005}},
+                      CoverageCase{"fig5_4_ring_cube", Antialias::ABuffer16, {58.0, 0.001}},
+                      CoverageCase{"spheres", Antialias::ABuffer16, {45.0, 0.03}},
+                      CoverageCase{"spheres", Antialias::ABuffer8, {42.0, 0.018}}),
+    [](const auto& p) { return fmt::format("{}_{}", p.param.scene, to_string(p.param.antialias)); });
+
+// Lit and textured, anti-aliased: tessera shades a primitive once a pixel (lazily, at the pixel
+// centre) where the supersampled reference shades each of its 16 samples, and filters a texture
+// once at level lambda where the reference averages 16 probes two levels finer. The thresholds
+// are set from those differences (docs/testing.md, "Anti-aliasing").
+struct LitCase {
+    const char* scene;
+    Antialias antialias;
+    Threshold threshold;
+};
+class AntialiasedLit : public ::testing::TestWithParam<LitCase> {};
+
+TEST_P(AntialiasedLit, MatchesSupersampledLlvmpipe) {
+    const LitCase& p = GetParam();
+    const std::string name = p.scene;
+    const Scene base = name == "transparent" || name == "lights" ? load(name) : gallery_scene(name);
+    expect_within(antialiased(base, p.antialias),
+                  fmt::format("antialiased/{} {}", name, to_string(p.antialias)), p.threshold);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Reference, AntialiasedLit,
+    ::testing::Values(LitCase{"fig5_2_cone", Antialias::ABuffer16, {60.0, 0.001}},
+                      LitCase{"lights", Antialias::ABuffer16, {50.0, 0.02}},
+                      LitCase{"spheres", Antialias::ABuffer16, {42.0, 0.13}},
+                      LitCase{"transparent", Antialias::ABuffer16, {53.0, 0.012}},
+                      LitCase{"fig5_4_transparent_shuffled", Antialias::ABuffer16, {53.0, 0.006}},
+                      LitCase{"fig5_4_ring_cube", Antialias::ABuffer16, {52.0, 0.016}}),
+    [](const auto& p) { return fmt::format("{}_{}", p.param.scene, to_string(p.param.antialias)); });
+
+}  // namespace
+}  // namespace tessera::reference
