@@ -9,7 +9,8 @@ if(NOT OSMESA_FOUND)
   return()
 endif()
 
-add_library(tessera_reference_lib STATIC reference.cpp resolve.cpp)
+add_library(tessera_reference_lib STATIC reference.cpp reference_blend.cpp reference_image.cpp
+  resolve.cpp)
 target_include_directories(tessera_reference_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(tessera_reference_lib PRIVATE ${TESSERA_WARNINGS})
 target_link_libraries(tessera_reference_lib PUBLIC tessera PkgConfig::OSMESA PRIVATE fmt::fmt)

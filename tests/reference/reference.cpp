@@ -1,10 +1,7 @@
 // The reference renderer: tessera's Scene -> fixed-function OpenGL 1.x state and vertex arrays ->
 // llvmpipe (OSMesa) -> RGBA8, row 0 at the top. The GL state mirrors tessera's gl profile
 // (docs/testing.md lists where the two still differ and why).
-#include "reference.h"
-
-#include <GL/osmesa.h>
-#include <GL/glext.h>
+#include "reference_impl.h"
 
 #include <algorithm>
 #include <bit>
@@ -15,9 +12,6 @@
 
 #include <fmt/format.h>
 #include <glm/gtc/type_ptr.hpp>
-
-#include "resolve.h"
-#include "tessera/error.h"
 
 namespace tessera::reference {
 
@@ -83,28 +77,6 @@ GLCamera gl_camera(const Camera& c) {
 
 namespace {
 
-GLenum gl_depth_func(DepthFunc f) {
-    switch (f) {
-        case DepthFunc::Never:
-            return GL_NEVER;
-        case DepthFunc::Less:
-            return GL_LESS;
-        case DepthFunc::Equal:
-            return GL_EQUAL;
-        case DepthFunc::LessEqual:
-            return GL_LEQUAL;
-        case DepthFunc::Greater:
-            return GL_GREATER;
-        case DepthFunc::NotEqual:
-            return GL_NOTEQUAL;
-        case DepthFunc::GreaterEqual:
-            return GL_GEQUAL;
-        case DepthFunc::Always:
-            return GL_ALWAYS;
-    }
-    return GL_LESS;
-}
-
 void set4(GLenum light, GLenum what, glm::vec3 v, float w = 1.0f) {
     const GLfloat f[4] = {v.x, v.y, v.z, w};
     glLightfv(light, what, f);
@@ -127,104 +99,7 @@ GLint gl_wrap(TextureWrap w) {
     return GL_REPEAT;
 }
 
-// The entry points past OpenGL 1.x that the multisampled benchmark variant needs, from OSMesa.
-struct FramebufferApi {
-    PFNGLGENFRAMEBUFFERSPROC gen_framebuffers = nullptr;
-    PFNGLDELETEFRAMEBUFFERSPROC delete_framebuffers = nullptr;
-    PFNGLBINDFRAMEBUFFERPROC bind_framebuffer = nullptr;
-    PFNGLCHECKFRAMEBUFFERSTATUSPROC check_framebuffer_status = nullptr;
-    PFNGLFRAMEBUFFERRENDERBUFFERPROC framebuffer_renderbuffer = nullptr;
-    PFNGLGENRENDERBUFFERSPROC gen_renderbuffers = nullptr;
-    PFNGLDELETERENDERBUFFERSPROC delete_renderbuffers = nullptr;
-    PFNGLBINDRENDERBUFFERPROC bind_renderbuffer = nullptr;
-    PFNGLRENDERBUFFERSTORAGEMULTISAMPLEPROC renderbuffer_storage_multisample = nullptr;
-    PFNGLBLITFRAMEBUFFERPROC blit_framebuffer = nullptr;
-
-    template <class F>
-    static void get(F& f, const char* name) {
-        f = reinterpret_cast<F>(OSMesaGetProcAddress(name));
-        if (!f) throw Error(fmt::format("reference: OSMesa has no {}", name));
-    }
-    void load() {
-        if (blit_framebuffer) return;
-        get(gen_framebuffers, "glGenFramebuffers");
-        get(delete_framebuffers, "glDeleteFramebuffers");
-        get(bind_framebuffer, "glBindFramebuffer");
-        get(check_framebuffer_status, "glCheckFramebufferStatus");
-        get(framebuffer_renderbuffer, "glFramebufferRenderbuffer");
-        get(gen_renderbuffers, "glGenRenderbuffers");
-        get(delete_renderbuffers, "glDeleteRenderbuffers");
-        get(bind_renderbuffer, "glBindRenderbuffer");
-        get(renderbuffer_storage_multisample, "glRenderbufferStorageMultisample");
-        get(blit_framebuffer, "glBlitFramebuffer");
-    }
-};
-
-// The indices of the object's transparent (or opaque) triangles into `out`: a triangle is
-// transparent where a vertex's alpha times the material's is below 1, as in tessera's set-up.
-void select_triangles(const Scene& scene, const Object& obj, bool transparent,
-                      std::vector<GLuint>& out) {
-    out.clear();
-    const Mesh& mesh = *obj.mesh;
-    const float material_alpha = scene.materials[obj.material].alpha;
-    for (const Triangle& t : mesh.triangles) {
-        float a = material_alpha;
-        if (!mesh.colours.empty())
-            for (std::uint32_t v : t.v) a = std::min(a, mesh.colours[v].a * material_alpha);
-        if ((a < 1.0f) == transparent) out.insert(out.end(), t.v, t.v + 3);
-    }
-}
-
-// The factor the reference supersamples an anti-aliased scene by: tessera's samples are the
-// 4x4 grid's (or its checkerboard), which are the pixel centres of an image 4 times as wide and
-// as high.
-constexpr int kSupersample = 4;
-
 }  // namespace
-
-struct ReferenceRenderer::Impl {
-    OSMesaContext ctx = nullptr;
-    std::vector<std::uint8_t> buffer;  // OSMesa's colour buffer, row 0 at the bottom
-    int width = 0, height = 0;         // of the drawing buffer: the scene's times `factor`
-    int factor = 1;                    // this frame's supersampling factor
-    Antialias antialias = Antialias::None;  // this frame's: which of a block's samples count
-    GLint max_lights = 8;
-    // GL texture objects holding tessera's own mip chains, one per texture (the shared_ptr keeps
-    // the key alive, so a pointer is never reused for another texture).
-    std::map<const Texture*, std::pair<std::shared_ptr<const Texture>, GLuint>> textures;
-    std::vector<std::uint32_t> level_scratch;
-
-    // The multisampled framebuffer of ReferenceOptions::msaa, for one size and sample count.
-    FramebufferApi fb;
-    GLuint msaa_fbo = 0, msaa_colour = 0, msaa_depth = 0;
-    int msaa_width = 0, msaa_height = 0, msaa_samples = 0;
-
-    // This frame's camera and lights.
-    GLCamera cam;
-    glm::vec3 ambient_sum{0.0f};
-    std::vector<const Light*> lights;
-    float lod_shift = 0;  // log2(factor): the level of detail the supersampled pixels lose
-
-    // Scratch, kept between frames.
-    std::vector<glm::vec4> colours;  // per-vertex colours the mesh does not hold as GL wants them
-    std::vector<GLuint> opaque_indices, transparent_indices;
-    std::vector<Layer> layers;
-    std::vector<std::uint8_t> triangle_colour, triangle_stencil;
-    std::vector<float> opaque_depth, triangle_depth;
-
-    GLuint texture_object(const std::shared_ptr<const Texture>& t);
-    void make_current(int w, int h);
-    void bind_msaa(int samples);
-    void check(const Scene& scene, const ReferenceOptions& options) const;
-    void begin_frame(const Scene& scene);
-    void light_colours(float sa, float sd) const;
-    void bind(const Scene& scene, const Object& obj);
-    void draw_triangles(const Scene& scene, const Object& obj, const GLuint* indices,
-                        std::size_t count);
-    void draw_layers(const Scene& scene);
-    void draw(const Scene& scene, const ReferenceOptions& options);
-    void read_back(FrameBuffer& out) const;
-};
 
 void ReferenceRenderer::Impl::make_current(int w, int h) {
     if (w != width || h != height || buffer.empty()) {
@@ -235,43 +110,6 @@ void ReferenceRenderer::Impl::make_current(int w, int h) {
     if (!OSMesaMakeCurrent(ctx, buffer.data(), GL_UNSIGNED_BYTE, w, h))
         throw Error("reference: OSMesaMakeCurrent failed");
     glGetIntegerv(GL_MAX_LIGHTS, &max_lights);
-}
-
-// Binds (making it first if the size or count changed) a framebuffer of `samples` samples a
-// pixel, colour RGBA8 and depth 24 + stencil 8, the size of the drawing buffer.
-void ReferenceRenderer::Impl::bind_msaa(int samples) {
-    fb.load();
-    if (msaa_fbo == 0 || msaa_width != width || msaa_height != height || msaa_samples != samples) {
-        if (msaa_fbo) {
-            fb.delete_framebuffers(1, &msaa_fbo);
-            fb.delete_renderbuffers(1, &msaa_colour);
-            fb.delete_renderbuffers(1, &msaa_depth);
-        }
-        GLint max_samples = 0;
-        glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
-        if (samples > max_samples)
-            throw Error(fmt::format("reference: llvmpipe has at most {} samples a pixel, not {}",
-                                    max_samples, samples));
-        fb.gen_framebuffers(1, &msaa_fbo);
-        fb.gen_renderbuffers(1, &msaa_colour);
-        fb.gen_renderbuffers(1, &msaa_depth);
-        fb.bind_renderbuffer(GL_RENDERBUFFER, msaa_colour);
-        fb.renderbuffer_storage_multisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
-        fb.bind_renderbuffer(GL_RENDERBUFFER, msaa_depth);
-        fb.renderbuffer_storage_multisample(GL_RENDERBUFFER, samples, GL_DEPTH24_STENCIL8, width,
-                                            height);
-        fb.bind_framebuffer(GL_FRAMEBUFFER, msaa_fbo);
-        fb.framebuffer_renderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
-                                    msaa_colour);
-        fb.framebuffer_renderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
-                                    msaa_depth);
-        if (fb.check_framebuffer_status(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-            throw Error(fmt::format("reference: a {}-sample framebuffer is not complete", samples));
-        msaa_width = width;
-        msaa_height = height;
-        msaa_samples = samples;
-    }
-    fb.bind_framebuffer(GL_FRAMEBUFFER, msaa_fbo);
 }
 
 ReferenceRenderer::ReferenceRenderer() : impl_(std::make_unique<Impl>()) {
@@ -599,58 +437,6 @@ void ReferenceRenderer::Impl::draw_triangles(const Scene& scene, const Object& o
     }
 }
 
-// Transparency, exactly: the opaque image and depth are kept; then each transparent triangle is
-// drawn alone into a cleared buffer (stencil marks what it covers, depth what it is at), read
-// back, and kept at each pixel where it passes the depth function against the opaque depth. The
-// layers are then composited by depth on the CPU (resolve.cpp), as tessera's A-buffer resolves
-// its fragments, whatever order they came in, and through each other where they intersect.
-void ReferenceRenderer::Impl::draw_layers(const Scene& scene) {
-    const std::size_t pixels = static_cast<std::size_t>(width) * height;
-    glFinish();
-    opaque_depth.resize(pixels);
-    triangle_depth.resize(pixels);
-    triangle_stencil.resize(pixels);
-    triangle_colour.resize(pixels * 4);
-    std::vector<std::uint8_t> opaque_colour = buffer;
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, width, height, GL_DEPTH_COMPONENT, GL_FLOAT, opaque_depth.data());
-    layers.clear();
-
-    glEnable(GL_STENCIL_TEST);
-    glStencilFunc(GL_ALWAYS, 1, 0xff);
-    glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
-    glDepthFunc(GL_ALWAYS);  // one triangle does not hide itself; its depth is written
-    glDepthMask(GL_TRUE);
-    for (const Object& obj : scene.objects) {
-        select_triangles(scene, obj, true, transparent_indices);
-        if (transparent_indices.empty()) continue;
-        bind(scene, obj);
-        for (std::size_t i = 0; i < transparent_indices.size(); i += 3) {
-            glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-            draw_triangles(scene, obj, transparent_indices.data() + i, 3);
-            glReadPixels(0, 0, width, height, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE,
-                         triangle_stencil.data());
-            glReadPixels(0, 0, width, height, GL_DEPTH_COMPONENT, GL_FLOAT,
-                         triangle_depth.data());
-            glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, triangle_colour.data());
-            for (std::size_t p = 0; p < pixels; ++p) {
-                if (!triangle_stencil[p] ||
-                    !depth_passes(scene.options.depth_func, triangle_depth[p], opaque_depth[p]))
-                    continue;
-                Layer l{static_cast<std::uint32_t>(p), triangle_depth[p], {}};
-                std::copy_n(triangle_colour.data() + p * 4, 4, l.rgba);
-                layers.push_back(l);
-            }
-        }
-    }
-    glDisable(GL_STENCIL_TEST);
-    glDepthFunc(gl_depth_func(scene.options.depth_func));
-    glFinish();
-    // Back into OSMesa's own buffer (the same memory it draws into).
-    std::copy(opaque_colour.begin(), opaque_colour.end(), buffer.begin());
-    composite_layers(layers, buffer);
-}
-
 void ReferenceRenderer::Impl::draw(const Scene& scene, const ReferenceOptions& options) {
     check(scene, options);
     factor = options.msaa == 0 && scene.options.antialias != Antialias::None ? kSupersample : 1;
@@ -760,87 +546,12 @@ std::vector<double> ReferenceRenderer::bench(const Scene& scene, int frames, int
     return ms;
 }
 
-Scene unlit_triangles(const Scene& in, const std::function<glm::vec4(std::uint32_t)>& colour) {
-    Scene s = in;
-    Light ambient;
-    ambient.type = LightType::Ambient;
-    ambient.colour = glm::vec3(1.0f);
-    s.lights = {ambient};
-    Material unlit;
-    unlit.name = "unlit";
-    unlit.ka = 1.0f;
-    unlit.kd = 0.0f;
-    unlit.ks = 0.0f;
-    s.materials = {unlit};
-    std::uint32_t id = 0;
-    for (Object& o : s.objects) {
-        Mesh m;
-        const Mesh& src = *o.mesh;
-        for (const Triangle& t : src.triangles) {
-            const glm::vec4 c = colour(id++);
-            Triangle nt;
-            for (int k = 0; k < 3; ++k) {
-                nt.v[k] = static_cast<std::uint32_t>(m.positions.size());
-                m.positions.push_back(src.positions[t.v[k]]);
-                m.colours.push_back(c);
-            }
-            m.triangles.push_back(nt);
-        }
-        o.mesh = std::make_shared<const Mesh>(std::move(m));
-        o.material = 0;
-    }
-    return s;
-}
-
 FrameBuffer render_reference(const Scene& scene, const ReferenceOptions& options) {
     // Never destroyed: llvmpipe's threads and JIT are torn down with the process.
     static ReferenceRenderer* renderer = new ReferenceRenderer;
     FrameBuffer out;
     renderer->render(scene, out, options);
     return out;
-}
-
-Comparison compare(const FrameBuffer& a, const FrameBuffer& b, int tolerance) {
-    if (a.width != b.width || a.height != b.height || a.rgba.size() != b.rgba.size())
-        throw Error(fmt::format("compare: images differ in size ({}x{} and {}x{})", a.width,
-                                a.height, b.width, b.height));
-    Comparison c;
-    c.pixels = static_cast<std::size_t>(a.width) * a.height;
-    double squared = 0;
-    for (std::size_t i = 0; i < c.pixels; ++i) {
-        int worst = 0;
-        for (int k = 0; k < 3; ++k) {
-            const int d = std::abs(int(a.rgba[i * 4 + k]) - int(b.rgba[i * 4 + k]));
-            squared += double(d) * d;
-            worst = std::max(worst, d);
-        }
-        if (worst > tolerance) ++c.over;
-        c.max_difference = std::max(c.max_difference, worst);
-    }
-    const double mse = squared / (3.0 * double(c.pixels));
-    c.psnr =
-        mse == 0 ? std::numeric_limits<double>::infinity() : 10.0 * std::log10(255.0 * 255.0 / mse);
-    return c;
-}
-
-FrameBuffer difference_image(const FrameBuffer& a, const FrameBuffer& b, int tolerance, int gain) {
-    FrameBuffer d;
-    d.width = a.width;
-    d.height = a.height;
-    d.rgba.assign(a.rgba.size(), 0);
-    const std::size_t pixels = static_cast<std::size_t>(a.width) * a.height;
-    for (std::size_t i = 0; i < pixels && i * 4 < b.rgba.size(); ++i) {
-        int worst = 0;
-        for (int k = 0; k < 3; ++k)
-            worst = std::max(worst, std::abs(int(a.rgba[i * 4 + k]) - int(b.rgba[i * 4 + k])));
-        const auto grey = static_cast<std::uint8_t>(std::min(255, worst * gain));
-        d.rgba[i * 4 + 0] = grey;
-        d.rgba[i * 4 + 1] = worst > tolerance ? 0 : grey;
-        d.rgba[i * 4 + 2] = worst > tolerance ? 0 : grey;
-        if (worst > tolerance) d.rgba[i * 4 + 0] = 255;
-        d.rgba[i * 4 + 3] = 255;
-    }
-    return d;
 }
 
 }  // namespace tessera::reference
