@@ -91,49 +91,35 @@ void rasterize_samples(const Primitive& p, std::uint32_t id, bool depth_clip, co
     const ChunkRect& r = dc.rect;
     const int x0 = std::max(r.x0, p.xmin), x1 = std::min(r.x0 + r.w - 1, p.xmax);
     const int y0 = std::max(r.y0, p.ymin), y1 = std::min(r.y0 + r.h - 1, p.ymax);
-    if (x1 < x0) return;
     const int n = dc.samples;
-    const CoverageMask all = pattern.all();
-    std::int64_t inner[3], outer[3];
-    sample_reach_shifts(p, pattern, inner, outer);
-    const std::int64_t last = x1 - x0;
     std::uint32_t bit[16];  // sample s's bit of a mask, as data (vector code has no per-lane shift)
     for (int s = 0; s < 16; ++s) bit[s] = 1u << s;
     std::uint64_t rasterized = 0, passed = 0;
-    for (int y = y0; y <= y1; ++y) {
-        // Pixels that may have a sample inside (centre not farther than the reach outside any
-        // edge), and among them those wholly inside: two spans, since a triangle is convex.
-        const Span maybe = row_span(p, x0, y, last, outer);
-        if (maybe.first >= maybe.end) continue;
-        const Span whole = row_span(p, x0, y, last, inner);
+    float z_rows[16];
+    const auto row = [&](int y) {
         const float fy = static_cast<float>(y - p.oy);
-        float z_rows[16];
         for (int s = 0; s < n; ++s) z_rows[s] = p.z.row(fy + pattern.fy[s]);
-        for (std::int64_t o = maybe.first; o < maybe.end; ++o) {
-            const int x = x0 + static_cast<int>(o);
-            CoverageMask mask = all;
-            if (o < whole.first || o >= whole.end) {
-                mask = coverage(p, pattern, p.edge[0].at(x, y), p.edge[1].at(x, y), p.edge[2].at(x, y));
-                if (!mask) continue;
-            }
-            ++rasterized;
-            const int base = ((y - r.y0) * r.w + (x - r.x0)) * n;
-            float* __restrict depth = dc.depth + base;
-            std::uint32_t* __restrict ids = dc.id + base;
-            const float fx = static_cast<float>(x - p.ox);
-            // Branch-free over the samples, so that the compiler can take four at a time.
-            unsigned any = 0;
-            for (int s = 0; s < n; ++s) {
-                const float z = p.z.at(z_rows[s], fx + pattern.fx[s]);
-                const bool in_range = !depth_clip || ((z >= 0.0f) & (z <= 1.0f));
-                const bool pass = ((mask & bit[s]) != 0) & in_range & passes<F>(z, depth[s]);
-                depth[s] = pass ? z : depth[s];
-                ids[s] = pass ? id : ids[s];
-                any |= pass;
-            }
-            passed += any;
+    };
+    const auto pixel = [&](int x, int y, CoverageMask mask) {
+        ++rasterized;
+        const int base = ((y - r.y0) * r.w + (x - r.x0)) * n;
+        float* __restrict depth = dc.depth + base;
+        std::uint32_t* __restrict ids = dc.id + base;
+        const float fx = static_cast<float>(x - p.ox);
+        // Branch-free over the samples, so that the compiler can take four at a time.
+        unsigned any = 0;
+        for (int s = 0; s < n; ++s) {
+            const float z = p.z.at(z_rows[s], fx + pattern.fx[s]);
+            const bool in_range = !depth_clip || ((z >= 0.0f) & (z <= 1.0f));
+            const bool pass = ((mask & bit[s]) != 0) & in_range & passes<F>(z, depth[s]);
+            depth[s] = pass ? z : depth[s];
+            ids[s] = pass ? id : ids[s];
+            any |= pass;
         }
-    }
+        passed += any;
+        return true;
+    };
+    for_each_covered(p, pattern, x0, x1, y0, y1, row, pixel);
     counters.rasterized += rasterized;
     counters.passed += passed;
 }

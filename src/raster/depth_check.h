@@ -66,46 +66,27 @@ bool depth_check_transparent(const Primitive& p, std::uint32_t id, DepthFunc fun
     const ChunkRect& r = dc.rect;
     const int x0 = std::max(region.x0, p.xmin), x1 = std::min(region.x0 + region.w - 1, p.xmax);
     const int y0 = std::max(region.y0, p.ymin), y1 = std::min(region.y0 + region.h - 1, p.ymax);
-    if (x1 < x0) return true;
     const int n = dc.samples;
-    const CoverageMask all = pattern.all();
-    std::int64_t whole_shift[3], maybe_shift[3];
-    sample_reach_shifts(p, pattern, whole_shift, maybe_shift);
-    const std::int64_t last = x1 - x0;
-    for (int y = y0; y <= y1; ++y) {
-        // Pixels that may have a covered sample, and those with every sample covered.
-        const Span maybe = row_span(p, x0, y, last, maybe_shift);
-        if (maybe.first >= maybe.end) continue;
-        const Span whole = row_span(p, x0, y, last, whole_shift);
+    return for_each_covered(p, pattern, x0, x1, y0, y1, [](int) {}, [&](int x, int y, CoverageMask mask) {
         const float fy = static_cast<float>(y - p.oy);
-        for (std::int64_t o = maybe.first; o < maybe.end; ++o) {
-            const int x = x0 + static_cast<int>(o);
-            CoverageMask mask = all;
-            if (o < whole.first || o >= whole.end) {
-                mask = coverage(p, pattern, p.edge[0].at(x, y), p.edge[1].at(x, y), p.edge[2].at(x, y));
-                if (!mask) continue;
-            }
-            ++counters.rasterized;
-            const int pixel = (y - r.y0) * r.w + (x - r.x0);
-            const float fx = static_cast<float>(x - p.ox);
-            CoverageMask visible = 0;
-            for (int s = 0; s < n; ++s) {
-                if (!(mask & (1u << s))) continue;
-                const float z = p.z.at(p.z.row(fy + pattern.fy[s]), fx + pattern.fx[s]);
-                if ((!depth_clip || (z >= 0.0f && z <= 1.0f)) && depth_passes(func, z, dc.depth[pixel * n + s]))
-                    visible = static_cast<CoverageMask>(visible | (1u << s));
-            }
-            if (!visible) {
-                ++fragments.discarded_early;
-                continue;
-            }
-            ++counters.passed;
-            if (!pool.add(pixel, id, p.z.at(p.z.row(fy), fx), visible,
-                          [&](Fragment& f) { shade(f, x, y); }, fragments))
-                return false;
+        ++counters.rasterized;
+        const int pixel = (y - r.y0) * r.w + (x - r.x0);
+        const float fx = static_cast<float>(x - p.ox);
+        CoverageMask visible = 0;
+        for (int s = 0; s < n; ++s) {
+            if (!(mask & (1u << s))) continue;
+            const float z = p.z.at(p.z.row(fy + pattern.fy[s]), fx + pattern.fx[s]);
+            if ((!depth_clip || (z >= 0.0f && z <= 1.0f)) && depth_passes(func, z, dc.depth[pixel * n + s]))
+                visible = static_cast<CoverageMask>(visible | (1u << s));
         }
-    }
-    return true;
+        if (!visible) {
+            ++fragments.discarded_early;
+            return true;
+        }
+        ++counters.passed;
+        return pool.add(pixel, id, p.z.at(p.z.row(fy), fx), visible,
+                        [&](Fragment& f) { shade(f, x, y); }, fragments);
+    });
 }
 
 }  // namespace tessera

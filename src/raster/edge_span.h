@@ -66,4 +66,36 @@ inline void sample_reach_shifts(const Primitive& p, const SamplePattern& pattern
     }
 }
 
+// Visits the pixels of rows y0..y1, columns x0..x1 where primitive p covers at least one sample
+// of `pattern`: row(y) once before each row that has any, then pixel(x, y, mask) with the covered
+// samples' mask, computed only where an edge crosses the pixel (the maybe span less the whole
+// span). pixel returns false to stop the walk, and the walk then returns false.
+template <typename Row, typename Pixel>
+bool for_each_covered(const Primitive& p, const SamplePattern& pattern, int x0, int x1, int y0, int y1,
+                      Row&& row, Pixel&& pixel) {
+    if (x1 < x0) return true;
+    const CoverageMask all = pattern.all();
+    std::int64_t whole_shift[3], maybe_shift[3];
+    sample_reach_shifts(p, pattern, whole_shift, maybe_shift);
+    const std::int64_t last = x1 - x0;
+    for (int y = y0; y <= y1; ++y) {
+        // Pixels that may have a covered sample, and those with every sample covered: two spans,
+        // since a triangle is convex.
+        const Span maybe = row_span(p, x0, y, last, maybe_shift);
+        if (maybe.first >= maybe.end) continue;
+        const Span whole = row_span(p, x0, y, last, whole_shift);
+        row(y);
+        for (std::int64_t o = maybe.first; o < maybe.end; ++o) {
+            const int x = x0 + static_cast<int>(o);
+            CoverageMask mask = all;
+            if (o < whole.first || o >= whole.end) {
+                mask = coverage(p, pattern, p.edge[0].at(x, y), p.edge[1].at(x, y), p.edge[2].at(x, y));
+                if (!mask) continue;
+            }
+            if (!pixel(x, y, mask)) return false;
+        }
+    }
+    return true;
+}
+
 }  // namespace tessera
