@@ -167,42 +167,20 @@ glm::vec4 sample(const Texture& texture, const Sampler& sampler, float u, float 
 }
 
 void sample_run(const Texture& texture, const Sampler& sampler, const TexelFootprint* f, int n,
-                glm::vec4* texels, SampleCounters& total) {
-    const Storage& s = texture.storage();
-    // Counted here and added once: the caller's counters may alias anything, a local may not.
-    SampleCounters counters;
-    struct Merge {
-        SampleCounters& from;
-        SampleCounters& to;
-        ~Merge() {
-            to.texels += from.texels;
-            for (int l = 0; l < kMaxMipLevels; ++l) to.level_reads[l] += from.level_reads[l];
-        }
-    } merge{counters, total};
-    bool anisotropic = false;
-    for (int j = 0; j < n; ++j) anisotropic = anisotropic || f[j].taps > 1;
-    if (anisotropic) {
+                glm::vec4* texels, SampleCounters& counters) {
+    bool one_probe = true;
+    for (int j = 0; j < n; ++j) one_probe = one_probe && f[j].taps <= 1;
+    if (one_probe && (sampler.filter == TextureFilter::Trilinear || sampler.filter == TextureFilter::Anisotropic)) {
+        // The common case, inlined: trilinear (or its magnified bilinear) per pixel.
+        const Storage& s = texture.storage();
         for (int j = 0; j < n; ++j)
-            texels[j] = f[j].taps > 1
-                            ? sample_anisotropic(texture, sampler, f[j].u, f[j].v, f[j].lambda,
-                                                 {f[j].axis_u, f[j].axis_v}, f[j].taps, counters)
-                            : sample(texture, sampler, f[j].u, f[j].v, f[j].lambda, counters);
+            texels[j] = to_vec4(trilinear(s, sampler, f[j].u, f[j].v, f[j].lambda, counters) / 255.0f);
         return;
     }
-    switch (sampler.filter) {
-        case TextureFilter::Nearest:
-        case TextureFilter::Bilinear:
-            for (int j = 0; j < n; ++j)
-                texels[j] = sample(texture, sampler, f[j].u, f[j].v, f[j].lambda, counters);
-            return;
-        case TextureFilter::Trilinear:
-        case TextureFilter::Anisotropic:
-        default:
-            // The common case, inlined: trilinear (or its magnified bilinear) per pixel.
-            for (int j = 0; j < n; ++j)
-                texels[j] = to_vec4(trilinear(s, sampler, f[j].u, f[j].v, f[j].lambda, counters) / 255.0f);
-            return;
-    }
+    for (int j = 0; j < n; ++j)
+        texels[j] = f[j].taps > 1 ? sample_anisotropic(texture, sampler, f[j].u, f[j].v, f[j].lambda,
+                                                       {f[j].axis_u, f[j].axis_v}, f[j].taps, counters)
+                                  : sample(texture, sampler, f[j].u, f[j].v, f[j].lambda, counters);
 }
 
 glm::vec4 sample_anisotropic(const Texture& texture, const Sampler& sampler, float u, float v,
