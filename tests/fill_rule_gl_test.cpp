@@ -7,37 +7,15 @@
 
 #include <gtest/gtest.h>
 
+#include "test_util.h"
+
 #include "raster/depth_check.h"
 #include "raster/setup.h"
 
 namespace tessera {
 namespace {
 
-using Tri = std::array<glm::vec2, 3>;
-
-// Per pixel, how many of `tris` cover its centre under `rule`.
-std::vector<int> coverage(const std::vector<Tri>& tris, int w, int h, FillRule rule) {
-    std::vector<int> count(std::size_t(w) * h, 0);
-    std::vector<float> depth(count.size());
-    std::vector<std::uint32_t> id(count.size());
-    for (const Tri& t : tris) {
-        const ScreenVertex v[3] = {
-            {t[0].x, t[0].y, 0.5f, 1}, {t[1].x, t[1].y, 0.5f, 1}, {t[2].x, t[2].y, 0.5f, 1}};
-        VertexAttributes attr[3] = {};
-        SetupParams params;
-        params.fill_rule = rule;
-        params.width = w;
-        params.height = h;
-        Primitive p;
-        if (setup_triangle(v, attr, nullptr, nullptr, params, p) != SetupResult::Ok) continue;
-        DepthChunk dc{{0, 0, w, h}, depth.data(), id.data()};
-        clear_depth_chunk(dc);
-        DepthCheckCounters counters;
-        depth_check(p, 7, DepthFunc::Always, false, dc, counters);
-        for (std::size_t i = 0; i < count.size(); ++i) count[i] += id[i] == 7;
-    }
-    return count;
-}
+using Tri = ScreenTriangle;
 
 TEST(FillRuleGL, PixelCentreExactEdgesFollowBottomLeft) {
     // The square [2.5, 6.5]^2 of raster_test's top-left case: now its left and bottom edges are
@@ -45,24 +23,24 @@ TEST(FillRuleGL, PixelCentreExactEdgesFollowBottomLeft) {
     const std::vector<Tri> tris = {
         {glm::vec2(2.5f, 2.5f), glm::vec2(6.5f, 2.5f), glm::vec2(6.5f, 6.5f)},
         {glm::vec2(2.5f, 2.5f), glm::vec2(6.5f, 6.5f), glm::vec2(2.5f, 6.5f)}};
-    const std::vector<int> count = coverage(tris, 10, 10, FillRule::BottomLeft);
+    const std::vector<int> count = coverage_count(tris, 10, 10, FillRule::BottomLeft);
     for (int y = 0; y < 10; ++y)
         for (int x = 0; x < 10; ++x)
             EXPECT_EQ(count[std::size_t(y) * 10 + x],
                       (x >= 2 && x <= 5 && y >= 3 && y <= 6) ? 1 : 0)
                 << x << "," << y;
     // The single-pixel triangles of the top-left case, the other way round.
-    EXPECT_EQ(coverage({{glm::vec2(0, 0), glm::vec2(4, 0.5f), glm::vec2(0, 0.5f)}}, 4, 4,
+    EXPECT_EQ(coverage_count({{glm::vec2(0, 0), glm::vec2(4, 0.5f), glm::vec2(0, 0.5f)}}, 4, 4,
                        FillRule::BottomLeft)[0],
               1);
-    EXPECT_EQ(coverage({{glm::vec2(0, 0.5f), glm::vec2(4, 0.5f), glm::vec2(0, 1.0f)}}, 4, 4,
+    EXPECT_EQ(coverage_count({{glm::vec2(0, 0.5f), glm::vec2(4, 0.5f), glm::vec2(0, 1.0f)}}, 4, 4,
                        FillRule::BottomLeft)[0],
               0);
     // Vertical edges are decided as by the top-left rule: the left one is in, the right one out.
     const std::vector<Tri> tall = {
         {glm::vec2(1.5f, 0.0f), glm::vec2(1.5f, 4.0f), glm::vec2(3.5f, 2.0f)}};
-    const std::vector<int> a = coverage(tall, 6, 4, FillRule::BottomLeft);
-    const std::vector<int> b = coverage(tall, 6, 4, FillRule::TopLeft);
+    const std::vector<int> a = coverage_count(tall, 6, 4, FillRule::BottomLeft);
+    const std::vector<int> b = coverage_count(tall, 6, 4, FillRule::TopLeft);
     EXPECT_EQ(a, b);
     EXPECT_EQ(a[2 * 6 + 1], 1);
 }
@@ -81,20 +59,8 @@ TEST(FillRuleGL, SharedEdgesCoverEachPixelExactlyOnce) {
             g[j * (n + 1) + i] = {x0 + i * cell + (border ? 0 : 0.25f * quarter(rng)),
                                   y0 + j * cell + (border ? 0 : 0.25f * quarter(rng))};
         }
-    std::vector<Tri> tris;
-    for (int j = 0; j < n; ++j)
-        for (int i = 0; i < n; ++i) {
-            const glm::vec2 a = g[j * (n + 1) + i], b = g[j * (n + 1) + i + 1];
-            const glm::vec2 c = g[(j + 1) * (n + 1) + i], d = g[(j + 1) * (n + 1) + i + 1];
-            if ((i + j) % 2) {
-                tris.push_back({a, b, d});
-                tris.push_back({a, c, d});
-            } else {
-                tris.push_back({a, b, c});
-                tris.push_back({b, d, c});
-            }
-        }
-    const std::vector<int> count = coverage(tris, w, h, FillRule::BottomLeft);
+    const std::vector<Tri> tris = grid_triangles(g, n);
+    const std::vector<int> count = coverage_count(tris, w, h, FillRule::BottomLeft);
     const float x1 = x0 + n * cell, y1 = y0 + n * cell;
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {

@@ -10,6 +10,7 @@
 #include "raster/bin.h"
 #include "raster/depth_check.h"
 #include "raster/setup.h"
+#include "test_util.h"
 
 namespace tessera {
 namespace {
@@ -27,23 +28,6 @@ bool setup(glm::vec2 a, glm::vec2 b, glm::vec2 c, int w, int h, Primitive& p, gl
     VertexAttributes attr[3] = {};
     return setup_triangle(v, attr, nullptr, nullptr, {.cull = CullMode::None, .width = w, .height = h}, p) ==
            SetupResult::Ok;
-}
-
-// Per pixel, how many of `tris` cover its centre, through the depth check stage (depth func
-// always: every covered pixel passes and records the triangle).
-std::vector<int> coverage_count(const std::vector<std::array<glm::vec2, 3>>& tris, int w, int h) {
-    std::vector<int> count(std::size_t(w) * h, 0);
-    Canvas canvas(w, h);
-    for (const auto& t : tris) {
-        Primitive p;
-        if (!setup(t[0], t[1], t[2], w, h, p)) continue;
-        DepthChunk dc = canvas.chunk();
-        clear_depth_chunk(dc);
-        DepthCheckCounters counters;
-        depth_check(p, 7, DepthFunc::Always, false, dc, counters);
-        for (std::size_t i = 0; i < count.size(); ++i) count[i] += canvas.id[i] == 7;
-    }
-    return count;
 }
 
 // A pixel centre's position relative to a polygon: inside, outside, or within `eps` of its
@@ -111,20 +95,7 @@ TEST(Watertight, JitteredGridCoversTheRectangleExactlyOnce) {
             g[j * (n + 1) + i] = {x0 + i * cell + (border ? 0 : jitter(rng) * cell),
                                   y0 + j * cell + (border ? 0 : jitter(rng) * cell)};
         }
-    std::vector<std::array<glm::vec2, 3>> tris;
-    for (int j = 0; j < n; ++j)
-        for (int i = 0; i < n; ++i) {
-            const glm::vec2 a = g[j * (n + 1) + i], b = g[j * (n + 1) + i + 1];
-            const glm::vec2 c = g[(j + 1) * (n + 1) + i], d = g[(j + 1) * (n + 1) + i + 1];
-            // Alternate the diagonal, and the winding, so that every edge orientation occurs.
-            if ((i + j) % 2) {
-                tris.push_back({a, b, d});
-                tris.push_back({a, c, d});
-            } else {
-                tris.push_back({a, b, c});
-                tris.push_back({b, d, c});
-            }
-        }
+    const std::vector<ScreenTriangle> tris = grid_triangles(g, n);  // every edge orientation
     const std::vector<int> count = coverage_count(tris, w, h);
     const float x1 = x0 + n * cell, y1 = y0 + n * cell;
     for (int y = 0; y < h; ++y)

@@ -1,6 +1,8 @@
 // Helpers the tests share: scratch files, and catching tessera::Error messages.
 #include "test_util.h"
 
+#include "raster/depth_check.h"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -80,4 +82,46 @@ std::string error_message(const std::function<void()>& f) {
 
 std::string source_path(const std::string& relative) {
     return (fs::path(TESSERA_SOURCE_DIR) / relative).string();
+}
+
+std::vector<int> coverage_count(const std::vector<ScreenTriangle>& tris, int w, int h,
+                                tessera::FillRule rule) {
+    using namespace tessera;
+    std::vector<int> count(std::size_t(w) * h, 0);
+    std::vector<float> depth(count.size());
+    std::vector<std::uint32_t> id(count.size());
+    for (const ScreenTriangle& t : tris) {
+        const ScreenVertex v[3] = {
+            {t[0].x, t[0].y, 0.5f, 1}, {t[1].x, t[1].y, 0.5f, 1}, {t[2].x, t[2].y, 0.5f, 1}};
+        VertexAttributes attr[3] = {};
+        SetupParams params;
+        params.fill_rule = rule;
+        params.width = w;
+        params.height = h;
+        Primitive p;
+        if (setup_triangle(v, attr, nullptr, nullptr, params, p) != SetupResult::Ok) continue;
+        DepthChunk dc{{0, 0, w, h}, depth.data(), id.data()};
+        clear_depth_chunk(dc);
+        DepthCheckCounters counters;
+        depth_check(p, 7, DepthFunc::Always, false, dc, counters);
+        for (std::size_t i = 0; i < count.size(); ++i) count[i] += id[i] == 7;
+    }
+    return count;
+}
+
+std::vector<ScreenTriangle> grid_triangles(const std::vector<glm::vec2>& g, int n) {
+    std::vector<ScreenTriangle> tris;
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            const glm::vec2 a = g[j * (n + 1) + i], b = g[j * (n + 1) + i + 1];
+            const glm::vec2 c = g[(j + 1) * (n + 1) + i], d = g[(j + 1) * (n + 1) + i + 1];
+            if ((i + j) % 2) {
+                tris.push_back({a, b, d});
+                tris.push_back({a, c, d});
+            } else {
+                tris.push_back({a, b, c});
+                tris.push_back({b, d, c});
+            }
+        }
+    return tris;
 }

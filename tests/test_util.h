@@ -1,8 +1,15 @@
-// Helpers the tests share: scratch files, and catching tessera::Error messages.
+// Helpers the tests share: scratch files, catching tessera::Error messages, and coverage counts
+// through the raster stages.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "raster/setup.h"
 
 // A fresh, empty directory under the system's temporary directory, removed when the test binary
 // exits.
@@ -20,3 +27,16 @@ std::string error_message(const std::function<void()>& f);
 
 // The path of a file in the source tree, from the repository root.
 std::string source_path(const std::string& relative);
+
+// A triangle in window coordinates (pixels, y down).
+using ScreenTriangle = std::array<glm::vec2, 3>;
+
+// Per pixel of a w x h viewport, how many of `tris` cover its centre under `rule`, through setup
+// and the depth check stage (depth function always: every covered pixel passes and records the
+// triangle).
+std::vector<int> coverage_count(const std::vector<ScreenTriangle>& tris, int w, int h,
+                                tessera::FillRule rule = tessera::FillRule::TopLeft);
+
+// The two triangles of each cell of an (n+1) x (n+1) row-major grid of vertices, the diagonal and
+// the winding alternating from cell to cell, so that every edge orientation occurs.
+std::vector<ScreenTriangle> grid_triangles(const std::vector<glm::vec2>& grid, int n);
