@@ -15,6 +15,17 @@
 namespace tessera::reference {
 namespace {
 
+// The scene with texture coordinates spanning 0..`span` remapped to -1.5..2.5: four repeats,
+// mirrors or smeared edges, on both sides of the texture.
+Scene with_texcoords(Scene s, float span) {
+    for (Object& o : s.objects) {
+        Mesh m = *o.mesh;
+        for (glm::vec2& t : m.texcoords) t = t / span * 4.0f - 1.5f;
+        o.mesh = std::make_shared<const Mesh>(std::move(m));
+    }
+    return s;
+}
+
 Threshold level0_threshold(TextureFilter f) {
     if (f == TextureFilter::Nearest) return kNoOutliers;  // 81.13 dB, none over
     return {53.0, 0.0125};  // 56.25 dB, 506 pixels over, all near the horizon
@@ -88,11 +99,7 @@ TEST_P(RecedingWraps, MatchLlvmpipe) {
         m.sampler.wrap_s = m.sampler.wrap_t = GetParam().wrap;
         m.sampler.filter = GetParam().filter;
     }
-    for (Object& o : s.objects) {
-        Mesh m = *o.mesh;
-        for (glm::vec2& t : m.texcoords) t = t / 24.0f * 4.0f - 1.5f;  // the gallery's 0..24
-        o.mesh = std::make_shared<const Mesh>(std::move(m));
-    }
+    s = with_texcoords(s, 24.0f);  // the gallery's 0..24
     expect_within(s,
                   fmt::format("receding wrap/{} {}", to_string(GetParam().wrap),
                               to_string(GetParam().filter)),
@@ -128,11 +135,7 @@ TEST_P(TextureWraps, MatchLlvmpipe) {
         m.sampler.wrap_s = m.sampler.wrap_t = GetParam().wrap;
         m.sampler.filter = GetParam().filter;
     }
-    for (Object& o : s.objects) {
-        Mesh m = *o.mesh;
-        for (glm::vec2& t : m.texcoords) t = t * 4.0f - 1.5f;
-        o.mesh = std::make_shared<const Mesh>(std::move(m));
-    }
+    s = with_texcoords(s, 1.0f);
     expect_within(s,
                   fmt::format("wrap/{} {}", to_string(GetParam().wrap),
                               to_string(GetParam().filter)),
@@ -169,12 +172,7 @@ TEST(Reference, WrapModesAreToldApart) {
     auto render = [](TextureWrap w) {
         Scene s = gallery_scene("fig5_1_stone_quad");
         for (Material& m : s.materials) m.sampler.wrap_s = m.sampler.wrap_t = w;
-        for (Object& o : s.objects) {
-            Mesh m = *o.mesh;
-            for (glm::vec2& t : m.texcoords) t = t * 4.0f - 1.5f;
-            o.mesh = std::make_shared<const Mesh>(std::move(m));
-        }
-        return render_reference(s);
+        return render_reference(with_texcoords(s, 1.0f));
     };
     const FrameBuffer repeat = render(TextureWrap::Repeat), clamp = render(TextureWrap::Clamp),
                       mirror = render(TextureWrap::Mirror);
