@@ -1,7 +1,8 @@
-// The pipeline of figure 2.1, top to bottom. Geometry (chapter 3) runs per object, binning
-// (section 4.1) per slice of the frame's triangles, rasterization (chapter 4) per chunk; each
-// unit of work reads shared inputs and writes only its own outputs, so any thread may run it and
-// the image is the same for every thread count.
+// The pipeline of figure 2.1, top to bottom. Geometry (chapter 3) runs per object, setup and
+// binning (section 4.1) per slice of the frame's triangles, rasterization (chapter 4) per chunk;
+// each unit of work reads shared inputs and writes only its own outputs, so any thread may run it
+// and the image is the same for every thread count. This file only orders, threads and times
+// the stages; their arithmetic is in the stages' own files.
 #include "pipeline.h"
 
 #include <algorithm>
@@ -13,6 +14,7 @@
 #include <tbb/task_arena.h>
 
 #include "core/timer.h"
+#include "frame_params.h"
 #include "geometry/clip.h"
 #include "geometry/lighting.h"
 #include "geometry/modeling.h"
@@ -22,7 +24,6 @@
 #include "geometry/viewport.h"
 #include "raster/bin.h"
 #include "raster/chunk.h"
-#include "raster/coverage.h"
 #include "raster/pixel_lighting.h"
 #include "raster/setup.h"
 
@@ -31,13 +32,12 @@ namespace tessera {
 // Per-worker scratch of the geometry half, sized by the largest object seen so far.
 struct GeometryScratch {
     WorldMesh world;
-    std::vector<std::uint8_t> codes, used, visible;
+    std::vector<std::uint8_t> codes, used;
     std::vector<TriangleClass> classes;
     std::vector<glm::vec4> clip;
     std::vector<glm::vec4> lit;
     std::vector<glm::vec4> face_lit;
 };
-
 
 struct FrameMemory {
     std::vector<GeometryOutput> objects;        // one per scene object
@@ -49,12 +49,13 @@ struct FrameMemory {
     std::vector<FastPhongTerms> fast_terms;
     std::vector<SpecularTable> specular_tables;  // by material; filled for Fast Phong materials
     std::vector<SliceBins> slices;              // bins, one set per slice of primitives
+    std::vector<RasterMaterial> materials;      // the scene's, in the stages' form
+    LightingEnvironment lighting;
     tbb::enumerable_thread_specific<GeometryScratch> geometry_scratch;
     tbb::enumerable_thread_specific<ChunkScratch> chunk_scratch;
     tbb::enumerable_thread_specific<Stats> stats;
     std::unique_ptr<tbb::task_arena> arena;
     int arena_threads = -1;
-    bool any_texture = false;  // this frame has a textured material: else texture stages are skipped
 };
 
 void FrameMemoryDeleter::operator()(FrameMemory* m) const { delete m; }
@@ -63,9 +64,10 @@ FrameMemoryPtr make_frame_memory() { return FrameMemoryPtr(new FrameMemory); }
 namespace {
 
 // What every object's geometry needs from the frame.
-struct FrameConstants {
+struct GeometryParams {
     ViewTransform view;
-    LightingEnvironment lighting;
+    const LightingEnvironment* lighting;
+    std::span<const RasterMaterial> materials;
     ClipPlanes planes;
     int width, height;
     Shading shading;
@@ -82,16 +84,17 @@ Shading object_shading(const Material& material, const Mesh& mesh, Shading scene
 // Chapter 3 for one object: modeling, trivial accept/reject, lighting, viewing, clipping,
 // division by w and viewport mapping. Under Phong and Fast Phong shading, lighting moves to the
 // raster half: the vertices carry their unlit Od, world-space normal and position instead.
-void geometry(const Object& object, const Material& material, const FrameConstants& fc,
-              GeometryScratch& s, GeometryOutput& out, Stats& st) {
+void geometry(const Object& object, Shading shading, const GeometryParams& gp, GeometryScratch& s,
+              GeometryOutput& out, Stats& st) {
     const Mesh& mesh = *object.mesh;
+    const LightingMaterial& material = gp.materials[object.material].lighting;
     const std::size_t nv = mesh.positions.size();
     const std::size_t nt = mesh.triangles.size();
     out.clear();
     out.material = object.material;
+    out.shading = shading;
     st.vertices_in += nv;
     st.triangles_in += nt;
-
     {
         ScopedTimer t(st.stage_ms.modeling);
         modeling_transform(mesh, modeling_matrices(object.transform), s.world);
@@ -102,110 +105,49 @@ void geometry(const Object& object, const Material& material, const FrameConstan
         s.codes.resize(nv);
         s.used.resize(nv);
         s.classes.resize(nt);
-        const TrivialRejectResult r =
-            trivial_reject(s.world.positions, mesh.triangles, fc.view.world_to_clip,
-                           fc.planes.xy_extent, s.codes, s.classes, s.used);
+        const TrivialRejectResult r = trivial_reject(s.world.positions, mesh.triangles, gp.view.world_to_clip,
+                                                     gp.planes, s.codes, s.classes, s.used);
         st.triangles_rejected += r.rejected;
         st.triangles_accepted += r.accepted;
         st.triangles_clipped += r.clipped;
     }
-    const Shading shading = object_shading(material, mesh, fc.shading);
-    out.shading = shading;
     const bool flat = shading == Shading::Flat;
     const bool per_pixel = shading == Shading::Phong || shading == Shading::FastPhong;
     {
         ScopedTimer t(st.stage_ms.lighting);
-        if (flat) {
-            s.visible.resize(nt);
-            for (std::size_t i = 0; i < nt; ++i) s.visible[i] = s.classes[i] != TriangleClass::Reject;
-            s.face_lit.resize(nt);
-            light_faces(s.world.positions, mesh.triangles, s.visible, mesh.colours, material,
-                        fc.lighting, s.face_lit);
-        }
+        s.face_lit.resize(flat ? nt : 0);
+        if (flat)
+            light_faces(s.world.positions, mesh.triangles, s.classes, mesh.colours, material, *gp.lighting,
+                        s.face_lit);
         s.lit.resize(nv);
-        if (!flat && !per_pixel) {
-            light_vertices(s.world.positions, s.world.normals, mesh.colours, s.used, material,
-                           fc.lighting, s.lit);
-            for (std::size_t i = 0; i < nv; ++i) st.vertices_lit += s.used[i];
-        }
+        if (!flat && !per_pixel)
+            st.vertices_lit += light_vertices(s.world.positions, s.world.normals, mesh.colours, s.used,
+                                              material, *gp.lighting, s.lit);
+        out.attributes.resize(nv);
+        vertex_attributes(mesh, s.world, s.lit, s.used, material, per_pixel, out.attributes);
     }
     {
         ScopedTimer t(st.stage_ms.viewing);
         s.clip.resize(nv);
-        viewing_transform(s.world.positions, s.used, fc.view.world_to_clip, s.clip);
+        viewing_transform(s.world.positions, s.used, gp.view.world_to_clip, s.clip);
     }
     {
         ScopedTimer t(st.stage_ms.clip);
-        out.attributes.resize(nv);
-        const bool has_uv = !mesh.texcoords.empty();
-        const glm::vec4 material_od(material.od, 1.0f);
-        for (std::size_t i = 0; i < nv; ++i) {
-            if (!s.used[i]) continue;
-            const glm::vec2 uv = has_uv ? mesh.texcoords[i] : glm::vec2(0.0f);
-            if (per_pixel) {
-                glm::vec4 od = mesh.colours.empty() ? material_od : mesh.colours[i];
-                od.a = std::clamp(od.a * material.alpha, 0.0f, 1.0f);
-                out.attributes[i] = {od, uv, s.world.normals[i], s.world.positions[i]};
-            } else {
-                out.attributes[i] = {s.lit[i], uv, glm::vec3(0.0f), glm::vec3(0.0f)};
-            }
-        }
-        ClippedPolygon poly;
-        for (std::size_t i = 0; i < nt; ++i) {
-            const TriangleClass cls = s.classes[i];
-            if (cls == TriangleClass::Reject) continue;
-            const Triangle& tri = mesh.triangles[i];
-            if (cls == TriangleClass::Accept) {
-                out.triangles.push_back(tri);
-                if (flat) out.face_colours.push_back(s.face_lit[i]);
-                continue;
-            }
-            const std::uint8_t crossing = s.codes[tri.v[0]] | s.codes[tri.v[1]] | s.codes[tri.v[2]];
-            ClipVertex cv[3];
-            for (int k = 0; k < 3; ++k) cv[k] = {s.clip[tri.v[k]], out.attributes[tri.v[k]]};
-            clip_triangle(cv[0], cv[1], cv[2], tri.v, crossing, fc.planes, poly);
-            if (poly.count == 0) {
-                ++st.triangles_clipped_away;
-                continue;
-            }
-            std::uint32_t index[kMaxClippedVertices];
-            for (int k = 0; k < poly.count; ++k) {
-                if (poly.source[k] != kNewVertex) {
-                    index[k] = poly.source[k];
-                    continue;
-                }
-                index[k] = static_cast<std::uint32_t>(s.clip.size());
-                s.clip.push_back(poly.v[k].position);
-                out.attributes.push_back(poly.v[k].attr);
-                s.used.push_back(1);
-            }
-            // The clipped polygon is convex: a fan from its first vertex covers it.
-            for (int k = 1; k + 1 < poly.count; ++k) {
-                out.triangles.push_back({{index[0], index[k], index[k + 1]}});
-                if (flat) out.face_colours.push_back(s.face_lit[i]);
-            }
-            st.triangles_from_clipping += static_cast<std::uint64_t>(poly.count - 2);
-        }
+        const ClipCounters c =
+            clip_object(mesh.triangles, s.classes, s.codes, s.face_lit, gp.planes, s.clip, s.used, out);
+        st.triangles_clipped_away += c.clipped_away;
+        st.triangles_from_clipping += c.from_clipping;
     }
     {
         ScopedTimer t(st.stage_ms.viewport);
         out.vertices.resize(s.clip.size());
-        viewport_transform(s.clip, s.used, fc.width, fc.height, out.vertices);
+        viewport_transform(s.clip, s.used, gp.width, gp.height, out.vertices);
     }
 }
 
-
 // Setup and binning of the frame's triangles [begin, end) (global indices) into one slice.
-void setup_and_bin(FrameMemory& m, const Scene& scene, const LightingEnvironment& env,
-                   const ChunkGrid& grid, std::size_t begin, std::size_t end, SliceBins& bins,
-                   Stats& st) {
-    SetupParams params;
-    params.cull = scene.options.cull;
-    params.interpolation = scene.options.interpolation;
-    params.fill_rule = scene.options.profile == Profile::GL ? FillRule::BottomLeft : FillRule::TopLeft;
-    params.width = grid.width;
-    params.height = grid.height;
-    params.sample_margin = grid.sample_margin;
+void setup_and_bin(FrameMemory& m, const SetupParams& params, const ChunkGrid& grid, std::size_t begin,
+                   std::size_t end, SliceBins& bins, Stats& st) {
     bins.clear();
     auto obj = std::upper_bound(m.first_triangle.begin(), m.first_triangle.end(), begin) - 1;
     std::size_t o = static_cast<std::size_t>(obj - m.first_triangle.begin());
@@ -214,32 +156,16 @@ void setup_and_bin(FrameMemory& m, const Scene& scene, const LightingEnvironment
         ScopedTimer t(setup_ms);
         for (std::size_t g = begin; g < end; ++g) {
             while (g >= m.first_triangle[o + 1]) ++o;
-            const GeometryOutput& go = m.objects[o];
-            const std::size_t local = g - m.first_triangle[o];
-            const Triangle& tri = go.triangles[local];
-            const ScreenVertex v[3] = {go.vertices[tri.v[0]], go.vertices[tri.v[1]], go.vertices[tri.v[2]]};
-            const VertexAttributes a[3] = {go.attributes[tri.v[0]], go.attributes[tri.v[1]],
-                                           go.attributes[tri.v[2]]};
-            const glm::vec4* flat = go.face_colours.empty() ? nullptr : &go.face_colours[local];
-            const Material& material = scene.materials[go.material];
-            const bool textured = material.texture && material.sampler.mode != TextureMode::Off;
-            const glm::vec2 texture_size = textured ? glm::vec2(static_cast<float>(material.texture->width()),
-                                                                static_cast<float>(material.texture->height()))
-                                                    : glm::vec2(0.0f);
             Primitive& p = m.primitives[g];
-            const bool per_pixel = go.shading == Shading::Phong || go.shading == Shading::FastPhong;
-            LitPlanes* lit = per_pixel ? &m.lit_planes[g] : nullptr;
-            switch (setup_triangle(v, a, flat, textured ? &texture_size : nullptr, params, p, lit)) {
+            const auto id = static_cast<std::uint32_t>(g);
+            switch (setup_primitive(m.objects[o], g - m.first_triangle[o], id, params, p, m.lit_planes,
+                                    m.fast_terms)) {
                 case SetupResult::Culled: ++st.triangles_culled; continue;
                 case SetupResult::Degenerate: ++st.triangles_degenerate; continue;
                 case SetupResult::Offscreen: ++st.triangles_offscreen; continue;
                 case SetupResult::Ok: break;
             }
-            p.material = go.material;
-            if (go.shading == Shading::FastPhong &&
-                fast_phong_setup(v, a, p, *lit, material, env, m.fast_terms[g]))
-                p.lit = PixelLit::FastPhong;
-            const int entries = bins.add(p, static_cast<std::uint32_t>(g), grid);
+            const int entries = bins.add(p, id, grid);
             if (entries == 0) ++st.triangles_offscreen;
             else ++st.triangles_binned;
             st.bin_entries += static_cast<std::uint64_t>(entries);
@@ -255,6 +181,23 @@ void setup_and_bin(FrameMemory& m, const Scene& scene, const LightingEnvironment
     st.stage_ms.bin += bin_ms;
 }
 
+// Sizes the per-primitive lighting arrays for the frame's shading and builds the Fast Phong
+// materials' specular tables (kept while their exponent stays).
+void prepare_pixel_lighting(FrameMemory& m, const Scene& scene, std::size_t primitives) {
+    bool phong = false, fast = false;
+    for (const GeometryOutput& go : m.objects) {
+        phong |= go.shading == Shading::Phong || go.shading == Shading::FastPhong;
+        fast |= go.shading == Shading::FastPhong;
+    }
+    if (phong && m.lit_planes.size() < primitives) m.lit_planes.resize(primitives);
+    if (fast && m.fast_terms.size() < primitives) m.fast_terms.resize(primitives);
+    m.specular_tables.resize(scene.materials.size());
+    for (const GeometryOutput& go : m.objects) {
+        SpecularTable& table = m.specular_tables[go.material];
+        if (go.shading == Shading::FastPhong && table.n != scene.materials[go.material].n)
+            table = make_specular_table(scene.materials[go.material].n);
+    }
+}
 
 int hardware_threads() { return std::max(1, tbb::info::default_concurrency()); }
 
@@ -270,20 +213,21 @@ Stats render_frame(const Scene& scene, FrameMemory& m, FrameBuffer& fb) {
         m.arena_threads = threads;
     }
     for (Stats& s : m.stats) s = Stats{};
-    m.any_texture = std::any_of(scene.materials.begin(), scene.materials.end(), [](const Material& mat) {
-        return mat.texture && mat.sampler.mode != TextureMode::Off;
-    });
 
     fb.width = scene.width;
     fb.height = scene.height;
     const std::size_t pixels = static_cast<std::size_t>(scene.width) * scene.height;
     fb.rgba.resize(pixels * 4);
     fb.depth.resize(pixels);
+    const FrameTarget target{fb.rgba.data(), fb.depth.data(), fb.width, fb.height};
 
-    FrameConstants fc{view_transform(scene.camera), lighting_environment(scene),
-                      clip_planes(opt.clip, scene.width, scene.height), scene.width, scene.height,
-                      opt.shading};
-    const ChunkGrid grid(opt.chunk_size, scene.width, scene.height, sample_margin(opt.antialias));
+    // The frame's parameters, once.
+    m.lighting = lighting_environment(scene);
+    raster_materials(scene, m.materials);
+    const GeometryParams gp{view_transform(scene.camera), &m.lighting, m.materials,
+                            clip_planes(opt.clip, scene.width, scene.height), scene.width, scene.height,
+                            opt.shading};
+    RasterParams rp = raster_params(scene);
 
     m.arena->execute([&] {
         // Geometry half, per object.
@@ -292,8 +236,8 @@ Stats render_frame(const Scene& scene, FrameMemory& m, FrameBuffer& fb) {
             m.objects.resize(scene.objects.size());
             tbb::parallel_for(std::size_t{0}, scene.objects.size(), [&](std::size_t i) {
                 const Object& o = scene.objects[i];
-                geometry(o, scene.materials[o.material], fc, m.geometry_scratch.local(),
-                         m.objects[i], m.stats.local());
+                const Shading shading = object_shading(scene.materials[o.material], *o.mesh, opt.shading);
+                geometry(o, shading, gp, m.geometry_scratch.local(), m.objects[i], m.stats.local());
             });
         }
         // Active primitive determination: setup and binning, per slice of the triangles.
@@ -304,42 +248,36 @@ Stats render_frame(const Scene& scene, FrameMemory& m, FrameBuffer& fb) {
                 m.first_triangle.push_back(m.first_triangle.back() + go.triangles.size());
             const std::size_t n = m.first_triangle.back();
             if (m.primitives.size() < n) m.primitives.resize(n);
-            bool phong = false, fast = false;
-            for (const GeometryOutput& go : m.objects) {
-                phong |= go.shading == Shading::Phong || go.shading == Shading::FastPhong;
-                fast |= go.shading == Shading::FastPhong;
-            }
-            if (phong && m.lit_planes.size() < n) m.lit_planes.resize(n);
-            if (fast && m.fast_terms.size() < n) m.fast_terms.resize(n);
-            m.specular_tables.resize(scene.materials.size());
-            for (const GeometryOutput& go : m.objects) {
-                SpecularTable& table = m.specular_tables[go.material];
-                if (go.shading == Shading::FastPhong && table.n != scene.materials[go.material].n)
-                    table = make_specular_table(scene.materials[go.material].n);
-            }
+            prepare_pixel_lighting(m, scene, n);
+            rp.shading = ShadingContext{m.materials, &m.lighting, m.lit_planes, m.fast_terms, m.specular_tables};
+            SetupParams sp;
+            sp.cull = opt.cull;
+            sp.interpolation = opt.interpolation;
+            sp.fill_rule = opt.profile == Profile::GL ? FillRule::BottomLeft : FillRule::TopLeft;
+            sp.width = scene.width;
+            sp.height = scene.height;
+            sp.sample_margin = rp.grid.sample_margin;
+            sp.shading = rp.shading;
             const std::size_t slices = std::min<std::size_t>(
                 static_cast<std::size_t>(threads) * 4, std::max<std::size_t>(1, n / 4096 + 1));
             m.slices.resize(slices);
             tbb::parallel_for(std::size_t{0}, slices, [&](std::size_t s) {
-                setup_and_bin(m, scene, fc.lighting, grid, n * s / slices, n * (s + 1) / slices, m.slices[s],
-                              m.stats.local());
+                setup_and_bin(m, sp, rp.grid, n * s / slices, n * (s + 1) / slices, m.slices[s], m.stats.local());
             });
         }
         // Rasterization half, per chunk.
         {
             ScopedTimer t(total.raster_ms);
-            const ShadingContext shading{scene.materials, &fc.lighting, m.lit_planes, m.fast_terms,
-                                         m.specular_tables};
-            tbb::parallel_for(0, grid.count(), [&](int c) {
-                raster_chunk(ChunkInputs{m.primitives, m.slices, m.any_texture}, scene, shading, grid, c,
-                             m.chunk_scratch.local(), fb, m.stats.local());
+            const BinnedFrame frame{m.primitives, m.slices};
+            tbb::parallel_for(0, rp.grid.count(), [&](int c) {
+                raster_chunk(frame, rp, c, m.chunk_scratch.local(), target, m.stats.local());
             });
         }
     });
 
     for (const Stats& s : m.stats) total += s;
     total.objects = scene.objects.size();
-    total.chunks = static_cast<std::uint64_t>(grid.count());
+    total.chunks = static_cast<std::uint64_t>(rp.grid.count());
     total.threads = threads;
     total.frame_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 # Tests sit in one binary; each file tests one stage or one property.
 file(GLOB TESSERA_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-add_executable(tessera_tests ${TESSERA_TEST_SOURCES} test_util.cpp)
+add_executable(tessera_tests ${TESSERA_TEST_SOURCES} test_util.cpp lighting_reference.cpp)
 target_include_directories(tessera_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tessera_tests PRIVATE tessera GTest::gtest GTest::gtest_main fmt::fmt
   nlohmann_json::nlohmann_json TBB::tbb PNG::PNG JPEG::JPEG ZLIB::ZLIB)

@@ -19,7 +19,7 @@ ClipVertex at(float x, float y, float z = -0.5f) {
 }
 
 const std::uint32_t kIdx[3] = {0, 1, 2};
-const ClipPlanes kViewVolume{0x3f, 1.0f};
+const ClipPlanes kViewVolume{ClipMode::Clip, 0x3f, 1.0f};
 
 double polygon_area(const ClippedPolygon& p) {
     double a = 0;

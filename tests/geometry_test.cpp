@@ -5,11 +5,14 @@
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "frame_params.h"
+#include "geometry/clip.h"
 #include "geometry/lighting.h"
 #include "geometry/modeling.h"
 #include "geometry/trivial_reject.h"
 #include "geometry/viewing.h"
 #include "geometry/viewport.h"
+#include "lighting_reference.h"
 
 namespace tessera {
 namespace {
@@ -154,7 +157,7 @@ TEST(TrivialReject, OutcodesClassifyTriangles) {
     std::vector<Triangle> t = {{{0, 1, 2}}, {{3, 4, 5}}, {{6, 7, 8}}, {{9, 10, 11}}, {{12, 13, 14}}};
     std::vector<std::uint8_t> codes(p.size()), used(p.size());
     std::vector<TriangleClass> cls(t.size());
-    const auto r = trivial_reject(p, t, m, 1.0f, codes, cls, used);
+    const auto r = trivial_reject(p, t, m, clip_planes(ClipMode::Clip, 640, 480), codes, cls, used);
     EXPECT_EQ(cls[0], TriangleClass::Accept);
     EXPECT_EQ(cls[1], TriangleClass::Reject);
     EXPECT_EQ(cls[2], TriangleClass::Clip);
@@ -169,50 +172,18 @@ TEST(TrivialReject, OutcodesClassifyTriangles) {
     EXPECT_EQ(codes[9], kFront);
 }
 
-// Equations 3.1 and 3.2 evaluated in double precision, independently of the stage.
-glm::dvec3 reference_light(glm::dvec3 p, glm::dvec3 n, glm::dvec3 od, const Material& m,
-                           glm::dvec3 ia, const Light& l, glm::dvec3 eye) {
-    glm::dvec3 c = ia * double(m.ka) * od;
-    const glm::dvec3 lp(l.position);
-    const double d = glm::length(lp - p);
-    const glm::dvec3 L = (lp - p) / d;
-    const glm::dvec3 at(l.attenuation);
-    const double fatt = std::min(1.0 / (at.x + at.y * d + at.z * d * d), 1.0);
-    const double cos_t = glm::dot(n, L);
-    glm::dvec3 term(0.0);
-    if (cos_t > 0) {
-        term += glm::dvec3(l.colour) * double(m.kd) * od * cos_t;
-        const glm::dvec3 R = 2.0 * cos_t * n - L;
-        const double cos_a = glm::dot(R, glm::normalize(eye - p));
-        if (cos_a > 0) term += glm::dvec3(l.specular) * double(m.ks) * glm::dvec3(m.os) * std::pow(cos_a, double(m.n));
-    }
-    return glm::clamp(c + fatt * term, 0.0, 1.0);
-}
-
 TEST(Lighting, MatchesEquations31And32) {
     std::mt19937 rng(7);
     std::uniform_real_distribution<float> u(-1.0f, 1.0f);
-    Material m;
-    m.ka = 0.3f;
-    m.kd = 0.7f;
-    m.ks = 0.6f;
-    m.n = 12.0f;
-    m.od = {0.8f, 0.5f, 0.2f};
-    m.os = {1.0f, 0.9f, 0.8f};
-    Light l;
-    l.position = {2, 3, 4};
-    l.colour = {0.9f, 0.8f, 0.7f};
-    l.specular = {1, 1, 1};
-    l.attenuation = {0.5f, 0.05f, 0.01f};  // min(., 1) clamps near the light
-    LightingEnvironment env;
-    env.ambient = {0.2f, 0.25f, 0.3f};
-    env.lights = {l};
-    env.eye = {0, 0, 6};
+    const Material m = test_material();
+    const std::vector<Light> lights = test_lights();
+    const LightingEnvironment env =
+        test_environment({0.2f, 0.25f, 0.3f}, lights, {0, 0, 6}, false, Profile::Thesis);
     for (int i = 0; i < 1000; ++i) {
         const glm::vec3 p(u(rng), u(rng), u(rng));
         const glm::vec3 n = glm::normalize(glm::vec3(u(rng), u(rng), u(rng)) + glm::vec3(0, 0, 0.01f));
-        const glm::vec4 got = light_point(p, n, glm::vec4(m.od, 1), m, env);
-        const glm::dvec3 want = reference_light(p, n, m.od, m, env.ambient, l, env.eye);
+        const glm::vec4 got = light_point(p, n, glm::vec4(m.od, 1), lighting_material(m), env);
+        const glm::dvec3 want = reference_light(p, n, m.od, m, env.ambient, lights, env.eye, false, Profile::Thesis);
         for (int k = 0; k < 3; ++k) EXPECT_NEAR(got[k], want[k], 2e-5) << i;
     }
 }
@@ -224,14 +195,14 @@ TEST(Lighting, AttenuationIsClampedAtOne) {
 }
 
 TEST(Lighting, SpecularPeakAndGrazingIncidence) {
-    Material m;
+    LightingMaterial m;
     m.ka = 0.0f;
     m.kd = 0.0f;
     m.ks = 1.0f;
     m.n = 50.0f;
     m.os = {1, 1, 1};
     LightingEnvironment env;
-    Light l;
+    LightSource l;
     l.position = {0, 0, 10};
     l.colour = l.specular = {0.5f, 0.5f, 0.5f};
     env.lights = {l};

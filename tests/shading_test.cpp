@@ -9,8 +9,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "geometry/lighting.h"
-#include "geometry/reflectance.h"
+#include "lighting/light_model.h"
 #include "raster/pixel_lighting.h"
 #include "raster/setup.h"
 #include "tessera/loaders.h"
@@ -93,7 +92,7 @@ void expect_near(glm::vec3 got, dvec3 want, const char* what) {
 }
 
 TEST(LightingModels, PhongAndBlinnMatchEquation32) {
-    Material m;
+    LightingMaterial m;
     m.kd = 0.7f, m.ks = 0.5f, m.n = 20.0f, m.os = {1.0f, 0.9f, 0.8f};
     const dvec3 od(0.6, 0.4, 0.2), n(0, 0, 1);
     for (const Case& c : kCases) {
@@ -118,7 +117,7 @@ TEST(LightingModels, PhongAndBlinnMatchEquation32) {
 TEST(LightingModels, CookTorranceMatchesBeckmannAndFullFresnel) {
     for (double rough : {0.15, 0.3, 0.6}) {
         for (double eta : {1.5, 4.0}) {
-            Material m;
+            LightingMaterial m;
             m.model = LightingModel::CookTorrance;
             m.kd = 0.4f, m.ks = 1.0f, m.roughness = float(rough), m.ior = float(eta);
             const dvec3 od(0.5, 0.5, 0.5), n(0, 0, 1);
@@ -143,7 +142,7 @@ TEST(LightingModels, StraussMatchesBags) {
     EXPECT_NEAR(strauss_shadow(1.0f), 0.0f, 1e-6);
     for (double s : {0.0, 0.5, 0.9}) {
         for (double metal : {0.0, 1.0}) {
-            Material m;
+            LightingMaterial m;
             m.model = LightingModel::Strauss;
             m.smoothness = float(s), m.metalness = float(metal), m.transparency = 0.2f;
             const dvec3 c(0.9, 0.6, 0.2), n(0, 0, 1);
@@ -165,11 +164,11 @@ TEST(LightingModels, NoNegativeOrNanOverRandomDirections) {
         while (glm::length(d) < 1e-3f);
         return glm::normalize(d);
     };
-    std::vector<Material> materials;
+    std::vector<LightingMaterial> materials;
     for (LightingModel model : {LightingModel::Phong, LightingModel::Blinn, LightingModel::CookTorrance,
                                 LightingModel::Strauss}) {
         for (float p : {0.0f, 0.5f, 1.0f}) {
-            Material m;
+            LightingMaterial m;
             m.model = model;
             m.ks = 1.0f, m.n = 100.0f * p;
             m.roughness = std::max(p, 0.05f), m.ior = 1.0f + 10.0f * p;
@@ -180,12 +179,12 @@ TEST(LightingModels, NoNegativeOrNanOverRandomDirections) {
     const glm::vec3 od(0.7f, 0.3f, 1.0f);
     for (int i = 0; i < 100000; ++i) {
         const glm::vec3 n = unit(), l = unit(), v = unit();
-        for (const Material& m : materials) {
+        for (const LightingMaterial& m : materials) {
             const glm::vec3 c = total(reflect_light(m, od, n, l, v, glm::vec3(1), glm::vec3(1), Profile::Thesis));
             for (int k = 0; k < 3; ++k) ASSERT_TRUE(std::isfinite(c[k]) && c[k] >= 0.0f) << i;
         }
     }
-    for (const Material& m : materials) {
+    for (const LightingMaterial& m : materials) {
         const glm::vec3 a = ambient_light(glm::vec3(1), m, od);
         EXPECT_TRUE(a.x >= 0 && a.y >= 0 && a.z >= 0);
     }
@@ -205,7 +204,7 @@ void setup_lit(const Tri& t, Primitive& p, LitPlanes& planes) {
     ASSERT_EQ(setup_triangle(t.v, t.a, nullptr, nullptr, params, p, &planes), SetupResult::Ok);
 }
 
-float max_difference(const Tri& t, const Material& m, const LightingEnvironment& env, int* pixels = nullptr) {
+float max_difference(const Tri& t, const LightingMaterial& m, const LightingEnvironment& env, int* pixels = nullptr) {
     Primitive p;
     LitPlanes planes;
     setup_lit(t, p, planes);
@@ -230,8 +229,8 @@ float max_difference(const Tri& t, const Material& m, const LightingEnvironment&
 LightingEnvironment directional_env(bool parallel) {
     LightingEnvironment env;
     env.ambient = glm::vec3(0.1f);
-    Light l;
-    l.type = LightType::Directional;
+    LightSource l;
+    l.directional = true;
     l.direction = glm::normalize(glm::vec3(0.3f, -0.4f, -1.0f));
     env.lights = {l};
     env.eye_at_infinity = parallel;
@@ -256,7 +255,7 @@ Tri flat_triangle() {
 // its constant term, and Fast Phong is Phong to float rounding. With a parallel projection V is
 // constant too and the specular term is exact as well (up to the table's interpolation).
 TEST(FastPhong, ExactOnAFlatLitPlaneUnderADirectionalLight) {
-    Material m;
+    LightingMaterial m;
     m.kd = 0.8f, m.ks = 0.0f;
     EXPECT_LE(max_difference(flat_triangle(), m, directional_env(false)), 2e-6f);
     m.ks = 0.6f, m.n = 12.0f;
@@ -287,9 +286,9 @@ Tri sphere_triangle(float size_pixels, float angle_degrees) {
 // exponent of 20 (measured: see docs/benchmarks.md); with the diffuse term alone, within 1/1000.
 TEST(FastPhong, WithinBoundOfPhongOnSmallTriangles) {
     const LightingEnvironment env = directional_env(true);
-    Material diffuse;
+    LightingMaterial diffuse;
     diffuse.kd = 0.9f;
-    Material shiny = diffuse;
+    LightingMaterial shiny = diffuse;
     shiny.ks = 0.5f, shiny.n = 20.0f;
     int pixels = 0;
     EXPECT_LE(max_difference(sphere_triangle(10.0f, 10.0f), diffuse, env, &pixels), 1e-3f);

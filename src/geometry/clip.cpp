@@ -9,11 +9,11 @@
 namespace tessera {
 
 ClipPlanes clip_planes(ClipMode mode, int width, int height) {
-    if (mode == ClipMode::Clip) return {std::uint8_t(0x3f), 1.0f};
+    if (mode == ClipMode::Clip) return {mode, std::uint8_t(0x3f), 1.0f};
     // Scissor: keep every screen coordinate inside +-kGuardBand pixels. A point at x_ndc = e maps
     // to (1 + e) W / 2 pixels, so e = 2 G / max(W, H) - 1 keeps both axes inside.
     const float e = 2.0f * kGuardBand / static_cast<float>(std::max(width, height)) - 1.0f;
-    return {std::uint8_t(kLeft | kRight | kBottom | kTop | kFront), e};
+    return {mode, std::uint8_t(kLeft | kRight | kBottom | kTop | kFront), e};
 }
 
 float plane_distance(const glm::vec4& p, int plane, float e) {
@@ -90,6 +90,51 @@ void clip_triangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c
     }
     if (src != &out) out = *src;
     if (out.count < 3) out.count = 0;
+}
+
+ClipCounters clip_object(std::span<const Triangle> triangles, std::span<const TriangleClass> classes,
+                         std::span<const std::uint8_t> codes, std::span<const glm::vec4> face_lit,
+                         const ClipPlanes& planes, std::vector<glm::vec4>& clip,
+                         std::vector<std::uint8_t>& used, GeometryOutput& out) {
+    const bool flat = !face_lit.empty();
+    ClipCounters counters;
+    ClippedPolygon poly;
+    for (std::size_t i = 0; i < triangles.size(); ++i) {
+        const TriangleClass cls = classes[i];
+        if (cls == TriangleClass::Reject) continue;
+        const Triangle& tri = triangles[i];
+        if (cls == TriangleClass::Accept) {
+            out.triangles.push_back({{tri.v[0], tri.v[1], tri.v[2]}});
+            if (flat) out.face_colours.push_back(face_lit[i]);
+            continue;
+        }
+        const std::uint8_t crossing = codes[tri.v[0]] | codes[tri.v[1]] | codes[tri.v[2]];
+        ClipVertex cv[3];
+        for (int k = 0; k < 3; ++k) cv[k] = {clip[tri.v[k]], out.attributes[tri.v[k]]};
+        clip_triangle(cv[0], cv[1], cv[2], tri.v, crossing, planes, poly);
+        if (poly.count == 0) {
+            ++counters.clipped_away;
+            continue;
+        }
+        std::uint32_t index[kMaxClippedVertices];
+        for (int k = 0; k < poly.count; ++k) {
+            if (poly.source[k] != kNewVertex) {
+                index[k] = poly.source[k];
+                continue;
+            }
+            index[k] = static_cast<std::uint32_t>(clip.size());
+            clip.push_back(poly.v[k].position);
+            out.attributes.push_back(poly.v[k].attr);
+            used.push_back(1);
+        }
+        // The clipped polygon is convex: a fan from its first vertex covers it.
+        for (int k = 1; k + 1 < poly.count; ++k) {
+            out.triangles.push_back({{index[0], index[k], index[k + 1]}});
+            if (flat) out.face_colours.push_back(face_lit[i]);
+        }
+        counters.from_clipping += static_cast<std::uint64_t>(poly.count - 2);
+    }
+    return counters;
 }
 
 }  // namespace tessera

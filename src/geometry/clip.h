@@ -5,6 +5,8 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
+#include <vector>
 
 #include "core/limits.h"
 #include "geometry/types.h"
@@ -20,12 +22,6 @@ struct ClippedPolygon {
     int count = 0;
 };
 
-// The clipping planes of one mode: which outcode bits select a plane and how far the x/y planes
-// lie (1 = the view volume).
-struct ClipPlanes {
-    std::uint8_t mask;   // OutcodeBit set of planes that are clipped against
-    float xy_extent;
-};
 ClipPlanes clip_planes(ClipMode mode, int viewport_width, int viewport_height);
 
 // Clips triangle (a, b, c) with original indices ia, ib, ic against the planes in
@@ -34,6 +30,21 @@ ClipPlanes clip_planes(ClipMode mode, int viewport_width, int viewport_height);
 void clip_triangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c,
                    const std::uint32_t idx[3], std::uint8_t crossing, const ClipPlanes& planes,
                    ClippedPolygon& out);
+
+struct ClipCounters {
+    std::uint64_t clipped_away = 0;   // triangles clipped to nothing
+    std::uint64_t from_clipping = 0;  // fan triangles made of clipped polygons
+};
+
+// Section 3.5 for one object: the triangles trivial reject accepted pass through; those it marked
+// Clip are clipped (their vertices' outcodes in `codes`, their corners' clip coordinates in
+// `clip` and attributes in `out.attributes`) and the convex polygons fanned into triangles. New
+// vertices are appended to `clip`, `used` and `out.attributes`; `face_lit` (flat shading, else
+// empty) gives every triangle a fan makes its face's colour.
+ClipCounters clip_object(std::span<const Triangle> triangles, std::span<const TriangleClass> classes,
+                         std::span<const std::uint8_t> codes, std::span<const glm::vec4> face_lit,
+                         const ClipPlanes& planes, std::vector<glm::vec4>& clip,
+                         std::vector<std::uint8_t>& used, GeometryOutput& out);
 
 // The signed distance of a point from a clip plane, >= 0 inside.
 float plane_distance(const glm::vec4& p, int plane_bit_index, float xy_extent);

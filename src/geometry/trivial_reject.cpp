@@ -18,16 +18,16 @@ std::uint8_t outcode(const glm::vec4& p, float e) {
 
 TrivialRejectResult trivial_reject(std::span<const glm::vec3> world,
                                    std::span<const Triangle> triangles,
-                                   const glm::mat4& world_to_clip, float clip_extent,
+                                   const glm::mat4& world_to_clip, const ClipPlanes& planes,
                                    std::span<std::uint8_t> codes, std::span<TriangleClass> classes,
                                    std::span<std::uint8_t> used) {
     // Bits 0-5: the view volume (for rejection). When scissoring, bit 6 says the vertex lies
     // outside the guard band, the only x/y planes that mode clips against.
-    const bool scissor = clip_extent != 1.0f;
+    const bool scissor = planes.mode == ClipMode::Scissor;
     for (std::size_t i = 0; i < world.size(); ++i) {
         const glm::vec4 p = world_to_clip * glm::vec4(world[i], 1.0f);
         std::uint8_t c = outcode(p, 1.0f);
-        if (scissor && (outcode(p, clip_extent) & (kLeft | kRight | kBottom | kTop)) != 0) c |= kGuard;
+        if (scissor && (outcode(p, planes.xy_extent) & (kLeft | kRight | kBottom | kTop)) != 0) c |= kGuard;
         codes[i] = c;
     }
     std::fill(used.begin(), used.end(), std::uint8_t{0});

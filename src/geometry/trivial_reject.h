@@ -29,12 +29,12 @@ struct TrivialRejectResult {
 
 // Classifies every triangle. A triangle is rejected against the view volume. It is accepted
 // whole when it needs no clipping against the planes clipping will use: the view volume, or,
-// when scissoring, only the front plane and the guard band (clip_extent > 1).
+// when scissoring, only the front plane and the guard band (planes.xy_extent).
 // Writes each vertex's outcode to `codes` (clipping reads them) and marks in `used` the
 // vertices of triangles that are not rejected.
 TrivialRejectResult trivial_reject(std::span<const glm::vec3> world,
                                    std::span<const Triangle> triangles,
-                                   const glm::mat4& world_to_clip, float clip_extent,
+                                   const glm::mat4& world_to_clip, const ClipPlanes& planes,
                                    std::span<std::uint8_t> codes, std::span<TriangleClass> classes,
                                    std::span<std::uint8_t> used);
 

@@ -2,19 +2,17 @@
 #include "raster/bin.h"
 
 #include <algorithm>
-#include <cstdlib>
 
 namespace tessera {
 
 bool overlaps(const Primitive& p, const ChunkRect& r, int margin) {
     const int x1 = r.x0 + r.w - 1, y1 = r.y0 + r.h - 1;
     for (const EdgeFunction& e : p.edge) {
-        // E is linear: its largest value over the rectangle is at the corner it grows towards;
-        // the margin adds its gradient (per 1/256 pixel: dx / 256) times the margin, each axis.
+        // E is linear: its largest value over the rectangle is at the corner it grows towards,
+        // and the samples around that corner's pixel reach farther by the margin.
         const int px = e.dx > 0 ? x1 : r.x0;
         const int py = e.dy > 0 ? y1 : r.y0;
-        const std::int64_t grow = (std::abs(e.dx) + std::abs(e.dy)) / kSubpixelOne * margin;
-        if (e.at(px, py) + grow < 0) return false;
+        if (e.at(px, py) + e.reach(margin) < 0) return false;
     }
     return true;
 }
@@ -31,12 +29,9 @@ int SliceBins::add(const Primitive& p, std::uint32_t id, const ChunkGrid& grid) 
     for (int cy = cy0; cy <= cy1; ++cy) {
         for (int cx = cx0; cx <= cx1; ++cx) {
             const int c = cy * grid.columns + cx;
-            ChunkRect r = grid.rect(c);
             // Only the part of the chunk inside the primitive's box matters.
-            const int x0 = std::max(r.x0, p.xmin), x1 = std::min(r.x0 + r.w - 1, p.xmax);
-            const int y0 = std::max(r.y0, p.ymin), y1 = std::min(r.y0 + r.h - 1, p.ymax);
-            r = {x0, y0, x1 - x0 + 1, y1 - y0 + 1};
-            if (!overlaps(p, r, grid.sample_margin)) continue;
+            const PixelBox b = overlap(p, grid.rect(c));
+            if (!overlaps(p, {b.x0, b.y0, b.x1 - b.x0 + 1, b.y1 - b.y0 + 1}, grid.sample_margin)) continue;
             entry_chunk.push_back(static_cast<std::uint32_t>(c));
             entry_prim.push_back(id);
             ++added;

@@ -13,6 +13,7 @@
 #include "raster/surface.h"
 #include "raster/texture_level.h"
 #include "raster/texture_map.h"
+#include "tessera/stats.h"
 
 namespace tessera {
 namespace {
@@ -23,48 +24,60 @@ void add_texture_counters(const SampleCounters& c, Stats& st) {
     for (int l = 0; l < kMaxMipLevels; ++l) st.mip_level_reads[l] += c.level_reads[l];
 }
 
+void add_shade_counters(const ShadeCounters& c, Stats& st) {
+    st.pixels_shaded += c.shaded;
+    st.fragments_shaded += c.fragments_shaded;
+    st.pixels_lit_per_pixel += c.lit_per_pixel;
+}
+
+void add_depth_counters(const DepthCheckCounters& c, Stats& st) {
+    st.pixels_rasterized += c.rasterized;
+    st.pixels_depth_passed += c.passed;
+}
+
+// Calls fn(id) for the chunk's primitives in submission order.
+template <typename Fn>
+void for_each_listed(const BinnedFrame& frame, int chunk, Fn&& fn) {
+    for (const SliceBins& slice : frame.slices)
+        for (std::uint32_t id : slice.chunk(chunk)) fn(id);
+}
+
 // Chapter 4 for one chunk without anti-aliasing or transparency: depth check of every listed
 // primitive, then for the survivors only (lazy): texture level determination, shading, texture
 // mapping; then the frame buffer write.
-void raster_chunk_opaque(const ChunkInputs& m, const Scene& scene, const ShadingContext& shading,
-                         const ChunkRect& rect, int chunk, ChunkScratch& cs, FrameBuffer& fb,
-                         Stats& st) {
+void raster_chunk_opaque(const BinnedFrame& frame, const RasterParams& params, const ChunkRect& rect, int chunk,
+                         ChunkScratch& cs, const FrameTarget& fb, Stats& st) {
     DepthChunk dc{rect, cs.depth.data(), cs.id.data(), 1};
     ColourChunk cc{rect, cs.colour.data()};
-    FootprintChunk fc{rect, cs.footprint.data()};
-    const bool depth_clip = scene.options.clip == ClipMode::Scissor;
+    FootprintChunk footprints{rect, cs.footprint.data()};
     {
         ScopedTimer t(st.stage_ms.depth_check);
         clear_depth_chunk(dc);
         DepthCheckCounters counters;
-        for (const SliceBins& slice : m.slices)
-            for (std::uint32_t id : slice.chunk(chunk))
-                depth_check(m.primitives[id], id, scene.options.depth_func, depth_clip, dc, counters);
-        st.pixels_rasterized += counters.rasterized;
-        st.pixels_depth_passed += counters.passed;
+        for_each_listed(frame, chunk, [&](std::uint32_t id) {
+            depth_check(frame.primitives[id], id, params.depth_func, params.depth_clip, dc, counters);
+        });
+        add_depth_counters(counters, st);
     }
     std::uint64_t textured = 0;
-    if (m.any_texture) {
+    if (params.any_texture) {
         ScopedTimer t(st.stage_ms.texture_level);
-        textured = texture_level(dc, m.primitives, scene.materials, fc);
+        textured = texture_level(dc, frame.primitives, params.shading.materials, footprints);
         st.pixels_textured += textured;
     }
     {
         ScopedTimer t(st.stage_ms.shade);
-        const ShadeCounters counters =
-            shade_chunk(dc, m.primitives, shading, glm::vec4(scene.background, 1.0f), cc);
-        st.pixels_shaded += counters.shaded;
-        st.pixels_lit_per_pixel += counters.lit_per_pixel;
+        add_shade_counters(shade_chunk(dc, frame.primitives, params.shading, params.background, cc), st);
     }
     if (textured) {
         ScopedTimer t(st.stage_ms.texture_map);
         SampleCounters counters;
-        texture_map(dc, fc, m.primitives, scene.materials, cc, counters);
+        texture_map(dc, footprints, frame.primitives, params.shading.materials, cc, counters);
         add_texture_counters(counters, st);
     }
     {
         ScopedTimer t(st.stage_ms.framebuffer);
-        write_chunk(cc, dc, fb);
+        write_chunk(cc, dc.depth, fb);
     }
 }
 
@@ -72,38 +85,27 @@ void raster_chunk_opaque(const ChunkInputs& m, const Scene& scene, const Shading
 // the region. When the fragment pool runs out, the region's two halves are done one after the
 // other, each with the whole pool: no fragment is lost, and the opaque depth chunk, already
 // complete, is reused.
-void resolve_region(const ChunkInputs& m, const Scene& scene, const ShadingContext& shading,
-                    const DepthChunk& dc, const ChunkRect& region, int chunk, ChunkScratch& cs,
-                    ColourChunk& cc, Stats& st) {
-    const SamplePattern& pattern = sample_pattern(scene.options.antialias);
-    const bool depth_clip = scene.options.clip == ClipMode::Scissor;
-    const DepthFunc func = scene.options.depth_func;
+void resolve_region(const BinnedFrame& frame, const RasterParams& params, const DepthChunk& dc,
+                    const ChunkRect& region, int chunk, ChunkScratch& cs, ColourChunk& cc, Stats& st) {
+    const SamplePattern& pattern = *params.pattern;
     SampleCounters texture_counters;
+    FragmentShader merge_shader(frame.primitives, params.shading, texture_counters);
     bool fits = true;
     {
         ScopedTimer t(st.stage_ms.depth_check);
-        const int capacity = kFragmentPoolPerPixel * scene.options.chunk_size * scene.options.chunk_size;
-        cs.pool.reset(dc.rect.w * dc.rect.h, capacity);
+        cs.pool.reset(dc.rect.w * dc.rect.h, params.fragment_capacity);
         DepthCheckCounters counters;
         FragmentCounters fragments;
-        const auto shade = [&](Fragment& f, int x, int y) {
-            f.colour = surface_colour(m.primitives[f.prim], f.prim, x, y, shading, texture_counters);
-            f.shaded = true;
-            ++st.pixels_shaded;       // a merge needs its colour now, so it counts as shaded
-            ++st.fragments_shaded;
-            st.pixels_lit_per_pixel += m.primitives[f.prim].lit != PixelLit::None;
-        };
-        for (const SliceBins& slice : m.slices) {
+        for (const SliceBins& slice : frame.slices) {
             for (std::uint32_t id : slice.chunk(chunk)) {
-                if (!m.primitives[id].transparent) continue;
-                fits = depth_check_transparent(m.primitives[id], id, func, depth_clip, pattern, dc, region,
-                                               cs.pool, shade, counters, fragments);
+                if (!frame.primitives[id].transparent) continue;
+                fits = depth_check_transparent(frame.primitives[id], id, params.depth_func, params.depth_clip,
+                                               pattern, dc, region, cs.pool, merge_shader, counters, fragments);
                 if (!fits) break;
             }
             if (!fits) break;
         }
-        st.pixels_rasterized += counters.rasterized;
-        st.pixels_depth_passed += counters.passed;
+        add_depth_counters(counters, st);
         st.fragments_made += fragments.made;
         st.fragments_merged += fragments.merged;
         st.fragments_discarded_early += fragments.discarded_early;
@@ -111,6 +113,10 @@ void resolve_region(const ChunkInputs& m, const Scene& scene, const ShadingConte
         st.peak_fragments_per_chunk = std::max(st.peak_fragments_per_chunk, fragments.peak_per_chunk);
         st.fragment_pool_bytes = cs.pool.bytes();
     }
+    // Merges shaded fragments inside the depth check: their time and counts are shading's.
+    st.stage_ms.depth_check -= merge_shader.ms();
+    st.stage_ms.shade += merge_shader.ms();
+    add_shade_counters(merge_shader.counters(), st);
     if (!fits) {
         ++st.chunk_splits;
         ChunkRect a = region, b = region;
@@ -124,18 +130,31 @@ void resolve_region(const ChunkInputs& m, const Scene& scene, const ShadingConte
             b.h = region.h - a.h;
         }
         add_texture_counters(texture_counters, st);
-        resolve_region(m, scene, shading, dc, a, chunk, cs, cc, st);
-        resolve_region(m, scene, shading, dc, b, chunk, cs, cc, st);
+        resolve_region(frame, params, dc, a, chunk, cs, cc, st);
+        resolve_region(frame, params, dc, b, chunk, cs, cc, st);
         return;
     }
     {
+        ScopedTimer t(st.stage_ms.shade);
+        ShadeCounters counters;
+        shade_fragments(cs.pool, dc.rect, frame.primitives, params.shading, texture_counters, counters);
+        add_shade_counters(counters, st);
+    }
+    {
         ScopedTimer t(st.stage_ms.blend);
-        BlendCounters counters;
-        blend_chunk(dc, region, cs.pool, pattern, m.primitives, shading, glm::vec4(scene.background, 1.0f), cc,
-                    cs.resolved_depth.data(), texture_counters, counters);
-        st.pixels_shaded += counters.surfaces_shaded;
-        st.fragments_shaded += counters.fragments_shaded;
-        st.pixels_lit_per_pixel += counters.lit_per_pixel;
+        classify_pixels(dc, region, cs.surface.data(), cs.resolved_depth.data());
+    }
+    {
+        ScopedTimer t(st.stage_ms.shade);
+        ShadeCounters counters;
+        shade_surfaces(dc, region, cs.surface.data(), frame.primitives, params.shading, params.background,
+                       cc.colour, cs.sample_colour.data(), texture_counters, counters);
+        add_shade_counters(counters, st);
+    }
+    {
+        ScopedTimer t(st.stage_ms.blend);
+        composite(dc, region, cs.pool, pattern, frame.primitives.data(), cs.surface.data(), cc.colour,
+                  cs.sample_colour.data(), params.background, cc.colour);
     }
     add_texture_counters(texture_counters, st);
 }
@@ -143,62 +162,59 @@ void resolve_region(const ChunkInputs& m, const Scene& scene, const ShadingConte
 // Chapter 4 for a chunk with anti-aliasing or transparent primitives: the opaque primitives into
 // the per-sample depth chunk, then the transparent ones into fragments and the resolve
 // (resolve_region), then the frame buffer.
-void raster_chunk_fragments(const ChunkInputs& m, const Scene& scene, const ShadingContext& shading,
-                            const ChunkRect& rect, int chunk, ChunkScratch& cs, FrameBuffer& fb,
-                            Stats& st) {
-    const SamplePattern& pattern = sample_pattern(scene.options.antialias);
+void raster_chunk_fragments(const BinnedFrame& frame, const RasterParams& params, const ChunkRect& rect,
+                            int chunk, ChunkScratch& cs, const FrameTarget& fb, Stats& st) {
+    const SamplePattern& pattern = *params.pattern;
     DepthChunk dc{rect, cs.sample_depth.data(), cs.sample_id.data(), pattern.count};
     {
         ScopedTimer t(st.stage_ms.depth_check);
         clear_depth_chunk(dc);
         DepthCheckCounters counters;
-        const bool depth_clip = scene.options.clip == ClipMode::Scissor;
         // One sample a pixel (transparency without anti-aliasing) is the opaque path's depth
         // check: the same positions, the same bits.
-        for (const SliceBins& slice : m.slices)
-            for (std::uint32_t id : slice.chunk(chunk))
-                if (!m.primitives[id].transparent) {
-                    if (pattern.count == 1)
-                        depth_check(m.primitives[id], id, scene.options.depth_func, depth_clip, dc, counters);
-                    else
-                        depth_check_samples(m.primitives[id], id, scene.options.depth_func, depth_clip,
-                                            pattern, dc, counters);
-                }
-        st.pixels_rasterized += counters.rasterized;
-        st.pixels_depth_passed += counters.passed;
+        for_each_listed(frame, chunk, [&](std::uint32_t id) {
+            const Primitive& p = frame.primitives[id];
+            if (p.transparent) return;
+            if (pattern.count == 1)
+                depth_check(p, id, params.depth_func, params.depth_clip, dc, counters);
+            else
+                depth_check_samples(p, id, params.depth_func, params.depth_clip, pattern, dc, counters);
+        });
+        add_depth_counters(counters, st);
     }
     ColourChunk cc{rect, cs.colour.data()};
-    resolve_region(m, scene, shading, dc, rect, chunk, cs, cc, st);
+    resolve_region(frame, params, dc, rect, chunk, cs, cc, st);
     {
         ScopedTimer t(st.stage_ms.framebuffer);
-        write_chunk(cc, DepthChunk{rect, cs.resolved_depth.data(), nullptr, 1}, fb);
+        write_chunk(cc, cs.resolved_depth.data(), fb);
     }
 }
 
 }  // namespace
 
-void raster_chunk(const ChunkInputs& m, const Scene& scene, const ShadingContext& shading,
-                  const ChunkGrid& grid, int chunk, ChunkScratch& cs, FrameBuffer& fb, Stats& st) {
-    const ChunkRect rect = grid.rect(chunk);
+void raster_chunk(const BinnedFrame& frame, const RasterParams& params, int chunk, ChunkScratch& cs,
+                  const FrameTarget& fb, Stats& st) {
+    const ChunkRect rect = params.grid.rect(chunk);
     bool transparent = false, empty = true;
-    for (const SliceBins& slice : m.slices) {
+    for (const SliceBins& slice : frame.slices) {
         empty = empty && slice.chunk(chunk).empty();
-        for (std::uint32_t id : slice.chunk(chunk)) transparent |= m.primitives[id].transparent;
+        for (std::uint32_t id : slice.chunk(chunk)) transparent |= frame.primitives[id].transparent;
     }
     if (empty) {  // nothing to depth-test, shade or blend: the background, at frame-buffer speed
         ScopedTimer t(st.stage_ms.framebuffer);
-        write_empty_chunk(rect, glm::vec4(scene.background, 1.0f), fb);
+        write_empty_chunk(rect, params.background, fb);
         return;
     }
-    if (!transparent && scene.options.antialias == Antialias::None)
-        return raster_chunk_opaque(m, scene, shading, rect, chunk, cs, fb, st);
-    const std::size_t samples = static_cast<std::size_t>(sample_pattern(scene.options.antialias).count);
-    const std::size_t need = static_cast<std::size_t>(grid.chunk_size) * grid.chunk_size * samples;
+    if (!transparent && !params.antialiased())
+        return raster_chunk_opaque(frame, params, rect, chunk, cs, fb, st);
+    const std::size_t samples = static_cast<std::size_t>(params.pattern->count);
+    const std::size_t need = static_cast<std::size_t>(params.grid.chunk_size) * params.grid.chunk_size * samples;
     if (cs.sample_depth.size() < need) {
         cs.sample_depth.resize(need);
         cs.sample_id.resize(need);
+        cs.sample_colour.resize(need);
     }
-    raster_chunk_fragments(m, scene, shading, rect, chunk, cs, fb, st);
+    raster_chunk_fragments(frame, params, rect, chunk, cs, fb, st);
 }
 
 }  // namespace tessera

@@ -12,13 +12,12 @@
 #include "core/limits.h"
 #include "raster/bin.h"
 #include "raster/fragment.h"
-#include "raster/pixel_lighting.h"
+#include "raster/raster_params.h"
 #include "raster/types.h"
-#include "tessera/renderer.h"
-#include "tessera/scene.h"
-#include "tessera/stats.h"
 
 namespace tessera {
+
+struct Stats;
 
 // Per-worker scratch of the rasterization half: one chunk's buffers, for the largest chunk.
 struct ChunkScratch {
@@ -26,23 +25,25 @@ struct ChunkScratch {
     std::vector<std::uint32_t> id = std::vector<std::uint32_t>(kMaxChunkSize * kMaxChunkSize);
     std::vector<glm::vec4> colour = std::vector<glm::vec4>(kMaxChunkSize * kMaxChunkSize);
     std::vector<TexelFootprint> footprint = std::vector<TexelFootprint>(kMaxChunkSize * kMaxChunkSize);
-    // The anti-aliased and transparent path: per-sample depth and IDs, the fragment pool, and
-    // the resolved depth per pixel. Sized when first needed.
+    // The anti-aliased and transparent path, sized when first needed: per-sample depth, IDs and
+    // (at edge pixels) opaque colours; the fragment pool; per pixel the surface its samples show
+    // and the resolved depth.
     std::vector<float> sample_depth;
     std::vector<std::uint32_t> sample_id;
-    std::vector<float> resolved_depth = std::vector<float>(kMaxChunkSize * kMaxChunkSize);
+    std::vector<glm::vec4> sample_colour;
     FragmentPool pool;
+    std::vector<std::uint32_t> surface = std::vector<std::uint32_t>(kMaxChunkSize * kMaxChunkSize);
+    std::vector<float> resolved_depth = std::vector<float>(kMaxChunkSize * kMaxChunkSize);
 };
 
-// What a chunk reads of the frame.
-struct ChunkInputs {
+// What setup and binning made of the frame, as a chunk reads it.
+struct BinnedFrame {
     std::span<const Primitive> primitives;  // the frame's; the bins' IDs index them
     std::span<const SliceBins> slices;      // bins, one set per slice, in submission order
-    bool any_texture;                       // a textured material: else the texture stages are skipped
 };
 
-// Rasterizes chunk `chunk` of `grid` into `fb`, counting into `st`.
-void raster_chunk(const ChunkInputs& m, const Scene& scene, const ShadingContext& shading,
-                  const ChunkGrid& grid, int chunk, ChunkScratch& cs, FrameBuffer& fb, Stats& st);
+// Rasterizes chunk `chunk` of `params.grid` into `fb`, counting into `st`.
+void raster_chunk(const BinnedFrame& frame, const RasterParams& params, int chunk, ChunkScratch& cs,
+                  const FrameTarget& fb, Stats& st);
 
 }  // namespace tessera

@@ -23,6 +23,7 @@ SamplePattern make_pattern(int count) {
             p.dy[p.count] = oy;
             p.fx[p.count] = static_cast<float>(ox) / 256.0f;
             p.fy[p.count] = static_cast<float>(oy) / 256.0f;
+            p.margin = std::max({p.margin, std::abs(ox), std::abs(oy)});
             ++p.count;
         }
     }
@@ -41,6 +42,6 @@ const SamplePattern& sample_pattern(Antialias mode) {
     return one;
 }
 
-int sample_margin(Antialias mode) { return sample_margin_of(sample_pattern(mode)); }
+int sample_margin(Antialias mode) { return sample_pattern(mode).margin; }
 
 }  // namespace tessera

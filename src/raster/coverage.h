@@ -23,20 +23,11 @@ struct SamplePattern {
     std::array<std::int32_t, 16> dy;
     std::array<float, 16> fx;           // the same in pixels
     std::array<float, 16> fy;
+    int margin;                         // the farthest |dx| or |dy|, 1/256 pixel
     CoverageMask all() const { return static_cast<CoverageMask>((1u << count) - 1u); }
 };
 
 const SamplePattern& sample_pattern(Antialias mode);
-
-// The farthest a sample of the pattern lies from its pixel centre along x or y, 1/256 pixel.
-inline int sample_margin_of(const SamplePattern& p) {
-    int m = 0;
-    for (int i = 0; i < p.count; ++i) {
-        m = p.dx[i] > m ? p.dx[i] : (-p.dx[i] > m ? -p.dx[i] : m);
-        m = p.dy[i] > m ? p.dy[i] : (-p.dy[i] > m ? -p.dy[i] : m);
-    }
-    return m;
-}
 
 // The farthest a sample of the mode lies from its pixel centre along x or y, 1/256 pixel.
 int sample_margin(Antialias mode);

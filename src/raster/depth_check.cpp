@@ -1,11 +1,7 @@
 // Depth check (section 4.2.1) by edge functions and a depth plane equation.
 #include "raster/depth_check.h"
 
-#include "raster/edge_span.h"
-
 #include <algorithm>
-#include <type_traits>
-#include <cstdlib>
 
 namespace tessera {
 
@@ -18,45 +14,15 @@ void clear_depth_chunk(DepthChunk& dc) {
 namespace {
 
 template <DepthFunc F>
-bool passes(float z, float stored) {
-    if constexpr (F == DepthFunc::Never) return false;
-    if constexpr (F == DepthFunc::Less) return z < stored;
-    if constexpr (F == DepthFunc::Equal) return z == stored;
-    if constexpr (F == DepthFunc::LessEqual) return z <= stored;
-    if constexpr (F == DepthFunc::Greater) return z > stored;
-    if constexpr (F == DepthFunc::NotEqual) return z != stored;
-    if constexpr (F == DepthFunc::GreaterEqual) return z >= stored;
-    return true;
-}
-
-// Calls fn with the depth function as a compile-time constant, so that each inner loop is
-// compiled once per function with the comparison inlined.
-template <typename Fn>
-decltype(auto) with_depth_func(DepthFunc func, Fn&& fn) {
-    using F = DepthFunc;
-    switch (func) {
-        case F::Never: return fn(std::integral_constant<F, F::Never>{});
-        case F::Less: return fn(std::integral_constant<F, F::Less>{});
-        case F::Equal: return fn(std::integral_constant<F, F::Equal>{});
-        case F::LessEqual: return fn(std::integral_constant<F, F::LessEqual>{});
-        case F::Greater: return fn(std::integral_constant<F, F::Greater>{});
-        case F::NotEqual: return fn(std::integral_constant<F, F::NotEqual>{});
-        case F::GreaterEqual: return fn(std::integral_constant<F, F::GreaterEqual>{});
-        case F::Always: break;
-    }
-    return fn(std::integral_constant<F, F::Always>{});
-}
-
-template <DepthFunc F>
 void rasterize(const Primitive& p, std::uint32_t id, bool depth_clip, DepthChunk& dc,
                DepthCheckCounters& counters) {
     const ChunkRect& r = dc.rect;
-    const int x0 = std::max(r.x0, p.xmin), x1 = std::min(r.x0 + r.w - 1, p.xmax);
-    const int y0 = std::max(r.y0, p.ymin), y1 = std::min(r.y0 + r.h - 1, p.ymax);
+    const PixelBox box = overlap(p, r);
+    const int x0 = box.x0, x1 = box.x1;
     if (x1 < x0) return;
     const std::int64_t none[3] = {0, 0, 0};
     std::uint64_t rasterized = 0, passed = 0;
-    for (int y = y0; y <= y1; ++y) {
+    for (int y = box.y0; y <= box.y1; ++y) {
         // The row's pixels inside all three edges.
         const Span span = row_span(p, x0, y, x1 - x0, none);
         if (span.first >= span.end) continue;
@@ -70,7 +36,7 @@ void rasterize(const Primitive& p, std::uint32_t id, bool depth_clip, DepthChunk
         for (int x = xs; x < xe; ++x) {
             const float z = p.z.at(z_row, static_cast<float>(x - p.ox));  // exact: integers < 2^24
             const bool in_range = !depth_clip || ((z >= 0.0f) & (z <= 1.0f));
-            const bool pass = in_range & passes<F>(z, depth[x]);
+            const bool pass = in_range & depth_passes<F>(z, depth[x]);
             depth[x] = pass ? z : depth[x];
             ids[x] = pass ? id : ids[x];
             row_passed += pass;
@@ -81,16 +47,10 @@ void rasterize(const Primitive& p, std::uint32_t id, bool depth_clip, DepthChunk
     counters.passed += passed;
 }
 
-}  // namespace
-
-namespace {
-
 template <DepthFunc F>
 void rasterize_samples(const Primitive& p, std::uint32_t id, bool depth_clip, const SamplePattern& pattern,
                        DepthChunk& dc, DepthCheckCounters& counters) {
     const ChunkRect& r = dc.rect;
-    const int x0 = std::max(r.x0, p.xmin), x1 = std::min(r.x0 + r.w - 1, p.xmax);
-    const int y0 = std::max(r.y0, p.ymin), y1 = std::min(r.y0 + r.h - 1, p.ymax);
     const int n = dc.samples;
     std::uint32_t bit[16];  // sample s's bit of a mask, as data (vector code has no per-lane shift)
     for (int s = 0; s < 16; ++s) bit[s] = 1u << s;
@@ -111,7 +71,7 @@ void rasterize_samples(const Primitive& p, std::uint32_t id, bool depth_clip, co
         for (int s = 0; s < n; ++s) {
             const float z = p.z.at(z_rows[s], fx + pattern.fx[s]);
             const bool in_range = !depth_clip || ((z >= 0.0f) & (z <= 1.0f));
-            const bool pass = ((mask & bit[s]) != 0) & in_range & passes<F>(z, depth[s]);
+            const bool pass = ((mask & bit[s]) != 0) & in_range & depth_passes<F>(z, depth[s]);
             depth[s] = pass ? z : depth[s];
             ids[s] = pass ? id : ids[s];
             any |= pass;
@@ -119,7 +79,7 @@ void rasterize_samples(const Primitive& p, std::uint32_t id, bool depth_clip, co
         passed += any;
         return true;
     };
-    for_each_covered(p, pattern, x0, x1, y0, y1, row, pixel);
+    for_each_covered(p, pattern, overlap(p, r), row, pixel);
     counters.rasterized += rasterized;
     counters.passed += passed;
 }

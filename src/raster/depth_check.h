@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <type_traits>
 
 #include "raster/coverage.h"
 #include "raster/edge_span.h"
@@ -43,19 +44,40 @@ bool depth_check_transparent(const Primitive& p, std::uint32_t id, DepthFunc fun
                              FragmentPool& pool, Shade&& shade, DepthCheckCounters& counters,
                              FragmentCounters& fragments);
 
-// The depth test itself (inline: the transparent depth check calls it per sample).
-inline bool depth_passes(DepthFunc func, float z, float stored) {
-    switch (func) {
-        case DepthFunc::Never: return false;
-        case DepthFunc::Less: return z < stored;
-        case DepthFunc::Equal: return z == stored;
-        case DepthFunc::LessEqual: return z <= stored;
-        case DepthFunc::Greater: return z > stored;
-        case DepthFunc::NotEqual: return z != stored;
-        case DepthFunc::GreaterEqual: return z >= stored;
-        case DepthFunc::Always: return true;
-    }
+// The depth test, with the depth function known at compile time (the loops' form) ...
+template <DepthFunc F>
+inline bool depth_passes(float z, float stored) {
+    if constexpr (F == DepthFunc::Never) return false;
+    if constexpr (F == DepthFunc::Less) return z < stored;
+    if constexpr (F == DepthFunc::Equal) return z == stored;
+    if constexpr (F == DepthFunc::LessEqual) return z <= stored;
+    if constexpr (F == DepthFunc::Greater) return z > stored;
+    if constexpr (F == DepthFunc::NotEqual) return z != stored;
+    if constexpr (F == DepthFunc::GreaterEqual) return z >= stored;
     return true;
+}
+
+// Calls fn with the depth function as a compile-time constant, so that each inner loop is
+// compiled once per function with the comparison inlined.
+template <typename Fn>
+decltype(auto) with_depth_func(DepthFunc func, Fn&& fn) {
+    using F = DepthFunc;
+    switch (func) {
+        case F::Never: return fn(std::integral_constant<F, F::Never>{});
+        case F::Less: return fn(std::integral_constant<F, F::Less>{});
+        case F::Equal: return fn(std::integral_constant<F, F::Equal>{});
+        case F::LessEqual: return fn(std::integral_constant<F, F::LessEqual>{});
+        case F::Greater: return fn(std::integral_constant<F, F::Greater>{});
+        case F::NotEqual: return fn(std::integral_constant<F, F::NotEqual>{});
+        case F::GreaterEqual: return fn(std::integral_constant<F, F::GreaterEqual>{});
+        case F::Always: break;
+    }
+    return fn(std::integral_constant<F, F::Always>{});
+}
+
+// ... and known only at run time.
+inline bool depth_passes(DepthFunc func, float z, float stored) {
+    return with_depth_func(func, [&](auto f) { return depth_passes<decltype(f)::value>(z, stored); });
 }
 
 template <typename Shade>
@@ -64,10 +86,9 @@ bool depth_check_transparent(const Primitive& p, std::uint32_t id, DepthFunc fun
                              FragmentPool& pool, Shade&& shade, DepthCheckCounters& counters,
                              FragmentCounters& fragments) {
     const ChunkRect& r = dc.rect;
-    const int x0 = std::max(region.x0, p.xmin), x1 = std::min(region.x0 + region.w - 1, p.xmax);
-    const int y0 = std::max(region.y0, p.ymin), y1 = std::min(region.y0 + region.h - 1, p.ymax);
+    const PixelBox box = overlap(p, region);
     const int n = dc.samples;
-    return for_each_covered(p, pattern, x0, x1, y0, y1, [](int) {}, [&](int x, int y, CoverageMask mask) {
+    return for_each_covered(p, pattern, box, [](int) {}, [&](int x, int y, CoverageMask mask) {
         const float fy = static_cast<float>(y - p.oy);
         ++counters.rasterized;
         const int pixel = (y - r.y0) * r.w + (x - r.x0);

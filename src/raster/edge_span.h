@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <cstdlib>
 
 #include "core/limits.h"
 #include "raster/coverage.h"
@@ -59,26 +58,26 @@ inline Span row_span(const Primitive& p, int x0, int y, std::int64_t last, const
 // (pixels that may have a sample inside: not farther than that outside any edge).
 inline void sample_reach_shifts(const Primitive& p, const SamplePattern& pattern, std::int64_t whole[3],
                                 std::int64_t maybe[3]) {
-    const int reach = sample_margin_of(pattern);
     for (int k = 0; k < 3; ++k) {
-        maybe[k] = (std::abs(p.edge[k].dx) + std::abs(p.edge[k].dy)) / kSubpixelOne * reach;
+        maybe[k] = p.edge[k].reach(pattern.margin);
         whole[k] = -maybe[k];
     }
 }
 
-// Visits the pixels of rows y0..y1, columns x0..x1 where primitive p covers at least one sample
+// Visits the pixels of `box` where primitive p covers at least one sample
 // of `pattern`: row(y) once before each row that has any, then pixel(x, y, mask) with the covered
 // samples' mask, computed only where an edge crosses the pixel (the maybe span less the whole
 // span). pixel returns false to stop the walk, and the walk then returns false.
 template <typename Row, typename Pixel>
-bool for_each_covered(const Primitive& p, const SamplePattern& pattern, int x0, int x1, int y0, int y1,
-                      Row&& row, Pixel&& pixel) {
+bool for_each_covered(const Primitive& p, const SamplePattern& pattern, const PixelBox& box, Row&& row,
+                      Pixel&& pixel) {
+    const int x0 = box.x0, x1 = box.x1;
     if (x1 < x0) return true;
     const CoverageMask all = pattern.all();
     std::int64_t whole_shift[3], maybe_shift[3];
     sample_reach_shifts(p, pattern, whole_shift, maybe_shift);
     const std::int64_t last = x1 - x0;
-    for (int y = y0; y <= y1; ++y) {
+    for (int y = box.y0; y <= box.y1; ++y) {
         // Pixels that may have a covered sample, and those with every sample covered: two spans,
         // since a triangle is convex.
         const Span maybe = row_span(p, x0, y, last, maybe_shift);

@@ -23,24 +23,24 @@ void quantize_run(const float* c, int n, std::uint8_t* out) {
 
 }  // namespace
 
-void write_chunk(const ColourChunk& colour, const DepthChunk& depth, FrameBuffer& fb) {
+void write_chunk(const ColourChunk& colour, const float* depth, const FrameTarget& fb) {
     const ChunkRect& r = colour.rect;
     static_assert(sizeof(glm::vec4) == 4 * sizeof(float));
     for (int y = 0; y < r.h; ++y) {
         const std::size_t row = static_cast<std::size_t>(r.y0 + y) * fb.width + r.x0;
         // R, G, B, A of each pixel in memory order, as pack_rgba8 lays them out.
-        quantize_run(&colour.colour[y * r.w].x, 4 * r.w, fb.rgba.data() + row * 4);
-        std::memcpy(fb.depth.data() + row, depth.depth + y * r.w, sizeof(float) * r.w);
+        quantize_run(&colour.colour[y * r.w].x, 4 * r.w, fb.rgba + row * 4);
+        std::memcpy(fb.depth + row, depth + y * r.w, sizeof(float) * r.w);
     }
 }
 
-void write_empty_chunk(const ChunkRect& r, const glm::vec4& background, FrameBuffer& fb) {
+void write_empty_chunk(const ChunkRect& r, const glm::vec4& background, const FrameTarget& fb) {
     const std::uint32_t packed = pack_rgba8(background);
     for (int y = 0; y < r.h; ++y) {
         const std::size_t row = static_cast<std::size_t>(r.y0 + y) * fb.width + r.x0;
-        std::uint8_t* rgba = fb.rgba.data() + row * 4;
+        std::uint8_t* rgba = fb.rgba + row * 4;
         for (int x = 0; x < r.w; ++x) std::memcpy(rgba + 4 * x, &packed, 4);
-        std::fill_n(fb.depth.data() + row, r.w, 1.0f);
+        std::fill_n(fb.depth + row, r.w, 1.0f);
     }
 }
 

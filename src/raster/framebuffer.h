@@ -6,7 +6,6 @@
 #include <cstdint>
 
 #include "raster/types.h"
-#include "tessera/renderer.h"
 
 namespace tessera {
 
@@ -20,9 +19,11 @@ inline std::uint32_t pack_rgba8(const glm::vec4& c) {
     return quantize(c.r) | quantize(c.g) << 8 | quantize(c.b) << 16 | quantize(c.a) << 24;
 }
 
-void write_chunk(const ColourChunk& colour, const DepthChunk& depth, FrameBuffer& fb);
+// A finished chunk: its colours quantized, its depths (one per pixel, laid out as the chunk is)
+// copied.
+void write_chunk(const ColourChunk& colour, const float* depth, const FrameTarget& fb);
 
 // A chunk no primitive touches: the background colour and the cleared depth (1), directly.
-void write_empty_chunk(const ChunkRect& rect, const glm::vec4& background, FrameBuffer& fb);
+void write_empty_chunk(const ChunkRect& rect, const glm::vec4& background, const FrameTarget& fb);
 
 }  // namespace tessera

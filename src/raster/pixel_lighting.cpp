@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "geometry/reflectance.h"
 
 namespace tessera {
 
@@ -78,13 +77,6 @@ inline void start_row(const Quadratic& q, float u, float v, float& f, float& d, 
     dd = 2.0f * a;
 }
 
-inline glm::vec4 interpolated_od(const Primitive& p, int px, int py) {
-    const float w = 1.0f / p.eval(p.inv_w, px, py);
-    glm::vec4 od;
-    for (int k = 0; k < 4; ++k) od[k] = p.eval(p.colour_w[k], px, py) * w;
-    return od;
-}
-
 }  // namespace
 
 float SpecularTable::lookup(float c) const {
@@ -106,8 +98,8 @@ SpecularTable make_specular_table(float n) {
 }
 
 bool fast_phong_setup(const ScreenVertex v[3], const VertexAttributes a[3], const Primitive& p,
-                      const LitPlanes& planes, const Material& m, const LightingEnvironment& env,
-                      FastPhongTerms& out) {
+                      const LitPlanes& planes, const LightingMaterial& m,
+                      const LightingEnvironment& env, FastPhongTerms& out) {
     if (m.model != LightingModel::Phong && m.model != LightingModel::Blinn) return false;
     if (env.lights.size() > static_cast<std::size_t>(kFastPhongMaxLights)) return false;
     const double cx = (static_cast<double>(v[0].x) + v[1].x + v[2].x) / 3;
@@ -136,10 +128,10 @@ bool fast_phong_setup(const ScreenVertex v[3], const VertexAttributes a[3], cons
     const bool blinn = m.model == LightingModel::Blinn || env.profile == Profile::GL;
     glm::vec3 ambient = env.ambient;
     for (int i = 0; i < out.lights; ++i) {
-        const Light& light = env.lights[static_cast<std::size_t>(i)];
+        const LightSource& light = env.lights[static_cast<std::size_t>(i)];
         glm::dvec3 l;
         float f_att = 1.0f;
-        if (light.type == LightType::Point) {
+        if (!light.directional) {
             const glm::dvec3 to_light = glm::dvec3(light.position) - pos;
             const double d = glm::length(to_light);
             l = d > 0 ? to_light / d : p0 / std::sqrt(glm::dot(p0, p0));
@@ -173,15 +165,14 @@ bool fast_phong_setup(const ScreenVertex v[3], const VertexAttributes a[3], cons
 }
 
 glm::vec4 phong_pixel(const Primitive& p, const LitPlanes& planes, int px, int py,
-                      const Material& m, const LightingEnvironment& env) {
+                      const LightingMaterial& m, const LightingEnvironment& env) {
     const float w = 1.0f / p.eval(p.inv_w, px, py);
     glm::vec3 normal, position;
     for (int k = 0; k < 3; ++k) {
         normal[k] = p.eval(planes.normal_w[k], px, py);
         position[k] = p.eval(planes.position_w[k], px, py) * w;
     }
-    glm::vec4 od;
-    for (int k = 0; k < 4; ++k) od[k] = p.eval(p.colour_w[k], px, py) * w;
+    const glm::vec4 od = p.colour_at(px, py);
     // The normal/w is renormalized directly: w > 0, so it points where the normal does.
     const float len = glm::length(normal);
     const glm::vec3 n = len > 0.0f ? normal / len : glm::vec3(0.0f);
@@ -209,7 +200,7 @@ void fast_phong_advance(const FastPhongTerms& t, int px, int py, FastPhongState&
 
 glm::vec4 fast_phong_colour(const Primitive& p, const FastPhongTerms& t, const SpecularTable& table,
                             const FastPhongState& s) {
-    const glm::vec4 od = t.constant_od ? t.od : interpolated_od(p, s.x, s.y);
+    const glm::vec4 od = t.constant_od ? t.od : p.colour_at(s.x, s.y);
     const glm::vec3 base(od);
     glm::vec3 c = t.ambient * base;
     for (int i = 0; i < t.lights; ++i) {
@@ -230,7 +221,7 @@ glm::vec4 fast_phong_pixel(const Primitive& p, const FastPhongTerms& t, const Sp
 glm::vec4 lit_pixel(const Primitive& p, std::uint32_t id, int px, int py, const ShadingContext& ctx) {
     if (p.lit == PixelLit::FastPhong)
         return fast_phong_pixel(p, ctx.fast[id], ctx.tables[p.material], px, py);
-    return phong_pixel(p, ctx.planes[id], px, py, ctx.materials[p.material], *ctx.lighting);
+    return phong_pixel(p, ctx.planes[id], px, py, ctx.materials[p.material].lighting, *ctx.lighting);
 }
 
 }  // namespace tessera

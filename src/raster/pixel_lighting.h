@@ -11,10 +11,9 @@
 
 #include <glm/glm.hpp>
 
-#include "geometry/lighting.h"
-#include "geometry/types.h"
+#include "lighting/light_model.h"
 #include "raster/types.h"
-#include "tessera/scene.h"
+#include "screen_geometry.h"
 
 namespace tessera {
 
@@ -53,9 +52,10 @@ struct SpecularTable {
 };
 SpecularTable make_specular_table(float n);
 
-// What the raster half needs for per-pixel lighting, built once per frame in render_frame.
+// What the shading stages need of the frame: the materials, and for per-pixel lighting the
+// lights and what setup made per primitive. Part of the frame's RasterParams (raster_params.h).
 struct ShadingContext {
-    std::span<const Material> materials;
+    std::span<const RasterMaterial> materials;
     const LightingEnvironment* lighting = nullptr;
     std::span<const LitPlanes> planes;        // by primitive ID (empty: nothing lit per pixel)
     std::span<const FastPhongTerms> fast;     // by primitive ID (empty: no Fast Phong)
@@ -66,12 +66,12 @@ struct ShadingContext {
 // does not apply (see kFastPhongMaxLights). `v` are the screen vertices (for the centre), `a`
 // their attributes (for Od).
 bool fast_phong_setup(const ScreenVertex v[3], const VertexAttributes a[3], const Primitive& p,
-                      const LitPlanes& planes, const Material& m, const LightingEnvironment& env,
-                      FastPhongTerms& out);
+                      const LitPlanes& planes, const LightingMaterial& m,
+                      const LightingEnvironment& env, FastPhongTerms& out);
 
 // Phong shading: the material's model at the pixel's interpolated position and unit normal.
 glm::vec4 phong_pixel(const Primitive& p, const LitPlanes& planes, int px, int py,
-                      const Material& m, const LightingEnvironment& env);
+                      const LightingMaterial& m, const LightingEnvironment& env);
 
 // Forward differences along a row. The differences restart from a direct evaluation at every
 // pixel whose x is a multiple of 8 (every chunk size is one), so a pixel's value depends only on

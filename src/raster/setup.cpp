@@ -152,4 +152,24 @@ SetupResult setup_triangle(const ScreenVertex v[3], const VertexAttributes attrs
     return SetupResult::Ok;
 }
 
+SetupResult setup_primitive(const GeometryOutput& go, std::size_t index, std::uint32_t id,
+                            const SetupParams& params, Primitive& out, std::span<LitPlanes> lit_planes,
+                            std::span<FastPhongTerms> fast_terms) {
+    const IndexTriangle& tri = go.triangles[index];
+    const ScreenVertex v[3] = {go.vertices[tri.v[0]], go.vertices[tri.v[1]], go.vertices[tri.v[2]]};
+    const VertexAttributes a[3] = {go.attributes[tri.v[0]], go.attributes[tri.v[1]], go.attributes[tri.v[2]]};
+    const glm::vec4* flat = go.face_colours.empty() ? nullptr : &go.face_colours[index];
+    const RasterMaterial& material = params.shading.materials[go.material];
+    const bool per_pixel = go.shading == Shading::Phong || go.shading == Shading::FastPhong;
+    LitPlanes* lit = per_pixel ? &lit_planes[id] : nullptr;
+    const SetupResult r = setup_triangle(v, a, flat, material.texture ? &material.texture_size : nullptr, params,
+                                         out, lit);
+    if (r != SetupResult::Ok) return r;
+    out.material = go.material;
+    if (go.shading == Shading::FastPhong &&
+        fast_phong_setup(v, a, out, *lit, material.lighting, *params.shading.lighting, fast_terms[id]))
+        out.lit = PixelLit::FastPhong;
+    return r;
+}
+
 }  // namespace tessera

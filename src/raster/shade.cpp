@@ -7,14 +7,6 @@ namespace tessera {
 
 namespace {
 
-inline glm::vec4 gouraud(const Primitive& p, int px, int py) {
-    if (p.flat) return p.flat_colour;
-    const float w = 1.0f / p.eval(p.inv_w, px, py);
-    glm::vec4 c;
-    for (int k = 0; k < 4; ++k) c[k] = p.eval(p.colour_w[k], px, py) * w;
-    return c;
-}
-
 // Pixels fx0 .. fx0 + n - 1 (relative to the primitive's reference pixel) of one row, RGBA
 // floats to `out`, clamped to [0, 1].
 void gouraud_run(const Primitive& p, float inv_w_row, const float colour_row[4], int fx0, int n,
@@ -32,7 +24,7 @@ void gouraud_run(const Primitive& p, float inv_w_row, const float colour_row[4],
 }  // namespace
 
 glm::vec4 shade_pixel(const Primitive& p, int px, int py) {
-    return glm::clamp(gouraud(p, px, py), 0.0f, 1.0f);
+    return glm::clamp(p.flat ? p.flat_colour : p.colour_at(px, py), 0.0f, 1.0f);
 }
 
 void shade_run(const Primitive& p, int px0, int py, int n, glm::vec4* out) {
@@ -88,7 +80,7 @@ ShadeCounters shade_chunk(const DepthChunk& dc, std::span<const Primitive> primi
             }
             if (p->lit == PixelLit::Phong) {
                 out.colour[i] = phong_pixel(*p, ctx.planes[id], r.x0 + x, r.y0 + y,
-                                            ctx.materials[p->material], *ctx.lighting);
+                                            ctx.materials[p->material].lighting, *ctx.lighting);
                 ++lit;
                 continue;
             }
@@ -101,7 +93,7 @@ ShadeCounters shade_chunk(const DepthChunk& dc, std::span<const Primitive> primi
             x = end - 1;
         }
     }
-    return {shaded, lit};
+    return {shaded, 0, lit};
 }
 
 }  // namespace tessera

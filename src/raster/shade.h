@@ -23,8 +23,16 @@ glm::vec4 shade_pixel(const Primitive& p, int px, int py);
 void shade_run(const Primitive& p, int px0, int py, int n, glm::vec4* out);
 
 struct ShadeCounters {
-    std::uint64_t shaded = 0;         // visible pixels shaded
-    std::uint64_t lit_per_pixel = 0;  // of those, lit per pixel (Phong, Fast Phong)
+    std::uint64_t shaded = 0;            // (primitive, pixel) colours computed: visible ones only
+    std::uint64_t fragments_shaded = 0;  // of those, transparent fragments
+    std::uint64_t lit_per_pixel = 0;     // of those, lit per pixel (Phong, Fast Phong)
+
+    ShadeCounters& operator+=(const ShadeCounters& o) {
+        shaded += o.shaded;
+        fragments_shaded += o.fragments_shaded;
+        lit_per_pixel += o.lit_per_pixel;
+        return *this;
+    }
 };
 
 // Shades every pixel of the chunk that has a primitive; the rest get `background`. Primitives

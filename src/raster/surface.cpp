@@ -1,7 +1,8 @@
-// One primitive's colour at one pixel: shade, then texture.
+// Shading for the fragment path: one primitive's colour at one pixel (shade, then texture), and
+// the passes that colour fragments and opaque surfaces before the resolve.
 #include "raster/surface.h"
 
-#include "raster/shade.h"
+#include "core/timer.h"
 #include "raster/texture_level.h"
 #include "raster/texture_map.h"
 
@@ -11,9 +12,8 @@ glm::vec4 surface_colour(const Primitive& p, std::uint32_t id, int px, int py,
                          const ShadingContext& ctx, SampleCounters& counters) {
     const glm::vec4 shaded = p.lit != PixelLit::None ? lit_pixel(p, id, px, py, ctx) : shade_pixel(p, px, py);
     if (!p.textured) return shaded;
-    const Material& m = ctx.materials[p.material];
-    const glm::vec2 size(static_cast<float>(m.texture->width()), static_cast<float>(m.texture->height()));
-    const TexelFootprint f = texel_footprint(p, px, py, m.sampler, size);
+    const RasterMaterial& m = ctx.materials[p.material];
+    const TexelFootprint f = texel_footprint(p, px, py, m.sampler, m.texture_size);
     return map_texel(m, f, shaded, counters);
 }
 
@@ -25,13 +25,107 @@ void surface_run(const Primitive& p, std::uint32_t id, int px0, int py, int n,
     }
     shade_run(p, px0, py, n, out);
     if (!p.textured) return;
-    const Material& m = ctx.materials[p.material];
-    const glm::vec2 size(static_cast<float>(m.texture->width()), static_cast<float>(m.texture->height()));
+    const RasterMaterial& m = ctx.materials[p.material];
     TexelFootprint footprints[64];
     glm::vec4 texels[64];
-    footprint_run(p, px0, py, n, m.sampler, size, footprints);
+    footprint_run(p, px0, py, n, m.sampler, m.texture_size, footprints);
     sample_run(*m.texture, m.sampler, footprints, n, texels, counters);
     for (int j = 0; j < n; ++j) out[j] = combine(m.sampler.mode, out[j], texels[j]);
+}
+
+namespace {
+
+void count(const Primitive& p, std::uint64_t n, bool fragments, ShadeCounters& counters) {
+    counters.shaded += n;
+    counters.fragments_shaded += fragments ? n : 0u;
+    counters.lit_per_pixel += p.lit != PixelLit::None ? n : 0u;
+}
+
+}  // namespace
+
+void shade_fragments(FragmentPool& pool, const ChunkRect& rect, std::span<const Primitive> primitives,
+                     const ShadingContext& ctx, SampleCounters& samples, ShadeCounters& counters) {
+    glm::vec4 colours[64];
+    for (int i = 0; i < pool.used();) {
+        const Fragment& f = pool.at(static_cast<std::uint32_t>(i));
+        if (f.shaded || f.prim == kNoPrimitive) {
+            ++i;
+            continue;
+        }
+        int end = i + 1;
+        while (end < pool.used() && end - i < 64) {
+            const Fragment& g = pool.at(static_cast<std::uint32_t>(end));
+            if (g.shaded || g.prim != f.prim || g.pixel != f.pixel + (end - i) ||
+                g.pixel / rect.w != f.pixel / rect.w)
+                break;
+            ++end;
+        }
+        const Primitive& p = primitives[f.prim];
+        surface_run(p, f.prim, rect.x0 + f.pixel % rect.w, rect.y0 + f.pixel / rect.w, end - i, ctx, samples,
+                    colours);
+        for (int k = i; k < end; ++k) {
+            Fragment& g = pool.at(static_cast<std::uint32_t>(k));
+            g.colour = colours[k - i];
+            g.shaded = true;
+        }
+        count(p, static_cast<std::uint64_t>(end - i), true, counters);
+        i = end;
+    }
+}
+
+void shade_surfaces(const DepthChunk& dc, const ChunkRect& region, const std::uint32_t* surface,
+                    std::span<const Primitive> primitives, const ShadingContext& ctx,
+                    const glm::vec4& background, glm::vec4* colour, glm::vec4* sample_colour,
+                    SampleCounters& samples, ShadeCounters& counters) {
+    const ChunkRect& r = dc.rect;
+    const int n = dc.samples;
+    const int xa = region.x0 - r.x0, xb = xa + region.w;  // the region's columns in the chunk
+    for (int y = region.y0 - r.y0; y < region.y0 - r.y0 + region.h; ++y) {
+        const std::uint32_t* row = surface + y * r.w;
+        for (int x = xa; x < xb;) {
+            const std::uint32_t id = row[x];
+            int end = x + 1;
+            while (end < xb && end - x < 64 && row[end] == id) ++end;
+            glm::vec4* out = colour + y * r.w;
+            if (id == kNoPrimitive) {
+                for (int k = x; k < end; ++k) out[k] = background;
+            } else if (id != kMixedSurface) {
+                const Primitive& p = primitives[id];
+                surface_run(p, id, r.x0 + x, r.y0 + y, end - x, ctx, samples, out + x);
+                count(p, static_cast<std::uint64_t>(end - x), false, counters);
+            } else {
+                for (int k = x; k < end; ++k) {
+                    const int pixel = y * r.w + k;
+                    const std::uint32_t* sid = dc.id + pixel * n;
+                    glm::vec4* sc = sample_colour + pixel * n;
+                    for (int s = 0; s < n; ++s) {
+                        if (sid[s] == kNoPrimitive) {
+                            sc[s] = background;
+                            continue;
+                        }
+                        int first = 0;  // the first sample naming this primitive: shaded there
+                        while (sid[first] != sid[s]) ++first;
+                        if (first < s) {
+                            sc[s] = sc[first];
+                            continue;
+                        }
+                        const Primitive& p = primitives[sid[s]];
+                        sc[s] = surface_colour(p, sid[s], r.x0 + k, r.y0 + y, ctx, samples);
+                        count(p, 1, false, counters);
+                    }
+                }
+            }
+            x = end;
+        }
+    }
+}
+
+void FragmentShader::operator()(Fragment& f, int px, int py) {
+    ScopedTimer t(ms_);
+    const Primitive& p = primitives_[f.prim];
+    f.colour = surface_colour(p, f.prim, px, py, ctx_, samples_);
+    f.shaded = true;
+    count(p, 1, true, counters_);
 }
 
 }  // namespace tessera

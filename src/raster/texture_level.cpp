@@ -6,6 +6,31 @@
 
 namespace tessera {
 
+namespace {
+
+// The screen-space derivatives of the texture coordinates u = U / Q, v = V / Q (U = u/w,
+// V = v/w, Q = 1/w: the plane equations) at a pixel where they are u, v and q:
+// d/dx (U / Q) = (dU/dx - u dQ/dx) / Q, exact for the planes (OpenGL's scale factor rho,
+// equation 8.7 of the 4.6 spec).
+struct UvDerivatives {
+    float du_dx, dv_dx, du_dy, dv_dy;  // texture coordinates per pixel
+};
+
+inline UvDerivatives uv_derivatives(const Primitive& p, float u, float v, float q) {
+    const PlaneEquation &Q = p.inv_w, &U = p.uv_w[0], &V = p.uv_w[1];
+    return {(U.a - u * Q.a) / q, (V.a - v * Q.a) / q, (U.b - u * Q.b) / q, (V.b - v * Q.b) / q};
+}
+
+// The footprint's lengths along the pixel's x and y, in level-0 texels.
+inline void footprint_lengths(const UvDerivatives& d, glm::vec2 size, float& rx, float& ry) {
+    const float dxu = d.du_dx * size.x, dxv = d.dv_dx * size.y;
+    const float dyu = d.du_dy * size.x, dyv = d.dv_dy * size.y;
+    rx = std::sqrt(dxu * dxu + dxv * dxv);
+    ry = std::sqrt(dyu * dyu + dyv * dyv);
+}
+
+}  // namespace
+
 TexelFootprint texel_footprint(const Primitive& p, int px, int py, const Sampler& sampler,
                                glm::vec2 size) {
     const float fx = static_cast<float>(px - p.ox), fy = static_cast<float>(py - p.oy);
@@ -17,11 +42,9 @@ TexelFootprint texel_footprint(const Primitive& p, int px, int py, const Sampler
         // lambda = log2 sqrt(texel area / pixel area).
         f.lambda = 0.5f * std::log2(std::max(p.texel_area_ratio, 1e-30f));
     } else {
-        // The derivatives of u = (u/w) / (1/w): d/dx (U / Q) = (dU/dx - u dQ/dx) / Q, exact for
-        // the plane equations (OpenGL's scale factor rho, equation 8.7 of the 4.6 spec).
-        const glm::vec2 dx((p.uv_w[0].a - u * p.inv_w.a) / q, (p.uv_w[1].a - v * p.inv_w.a) / q);
-        const glm::vec2 dy((p.uv_w[0].b - u * p.inv_w.b) / q, (p.uv_w[1].b - v * p.inv_w.b) / q);
-        const float rx = glm::length(dx * size), ry = glm::length(dy * size);
+        const UvDerivatives d = uv_derivatives(p, u, v, q);
+        float rx, ry;
+        footprint_lengths(d, size, rx, ry);
         float rho = std::max(rx, ry);
         if (sampler.filter == TextureFilter::Anisotropic && rho > 1.0f) {
             // EXT_texture_filter_anisotropic: N probes along the major axis, each at the level
@@ -32,9 +55,8 @@ TexelFootprint texel_footprint(const Primitive& p, int px, int py, const Sampler
             const int taps = static_cast<int>(std::min<float>(std::ceil(rho / minor),
                                                               static_cast<float>(sampler.max_anisotropy)));
             f.taps = std::max(1, taps);
-            const glm::vec2 axis = rx >= ry ? dx : dy;
-            f.axis_u = axis.x;
-            f.axis_v = axis.y;
+            f.axis_u = rx >= ry ? d.du_dx : d.du_dy;
+            f.axis_v = rx >= ry ? d.dv_dx : d.dv_dy;
             rho /= static_cast<float>(f.taps);
         }
         f.lambda = std::log2(std::max(rho, 1e-30f));
@@ -59,9 +81,8 @@ void isotropic_run(const Primitive& p, int px0, int py, int n, const Sampler& sa
         const float fx = static_cast<float>(px0 + j - p.ox);  // exact: integers below 2^24
         const float q = Q.at(q_row, fx);
         const float u = U.at(u_row, fx) / q, v = V.at(v_row, fx) / q;
-        const float dxu = (U.a - u * Q.a) / q * size.x, dxv = (V.a - v * Q.a) / q * size.y;
-        const float dyu = (U.b - u * Q.b) / q * size.x, dyv = (V.b - v * Q.b) / q * size.y;
-        const float rx = std::sqrt(dxu * dxu + dxv * dxv), ry = std::sqrt(dyu * dyu + dyv * dyv);
+        float rx, ry;
+        footprint_lengths(uv_derivatives(p, u, v, q), size, rx, ry);
         us[j] = u;
         vs[j] = v;
         rho[j] = std::max(rx, ry);
@@ -85,7 +106,7 @@ void footprint_run(const Primitive& p, int px0, int py, int n, const Sampler& sa
 }
 
 std::uint64_t texture_level(const DepthChunk& dc, std::span<const Primitive> primitives,
-                            std::span<const Material> materials, FootprintChunk& out) {
+                            std::span<const RasterMaterial> materials, FootprintChunk& out) {
     const ChunkRect& r = dc.rect;
     std::uint64_t done = 0;
     for (int y = 0; y < r.h; ++y) {
@@ -97,13 +118,11 @@ std::uint64_t texture_level(const DepthChunk& dc, std::span<const Primitive> pri
                 continue;
             }
             const Primitive& p = primitives[id];
-            const Material& m = materials[p.material];
-            const glm::vec2 size(static_cast<float>(m.texture->width()),
-                                 static_cast<float>(m.texture->height()));
+            const RasterMaterial& m = materials[p.material];
             // The run of this primitive along the row (neighbours mostly show the same one).
             int end = x + 1;
             while (end < r.w && end - x < 64 && dc.id[y * r.w + end] == id) ++end;
-            footprint_run(p, r.x0 + x, r.y0 + y, end - x, m.sampler, size, out.footprint + i);
+            footprint_run(p, r.x0 + x, r.y0 + y, end - x, m.sampler, m.texture_size, out.footprint + i);
             done += static_cast<std::uint64_t>(end - x);
             x = end;
         }

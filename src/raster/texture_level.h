@@ -9,7 +9,6 @@
 #include <span>
 
 #include "raster/types.h"
-#include "tessera/scene.h"
 
 namespace tessera {
 
@@ -25,6 +24,6 @@ void footprint_run(const Primitive& p, int px0, int py, int n, const Sampler& sa
 
 // Fills `out` for every pixel of the chunk whose primitive is textured; returns their number.
 std::uint64_t texture_level(const DepthChunk& dc, std::span<const Primitive> primitives,
-                            std::span<const Material> materials, FootprintChunk& out);
+                            std::span<const RasterMaterial> materials, FootprintChunk& out);
 
 }  // namespace tessera

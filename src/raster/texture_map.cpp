@@ -3,7 +3,7 @@
 
 namespace tessera {
 
-glm::vec4 map_texel(const Material& m, const TexelFootprint& f, const glm::vec4& cf,
+glm::vec4 map_texel(const RasterMaterial& m, const TexelFootprint& f, const glm::vec4& cf,
                     SampleCounters& counters) {
     const glm::vec4 texel =
         f.taps > 1 ? sample_anisotropic(*m.texture, m.sampler, f.u, f.v, f.lambda, {f.axis_u, f.axis_v},
@@ -13,21 +13,20 @@ glm::vec4 map_texel(const Material& m, const TexelFootprint& f, const glm::vec4&
 }
 
 void texture_map(const DepthChunk& dc, const FootprintChunk& footprints,
-                 std::span<const Primitive> primitives, std::span<const Material> materials,
+                 std::span<const Primitive> primitives, std::span<const RasterMaterial> materials,
                  ColourChunk& colour, SampleCounters& counters) {
     const int n = dc.rect.w * dc.rect.h;
     glm::vec4 texels[64];
     for (int i = 0; i < n;) {
         const std::uint32_t id = dc.id[i];
-        if (id == kNoPrimitive || !primitives[id].textured ||
-            materials[primitives[id].material].sampler.mode == TextureMode::Off) {
+        if (id == kNoPrimitive || !primitives[id].textured) {
             ++i;
             continue;
         }
         // The run of this primitive (in the chunk's pixel order): one texture, one sampler.
         int end = i + 1;
         while (end < n && end - i < 64 && dc.id[end] == id) ++end;
-        const Material& m = materials[primitives[id].material];
+        const RasterMaterial& m = materials[primitives[id].material];
         sample_run(*m.texture, m.sampler, footprints.footprint + i, end - i, texels, counters);
         for (int k = i; k < end; ++k)
             colour.colour[k] = combine(m.sampler.mode, colour.colour[k], texels[k - i]);

@@ -7,7 +7,6 @@
 
 #include "raster/texture_sample.h"
 #include "raster/types.h"
-#include "tessera/scene.h"
 
 namespace tessera {
 
@@ -24,11 +23,11 @@ inline glm::vec4 combine(TextureMode mode, const glm::vec4& cf, const glm::vec4&
 
 // One pixel: the texel at footprint `f` of material m's texture, filtered by its sampler and
 // combined with the shaded colour `cf`.
-glm::vec4 map_texel(const Material& m, const TexelFootprint& f, const glm::vec4& cf,
+glm::vec4 map_texel(const RasterMaterial& m, const TexelFootprint& f, const glm::vec4& cf,
                     SampleCounters& counters);
 
 void texture_map(const DepthChunk& dc, const FootprintChunk& footprints,
-                 std::span<const Primitive> primitives, std::span<const Material> materials,
+                 std::span<const Primitive> primitives, std::span<const RasterMaterial> materials,
                  ColourChunk& colour, SampleCounters& counters);
 
 }  // namespace tessera

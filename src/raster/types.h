@@ -2,11 +2,14 @@
 // makes once per frame, and the per-chunk buffers a worker fills and drains.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 
 #include <glm/glm.hpp>
 
 #include "core/limits.h"
+#include "lighting/reflectance.h"
+#include "tessera/texture.h"
 
 namespace tessera {
 
@@ -17,6 +20,11 @@ namespace tessera {
 struct EdgeFunction {
     std::int64_t c, dx, dy;
     std::int64_t at(int px, int py) const { return c + px * dx + py * dy; }
+    // The most E changes between a pixel centre and a point up to `margin` (1/256 pixel) from it
+    // along x and along y: the gradient per 1/256 pixel (dx / 256, dy / 256) times the margin.
+    std::int64_t reach(int margin) const {
+        return ((dx < 0 ? -dx : dx) + (dy < 0 ? -dy : dy)) / kSubpixelOne * margin;
+    }
 };
 
 // A plane equation for an attribute that is affine in screen space (depth, 1/w, attribute/w):
@@ -62,11 +70,45 @@ struct Primitive {
     float eval(const PlaneEquation& p, int px, int py) const {
         return p.at(p.row(static_cast<float>(py - oy)), static_cast<float>(px - ox));
     }
+    // The perspective-correct colour (RGBA / w over 1 / w) at a pixel, not clamped: Gouraud's
+    // colour, or per-pixel lighting's unlit Od.
+    glm::vec4 colour_at(int px, int py) const {
+        const float w = 1.0f / eval(inv_w, px, py);
+        glm::vec4 c;
+        for (int k = 0; k < 4; ++k) c[k] = eval(colour_w[k], px, py) * w;
+        return c;
+    }
 };
 
 // A chunk's rectangle in pixels.
 struct ChunkRect {
     int x0, y0, w, h;
+};
+
+// Inclusive pixel bounds; empty when x1 < x0 or y1 < y0.
+struct PixelBox {
+    int x0, y0, x1, y1;
+};
+
+// The part of `r` inside p's bounding box: the only pixels of r that p may cover.
+inline PixelBox overlap(const Primitive& p, const ChunkRect& r) {
+    return {std::max(r.x0, p.xmin), std::max(r.y0, p.ymin), std::min(r.x0 + r.w - 1, p.xmax),
+            std::min(r.y0 + r.h - 1, p.ymax)};
+}
+
+// A material in the form the raster stages use, built once per frame from the scene's.
+struct RasterMaterial {
+    const Texture* texture = nullptr;  // set when the material is textured and its mode is not Off
+    Sampler sampler;
+    glm::vec2 texture_size{0.0f};      // level 0, texels
+    LightingMaterial lighting;         // for per-pixel lighting (Phong, Fast Phong)
+};
+
+// Where finished chunks go: the frame's RGBA8 colour and float depth images, row-major.
+struct FrameTarget {
+    std::uint8_t* rgba;  // width * height * 4
+    float* depth;        // width * height
+    int width, height;
 };
 
 // The depth chunk of section 4.2: per pixel the depth and the ID of the nearest opaque primitive.

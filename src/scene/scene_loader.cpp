@@ -10,7 +10,7 @@
 #include <map>
 
 #include "core/limits.h"
-#include "geometry/reflectance.h"
+#include "lighting/reflectance.h"
 #include "scene/json_read.h"
 #include "scene/scene_keys.h"
 #include "scene/scene_mesh.h"

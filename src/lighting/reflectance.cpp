@@ -1,5 +1,5 @@
 // Reflection models at one point (section 1.8): Phong, Blinn, Cook-Torrance, Strauss.
-#include "geometry/reflectance.h"
+#include "lighting/reflectance.h"
 
 #include <algorithm>
 #include <cmath>
@@ -22,7 +22,7 @@ float half_vector_cosine(const glm::vec3& n, const glm::vec3& l, const glm::vec3
     return len > 0.0f ? glm::dot(n, h) / len : 0.0f;
 }
 
-Reflected phong_blinn(const Material& m, const glm::vec3& base, const glm::vec3& n,
+Reflected phong_blinn(const LightingMaterial& m, const glm::vec3& base, const glm::vec3& n,
                       const glm::vec3& l, const glm::vec3& v, float cos_theta, const glm::vec3& ip,
                       const glm::vec3& is, bool blinn) {
     Reflected r;
@@ -37,7 +37,7 @@ Reflected phong_blinn(const Material& m, const glm::vec3& base, const glm::vec3&
 // Cook and Torrance (1982) as section 1.8.2 writes it: Rs = F D G / (pi (N.L)(N.V)), with
 // Beckmann's D = exp(-(tan(beta)/m)^2) / (4 m^2 cos^4(beta)); the light reflected is
 // Ip (N.L) (kd Od + ks Os Rs).
-Reflected cook_torrance(const Material& m, const glm::vec3& base, const glm::vec3& n,
+Reflected cook_torrance(const LightingMaterial& m, const glm::vec3& base, const glm::vec3& n,
                         const glm::vec3& l, const glm::vec3& v, float nl, const glm::vec3& ip,
                         const glm::vec3& is) {
     Reflected r;
@@ -60,7 +60,7 @@ Reflected cook_torrance(const Material& m, const glm::vec3& base, const glm::vec
 }
 
 // Strauss (1990), equations 1.15-1.25: Ir = I (Qd + Qs).
-Reflected strauss(const Material& m, const glm::vec3& c, const glm::vec3& n, const glm::vec3& l,
+Reflected strauss(const LightingMaterial& m, const glm::vec3& c, const glm::vec3& n, const glm::vec3& l,
                   const glm::vec3& v, float nl, const glm::vec3& ip, const glm::vec3& is) {
     Reflected r;
     const float s = std::min(m.smoothness, kMaxStraussSmoothness);
@@ -112,7 +112,7 @@ float strauss_shadow(float x) {
     return (top - 1.0f / ((x - kg) * (x - kg))) / (top - 1.0f / (kg * kg));
 }
 
-Reflected reflect_light(const Material& m, const glm::vec3& od, const glm::vec3& n,
+Reflected reflect_light(const LightingMaterial& m, const glm::vec3& od, const glm::vec3& n,
                         const glm::vec3& l, const glm::vec3& v, const glm::vec3& ip,
                         const glm::vec3& is, Profile profile) {
     const float cos_theta = glm::dot(n, l);
@@ -127,7 +127,7 @@ Reflected reflect_light(const Material& m, const glm::vec3& od, const glm::vec3&
     return {};
 }
 
-glm::vec3 ambient_light(const glm::vec3& ia, const Material& m, const glm::vec3& od) {
+glm::vec3 ambient_light(const glm::vec3& ia, const LightingMaterial& m, const glm::vec3& od) {
     if (m.model != LightingModel::Strauss) return ia * m.ka * od;
     const float s = std::min(m.smoothness, kMaxStraussSmoothness);
     const float d = 1.0f - m.metalness * s;

@@ -1,14 +1,28 @@
 // The reflection models of section 1.8 at one point, for one light: Phong (equation 3.2), Blinn,
-// Cook-Torrance (1.8.2) and Strauss's BAGS model (1.8.3). Shared by lighting at vertices and
-// faces (lighting.cpp) and lighting at pixels (raster/pixel_lighting.cpp); docs/shading.md has
-// the formulas and the parameters' ranges.
+// Cook-Torrance (1.8.2) and Strauss's BAGS model (1.8.3). Shared by both halves: lighting at
+// vertices and faces (geometry/lighting.cpp) and at pixels (raster/pixel_lighting.cpp), so the
+// two evaluate the same arithmetic; docs/shading.md has the formulas and the parameters' ranges.
 #pragma once
 
 #include <glm/glm.hpp>
 
-#include "tessera/scene.h"
+#include "tessera/options.h"
 
 namespace tessera {
+
+// A material as the lighting equations see it: the reflection model and its parameters, built
+// once per frame from the scene's Material (field for field, so the arithmetic is the same).
+struct LightingMaterial {
+    LightingModel model = LightingModel::Phong;
+    float ka = 1.0f, kd = 1.0f, ks = 0.0f;  // ambient, diffuse, specular coefficients
+    float n = 1.0f;                         // specular exponent
+    glm::vec3 od{0.8f};                     // Od where a mesh has no vertex colours
+    glm::vec3 os{1.0f};                     // specular colour Os
+    float alpha = 1.0f;                     // opacity, carried into the lit colour's alpha
+    float roughness = 0.3f;                 // Cook-Torrance m
+    float ior = 1.5f;                       // Cook-Torrance's Fresnel term, Strauss n
+    float smoothness = 0.5f, metalness = 0.0f, transparency = 0.0f;  // Strauss s, m, t
+};
 
 // Strauss's constants (1990): the Fresnel and shadowing approximations' poles and the
 // off-specular peak.
@@ -27,13 +41,13 @@ struct Reflected {
 // object colour (Strauss's C); ip and is the light's diffuse and specular intensities. Zero where
 // the light is behind the surface (n.l <= 0). Under Profile::GL the Phong model takes Blinn's
 // half vector, as fixed-function OpenGL does.
-Reflected reflect_light(const Material& m, const glm::vec3& od, const glm::vec3& n,
+Reflected reflect_light(const LightingMaterial& m, const glm::vec3& od, const glm::vec3& n,
                         const glm::vec3& l, const glm::vec3& v, const glm::vec3& ip,
                         const glm::vec3& is, Profile profile);
 
 // The light an ambient intensity ia reflects: ia ka Od, or for Strauss ia d rd C (equations
 // 1.16-1.18 without the cosine).
-glm::vec3 ambient_light(const glm::vec3& ia, const Material& m, const glm::vec3& od);
+glm::vec3 ambient_light(const glm::vec3& ia, const LightingMaterial& m, const glm::vec3& od);
 
 // Cook-Torrance's Fresnel term for unpolarized light (equation 1.14 in the c, g form of Cook and
 // Torrance 1982): c = cos of the angle of incidence to H, eta the relative index of refraction.

@@ -1,0 +1,80 @@
+// The per-frame values the stages read, built from the Scene once per frame.
+#include "frame_params.h"
+
+#include <algorithm>
+
+namespace tessera {
+
+LightSource light_source(const Light& l) {
+    LightSource s;
+    s.directional = l.type == LightType::Directional;
+    s.colour = l.colour;
+    s.specular = l.specular;
+    s.ambient = l.ambient;
+    s.position = l.position;
+    s.direction = s.directional ? glm::normalize(l.direction) : l.direction;
+    s.attenuation = l.attenuation;
+    return s;
+}
+
+LightingEnvironment lighting_environment(const Scene& scene) {
+    LightingEnvironment env;
+    for (const Light& l : scene.lights) {
+        if (l.type == LightType::Ambient) env.ambient += l.colour;
+        else env.lights.push_back(light_source(l));
+    }
+    env.eye_at_infinity = scene.camera.projection == Projection::Parallel;
+    env.eye = eye_position(scene.camera);
+    env.profile = scene.options.profile;
+    return env;
+}
+
+LightingMaterial lighting_material(const Material& m) {
+    LightingMaterial l;
+    l.model = m.model;
+    l.ka = m.ka;
+    l.kd = m.kd;
+    l.ks = m.ks;
+    l.n = m.n;
+    l.od = m.od;
+    l.os = m.os;
+    l.alpha = m.alpha;
+    l.roughness = m.roughness;
+    l.ior = m.ior;
+    l.smoothness = m.smoothness;
+    l.metalness = m.metalness;
+    l.transparency = m.transparency;
+    return l;
+}
+
+void raster_materials(const Scene& scene, std::vector<RasterMaterial>& out) {
+    out.resize(scene.materials.size());
+    for (std::size_t i = 0; i < scene.materials.size(); ++i) {
+        const Material& m = scene.materials[i];
+        RasterMaterial& r = out[i];
+        const bool textured = m.texture && m.sampler.mode != TextureMode::Off;
+        r.texture = textured ? m.texture.get() : nullptr;
+        r.sampler = m.sampler;
+        r.texture_size = textured ? glm::vec2(static_cast<float>(m.texture->width()),
+                                              static_cast<float>(m.texture->height()))
+                                  : glm::vec2(0.0f);
+        r.lighting = lighting_material(m);
+    }
+}
+
+RasterParams raster_params(const Scene& scene) {
+    const Options& opt = scene.options;
+    const SamplePattern& pattern = sample_pattern(opt.antialias);
+    RasterParams p{ChunkGrid(opt.chunk_size, scene.width, scene.height, pattern.margin)};
+    p.depth_func = opt.depth_func;
+    p.depth_clip = opt.clip == ClipMode::Scissor;
+    p.pattern = &pattern;
+    p.background = glm::vec4(scene.background, 1.0f);
+    p.any_texture = std::any_of(scene.materials.begin(), scene.materials.end(), [](const Material& m) {
+        return m.texture && m.sampler.mode != TextureMode::Off;
+    });
+    p.fragment_capacity = kFragmentPoolPerPixel * opt.chunk_size * opt.chunk_size;
+    return p;
+}
+
+}  // namespace tessera

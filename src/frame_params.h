@@ -1,0 +1,31 @@
+// The per-frame values the stages read, built once per frame from the Scene: the lights ready for
+// lighting, each material in the form the stages use, and the rasterization half's parameters.
+// Only this file and pipeline.cpp see the Scene; the stages see what is built here.
+#pragma once
+
+#include <vector>
+
+#include "lighting/light_model.h"
+#include "raster/raster_params.h"
+#include "tessera/scene.h"
+
+namespace tessera {
+
+// A point or directional light as lighting uses it (directions normalized).
+LightSource light_source(const Light& l);
+
+// Ambient lights summed into Ia, directional lights' directions normalized, the eye for the
+// view vector, the profile's lighting equation.
+LightingEnvironment lighting_environment(const Scene& scene);
+
+// The material as the lighting equations see it (field for field).
+LightingMaterial lighting_material(const Material& m);
+
+// Every material of the scene in raster form, into `out` (index for index).
+void raster_materials(const Scene& scene, std::vector<RasterMaterial>& out);
+
+// The raster half's parameters; `shading` is left for the caller, who owns the per-primitive
+// lighting arrays it points into.
+RasterParams raster_params(const Scene& scene);
+
+}  // namespace tessera

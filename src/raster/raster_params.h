@@ -1,0 +1,30 @@
+// The rasterization half's parameters for one frame: one small value built once per frame from
+// the scene (frame_params.cpp) and read by every chunk, so that no raster stage sees the Scene.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include "raster/bin.h"
+#include "raster/coverage.h"
+#include "raster/pixel_lighting.h"
+#include "tessera/options.h"
+
+namespace tessera {
+
+struct RasterParams {
+    ChunkGrid grid;
+    DepthFunc depth_func = DepthFunc::Less;
+    // Scissor mode does not clip against the back plane (clip.h): depths outside [0,1] are
+    // discarded per pixel instead.
+    bool depth_clip = false;
+    // The anti-aliasing mode's samples; one at the pixel centre when it is off.
+    const SamplePattern* pattern = nullptr;
+    glm::vec4 background{0.0f, 0.0f, 0.0f, 1.0f};
+    bool any_texture = false;    // some material is textured: else the texture stages are skipped
+    int fragment_capacity = 0;   // fragments a chunk's pool holds (limits.h)
+    ShadingContext shading;      // materials and per-pixel lighting
+
+    bool antialiased() const { return pattern->count > 1; }
+};
+
+}  // namespace tessera

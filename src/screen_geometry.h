@@ -1,0 +1,53 @@
+// What the geometry half (chapter 3) hands the rasterization half (chapter 4): per object, its
+// vertices in screen space with their attributes and the triangles indexing them, the arrow
+// between the two halves of figure 2.1. Both halves include this header and nothing of each
+// other's.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "tessera/options.h"
+
+namespace tessera {
+
+// What every vertex carries besides its position, and what clipping interpolates.
+struct VertexAttributes {
+    glm::vec4 colour;    // lit colour, linear RGBA in [0,1]; per-pixel shading: the unlit Od
+    glm::vec2 uv;        // texture coordinates (0 when the mesh has none)
+    glm::vec3 normal;    // world space, per-pixel shading only (else 0): not unit after clipping
+    glm::vec3 position;  // world space, per-pixel shading only (else 0)
+};
+
+// Output of division by w and the viewport mapping (section 3.6).
+struct ScreenVertex {
+    float x, y;   // pixels, origin at the top-left corner of the image, y down
+    float z;      // window depth in [0,1], 0 at the front plane
+    float inv_w;  // 1/w, for perspective-correct interpolation
+};
+
+// Three indices into an object's screen vertices, as the mesh wound them.
+struct IndexTriangle {
+    std::uint32_t v[3];
+};
+
+// One object after the geometry half: what setup assembles into primitives.
+struct GeometryOutput {
+    std::vector<ScreenVertex> vertices;
+    std::vector<VertexAttributes> attributes;  // one per vertex
+    std::vector<IndexTriangle> triangles;     // accepted and clipped-fan triangles
+    std::vector<glm::vec4> face_colours;       // one per triangle when flat shaded, else empty
+    std::uint32_t material = 0;
+    Shading shading = Shading::Gouraud;        // the material's, or the scene's
+
+    void clear() {
+        vertices.clear();
+        attributes.clear();
+        triangles.clear();
+        face_colours.clear();
+    }
+};
+
+}  // namespace tessera
