@@ -10,7 +10,7 @@
 #include <cmath>
 #include <memory>
 
-#include "tessera/loaders.h"
+#include "lit_sphere_scene.h"
 #include "tessera/renderer.h"
 
 namespace {
@@ -27,32 +27,13 @@ int stacks_for(double triangle_pixels) {
 }
 
 Scene sphere_scene(int stacks, Shading shading) {
-    Scene s;
-    s.width = s.height = kSize;
+    LitSpheres spec;
+    spec.width = spec.height = kSize;
     // fovy 45 at distance d: the half height tan(22.5) d maps to 256 pixels.
-    const float d = 256.0f / kRadiusPixels / std::tan(glm::radians(22.5f));
-    s.camera = look_at({0, 0, d}, {0, 0, 0}, {0, 1, 0}, 45.0f, 1.0f, 0.1f, 100.0f);
-    Light amb;
-    amb.type = LightType::Ambient;
-    amb.colour = glm::vec3(0.1f);
-    Light key;
-    key.type = LightType::Point;
-    key.position = {-4, 4, 6};
-    key.colour = {0.9f, 0.8f, 0.7f};
-    Light fill;
-    fill.type = LightType::Directional;
-    fill.direction = glm::normalize(glm::vec3(1, 0.2f, -1));
-    fill.colour = {0.2f, 0.3f, 0.5f};
-    s.lights = {amb, key, fill};
-    Material m;
-    m.od = {0.7f, 0.7f, 0.75f};
-    m.kd = 0.8f;
-    m.ks = 0.5f;
-    m.n = 30.0f;
-    s.materials.push_back(m);
-    s.objects.push_back({"sphere", std::make_shared<const Mesh>(make_sphere(1.0f, stacks, 2 * stacks)),
-                         glm::mat4(1.0f), 1});
-    s.options.shading = shading;
+    spec.distance = 256.0f / kRadiusPixels / std::tan(glm::radians(22.5f));
+    spec.stacks = stacks;
+    spec.shading = shading;
+    Scene s = lit_sphere_scene(spec);
     s.options.cull = CullMode::Back;
     s.options.threads = 1;
     return s;

@@ -65,7 +65,8 @@ void raster_materials(const Scene& scene, std::vector<RasterMaterial>& out) {
 RasterParams raster_params(const Scene& scene) {
     const Options& opt = scene.options;
     const SamplePattern& pattern = sample_pattern(opt.antialias);
-    RasterParams p{ChunkGrid(opt.chunk_size, scene.width, scene.height, pattern.margin)};
+    RasterParams p;
+    p.grid = ChunkGrid(opt.chunk_size, scene.width, scene.height, pattern.margin);
     p.depth_func = opt.depth_func;
     p.depth_clip = opt.clip == ClipMode::Scissor;
     p.pattern = &pattern;

@@ -11,6 +11,7 @@
 
 #include "lighting/light_model.h"
 #include "raster/pixel_lighting.h"
+#include "lit_sphere_scene.h"
 #include "raster/setup.h"
 #include "tessera/loaders.h"
 #include "tessera/renderer.h"
@@ -302,25 +303,12 @@ TEST(FastPhong, WithinBoundOfPhongOnSmallTriangles) {
 
 // --- whole frames.
 
+// Three overlapping spheres: hidden pixels that lazy shading never lights.
 Scene sphere_scene(Shading shading, Antialias aa) {
-    Scene s;
-    s.width = 160;
-    s.height = 120;
-    s.camera = look_at({0, 0, 6}, {0, 0, 0}, {0, 1, 0}, 45.0f, 160.0f / 120.0f, 0.5f, 50.0f);
-    Light amb;
-    amb.type = LightType::Ambient;
-    amb.colour = glm::vec3(0.1f);
-    Light key;
-    key.type = LightType::Point;
-    key.position = {-3, 3, 5};
-    s.lights = {amb, key};
-    Material m;
-    m.ks = 0.6f, m.n = 30.0f;
-    m.shading = shading;
-    s.materials.push_back(m);
-    auto mesh = std::make_shared<const Mesh>(make_sphere(1.0f, 16, 32));
-    for (int i = 0; i < 3; ++i)  // overlapping: hidden pixels that lazy shading never lights
-        s.objects.push_back({"s", mesh, glm::translate(glm::mat4(1.0f), {0.7f * (i - 1), 0, -0.5f * i}), 1});
+    LitSpheres spec;
+    spec.centres = {{-0.7f, 0, 0}, {0, 0, -0.5f}, {0.7f, 0, -1.0f}};
+    spec.shading = shading;
+    Scene s = lit_sphere_scene(spec);
     s.options.antialias = aa;
     return s;
 }

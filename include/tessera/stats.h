@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <string>
 
+#include "tessera/texture.h"
+
 namespace tessera {
 
 struct StageTimes {
@@ -41,7 +43,7 @@ struct Stats {
     std::uint64_t pixels_textured = 0;       // visible pixels of textured primitives
     std::uint64_t texels_fetched = 0;        // texel reads by every filter probe
     std::uint64_t texture_bytes_read = 0;    // texels_fetched * 4 (RGBA8)
-    std::uint64_t mip_level_reads[15] = {};  // texel reads per mip level (histogram)
+    std::uint64_t mip_level_reads[kMaxMipLevels] = {};  // texel reads per mip level (histogram)
     // anti-aliasing and transparency (fragments, section 4.2; resolve, section 4.8)
     std::uint64_t fragments_made = 0;
     std::uint64_t fragments_merged = 0;          // merges of a pixel's two nearest fragments

@@ -8,7 +8,8 @@
 namespace tessera {
 
 // Sub-pixel precision of the rasterizer: screen positions snap to 1/256 pixel. 8 bits keeps
-// slivers from collapsing and is what the foundation issue asks for at least.
+// slivers from collapsing (a triangle whose vertices all snap to one sub-pixel line has zero
+// area and is skipped) and is what OpenGL implementations commonly use (llvmpipe: 8).
 inline constexpr int kSubpixelBits = 8;
 inline constexpr std::int64_t kSubpixelOne = std::int64_t{1} << kSubpixelBits;
 
@@ -21,8 +22,6 @@ inline constexpr int kMaxViewport = 8192;
 // a product of two differences 50, the sum of two products 51, and stepping it across the screen
 // another 24 at most: 52 bits < 63. int64 never overflows.
 inline constexpr float kGuardBand = 32768.0f;
-
-// Triangles whose vertices all snap to one sub-pixel line have zero area and are skipped.
 
 // Mesh vertex indices are 32-bit; 2^31 keeps every index arithmetic in int range with room left.
 inline constexpr std::size_t kMaxMeshVertices = std::size_t{1} << 31;
@@ -41,7 +40,8 @@ inline constexpr int kMaxClippedVertices = 9;
 // each with the whole pool (docs/antialiasing.md). 4 per pixel: 32x32 chunk, 4096 fragments of
 // 36 bytes = 144 KiB, within L2.
 inline constexpr int kFragmentPoolPerPixel = 4;
-// The most fragments one pixel keeps: past it, the two nearest in depth are merged into one.
+// The most fragments one pixel keeps: past it, its two farthest are merged into one (where the
+// fragments in front hide most of the error a merge makes).
 inline constexpr int kMaxFragmentsPerPixel = 16;
 
 // Primitive IDs are 32-bit; this one marks "no primitive" in the depth chunk.

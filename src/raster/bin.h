@@ -18,6 +18,7 @@ struct ChunkGrid {
     int width, height;  // viewport, pixels
     int sample_margin;  // 1/256 pixel: how far a sample lies from its pixel centre at most
 
+    ChunkGrid() : ChunkGrid(32, 0, 0) {}
     ChunkGrid(int size, int w, int h, int margin = 0)
         : chunk_size(size), columns((w + size - 1) / size), rows((h + size - 1) / size), width(w),
           height(h), sample_margin(margin) {}

@@ -53,9 +53,9 @@ glm::vec4 composite_pixel(const FragmentPool& pool, const std::uint32_t* frag, i
                 order[j] = frag[i];
             }
             for (int i = 0; i < m && a < 1.0f; ++i) {
-                const glm::vec4& fc = pool.at(order[i]).colour;
-                c += (1.0f - a) * fc.a * glm::vec3(fc);
-                a += (1.0f - a) * fc.a;
+                const glm::vec4& fragment = pool.at(order[i]).colour;
+                c += (1.0f - a) * fragment.a * glm::vec3(fragment);
+                a += (1.0f - a) * fragment.a;
             }
         }
         c += (1.0f - a) * glm::vec3(opaque[s]);

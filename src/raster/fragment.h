@@ -2,7 +2,7 @@
 // fragment is one primitive's share of one pixel: its coverage mask, its depth, and (lazily,
 // only when it is needed) its colour. Fragments live in a per-chunk pool of fixed size, each
 // pixel's in a list; a pixel that would hold more than kMaxFragmentsPerPixel merges its two
-// fragments nearest in depth, so nothing is dropped silently.
+// farthest fragments into one, so nothing is dropped silently.
 #pragma once
 
 #include <cstdint>
@@ -26,6 +26,8 @@ struct Fragment {
     bool shaded;          // colour is valid
     glm::vec4 colour;     // straight (not premultiplied) RGBA
 };
+// limits.h budgets the pool at this size (kFragmentPoolPerPixel).
+static_assert(sizeof(Fragment) == 36, "the fragment pool's budget assumes 36-byte fragments");
 
 struct FragmentCounters {
     std::uint64_t made = 0, merged = 0, discarded_early = 0;
@@ -51,7 +53,7 @@ public:
 
 private:
     template <typename Shade>
-    void merge_nearest(int pixel, Shade&& shade);
+    void merge_farthest_pair(int pixel, Shade&& shade);
 
     std::vector<Fragment> frags_;
     std::vector<std::uint32_t> head_;
@@ -69,7 +71,7 @@ template <typename Shade>
 bool FragmentPool::add(int pixel, std::uint32_t prim, float depth, CoverageMask mask, Shade&& shade,
                        FragmentCounters& counters) {
     if (count_[pixel] >= kMaxFragmentsPerPixel) {
-        merge_nearest(pixel, shade);
+        merge_farthest_pair(pixel, shade);
         ++counters.merged;
     }
     std::uint32_t slot;
@@ -90,7 +92,7 @@ bool FragmentPool::add(int pixel, std::uint32_t prim, float depth, CoverageMask 
 }
 
 template <typename Shade>
-void FragmentPool::merge_nearest(int pixel, Shade&& shade) {
+void FragmentPool::merge_farthest_pair(int pixel, Shade&& shade) {
     // The list is short (kMaxFragmentsPerPixel): order it by depth and merge an adjacent pair,
     // the farther into the nearer.
     std::uint32_t order[kMaxFragmentsPerPixel] = {};

@@ -30,8 +30,8 @@ struct Quadratic {
     float c0, cu, cv, cuu, cuv, cvv;
 };
 
-// What setup computes once per Fast Phong primitive (stored beside it like LitPlanes). 212 bytes:
-// the cost the thesis counted against the method (section 4.5.2).
+// What setup computes once per Fast Phong primitive (stored beside it like LitPlanes). 332 bytes
+// for four lights: the cost the thesis counted against the method (section 4.5.2).
 struct FastPhongTerms {
     float cx, cy;                  // expansion centre, pixels (the screen centroid)
     int lights;                    // polynomials in use
@@ -43,6 +43,7 @@ struct FastPhongTerms {
     Quadratic n_dot_l[kFastPhongMaxLights];   // the diffuse cosine
     Quadratic spec_cos[kFastPhongMaxLights];  // R.V (Phong) or N.H (Blinn)
 };
+static_assert(sizeof(FastPhongTerms) == 332, "docs/shading.md counts Fast Phong's setup memory at 332 bytes");
 
 // cos^n at kSpecularTableSize + 1 evenly spaced cosines in [0, 1], interpolated linearly.
 struct SpecularTable {

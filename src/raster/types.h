@@ -47,6 +47,7 @@ struct LitPlanes {
     PlaneEquation normal_w[3];    // world-space normal / w (renormalized per pixel)
     PlaneEquation position_w[3];  // world-space position / w
 };
+static_assert(sizeof(LitPlanes) == 72, "docs/shading.md counts per-pixel lighting's planes at 72 bytes");
 
 // A triangle after setup (section 4.1's "primitive"): everything the raster stages need, with no
 // pointer back to the geometry.
