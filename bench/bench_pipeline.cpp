@@ -20,16 +20,20 @@ void render_scene(benchmark::State& state, const std::string& file, int threads)
         triangles += st.triangles_in;
         benchmark::DoNotOptimize(fb.rgba.data());
     }
-    state.counters["triangles/s"] = benchmark::Counter(static_cast<double>(triangles), benchmark::Counter::kIsRate);
-    state.counters["pixels/s"] = benchmark::Counter(
-        static_cast<double>(state.iterations()) * scene.width * scene.height, benchmark::Counter::kIsRate);
+    state.counters["triangles/s"] =
+        benchmark::Counter(static_cast<double>(triangles), benchmark::Counter::kIsRate);
+    state.counters["pixels/s"] =
+        benchmark::Counter(static_cast<double>(state.iterations()) * scene.width * scene.height,
+                           benchmark::Counter::kIsRate);
 }
 
 }  // namespace
 
-BENCHMARK_CAPTURE(render_scene, spheres_10k_1thread, "spheres_10k.json", 1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(render_scene, spheres_10k_1thread, "spheres_10k.json", 1)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(render_scene, spheres_10k, "spheres_10k.json", 0)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(render_scene, spheres_100k, "spheres_100k.json", 0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(render_scene, spheres_100k, "spheres_100k.json", 0)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(render_scene, spheres_1m, "spheres_1m.json", 0)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -22,7 +22,8 @@ constexpr float kRadiusPixels = 200.0f;
 
 int stacks_for(double triangle_pixels) {
     // 2 stacks^2 * 2 triangles, half of them facing the viewer, cover pi r^2 pixels.
-    const double s = std::sqrt(3.14159265 * kRadiusPixels * kRadiusPixels / (2.0 * triangle_pixels));
+    const double s =
+        std::sqrt(3.14159265 * kRadiusPixels * kRadiusPixels / (2.0 * triangle_pixels));
     return std::max(2, static_cast<int>(std::lround(s)));
 }
 
@@ -51,7 +52,8 @@ void shading_at_size(benchmark::State& state, Shading shading, double triangle_p
         setup_ms += st.stage_ms.setup;
     }
     const double n = static_cast<double>(state.iterations());
-    state.counters["tri_px"] = double(st.pixels_shaded) / double(std::max<std::uint64_t>(1, st.triangles_binned));
+    state.counters["tri_px"] =
+        double(st.pixels_shaded) / double(std::max<std::uint64_t>(1, st.triangles_binned));
     state.counters["shade_ms"] = shade_ms / n;
     state.counters["setup_ms"] = setup_ms / n;
     state.counters["pixels"] = double(st.pixels_shaded);
@@ -79,7 +81,8 @@ void shading_at_size(benchmark::State& state, Shading shading, double triangle_p
 const int kRegistered = [] {
     for (double size : {1.0, 3.0, 10.0, 30.0, 100.0, 300.0, 1000.0, 3000.0, 10000.0}) {
         for (Shading sh : {Shading::Gouraud, Shading::Phong, Shading::FastPhong}) {
-            const std::string name = std::string(to_string(sh)) + "/tri_" + std::to_string(int(size));
+            const std::string name =
+                std::string(to_string(sh)) + "/tri_" + std::to_string(int(size));
             benchmark::RegisterBenchmark(name.c_str(), shading_at_size, sh, size)
                 ->Unit(benchmark::kMillisecond);
         }

@@ -20,8 +20,10 @@ LightSource light_source(const Light& l) {
 LightingEnvironment lighting_environment(const Scene& scene) {
     LightingEnvironment env;
     for (const Light& l : scene.lights) {
-        if (l.type == LightType::Ambient) env.ambient += l.colour;
-        else env.lights.push_back(light_source(l));
+        if (l.type == LightType::Ambient)
+            env.ambient += l.colour;
+        else
+            env.lights.push_back(light_source(l));
     }
     env.eye_at_infinity = scene.camera.projection == Projection::Parallel;
     env.eye = eye_position(scene.camera);
@@ -71,9 +73,9 @@ RasterParams raster_params(const Scene& scene) {
     p.depth_clip = opt.clip == ClipMode::Scissor;
     p.pattern = &pattern;
     p.background = glm::vec4(scene.background, 1.0f);
-    p.any_texture = std::any_of(scene.materials.begin(), scene.materials.end(), [](const Material& m) {
-        return m.texture && m.sampler.mode != TextureMode::Off;
-    });
+    p.any_texture = std::any_of(
+        scene.materials.begin(), scene.materials.end(),
+        [](const Material& m) { return m.texture && m.sampler.mode != TextureMode::Off; });
     p.fragment_capacity = kFragmentPoolPerPixel * opt.chunk_size * opt.chunk_size;
     return p;
 }

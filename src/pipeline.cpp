@@ -40,16 +40,16 @@ struct GeometryScratch {
 };
 
 struct FrameMemory {
-    std::vector<GeometryOutput> objects;        // one per scene object
-    std::vector<std::size_t> first_triangle;    // prefix sums of objects' triangle counts
-    std::vector<Primitive> primitives;          // frame-wide; the depth chunk's IDs index it
+    std::vector<GeometryOutput> objects;      // one per scene object
+    std::vector<std::size_t> first_triangle;  // prefix sums of objects' triangle counts
+    std::vector<Primitive> primitives;        // frame-wide; the depth chunk's IDs index it
     // Per-pixel lighting beside the primitives, indexed like them; sized only in frames that
     // have Phong (lit_planes) or Fast Phong (both) primitives, so Gouraud frames pay nothing.
     std::vector<LitPlanes> lit_planes;
     std::vector<FastPhongTerms> fast_terms;
     std::vector<SpecularTable> specular_tables;  // by material; filled for Fast Phong materials
-    std::vector<SliceBins> slices;              // bins, one set per slice of primitives
-    std::vector<RasterMaterial> materials;      // the scene's, in the stages' form
+    std::vector<SliceBins> slices;               // bins, one set per slice of primitives
+    std::vector<RasterMaterial> materials;       // the scene's, in the stages' form
     LightingEnvironment lighting;
     tbb::enumerable_thread_specific<GeometryScratch> geometry_scratch;
     tbb::enumerable_thread_specific<ChunkScratch> chunk_scratch;
@@ -105,8 +105,9 @@ void geometry(const Object& object, Shading shading, const GeometryParams& gp, G
         s.codes.resize(nv);
         s.used.resize(nv);
         s.classes.resize(nt);
-        const TrivialRejectResult r = trivial_reject(s.world.positions, mesh.triangles, gp.view.world_to_clip,
-                                                     gp.planes, s.codes, s.classes, s.used);
+        const TrivialRejectResult r =
+            trivial_reject(s.world.positions, mesh.triangles, gp.view.world_to_clip, gp.planes,
+                           s.codes, s.classes, s.used);
         st.triangles_rejected += r.rejected;
         st.triangles_accepted += r.accepted;
         st.triangles_clipped += r.clipped;
@@ -117,12 +118,12 @@ void geometry(const Object& object, Shading shading, const GeometryParams& gp, G
         ScopedTimer t(st.stage_ms.lighting);
         s.face_lit.resize(flat ? nt : 0);
         if (flat)
-            light_faces(s.world.positions, mesh.triangles, s.classes, mesh.colours, material, *gp.lighting,
-                        s.face_lit);
+            light_faces(s.world.positions, mesh.triangles, s.classes, mesh.colours, material,
+                        *gp.lighting, s.face_lit);
         s.lit.resize(nv);
         if (!flat && !per_pixel)
-            st.vertices_lit += light_vertices(s.world.positions, s.world.normals, mesh.colours, s.used,
-                                              material, *gp.lighting, s.lit);
+            st.vertices_lit += light_vertices(s.world.positions, s.world.normals, mesh.colours,
+                                              s.used, material, *gp.lighting, s.lit);
         out.attributes.resize(nv);
         vertex_attributes(mesh, s.world, s.lit, s.used, material, per_pixel, out.attributes);
     }
@@ -133,8 +134,8 @@ void geometry(const Object& object, Shading shading, const GeometryParams& gp, G
     }
     {
         ScopedTimer t(st.stage_ms.clip);
-        const ClipCounters c =
-            clip_object(mesh.triangles, s.classes, s.codes, s.face_lit, gp.planes, s.clip, s.used, out);
+        const ClipCounters c = clip_object(mesh.triangles, s.classes, s.codes, s.face_lit,
+                                           gp.planes, s.clip, s.used, out);
         st.triangles_clipped_away += c.clipped_away;
         st.triangles_from_clipping += c.from_clipping;
     }
@@ -146,8 +147,8 @@ void geometry(const Object& object, Shading shading, const GeometryParams& gp, G
 }
 
 // Setup and binning of the frame's triangles [begin, end) (global indices) into one slice.
-void setup_and_bin(FrameMemory& m, const SetupParams& params, const ChunkGrid& grid, std::size_t begin,
-                   std::size_t end, SliceBins& bins, Stats& st) {
+void setup_and_bin(FrameMemory& m, const SetupParams& params, const ChunkGrid& grid,
+                   std::size_t begin, std::size_t end, SliceBins& bins, Stats& st) {
     bins.clear();
     auto obj = std::upper_bound(m.first_triangle.begin(), m.first_triangle.end(), begin) - 1;
     std::size_t o = static_cast<std::size_t>(obj - m.first_triangle.begin());
@@ -158,16 +159,18 @@ void setup_and_bin(FrameMemory& m, const SetupParams& params, const ChunkGrid& g
             while (g >= m.first_triangle[o + 1]) ++o;
             Primitive& p = m.primitives[g];
             const auto id = static_cast<std::uint32_t>(g);
-            switch (setup_primitive(m.objects[o], g - m.first_triangle[o], id, params, p, m.lit_planes,
-                                    m.fast_terms)) {
+            switch (setup_primitive(m.objects[o], g - m.first_triangle[o], id, params, p,
+                                    m.lit_planes, m.fast_terms)) {
                 case SetupResult::Culled: ++st.triangles_culled; continue;
                 case SetupResult::Degenerate: ++st.triangles_degenerate; continue;
                 case SetupResult::Offscreen: ++st.triangles_offscreen; continue;
                 case SetupResult::Ok: break;
             }
             const int entries = bins.add(p, id, grid);
-            if (entries == 0) ++st.triangles_offscreen;
-            else ++st.triangles_binned;
+            if (entries == 0)
+                ++st.triangles_offscreen;
+            else
+                ++st.triangles_binned;
             st.bin_entries += static_cast<std::uint64_t>(entries);
         }
     }
@@ -224,8 +227,12 @@ Stats render_frame(const Scene& scene, FrameMemory& m, FrameBuffer& fb) {
     // The frame's parameters, once.
     m.lighting = lighting_environment(scene);
     raster_materials(scene, m.materials);
-    const GeometryParams gp{view_transform(scene.camera), &m.lighting, m.materials,
-                            clip_planes(opt.clip, scene.width, scene.height), scene.width, scene.height,
+    const GeometryParams gp{view_transform(scene.camera),
+                            &m.lighting,
+                            m.materials,
+                            clip_planes(opt.clip, scene.width, scene.height),
+                            scene.width,
+                            scene.height,
                             opt.shading};
     RasterParams rp = raster_params(scene);
 
@@ -236,7 +243,8 @@ Stats render_frame(const Scene& scene, FrameMemory& m, FrameBuffer& fb) {
             m.objects.resize(scene.objects.size());
             tbb::parallel_for(std::size_t{0}, scene.objects.size(), [&](std::size_t i) {
                 const Object& o = scene.objects[i];
-                const Shading shading = object_shading(scene.materials[o.material], *o.mesh, opt.shading);
+                const Shading shading =
+                    object_shading(scene.materials[o.material], *o.mesh, opt.shading);
                 geometry(o, shading, gp, m.geometry_scratch.local(), m.objects[i], m.stats.local());
             });
         }
@@ -249,7 +257,8 @@ Stats render_frame(const Scene& scene, FrameMemory& m, FrameBuffer& fb) {
             const std::size_t n = m.first_triangle.back();
             if (m.primitives.size() < n) m.primitives.resize(n);
             prepare_pixel_lighting(m, scene, n);
-            rp.shading = ShadingContext{m.materials, &m.lighting, m.lit_planes, m.fast_terms, m.specular_tables};
+            rp.shading = ShadingContext{m.materials, &m.lighting, m.lit_planes, m.fast_terms,
+                                        m.specular_tables};
             SetupParams sp;
             sp.cull = opt.cull;
             sp.interpolation = opt.interpolation;
@@ -262,7 +271,8 @@ Stats render_frame(const Scene& scene, FrameMemory& m, FrameBuffer& fb) {
                 static_cast<std::size_t>(threads) * 4, std::max<std::size_t>(1, n / 4096 + 1));
             m.slices.resize(slices);
             tbb::parallel_for(std::size_t{0}, slices, [&](std::size_t s) {
-                setup_and_bin(m, sp, rp.grid, n * s / slices, n * (s + 1) / slices, m.slices[s], m.stats.local());
+                setup_and_bin(m, sp, rp.grid, n * s / slices, n * (s + 1) / slices, m.slices[s],
+                              m.stats.local());
             });
         }
         // Rasterization half, per chunk.

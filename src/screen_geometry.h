@@ -37,10 +37,10 @@ struct IndexTriangle {
 struct GeometryOutput {
     std::vector<ScreenVertex> vertices;
     std::vector<VertexAttributes> attributes;  // one per vertex
-    std::vector<IndexTriangle> triangles;     // accepted and clipped-fan triangles
+    std::vector<IndexTriangle> triangles;      // accepted and clipped-fan triangles
     std::vector<glm::vec4> face_colours;       // one per triangle when flat shaded, else empty
     std::uint32_t material = 0;
-    Shading shading = Shading::Gouraud;        // the material's, or the scene's
+    Shading shading = Shading::Gouraud;  // the material's, or the scene's
 
     void clear() {
         vertices.clear();

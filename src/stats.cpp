@@ -9,22 +9,24 @@
 namespace tessera {
 
 // Fields listed once, so that +=, the text and the JSON can never disagree.
-#define TESSERA_STATS_COUNTERS(X)                                      \
-    X(objects) X(vertices_in) X(vertices_transformed) X(vertices_lit)   \
-    X(triangles_in) X(triangles_rejected) X(triangles_accepted)         \
-    X(triangles_clipped) X(triangles_clipped_away)                      \
-    X(triangles_from_clipping) X(triangles_culled)                      \
-    X(triangles_degenerate) X(triangles_offscreen) X(triangles_binned)  \
-    X(bin_entries) X(chunks) X(pixels_rasterized) X(pixels_depth_passed) \
-    X(pixels_shaded) X(pixels_lit_per_pixel) X(pixels_textured) X(texels_fetched) X(texture_bytes_read)  \
-    X(fragments_made) X(fragments_merged) X(fragments_discarded_early)               \
-    X(fragments_shaded) X(chunk_splits)
+// clang-format off
+#define TESSERA_STATS_COUNTERS(X)                                                          \
+    X(objects) X(vertices_in) X(vertices_transformed) X(vertices_lit)                      \
+    X(triangles_in) X(triangles_rejected) X(triangles_accepted)                            \
+    X(triangles_clipped) X(triangles_clipped_away) X(triangles_from_clipping)              \
+    X(triangles_culled) X(triangles_degenerate) X(triangles_offscreen) X(triangles_binned) \
+    X(bin_entries) X(chunks) X(pixels_rasterized) X(pixels_depth_passed)                   \
+    X(pixels_shaded) X(pixels_lit_per_pixel) X(pixels_textured) X(texels_fetched)          \
+    X(texture_bytes_read) X(fragments_made) X(fragments_merged)                            \
+    X(fragments_discarded_early) X(fragments_shaded) X(chunk_splits)
 // Maxima, combined by max rather than summed.
-#define TESSERA_STATS_PEAKS(X) X(peak_fragments_per_pixel) X(peak_fragments_per_chunk) X(fragment_pool_bytes)
+#define TESSERA_STATS_PEAKS(X) \
+    X(peak_fragments_per_pixel) X(peak_fragments_per_chunk) X(fragment_pool_bytes)
 #define TESSERA_STATS_TIMES(X) X(geometry_ms) X(bin_ms) X(raster_ms) X(frame_ms)
 #define TESSERA_STAGE_TIMES(X)                                                          \
     X(modeling) X(trivial_reject) X(lighting) X(viewing) X(clip) X(viewport) X(setup) \
     X(bin) X(depth_check) X(texture_level) X(shade) X(texture_map) X(blend) X(framebuffer)
+// clang-format on
 
 Stats& Stats::operator+=(const Stats& o) {
 #define ADD(f) f += o.f;
@@ -37,7 +39,8 @@ Stats& Stats::operator+=(const Stats& o) {
 #undef MAX
 #undef ADD
 #undef ADD_STAGE
-    for (std::size_t i = 0; i < std::size(mip_level_reads); ++i) mip_level_reads[i] += o.mip_level_reads[i];
+    for (std::size_t i = 0; i < std::size(mip_level_reads); ++i)
+        mip_level_reads[i] += o.mip_level_reads[i];
     return *this;
 }
 
@@ -64,8 +67,8 @@ std::string format_stats_text(const Stats& s) {
     const double saved = s.pixels_rasterized
                              ? 100.0 * (1.0 - double(s.pixels_shaded) / double(s.pixels_rasterized))
                              : 0.0;
-    line("shading (lazy)", fmt::format("{} pixels shaded ({:.1f}% fewer than rasterized)",
-                                       s.pixels_shaded, saved));
+    line("shading (lazy)",
+         fmt::format("{} pixels shaded ({:.1f}% fewer than rasterized)", s.pixels_shaded, saved));
     if (s.pixels_lit_per_pixel)
         line("lighting at pixels", fmt::format("{} pixels and fragments lit (Phong, Fast Phong)",
                                                s.pixels_lit_per_pixel));
@@ -79,19 +82,24 @@ std::string format_stats_text(const Stats& s) {
     }
     if (s.fragments_made || s.fragments_discarded_early) {
         line("fragments",
-             fmt::format("{} made, {} merged, {} discarded early, {} shaded; peak {} per pixel, {} per "
-                         "chunk; pool {} bytes per chunk; {} chunk splits",
-                         s.fragments_made, s.fragments_merged, s.fragments_discarded_early, s.fragments_shaded,
-                         s.peak_fragments_per_pixel, s.peak_fragments_per_chunk, s.fragment_pool_bytes,
-                         s.chunk_splits));
+             fmt::format(
+                 "{} made, {} merged, {} discarded early, {} shaded; peak {} per pixel, {} per "
+                 "chunk; pool {} bytes per chunk; {} chunk splits",
+                 s.fragments_made, s.fragments_merged, s.fragments_discarded_early,
+                 s.fragments_shaded, s.peak_fragments_per_pixel, s.peak_fragments_per_chunk,
+                 s.fragment_pool_bytes, s.chunk_splits));
     }
-    out += fmt::format("time (ms, wall): frame {:.3f} = geometry {:.3f} + binning {:.3f} + raster {:.3f}, {} threads\n",
-                       s.frame_ms, s.geometry_ms, s.bin_ms, s.raster_ms, s.threads);
+    out += fmt::format(
+        "time (ms, wall): frame {:.3f} = geometry {:.3f} + binning {:.3f} + raster {:.3f}, {} "
+        "threads\n",
+        s.frame_ms, s.geometry_ms, s.bin_ms, s.raster_ms, s.threads);
     const StageTimes& t = s.stage_ms;
     out += fmt::format(
         "time (ms, summed over threads): modeling {:.3f}, trivial reject {:.3f}, lighting {:.3f}, "
-        "viewing {:.3f}, clipping {:.3f}, viewport {:.3f}, setup {:.3f}, binning {:.3f}, depth check "
-        "{:.3f}, texture level {:.3f}, shading {:.3f}, texture mapping {:.3f}, blending {:.3f}, frame buffer {:.3f}\n",
+        "viewing {:.3f}, clipping {:.3f}, viewport {:.3f}, setup {:.3f}, binning {:.3f}, depth "
+        "check "
+        "{:.3f}, texture level {:.3f}, shading {:.3f}, texture mapping {:.3f}, blending {:.3f}, "
+        "frame buffer {:.3f}\n",
         t.modeling, t.trivial_reject, t.lighting, t.viewing, t.clip, t.viewport, t.setup, t.bin,
         t.depth_check, t.texture_level, t.shade, t.texture_map, t.blend, t.framebuffer);
     return out;

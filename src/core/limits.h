@@ -1,5 +1,6 @@
-// Every fixed limit of the pipeline, each with the reason it has the value it has. The raster half's
-// fixed-point arithmetic is exact only inside these limits; the geometry half guarantees them.
+// Every fixed limit of the pipeline, each with the reason it has the value it has. The raster
+// half's fixed-point arithmetic is exact only inside these limits; the geometry half guarantees
+// them.
 #pragma once
 
 #include <cstddef>

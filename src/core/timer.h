@@ -6,7 +6,7 @@
 namespace tessera {
 
 class ScopedTimer {
-public:
+  public:
     explicit ScopedTimer(double& total_ms) : total_(total_ms), start_(Clock::now()) {}
     ~ScopedTimer() {
         total_ += std::chrono::duration<double, std::milli>(Clock::now() - start_).count();
@@ -14,7 +14,7 @@ public:
     ScopedTimer(const ScopedTimer&) = delete;
     ScopedTimer& operator=(const ScopedTimer&) = delete;
 
-private:
+  private:
     using Clock = std::chrono::steady_clock;
     double& total_;
     Clock::time_point start_;

@@ -92,7 +92,8 @@ void clip_triangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c
     if (out.count < 3) out.count = 0;
 }
 
-ClipCounters clip_object(std::span<const Triangle> triangles, std::span<const TriangleClass> classes,
+ClipCounters clip_object(std::span<const Triangle> triangles,
+                         std::span<const TriangleClass> classes,
                          std::span<const std::uint8_t> codes, std::span<const glm::vec4> face_lit,
                          const ClipPlanes& planes, std::vector<glm::vec4>& clip,
                          std::vector<std::uint8_t>& used, GeometryOutput& out) {

@@ -41,7 +41,8 @@ struct ClipCounters {
 // `clip` and attributes in `out.attributes`) and the convex polygons fanned into triangles. New
 // vertices are appended to `clip`, `used` and `out.attributes`; `face_lit` (flat shading, else
 // empty) gives every triangle a fan makes its face's colour.
-ClipCounters clip_object(std::span<const Triangle> triangles, std::span<const TriangleClass> classes,
+ClipCounters clip_object(std::span<const Triangle> triangles,
+                         std::span<const TriangleClass> classes,
                          std::span<const std::uint8_t> codes, std::span<const glm::vec4> face_lit,
                          const ClipPlanes& planes, std::vector<glm::vec4>& clip,
                          std::vector<std::uint8_t>& used, GeometryOutput& out);

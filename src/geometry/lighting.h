@@ -17,23 +17,24 @@ namespace tessera {
 // Lights the vertices marked in `used`; returns how many. `colours` (per-vertex Od, may be
 // empty: then the material's Od is used) and `normals` are the mesh's; a mesh without normals is
 // lit by its ambient term alone.
-std::uint64_t light_vertices(std::span<const glm::vec3> positions, std::span<const glm::vec3> normals,
-                             std::span<const glm::vec4> colours, std::span<const std::uint8_t> used,
-                             const LightingMaterial& m, const LightingEnvironment& env,
-                             std::span<glm::vec4> out);
+std::uint64_t light_vertices(std::span<const glm::vec3> positions,
+                             std::span<const glm::vec3> normals, std::span<const glm::vec4> colours,
+                             std::span<const std::uint8_t> used, const LightingMaterial& m,
+                             const LightingEnvironment& env, std::span<glm::vec4> out);
 
 // Constant (flat) shading, section 1.15: each triangle lit once, at its centroid, with its face
 // normal; Od is the mean of its vertices' colours (or the material's). Writes one colour per
 // triangle whose class is not Reject.
 void light_faces(std::span<const glm::vec3> positions, std::span<const Triangle> triangles,
                  std::span<const TriangleClass> classes, std::span<const glm::vec4> colours,
-                 const LightingMaterial& m, const LightingEnvironment& env, std::span<glm::vec4> out);
+                 const LightingMaterial& m, const LightingEnvironment& env,
+                 std::span<glm::vec4> out);
 
 // What each used vertex carries into clipping: its lit colour (`lit`, from light_vertices) and
 // texture coordinates; under per-pixel shading its unlit Od (alpha times the material's) with
 // its world-space normal and position instead of a lit colour.
 void vertex_attributes(const Mesh& mesh, const WorldMesh& world, std::span<const glm::vec4> lit,
-                       std::span<const std::uint8_t> used, const LightingMaterial& m, bool per_pixel,
-                       std::span<VertexAttributes> out);
+                       std::span<const std::uint8_t> used, const LightingMaterial& m,
+                       bool per_pixel, std::span<VertexAttributes> out);
 
 }  // namespace tessera

@@ -27,7 +27,8 @@ TrivialRejectResult trivial_reject(std::span<const glm::vec3> world,
     for (std::size_t i = 0; i < world.size(); ++i) {
         const glm::vec4 p = world_to_clip * glm::vec4(world[i], 1.0f);
         std::uint8_t c = outcode(p, 1.0f);
-        if (scissor && (outcode(p, planes.xy_extent) & (kLeft | kRight | kBottom | kTop)) != 0) c |= kGuard;
+        if (scissor && (outcode(p, planes.xy_extent) & (kLeft | kRight | kBottom | kTop)) != 0)
+            c |= kGuard;
         codes[i] = c;
     }
     std::fill(used.begin(), used.end(), std::uint8_t{0});

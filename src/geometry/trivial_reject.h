@@ -15,7 +15,12 @@ namespace tessera {
 
 // Outcode bits, one per plane of -w <= x <= w, -w <= y <= w, -w <= z <= 0.
 enum OutcodeBit : std::uint8_t {
-    kLeft = 1, kRight = 2, kBottom = 4, kTop = 8, kBack = 16, kFront = 32,
+    kLeft = 1,
+    kRight = 2,
+    kBottom = 4,
+    kTop = 8,
+    kBack = 16,
+    kFront = 32,
     kGuard = 64,  // outside the guard band (scissor mode only)
 };
 

@@ -42,9 +42,9 @@ glm::mat4 view_normalization(const Camera& c) {
         glm::mat4 t(1.0f);
         t[3] = glm::vec4(-cwu, -cwv, -c.front, 1.0f);
         // Window to [-1,1]^2, front plane to z = 0, back plane to z = -1.
-        const glm::mat4 s = glm::mat4(glm::vec4(2.0f / ww, 0, 0, 0), glm::vec4(0, 2.0f / wh, 0, 0),
-                                      glm::vec4(0, 0, 1.0f / (c.front - c.back), 0),
-                                      glm::vec4(0, 0, 0, 1));
+        const glm::mat4 s =
+            glm::mat4(glm::vec4(2.0f / ww, 0, 0, 0), glm::vec4(0, 2.0f / wh, 0, 0),
+                      glm::vec4(0, 0, 1.0f / (c.front - c.back), 0), glm::vec4(0, 0, 0, 1));
         // The shear acts about the view plane (n = 0); apply it before moving the front plane.
         return s * t * shear;
     }

@@ -5,7 +5,7 @@ namespace tessera {
 
 ScreenVertex to_screen(const glm::vec4& clip, int width, int height) {
     const float inv_w = 1.0f / clip.w;
-    const float sx = 0.5f * static_cast<float>(width);   // equation 3.7
+    const float sx = 0.5f * static_cast<float>(width);  // equation 3.7
     const float sy = 0.5f * static_cast<float>(height);
     // The canonical volume's z runs from 0 (front) to -1 (back); window depth is its negation so
     // that nearer means smaller, as in OpenGL's depth range.

@@ -30,7 +30,8 @@ glm::vec4 light_point(const glm::vec3& p, const glm::vec3& n, const glm::vec4& o
         }
         // The material's model (reflectance.h); its two parts are added in equation 3.2's order.
         glm::vec3 term = ambient_light(light.ambient, m, base);
-        const Reflected r = reflect_light(m, base, n, l, v, light.colour, light.specular, env.profile);
+        const Reflected r =
+            reflect_light(m, base, n, l, v, light.colour, light.specular, env.profile);
         term += r.diffuse;
         term += r.specular;
         sum += f_att * term;

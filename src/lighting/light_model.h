@@ -17,12 +17,12 @@ namespace tessera {
 // environment's Ia instead).
 struct LightSource {
     bool directional = false;
-    glm::vec3 colour{1.0f};       // Ip, the diffuse intensity
-    glm::vec3 specular{1.0f};     // Ip of the specular term (OpenGL keeps it apart)
-    glm::vec3 ambient{0.0f};      // per-light ambient, attenuated like the rest (GL_AMBIENT)
-    glm::vec3 position{0.0f};     // world space, point lights
-    glm::vec3 direction{0.0f, 0.0f, -1.0f};  // world space, unit, the direction light travels
-    glm::vec3 attenuation{1.0f, 0.0f, 0.0f}; // c1, c2, c3 of equation 3.1
+    glm::vec3 colour{1.0f};    // Ip, the diffuse intensity
+    glm::vec3 specular{1.0f};  // Ip of the specular term (OpenGL keeps it apart)
+    glm::vec3 ambient{0.0f};   // per-light ambient, attenuated like the rest (GL_AMBIENT)
+    glm::vec3 position{0.0f};  // world space, point lights
+    glm::vec3 direction{0.0f, 0.0f, -1.0f};   // world space, unit, the direction light travels
+    glm::vec3 attenuation{1.0f, 0.0f, 0.0f};  // c1, c2, c3 of equation 3.1
 };
 
 // The lights of a frame, built once per frame (frame_params.cpp).
@@ -30,7 +30,7 @@ struct LightingEnvironment {
     glm::vec3 ambient{0.0f};          // Ia: the sum of the ambient lights
     std::vector<LightSource> lights;  // point and directional lights
     glm::vec3 eye{0.0f};              // world-space centre of projection (local viewer)
-    bool eye_at_infinity = false;     // parallel projection: `eye` is the unit direction to the viewer
+    bool eye_at_infinity = false;  // parallel projection: `eye` is the unit direction to the viewer
     Profile profile = Profile::Thesis;  // whose lighting equation (options.h)
 };
 

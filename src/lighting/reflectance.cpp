@@ -60,8 +60,9 @@ Reflected cook_torrance(const LightingMaterial& m, const glm::vec3& base, const 
 }
 
 // Strauss (1990), equations 1.15-1.25: Ir = I (Qd + Qs).
-Reflected strauss(const LightingMaterial& m, const glm::vec3& c, const glm::vec3& n, const glm::vec3& l,
-                  const glm::vec3& v, float nl, const glm::vec3& ip, const glm::vec3& is) {
+Reflected strauss(const LightingMaterial& m, const glm::vec3& c, const glm::vec3& n,
+                  const glm::vec3& l, const glm::vec3& v, float nl, const glm::vec3& ip,
+                  const glm::vec3& is) {
     Reflected r;
     const float s = std::min(m.smoothness, kMaxStraussSmoothness);
     const float t = m.transparency;

@@ -31,7 +31,8 @@ int SliceBins::add(const Primitive& p, std::uint32_t id, const ChunkGrid& grid) 
             const int c = cy * grid.columns + cx;
             // Only the part of the chunk inside the primitive's box matters.
             const PixelBox b = overlap(p, grid.rect(c));
-            if (!overlaps(p, {b.x0, b.y0, b.x1 - b.x0 + 1, b.y1 - b.y0 + 1}, grid.sample_margin)) continue;
+            if (!overlaps(p, {b.x0, b.y0, b.x1 - b.x0 + 1, b.y1 - b.y0 + 1}, grid.sample_margin))
+                continue;
             entry_chunk.push_back(static_cast<std::uint32_t>(c));
             entry_prim.push_back(id);
             ++added;
@@ -50,7 +51,8 @@ void SliceBins::finish(const ChunkGrid& grid) {
     // chunk's list stays in primitive order.
     std::vector<std::uint32_t>& cursor = entry_chunk_cursor_;
     cursor.assign(offsets.begin(), offsets.end() - 1);
-    for (std::size_t i = 0; i < entry_prim.size(); ++i) sorted[cursor[entry_chunk[i]]++] = entry_prim[i];
+    for (std::size_t i = 0; i < entry_prim.size(); ++i)
+        sorted[cursor[entry_chunk[i]]++] = entry_prim[i];
 }
 
 }  // namespace tessera

@@ -20,8 +20,12 @@ struct ChunkGrid {
 
     ChunkGrid() : ChunkGrid(32, 0, 0) {}
     ChunkGrid(int size, int w, int h, int margin = 0)
-        : chunk_size(size), columns((w + size - 1) / size), rows((h + size - 1) / size), width(w),
-          height(h), sample_margin(margin) {}
+        : chunk_size(size),
+          columns((w + size - 1) / size),
+          rows((h + size - 1) / size),
+          width(w),
+          height(h),
+          sample_margin(margin) {}
     int count() const { return columns * rows; }
     ChunkRect rect(int chunk) const {
         const int cx = chunk % columns, cy = chunk / columns;
@@ -40,8 +44,8 @@ bool overlaps(const Primitive& p, const ChunkRect& r, int margin = 0);
 struct SliceBins {
     std::vector<std::uint32_t> entry_chunk;  // unsorted entries: chunk, primitive
     std::vector<std::uint32_t> entry_prim;
-    std::vector<std::uint32_t> offsets;      // per chunk, into `sorted`; count() + 1 of them
-    std::vector<std::uint32_t> sorted;       // primitive IDs grouped by chunk
+    std::vector<std::uint32_t> offsets;  // per chunk, into `sorted`; count() + 1 of them
+    std::vector<std::uint32_t> sorted;   // primitive IDs grouped by chunk
 
     void clear() {
         entry_chunk.clear();
@@ -55,7 +59,7 @@ struct SliceBins {
         return {sorted.data() + offsets[c], offsets[c + 1] - offsets[c]};
     }
 
-private:
+  private:
     std::vector<std::uint32_t> entry_chunk_cursor_;  // scratch of finish(), kept for reuse
 };
 

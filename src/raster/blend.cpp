@@ -19,8 +19,9 @@ bool before(float da, const glm::vec4& ca, float db, const glm::vec4& cb) {
 
 // One pixel's samples: its fragments (at most kMaxFragmentsPerPixel, `frag`) in depth order at
 // each sample, composited front to back over the opaque colour there.
-glm::vec4 composite_pixel(const FragmentPool& pool, const std::uint32_t* frag, int nf, const SamplePattern& pattern,
-                          const Primitive* primitives, int px, int py, const glm::vec4* opaque, int n) {
+glm::vec4 composite_pixel(const FragmentPool& pool, const std::uint32_t* frag, int nf,
+                          const SamplePattern& pattern, const Primitive* primitives, int px, int py,
+                          const glm::vec4* opaque, int n) {
     glm::vec4 sum(0.0f);
     glm::vec3 first(0.0f);
     bool uniform = true;  // every sample the same colour: the pixel is that colour, exactly
@@ -44,7 +45,8 @@ glm::vec4 composite_pixel(const FragmentPool& pool, const std::uint32_t* frag, i
                 int j = m++;
                 // Insertion by (depth, colour): colours only when depths tie.
                 while (j > 0 && (z < depth[j - 1] ||
-                                 (z == depth[j - 1] && before(z, f.colour, depth[j - 1], pool.at(order[j - 1]).colour)))) {
+                                 (z == depth[j - 1] && before(z, f.colour, depth[j - 1],
+                                                              pool.at(order[j - 1]).colour)))) {
                     depth[j] = depth[j - 1];
                     order[j] = order[j - 1];
                     --j;
@@ -68,7 +70,8 @@ glm::vec4 composite_pixel(const FragmentPool& pool, const std::uint32_t* frag, i
 
 }  // namespace
 
-void classify_pixels(const DepthChunk& dc, const ChunkRect& region, std::uint32_t* surface, float* depth_out) {
+void classify_pixels(const DepthChunk& dc, const ChunkRect& region, std::uint32_t* surface,
+                     float* depth_out) {
     const ChunkRect& r = dc.rect;
     const int n = dc.samples;
     const int xa = region.x0 - r.x0, xb = xa + region.w;
@@ -77,7 +80,8 @@ void classify_pixels(const DepthChunk& dc, const ChunkRect& region, std::uint32_
             const int pixel = y * r.w + x;
             const std::uint32_t* sid = dc.id + pixel * n;
             const float* sdepth = dc.depth + pixel * n;
-            std::uint32_t differ = 0;  // branch-free: any bit set where an ID differs from the first
+            std::uint32_t differ =
+                0;  // branch-free: any bit set where an ID differs from the first
             float nearest = sdepth[0];
             for (int s = 1; s < n; ++s) {
                 differ |= sid[s] ^ sid[0];
@@ -90,9 +94,9 @@ void classify_pixels(const DepthChunk& dc, const ChunkRect& region, std::uint32_
 }
 
 void composite(const DepthChunk& dc, const ChunkRect& region, const FragmentPool& pool,
-               const SamplePattern& pattern, const Primitive* primitives, const std::uint32_t* surface,
-               const glm::vec4* colour, const glm::vec4* sample_colour, const glm::vec4& background,
-               glm::vec4* out) {
+               const SamplePattern& pattern, const Primitive* primitives,
+               const std::uint32_t* surface, const glm::vec4* colour,
+               const glm::vec4* sample_colour, const glm::vec4& background, glm::vec4* out) {
     const ChunkRect& r = dc.rect;
     const int n = dc.samples;
     const int xa = region.x0 - r.x0, xb = xa + region.w;
@@ -101,8 +105,10 @@ void composite(const DepthChunk& dc, const ChunkRect& region, const FragmentPool
             const int pixel = y * r.w + x;
             const std::uint32_t id = surface[pixel];
             if (id != kMixedSurface && pool.head(pixel) == kNoFragment) {  // most pixels
-                out[pixel] = id == kNoPrimitive ? background
-                                                : glm::clamp(glm::vec4(glm::vec3(colour[pixel]), 1.0f), 0.0f, 1.0f);
+                out[pixel] =
+                    id == kNoPrimitive
+                        ? background
+                        : glm::clamp(glm::vec4(glm::vec3(colour[pixel]), 1.0f), 0.0f, 1.0f);
                 continue;
             }
             glm::vec4 opaque[16];
@@ -112,8 +118,10 @@ void composite(const DepthChunk& dc, const ChunkRect& region, const FragmentPool
                 std::fill_n(opaque, n, colour[pixel]);
             std::uint32_t frag[kMaxFragmentsPerPixel];
             int nf = 0;
-            for (std::uint32_t f = pool.head(pixel); f != kNoFragment; f = pool.at(f).next) frag[nf++] = f;
-            out[pixel] = composite_pixel(pool, frag, nf, pattern, primitives, r.x0 + x, r.y0 + y, opaque, n);
+            for (std::uint32_t f = pool.head(pixel); f != kNoFragment; f = pool.at(f).next)
+                frag[nf++] = f;
+            out[pixel] =
+                composite_pixel(pool, frag, nf, pattern, primitives, r.x0 + x, r.y0 + y, opaque, n);
         }
     }
 }

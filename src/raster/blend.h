@@ -16,15 +16,16 @@ namespace tessera {
 // Step one, before shading: for each pixel of `region` (a part of dc.rect, or all of it), the
 // primitive all its samples name (kNoPrimitive for none, kMixedSurface where they differ) into
 // `surface`, and the nearest sample depth into `depth_out`, both laid out as the chunk is.
-void classify_pixels(const DepthChunk& dc, const ChunkRect& region, std::uint32_t* surface, float* depth_out);
+void classify_pixels(const DepthChunk& dc, const ChunkRect& region, std::uint32_t* surface,
+                     float* depth_out);
 
 // Step two, after shading: every pixel of `region` into `out`. A pixel of one surface and no
 // fragment is that surface's colour (`colour`, opaque); the rest composite their fragments
 // (shaded: surface.h's shade_fragments) over the opaque colour at each sample (`colour`, or
 // `sample_colour` at mixed pixels), sample by sample. `out` may be `colour`.
 void composite(const DepthChunk& dc, const ChunkRect& region, const FragmentPool& pool,
-               const SamplePattern& pattern, const Primitive* primitives, const std::uint32_t* surface,
-               const glm::vec4* colour, const glm::vec4* sample_colour, const glm::vec4& background,
-               glm::vec4* out);
+               const SamplePattern& pattern, const Primitive* primitives,
+               const std::uint32_t* surface, const glm::vec4* colour,
+               const glm::vec4* sample_colour, const glm::vec4& background, glm::vec4* out);
 
 }  // namespace tessera

@@ -45,8 +45,9 @@ void for_each_listed(const BinnedFrame& frame, int chunk, Fn&& fn) {
 // Chapter 4 for one chunk without anti-aliasing or transparency: depth check of every listed
 // primitive, then for the survivors only (lazy): texture level determination, shading, texture
 // mapping; then the frame buffer write.
-void raster_chunk_opaque(const BinnedFrame& frame, const RasterParams& params, const ChunkRect& rect, int chunk,
-                         ChunkScratch& cs, const FrameTarget& fb, Stats& st) {
+void raster_chunk_opaque(const BinnedFrame& frame, const RasterParams& params,
+                         const ChunkRect& rect, int chunk, ChunkScratch& cs, const FrameTarget& fb,
+                         Stats& st) {
     DepthChunk dc{rect, cs.depth.data(), cs.id.data(), 1};
     ColourChunk cc{rect, cs.colour.data()};
     FootprintChunk footprints{rect, cs.footprint.data()};
@@ -55,7 +56,8 @@ void raster_chunk_opaque(const BinnedFrame& frame, const RasterParams& params, c
         clear_depth_chunk(dc);
         DepthCheckCounters counters;
         for_each_listed(frame, chunk, [&](std::uint32_t id) {
-            depth_check(frame.primitives[id], id, params.depth_func, params.depth_clip, dc, counters);
+            depth_check(frame.primitives[id], id, params.depth_func, params.depth_clip, dc,
+                        counters);
         });
         add_depth_counters(counters, st);
     }
@@ -67,7 +69,8 @@ void raster_chunk_opaque(const BinnedFrame& frame, const RasterParams& params, c
     }
     {
         ScopedTimer t(st.stage_ms.shade);
-        add_shade_counters(shade_chunk(dc, frame.primitives, params.shading, params.background, cc), st);
+        add_shade_counters(shade_chunk(dc, frame.primitives, params.shading, params.background, cc),
+                           st);
     }
     if (textured) {
         ScopedTimer t(st.stage_ms.texture_map);
@@ -86,7 +89,8 @@ void raster_chunk_opaque(const BinnedFrame& frame, const RasterParams& params, c
 // other, each with the whole pool: no fragment is lost, and the opaque depth chunk, already
 // complete, is reused.
 void resolve_region(const BinnedFrame& frame, const RasterParams& params, const DepthChunk& dc,
-                    const ChunkRect& region, int chunk, ChunkScratch& cs, ColourChunk& cc, Stats& st) {
+                    const ChunkRect& region, int chunk, ChunkScratch& cs, ColourChunk& cc,
+                    Stats& st) {
     const SamplePattern& pattern = *params.pattern;
     SampleCounters texture_counters;
     FragmentShader merge_shader(frame.primitives, params.shading, texture_counters);
@@ -99,8 +103,9 @@ void resolve_region(const BinnedFrame& frame, const RasterParams& params, const 
         for (const SliceBins& slice : frame.slices) {
             for (std::uint32_t id : slice.chunk(chunk)) {
                 if (!frame.primitives[id].transparent) continue;
-                fits = depth_check_transparent(frame.primitives[id], id, params.depth_func, params.depth_clip,
-                                               pattern, dc, region, cs.pool, merge_shader, counters, fragments);
+                fits = depth_check_transparent(frame.primitives[id], id, params.depth_func,
+                                               params.depth_clip, pattern, dc, region, cs.pool,
+                                               merge_shader, counters, fragments);
                 if (!fits) break;
             }
             if (!fits) break;
@@ -109,8 +114,10 @@ void resolve_region(const BinnedFrame& frame, const RasterParams& params, const 
         st.fragments_made += fragments.made;
         st.fragments_merged += fragments.merged;
         st.fragments_discarded_early += fragments.discarded_early;
-        st.peak_fragments_per_pixel = std::max(st.peak_fragments_per_pixel, fragments.peak_per_pixel);
-        st.peak_fragments_per_chunk = std::max(st.peak_fragments_per_chunk, fragments.peak_per_chunk);
+        st.peak_fragments_per_pixel =
+            std::max(st.peak_fragments_per_pixel, fragments.peak_per_pixel);
+        st.peak_fragments_per_chunk =
+            std::max(st.peak_fragments_per_chunk, fragments.peak_per_chunk);
         st.fragment_pool_bytes = cs.pool.bytes();
     }
     // Merges shaded fragments inside the depth check: their time and counts are shading's.
@@ -137,7 +144,8 @@ void resolve_region(const BinnedFrame& frame, const RasterParams& params, const 
     {
         ScopedTimer t(st.stage_ms.shade);
         ShadeCounters counters;
-        shade_fragments(cs.pool, dc.rect, frame.primitives, params.shading, texture_counters, counters);
+        shade_fragments(cs.pool, dc.rect, frame.primitives, params.shading, texture_counters,
+                        counters);
         add_shade_counters(counters, st);
     }
     {
@@ -147,14 +155,15 @@ void resolve_region(const BinnedFrame& frame, const RasterParams& params, const 
     {
         ScopedTimer t(st.stage_ms.shade);
         ShadeCounters counters;
-        shade_surfaces(dc, region, cs.surface.data(), frame.primitives, params.shading, params.background,
-                       cc.colour, cs.sample_colour.data(), texture_counters, counters);
+        shade_surfaces(dc, region, cs.surface.data(), frame.primitives, params.shading,
+                       params.background, cc.colour, cs.sample_colour.data(), texture_counters,
+                       counters);
         add_shade_counters(counters, st);
     }
     {
         ScopedTimer t(st.stage_ms.blend);
-        composite(dc, region, cs.pool, pattern, frame.primitives.data(), cs.surface.data(), cc.colour,
-                  cs.sample_colour.data(), params.background, cc.colour);
+        composite(dc, region, cs.pool, pattern, frame.primitives.data(), cs.surface.data(),
+                  cc.colour, cs.sample_colour.data(), params.background, cc.colour);
     }
     add_texture_counters(texture_counters, st);
 }
@@ -162,8 +171,9 @@ void resolve_region(const BinnedFrame& frame, const RasterParams& params, const 
 // Chapter 4 for a chunk with anti-aliasing or transparent primitives: the opaque primitives into
 // the per-sample depth chunk, then the transparent ones into fragments and the resolve
 // (resolve_region), then the frame buffer.
-void raster_chunk_fragments(const BinnedFrame& frame, const RasterParams& params, const ChunkRect& rect,
-                            int chunk, ChunkScratch& cs, const FrameTarget& fb, Stats& st) {
+void raster_chunk_fragments(const BinnedFrame& frame, const RasterParams& params,
+                            const ChunkRect& rect, int chunk, ChunkScratch& cs,
+                            const FrameTarget& fb, Stats& st) {
     const SamplePattern& pattern = *params.pattern;
     DepthChunk dc{rect, cs.sample_depth.data(), cs.sample_id.data(), pattern.count};
     {
@@ -178,7 +188,8 @@ void raster_chunk_fragments(const BinnedFrame& frame, const RasterParams& params
             if (pattern.count == 1)
                 depth_check(p, id, params.depth_func, params.depth_clip, dc, counters);
             else
-                depth_check_samples(p, id, params.depth_func, params.depth_clip, pattern, dc, counters);
+                depth_check_samples(p, id, params.depth_func, params.depth_clip, pattern, dc,
+                                    counters);
         });
         add_depth_counters(counters, st);
     }
@@ -208,7 +219,8 @@ void raster_chunk(const BinnedFrame& frame, const RasterParams& params, int chun
     if (!transparent && !params.antialiased())
         return raster_chunk_opaque(frame, params, rect, chunk, cs, fb, st);
     const std::size_t samples = static_cast<std::size_t>(params.pattern->count);
-    const std::size_t need = static_cast<std::size_t>(params.grid.chunk_size) * params.grid.chunk_size * samples;
+    const std::size_t need =
+        static_cast<std::size_t>(params.grid.chunk_size) * params.grid.chunk_size * samples;
     if (cs.sample_depth.size() < need) {
         cs.sample_depth.resize(need);
         cs.sample_id.resize(need);

@@ -24,7 +24,8 @@ struct ChunkScratch {
     std::vector<float> depth = std::vector<float>(kMaxChunkSize * kMaxChunkSize);
     std::vector<std::uint32_t> id = std::vector<std::uint32_t>(kMaxChunkSize * kMaxChunkSize);
     std::vector<glm::vec4> colour = std::vector<glm::vec4>(kMaxChunkSize * kMaxChunkSize);
-    std::vector<TexelFootprint> footprint = std::vector<TexelFootprint>(kMaxChunkSize * kMaxChunkSize);
+    std::vector<TexelFootprint> footprint =
+        std::vector<TexelFootprint>(kMaxChunkSize * kMaxChunkSize);
     // The anti-aliased and transparent path, sized when first needed: per-sample depth, IDs and
     // (at edge pixels) opaque colours; the fragment pool; per pixel the surface its samples show
     // and the resolved depth.

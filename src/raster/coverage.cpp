@@ -33,7 +33,8 @@ SamplePattern make_pattern(int count) {
 }  // namespace
 
 const SamplePattern& sample_pattern(Antialias mode) {
-    static const SamplePattern one = make_pattern(1), eight = make_pattern(8), sixteen = make_pattern(16);
+    static const SamplePattern one = make_pattern(1), eight = make_pattern(8),
+                               sixteen = make_pattern(16);
     switch (mode) {
         case Antialias::None: return one;
         case Antialias::ABuffer8: return eight;

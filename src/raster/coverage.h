@@ -18,12 +18,12 @@ namespace tessera {
 using CoverageMask = std::uint16_t;
 
 struct SamplePattern {
-    int count;                          // 1, 8 or 16
-    std::array<std::int32_t, 16> dx;    // offset from the pixel centre, 1/256 pixel
+    int count;                        // 1, 8 or 16
+    std::array<std::int32_t, 16> dx;  // offset from the pixel centre, 1/256 pixel
     std::array<std::int32_t, 16> dy;
-    std::array<float, 16> fx;           // the same in pixels
+    std::array<float, 16> fx;  // the same in pixels
     std::array<float, 16> fy;
-    int margin;                         // the farthest |dx| or |dy|, 1/256 pixel
+    int margin;  // the farthest |dx| or |dy|, 1/256 pixel
     CoverageMask all() const { return static_cast<CoverageMask>((1u << count) - 1u); }
 };
 

@@ -48,8 +48,8 @@ void rasterize(const Primitive& p, std::uint32_t id, bool depth_clip, DepthChunk
 }
 
 template <DepthFunc F>
-void rasterize_samples(const Primitive& p, std::uint32_t id, bool depth_clip, const SamplePattern& pattern,
-                       DepthChunk& dc, DepthCheckCounters& counters) {
+void rasterize_samples(const Primitive& p, std::uint32_t id, bool depth_clip,
+                       const SamplePattern& pattern, DepthChunk& dc, DepthCheckCounters& counters) {
     const ChunkRect& r = dc.rect;
     const int n = dc.samples;
     std::uint32_t bit[16];  // sample s's bit of a mask, as data (vector code has no per-lane shift)
@@ -87,7 +87,8 @@ void rasterize_samples(const Primitive& p, std::uint32_t id, bool depth_clip, co
 }  // namespace
 
 void depth_check_samples(const Primitive& p, std::uint32_t id, DepthFunc func, bool depth_clip,
-                         const SamplePattern& pattern, DepthChunk& dc, DepthCheckCounters& counters) {
+                         const SamplePattern& pattern, DepthChunk& dc,
+                         DepthCheckCounters& counters) {
     with_depth_func(func, [&](auto f) {
         rasterize_samples<decltype(f)::value>(p, id, depth_clip, pattern, dc, counters);
     });
@@ -95,7 +96,8 @@ void depth_check_samples(const Primitive& p, std::uint32_t id, DepthFunc func, b
 
 void depth_check(const Primitive& p, std::uint32_t id, DepthFunc func, bool depth_clip,
                  DepthChunk& dc, DepthCheckCounters& counters) {
-    with_depth_func(func, [&](auto f) { rasterize<decltype(f)::value>(p, id, depth_clip, dc, counters); });
+    with_depth_func(
+        func, [&](auto f) { rasterize<decltype(f)::value>(p, id, depth_clip, dc, counters); });
 }
 
 }  // namespace tessera

@@ -32,7 +32,8 @@ void depth_check(const Primitive& p, std::uint32_t id, DepthFunc func, bool dept
 // With anti-aliasing (dc.samples > 1): the opaque primitive's coverage mask at each pixel, and the
 // depth test per covered sample, with the depth plane evaluated at the sample's own position.
 void depth_check_samples(const Primitive& p, std::uint32_t id, DepthFunc func, bool depth_clip,
-                         const SamplePattern& pattern, DepthChunk& dc, DepthCheckCounters& counters);
+                         const SamplePattern& pattern, DepthChunk& dc,
+                         DepthCheckCounters& counters);
 
 // A transparent primitive, after every opaque one: the samples it covers that pass the depth test
 // against the opaque surface become one fragment per pixel; a pixel where none pass is discarded
@@ -40,9 +41,9 @@ void depth_check_samples(const Primitive& p, std::uint32_t id, DepthFunc func, b
 // when the fragment pool runs out. `shade` colours fragments a merge needs.
 template <typename Shade>
 bool depth_check_transparent(const Primitive& p, std::uint32_t id, DepthFunc func, bool depth_clip,
-                             const SamplePattern& pattern, const DepthChunk& dc, const ChunkRect& region,
-                             FragmentPool& pool, Shade&& shade, DepthCheckCounters& counters,
-                             FragmentCounters& fragments);
+                             const SamplePattern& pattern, const DepthChunk& dc,
+                             const ChunkRect& region, FragmentPool& pool, Shade&& shade,
+                             DepthCheckCounters& counters, FragmentCounters& fragments);
 
 // The depth test, with the depth function known at compile time (the loops' form) ...
 template <DepthFunc F>
@@ -77,37 +78,42 @@ decltype(auto) with_depth_func(DepthFunc func, Fn&& fn) {
 
 // ... and known only at run time.
 inline bool depth_passes(DepthFunc func, float z, float stored) {
-    return with_depth_func(func, [&](auto f) { return depth_passes<decltype(f)::value>(z, stored); });
+    return with_depth_func(func,
+                           [&](auto f) { return depth_passes<decltype(f)::value>(z, stored); });
 }
 
 template <typename Shade>
 bool depth_check_transparent(const Primitive& p, std::uint32_t id, DepthFunc func, bool depth_clip,
-                             const SamplePattern& pattern, const DepthChunk& dc, const ChunkRect& region,
-                             FragmentPool& pool, Shade&& shade, DepthCheckCounters& counters,
-                             FragmentCounters& fragments) {
+                             const SamplePattern& pattern, const DepthChunk& dc,
+                             const ChunkRect& region, FragmentPool& pool, Shade&& shade,
+                             DepthCheckCounters& counters, FragmentCounters& fragments) {
     const ChunkRect& r = dc.rect;
     const PixelBox box = overlap(p, region);
     const int n = dc.samples;
-    return for_each_covered(p, pattern, box, [](int) {}, [&](int x, int y, CoverageMask mask) {
-        const float fy = static_cast<float>(y - p.oy);
-        ++counters.rasterized;
-        const int pixel = (y - r.y0) * r.w + (x - r.x0);
-        const float fx = static_cast<float>(x - p.ox);
-        CoverageMask visible = 0;
-        for (int s = 0; s < n; ++s) {
-            if (!(mask & (1u << s))) continue;
-            const float z = p.z.at(p.z.row(fy + pattern.fy[s]), fx + pattern.fx[s]);
-            if ((!depth_clip || (z >= 0.0f && z <= 1.0f)) && depth_passes(func, z, dc.depth[pixel * n + s]))
-                visible = static_cast<CoverageMask>(visible | (1u << s));
-        }
-        if (!visible) {
-            ++fragments.discarded_early;
-            return true;
-        }
-        ++counters.passed;
-        return pool.add(pixel, id, p.z.at(p.z.row(fy), fx), visible,
-                        [&](Fragment& f) { shade(f, x, y); }, fragments);
-    });
+    return for_each_covered(
+        p, pattern, box, [](int) {},
+        [&](int x, int y, CoverageMask mask) {
+            const float fy = static_cast<float>(y - p.oy);
+            ++counters.rasterized;
+            const int pixel = (y - r.y0) * r.w + (x - r.x0);
+            const float fx = static_cast<float>(x - p.ox);
+            CoverageMask visible = 0;
+            for (int s = 0; s < n; ++s) {
+                if (!(mask & (1u << s))) continue;
+                const float z = p.z.at(p.z.row(fy + pattern.fy[s]), fx + pattern.fx[s]);
+                if ((!depth_clip || (z >= 0.0f && z <= 1.0f)) &&
+                    depth_passes(func, z, dc.depth[pixel * n + s]))
+                    visible = static_cast<CoverageMask>(visible | (1u << s));
+            }
+            if (!visible) {
+                ++fragments.discarded_early;
+                return true;
+            }
+            ++counters.passed;
+            return pool.add(
+                pixel, id, p.z.at(p.z.row(fy), fx), visible, [&](Fragment& f) { shade(f, x, y); },
+                fragments);
+        });
 }
 
 }  // namespace tessera

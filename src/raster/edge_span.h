@@ -43,7 +43,8 @@ inline Span inside_span(std::int64_t e, std::int64_t dx, std::int64_t last) {
 
 // The span of row y, pixels x0 .. x0 + last, where every edge value plus shift[k] is >= 0 (one
 // span: a triangle is convex).
-inline Span row_span(const Primitive& p, int x0, int y, std::int64_t last, const std::int64_t shift[3]) {
+inline Span row_span(const Primitive& p, int x0, int y, std::int64_t last,
+                     const std::int64_t shift[3]) {
     Span span{0, last + 1};
     for (int k = 0; k < 3 && span.first < span.end; ++k) {
         const Span s = inside_span(p.edge[k].at(x0, y) + shift[k], p.edge[k].dx, last);
@@ -56,8 +57,8 @@ inline Span row_span(const Primitive& p, int x0, int y, std::int64_t last, const
 // Shifts for row_span with a sample pattern: `whole` (pixels whose every sample is inside: the
 // centre that far inside each edge, the edge's change over the samples' reach) and `maybe`
 // (pixels that may have a sample inside: not farther than that outside any edge).
-inline void sample_reach_shifts(const Primitive& p, const SamplePattern& pattern, std::int64_t whole[3],
-                                std::int64_t maybe[3]) {
+inline void sample_reach_shifts(const Primitive& p, const SamplePattern& pattern,
+                                std::int64_t whole[3], std::int64_t maybe[3]) {
     for (int k = 0; k < 3; ++k) {
         maybe[k] = p.edge[k].reach(pattern.margin);
         whole[k] = -maybe[k];
@@ -69,8 +70,8 @@ inline void sample_reach_shifts(const Primitive& p, const SamplePattern& pattern
 // samples' mask, computed only where an edge crosses the pixel (the maybe span less the whole
 // span). pixel returns false to stop the walk, and the walk then returns false.
 template <typename Row, typename Pixel>
-bool for_each_covered(const Primitive& p, const SamplePattern& pattern, const PixelBox& box, Row&& row,
-                      Pixel&& pixel) {
+bool for_each_covered(const Primitive& p, const SamplePattern& pattern, const PixelBox& box,
+                      Row&& row, Pixel&& pixel) {
     const int x0 = box.x0, x1 = box.x1;
     if (x1 < x0) return true;
     const CoverageMask all = pattern.all();
@@ -88,7 +89,8 @@ bool for_each_covered(const Primitive& p, const SamplePattern& pattern, const Pi
             const int x = x0 + static_cast<int>(o);
             CoverageMask mask = all;
             if (o < whole.first || o >= whole.end) {
-                mask = coverage(p, pattern, p.edge[0].at(x, y), p.edge[1].at(x, y), p.edge[2].at(x, y));
+                mask = coverage(p, pattern, p.edge[0].at(x, y), p.edge[1].at(x, y),
+                                p.edge[2].at(x, y));
                 if (!mask) continue;
             }
             if (!pixel(x, y, mask)) return false;

@@ -7,7 +7,8 @@
 namespace tessera {
 
 void FragmentPool::reset(int pixels, int capacity) {
-    if (static_cast<int>(frags_.size()) < capacity) frags_.resize(static_cast<std::size_t>(capacity));
+    if (static_cast<int>(frags_.size()) < capacity)
+        frags_.resize(static_cast<std::size_t>(capacity));
     head_.assign(static_cast<std::size_t>(pixels), kNoFragment);
     count_.assign(static_cast<std::size_t>(pixels), 0);
     free_ = kNoFragment;
@@ -25,7 +26,8 @@ glm::vec4 merge_colours(const glm::vec4& front, CoverageMask front_mask, const g
     const glm::vec4 over = f + (1.0f - front.a) * b;
     const float total = static_cast<float>(both + front_only + back_only);
     const glm::vec4 sum = (static_cast<float>(both) * over + static_cast<float>(front_only) * f +
-                           static_cast<float>(back_only) * b) / total;
+                           static_cast<float>(back_only) * b) /
+                          total;
     return sum.a > 0.0f ? glm::vec4(glm::vec3(sum) / sum.a, sum.a) : glm::vec4(0.0f);
 }
 

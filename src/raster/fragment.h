@@ -18,13 +18,14 @@ namespace tessera {
 inline constexpr std::uint32_t kNoFragment = 0xffffffffu;
 
 struct Fragment {
-    std::uint32_t prim;   // primitive ID; kNoPrimitive for a merged fragment, whose colour is set
-    std::uint32_t next;   // the pixel's next fragment, kNoFragment at the end
-    float depth;          // at the pixel centre (merged: the nearer one's)
-    CoverageMask mask;    // samples it covers that were not hidden by the opaque surface
-    std::uint16_t pixel;  // its pixel's index in the chunk, y * width + x (chunks are at most 128 x 128)
-    bool shaded;          // colour is valid
-    glm::vec4 colour;     // straight (not premultiplied) RGBA
+    std::uint32_t prim;  // primitive ID; kNoPrimitive for a merged fragment, whose colour is set
+    std::uint32_t next;  // the pixel's next fragment, kNoFragment at the end
+    float depth;         // at the pixel centre (merged: the nearer one's)
+    CoverageMask mask;   // samples it covers that were not hidden by the opaque surface
+    std::uint16_t
+        pixel;    // its pixel's index in the chunk, y * width + x (chunks are at most 128 x 128)
+    bool shaded;  // colour is valid
+    glm::vec4 colour;  // straight (not premultiplied) RGBA
 };
 // limits.h budgets the pool at this size (kFragmentPoolPerPixel).
 static_assert(sizeof(Fragment) == 36, "the fragment pool's budget assumes 36-byte fragments");
@@ -35,7 +36,7 @@ struct FragmentCounters {
 };
 
 class FragmentPool {
-public:
+  public:
     // Prepares for a chunk of `pixels` pixels with a pool of `capacity` fragments.
     void reset(int pixels, int capacity);
     // Adds a fragment to pixel i. Returns false when the pool is exhausted (the chunk must be
@@ -51,7 +52,7 @@ public:
     int capacity() const { return capacity_; }
     std::size_t bytes() const { return static_cast<std::size_t>(capacity_) * sizeof(Fragment); }
 
-private:
+  private:
     template <typename Shade>
     void merge_farthest_pair(int pixel, Shade&& shade);
 
@@ -82,12 +83,14 @@ bool FragmentPool::add(int pixel, std::uint32_t prim, float depth, CoverageMask 
         if (used_ == capacity_) return false;
         slot = static_cast<std::uint32_t>(used_++);
     }
-    frags_[slot] = {prim, head_[pixel], depth, mask, static_cast<std::uint16_t>(pixel), false, glm::vec4(0.0f)};
+    frags_[slot] = {prim,  head_[pixel],   depth, mask, static_cast<std::uint16_t>(pixel),
+                    false, glm::vec4(0.0f)};
     head_[pixel] = slot;
     ++count_[pixel];
     ++counters.made;
     counters.peak_per_pixel = std::max<std::uint64_t>(counters.peak_per_pixel, count_[pixel]);
-    counters.peak_per_chunk = std::max<std::uint64_t>(counters.peak_per_chunk, static_cast<std::uint64_t>(used_));
+    counters.peak_per_chunk =
+        std::max<std::uint64_t>(counters.peak_per_chunk, static_cast<std::uint64_t>(used_));
     return true;
 }
 

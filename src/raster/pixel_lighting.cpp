@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 
-
 namespace tessera {
 
 namespace {
@@ -122,8 +121,8 @@ bool fast_phong_setup(const ScreenVertex v[3], const VertexAttributes a[3], cons
     out.od = a[0].colour;
     // Light and view directions and attenuation are taken at the centre: exact for directional
     // lights and a parallel projection, an approximation for point lights and a local viewer.
-    const glm::dvec3 view = env.eye_at_infinity ? glm::dvec3(env.eye)
-                                                : glm::normalize(glm::dvec3(env.eye) - pos);
+    const glm::dvec3 view =
+        env.eye_at_infinity ? glm::dvec3(env.eye) : glm::normalize(glm::dvec3(env.eye) - pos);
     const Poly n_dot_v = expand_cosine(view, p0, px, py);
     const bool blinn = m.model == LightingModel::Blinn || env.profile == Profile::GL;
     glm::vec3 ambient = env.ambient;
@@ -150,8 +149,10 @@ bool fast_phong_setup(const ScreenVertex v[3], const VertexAttributes a[3], cons
         if (blinn) {
             const glm::dvec3 h = l + view;
             const double len = glm::length(h);
-            if (len > 0) spec = expand_cosine(h / len, p0, px, py);
-            else out.specular[i] = glm::vec3(0.0f);
+            if (len > 0)
+                spec = expand_cosine(h / len, p0, px, py);
+            else
+                out.specular[i] = glm::vec3(0.0f);
         } else {
             // R.V = 2 (N.L)(N.V) - L.V, the product truncated at second order.
             spec = product(n_dot_l, n_dot_v);
@@ -218,10 +219,12 @@ glm::vec4 fast_phong_pixel(const Primitive& p, const FastPhongTerms& t, const Sp
     return fast_phong_colour(p, t, table, s);
 }
 
-glm::vec4 lit_pixel(const Primitive& p, std::uint32_t id, int px, int py, const ShadingContext& ctx) {
+glm::vec4 lit_pixel(const Primitive& p, std::uint32_t id, int px, int py,
+                    const ShadingContext& ctx) {
     if (p.lit == PixelLit::FastPhong)
         return fast_phong_pixel(p, ctx.fast[id], ctx.tables[p.material], px, py);
-    return phong_pixel(p, ctx.planes[id], px, py, ctx.materials[p.material].lighting, *ctx.lighting);
+    return phong_pixel(p, ctx.planes[id], px, py, ctx.materials[p.material].lighting,
+                       *ctx.lighting);
 }
 
 }  // namespace tessera

@@ -33,17 +33,18 @@ struct Quadratic {
 // What setup computes once per Fast Phong primitive (stored beside it like LitPlanes). 332 bytes
 // for four lights: the cost the thesis counted against the method (section 4.5.2).
 struct FastPhongTerms {
-    float cx, cy;                  // expansion centre, pixels (the screen centroid)
-    int lights;                    // polynomials in use
-    bool constant_od;              // Od the same at the three vertices: `od`, no interpolation
+    float cx, cy;      // expansion centre, pixels (the screen centroid)
+    int lights;        // polynomials in use
+    bool constant_od;  // Od the same at the three vertices: `od`, no interpolation
     glm::vec4 od;
-    glm::vec3 ambient;             // (Ia + sum fatt Ia_i) ka: times Od per pixel
+    glm::vec3 ambient;                        // (Ia + sum fatt Ia_i) ka: times Od per pixel
     glm::vec3 diffuse[kFastPhongMaxLights];   // fatt Ip kd at the centre: times Od and N.L
     glm::vec3 specular[kFastPhongMaxLights];  // fatt Is ks Os at the centre: times cos^n
     Quadratic n_dot_l[kFastPhongMaxLights];   // the diffuse cosine
     Quadratic spec_cos[kFastPhongMaxLights];  // R.V (Phong) or N.H (Blinn)
 };
-static_assert(sizeof(FastPhongTerms) == 332, "docs/shading.md counts Fast Phong's setup memory at 332 bytes");
+static_assert(sizeof(FastPhongTerms) == 332,
+              "docs/shading.md counts Fast Phong's setup memory at 332 bytes");
 
 // cos^n at kSpecularTableSize + 1 evenly spaced cosines in [0, 1], interpolated linearly.
 struct SpecularTable {
@@ -58,9 +59,9 @@ SpecularTable make_specular_table(float n);
 struct ShadingContext {
     std::span<const RasterMaterial> materials;
     const LightingEnvironment* lighting = nullptr;
-    std::span<const LitPlanes> planes;        // by primitive ID (empty: nothing lit per pixel)
-    std::span<const FastPhongTerms> fast;     // by primitive ID (empty: no Fast Phong)
-    std::span<const SpecularTable> tables;    // by material index (empty table: not needed)
+    std::span<const LitPlanes> planes;      // by primitive ID (empty: nothing lit per pixel)
+    std::span<const FastPhongTerms> fast;   // by primitive ID (empty: no Fast Phong)
+    std::span<const SpecularTable> tables;  // by material index (empty table: not needed)
 };
 
 // The Taylor polynomials of a primitive that setup made with LitPlanes; false when Fast Phong
@@ -93,6 +94,7 @@ glm::vec4 fast_phong_pixel(const Primitive& p, const FastPhongTerms& t, const Sp
                            int px, int py);
 
 // The colour of primitive `id` at a pixel, lit per pixel (p.lit != None).
-glm::vec4 lit_pixel(const Primitive& p, std::uint32_t id, int px, int py, const ShadingContext& ctx);
+glm::vec4 lit_pixel(const Primitive& p, std::uint32_t id, int px, int py,
+                    const ShadingContext& ctx);
 
 }  // namespace tessera

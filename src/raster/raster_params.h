@@ -20,9 +20,9 @@ struct RasterParams {
     // The anti-aliasing mode's samples; one at the pixel centre when it is off.
     const SamplePattern* pattern = nullptr;
     glm::vec4 background{0.0f, 0.0f, 0.0f, 1.0f};
-    bool any_texture = false;    // some material is textured: else the texture stages are skipped
-    int fragment_capacity = 0;   // fragments a chunk's pool holds (limits.h)
-    ShadingContext shading;      // materials and per-pixel lighting
+    bool any_texture = false;   // some material is textured: else the texture stages are skipped
+    int fragment_capacity = 0;  // fragments a chunk's pool holds (limits.h)
+    ShadingContext shading;     // materials and per-pixel lighting
 
     bool antialiased() const { return pattern->count > 1; }
 };

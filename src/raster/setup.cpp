@@ -86,10 +86,14 @@ SetupResult setup_triangle(const ScreenVertex v[3], const VertexAttributes attrs
     // A pixel p is in the box when one of its samples, within `margin` of its centre
     // 256 p + 128, can lie in [min, max].
     const std::int64_t margin = params.sample_margin;
-    const std::int64_t px0 = std::max<std::int64_t>(0, floor_div(xmin - kHalf - margin + kSubpixelOne - 1, kSubpixelOne));
-    const std::int64_t px1 = std::min<std::int64_t>(width - 1, floor_div(xmax - kHalf + margin, kSubpixelOne));
-    const std::int64_t py0 = std::max<std::int64_t>(0, floor_div(ymin - kHalf - margin + kSubpixelOne - 1, kSubpixelOne));
-    const std::int64_t py1 = std::min<std::int64_t>(height - 1, floor_div(ymax - kHalf + margin, kSubpixelOne));
+    const std::int64_t px0 = std::max<std::int64_t>(
+        0, floor_div(xmin - kHalf - margin + kSubpixelOne - 1, kSubpixelOne));
+    const std::int64_t px1 =
+        std::min<std::int64_t>(width - 1, floor_div(xmax - kHalf + margin, kSubpixelOne));
+    const std::int64_t py0 = std::max<std::int64_t>(
+        0, floor_div(ymin - kHalf - margin + kSubpixelOne - 1, kSubpixelOne));
+    const std::int64_t py1 =
+        std::min<std::int64_t>(height - 1, floor_div(ymax - kHalf + margin, kSubpixelOne));
     if (px0 > px1 || py0 > py1) return SetupResult::Offscreen;
 
     out.xmin = static_cast<std::int32_t>(px0);
@@ -106,7 +110,8 @@ SetupResult setup_triangle(const ScreenVertex v[3], const VertexAttributes attrs
     // Plane equations from the snapped positions, so that interpolation agrees with coverage.
     Point p[3];
     for (int i = 0; i < 3; ++i)
-        p[i] = {static_cast<double>(xs[i]) / kSubpixelOne, static_cast<double>(ys[i]) / kSubpixelOne};
+        p[i] = {static_cast<double>(xs[i]) / kSubpixelOne,
+                static_cast<double>(ys[i]) / kSubpixelOne};
     const double det = static_cast<double>(std::abs(area2)) / (kSubpixelOne * kSubpixelOne);
     double f[3];
     for (int i = 0; i < 3; ++i) f[i] = v[order[i]].z;
@@ -118,22 +123,26 @@ SetupResult setup_triangle(const ScreenVertex v[3], const VertexAttributes attrs
     for (int i = 0; i < 3; ++i) q[i] = affine ? 1.0 : v[order[i]].inv_w;
     out.inv_w = make_plane(p, q, det, out.ox, out.oy);
     out.flat = flat_colour != nullptr;
-    out.transparent = out.flat ? flat_colour->a < 1.0f
-                               : std::min({attrs[0].colour.a, attrs[1].colour.a, attrs[2].colour.a}) < 1.0f;
+    out.transparent =
+        out.flat ? flat_colour->a < 1.0f
+                 : std::min({attrs[0].colour.a, attrs[1].colour.a, attrs[2].colour.a}) < 1.0f;
     if (out.flat) {
         out.flat_colour = *flat_colour;
     } else {
         for (int k = 0; k < 4; ++k) {
-            for (int i = 0; i < 3; ++i) f[i] = static_cast<double>(attrs[order[i]].colour[k]) * q[i];
+            for (int i = 0; i < 3; ++i)
+                f[i] = static_cast<double>(attrs[order[i]].colour[k]) * q[i];
             out.colour_w[k] = make_plane(p, f, det, out.ox, out.oy);
         }
     }
     out.lit = lit ? PixelLit::Phong : PixelLit::None;
     if (lit) {
         for (int k = 0; k < 3; ++k) {
-            for (int i = 0; i < 3; ++i) f[i] = static_cast<double>(attrs[order[i]].normal[k]) * q[i];
+            for (int i = 0; i < 3; ++i)
+                f[i] = static_cast<double>(attrs[order[i]].normal[k]) * q[i];
             lit->normal_w[k] = make_plane(p, f, det, out.ox, out.oy);
-            for (int i = 0; i < 3; ++i) f[i] = static_cast<double>(attrs[order[i]].position[k]) * q[i];
+            for (int i = 0; i < 3; ++i)
+                f[i] = static_cast<double>(attrs[order[i]].position[k]) * q[i];
             lit->position_w[k] = make_plane(p, f, det, out.ox, out.oy);
         }
     }
@@ -146,28 +155,32 @@ SetupResult setup_triangle(const ScreenVertex v[3], const VertexAttributes attrs
         // The primitive rule of section 4.3.1: the ratio of the triangle's area in level-0
         // texels to its area in pixels.
         const glm::dvec2 t0(attrs[order[0]].uv), t1(attrs[order[1]].uv), t2(attrs[order[2]].uv);
-        const double uv_area2 = std::abs((t1.x - t0.x) * (t2.y - t0.y) - (t2.x - t0.x) * (t1.y - t0.y));
-        out.texel_area_ratio = static_cast<float>(uv_area2 * texture_size->x * texture_size->y / det);
+        const double uv_area2 =
+            std::abs((t1.x - t0.x) * (t2.y - t0.y) - (t2.x - t0.x) * (t1.y - t0.y));
+        out.texel_area_ratio =
+            static_cast<float>(uv_area2 * texture_size->x * texture_size->y / det);
     }
     return SetupResult::Ok;
 }
 
 SetupResult setup_primitive(const GeometryOutput& go, std::size_t index, std::uint32_t id,
-                            const SetupParams& params, Primitive& out, std::span<LitPlanes> lit_planes,
-                            std::span<FastPhongTerms> fast_terms) {
+                            const SetupParams& params, Primitive& out,
+                            std::span<LitPlanes> lit_planes, std::span<FastPhongTerms> fast_terms) {
     const IndexTriangle& tri = go.triangles[index];
     const ScreenVertex v[3] = {go.vertices[tri.v[0]], go.vertices[tri.v[1]], go.vertices[tri.v[2]]};
-    const VertexAttributes a[3] = {go.attributes[tri.v[0]], go.attributes[tri.v[1]], go.attributes[tri.v[2]]};
+    const VertexAttributes a[3] = {go.attributes[tri.v[0]], go.attributes[tri.v[1]],
+                                   go.attributes[tri.v[2]]};
     const glm::vec4* flat = go.face_colours.empty() ? nullptr : &go.face_colours[index];
     const RasterMaterial& material = params.shading.materials[go.material];
     const bool per_pixel = go.shading == Shading::Phong || go.shading == Shading::FastPhong;
     LitPlanes* lit = per_pixel ? &lit_planes[id] : nullptr;
-    const SetupResult r = setup_triangle(v, a, flat, material.texture ? &material.texture_size : nullptr, params,
-                                         out, lit);
+    const SetupResult r = setup_triangle(
+        v, a, flat, material.texture ? &material.texture_size : nullptr, params, out, lit);
     if (r != SetupResult::Ok) return r;
     out.material = go.material;
     if (go.shading == Shading::FastPhong &&
-        fast_phong_setup(v, a, out, *lit, material.lighting, *params.shading.lighting, fast_terms[id]))
+        fast_phong_setup(v, a, out, *lit, material.lighting, *params.shading.lighting,
+                         fast_terms[id]))
         out.lit = PixelLit::FastPhong;
     return r;
 }

@@ -48,8 +48,8 @@ SetupResult setup_triangle(const ScreenVertex v[3], const VertexAttributes attrs
 // `lit_planes` and `fast_terms` are indexed like the frame's primitives and may be empty in
 // frames that have no per-pixel shading.
 SetupResult setup_primitive(const GeometryOutput& go, std::size_t index, std::uint32_t id,
-                            const SetupParams& params, Primitive& out, std::span<LitPlanes> lit_planes,
-                            std::span<FastPhongTerms> fast_terms);
+                            const SetupParams& params, Primitive& out,
+                            std::span<LitPlanes> lit_planes, std::span<FastPhongTerms> fast_terms);
 
 // Snapping to the sub-pixel grid (round to nearest).
 std::int64_t snap(float coordinate);

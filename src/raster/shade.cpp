@@ -39,7 +39,8 @@ void shade_run(const Primitive& p, int px0, int py, int n, glm::vec4* out) {
 }
 
 ShadeCounters shade_chunk(const DepthChunk& dc, std::span<const Primitive> primitives,
-                          const ShadingContext& ctx, const glm::vec4& background, ColourChunk& out) {
+                          const ShadingContext& ctx, const glm::vec4& background,
+                          ColourChunk& out) {
     const ChunkRect& r = dc.rect;
     std::uint64_t shaded = 0, lit = 0;
     FastPhongState fast;

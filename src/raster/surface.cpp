@@ -10,7 +10,8 @@ namespace tessera {
 
 glm::vec4 surface_colour(const Primitive& p, std::uint32_t id, int px, int py,
                          const ShadingContext& ctx, SampleCounters& counters) {
-    const glm::vec4 shaded = p.lit != PixelLit::None ? lit_pixel(p, id, px, py, ctx) : shade_pixel(p, px, py);
+    const glm::vec4 shaded =
+        p.lit != PixelLit::None ? lit_pixel(p, id, px, py, ctx) : shade_pixel(p, px, py);
     if (!p.textured) return shaded;
     const RasterMaterial& m = ctx.materials[p.material];
     const TexelFootprint f = texel_footprint(p, px, py, m.sampler, m.texture_size);
@@ -43,8 +44,9 @@ void count(const Primitive& p, std::uint64_t n, bool fragments, ShadeCounters& c
 
 }  // namespace
 
-void shade_fragments(FragmentPool& pool, const ChunkRect& rect, std::span<const Primitive> primitives,
-                     const ShadingContext& ctx, SampleCounters& samples, ShadeCounters& counters) {
+void shade_fragments(FragmentPool& pool, const ChunkRect& rect,
+                     std::span<const Primitive> primitives, const ShadingContext& ctx,
+                     SampleCounters& samples, ShadeCounters& counters) {
     glm::vec4 colours[64];
     for (int i = 0; i < pool.used();) {
         const Fragment& f = pool.at(static_cast<std::uint32_t>(i));
@@ -61,8 +63,8 @@ void shade_fragments(FragmentPool& pool, const ChunkRect& rect, std::span<const 
             ++end;
         }
         const Primitive& p = primitives[f.prim];
-        surface_run(p, f.prim, rect.x0 + f.pixel % rect.w, rect.y0 + f.pixel / rect.w, end - i, ctx, samples,
-                    colours);
+        surface_run(p, f.prim, rect.x0 + f.pixel % rect.w, rect.y0 + f.pixel / rect.w, end - i, ctx,
+                    samples, colours);
         for (int k = i; k < end; ++k) {
             Fragment& g = pool.at(static_cast<std::uint32_t>(k));
             g.colour = colours[k - i];

@@ -31,8 +31,9 @@ inline constexpr std::uint32_t kMixedSurface = kNoPrimitive - 1;
 // Colours every fragment of the pool not coloured yet. The pool holds them as the depth check
 // made them, primitive by primitive and row by row from left to right, so consecutive fragments
 // of one primitive on neighbouring pixels of a row are shaded together (surface_run).
-void shade_fragments(FragmentPool& pool, const ChunkRect& rect, std::span<const Primitive> primitives,
-                     const ShadingContext& ctx, SampleCounters& samples, ShadeCounters& counters);
+void shade_fragments(FragmentPool& pool, const ChunkRect& rect,
+                     std::span<const Primitive> primitives, const ShadingContext& ctx,
+                     SampleCounters& samples, ShadeCounters& counters);
 
 // The opaque surface of each pixel of `region`, from `surface` (per pixel of the chunk: the
 // primitive all its samples name, kNoPrimitive, or kMixedSurface): `colour` gets the colour of
@@ -48,14 +49,15 @@ void shade_surfaces(const DepthChunk& dc, const ChunkRect& region, const std::ui
 // fragments (fragment.h) and needs their colours before the resolve. Counts what it shades and
 // the time it takes, so that both are booked to shading.
 class FragmentShader {
-public:
-    FragmentShader(std::span<const Primitive> primitives, const ShadingContext& ctx, SampleCounters& samples)
+  public:
+    FragmentShader(std::span<const Primitive> primitives, const ShadingContext& ctx,
+                   SampleCounters& samples)
         : primitives_(primitives), ctx_(ctx), samples_(samples) {}
     void operator()(Fragment& f, int px, int py);
     const ShadeCounters& counters() const { return counters_; }
     double ms() const { return ms_; }
 
-private:
+  private:
     std::span<const Primitive> primitives_;
     const ShadingContext& ctx_;
     SampleCounters& samples_;

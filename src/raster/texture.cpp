@@ -25,13 +25,15 @@ constexpr NameTable<TextureFilter, 4> kFilterNames{{{TextureFilter::Nearest, "ne
                                                     {TextureFilter::Bilinear, "bilinear"},
                                                     {TextureFilter::Trilinear, "trilinear"},
                                                     {TextureFilter::Anisotropic, "anisotropic"}}};
-constexpr NameTable<TextureWrap, 3> kWrapNames{
-    {{TextureWrap::Repeat, "repeat"}, {TextureWrap::Clamp, "clamp"}, {TextureWrap::Mirror, "mirror"}}};
+constexpr NameTable<TextureWrap, 3> kWrapNames{{{TextureWrap::Repeat, "repeat"},
+                                                {TextureWrap::Clamp, "clamp"},
+                                                {TextureWrap::Mirror, "mirror"}}};
 constexpr NameTable<TextureMode, 4> kModeNames{{{TextureMode::Off, "off"},
                                                 {TextureMode::Replace, "replace"},
                                                 {TextureMode::Blend, "blend"},
                                                 {TextureMode::Decal, "decal"}}};
-constexpr NameTable<LodRule, 2> kLodNames{{{LodRule::Pixel, "pixel"}, {LodRule::Primitive, "primitive"}}};
+constexpr NameTable<LodRule, 2> kLodNames{
+    {{LodRule::Pixel, "pixel"}, {LodRule::Primitive, "primitive"}}};
 
 // ---- sRGB -----------------------------------------------------------------------------------
 

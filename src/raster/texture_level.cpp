@@ -52,8 +52,8 @@ TexelFootprint texel_footprint(const Primitive& p, int px, int py, const Sampler
             // under a texel along both axes is magnified, one bilinear probe (OpenGL's
             // lambda <= 0), as llvmpipe does; spreading probes there would only blur.
             const float minor = std::max(std::min(rx, ry), 1e-30f);
-            const int taps = static_cast<int>(std::min<float>(std::ceil(rho / minor),
-                                                              static_cast<float>(sampler.max_anisotropy)));
+            const int taps = static_cast<int>(std::min<float>(
+                std::ceil(rho / minor), static_cast<float>(sampler.max_anisotropy)));
             f.taps = std::max(1, taps);
             f.axis_u = rx >= ry ? d.du_dx : d.du_dy;
             f.axis_v = rx >= ry ? d.dv_dx : d.dv_dy;
@@ -89,8 +89,9 @@ void isotropic_run(const Primitive& p, int px0, int py, int n, const Sampler& sa
     }
     for (int j = 0; j < n; ++j) {
         const float lambda = std::log2(std::max(rho[j], 1e-30f));
-        out[j] = {us[j], vs[j], std::clamp(lambda + sampler.lod_bias, sampler.min_lod, sampler.max_lod),
-                  0.0f, 0.0f, 1};
+        out[j] = {
+            us[j], vs[j], std::clamp(lambda + sampler.lod_bias, sampler.min_lod, sampler.max_lod),
+            0.0f,  0.0f,  1};
     }
 }
 
@@ -122,7 +123,8 @@ std::uint64_t texture_level(const DepthChunk& dc, std::span<const Primitive> pri
             // The run of this primitive along the row (neighbours mostly show the same one).
             int end = x + 1;
             while (end < r.w && end - x < 64 && dc.id[y * r.w + end] == id) ++end;
-            footprint_run(p, r.x0 + x, r.y0 + y, end - x, m.sampler, m.texture_size, out.footprint + i);
+            footprint_run(p, r.x0 + x, r.y0 + y, end - x, m.sampler, m.texture_size,
+                          out.footprint + i);
             done += static_cast<std::uint64_t>(end - x);
             x = end;
         }

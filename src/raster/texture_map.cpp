@@ -5,10 +5,10 @@ namespace tessera {
 
 glm::vec4 map_texel(const RasterMaterial& m, const TexelFootprint& f, const glm::vec4& cf,
                     SampleCounters& counters) {
-    const glm::vec4 texel =
-        f.taps > 1 ? sample_anisotropic(*m.texture, m.sampler, f.u, f.v, f.lambda, {f.axis_u, f.axis_v},
-                                        f.taps, counters)
-                   : sample(*m.texture, m.sampler, f.u, f.v, f.lambda, counters);
+    const glm::vec4 texel = f.taps > 1
+                                ? sample_anisotropic(*m.texture, m.sampler, f.u, f.v, f.lambda,
+                                                     {f.axis_u, f.axis_v}, f.taps, counters)
+                                : sample(*m.texture, m.sampler, f.u, f.v, f.lambda, counters);
     return combine(m.sampler.mode, cf, texel);
 }
 

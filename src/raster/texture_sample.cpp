@@ -46,8 +46,7 @@ inline int wrap(TextureWrap mode, int i, int size) {
             const int r = i % size;
             return r < 0 ? r + size : r;
         }
-        case TextureWrap::Clamp:
-            return i < 0 ? 0 : (i >= size ? size - 1 : i);
+        case TextureWrap::Clamp: return i < 0 ? 0 : (i >= size ? size - 1 : i);
         case TextureWrap::Mirror: {
             int r = pow2 ? i & (2 * size - 1) : i % (2 * size);
             if (r < 0) r += 2 * size;
@@ -92,7 +91,8 @@ Lanes nearest(const Storage& s, const Sampler& sm, int l, float u, float v, Samp
 }
 
 // GL_LINEAR in level l: the 2x2 texels around (u w - 1/2, v h - 1/2), each index wrapped.
-inline Lanes linear(const Storage& s, const Sampler& sm, int l, float u, float v, SampleCounters& c) {
+inline Lanes linear(const Storage& s, const Sampler& sm, int l, float u, float v,
+                    SampleCounters& c) {
     const Storage::Level& lv = s.level[l];
     float a, b;
     int i0 = split(u * lv.fwidth - 0.5f, a);
@@ -109,8 +109,10 @@ inline Lanes linear(const Storage& s, const Sampler& sm, int l, float u, float v
     }
     count(c, l, 4);
     // The four texels' rows of tiles and places in them, computed once for both rows and columns.
-    const TexelTile* row0 = &s.tiles[lv.first_tile + static_cast<std::size_t>(j0 >> kTileShift) * lv.tiles_x];
-    const TexelTile* row1 = &s.tiles[lv.first_tile + static_cast<std::size_t>(j1 >> kTileShift) * lv.tiles_x];
+    const TexelTile* row0 =
+        &s.tiles[lv.first_tile + static_cast<std::size_t>(j0 >> kTileShift) * lv.tiles_x];
+    const TexelTile* row1 =
+        &s.tiles[lv.first_tile + static_cast<std::size_t>(j1 >> kTileShift) * lv.tiles_x];
     const int c0 = i0 >> kTileShift, c1 = i1 >> kTileShift;
     const int in0 = i0 & kTileMask, in1 = i1 & kTileMask;
     const int r0 = (j0 & kTileMask) * kTileSide, r1 = (j1 & kTileMask) * kTileSide;
@@ -159,9 +161,7 @@ glm::vec4 sample(const Texture& texture, const Sampler& sampler, float u, float 
         }
         case TextureFilter::Trilinear:
         case TextureFilter::Anisotropic:  // one probe: sample_anisotropic takes more
-        default:
-            t = trilinear(s, sampler, u, v, lambda, counters);
-            break;
+        default: t = trilinear(s, sampler, u, v, lambda, counters); break;
     }
     return to_vec4(t / 255.0f);
 }
@@ -170,17 +170,20 @@ void sample_run(const Texture& texture, const Sampler& sampler, const TexelFootp
                 glm::vec4* texels, SampleCounters& counters) {
     bool one_probe = true;
     for (int j = 0; j < n; ++j) one_probe = one_probe && f[j].taps <= 1;
-    if (one_probe && (sampler.filter == TextureFilter::Trilinear || sampler.filter == TextureFilter::Anisotropic)) {
+    if (one_probe && (sampler.filter == TextureFilter::Trilinear ||
+                      sampler.filter == TextureFilter::Anisotropic)) {
         // The common case, inlined: trilinear (or its magnified bilinear) per pixel.
         const Storage& s = texture.storage();
         for (int j = 0; j < n; ++j)
-            texels[j] = to_vec4(trilinear(s, sampler, f[j].u, f[j].v, f[j].lambda, counters) / 255.0f);
+            texels[j] =
+                to_vec4(trilinear(s, sampler, f[j].u, f[j].v, f[j].lambda, counters) / 255.0f);
         return;
     }
     for (int j = 0; j < n; ++j)
-        texels[j] = f[j].taps > 1 ? sample_anisotropic(texture, sampler, f[j].u, f[j].v, f[j].lambda,
-                                                       {f[j].axis_u, f[j].axis_v}, f[j].taps, counters)
-                                  : sample(texture, sampler, f[j].u, f[j].v, f[j].lambda, counters);
+        texels[j] = f[j].taps > 1
+                        ? sample_anisotropic(texture, sampler, f[j].u, f[j].v, f[j].lambda,
+                                             {f[j].axis_u, f[j].axis_v}, f[j].taps, counters)
+                        : sample(texture, sampler, f[j].u, f[j].v, f[j].lambda, counters);
 }
 
 glm::vec4 sample_anisotropic(const Texture& texture, const Sampler& sampler, float u, float v,

@@ -13,8 +13,8 @@
 namespace tessera {
 
 struct SampleCounters {
-    std::uint64_t texels = 0;                      // texel reads, every probe of every filter
-    std::uint64_t level_reads[kMaxMipLevels] = {}; // texel reads per mip level
+    std::uint64_t texels = 0;                       // texel reads, every probe of every filter
+    std::uint64_t level_reads[kMaxMipLevels] = {};  // texel reads per mip level
 };
 
 // One filtered sample. (u, v) in texture coordinates (1.0 = the texture's width or height);
@@ -22,8 +22,8 @@ struct SampleCounters {
 // follows OpenGL (section 8.14 of the 4.6 core spec) with the magnification threshold c = 0:
 // lambda <= 0 magnifies from level 0 (nearest: GL_NEAREST, others GL_LINEAR); above it,
 // nearest and bilinear take level ceil(lambda + 0.5) - 1, trilinear blends floor(lambda) and
-// floor(lambda) + 1 by frac(lambda); levels past the last clamp to it. Texel colours are RGBA8 / 255.
-// A sampler whose filter is anisotropic samples as trilinear here: one probe.
+// floor(lambda) + 1 by frac(lambda); levels past the last clamp to it. Texel colours are RGBA8 /
+// 255. A sampler whose filter is anisotropic samples as trilinear here: one probe.
 glm::vec4 sample(const Texture& texture, const Sampler& sampler, float u, float v, float lambda,
                  SampleCounters& counters);
 

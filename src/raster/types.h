@@ -47,7 +47,8 @@ struct LitPlanes {
     PlaneEquation normal_w[3];    // world-space normal / w (renormalized per pixel)
     PlaneEquation position_w[3];  // world-space position / w
 };
-static_assert(sizeof(LitPlanes) == 72, "docs/shading.md counts per-pixel lighting's planes at 72 bytes");
+static_assert(sizeof(LitPlanes) == 72,
+              "docs/shading.md counts per-pixel lighting's planes at 72 bytes");
 
 // A triangle after setup (section 4.1's "primitive"): everything the raster stages need, with no
 // pointer back to the geometry.
@@ -65,8 +66,8 @@ struct Primitive {
     std::uint32_t material;
     bool flat;
     bool textured;
-    bool transparent;                     // some alpha below 1: drawn as fragments (section 4.2)
-    PixelLit lit;                         // not None: LitPlanes beside it, same index
+    bool transparent;  // some alpha below 1: drawn as fragments (section 4.2)
+    PixelLit lit;      // not None: LitPlanes beside it, same index
 
     float eval(const PlaneEquation& p, int px, int py) const {
         return p.at(p.row(static_cast<float>(py - oy)), static_cast<float>(px - ox));
@@ -101,8 +102,8 @@ inline PixelBox overlap(const Primitive& p, const ChunkRect& r) {
 struct RasterMaterial {
     const Texture* texture = nullptr;  // set when the material is textured and its mode is not Off
     Sampler sampler;
-    glm::vec2 texture_size{0.0f};      // level 0, texels
-    LightingMaterial lighting;         // for per-pixel lighting (Phong, Fast Phong)
+    glm::vec2 texture_size{0.0f};  // level 0, texels
+    LightingMaterial lighting;     // for per-pixel lighting (Phong, Fast Phong)
 };
 
 // Where finished chunks go: the frame's RGBA8 colour and float depth images, row-major.
@@ -118,8 +119,8 @@ struct FrameTarget {
 // [pixel * samples + sample]); without, one sample at the pixel centre, the same layout.
 struct DepthChunk {
     ChunkRect rect;
-    float* depth;        // rect.w * rect.h * samples
-    std::uint32_t* id;   // kNoPrimitive where nothing was drawn
+    float* depth;       // rect.w * rect.h * samples
+    std::uint32_t* id;  // kNoPrimitive where nothing was drawn
     int samples = 1;
 };
 
@@ -132,10 +133,10 @@ struct ColourChunk {
 // Output of texture level determination (section 4.3) for one visible pixel: where it samples
 // and at which level of detail.
 struct TexelFootprint {
-    float u, v;     // texture coordinates at the pixel centre
-    float lambda;   // level of detail, biased and clamped: log2 of texels per pixel
+    float u, v;            // texture coordinates at the pixel centre
+    float lambda;          // level of detail, biased and clamped: log2 of texels per pixel
     float axis_u, axis_v;  // anisotropic filtering: the footprint's major axis, per pixel
-    int taps;       // anisotropic probes along the axis (1 = isotropic)
+    int taps;              // anisotropic probes along the axis (1 = isotropic)
 };
 
 struct FootprintChunk {
