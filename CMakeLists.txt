@@ -22,6 +22,7 @@ find_package(fmt REQUIRED)
 find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)
 find_package(TBB REQUIRED)
+find_package(hwy REQUIRED)
 find_package(Threads REQUIRED)
 
 # Warnings on; floating-point contraction off so that a build with or without FMA gives the same
@@ -48,7 +49,8 @@ target_include_directories(tessera
 target_compile_options(tessera PRIVATE ${TESSERA_WARNINGS})
 target_link_libraries(tessera
   PUBLIC glm::glm
-  PRIVATE nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader fmt::fmt PNG::PNG JPEG::JPEG TBB::tbb Threads::Threads)
+  PRIVATE nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader fmt::fmt PNG::PNG JPEG::JPEG TBB::tbb
+    Threads::Threads hwy::hwy)
 set_target_properties(tessera PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_executable(tessera_cli app/main.cpp app/commands.cpp)

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "tessera/simd.h"
 #include "tessera/tessera.h"
 
 namespace tessera::cli {
@@ -51,7 +52,17 @@ Scene gallery_scene(const std::string& input, const Overrides& o) {
     throw Error(fmt::format("{}: no gallery scene of that name (expected one of: {})", input, names));
 }
 
+// --simd: restricts the kernels to one target, for benchmarks and comparisons.
+void choose_simd(const Overrides& o) {
+    if (!o.simd || use_simd_target(*o.simd)) return;
+    std::string names;
+    for (const std::string& t : simd_targets()) names += (names.empty() ? "" : ", ") + t;
+    throw Error(fmt::format("--simd {}: not a SIMD target of this build and machine (expected one of: {})",
+                            *o.simd, names));
+}
+
 Scene load_input(const std::string& input, const Overrides& o) {
+    choose_simd(o);
     Scene s;
     if (input.rfind("gallery:", 0) == 0) {
         s = gallery_scene(input, o);
@@ -129,9 +140,9 @@ int bench(const BenchArgs& a) {
         if (a.json) {
             fmt::print("{}\n", format_stats_json(median));
         } else {
-            fmt::print("{}: {}x{}, {} triangles, {} frames after {} warm-up, {} threads\n", a.input,
-                       scene.width, scene.height, median.triangles_in, a.frames, a.warmup,
-                       median.threads);
+            fmt::print("{}: {}x{}, {} triangles, {} frames after {} warm-up, {} threads, SIMD {}\n",
+                       a.input, scene.width, scene.height, median.triangles_in, a.frames, a.warmup,
+                       median.threads, simd_target());
             fmt::print("median frame {:.3f} ms (min {:.3f}, max {:.3f}); the median frame's split:\n",
                        median.frame_ms, runs.front().frame_ms, runs.back().frame_ms);
             fmt::print("{}", format_stats_text(median));

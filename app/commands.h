@@ -23,6 +23,7 @@ struct Overrides {
     std::optional<Antialias> antialias;
     std::optional<TextureFilter> filter;  // every textured material's
     std::optional<LodRule> lod;           // every textured material's
+    std::optional<std::string> simd;      // the SIMD target the kernels run on (tessera/simd.h)
 };
 
 enum class StatsFormat { None, Text, Json };

@@ -47,6 +47,7 @@ void add_overrides(CLI::App& cmd, cli::Overrides& o) {
         ->transform(CLI::CheckedTransformer(names({LodRule::Pixel, LodRule::Primitive})));
     cmd.add_option("--profile", o.profile, "thesis | gl (OpenGL's lighting and fill rule)")
         ->transform(CLI::CheckedTransformer(names({Profile::Thesis, Profile::GL})));
+    cmd.add_option("--simd", o.simd, "SIMD target of the vector kernels (default: the best this machine runs)");
 }
 
 }  // namespace

@@ -31,6 +31,11 @@ inline constexpr std::size_t kMaxMeshVertices = std::size_t{1} << 31;
 // make the per-thread depth chunk (chunk^2 * 8 bytes) outgrow L2.
 inline constexpr int kMaxChunkSize = 128;
 
+// The most 32-bit lanes a vector kernel uses (AVX-512: 16). A kernel's last vector along a chunk's
+// row may reach past the row's end, reading and writing back unchanged what lies there; the
+// per-thread chunk buffers are padded by this many elements so that it stays inside them.
+inline constexpr int kMaxSimdLanes = 16;
+
 // A Sutherland-Hodgman pass adds at most one vertex per plane: a triangle clipped by six planes
 // has at most 3 + 6 = 9 vertices.
 inline constexpr int kMaxClippedVertices = 9;

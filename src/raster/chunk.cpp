@@ -221,9 +221,9 @@ void raster_chunk(const BinnedFrame& frame, const RasterParams& params, int chun
     const std::size_t samples = static_cast<std::size_t>(params.pattern->count);
     const std::size_t need =
         static_cast<std::size_t>(params.grid.chunk_size) * params.grid.chunk_size * samples;
-    if (cs.sample_depth.size() < need) {
-        cs.sample_depth.resize(need);
-        cs.sample_id.resize(need);
+    if (cs.sample_depth.size() < need + kMaxSimdLanes) {
+        cs.sample_depth.resize(need + kMaxSimdLanes);
+        cs.sample_id.resize(need + kMaxSimdLanes);
         cs.sample_colour.resize(need);
     }
     raster_chunk_fragments(frame, params, rect, chunk, cs, fb, st);

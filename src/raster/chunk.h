@@ -21,8 +21,9 @@ struct Stats;
 
 // Per-worker scratch of the rasterization half: one chunk's buffers, for the largest chunk.
 struct ChunkScratch {
-    std::vector<float> depth = std::vector<float>(kMaxChunkSize * kMaxChunkSize);
-    std::vector<std::uint32_t> id = std::vector<std::uint32_t>(kMaxChunkSize * kMaxChunkSize);
+    std::vector<float> depth = std::vector<float>(kMaxChunkSize * kMaxChunkSize + kMaxSimdLanes);
+    std::vector<std::uint32_t> id =
+        std::vector<std::uint32_t>(kMaxChunkSize * kMaxChunkSize + kMaxSimdLanes);
     std::vector<glm::vec4> colour = std::vector<glm::vec4>(kMaxChunkSize * kMaxChunkSize);
     std::vector<TexelFootprint> footprint =
         std::vector<TexelFootprint>(kMaxChunkSize * kMaxChunkSize);

@@ -1,6 +1,15 @@
-// Depth check (section 4.2.1) by edge functions and a depth plane equation.
+// Depth check (section 4.2.1) by edge functions and a depth plane equation: the scalar
+// reference, and the dispatch to the vector kernels of depth_check-inl.h.
 #include "raster/depth_check.h"
 
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "raster/depth_check.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+#include <hwy/highway.h>
+
+#include "raster/depth_check-inl.h"
+
+#if HWY_ONCE
 #include <algorithm>
 
 namespace tessera {
@@ -94,10 +103,18 @@ void depth_check_samples(const Primitive& p, std::uint32_t id, DepthFunc func, b
     });
 }
 
+HWY_EXPORT(DepthCheckOpaque);
+
 void depth_check(const Primitive& p, std::uint32_t id, DepthFunc func, bool depth_clip,
                  DepthChunk& dc, DepthCheckCounters& counters) {
+    HWY_DYNAMIC_DISPATCH(DepthCheckOpaque)(p, id, func, depth_clip, dc, counters);
+}
+
+void depth_check_scalar(const Primitive& p, std::uint32_t id, DepthFunc func, bool depth_clip,
+                        DepthChunk& dc, DepthCheckCounters& counters) {
     with_depth_func(
         func, [&](auto f) { rasterize<decltype(f)::value>(p, id, depth_clip, dc, counters); });
 }
 
 }  // namespace tessera
+#endif  // HWY_ONCE

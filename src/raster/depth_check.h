@@ -29,6 +29,11 @@ void clear_depth_chunk(DepthChunk& dc);
 void depth_check(const Primitive& p, std::uint32_t id, DepthFunc func, bool depth_clip,
                  DepthChunk& dc, DepthCheckCounters& counters);
 
+// depth_check's scalar reference: the same bits, pixel by pixel along each row's span (the
+// vector kernels are tested against it on every SIMD target).
+void depth_check_scalar(const Primitive& p, std::uint32_t id, DepthFunc func, bool depth_clip,
+                        DepthChunk& dc, DepthCheckCounters& counters);
+
 // With anti-aliasing (dc.samples > 1): the opaque primitive's coverage mask at each pixel, and the
 // depth test per covered sample, with the depth plane evaluated at the sample's own position.
 void depth_check_samples(const Primitive& p, std::uint32_t id, DepthFunc func, bool depth_clip,

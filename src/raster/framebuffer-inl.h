@@ -1,0 +1,57 @@
+// Frame buffer (section 4.9): the vector kernel that quantizes a chunk's rows, compiled once per
+// SIMD target (tessera/simd.h): quantize()'s clamp, scale and rounding on every channel, the
+// same bits on every target.
+#if defined(TESSERA_RASTER_FRAMEBUFFER_INL_H_) == defined(HWY_TARGET_TOGGLE)
+#ifdef TESSERA_RASTER_FRAMEBUFFER_INL_H_
+#undef TESSERA_RASTER_FRAMEBUFFER_INL_H_
+#else
+#define TESSERA_RASTER_FRAMEBUFFER_INL_H_
+#endif
+
+#include <cstdint>
+#include <cstring>
+
+#include <hwy/highway.h>
+
+#include "raster/framebuffer.h"
+
+HWY_BEFORE_NAMESPACE();
+namespace tessera {
+namespace HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+// `n` channels in [0,1] (clamped) to bytes: truncating c * 255 + 1/2, which lies in
+// [0.5, 255.5], so the signed conversion and the narrowing to a byte agree with quantize().
+void QuantizeRun(const float* HWY_RESTRICT c, int n, std::uint8_t* HWY_RESTRICT out) {
+    const hn::ScalableTag<float> df;
+    const hn::RebindToSigned<decltype(df)> di;
+    const hn::Rebind<std::uint8_t, decltype(df)> du8;
+    const int lanes = static_cast<int>(hn::Lanes(df));
+    const auto zero = hn::Zero(df), one = hn::Set(df, 1.0f), scale = hn::Set(df, 255.0f),
+               half = hn::Set(df, 0.5f);
+    int i = 0;
+    for (; i + lanes <= n; i += lanes) {
+        auto v = hn::LoadU(df, c + i);
+        v = hn::IfThenElse(hn::Lt(v, zero), zero, v);
+        v = hn::IfThenElse(hn::Lt(one, v), one, v);
+        const auto q = hn::ConvertTo(di, hn::Add(hn::Mul(v, scale), half));
+        hn::StoreU(hn::DemoteTo(du8, q), du8, out + i);
+    }
+    for (; i < n; ++i) out[i] = static_cast<std::uint8_t>(quantize(c[i]));
+}
+
+void WriteChunk(const ColourChunk& colour, const float* depth, const FrameTarget& fb) {
+    const ChunkRect& r = colour.rect;
+    for (int y = 0; y < r.h; ++y) {
+        const std::size_t row = static_cast<std::size_t>(r.y0 + y) * fb.width + r.x0;
+        // R, G, B, A of each pixel in memory order, as pack_rgba8 lays them out.
+        QuantizeRun(&colour.colour[y * r.w].x, 4 * r.w, fb.rgba + row * 4);
+        std::memcpy(fb.depth + row, depth + y * r.w, sizeof(float) * r.w);
+    }
+}
+
+}  // namespace HWY_NAMESPACE
+}  // namespace tessera
+HWY_AFTER_NAMESPACE();
+
+#endif  // TESSERA_RASTER_FRAMEBUFFER_INL_H_
