@@ -10,24 +10,13 @@
 
 #include "tessera/simd.h"
 #include "raster/depth_check.h"
+#include "raster/framebuffer.h"
 #include "raster/setup.h"
+#include "raster/shade.h"
+#include "test_util.h"
 
 namespace tessera {
 namespace {
-
-// Runs `body` once per SIMD target, with the dispatch restricted to it.
-template <typename Body>
-void for_each_target(Body&& body) {
-    const std::vector<std::string> targets = simd_targets();
-    ASSERT_FALSE(targets.empty());
-    for (const std::string& t : targets) {
-        ASSERT_TRUE(use_simd_target(t));
-        ASSERT_EQ(simd_target(), t);
-        SCOPED_TRACE("SIMD target " + t);
-        body();
-    }
-    use_simd_target("");
-}
 
 // Random triangles over a 512x512 viewport: a third a few pixels across, a third tens, a third
 // hundreds, with depths partly outside [0, 1] so that depth clip matters.
@@ -53,7 +42,7 @@ TEST(SimdKernels, DepthCheckIsTheScalarReferenceBitForBit) {
     const DepthFunc funcs[] = {DepthFunc::Never,   DepthFunc::Less,     DepthFunc::Equal,
                                DepthFunc::LessEqual, DepthFunc::Greater, DepthFunc::NotEqual,
                                DepthFunc::GreaterEqual, DepthFunc::Always};
-    for_each_target([&] {
+    for_each_simd_target([&] {
         RandomPrimitives random;
         std::mt19937 rng(5);
         const int sizes[] = {8, 16, 32, 64, 128};
@@ -88,6 +77,65 @@ TEST(SimdKernels, DepthCheckIsTheScalarReferenceBitForBit) {
             tested += ca.rasterized > 0;
         }
         EXPECT_GT(tested, 150);
+    });
+}
+
+// The frame buffer's quantization: every channel as quantize() gives it, including values outside
+// [0, 1], exactly 0.5/255 apart and the edges of the rounding, for every chunk width.
+TEST(SimdKernels, WriteChunkQuantizesAsQuantize) {
+    for_each_simd_target([] {
+        std::mt19937 rng(3);
+        std::uniform_real_distribution<float> c(-0.2f, 1.2f);
+        std::vector<glm::vec4> colours(128 * 128);
+        for (std::size_t i = 0; i < colours.size(); ++i) {
+            glm::vec4& v = colours[i];
+            v = {c(rng), c(rng), c(rng), c(rng)};
+            if (i % 7 == 0) v.x = static_cast<float>(i % 256) / 255.0f;          // exact levels
+            if (i % 11 == 0) v.y = (static_cast<float>(i % 255) + 0.5f) / 255.0f;  // ties
+        }
+        std::vector<float> depth(128 * 128, 0.25f);
+        for (int w : {1, 5, 8, 13, 16, 31, 32, 128}) {
+            const int h = 3;
+            std::vector<std::uint8_t> rgba(static_cast<std::size_t>(w + 7) * h * 4, 0xAB);
+            std::vector<float> fb_depth(static_cast<std::size_t>(w + 7) * h, 9.0f);
+            const FrameTarget fb{rgba.data(), fb_depth.data(), w + 7, h};
+            const ColourChunk cc{{2, 0, w, h}, colours.data()};
+            write_chunk(cc, depth.data(), fb);
+            for (int y = 0; y < h; ++y)
+                for (int x = 0; x < w + 7; ++x) {
+                    const std::size_t i = static_cast<std::size_t>(y) * (w + 7) + x;
+                    std::uint32_t got;
+                    std::memcpy(&got, &rgba[i * 4], 4);
+                    const bool inside = x >= 2 && x < 2 + w;
+                    const std::uint32_t want = inside ? pack_rgba8(colours[y * w + x - 2]) : 0xABABABABu;
+                    ASSERT_EQ(got, want) << "w " << w << " x " << x << " y " << y;
+                    ASSERT_EQ(fb_depth[i], inside ? 0.25f : 9.0f);
+                }
+        }
+    });
+}
+
+// Gouraud runs of every length against the per-pixel reference.
+TEST(SimdKernels, ShadeRunIsShadePixelBitForBit) {
+    for_each_simd_target([] {
+        RandomPrimitives random;
+        std::mt19937 rng(8);
+        int runs = 0;
+        for (int trial = 0; trial < 400; ++trial) {
+            Primitive p;
+            if (!random.next(p)) continue;
+            // Colours outside [0, 1] as well, so that the clamp matters.
+            for (int k = 0; k < 4; ++k) p.colour_w[k] = {0.01f * (k - 1.5f), -0.004f * k, 0.3f * k - 0.2f};
+            const int py = (p.ymin + p.ymax) / 2, px0 = p.xmin, n = 1 + static_cast<int>(rng() % 64);
+            glm::vec4 run[64];
+            shade_run(p, px0, py, n, run);
+            for (int j = 0; j < n; ++j) {
+                const glm::vec4 one = shade_pixel(p, px0 + j, py);
+                ASSERT_EQ(0, std::memcmp(&one, &run[j], sizeof one)) << "trial " << trial << " pixel " << j;
+            }
+            ++runs;
+        }
+        EXPECT_GT(runs, 300);
     });
 }
 

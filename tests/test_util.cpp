@@ -125,3 +125,15 @@ std::vector<ScreenTriangle> grid_triangles(const std::vector<glm::vec2>& g, int 
         }
     return tris;
 }
+
+void for_each_simd_target(const std::function<void()>& body) {
+    const std::vector<std::string> targets = tessera::simd_targets();
+    ASSERT_FALSE(targets.empty());
+    for (const std::string& t : targets) {
+        ASSERT_TRUE(tessera::use_simd_target(t));
+        ASSERT_EQ(tessera::simd_target(), t);
+        SCOPED_TRACE("SIMD target " + t);
+        body();
+    }
+    tessera::use_simd_target("");
+}

@@ -10,6 +10,7 @@
 #include <glm/glm.hpp>
 
 #include "raster/setup.h"
+#include "tessera/simd.h"
 
 // A fresh, empty directory under the system's temporary directory, removed when the test binary
 // exits.
@@ -40,3 +41,7 @@ std::vector<int> coverage_count(const std::vector<ScreenTriangle>& tris, int w, 
 // The two triangles of each cell of an (n+1) x (n+1) row-major grid of vertices, the diagonal and
 // the winding alternating from cell to cell, so that every edge orientation occurs.
 std::vector<ScreenTriangle> grid_triangles(const std::vector<glm::vec2>& grid, int n);
+
+// Runs `body` once per SIMD target this build and machine have (tessera/simd.h), with the
+// kernels' dispatch restricted to it, then restores the best target.
+void for_each_simd_target(const std::function<void()>& body);
