@@ -53,21 +53,23 @@ static_assert(sizeof(LitPlanes) == 72,
 // A triangle after setup (section 4.1's "primitive"): everything the raster stages need, with no
 // pointer back to the geometry.
 struct Primitive {
+    // What the depth check and binning read, first: the first two cache lines.
     EdgeFunction edge[3];
     std::int32_t xmin, ymin, xmax, ymax;  // pixel bounding box, inclusive, inside the viewport
     std::int32_t ox, oy;                  // reference pixel of the plane equations
     PlaneEquation z;                      // window depth
-    PlaneEquation inv_w;                  // 1/w; the constant 1 when interpolation is affine
-    PlaneEquation colour_w[4];            // RGBA / w (perspective-correct Gouraud); lit per
-                                          // pixel: the unlit Od / w
-    PlaneEquation uv_w[2];                // u/w, v/w, when `textured`
-    glm::vec4 flat_colour;                // when `flat`
-    float texel_area_ratio;               // level-0 texels per pixel of area, when `textured`
-    std::uint32_t material;
+    bool transparent;  // some alpha below 1: drawn as fragments (section 4.2)
     bool flat;
     bool textured;
-    bool transparent;  // some alpha below 1: drawn as fragments (section 4.2)
-    PixelLit lit;      // not None: LitPlanes beside it, same index
+    PixelLit lit;  // not None: LitPlanes beside it, same index
+    std::uint32_t material;
+    // What shading reads, for the primitives that won a pixel.
+    PlaneEquation inv_w;        // 1/w; the constant 1 when interpolation is affine
+    PlaneEquation colour_w[4];  // RGBA / w (perspective-correct Gouraud); lit per pixel: the
+                                // unlit Od / w
+    PlaneEquation uv_w[2];      // u/w, v/w, when `textured`
+    glm::vec4 flat_colour;      // when `flat`
+    float texel_area_ratio;     // level-0 texels per pixel of area, when `textured`
 
     float eval(const PlaneEquation& p, int px, int py) const {
         return p.at(p.row(static_cast<float>(py - oy)), static_cast<float>(px - ox));
