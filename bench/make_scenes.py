@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
-"""Writes bench/textured.json and bench/transparent.json, the benchmark scenes of
-shared/bench-scenes.md that tessera's generators cannot express directly (a ground plane whose
-texture coordinates follow world x and z; a seeded random placement of cubes, quads and spheres).
-Deterministic: rerunning it rewrites the same files."""
-import json, math, os, random
+"""Writes the benchmark scenes of shared/bench-scenes.md into bench/: the sphere grids
+(spheres_10k/100k/1m.json and their _aa variants), textured.json and transparent.json (whose
+ground plane and seeded random placement tessera's generators cannot express directly).
+Deterministic: rerunning it rewrites the same files, byte for byte.
+With --stacks S it writes one sphere grid of S stacks (4 S (S - 1) triangles in all) to -o instead:
+the growth sweep's scenes (bench/sweep.sh)."""
+import argparse, json, math, os, random
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
@@ -29,6 +31,37 @@ def ground(x0, x1, z0, z1, n, uv_scale):
 def camera(eye, target):
     return {"look_at": {"eye": eye, "target": target, "up": [0, 1, 0], "fovy": 45, "near": 0.5, "far": 500}}
 
+
+
+def spheres(stacks, antialias=False, width=1920, height=1080):
+    """The 16 x 9 grid of overlapping UV spheres: S stacks, 2S slices, 144 spheres of
+    2 * 2S * (S - 1) triangles each."""
+    mats, objects = [], []
+    for r in range(9):
+        for c in range(16):
+            name = f"sphere_{r}_{c}"
+            mats.append({"name": name, "ka": 1, "kd": 1, "ks": 0.8, "n": 40,
+                         "od": [round(0.3 + 0.7 * c / 15, 6), round(0.3 + 0.6 * r / 8, 6),
+                                round(0.9 - 0.6 * c / 15, 6)],
+                         "os": [1, 1, 1]})
+            objects.append({"name": name,
+                            "mesh": {"generator": "sphere", "radius": 0.62, "stacks": stacks,
+                                     "slices": 2 * stacks},
+                            "material": name,
+                            "transforms": [{"translate": [c - 7.5, r - 4, 0.3 if (r + c) % 2 else -0.3]}]})
+    options = {"shading": "gouraud", "cull": "back", "depth_func": "less", "clip": "clip", "chunk_size": 32}
+    if antialias:
+        options["antialias"] = "abuffer8"
+    return {
+        "viewport": {"width": width, "height": height, "background": [0.05, 0.05, 0.08]},
+        "camera": camera([0, 0, 11.11], [0, 0, 0]),
+        "lights": [{"type": "ambient", "colour": [0.15, 0.15, 0.18]},
+                   {"type": "point", "position": [-3, 4, 6], "ambient": [0.1, 0.1, 0.1], "colour": [1.0, 0.95, 0.9],
+                    "specular": [1, 1, 1], "attenuation": [1, 0.02, 0.002]}],
+        "materials": mats,
+        "objects": objects,
+        "options": options,
+    }
 
 def textured():
     rnd = random.Random(1)
@@ -101,6 +134,29 @@ def transparent():
     }
 
 
-for name, scene in [("textured", textured()), ("transparent", transparent())]:
-    with open(os.path.join(HERE, name + ".json"), "w") as f:
-        json.dump(scene, f, separators=(",", ":"))
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--stacks", type=int, help="write one sphere grid of S stacks to -o")
+    ap.add_argument("--antialias", action="store_true", help="with --stacks: abuffer8")
+    ap.add_argument("--width", type=int, default=1920)
+    ap.add_argument("--height", type=int, default=1080)
+    ap.add_argument("-o", "--output", help="with --stacks: the scene file to write")
+    a = ap.parse_args()
+    if a.stacks is not None:
+        if not a.output:
+            ap.error("--stacks needs -o")
+        with open(a.output, "w") as f:
+            json.dump(spheres(a.stacks, a.antialias, a.width, a.height), f, indent=1)
+        return
+    # S = 5, 14, 42: totals near 10k, 100k and 1M triangles (bench-scenes.md).
+    for label, stacks in [("10k", 5), ("100k", 14), ("1m", 42)]:
+        for suffix, aa in [("", False), ("_aa", True)]:
+            with open(os.path.join(HERE, f"spheres_{label}{suffix}.json"), "w") as f:
+                json.dump(spheres(stacks, aa), f, indent=1)
+    for name, scene in [("textured", textured()), ("transparent", transparent())]:
+        with open(os.path.join(HERE, name + ".json"), "w") as f:
+            json.dump(scene, f, separators=(",", ":"))
+
+
+if __name__ == "__main__":
+    main()
