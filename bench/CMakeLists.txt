@@ -1,3 +1,5 @@
+# The benchmark programs: Google Benchmark over the pipeline and the shading methods, and the
+# minimal GL program of bench/cold_frame.sh. The scripts beside them drive the CLI (docs/benchmarks.md).
 add_executable(tessera_bench bench_pipeline.cpp)
 target_link_libraries(tessera_bench PRIVATE tessera benchmark::benchmark)
 target_compile_definitions(tessera_bench PRIVATE TESSERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -5,3 +7,15 @@ target_compile_definitions(tessera_bench PRIVATE TESSERA_SOURCE_DIR="${PROJECT_S
 # Shading methods against triangle size (issue 5, docs/benchmarks.md).
 add_executable(tessera_bench_shading bench_shading.cpp)
 target_link_libraries(tessera_bench_shading PRIVATE tessera benchmark::benchmark)
+
+# The minimal GL program the whole `tessera render` process is held against (bench/cold_frame.sh):
+# llvmpipe through OSMesa, only where OSMesa is found.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(BENCH_OSMESA QUIET IMPORTED_TARGET osmesa)
+endif()
+if(BENCH_OSMESA_FOUND)
+  add_executable(gl_spheres gl_spheres.cpp)
+  target_compile_options(gl_spheres PRIVATE ${TESSERA_WARNINGS})
+  target_link_libraries(gl_spheres PRIVATE PkgConfig::BENCH_OSMESA PNG::PNG)
+endif()

@@ -10,7 +10,7 @@ if(NOT OSMESA_FOUND)
 endif()
 
 add_library(tessera_reference_lib STATIC reference.cpp reference_blend.cpp reference_image.cpp
-  resolve.cpp)
+  reference_vertices.cpp resolve.cpp)
 target_include_directories(tessera_reference_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(tessera_reference_lib PRIVATE ${TESSERA_WARNINGS})
 target_link_libraries(tessera_reference_lib PUBLIC tessera PkgConfig::OSMESA PRIVATE fmt::fmt)
@@ -20,12 +20,13 @@ target_compile_options(tessera_reference PRIVATE ${TESSERA_WARNINGS})
 target_link_libraries(tessera_reference PRIVATE tessera_reference_lib CLI11::CLI11 fmt::fmt)
 
 add_executable(tessera_reference_tests reference_test.cpp texture_reference_test.cpp
-  blend_reference_test.cpp differential.cpp)
+  blend_reference_test.cpp vertex_source_test.cpp differential.cpp)
 target_include_directories(tessera_reference_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_options(tessera_reference_tests PRIVATE ${TESSERA_WARNINGS})
 target_link_libraries(tessera_reference_tests PRIVATE tessera_reference_lib GTest::gtest fmt::fmt)
 target_compile_definitions(tessera_reference_tests PRIVATE
-  TESSERA_REFERENCE_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
+  TESSERA_REFERENCE_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes"
+  TESSERA_BENCH_SCENES="${PROJECT_SOURCE_DIR}/bench")
 # Under the sanitizers llvmpipe's JIT runs fine; OSMesa's own process-lifetime allocations are
 # kept out of LeakSanitizer's report (lsan.supp, docs/testing.md).
 gtest_discover_tests(tessera_reference_tests DISCOVERY_TIMEOUT 60

@@ -1,12 +1,12 @@
 // tessera_reference: draws a tessera scene with Mesa's llvmpipe (OSMesa) through the
 // fixed-function GL state of reference.cpp. Writes the image, compares it with tessera's, or
 // times it (bench/compare_llvmpipe.sh). Scenes are files, or gallery:NAME for the built-in gallery.
+#include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <optional>
 #include <string>
-
-#include <CLI/CLI.hpp>
-#include <fmt/format.h>
 
 #include "reference.h"
 #include "tessera/tessera.h"
@@ -41,7 +41,8 @@ Scene id_scene(const Scene& in) {
                          float((id >> 16) & 255) / 255.0f, 1.0f);
     });
     s.background = glm::vec3(1.0f);  // 0xffffff: no triangle
-    s.options.antialias = Antialias::None;  // an ID must not be averaged: the triangle at the centre
+    // An ID must not be averaged: the triangle at the centre.
+    s.options.antialias = Antialias::None;
     return s;
 }
 
@@ -71,6 +72,9 @@ int main(int argc, char** argv) {
     std::optional<std::string> profile, antialias;
     int bench_frames = 0, warmup = 2, threads = 0, tolerance = 2, msaa = 0;
     std::string transparency = "layers";
+    // The benchmark's default is the source llvmpipe draws fastest from (docs/benchmarks.md);
+    // images are the same from each.
+    std::optional<std::string> vertices;
     bool compare = false;
     int explain = 0;
     app.add_option("input", input, "scene file (.json) or gallery:NAME")->required();
@@ -87,6 +91,11 @@ int main(int argc, char** argv) {
                    "layers: each transparent triangle drawn alone and composited by depth (exact, "
                    "the default); submission: blended by GL in the order given (the benchmark)")
         ->check(CLI::IsMember({"layers", "submission"}));
+    app.add_option("--vertices", vertices,
+                   "where llvmpipe reads vertices from: client (arrays in memory, every frame), "
+                   "vbo (buffer objects made once), list (display lists made once); default "
+                   "client, and vbo with --bench")
+        ->check(CLI::IsMember({"client", "vbo", "list"}));
     app.add_option("--msaa", msaa,
                    "llvmpipe's own multisampling with N samples (instead of supersampling "
                    "tessera's sample positions when the scene is anti-aliased)")
@@ -122,14 +131,19 @@ int main(int argc, char** argv) {
         ro.transparency = transparency == "submission" ? reference::Transparency::Submission
                                                        : reference::Transparency::Layers;
         ro.msaa = msaa;
+        const std::string from = vertices.value_or(bench_frames > 0 ? "vbo" : "client");
+        ro.vertices = from == "vbo"    ? reference::VertexSource::BufferObjects
+                      : from == "list" ? reference::VertexSource::DisplayLists
+                                       : reference::VertexSource::ClientArrays;
         if (bench_frames > 0) {
             std::vector<double> ms = gl.bench(scene, bench_frames, warmup, ro);
             std::sort(ms.begin(), ms.end());
             std::size_t triangles = 0;
             for (const Object& o : scene.objects) triangles += o.mesh->triangles.size();
-            fmt::print("{}: {}x{}, {} triangles, {} frames after {} warm-up, {}\n", input,
-                       scene.width, scene.height, triangles, bench_frames, warmup,
-                       gl.renderer_name());
+            fmt::print(
+                "{}: {}x{}, {} triangles, {} frames after {} warm-up, vertices from {}, {}\n",
+                input, scene.width, scene.height, triangles, bench_frames, warmup, from,
+                gl.renderer_name());
             fmt::print("median frame {:.3f} ms (min {:.3f}, max {:.3f})\n", ms[ms.size() / 2],
                        ms.front(), ms.back());
             return 0;

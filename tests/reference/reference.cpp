@@ -1,17 +1,17 @@
 // The reference renderer: tessera's Scene -> fixed-function OpenGL 1.x state and vertex arrays ->
 // llvmpipe (OSMesa) -> RGBA8, row 0 at the top. The GL state mirrors tessera's gl profile
 // (docs/testing.md lists where the two still differ and why).
-#include "reference_impl.h"
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <bit>
 #include <chrono>
 #include <cmath>
+#include <glm/gtc/type_ptr.hpp>
 #include <limits>
 #include <map>
 
-#include <fmt/format.h>
-#include <glm/gtc/type_ptr.hpp>
+#include "reference_impl.h"
 
 namespace tessera::reference {
 
@@ -122,8 +122,9 @@ ReferenceRenderer::ReferenceRenderer() : impl_(std::make_unique<Impl>()) {
 ReferenceRenderer::~ReferenceRenderer() {
     Impl& m = *impl_;
     if (m.ctx) {
-        if ((!m.textures.empty() || m.msaa_fbo) && m.width > 0 &&
+        if ((!m.textures.empty() || m.msaa_fbo || !m.gpu.empty()) && m.width > 0 &&
             OSMesaMakeCurrent(m.ctx, m.buffer.data(), GL_UNSIGNED_BYTE, m.width, m.height)) {
+            m.release();
             for (auto& [key, entry] : m.textures) glDeleteTextures(1, &entry.second);
             if (m.msaa_fbo) {
                 m.fb.delete_framebuffers(1, &m.msaa_fbo);
@@ -177,10 +178,10 @@ void ReferenceRenderer::Impl::check(const Scene& scene, const ReferenceOptions& 
         const Material& m = scene.materials[o.material];
         if (m.texture && m.sampler.mode != TextureMode::Off &&
             o.mesh->texcoords.size() != o.mesh->positions.size())
-            throw Error(fmt::format(
-                "reference: object '{}': material '{}' is textured but the mesh has no "
-                "texture coordinates",
-                o.name, m.name));
+            throw Error(
+                fmt::format("reference: object '{}': material '{}' is textured but the mesh has no "
+                            "texture coordinates",
+                            o.name, m.name));
         // Fixed-function GL lights at the vertices with one model: Phong's (Blinn's half vector,
         // which is what tessera's Phong model is under the gl profile).
         const Shading shading = m.shading.value_or(scene.options.shading);
@@ -247,14 +248,10 @@ void ReferenceRenderer::Impl::begin_frame(const Scene& scene) {
     glLoadMatrixf(glm::value_ptr(cam.eye_from_world));
 
     // Lights: positions go through the modelview current now (world -> eye).
-    ambient_sum = glm::vec3(0.0f);
+    ambient_sum = scene_ambient(scene);
     lights.clear();
-    for (const Light& l : scene.lights) {
-        if (l.type == LightType::Ambient)
-            ambient_sum += l.colour;
-        else
-            lights.push_back(&l);
-    }
+    for (const Light& l : scene.lights)
+        if (l.type != LightType::Ambient) lights.push_back(&l);
     if (static_cast<GLint>(lights.size()) > max_lights)
         throw Error(
             fmt::format("reference: the scene has {} point and directional lights; "
@@ -285,7 +282,13 @@ void ReferenceRenderer::Impl::begin_frame(const Scene& scene) {
         glLightf(id, GL_SPOT_CUTOFF, 180.0f);
         set4(id, GL_SPECULAR, l.specular);
     }
-    glEnableClientState(GL_VERTEX_ARRAY);
+}
+
+glm::vec3 scene_ambient(const Scene& scene) {
+    glm::vec3 sum(0.0f);
+    for (const Light& l : scene.lights)
+        if (l.type == LightType::Ambient) sum += l.colour;
+    return sum;
 }
 
 // Light colours scaled for one object: ambient by sa, diffuse by sd.
@@ -299,54 +302,59 @@ void ReferenceRenderer::Impl::light_colours(float sa, float sd) const {
     }
 }
 
-// One object's state: modelview, vertex arrays, material (or unlit colours), texture.
-void ReferenceRenderer::Impl::bind(const Scene& scene, const Object& obj) {
+// The colours GL reads per vertex for the object, or nullptr where the material gives them.
+const glm::vec4* ReferenceRenderer::Impl::vertex_colours(const Scene& scene, const Object& obj,
+                                                         std::vector<glm::vec4>& scratch) const {
+    const Mesh& mesh = *obj.mesh;
+    const Material& m = scene.materials[obj.material];
+    const bool has_colours = !mesh.colours.empty();
+    if (mesh.normals.empty()) {
+        // Tessera lights a mesh without normals by its ambient term alone, Ia ka Od.
+        scratch.resize(mesh.positions.size());
+        const glm::vec4 od(m.od, 1.0f);
+        for (std::size_t i = 0; i < scratch.size(); ++i) {
+            const glm::vec4 c = has_colours ? mesh.colours[i] : od;
+            scratch[i] =
+                glm::vec4(glm::clamp(ambient_sum * m.ka * glm::vec3(c), 0.0f, 1.0f), c.a * m.alpha);
+        }
+        return scratch.data();
+    }
+    if (!has_colours) return nullptr;
+    if (m.alpha >= 1.0f) return mesh.colours.data();
+    // GL's alpha is the diffuse material's, the vertex colour's (bind): tessera's is that times
+    // the material's.
+    scratch.resize(mesh.colours.size());
+    for (std::size_t i = 0; i < scratch.size(); ++i)
+        scratch[i] = glm::vec4(glm::vec3(mesh.colours[i]), mesh.colours[i].a * m.alpha);
+    return scratch.data();
+}
+
+// Object k's vertex arrays, from `from` (reference_vertices.cpp), and its state: modelview,
+// lighting and material (or unlit colours), texture.
+void ReferenceRenderer::Impl::bind(const Scene& scene, std::size_t k, VertexSource from) {
+    const Object& obj = scene.objects[k];
     const Mesh& mesh = *obj.mesh;
     const Material& m = scene.materials[obj.material];
     glLoadMatrixf(glm::value_ptr(cam.eye_from_world * obj.transform));
-    glVertexPointer(3, GL_FLOAT, 0, mesh.positions.data());
-    const bool has_colours = !mesh.colours.empty();
+    bind_arrays(scene, k, from);
     if (glIsEnabled(GL_COLOR_MATERIAL)) glDisable(GL_COLOR_MATERIAL);
     if (mesh.normals.empty()) {
-        // Tessera lights a mesh without normals by its ambient term alone, Ia ka Od.
+        // The ambient term is in the vertex colours (vertex_colours).
         glDisable(GL_LIGHTING);
-        glDisableClientState(GL_NORMAL_ARRAY);
-        colours.resize(mesh.positions.size());
-        const glm::vec4 od(m.od, 1.0f);
-        for (std::size_t i = 0; i < colours.size(); ++i) {
-            const glm::vec4 c = has_colours ? mesh.colours[i] : od;
-            colours[i] = glm::vec4(glm::clamp(ambient_sum * m.ka * glm::vec3(c), 0.0f, 1.0f),
-                                   c.a * m.alpha);
-        }
-        glEnableClientState(GL_COLOR_ARRAY);
-        glColorPointer(4, GL_FLOAT, 0, colours.data());
     } else {
         glEnable(GL_LIGHTING);
-        glEnableClientState(GL_NORMAL_ARRAY);
-        glNormalPointer(GL_FLOAT, 0, mesh.normals.data());
         material4(GL_SPECULAR, m.ks * m.os, 1.0f);
         material4(GL_EMISSION, glm::vec3(0.0f), 1.0f);
         // GL limits the shininess to [0, 128] (docs/testing.md).
         glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, std::min(m.n, 128.0f));
-        if (has_colours) {
+        if (!mesh.colours.empty()) {
             // Vertex colours replace Od. glColorMaterial sets the ambient and the diffuse
             // material to the same colour, so ka and kd move onto the lights instead:
-            // (ka Od) Ia = Od (ka Ia), (kd Od) Ip = Od (kd Ip). GL's alpha is the diffuse
-            // material's, the vertex colour's: tessera's is that times the material's.
+            // (ka Od) Ia = Od (ka Ia), (kd Od) Ip = Od (kd Ip).
             glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
             glEnable(GL_COLOR_MATERIAL);
-            glEnableClientState(GL_COLOR_ARRAY);
-            const glm::vec4* vertex_colours = mesh.colours.data();
-            if (m.alpha < 1.0f) {
-                colours.resize(mesh.colours.size());
-                for (std::size_t i = 0; i < colours.size(); ++i)
-                    colours[i] = glm::vec4(glm::vec3(mesh.colours[i]), mesh.colours[i].a * m.alpha);
-                vertex_colours = colours.data();
-            }
-            glColorPointer(4, GL_FLOAT, 0, vertex_colours);
             light_colours(m.ka, m.kd);
         } else {
-            glDisableClientState(GL_COLOR_ARRAY);
             material4(GL_AMBIENT, m.ka * m.od, m.alpha);
             material4(GL_DIFFUSE, m.kd * m.od, m.alpha);
             light_colours(1.0f, 1.0f);
@@ -355,7 +363,6 @@ void ReferenceRenderer::Impl::bind(const Scene& scene, const Object& obj) {
     const bool textured = m.texture && m.sampler.mode != TextureMode::Off;
     if (!textured) {
         glDisable(GL_TEXTURE_2D);
-        glDisableClientState(GL_TEXTURE_COORD_ARRAY);
         return;
     }
     const Sampler& sm = m.sampler;
@@ -388,22 +395,22 @@ void ReferenceRenderer::Impl::bind(const Scene& scene, const Object& obj) {
                                                       : GL_MODULATE;
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, env);
     glEnable(GL_TEXTURE_2D);
-    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
-    glTexCoordPointer(2, GL_FLOAT, 0, mesh.texcoords.data());
 }
 
-// Draws `count` indices (whole triangles) of the bound object. Under the per-primitive level of
-// detail (section 4.3.1: lambda = log2 sqrt(texel area / pixel area), one value a triangle) each
-// triangle goes alone with GL's lambda clamped to that value (MIN_LOD = MAX_LOD), computed here
-// from the triangle's window area under the GL camera and its texture-coordinate area.
+// Draws `count` indices (whole triangles) of the bound object: `cpu` in memory, `gl` what
+// glDrawElements reads (the same pointer, or their offset into the bound index buffer). Under the
+// per-primitive level of detail (section 4.3.1: lambda = log2 sqrt(texel area / pixel area), one
+// value a triangle) each triangle goes alone with GL's lambda clamped to that value (MIN_LOD =
+// MAX_LOD), computed here from the triangle's window area under the GL camera and its
+// texture-coordinate area.
 void ReferenceRenderer::Impl::draw_triangles(const Scene& scene, const Object& obj,
-                                             const GLuint* indices, std::size_t count) {
+                                             const GLuint* cpu, const void* gl, std::size_t count) {
     if (count == 0) return;
     const Material& m = scene.materials[obj.material];
-    const bool per_primitive = m.texture && m.sampler.mode != TextureMode::Off &&
-                               m.sampler.lod == LodRule::Primitive;
+    const bool per_primitive =
+        m.texture && m.sampler.mode != TextureMode::Off && m.sampler.lod == LodRule::Primitive;
     if (!per_primitive) {
-        glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(count), GL_UNSIGNED_INT, indices);
+        glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(count), GL_UNSIGNED_INT, gl);
         return;
     }
     const Mesh& mesh = *obj.mesh;
@@ -413,14 +420,14 @@ void ReferenceRenderer::Impl::draw_triangles(const Scene& scene, const Object& o
     for (std::size_t i = 0; i + 2 < count; i += 3) {
         glm::dvec2 win[3], uv[3];
         for (int k = 0; k < 3; ++k) {
-            const glm::dvec4 c(clip_from_object * glm::vec4(mesh.positions[indices[i + k]], 1.0f));
+            const glm::dvec4 c(clip_from_object * glm::vec4(mesh.positions[cpu[i + k]], 1.0f));
             if (c.w <= 0)
                 throw Error(fmt::format(
                     "reference: object '{}': the per-primitive level of detail of a triangle "
                     "crossing the eye plane (tessera takes it per clipped piece)",
                     obj.name));
             win[k] = glm::dvec2((c.x / c.w + 1) * 0.5 * width, (c.y / c.w + 1) * 0.5 * height);
-            uv[k] = glm::dvec2(mesh.texcoords[indices[i + k]]) * size;
+            uv[k] = glm::dvec2(mesh.texcoords[cpu[i + k]]) * size;
         }
         const auto area2 = [](const glm::dvec2* p) {
             return std::abs((p[1].x - p[0].x) * (p[2].y - p[0].y) -
@@ -433,17 +440,27 @@ void ReferenceRenderer::Impl::draw_triangles(const Scene& scene, const Object& o
                                        m.sampler.min_lod, m.sampler.max_lod);
         glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MIN_LOD, level);
         glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_LOD, level);
-        glDrawElements(GL_TRIANGLES, 3, GL_UNSIGNED_INT, indices + i);
+        glDrawElements(GL_TRIANGLES, 3, GL_UNSIGNED_INT,
+                       reinterpret_cast<const void*>(reinterpret_cast<std::uintptr_t>(gl) +
+                                                     i * sizeof(GLuint)));
     }
 }
 
-void ReferenceRenderer::Impl::draw(const Scene& scene, const ReferenceOptions& options) {
+// The frame's size, supersampling and framebuffer, before anything is drawn (and before the
+// geometry is uploaded, whose per-primitive display lists depend on the size).
+void ReferenceRenderer::Impl::setup_frame(const Scene& scene, const ReferenceOptions& options) {
     check(scene, options);
     factor = options.msaa == 0 && scene.options.antialias != Antialias::None ? kSupersample : 1;
     antialias = factor > 1 ? scene.options.antialias : Antialias::None;
     lod_shift = std::log2(static_cast<float>(factor));
     make_current(scene.width * factor, scene.height * factor);
     if (options.msaa > 0) bind_msaa(options.msaa);
+}
+
+void ReferenceRenderer::Impl::draw(const Scene& scene, const ReferenceOptions& options) {
+    setup_frame(scene, options);
+    source = options.vertices;
+    if (source != VertexSource::ClientArrays) upload(scene, source);  // once per scene
     begin_frame(scene);
     if (options.msaa > 0) glEnable(GL_MULTISAMPLE);
 
@@ -451,24 +468,12 @@ void ReferenceRenderer::Impl::draw(const Scene& scene, const ReferenceOptions& o
     // transparent ones after (a triangle is transparent where a vertex's alpha is below 1, as in
     // tessera's set-up).
     bool any_transparent = false;
-    for (const Object& obj : scene.objects) {
-        const Mesh& mesh = *obj.mesh;
-        const Material& m = scene.materials[obj.material];
-        bool opaque = m.alpha >= 1.0f;
-        for (const glm::vec4& c : mesh.colours) opaque = opaque && c.a >= 1.0f;
-        const auto* all = reinterpret_cast<const GLuint*>(mesh.triangles.data());
-        static_assert(sizeof(Triangle) == 3 * sizeof(GLuint));
-        if (opaque) {
-            bind(scene, obj);
-            draw_triangles(scene, obj, all, mesh.triangles.size() * 3);
-            continue;
-        }
-        any_transparent = true;
-        select_triangles(scene, obj, false, opaque_indices);
-        if (!opaque_indices.empty()) {
-            bind(scene, obj);
-            draw_triangles(scene, obj, opaque_indices.data(), opaque_indices.size());
-        }
+    for (std::size_t k = 0; k < scene.objects.size(); ++k) {
+        any_transparent = any_transparent || has_transparent(scene, k);
+        const TriangleSet opaque = triangle_set(scene, k, false);
+        if (opaque.count == 0) continue;
+        bind(scene, k, source);
+        draw_set(scene, scene.objects[k], opaque);
     }
     if (any_transparent) {
         if (options.transparency == Transparency::Layers) {
@@ -480,11 +485,11 @@ void ReferenceRenderer::Impl::draw(const Scene& scene, const ReferenceOptions& o
             glEnable(GL_BLEND);
             glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
             glDepthMask(GL_FALSE);
-            for (const Object& obj : scene.objects) {
-                select_triangles(scene, obj, true, transparent_indices);
-                if (transparent_indices.empty()) continue;
-                bind(scene, obj);
-                draw_triangles(scene, obj, transparent_indices.data(), transparent_indices.size());
+            for (std::size_t k = 0; k < scene.objects.size(); ++k) {
+                const TriangleSet transparent = triangle_set(scene, k, true);
+                if (transparent.count == 0) continue;
+                bind(scene, k, source);
+                draw_set(scene, scene.objects[k], transparent);
             }
             glDepthMask(GL_TRUE);
             glDisable(GL_BLEND);
@@ -492,6 +497,7 @@ void ReferenceRenderer::Impl::draw(const Scene& scene, const ReferenceOptions& o
     }
     if (glIsEnabled(GL_COLOR_MATERIAL)) glDisable(GL_COLOR_MATERIAL);
     glDisable(GL_TEXTURE_2D);
+    unbind_buffers();
     glDisableClientState(GL_TEXTURE_COORD_ARRAY);
     glDisableClientState(GL_COLOR_ARRAY);
     glDisableClientState(GL_NORMAL_ARRAY);
@@ -528,21 +534,37 @@ void ReferenceRenderer::Impl::read_back(FrameBuffer& out) const {
 void ReferenceRenderer::render(const Scene& scene, FrameBuffer& out,
                                const ReferenceOptions& options) {
     validate(scene, "reference");
-    impl_->draw(scene, options);
+    // One frame: its buffers go with it, so that no later scene (at the same address) finds them.
+    try {
+        impl_->draw(scene, options);
+    } catch (...) {
+        impl_->release();
+        throw;
+    }
     impl_->read_back(out);
+    impl_->release();
 }
 
 std::vector<double> ReferenceRenderer::bench(const Scene& scene, int frames, int warmup,
                                              const ReferenceOptions& options) {
     validate(scene, "reference");
-    for (int i = 0; i < warmup; ++i) impl_->draw(scene, options);
     std::vector<double> ms;
-    for (int i = 0; i < frames; ++i) {
-        const auto t0 = std::chrono::steady_clock::now();
-        impl_->draw(scene, options);  // ends with glFinish
-        const auto t1 = std::chrono::steady_clock::now();
-        ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    try {
+        // The geometry goes into GL before the clock runs, as an application loads its models.
+        impl_->setup_frame(scene, options);
+        if (options.vertices != VertexSource::ClientArrays) impl_->upload(scene, options.vertices);
+        for (int i = 0; i < warmup; ++i) impl_->draw(scene, options);
+        for (int i = 0; i < frames; ++i) {
+            const auto t0 = std::chrono::steady_clock::now();
+            impl_->draw(scene, options);  // ends with glFinish
+            const auto t1 = std::chrono::steady_clock::now();
+            ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+        }
+    } catch (...) {
+        impl_->release();
+        throw;
     }
+    impl_->release();
     return ms;
 }
 

@@ -6,11 +6,10 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <glm/glm.hpp>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 #include "tessera/renderer.h"
 #include "tessera/scene.h"
@@ -40,8 +39,24 @@ enum class Transparency {
     Submission,
 };
 
+// Where llvmpipe reads the vertices from. The images are the same (the same vertices reach GL);
+// the benchmark gives llvmpipe the fastest (tessera_reference --vertices, docs/benchmarks.md).
+enum class VertexSource {
+    // The mesh's own arrays in application memory (glVertexPointer and friends), read by GL again
+    // every frame, with the index lists built per frame: what the differential tests use.
+    ClientArrays,
+    // Vertex and index buffer objects (GL 1.5, GL_STATIC_DRAW) filled once per scene before the
+    // first frame, one vertex buffer and one index buffer per object: what an application does
+    // with static geometry.
+    BufferObjects,
+    // One display list per object and triangle set (opaque, transparent), compiled once per scene
+    // from the client arrays: Mesa stores the vertices in its own buffers.
+    DisplayLists,
+};
+
 struct ReferenceOptions {
     Transparency transparency = Transparency::Layers;
+    VertexSource vertices = VertexSource::ClientArrays;
     // 0: the scene's anti-aliasing decides: none draws one sample a pixel; abuffer8 and abuffer16
     // draw the scene 4 times as wide and high (the level of detail biased back by 2) and average
     // each 4x4 block over tessera's samples, which are that block's pixel centres. Above 0:
@@ -68,7 +83,8 @@ class ReferenceRenderer {
     void render(const Scene& scene, FrameBuffer& out, const ReferenceOptions& options = {});
 
     // Draws the scene `frames` times after `warmup` untimed frames, glFinish before each clock
-    // stop, and returns each timed frame's milliseconds.
+    // stop, and returns each timed frame's milliseconds. Buffer objects and display lists
+    // (options.vertices) are made before the first frame and deleted after the last, untimed.
     std::vector<double> bench(const Scene& scene, int frames, int warmup,
                               const ReferenceOptions& options = {});
 

@@ -1,9 +1,9 @@
 // The reference renderer's transparency and multisampling: transparent triangles drawn one by one
 // and composited per pixel by depth (the tests' exact mode), and the 4-sample framebuffer of the
 // benchmark's anti-aliased variant.
-#include "reference_impl.h"
-
 #include <algorithm>
+
+#include "reference_impl.h"
 
 namespace tessera::reference {
 
@@ -81,17 +81,20 @@ void ReferenceRenderer::Impl::draw_layers(const Scene& scene) {
     glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
     glDepthFunc(GL_ALWAYS);  // one triangle does not hide itself; its depth is written
     glDepthMask(GL_TRUE);
-    for (const Object& obj : scene.objects) {
+    for (std::size_t k = 0; k < scene.objects.size(); ++k) {
+        const Object& obj = scene.objects[k];
         select_triangles(scene, obj, true, transparent_indices);
         if (transparent_indices.empty()) continue;
-        bind(scene, obj);
+        // From client arrays whatever the frame's source: a display list cannot draw one
+        // triangle of its set, and this exact mode is the tests', never timed.
+        bind(scene, k, VertexSource::ClientArrays);
         for (std::size_t i = 0; i < transparent_indices.size(); i += 3) {
             glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-            draw_triangles(scene, obj, transparent_indices.data() + i, 3);
+            const GLuint* one = transparent_indices.data() + i;
+            draw_triangles(scene, obj, one, one, 3);
             glReadPixels(0, 0, width, height, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE,
                          triangle_stencil.data());
-            glReadPixels(0, 0, width, height, GL_DEPTH_COMPONENT, GL_FLOAT,
-                         triangle_depth.data());
+            glReadPixels(0, 0, width, height, GL_DEPTH_COMPONENT, GL_FLOAT, triangle_depth.data());
             glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, triangle_colour.data());
             for (std::size_t p = 0; p < pixels; ++p) {
                 if (!triangle_stencil[p] ||

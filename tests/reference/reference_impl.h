@@ -1,16 +1,19 @@
 // The reference renderer's inside, shared by its files: reference.cpp (the GL state of a scene and
-// the frame), reference_blend.cpp (transparent layers, the multisampled framebuffer). Not a
-// public header: the tests use reference.h.
+// the frame), reference_blend.cpp (transparent layers, the multisampled framebuffer),
+// reference_vertices.cpp (where GL reads vertices from). Not a public header: the tests use
+// reference.h.
 #pragma once
 
+// osmesa.h first: glext.h needs gl.h's types.
 #include <GL/osmesa.h>
+// clang-format off
 #include <GL/glext.h>
+// clang-format on
+#include <fmt/format.h>
 
 #include <map>
 #include <memory>
 #include <vector>
-
-#include <fmt/format.h>
 
 #include "reference.h"
 #include "resolve.h"
@@ -73,6 +76,48 @@ struct FramebufferApi {
     }
 };
 
+// The buffer-object entry points (OpenGL 1.5), from OSMesa as the framebuffer ones are.
+struct BufferApi {
+    PFNGLGENBUFFERSPROC gen_buffers = nullptr;
+    PFNGLDELETEBUFFERSPROC delete_buffers = nullptr;
+    PFNGLBINDBUFFERPROC bind_buffer = nullptr;
+    PFNGLBUFFERDATAPROC buffer_data = nullptr;
+    PFNGLBUFFERSUBDATAPROC buffer_sub_data = nullptr;
+    void load() {
+        if (buffer_sub_data) return;
+        FramebufferApi::get(gen_buffers, "glGenBuffers");
+        FramebufferApi::get(delete_buffers, "glDeleteBuffers");
+        FramebufferApi::get(bind_buffer, "glBindBuffer");
+        FramebufferApi::get(buffer_data, "glBufferData");
+        FramebufferApi::get(buffer_sub_data, "glBufferSubData");
+    }
+};
+
+// One object's geometry held by GL (VertexSource::BufferObjects or DisplayLists), made once per
+// scene. The vertex buffer holds the attributes one after the other (positions, normals,
+// colours, texture coordinates; byte offsets below, absent ones at 0 with `has_*` false); the
+// index buffer the opaque triangles' indices, then the transparent ones'.
+struct GpuObject {
+    GLuint vertex_buffer = 0, index_buffer = 0;
+    std::size_t normals_at = 0, colours_at = 0, texcoords_at = 0;  // bytes into vertex_buffer
+    bool has_normals = false, has_colours = false, has_texcoords = false;
+    std::vector<GLuint> indices;   // opaque then transparent: the per-primitive level of detail
+    std::size_t opaque_count = 0;  // indices of opaque triangles, the first ones in `indices`
+    GLuint opaque_list = 0, transparent_list = 0;  // display lists, 0 where there is none
+};
+
+// One object's triangles of one kind (opaque or transparent) as the frame draws them.
+struct TriangleSet {
+    const GLuint* cpu = nullptr;  // the indices in memory (the per-primitive level of detail)
+    const void* gl = nullptr;     // glDrawElements' argument: `cpu`, or a byte offset into the
+                                  // bound index buffer
+    std::size_t count = 0;        // indices: three a triangle
+    GLuint list = 0;              // the display list drawing them instead, or 0
+};
+
+// The sum of the scene's ambient lights (GL's light-model ambient).
+glm::vec3 scene_ambient(const Scene& scene);
+
 // The indices of the object's transparent (or opaque) triangles into `out`: a triangle is
 // transparent where a vertex's alpha times the material's is below 1, as in tessera's set-up.
 void select_triangles(const Scene& scene, const Object& obj, bool transparent,
@@ -85,9 +130,9 @@ inline constexpr int kSupersample = 4;
 
 struct ReferenceRenderer::Impl {
     OSMesaContext ctx = nullptr;
-    std::vector<std::uint8_t> buffer;  // OSMesa's colour buffer, row 0 at the bottom
-    int width = 0, height = 0;         // of the drawing buffer: the scene's times `factor`
-    int factor = 1;                    // this frame's supersampling factor
+    std::vector<std::uint8_t> buffer;       // OSMesa's colour buffer, row 0 at the bottom
+    int width = 0, height = 0;              // of the drawing buffer: the scene's times `factor`
+    int factor = 1;                         // this frame's supersampling factor
     Antialias antialias = Antialias::None;  // this frame's: which of a block's samples count
     GLint max_lights = 8;
     // GL texture objects holding tessera's own mip chains, one per texture (the shared_ptr keeps
@@ -106,6 +151,15 @@ struct ReferenceRenderer::Impl {
     std::vector<const Light*> lights;
     float lod_shift = 0;  // log2(factor): the level of detail the supersampled pixels lose
 
+    // The frame's vertex source and, for the two that live in GL, the objects' geometry (of the
+    // scene at `uploaded`, objects in order).
+    VertexSource source = VertexSource::ClientArrays;
+    BufferApi buffers;
+    std::vector<GpuObject> gpu;
+    const Scene* uploaded = nullptr;
+    VertexSource uploaded_source = VertexSource::ClientArrays;
+    bool buffers_bound = false;  // a buffer object is bound to GL_ARRAY_BUFFER or the index one
+
     // Scratch, kept between frames.
     std::vector<glm::vec4> colours;  // per-vertex colours the mesh does not hold as GL wants them
     std::vector<GLuint> opaque_indices, transparent_indices;
@@ -117,10 +171,21 @@ struct ReferenceRenderer::Impl {
     void make_current(int w, int h);
     void bind_msaa(int samples);
     void check(const Scene& scene, const ReferenceOptions& options) const;
+    void setup_frame(const Scene& scene, const ReferenceOptions& options);
     void begin_frame(const Scene& scene);
     void light_colours(float sa, float sd) const;
-    void bind(const Scene& scene, const Object& obj);
-    void draw_triangles(const Scene& scene, const Object& obj, const GLuint* indices,
+    // Object k's state (modelview, lighting, material, texture) and its vertex arrays from `from`.
+    void bind(const Scene& scene, std::size_t k, VertexSource from);
+    const glm::vec4* vertex_colours(const Scene& scene, const Object& obj,
+                                    std::vector<glm::vec4>& scratch) const;
+    void bind_arrays(const Scene& scene, std::size_t k, VertexSource from);
+    void unbind_buffers();
+    void upload(const Scene& scene, VertexSource from);
+    void release();
+    bool has_transparent(const Scene& scene, std::size_t k) const;
+    TriangleSet triangle_set(const Scene& scene, std::size_t k, bool transparent);
+    void draw_set(const Scene& scene, const Object& obj, const TriangleSet& set);
+    void draw_triangles(const Scene& scene, const Object& obj, const GLuint* cpu, const void* gl,
                         std::size_t count);
     void draw_layers(const Scene& scene);
     void draw(const Scene& scene, const ReferenceOptions& options);

@@ -1,0 +1,219 @@
+// The reference renderer's vertices: where llvmpipe reads them from (VertexSource), client-side
+// arrays every frame, or buffer objects and display lists made once per scene, and the index
+// sets (opaque, transparent triangles) each frame draws. The images are the same either way.
+#include <cstdint>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "reference_impl.h"
+
+namespace tessera::reference {
+namespace {
+
+const void* at_byte(std::size_t offset) { return reinterpret_cast<const void*>(offset); }
+
+bool all_opaque(const Scene& scene, const Object& obj) {
+    if (scene.materials[obj.material].alpha < 1.0f) return false;
+    for (const glm::vec4& c : obj.mesh->colours)
+        if (c.a < 1.0f) return false;
+    return true;
+}
+
+bool textured(const Scene& scene, const Object& obj) {
+    const Material& m = scene.materials[obj.material];
+    return m.texture && m.sampler.mode != TextureMode::Off;
+}
+
+}  // namespace
+
+void ReferenceRenderer::Impl::unbind_buffers() {
+    if (!buffers_bound) return;
+    buffers.bind_buffer(GL_ARRAY_BUFFER, 0);
+    buffers.bind_buffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+    buffers_bound = false;
+}
+
+// Object k's vertex arrays: pointers into the mesh (client arrays), offsets into its buffer
+// object, or nothing for a display list, which holds its vertices.
+void ReferenceRenderer::Impl::bind_arrays(const Scene& scene, std::size_t k, VertexSource from) {
+    if (from == VertexSource::DisplayLists) return;
+    const Object& obj = scene.objects[k];
+    const Mesh& mesh = *obj.mesh;
+    const void *positions, *normals = nullptr, *vertex_colour = nullptr, *texcoords = nullptr;
+    if (from == VertexSource::ClientArrays) {
+        unbind_buffers();
+        positions = mesh.positions.data();
+        if (!mesh.normals.empty()) normals = mesh.normals.data();
+        vertex_colour = vertex_colours(scene, obj, colours);
+        if (textured(scene, obj)) texcoords = mesh.texcoords.data();
+    } else {
+        const GpuObject& g = gpu[k];
+        buffers.bind_buffer(GL_ARRAY_BUFFER, g.vertex_buffer);
+        buffers.bind_buffer(GL_ELEMENT_ARRAY_BUFFER, g.index_buffer);
+        buffers_bound = true;
+        positions = at_byte(0);
+        if (g.has_normals) normals = at_byte(g.normals_at);
+        if (g.has_colours) vertex_colour = at_byte(g.colours_at);
+        if (g.has_texcoords) texcoords = at_byte(g.texcoords_at);
+    }
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, positions);
+    if (normals) {
+        glEnableClientState(GL_NORMAL_ARRAY);
+        glNormalPointer(GL_FLOAT, 0, normals);
+    } else {
+        glDisableClientState(GL_NORMAL_ARRAY);
+    }
+    if (vertex_colour) {
+        glEnableClientState(GL_COLOR_ARRAY);
+        glColorPointer(4, GL_FLOAT, 0, vertex_colour);
+    } else {
+        glDisableClientState(GL_COLOR_ARRAY);
+    }
+    if (texcoords) {
+        glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+        glTexCoordPointer(2, GL_FLOAT, 0, texcoords);
+    } else {
+        glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+    }
+}
+
+// Copies every object's geometry into GL: one vertex buffer (positions, normals, the colours GL is
+// given, texture coordinates, one after the other) and one index buffer (opaque triangles, then
+// transparent ones) per object; or one display list per object and triangle set, compiled from
+// the client arrays. Needs the frame's size (setup_frame): a per-primitive level of detail is
+// compiled into the list.
+void ReferenceRenderer::Impl::upload(const Scene& scene, VertexSource from) {
+    if (uploaded == &scene && uploaded_source == from) return;
+    release();
+    buffers.load();
+    ambient_sum = scene_ambient(scene);  // the unlit vertex colours hold it
+    cam = gl_camera(scene.camera);
+    gpu.resize(scene.objects.size());
+    for (std::size_t k = 0; k < scene.objects.size(); ++k) {
+        const Object& obj = scene.objects[k];
+        const Mesh& mesh = *obj.mesh;
+        GpuObject& g = gpu[k];
+        select_triangles(scene, obj, false, g.indices);
+        g.opaque_count = g.indices.size();
+        select_triangles(scene, obj, true, transparent_indices);
+        g.indices.insert(g.indices.end(), transparent_indices.begin(), transparent_indices.end());
+        if (from == VertexSource::DisplayLists) {
+            bind_arrays(scene, k, VertexSource::ClientArrays);
+            const auto compile = [&](const GLuint* first, std::size_t count) -> GLuint {
+                if (count == 0) return 0;
+                const GLuint list = glGenLists(1);
+                glNewList(list, GL_COMPILE);
+                draw_triangles(scene, obj, first, first, count);
+                glEndList();
+                return list;
+            };
+            g.opaque_list = compile(g.indices.data(), g.opaque_count);
+            g.transparent_list =
+                compile(g.indices.data() + g.opaque_count, g.indices.size() - g.opaque_count);
+            continue;
+        }
+        const glm::vec4* vertex_colour = vertex_colours(scene, obj, colours);
+        const std::size_t n = mesh.positions.size();
+        g.has_normals = !mesh.normals.empty();
+        g.has_colours = vertex_colour != nullptr;
+        g.has_texcoords = textured(scene, obj);
+        std::size_t bytes = n * sizeof(glm::vec3);
+        g.normals_at = bytes;
+        if (g.has_normals) bytes += n * sizeof(glm::vec3);
+        g.colours_at = bytes;
+        if (g.has_colours) bytes += n * sizeof(glm::vec4);
+        g.texcoords_at = bytes;
+        if (g.has_texcoords) bytes += n * sizeof(glm::vec2);
+        buffers.gen_buffers(1, &g.vertex_buffer);
+        buffers.gen_buffers(1, &g.index_buffer);
+        buffers_bound = true;
+        buffers.bind_buffer(GL_ARRAY_BUFFER, g.vertex_buffer);
+        buffers.buffer_data(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(bytes), nullptr,
+                            GL_STATIC_DRAW);
+        const auto put = [&](std::size_t at, std::size_t size, const void* data) {
+            buffers.buffer_sub_data(GL_ARRAY_BUFFER, static_cast<GLintptr>(at),
+                                    static_cast<GLsizeiptr>(size), data);
+        };
+        put(0, n * sizeof(glm::vec3), mesh.positions.data());
+        if (g.has_normals) put(g.normals_at, n * sizeof(glm::vec3), mesh.normals.data());
+        if (g.has_colours) put(g.colours_at, n * sizeof(glm::vec4), vertex_colour);
+        if (g.has_texcoords) put(g.texcoords_at, n * sizeof(glm::vec2), mesh.texcoords.data());
+        buffers.bind_buffer(GL_ELEMENT_ARRAY_BUFFER, g.index_buffer);
+        buffers.buffer_data(GL_ELEMENT_ARRAY_BUFFER,
+                            static_cast<GLsizeiptr>(g.indices.size() * sizeof(GLuint)),
+                            g.indices.data(), GL_STATIC_DRAW);
+    }
+    unbind_buffers();
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glDisableClientState(GL_NORMAL_ARRAY);
+    glDisableClientState(GL_COLOR_ARRAY);
+    glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+    const GLenum err = glGetError();
+    if (err != GL_NO_ERROR) throw Error(fmt::format("reference: GL error 0x{:x} in upload", err));
+    uploaded = &scene;
+    uploaded_source = from;
+}
+
+// Deletes the buffers and lists of upload (the context is current).
+void ReferenceRenderer::Impl::release() {
+    unbind_buffers();
+    for (GpuObject& g : gpu) {
+        if (g.vertex_buffer) buffers.delete_buffers(1, &g.vertex_buffer);
+        if (g.index_buffer) buffers.delete_buffers(1, &g.index_buffer);
+        if (g.opaque_list) glDeleteLists(g.opaque_list, 1);
+        if (g.transparent_list) glDeleteLists(g.transparent_list, 1);
+    }
+    gpu.clear();
+    uploaded = nullptr;
+}
+
+// Whether object k has transparent triangles to draw after the opaque ones. From client arrays
+// the vertex alphas are looked at (no triangle is selected for an opaque object); the index sets
+// of upload know.
+bool ReferenceRenderer::Impl::has_transparent(const Scene& scene, std::size_t k) const {
+    if (source == VertexSource::ClientArrays) return !all_opaque(scene, scene.objects[k]);
+    return gpu[k].indices.size() > gpu[k].opaque_count;
+}
+
+// Object k's opaque or transparent triangles. From client arrays the index lists are the mesh's
+// own (an opaque object) or selected this frame, as an application without buffers would do.
+TriangleSet ReferenceRenderer::Impl::triangle_set(const Scene& scene, std::size_t k,
+                                                  bool transparent) {
+    TriangleSet set;
+    if (source == VertexSource::ClientArrays) {
+        const Object& obj = scene.objects[k];
+        const bool opaque = all_opaque(scene, obj);
+        if (opaque && transparent) return set;
+        if (opaque) {
+            static_assert(sizeof(Triangle) == 3 * sizeof(GLuint));
+            set.cpu = reinterpret_cast<const GLuint*>(obj.mesh->triangles.data());
+            set.count = obj.mesh->triangles.size() * 3;
+        } else {
+            std::vector<GLuint>& out = transparent ? transparent_indices : opaque_indices;
+            select_triangles(scene, obj, transparent, out);
+            set.cpu = out.data();
+            set.count = out.size();
+        }
+        set.gl = set.cpu;
+        return set;
+    }
+    const GpuObject& g = gpu[k];
+    const std::size_t first = transparent ? g.opaque_count : 0;
+    set.cpu = g.indices.data() + first;
+    set.gl = at_byte(first * sizeof(GLuint));
+    set.count = transparent ? g.indices.size() - g.opaque_count : g.opaque_count;
+    if (source == VertexSource::DisplayLists)
+        set.list = transparent ? g.transparent_list : g.opaque_list;
+    return set;
+}
+
+void ReferenceRenderer::Impl::draw_set(const Scene& scene, const Object& obj,
+                                       const TriangleSet& set) {
+    if (set.list != 0) {
+        glCallList(set.list);
+        return;
+    }
+    draw_triangles(scene, obj, set.cpu, set.gl, set.count);
+}
+
+}  // namespace tessera::reference
