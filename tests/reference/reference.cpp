@@ -404,13 +404,14 @@ void ReferenceRenderer::Impl::bind(const Scene& scene, std::size_t k, VertexSour
 // MAX_LOD), computed here from the triangle's window area under the GL camera and its
 // texture-coordinate area.
 void ReferenceRenderer::Impl::draw_triangles(const Scene& scene, const Object& obj,
-                                             const GLuint* cpu, const void* gl, std::size_t count) {
+                                             const GLuint* cpu, const void* gl, std::size_t count,
+                                             GLenum type) {
     if (count == 0) return;
     const Material& m = scene.materials[obj.material];
     const bool per_primitive =
         m.texture && m.sampler.mode != TextureMode::Off && m.sampler.lod == LodRule::Primitive;
     if (!per_primitive) {
-        glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(count), GL_UNSIGNED_INT, gl);
+        glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(count), type, gl);
         return;
     }
     const Mesh& mesh = *obj.mesh;
@@ -440,9 +441,10 @@ void ReferenceRenderer::Impl::draw_triangles(const Scene& scene, const Object& o
                                        m.sampler.min_lod, m.sampler.max_lod);
         glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MIN_LOD, level);
         glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_LOD, level);
-        glDrawElements(GL_TRIANGLES, 3, GL_UNSIGNED_INT,
-                       reinterpret_cast<const void*>(reinterpret_cast<std::uintptr_t>(gl) +
-                                                     i * sizeof(GLuint)));
+        const std::size_t bytes = type == GL_UNSIGNED_SHORT ? 2 : 4;
+        glDrawElements(
+            GL_TRIANGLES, 3, type,
+            reinterpret_cast<const void*>(reinterpret_cast<std::uintptr_t>(gl) + i * bytes));
     }
 }
 

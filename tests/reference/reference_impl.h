@@ -94,13 +94,16 @@ struct BufferApi {
 };
 
 // One object's geometry held by GL (VertexSource::BufferObjects or DisplayLists), made once per
-// scene. The vertex buffer holds the attributes one after the other (positions, normals,
-// colours, texture coordinates; byte offsets below, absent ones at 0 with `has_*` false); the
-// index buffer the opaque triangles' indices, then the transparent ones'.
+// scene. The vertex buffer interleaves each vertex's attributes (position, normal, the colour GL
+// is given, texture coordinates; absent ones left out), so that a vertex is fetched from one
+// place; the index buffer holds the opaque triangles' indices, then the transparent ones', in
+// 16 bits where the vertices allow it (half the bytes), else 32.
 struct GpuObject {
     GLuint vertex_buffer = 0, index_buffer = 0;
-    std::size_t normals_at = 0, colours_at = 0, texcoords_at = 0;  // bytes into vertex_buffer
+    GLsizei stride = 0;                                            // bytes a vertex
+    std::size_t normals_at = 0, colours_at = 0, texcoords_at = 0;  // bytes into a vertex
     bool has_normals = false, has_colours = false, has_texcoords = false;
+    GLenum index_type = GL_UNSIGNED_INT;
     std::vector<GLuint> indices;   // opaque then transparent: the per-primitive level of detail
     std::size_t opaque_count = 0;  // indices of opaque triangles, the first ones in `indices`
     GLuint opaque_list = 0, transparent_list = 0;  // display lists, 0 where there is none
@@ -108,11 +111,12 @@ struct GpuObject {
 
 // One object's triangles of one kind (opaque or transparent) as the frame draws them.
 struct TriangleSet {
-    const GLuint* cpu = nullptr;  // the indices in memory (the per-primitive level of detail)
-    const void* gl = nullptr;     // glDrawElements' argument: `cpu`, or a byte offset into the
-                                  // bound index buffer
-    std::size_t count = 0;        // indices: three a triangle
-    GLuint list = 0;              // the display list drawing them instead, or 0
+    const GLuint* cpu = nullptr;    // the indices in memory (the per-primitive level of detail)
+    const void* gl = nullptr;       // glDrawElements' argument: `cpu`, or a byte offset into the
+                                    // bound index buffer
+    std::size_t count = 0;          // indices: three a triangle
+    GLenum type = GL_UNSIGNED_INT;  // of the indices GL reads (`cpu` is 32-bit always)
+    GLuint list = 0;                // the display list drawing them instead, or 0
 };
 
 // The sum of the scene's ambient lights (GL's light-model ambient).
@@ -163,6 +167,8 @@ struct ReferenceRenderer::Impl {
     // Scratch, kept between frames.
     std::vector<glm::vec4> colours;  // per-vertex colours the mesh does not hold as GL wants them
     std::vector<GLuint> opaque_indices, transparent_indices;
+    std::vector<float> interleaved;       // upload's vertices
+    std::vector<GLushort> short_indices;  // upload's 16-bit indices
     std::vector<Layer> layers;
     std::vector<std::uint8_t> triangle_colour, triangle_stencil;
     std::vector<float> opaque_depth, triangle_depth;
@@ -186,7 +192,7 @@ struct ReferenceRenderer::Impl {
     TriangleSet triangle_set(const Scene& scene, std::size_t k, bool transparent);
     void draw_set(const Scene& scene, const Object& obj, const TriangleSet& set);
     void draw_triangles(const Scene& scene, const Object& obj, const GLuint* cpu, const void* gl,
-                        std::size_t count);
+                        std::size_t count, GLenum type = GL_UNSIGNED_INT);
     void draw_layers(const Scene& scene);
     void draw(const Scene& scene, const ReferenceOptions& options);
     void read_back(FrameBuffer& out) const;

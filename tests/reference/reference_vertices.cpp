@@ -1,6 +1,7 @@
 // The reference renderer's vertices: where llvmpipe reads them from (VertexSource), client-side
 // arrays every frame, or buffer objects and display lists made once per scene, and the index
 // sets (opaque, transparent triangles) each frame draws. The images are the same either way.
+#include <algorithm>
 #include <cstdint>
 #include <glm/gtc/type_ptr.hpp>
 
@@ -39,6 +40,7 @@ void ReferenceRenderer::Impl::bind_arrays(const Scene& scene, std::size_t k, Ver
     const Object& obj = scene.objects[k];
     const Mesh& mesh = *obj.mesh;
     const void *positions, *normals = nullptr, *vertex_colour = nullptr, *texcoords = nullptr;
+    GLsizei stride = 0;  // client arrays: each attribute packed on its own
     if (from == VertexSource::ClientArrays) {
         unbind_buffers();
         positions = mesh.positions.data();
@@ -50,38 +52,38 @@ void ReferenceRenderer::Impl::bind_arrays(const Scene& scene, std::size_t k, Ver
         buffers.bind_buffer(GL_ARRAY_BUFFER, g.vertex_buffer);
         buffers.bind_buffer(GL_ELEMENT_ARRAY_BUFFER, g.index_buffer);
         buffers_bound = true;
+        stride = g.stride;
         positions = at_byte(0);
         if (g.has_normals) normals = at_byte(g.normals_at);
         if (g.has_colours) vertex_colour = at_byte(g.colours_at);
         if (g.has_texcoords) texcoords = at_byte(g.texcoords_at);
     }
     glEnableClientState(GL_VERTEX_ARRAY);
-    glVertexPointer(3, GL_FLOAT, 0, positions);
+    glVertexPointer(3, GL_FLOAT, stride, positions);
     if (normals) {
         glEnableClientState(GL_NORMAL_ARRAY);
-        glNormalPointer(GL_FLOAT, 0, normals);
+        glNormalPointer(GL_FLOAT, stride, normals);
     } else {
         glDisableClientState(GL_NORMAL_ARRAY);
     }
     if (vertex_colour) {
         glEnableClientState(GL_COLOR_ARRAY);
-        glColorPointer(4, GL_FLOAT, 0, vertex_colour);
+        glColorPointer(4, GL_FLOAT, stride, vertex_colour);
     } else {
         glDisableClientState(GL_COLOR_ARRAY);
     }
     if (texcoords) {
         glEnableClientState(GL_TEXTURE_COORD_ARRAY);
-        glTexCoordPointer(2, GL_FLOAT, 0, texcoords);
+        glTexCoordPointer(2, GL_FLOAT, stride, texcoords);
     } else {
         glDisableClientState(GL_TEXTURE_COORD_ARRAY);
     }
 }
 
-// Copies every object's geometry into GL: one vertex buffer (positions, normals, the colours GL is
-// given, texture coordinates, one after the other) and one index buffer (opaque triangles, then
-// transparent ones) per object; or one display list per object and triangle set, compiled from
-// the client arrays. Needs the frame's size (setup_frame): a per-primitive level of detail is
-// compiled into the list.
+// Copies every object's geometry into GL: one vertex buffer (GpuObject: interleaved) and one
+// index buffer (opaque triangles, then transparent ones) per object; or one display list per
+// object and triangle set, compiled from the client arrays. Needs the frame's size
+// (setup_frame): a per-primitive level of detail is compiled into the list.
 void ReferenceRenderer::Impl::upload(const Scene& scene, VertexSource from) {
     if (uploaded == &scene && uploaded_source == from) return;
     release();
@@ -117,31 +119,44 @@ void ReferenceRenderer::Impl::upload(const Scene& scene, VertexSource from) {
         g.has_normals = !mesh.normals.empty();
         g.has_colours = vertex_colour != nullptr;
         g.has_texcoords = textured(scene, obj);
-        std::size_t bytes = n * sizeof(glm::vec3);
-        g.normals_at = bytes;
-        if (g.has_normals) bytes += n * sizeof(glm::vec3);
-        g.colours_at = bytes;
-        if (g.has_colours) bytes += n * sizeof(glm::vec4);
-        g.texcoords_at = bytes;
-        if (g.has_texcoords) bytes += n * sizeof(glm::vec2);
+        std::size_t floats = 3;
+        g.normals_at = floats * sizeof(float);
+        if (g.has_normals) floats += 3;
+        g.colours_at = floats * sizeof(float);
+        if (g.has_colours) floats += 4;
+        g.texcoords_at = floats * sizeof(float);
+        if (g.has_texcoords) floats += 2;
+        g.stride = static_cast<GLsizei>(floats * sizeof(float));
+        interleaved.resize(n * floats);
+        for (std::size_t i = 0; i < n; ++i) {
+            float* v = interleaved.data() + i * floats;
+            const auto put = [&v](const float* attribute, int count) {
+                v = std::copy_n(attribute, count, v);
+            };
+            put(glm::value_ptr(mesh.positions[i]), 3);
+            if (g.has_normals) put(glm::value_ptr(mesh.normals[i]), 3);
+            if (g.has_colours) put(glm::value_ptr(vertex_colour[i]), 4);
+            if (g.has_texcoords) put(glm::value_ptr(mesh.texcoords[i]), 2);
+        }
         buffers.gen_buffers(1, &g.vertex_buffer);
         buffers.gen_buffers(1, &g.index_buffer);
         buffers_bound = true;
         buffers.bind_buffer(GL_ARRAY_BUFFER, g.vertex_buffer);
-        buffers.buffer_data(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(bytes), nullptr,
-                            GL_STATIC_DRAW);
-        const auto put = [&](std::size_t at, std::size_t size, const void* data) {
-            buffers.buffer_sub_data(GL_ARRAY_BUFFER, static_cast<GLintptr>(at),
-                                    static_cast<GLsizeiptr>(size), data);
-        };
-        put(0, n * sizeof(glm::vec3), mesh.positions.data());
-        if (g.has_normals) put(g.normals_at, n * sizeof(glm::vec3), mesh.normals.data());
-        if (g.has_colours) put(g.colours_at, n * sizeof(glm::vec4), vertex_colour);
-        if (g.has_texcoords) put(g.texcoords_at, n * sizeof(glm::vec2), mesh.texcoords.data());
+        buffers.buffer_data(GL_ARRAY_BUFFER,
+                            static_cast<GLsizeiptr>(interleaved.size() * sizeof(float)),
+                            interleaved.data(), GL_STATIC_DRAW);
         buffers.bind_buffer(GL_ELEMENT_ARRAY_BUFFER, g.index_buffer);
-        buffers.buffer_data(GL_ELEMENT_ARRAY_BUFFER,
-                            static_cast<GLsizeiptr>(g.indices.size() * sizeof(GLuint)),
-                            g.indices.data(), GL_STATIC_DRAW);
+        if (n <= 65536) {
+            g.index_type = GL_UNSIGNED_SHORT;
+            short_indices.assign(g.indices.begin(), g.indices.end());
+            buffers.buffer_data(GL_ELEMENT_ARRAY_BUFFER,
+                                static_cast<GLsizeiptr>(short_indices.size() * sizeof(GLushort)),
+                                short_indices.data(), GL_STATIC_DRAW);
+        } else {
+            buffers.buffer_data(GL_ELEMENT_ARRAY_BUFFER,
+                                static_cast<GLsizeiptr>(g.indices.size() * sizeof(GLuint)),
+                                g.indices.data(), GL_STATIC_DRAW);
+        }
     }
     unbind_buffers();
     glDisableClientState(GL_VERTEX_ARRAY);
@@ -200,7 +215,8 @@ TriangleSet ReferenceRenderer::Impl::triangle_set(const Scene& scene, std::size_
     const GpuObject& g = gpu[k];
     const std::size_t first = transparent ? g.opaque_count : 0;
     set.cpu = g.indices.data() + first;
-    set.gl = at_byte(first * sizeof(GLuint));
+    set.type = g.index_type;
+    set.gl = at_byte(first * (g.index_type == GL_UNSIGNED_SHORT ? 2 : 4));
     set.count = transparent ? g.indices.size() - g.opaque_count : g.opaque_count;
     if (source == VertexSource::DisplayLists)
         set.list = transparent ? g.transparent_list : g.opaque_list;
@@ -213,7 +229,7 @@ void ReferenceRenderer::Impl::draw_set(const Scene& scene, const Object& obj,
         glCallList(set.list);
         return;
     }
-    draw_triangles(scene, obj, set.cpu, set.gl, set.count);
+    draw_triangles(scene, obj, set.cpu, set.gl, set.count, set.type);
 }
 
 }  // namespace tessera::reference
