@@ -2,9 +2,11 @@
 # tessera against Mesa's llvmpipe, scene by scene, with the same thread count on both sides.
 # For each scene (bench/spheres_*.json and the gallery, all at 1920x1080) and each thread count T:
 #   tessera:  tessera bench SCENE --threads T            (median frame time)
-#   llvmpipe: LP_NUM_THREADS=T tessera_reference SCENE --bench N, once with glibc's default
-#             malloc and once with GLIBC_TUNABLES that keep freed memory (llvmpipe loses to page
-#             faults when glibc hands its per-frame memory back); the faster of the two is quoted.
+#   llvmpipe: LP_NUM_THREADS=T tessera_reference SCENE --bench N (vertices from buffer objects
+#             made once, --bench's default), once with glibc's default malloc and once with
+#             GLIBC_TUNABLES that keep freed memory (llvmpipe loses to page faults when glibc
+#             hands its per-frame memory back); the faster of the two is quoted.
+# bench/run_all.sh is issue 11's version: the two programs alternated, best of several medians.
 # Prints a Markdown table: median ms of each, and the ratio tessera / llvmpipe (< 1: tessera is
 # faster). Scenes the reference refuses (per-pixel shading, lighting models past Phong's:
 # tests/reference/reference.h) get no llvmpipe figure; the reasons follow the table.

@@ -14,6 +14,7 @@ cd "$(dirname "$0")/.."
 build=${1:-build/release}
 tessera=$build/tessera
 reference=$build/tests/reference/tessera_reference
+gl=$build/bench/gl_spheres
 for exe in "$tessera" "$reference"; do
   [ -x "$exe" ] || { echo "run_all: $exe not found (build first; OSMesa needed)" >&2; exit 2; }
 done
@@ -39,6 +40,14 @@ theirs_opts() {
   echo -n "--vertices ${VERTICES:-vbo} --transparency submission "
   case "$1" in *_aa.json) echo "--msaa 4" ;; *) echo "--antialias none" ;; esac
 }
+# The stacks of the opaque sphere grids, which bench/gl_spheres draws too (one shared buffer
+# object, 16-bit indices: the least an application could ask of llvmpipe); none for the others.
+gl_stacks() {
+  case "$1" in
+    bench/spheres_10k.json) echo 5 ;; bench/spheres_100k.json) echo 14 ;;
+    bench/spheres_1m.json) echo 42 ;; *) echo "" ;;
+  esac
+}
 # tessera reports the SIMD target it dispatched to once it has one; until then the build is
 # the x86-64 baseline.
 simd_of() { sed -n 's/^  "simd_target": "\([^"]*\)",\{0,1\}$/\1/p' "$1" | grep . || echo "baseline (SSE2)"; }
@@ -63,17 +72,21 @@ if [[ " $parts " == *" table "* ]]; then
   echo
   echo "tessera: \`tessera bench SCENE --threads T\`; llvmpipe: \`LP_NUM_THREADS=T tessera_reference SCENE --bench N $(theirs_opts x)\`"
   echo "(buffer objects made before the clock runs), with glibc's default malloc and with tuned malloc;"
-  echo "the ratio takes the faster llvmpipe figure. Budgets: llvmpipe's best times 0.5 (the target"
-  echo "of issue 11; 1.0 for the transparent scene, whose llvmpipe side does not sort) and 0.25."
+  echo "for the opaque sphere grids also the minimal GL program \`bench/gl_spheres --frames N\` (tuned"
+  echo "malloc). The ratio takes the fastest llvmpipe figure, in bold. Budgets: llvmpipe's best times"
+  echo "0.5 (the target of issue 11; 1.0 for the transparent scene, whose llvmpipe side does not"
+  echo "sort) and 0.25."
   echo
-  echo "| scene | triangles | threads | tessera (ms) | llvmpipe (ms) | llvmpipe, tuned malloc (ms) | tessera / llvmpipe | target | budget at target / at 0.25 (ms) | SIMD target |"
-  echo "|---|---:|---:|---:|---:|---:|---:|---|---:|---|"
+  echo "| scene | triangles | threads | tessera (ms) | llvmpipe (ms) | llvmpipe, tuned malloc (ms) | llvmpipe, gl_spheres (ms) | tessera / llvmpipe | target | budget at target / at 0.25 (ms) | SIMD target |"
+  echo "|---|---:|---:|---:|---:|---:|---:|---:|---|---:|---|"
   : > "$tmp/stages"
   for scene in "${scenes[@]}"; do
     read -r -a ours_args <<< "$(ours_opts "$scene")"
     read -r -a theirs_args <<< "$(theirs_opts "$scene")"
     for t in $threads; do
-      ours="" plain="" tuned="" tris=""
+      ours="" plain="" tuned="" minimal="" tris=""
+      stacks=$(gl_stacks "$scene")
+      [ -x "$gl" ] || stacks=""
       tessera_run() {
         "$tessera" bench "$scene" --threads "$t" --frames "$frames" --warmup "$warmup" \
           --width "$width" --height "$height" "${ours_args[@]}" --json > "$tmp/run.json"
@@ -94,6 +107,11 @@ if [[ " $parts " == *" table "* ]]; then
         ms=$(GLIBC_TUNABLES=$tunables LP_NUM_THREADS=$t "$reference" "$scene" --bench "$frames" \
                --warmup "$warmup" --width "$width" --height "$height" "${theirs_args[@]}" | median)
         tuned=$(lower "$tuned" "$ms")
+        if [ -n "$stacks" ]; then
+          ms=$(GLIBC_TUNABLES=$tunables LP_NUM_THREADS=$t "$gl" --stacks "$stacks" --frames "$frames" \
+                 --width "$width" --height "$height" -o "$tmp/gl.png" | median)
+          minimal=$(lower "$minimal" "$ms")
+        fi
       }
       for ((r = 0; r < rounds; r++)); do
         # Alternating which program goes first keeps a drift from favouring either.
@@ -103,14 +121,16 @@ if [[ " $parts " == *" table "* ]]; then
       case "$scene" in *transparent*) target=1.0 ;; esac
       label=${scene#bench/}
       awk -v s="${label%.json}" -v n="$tris" -v t="$t" -v o="$ours" -v p="$plain" -v q="$tuned" \
-          -v g="$target" -v simd="$(simd_of "$tmp/best.json")" 'BEGIN {
-        best = (p < q) ? p : q; r = o / best
-        pc = sprintf("%.1f", p); qc = sprintf("%.1f", q)
-        if (p < q) pc = "**" pc "**"; else qc = "**" qc "**"
+          -v m="$minimal" -v g="$target" -v simd="$(simd_of "$tmp/best.json")" 'BEGIN {
+        best = (p < q) ? p : q
+        if (m != "" && m + 0 < best) best = m + 0
+        r = o / best
+        pc = sprintf("%.1f", p); qc = sprintf("%.1f", q); mc = (m == "") ? "-" : sprintf("%.1f", m)
+        if (best == p) pc = "**" pc "**"; else if (best == q) qc = "**" qc "**"; else mc = "**" mc "**"
         # Thousands separated, as the tables in docs/benchmarks.md.
         c = sprintf("%d", n); while (c ~ /[0-9][0-9][0-9][0-9]/) sub(/[0-9][0-9][0-9]($|,)/, ",&", c)
-        printf "| %s | %s | %d | %.1f | %s | %s | %.2f | <= %.1f: %s | %.1f / %.1f | %s |\n",
-               s, c, t, o, pc, qc, r, g, (r <= g) ? "met" : "not met", best * g, best * 0.25, simd }'
+        printf "| %s | %s | %d | %.1f | %s | %s | %s | %.2f | <= %.1f: %s | %.1f / %.1f | %s |\n",
+               s, c, t, o, pc, qc, mc, r, g, (r <= g) ? "met" : "not met", best * g, best * 0.25, simd }'
       {
         echo -n "${label%.json} $t $(field frame_ms < "$tmp/best.json") $(field geometry_ms < "$tmp/best.json")"
         echo -n " $(field bin_ms < "$tmp/best.json") $(field raster_ms < "$tmp/best.json")"
