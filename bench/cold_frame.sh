@@ -6,7 +6,8 @@
 #         (and the geometry / binning / raster split; minor page faults of the whole process)
 #   warm: `tessera bench SCENE --json`: the median frame after warm-up frames, one Renderer
 #   whole process: wall time of `tessera render bench/spheres_100k.json -o PNG` and of
-#         `gl_spheres --stacks 14 -o PNG` (plain and tuned malloc), alternated, best and median
+#         `gl_spheres --stacks 14 -o PNG` (plain and tuned malloc), alternated, best and median;
+#         and what PNG encoding costs by zlib level and filter (tessera's write_png: level 3)
 # Usage: bench/cold_frame.sh [build-dir]   (default build/release)
 # Environment: RUNS (fresh processes per figure, 5), FRAMES (warm frames, 10), THREADS (2),
 #              SCENES (default: the bench scenes), WHOLE (1: the whole-process table; 0: skip it).
@@ -96,3 +97,23 @@ best_g=$(cat "$tmp/g" "$tmp/gt" | minimum)
 echo
 awk -v t="$best_t" -v g="$best_g" 'BEGIN { printf "tessera / llvmpipe, whole process (best of each): %.2f\n", t / g }'
 echo "gl_spheres' own split (last run): $(sed 's/^wrote [^:]*: //' "$tmp/gl.txt")"
+
+# What the PNG costs of the whole process, by zlib level and row filter (libpng's, as tessera's
+# write_png uses): the same 1080p image each time, the encoding's own milliseconds.
+echo
+echo "### PNG encoding of the spheres_100k image (gl_spheres, libpng; best of $runs)"
+echo
+echo "| zlib level | filter | encode (ms) | bytes |"
+echo "|---:|---|---:|---:|"
+for level in 1 3 6; do
+  for filter in adaptive none; do
+    flag=()
+    [ "$filter" = none ] && flag=(--png-no-filter)
+    : > "$tmp/p"
+    for ((r = 0; r < runs; r++)); do
+      "$gl" --stacks 14 --png-level "$level" "${flag[@]}" -o "$tmp/p.png" |
+        sed -n 's/.*png \([0-9.]*\) ms.*/\1/p' >> "$tmp/p"
+    done
+    echo "| $level | $filter | $(minimum < "$tmp/p") | $(size "$tmp/p.png") |"
+  done
+done
