@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # llvmpipe's three vertex sources against each other (tessera_reference --vertices client | vbo |
-# list), per bench scene, interleaved round by round so that the machine's drift hits all three;
-# prints the best median of ROUNDS for each as a Markdown table. It decides the --bench default.
+# list), per bench scene: one process a round drawing from the three frame by frame in turn
+# (--vertices all), so that the machine's drift hits all three alike; prints the best median of
+# ROUNDS for each as a Markdown table. It decides the --bench default.
 # METRIC=cpu measures CPU time a frame instead of wall time (user + system of the whole process,
 # from /usr/bin/time, over FRAMES + EXTRA frames less over FRAMES frames): steadier than wall time
 # while other work shares the cores, though it does not see time llvmpipe's threads spend waiting.
@@ -38,6 +39,7 @@ measure() {  # scene threads source args...
     "${run[@]}" --bench "$frames" | sed -n 's/^median frame \([0-9.]*\) ms.*/\1/p'
     return
   fi
+  # CPU time: one process per source (a process's CPU time cannot be split by frame).
   /usr/bin/time -f "%U %S" -o "$tmp/short" "${run[@]}" --bench "$frames" > /dev/null
   /usr/bin/time -f "%U %S" -o "$tmp/long" "${run[@]}" --bench $((frames + extra)) > /dev/null
   awk -v e="$extra" '{ c[FILENAME] = $1 + $2 } END { printf "%.2f", (c[ARGV[2]] - c[ARGV[1]]) * 1000 / e }' \
@@ -54,6 +56,13 @@ for scene in "${scenes[@]}"; do
   for t in $threads; do
     declare -A best=()
     for ((r = 0; r < rounds; r++)); do
+      if [ "$metric" = wall ]; then
+        read -r -a ms <<< "$(measure "$scene" "$t" all "${args[@]}" | tr '\n' ' ')"
+        best[client]=$(min "${best[client]:-}" "${ms[0]}")
+        best[vbo]=$(min "${best[vbo]:-}" "${ms[1]}")
+        best[list]=$(min "${best[list]:-}" "${ms[2]}")
+        continue
+      fi
       for v in client vbo list; do
         ms=$(measure "$scene" "$t" "$v" "${args[@]}")
         best[$v]=$(min "${best[$v]:-}" "$ms")

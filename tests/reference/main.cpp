@@ -2,6 +2,7 @@
 // fixed-function GL state of reference.cpp. Writes the image, compares it with tessera's, or
 // times it (bench/compare_llvmpipe.sh). Scenes are files, or gallery:NAME for the built-in gallery.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -94,8 +95,9 @@ int main(int argc, char** argv) {
     app.add_option("--vertices", vertices,
                    "where llvmpipe reads vertices from: client (arrays in memory, every frame), "
                    "vbo (buffer objects made once), list (display lists made once); default "
-                   "client, and vbo with --bench")
-        ->check(CLI::IsMember({"client", "vbo", "list"}));
+                   "client, and vbo with --bench; with --bench, all: the three frame by frame in "
+                   "turn")
+        ->check(CLI::IsMember({"client", "vbo", "list", "all"}));
     app.add_option("--msaa", msaa,
                    "llvmpipe's own multisampling with N samples (instead of supersampling "
                    "tessera's sample positions when the scene is anti-aliased)")
@@ -132,20 +134,35 @@ int main(int argc, char** argv) {
                                                        : reference::Transparency::Layers;
         ro.msaa = msaa;
         const std::string from = vertices.value_or(bench_frames > 0 ? "vbo" : "client");
-        ro.vertices = from == "vbo"    ? reference::VertexSource::BufferObjects
-                      : from == "list" ? reference::VertexSource::DisplayLists
-                                       : reference::VertexSource::ClientArrays;
+        const auto source = [](const std::string& name) {
+            return name == "vbo"    ? reference::VertexSource::BufferObjects
+                   : name == "list" ? reference::VertexSource::DisplayLists
+                                    : reference::VertexSource::ClientArrays;
+        };
+        // "all": the three sources frame by frame in turn, in one process (bench_sources).
+        const std::vector<std::string> names =
+            from == "all" ? std::vector<std::string>{"client", "vbo", "list"}
+                          : std::vector<std::string>{from};
+        if (from == "all" && bench_frames == 0)
+            throw Error("--vertices all: only with --bench (an image comes from one source)");
+        ro.vertices = source(names.front());
         if (bench_frames > 0) {
-            std::vector<double> ms = gl.bench(scene, bench_frames, warmup, ro);
-            std::sort(ms.begin(), ms.end());
+            std::vector<reference::VertexSource> sources;
+            for (const std::string& n : names) sources.push_back(source(n));
+            std::vector<std::vector<double>> ms =
+                gl.bench_sources(scene, bench_frames, warmup, ro, sources);
             std::size_t triangles = 0;
             for (const Object& o : scene.objects) triangles += o.mesh->triangles.size();
             fmt::print(
                 "{}: {}x{}, {} triangles, {} frames after {} warm-up, vertices from {}, {}\n",
-                input, scene.width, scene.height, triangles, bench_frames, warmup, from,
-                gl.renderer_name());
-            fmt::print("median frame {:.3f} ms (min {:.3f}, max {:.3f})\n", ms[ms.size() / 2],
-                       ms.front(), ms.back());
+                input, scene.width, scene.height, triangles, bench_frames, warmup,
+                fmt::join(names, " / "), gl.renderer_name());
+            for (std::size_t i = 0; i < ms.size(); ++i) {
+                std::sort(ms[i].begin(), ms[i].end());
+                fmt::print("median frame {:.3f} ms (min {:.3f}, max {:.3f}){}\n",
+                           ms[i][ms[i].size() / 2], ms[i].front(), ms[i].back(),
+                           names.size() > 1 ? " from " + names[i] : "");
+            }
             return 0;
         }
         FrameBuffer ref;

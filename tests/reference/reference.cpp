@@ -549,19 +549,30 @@ void ReferenceRenderer::render(const Scene& scene, FrameBuffer& out,
 
 std::vector<double> ReferenceRenderer::bench(const Scene& scene, int frames, int warmup,
                                              const ReferenceOptions& options) {
+    return bench_sources(scene, frames, warmup, options, {options.vertices}).front();
+}
+
+std::vector<std::vector<double>> ReferenceRenderer::bench_sources(
+    const Scene& scene, int frames, int warmup, const ReferenceOptions& options,
+    const std::vector<VertexSource>& sources) {
     validate(scene, "reference");
-    std::vector<double> ms;
+    std::vector<std::vector<double>> ms(sources.size());
     try {
         // The geometry goes into GL before the clock runs, as an application loads its models.
         impl_->setup_frame(scene, options);
-        if (options.vertices != VertexSource::ClientArrays) impl_->upload(scene, options.vertices);
-        for (int i = 0; i < warmup; ++i) impl_->draw(scene, options);
-        for (int i = 0; i < frames; ++i) {
-            const auto t0 = std::chrono::steady_clock::now();
-            impl_->draw(scene, options);  // ends with glFinish
-            const auto t1 = std::chrono::steady_clock::now();
-            ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
-        }
+        for (VertexSource v : sources) impl_->upload(scene, v);
+        ReferenceOptions o = options;
+        const std::size_t n = sources.size();
+        for (int round = 0; round < warmup + frames; ++round)
+            for (std::size_t i = 0; i < n; ++i) {
+                const std::size_t s = (static_cast<std::size_t>(round) + i) % n;
+                o.vertices = sources[s];
+                const auto t0 = std::chrono::steady_clock::now();
+                impl_->draw(scene, o);  // ends with glFinish
+                const auto t1 = std::chrono::steady_clock::now();
+                if (round >= warmup)
+                    ms[s].push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+            }
     } catch (...) {
         impl_->release();
         throw;

@@ -88,6 +88,13 @@ class ReferenceRenderer {
     std::vector<double> bench(const Scene& scene, int frames, int warmup,
                               const ReferenceOptions& options = {});
 
+    // bench for several vertex sources at once: frame by frame in turn (each round starting at
+    // the next source), so that a drift in the machine's speed hits each alike; `warmup` untimed
+    // rounds first. Returns each source's frame milliseconds, in the order of `sources`.
+    std::vector<std::vector<double>> bench_sources(const Scene& scene, int frames, int warmup,
+                                                   const ReferenceOptions& options,
+                                                   const std::vector<VertexSource>& sources);
+
     std::string renderer_name() const;
 
   private:

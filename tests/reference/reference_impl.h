@@ -161,7 +161,7 @@ struct ReferenceRenderer::Impl {
     BufferApi buffers;
     std::vector<GpuObject> gpu;
     const Scene* uploaded = nullptr;
-    VertexSource uploaded_source = VertexSource::ClientArrays;
+    bool buffers_made = false, lists_made = false;  // for `uploaded`
     bool buffers_bound = false;  // a buffer object is bound to GL_ARRAY_BUFFER or the index one
 
     // Scratch, kept between frames.

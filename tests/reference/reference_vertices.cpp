@@ -82,24 +82,33 @@ void ReferenceRenderer::Impl::bind_arrays(const Scene& scene, std::size_t k, Ver
 
 // Copies every object's geometry into GL: one vertex buffer (GpuObject: interleaved) and one
 // index buffer (opaque triangles, then transparent ones) per object; or one display list per
-// object and triangle set, compiled from the client arrays. Needs the frame's size
-// (setup_frame): a per-primitive level of detail is compiled into the list.
+// object and triangle set, compiled from the client arrays. Buffers and lists can be held at
+// once (bench_sources). Needs the frame's size (setup_frame): a per-primitive level of detail is
+// compiled into the list.
 void ReferenceRenderer::Impl::upload(const Scene& scene, VertexSource from) {
-    if (uploaded == &scene && uploaded_source == from) return;
-    release();
-    buffers.load();
+    if (uploaded != &scene) {
+        release();
+        buffers.load();
+        gpu.resize(scene.objects.size());
+        for (std::size_t k = 0; k < scene.objects.size(); ++k) {
+            GpuObject& g = gpu[k];
+            select_triangles(scene, scene.objects[k], false, g.indices);
+            g.opaque_count = g.indices.size();
+            select_triangles(scene, scene.objects[k], true, transparent_indices);
+            g.indices.insert(g.indices.end(), transparent_indices.begin(),
+                             transparent_indices.end());
+        }
+        uploaded = &scene;
+    }
+    const bool lists = from == VertexSource::DisplayLists;
+    if (from == VertexSource::ClientArrays || (lists ? lists_made : buffers_made)) return;
     ambient_sum = scene_ambient(scene);  // the unlit vertex colours hold it
     cam = gl_camera(scene.camera);
-    gpu.resize(scene.objects.size());
     for (std::size_t k = 0; k < scene.objects.size(); ++k) {
         const Object& obj = scene.objects[k];
         const Mesh& mesh = *obj.mesh;
         GpuObject& g = gpu[k];
-        select_triangles(scene, obj, false, g.indices);
-        g.opaque_count = g.indices.size();
-        select_triangles(scene, obj, true, transparent_indices);
-        g.indices.insert(g.indices.end(), transparent_indices.begin(), transparent_indices.end());
-        if (from == VertexSource::DisplayLists) {
+        if (lists) {
             bind_arrays(scene, k, VertexSource::ClientArrays);
             const auto compile = [&](const GLuint* first, std::size_t count) -> GLuint {
                 if (count == 0) return 0;
@@ -165,8 +174,7 @@ void ReferenceRenderer::Impl::upload(const Scene& scene, VertexSource from) {
     glDisableClientState(GL_TEXTURE_COORD_ARRAY);
     const GLenum err = glGetError();
     if (err != GL_NO_ERROR) throw Error(fmt::format("reference: GL error 0x{:x} in upload", err));
-    uploaded = &scene;
-    uploaded_source = from;
+    (lists ? lists_made : buffers_made) = true;
 }
 
 // Deletes the buffers and lists of upload (the context is current).
@@ -180,6 +188,7 @@ void ReferenceRenderer::Impl::release() {
     }
     gpu.clear();
     uploaded = nullptr;
+    buffers_made = lists_made = false;
 }
 
 // Whether object k has transparent triangles to draw after the opaque ones. From client arrays

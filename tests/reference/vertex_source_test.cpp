@@ -87,6 +87,11 @@ TEST(VertexSource, BenchTimesEverySource) {
         o.vertices = v;
         EXPECT_EQ(gl.bench(s, 2, 1, o).size(), 2u);
     }
+    const auto all = gl.bench_sources(
+        s, 3, 1, {},
+        {VertexSource::ClientArrays, VertexSource::BufferObjects, VertexSource::DisplayLists});
+    ASSERT_EQ(all.size(), 3u);
+    for (const std::vector<double>& ms : all) EXPECT_EQ(ms.size(), 3u);
     gl.render(s, after);
     EXPECT_EQ(before.rgba, after.rgba);
 }
