@@ -37,15 +37,22 @@ field() { sed -n "s/^  \"$1\": \\([-0-9.e+]*\\),\\{0,1\\}\$/\\1/p"; }
 measure() {  # sweep stacks width height
   local scene=$tmp/spheres_$2.json
   [ -f "$scene" ] || python3 bench/make_scenes.py --stacks "$2" -o "$scene"
-  "$tessera" bench "$scene" --frames "$frames" --warmup "$warmup" --threads "$threads" \
-    --width "$3" --height "$4" --antialias none --json > "$tmp/s.json"
+  # A point that fails (out of memory, say) is reported and left out; the sweep goes on.
+  if ! "$tessera" bench "$scene" --frames "$frames" --warmup "$warmup" --threads "$threads" \
+       --width "$3" --height "$4" --antialias none --json > "$tmp/s.json"; then
+    echo "sweep: tessera failed at S = $2, $3x$4" >&2
+    return
+  fi
   echo "$1,tessera,$2,$(field triangles_in < "$tmp/s.json"),$3,$4,$(field frame_ms < "$tmp/s.json"),$(
     field geometry_ms < "$tmp/s.json"),$(field bin_ms < "$tmp/s.json"),$(field raster_ms < "$tmp/s.json")" >> "$out"
   if [ "$llvmpipe" = 1 ]; then
     local line ms tris
-    line=$(GLIBC_TUNABLES=$tunables LP_NUM_THREADS=$threads "$reference" "$scene" \
-             --bench "$frames" --warmup "$warmup" --width "$3" --height "$4" --antialias none \
-             --vertices vbo)
+    if ! line=$(GLIBC_TUNABLES=$tunables LP_NUM_THREADS=$threads "$reference" "$scene" \
+                  --bench "$frames" --warmup "$warmup" --width "$3" --height "$4" \
+                  --antialias none --vertices vbo); then
+      echo "sweep: llvmpipe failed at S = $2, $3x$4" >&2
+      return
+    fi
     ms=$(sed -n 's/^median frame \([0-9.]*\) ms.*/\1/p' <<< "$line")
     tris=$(sed -n '1s/.*, \([0-9]*\) triangles.*/\1/p' <<< "$line")
     echo "$1,llvmpipe,$2,$tris,$3,$4,$ms,,," >> "$out"

@@ -57,10 +57,10 @@ for scene in "${scenes[@]}"; do
     declare -A best=()
     for ((r = 0; r < rounds; r++)); do
       if [ "$metric" = wall ]; then
-        read -r -a ms <<< "$(measure "$scene" "$t" all "${args[@]}" | tr '\n' ' ')"
-        best[client]=$(min "${best[client]:-}" "${ms[0]}")
-        best[vbo]=$(min "${best[vbo]:-}" "${ms[1]}")
-        best[list]=$(min "${best[list]:-}" "${ms[2]}")
+        read -r -a three <<< "$(measure "$scene" "$t" all "${args[@]}" | tr '\n' ' ')"
+        best[client]=$(min "${best[client]:-}" "${three[0]}")
+        best[vbo]=$(min "${best[vbo]:-}" "${three[1]}")
+        best[list]=$(min "${best[list]:-}" "${three[2]}")
         continue
       fi
       for v in client vbo list; do
