@@ -58,7 +58,8 @@ for scene in "${scenes[@]}"; do
     --json > "$tmp/warm.json"
   warm="$(field frame_ms < "$tmp/warm.json") $(field geometry_ms < "$tmp/warm.json")"
   warm+=" $(field bin_ms < "$tmp/warm.json") $(field raster_ms < "$tmp/warm.json")"
-  awk -v s="${scene#bench/}" -v c="$cold_row" -v w="$warm" 'BEGIN {
+  label=${scene#bench/}
+  awk -v s="${label%.json}" -v c="$cold_row" -v w="$warm" 'BEGIN {
     split(c, a, " "); split(w, b, " ")
     printf "| %s | %.1f | %.1f / %.1f / %.1f / %.1f | %.1f | %.1f / %.1f / %.1f / %.1f | %.2f | %d |\n",
            s, a[1], a[2], a[3], a[4], a[1] - a[2] - a[3] - a[4], b[1], b[2], b[3], b[4],

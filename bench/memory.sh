@@ -50,7 +50,8 @@ for scene in "${scenes[@]}"; do
   theirs="n/a"
   [ -x "$reference" ] &&
     theirs=$(LP_NUM_THREADS=$threads peak "$reference" "$scene" --bench "$frames" "${ro[@]}")
-  echo "| ${scene#bench/} | $one | $many | $theirs |"
+  label=${scene#bench/}
+  echo "| ${label%.json} | $one | $many | $theirs |"
 done
 echo
 echo "(llvmpipe's process loads the scene through tessera's loader too, so its figure holds the"
@@ -59,17 +60,28 @@ echo "same meshes.)"
 echo
 echo "### Peak resident memory against the frame size (one \`tessera render\` frame)"
 echo
-echo "| scene | size | pixels | peak (MiB) | bytes / pixel |"
+echo "Growth: the bytes each further pixel adds, from the size before it (the frame buffer's own"
+echo "colour and depth are 8 bytes a pixel)."
+echo
+echo "| scene | size | pixels | peak (MiB) | growth (bytes / pixel) |"
 echo "|---|---|---:|---:|---:|"
 for scene in "${size_scenes[@]}"; do
   read -r -a aa <<< "$(aa_opts "$scene")"
+  label=${scene#bench/}
+  last_mib="" last_pixels=""
   for s in $sizes; do
     w=${s%x*} h=${s#*x}
     mib=$(peak "$tessera" render "$scene" -o "$tmp/x.png" --threads "$threads" --width "$w" \
             --height "$h" "${aa[@]}")
-    per="-"
-    case "$mib" in failed*) ;; *) per=$(awk -v m="$mib" -v p=$((w * h)) 'BEGIN { printf "%.1f", m * 1048576 / p }') ;; esac
-    echo "| ${scene#bench/} | $s | $((w * h)) | $mib | $per |"
+    growth="-"
+    case "$mib" in
+      failed*) ;;
+      *)
+        [ -n "$last_mib" ] && growth=$(awk -v m="$mib" -v l="$last_mib" -v p=$((w * h)) \
+          -v q="$last_pixels" 'BEGIN { printf "%.1f", (m - l) * 1048576 / (p - q) }')
+        last_mib=$mib last_pixels=$((w * h)) ;;
+    esac
+    echo "| ${label%.json} | $s | $((w * h)) | $mib | $growth |"
   done
 done
 # The same sizes through the scene file's viewport, past the command line's own range check.
