@@ -70,5 +70,6 @@ echo
 echo "| sweep | program | triangles | resolution | frame (ms) | ns / triangle | ns / pixel |"
 echo "|---|---|---:|---|---:|---:|---:|"
 tail -n +2 "$out" | awk -F, '{
-  printf "| %s | %s | %d | %dx%d | %.1f | %.1f | %.2f |\n",
-         $1, $2, $4, $5, $6, $7, $7 * 1e6 / $4, $7 * 1e6 / ($5 * $6) }'
+  c = sprintf("%d", $4); while (c ~ /[0-9][0-9][0-9][0-9]/) sub(/[0-9][0-9][0-9]($|,)/, ",&", c)
+  printf "| %s | %s | %s | %dx%d | %.1f | %.1f | %.2f |\n",
+         $1, $2, c, $5, $6, $7, $7 * 1e6 / $4, $7 * 1e6 / ($5 * $6) }'
