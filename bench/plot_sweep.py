@@ -2,7 +2,7 @@
 """Draws the growth sweep (bench/sweep.sh's CSV) as one PNG: time per triangle against the
 triangle count at 1920x1080, and time per pixel against the pixel count, tessera (with its
 geometry / binning / raster split) beside llvmpipe. Needs Debian's python3-matplotlib, hence
-/usr/bin/python3. Usage: bench/plot_sweep.py [CSV (docs/sweep.csv)] [PNG (docs/sweep.png)]"""
+/usr/bin/python3. Usage: bench/plot_sweep.py [CSV (docs/images/sweep.csv)] [PNG (docs/images/sweep.png)]"""
 import csv
 import sys
 
@@ -31,8 +31,8 @@ def series(data, sweep, program, key, per):
 
 
 def main():
-    src = sys.argv[1] if len(sys.argv) > 1 else "docs/sweep.csv"
-    dst = sys.argv[2] if len(sys.argv) > 2 else "docs/sweep.png"
+    src = sys.argv[1] if len(sys.argv) > 1 else "docs/images/sweep.csv"
+    dst = sys.argv[2] if len(sys.argv) > 2 else "docs/images/sweep.png"
     data = rows(src)
     fig, axes = plt.subplots(1, 2, figsize=(12, 4.8))
     first = {sweep: next((r for r in data if r["sweep"] == sweep), None) for sweep in ("triangles", "pixels")}

@@ -3,7 +3,7 @@
 # comparison table (tessera against llvmpipe per bench scene, the two programs alternated round by
 # round, best of ROUNDS medians), tessera's per-stage split, then cold frames
 # (bench/cold_frame.sh), peak memory (bench/memory.sh) and the growth sweep (bench/sweep.sh,
-# drawn by bench/plot_sweep.py into docs/sweep.png). Header: date, machine, commit, compilers.
+# drawn by bench/plot_sweep.py into docs/images/sweep.png). Header: date, machine, commit, compilers.
 # Usage: nice bench/run_all.sh [build-dir]   (default build/release; a Release build with OSMesa)
 # Environment: ROUNDS (3), FRAMES (8), WARMUP (2), THREADS ("2"), WIDTH/HEIGHT (1920/1080),
 #              SCENES (the bench scenes), PARTS ("table cold memory sweep": which sections),
@@ -169,7 +169,7 @@ if [[ " $parts " == *" sweep "* ]]; then
   THREADS=${threads##* } bench/sweep.sh "$build"
   echo
   if /usr/bin/python3 -c "import matplotlib" 2> /dev/null; then
-    /usr/bin/python3 bench/plot_sweep.py "${OUT:-docs/sweep.csv}" "${PLOT:-docs/sweep.png}"
+    /usr/bin/python3 bench/plot_sweep.py "${OUT:-docs/images/sweep.csv}" "${PLOT:-docs/images/sweep.png}"
   else
     echo "run_all: no python3-matplotlib (apt-get install python3-matplotlib): no plot" >&2
   fi

@@ -7,7 +7,7 @@
 # Usage: bench/sweep.sh [build-dir]   (default build/release)
 # Environment: FRAMES (5), WARMUP (1), THREADS (2), STACKS (the triangle sweep's S values),
 #              RES_STACKS (the resolution sweep's S, 14: 104,832 triangles), RESOLUTIONS
-#              ("WxH ..."), LLVMPIPE (1; 0: tessera only), OUT (CSV, default docs/sweep.csv).
+#              ("WxH ..."), LLVMPIPE (1; 0: tessera only), OUT (CSV, default docs/images/sweep.csv).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build/release}
@@ -20,7 +20,7 @@ frames=${FRAMES:-5} warmup=${WARMUP:-1} threads=${THREADS:-2} llvmpipe=${LLVMPIP
 stacks=${STACKS:-"5 8 14 24 42 73 132"}
 res_stacks=${RES_STACKS:-14}
 resolutions=${RESOLUTIONS:-"640x480 1280x720 1920x1080 2560x1440 3840x2160 5120x2880 7680x4320"}
-out=${OUT:-docs/sweep.csv}
+out=${OUT:-docs/images/sweep.csv}
 if [ "$llvmpipe" = 1 ] && [ ! -x "$reference" ]; then
   echo "sweep: $reference not found (OSMesa needed): tessera only" >&2
   llvmpipe=0
