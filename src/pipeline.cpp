@@ -13,6 +13,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include "core/frame_array.h"
 #include "core/timer.h"
 #include "frame_params.h"
 #include "geometry/clip.h"
@@ -31,28 +32,37 @@ namespace tessera {
 
 // Per-worker scratch of the geometry half, sized by the largest object seen so far.
 struct GeometryScratch {
+    explicit GeometryScratch(FrameHeap* heap)
+        : world(heap), codes(FrameAllocator<std::uint8_t>(heap)), used(FrameAllocator<std::uint8_t>(heap)),
+          classes(FrameAllocator<TriangleClass>(heap)), clip(FrameAllocator<glm::vec4>(heap)),
+          lit(FrameAllocator<glm::vec4>(heap)), face_lit(FrameAllocator<glm::vec4>(heap)) {}
     WorldMesh world;
-    std::vector<std::uint8_t> codes, used;
-    std::vector<TriangleClass> classes;
-    std::vector<glm::vec4> clip;
-    std::vector<glm::vec4> lit;
-    std::vector<glm::vec4> face_lit;
+    FrameVector<std::uint8_t> codes, used;
+    FrameVector<TriangleClass> classes;
+    FrameVector<glm::vec4> clip;
+    FrameVector<glm::vec4> lit;
+    FrameVector<glm::vec4> face_lit;
 };
 
 struct FrameMemory {
+    // First, so that it goes last: the storage of the containers below.
+    FrameHeap heap;
+    // Never shrunk (their storage is the heap's and would not be reused): the frame uses the first
+    // scene.objects.size() of `objects` and the first slices of `slices`.
     std::vector<GeometryOutput> objects;      // one per scene object
     std::vector<std::size_t> first_triangle;  // prefix sums of objects' triangle counts
-    std::vector<Primitive> primitives;        // frame-wide; the depth chunk's IDs index it
+    FrameArray<Primitive> primitives;         // frame-wide; the depth chunk's IDs index it
     // Per-pixel lighting beside the primitives, indexed like them; sized only in frames that
     // have Phong (lit_planes) or Fast Phong (both) primitives, so Gouraud frames pay nothing.
-    std::vector<LitPlanes> lit_planes;
-    std::vector<FastPhongTerms> fast_terms;
+    FrameArray<LitPlanes> lit_planes;
+    FrameArray<FastPhongTerms> fast_terms;
     std::vector<SpecularTable> specular_tables;  // by material; filled for Fast Phong materials
     std::vector<SliceBins> slices;               // bins, one set per slice of primitives
     std::vector<RasterMaterial> materials;       // the scene's, in the stages' form
     LightingEnvironment lighting;
-    tbb::enumerable_thread_specific<GeometryScratch> geometry_scratch;
-    tbb::enumerable_thread_specific<ChunkScratch> chunk_scratch;
+    tbb::enumerable_thread_specific<GeometryScratch> geometry_scratch{
+        [this] { return GeometryScratch(&heap); }};
+    tbb::enumerable_thread_specific<ChunkScratch> chunk_scratch{[this] { return ChunkScratch(&heap); }};
     tbb::enumerable_thread_specific<Stats> stats;
     std::unique_ptr<tbb::task_arena> arena;
     int arena_threads = -1;
@@ -155,22 +165,27 @@ void setup_and_bin(FrameMemory& m, const SetupParams& params, const ChunkGrid& g
     double setup_ms = 0, bin_ms = 0;
     {
         ScopedTimer t(setup_ms);
+        // The slice's primitives are packed from its first triangle's index on: culled and
+        // degenerate triangles leave no gap, so the slice's primitives share cache lines and
+        // pages, and IDs stay unique and in submission order.
+        auto id = static_cast<std::uint32_t>(begin);
         for (std::size_t g = begin; g < end; ++g) {
             while (g >= m.first_triangle[o + 1]) ++o;
-            Primitive& p = m.primitives[g];
-            const auto id = static_cast<std::uint32_t>(g);
+            Primitive& p = m.primitives[id];
             switch (setup_primitive(m.objects[o], g - m.first_triangle[o], id, params, p,
-                                    m.lit_planes, m.fast_terms)) {
+                                    m.lit_planes.span(), m.fast_terms.span())) {
                 case SetupResult::Culled: ++st.triangles_culled; continue;
                 case SetupResult::Degenerate: ++st.triangles_degenerate; continue;
                 case SetupResult::Offscreen: ++st.triangles_offscreen; continue;
                 case SetupResult::Ok: break;
             }
             const int entries = bins.add(p, id, grid);
-            if (entries == 0)
+            if (entries == 0) {
                 ++st.triangles_offscreen;
-            else
-                ++st.triangles_binned;
+                continue;
+            }
+            ++st.triangles_binned;
+            ++id;
             st.bin_entries += static_cast<std::uint64_t>(entries);
         }
     }
@@ -187,15 +202,16 @@ void setup_and_bin(FrameMemory& m, const SetupParams& params, const ChunkGrid& g
 // Sizes the per-primitive lighting arrays for the frame's shading and builds the Fast Phong
 // materials' specular tables (kept while their exponent stays).
 void prepare_pixel_lighting(FrameMemory& m, const Scene& scene, std::size_t primitives) {
+    const std::span<const GeometryOutput> objects(m.objects.data(), scene.objects.size());
     bool phong = false, fast = false;
-    for (const GeometryOutput& go : m.objects) {
+    for (const GeometryOutput& go : objects) {
         phong |= go.shading == Shading::Phong || go.shading == Shading::FastPhong;
         fast |= go.shading == Shading::FastPhong;
     }
-    if (phong && m.lit_planes.size() < primitives) m.lit_planes.resize(primitives);
-    if (fast && m.fast_terms.size() < primitives) m.fast_terms.resize(primitives);
+    if (phong) m.lit_planes.ensure(primitives);
+    if (fast) m.fast_terms.ensure(primitives);
     m.specular_tables.resize(scene.materials.size());
-    for (const GeometryOutput& go : m.objects) {
+    for (const GeometryOutput& go : objects) {
         SpecularTable& table = m.specular_tables[go.material];
         if (go.shading == Shading::FastPhong && table.n != scene.materials[go.material].n)
             table = make_specular_table(scene.materials[go.material].n);
@@ -236,11 +252,12 @@ Stats render_frame(const Scene& scene, FrameMemory& m, FrameBuffer& fb) {
                             opt.shading};
     RasterParams rp = raster_params(scene);
 
+    std::size_t slices = 0;  // of the frame's triangles, each set up and binned by one worker
     m.arena->execute([&] {
         // Geometry half, per object.
         {
             ScopedTimer t(total.geometry_ms);
-            m.objects.resize(scene.objects.size());
+            while (m.objects.size() < scene.objects.size()) m.objects.emplace_back(&m.heap);
             tbb::parallel_for(std::size_t{0}, scene.objects.size(), [&](std::size_t i) {
                 const Object& o = scene.objects[i];
                 const Shading shading =
@@ -252,12 +269,12 @@ Stats render_frame(const Scene& scene, FrameMemory& m, FrameBuffer& fb) {
         {
             ScopedTimer t(total.bin_ms);
             m.first_triangle.assign(1, 0);
-            for (const GeometryOutput& go : m.objects)
-                m.first_triangle.push_back(m.first_triangle.back() + go.triangles.size());
+            for (std::size_t i = 0; i < scene.objects.size(); ++i)
+                m.first_triangle.push_back(m.first_triangle.back() + m.objects[i].triangles.size());
             const std::size_t n = m.first_triangle.back();
-            if (m.primitives.size() < n) m.primitives.resize(n);
+            m.primitives.ensure(n);
             prepare_pixel_lighting(m, scene, n);
-            rp.shading = ShadingContext{m.materials, &m.lighting, m.lit_planes, m.fast_terms,
+            rp.shading = ShadingContext{m.materials, &m.lighting, m.lit_planes.span(), m.fast_terms.span(),
                                         m.specular_tables};
             SetupParams sp;
             sp.cull = opt.cull;
@@ -267,9 +284,9 @@ Stats render_frame(const Scene& scene, FrameMemory& m, FrameBuffer& fb) {
             sp.height = scene.height;
             sp.sample_margin = rp.grid.sample_margin;
             sp.shading = rp.shading;
-            const std::size_t slices = std::min<std::size_t>(
+            slices = std::min<std::size_t>(
                 static_cast<std::size_t>(threads) * 4, std::max<std::size_t>(1, n / 4096 + 1));
-            m.slices.resize(slices);
+            while (m.slices.size() < slices) m.slices.emplace_back(&m.heap);
             tbb::parallel_for(std::size_t{0}, slices, [&](std::size_t s) {
                 setup_and_bin(m, sp, rp.grid, n * s / slices, n * (s + 1) / slices, m.slices[s],
                               m.stats.local());
@@ -278,7 +295,7 @@ Stats render_frame(const Scene& scene, FrameMemory& m, FrameBuffer& fb) {
         // Rasterization half, per chunk.
         {
             ScopedTimer t(total.raster_ms);
-            const BinnedFrame frame{m.primitives, m.slices};
+            const BinnedFrame frame{m.primitives.span(), std::span(m.slices.data(), slices)};
             tbb::parallel_for(0, rp.grid.count(), [&](int c) {
                 raster_chunk(frame, rp, c, m.chunk_scratch.local(), target, m.stats.local());
             });

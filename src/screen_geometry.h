@@ -9,6 +9,7 @@
 
 #include <glm/glm.hpp>
 
+#include "core/frame_heap.h"
 #include "tessera/options.h"
 
 namespace tessera {
@@ -35,10 +36,16 @@ struct IndexTriangle {
 
 // One object after the geometry half: what setup assembles into primitives.
 struct GeometryOutput {
-    std::vector<ScreenVertex> vertices;
-    std::vector<VertexAttributes> attributes;  // one per vertex
-    std::vector<IndexTriangle> triangles;      // accepted and clipped-fan triangles
-    std::vector<glm::vec4> face_colours;       // one per triangle when flat shaded, else empty
+    explicit GeometryOutput(FrameHeap* heap = nullptr)
+        : vertices(FrameAllocator<ScreenVertex>(heap)),
+          attributes(FrameAllocator<VertexAttributes>(heap)),
+          triangles(FrameAllocator<IndexTriangle>(heap)),
+          face_colours(FrameAllocator<glm::vec4>(heap)) {}
+
+    FrameVector<ScreenVertex> vertices;
+    FrameVector<VertexAttributes> attributes;  // one per vertex
+    FrameVector<IndexTriangle> triangles;      // accepted and clipped-fan triangles
+    FrameVector<glm::vec4> face_colours;       // one per triangle when flat shaded, else empty
     std::uint32_t material = 0;
     Shading shading = Shading::Gouraud;  // the material's, or the scene's
 

@@ -355,7 +355,7 @@ TEST(PixelShading, EveryModelUnderEveryShading) {
     FrameBuffer fb;
     for (LightingModel model : {LightingModel::Phong, LightingModel::Blinn, LightingModel::CookTorrance,
                                 LightingModel::Strauss}) {
-        std::vector<std::uint8_t> previous;
+        ImageVector<std::uint8_t> previous;
         for (Shading sh : {Shading::Flat, Shading::Gouraud, Shading::Phong, Shading::FastPhong}) {
             Scene s = sphere_scene(sh, Antialias::None);
             s.materials[1].model = model;

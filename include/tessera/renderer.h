@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "tessera/image_memory.h"
 #include "tessera/scene.h"
 #include "tessera/stats.h"
 
@@ -16,8 +17,8 @@ namespace tessera {
 struct FrameBuffer {
     int width = 0;
     int height = 0;
-    std::vector<std::uint8_t> rgba;  // width*height*4, row 0 at the top, sRGB-encoded as given
-    std::vector<float> depth;        // width*height, window depth in [0,1], 1 = far / cleared
+    ImageVector<std::uint8_t> rgba;  // width*height*4, row 0 at the top, sRGB-encoded as given
+    ImageVector<float> depth;        // width*height, window depth in [0,1], 1 = far / cleared
 };
 
 class Renderer {

@@ -95,8 +95,8 @@ void clip_triangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c
 ClipCounters clip_object(std::span<const Triangle> triangles,
                          std::span<const TriangleClass> classes,
                          std::span<const std::uint8_t> codes, std::span<const glm::vec4> face_lit,
-                         const ClipPlanes& planes, std::vector<glm::vec4>& clip,
-                         std::vector<std::uint8_t>& used, GeometryOutput& out) {
+                         const ClipPlanes& planes, FrameVector<glm::vec4>& clip,
+                         FrameVector<std::uint8_t>& used, GeometryOutput& out) {
     const bool flat = !face_lit.empty();
     ClipCounters counters;
     ClippedPolygon poly;

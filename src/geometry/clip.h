@@ -44,8 +44,8 @@ struct ClipCounters {
 ClipCounters clip_object(std::span<const Triangle> triangles,
                          std::span<const TriangleClass> classes,
                          std::span<const std::uint8_t> codes, std::span<const glm::vec4> face_lit,
-                         const ClipPlanes& planes, std::vector<glm::vec4>& clip,
-                         std::vector<std::uint8_t>& used, GeometryOutput& out);
+                         const ClipPlanes& planes, FrameVector<glm::vec4>& clip,
+                         FrameVector<std::uint8_t>& used, GeometryOutput& out);
 
 // The signed distance of a point from a clip plane, >= 0 inside.
 float plane_distance(const glm::vec4& p, int plane_bit_index, float xy_extent);

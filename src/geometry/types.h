@@ -15,8 +15,10 @@ namespace tessera {
 
 // Output of the modeling transformation (section 3.1).
 struct WorldMesh {
-    std::vector<glm::vec3> positions;  // world space
-    std::vector<glm::vec3> normals;    // world space, unit length (empty if the mesh has none)
+    explicit WorldMesh(FrameHeap* heap = nullptr)
+        : positions(FrameAllocator<glm::vec3>(heap)), normals(FrameAllocator<glm::vec3>(heap)) {}
+    FrameVector<glm::vec3> positions;  // world space
+    FrameVector<glm::vec3> normals;    // world space, unit length (empty if the mesh has none)
 };
 
 // Section 3.2: what trivial accept/reject decides for each triangle.

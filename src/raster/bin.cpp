@@ -49,7 +49,7 @@ void SliceBins::finish(const ChunkGrid& grid) {
     sorted.resize(entry_prim.size());
     // Scatter with a running cursor per chunk; entries arrive in primitive order, so each
     // chunk's list stays in primitive order.
-    std::vector<std::uint32_t>& cursor = entry_chunk_cursor_;
+    FrameVector<std::uint32_t>& cursor = entry_chunk_cursor_;
     cursor.assign(offsets.begin(), offsets.end() - 1);
     for (std::size_t i = 0; i < entry_prim.size(); ++i)
         sorted[cursor[entry_chunk[i]]++] = entry_prim[i];

@@ -8,6 +8,7 @@
 #include <span>
 #include <vector>
 
+#include "core/frame_heap.h"
 #include "raster/types.h"
 
 namespace tessera {
@@ -42,10 +43,17 @@ bool overlaps(const Primitive& p, const ChunkRect& r, int margin = 0);
 // primitives' submission order within each chunk, so depth ties resolve the same way for every
 // thread count and chunk size.
 struct SliceBins {
-    std::vector<std::uint32_t> entry_chunk;  // unsorted entries: chunk, primitive
-    std::vector<std::uint32_t> entry_prim;
-    std::vector<std::uint32_t> offsets;  // per chunk, into `sorted`; count() + 1 of them
-    std::vector<std::uint32_t> sorted;   // primitive IDs grouped by chunk
+    explicit SliceBins(FrameHeap* heap = nullptr)
+        : entry_chunk(FrameAllocator<std::uint32_t>(heap)),
+          entry_prim(FrameAllocator<std::uint32_t>(heap)),
+          offsets(FrameAllocator<std::uint32_t>(heap)),
+          sorted(FrameAllocator<std::uint32_t>(heap)),
+          entry_chunk_cursor_(FrameAllocator<std::uint32_t>(heap)) {}
+
+    FrameVector<std::uint32_t> entry_chunk;  // unsorted entries: chunk, primitive
+    FrameVector<std::uint32_t> entry_prim;
+    FrameVector<std::uint32_t> offsets;  // per chunk, into `sorted`; count() + 1 of them
+    FrameVector<std::uint32_t> sorted;   // primitive IDs grouped by chunk
 
     void clear() {
         entry_chunk.clear();
@@ -60,7 +68,7 @@ struct SliceBins {
     }
 
   private:
-    std::vector<std::uint32_t> entry_chunk_cursor_;  // scratch of finish(), kept for reuse
+    FrameVector<std::uint32_t> entry_chunk_cursor_;  // scratch of finish(), kept for reuse
 };
 
 }  // namespace tessera

@@ -9,6 +9,7 @@
 #include <span>
 #include <vector>
 
+#include "core/frame_heap.h"
 #include "core/limits.h"
 #include "raster/bin.h"
 #include "raster/fragment.h"
@@ -21,21 +22,31 @@ struct Stats;
 
 // Per-worker scratch of the rasterization half: one chunk's buffers, for the largest chunk.
 struct ChunkScratch {
-    std::vector<float> depth = std::vector<float>(kMaxChunkSize * kMaxChunkSize + kMaxSimdLanes);
-    std::vector<std::uint32_t> id =
-        std::vector<std::uint32_t>(kMaxChunkSize * kMaxChunkSize + kMaxSimdLanes);
-    std::vector<glm::vec4> colour = std::vector<glm::vec4>(kMaxChunkSize * kMaxChunkSize);
-    std::vector<TexelFootprint> footprint =
-        std::vector<TexelFootprint>(kMaxChunkSize * kMaxChunkSize);
+    explicit ChunkScratch(FrameHeap* heap = nullptr)
+        : depth(kPixels + kMaxSimdLanes, FrameAllocator<float>(heap)),
+          id(kPixels + kMaxSimdLanes, FrameAllocator<std::uint32_t>(heap)),
+          colour(kPixels, FrameAllocator<glm::vec4>(heap)),
+          footprint(kPixels, FrameAllocator<TexelFootprint>(heap)),
+          sample_depth(FrameAllocator<float>(heap)),
+          sample_id(FrameAllocator<std::uint32_t>(heap)),
+          sample_colour(FrameAllocator<glm::vec4>(heap)),
+          surface(kPixels, FrameAllocator<std::uint32_t>(heap)),
+          resolved_depth(kPixels, FrameAllocator<float>(heap)) {}
+
+    static constexpr std::size_t kPixels = std::size_t{kMaxChunkSize} * kMaxChunkSize;
+    FrameVector<float> depth;
+    FrameVector<std::uint32_t> id;
+    FrameVector<glm::vec4> colour;
+    FrameVector<TexelFootprint> footprint;
     // The anti-aliased and transparent path, sized when first needed: per-sample depth, IDs and
     // (at edge pixels) opaque colours; the fragment pool; per pixel the surface its samples show
     // and the resolved depth.
-    std::vector<float> sample_depth;
-    std::vector<std::uint32_t> sample_id;
-    std::vector<glm::vec4> sample_colour;
+    FrameVector<float> sample_depth;
+    FrameVector<std::uint32_t> sample_id;
+    FrameVector<glm::vec4> sample_colour;
     FragmentPool pool;
-    std::vector<std::uint32_t> surface = std::vector<std::uint32_t>(kMaxChunkSize * kMaxChunkSize);
-    std::vector<float> resolved_depth = std::vector<float>(kMaxChunkSize * kMaxChunkSize);
+    FrameVector<std::uint32_t> surface;
+    FrameVector<float> resolved_depth;
 };
 
 // What setup and binning made of the frame, as a chunk reads it.

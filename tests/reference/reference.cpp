@@ -523,7 +523,8 @@ void ReferenceRenderer::Impl::read_back(FrameBuffer& out) const {
     out.height = height / factor;
     out.depth.clear();
     if (factor > 1) {
-        out.rgba = downsample(buffer, out.width, out.height, factor, antialias);
+        const std::vector<std::uint8_t> small = downsample(buffer, out.width, out.height, factor, antialias);
+        out.rgba.assign(small.begin(), small.end());
         return;
     }
     out.rgba.resize(buffer.size());
