@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -13,6 +14,8 @@
 #include "raster/framebuffer.h"
 #include "raster/setup.h"
 #include "raster/shade.h"
+#include "raster/texture_sample.h"
+#include "tessera/loaders.h"
 #include "test_util.h"
 
 namespace tessera {
@@ -136,6 +139,50 @@ TEST(SimdKernels, ShadeRunIsShadePixelBitForBit) {
             ++runs;
         }
         EXPECT_GT(runs, 300);
+    });
+}
+
+// Trilinear runs in power-of-two textures (square and not, a 1x1 one) against one sample() per
+// footprint: every wrap, levels of detail from magnified to past the last level, exact level
+// boundaries, coordinates far outside the texture and NaN.
+TEST(SimdKernels, TrilinearRunIsSampleBitForBit) {
+    const auto checker = make_procedural_texture("checker", 256);
+    std::vector<std::uint8_t> wide(64 * 16 * 4);
+    for (std::size_t i = 0; i < wide.size(); ++i) wide[i] = static_cast<std::uint8_t>(i * 37 + i / 7);
+    const auto rect = Texture::create("wide", 64, 16, wide);
+    const auto one = Texture::create("one", 1, 1, {10, 200, 30, 255});
+    for_each_simd_target([&] {
+        std::mt19937 rng(17);
+        std::uniform_real_distribution<float> coord(-6.0f, 6.0f), lambda(-2.0f, 12.0f);
+        for (const auto& texture : {checker, rect, one}) {
+            for (TextureWrap wrap : {TextureWrap::Repeat, TextureWrap::Clamp, TextureWrap::Mirror}) {
+                Sampler s;
+                s.filter = TextureFilter::Trilinear;
+                s.wrap_s = wrap;
+                s.wrap_t = wrap == TextureWrap::Clamp ? TextureWrap::Mirror : wrap;
+                TexelFootprint f[64];
+                for (int j = 0; j < 64; ++j) {
+                    f[j] = {coord(rng), coord(rng), lambda(rng), 0.0f, 0.0f, 1};
+                    if (j % 9 == 0) f[j].lambda = static_cast<float>(j % 5);  // on a level
+                    if (j % 13 == 0) f[j].u = 3.0e9f * (j % 2 ? 1.0f : -1.0f);
+                    if (j == 20) f[j].v = std::numeric_limits<float>::quiet_NaN();
+                    if (j == 21) f[j].lambda = std::numeric_limits<float>::quiet_NaN();
+                }
+                for (int n : {1, 7, 16, 33, 64}) {
+                    glm::vec4 run[64];
+                    SampleCounters run_counters, one_counters;
+                    sample_run(*texture, s, f, n, run, run_counters);
+                    for (int j = 0; j < n; ++j) {
+                        const glm::vec4 want = sample(*texture, s, f[j].u, f[j].v, f[j].lambda, one_counters);
+                        ASSERT_EQ(0, std::memcmp(&want, &run[j], sizeof want))
+                            << texture->name() << " " << to_string(wrap) << " n " << n << " pixel " << j;
+                    }
+                    ASSERT_EQ(run_counters.texels, one_counters.texels);
+                    for (int l = 0; l < kMaxMipLevels; ++l)
+                        ASSERT_EQ(run_counters.level_reads[l], one_counters.level_reads[l]) << l;
+                }
+            }
+        }
     });
 }
 

@@ -215,6 +215,15 @@ std::shared_ptr<Texture::Storage> allocate(int width, int height) {
         h = std::max(1, h / 2);
     }
     s->tiles.resize(tiles);  // value-initialised: padding texels are zero
+    for (int l = 0; l < 16; ++l) {
+        const Texture::Storage::Level& lv = s->level[std::min(l, s->levels - 1)];
+        s->tables.width[l] = lv.width;
+        s->tables.height[l] = lv.height;
+        s->tables.tiles_x[l] = lv.tiles_x;
+        s->tables.first_texel[l] = static_cast<std::int32_t>(lv.first_tile * kTileSide * kTileSide);
+        s->tables.fwidth[l] = lv.fwidth;
+        s->tables.fheight[l] = lv.fheight;
+    }
     return s;
 }
 

@@ -3,6 +3,14 @@
 // bilinear footprint i0 = floor(u w - 1/2), and wrap modes applied per texel index.
 #include "raster/texture_sample.h"
 
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "raster/texture_sample.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+#include <hwy/highway.h>
+
+#include "raster/texture_sample-inl.h"
+
+#if HWY_ONCE
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -166,14 +174,22 @@ glm::vec4 sample(const Texture& texture, const Sampler& sampler, float u, float 
     return to_vec4(t / 255.0f);
 }
 
+HWY_EXPORT(TrilinearRun);
+
 void sample_run(const Texture& texture, const Sampler& sampler, const TexelFootprint* f, int n,
                 glm::vec4* texels, SampleCounters& counters) {
     bool one_probe = true;
     for (int j = 0; j < n; ++j) one_probe = one_probe && f[j].taps <= 1;
     if (one_probe && (sampler.filter == TextureFilter::Trilinear ||
                       sampler.filter == TextureFilter::Anisotropic)) {
-        // The common case, inlined: trilinear (or its magnified bilinear) per pixel.
         const Storage& s = texture.storage();
+        // The common case: trilinear (or its magnified bilinear) per pixel, in vector code where
+        // the wraps are masks (sides that are powers of two); else inlined here.
+        const auto pow2 = [](int x) { return (x & (x - 1)) == 0; };
+        if (pow2(texture.width()) && pow2(texture.height())) {
+            HWY_DYNAMIC_DISPATCH(TrilinearRun)(s, sampler, f, n, texels, counters);
+            return;
+        }
         for (int j = 0; j < n; ++j)
             texels[j] =
                 to_vec4(trilinear(s, sampler, f[j].u, f[j].v, f[j].lambda, counters) / 255.0f);
@@ -203,3 +219,4 @@ glm::vec4 sample_anisotropic(const Texture& texture, const Sampler& sampler, flo
 }
 
 }  // namespace tessera
+#endif  // HWY_ONCE

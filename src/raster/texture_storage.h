@@ -34,6 +34,12 @@ struct Texture::Storage {
 
     int levels = 0;  // 1..kMaxMipLevels; level `levels - 1` is 1x1
     Level level[kMaxMipLevels];
+    // The same per level as tables of 16 entries (past the last level: the last's), which the
+    // vector sampler looks up per lane; first_texel is first_tile * 16.
+    struct alignas(64) LevelTables {
+        std::int32_t width[16], height[16], tiles_x[16], first_texel[16];
+        float fwidth[16], fheight[16];
+    } tables;
     // Every level, level 0 first, each a row-major grid of tiles (bottom row of tiles first),
     // padded to whole tiles; the padding texels are zero and never read.
     std::vector<TexelTile> tiles;

@@ -1,0 +1,191 @@
+// Texture sampling (section 4.7): the vector kernel for the common case, a run of trilinear
+// probes (bilinear where magnified) in a texture whose sides are powers of two, compiled once per
+// SIMD target (tessera/simd.h). Lanes are pixels, each with its own level of detail: its levels'
+// sizes and tiles are looked up per lane, its four texels per level gathered. Every step is the
+// scalar sampler's (the clamp and floor of split(), the wrap, the two lerps per level, the lerp
+// between levels, the division by 255), so every target gives its bits.
+#if defined(TESSERA_RASTER_TEXTURE_SAMPLE_INL_H_) == defined(HWY_TARGET_TOGGLE)
+#ifdef TESSERA_RASTER_TEXTURE_SAMPLE_INL_H_
+#undef TESSERA_RASTER_TEXTURE_SAMPLE_INL_H_
+#else
+#define TESSERA_RASTER_TEXTURE_SAMPLE_INL_H_
+#endif
+
+#include <cstdint>
+
+#include <hwy/highway.h>
+
+#include "raster/texture_sample.h"
+#include "raster/texture_storage.h"
+
+HWY_BEFORE_NAMESPACE();
+namespace tessera {
+namespace HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+using DF = hn::ScalableTag<float>;
+using DI = hn::RebindToSigned<DF>;
+using DU = hn::RebindToUnsigned<DF>;
+using VF = hn::Vec<DF>;
+using VI = hn::Vec<DI>;
+
+using LevelTables = Texture::Storage::LevelTables;
+
+// split(): x clamped to +-2^30 (NaN to -2^30), floor(x) by truncation, and the fraction.
+HWY_INLINE VI Split(DF df, VF x, VF& frac) {
+    const DI di;
+    const auto k = hn::Set(df, 1073741824.0f);
+    x = hn::IfThenElse(hn::Gt(x, hn::Neg(k)), x, hn::Neg(k));
+    x = hn::IfThenElse(hn::Gt(x, k), k, x);
+    VI i = hn::ConvertTo(di, x);
+    i = hn::IfThenElse(hn::RebindMask(di, hn::Lt(x, hn::ConvertTo(df, i))), hn::Sub(i, hn::Set(di, 1)), i);
+    frac = hn::Sub(x, hn::ConvertTo(df, i));
+    return i;
+}
+
+// wrap() for power-of-two sizes, per lane.
+HWY_INLINE VI Wrap(TextureWrap mode, VI i, VI size) {
+    const DI di;
+    const auto one = hn::Set(di, 1);
+    switch (mode) {
+        case TextureWrap::Repeat: return hn::And(i, hn::Sub(size, one));
+        case TextureWrap::Clamp: return hn::Min(hn::Max(i, hn::Zero(di)), hn::Sub(size, one));
+        case TextureWrap::Mirror: {
+            VI r = hn::Sub(hn::And(i, hn::Sub(hn::Add(size, size), one)), size);
+            r = hn::IfThenElse(hn::Gt(r, hn::Set(di, -1)), r, hn::Sub(hn::Neg(r), one));
+            return hn::Sub(hn::Sub(size, one), r);
+        }
+    }
+    return i;
+}
+
+// The channels of gathered RGBA8 texels as floats 0..255 (R in the low byte).
+HWY_INLINE void Unpack(hn::Vec<DU> t, VF c[4]) {
+    const DF df;
+    const DU du;
+    const auto mask = hn::Set(du, 0xFFu);
+    c[0] = hn::ConvertTo(df, hn::BitCast(DI(), hn::And(t, mask)));
+    c[1] = hn::ConvertTo(df, hn::BitCast(DI(), hn::And(hn::ShiftRight<8>(t), mask)));
+    c[2] = hn::ConvertTo(df, hn::BitCast(DI(), hn::And(hn::ShiftRight<16>(t), mask)));
+    c[3] = hn::ConvertTo(df, hn::BitCast(DI(), hn::ShiftRight<24>(t)));
+}
+
+// linear() at level `l` of each lane: the 2x2 texels around (u w - 1/2, v h - 1/2), wrapped,
+// blended by two lerps along u and one along v. Lanes outside `active` read texel 0.
+HWY_INLINE void Linear(const LevelTables& t, const std::uint32_t* texels, const Sampler& sm, VI l, VF u, VF v,
+                       hn::Mask<DI> active, VF out[4]) {
+    const DF df;
+    const DI di;
+    const DU du;
+    // The level's sizes from level 0's: each level halves, rounded down, at least 1 (texture.cpp).
+    const VI w = hn::Max(hn::Set(di, t.width[0]) >> l, hn::Set(di, 1));
+    const VI h = hn::Max(hn::Set(di, t.height[0]) >> l, hn::Set(di, 1));
+    const VF fw = hn::ConvertTo(df, w), fh = hn::ConvertTo(df, h);
+    const VI tiles_x = hn::ShiftRight<kTileShift>(hn::Add(w, hn::Set(di, kTileMask)));
+    const VI first = hn::GatherIndex(di, t.first_texel, l);
+    VF a, b;
+    const auto half = hn::Set(df, 0.5f);
+    VI i0 = Split(df, hn::Sub(hn::Mul(u, fw), half), a);
+    VI j0 = Split(df, hn::Sub(hn::Mul(v, fh), half), b);
+    const auto one = hn::Set(di, 1);
+    VI i1 = Wrap(sm.wrap_s, hn::Add(i0, one), w), j1 = Wrap(sm.wrap_t, hn::Add(j0, one), h);
+    i0 = Wrap(sm.wrap_s, i0, w);
+    j0 = Wrap(sm.wrap_t, j0, h);
+    // Texel index: first + (row of tiles * tiles_x + column of tiles) * 16, plus the place in
+    // the tile (row * 4 + column).
+    const auto tile_row = [&](VI j) {
+        return hn::Add(first, hn::ShiftLeft<4>(hn::Mul(hn::ShiftRight<kTileShift>(j), tiles_x)));
+    };
+    const auto index = [&](VI row, VI i, VI j) {
+        const VI tile = hn::ShiftLeft<4>(hn::ShiftRight<kTileShift>(i));
+        const VI in = hn::Add(hn::ShiftLeft<kTileShift>(hn::And(j, hn::Set(di, kTileMask))),
+                              hn::And(i, hn::Set(di, kTileMask)));
+        return hn::IfThenElseZero(active, hn::Add(hn::Add(row, tile), in));
+    };
+    const VI row0 = tile_row(j0), row1 = tile_row(j1);
+    VF t00[4], t10[4], t01[4], t11[4];
+    Unpack(hn::GatherIndex(du, texels, index(row0, i0, j0)), t00);
+    Unpack(hn::GatherIndex(du, texels, index(row0, i1, j0)), t10);
+    Unpack(hn::GatherIndex(du, texels, index(row1, i0, j1)), t01);
+    Unpack(hn::GatherIndex(du, texels, index(row1, i1, j1)), t11);
+    for (int k = 0; k < 4; ++k) {
+        const VF bottom = hn::Add(t00[k], hn::Mul(hn::Sub(t10[k], t00[k]), a));
+        const VF top = hn::Add(t01[k], hn::Mul(hn::Sub(t11[k], t01[k]), a));
+        out[k] = hn::Add(bottom, hn::Mul(hn::Sub(top, bottom), b));
+    }
+}
+
+// trilinear() for footprints f[0 .. n) into texels[0 .. n), counting the texels read.
+void TrilinearRun(const Texture::Storage& s, const Sampler& sm, const TexelFootprint* f, int n, glm::vec4* texels,
+                  SampleCounters& counters) {
+    const DF df;
+    const DI di;
+    const int lanes = static_cast<int>(hn::Lanes(df));
+    const LevelTables& t = s.tables;
+    const auto* texel_base = reinterpret_cast<const std::uint32_t*>(s.tiles.data());
+    const int last = s.levels - 1;
+    HWY_ALIGN float us[16], vs[16], ls[16], out[4 * 16];
+    HWY_ALIGN std::int32_t d1s[16];
+    HWY_ALIGN float fs[16];
+    for (int j0 = 0; j0 < n; j0 += lanes) {
+        const int m = n - j0 < lanes ? n - j0 : lanes;
+        for (int k = 0; k < lanes; ++k) {
+            const TexelFootprint& p = f[j0 + (k < m ? k : 0)];
+            us[k] = p.u;
+            vs[k] = p.v;
+            ls[k] = p.lambda;
+        }
+        const auto active = hn::FirstN(di, static_cast<std::size_t>(m));
+        const VF u = hn::Load(df, us), v = hn::Load(df, vs), lambda = hn::Load(df, ls);
+        // Level d1 and the weight f of level d1 + 1: magnified (lambda <= 0, or NaN) level 0
+        // alone, past the last level the last alone, else floor(lambda) and its fraction.
+        const auto mag = hn::Not(hn::Gt(lambda, hn::Zero(df)));
+        const auto top = hn::Ge(lambda, hn::Set(df, static_cast<float>(last)));
+        VF frac;
+        const VI fl = Split(df, lambda, frac);
+        const auto alone = hn::Or(mag, top);
+        VI d1 = hn::IfThenElse(hn::RebindMask(di, mag), hn::Zero(di),
+                               hn::IfThenElse(hn::RebindMask(di, top), hn::Set(di, last), fl));
+        const VF fw = hn::IfThenElse(alone, hn::Zero(df), frac);
+        const VI d2 = hn::Min(hn::Add(d1, hn::Set(di, 1)), hn::Set(di, last));
+        VF t1[4], t2[4];
+        Linear(t, texel_base, sm, d1, u, v, active, t1);
+        const auto blend = hn::Not(hn::Eq(fw, hn::Zero(df)));
+        Linear(t, texel_base, sm, d2, u, v, hn::And(active, hn::RebindMask(di, blend)), t2);
+        const VF one_minus = hn::Sub(hn::Set(df, 1.0f), fw);
+        const auto scale = hn::Set(df, 255.0f);
+        VF c[4];
+        for (int k = 0; k < 4; ++k) {
+            const VF mixed = hn::Add(hn::Mul(t1[k], one_minus), hn::Mul(t2[k], fw));
+            c[k] = hn::Div(hn::IfThenElse(blend, mixed, t1[k]), scale);
+        }
+        if (m == lanes) {
+            hn::StoreInterleaved4(c[0], c[1], c[2], c[3], df, &texels[j0].x);
+        } else {
+            hn::StoreInterleaved4(c[0], c[1], c[2], c[3], df, out);
+            for (int k = 0; k < m; ++k) {
+                float* dst = &texels[j0 + k].x;
+                dst[0] = out[4 * k];
+                dst[1] = out[4 * k + 1];
+                dst[2] = out[4 * k + 2];
+                dst[3] = out[4 * k + 3];
+            }
+        }
+        hn::Store(d1, di, d1s);
+        hn::Store(fw, df, fs);
+        for (int k = 0; k < m; ++k) {
+            counters.level_reads[d1s[k]] += 4;
+            counters.texels += 4;
+            if (fs[k] != 0.0f) {
+                counters.level_reads[d1s[k] + 1] += 4;
+                counters.texels += 4;
+            }
+        }
+    }
+}
+
+}  // namespace HWY_NAMESPACE
+}  // namespace tessera
+HWY_AFTER_NAMESPACE();
+
+#endif  // TESSERA_RASTER_TEXTURE_SAMPLE_INL_H_
