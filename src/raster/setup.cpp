@@ -2,14 +2,11 @@
 #include "raster/setup.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <utility>
 
 namespace tessera {
-
-std::int64_t snap(float coordinate) {
-    return std::llrint(static_cast<double>(coordinate) * static_cast<double>(kSubpixelOne));
-}
 
 namespace {
 
@@ -45,11 +42,36 @@ struct Point {
     double x, y;
 };
 
-PlaneEquation make_plane(const Point p[3], const double f[3], double det, int ox, int oy) {
-    const double a = ((f[1] - f[0]) * (p[2].y - p[0].y) - (f[2] - f[0]) * (p[1].y - p[0].y)) / det;
-    const double b = ((f[2] - f[0]) * (p[1].x - p[0].x) - (f[1] - f[0]) * (p[2].x - p[0].x)) / det;
-    const double c = f[0] + a * (ox + 0.5 - p[0].x) + b * (oy + 0.5 - p[0].y);
-    return {static_cast<float>(a), static_cast<float>(b), static_cast<float>(c)};
+// A triangle's attributes at its three (wound) vertices, one plane each, gathered so that the
+// planes are computed in one loop over them: the compiler runs it several planes at a time (the
+// divisions above all), each plane with the same operations as alone.
+struct PlaneInputs {
+    static constexpr int kMax = 16;
+    int n = 0;
+    double f0[kMax], f1[kMax], f2[kMax];
+    PlaneEquation out[kMax];
+
+    int add(double a, double b, double c) {
+        f0[n] = a;
+        f1[n] = b;
+        f2[n] = c;
+        return n++;
+    }
+};
+
+// f(px, py) affine in the snapped screen positions p, with values f0, f1, f2 at them; the plane
+// is anchored at the reference pixel (ox, oy).
+void make_planes(const Point p[3], double det, int ox, int oy, PlaneInputs& in) {
+    const double e1x = p[1].x - p[0].x, e1y = p[1].y - p[0].y;
+    const double e2x = p[2].x - p[0].x, e2y = p[2].y - p[0].y;
+    const double cx = ox + 0.5 - p[0].x, cy = oy + 0.5 - p[0].y;
+    for (int k = 0; k < in.n; ++k) {
+        const double d1 = in.f1[k] - in.f0[k], d2 = in.f2[k] - in.f0[k];
+        const double a = (d1 * e2y - d2 * e1y) / det;
+        const double b = (d2 * e1x - d1 * e2x) / det;
+        const double c = in.f0[k] + a * cx + b * cy;
+        in.out[k] = {static_cast<float>(a), static_cast<float>(b), static_cast<float>(c)};
+    }
 }
 
 }  // namespace
@@ -113,48 +135,71 @@ SetupResult setup_triangle(const ScreenVertex v[3], const VertexAttributes attrs
         p[i] = {static_cast<double>(xs[i]) / kSubpixelOne,
                 static_cast<double>(ys[i]) / kSubpixelOne};
     const double det = static_cast<double>(std::abs(area2)) / (kSubpixelOne * kSubpixelOne);
-    double f[3];
-    for (int i = 0; i < 3; ++i) f[i] = v[order[i]].z;
-    out.z = make_plane(p, f, det, out.ox, out.oy);
     // Perspective-correct interpolation weights each attribute by 1/w and divides by the
     // interpolated 1/w; affine interpolation is the same with w = 1 everywhere.
     const bool affine = params.interpolation == Interpolation::Affine;
     double q[3];
     for (int i = 0; i < 3; ++i) q[i] = affine ? 1.0 : v[order[i]].inv_w;
-    out.inv_w = make_plane(p, q, det, out.ox, out.oy);
+    const VertexAttributes& a0 = attrs[order[0]];
+    const VertexAttributes& a1 = attrs[order[1]];
+    const VertexAttributes& a2 = attrs[order[2]];
+    const auto weighted = [&](float x0, float x1, float x2) {
+        return std::array<double, 3>{static_cast<double>(x0) * q[0], static_cast<double>(x1) * q[1],
+                                     static_cast<double>(x2) * q[2]};
+    };
+    PlaneInputs in;
+    const int z = in.add(v[order[0]].z, v[order[1]].z, v[order[2]].z);
+    const int inv_w = in.add(q[0], q[1], q[2]);
     out.flat = flat_colour != nullptr;
-    out.transparent =
-        out.flat ? flat_colour->a < 1.0f
-                 : std::min({attrs[0].colour.a, attrs[1].colour.a, attrs[2].colour.a}) < 1.0f;
-    if (out.flat) {
-        out.flat_colour = *flat_colour;
-    } else {
+    int colour = -1, normal = -1, position = -1, uv = -1;
+    if (!out.flat) {
+        colour = in.n;
         for (int k = 0; k < 4; ++k) {
-            for (int i = 0; i < 3; ++i)
-                f[i] = static_cast<double>(attrs[order[i]].colour[k]) * q[i];
-            out.colour_w[k] = make_plane(p, f, det, out.ox, out.oy);
+            const auto f = weighted(a0.colour[k], a1.colour[k], a2.colour[k]);
+            in.add(f[0], f[1], f[2]);
         }
     }
-    out.lit = lit ? PixelLit::Phong : PixelLit::None;
     if (lit) {
+        normal = in.n;
         for (int k = 0; k < 3; ++k) {
-            for (int i = 0; i < 3; ++i)
-                f[i] = static_cast<double>(attrs[order[i]].normal[k]) * q[i];
-            lit->normal_w[k] = make_plane(p, f, det, out.ox, out.oy);
-            for (int i = 0; i < 3; ++i)
-                f[i] = static_cast<double>(attrs[order[i]].position[k]) * q[i];
-            lit->position_w[k] = make_plane(p, f, det, out.ox, out.oy);
+            const auto f = weighted(a0.normal[k], a1.normal[k], a2.normal[k]);
+            in.add(f[0], f[1], f[2]);
+        }
+        position = in.n;
+        for (int k = 0; k < 3; ++k) {
+            const auto f = weighted(a0.position[k], a1.position[k], a2.position[k]);
+            in.add(f[0], f[1], f[2]);
         }
     }
     out.textured = texture_size != nullptr;
     if (out.textured) {
+        uv = in.n;
         for (int k = 0; k < 2; ++k) {
-            for (int i = 0; i < 3; ++i) f[i] = static_cast<double>(attrs[order[i]].uv[k]) * q[i];
-            out.uv_w[k] = make_plane(p, f, det, out.ox, out.oy);
+            const auto f = weighted(a0.uv[k], a1.uv[k], a2.uv[k]);
+            in.add(f[0], f[1], f[2]);
         }
+    }
+    make_planes(p, det, out.ox, out.oy, in);
+    out.z = in.out[z];
+    out.inv_w = in.out[inv_w];
+    out.transparent =
+        out.flat ? flat_colour->a < 1.0f
+                 : std::min({attrs[0].colour.a, attrs[1].colour.a, attrs[2].colour.a}) < 1.0f;
+    if (out.flat) out.flat_colour = *flat_colour;
+    else
+        for (int k = 0; k < 4; ++k) out.colour_w[k] = in.out[colour + k];
+    out.lit = lit ? PixelLit::Phong : PixelLit::None;
+    if (lit) {
+        for (int k = 0; k < 3; ++k) {
+            lit->normal_w[k] = in.out[normal + k];
+            lit->position_w[k] = in.out[position + k];
+        }
+    }
+    if (out.textured) {
+        for (int k = 0; k < 2; ++k) out.uv_w[k] = in.out[uv + k];
         // The primitive rule of section 4.3.1: the ratio of the triangle's area in level-0
         // texels to its area in pixels.
-        const glm::dvec2 t0(attrs[order[0]].uv), t1(attrs[order[1]].uv), t2(attrs[order[2]].uv);
+        const glm::dvec2 t0(a0.uv), t1(a1.uv), t2(a2.uv);
         const double uv_area2 =
             std::abs((t1.x - t0.x) * (t2.y - t0.y) - (t2.x - t0.x) * (t1.y - t0.y));
         out.texel_area_ratio =

@@ -4,6 +4,7 @@
 // thesis's edge walking (chapter 6's planar interpolation).
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <span>
 
@@ -52,6 +53,8 @@ SetupResult setup_primitive(const GeometryOutput& go, std::size_t index, std::ui
                             std::span<LitPlanes> lit_planes, std::span<FastPhongTerms> fast_terms);
 
 // Snapping to the sub-pixel grid (round to nearest).
-std::int64_t snap(float coordinate);
+inline std::int64_t snap(float coordinate) {
+    return std::llrint(static_cast<double>(coordinate) * static_cast<double>(kSubpixelOne));
+}
 
 }  // namespace tessera
