@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "tessera/simd.h"
+#include "raster/coverage.h"
 #include "raster/depth_check.h"
 #include "raster/framebuffer.h"
 #include "raster/setup.h"
@@ -25,6 +26,7 @@ namespace {
 // hundreds, with depths partly outside [0, 1] so that depth clip matters.
 struct RandomPrimitives {
     std::mt19937 rng{20261215};
+    int margin = 0;  // setup's sample margin (anti-aliasing), 1/256 pixel
 
     bool next(Primitive& p) {
         std::uniform_real_distribution<float> centre(-20.0f, 532.0f), unit(0.0f, 1.0f), z(-0.2f, 1.2f);
@@ -37,6 +39,7 @@ struct RandomPrimitives {
         for (int i = 0; i < 3; ++i) v[i] = {cx + offset(rng), cy + offset(rng), z(rng), 0.5f + unit(rng)};
         SetupParams params;
         params.width = params.height = 512;
+        params.sample_margin = margin;
         return setup_triangle(v, a, nullptr, nullptr, params, p) == SetupResult::Ok;
     }
 };
@@ -80,6 +83,50 @@ TEST(SimdKernels, DepthCheckIsTheScalarReferenceBitForBit) {
             tested += ca.rasterized > 0;
         }
         EXPECT_GT(tested, 150);
+    });
+}
+
+TEST(SimdKernels, SampleDepthCheckIsTheScalarReferenceBitForBit) {
+    const DepthFunc funcs[] = {DepthFunc::Less, DepthFunc::LessEqual, DepthFunc::Greater,
+                               DepthFunc::NotEqual, DepthFunc::Always};
+    for_each_simd_target([&] {
+        for (Antialias mode : {Antialias::ABuffer8, Antialias::ABuffer16}) {
+            const SamplePattern& pattern = sample_pattern(mode);
+            const int n = pattern.count;
+            RandomPrimitives random;
+            random.margin = pattern.margin;
+            std::mt19937 rng(6);
+            const int sizes[] = {8, 16, 32, 64};
+            std::uint64_t rasterized = 0;
+            for (int trial = 0; trial < 200; ++trial) {
+                const int size = sizes[trial % 4];
+                const int x0 = static_cast<int>(rng() % (512 / size)) * size;
+                const int y0 = static_cast<int>(rng() % (512 / size)) * size;
+                const ChunkRect rect{x0, y0, std::min(size, 500 - x0), std::min(size, 500 - y0)};
+                if (rect.w <= 0 || rect.h <= 0) continue;
+                const std::size_t len = static_cast<std::size_t>(size) * size * n + kMaxSimdLanes;
+                std::vector<float> depth_a(len, 1.0f), depth_b(len, 1.0f);
+                std::vector<std::uint32_t> id_a(len, kNoPrimitive), id_b(len, kNoPrimitive);
+                DepthChunk a{rect, depth_a.data(), id_a.data(), n}, b{rect, depth_b.data(), id_b.data(), n};
+                const DepthFunc func = funcs[trial % 5];
+                const bool clip = trial % 3 == 0;
+                DepthCheckCounters ca, cb;
+                for (std::uint32_t id = 0; id < 30; ++id) {
+                    Primitive p;
+                    if (!random.next(p)) continue;
+                    const DepthFunc f = id % 2 ? func : DepthFunc::Less;
+                    depth_check_samples(p, id, f, clip, pattern, a, ca);
+                    depth_check_samples_scalar(p, id, f, clip, pattern, b, cb);
+                }
+                ASSERT_EQ(0, std::memcmp(depth_a.data(), depth_b.data(), len * sizeof(float)))
+                    << n << " samples, trial " << trial;
+                ASSERT_EQ(id_a, id_b) << n << " samples, trial " << trial;
+                ASSERT_EQ(ca.rasterized, cb.rasterized) << n << " samples, trial " << trial;
+                ASSERT_EQ(ca.passed, cb.passed) << n << " samples, trial " << trial;
+                rasterized += ca.rasterized;
+            }
+            EXPECT_GT(rasterized, 10000u);
+        }
     });
 }
 

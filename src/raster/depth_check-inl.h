@@ -135,6 +135,120 @@ void DepthCheckOpaque(const Primitive& p, std::uint32_t id, DepthFunc func, bool
     with_depth_func(func, [&](auto f) { DepthCheckRows<decltype(f)::value>(p, id, depth_clip, dc, counters); });
 }
 
+
+// The per-sample depth check (anti-aliasing) of a small primitive: lanes over a row's samples,
+// pixel after pixel (the depth chunk keeps a pixel's samples together), each lane's edge values
+// and depth at its own sample position, in 32-bit lanes where they fit. The same coverage (the
+// edge values at the samples, exact) and depths as depth_check_samples_scalar.
+constexpr int kSampleBlockMaxPixels = 32;
+
+template <DepthFunc F>
+HWY_NOINLINE bool DepthCheckSampleRows(const Primitive& p, std::uint32_t id, bool depth_clip,
+                                       const SamplePattern& pattern, DepthChunk& dc, DepthCheckCounters& counters) {
+    const hn::ScalableTag<float> df;
+    const hn::RebindToSigned<decltype(df)> di;
+    const hn::RebindToUnsigned<decltype(df)> du;
+    const int lanes = static_cast<int>(hn::Lanes(df));
+    const int n = dc.samples;  // 8 or 16
+    const ChunkRect& r = dc.rect;
+    const PixelBox box = overlap(p, r);
+    if (box.x1 < box.x0 || box.y1 < box.y0) return true;
+    // A period: the lanes of one or more vectors covering whole pixels (per_period of them).
+    const int period = n > lanes ? n : lanes;
+    const int per_period = period / n;
+    const int width = box.x1 - box.x0 + 1;
+    if (width > kSampleBlockMaxPixels) return false;
+    const int periods = (width + per_period - 1) / per_period;
+    const int xe = box.x0 + periods * per_period - 1;
+    // 32-bit lanes are exact when every edge value at a sample of the box's pixels fits.
+    constexpr std::int64_t lo = std::numeric_limits<std::int32_t>::min() / 2;
+    constexpr std::int64_t hi = std::numeric_limits<std::int32_t>::max() / 2;
+    for (const EdgeFunction& e : p.edge) {
+        const std::int64_t reach = e.reach(pattern.margin);
+        for (const std::int64_t v : {e.at(box.x0, box.y0), e.at(xe, box.y0), e.at(box.x0, box.y1), e.at(xe, box.y1)})
+            if (v - reach < lo || v + reach > hi) return false;
+        if (e.dx * per_period < lo || e.dx * per_period > hi) return false;
+    }
+    // Per lane of a period: its sample, its pixel within the period, and the sample's offsets.
+    HWY_ALIGN std::int32_t pix[16], off[3][16];
+    HWY_ALIGN float pfx[16], zr[16];
+    int samp[16];
+    for (int i = 0; i < period; ++i) {
+        samp[i] = i % n;
+        pix[i] = i / n;
+        pfx[i] = pattern.fx[samp[i]];
+        for (int k = 0; k < 3; ++k) {
+            const std::int64_t ax = p.edge[k].dx >> kSubpixelBits, ay = p.edge[k].dy >> kSubpixelBits;
+            off[k][i] = static_cast<std::int32_t>(ax * pattern.dx[samp[i]] + ay * pattern.dy[samp[i]]);
+        }
+    }
+    const auto zero_i = hn::Zero(di), minus_one = hn::Set(di, -1);
+    const auto a = hn::Set(df, p.z.a);
+    const auto id_v = hn::Set(du, id);
+    std::uint64_t rasterized = 0, passed = 0;
+    for (int y = box.y0; y <= box.y1; ++y) {
+        const float fy = static_cast<float>(y - p.oy);
+        float zrow[16];
+        for (int s = 0; s < n; ++s) zrow[s] = p.z.row(fy + pattern.fy[s]);
+        for (int i = 0; i < period; ++i) zr[i] = zrow[samp[i]];
+        std::int32_t e_row[3];
+        for (int k = 0; k < 3; ++k) e_row[k] = static_cast<std::int32_t>(p.edge[k].at(box.x0, y));
+        const int row = (y - r.y0) * r.w - r.x0;
+        for (int q = 0; q < periods; ++q) {
+            const int xp = box.x0 + q * per_period;  // the period's first pixel
+            float* depth = dc.depth + static_cast<std::ptrdiff_t>(row + xp) * n;
+            std::uint32_t* ids = dc.id + static_cast<std::ptrdiff_t>(row + xp) * n;
+            std::uint32_t any_inside = 0, any_pass = 0;  // bit per lane of the period
+            for (int v = 0; v < period; v += lanes) {
+                const auto pv = hn::Load(di, pix + v);
+                auto all = zero_i;
+                for (int k = 0; k < 3; ++k) {
+                    const auto e = hn::Add(hn::Set(di, e_row[k] + static_cast<std::int32_t>(p.edge[k].dx) * (xp - box.x0)),
+                                           hn::Add(hn::Mul(pv, hn::Set(di, static_cast<std::int32_t>(p.edge[k].dx))),
+                                                   hn::Load(di, off[k] + v)));
+                    all = hn::Or(all, e);
+                }
+                const auto in_box = hn::Lt(hn::Add(pv, hn::Set(di, xp)), hn::Set(di, box.x1 + 1));
+                const auto inside = hn::RebindMask(df, hn::And(hn::Gt(all, minus_one), in_box));
+                if (hn::AllFalse(df, inside)) continue;  // half a small primitive's box, about
+                const auto fx = hn::Add(hn::ConvertTo(df, hn::Add(pv, hn::Set(di, xp - p.ox))), hn::Load(df, pfx + v));
+                const auto z = hn::Add(hn::Load(df, zr + v), hn::Mul(a, fx));
+                const auto stored = hn::LoadU(df, depth + v);
+                auto pass = hn::And(inside, DepthPasses<F>(df, z, stored));
+                if (depth_clip) pass = hn::And(pass, hn::And(hn::Ge(z, hn::Zero(df)), hn::Le(z, hn::Set(df, 1.0f))));
+                hn::StoreU(hn::IfThenElse(pass, z, stored), df, depth + v);
+                hn::StoreU(hn::IfThenElse(hn::RebindMask(du, pass), id_v, hn::LoadU(du, ids + v)), du, ids + v);
+                std::uint8_t bits[8] = {};
+                hn::StoreMaskBits(df, inside, bits);
+                const std::uint32_t in_bits = static_cast<std::uint32_t>(bits[0]) | static_cast<std::uint32_t>(bits[1]) << 8;
+                hn::StoreMaskBits(df, pass, bits);
+                const std::uint32_t pass_bits = static_cast<std::uint32_t>(bits[0]) | static_cast<std::uint32_t>(bits[1]) << 8;
+                any_inside |= in_bits << v;
+                any_pass |= pass_bits << v;
+            }
+            // A pixel is rasterized when a sample of it is covered, passed when one passes.
+            const std::uint32_t group = n >= 32 ? ~0u : (1u << n) - 1u;
+            for (int k = 0; k < per_period; ++k) {
+                rasterized += ((any_inside >> (k * n)) & group) != 0;
+                passed += ((any_pass >> (k * n)) & group) != 0;
+            }
+        }
+    }
+    counters.rasterized += rasterized;
+    counters.passed += passed;
+    return true;
+}
+
+// True when the primitive was done here; false leaves it to the scalar walk (a wide box, or edge
+// values past 32 bits).
+bool DepthCheckSamplesSmall(const Primitive& p, std::uint32_t id, DepthFunc func, bool depth_clip,
+                            const SamplePattern& pattern, DepthChunk& dc, DepthCheckCounters& counters) {
+    if (dc.samples != 8 && dc.samples != 16) return false;
+    return with_depth_func(func, [&](auto f) {
+        return DepthCheckSampleRows<decltype(f)::value>(p, id, depth_clip, pattern, dc, counters);
+    });
+}
+
 }  // namespace HWY_NAMESPACE
 }  // namespace tessera
 HWY_AFTER_NAMESPACE();

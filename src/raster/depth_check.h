@@ -40,6 +40,10 @@ void depth_check_samples(const Primitive& p, std::uint32_t id, DepthFunc func, b
                          const SamplePattern& pattern, DepthChunk& dc,
                          DepthCheckCounters& counters);
 
+// depth_check_samples' scalar reference (and its path for wide or huge primitives).
+void depth_check_samples_scalar(const Primitive& p, std::uint32_t id, DepthFunc func, bool depth_clip,
+                                const SamplePattern& pattern, DepthChunk& dc, DepthCheckCounters& counters);
+
 // A transparent primitive, after every opaque one: the samples it covers that pass the depth test
 // against the opaque surface become one fragment per pixel; a pixel where none pass is discarded
 // early. Only the pixels of `region` (a part of dc.rect, or all of it) are visited. Returns false
