@@ -22,16 +22,17 @@
 namespace tessera {
 namespace {
 
-// Random triangles over a 512x512 viewport: a third a few pixels across, a third tens, a third
-// hundreds, with depths partly outside [0, 1] so that depth clip matters.
+// Random triangles over a 512x512 viewport, a few pixels across, tens, and hundreds, with depths
+// partly outside [0, 1] so that depth clip matters.
 struct RandomPrimitives {
     std::mt19937 rng{20261215};
     int margin = 0;  // setup's sample margin (anti-aliasing), 1/256 pixel
 
     bool next(Primitive& p) {
         std::uniform_real_distribution<float> centre(-20.0f, 532.0f), unit(0.0f, 1.0f), z(-0.2f, 1.2f);
-        const float sizes[3] = {4.0f, 40.0f, 400.0f};
-        const float size = sizes[rng() % 3];
+        // 32: vertices up to 64 pixels apart, at the edge of what the kernels take as small.
+        const float sizes[4] = {4.0f, 32.0f, 40.0f, 400.0f};
+        const float size = sizes[rng() % 4];
         std::uniform_real_distribution<float> offset(-size, size);
         const float cx = centre(rng), cy = centre(rng);
         ScreenVertex v[3];
@@ -43,6 +44,45 @@ struct RandomPrimitives {
         return setup_triangle(v, a, nullptr, nullptr, params, p) == SetupResult::Ok;
     }
 };
+
+// The bound the 32-bit kernels rely on: for a primitive setup marks small, every edge value over
+// its box, 17 pixels past its right side and at samples up to the largest margin around, is below
+// 2^30 in magnitude. Checked on the worst shapes (vertices at the limit, edges near the axes) and
+// random ones anywhere in a large viewport.
+TEST(SimdKernels, SmallPrimitivesEdgeValuesFitIn30Bits) {
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<float> pos(0.0f, 8000.0f), spread(0.0f, 64.0f), tiny(-0.01f, 0.01f);
+    const int margin = sample_pattern(Antialias::ABuffer16).margin;
+    int small = 0;
+    for (int trial = 0; trial < 20000; ++trial) {
+        const float x = pos(rng), y = pos(rng);
+        ScreenVertex v[3];
+        if (trial % 2) {  // a right triangle with 64-pixel legs along the axes, any orientation
+            const float sx = trial % 4 == 1 ? 64.0f : -64.0f, sy = trial % 8 < 4 ? 64.0f : -64.0f;
+            v[0] = {x, y, 0.5f, 1};
+            v[1] = {x + sx + tiny(rng), y + tiny(rng), 0.5f, 1};
+            v[2] = {x + tiny(rng), y + sy + tiny(rng), 0.5f, 1};
+        } else {
+            for (ScreenVertex& s : v) s = {x + spread(rng), y + spread(rng), 0.5f, 1};
+        }
+        VertexAttributes a[3] = {};
+        SetupParams params;
+        params.width = params.height = 8192;
+        params.sample_margin = margin;
+        Primitive p;
+        if (setup_triangle(v, a, nullptr, nullptr, params, p) != SetupResult::Ok || !p.small) continue;
+        ++small;
+        for (const EdgeFunction& e : p.edge) {
+            const std::int64_t reach = e.reach(margin);
+            for (int px : {p.xmin, p.xmax + 17})
+                for (int py : {p.ymin, p.ymax}) {
+                    const std::int64_t value = e.at(px, py);
+                    ASSERT_LT(std::abs(value) + reach, std::int64_t{1} << 30) << "trial " << trial;
+                }
+        }
+    }
+    EXPECT_GT(small, 9000);
+}
 
 TEST(SimdKernels, DepthCheckIsTheScalarReferenceBitForBit) {
     const DepthFunc funcs[] = {DepthFunc::Never,   DepthFunc::Less,     DepthFunc::Equal,

@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <span>
 
 #include <hwy/highway.h>
 
@@ -88,7 +89,7 @@ HWY_NOINLINE void DepthCheckRows(const Primitive& p, std::uint32_t id, bool dept
     const int xe = box.x0 + vectors * lanes - 1;
     std::uint64_t rasterized = 0, passed = 0;
     const float a = p.z.a;
-    if (vectors <= kBlockMaxVectors && EdgesFitInt32(p, box.x0, xe, box.y0, box.y1, lanes)) {
+    if (vectors <= kBlockMaxVectors && (p.small || EdgesFitInt32(p, box.x0, xe, box.y0, box.y1, lanes))) {
         const auto lane = hn::Iota(di, 0);
         hn::Vec<decltype(di)> step[3], offset[3];
         for (int k = 0; k < 3; ++k) {
@@ -163,7 +164,7 @@ HWY_NOINLINE bool DepthCheckSampleRows(const Primitive& p, std::uint32_t id, boo
     // 32-bit lanes are exact when every edge value at a sample of the box's pixels fits.
     constexpr std::int64_t lo = std::numeric_limits<std::int32_t>::min() / 2;
     constexpr std::int64_t hi = std::numeric_limits<std::int32_t>::max() / 2;
-    for (const EdgeFunction& e : p.edge) {
+    for (const EdgeFunction& e : p.small ? std::span<const EdgeFunction>() : std::span<const EdgeFunction>(p.edge)) {
         const std::int64_t reach = e.reach(pattern.margin);
         for (const std::int64_t v : {e.at(box.x0, box.y0), e.at(xe, box.y0), e.at(box.x0, box.y1), e.at(xe, box.y1)})
             if (v - reach < lo || v + reach > hi) return false;

@@ -124,6 +124,7 @@ SetupResult setup_triangle(const ScreenVertex v[3], const VertexAttributes attrs
     out.ymax = static_cast<std::int32_t>(py1);
     out.ox = out.xmin;
     out.oy = out.ymin;
+    out.small = xmax - xmin <= kSmallPrimitive * kSubpixelOne && ymax - ymin <= kSmallPrimitive * kSubpixelOne;
     for (int i = 0; i < 3; ++i) {
         const int j = (i + 1) % 3;
         out.edge[i] = make_edge(xs[i], ys[i], xs[j], ys[j], params.fill_rule);

@@ -59,6 +59,9 @@ struct Primitive {
     std::int32_t ox, oy;                  // reference pixel of the plane equations
     PlaneEquation z;                      // window depth
     bool transparent;  // some alpha below 1: drawn as fragments (section 4.2)
+    // At most kSmallPrimitive pixels across both ways: every edge value the raster kernels
+    // evaluate for it (its box, a vector past its box, the samples around) fits in 31 bits.
+    bool small;
     bool flat;
     bool textured;
     PixelLit lit;  // not None: LitPlanes beside it, same index
@@ -83,6 +86,11 @@ struct Primitive {
         return c;
     }
 };
+
+// The widest and tallest a `small` primitive's vertices spread, in pixels. Edge values over its
+// box are below 2 (64 + 17) * 64 * 256^2 < 2^30 in magnitude (an edge's gradient times the
+// distance from its vertex, lanes past the box and sample offsets included).
+inline constexpr int kSmallPrimitive = 64;
 
 // A chunk's rectangle in pixels.
 struct ChunkRect {
