@@ -55,10 +55,9 @@ void raster_chunk_opaque(const BinnedFrame& frame, const RasterParams& params,
         ScopedTimer t(st.stage_ms.depth_check);
         clear_depth_chunk(dc);
         DepthCheckCounters counters;
-        for_each_listed(frame, chunk, [&](std::uint32_t id) {
-            depth_check(frame.primitives[id], id, params.depth_func, params.depth_clip, dc,
-                        counters);
-        });
+        for (const SliceBins& slice : frame.slices)
+            depth_check_list(frame.primitives, slice.chunk(chunk), params.depth_func,
+                             params.depth_clip, dc, counters);
         add_depth_counters(counters, st);
     }
     std::uint64_t textured = 0;

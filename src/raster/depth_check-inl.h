@@ -131,6 +131,15 @@ HWY_NOINLINE void DepthCheckRows(const Primitive& p, std::uint32_t id, bool dept
     counters.passed += passed;
 }
 
+// A chunk's list of primitives in order, the depth function chosen once.
+void DepthCheckList(const Primitive* primitives, const std::uint32_t* ids, std::size_t count, DepthFunc func,
+                    bool depth_clip, DepthChunk& dc, DepthCheckCounters& counters) {
+    with_depth_func(func, [&](auto f) {
+        for (std::size_t i = 0; i < count; ++i)
+            DepthCheckRows<decltype(f)::value>(primitives[ids[i]], ids[i], depth_clip, dc, counters);
+    });
+}
+
 void DepthCheckOpaque(const Primitive& p, std::uint32_t id, DepthFunc func, bool depth_clip,
                                  DepthChunk& dc, DepthCheckCounters& counters) {
     with_depth_func(func, [&](auto f) { DepthCheckRows<decltype(f)::value>(p, id, depth_clip, dc, counters); });

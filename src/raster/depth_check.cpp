@@ -114,6 +114,13 @@ void depth_check_samples_scalar(const Primitive& p, std::uint32_t id, DepthFunc 
 }
 
 HWY_EXPORT(DepthCheckOpaque);
+HWY_EXPORT(DepthCheckList);
+
+void depth_check_list(std::span<const Primitive> primitives, std::span<const std::uint32_t> ids,
+                      DepthFunc func, bool depth_clip, DepthChunk& dc, DepthCheckCounters& counters) {
+    HWY_DYNAMIC_DISPATCH(DepthCheckList)(primitives.data(), ids.data(), ids.size(), func, depth_clip, dc,
+                                         counters);
+}
 
 void depth_check(const Primitive& p, std::uint32_t id, DepthFunc func, bool depth_clip,
                  DepthChunk& dc, DepthCheckCounters& counters) {

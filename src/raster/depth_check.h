@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <span>
 #include <type_traits>
 
 #include "raster/coverage.h"
@@ -28,6 +29,10 @@ void clear_depth_chunk(DepthChunk& dc);
 // ID. `depth_clip` discards depths outside [0,1] (scissor mode does not clip the back plane).
 void depth_check(const Primitive& p, std::uint32_t id, DepthFunc func, bool depth_clip,
                  DepthChunk& dc, DepthCheckCounters& counters);
+
+// depth_check for the primitives `ids` (indices into `primitives`), in that order.
+void depth_check_list(std::span<const Primitive> primitives, std::span<const std::uint32_t> ids,
+                      DepthFunc func, bool depth_clip, DepthChunk& dc, DepthCheckCounters& counters);
 
 // depth_check's scalar reference: the same bits, pixel by pixel along each row's span (the
 // vector kernels are tested against it on every SIMD target).
