@@ -8,6 +8,8 @@ packages=(
   libpng-dev libjpeg62-turbo-dev libtbb-dev libhwy-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libosmesa6-dev
+  clang libfuzzer-14-dev
+  assimp-testmodels
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -134,20 +134,22 @@ TEST(ObjLoaderTest, FaceSizeIsBounded) {
 
 TEST(ObjLoaderTest, BadFilesNameThemselves) {
     const std::pair<std::string, std::string> cases[] = {
-        {"v 0 0 0\nv 1 0 0\n", "no faces"},
-        {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n", "out of bounds"},
-        {"v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 9 4\n", "out of bounds"},
-        {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", "line"},
-        {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf -9 1 2\n", "vertex"},
-        {"v 0 0 0\nv 1e999 0 0\nv 0 1 0\nf 1 2 3\n",
-         "vertex 2 has a coordinate that is not finite"},
-        {"v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//4\n", "out of bounds"},
+        {"v 0 0 0\nv 1 0 0\n", ": no faces"},
+        {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n",
+         ":4: a face or line refers to vertex 9 but the file has 3"},
+        {"v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 9 4\n",
+         ":5: a face or line refers to vertex 9"},
+        {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", ":4: 'f': vertex index 0"},
+        {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf -9 1 2\n", ":4: 'f': relative vertex index -9"},
+        {"v 0 0 0\nv 1e999 0 0\nv 0 1 0\nf 1 2 3\n", ":2: 'v': number '1e999' is out of range"},
+        {"v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//4\n",
+         ":5: a face or line refers to normal 4"},
     };
     for (const auto& [text, expected] : cases) {
         SCOPED_TRACE(text);
         const std::string path = write_temp_file("bad.obj", text);
         const std::string message = error_message([&] { load_obj(path); });
-        EXPECT_EQ(message.rfind(path + ": ", 0), 0u) << message;
+        EXPECT_EQ(message.rfind(path + expected, 0), 0u) << message;
         EXPECT_NE(message.find(expected), std::string::npos) << message;
         EXPECT_EQ(message.find('\n'), std::string::npos) << message;
     }

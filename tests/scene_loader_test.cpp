@@ -570,7 +570,7 @@ TEST(SceneLoaderTest, MissingFiles) {
     // A bad model names itself and the scene that refers to it.
     write_file(dir, "models/x.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n");
     const std::string bad = error_message([&] { load_scene(scene); });
-    EXPECT_EQ(bad.rfind(obj + ": ", 0), 0u) << bad;
+    EXPECT_EQ(bad.rfind(obj + ":4: ", 0), 0u) << bad;
     EXPECT_NE(bad.find("(referenced by " + scene + ": objects[1].mesh.file)"), std::string::npos)
         << bad;
 }

@@ -6,12 +6,14 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
+#include <map>
 #include <numbers>
+#include <sstream>
 #include <string_view>
 #include <unordered_map>
 
 #include "scene/mesh_build.h"
+#include "scene/obj_text.h"
 #include "scene/scene_keys.h"
 #include "tessera/error.h"
 #include "tessera/loaders.h"
@@ -51,32 +53,6 @@ std::string bad_index_warning(const std::string& warn) {
     return {};
 }
 
-// tinyobjloader's ear clipping takes up to O(n^3) steps for an n-cornered face; a hostile file
-// with one face of 100,000 corners would never finish. Real models stay far below this.
-constexpr std::size_t kMaxFaceCorners = 1024;
-
-// Streams the file once before tinyobjloader sees it, to refuse faces with too many corners.
-void check_face_sizes(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::string line;
-    for (std::size_t number = 1; std::getline(in, line); ++number) {
-        std::size_t i = line.find_first_not_of(" \t");
-        if (i == std::string::npos || line[i] != 'f' || i + 1 >= line.size() ||
-            (line[i + 1] != ' ' && line[i + 1] != '\t'))
-            continue;
-        std::size_t corners = 0;
-        for (++i; i < line.size();) {
-            i = line.find_first_not_of(" \t\r", i);
-            if (i == std::string::npos) break;
-            ++corners;
-            i = line.find_first_of(" \t\r", i);
-        }
-        if (corners > kMaxFaceCorners)
-            throw Error(fmt::format("{}:{}: a face with {} corners; at most {} are supported", path,
-                                    number, corners, kMaxFaceCorners));
-    }
-}
-
 bool finite3(const float* v) {
     return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
 }
@@ -86,10 +62,10 @@ bool finite3(const float* v) {
 // the ambient colour's brightness relative to the diffuse one. tinyobj cannot tell "Ka 0 0 0"
 // from a missing Ka, and exporters write the former by default, so a black Ka counts as absent
 // (ka = 1, as does a black Kd, where ka has nothing to scale).
-Material to_material(const tinyobj::material_t& mt, const std::string& path) {
+Material to_material(const tinyobj::material_t& mt, const std::string& mtl_path) {
     if (!finite3(mt.ambient) || !finite3(mt.diffuse) || !finite3(mt.specular) ||
         !std::isfinite(mt.shininess) || !std::isfinite(mt.dissolve))
-        throw Error(fmt::format("{}: material '{}' has a number that is not finite", path,
+        throw Error(fmt::format("{}: material '{}' has a number that is not finite", mtl_path,
                                 one_line(mt.name)));
     Material m;
     m.name = mt.name;
@@ -106,18 +82,58 @@ Material to_material(const tinyobj::material_t& mt, const std::string& path) {
     m.n = std::max(mt.shininess, 0.0f);
     m.alpha = clamp01(mt.dissolve);
     // map_Kd: the diffuse colour's texture, modulating the lit colour (mode blend), trilinear,
-    // repeat, relative to the OBJ's folder as MTL files mean it.
+    // repeat, relative to the MTL's folder. Files written on Windows separate folders by '\':
+    // where the name as written does not exist, the name with '/' is tried.
     if (!mt.diffuse_texname.empty()) {
-        const std::string file =
-            (std::filesystem::path(path).parent_path() / mt.diffuse_texname).string();
+        const fs::path dir = fs::path(mtl_path).parent_path();
+        std::string file = (dir / mt.diffuse_texname).string();
+        std::error_code ec;
+        if (!fs::exists(file, ec) && mt.diffuse_texname.find('\\') != std::string::npos) {
+            std::string name = mt.diffuse_texname;
+            std::replace(name.begin(), name.end(), '\\', '/');
+            if (fs::exists(dir / name, ec)) file = (dir / name).string();
+        }
         try {
             m.texture = load_texture(file);
         } catch (const Error& e) {
-            throw Error(fmt::format("{} (map_Kd of material '{}' in {})", e.what(), one_line(mt.name), path));
+            throw Error(fmt::format("{} (map_Kd of material '{}' in {})", e.what(),
+                                    one_line(mt.name), mtl_path));
         }
     }
     return m;
 }
+
+// tinyobjloader's reader of the MTL files an OBJ names: each is read and checked like the OBJ
+// (obj_text), then parsed by tinyobjloader. A missing MTL file leaves tinyobjloader's default
+// material (docs/scene-format.md); a bad one is an error naming the MTL file and line.
+class CheckedMaterials : public tinyobj::MaterialReader {
+  public:
+    explicit CheckedMaterials(fs::path dir) : dir_(std::move(dir)) {}
+
+    bool operator()(const std::string& name, std::vector<tinyobj::material_t>* materials,
+                    std::map<std::string, int>* names, std::string* warn,
+                    std::string* err) override {
+        const std::string file = (dir_ / name).string();
+        std::error_code ec;
+        if (!fs::is_regular_file(file, ec)) return false;
+        const obj_text::Text text = obj_text::read(file, scene_keys::kMaxModelFileBytes);
+        std::istringstream in(obj_text::check_mtl(text, file));
+        tinyobj::LoadMtl(names, materials, &in, warn, err);
+        ends_.emplace_back(materials->size(), file);
+        return true;
+    }
+
+    // The MTL file material i came from.
+    const std::string& file_of(std::size_t i) const {
+        for (const auto& [end, file] : ends_)
+            if (i < end) return file;
+        return ends_.back().second;
+    }
+
+  private:
+    fs::path dir_;
+    std::vector<std::pair<std::size_t, std::string>> ends_;  // materials' end index, file
+};
 
 struct CornerKey {
     int v, vt, vn;
@@ -143,24 +159,26 @@ struct PartBuilder {
 }  // namespace
 
 LoadedModel load_obj(const std::string& path) {
-    std::error_code ec;
-    if (!fs::is_regular_file(path, ec) || !std::ifstream(path))
-        throw Error(fmt::format("{}: cannot open file", path));
+    const obj_text::Text text = obj_text::read(path, scene_keys::kMaxModelFileBytes);
+    obj_text::check_obj(text, path);
 
-    check_face_sizes(path);
-
-    tinyobj::ObjReaderConfig config;
-    config.triangulate = true;
-    config.vertex_color = false;  // colours only when every vertex has them
-    tinyobj::ObjReader reader;
-    if (!reader.ParseFromFile(path, config)) {
-        const std::string err = one_line(reader.Error());
-        throw Error(fmt::format("{}: {}", path, err.empty() ? "cannot parse the file" : err));
+    // tinyobjloader parses the checked, normalised text; its MTL files come through
+    // CheckedMaterials, which checks each the same way and remembers which file each material
+    // came from.
+    tinyobj::attrib_t attrib;
+    std::vector<tinyobj::shape_t> shapes;
+    std::vector<tinyobj::material_t> materials;
+    std::string warn, err;
+    CheckedMaterials mtl(fs::path(path).parent_path());
+    std::istringstream stream(text.text);
+    if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &stream, &mtl,
+                          /*triangulate=*/true, /*default_vcols_fallback=*/false)) {
+        const std::string e = one_line(err);
+        throw Error(fmt::format("{}: {}", path, e.empty() ? "cannot parse the file" : e));
     }
-    if (const std::string bad = bad_index_warning(reader.Warning()); !bad.empty())
+    if (const std::string bad = bad_index_warning(warn); !bad.empty())
         throw Error(fmt::format("{}: {}", path, one_line(bad)));
 
-    const tinyobj::attrib_t& attrib = reader.GetAttrib();
     const std::size_t nv = attrib.vertices.size() / 3;
     const std::size_t nn = attrib.normals.size() / 3;
     const std::size_t nt = attrib.texcoords.size() / 2;
@@ -171,15 +189,15 @@ LoadedModel load_obj(const std::string& path) {
                 fmt::format("{}: vertex {} has a coordinate that is not finite", path, i / 3 + 1));
 
     LoadedModel model;
-    for (const tinyobj::material_t& mt : reader.GetMaterials())
-        model.materials.push_back(to_material(mt, path));
+    for (std::size_t i = 0; i < materials.size(); ++i)
+        model.materials.push_back(to_material(materials[i], mtl.file_of(i)));
     const auto mtl_count = static_cast<int>(model.materials.size());
     int default_index = -1;  // appended when some face names no (known) material
 
     std::vector<PartBuilder> parts;
     std::unordered_map<int, std::size_t> part_of_material;  // parts in order of first use
     std::uint64_t total = 0;
-    for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+    for (const tinyobj::shape_t& shape : shapes) {
         const tinyobj::mesh_t& sm = shape.mesh;
         std::size_t offset = 0;
         for (std::size_t f = 0; f < sm.num_face_vertices.size(); ++f) {
@@ -196,7 +214,11 @@ LoadedModel load_obj(const std::string& path) {
             if (mat < 0 || mat >= mtl_count) {
                 if (default_index < 0) {
                     default_index = static_cast<int>(model.materials.size());
-                    { Material d; d.name = "default"; model.materials.push_back(d); }
+                    {
+                        Material d;
+                        d.name = "default";
+                        model.materials.push_back(d);
+                    }
                 }
                 mat = default_index;
             }
@@ -233,18 +255,19 @@ LoadedModel load_obj(const std::string& path) {
                         m.colours.emplace_back(std::clamp(attrib.colors[v], 0.0f, 1.0f),
                                                std::clamp(attrib.colors[v + 1], 0.0f, 1.0f),
                                                std::clamp(attrib.colors[v + 2], 0.0f, 1.0f), 1.0f);
-                    glm::vec3 n(0.0f);
+                    // Normalised in double: the squared length of [0, 0, 1e20] overflows float.
+                    glm::dvec3 n(0.0);
                     if (key.vn >= 0) {
                         const auto ni = static_cast<std::size_t>(key.vn) * 3;
-                        n = glm::vec3(attrib.normals[ni], attrib.normals[ni + 1],
-                                      attrib.normals[ni + 2]);
+                        n = glm::dvec3(attrib.normals[ni], attrib.normals[ni + 1],
+                                       attrib.normals[ni + 2]);
                     }
-                    const float len = glm::length(n);
-                    if (std::isfinite(len) && len > 0.0f)
+                    const double len = glm::length(n);
+                    if (std::isfinite(len) && len > 0.0)
                         n /= len;
                     else
                         part.all_normals = false;
-                    m.normals.push_back(n);
+                    m.normals.push_back(glm::vec3(n));
                     glm::vec2 uv(0.0f);
                     if (key.vt >= 0) {
                         const auto ti = static_cast<std::size_t>(key.vt) * 2;

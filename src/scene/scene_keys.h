@@ -12,14 +12,14 @@ namespace tessera::scene_keys {
 
 using std::string_view_literals::operator""sv;
 
-inline constexpr std::array kTop{"viewport"sv, "camera"sv,  "lights"sv,  "textures"sv,
+inline constexpr std::array kTop{"viewport"sv,  "camera"sv,  "lights"sv, "textures"sv,
                                  "materials"sv, "objects"sv, "options"sv};
 
 // A texture: an image file or a built-in procedural one, and how materials sample it.
-inline constexpr std::array kTexture{"name"sv,      "file"sv,       "procedural"sv, "size"sv,
-                                     "filter"sv,    "wrap"sv,       "wrap_s"sv,     "wrap_t"sv,
-                                     "mode"sv,      "lod"sv,        "lod_bias"sv,   "min_lod"sv,
-                                     "max_lod"sv,   "max_anisotropy"sv};
+inline constexpr std::array kTexture{"name"sv,    "file"sv,          "procedural"sv, "size"sv,
+                                     "filter"sv,  "wrap"sv,          "wrap_s"sv,     "wrap_t"sv,
+                                     "mode"sv,    "lod"sv,           "lod_bias"sv,   "min_lod"sv,
+                                     "max_lod"sv, "max_anisotropy"sv};
 inline constexpr std::array kProceduralTextures{"checker"sv, "stone"sv, "rings"sv};
 inline constexpr std::array kViewport{"width"sv, "height"sv, "background"sv};
 
@@ -35,15 +35,29 @@ inline constexpr std::array kPointLight{"type"sv,     "position"sv, "colour"sv,
 inline constexpr std::array kDirectionalLight{"type"sv, "direction"sv, "colour"sv, "specular"sv,
                                               "ambient"sv};
 
-inline constexpr std::array kMaterial{
-    "name"sv,      "ka"sv,         "kd"sv,        "ks"sv,   "n"sv,         "od"sv,
-    "os"sv,        "alpha"sv,      "texture"sv,   "shading"sv, "lighting_model"sv, "roughness"sv,
-    "f0"sv,        "ior"sv,        "smoothness"sv, "metalness"sv, "transparency"sv};
+inline constexpr std::array kMaterial{"name"sv,
+                                      "ka"sv,
+                                      "kd"sv,
+                                      "ks"sv,
+                                      "n"sv,
+                                      "od"sv,
+                                      "os"sv,
+                                      "alpha"sv,
+                                      "texture"sv,
+                                      "shading"sv,
+                                      "lighting_model"sv,
+                                      "roughness"sv,
+                                      "f0"sv,
+                                      "ior"sv,
+                                      "smoothness"sv,
+                                      "metalness"sv,
+                                      "transparency"sv};
 // A material given inline in an object: the same without a name.
 inline constexpr std::array kInlineMaterial{
-    "ka"sv,        "kd"sv,         "ks"sv,        "n"sv,    "od"sv,        "os"sv,
-    "alpha"sv,     "texture"sv,    "shading"sv,   "lighting_model"sv, "roughness"sv, "f0"sv,
-    "ior"sv,       "smoothness"sv, "metalness"sv, "transparency"sv};
+    "ka"sv,          "kd"sv,    "ks"sv,      "n"sv,          "od"sv,
+    "os"sv,          "alpha"sv, "texture"sv, "shading"sv,    "lighting_model"sv,
+    "roughness"sv,   "f0"sv,    "ior"sv,     "smoothness"sv, "metalness"sv,
+    "transparency"sv};
 
 inline constexpr std::array kObject{"name"sv,       "mesh"sv,    "material"sv,
                                     "transforms"sv, "pattern"sv, "colour"sv};
@@ -66,9 +80,9 @@ inline constexpr std::array kGenerators{"plane"sv, "cube"sv,     "sphere"sv,
 inline constexpr std::array kTransform{"translate"sv, "scale"sv,    "rotate_x"sv,
                                        "rotate_y"sv,  "rotate_z"sv, "matrix"sv};
 
-inline constexpr std::array kOptions{"chunk_size"sv, "clip"sv,    "shading"sv, "depth_func"sv,
-                                     "cull"sv,       "profile"sv, "interpolation"sv, "antialias"sv,
-                                     "threads"sv};
+inline constexpr std::array kOptions{"chunk_size"sv,    "clip"sv,      "shading"sv,
+                                     "depth_func"sv,    "cull"sv,      "profile"sv,
+                                     "interpolation"sv, "antialias"sv, "threads"sv};
 
 inline constexpr std::array kPatterns{"rings"sv, "stone"sv, "checker"sv};
 
@@ -79,9 +93,10 @@ inline constexpr int kMaxTessellation = 4096;
 // for 50 million generated triangles with their vertices, a file asking for more is a mistake or
 // an attack. Checked before a generator allocates.
 inline constexpr std::uint64_t kMaxSceneTriangles = 50'000'000;
-// Scene files are read whole into memory.
 // A procedural texture's side, texels.
 inline constexpr int kMaxProceduralTextureSize = 4096;
+// Scene files, OBJ and MTL files are read whole into memory; their size is checked first.
 inline constexpr std::uintmax_t kMaxSceneFileBytes = std::uintmax_t{1} << 30;
+inline constexpr std::uintmax_t kMaxModelFileBytes = std::uintmax_t{1} << 30;
 
 }  // namespace tessera::scene_keys
