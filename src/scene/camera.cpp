@@ -1,12 +1,13 @@
 // The camera of sections 3.4-3.5 in its two forms (VRP/VPN/VUP/PRP and look-at), and the checks
 // a scene must pass before the pipeline sees it.
-#include <cmath>
-#include <vector>
-#include <string_view>
-#include <algorithm>
-
 #include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
 #include <glm/gtc/matrix_inverse.hpp>
+#include <string_view>
+#include <type_traits>
+#include <vector>
 
 #include "core/limits.h"
 #include "geometry/viewing.h"
@@ -18,7 +19,10 @@ namespace tessera {
 Camera look_at(glm::vec3 eye, glm::vec3 target, glm::vec3 up, float fovy_degrees, float aspect,
                float near_distance, float far_distance) {
     Camera c;
-    const glm::vec3 forward = glm::normalize(target - eye);
+    // In double: target - eye of two finite floats may overflow float, and so may its squared
+    // length long before that.
+    const glm::dvec3 d = glm::dvec3(target) - glm::dvec3(eye);
+    const glm::vec3 forward(d / glm::length(d));
     c.vpn = -forward;  // the view plane normal points back at the viewer (Foley et al.)
     c.vrp = eye + forward;
     c.vup = up;
@@ -49,68 +53,92 @@ bool finite(glm::vec2 v) { return finite(v.x) && finite(v.y); }
 bool finite(glm::vec3 v) { return finite(v.x) && finite(v.y) && finite(v.z); }
 bool finite(glm::vec4 v) { return finite(v.x) && finite(v.y) && finite(v.z) && finite(v.w); }
 
-void require(bool ok, const std::string& where, std::string_view what) {
-    if (!ok) throw Error(fmt::format("{}: {}", where, what));
+// Squared lengths of finite float vectors overflow float (|[1e20, 0, 0]|^2 = 1e40): lengths and
+// cross products are taken in double.
+double length(glm::vec3 v) { return glm::length(glm::dvec3(v)); }
+bool parallel(glm::vec3 a, glm::vec3 b) {
+    const glm::dvec3 x(a), y(b);
+    return !(glm::length(glm::cross(x, y)) > 1e-12 * glm::length(x) * glm::length(y));
+}
+
+// Validation runs every frame: a message (and the "where" of a light or material) is formatted
+// only when its check fails. `where` is a string or a function returning one.
+template <typename Where, typename Message>
+void require(bool ok, const Where& where, const Message& what) {
+    if (ok) return;
+    if constexpr (std::is_invocable_v<Where>)
+        throw Error(fmt::format("{}: {}", where(), what()));
+    else
+        throw Error(fmt::format("{}: {}", where, what()));
 }
 
 }  // namespace
 
 void validate(const Scene& s, const std::string& where) {
     require(s.width >= 1 && s.height >= 1 && s.width <= kMaxViewport && s.height <= kMaxViewport,
-            where, fmt::format("viewport must be 1..{} pixels a side, not {}x{}", kMaxViewport,
-                               s.width, s.height));
-    require(finite(s.background), where, "background is not finite");
+            where, [&] {
+                return fmt::format("viewport must be 1..{} pixels a side, not {}x{}", kMaxViewport,
+                                   s.width, s.height);
+            });
+    require(finite(s.background), where, [] { return "background is not finite"; });
     validate(s.options, where);
 
     const Camera& c = s.camera;
     require(finite(c.vrp) && finite(c.vpn) && finite(c.vup) && finite(c.prp) && finite(c.umin) &&
                 finite(c.umax) && finite(c.vmin) && finite(c.vmax) && finite(c.front) &&
                 finite(c.back),
-            where, "camera has a number that is not finite");
-    require(glm::length(c.vpn) > 1e-12f, where, "camera vpn is the zero vector");
-    require(glm::length(glm::cross(c.vup, c.vpn)) > 1e-12f * glm::length(c.vup) * glm::length(c.vpn),
-            where, "camera vup is zero or parallel to vpn");
-    require(c.umax > c.umin && c.vmax > c.vmin, where, "camera window is empty (umax <= umin or vmax <= vmin)");
-    require(c.front > c.back, where, "camera front plane must lie in front of the back plane (front > back)");
+            where, [] { return "camera has a number that is not finite"; });
+    require(length(c.vpn) > 0.0, where, [] { return "camera vpn is the zero vector"; });
+    require(!parallel(c.vup, c.vpn), where, [] { return "camera vup is zero or parallel to vpn"; });
+    require(c.umax > c.umin && c.vmax > c.vmin, where,
+            [] { return "camera window is empty (umax <= umin or vmax <= vmin)"; });
+    require(c.front > c.back, where,
+            [] { return "camera front plane must lie in front of the back plane (front > back)"; });
     if (c.projection == Projection::Perspective) {
-        require(c.prp.z > c.front, where,
-                "camera prp must lie in front of the front plane (prp.n > front) for perspective");
+        require(c.prp.z > c.front, where, [] {
+            return "camera prp must lie in front of the front plane (prp.n > front) for "
+                   "perspective";
+        });
     } else {
-        require(c.prp.z != 0.0f, where, "camera prp must not lie on the view plane for parallel projection");
+        require(c.prp.z != 0.0f, where,
+                [] { return "camera prp must not lie on the view plane for parallel projection"; });
     }
 
     for (std::size_t i = 0; i < s.lights.size(); ++i) {
         const Light& l = s.lights[i];
-        const std::string lw = fmt::format("{}: lights[{}]", where, i);
+        const auto lw = [&] { return fmt::format("{}: lights[{}]", where, i); };
         require(finite(l.colour) && finite(l.specular) && finite(l.ambient) && finite(l.position) &&
                     finite(l.direction) && finite(l.attenuation),
-                lw, "has a number that is not finite");
+                lw, [] { return "has a number that is not finite"; });
         require(l.attenuation.x >= 0 && l.attenuation.y >= 0 && l.attenuation.z >= 0 &&
                     l.attenuation.x + l.attenuation.y + l.attenuation.z > 0,
-                lw, "attenuation constants must be >= 0 and not all zero");
+                lw, [] { return "attenuation constants must be >= 0 and not all zero"; });
         if (l.type == LightType::Directional)
-            require(glm::length(l.direction) > 0, lw, "direction is the zero vector");
+            require(length(l.direction) > 0.0, lw, [] { return "direction is the zero vector"; });
     }
-    require(!s.materials.empty(), where, "scene has no materials");
+    require(!s.materials.empty(), where, [] { return "scene has no materials"; });
     for (std::size_t i = 0; i < s.materials.size(); ++i) {
         const Material& m = s.materials[i];
-        const std::string mw = fmt::format("{}: materials[{}]", where, i);
+        const auto mw = [&] { return fmt::format("{}: materials[{}]", where, i); };
         require(finite(m.ka) && finite(m.kd) && finite(m.ks) && finite(m.n) && finite(m.od) &&
                     finite(m.os) && finite(m.alpha),
-                mw, "has a number that is not finite");
-        require(m.n >= 0, mw, "specular exponent must be >= 0");
-        require(m.alpha >= 0 && m.alpha <= 1, mw, "alpha must lie in [0,1]");
+                mw, [] { return "has a number that is not finite"; });
+        require(m.n >= 0, mw, [] { return "specular exponent must be >= 0"; });
+        require(m.alpha >= 0 && m.alpha <= 1, mw, [] { return "alpha must lie in [0,1]"; });
         require(finite(m.roughness) && finite(m.ior) && finite(m.smoothness) &&
                     finite(m.metalness) && finite(m.transparency),
-                mw, "has a lighting-model parameter that is not finite");
-        require(m.roughness > 0 && m.roughness <= 1, mw, "roughness must lie in (0,1]");
-        require(m.ior >= 1, mw, "index of refraction must be >= 1");
-        require(m.smoothness >= 0 && m.smoothness <= 1, mw, "smoothness must lie in [0,1]");
-        require(m.metalness >= 0 && m.metalness <= 1, mw, "metalness must lie in [0,1]");
-        require(m.transparency >= 0 && m.transparency <= 1, mw, "transparency must lie in [0,1]");
+                mw, [] { return "has a lighting-model parameter that is not finite"; });
+        require(m.roughness > 0 && m.roughness <= 1, mw,
+                [] { return "roughness must lie in (0,1]"; });
+        require(m.ior >= 1, mw, [] { return "index of refraction must be >= 1"; });
+        require(m.smoothness >= 0 && m.smoothness <= 1, mw,
+                [] { return "smoothness must lie in [0,1]"; });
+        require(m.metalness >= 0 && m.metalness <= 1, mw,
+                [] { return "metalness must lie in [0,1]"; });
+        require(m.transparency >= 0 && m.transparency <= 1, mw,
+                [] { return "transparency must lie in [0,1]"; });
     }
-    // Validation runs every frame: messages are formatted only on failure, and a mesh shared by
-    // many objects is checked once.
+    // A mesh shared by many objects is checked once.
     std::vector<const Mesh*> meshes;
     meshes.reserve(s.objects.size());
     for (const Object& o : s.objects) meshes.push_back(o.mesh.get());
@@ -120,11 +148,13 @@ void validate(const Scene& s, const std::string& where) {
     for (std::size_t i = 0; i < s.objects.size(); ++i) {
         const Object& o = s.objects[i];
         const auto fail = [&](std::string_view what) {
-            throw Error(fmt::format("{}: objects[{}]{}: {}", where, i, o.name.empty() ? "" : " (" + o.name + ")", what));
+            throw Error(fmt::format("{}: objects[{}]{}: {}", where, i,
+                                    o.name.empty() ? "" : " (" + o.name + ")", what));
         };
         if (o.mesh == nullptr) fail("has no mesh");
         if (o.material >= s.materials.size())
-            fail(fmt::format("material index {} out of range (scene has {})", o.material, s.materials.size()));
+            fail(fmt::format("material index {} out of range (scene has {})", o.material,
+                             s.materials.size()));
         for (int col = 0; col < 4; ++col)
             if (!finite(o.transform[col])) fail("transform is not finite");
         const std::size_t slot = static_cast<std::size_t>(
@@ -135,9 +165,12 @@ void validate(const Scene& s, const std::string& where) {
         const std::size_t nv = m.positions.size();
         if (nv == 0 || m.triangles.empty()) fail("mesh is empty");
         if (nv > kMaxMeshVertices) fail("mesh has too many vertices");
-        if (!m.normals.empty() && m.normals.size() != nv) fail("normals list length differs from positions");
-        if (!m.colours.empty() && m.colours.size() != nv) fail("colours list length differs from positions");
-        if (!m.texcoords.empty() && m.texcoords.size() != nv) fail("texcoords list length differs from positions");
+        if (!m.normals.empty() && m.normals.size() != nv)
+            fail("normals list length differs from positions");
+        if (!m.colours.empty() && m.colours.size() != nv)
+            fail("colours list length differs from positions");
+        if (!m.texcoords.empty() && m.texcoords.size() != nv)
+            fail("texcoords list length differs from positions");
         for (const auto& p : m.positions)
             if (!finite(p)) fail("a vertex position is not finite");
         for (const auto& n : m.normals)

@@ -93,6 +93,10 @@ inline constexpr int kMaxTessellation = 4096;
 // for 50 million generated triangles with their vertices, a file asking for more is a mistake or
 // an attack. Checked before a generator allocates.
 inline constexpr std::uint64_t kMaxSceneTriangles = 50'000'000;
+// The nearest a look-at camera's front plane may lie to the eye: the view plane is one unit from
+// the eye and the front plane at n = 1 - near, which single precision (2^-24 apart near 1) can
+// only place 1e-6 or more in front of it with under 10% error.
+inline constexpr float kMinNear = 1e-6f;
 // A procedural texture's side, texels.
 inline constexpr int kMaxProceduralTextureSize = 4096;
 // Scene files, OBJ and MTL files are read whole into memory; their size is checked first.

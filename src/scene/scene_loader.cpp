@@ -45,6 +45,29 @@ float non_negative_or(const Value& obj, std::string_view key, float fallback) {
     return f;
 }
 
+// An enum-valued key: `field` set from the name at obj[key] when present; an unknown name fails,
+// listing the `expected` ones.
+template <typename Parse, typename T>
+void enum_or(const Value& obj, std::string_view key, Parse parse, T& field,
+             std::string_view expected) {
+    const auto v = obj.find(key);
+    if (!v) return;
+    const auto parsed = parse(v->string());
+    if (!parsed)
+        v->fail(fmt::format("unknown value {} (expected {})", scene_json::quote(v->string()),
+                            expected));
+    field = *parsed;
+}
+
+// Lengths and cross products of finite float vectors, in double: |[1e20, 0, 0]|^2 overflows
+// float, and with it every test of a direction made in float.
+double length(glm::vec3 v) { return glm::length(glm::dvec3(v)); }
+bool parallel(glm::vec3 a, glm::vec3 b, double tolerance) {
+    const glm::dvec3 x(a), y(b);
+    return !(glm::length(glm::cross(x, y)) > tolerance * glm::length(x) * glm::length(y));
+}
+glm::vec3 unit(glm::vec3 v) { return glm::vec3(glm::dvec3(v) / length(v)); }
+
 class Loader {
   public:
     Loader(const std::string& file, const std::string& base_dir)
@@ -94,23 +117,14 @@ class Loader {
                 o.chunk_size != 64 && o.chunk_size != 128)
                 c->fail(fmt::format("must be 8, 16, 32, 64 or 128, got {}", o.chunk_size));
         }
-        const auto name = [&](std::string_view key, auto parse, auto& field, const char* names) {
-            if (const auto s = v.find(key)) {
-                const auto parsed = parse(s->string());
-                if (!parsed)
-                    s->fail(fmt::format("unknown value {} (expected {})",
-                                        scene_json::quote(s->string()), names));
-                field = *parsed;
-            }
-        };
-        name("clip", parse_clip_mode, o.clip, "clip or scissor");
-        name("shading", parse_shading, o.shading, "flat, gouraud, phong or fast_phong");
-        name("depth_func", parse_depth_func, o.depth_func,
-             "never, less, equal, lequal, greater, notequal, gequal or always");
-        name("cull", parse_cull_mode, o.cull, "none, back or front");
-        name("profile", parse_profile, o.profile, "thesis or gl");
-        name("interpolation", parse_interpolation, o.interpolation, "perspective or affine");
-        name("antialias", parse_antialias, o.antialias, "none, abuffer8 or abuffer16");
+        enum_or(v, "clip", parse_clip_mode, o.clip, "clip or scissor");
+        enum_or(v, "shading", parse_shading, o.shading, "flat, gouraud, phong or fast_phong");
+        enum_or(v, "depth_func", parse_depth_func, o.depth_func,
+                "never, less, equal, lequal, greater, notequal, gequal or always");
+        enum_or(v, "cull", parse_cull_mode, o.cull, "none, back or front");
+        enum_or(v, "profile", parse_profile, o.profile, "thesis or gl");
+        enum_or(v, "interpolation", parse_interpolation, o.interpolation, "perspective or affine");
+        enum_or(v, "antialias", parse_antialias, o.antialias, "none, abuffer8 or abuffer16");
         o.threads = scene_json::integer_or(v, "threads", 0, 1024, o.threads);
     }
 
@@ -147,39 +161,69 @@ class Loader {
         }
         cam.front = scene_json::number_or(*c, "front", cam.front);
         cam.back = scene_json::number_or(*c, "back", cam.back);
-        if (const auto v = c->find("projection")) {
-            if (v->string() == "perspective")
-                cam.projection = Projection::Perspective;
-            else if (v->string() == "parallel")
-                cam.projection = Projection::Parallel;
-            else
-                v->fail(fmt::format("unknown value {} (expected perspective or parallel)",
-                                    scene_json::quote(v->string())));
+        enum_or(*c, "projection", parse_projection, cam.projection, "perspective or parallel");
+        // The checks validate() makes too, here with the key at fault.
+        const auto at = [&](std::string_view key) { return c->has(key) ? (*c)[key] : *c; };
+        if (!(length(cam.vpn) > 0.0)) at("vpn").fail("must not be the zero vector");
+        if (parallel(cam.vup, cam.vpn, 1e-12)) {
+            if (!c->has("vup"))
+                at("vpn").fail("is parallel to the default vup [0, 1, 0]: give \"vup\"");
+            at("vup").fail("must not be zero or parallel to vpn");
         }
+        if (!(cam.front > cam.back))
+            at("back").fail(
+                fmt::format("back ({}) must lie behind front ({})", cam.back, cam.front));
+        if (cam.projection == Projection::Perspective && !(cam.prp.z > cam.front))
+            at("prp").fail(
+                fmt::format("prp.n ({}) must lie in front of the front plane ({}) for "
+                            "perspective",
+                            cam.prp.z, cam.front));
+        if (cam.projection == Projection::Parallel && cam.prp.z == 0.0f)
+            at("prp").fail("prp.n must not be 0 (on the view plane) for parallel projection");
+    }
+
+    static std::optional<Projection> parse_projection(std::string_view s) {
+        if (s == "perspective") return Projection::Perspective;
+        if (s == "parallel") return Projection::Parallel;
+        return std::nullopt;
     }
 
     void read_look_at(const Value& v, float aspect) {
         v.expect_object(keys::kLookAt);
         const glm::vec3 eye = v["eye"].vec3();
         const glm::vec3 target = v["target"].vec3();
-        const glm::vec3 dir = target - eye;
-        if (!(glm::length(dir) > 0.0f)) v["target"].fail("must differ from eye");
+        if (target == eye) v["target"].fail("must differ from eye");
+        // target - eye in double: two finite floats can be further apart than float reaches.
+        const glm::dvec3 dir = glm::dvec3(target) - glm::dvec3(eye);
+        const glm::vec3 forward(dir / glm::length(dir));
         glm::vec3 up(0, 1, 0);
         if (const auto u = v.find("up")) {
             up = u->vec3();
-            if (!(glm::length(glm::cross(up, dir)) > 1e-6f * glm::length(up) * glm::length(dir)))
+            if (parallel(up, forward, 1e-6))
                 u->fail("must not be zero or parallel to the viewing direction");
-        } else if (!(glm::length(glm::cross(up, dir)) > 1e-6f * glm::length(dir))) {
+        } else if (parallel(up, forward, 1e-6)) {
             v.fail("the default up [0, 1, 0] is parallel to the viewing direction: give \"up\"");
         }
         const float fovy = scene_json::number_or(v, "fovy", 45.0f);
         if (!(fovy > 0.0f && fovy < 180.0f))
             v["fovy"].fail(fmt::format("must lie between 0 and 180 degrees, got {}", fovy));
         const float near_d = positive_or(v, "near", 0.1f);
+        // The view plane lies one unit from the eye (look_at()), the front plane at n = 1 - near:
+        // below kMinNear single precision cannot tell the two apart.
+        if (near_d < keys::kMinNear)
+            v["near"].fail(
+                fmt::format("must be at least {} (the front plane lies at 1 - near in "
+                            "single precision); got {}",
+                            keys::kMinNear, near_d));
         const float far_d = scene_json::number_or(v, "far", 100.0f);
         if (!(far_d > near_d))
             (v.has("far") ? v["far"] : v)
                 .fail(fmt::format("far ({}) must be greater than near ({})", far_d, near_d));
+        if (!(1.0f - far_d < 1.0f - near_d))
+            v["far"].fail(
+                fmt::format("far ({}) and near ({}) are the same plane in single "
+                            "precision (1 - far = 1 - near)",
+                            far_d, near_d));
         scene_.camera = look_at(eye, target, up, fovy, aspect, near_d, far_d);
     }
 
@@ -193,9 +237,11 @@ class Loader {
             v.expect_object(keys::kTexture);
             const Value name = v["name"];
             if (textures_.count(name.string()))
-                name.fail(fmt::format("texture {} is defined twice", scene_json::quote(name.string())));
+                name.fail(
+                    fmt::format("texture {} is defined twice", scene_json::quote(name.string())));
             const bool has_file = v.has("file"), has_procedural = v.has("procedural");
-            if (has_file == has_procedural) v.fail("needs exactly one of \"file\" and \"procedural\"");
+            if (has_file == has_procedural)
+                v.fail("needs exactly one of \"file\" and \"procedural\"");
             TextureEntry entry;
             if (has_file) {
                 if (v.has("size")) v["size"].fail("applies to procedural textures only");
@@ -206,16 +252,19 @@ class Loader {
                     try {
                         cached = load_texture(path);
                     } catch (const Error& e) {
-                        throw Error(fmt::format("{} (referenced by {}: {})", e.what(), file_, file.path()));
+                        throw Error(
+                            fmt::format("{} (referenced by {}: {})", e.what(), file_, file.path()));
                     }
                 }
                 entry.texture = cached;
             } else {
                 const Value pattern = v["procedural"];
                 if (!contains(keys::kProceduralTextures, pattern.string()))
-                    pattern.fail(fmt::format("unknown procedural texture {} (expected checker, stone or rings)",
-                                             scene_json::quote(pattern.string())));
-                const int size = scene_json::integer_or(v, "size", 1, keys::kMaxProceduralTextureSize, 256);
+                    pattern.fail(fmt::format(
+                        "unknown procedural texture {} (expected checker, stone or rings)",
+                        scene_json::quote(pattern.string())));
+                const int size =
+                    scene_json::integer_or(v, "size", 1, keys::kMaxProceduralTextureSize, 256);
                 entry.texture = make_procedural_texture(pattern.string(), size);
             }
             read_sampler(v, entry.sampler);
@@ -224,32 +273,27 @@ class Loader {
     }
 
     void read_sampler(const Value& v, Sampler& s) {
-        const auto name = [&](std::string_view key, auto parse, auto& field, const char* names) {
-            if (const auto e = v.find(key)) {
-                const auto parsed = parse(e->string());
-                if (!parsed)
-                    e->fail(fmt::format("unknown value {} (expected {})", scene_json::quote(e->string()), names));
-                field = *parsed;
-            }
-        };
-        name("filter", parse_texture_filter, s.filter, "nearest, bilinear, trilinear or anisotropic");
-        name("wrap", parse_texture_wrap, s.wrap_s, "repeat, clamp or mirror");
+        enum_or(v, "filter", parse_texture_filter, s.filter,
+                "nearest, bilinear, trilinear or anisotropic");
+        enum_or(v, "wrap", parse_texture_wrap, s.wrap_s, "repeat, clamp or mirror");
         s.wrap_t = s.wrap_s;
-        name("wrap_s", parse_texture_wrap, s.wrap_s, "repeat, clamp or mirror");
-        name("wrap_t", parse_texture_wrap, s.wrap_t, "repeat, clamp or mirror");
-        name("mode", parse_texture_mode, s.mode, "off, replace, blend or decal");
-        name("lod", parse_lod_rule, s.lod, "pixel or primitive");
+        enum_or(v, "wrap_s", parse_texture_wrap, s.wrap_s, "repeat, clamp or mirror");
+        enum_or(v, "wrap_t", parse_texture_wrap, s.wrap_t, "repeat, clamp or mirror");
+        enum_or(v, "mode", parse_texture_mode, s.mode, "off, replace, blend or decal");
+        enum_or(v, "lod", parse_lod_rule, s.lod, "pixel or primitive");
         s.lod_bias = scene_json::number_or(v, "lod_bias", s.lod_bias);
         s.min_lod = scene_json::number_or(v, "min_lod", s.min_lod);
         s.max_lod = scene_json::number_or(v, "max_lod", s.max_lod);
-        if (!(s.min_lod <= s.max_lod)) v.fail(fmt::format("min_lod ({}) must not exceed max_lod ({})", s.min_lod, s.max_lod));
+        if (!(s.min_lod <= s.max_lod))
+            v.fail(fmt::format("min_lod ({}) must not exceed max_lod ({})", s.min_lod, s.max_lod));
         s.max_anisotropy = scene_json::integer_or(v, "max_anisotropy", 1, 16, s.max_anisotropy);
     }
 
     void read_material_fields(const Value& v, Material& m) {
         if (const auto t = v.find("texture")) {
             const auto it = textures_.find(t->string());
-            if (it == textures_.end()) t->fail(fmt::format("unknown texture {}", scene_json::quote(t->string())));
+            if (it == textures_.end())
+                t->fail(fmt::format("unknown texture {}", scene_json::quote(t->string())));
             m.texture = it->second.texture;
             m.sampler = it->second.sampler;
         }
@@ -264,21 +308,14 @@ class Loader {
             if (!(m.alpha >= 0.0f && m.alpha <= 1.0f))
                 a->fail(fmt::format("must lie in [0, 1], got {}", m.alpha));
         }
-        if (const auto s = v.find("shading")) {
-            m.shading = parse_shading(s->string());
-            if (!m.shading)
-                s->fail(fmt::format("unknown value {} (expected flat, gouraud, phong or fast_phong)",
-                                    scene_json::quote(s->string())));
+        if (v.has("shading")) {
+            Shading shading{};
+            enum_or(v, "shading", parse_shading, shading, "flat, gouraud, phong or fast_phong");
+            m.shading = shading;
         }
-        if (const auto s = v.find("lighting_model")) {
-            const auto model = parse_lighting_model(s->string());
-            if (!model)
-                s->fail(fmt::format(
-                    "unknown value {} (expected phong, blinn, cook_torrance or strauss)",
-                    scene_json::quote(s->string())));
-            m.model = *model;
-        }
-        const auto unit = [&](std::string_view key, float& field) {
+        enum_or(v, "lighting_model", parse_lighting_model, m.model,
+                "phong, blinn, cook_torrance or strauss");
+        const auto in_unit = [&](std::string_view key, float& field) {
             if (const auto x = v.find(key)) {
                 field = x->number();
                 if (!(field >= 0.0f && field <= 1.0f))
@@ -300,9 +337,9 @@ class Loader {
             m.ior = n->number();
             if (!(m.ior >= 1.0f)) n->fail(fmt::format("must be 1 or more, got {}", m.ior));
         }
-        unit("smoothness", m.smoothness);
-        unit("metalness", m.metalness);
-        unit("transparency", m.transparency);
+        in_unit("smoothness", m.smoothness);
+        in_unit("metalness", m.metalness);
+        in_unit("transparency", m.transparency);
     }
 
     void read_materials(const Value& root) {
@@ -366,8 +403,8 @@ class Loader {
                 l.type = LightType::Directional;
                 const Value d = v["direction"];
                 l.direction = d.vec3();
-                if (!(glm::length(l.direction) > 0.0f)) d.fail("must not be the zero vector");
-                l.direction = glm::normalize(l.direction);
+                if (!(length(l.direction) > 0.0)) d.fail("must not be the zero vector");
+                l.direction = unit(l.direction);
             } else {
                 type.fail(
                     fmt::format("unknown light type {} (expected ambient, point or "
@@ -456,8 +493,8 @@ class Loader {
     const std::string& file_;
     const std::string base_dir_;
     Scene scene_;
-    std::map<std::string, TextureEntry> textures_;                            // by name
-    std::map<std::string, std::shared_ptr<const Texture>> texture_files_;    // by path, loaded once
+    std::map<std::string, TextureEntry> textures_;                         // by name
+    std::map<std::string, std::shared_ptr<const Texture>> texture_files_;  // by path, loaded once
     std::map<std::string, std::uint32_t> materials_;        // the file's named materials
     std::map<std::string, std::uint32_t> model_materials_;  // first of each model's, once added
     MeshReader meshes_;

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <functional>
 #include <glm/gtc/matrix_transform.hpp>
@@ -174,10 +175,11 @@ MeshParts MeshReader::read_inline(const Value& v) {
         m.normals.reserve(nv);
         for (std::size_t i = 0; i < nv; ++i) {
             const Value e = list->at(i);
-            const glm::vec3 n = e.vec3();
-            const float len = glm::length(n);
-            if (!(len > 0.0f) || !std::isfinite(len)) e.fail("a normal must not be zero");
-            m.normals.push_back(n / len);
+            // Normalised in double: the squared length of [0, 0, 1e20] overflows float.
+            const glm::dvec3 n(e.vec3());
+            const double len = glm::length(n);
+            if (!(len > 0.0)) e.fail("a normal must not be zero");
+            m.normals.push_back(glm::vec3(n / len));
         }
     }
     if (const auto list = v.find("colours")) {
@@ -258,15 +260,28 @@ glm::mat4 read_transforms(const Value& list) {
                                                         : glm::vec3(0, 0, 1);
             step = glm::rotate(glm::mat4(1.0f), glm::radians(arg.number()), axis);
         }
-        m = step * m;
+        // Composed in double, so that the step at fault is the one named when the product
+        // leaves single precision (two scales of 1e20 make 1e40).
+        const glm::dmat4 product = glm::dmat4(step) * glm::dmat4(m);
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 4; ++r)
+                if (!(std::fabs(product[c][r]) <= double{FLT_MAX}))
+                    t.fail("the composite transform up to here exceeds single-precision range");
+        m = glm::mat4(product);
     }
-    // Normals go through the inverse transpose (section 3.1): it must exist.
-    const double det = glm::determinant(glm::dmat3(glm::mat3(m)));
-    if (!std::isfinite(det) || std::fabs(det) < 1e-30)
-        list.fail(fmt::format("the composite transform is singular (determinant {})", det));
-    for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 4; ++r)
-            if (!std::isfinite(m[c][r])) list.fail("the composite transform is not finite");
+    // Normals go through the inverse transpose (section 3.1): it must exist. The determinant is
+    // compared with the scale of the matrix (its largest entry cubed), so that a uniform scale by
+    // 1e-20 or 1e20 is as invertible as the identity; only a transform flattening space is not.
+    const glm::dmat3 linear{glm::mat3(m)};
+    double largest = 0.0;
+    for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r) largest = std::max(largest, std::fabs(linear[c][r]));
+    const double relative = glm::determinant(linear / largest);
+    if (!(std::fabs(relative) >= 1e-30))
+        list.fail(
+            fmt::format("the composite transform is singular (determinant {} relative to "
+                        "its scale)",
+                        relative));
     return m;
 }
 
