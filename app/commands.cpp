@@ -1,11 +1,14 @@
 // tessera render and tessera bench.
 #include "commands.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <vector>
-
-#include <fmt/format.h>
 
 #include "tessera/tessera.h"
 
@@ -13,6 +16,45 @@ namespace tessera::cli {
 namespace {
 
 namespace fs = std::filesystem;
+
+// "--max-memory 4G": bytes, or a number with K, M, G or T (powers of 1024, "GiB" and "GB" alike).
+std::uint64_t parse_size(const std::string& text) {
+    const auto bad = [&] {
+        return Error(
+            fmt::format("--max-memory: {} is not a size (bytes, or a number with K, M, "
+                        "G or T)",
+                        text.empty() ? "''" : "'" + text + "'"));
+    };
+    std::size_t used = 0;
+    double value = 0;
+    try {
+        value = std::stod(text, &used);
+    } catch (const std::exception&) {
+        throw bad();
+    }
+    std::string unit = text.substr(used);
+    for (char& c : unit) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    if (unit.size() > 1 && unit.back() == 'B') unit.pop_back();
+    if (unit.size() > 1 && unit.back() == 'I') unit.pop_back();
+    double scale = 1;
+    if (unit == "K")
+        scale = 0x1p10;
+    else if (unit == "M")
+        scale = 0x1p20;
+    else if (unit == "G")
+        scale = 0x1p30;
+    else if (unit == "T")
+        scale = 0x1p40;
+    else if (!unit.empty() && unit != "B")
+        throw bad();
+    const double bytes = value * scale;
+    if (!(bytes >= 1 && bytes < 0x1p63)) throw bad();
+    return static_cast<std::uint64_t>(bytes);
+}
+
+std::uint64_t max_memory(const Overrides& o) {
+    return o.max_memory ? parse_size(*o.max_memory) : 0;
+}
 
 bool has_extension(const std::string& path, const char* ext) {
     std::string e = fs::path(path).extension().string();
@@ -48,7 +90,8 @@ Scene gallery_scene(const std::string& input, const Overrides& o) {
         if (g.name == name) return std::move(g.scene);
         names += (names.empty() ? "" : ", ") + g.name;
     }
-    throw Error(fmt::format("{}: no gallery scene of that name (expected one of: {})", input, names));
+    throw Error(
+        fmt::format("{}: no gallery scene of that name (expected one of: {})", input, names));
 }
 
 Scene load_input(const std::string& input, const Overrides& o) {
@@ -56,11 +99,12 @@ Scene load_input(const std::string& input, const Overrides& o) {
     if (input.rfind("gallery:", 0) == 0) {
         s = gallery_scene(input, o);
     } else if (has_extension(input, ".obj")) {
-        s = load_model_scene(input, o.width.value_or(800), o.height.value_or(600));
+        s = load_model_scene(input, o.width.value_or(800), o.height.value_or(600), max_memory(o));
     } else {
         LoadOptions lo;
         lo.width = o.width;
         lo.height = o.height;
+        lo.max_memory = max_memory(o);
         s = load_scene(input, lo);
     }
     apply(o, s);
@@ -73,14 +117,22 @@ void print_stats(const Stats& st, StatsFormat f) {
     if (f == StatsFormat::Json) fmt::print("{}\n", format_stats_json(st));
 }
 
+// What was printed must have reached standard output: a full disk or a closed pipe is an error,
+// not a silent success.
+void finish_stdout() {
+    if (std::fflush(stdout) != 0 || std::ferror(stdout))
+        throw Error(fmt::format("standard output: cannot write: {}", std::strerror(errno)));
+}
+
 int render_gallery(const RenderArgs& a) {
-    const fs::path dir = a.output.empty() ? fs::path(".") : fs::path(a.output);
+    const fs::path dir = a.output ? fs::path(*a.output) : fs::path(".");
     std::error_code ec;
     fs::create_directories(dir, ec);
     if (ec) throw Error(fmt::format("{}: cannot create folder: {}", dir.string(), ec.message()));
     Renderer renderer;
     FrameBuffer fb;
-    for (GalleryScene& g : gallery(a.overrides.width.value_or(640), a.overrides.height.value_or(480))) {
+    for (GalleryScene& g :
+         gallery(a.overrides.width.value_or(640), a.overrides.height.value_or(480))) {
         apply(a.overrides, g.scene);
         const Stats& st = renderer.render(g.scene, fb);
         const std::string path = (dir / (g.name + ".png")).string();
@@ -95,28 +147,39 @@ int render_gallery(const RenderArgs& a) {
 
 int render(const RenderArgs& a) {
     try {
-        if (a.input.empty()) return render_gallery(a);
+        max_memory(a.overrides);  // a bad size is an error for the gallery too
+        if (a.output && a.output->empty())
+            throw Error("-o: the output path is empty (leave -o out for out.png)");
+        remove_partial_output_on_signals();
+        if (a.input.empty()) {
+            render_gallery(a);
+            finish_stdout();
+            return 0;
+        }
         Scene scene = load_input(a.input, a.overrides);
         Renderer renderer;
         FrameBuffer fb;
         const Stats& st = renderer.render(scene, fb);
-        const std::string out = a.output.empty() ? "out.png" : a.output;
+        const std::string out = a.output.value_or("out.png");
         write_png(fb, out);
         if (a.stats != StatsFormat::Json) fmt::print("wrote {}\n", out);
         print_stats(st, a.stats);
+        finish_stdout();
         return 0;
     } catch (const Error& e) {
         fmt::print(stderr, "tessera: error: {}\n", e.what());
         return 2;
     } catch (const std::bad_alloc&) {
-        fmt::print(stderr, "tessera: error: {}: out of memory\n", a.input.empty() ? "gallery" : a.input);
+        fmt::print(stderr, "tessera: error: {}: out of memory\n",
+                   a.input.empty() ? "gallery" : a.input);
         return 2;
     }
 }
 
 int bench(const BenchArgs& a) {
     try {
-        if (a.frames < 1 || a.warmup < 0) throw Error("bench: --frames must be >= 1 and --warmup >= 0");
+        if (a.frames < 1 || a.warmup < 0)
+            throw Error("bench: --frames must be >= 1 and --warmup >= 0");
         Scene scene = load_input(a.input, a.overrides);
         Renderer renderer;
         FrameBuffer fb;
@@ -132,13 +195,18 @@ int bench(const BenchArgs& a) {
             fmt::print("{}: {}x{}, {} triangles, {} frames after {} warm-up, {} threads\n", a.input,
                        scene.width, scene.height, median.triangles_in, a.frames, a.warmup,
                        median.threads);
-            fmt::print("median frame {:.3f} ms (min {:.3f}, max {:.3f}); the median frame's split:\n",
-                       median.frame_ms, runs.front().frame_ms, runs.back().frame_ms);
+            fmt::print(
+                "median frame {:.3f} ms (min {:.3f}, max {:.3f}); the median frame's split:\n",
+                median.frame_ms, runs.front().frame_ms, runs.back().frame_ms);
             fmt::print("{}", format_stats_text(median));
         }
+        finish_stdout();
         return 0;
     } catch (const Error& e) {
         fmt::print(stderr, "tessera: error: {}\n", e.what());
+        return 2;
+    } catch (const std::bad_alloc&) {
+        fmt::print(stderr, "tessera: error: {}: out of memory\n", a.input);
         return 2;
     }
 }

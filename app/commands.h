@@ -14,6 +14,7 @@ namespace tessera::cli {
 struct Overrides {
     std::optional<int> width, height;
     std::optional<int> chunk_size, threads;
+    std::optional<std::string> max_memory;  // "4G", "512M", "1000000"
     std::optional<ClipMode> clip;
     std::optional<Shading> shading;
     std::optional<DepthFunc> depth_func;
@@ -28,8 +29,8 @@ struct Overrides {
 enum class StatsFormat { None, Text, Json };
 
 struct RenderArgs {
-    std::string input;   // scene .json, model .obj, or empty for the gallery
-    std::string output;  // PNG path, or the gallery's folder
+    std::string input;                  // scene .json, model .obj, or empty for the gallery
+    std::optional<std::string> output;  // PNG path, or the gallery's folder; given empty: an error
     StatsFormat stats = StatsFormat::None;
     Overrides overrides;
 };

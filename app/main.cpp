@@ -1,8 +1,10 @@
 // tessera's command line: argument parsing only; the commands live in commands.cpp and use
-// nothing but the library's public API.
-#include <map>
-
+// nothing but the library's public API. Every error, CLI11's included, is one line on stderr
+// starting "tessera: error:", with exit status 2.
 #include <CLI/CLI.hpp>
+#include <cstdio>
+#include <string>
+#include <vector>
 
 #include "commands.h"
 
@@ -10,43 +12,72 @@ namespace {
 
 using namespace tessera;
 
+// An enum-valued flag: the names as the scene format spells them, shown in --help as
+// "clip | scissor", and an unknown name refused in one line listing them.
 template <typename E>
-std::map<std::string, E> names(std::initializer_list<E> values) {
-    std::map<std::string, E> m;
-    for (E v : values) m.emplace(std::string(to_string(v)), v);
-    return m;
+void add_enum(CLI::App& cmd, const std::string& flag, std::optional<E>& field,
+              std::initializer_list<E> values, const std::string& what) {
+    std::vector<std::string> names;
+    for (E v : values) names.emplace_back(to_string(v));
+    std::string shown;
+    for (const std::string& n : names) shown += (shown.empty() ? "" : " | ") + n;
+    std::vector<E> all(values);
+    cmd.add_option_function<std::string>(
+           flag,
+           [&field, all](const std::string& s) {
+               for (E v : all)
+                   if (to_string(v) == s) field = v;
+           },
+           what.empty() ? shown : shown + " (" + what + ")")
+        ->type_name("")
+        ->check(CLI::Validator(
+            [names, shown](std::string& s) -> std::string {
+                for (const std::string& n : names)
+                    if (n == s) return "";
+                return "unknown value '" + s + "' (expected " + shown + ")";
+            },
+            ""));
 }
 
 void add_overrides(CLI::App& cmd, cli::Overrides& o) {
     cmd.add_option("--width", o.width, "viewport width in pixels")->check(CLI::Range(1, 8192));
     cmd.add_option("--height", o.height, "viewport height in pixels")->check(CLI::Range(1, 8192));
-    cmd.add_option("--chunk-size", o.chunk_size, "chunk side in pixels")
+    cmd.add_option("--chunk-size", o.chunk_size, "chunk side in pixels: 8 | 16 | 32 | 64 | 128")
         ->check(CLI::IsMember({8, 16, 32, 64, 128}));
-    cmd.add_option("--threads", o.threads, "worker threads (0 = every core)")->check(CLI::Range(0, 1024));
-    cmd.add_option("--clip", o.clip, "clip | scissor")
-        ->transform(CLI::CheckedTransformer(names({ClipMode::Clip, ClipMode::Scissor})));
-    cmd.add_option("--shading", o.shading,
-                   "flat | gouraud | phong | fast_phong (for every material, overriding theirs)")
-        ->transform(CLI::CheckedTransformer(
-            names({Shading::Flat, Shading::Gouraud, Shading::Phong, Shading::FastPhong})));
-    cmd.add_option("--depth-func", o.depth_func,
-                   "never | less | equal | lequal | greater | notequal | gequal | always")
-        ->transform(CLI::CheckedTransformer(names(
-            {DepthFunc::Never, DepthFunc::Less, DepthFunc::Equal, DepthFunc::LessEqual,
-             DepthFunc::Greater, DepthFunc::NotEqual, DepthFunc::GreaterEqual, DepthFunc::Always})));
-    cmd.add_option("--cull", o.cull, "none | back | front")
-        ->transform(CLI::CheckedTransformer(names({CullMode::None, CullMode::Back, CullMode::Front})));
-    cmd.add_option("--antialias", o.antialias, "none | abuffer8 | abuffer16")
-        ->transform(CLI::CheckedTransformer(names({Antialias::None, Antialias::ABuffer8, Antialias::ABuffer16})));
-    cmd.add_option("--interpolation", o.interpolation, "perspective | affine")
-        ->transform(CLI::CheckedTransformer(names({Interpolation::Perspective, Interpolation::Affine})));
-    cmd.add_option("--filter", o.filter, "every texture's filter: nearest | bilinear | trilinear | anisotropic")
-        ->transform(CLI::CheckedTransformer(names({TextureFilter::Nearest, TextureFilter::Bilinear,
-                                                   TextureFilter::Trilinear, TextureFilter::Anisotropic})));
-    cmd.add_option("--lod", o.lod, "every texture's level-of-detail rule: pixel | primitive")
-        ->transform(CLI::CheckedTransformer(names({LodRule::Pixel, LodRule::Primitive})));
-    cmd.add_option("--profile", o.profile, "thesis | gl (OpenGL's lighting and fill rule)")
-        ->transform(CLI::CheckedTransformer(names({Profile::Thesis, Profile::GL})));
+    cmd.add_option("--threads", o.threads, "worker threads (0 = every core)")
+        ->check(CLI::Range(0, 1024));
+    cmd.add_option("--max-memory", o.max_memory,
+                   "memory the scene may need, checked before allocating: bytes or with K, M, G "
+                   "(default: half the physical memory)");
+    add_enum(cmd, "--clip", o.clip, {ClipMode::Clip, ClipMode::Scissor}, "");
+    add_enum(cmd, "--shading", o.shading,
+             {Shading::Flat, Shading::Gouraud, Shading::Phong, Shading::FastPhong},
+             "for every material, overriding theirs");
+    add_enum(cmd, "--depth-func", o.depth_func,
+             {DepthFunc::Never, DepthFunc::Less, DepthFunc::Equal, DepthFunc::LessEqual,
+              DepthFunc::Greater, DepthFunc::NotEqual, DepthFunc::GreaterEqual, DepthFunc::Always},
+             "");
+    add_enum(cmd, "--cull", o.cull, {CullMode::None, CullMode::Back, CullMode::Front}, "");
+    add_enum(cmd, "--antialias", o.antialias,
+             {Antialias::None, Antialias::ABuffer8, Antialias::ABuffer16}, "");
+    add_enum(cmd, "--interpolation", o.interpolation,
+             {Interpolation::Perspective, Interpolation::Affine}, "");
+    add_enum(cmd, "--filter", o.filter,
+             {TextureFilter::Nearest, TextureFilter::Bilinear, TextureFilter::Trilinear,
+              TextureFilter::Anisotropic},
+             "every texture's filter");
+    add_enum(cmd, "--lod", o.lod, {LodRule::Pixel, LodRule::Primitive},
+             "every texture's level-of-detail rule");
+    add_enum(cmd, "--profile", o.profile, {Profile::Thesis, Profile::GL},
+             "OpenGL's lighting and fill rule");
+}
+
+// CLI11's messages may span lines ("...\nRun with --help for more information."): one line.
+std::string one_line(const std::string& s) {
+    std::string out;
+    for (const char c : s) out += c == '\n' || c == '\r' ? ' ' : c;
+    while (!out.empty() && out.back() == ' ') out.pop_back();
+    return out;
 }
 
 }  // namespace
@@ -60,20 +91,24 @@ int main(int argc, char** argv) {
     std::string stats;
     CLI::App* render = app.add_subcommand(
         "render", "render a scene (.json), a model (.obj) or, with no input, the built-in gallery");
-    render->add_option("input", r.input,
-                       "scene file (.json), model (.obj) or gallery:NAME; none = the whole gallery");
+    render->add_option(
+        "input", r.input,
+        "scene file (.json), model (.obj) or gallery:NAME; none = the whole gallery");
     render->add_option("-o,--output", r.output,
                        "PNG to write (default out.png); for the gallery, the folder (default .)");
-    render->add_option("--stats", stats, "print per-stage figures: text (default) or json")
+    render->add_option("--stats", stats, "print per-stage figures: text (default) | json")
         ->expected(0, 1)
         ->default_str("text")
         ->check(CLI::IsMember({"", "text", "json"}));
     add_overrides(*render, r.overrides);
 
     cli::BenchArgs b;
-    CLI::App* bench = app.add_subcommand("bench", "render a scene repeatedly and print the median frame time");
-    bench->add_option("input", b.input, "scene file (.json), model (.obj) or gallery:NAME")->required();
-    bench->add_option("--frames", b.frames, "frames to time (default 10)")->check(CLI::Range(1, 100000));
+    CLI::App* bench =
+        app.add_subcommand("bench", "render a scene repeatedly and print the median frame time");
+    bench->add_option("input", b.input, "scene file (.json), model (.obj) or gallery:NAME")
+        ->required();
+    bench->add_option("--frames", b.frames, "frames to time (default 10)")
+        ->check(CLI::Range(1, 100000));
     bench->add_option("--warmup", b.warmup, "frames rendered first and not timed (default 2)")
         ->check(CLI::Range(0, 1000));
     bench->add_flag("--json", b.json, "print the median frame's stats as JSON");
@@ -81,12 +116,20 @@ int main(int argc, char** argv) {
 
     try {
         app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        const int code = app.exit(e);
-        return code == 0 ? 0 : 2;
+        std::fprintf(stderr, "tessera: error: %s (see tessera --help)\n",
+                     one_line(e.what()).c_str());
+        return 2;
     }
     if (*render) {
-        if (render->count("--stats")) r.stats = stats == "json" ? cli::StatsFormat::Json : cli::StatsFormat::Text;
+        if (render->count("--stats"))
+            r.stats = stats == "json" ? cli::StatsFormat::Json : cli::StatsFormat::Text;
         return cli::render(r);
     }
     return cli::bench(b);

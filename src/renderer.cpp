@@ -1,6 +1,11 @@
 // The public Renderer: validates the scene, then runs the pipeline on memory kept between frames.
 #include "tessera/renderer.h"
 
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+
+#include <optional>
+
 #include "pipeline.h"
 
 namespace tessera {
@@ -15,6 +20,12 @@ Renderer::~Renderer() = default;
 
 const Stats& Renderer::render(const Scene& scene, FrameBuffer& out) {
     validate(scene, "scene");
+    // More threads than cores is the caller's choice (Options::threads allows 1024): without
+    // raising TBB's limit for the frame, TBB would run fewer and print a warning of its own.
+    std::optional<tbb::global_control> allow;
+    if (scene.options.threads > tbb::info::default_concurrency())
+        allow.emplace(tbb::global_control::max_allowed_parallelism,
+                      static_cast<std::size_t>(scene.options.threads));
     impl_->stats = render_frame(scene, *impl_->memory, out);
     return impl_->stats;
 }

@@ -1,5 +1,7 @@
 // The command line as a user meets it: bad input gives one line naming the file and the problem,
 // exit status 2, and no PNG; good input writes the images it says it wrote.
+#include <gtest/gtest.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -7,8 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
-
-#include <gtest/gtest.h>
+#include <vector>
 
 namespace {
 
@@ -19,14 +20,16 @@ struct RunResult {
     std::string out, err;
 };
 
-RunResult run(const std::string& args) {
+// Runs a shell command line, its output captured.
+RunResult run_shell(const std::string& command) {
     // ctest runs each test in its own process, several at once: one folder per process.
     static int calls = 0;
-    const fs::path dir = fs::temp_directory_path() / ("tessera_cli_test_" + std::to_string(getpid()));
+    const fs::path dir =
+        fs::temp_directory_path() / ("tessera_cli_test_" + std::to_string(getpid()));
     fs::create_directories(dir);
     const std::string stem = (dir / std::to_string(calls++)).string();
     const std::string out = stem + ".out", err = stem + ".err";
-    const std::string cmd = std::string(TESSERA_CLI) + " " + args + " >" + out + " 2>" + err;
+    const std::string cmd = "{ " + command + "; } >" + out + " 2>" + err;
     const int raw = std::system(cmd.c_str());
     auto slurp = [](const std::string& p) {
         std::ifstream f(p);
@@ -35,8 +38,12 @@ RunResult run(const std::string& args) {
     return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
 }
 
+// Runs the CLI with `args`.
+RunResult run(const std::string& args) { return run_shell(std::string(TESSERA_CLI) + " " + args); }
+
 fs::path scratch(const std::string& name) {
-    const fs::path dir = fs::temp_directory_path() / ("tessera_cli_test_" + std::to_string(getpid())) / name;
+    const fs::path dir =
+        fs::temp_directory_path() / ("tessera_cli_test_" + std::to_string(getpid())) / name;
     fs::remove_all(dir);
     fs::create_directories(dir);
     return dir;
@@ -47,7 +54,20 @@ std::string write(const fs::path& p, const std::string& text) {
     return p.string();
 }
 
-void expect_bad_input(const std::string& name, const std::string& text, const std::string& must_say) {
+std::size_t files_in(const fs::path& dir) {
+    std::size_t n = 0;
+    for (const auto& e : fs::directory_iterator(dir)) n += e.exists() || e.is_symlink();
+    return n;
+}
+
+std::string names_in(const fs::path& dir) {
+    std::string names;
+    for (const auto& e : fs::directory_iterator(dir)) names += e.path().filename().string() + " ";
+    return names;
+}
+
+void expect_bad_input(const std::string& name, const std::string& text,
+                      const std::string& must_say) {
     const fs::path dir = scratch(name);
     const std::string scene = write(dir / (name + ".json"), text);
     const std::string png = (dir / "out.png").string();
@@ -57,7 +77,7 @@ void expect_bad_input(const std::string& name, const std::string& text, const st
     EXPECT_NE(r.err.find(must_say), std::string::npos) << name << ": " << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << name << ": " << r.err;
     EXPECT_FALSE(fs::exists(png)) << name;
-    EXPECT_FALSE(fs::exists(png + ".tmp")) << name;
+    EXPECT_EQ(files_in(dir), 1u) << name;  // the scene alone: no temporary file left
 }
 
 const char* kGood = R"({"objects": [{"mesh": {"generator": "sphere"}}]})";
@@ -65,24 +85,34 @@ const char* kGood = R"({"objects": [{"mesh": {"generator": "sphere"}}]})";
 TEST(Cli, BadInputGivesOneLineAndExitStatus2) {
     expect_bad_input("malformed", R"({"objects": [ )", "parse error");
     expect_bad_input("unknown_key", R"({"objects": [], "lighs": []})", "lighs");
-    expect_bad_input("wrong_type", R"({"objects": [{"mesh": {"generator": "sphere", "radius": "big"}}]})", "radius");
-    expect_bad_input("missing_model", R"({"objects": [{"mesh": {"file": "nothere.obj"}}]})", "nothere.obj");
-    expect_bad_input("infinite", R"({"objects": [{"mesh": {"generator": "sphere", "radius": 1e999}}]})", "1e999");
-    expect_bad_input("index_range",
-                     R"({"objects": [{"mesh": {"positions": [[0,0,0],[1,0,0],[0,1,0]], "triangles": [[0,1,7]]}}]})",
-                     "7");
-    expect_bad_input("empty_mesh", R"({"objects": [{"mesh": {"positions": [], "triangles": []}}]})", "empty");
-    expect_bad_input("bad_option", R"({"objects": [], "options": {"depth_func": "sometimes"}})", "depth_func");
+    expect_bad_input("wrong_type",
+                     R"({"objects": [{"mesh": {"generator": "sphere", "radius": "big"}}]})",
+                     "radius");
+    expect_bad_input("missing_model", R"({"objects": [{"mesh": {"file": "nothere.obj"}}]})",
+                     "nothere.obj");
+    expect_bad_input("infinite",
+                     R"({"objects": [{"mesh": {"generator": "sphere", "radius": 1e999}}]})",
+                     "1e999");
+    expect_bad_input(
+        "index_range",
+        R"({"objects": [{"mesh": {"positions": [[0,0,0],[1,0,0],[0,1,0]], "triangles": [[0,1,7]]}}]})",
+        "7");
+    expect_bad_input("empty_mesh", R"({"objects": [{"mesh": {"positions": [], "triangles": []}}]})",
+                     "empty");
+    expect_bad_input("bad_option", R"({"objects": [], "options": {"depth_func": "sometimes"}})",
+                     "depth_func");
 }
 
 TEST(Cli, BadTexturesGiveOneLineAndExitStatus2) {
     expect_bad_input("missing_texture",
-                     R"({"textures": [{"name": "t", "file": "nothere.png"}], "objects": []})", "nothere.png");
+                     R"({"textures": [{"name": "t", "file": "nothere.png"}], "objects": []})",
+                     "nothere.png");
     // A PNG signature followed by garbage.
     const fs::path dir = scratch("corrupt_png");
     write(dir / "bad.png", std::string("\x89PNG\r\n\x1a\n", 8) + std::string(200, 'x'));
-    const std::string scene = write(dir / "corrupt_png.json",
-                                    R"({"textures": [{"name": "t", "file": "bad.png"}], "objects": []})");
+    const std::string scene =
+        write(dir / "corrupt_png.json",
+              R"({"textures": [{"name": "t", "file": "bad.png"}], "objects": []})");
     const RunResult r = run("render " + scene + " -o " + (dir / "out.png").string());
     EXPECT_EQ(r.status, 2) << r.err;
     EXPECT_NE(r.err.find("bad.png"), std::string::npos) << r.err;
@@ -107,8 +137,8 @@ TEST(Cli, BadFlagValueIsRejected) {
 TEST(Cli, HelpListsThePipelineOptions) {
     const RunResult r = run("render --help");
     EXPECT_EQ(r.status, 0);
-    for (const char* flag : {"--chunk-size", "--threads", "--clip", "--shading", "--depth-func", "--cull",
-                             "--profile", "--stats", "--width", "--height"})
+    for (const char* flag : {"--chunk-size", "--threads", "--clip", "--shading", "--depth-func",
+                             "--cull", "--profile", "--stats", "--width", "--height"})
         EXPECT_NE(r.out.find(flag), std::string::npos) << flag;
 }
 
@@ -116,7 +146,8 @@ TEST(Cli, RendersASceneAndReportsStats) {
     const fs::path dir = scratch("good");
     const std::string scene = write(dir / "s.json", kGood);
     const std::string png = (dir / "s.png").string();
-    const RunResult r = run("render " + scene + " -o " + png + " --width 64 --height 48 --stats=json");
+    const RunResult r =
+        run("render " + scene + " -o " + png + " --width 64 --height 48 --stats=json");
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_TRUE(fs::exists(png));
     EXPECT_NE(r.out.find("\"pixels_shaded\""), std::string::npos) << r.out;
@@ -135,15 +166,152 @@ TEST(Cli, GalleryWritesOnePngPerScene) {
 TEST(Cli, RendersOneGallerySceneByNameUnderEitherProfile) {
     const fs::path dir = scratch("gallery_one");
     const std::string png = (dir / "cone.png").string();
-    RunResult r = run("render gallery:fig5_2_cone -o " + png + " --width 64 --height 48 --profile gl");
+    RunResult r =
+        run("render gallery:fig5_2_cone -o " + png + " --width 64 --height 48 --profile gl");
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_TRUE(fs::exists(png));
-    r = run("bench gallery:fig5_2_cone --frames 1 --warmup 0 --width 32 --height 24 --profile thesis");
+    r = run(
+        "bench gallery:fig5_2_cone --frames 1 --warmup 0 --width 32 --height 24 --profile thesis");
     EXPECT_EQ(r.status, 0) << r.err;
     r = run("render gallery:no_such_scene -o " + png);
     EXPECT_EQ(r.status, 2);
-    EXPECT_NE(r.err.find("gallery:no_such_scene: no gallery scene of that name"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("gallery:no_such_scene: no gallery scene of that name"), std::string::npos)
+        << r.err;
     EXPECT_EQ(run("render gallery:fig5_2_cone --profile opengl -o " + png).status, 2);
+}
+
+TEST(Cli, EveryErrorIsOneLinePrefixedTessera) {
+    const fs::path dir = scratch("messages");
+    const std::string scene = write(dir / "s.json", kGood);
+    const std::string png = (dir / "o.png").string();
+    for (const std::string& args : std::vector<std::string>{
+             "render --width abc", "render --clip bogus", "render --no-such-flag", "bench",
+             "render " + scene + " --max-memory lots -o " + png, "frobnicate",
+             "render " + scene + " --threads 2000"}) {
+        SCOPED_TRACE(args);
+        const RunResult r = run(args);
+        EXPECT_EQ(r.status, 2);
+        EXPECT_EQ(r.err.rfind("tessera: error: ", 0), 0u) << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    }
+    // More threads than cores: done as asked, without a word from TBB.
+    const RunResult many =
+        run("render " + scene + " --threads 1000 --width 32 --height 24 -o " + png);
+    EXPECT_EQ(many.status, 0) << many.err;
+    EXPECT_EQ(many.err, "");
+}
+
+TEST(Cli, HelpShowsEnumNamesPlainly) {
+    const RunResult r = run("render --help");
+    EXPECT_NE(r.out.find("clip | scissor"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("none | abuffer8 | abuffer16"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("->"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("--max-memory"), std::string::npos) << r.out;
+}
+
+TEST(Cli, MaxMemoryRefusesBeforeRendering) {
+    const fs::path dir = scratch("max_memory");
+    const std::string scene =
+        write(dir / "plane.json", R"({"objects": [{"mesh": {"generator": "plane", "nx": 512}}]})");
+    const std::string png = (dir / "o.png").string();
+    const RunResult r = run("render " + scene + " --max-memory 100M -o " + png);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("plane.json: objects[0].mesh: the scene's meshes would need about"),
+              std::string::npos)
+        << r.err;
+    EXPECT_NE(r.err.find("--max-memory"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(png));
+    EXPECT_EQ(run("render " + scene + " --max-memory 2G --width 32 --height 24 -o " + png).status,
+              0);
+    EXPECT_EQ(run("render gallery:fig5_2_cone --max-memory 0.5 -o " + png).status, 2);
+}
+
+// Output is written safely: a new file with a unique name, renamed into place; nothing planted
+// beside the target is written through or destroyed; only regular files are replaced.
+TEST(Cli, OutputNeverWritesThroughPlantedFilesOrLinks) {
+    const fs::path dir = scratch("planted");
+    const std::string scene = write(dir / "s.json", kGood);
+    const std::string victim = write(dir / "victim.txt", "precious");
+    fs::create_symlink(dir / "victim.txt", dir / "x.png.tmp");
+    write(dir / "y.png.tmp", "user data");
+    const auto small = std::string(" --width 32 --height 24");
+    ASSERT_EQ(run("render " + scene + small + " -o " + (dir / "x.png").string()).status, 0);
+    ASSERT_EQ(run("render " + scene + small + " -o " + (dir / "y.png").string()).status, 0);
+    const auto slurp = [](const fs::path& p) {
+        std::ifstream f(p);
+        return std::string(std::istreambuf_iterator<char>(f), {});
+    };
+    EXPECT_EQ(slurp(victim), "precious");
+    EXPECT_TRUE(fs::is_symlink(dir / "x.png.tmp"));
+    EXPECT_EQ(slurp(dir / "y.png.tmp"), "user data");
+    EXPECT_EQ(files_in(dir), 6u);  // scene, victim, link, user file, two images
+
+    // A link as the target is refused, and neither it nor what it names changes.
+    fs::create_symlink(dir / "victim.txt", dir / "link.png");
+    RunResult r = run("render " + scene + small + " -o " + (dir / "link.png").string());
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("is a symbolic link"), std::string::npos) << r.err;
+    EXPECT_TRUE(fs::is_symlink(dir / "link.png"));
+    EXPECT_EQ(slurp(victim), "precious");
+    // So are a folder, a device and an empty name.
+    r = run("render " + scene + small + " -o " + dir.string());
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("is a directory"), std::string::npos) << r.err;
+    r = run("render " + scene + small + " -o /dev/null");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("/dev/null: cannot write PNG: is not a regular file"), std::string::npos)
+        << r.err;
+    EXPECT_TRUE(fs::is_character_file("/dev/null"));
+    r = run_shell("cd " + dir.string() + " && " + TESSERA_CLI + " render " + scene + " -o ''");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("the output path is empty"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "out.png"));
+}
+
+TEST(Cli, TwoRendersToOnePathBothSucceedWithAWholeImage) {
+    const fs::path dir = scratch("race");
+    const std::string a = write(dir / "a.json", kGood);
+    const std::string b = write(
+        dir / "b.json", R"({"objects": [{"mesh": {"generator": "cube"}, "colour": [1, 0, 0]}]})");
+    const std::string png = (dir / "o.png").string();
+    const std::string cli = TESSERA_CLI;
+    const RunResult r = run_shell(cli + " render " + a + " -o " + png + " & p1=$!; " + cli +
+                                  " render " + b + " -o " + png + " & p2=$!; wait $p1 && wait $p2");
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(fs::is_regular_file(png));
+    EXPECT_EQ(files_in(dir), 3u);  // two scenes and the image: no temporary file left
+}
+
+TEST(Cli, AnInterruptedWriteLeavesNoFile) {
+    // A large image takes long enough to compress that the temporary file can be seen.
+    const fs::path dir = scratch("interrupted");
+    const std::string scene = write(dir / "s.json", kGood);
+    const std::string png = (dir / "o.png").string();
+    const std::string cmd = std::string(TESSERA_CLI) + " render " + scene +
+                            " --width 8192 --height 8192 -o " + png + " >/dev/null 2>&1 & echo $!";
+    std::FILE* p = popen(cmd.c_str(), "r");
+    ASSERT_NE(p, nullptr);
+    int pid = 0;
+    ASSERT_EQ(std::fscanf(p, "%d", &pid), 1);
+    pclose(p);
+    bool seen = false;
+    for (int i = 0; i < 600000 && !seen && !fs::exists(png); ++i) {
+        for (const auto& e : fs::directory_iterator(dir))
+            seen |= e.path().filename().string().rfind(".o.png.tmp-", 0) == 0;
+        if (!seen) usleep(100);
+    }
+    ASSERT_TRUE(seen) << "the temporary file was never seen";
+    kill(pid, SIGTERM);
+    for (int i = 0; i < 100000 && kill(pid, 0) == 0; ++i) usleep(100);
+    EXPECT_FALSE(fs::exists(png));
+    EXPECT_EQ(files_in(dir), 1u) << names_in(dir);  // the scene alone
+}
+
+TEST(Cli, StatsToAFullOutputFail) {
+    const RunResult r = run_shell(std::string(TESSERA_CLI) +
+                                  " render gallery:fig5_2_cone --width 32 --height 24 --stats -o " +
+                                  (scratch("full") / "o.png").string() + " >/dev/full");
+    EXPECT_NE(r.status, 0);
 }
 
 }  // namespace

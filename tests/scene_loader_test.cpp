@@ -504,16 +504,22 @@ TEST(SceneLoaderTest, TriangleBudgetCoversSharedMeshes) {
         json += std::string(i ? "," : "") +
                 R"({"mesh": {"generator": "sphere", "stacks": 100, "slices": 200}})";
     json += "]}";
-    const std::string message = scene_error(json);
+    LoadOptions unlimited;  // the triangle limit alone, not the memory limit that comes first
+    unlimited.max_memory = std::uint64_t{1} << 50;
+    const std::string message =
+        error_message([&] { parse_scene(json, "bad.json", make_temp_dir(), unlimited); });
     EXPECT_NE(message.find("bad.json: objects[1262].mesh: the scene would have"), std::string::npos)
         << message;
 }
 
 TEST(SceneLoaderTest, HostileInputDoesNotCrash) {
-    // Deep nesting: nlohmann parses without recursion, and the loader looks at known keys only.
+    // Deep nesting stops the parse at the nesting limit (memory_limits_test.cpp measures it).
     const std::string deep = R"({"objects": [], "options": )" + std::string(100000, '[') +
                              std::string(100000, ']') + "}";
-    EXPECT_NE(scene_error(deep).find("bad.json: options: expected an object, got an array"),
+    EXPECT_EQ(scene_error(deep), "bad.json: values are nested more than 64 levels deep");
+    const std::string shallow = R"({"objects": [], "options": )" + std::string(60, '[') +
+                                std::string(60, ']') + "}";
+    EXPECT_NE(scene_error(shallow).find("bad.json: options: expected an object, got an array"),
               std::string::npos);
     EXPECT_NE(scene_error(std::string("\xff\xfe{}", 4)).find("bad.json:1:"), std::string::npos);
     EXPECT_NE(scene_error("").find("bad.json:1:1: parse error"), std::string::npos);

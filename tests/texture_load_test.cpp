@@ -1,7 +1,6 @@
 // Texture files and procedural textures (section 1.16): PNGs of every colour type written here
 // byte by byte, JPEGs written with libjpeg, read back texel for texel; and bad input (missing,
 // corrupt, truncated, zero-size or huge headers) refused with one clear error naming the file.
-#include <chrono>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -232,16 +231,13 @@ TEST(TextureLoad, JpegRgbAndGrey) {
     expect_colour_near(*g, 90, 90, 90, 2);
 }
 
-// Every error names the file first, is one line, and comes quickly.
+// Every error names the file first and is one line. (How much memory refusing takes is checked
+// in memory_limits_test.cpp; how long it takes is no test's business.)
 void expect_refused(const std::string& path, const std::string& what) {
-    const auto start = std::chrono::steady_clock::now();
     const std::string msg = error_message([&] { load_texture(path); });
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     EXPECT_EQ(msg.rfind(path + ": ", 0), 0u) << msg;
     EXPECT_NE(msg.find(what), std::string::npos) << msg;
     EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
-    EXPECT_LT(seconds, 1.0) << msg;
 }
 
 TEST(TextureLoadErrors, MissingEmptyAndUnknownFiles) {

@@ -17,7 +17,13 @@ namespace tessera {
 // replaces the file's before a look-at camera is built, so the aspect ratio follows it.
 struct LoadOptions {
     std::optional<int> width, height;  // pixels, 1..8192
+    // Bytes the scene may need to load and render, estimated before anything is allocated
+    // (docs/scene-format.md, "Limits"); 0: default_max_memory().
+    std::uint64_t max_memory = 0;
 };
+
+// Half the machine's physical memory.
+std::uint64_t default_max_memory();
 
 // Loads a scene file. Relative model paths resolve against the scene file's folder.
 // Throws tessera::Error naming the file and the key or line that is wrong.
@@ -34,23 +40,25 @@ struct LoadedModel {
     std::vector<std::uint32_t> part_material;  // index into materials, one per part
 };
 
-// Loads an OBJ (and its MTL). Meshes without normals get smooth vertex normals, angle-weighted.
-LoadedModel load_obj(const std::string& path);
+// Loads an OBJ (and its MTL), checked strictly (docs/scene-format.md). Meshes without normals
+// get smooth vertex normals, angle-weighted. `max_memory` as in LoadOptions.
+LoadedModel load_obj(const std::string& path, std::uint64_t max_memory = 0);
 
 // A scene around a bare model: the bounding sphere framed by a look-at camera on +Z looking down
 // -Z, a point light above the camera's left shoulder and a little ambient light.
-Scene load_model_scene(const std::string& path, int width, int height);
+Scene load_model_scene(const std::string& path, int width, int height,
+                       std::uint64_t max_memory = 0);
 
 // Built-in meshes (unit sized, centred on the origin, normals and texture coordinates included).
-Mesh make_plane(int nx, int ny);                       // 2x2 in x/y, facing +Z, nx*ny quads
-Mesh make_cube(int subdivisions);                      // edge 2, each face subdivisions^2 quads
-Mesh make_sphere(float radius, int stacks, int slices);// UV sphere, poles as single triangles
-Mesh make_cone(float radius, float height, int slices, bool cap);   // apex at +Y height/2
+Mesh make_plane(int nx, int ny);                         // 2x2 in x/y, facing +Z, nx*ny quads
+Mesh make_cube(int subdivisions);                        // edge 2, each face subdivisions^2 quads
+Mesh make_sphere(float radius, int stacks, int slices);  // UV sphere, poles as single triangles
+Mesh make_cone(float radius, float height, int slices, bool cap);  // apex at +Y height/2
 Mesh make_cylinder(float radius, float height, int slices, bool caps);
 Mesh make_torus(float major_radius, float minor_radius, int major_segments, int minor_segments);
 
-// Procedural vertex colouring from texture coordinates, until textures arrive: "rings" (concentric
-// red ring on white), "stone" (grey mottled blocks), "checker" (8x8).
+// Procedural vertex colouring from texture coordinates: "rings" (a red ring on white), "stone"
+// (grey mottled blocks), "checker" (8x8).
 void apply_pattern(Mesh& mesh, const std::string& pattern);
 
 struct GalleryScene {

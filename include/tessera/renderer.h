@@ -21,7 +21,7 @@ struct FrameBuffer {
 };
 
 class Renderer {
-public:
+  public:
     Renderer();
     ~Renderer();
     Renderer(const Renderer&) = delete;
@@ -32,13 +32,23 @@ public:
     const Stats& render(const Scene& scene, FrameBuffer& out);
     const Stats& stats() const;
 
-private:
+  private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };
 
-// Writes the frame's colour as an 8-bit RGBA PNG. Writes to a temporary file beside `path` and
-// renames it, so a failure leaves no half-written image. Throws tessera::Error.
+// Writes the frame's colour as an 8-bit RGBA PNG. Writes a new file with a unique hidden name
+// beside `path` (".NAME.tmp-XXXXXX", created exclusively), flushes it to disk and renames it
+// over `path`, so a reader sees the old file or the whole new image, never a part. Replaces only
+// a regular file or nothing: a directory, symbolic link, device, pipe or socket at `path` is an
+// error, as is an empty path. On any failure the temporary file is removed. Throws
+// tessera::Error.
 void write_png(const FrameBuffer&, const std::string& path);
+
+// Installs handlers for SIGINT, SIGTERM, SIGHUP, SIGQUIT and SIGPIPE (those not ignored) that
+// remove write_png's temporary files, then end the process as the signal would have. For
+// programs (the CLI) that want no temporary file left by an interrupted write; SIGKILL cannot be
+// caught, and leaves at most the hidden temporary file.
+void remove_partial_output_on_signals();
 
 }  // namespace tessera

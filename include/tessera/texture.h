@@ -43,17 +43,17 @@ struct Sampler {
     TextureWrap wrap_t = TextureWrap::Repeat;  // along v
     TextureMode mode = TextureMode::Blend;
     LodRule lod = LodRule::Pixel;
-    float lod_bias = 0.0f;   // added to lambda
-    float min_lod = 0.0f;    // lambda is clamped to [min_lod, max_lod]
+    float lod_bias = 0.0f;  // added to lambda
+    float min_lod = 0.0f;   // lambda is clamped to [min_lod, max_lod]
     float max_lod = 1000.0f;
-    int max_anisotropy = 16; // 1..16 probes
+    int max_anisotropy = 16;  // 1..16 probes
 };
 
 inline constexpr int kMaxTextureSize = 16384;  // texels a side; larger files are refused
 inline constexpr int kMaxMipLevels = 15;       // log2(16384) + 1
 
 class Texture {
-public:
+  public:
     // `rgba` holds width*height texels, 4 bytes each, row 0 the top of the picture as image files
     // store it. Texture coordinate v = 0 is the bottom row (OpenGL's and OBJ's convention), u = 0
     // the left column, (1, 1) the top-right corner. Builds the mip chain: each level half the
@@ -79,16 +79,19 @@ public:
 
     Texture(std::string name, int width, int height, std::shared_ptr<const Storage> storage);
 
-private:
+  private:
     std::string name_;
     int width_, height_;
     std::shared_ptr<const Storage> storage_;
 };
 
 // Reads a PNG or JPEG file (libpng, libjpeg-turbo). Throws tessera::Error "path: what is wrong"
-// for a missing, unreadable, corrupt, empty or too large file (checked from the header, before
-// any texel memory is allocated).
-std::shared_ptr<const Texture> load_texture(const std::string& path);
+// for a missing, unreadable, corrupt, empty or too large file. The size is checked from the
+// header before any texel memory is allocated: at most kMaxTextureSize a side, and at most
+// `max_bytes` to decode and build the mip chain (16 bytes a texel at the peak; 0: no limit but
+// the side). A PNG whose image data is too short for the size it claims is refused before
+// allocating too; a JPEG is decoded into memory that grows with the rows actually decoded.
+std::shared_ptr<const Texture> load_texture(const std::string& path, std::uint64_t max_bytes = 0);
 
 // Built-in procedural textures, `size` texels a side: "checker" (8x8 squares), "stone" (grey
 // mottled blocks), "rings" (a red ring on white). Throws tessera::Error for an unknown name.

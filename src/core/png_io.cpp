@@ -1,16 +1,26 @@
-// PNG output through libpng. The image goes to a temporary file that is renamed into place only
-// when complete, so a failed write never leaves a half-written PNG behind.
+// PNG output through libpng, written safely: the image goes to a new file with a unique name in
+// the target's folder (created with O_EXCL, so no planted file or link is ever written through),
+// is flushed to disk and only then renamed over the target, so a reader sees the old image or the
+// whole new one. Only regular files are replaced (docs/scene-format.md, "Output").
+#include <fcntl.h>
+#include <fmt/format.h>
 #include <png.h>
+#include <pthread.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
-#include <csetjmp>
+#include <array>
+#include <atomic>
 #include <cerrno>
+#include <csetjmp>
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
-
-#include <fmt/format.h>
 
 #include "tessera/error.h"
 #include "tessera/renderer.h"
@@ -30,8 +40,8 @@ void on_png_warning(png_structp, png_const_charp) {}
 bool write_image(png_structp png, png_infop info, std::FILE* f, const FrameBuffer& fb) {
     if (setjmp(png_jmpbuf(png))) return false;
     png_init_io(png, f);
-    png_set_IHDR(png, info, static_cast<png_uint_32>(fb.width), static_cast<png_uint_32>(fb.height), 8,
-                 PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+    png_set_IHDR(png, info, static_cast<png_uint_32>(fb.width), static_cast<png_uint_32>(fb.height),
+                 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                  PNG_FILTER_TYPE_DEFAULT);
     png_set_compression_level(png, 3);  // fast: renders are written often, read rarely
     png_write_info(png, info);
@@ -41,32 +51,157 @@ bool write_image(png_structp png, png_infop info, std::FILE* f, const FrameBuffe
     return true;
 }
 
+// The temporary files being written, for the signal handler to remove: fixed slots of plain
+// characters, since a handler may only read memory and call async-signal-safe functions.
+constexpr std::size_t kSlots = 16, kPathMax = 4096;
+struct Slot {
+    std::atomic<bool> used{false};
+    std::atomic<bool> ready{false};
+    char path[kPathMax];
+};
+std::array<Slot, kSlots> g_slots;
+
+// Claims a slot for `path` while it exists; a path too long or every slot busy is simply not
+// cleaned up on a signal (it still is on every error).
+class TemporaryFile {
+  public:
+    explicit TemporaryFile(const std::string& path) {
+        if (path.size() >= kPathMax) return;
+        for (Slot& s : g_slots) {
+            bool expected = false;
+            if (s.used.compare_exchange_strong(expected, true)) {
+                std::memcpy(s.path, path.c_str(), path.size() + 1);
+                s.ready.store(true);
+                slot_ = &s;
+                return;
+            }
+        }
+    }
+    ~TemporaryFile() {
+        if (!slot_) return;
+        slot_->ready.store(false);
+        slot_->used.store(false);
+    }
+    TemporaryFile(const TemporaryFile&) = delete;
+    TemporaryFile& operator=(const TemporaryFile&) = delete;
+
+  private:
+    Slot* slot_ = nullptr;
+};
+
+extern "C" void remove_temporaries_and_die(int sig) {
+    for (Slot& s : g_slots)
+        if (s.ready.load()) unlink(s.path);
+    std::signal(sig, SIG_DFL);
+    raise(sig);
+}
+
+// What is at `path` now: nothing, a regular file (replaced), or something tessera refuses to
+// replace. Returns "" or why not.
+std::string refuse_target(const std::string& path) {
+    struct stat st {};
+    if (lstat(path.c_str(), &st) != 0) return errno == ENOENT ? "" : std::strerror(errno);
+    if (S_ISREG(st.st_mode)) return "";
+    if (S_ISDIR(st.st_mode)) return "is a directory";
+    if (S_ISLNK(st.st_mode))
+        return "is a symbolic link (tessera replaces only regular files; name the file it points "
+               "to)";
+    return "is not a regular file (a device, pipe or socket): tessera writes images only to "
+           "regular files";
+}
+
+constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE};
+
+// Holds the signals above back while the temporary file is created and registered, so that no
+// signal finds it created but not yet known to the handler.
+class SignalsHeld {
+  public:
+    SignalsHeld() {
+        sigset_t set;
+        sigemptyset(&set);
+        for (const int sig : kSignals) sigaddset(&set, sig);
+        pthread_sigmask(SIG_BLOCK, &set, &old_);
+    }
+    ~SignalsHeld() { pthread_sigmask(SIG_SETMASK, &old_, nullptr); }
+    SignalsHeld(const SignalsHeld&) = delete;
+    SignalsHeld& operator=(const SignalsHeld&) = delete;
+
+  private:
+    sigset_t old_;
+};
+
 }  // namespace
 
+void remove_partial_output_on_signals() {
+    for (const int sig : kSignals) {
+        struct sigaction old {};
+        if (sigaction(sig, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;
+        struct sigaction sa {};
+        sa.sa_handler = remove_temporaries_and_die;
+        sigemptyset(&sa.sa_mask);
+        sigaction(sig, &sa, nullptr);
+    }
+}
+
 void write_png(const FrameBuffer& fb, const std::string& path) {
+    const auto fail = [&](const std::string& why) {
+        return Error(fmt::format("{}: cannot write PNG: {}", path.empty() ? "''" : path, why));
+    };
+    if (path.empty()) throw fail("the output path is empty");
     if (fb.width <= 0 || fb.height <= 0 ||
         fb.rgba.size() != static_cast<std::size_t>(fb.width) * fb.height * 4)
         throw Error(fmt::format("{}: frame buffer is empty or inconsistent", path));
-    const std::string tmp = path + ".tmp";
-    std::FILE* f = std::fopen(tmp.c_str(), "wb");
-    if (!f) throw Error(fmt::format("{}: cannot write: {}", path, std::strerror(errno)));
-    char error[256] = "";
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, error, on_png_error, on_png_warning);
-    png_infop info = png ? png_create_info_struct(png) : nullptr;
+    if (const std::string why = refuse_target(path); !why.empty()) throw fail(why);
+
+    // A hidden, unique name beside the target, so that the rename stays within one file system.
+    namespace fs = std::filesystem;
+    const fs::path target(path);
+    const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+    std::string tmp = (dir / fmt::format(".{}.tmp-XXXXXX", target.filename().string())).string();
+    std::vector<char> name(tmp.begin(), tmp.end());
+    name.push_back('\0');
+    std::optional<SignalsHeld> held(std::in_place);
+    const int fd = mkostemp(name.data(), O_CLOEXEC);  // O_CREAT | O_EXCL: never an existing file
+    if (fd < 0) throw fail(std::strerror(errno));
+    tmp.assign(name.data());
+    const TemporaryFile cleanup(tmp);
+    held.reset();
+    // mkstemp makes the file 0600; an image is as readable as any file the user creates.
+    const mode_t mask = umask(0);
+    umask(mask);
+    fchmod(fd, 0666 & ~mask);
+
     std::string failure;
-    if (!png || !info) failure = "out of memory";
-    else if (!write_image(png, info, f, fb)) failure = error;
-    png_destroy_write_struct(png ? &png : nullptr, info ? &info : nullptr);
-    const bool closed = std::fclose(f) == 0;
-    if (failure.empty() && !closed) failure = std::strerror(errno);
-    std::error_code ec;
-    if (failure.empty()) {
-        std::filesystem::rename(tmp, path, ec);
-        if (ec) failure = ec.message();
+    std::FILE* f = fdopen(fd, "wb");
+    if (!f) {
+        failure = std::strerror(errno);
+        close(fd);
+    } else {
+        char error[256] = "";
+        png_structp png =
+            png_create_write_struct(PNG_LIBPNG_VER_STRING, error, on_png_error, on_png_warning);
+        png_infop info = png ? png_create_info_struct(png) : nullptr;
+        if (!png || !info)
+            failure = "out of memory";
+        else if (!write_image(png, info, f, fb))
+            failure = error;
+        png_destroy_write_struct(png ? &png : nullptr, info ? &info : nullptr);
+        // Flushed and on disk before the rename, so that a crash after it cannot leave an
+        // empty or partial file under the target's name.
+        if (failure.empty() && (std::fflush(f) != 0 || fsync(fileno(f)) != 0))
+            failure = std::strerror(errno);
+        if (std::fclose(f) != 0 && failure.empty()) failure = std::strerror(errno);
     }
+    if (failure.empty() && std::rename(tmp.c_str(), path.c_str()) != 0)
+        failure = std::strerror(errno);
     if (!failure.empty()) {
-        std::filesystem::remove(tmp, ec);
-        throw Error(fmt::format("{}: cannot write PNG: {}", path, failure));
+        unlink(tmp.c_str());
+        throw fail(failure);
+    }
+    // The rename itself on disk too.
+    if (const int d = open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC); d >= 0) {
+        fsync(d);
+        close(d);
     }
 }
 

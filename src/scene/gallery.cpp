@@ -2,9 +2,8 @@
 // implemented so far reach (figure 5.3's transparency waits for the A-buffer issue), a receding
 // checkerboard for minification, and the benchmark's sphere grid. Textures are procedural, so the
 // gallery needs no files.
-#include <memory>
-
 #include <glm/gtc/matrix_transform.hpp>
+#include <memory>
 
 #include "scene/gallery_shading.h"
 #include "tessera/loaders.h"
@@ -50,7 +49,8 @@ GalleryScene stone_quad(int w, int h) {
     stone.kd = 0.9f;
     stone.od = {1, 1, 1};
     stone.texture = make_procedural_texture("stone", 256);
-    s.objects.push_back(object("stone_quad", make_plane(1, 1), glm::mat4(1.0f), add_material(s, stone)));
+    s.objects.push_back(
+        object("stone_quad", make_plane(1, 1), glm::mat4(1.0f), add_material(s, stone)));
     return {"fig5_1_stone_quad", "figure 5.1: a stone-faced quad of two triangles, no seam", s};
 }
 
@@ -114,9 +114,10 @@ GalleryScene ring_cube_transparent(int w, int h, int order) {
         glm::vec3 colour, position;
         float angle;
     };
-    const Pane panes[3] = {{{1.0f, 0.25f, 0.2f}, eye * 0.62f - 0.35f * right + 0.25f * up, 25.0f},  // far
-                           {{0.2f, 1.0f, 0.3f}, eye * 0.66f + 0.05f * right - 0.2f * up, -40.0f},   // crosses it
-                           {{0.3f, 0.45f, 1.0f}, eye * 0.75f + 0.3f * right + 0.1f * up, 10.0f}};   // near
+    const Pane panes[3] = {
+        {{1.0f, 0.25f, 0.2f}, eye * 0.62f - 0.35f * right + 0.25f * up, 25.0f},  // far
+        {{0.2f, 1.0f, 0.3f}, eye * 0.66f + 0.05f * right - 0.2f * up, -40.0f},   // crosses it
+        {{0.3f, 0.45f, 1.0f}, eye * 0.75f + 0.3f * right + 0.1f * up, 10.0f}};   // near
     const int orders[3][3] = {{0, 1, 2}, {2, 1, 0}, {1, 2, 0}};
     for (int k : orders[order]) {
         Material m;
@@ -125,12 +126,15 @@ GalleryScene ring_cube_transparent(int w, int h, int order) {
         m.alpha = 0.45f;
         m.ka = 2.0f;  // the panes face the camera, away from the key light: lift them by ambient
         // Each pane faces the camera, turned about its own axis by `angle`.
-        const glm::mat4 face = glm::inverse(glm::lookAt(panes[k].position, eye, glm::vec3(0, 1, 0)));
-        const glm::mat4 t = face * glm::rotate(glm::mat4(1.0f), glm::radians(panes[k].angle), glm::vec3(0, 1, 0)) *
-                            glm::scale(glm::mat4(1.0f), {0.36f, 0.26f, 1.0f});
+        const glm::mat4 face =
+            glm::inverse(glm::lookAt(panes[k].position, eye, glm::vec3(0, 1, 0)));
+        const glm::mat4 t =
+            face * glm::rotate(glm::mat4(1.0f), glm::radians(panes[k].angle), glm::vec3(0, 1, 0)) *
+            glm::scale(glm::mat4(1.0f), {0.36f, 0.26f, 1.0f});
         s.objects.push_back(object("pane", make_plane(1, 1), t, add_material(s, m)));
     }
-    static const char* names[3] = {"fig5_4_transparent_back_to_front", "fig5_4_transparent_front_to_back",
+    static const char* names[3] = {"fig5_4_transparent_back_to_front",
+                                   "fig5_4_transparent_front_to_back",
                                    "fig5_4_transparent_shuffled"};
     static const char* titles[3] = {"figure 5.4: transparent panes given back to front",
                                     "figure 5.4: transparent panes given front to back",
@@ -160,7 +164,8 @@ GalleryScene checker_plane(int w, int h) {
 // The benchmark's grid of overlapping spheres (../bench/spheres_*.json), small.
 GalleryScene spheres(int w, int h) {
     Scene s = base_scene(w, h, {0, 0, 11.11f}, {0, 0, 0});
-    s.camera = look_at({0, 0, 11.11f}, {0, 0, 0}, {0, 1, 0}, 45.0f, float(w) / float(h), 0.5f, 500.0f);
+    s.camera =
+        look_at({0, 0, 11.11f}, {0, 0, 0}, {0, 1, 0}, 45.0f, float(w) / float(h), 0.5f, 500.0f);
     auto sphere = std::make_shared<const Mesh>(make_sphere(0.62f, 14, 28));
     for (int r = 0; r < 9; ++r) {
         for (int c = 0; c < 16; ++c) {

@@ -40,14 +40,24 @@ std::string parse_reason(const std::string& what) {
 
 // Tracks the path of the value being parsed so that a key given twice can be reported with it.
 // nlohmann keeps one of the two values silently; a scene file that says a thing twice is wrong.
+// It also stops the parse at kMaxDepth levels of nesting: the deepest value of the scene format
+// lies 6 levels down, and a 10-million-deep "[[[..." would otherwise cost gigabytes before any
+// error.
 class DuplicateKeyFinder {
   public:
+    static constexpr std::size_t kMaxDepth = 64;
+
+    explicit DuplicateKeyFinder(const std::string& file) : file_(file) {}
+
     bool operator()(int /*depth*/, Json::parse_event_t event, Json& parsed) {
         using E = Json::parse_event_t;
         switch (event) {
             case E::object_start:
             case E::array_start:
                 next_element();
+                if (frames_.size() == kMaxDepth)
+                    throw Error(fmt::format("{}: values are nested more than {} levels deep",
+                                            file_, kMaxDepth));
                 frames_.push_back(Frame{event == E::array_start, 0, {}, {}});
                 break;
             case E::object_end:
@@ -107,6 +117,7 @@ class DuplicateKeyFinder {
         return {path, frames_.back().key};
     }
 
+    const std::string& file_;
     std::vector<Frame> frames_;
     std::optional<std::pair<std::string, std::string>> duplicate_;
 };
@@ -116,7 +127,7 @@ std::string where(const std::string& path) { return path.empty() ? "top level" :
 }  // namespace
 
 Json parse(const std::string& text, const std::string& file) {
-    DuplicateKeyFinder finder;
+    DuplicateKeyFinder finder(file);
     Json j;
     try {
         j = Json::parse(text, std::ref(finder), /*allow_exceptions=*/true);

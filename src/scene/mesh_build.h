@@ -1,9 +1,12 @@
 // Helpers the mesh sources share (generators, OBJ models, inline meshes in scene files): smooth
-// normals and the triangle counts the generators will produce, known before they allocate.
+// normals, the triangle counts the generators will produce (known before they allocate) and OBJ
+// loading within a memory budget.
 #pragma once
 
 #include <cstdint>
 
+#include "scene/memory_budget.h"
+#include "tessera/loaders.h"
 #include "tessera/scene.h"
 
 namespace tessera {
@@ -20,5 +23,8 @@ std::uint64_t sphere_triangles(int stacks, int slices);
 std::uint64_t cone_triangles(int slices, bool cap);
 std::uint64_t cylinder_triangles(int slices, bool caps);
 std::uint64_t torus_triangles(int major_segments, int minor_segments);
+
+// load_obj() charging `budget` for the file and its textures before they are read.
+LoadedModel load_obj_within(const std::string& path, memory::Budget& budget);
 
 }  // namespace tessera

@@ -62,7 +62,8 @@ bool finite3(const float* v) {
 // the ambient colour's brightness relative to the diffuse one. tinyobj cannot tell "Ka 0 0 0"
 // from a missing Ka, and exporters write the former by default, so a black Ka counts as absent
 // (ka = 1, as does a black Kd, where ka has nothing to scale).
-Material to_material(const tinyobj::material_t& mt, const std::string& mtl_path) {
+Material to_material(const tinyobj::material_t& mt, const std::string& mtl_path,
+                     memory::Budget& budget) {
     if (!finite3(mt.ambient) || !finite3(mt.diffuse) || !finite3(mt.specular) ||
         !std::isfinite(mt.shininess) || !std::isfinite(mt.dissolve))
         throw Error(fmt::format("{}: material '{}' has a number that is not finite", mtl_path,
@@ -94,7 +95,10 @@ Material to_material(const tinyobj::material_t& mt, const std::string& mtl_path)
             if (fs::exists(dir / name, ec)) file = (dir / name).string();
         }
         try {
-            m.texture = load_texture(file);
+            m.texture = load_texture(file, budget.remaining());
+            budget.charge(std::uint64_t(m.texture->width()) * m.texture->height() *
+                              memory::kTextureBytesPerTexel,
+                          [&] { return file; });
         } catch (const Error& e) {
             throw Error(fmt::format("{} (map_Kd of material '{}' in {})", e.what(),
                                     one_line(mt.name), mtl_path));
@@ -108,7 +112,8 @@ Material to_material(const tinyobj::material_t& mt, const std::string& mtl_path)
 // material (docs/scene-format.md); a bad one is an error naming the MTL file and line.
 class CheckedMaterials : public tinyobj::MaterialReader {
   public:
-    explicit CheckedMaterials(fs::path dir) : dir_(std::move(dir)) {}
+    CheckedMaterials(fs::path dir, memory::Budget& budget)
+        : dir_(std::move(dir)), budget_(budget) {}
 
     bool operator()(const std::string& name, std::vector<tinyobj::material_t>* materials,
                     std::map<std::string, int>* names, std::string* warn,
@@ -116,6 +121,8 @@ class CheckedMaterials : public tinyobj::MaterialReader {
         const std::string file = (dir_ / name).string();
         std::error_code ec;
         if (!fs::is_regular_file(file, ec)) return false;
+        budget_.charge(fs::file_size(file, ec) * memory::kObjBytesPerFileByte,
+                       [&] { return file; });
         const obj_text::Text text = obj_text::read(file, scene_keys::kMaxModelFileBytes);
         std::istringstream in(obj_text::check_mtl(text, file));
         tinyobj::LoadMtl(names, materials, &in, warn, err);
@@ -132,6 +139,7 @@ class CheckedMaterials : public tinyobj::MaterialReader {
 
   private:
     fs::path dir_;
+    memory::Budget& budget_;
     std::vector<std::pair<std::size_t, std::string>> ends_;  // materials' end index, file
 };
 
@@ -158,7 +166,15 @@ struct PartBuilder {
 
 }  // namespace
 
-LoadedModel load_obj(const std::string& path) {
+LoadedModel load_obj(const std::string& path, std::uint64_t max_memory) {
+    memory::Budget budget(max_memory != 0 ? max_memory : default_max_memory());
+    return load_obj_within(path, budget);
+}
+
+LoadedModel load_obj_within(const std::string& path, memory::Budget& budget) {
+    std::error_code ec;
+    const std::uintmax_t size = fs::file_size(path, ec);
+    if (!ec) budget.charge(size * memory::kObjBytesPerFileByte, [&] { return path; });
     const obj_text::Text text = obj_text::read(path, scene_keys::kMaxModelFileBytes);
     obj_text::check_obj(text, path);
 
@@ -169,7 +185,7 @@ LoadedModel load_obj(const std::string& path) {
     std::vector<tinyobj::shape_t> shapes;
     std::vector<tinyobj::material_t> materials;
     std::string warn, err;
-    CheckedMaterials mtl(fs::path(path).parent_path());
+    CheckedMaterials mtl(fs::path(path).parent_path(), budget);
     std::istringstream stream(text.text);
     if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &stream, &mtl,
                           /*triangulate=*/true, /*default_vcols_fallback=*/false)) {
@@ -190,7 +206,7 @@ LoadedModel load_obj(const std::string& path) {
 
     LoadedModel model;
     for (std::size_t i = 0; i < materials.size(); ++i)
-        model.materials.push_back(to_material(materials[i], mtl.file_of(i)));
+        model.materials.push_back(to_material(materials[i], mtl.file_of(i), budget));
     const auto mtl_count = static_cast<int>(model.materials.size());
     int default_index = -1;  // appended when some face names no (known) material
 
@@ -294,12 +310,19 @@ LoadedModel load_obj(const std::string& path) {
     return model;
 }
 
-Scene load_model_scene(const std::string& path, int width, int height) {
+Scene load_model_scene(const std::string& path, int width, int height, std::uint64_t max_memory) {
     Scene s;
     s.width = width;
     s.height = height;
     validate(s, path);  // the viewport, before it becomes an aspect ratio
-    LoadedModel model = load_obj(path);
+    memory::Budget budget(max_memory != 0 ? max_memory : default_max_memory());
+    budget.charge(
+        std::uint64_t(width) * height * memory::kFrameBytesPerPixel + memory::kFixedFrameBytes,
+        [&] { return path; });
+    LoadedModel model = load_obj_within(path, budget);
+    std::uint64_t triangles = 0;
+    for (const auto& part : model.parts) triangles += part->triangles.size();
+    budget.charge(triangles * memory::kFrameBytesPerTriangle, [&] { return path; });
     const auto base = static_cast<std::uint32_t>(s.materials.size());
     s.materials.insert(s.materials.end(), model.materials.begin(), model.materials.end());
 

@@ -1,10 +1,10 @@
 // Pipeline option names as the scene format and the CLI spell them.
 #include "tessera/options.h"
 
+#include <fmt/format.h>
+
 #include <array>
 #include <utility>
-
-#include <fmt/format.h>
 
 #include "core/enum_names.h"
 #include "tessera/error.h"
@@ -15,11 +15,15 @@ namespace {
 constexpr std::array<std::pair<ClipMode, std::string_view>, 2> kClip{
     {{ClipMode::Clip, "clip"}, {ClipMode::Scissor, "scissor"}}};
 constexpr std::array<std::pair<Shading, std::string_view>, 4> kShading{
-    {{Shading::Flat, "flat"}, {Shading::Gouraud, "gouraud"}, {Shading::Phong, "phong"},
+    {{Shading::Flat, "flat"},
+     {Shading::Gouraud, "gouraud"},
+     {Shading::Phong, "phong"},
      {Shading::FastPhong, "fast_phong"}}};
 constexpr std::array<std::pair<LightingModel, std::string_view>, 4> kLightingModel{
-    {{LightingModel::Phong, "phong"}, {LightingModel::Blinn, "blinn"},
-     {LightingModel::CookTorrance, "cook_torrance"}, {LightingModel::Strauss, "strauss"}}};
+    {{LightingModel::Phong, "phong"},
+     {LightingModel::Blinn, "blinn"},
+     {LightingModel::CookTorrance, "cook_torrance"},
+     {LightingModel::Strauss, "strauss"}}};
 constexpr std::array<std::pair<DepthFunc, std::string_view>, 8> kDepth{{
     {DepthFunc::Never, "never"},
     {DepthFunc::Less, "less"},
@@ -39,14 +43,18 @@ constexpr std::array<std::pair<Interpolation, std::string_view>, 2> kInterpolati
     {{Interpolation::Perspective, "perspective"}, {Interpolation::Affine, "affine"}}};
 
 constexpr std::array<std::pair<Antialias, std::string_view>, 3> kAntialias{
-    {{Antialias::None, "none"}, {Antialias::ABuffer8, "abuffer8"}, {Antialias::ABuffer16, "abuffer16"}}};
+    {{Antialias::None, "none"},
+     {Antialias::ABuffer8, "abuffer8"},
+     {Antialias::ABuffer16, "abuffer16"}}};
 
 }  // namespace
 
 std::string_view to_string(Antialias v) { return name_of(kAntialias, v); }
 std::optional<Antialias> parse_antialias(std::string_view s) { return value_of(kAntialias, s); }
 std::string_view to_string(Interpolation v) { return name_of(kInterpolation, v); }
-std::optional<Interpolation> parse_interpolation(std::string_view s) { return value_of(kInterpolation, s); }
+std::optional<Interpolation> parse_interpolation(std::string_view s) {
+    return value_of(kInterpolation, s);
+}
 std::string_view to_string(ClipMode v) { return name_of(kClip, v); }
 std::string_view to_string(Shading v) { return name_of(kShading, v); }
 std::string_view to_string(LightingModel v) { return name_of(kLightingModel, v); }
@@ -67,7 +75,8 @@ void validate(const Options& o, const std::string& where) {
     if (c != 8 && c != 16 && c != 32 && c != 64 && c != 128)
         throw Error(fmt::format("{}: chunk_size must be 8, 16, 32, 64 or 128, not {}", where, c));
     if (o.threads < 0 || o.threads > 1024)
-        throw Error(fmt::format("{}: threads must be 0 (all cores) to 1024, not {}", where, o.threads));
+        throw Error(
+            fmt::format("{}: threads must be 0 (all cores) to 1024, not {}", where, o.threads));
 }
 
 }  // namespace tessera

@@ -12,6 +12,7 @@
 #include "core/limits.h"
 #include "geometry/reflectance.h"
 #include "scene/json_read.h"
+#include "scene/memory_budget.h"
 #include "scene/scene_keys.h"
 #include "scene/scene_mesh.h"
 #include "tessera/error.h"
@@ -70,26 +71,66 @@ glm::vec3 unit(glm::vec3 v) { return glm::vec3(glm::dvec3(v) / length(v)); }
 
 class Loader {
   public:
-    Loader(const std::string& file, const std::string& base_dir)
-        : file_(file), base_dir_(base_dir), meshes_(base_dir) {}
+    Loader(const std::string& file, const std::string& base_dir, memory::Budget& budget)
+        : file_(file), base_dir_(base_dir), budget_(budget), meshes_(base_dir, budget) {}
 
     Scene load(const scene_json::Json& json, const LoadOptions& overrides) {
         const Value root(json, "", file_);
         root.expect_object(keys::kTop);
         read_viewport(root, overrides);
+        budget_.charge(
+            static_cast<std::uint64_t>(scene_.width) * scene_.height * memory::kFrameBytesPerPixel +
+                memory::kFixedFrameBytes,
+            [&] { return file_ + ": viewport"; });
         if (const auto v = root.find("options")) read_options(*v);
         read_camera(root);
+        const Value objects = root["objects"];
+        const std::size_t n = objects.array_size();
+        plan_meshes(objects);
         read_textures(root);
         read_materials(root);
         read_lights(root);
-        const Value objects = root["objects"];
-        const std::size_t n = objects.array_size();
         for (std::size_t i = 0; i < n; ++i) read_object(objects.at(i), i);
         validate(scene_, file_);
         return std::move(scene_);
     }
 
   private:
+    // Before anything is generated or loaded: the triangles every generator and inline mesh will
+    // draw (each object counted) within the scene's limit, and their memory within the budget,
+    // so that a scene asking for too much is refused before its first mesh is allocated.
+    void plan_meshes(const Value& objects) {
+        std::uint64_t triangles = 0, bytes = 0;
+        std::optional<Value> over;  // the first object past the memory limit
+        std::size_t over_index = 0;
+        for (std::size_t i = 0; i < objects.array_size(); ++i) {
+            const Value o = objects.at(i);
+            const auto mesh = o.find("mesh");
+            if (!mesh) continue;
+            const MeshReader::Plan p = meshes_.plan(*mesh);
+            triangles += p.triangles;
+            bytes += p.mesh_bytes + p.triangles * memory::kFrameBytesPerTriangle;
+            if (!over && bytes > budget_.remaining()) {
+                over = mesh;
+                over_index = i;
+            }
+            // Past the triangle limit: that is the reason, unless an earlier object was already
+            // past the memory limit.
+            if (triangles > keys::kMaxSceneTriangles && !(over && over_index < i))
+                mesh->fail(fmt::format("the scene would have {} triangles, more than the limit "
+                                       "of {}",
+                                       triangles, keys::kMaxSceneTriangles));
+            if (triangles > keys::kMaxSceneTriangles) break;
+        }
+        if (over)
+            over->fail(fmt::format("the scene's meshes would need about {} of memory in all, "
+                                   "more than the {} left under the limit of {} (--max-memory), "
+                                   "from this object on",
+                                   memory::format_bytes(bytes),
+                                   memory::format_bytes(budget_.remaining()),
+                                   memory::format_bytes(budget_.limit())));
+    }
+
     void read_viewport(const Value& root, const LoadOptions& overrides) {
         if (const auto v = root.find("viewport")) {
             v->expect_object(keys::kViewport);
@@ -250,11 +291,12 @@ class Loader {
                 auto& cached = texture_files_[path];
                 if (!cached) {
                     try {
-                        cached = load_texture(path);
+                        cached = load_texture(path, budget_.remaining());
                     } catch (const Error& e) {
                         throw Error(
                             fmt::format("{} (referenced by {}: {})", e.what(), file_, file.path()));
                     }
+                    charge_texture(cached->width(), cached->height(), file);
                 }
                 entry.texture = cached;
             } else {
@@ -265,11 +307,21 @@ class Loader {
                         scene_json::quote(pattern.string())));
                 const int size =
                     scene_json::integer_or(v, "size", 1, keys::kMaxProceduralTextureSize, 256);
+                // The peak while it is made must fit as well as what it keeps.
+                memory::Budget trial = budget_;
+                trial.charge(std::uint64_t(size) * size * memory::kTextureLoadBytesPerTexel,
+                             [&] { return file_ + ": " + v.path(); });
+                charge_texture(size, size, v);
                 entry.texture = make_procedural_texture(pattern.string(), size);
             }
             read_sampler(v, entry.sampler);
             textures_[name.string()] = std::move(entry);
         }
+    }
+
+    void charge_texture(int width, int height, const Value& where) {
+        budget_.charge(std::uint64_t(width) * height * memory::kTextureBytesPerTexel,
+                       [&] { return file_ + ": " + where.path(); });
     }
 
     void read_sampler(const Value& v, Sampler& s) {
@@ -466,7 +518,8 @@ class Loader {
             Object o;
             o.name = mesh.parts.size() == 1 ? name : fmt::format("{}/part{}", name, k);
             o.mesh = mesh.parts[k];
-            if (!pattern.empty() || colour) o.mesh = meshes_.recoloured(mesh, k, pattern, colour);
+            if (!pattern.empty() || colour)
+                o.mesh = meshes_.recoloured(v, mesh, k, pattern, colour);
             o.transform = transform;
             o.material = material ? *material : model_material(mesh, k);
             scene_.objects.push_back(std::move(o));
@@ -492,6 +545,7 @@ class Loader {
 
     const std::string& file_;
     const std::string base_dir_;
+    memory::Budget& budget_;
     Scene scene_;
     std::map<std::string, TextureEntry> textures_;                         // by name
     std::map<std::string, std::shared_ptr<const Texture>> texture_files_;  // by path, loaded once
@@ -504,13 +558,22 @@ class Loader {
 
 Scene parse_scene(const std::string& json_text, const std::string& name,
                   const std::string& base_dir, const LoadOptions& overrides) {
+    memory::Budget budget(overrides.max_memory != 0 ? overrides.max_memory : default_max_memory());
+    budget.charge(json_text.size() * memory::kJsonBytesPerFileByte, [&] { return name; });
     const scene_json::Json json = scene_json::parse(json_text, name);
-    return Loader(name, base_dir).load(json, overrides);
+    return Loader(name, base_dir, budget).load(json, overrides);
 }
 
 Scene load_scene(const std::string& path, const LoadOptions& overrides) {
     std::error_code ec;
     if (fs::is_directory(path, ec)) throw Error(fmt::format("{}: is a directory", path));
+    const fs::file_status status = fs::status(path, ec);
+    if (fs::is_regular_file(status)) {  // the size first, before reading any of it
+        const std::uintmax_t size = fs::file_size(path, ec);
+        if (!ec && size > keys::kMaxSceneFileBytes)
+            throw Error(
+                fmt::format("{}: file is larger than {} bytes", path, keys::kMaxSceneFileBytes));
+    }
     std::ifstream in(path, std::ios::binary);
     if (!in) throw Error(fmt::format("{}: cannot open file", path));
     // Read in blocks up to the limit, so that a pipe or device cannot make us read forever.

@@ -36,11 +36,39 @@ float length_or(const Value& v, std::string_view key, float fallback) {
 
 }  // namespace
 
+// The bytes of a mesh: its vertices and triangles.
+std::uint64_t mesh_bytes(std::uint64_t vertices, std::uint64_t triangles) {
+    return vertices * memory::kBytesPerVertex + triangles * memory::kBytesPerMeshTriangle;
+}
+
 void MeshReader::charge(const Value& where, std::uint64_t triangles) {
     triangles_ += triangles;
     if (triangles_ > keys::kMaxSceneTriangles)
         where.fail(fmt::format("the scene would have {} triangles, more than the limit of {}",
                                triangles_, keys::kMaxSceneTriangles));
+    budget_.charge(triangles * memory::kFrameBytesPerTriangle, [&] {
+        return where.file() + ": " + (where.path().empty() ? "top level" : where.path());
+    });
+}
+
+MeshReader::Plan MeshReader::plan(const Value& v) {
+    Plan p;
+    try {
+        if (!v.is_object()) return p;
+        if (v.has("generator")) {
+            const Generator g = generator(v);
+            p.triangles = g.triangles;
+            // Every generator makes at most 2 T + 2 vertices for T triangles.
+            if (planned_.insert(v.json().dump()).second)
+                p.mesh_bytes = mesh_bytes(2 * g.triangles + 2, g.triangles);
+        } else if (!v.has("file") && v.has("positions") && v.has("triangles")) {
+            p.triangles = v["triangles"].array_size();
+            p.mesh_bytes = mesh_bytes(v["positions"].array_size(), p.triangles);
+        }
+    } catch (const Error&) {
+        return Plan{};
+    }
+    return p;
 }
 
 MeshParts MeshReader::read(const Value& v) {
@@ -52,7 +80,7 @@ MeshParts MeshReader::read(const Value& v) {
     v.fail("expected \"file\", \"generator\" or an inline mesh (\"positions\" and \"triangles\")");
 }
 
-MeshParts MeshReader::read_generator(const Value& v) {
+MeshReader::Generator MeshReader::generator(const Value& v) {
     const Value g = v["generator"];
     const std::string& kind = g.string();
     std::uint64_t triangles = 0;
@@ -108,6 +136,11 @@ MeshParts MeshReader::read_generator(const Value& v) {
                         "or torus)",
                         scene_json::quote(kind)));
     }
+    return {triangles, std::move(make)};
+}
+
+MeshParts MeshReader::read_generator(const Value& v) {
+    const auto [triangles, make] = generator(v);
     charge(v, triangles);
     // Objects asking for the same generator mesh share it (the benchmark's 144 spheres).
     MeshParts out;
@@ -115,6 +148,8 @@ MeshParts MeshReader::read_generator(const Value& v) {
         "generator:" + v.json().dump(-1, ' ', false, scene_json::Json::error_handler_t::replace);
     auto& cached = meshes_[out.key];
     if (!cached) {
+        budget_.charge(mesh_bytes(2 * triangles + 2, triangles),
+                       [&] { return v.file() + ": " + v.path(); });
         try {
             cached = std::make_shared<const Mesh>(make());
         } catch (const Error& e) {
@@ -136,7 +171,7 @@ MeshParts MeshReader::read_file(const Value& v) {
     auto it = models_.find(key);
     if (it == models_.end()) {
         try {
-            it = models_.emplace(key, load_obj(key)).first;
+            it = models_.emplace(key, load_obj_within(key, budget_)).first;
         } catch (const Error& e) {
             throw Error(fmt::format("{} (referenced by {}: {})", e.what(), f.file(), f.path()));
         }
@@ -163,6 +198,7 @@ MeshParts MeshReader::read_inline(const Value& v) {
     const std::size_t nt = triangles.array_size();
     if (nt == 0) triangles.fail("the mesh has no triangles");
     charge(triangles, nt);
+    budget_.charge(mesh_bytes(nv, nt), [&] { return v.file() + ": " + v.path(); });
 
     m.positions.reserve(nv);
     for (std::size_t i = 0; i < nv; ++i) m.positions.push_back(positions.at(i).vec3());
@@ -209,8 +245,8 @@ MeshParts MeshReader::read_inline(const Value& v) {
     return out;
 }
 
-std::shared_ptr<const Mesh> MeshReader::recoloured(const MeshParts& mesh, std::size_t k,
-                                                   const std::string& pattern,
+std::shared_ptr<const Mesh> MeshReader::recoloured(const Value& object, const MeshParts& mesh,
+                                                   std::size_t k, const std::string& pattern,
                                                    const std::optional<glm::vec4>& colour) {
     std::string key;
     if (!mesh.key.empty())
@@ -219,6 +255,8 @@ std::shared_ptr<const Mesh> MeshReader::recoloured(const MeshParts& mesh, std::s
                      : fmt::format("{}#{}|pattern={}", mesh.key, k, pattern);
     if (!key.empty())
         if (const auto it = meshes_.find(key); it != meshes_.end()) return it->second;
+    budget_.charge(mesh_bytes(mesh.parts[k]->positions.size(), mesh.parts[k]->triangles.size()),
+                   [&] { return object.file() + ": " + object.path(); });
     Mesh copy = *mesh.parts[k];
     if (colour)
         copy.colours.assign(copy.positions.size(), *colour);

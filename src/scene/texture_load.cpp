@@ -2,7 +2,10 @@
 // with their mip chains, and the built-in procedural textures. Files are untrusted: the size is
 // checked from the header before texel memory is allocated, and every decoder error, warning or
 // truncation becomes a one-line tessera::Error; the C libraries never print or exit.
+#include <sys/stat.h>
+
 #include <algorithm>
+#include <climits>
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
@@ -13,6 +16,7 @@
 #include <jpeglib.h>
 #include <png.h>
 
+#include "scene/memory_budget.h"
 #include "scene/patterns.h"
 #include "tessera/error.h"
 #include "tessera/texture.h"
@@ -94,23 +98,51 @@ bool png_read_pixels(png_structp png, png_bytepp rows) {
     return true;
 }
 
-// The IHDR's size, read by hand before libpng sees the file, so that the size check and its
-// message do not depend on libpng's limits. Returns "" or what is wrong.
-std::string png_check_ihdr(std::FILE* f) {
-    unsigned char head[24];
+// The memory a texture of w x h needs while it is loaded, against the caller's limit.
+std::string memory_message(unsigned long w, unsigned long h, std::uint64_t max_bytes) {
+    const std::uint64_t need = std::uint64_t{w} * h * memory::kTextureLoadBytesPerTexel;
+    if (max_bytes == 0 || need <= max_bytes) return "";
+    return fmt::format(
+        "an image of {}x{} needs about {} to load, more than the {} left under the "
+        "memory limit (--max-memory)",
+        w, h, memory::format_bytes(need), memory::format_bytes(max_bytes));
+}
+
+// zlib's deflate compresses at most 1032:1 (258-byte matches coded in 2 bits), so the image data
+// of a PNG of w x h is at least its filtered size / 1032: a file much shorter than that cannot
+// hold the picture it claims, and is refused before the picture's memory is allocated.
+constexpr std::uint64_t kMaxDeflateRatio = 1032;
+
+std::uint64_t png_filtered_bytes(std::uint32_t w, std::uint32_t h, int depth, int colour) {
+    const int channels = colour == 0 ? 1 : colour == 2 ? 3 : colour == 3 ? 1 : colour == 4 ? 2 : 4;
+    const std::uint64_t row_bits = std::uint64_t{w} * static_cast<std::uint64_t>(channels * depth);
+    return std::uint64_t{h} * (1 + (row_bits + 7) / 8);
+}
+
+// The IHDR's size, read by hand before libpng sees the file, so that the size checks and their
+// messages do not depend on libpng's limits. Returns "" or what is wrong.
+std::string png_check_ihdr(std::FILE* f, std::uint64_t file_size, std::uint64_t max_bytes) {
+    unsigned char head[26];
     if (std::fread(head, 1, sizeof head, f) != sizeof head) return "the file is truncated";
     if (big_endian32(head + 8) != 13 || std::memcmp(head + 12, "IHDR", 4) != 0)
         return "the first chunk is not a valid IHDR";
     const std::uint32_t w = big_endian32(head + 16), h = big_endian32(head + 20);
     if (!size_in_range(w, h)) return size_message(w, h);
+    if (std::string m = memory_message(w, h, max_bytes); !m.empty()) return m;
+    const std::uint64_t least = png_filtered_bytes(w, h, head[24], head[25]) / kMaxDeflateRatio;
+    if (file_size < least)
+        return fmt::format("the file ({} bytes) is too short to hold a {}x{} image (at least {})",
+                           file_size, w, h, least);
     return "";
 }
 
-std::shared_ptr<const Texture> load_png(const std::string& path, std::FILE* f) {
+std::shared_ptr<const Texture> load_png(const std::string& path, std::FILE* f,
+                                        std::uint64_t file_size, std::uint64_t max_bytes) {
     const auto fail = [&](const std::string& why) {
         return Error(fmt::format("{}: cannot read PNG: {}", path, why));
     };
-    if (const std::string why = png_check_ihdr(f); !why.empty()) throw fail(why);
+    if (const std::string why = png_check_ihdr(f, file_size, max_bytes); !why.empty())
+        throw fail(why);
     std::rewind(f);
 
     PngContext ctx{f, ""};
@@ -194,7 +226,15 @@ bool jpeg_read_header_of(jpeg_decompress_struct* ci, JpegError* err, JpegProgres
     return true;
 }
 
-bool jpeg_read_pixels(jpeg_decompress_struct* ci, JpegError* err, JSAMPROW* rows) {
+// The decoded rows, in memory that grows (doubling) with the rows decoded, so that a file
+// claiming a large picture and holding little data fails before the picture is allocated.
+// Plain data across the setjmp: the vector lives in the caller.
+struct JpegRows {
+    std::vector<std::uint8_t>* rgba;
+    std::size_t row_bytes;
+};
+
+bool jpeg_read_pixels(jpeg_decompress_struct* ci, JpegError* err, JpegRows out) {
     if (setjmp(err->jump)) return false;
     ci->out_color_space = JCS_EXT_RGBA;  // libjpeg-turbo: grey, YCbCr and RGB to RGBA, alpha 255
     jpeg_start_decompress(ci);
@@ -203,15 +243,24 @@ bool jpeg_read_pixels(jpeg_decompress_struct* ci, JpegError* err, JSAMPROW* rows
                       ci->output_components);
         return false;
     }
-    while (ci->output_scanline < ci->output_height)
-        jpeg_read_scanlines(ci, rows + ci->output_scanline,
-                            ci->output_height - ci->output_scanline);
+    std::size_t capacity_rows = 0;
+    while (ci->output_scanline < ci->output_height) {
+        const std::size_t y = ci->output_scanline;
+        if (y == capacity_rows) {
+            capacity_rows = std::min<std::size_t>(std::max<std::size_t>(64, 2 * capacity_rows),
+                                                  ci->output_height);
+            out.rgba->resize(capacity_rows * out.row_bytes);
+        }
+        JSAMPROW row = out.rgba->data() + y * out.row_bytes;
+        jpeg_read_scanlines(ci, &row, 1);
+    }
     // Reads on to the end-of-image marker: data after the last row, or a missing end, is an error.
     jpeg_finish_decompress(ci);
     return true;
 }
 
-std::shared_ptr<const Texture> load_jpeg(const std::string& path, std::FILE* f) {
+std::shared_ptr<const Texture> load_jpeg(const std::string& path, std::FILE* f,
+                                         std::uint64_t max_bytes) {
     const auto fail = [&](const std::string& why) {
         return Error(fmt::format("{}: cannot read JPEG: {}", path, why));
     };
@@ -231,6 +280,11 @@ std::shared_ptr<const Texture> load_jpeg(const std::string& path, std::FILE* f) 
     if (!jpeg_read_header_of(&ci, &err, &progress, f, &created)) throw fail(err.message);
     const JDIMENSION w = ci.image_width, h = ci.image_height;
     if (!size_in_range(w, h)) throw fail(size_message(w, h));
+    if (std::string m = memory_message(w, h, max_bytes); !m.empty()) throw fail(m);
+    // libjpeg's own buffers (a progressive file keeps every coefficient of the picture) within
+    // the budget too: past it libjpeg fails instead of allocating.
+    if (max_bytes != 0)
+        ci.mem->max_memory_to_use = static_cast<long>(std::min<std::uint64_t>(max_bytes, LONG_MAX));
     switch (ci.jpeg_color_space) {
         case JCS_GRAYSCALE:
         case JCS_YCbCr:
@@ -243,18 +297,20 @@ std::shared_ptr<const Texture> load_jpeg(const std::string& path, std::FILE* f) 
             throw fail(
                 fmt::format("unsupported colour space with {} components", ci.num_components));
     }
-    // The buffer is sized from the header checked above; the decoder's output must match it.
-    std::vector<std::uint8_t> rgba(static_cast<std::size_t>(w) * h * 4);
-    std::vector<JSAMPROW> rows(h);
-    for (JDIMENSION y = 0; y < h; ++y) rows[y] = rgba.data() + static_cast<std::size_t>(y) * w * 4;
-    if (!jpeg_read_pixels(&ci, &err, rows.data())) throw fail(err.message);
+    std::vector<std::uint8_t> rgba;
+    if (!jpeg_read_pixels(&ci, &err, JpegRows{&rgba, static_cast<std::size_t>(w) * 4}))
+        throw fail(err.message);
     if (ci.output_width != w || ci.output_height != h) throw fail("unexpected output size");
     return Texture::create(path, static_cast<int>(w), static_cast<int>(h), rgba);
 }
 
 }  // namespace
 
-std::shared_ptr<const Texture> load_texture(const std::string& path) {
+std::shared_ptr<const Texture> load_texture(const std::string& path, std::uint64_t max_bytes) {
+    // Only regular files: opening a FIFO would wait for a writer, a device could be endless.
+    struct stat st {};
+    if (stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode))
+        throw Error(fmt::format("{}: cannot open file", path));
     std::FILE* f = std::fopen(path.c_str(), "rb");
     if (!f) throw Error(fmt::format("{}: cannot open file", path));
     struct Close {
@@ -264,11 +320,12 @@ std::shared_ptr<const Texture> load_texture(const std::string& path) {
     // The format from the magic bytes, whatever the extension says.
     unsigned char magic[8] = {};
     const std::size_t n = std::fread(magic, 1, sizeof magic, f);
-    if (std::ferror(f)) throw Error(fmt::format("{}: cannot open file", path));  // a folder
+    if (std::ferror(f)) throw Error(fmt::format("{}: read error", path));
     std::rewind(f);
-    if (n == sizeof magic && png_sig_cmp(magic, 0, sizeof magic) == 0) return load_png(path, f);
+    if (n == sizeof magic && png_sig_cmp(magic, 0, sizeof magic) == 0)
+        return load_png(path, f, static_cast<std::uint64_t>(st.st_size), max_bytes);
     if (n >= 3 && magic[0] == 0xff && magic[1] == 0xd8 && magic[2] == 0xff)
-        return load_jpeg(path, f);
+        return load_jpeg(path, f, max_bytes);
     throw Error(
         fmt::format("{}: {}", path, n == 0 ? "the file is empty" : "not a PNG or JPEG file"));
 }
