@@ -22,3 +22,30 @@ endif()
 
 # Differential tests against Mesa's llvmpipe (built when OSMesa is installed).
 add_subdirectory(reference)
+
+# The fuzz targets' inputs replayed without libFuzzer (tests/fuzz/replay_main.cpp): the seed
+# corpora and every input a fuzzer found a crash with (tests/fuzz/regressions/TARGET), under this
+# build's compiler and sanitizers. regressions/raster-open holds findings in the raster half not
+# yet fixed there: replayed by a disabled test until they are (docs/testing.md).
+set(TESSERA_FUZZ_DIR ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
+foreach(t scene obj png jpeg raster)
+  set(src ${TESSERA_FUZZ_DIR}/fuzz_${t}.cpp)
+  if(t STREQUAL "png" OR t STREQUAL "jpeg")
+    set(src ${TESSERA_FUZZ_DIR}/fuzz_texture.cpp)
+  endif()
+  add_executable(replay_${t} ${src} ${TESSERA_FUZZ_DIR}/replay_main.cpp)
+  target_compile_options(replay_${t} PRIVATE ${TESSERA_WARNINGS})
+  target_link_libraries(replay_${t} PRIVATE tessera)
+  target_compile_definitions(replay_${t} PRIVATE TESSERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(t STREQUAL "png")
+    target_compile_definitions(replay_${t} PRIVATE TESSERA_FUZZ_PNG)
+  endif()
+  set(inputs ${TESSERA_FUZZ_DIR}/corpus/${t})
+  if(EXISTS ${TESSERA_FUZZ_DIR}/regressions/${t})
+    list(APPEND inputs ${TESSERA_FUZZ_DIR}/regressions/${t})
+  endif()
+  add_test(NAME FuzzReplay.${t} COMMAND replay_${t} ${inputs})
+  set_tests_properties(FuzzReplay.${t} PROPERTIES TIMEOUT 300)
+endforeach()
+add_test(NAME FuzzReplay.raster_open COMMAND replay_raster ${TESSERA_FUZZ_DIR}/regressions/raster-open)
+set_tests_properties(FuzzReplay.raster_open PROPERTIES DISABLED TRUE)
