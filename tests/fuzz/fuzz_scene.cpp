@@ -14,15 +14,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     tessera::LoadOptions options;
     options.max_memory = tessera::fuzz::kMaxMemory;
     try {
-        const tessera::Scene s =
-            tessera::parse_scene(text, "fuzz.json", TESSERA_SOURCE_DIR "/tests/fuzz/files", options);
+        const tessera::Scene s = tessera::parse_scene(
+            text, "fuzz.json", TESSERA_SOURCE_DIR "/tests/fuzz/files", options);
         tessera::validate(s, "fuzz.json");  // what the loader returns is always a valid scene
     } catch (const tessera::Error& e) {
         // A model's or texture's error names that file first.
         const std::string what = e.what();
-        tessera::fuzz::check_message(e.what(), what.rfind(TESSERA_SOURCE_DIR, 0) == 0
-                                                   ? TESSERA_SOURCE_DIR
-                                                   : "fuzz.json");
+        tessera::fuzz::check_message(
+            e.what(), what.rfind(TESSERA_SOURCE_DIR, 0) == 0 ? TESSERA_SOURCE_DIR : "fuzz.json");
     }
     return 0;
 }
