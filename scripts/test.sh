@@ -1,18 +1,44 @@
 #!/usr/bin/env bash
-# Builds tessera twice, in Release and with AddressSanitizer + UndefinedBehaviorSanitizer, and
-# runs the whole test suite through ctest in each. Both must pass.
+# Builds tessera twice and runs the whole test suite through ctest in each: Release (GCC), and
+# AddressSanitizer + UndefinedBehaviorSanitizer (clang, with libFuzzer's instrumentation, so the
+# same build holds the fuzz targets). Then runs each fuzz target briefly. All must pass.
+# A missing OSMesa is a configure error (TESSERA_REQUIRE_REFERENCE), and the differential
+# tests are counted, so they cannot drop out silently. docs/testing.md says what runs where.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
+start=$SECONDS
+
+# The differential suite must be there and whole: at least as many tests as when last counted.
+min_reference_tests=81
+check_reference() {
+  local exe=$1/tests/reference/tessera_reference_tests
+  [ -x "$exe" ] || { echo "test.sh: $exe was not built" >&2; exit 1; }
+  local n
+  n=$("$exe" --gtest_list_tests | grep -c '^  ')
+  if [ "$n" -lt "$min_reference_tests" ]; then
+    echo "test.sh: only $n differential tests (expected at least $min_reference_tests)" >&2
+    exit 1
+  fi
+  echo "differential tests: $n"
+}
 
 echo "== Release build"
-cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release
+cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release -DTESSERA_REQUIRE_REFERENCE=ON
 cmake --build build/release -j "$jobs"
+check_reference build/release
 (cd build/release && ctest --output-on-failure -j "$jobs")
 
-echo "== AddressSanitizer + UndefinedBehaviorSanitizer build"
-cmake -S . -B build/asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTESSERA_SANITIZE=ON -DTESSERA_BUILD_BENCH=OFF
-cmake --build build/asan -j "$jobs"
+echo "== AddressSanitizer + UndefinedBehaviorSanitizer build (clang, with the fuzz targets)"
+CC=clang CXX=clang++ cmake -S . -B build/fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DTESSERA_SANITIZE=ON -DTESSERA_FUZZ=ON -DTESSERA_BUILD_BENCH=OFF -DTESSERA_REQUIRE_REFERENCE=ON
+cmake --build build/fuzz -j "$jobs"
+check_reference build/fuzz
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-(cd build/asan && ctest --output-on-failure -j "$jobs")
+(cd build/fuzz && ctest --output-on-failure -j "$jobs")
+
+echo "== Fuzzing, 12 seconds a target"
+./scripts/fuzz.sh build/fuzz --seconds 12
+
+echo "test.sh: all passed in $((SECONDS - start)) s"

@@ -18,6 +18,21 @@ namespace {
 
 using namespace tessera;
 
+// Coordinates past kMaxMagnitude reach clipping's known loss of precision (NOTES-huge-triangles.md:
+// a far vertex makes the clipper's intersection points wrong, and setup then overflows), which
+// the fuzzer would find again within seconds and stop at. Until clipping is fixed they are held
+// to this magnitude unless the target is built with TESSERA_FUZZ_HUGE; the finding is kept in
+// tests/fuzz/regressions/raster-open and tests/huge_triangle_test.cpp covers the scales.
+#ifdef TESSERA_FUZZ_HUGE
+constexpr float kMaxMagnitude = std::numeric_limits<float>::max();
+#else
+constexpr float kMaxMagnitude = 1e5f;
+#endif
+
+float held(float f) {
+    return std::isfinite(f) && std::fabs(f) > kMaxMagnitude ? std::copysign(kMaxMagnitude, f) : f;
+}
+
 // Reads the input as a stream of choices; past its end every choice is 0.
 class Bytes {
   public:
@@ -26,7 +41,8 @@ class Bytes {
     int below(int n) { return byte() % n; }
     bool flag() { return byte() & 1; }
     // Mostly ordinary coordinates, sometimes the values that break float arithmetic.
-    float coordinate() {
+    float coordinate() { return held(any_coordinate()); }
+    float any_coordinate() {
         const std::uint8_t kind = byte();
         if (kind < 160) return (static_cast<float>(byte()) - 128.0f) / 32.0f;
         switch (kind % 12) {

@@ -1,15 +1,14 @@
 // Differential tests of transparency and anti-aliasing: the reference's exact per-pixel layers
 // and its supersampling at tessera's sample positions (reference.cpp, resolve.cpp). Thresholds
 // in docs/testing.md.
-#include <cmath>
-#include <cstdlib>
-#include <iostream>
-#include <string>
-
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdlib>
 #include <glm/gtc/matrix_transform.hpp>
+#include <iostream>
+#include <string>
 
 #include "differential.h"
 #include "resolve.h"
@@ -37,9 +36,8 @@ TEST(Reference, BlendingInSubmissionOrderIsToldApart) {
                                                 nullptr, submission);
         EXPECT_TRUE(c.psnr < kLit.min_psnr || c.over_fraction() > kLit.max_over) << name;
     }
-    const Comparison c = render_and_compare(load("transparent"),
-                                            "transparent blended in submission order", nullptr,
-                                            submission);
+    const Comparison c = render_and_compare(
+        load("transparent"), "transparent blended in submission order", nullptr, submission);
     EXPECT_TRUE(c.psnr < kLit.min_psnr || c.over_fraction() > kLit.max_over);
 }
 
@@ -66,14 +64,14 @@ TEST(ReferenceResolve, CompositesLayersNearestFirst) {
     const std::uint8_t base[4] = {200, 100, 0, 255};
     const Layer near{0, 0.25f, {255, 0, 0, 128}}, far{0, 0.5f, {0, 0, 255, 64}};
     for (bool reversed : {false, true}) {
-        std::vector<Layer> layers = reversed ? std::vector<Layer>{far, near}
-                                             : std::vector<Layer>{near, far};
+        std::vector<Layer> layers =
+            reversed ? std::vector<Layer>{far, near} : std::vector<Layer>{near, far};
         std::vector<std::uint8_t> pixel(base, base + 4);
         composite_layers(layers, pixel);
         const double an = 128 / 255.0, af = 64 / 255.0;
         for (int k = 0; k < 3; ++k) {
-            const double expected = an * near.rgba[k] + (1 - an) * af * far.rgba[k] +
-                                    (1 - an) * (1 - af) * base[k];
+            const double expected =
+                an * near.rgba[k] + (1 - an) * af * far.rgba[k] + (1 - an) * (1 - af) * base[k];
             EXPECT_NEAR(pixel[k], expected, 0.5 + 1e-9) << k;
         }
         EXPECT_EQ(pixel[3], 255);
@@ -138,8 +136,8 @@ Scene snapped_triangles(int count) {
         const auto v = static_cast<std::uint32_t>(3 * i);
         m.triangles.push_back({{v, v + 1, v + 2}});
     }
-    s.objects.push_back({"snapped triangles", std::make_shared<const Mesh>(std::move(m)),
-                         glm::mat4(1.0f), 0});
+    s.objects.push_back(
+        {"snapped triangles", std::make_shared<const Mesh>(std::move(m)), glm::mat4(1.0f), 0});
     return s;
 }
 
@@ -163,18 +161,22 @@ TEST_P(AntialiasedCoverage, MatchesSupersampledLlvmpipe) {
 // Perspective scenes: their vertices land off the 1/256 grid, and llvmpipe snaps them to a grid
 // 4 times finer than tessera's, so an edge can sit up to 1/512 pixel apart on the two sides and a
 // sample that close to it flips (docs/testing.md). Measured, then set a little above.
-INSTANTIATE_TEST_SUITE_P(
-    Reference, AntialiasedCoverage,
-    ::testing::Values(CoverageCase{"edges", Antialias::ABuffer16, kNoOutliers},
-                      CoverageCase{"edges", Antialias::ABuffer8, kNoOutliers},
-                      CoverageCase{"snapped", Antialias::ABuffer16, kNoOutliers},
-                      CoverageCase{"snapped", Antialias::ABuffer8, kNoOutliers},
-                      CoverageCase{"fig5_2_cone", Antialias::ABuffer16, {58.0, 0.001}},
-                      CoverageCase{"fig5_2_cone", Antialias::ABuffer8, {55.0, 0.0005}},
-                      CoverageCase{"fig5_4_ring_cube", Antialias::ABuffer16, {58.0, 0.001}},
-                      CoverageCase{"spheres", Antialias::ABuffer16, {45.0, 0.03}},
-                      CoverageCase{"spheres", Antialias::ABuffer8, {42.0, 0.018}}),
-    [](const auto& p) { return fmt::format("{}_{}", p.param.scene, to_string(p.param.antialias)); });
+const CoverageCase kCoverageCases[] = {
+    {"edges", Antialias::ABuffer16, kNoOutliers},
+    {"edges", Antialias::ABuffer8, kNoOutliers},
+    {"snapped", Antialias::ABuffer16, kNoOutliers},
+    {"snapped", Antialias::ABuffer8, kNoOutliers},
+    {"fig5_2_cone", Antialias::ABuffer16, {58.0, 0.001}},
+    {"fig5_2_cone", Antialias::ABuffer8, {55.0, 0.0005}},
+    {"fig5_4_ring_cube", Antialias::ABuffer16, {58.0, 0.001}},
+    {"spheres", Antialias::ABuffer16, {45.0, 0.03}},
+    {"spheres", Antialias::ABuffer8, {42.0, 0.018}},
+};
+INSTANTIATE_TEST_SUITE_P(Reference, AntialiasedCoverage, ::testing::ValuesIn(kCoverageCases),
+                         [](const auto& p) {
+                             return fmt::format("{}_{}", p.param.scene,
+                                                to_string(p.param.antialias));
+                         });
 
 // Lit and textured, anti-aliased: tessera shades a primitive once a pixel (lazily, at the pixel
 // centre) where the supersampled reference shades each of its 16 samples, and filters a texture
@@ -195,15 +197,66 @@ TEST_P(AntialiasedLit, MatchesSupersampledLlvmpipe) {
                   fmt::format("antialiased/{} {}", name, to_string(p.antialias)), p.threshold);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Reference, AntialiasedLit,
-    ::testing::Values(LitCase{"fig5_2_cone", Antialias::ABuffer16, {60.0, 0.001}},
-                      LitCase{"lights", Antialias::ABuffer16, {50.0, 0.02}},
-                      LitCase{"spheres", Antialias::ABuffer16, {42.0, 0.13}},
-                      LitCase{"transparent", Antialias::ABuffer16, {53.0, 0.012}},
-                      LitCase{"fig5_4_transparent_shuffled", Antialias::ABuffer16, {53.0, 0.006}},
-                      LitCase{"fig5_4_ring_cube", Antialias::ABuffer16, {52.0, 0.016}}),
-    [](const auto& p) { return fmt::format("{}_{}", p.param.scene, to_string(p.param.antialias)); });
+// Each threshold lies midway, in dB and in pixels over, between tessera's 16-sample image
+// (differing only by the shading point, item 14) and its 8-sample image (which adds the coverage
+// error of up to 1/8 of the contrast in every edge pixel): both sit half the gap from it
+// (docs/testing.md, "Thresholds and their teeth", gives the two measurements of each).
+const LitCase kLitCases[] = {
+    {"fig5_2_cone", Antialias::ABuffer16, {62.5, 0.0007}},  // 65.49 / 14 vs 59.78 / 55
+    {"lights", Antialias::ABuffer16, {50.5, 0.0187}},       // 52.37 / 801 vs 48.85 / 1,044
+    {"spheres", Antialias::ABuffer16, {43.3, 0.113}},       // 44.44 / 5,205 vs 42.21 / 5,941
+    {"transparent", Antialias::ABuffer16, {53.7, 0.013}},   // 56.00 / 429 vs 51.48 / 864
+    {"fig5_4_transparent_shuffled", Antialias::ABuffer16, {54.5, 0.0085}},  // 258 vs 582
+    {"fig5_4_ring_cube", Antialias::ABuffer16, {52.9, 0.0165}},  // 54.84 / 677 vs 51.04 / 954
+    // The gallery's default: 8 samples, lit and textured; the wrong setting is 16.
+    {"fig5_4_ring_cube", Antialias::ABuffer8, {53.0, 0.0154}},  // 54.88 / 621 vs 51.15 / 894
+};
+INSTANTIATE_TEST_SUITE_P(Reference, AntialiasedLit, ::testing::ValuesIn(kLitCases),
+                         [](const auto& p) {
+                             return fmt::format("{}_{}", p.param.scene,
+                                                to_string(p.param.antialias));
+                         });
+
+// Teeth: each anti-aliasing threshold must reject tessera's image under the other sample count
+// (abuffer8 against the 16-sample reference, and the other way round), so that a renderer that
+// sampled wrongly could not pass it (docs/testing.md, "Thresholds and their teeth").
+Scene aa_base(const std::string& name, bool lit) {
+    const Scene base = name == "edges"         ? load(name)
+                       : name == "snapped"     ? snapped_triangles(400)
+                       : name == "transparent" ? load(name)
+                       : name == "lights"      ? load(name)
+                                               : gallery_scene(name);
+    return lit ? base : constant_colours(base);
+}
+
+void expect_rejected(const Scene& base, Antialias reference_aa, Threshold t,
+                     const std::string& label) {
+    Scene ours = antialiased(
+        base, reference_aa == Antialias::ABuffer16 ? Antialias::ABuffer8 : Antialias::ABuffer16);
+    ours.options.threads = 1;
+    Scene theirs = antialiased(base, reference_aa);
+    theirs.options.threads = 1;
+    Renderer r;
+    FrameBuffer fb;
+    r.render(ours, fb);
+    const Comparison c = compare(fb, render_reference(theirs));
+    std::cout << fmt::format("[teeth] {}: PSNR {:.2f} dB, {} of {} pixels over 2/255\n", label,
+                             c.psnr, c.over, c.pixels);
+    EXPECT_FALSE(c.psnr >= t.min_psnr && c.over_fraction() <= t.max_over)
+        << label << ": the wrong sample count passes (" << c.psnr << " dB, " << c.over << " over)";
+}
+
+TEST(ThresholdTeeth, EachCoverageThresholdRejectsTheOtherSampleCount) {
+    for (const CoverageCase& c : kCoverageCases)
+        expect_rejected(aa_base(c.scene, false), c.antialias, c.threshold,
+                        fmt::format("coverage/{} {}", c.scene, to_string(c.antialias)));
+}
+
+TEST(ThresholdTeeth, EachLitThresholdRejectsEightSamplesForSixteen) {
+    for (const LitCase& c : kLitCases)
+        expect_rejected(aa_base(c.scene, true), c.antialias, c.threshold,
+                        fmt::format("antialiased/{} {}", c.scene, to_string(c.antialias)));
+}
 
 }  // namespace
 }  // namespace tessera::reference

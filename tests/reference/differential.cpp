@@ -1,12 +1,12 @@
 // The differential tests' shared helpers (differential.h).
 #include "differential.h"
 
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
-
-#include <fmt/format.h>
-#include <gtest/gtest.h>
 
 namespace tessera::reference {
 

@@ -1,14 +1,13 @@
 // Images for the comparison: scenes recoloured per triangle, and the PSNR / difference of two
 // images (reference.h).
-#include "reference.h"
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
 
-#include <fmt/format.h>
-
+#include "reference.h"
 #include "tessera/error.h"
 
 namespace tessera::reference {

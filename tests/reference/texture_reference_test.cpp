@@ -1,14 +1,13 @@
 // Differential tests of texturing: each filter, wrap and level-of-detail rule against llvmpipe
 // with tessera's own mip levels uploaded (reference.cpp). Thresholds in docs/testing.md.
-#include <cmath>
-#include <cstdlib>
-#include <iostream>
-#include <string>
-
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdlib>
 #include <glm/gtc/matrix_transform.hpp>
+#include <iostream>
+#include <string>
 
 #include "differential.h"
 
@@ -64,6 +63,26 @@ INSTANTIATE_TEST_SUITE_P(Reference, TexturedPlane,
                          ::testing::Values(TextureFilter::Nearest, TextureFilter::Bilinear,
                                            TextureFilter::Trilinear),
                          [](const auto& p) { return std::string(to_string(p.param)); });
+
+// Teeth: a renderer reading one level too coarse (lod_bias 1) must fail each filter's threshold.
+TEST(ThresholdTeeth, TexturedPlaneThresholdsRejectALevelTooCoarse) {
+    for (const TextureFilter f :
+         {TextureFilter::Nearest, TextureFilter::Bilinear, TextureFilter::Trilinear}) {
+        Scene s = gallery_scene("checker_plane");
+        s.options.threads = 1;
+        for (Material& m : s.materials) m.sampler.filter = f;
+        const FrameBuffer ref = render_reference(s);
+        for (Material& m : s.materials) m.sampler.lod_bias = 1.0f;
+        Renderer r;
+        FrameBuffer ours;
+        r.render(s, ours);
+        const Comparison c = compare(ours, ref);
+        const Threshold t = textured_plane_threshold(f);
+        std::cout << fmt::format("[teeth] textured plane/{} lod_bias 1: PSNR {:.2f} dB, {} over\n",
+                                 to_string(f), c.psnr, c.over);
+        EXPECT_FALSE(c.psnr >= t.min_psnr && c.over_fraction() <= t.max_over) << to_string(f);
+    }
+}
 
 // The same plane with the level of detail clamped to level 0 (max_lod 0): every pixel samples
 // level 0, so the filters and texture coordinates are compared without the level selection.
@@ -136,23 +155,22 @@ TEST_P(TextureWraps, MatchLlvmpipe) {
         m.sampler.filter = GetParam().filter;
     }
     s = with_texcoords(s, 1.0f);
-    expect_within(s,
-                  fmt::format("wrap/{} {}", to_string(GetParam().wrap),
-                              to_string(GetParam().filter)),
-                  wrap_threshold(GetParam().filter));
+    expect_within(
+        s, fmt::format("wrap/{} {}", to_string(GetParam().wrap), to_string(GetParam().filter)),
+        wrap_threshold(GetParam().filter));
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Reference, TextureWraps,
-    ::testing::Values(WrapCase{TextureWrap::Repeat, TextureFilter::Bilinear},
-                      WrapCase{TextureWrap::Clamp, TextureFilter::Bilinear},
-                      WrapCase{TextureWrap::Mirror, TextureFilter::Bilinear},
-                      WrapCase{TextureWrap::Repeat, TextureFilter::Nearest},
-                      WrapCase{TextureWrap::Clamp, TextureFilter::Nearest},
-                      WrapCase{TextureWrap::Mirror, TextureFilter::Nearest}),
-    [](const auto& p) {
-        return fmt::format("{}_{}", to_string(p.param.wrap), to_string(p.param.filter));
-    });
+INSTANTIATE_TEST_SUITE_P(Reference, TextureWraps,
+                         ::testing::Values(WrapCase{TextureWrap::Repeat, TextureFilter::Bilinear},
+                                           WrapCase{TextureWrap::Clamp, TextureFilter::Bilinear},
+                                           WrapCase{TextureWrap::Mirror, TextureFilter::Bilinear},
+                                           WrapCase{TextureWrap::Repeat, TextureFilter::Nearest},
+                                           WrapCase{TextureWrap::Clamp, TextureFilter::Nearest},
+                                           WrapCase{TextureWrap::Mirror, TextureFilter::Nearest}),
+                         [](const auto& p) {
+                             return fmt::format("{}_{}", to_string(p.param.wrap),
+                                                to_string(p.param.filter));
+                         });
 
 // The stone quad (two triangles) turned 75 degrees away from the camera: affine interpolation
 // would bend the texture along the diagonal; both sides must interpolate perspective-correctly.
@@ -197,10 +215,9 @@ TEST_P(PrimitiveLod, MatchesLlvmpipe) {
     Mesh plane = make_plane(16, 24);
     for (glm::vec2& t : plane.texcoords) t *= glm::vec2(8.0f, 20.0f);
     s.objects[0].mesh = std::make_shared<const Mesh>(std::move(plane));
-    s.objects[0].transform =
-        glm::translate(glm::mat4(1.0f), {0, 0, -18}) *
-        glm::rotate(glm::scale(glm::mat4(1.0f), {8, 1, 20}), glm::radians(-90.0f),
-                    glm::vec3(1, 0, 0));
+    s.objects[0].transform = glm::translate(glm::mat4(1.0f), {0, 0, -18}) *
+                             glm::rotate(glm::scale(glm::mat4(1.0f), {8, 1, 20}),
+                                         glm::radians(-90.0f), glm::vec3(1, 0, 0));
     s.options.clip = ClipMode::Scissor;
     for (Material& m : s.materials) {
         m.sampler.filter = GetParam();
@@ -208,7 +225,8 @@ TEST_P(PrimitiveLod, MatchesLlvmpipe) {
     }
     // Nearest: a pixel centre within rounding of a texel boundary can pick the neighbour (2
     // pixels measured).
-    const Threshold t = GetParam() == TextureFilter::Nearest ? Threshold{48.0, 0.0001} : kNoOutliers;
+    const Threshold t =
+        GetParam() == TextureFilter::Nearest ? Threshold{48.0, 0.0001} : kNoOutliers;
     expect_within(s, fmt::format("per-primitive lod/{}", to_string(GetParam())), t);
 }
 
@@ -234,10 +252,12 @@ TEST(Reference, AnisotropicFilteringOnTheRecedingPlane) {
     renderer.render(s, ours_anisotropic);
     renderer.render(trilinear, ours_trilinear);
     const FrameBuffer theirs = render_reference(s);
-    const Comparison near = compare(ours_anisotropic, theirs), far = compare(ours_trilinear, theirs);
-    std::cout << fmt::format("[reference] textured plane: trilinear against llvmpipe's anisotropic: "
-                             "PSNR {:.2f} dB, {} pixels over 2/255\n",
-                             far.psnr, far.over);
+    const Comparison near = compare(ours_anisotropic, theirs),
+                     far = compare(ours_trilinear, theirs);
+    std::cout << fmt::format(
+        "[reference] textured plane: trilinear against llvmpipe's anisotropic: "
+        "PSNR {:.2f} dB, {} pixels over 2/255\n",
+        far.psnr, far.over);
     EXPECT_GT(near.psnr, far.psnr + 2.0);
     EXPECT_LT(near.over, far.over);
 }
