@@ -194,7 +194,10 @@ TEST(TextureMip, TopRowOfTheImageIsTheLastTexelRow) {
 
 TEST(TextureMip, CreateRefusesBadSizes) {
     const std::vector<std::uint8_t> none;
-    for (auto [w, h] : {std::pair{0, 4}, {4, 0}, {-1, 3}, {kMaxTextureSize + 1, 1}, {1, 100000}}) {
+    for (const auto& size :
+         {std::pair{0, 4}, {4, 0}, {-1, 3}, {kMaxTextureSize + 1, 1}, {1, 100000}}) {
+        // Not a structured binding: clang 14 cannot capture those in a lambda.
+        const int w = size.first, h = size.second;
         const std::string msg = error_message([&] { Texture::create("brick.png", w, h, none); });
         EXPECT_EQ(msg.rfind("brick.png: ", 0), 0u) << msg;
         EXPECT_NE(msg.find("out of range"), std::string::npos) << msg;

@@ -11,6 +11,7 @@
 
 #include "core/limits.h"
 #include "geometry/viewing.h"
+#include "scene/unit_vector.h"
 #include "tessera/error.h"
 #include "tessera/scene.h"
 
@@ -19,10 +20,12 @@ namespace tessera {
 Camera look_at(glm::vec3 eye, glm::vec3 target, glm::vec3 up, float fovy_degrees, float aspect,
                float near_distance, float far_distance) {
     Camera c;
-    // In double: target - eye of two finite floats may overflow float, and so may its squared
-    // length long before that.
-    const glm::dvec3 d = glm::dvec3(target) - glm::dvec3(eye);
-    const glm::vec3 forward(d / glm::length(d));
+    // target - eye of two finite floats may overflow float, and its squared length long before
+    // that: then in double.
+    const glm::vec3 d = target - eye;
+    const glm::vec3 forward = std::isfinite(d.x) && std::isfinite(d.y) && std::isfinite(d.z)
+                                  ? normalized(d)
+                                  : unit_in_double(glm::vec3(glm::dvec3(target) - glm::dvec3(eye)));
     c.vpn = -forward;  // the view plane normal points back at the viewer (Foley et al.)
     c.vrp = eye + forward;
     c.vup = up;

@@ -1,7 +1,6 @@
-// The built-in gallery: the thesis's comparison figures 5.1-5.4 rebuilt as far as the features
-// implemented so far reach (figure 5.3's transparency waits for the A-buffer issue), a receding
-// checkerboard for minification, and the benchmark's sphere grid. Textures are procedural, so the
-// gallery needs no files.
+// The built-in gallery: the thesis's comparison figures 5.1-5.4 rebuilt (figure 5.3's transparent
+// quad, figure 5.4's panes in three orders), a receding checkerboard for minification, and the
+// benchmark's sphere grid. Textures are procedural, so the gallery needs no files.
 #include <glm/gtc/matrix_transform.hpp>
 #include <memory>
 

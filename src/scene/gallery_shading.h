@@ -1,5 +1,5 @@
-// Gallery scenes of the shading issue (#5): the lighting models side by side, and the highlight
-// that Gouraud shading misses (section 1.15.1). Built by gallery_shading.cpp, listed by gallery().
+// Gallery scenes for shading: the lighting models side by side, and the highlight that Gouraud
+// shading misses (section 1.15.1). Built by gallery_shading.cpp, listed by gallery().
 #pragma once
 
 #include "tessera/loaders.h"

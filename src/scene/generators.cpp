@@ -197,64 +197,77 @@ Mesh make_sphere(float radius, int stacks, int slices) {
     return m;
 }
 
-Mesh make_cone(float radius, float height, int slices, bool cap) {
-    check_length("make_cone", "radius", radius);
-    check_length("make_cone", "height", height);
-    check_count("make_cone", "slices", slices, 3);
+namespace {
+
+// The cone and the cylinder stand on the Y axis from -height/2 to height/2 with `slices` around
+// it: the same checks, then `build` fills a mesh reserved for their vertices and triangles.
+template <typename Build>
+Mesh on_the_y_axis(const char* fn, float radius, float height, int slices, std::size_t vertices,
+                   std::uint64_t triangles, Build build) {
+    check_length(fn, "radius", radius);
+    check_length(fn, "height", height);
+    check_count(fn, "slices", slices, 3);
     Mesh m;
     Builder b(m);
-    b.reserve(static_cast<std::size_t>(slices) * 3 + 2, cone_triangles(slices, cap));
-    const float half = 0.5f * height;
-    // The side's outward normal at angle theta is (h d(theta), r) normalised: perpendicular to
-    // both the ring's tangent and the slant line from (r d, -h/2) to the apex (0, h/2).
-    const auto side_normal = [&](glm::vec3 d) {
-        return glm::normalize(glm::vec3(height * d.x, radius, height * d.z));
-    };
-    std::vector<std::uint32_t> base(static_cast<std::size_t>(slices) + 1);
-    for (int j = 0; j <= slices; ++j) {
-        const glm::vec3 d = around_y(j, slices);
-        base[static_cast<std::size_t>(j)] =
-            b.vertex(radius * d + glm::vec3(0, -half, 0), side_normal(d), {ratio(j, slices), 0.0f});
-    }
-    // One apex vertex per slice with the normal halfway round it: a single apex vertex would
-    // need one normal for every direction.
-    for (int j = 0; j < slices; ++j) {
-        const double a = 2.0 * kPi * (static_cast<double>(j) + 0.5) / static_cast<double>(slices);
-        const glm::vec3 d(static_cast<float>(std::sin(a)), 0.0f, static_cast<float>(std::cos(a)));
-        const std::uint32_t apex =
-            b.vertex({0, half, 0}, side_normal(d),
-                     {(static_cast<float>(j) + 0.5f) / static_cast<float>(slices), 1.0f});
-        b.triangle(base[static_cast<std::size_t>(j)], base[static_cast<std::size_t>(j) + 1], apex);
-    }
-    if (cap) disc(b, radius, -half, false, slices);
+    b.reserve(vertices, triangles);
+    build(b, 0.5f * height);
     return m;
 }
 
+}  // namespace
+
+Mesh make_cone(float radius, float height, int slices, bool cap) {
+    return on_the_y_axis(
+        "make_cone", radius, height, slices, static_cast<std::size_t>(slices) * 3 + 2,
+        cone_triangles(slices, cap), [&](Builder& b, float half) {
+            // The side's outward normal at angle theta is (h d(theta), r) normalised: perpendicular
+            // to both the ring's tangent and the slant line from (r d, -h/2) to the apex (0, h/2).
+            const auto side_normal = [&](glm::vec3 d) {
+                return glm::normalize(glm::vec3(height * d.x, radius, height * d.z));
+            };
+            std::vector<std::uint32_t> base(static_cast<std::size_t>(slices) + 1);
+            for (int j = 0; j <= slices; ++j) {
+                const glm::vec3 d = around_y(j, slices);
+                base[static_cast<std::size_t>(j)] = b.vertex(
+                    radius * d + glm::vec3(0, -half, 0), side_normal(d), {ratio(j, slices), 0.0f});
+            }
+            // One apex vertex per slice with the normal halfway round it: a single apex vertex
+            // would need one normal for every direction.
+            for (int j = 0; j < slices; ++j) {
+                const double a =
+                    2.0 * kPi * (static_cast<double>(j) + 0.5) / static_cast<double>(slices);
+                const glm::vec3 d(static_cast<float>(std::sin(a)), 0.0f,
+                                  static_cast<float>(std::cos(a)));
+                const std::uint32_t apex =
+                    b.vertex({0, half, 0}, side_normal(d),
+                             {(static_cast<float>(j) + 0.5f) / static_cast<float>(slices), 1.0f});
+                b.triangle(base[static_cast<std::size_t>(j)], base[static_cast<std::size_t>(j) + 1],
+                           apex);
+            }
+            if (cap) disc(b, radius, -half, false, slices);
+        });
+}
+
 Mesh make_cylinder(float radius, float height, int slices, bool caps) {
-    check_length("make_cylinder", "radius", radius);
-    check_length("make_cylinder", "height", height);
-    check_count("make_cylinder", "slices", slices, 3);
-    Mesh m;
-    Builder b(m);
-    b.reserve(static_cast<std::size_t>(slices) * 4 + 4, cylinder_triangles(slices, caps));
-    const float half = 0.5f * height;
-    const auto first = static_cast<std::uint32_t>(m.positions.size());
-    for (int j = 0; j <= slices; ++j) {
-        const glm::vec3 d = around_y(j, slices);
-        const float u = ratio(j, slices);
-        b.vertex(radius * d + glm::vec3(0, -half, 0), d, {u, 0.0f});
-        b.vertex(radius * d + glm::vec3(0, half, 0), d, {u, 1.0f});
-    }
-    for (int j = 0; j < slices; ++j) {
-        const std::uint32_t lo0 = first + 2 * static_cast<std::uint32_t>(j), hi0 = lo0 + 1;
-        const std::uint32_t lo1 = lo0 + 2, hi1 = lo0 + 3;
-        b.quad(lo0, lo1, hi1, hi0);
-    }
-    if (caps) {
-        disc(b, radius, half, true, slices);
-        disc(b, radius, -half, false, slices);
-    }
-    return m;
+    return on_the_y_axis(
+        "make_cylinder", radius, height, slices, static_cast<std::size_t>(slices) * 4 + 4,
+        cylinder_triangles(slices, caps), [&](Builder& b, float half) {
+            for (int j = 0; j <= slices; ++j) {
+                const glm::vec3 d = around_y(j, slices);
+                const float u = ratio(j, slices);
+                b.vertex(radius * d + glm::vec3(0, -half, 0), d, {u, 0.0f});
+                b.vertex(radius * d + glm::vec3(0, half, 0), d, {u, 1.0f});
+            }
+            for (int j = 0; j < slices; ++j) {
+                const std::uint32_t lo0 = 2 * static_cast<std::uint32_t>(j), hi0 = lo0 + 1;
+                const std::uint32_t lo1 = lo0 + 2, hi1 = lo0 + 3;
+                b.quad(lo0, lo1, hi1, hi0);
+            }
+            if (caps) {
+                disc(b, radius, half, true, slices);
+                disc(b, radius, -half, false, slices);
+            }
+        });
 }
 
 Mesh make_torus(float major_radius, float minor_radius, int major_segments, int minor_segments) {

@@ -56,8 +56,8 @@ class DuplicateKeyFinder {
             case E::array_start:
                 next_element();
                 if (frames_.size() == kMaxDepth)
-                    throw Error(fmt::format("{}: values are nested more than {} levels deep",
-                                            file_, kMaxDepth));
+                    throw Error(fmt::format("{}: values are nested more than {} levels deep", file_,
+                                            kMaxDepth));
                 frames_.push_back(Frame{event == E::array_start, 0, {}, {}});
                 break;
             case E::object_end:

@@ -15,6 +15,7 @@
 #include "scene/mesh_build.h"
 #include "scene/obj_text.h"
 #include "scene/scene_keys.h"
+#include "scene/unit_vector.h"
 #include "tessera/error.h"
 #include "tessera/loaders.h"
 
@@ -271,19 +272,17 @@ LoadedModel load_obj_within(const std::string& path, memory::Budget& budget) {
                         m.colours.emplace_back(std::clamp(attrib.colors[v], 0.0f, 1.0f),
                                                std::clamp(attrib.colors[v + 1], 0.0f, 1.0f),
                                                std::clamp(attrib.colors[v + 2], 0.0f, 1.0f), 1.0f);
-                    // Normalised in double: the squared length of [0, 0, 1e20] overflows float.
-                    glm::dvec3 n(0.0);
+                    glm::vec3 n(0.0f);
                     if (key.vn >= 0) {
                         const auto ni = static_cast<std::size_t>(key.vn) * 3;
-                        n = glm::dvec3(attrib.normals[ni], attrib.normals[ni + 1],
-                                       attrib.normals[ni + 2]);
+                        n = glm::vec3(attrib.normals[ni], attrib.normals[ni + 1],
+                                      attrib.normals[ni + 2]);
                     }
-                    const double len = glm::length(n);
-                    if (std::isfinite(len) && len > 0.0)
-                        n /= len;
-                    else
+                    if (n == glm::vec3(0.0f))
                         part.all_normals = false;
-                    m.normals.push_back(glm::vec3(n));
+                    else
+                        n = divided_by_length(n);
+                    m.normals.push_back(n);
                     glm::vec2 uv(0.0f);
                     if (key.vt >= 0) {
                         const auto ti = static_cast<std::size_t>(key.vt) * 2;

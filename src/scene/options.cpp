@@ -3,28 +3,23 @@
 
 #include <fmt/format.h>
 
-#include <array>
-#include <utility>
-
 #include "core/enum_names.h"
 #include "tessera/error.h"
 
 namespace tessera {
 namespace {
 
-constexpr std::array<std::pair<ClipMode, std::string_view>, 2> kClip{
-    {{ClipMode::Clip, "clip"}, {ClipMode::Scissor, "scissor"}}};
-constexpr std::array<std::pair<Shading, std::string_view>, 4> kShading{
-    {{Shading::Flat, "flat"},
-     {Shading::Gouraud, "gouraud"},
-     {Shading::Phong, "phong"},
-     {Shading::FastPhong, "fast_phong"}}};
-constexpr std::array<std::pair<LightingModel, std::string_view>, 4> kLightingModel{
+constexpr NameTable<ClipMode, 2> kClip{{{ClipMode::Clip, "clip"}, {ClipMode::Scissor, "scissor"}}};
+constexpr NameTable<Shading, 4> kShading{{{Shading::Flat, "flat"},
+                                          {Shading::Gouraud, "gouraud"},
+                                          {Shading::Phong, "phong"},
+                                          {Shading::FastPhong, "fast_phong"}}};
+constexpr NameTable<LightingModel, 4> kLightingModel{
     {{LightingModel::Phong, "phong"},
      {LightingModel::Blinn, "blinn"},
      {LightingModel::CookTorrance, "cook_torrance"},
      {LightingModel::Strauss, "strauss"}}};
-constexpr std::array<std::pair<DepthFunc, std::string_view>, 8> kDepth{{
+constexpr NameTable<DepthFunc, 8> kDepth{{
     {DepthFunc::Never, "never"},
     {DepthFunc::Less, "less"},
     {DepthFunc::Equal, "equal"},
@@ -34,18 +29,16 @@ constexpr std::array<std::pair<DepthFunc, std::string_view>, 8> kDepth{{
     {DepthFunc::GreaterEqual, "gequal"},
     {DepthFunc::Always, "always"},
 }};
-constexpr std::array<std::pair<CullMode, std::string_view>, 3> kCull{
+constexpr NameTable<CullMode, 3> kCull{
     {{CullMode::None, "none"}, {CullMode::Back, "back"}, {CullMode::Front, "front"}}};
-constexpr std::array<std::pair<Profile, std::string_view>, 2> kProfile{
-    {{Profile::Thesis, "thesis"}, {Profile::GL, "gl"}}};
+constexpr NameTable<Profile, 2> kProfile{{{Profile::Thesis, "thesis"}, {Profile::GL, "gl"}}};
 
-constexpr std::array<std::pair<Interpolation, std::string_view>, 2> kInterpolation{
+constexpr NameTable<Interpolation, 2> kInterpolation{
     {{Interpolation::Perspective, "perspective"}, {Interpolation::Affine, "affine"}}};
 
-constexpr std::array<std::pair<Antialias, std::string_view>, 3> kAntialias{
-    {{Antialias::None, "none"},
-     {Antialias::ABuffer8, "abuffer8"},
-     {Antialias::ABuffer16, "abuffer16"}}};
+constexpr NameTable<Antialias, 3> kAntialias{{{Antialias::None, "none"},
+                                              {Antialias::ABuffer8, "abuffer8"},
+                                              {Antialias::ABuffer16, "abuffer16"}}};
 
 }  // namespace
 

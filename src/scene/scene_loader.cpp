@@ -15,6 +15,7 @@
 #include "scene/memory_budget.h"
 #include "scene/scene_keys.h"
 #include "scene/scene_mesh.h"
+#include "scene/unit_vector.h"
 #include "tessera/error.h"
 #include "tessera/loaders.h"
 
@@ -67,7 +68,6 @@ bool parallel(glm::vec3 a, glm::vec3 b, double tolerance) {
     const glm::dvec3 x(a), y(b);
     return !(glm::length(glm::cross(x, y)) > tolerance * glm::length(x) * glm::length(y));
 }
-glm::vec3 unit(glm::vec3 v) { return glm::vec3(glm::dvec3(v) / length(v)); }
 
 class Loader {
   public:
@@ -117,18 +117,19 @@ class Loader {
             // Past the triangle limit: that is the reason, unless an earlier object was already
             // past the memory limit.
             if (triangles > keys::kMaxSceneTriangles && !(over && over_index < i))
-                mesh->fail(fmt::format("the scene would have {} triangles, more than the limit "
-                                       "of {}",
-                                       triangles, keys::kMaxSceneTriangles));
+                mesh->fail(
+                    fmt::format("the scene would have {} triangles, more than the limit "
+                                "of {}",
+                                triangles, keys::kMaxSceneTriangles));
             if (triangles > keys::kMaxSceneTriangles) break;
         }
         if (over)
-            over->fail(fmt::format("the scene's meshes would need about {} of memory in all, "
-                                   "more than the {} left under the limit of {} (--max-memory), "
-                                   "from this object on",
-                                   memory::format_bytes(bytes),
-                                   memory::format_bytes(budget_.remaining()),
-                                   memory::format_bytes(budget_.limit())));
+            over->fail(
+                fmt::format("the scene's meshes would need about {} of memory in all, "
+                            "more than the {} left under the limit of {} (--max-memory), "
+                            "from this object on",
+                            memory::format_bytes(bytes), memory::format_bytes(budget_.remaining()),
+                            memory::format_bytes(budget_.limit())));
     }
 
     void read_viewport(const Value& root, const LoadOptions& overrides) {
@@ -456,7 +457,7 @@ class Loader {
                 const Value d = v["direction"];
                 l.direction = d.vec3();
                 if (!(length(l.direction) > 0.0)) d.fail("must not be the zero vector");
-                l.direction = unit(l.direction);
+                l.direction = normalized(l.direction);
             } else {
                 type.fail(
                     fmt::format("unknown light type {} (expected ambient, point or "

@@ -13,6 +13,7 @@
 #include "core/limits.h"
 #include "scene/mesh_build.h"
 #include "scene/scene_keys.h"
+#include "scene/unit_vector.h"
 #include "tessera/error.h"
 
 namespace tessera {
@@ -211,11 +212,9 @@ MeshParts MeshReader::read_inline(const Value& v) {
         m.normals.reserve(nv);
         for (std::size_t i = 0; i < nv; ++i) {
             const Value e = list->at(i);
-            // Normalised in double: the squared length of [0, 0, 1e20] overflows float.
-            const glm::dvec3 n(e.vec3());
-            const double len = glm::length(n);
-            if (!(len > 0.0)) e.fail("a normal must not be zero");
-            m.normals.push_back(glm::vec3(n / len));
+            const glm::vec3 n = e.vec3();
+            if (n == glm::vec3(0.0f)) e.fail("a normal must not be zero");
+            m.normals.push_back(divided_by_length(n));
         }
     }
     if (const auto list = v.find("colours")) {

@@ -18,10 +18,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             text, "fuzz.json", TESSERA_SOURCE_DIR "/tests/fuzz/files", options);
         tessera::validate(s, "fuzz.json");  // what the loader returns is always a valid scene
     } catch (const tessera::Error& e) {
-        // A model's or texture's error names that file first.
+        // One line, naming the scene, or naming a model or texture file first and then the key
+        // of the scene that refers to it.
         const std::string what = e.what();
-        tessera::fuzz::check_message(
-            e.what(), what.rfind(TESSERA_SOURCE_DIR, 0) == 0 ? TESSERA_SOURCE_DIR : "fuzz.json");
+        if (what.rfind("fuzz.json", 0) != 0 &&
+            what.find(" (referenced by fuzz.json: ") == std::string::npos)
+            tessera::fuzz::check_message(e.what(), "fuzz.json");
+        tessera::fuzz::check_message(e.what(), "");
     }
     return 0;
 }
