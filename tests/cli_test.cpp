@@ -288,7 +288,7 @@ TEST(Cli, AnInterruptedWriteLeavesNoFile) {
     const std::string scene = write(dir / "s.json", kGood);
     const std::string png = (dir / "o.png").string();
     const std::string cmd = std::string(TESSERA_CLI) + " render " + scene +
-                            " --width 8192 --height 8192 -o " + png + " >/dev/null 2>&1 & echo $!";
+                            " --width 4096 --height 4096 -o " + png + " >/dev/null 2>&1 & echo $!";
     std::FILE* p = popen(cmd.c_str(), "r");
     ASSERT_NE(p, nullptr);
     int pid = 0;

@@ -206,7 +206,10 @@ TEST(ImageChecks, CliFlagsDrawWhatTheirSceneOptionsDraw) {
           "options": {)" +
                options + "}}";
     };
-    const std::vector<std::uint8_t> plain = cli_image(scene("", ""), "");
+    Renderer renderer;
+    FrameBuffer plain_fb;
+    renderer.render(parse_scene(scene("", ""), "s.json", "."), plain_fb);
+    const std::vector<std::uint8_t>& plain = plain_fb.rgba;
     ASSERT_FALSE(plain.empty());
     const std::pair<std::string, std::pair<std::string, std::string>> cases[] = {
         {"--shading flat", {R"("shading": "flat")", ""}},
@@ -223,7 +226,11 @@ TEST(ImageChecks, CliFlagsDrawWhatTheirSceneOptionsDraw) {
     for (const auto& [flags, option] : cases) {
         SCOPED_TRACE(flags);
         const std::vector<std::uint8_t> by_flag = cli_image(scene("", ""), flags);
-        EXPECT_EQ(by_flag, cli_image(scene(option.first, option.second), ""));
+        // The option's image rendered here, through the library.
+        Renderer r;
+        FrameBuffer by_option;
+        r.render(parse_scene(scene(option.first, option.second), "s.json", "."), by_option);
+        EXPECT_EQ(by_flag, by_option.rgba);
         // Chunk size and thread count never change the image; every other flag does here.
         if (flags.rfind("--chunk-size", 0) == 0)
             EXPECT_EQ(by_flag, plain);

@@ -102,16 +102,17 @@ TEST(MemoryLimits, MaxMemoryIsCheckedBeforeAllocating) {
 }
 
 TEST(MemoryLimits, TexturesTogetherAreWithinTheLimit) {
-    // Each 2048^2 procedural texture keeps 25 MB (6 bytes a texel) and needs 67 MB while it is
-    // made (16); the frame takes 66 MB. Under a limit of 170 MB the first two fit (66 + 25 + 67 <=
-    // 170 for the second), the third does not (66 + 50 + 67 > 170).
+    // Each 1024^2 procedural texture keeps 6 MiB (6 bytes a texel) and needs 16 MiB while it is
+    // made (16); the frame takes 66.3 MiB (640x480 at 8 bytes, and 64 MiB). Under a limit of
+    // 91 MiB the first two fit (66.3 + 6 + 16 <= 91 for the second), the third does not
+    // (66.3 + 12 + 16 > 91).
     std::string json = R"({"objects": [], "textures": [)";
     for (int i = 0; i < 3; ++i)
         json += std::string(i ? "," : "") + R"({"name": "t)" + std::to_string(i) +
-                R"(", "procedural": "checker", "size": 2048})";
+                R"(", "procedural": "checker", "size": 1024})";
     json += "]}";
     LoadOptions limit;
-    limit.max_memory = 170ull << 20;
+    limit.max_memory = 91ull << 20;
     const std::string message = error_message([&] { parse_scene(json, "t.json", ".", limit); });
     EXPECT_EQ(message.rfind("t.json: textures[2]: the scene would need about", 0), 0u) << message;
 }

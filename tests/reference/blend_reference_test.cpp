@@ -141,6 +141,25 @@ Scene snapped_triangles(int count) {
     return s;
 }
 
+// Teeth: each anti-aliasing threshold must reject tessera's image under the other sample count
+// (8 samples against the 16-sample reference, and the other way round), so that a renderer that
+// sampled wrongly could not pass it (docs/testing.md, "Thresholds and their teeth"). Compared
+// with the reference image the test itself rendered.
+void expect_rejected(const Scene& base, Antialias reference_aa, const FrameBuffer& reference,
+                     Threshold t, const std::string& label) {
+    Scene ours = antialiased(
+        base, reference_aa == Antialias::ABuffer16 ? Antialias::ABuffer8 : Antialias::ABuffer16);
+    ours.options.threads = 1;
+    Renderer r;
+    FrameBuffer fb;
+    r.render(ours, fb);
+    const Comparison c = compare(fb, reference);
+    std::cout << fmt::format("[teeth] {}: PSNR {:.2f} dB, {} of {} pixels over 2/255\n", label,
+                             c.psnr, c.over, c.pixels);
+    EXPECT_FALSE(c.psnr >= t.min_psnr && c.over_fraction() <= t.max_over)
+        << label << ": the wrong sample count passes (" << c.psnr << " dB, " << c.over << " over)";
+}
+
 struct CoverageCase {
     const char* scene;  // a gallery scene, "edges", or "snapped"
     Antialias antialias;
@@ -154,8 +173,11 @@ TEST_P(AntialiasedCoverage, MatchesSupersampledLlvmpipe) {
     const Scene base = name == "edges"     ? load(name)
                        : name == "snapped" ? snapped_triangles(400)
                                            : gallery_scene(name);
-    expect_within(antialiased(constant_colours(base), p.antialias),
-                  fmt::format("coverage/{} {}", name, to_string(p.antialias)), p.threshold);
+    const std::string label = fmt::format("coverage/{} {}", name, to_string(p.antialias));
+    FrameBuffer reference;
+    expect_within(antialiased(constant_colours(base), p.antialias), label, p.threshold, {},
+                  &reference);
+    expect_rejected(constant_colours(base), p.antialias, reference, p.threshold, label);
 }
 
 // Perspective scenes: their vertices land off the 1/256 grid, and llvmpipe snaps them to a grid
@@ -193,8 +215,10 @@ TEST_P(AntialiasedLit, MatchesSupersampledLlvmpipe) {
     const LitCase& p = GetParam();
     const std::string name = p.scene;
     const Scene base = name == "transparent" || name == "lights" ? load(name) : gallery_scene(name);
-    expect_within(antialiased(base, p.antialias),
-                  fmt::format("antialiased/{} {}", name, to_string(p.antialias)), p.threshold);
+    const std::string label = fmt::format("antialiased/{} {}", name, to_string(p.antialias));
+    FrameBuffer reference;
+    expect_within(antialiased(base, p.antialias), label, p.threshold, {}, &reference);
+    expect_rejected(base, p.antialias, reference, p.threshold, label);
 }
 
 // Each threshold lies midway, in dB and in pixels over, between tessera's 16-sample image
@@ -216,47 +240,6 @@ INSTANTIATE_TEST_SUITE_P(Reference, AntialiasedLit, ::testing::ValuesIn(kLitCase
                              return fmt::format("{}_{}", p.param.scene,
                                                 to_string(p.param.antialias));
                          });
-
-// Teeth: each anti-aliasing threshold must reject tessera's image under the other sample count
-// (abuffer8 against the 16-sample reference, and the other way round), so that a renderer that
-// sampled wrongly could not pass it (docs/testing.md, "Thresholds and their teeth").
-Scene aa_base(const std::string& name, bool lit) {
-    const Scene base = name == "edges"         ? load(name)
-                       : name == "snapped"     ? snapped_triangles(400)
-                       : name == "transparent" ? load(name)
-                       : name == "lights"      ? load(name)
-                                               : gallery_scene(name);
-    return lit ? base : constant_colours(base);
-}
-
-void expect_rejected(const Scene& base, Antialias reference_aa, Threshold t,
-                     const std::string& label) {
-    Scene ours = antialiased(
-        base, reference_aa == Antialias::ABuffer16 ? Antialias::ABuffer8 : Antialias::ABuffer16);
-    ours.options.threads = 1;
-    Scene theirs = antialiased(base, reference_aa);
-    theirs.options.threads = 1;
-    Renderer r;
-    FrameBuffer fb;
-    r.render(ours, fb);
-    const Comparison c = compare(fb, render_reference(theirs));
-    std::cout << fmt::format("[teeth] {}: PSNR {:.2f} dB, {} of {} pixels over 2/255\n", label,
-                             c.psnr, c.over, c.pixels);
-    EXPECT_FALSE(c.psnr >= t.min_psnr && c.over_fraction() <= t.max_over)
-        << label << ": the wrong sample count passes (" << c.psnr << " dB, " << c.over << " over)";
-}
-
-TEST(ThresholdTeeth, EachCoverageThresholdRejectsTheOtherSampleCount) {
-    for (const CoverageCase& c : kCoverageCases)
-        expect_rejected(aa_base(c.scene, false), c.antialias, c.threshold,
-                        fmt::format("coverage/{} {}", c.scene, to_string(c.antialias)));
-}
-
-TEST(ThresholdTeeth, EachLitThresholdRejectsEightSamplesForSixteen) {
-    for (const LitCase& c : kLitCases)
-        expect_rejected(aa_base(c.scene, true), c.antialias, c.threshold,
-                        fmt::format("antialiased/{} {}", c.scene, to_string(c.antialias)));
-}
 
 }  // namespace
 }  // namespace tessera::reference

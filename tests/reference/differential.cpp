@@ -44,7 +44,7 @@ Scene gl_profile(const Scene& in) {
 }
 
 Comparison render_and_compare(const Scene& scene, const std::string& label, FrameBuffer* ours_out,
-                              const ReferenceOptions& ro) {
+                              const ReferenceOptions& ro, FrameBuffer* reference_out) {
     Scene s = scene;
     s.options.threads = 1;  // ctest runs tests side by side; the image is the same for any count
     Renderer renderer;
@@ -58,13 +58,14 @@ Comparison render_and_compare(const Scene& scene, const std::string& label, Fram
         "difference {}\n",
         label, c.psnr, c.over, c.pixels, c.max_difference);
     if (ours_out) *ours_out = ours;
+    if (reference_out) *reference_out = ref;
     return c;
 }
 
 void expect_within(const Scene& scene, const std::string& label, Threshold t,
-                   const ReferenceOptions& ro) {
+                   const ReferenceOptions& ro, FrameBuffer* reference_out) {
     FrameBuffer ours;
-    const Comparison c = render_and_compare(scene, label, &ours, ro);
+    const Comparison c = render_and_compare(scene, label, &ours, ro, reference_out);
     const bool ok = c.psnr >= t.min_psnr && c.over_fraction() <= t.max_over;
     EXPECT_GE(c.psnr, t.min_psnr) << label;
     EXPECT_LE(c.over_fraction(), t.max_over) << label << ": " << c.over << " pixels over 2/255";

@@ -42,11 +42,13 @@ Scene gallery_scene(const std::string& name);
 
 // Renders with both (tessera on one thread) and prints the figures docs/testing.md quotes.
 Comparison render_and_compare(const Scene& scene, const std::string& label,
-                              FrameBuffer* ours_out = nullptr, const ReferenceOptions& ro = {});
+                              FrameBuffer* ours_out = nullptr, const ReferenceOptions& ro = {},
+                              FrameBuffer* reference_out = nullptr);
 
 // render_and_compare, then EXPECTs the threshold; writes the images on a failure.
+// `reference_out`, when given, receives the reference image (for a second comparison with it).
 void expect_within(const Scene& scene, const std::string& label, Threshold t,
-                   const ReferenceOptions& ro = {});
+                   const ReferenceOptions& ro = {}, FrameBuffer* reference_out = nullptr);
 
 // Textured scenes: measured, then set a little below (docs/testing.md, "Textures", gives each
 // figure and where its differences come from). Level selection: llvmpipe computes lambda once per

@@ -1,12 +1,12 @@
 // tessera_reference: draws a tessera scene with Mesa's llvmpipe (OSMesa) through the
 // fixed-function GL state of reference.cpp. Writes the image, compares it with tessera's, or
 // times it (bench/compare_llvmpipe.sh). Scenes are files, or gallery:NAME for the built-in gallery.
-#include <fmt/format.h>
-
-#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <optional>
 #include <string>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
 
 #include "reference.h"
 #include "tessera/tessera.h"
@@ -41,8 +41,7 @@ Scene id_scene(const Scene& in) {
                          float((id >> 16) & 255) / 255.0f, 1.0f);
     });
     s.background = glm::vec3(1.0f);  // 0xffffff: no triangle
-    s.options.antialias =
-        Antialias::None;  // an ID must not be averaged: the triangle at the centre
+    s.options.antialias = Antialias::None;  // an ID must not be averaged: the triangle at the centre
     return s;
 }
 

@@ -1,17 +1,17 @@
 // The reference renderer: tessera's Scene -> fixed-function OpenGL 1.x state and vertex arrays ->
 // llvmpipe (OSMesa) -> RGBA8, row 0 at the top. The GL state mirrors tessera's gl profile
 // (docs/testing.md lists where the two still differ and why).
-#include <fmt/format.h>
+#include "reference_impl.h"
 
 #include <algorithm>
 #include <bit>
 #include <chrono>
 #include <cmath>
-#include <glm/gtc/type_ptr.hpp>
 #include <limits>
 #include <map>
 
-#include "reference_impl.h"
+#include <fmt/format.h>
+#include <glm/gtc/type_ptr.hpp>
 
 namespace tessera::reference {
 
@@ -177,10 +177,10 @@ void ReferenceRenderer::Impl::check(const Scene& scene, const ReferenceOptions& 
         const Material& m = scene.materials[o.material];
         if (m.texture && m.sampler.mode != TextureMode::Off &&
             o.mesh->texcoords.size() != o.mesh->positions.size())
-            throw Error(
-                fmt::format("reference: object '{}': material '{}' is textured but the mesh has no "
-                            "texture coordinates",
-                            o.name, m.name));
+            throw Error(fmt::format(
+                "reference: object '{}': material '{}' is textured but the mesh has no "
+                "texture coordinates",
+                o.name, m.name));
         // Fixed-function GL lights at the vertices with one model: Phong's (Blinn's half vector,
         // which is what tessera's Phong model is under the gl profile).
         const Shading shading = m.shading.value_or(scene.options.shading);
@@ -315,8 +315,8 @@ void ReferenceRenderer::Impl::bind(const Scene& scene, const Object& obj) {
         const glm::vec4 od(m.od, 1.0f);
         for (std::size_t i = 0; i < colours.size(); ++i) {
             const glm::vec4 c = has_colours ? mesh.colours[i] : od;
-            colours[i] =
-                glm::vec4(glm::clamp(ambient_sum * m.ka * glm::vec3(c), 0.0f, 1.0f), c.a * m.alpha);
+            colours[i] = glm::vec4(glm::clamp(ambient_sum * m.ka * glm::vec3(c), 0.0f, 1.0f),
+                                   c.a * m.alpha);
         }
         glEnableClientState(GL_COLOR_ARRAY);
         glColorPointer(4, GL_FLOAT, 0, colours.data());
@@ -400,8 +400,8 @@ void ReferenceRenderer::Impl::draw_triangles(const Scene& scene, const Object& o
                                              const GLuint* indices, std::size_t count) {
     if (count == 0) return;
     const Material& m = scene.materials[obj.material];
-    const bool per_primitive =
-        m.texture && m.sampler.mode != TextureMode::Off && m.sampler.lod == LodRule::Primitive;
+    const bool per_primitive = m.texture && m.sampler.mode != TextureMode::Off &&
+                               m.sampler.lod == LodRule::Primitive;
     if (!per_primitive) {
         glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(count), GL_UNSIGNED_INT, indices);
         return;

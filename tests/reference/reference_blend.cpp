@@ -1,9 +1,9 @@
 // The reference renderer's transparency and multisampling: transparent triangles drawn one by one
 // and composited per pixel by depth (the tests' exact mode), and the 4-sample framebuffer of the
 // benchmark's anti-aliased variant.
-#include <algorithm>
-
 #include "reference_impl.h"
+
+#include <algorithm>
 
 namespace tessera::reference {
 
@@ -90,7 +90,8 @@ void ReferenceRenderer::Impl::draw_layers(const Scene& scene) {
             draw_triangles(scene, obj, transparent_indices.data() + i, 3);
             glReadPixels(0, 0, width, height, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE,
                          triangle_stencil.data());
-            glReadPixels(0, 0, width, height, GL_DEPTH_COMPONENT, GL_FLOAT, triangle_depth.data());
+            glReadPixels(0, 0, width, height, GL_DEPTH_COMPONENT, GL_FLOAT,
+                         triangle_depth.data());
             glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, triangle_colour.data());
             for (std::size_t p = 0; p < pixels; ++p) {
                 if (!triangle_stencil[p] ||

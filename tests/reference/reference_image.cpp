@@ -1,13 +1,14 @@
 // Images for the comparison: scenes recoloured per triangle, and the PSNR / difference of two
 // images (reference.h).
-#include <fmt/format.h>
+#include "reference.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
 
-#include "reference.h"
+#include <fmt/format.h>
+
 #include "tessera/error.h"
 
 namespace tessera::reference {

@@ -3,14 +3,15 @@
 // scenes/, that the comparison can tell conventions apart, and the GL camera; textures are in
 // texture_reference_test.cpp, transparency and anti-aliasing in blend_reference_test.cpp.
 // Thresholds per scene, justified in docs/testing.md.
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include <cmath>
-#include <cstdlib>
 #include <glm/gtc/matrix_transform.hpp>
-#include <iostream>
-#include <string>
 
 #include "differential.h"
 #include "geometry/viewing.h"
