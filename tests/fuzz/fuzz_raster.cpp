@@ -148,7 +148,9 @@ Scene make_scene(Bytes& in) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     Bytes in(data, size);
     Scene scene = make_scene(in);
-    Renderer renderer;
+    // One renderer for every input, as an application keeps one: its frame memory is reused, so
+    // what one frame leaves behind meets the next.
+    static Renderer renderer;
     FrameBuffer a, b;
     try {
         scene.options.chunk_size = 32;
