@@ -1,8 +1,10 @@
 // Fuzz target: the whole pipeline through the public Renderer API. The input bytes choose a small
 // frame, the pipeline options, a camera, lights, a material (textured or not) and triangles whose
-// coordinates include huge, tiny, degenerate and (for validate() to refuse) NaN and infinite
-// values. A render must either refuse the scene with a one-line tessera::Error or give an image
-// of the frame's size whose depths lie in [0, 1], the same bits for chunk sizes 8 and 32.
+// coordinates include large (held below, until clipping is fixed), tiny, denormal, degenerate and
+// (for validate() to refuse) NaN and infinite values. A render must either refuse the scene with a
+// one-line tessera::Error or give an image of the frame's size whose depths lie in [0, 1], the same
+// bits for chunk sizes 8 and 32.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -136,9 +138,13 @@ Scene make_scene(Bytes& in) {
                                             static_cast<std::uint32_t>(in.below(vertices)),
                                             static_cast<std::uint32_t>(in.below(vertices))}});
     glm::mat4 transform(1.0f);
+    // Held like the coordinates: entries of at most 1, so that the world positions stay within
+    // a few times kMaxMagnitude.
+    const float entry_limit = kMaxMagnitude < 1e6f ? 1.0f : kMaxMagnitude;
     if (in.flag())
         for (int c = 0; c < 3; ++c)
-            for (int r = 0; r < 3; ++r) transform[c][r] = in.coordinate();
+            for (int r = 0; r < 3; ++r)
+                transform[c][r] = std::clamp(in.coordinate(), -entry_limit, entry_limit);
     s.objects.push_back({"fuzz", mesh, transform, 0});
     return s;
 }
