@@ -124,3 +124,30 @@ TEST(SceneNumbersTest, AHugeLightDirectionLightsAsItsUnitVector) {
 
 }  // namespace
 }  // namespace tessera
+
+namespace tessera {
+namespace {
+
+// A scene built in code meets the same rule as a scene file's transforms: a singular modeling
+// matrix has no inverse transpose for the normals, and is refused (the raster fuzzer found one,
+// all entries -1, drawn scissored, overflowing setup).
+TEST(SceneNumbersTest, ASingularTransformBuiltInCodeIsRefused) {
+    Scene s;
+    auto mesh = std::make_shared<Mesh>();
+    mesh->positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    mesh->triangles = {Triangle{{0, 1, 2}}};
+    glm::mat4 flat(1.0f);
+    for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r) flat[c][r] = -1.0f;
+    s.objects.push_back({"flat", mesh, flat, 0});
+    Renderer r;
+    FrameBuffer fb;
+    EXPECT_EQ(error_message([&] { r.render(s, fb); }),
+              "scene: objects[0] (flat): transform is singular (it flattens space)");
+    s.objects[0].transform = glm::mat4(1e-20f);  // tiny but invertible
+    s.objects[0].transform[3][3] = 1.0f;
+    EXPECT_NO_THROW(r.render(s, fb));
+}
+
+}  // namespace
+}  // namespace tessera

@@ -11,6 +11,7 @@
 
 #include "core/limits.h"
 #include "geometry/viewing.h"
+#include "scene/scene_mesh.h"
 #include "scene/unit_vector.h"
 #include "tessera/error.h"
 #include "tessera/scene.h"
@@ -160,6 +161,11 @@ void validate(const Scene& s, const std::string& where) {
                              s.materials.size()));
         for (int col = 0; col < 4; ++col)
             if (!finite(o.transform[col])) fail("transform is not finite");
+        // Normals go through the inverse transpose (section 3.1): the scene loader refuses a
+        // singular composite (read_transforms), and so must a scene built in code. Relative to
+        // the matrix's scale, as there.
+        if (!(std::fabs(relative_determinant(o.transform)) >= kMinRelativeDeterminant))
+            fail("transform is singular (it flattens space)");
         const std::size_t slot = static_cast<std::size_t>(
             std::lower_bound(meshes.begin(), meshes.end(), o.mesh.get()) - meshes.begin());
         if (checked[slot]) continue;

@@ -266,6 +266,14 @@ std::shared_ptr<const Mesh> MeshReader::recoloured(const Value& object, const Me
     return shared;
 }
 
+double relative_determinant(const glm::mat4& m) {
+    const glm::dmat3 linear{glm::mat3(m)};
+    double largest = 0.0;
+    for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r) largest = std::max(largest, std::fabs(linear[c][r]));
+    return largest > 0.0 ? glm::determinant(linear / largest) : 0.0;
+}
+
 glm::mat4 read_transforms(const Value& list) {
     glm::mat4 m(1.0f);
     const std::size_t n = list.array_size();
@@ -306,15 +314,9 @@ glm::mat4 read_transforms(const Value& list) {
                     t.fail("the composite transform up to here exceeds single-precision range");
         m = glm::mat4(product);
     }
-    // Normals go through the inverse transpose (section 3.1): it must exist. The determinant is
-    // compared with the scale of the matrix (its largest entry cubed), so that a uniform scale by
-    // 1e-20 or 1e20 is as invertible as the identity; only a transform flattening space is not.
-    const glm::dmat3 linear{glm::mat3(m)};
-    double largest = 0.0;
-    for (int c = 0; c < 3; ++c)
-        for (int r = 0; r < 3; ++r) largest = std::max(largest, std::fabs(linear[c][r]));
-    const double relative = glm::determinant(linear / largest);
-    if (!(std::fabs(relative) >= 1e-30))
+    // Normals go through the inverse transpose (section 3.1): it must exist.
+    const double relative = relative_determinant(m);
+    if (!(std::fabs(relative) >= kMinRelativeDeterminant))
         list.fail(
             fmt::format("the composite transform is singular (determinant {} relative to "
                         "its scale)",

@@ -76,4 +76,10 @@ class MeshReader {
 // The "transforms" list: the first listed is applied to the mesh first.
 glm::mat4 read_transforms(const scene_json::Value& list);
 
+// The determinant of a transform's linear part relative to its largest entry cubed (in double),
+// so that a uniform scale by 1e-20 or 1e20 is as invertible as the identity; below
+// kMinRelativeDeterminant the transform flattens space and normals have no inverse transpose.
+double relative_determinant(const glm::mat4& m);
+inline constexpr double kMinRelativeDeterminant = 1e-30;
+
 }  // namespace tessera

@@ -35,7 +35,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         for (const auto& part : m.parts) s.objects.push_back({"part", part, glm::mat4(1.0f), 0});
         tessera::validate(s, "fuzz");  // positions finite, attribute lists consistent
     } catch (const tessera::Error& e) {
-        tessera::fuzz::check_message(e.what(), tessera::fuzz::scratch_dir() + "/");
+        // One line, naming the OBJ or MTL, or a texture an MTL names (any path) and then the MTL.
+        const std::string what = e.what();
+        if (what.find("(map_Kd of material ") == std::string::npos)
+            tessera::fuzz::check_message(e.what(), tessera::fuzz::scratch_dir() + "/");
+        tessera::fuzz::check_message(e.what(), "");
     }
     return 0;
 }
