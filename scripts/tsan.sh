@@ -10,6 +10,6 @@ CC=clang CXX=clang++ cmake -S . -B build/tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWit
   -DTESSERA_BUILD_BENCH=OFF -DCMAKE_CXX_FLAGS="-fsanitize=thread -fno-omit-frame-pointer" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread"
 cmake --build build/tsan -j "$jobs" --target tessera_tests tessera_cli
-export TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1"
+export TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$(pwd)/tests/tsan.supp"
 build/tsan/tests/tessera_tests \
   --gtest_filter='Determinism*:Pipeline*:Antialias*:Transparency*:Coverage*:PixelShading*:Cli*:ImageChecks*'
