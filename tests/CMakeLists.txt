@@ -25,8 +25,9 @@ add_subdirectory(reference)
 
 # The fuzz targets' inputs replayed without libFuzzer (tests/fuzz/replay_main.cpp): the seed
 # corpora and every input a fuzzer found a crash with (tests/fuzz/regressions/TARGET), under this
-# build's compiler and sanitizers. regressions/raster-open holds findings in the raster half not
-# yet fixed there: replayed by a disabled test until they are (docs/testing.md).
+# build's compiler and sanitizers. regressions/raster-open (and -huge, for the target without its
+# hold on coordinates) holds findings in the raster half not yet fixed there: replayed by disabled
+# tests until they are (docs/testing.md).
 set(TESSERA_FUZZ_DIR ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
 foreach(t scene obj png jpeg raster)
   set(src ${TESSERA_FUZZ_DIR}/fuzz_${t}.cpp)
@@ -48,4 +49,12 @@ foreach(t scene obj png jpeg raster)
   set_tests_properties(FuzzReplay.${t} PROPERTIES TIMEOUT 300)
 endforeach()
 add_test(NAME FuzzReplay.raster_open COMMAND replay_raster ${TESSERA_FUZZ_DIR}/regressions/raster-open)
-set_tests_properties(FuzzReplay.raster_open PROPERTIES DISABLED TRUE)
+# Findings made before fuzz_raster held its coordinates: replayed by the target built without the
+# hold (TESSERA_FUZZ_HUGE), which reads the same bytes as the same scene.
+add_executable(replay_raster_huge ${TESSERA_FUZZ_DIR}/fuzz_raster.cpp ${TESSERA_FUZZ_DIR}/replay_main.cpp)
+target_link_libraries(replay_raster_huge PRIVATE tessera)
+target_compile_definitions(replay_raster_huge PRIVATE TESSERA_FUZZ_HUGE
+  TESSERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME FuzzReplay.raster_open_huge
+  COMMAND replay_raster_huge ${TESSERA_FUZZ_DIR}/regressions/raster-open-huge)
+set_tests_properties(FuzzReplay.raster_open FuzzReplay.raster_open_huge PROPERTIES DISABLED TRUE)
