@@ -24,7 +24,7 @@ using namespace tessera;
 // a far vertex makes the clipper's intersection points wrong, and setup then overflows), which
 // the fuzzer would find again within seconds and stop at. Until clipping is fixed they are held
 // to this magnitude unless the target is built with TESSERA_FUZZ_HUGE; the finding is kept in
-// tests/fuzz/regressions/raster-open and tests/huge_triangle_test.cpp covers the scales.
+// tests/fuzz/regressions/raster-open-huge and tests/huge_triangle_test.cpp covers the scales.
 #ifdef TESSERA_FUZZ_HUGE
 constexpr float kMaxMagnitude = std::numeric_limits<float>::max();
 #else
