@@ -470,9 +470,9 @@ TEST(SceneLoaderTest, BadInputNamesFileAndKey) {
         {R"({"objects": [], "camera": {"window": [1, -1, -1, 1]}})",
          "bad.json: camera.window: expected [umin, umax, vmin, vmax] with umin < umax"},
         {R"({"objects": [], "camera": {"front": -1, "back": 0}})",
-         "bad.json: camera front plane must lie in front of the back plane"},
+         "bad.json: camera.back: back (0) must lie behind front (-1)"},
         {R"({"objects": [], "camera": {"vpn": [0, 1, 0]}})",
-         "bad.json: camera vup is zero or parallel to vpn"},
+         "bad.json: camera.vpn: is parallel to the default vup [0, 1, 0]: give \"vup\""},
         {R"({"objects": [], "options": {"chunk_size": 12}})",
          "bad.json: options.chunk_size: must be 8, 16, 32, 64 or 128, got 12"},
         {R"({"objects": [], "options": {"clip": "bogus"}})",
@@ -504,16 +504,22 @@ TEST(SceneLoaderTest, TriangleBudgetCoversSharedMeshes) {
         json += std::string(i ? "," : "") +
                 R"({"mesh": {"generator": "sphere", "stacks": 100, "slices": 200}})";
     json += "]}";
-    const std::string message = scene_error(json);
+    LoadOptions unlimited;  // the triangle limit alone, not the memory limit that comes first
+    unlimited.max_memory = std::uint64_t{1} << 50;
+    const std::string message =
+        error_message([&] { parse_scene(json, "bad.json", make_temp_dir(), unlimited); });
     EXPECT_NE(message.find("bad.json: objects[1262].mesh: the scene would have"), std::string::npos)
         << message;
 }
 
 TEST(SceneLoaderTest, HostileInputDoesNotCrash) {
-    // Deep nesting: nlohmann parses without recursion, and the loader looks at known keys only.
+    // Deep nesting stops the parse at the nesting limit (memory_limits_test.cpp measures it).
     const std::string deep = R"({"objects": [], "options": )" + std::string(100000, '[') +
                              std::string(100000, ']') + "}";
-    EXPECT_NE(scene_error(deep).find("bad.json: options: expected an object, got an array"),
+    EXPECT_EQ(scene_error(deep), "bad.json: values are nested more than 64 levels deep");
+    const std::string shallow = R"({"objects": [], "options": )" + std::string(60, '[') +
+                                std::string(60, ']') + "}";
+    EXPECT_NE(scene_error(shallow).find("bad.json: options: expected an object, got an array"),
               std::string::npos);
     EXPECT_NE(scene_error(std::string("\xff\xfe{}", 4)).find("bad.json:1:"), std::string::npos);
     EXPECT_NE(scene_error("").find("bad.json:1:1: parse error"), std::string::npos);
@@ -570,7 +576,7 @@ TEST(SceneLoaderTest, MissingFiles) {
     // A bad model names itself and the scene that refers to it.
     write_file(dir, "models/x.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n");
     const std::string bad = error_message([&] { load_scene(scene); });
-    EXPECT_EQ(bad.rfind(obj + ": ", 0), 0u) << bad;
+    EXPECT_EQ(bad.rfind(obj + ":4: ", 0), 0u) << bad;
     EXPECT_NE(bad.find("(referenced by " + scene + ": objects[1].mesh.file)"), std::string::npos)
         << bad;
 }

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <functional>
 #include <glm/gtc/matrix_transform.hpp>
@@ -12,6 +13,7 @@
 #include "core/limits.h"
 #include "scene/mesh_build.h"
 #include "scene/scene_keys.h"
+#include "scene/unit_vector.h"
 #include "tessera/error.h"
 
 namespace tessera {
@@ -35,11 +37,39 @@ float length_or(const Value& v, std::string_view key, float fallback) {
 
 }  // namespace
 
+// The bytes of a mesh: its vertices and triangles.
+std::uint64_t mesh_bytes(std::uint64_t vertices, std::uint64_t triangles) {
+    return vertices * memory::kBytesPerVertex + triangles * memory::kBytesPerMeshTriangle;
+}
+
 void MeshReader::charge(const Value& where, std::uint64_t triangles) {
     triangles_ += triangles;
     if (triangles_ > keys::kMaxSceneTriangles)
         where.fail(fmt::format("the scene would have {} triangles, more than the limit of {}",
                                triangles_, keys::kMaxSceneTriangles));
+    budget_.charge(triangles * memory::kFrameBytesPerTriangle, [&] {
+        return where.file() + ": " + (where.path().empty() ? "top level" : where.path());
+    });
+}
+
+MeshReader::Plan MeshReader::plan(const Value& v) {
+    Plan p;
+    try {
+        if (!v.is_object()) return p;
+        if (v.has("generator")) {
+            const Generator g = generator(v);
+            p.triangles = g.triangles;
+            // Every generator makes at most 2 T + 2 vertices for T triangles.
+            if (planned_.insert(v.json().dump()).second)
+                p.mesh_bytes = mesh_bytes(2 * g.triangles + 2, g.triangles);
+        } else if (!v.has("file") && v.has("positions") && v.has("triangles")) {
+            p.triangles = v["triangles"].array_size();
+            p.mesh_bytes = mesh_bytes(v["positions"].array_size(), p.triangles);
+        }
+    } catch (const Error&) {
+        return Plan{};
+    }
+    return p;
 }
 
 MeshParts MeshReader::read(const Value& v) {
@@ -51,7 +81,7 @@ MeshParts MeshReader::read(const Value& v) {
     v.fail("expected \"file\", \"generator\" or an inline mesh (\"positions\" and \"triangles\")");
 }
 
-MeshParts MeshReader::read_generator(const Value& v) {
+MeshReader::Generator MeshReader::generator(const Value& v) {
     const Value g = v["generator"];
     const std::string& kind = g.string();
     std::uint64_t triangles = 0;
@@ -107,6 +137,11 @@ MeshParts MeshReader::read_generator(const Value& v) {
                         "or torus)",
                         scene_json::quote(kind)));
     }
+    return {triangles, std::move(make)};
+}
+
+MeshParts MeshReader::read_generator(const Value& v) {
+    const auto [triangles, make] = generator(v);
     charge(v, triangles);
     // Objects asking for the same generator mesh share it (the benchmark's 144 spheres).
     MeshParts out;
@@ -114,6 +149,8 @@ MeshParts MeshReader::read_generator(const Value& v) {
         "generator:" + v.json().dump(-1, ' ', false, scene_json::Json::error_handler_t::replace);
     auto& cached = meshes_[out.key];
     if (!cached) {
+        budget_.charge(mesh_bytes(2 * triangles + 2, triangles),
+                       [&] { return v.file() + ": " + v.path(); });
         try {
             cached = std::make_shared<const Mesh>(make());
         } catch (const Error& e) {
@@ -135,7 +172,7 @@ MeshParts MeshReader::read_file(const Value& v) {
     auto it = models_.find(key);
     if (it == models_.end()) {
         try {
-            it = models_.emplace(key, load_obj(key)).first;
+            it = models_.emplace(key, load_obj_within(key, budget_)).first;
         } catch (const Error& e) {
             throw Error(fmt::format("{} (referenced by {}: {})", e.what(), f.file(), f.path()));
         }
@@ -162,6 +199,7 @@ MeshParts MeshReader::read_inline(const Value& v) {
     const std::size_t nt = triangles.array_size();
     if (nt == 0) triangles.fail("the mesh has no triangles");
     charge(triangles, nt);
+    budget_.charge(mesh_bytes(nv, nt), [&] { return v.file() + ": " + v.path(); });
 
     m.positions.reserve(nv);
     for (std::size_t i = 0; i < nv; ++i) m.positions.push_back(positions.at(i).vec3());
@@ -175,9 +213,8 @@ MeshParts MeshReader::read_inline(const Value& v) {
         for (std::size_t i = 0; i < nv; ++i) {
             const Value e = list->at(i);
             const glm::vec3 n = e.vec3();
-            const float len = glm::length(n);
-            if (!(len > 0.0f) || !std::isfinite(len)) e.fail("a normal must not be zero");
-            m.normals.push_back(n / len);
+            if (n == glm::vec3(0.0f)) e.fail("a normal must not be zero");
+            m.normals.push_back(divided_by_length(n));
         }
     }
     if (const auto list = v.find("colours")) {
@@ -207,8 +244,8 @@ MeshParts MeshReader::read_inline(const Value& v) {
     return out;
 }
 
-std::shared_ptr<const Mesh> MeshReader::recoloured(const MeshParts& mesh, std::size_t k,
-                                                   const std::string& pattern,
+std::shared_ptr<const Mesh> MeshReader::recoloured(const Value& object, const MeshParts& mesh,
+                                                   std::size_t k, const std::string& pattern,
                                                    const std::optional<glm::vec4>& colour) {
     std::string key;
     if (!mesh.key.empty())
@@ -217,6 +254,8 @@ std::shared_ptr<const Mesh> MeshReader::recoloured(const MeshParts& mesh, std::s
                      : fmt::format("{}#{}|pattern={}", mesh.key, k, pattern);
     if (!key.empty())
         if (const auto it = meshes_.find(key); it != meshes_.end()) return it->second;
+    budget_.charge(mesh_bytes(mesh.parts[k]->positions.size(), mesh.parts[k]->triangles.size()),
+                   [&] { return object.file() + ": " + object.path(); });
     Mesh copy = *mesh.parts[k];
     if (colour)
         copy.colours.assign(copy.positions.size(), *colour);
@@ -225,6 +264,14 @@ std::shared_ptr<const Mesh> MeshReader::recoloured(const MeshParts& mesh, std::s
     auto shared = std::make_shared<const Mesh>(std::move(copy));
     if (!key.empty()) meshes_[key] = shared;
     return shared;
+}
+
+double relative_determinant(const glm::mat4& m) {
+    const glm::dmat3 linear{glm::mat3(m)};
+    double largest = 0.0;
+    for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r) largest = std::max(largest, std::fabs(linear[c][r]));
+    return largest > 0.0 ? glm::determinant(linear / largest) : 0.0;
 }
 
 glm::mat4 read_transforms(const Value& list) {
@@ -258,15 +305,22 @@ glm::mat4 read_transforms(const Value& list) {
                                                         : glm::vec3(0, 0, 1);
             step = glm::rotate(glm::mat4(1.0f), glm::radians(arg.number()), axis);
         }
-        m = step * m;
+        // Composed in double, so that the step at fault is the one named when the product
+        // leaves single precision (two scales of 1e20 make 1e40).
+        const glm::dmat4 product = glm::dmat4(step) * glm::dmat4(m);
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 4; ++r)
+                if (!(std::fabs(product[c][r]) <= double{FLT_MAX}))
+                    t.fail("the composite transform up to here exceeds single-precision range");
+        m = glm::mat4(product);
     }
     // Normals go through the inverse transpose (section 3.1): it must exist.
-    const double det = glm::determinant(glm::dmat3(glm::mat3(m)));
-    if (!std::isfinite(det) || std::fabs(det) < 1e-30)
-        list.fail(fmt::format("the composite transform is singular (determinant {})", det));
-    for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 4; ++r)
-            if (!std::isfinite(m[c][r])) list.fail("the composite transform is not finite");
+    const double relative = relative_determinant(m);
+    if (!(std::fabs(relative) >= kMinRelativeDeterminant))
+        list.fail(
+            fmt::format("the composite transform is singular (determinant {} relative to "
+                        "its scale)",
+                        relative));
     return m;
 }
 
