@@ -209,7 +209,7 @@ TEST(ImageChecks, CliFlagsDrawWhatTheirSceneOptionsDraw) {
     Renderer renderer;
     FrameBuffer plain_fb;
     renderer.render(parse_scene(scene("", ""), "s.json", "."), plain_fb);
-    const std::vector<std::uint8_t>& plain = plain_fb.rgba;
+    const std::vector<std::uint8_t> plain(plain_fb.rgba.begin(), plain_fb.rgba.end());
     ASSERT_FALSE(plain.empty());
     const std::pair<std::string, std::pair<std::string, std::string>> cases[] = {
         {"--shading flat", {R"("shading": "flat")", ""}},

@@ -4,6 +4,7 @@
 // every pixel. Small images come from the ordinary heap.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <memory>
 #include <new>
@@ -46,5 +47,16 @@ struct ImageAllocator {
 // An image's pixels: a std::vector with that allocator.
 template <typename T>
 using ImageVector = std::vector<T, ImageAllocator<T>>;
+
+// An image compared with a plain vector of the same values (found by argument-dependent lookup:
+// the allocator is tessera's).
+template <typename T>
+bool operator==(const ImageVector<T>& a, const std::vector<T>& b) {
+    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin());
+}
+template <typename T>
+bool operator==(const std::vector<T>& a, const ImageVector<T>& b) {
+    return b == a;
+}
 
 }  // namespace tessera
