@@ -145,7 +145,7 @@ void geometry(const Object& object, Shading shading, const GeometryParams& gp, G
     {
         ScopedTimer t(st.stage_ms.clip);
         const ClipCounters c = clip_object(mesh.triangles, s.classes, s.codes, s.face_lit,
-                                           gp.planes, s.clip, s.used, out);
+                                           s.world.positions, gp.planes, s.clip, s.used, out);
         st.triangles_clipped_away += c.clipped_away;
         st.triangles_from_clipping += c.from_clipping;
     }
@@ -243,10 +243,11 @@ Stats render_frame(const Scene& scene, FrameMemory& m, FrameBuffer& fb) {
     // The frame's parameters, once.
     m.lighting = lighting_environment(scene);
     raster_materials(scene, m.materials);
-    const GeometryParams gp{view_transform(scene.camera),
+    const ViewTransform view = view_transform(scene.camera);
+    const GeometryParams gp{view,
                             &m.lighting,
                             m.materials,
-                            clip_planes(opt.clip, scene.width, scene.height),
+                            clip_planes(opt.clip, scene.width, scene.height, view.world_to_clip),
                             scene.width,
                             scene.height,
                             opt.shading};

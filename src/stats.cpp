@@ -1,6 +1,8 @@
 // Per-stage statistics: summing the workers' copies, and printing them as text or JSON.
 #include "tessera/stats.h"
 
+#include "tessera/simd.h"
+
 #include <algorithm>
 
 #include <fmt/format.h>
@@ -116,6 +118,7 @@ std::string format_stats_json(const Stats& s) {
 #undef PUT
 #undef PUT_STAGE
     j["threads"] = s.threads;
+    j["simd_target"] = simd_target();
     j["mip_level_reads"] = s.mip_level_reads;
     return j.dump(2);
 }

@@ -48,13 +48,3 @@ foreach(t scene obj png jpeg raster)
   add_test(NAME FuzzReplay.${t} COMMAND replay_${t} ${inputs})
   set_tests_properties(FuzzReplay.${t} PROPERTIES TIMEOUT 300)
 endforeach()
-add_test(NAME FuzzReplay.raster_open COMMAND replay_raster ${TESSERA_FUZZ_DIR}/regressions/raster-open)
-# Findings made before fuzz_raster held its coordinates: replayed by the target built without the
-# hold (TESSERA_FUZZ_HUGE), which reads the same bytes as the same scene.
-add_executable(replay_raster_huge ${TESSERA_FUZZ_DIR}/fuzz_raster.cpp ${TESSERA_FUZZ_DIR}/replay_main.cpp)
-target_link_libraries(replay_raster_huge PRIVATE tessera)
-target_compile_definitions(replay_raster_huge PRIVATE TESSERA_FUZZ_HUGE
-  TESSERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_test(NAME FuzzReplay.raster_open_huge
-  COMMAND replay_raster_huge ${TESSERA_FUZZ_DIR}/regressions/raster-open-huge)
-set_tests_properties(FuzzReplay.raster_open FuzzReplay.raster_open_huge PROPERTIES DISABLED TRUE)

@@ -19,7 +19,7 @@ ClipVertex at(float x, float y, float z = -0.5f) {
 }
 
 const std::uint32_t kIdx[3] = {0, 1, 2};
-const ClipPlanes kViewVolume{ClipMode::Clip, 0x3f, 1.0f};
+const ClipPlanes kViewVolume = clip_planes(ClipMode::Clip, 1, 1);
 
 double polygon_area(const ClippedPolygon& p) {
     double a = 0;
@@ -108,11 +108,13 @@ TEST(Clip, FrontPlaneInHomogeneousCoordinates) {
         EXPECT_GT(p.v[i].position.w, 0.0f);
     }
     // Walking a -> b -> c -> a: the intersection on a-b (t = 1/2: (0.5, 0, 0, 1.25)), the one on
-    // c-a (t = 1/2 from a: (0, 0.5, 0, 1.25)), then a itself.
-    EXPECT_NEAR(p.v[0].position.x, 0.5f, 1e-6f);
-    EXPECT_NEAR(p.v[0].position.w, 1.25f, 1e-6f);
-    EXPECT_NEAR(p.v[1].position.y, 0.5f, 1e-6f);
-    EXPECT_NEAR(p.v[1].position.w, 1.25f, 1e-6f);
+    // c-a (t = 1/2 from a: (0, 0.5, 0, 1.25)), then a itself. Homogeneous points: the clipper
+    // may scale them, so the test compares what the viewport divides out (x/w, y/w) and the
+    // attributes, which follow t.
+    EXPECT_NEAR(p.v[0].position.x / p.v[0].position.w, 0.4f, 1e-6f);
+    EXPECT_NEAR(p.v[0].position.y / p.v[0].position.w, 0.0f, 1e-6f);
+    EXPECT_NEAR(p.v[1].position.x / p.v[1].position.w, 0.0f, 1e-6f);
+    EXPECT_NEAR(p.v[1].position.y / p.v[1].position.w, 0.4f, 1e-6f);
     EXPECT_EQ(p.source[2], 0u);
 }
 

@@ -2,8 +2,8 @@
 // must render as the same triangle clipped by hand to a small window around the view. The hand
 // clipping is done here, in double, on the triangle's plane (z = 0, facing a look-at camera), and
 // the clipped polygon, a few units across, is drawn as a fan. Unlit constant colour: the images
-// must agree except for pixels whose centre lies within a pixel of a clipped edge. Huge scales
-// that fail today are DISABLED_ (NOTES-huge-triangles.md says where precision is lost).
+// must agree except for pixels whose centre lies within a pixel of a clipped edge. A clipper that
+// interpolates a + t (b - a) in float fails from 3e6 on (docs/architecture.md, clipping).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -151,19 +151,12 @@ TEST_P(HugeTriangle, RendersAsItsHandClippedPolygon) {
     }
 }
 
-// Scales at which the pipeline is right today, in both modes.
-INSTANTIATE_TEST_SUITE_P(Moderate, HugeTriangle,
-                         ::testing::Values(Case{"1e3_clip", 1e3, ClipMode::Clip},
-                                           Case{"1e3_scissor", 1e3, ClipMode::Scissor},
-                                           Case{"1e5_clip", 1e5, ClipMode::Clip},
-                                           Case{"1e5_scissor", 1e5, ClipMode::Scissor},
-                                           Case{"3e6_scissor", 3e6, ClipMode::Scissor}),
-                         [](const auto& info) { return std::string(info.param.name); });
-
-// Scales at which it is not (issue #12's holes): enabled when clipping is fixed.
+// From moderate to the largest floats, in both modes.
 INSTANTIATE_TEST_SUITE_P(
-    DISABLED_Huge, HugeTriangle,
+    Scales, HugeTriangle,
     ::testing::Values(
+        Case{"1e3_clip", 1e3, ClipMode::Clip}, Case{"1e3_scissor", 1e3, ClipMode::Scissor},
+        Case{"1e5_clip", 1e5, ClipMode::Clip}, Case{"1e5_scissor", 1e5, ClipMode::Scissor},
         Case{"3e6_clip", 3e6, ClipMode::Clip}, Case{"3e6_scissor", 3e6, ClipMode::Scissor},
         Case{"1e8_clip", 1e8, ClipMode::Clip}, Case{"1e8_scissor", 1e8, ClipMode::Scissor},
         Case{"1e12_clip", 1e12, ClipMode::Clip}, Case{"1e12_scissor", 1e12, ClipMode::Scissor},

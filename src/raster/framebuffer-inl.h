@@ -20,7 +20,7 @@ namespace tessera {
 namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-// `n` channels in [0,1] (clamped) to bytes: truncating c * 255 + 1/2, which lies in
+// `n` channels in [0,1] (clamped, NaN to 0) to bytes: truncating c * 255 + 1/2, which lies in
 // [0.5, 255.5], so the signed conversion and the narrowing to a byte agree with quantize().
 void QuantizeRun(const float* HWY_RESTRICT c, int n, std::uint8_t* HWY_RESTRICT out) {
     const hn::ScalableTag<float> df;
@@ -32,7 +32,7 @@ void QuantizeRun(const float* HWY_RESTRICT c, int n, std::uint8_t* HWY_RESTRICT 
     int i = 0;
     for (; i + lanes <= n; i += lanes) {
         auto v = hn::LoadU(df, c + i);
-        v = hn::IfThenElse(hn::Lt(v, zero), zero, v);
+        v = hn::IfThenElse(hn::Gt(v, zero), v, zero);  // NaN too
         v = hn::IfThenElse(hn::Lt(one, v), one, v);
         const auto q = hn::ConvertTo(di, hn::Add(hn::Mul(v, scale), half));
         hn::StoreU(hn::DemoteTo(du8, q), du8, out + i);

@@ -9,9 +9,10 @@
 
 namespace tessera {
 
-// A colour channel in [0,1] to 8 bits, rounding to nearest.
+// A colour channel in [0,1] to 8 bits, rounding to nearest; NaN (which shading can make from
+// finite but extreme input) is 0, as below zero.
 inline std::uint32_t quantize(float c) {
-    c = c < 0.0f ? 0.0f : (c > 1.0f ? 1.0f : c);
+    c = c > 0.0f ? (c > 1.0f ? 1.0f : c) : 0.0f;
     return static_cast<std::uint32_t>(c * 255.0f + 0.5f);
 }
 

@@ -82,6 +82,12 @@ SetupResult setup_triangle(const ScreenVertex v[3], const VertexAttributes attrs
     const CullMode cull = params.cull;
     const int width = params.width, height = params.height;
     int order[3] = {0, 1, 2};
+    // Clipping keeps every vertex within the guard band (limits.h), the range the fixed-point
+    // budget is made for: a vertex outside it (or not a number) can only come from arithmetic
+    // that overflowed upstream, and the triangle is dropped rather than snapped out of range.
+    for (int i = 0; i < 3; ++i)
+        if (!(std::abs(v[i].x) <= 2 * kGuardBand && std::abs(v[i].y) <= 2 * kGuardBand))
+            return SetupResult::Offscreen;
     std::int64_t X[3], Y[3];
     for (int i = 0; i < 3; ++i) {
         X[i] = snap(v[i].x);

@@ -1,6 +1,6 @@
 // Fuzz target: the whole pipeline through the public Renderer API. The input bytes choose a small
 // frame, the pipeline options, a camera, lights, a material (textured or not) and triangles whose
-// coordinates include large (held below, until clipping is fixed), tiny, denormal, degenerate and
+// coordinates include huge (up to the largest float), tiny, denormal, degenerate and
 // (for validate() to refuse) NaN and infinite values. A render must either refuse the scene with a
 // one-line tessera::Error or give an image of the frame's size whose depths lie in [0, 1], the same
 // bits for chunk sizes 8 and 32.
@@ -20,21 +20,6 @@ namespace {
 
 using namespace tessera;
 
-// Coordinates past kMaxMagnitude reach clipping's known loss of precision (NOTES-huge-triangles.md:
-// a far vertex makes the clipper's intersection points wrong, and setup then overflows), which
-// the fuzzer would find again within seconds and stop at. Until clipping is fixed they are held
-// to this magnitude unless the target is built with TESSERA_FUZZ_HUGE; the finding is kept in
-// tests/fuzz/regressions/raster-open-huge and tests/huge_triangle_test.cpp covers the scales.
-#ifdef TESSERA_FUZZ_HUGE
-constexpr float kMaxMagnitude = std::numeric_limits<float>::max();
-#else
-constexpr float kMaxMagnitude = 1e5f;
-#endif
-
-float held(float f) {
-    return std::isfinite(f) && std::fabs(f) > kMaxMagnitude ? std::copysign(kMaxMagnitude, f) : f;
-}
-
 // Reads the input as a stream of choices; past its end every choice is 0.
 class Bytes {
   public:
@@ -43,8 +28,7 @@ class Bytes {
     int below(int n) { return byte() % n; }
     bool flag() { return byte() & 1; }
     // Mostly ordinary coordinates, sometimes the values that break float arithmetic.
-    float coordinate() { return held(any_coordinate()); }
-    float any_coordinate() {
+    float coordinate() {
         const std::uint8_t kind = byte();
         if (kind < 160) return (static_cast<float>(byte()) - 128.0f) / 32.0f;
         switch (kind % 12) {
@@ -138,13 +122,9 @@ Scene make_scene(Bytes& in) {
                                             static_cast<std::uint32_t>(in.below(vertices)),
                                             static_cast<std::uint32_t>(in.below(vertices))}});
     glm::mat4 transform(1.0f);
-    // Held like the coordinates: entries of at most 1, so that the world positions stay within
-    // a few times kMaxMagnitude.
-    const float entry_limit = kMaxMagnitude < 1e6f ? 1.0f : kMaxMagnitude;
     if (in.flag())
         for (int c = 0; c < 3; ++c)
-            for (int r = 0; r < 3; ++r)
-                transform[c][r] = std::clamp(in.coordinate(), -entry_limit, entry_limit);
+            for (int r = 0; r < 3; ++r) transform[c][r] = in.coordinate();
     s.objects.push_back({"fuzz", mesh, transform, 0});
     return s;
 }
