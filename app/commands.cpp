@@ -100,8 +100,9 @@ void choose_simd(const Overrides& o) {
     if (!o.simd || use_simd_target(*o.simd)) return;
     std::string names;
     for (const std::string& t : simd_targets()) names += (names.empty() ? "" : ", ") + t;
-    throw Error(fmt::format("--simd {}: not a SIMD target of this build and machine (expected one of: {})",
-                            *o.simd, names));
+    throw Error(
+        fmt::format("--simd {}: not a SIMD target of this build and machine (expected one of: {})",
+                    *o.simd, names));
 }
 
 Scene load_input(const std::string& input, const Overrides& o) {

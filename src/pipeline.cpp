@@ -33,9 +33,13 @@ namespace tessera {
 // Per-worker scratch of the geometry half, sized by the largest object seen so far.
 struct GeometryScratch {
     explicit GeometryScratch(FrameHeap* heap)
-        : world(heap), codes(FrameAllocator<std::uint8_t>(heap)), used(FrameAllocator<std::uint8_t>(heap)),
-          classes(FrameAllocator<TriangleClass>(heap)), clip(FrameAllocator<glm::vec4>(heap)),
-          lit(FrameAllocator<glm::vec4>(heap)), face_lit(FrameAllocator<glm::vec4>(heap)) {}
+        : world(heap),
+          codes(FrameAllocator<std::uint8_t>(heap)),
+          used(FrameAllocator<std::uint8_t>(heap)),
+          classes(FrameAllocator<TriangleClass>(heap)),
+          clip(FrameAllocator<glm::vec4>(heap)),
+          lit(FrameAllocator<glm::vec4>(heap)),
+          face_lit(FrameAllocator<glm::vec4>(heap)) {}
     WorldMesh world;
     FrameVector<std::uint8_t> codes, used;
     FrameVector<TriangleClass> classes;
@@ -62,7 +66,8 @@ struct FrameMemory {
     LightingEnvironment lighting;
     tbb::enumerable_thread_specific<GeometryScratch> geometry_scratch{
         [this] { return GeometryScratch(&heap); }};
-    tbb::enumerable_thread_specific<ChunkScratch> chunk_scratch{[this] { return ChunkScratch(&heap); }};
+    tbb::enumerable_thread_specific<ChunkScratch> chunk_scratch{
+        [this] { return ChunkScratch(&heap); }};
     tbb::enumerable_thread_specific<Stats> stats;
     std::unique_ptr<tbb::task_arena> arena;
     int arena_threads = -1;
@@ -244,13 +249,11 @@ Stats render_frame(const Scene& scene, FrameMemory& m, FrameBuffer& fb) {
     m.lighting = lighting_environment(scene);
     raster_materials(scene, m.materials);
     const ViewTransform view = view_transform(scene.camera);
-    const GeometryParams gp{view,
-                            &m.lighting,
-                            m.materials,
-                            clip_planes(opt.clip, scene.width, scene.height, view.world_to_clip),
-                            scene.width,
-                            scene.height,
-                            opt.shading};
+    const GeometryParams gp{
+        view,        &m.lighting,
+        m.materials, clip_planes(opt.clip, scene.width, scene.height, view.world_to_clip),
+        scene.width, scene.height,
+        opt.shading};
     RasterParams rp = raster_params(scene);
 
     std::size_t slices = 0;  // of the frame's triangles, each set up and binned by one worker
@@ -275,8 +278,8 @@ Stats render_frame(const Scene& scene, FrameMemory& m, FrameBuffer& fb) {
             const std::size_t n = m.first_triangle.back();
             m.primitives.ensure(n);
             prepare_pixel_lighting(m, scene, n);
-            rp.shading = ShadingContext{m.materials, &m.lighting, m.lit_planes.span(), m.fast_terms.span(),
-                                        m.specular_tables};
+            rp.shading = ShadingContext{m.materials, &m.lighting, m.lit_planes.span(),
+                                        m.fast_terms.span(), m.specular_tables};
             SetupParams sp;
             sp.cull = opt.cull;
             sp.interpolation = opt.interpolation;
@@ -285,8 +288,8 @@ Stats render_frame(const Scene& scene, FrameMemory& m, FrameBuffer& fb) {
             sp.height = scene.height;
             sp.sample_margin = rp.grid.sample_margin;
             sp.shading = rp.shading;
-            slices = std::min<std::size_t>(
-                static_cast<std::size_t>(threads) * 4, std::max<std::size_t>(1, n / 4096 + 1));
+            slices = std::min<std::size_t>(static_cast<std::size_t>(threads) * 4,
+                                           std::max<std::size_t>(1, n / 4096 + 1));
             while (m.slices.size() < slices) m.slices.emplace_back(&m.heap);
             tbb::parallel_for(std::size_t{0}, slices, [&](std::size_t s) {
                 setup_and_bin(m, sp, rp.grid, n * s / slices, n * (s + 1) / slices, m.slices[s],

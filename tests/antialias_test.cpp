@@ -56,7 +56,8 @@ TEST(Coverage, SampleCountsMatchTheAnalyticArea) {
             const glm::dvec2 a = snap(through - 300.0 * dir), b = snap(through + 300.0 * dir);
             const glm::dvec2 side(-dir.y, dir.x);
             const glm::dvec2 c = snap(through + 300.0 * side);
-            const ScreenVertex v[3] = {{float(a.x), float(a.y), 0.5f, 1}, {float(b.x), float(b.y), 0.5f, 1},
+            const ScreenVertex v[3] = {{float(a.x), float(a.y), 0.5f, 1},
+                                       {float(b.x), float(b.y), 0.5f, 1},
                                        {float(c.x), float(c.y), 0.5f, 1}};
             VertexAttributes attr[3] = {};
             SetupParams params;
@@ -64,13 +65,14 @@ TEST(Coverage, SampleCountsMatchTheAnalyticArea) {
             params.sample_margin = sample_margin(mode);
             Primitive p;
             ASSERT_EQ(setup_triangle(v, attr, nullptr, nullptr, params, p), SetupResult::Ok);
-            const CoverageMask mask =
-                coverage(p, pattern, p.edge[0].at(10, 10), p.edge[1].at(10, 10), p.edge[2].at(10, 10));
+            const CoverageMask mask = coverage(p, pattern, p.edge[0].at(10, 10),
+                                               p.edge[1].at(10, 10), p.edge[2].at(10, 10));
             // The inner side of line a-b, as the pixel's area, from the snapped endpoints.
             glm::dvec2 normal(-(b.y - a.y), b.x - a.x);
             if (glm::dot(normal, c - a) < 0) normal = -normal;
             const double area = half_plane_area(normal, glm::dot(normal, glm::dvec2(10, 10) - a));
-            const double err = std::abs(std::popcount(unsigned(mask)) / double(pattern.count) - area);
+            const double err =
+                std::abs(std::popcount(unsigned(mask)) / double(pattern.count) - area);
             worst = std::max(worst, err);
             total += err;
         }
@@ -132,8 +134,10 @@ TEST(Antialias, SharedEdgesResolveToTheSurfaceColourExactly) {
             const float t = 2.0f * float(M_PI) * float(i) / n;
             fan.positions.push_back({32.3f + 28 * std::cos(t), 31.7f + 28 * std::sin(t), 0});
         }
-        for (int i = 1; i <= n; ++i) fan.triangles.push_back({{0, std::uint32_t(i), std::uint32_t(i + 1)}});
-        s.objects.push_back({"fan", std::make_shared<const Mesh>(std::move(fan)), glm::mat4(1.0f), mat});
+        for (int i = 1; i <= n; ++i)
+            fan.triangles.push_back({{0, std::uint32_t(i), std::uint32_t(i + 1)}});
+        s.objects.push_back(
+            {"fan", std::make_shared<const Mesh>(std::move(fan)), glm::mat4(1.0f), mat});
         Renderer r;
         FrameBuffer fb;
         r.render(s, fb);
@@ -146,7 +150,8 @@ TEST(Antialias, SharedEdgesResolveToTheSurfaceColourExactly) {
                 if (std::hypot(dx, dy) > 25.5) continue;
                 ++checked;
                 for (int k = 0; k < 3; ++k)
-                    ASSERT_EQ(fb.rgba[(std::size_t(y) * 64 + x) * 4 + k], want[k]) << to_string(aa) << " " << x << "," << y;
+                    ASSERT_EQ(fb.rgba[(std::size_t(y) * 64 + x) * 4 + k], want[k])
+                        << to_string(aa) << " " << x << "," << y;
             }
         EXPECT_GT(checked, 1500);
     }
@@ -160,27 +165,35 @@ struct FlatTri {
 
 std::vector<FlatTri> random_triangles(int n, int w, int h, std::uint32_t seed) {
     std::mt19937 rng(seed);
-    std::uniform_real_distribution<float> ux(-8.0f, float(w) + 8), uy(-8.0f, float(h) + 8), uz(-0.95f, -0.05f), uc(0, 1),
-        ua(0.2f, 0.8f);
+    std::uniform_real_distribution<float> ux(-8.0f, float(w) + 8), uy(-8.0f, float(h) + 8),
+        uz(-0.95f, -0.05f), uc(0, 1), ua(0.2f, 0.8f);
     std::vector<FlatTri> t;
     for (int i = 0; i < n; ++i)
-        t.push_back({{ux(rng), uy(rng), uz(rng)}, {ux(rng), uy(rng), uz(rng)}, {ux(rng), uy(rng), uz(rng)},
-                     {uc(rng), uc(rng), uc(rng)}, ua(rng)});
+        t.push_back({{ux(rng), uy(rng), uz(rng)},
+                     {ux(rng), uy(rng), uz(rng)},
+                     {ux(rng), uy(rng), uz(rng)},
+                     {uc(rng), uc(rng), uc(rng)},
+                     ua(rng)});
     return t;
 }
 
-Scene transparent_scene(const std::vector<FlatTri>& tris, const std::vector<int>& order, int w, int h, Antialias aa) {
+Scene transparent_scene(const std::vector<FlatTri>& tris, const std::vector<int>& order, int w,
+                        int h, Antialias aa) {
     Scene s = flat_scene(w, h, aa);
     // An opaque background quad, behind everything.
     const std::uint32_t back = add_colour(s, {0.2f, 0.3f, 0.1f}, 1.0f);
     Mesh quad;
-    quad.positions = {{-1, -1, -0.99f}, {float(w) + 1, -1, -0.99f}, {float(w) + 1, float(h) + 1, -0.99f}, {-1, float(h) + 1, -0.99f}};
+    quad.positions = {{-1, -1, -0.99f},
+                      {float(w) + 1, -1, -0.99f},
+                      {float(w) + 1, float(h) + 1, -0.99f},
+                      {-1, float(h) + 1, -0.99f}};
     quad.triangles = {{{0, 1, 2}}, {{0, 2, 3}}};
-    s.objects.push_back({"back", std::make_shared<const Mesh>(std::move(quad)), glm::mat4(1.0f), back});
+    s.objects.push_back(
+        {"back", std::make_shared<const Mesh>(std::move(quad)), glm::mat4(1.0f), back});
     for (int i : order) {
         const FlatTri& t = tris[std::size_t(i)];
-        s.objects.push_back({"t", std::make_shared<const Mesh>(triangle(t.a, t.b, t.c)), glm::mat4(1.0f),
-                             add_colour(s, t.colour, t.alpha)});
+        s.objects.push_back({"t", std::make_shared<const Mesh>(triangle(t.a, t.b, t.c)),
+                             glm::mat4(1.0f), add_colour(s, t.colour, t.alpha)});
     }
     return s;
 }
@@ -234,17 +247,21 @@ TEST(Transparency, ResolveMatchesAPerSampleReference) {
                             return (p1.x - p0.x) * (p.y - p0.y) - (p1.y - p0.y) * (p.x - p0.x);
                         };
                         const double area = e(A, B, glm::dvec2(C));
-                        const double l0 = e(B, C, q) / area, l1 = e(C, A, q) / area, l2 = e(A, B, q) / area;
-                        const double edge_px = std::min({std::abs(e(B, C, q)) / glm::length(glm::dvec2(C - B)),
-                                                         std::abs(e(C, A, q)) / glm::length(glm::dvec2(A - C)),
-                                                         std::abs(e(A, B, q)) / glm::length(glm::dvec2(B - A))});
+                        const double l0 = e(B, C, q) / area, l1 = e(C, A, q) / area,
+                                     l2 = e(A, B, q) / area;
+                        const double edge_px =
+                            std::min({std::abs(e(B, C, q)) / glm::length(glm::dvec2(C - B)),
+                                      std::abs(e(C, A, q)) / glm::length(glm::dvec2(A - C)),
+                                      std::abs(e(A, B, q)) / glm::length(glm::dvec2(B - A))});
                         if (edge_px < 0.01) undecided = true;  // snapping to 1/256 may flip it
-                        if (l0 >= 0 && l1 >= 0 && l2 >= 0) hits.push_back({l0 * A.z + l1 * B.z + l2 * C.z, int(i)});
+                        if (l0 >= 0 && l1 >= 0 && l2 >= 0)
+                            hits.push_back({l0 * A.z + l1 * B.z + l2 * C.z, int(i)});
                     }
                     // Nearer = larger world z: sort far to near and blend back to front.
                     std::sort(hits.begin(), hits.end());
                     for (std::size_t i = 1; i < hits.size(); ++i)
-                        if (hits[i].first - hits[i - 1].first < 1e-5) undecided = true;  // float depth may flip
+                        if (hits[i].first - hits[i - 1].first < 1e-5)
+                            undecided = true;  // float depth may flip
                     glm::dvec3 c(0.2, 0.3, 0.1);
                     for (const auto& [z, i] : hits) {
                         const FlatTri& t = tris[std::size_t(i)];
@@ -258,7 +275,8 @@ TEST(Transparency, ResolveMatchesAPerSampleReference) {
                 }
                 const glm::dvec3 want = sum / double(pattern.count);
                 for (int k = 0; k < 3; ++k)
-                    ASSERT_NEAR(fb.rgba[(std::size_t(py) * w + px) * 4 + k] / 255.0, want[k], 1.0 / 255)
+                    ASSERT_NEAR(fb.rgba[(std::size_t(py) * w + px) * 4 + k] / 255.0, want[k],
+                                1.0 / 255)
                         << to_string(aa) << " " << px << "," << py;
             }
         }
@@ -271,44 +289,52 @@ TEST(Transparency, ResolveMatchesAPerSampleReference) {
 // in parts; and because every layer covers every sample, each merge is an exact "over", so the
 // result stays within 2/255 of the exact composite.
 TEST(Transparency, ThousandLayersStayWithinTheFixedPool) {
-  for (bool shuffled : {false, true}) {
-    const int w = 40, h = 40, layers = 1000;
-    Scene s = flat_scene(w, h, Antialias::ABuffer8);
-    std::mt19937 rng(3);
-    std::uniform_real_distribution<float> uc(0, 1);
-    std::vector<std::pair<float, glm::vec4>> stack;  // depth (world z), colour + alpha
-    for (int i = 0; i < layers; ++i) {
-        const float z = -0.98f + 0.96f * float(i) / layers;
-        const glm::vec4 c(uc(rng), uc(rng), uc(rng), 0.01f + 0.02f * uc(rng));
-        stack.push_back({z, c});
+    for (bool shuffled : {false, true}) {
+        const int w = 40, h = 40, layers = 1000;
+        Scene s = flat_scene(w, h, Antialias::ABuffer8);
+        std::mt19937 rng(3);
+        std::uniform_real_distribution<float> uc(0, 1);
+        std::vector<std::pair<float, glm::vec4>> stack;  // depth (world z), colour + alpha
+        for (int i = 0; i < layers; ++i) {
+            const float z = -0.98f + 0.96f * float(i) / layers;
+            const glm::vec4 c(uc(rng), uc(rng), uc(rng), 0.01f + 0.02f * uc(rng));
+            stack.push_back({z, c});
+        }
+        if (shuffled) std::shuffle(stack.begin(), stack.end(), rng);
+        for (const auto& [z, c] : stack) {
+            Mesh quad;
+            quad.positions = {{-1, -1, z},
+                              {float(w) + 1, -1, z},
+                              {float(w) + 1, float(h) + 1, z},
+                              {-1, float(h) + 1, z}};
+            quad.triangles = {{{0, 1, 2}}, {{0, 2, 3}}};
+            s.objects.push_back({"layer", std::make_shared<const Mesh>(std::move(quad)),
+                                 glm::mat4(1.0f), add_colour(s, glm::vec3(c), c.a)});
+        }
+        Renderer r;
+        FrameBuffer fb;
+        const Stats st = r.render(s, fb);
+        EXPECT_GT(st.fragments_merged, 0u);
+        EXPECT_GT(st.chunk_splits, 0u);
+        EXPECT_LE(st.peak_fragments_per_pixel, 16u);
+        // Exact: back to front in double over the black background.
+        std::sort(stack.begin(), stack.end(),
+                  [](const auto& a, const auto& b) { return a.first < b.first; });
+        glm::dvec3 want(0);
+        for (const auto& [z, c] : stack)
+            want = glm::mix(want, glm::dvec3(glm::vec3(c)), double(c.a));
+        double worst = 0;
+        for (int i = 0; i < w * h; ++i)
+            for (int k = 0; k < 3; ++k)
+                worst =
+                    std::max(worst, std::abs(fb.rgba[std::size_t(i) * 4 + k] / 255.0 - want[k]));
+        // Given in depth order, every merge joins neighbours no later fragment falls between: exact
+        // up to rounding. Shuffled, later fragments fall inside merged depth ranges and are ordered
+        // by the range's front: measured 13.3/255 at worst, bounded here at 16/255
+        // (docs/antialiasing.md).
+        EXPECT_LE(worst, (shuffled ? 16.0 : 2.0) / 255)
+            << (shuffled ? "shuffled" : "in depth order");
     }
-    if (shuffled) std::shuffle(stack.begin(), stack.end(), rng);
-    for (const auto& [z, c] : stack) {
-        Mesh quad;
-        quad.positions = {{-1, -1, z}, {float(w) + 1, -1, z}, {float(w) + 1, float(h) + 1, z}, {-1, float(h) + 1, z}};
-        quad.triangles = {{{0, 1, 2}}, {{0, 2, 3}}};
-        s.objects.push_back({"layer", std::make_shared<const Mesh>(std::move(quad)), glm::mat4(1.0f),
-                             add_colour(s, glm::vec3(c), c.a)});
-    }
-    Renderer r;
-    FrameBuffer fb;
-    const Stats st = r.render(s, fb);
-    EXPECT_GT(st.fragments_merged, 0u);
-    EXPECT_GT(st.chunk_splits, 0u);
-    EXPECT_LE(st.peak_fragments_per_pixel, 16u);
-    // Exact: back to front in double over the black background.
-    std::sort(stack.begin(), stack.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    glm::dvec3 want(0);
-    for (const auto& [z, c] : stack) want = glm::mix(want, glm::dvec3(glm::vec3(c)), double(c.a));
-    double worst = 0;
-    for (int i = 0; i < w * h; ++i)
-        for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(fb.rgba[std::size_t(i) * 4 + k] / 255.0 - want[k]));
-    // Given in depth order, every merge joins neighbours no later fragment falls between: exact
-    // up to rounding. Shuffled, later fragments fall inside merged depth ranges and are ordered
-    // by the range's front: measured 13.3/255 at worst, bounded here at 16/255
-    // (docs/antialiasing.md).
-    EXPECT_LE(worst, (shuffled ? 16.0 : 2.0) / 255) << (shuffled ? "shuffled" : "in depth order");
-  }
 }
 
 // Two opaque planes crossing inside pixels: per sample, the nearer one at that sample wins, so a
@@ -322,8 +348,10 @@ TEST(Antialias, InterpenetratingSurfacesMixByPerSampleDepth) {
     auto zb = [](double x, double y) { return -0.6 + 0.004 * (x - 24) + 0.005 * (y - 16); };
     auto quad = [&](auto z) {
         Mesh m;
-        m.positions = {{-2, -2, float(z(-2, -2))}, {w + 2.0f, -2, float(z(w + 2.0, -2))},
-                       {w + 2.0f, h + 2.0f, float(z(w + 2.0, h + 2.0))}, {-2, h + 2.0f, float(z(-2, h + 2.0))}};
+        m.positions = {{-2, -2, float(z(-2, -2))},
+                       {w + 2.0f, -2, float(z(w + 2.0, -2))},
+                       {w + 2.0f, h + 2.0f, float(z(w + 2.0, h + 2.0))},
+                       {-2, h + 2.0f, float(z(-2, h + 2.0))}};
         m.triangles = {{{0, 1, 2}}, {{0, 2, 3}}};
         return m;
     };
@@ -347,7 +375,8 @@ TEST(Antialias, InterpenetratingSurfacesMixByPerSampleDepth) {
             mixed += reds > 0 && reds < pattern.count;
             const std::uint8_t* p = &fb.rgba[(std::size_t(py) * w + px) * 4];
             ASSERT_NEAR(p[0], 255.0 * reds / pattern.count, 0.5 + 1e-9) << px << "," << py;
-            ASSERT_NEAR(p[2], 255.0 * (pattern.count - reds) / pattern.count, 0.5 + 1e-9) << px << "," << py;
+            ASSERT_NEAR(p[2], 255.0 * (pattern.count - reds) / pattern.count, 0.5 + 1e-9)
+                << px << "," << py;
         }
     EXPECT_GT(mixed, 10);  // the crossing line runs through many pixels
 }
@@ -363,7 +392,8 @@ TEST(Antialias, NoneIsBitwiseTheFoundation) {
         Renderer r;
         FrameBuffer fb;
         r.render(scene, fb);
-        const auto golden = load_texture(std::string(TESSERA_SOURCE_DIR) + "/tests/golden/" + name + ".png");
+        const auto golden =
+            load_texture(std::string(TESSERA_SOURCE_DIR) + "/tests/golden/" + name + ".png");
         ASSERT_EQ(golden->width(), 160);
         for (int y = 0; y < 120; ++y)
             for (int x = 0; x < 160; ++x) {

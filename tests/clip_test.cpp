@@ -63,7 +63,8 @@ double sampled_inside_area(glm::vec2 a, glm::vec2 b, glm::vec2 c, int n) {
     for (int i = 0; i < n; ++i) {
         for (int j = 0; j < n; ++j) {
             const glm::dvec2 p(-1 + 2 * (i + 0.5) / n, -1 + 2 * (j + 0.5) / n);
-            if (orient * edge(a, b, p) >= 0 && orient * edge(b, c, p) >= 0 && orient * edge(c, a, p) >= 0)
+            if (orient * edge(a, b, p) >= 0 && orient * edge(b, c, p) >= 0 &&
+                orient * edge(c, a, p) >= 0)
                 ++inside;
         }
     }
@@ -77,7 +78,8 @@ TEST(Clip, KeepsTheAreaInsideTheVolume) {
     for (int k = 0; k < 40; ++k) {
         const glm::vec2 a(u(rng), u(rng)), b(u(rng), u(rng)), c(u(rng), u(rng));
         ClippedPolygon p;
-        const std::uint8_t crossing = outcode({a, -0.5f, 1}) | outcode({b, -0.5f, 1}) | outcode({c, -0.5f, 1});
+        const std::uint8_t crossing =
+            outcode({a, -0.5f, 1}) | outcode({b, -0.5f, 1}) | outcode({c, -0.5f, 1});
         clip_triangle(at(a.x, a.y), at(b.x, b.y), at(c.x, c.y), kIdx, crossing, kViewVolume, p);
         const double want = sampled_inside_area(a, b, c, n);
         // Sampling error: about the perimeter times a sample's width.

@@ -22,8 +22,10 @@ TEST(Determinism, ChunkSizesAndThreadCountsGiveIdenticalImages) {
         for (int chunk : {8, 16, 32, 64}) {
             for (int threads : {1, 2, 7}) {
                 const FrameBuffer fb = render(g.scene, chunk, threads);
-                ASSERT_EQ(fb.rgba, ref.rgba) << g.name << " chunk " << chunk << " threads " << threads;
-                ASSERT_EQ(fb.depth, ref.depth) << g.name << " chunk " << chunk << " threads " << threads;
+                ASSERT_EQ(fb.rgba, ref.rgba)
+                    << g.name << " chunk " << chunk << " threads " << threads;
+                ASSERT_EQ(fb.depth, ref.depth)
+                    << g.name << " chunk " << chunk << " threads " << threads;
             }
         }
     }

@@ -31,10 +31,10 @@ TEST(FillRuleGL, PixelCentreExactEdgesFollowBottomLeft) {
                 << x << "," << y;
     // The single-pixel triangles of the top-left case, the other way round.
     EXPECT_EQ(coverage_count({{glm::vec2(0, 0), glm::vec2(4, 0.5f), glm::vec2(0, 0.5f)}}, 4, 4,
-                       FillRule::BottomLeft)[0],
+                             FillRule::BottomLeft)[0],
               1);
     EXPECT_EQ(coverage_count({{glm::vec2(0, 0.5f), glm::vec2(4, 0.5f), glm::vec2(0, 1.0f)}}, 4, 4,
-                       FillRule::BottomLeft)[0],
+                             FillRule::BottomLeft)[0],
               0);
     // Vertical edges are decided as by the top-left rule: the left one is in, the right one out.
     const std::vector<Tri> tall = {

@@ -141,7 +141,8 @@ TEST(Viewing, LookAtPutsTargetAtScreenCentreAndFrontPlaneAtNear) {
     const float top = std::tan(glm::radians(30.0f)) * 10.0f;
     EXPECT_NEAR(to_screen(v.world_to_clip * glm::vec4(1, 2 + top, -5, 1), 300, 200).y, 0.0f, 1e-3f);
     // And the right edge: aspect 1.5.
-    EXPECT_NEAR(to_screen(v.world_to_clip * glm::vec4(1 + 1.5f * top, 2, -5, 1), 300, 200).x, 300.0f, 1e-2f);
+    EXPECT_NEAR(to_screen(v.world_to_clip * glm::vec4(1 + 1.5f * top, 2, -5, 1), 300, 200).x,
+                300.0f, 1e-2f);
     expect_near(eye_position(c), {1, 2, 5});
 }
 
@@ -149,12 +150,14 @@ TEST(TrivialReject, OutcodesClassifyTriangles) {
     const Camera c = look_at({0, 0, 5}, {0, 0, 0}, {0, 1, 0}, 90.0f, 1.0f, 1.0f, 20.0f);
     const glm::mat4 m = view_transform(c).world_to_clip;
     // At z = 0 (distance 5) the view spans x, y in [-5, 5].
-    std::vector<glm::vec3> p = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0},      // inside
-                                {6, 0, 0}, {7, 0, 0}, {6, 1, 0},      // right of the volume
-                                {4, 0, 0}, {6, 0, 0}, {4, 1, 0},      // crosses x = w
-                                {0, 0, 4.5f}, {1, 0, 4.5f}, {0, 1, 4.5f},  // in front of near
-                                {-6, 0, 0}, {6, 0, 0}, {0, 6, 0}};    // outside 3 planes, no common one
-    std::vector<Triangle> t = {{{0, 1, 2}}, {{3, 4, 5}}, {{6, 7, 8}}, {{9, 10, 11}}, {{12, 13, 14}}};
+    std::vector<glm::vec3> p = {
+        {0, 0, 0},    {1, 0, 0},    {0, 1, 0},     // inside
+        {6, 0, 0},    {7, 0, 0},    {6, 1, 0},     // right of the volume
+        {4, 0, 0},    {6, 0, 0},    {4, 1, 0},     // crosses x = w
+        {0, 0, 4.5f}, {1, 0, 4.5f}, {0, 1, 4.5f},  // in front of near
+        {-6, 0, 0},   {6, 0, 0},    {0, 6, 0}};    // outside 3 planes, no common one
+    std::vector<Triangle> t = {
+        {{0, 1, 2}}, {{3, 4, 5}}, {{6, 7, 8}}, {{9, 10, 11}}, {{12, 13, 14}}};
     std::vector<std::uint8_t> codes(p.size()), used(p.size());
     std::vector<TriangleClass> cls(t.size());
     const auto r = trivial_reject(p, t, m, clip_planes(ClipMode::Clip, 640, 480), codes, cls, used);
@@ -181,9 +184,11 @@ TEST(Lighting, MatchesEquations31And32) {
         test_environment({0.2f, 0.25f, 0.3f}, lights, {0, 0, 6}, false, Profile::Thesis);
     for (int i = 0; i < 1000; ++i) {
         const glm::vec3 p(u(rng), u(rng), u(rng));
-        const glm::vec3 n = glm::normalize(glm::vec3(u(rng), u(rng), u(rng)) + glm::vec3(0, 0, 0.01f));
+        const glm::vec3 n =
+            glm::normalize(glm::vec3(u(rng), u(rng), u(rng)) + glm::vec3(0, 0, 0.01f));
         const glm::vec4 got = light_point(p, n, glm::vec4(m.od, 1), lighting_material(m), env);
-        const glm::dvec3 want = reference_light(p, n, m.od, m, env.ambient, lights, env.eye, false, Profile::Thesis);
+        const glm::dvec3 want =
+            reference_light(p, n, m.od, m, env.ambient, lights, env.eye, false, Profile::Thesis);
         for (int k = 0; k < 3; ++k) EXPECT_NEAR(got[k], want[k], 2e-5) << i;
     }
 }

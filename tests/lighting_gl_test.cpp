@@ -18,13 +18,15 @@ TEST(LightingGL, MatchesOpenGLEquationLocalViewer) {
     std::uniform_real_distribution<float> u(-1.0f, 1.0f);
     const Material m = test_material();
     const std::vector<Light> lights = test_lights();
-    const LightingEnvironment env = test_environment({0.1f, 0.12f, 0.15f}, lights, {0, 0, 6}, false, Profile::GL);
+    const LightingEnvironment env =
+        test_environment({0.1f, 0.12f, 0.15f}, lights, {0, 0, 6}, false, Profile::GL);
     for (int i = 0; i < 2000; ++i) {
         const glm::vec3 p(u(rng), u(rng), u(rng));
         const glm::vec3 n =
             glm::normalize(glm::vec3(u(rng), u(rng), u(rng)) + glm::vec3(0, 0, 0.01f));
         const glm::vec4 got = light_point(p, n, glm::vec4(m.od, 1), lighting_material(m), env);
-        const glm::dvec3 want = reference_light(p, n, m.od, m, env.ambient, lights, env.eye, false, Profile::GL);
+        const glm::dvec3 want =
+            reference_light(p, n, m.od, m, env.ambient, lights, env.eye, false, Profile::GL);
         for (int k = 0; k < 3; ++k) EXPECT_NEAR(got[k], want[k], 2e-5) << i;
     }
 }
@@ -34,14 +36,15 @@ TEST(LightingGL, MatchesOpenGLEquationViewerAtInfinity) {
     std::uniform_real_distribution<float> u(-1.0f, 1.0f);
     const Material m = test_material();
     const std::vector<Light> lights = test_lights();
-    const LightingEnvironment env =
-        test_environment({0, 0, 0}, lights, glm::normalize(glm::vec3(0.2f, 0.3f, 1.0f)), true, Profile::GL);
+    const LightingEnvironment env = test_environment(
+        {0, 0, 0}, lights, glm::normalize(glm::vec3(0.2f, 0.3f, 1.0f)), true, Profile::GL);
     for (int i = 0; i < 2000; ++i) {
         const glm::vec3 p(u(rng), u(rng), u(rng));
         const glm::vec3 n =
             glm::normalize(glm::vec3(u(rng), u(rng), u(rng)) + glm::vec3(0, 0, 0.01f));
         const glm::vec4 got = light_point(p, n, glm::vec4(m.od, 1), lighting_material(m), env);
-        const glm::dvec3 want = reference_light(p, n, m.od, m, env.ambient, lights, env.eye, true, Profile::GL);
+        const glm::dvec3 want =
+            reference_light(p, n, m.od, m, env.ambient, lights, env.eye, true, Profile::GL);
         for (int k = 0; k < 3; ++k) EXPECT_NEAR(got[k], want[k], 2e-5) << i;
     }
 }

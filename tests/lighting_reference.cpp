@@ -37,7 +37,8 @@ glm::dvec3 reference_light(glm::dvec3 p, glm::dvec3 n, glm::dvec3 od, const Mate
             // Blinn's (N.H)^n.
             const double cos_alpha =
                 gl ? glm::dot(n, glm::normalize(vp + v)) : glm::dot(2.0 * cos_theta * n - vp, v);
-            if (cos_alpha > 0) term += std::pow(cos_alpha, double(m.n)) * s_cm * glm::dvec3(l.specular);
+            if (cos_alpha > 0)
+                term += std::pow(cos_alpha, double(m.n)) * s_cm * glm::dvec3(l.specular);
         }
         c += att * term;
     }
@@ -76,8 +77,8 @@ std::vector<Light> test_lights() {
     return {point, near, dir};
 }
 
-LightingEnvironment test_environment(glm::vec3 ambient, const std::vector<Light>& lights, glm::vec3 eye,
-                                     bool eye_at_infinity, Profile profile) {
+LightingEnvironment test_environment(glm::vec3 ambient, const std::vector<Light>& lights,
+                                     glm::vec3 eye, bool eye_at_infinity, Profile profile) {
     LightingEnvironment env;
     env.ambient = ambient;
     for (const Light& l : lights) env.lights.push_back(light_source(l));

@@ -28,7 +28,7 @@ Material test_material();
 std::vector<Light> test_lights();
 
 // The environment light_point reads, from scene lights (frame_params.h's conversion).
-LightingEnvironment test_environment(glm::vec3 ambient, const std::vector<Light>& lights, glm::vec3 eye,
-                                     bool eye_at_infinity, Profile profile);
+LightingEnvironment test_environment(glm::vec3 ambient, const std::vector<Light>& lights,
+                                     glm::vec3 eye, bool eye_at_infinity, Profile profile);
 
 }  // namespace tessera

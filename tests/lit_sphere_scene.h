@@ -26,8 +26,9 @@ inline Scene lit_sphere_scene(const LitSpheres& spec) {
     Scene s;
     s.width = spec.width;
     s.height = spec.height;
-    s.camera = look_at({0, 0, spec.distance}, {0, 0, 0}, {0, 1, 0}, 45.0f,
-                       static_cast<float>(spec.width) / static_cast<float>(spec.height), 0.1f, 100.0f);
+    s.camera =
+        look_at({0, 0, spec.distance}, {0, 0, 0}, {0, 1, 0}, 45.0f,
+                static_cast<float>(spec.width) / static_cast<float>(spec.height), 0.1f, 100.0f);
     Light ambient;
     ambient.type = LightType::Ambient;
     ambient.colour = glm::vec3(0.1f);

@@ -37,7 +37,8 @@ TEST(Pipeline, SquareProjectsToItsAnalyticRectangle) {
         Scene s = unlit_scene(w, h);
         s.options.clip = mode;
         const float half = 3.0f, d = 10.0f;
-        s.objects.push_back({"square", std::make_shared<const Mesh>(square(half)), glm::mat4(1.0f), 0});
+        s.objects.push_back(
+            {"square", std::make_shared<const Mesh>(square(half)), glm::mat4(1.0f), 0});
         Renderer r;
         FrameBuffer fb;
         const Stats& st = r.render(s, fb);
@@ -48,11 +49,14 @@ TEST(Pipeline, SquareProjectsToItsAnalyticRectangle) {
             for (int x = 0; x < w; ++x) {
                 const double cx = x + 0.5 - w / 2.0, cy = y + 0.5 - h / 2.0;
                 const bool in = std::abs(cx) < px && std::abs(cy) < px;
-                const bool border = std::abs(std::abs(cx) - px) < 1e-3 || std::abs(std::abs(cy) - px) < 1e-3;
+                const bool border =
+                    std::abs(std::abs(cx) - px) < 1e-3 || std::abs(std::abs(cy) - px) < 1e-3;
                 const bool drawn = fb.rgba[(std::size_t(y) * w + x) * 4] == 255;
                 lit += drawn;
                 if (!border) ASSERT_EQ(drawn, in) << x << "," << y;
-                if (drawn) ASSERT_NEAR(fb.depth[std::size_t(y) * w + x], (d - 1.0) / (100.0 - 1.0) * 100.0 / d, 1e-5);
+                if (drawn)
+                    ASSERT_NEAR(fb.depth[std::size_t(y) * w + x],
+                                (d - 1.0) / (100.0 - 1.0) * 100.0 / d, 1e-5);
             }
         // Lazy shading shades each visible pixel once.
         EXPECT_EQ(st.pixels_shaded, std::uint64_t(lit));
@@ -71,10 +75,12 @@ Scene crossing_scene(ClipMode mode) {
     Mesh ground = make_plane(8, 8);
     ground.colours.resize(ground.positions.size());
     for (std::size_t i = 0; i < ground.positions.size(); ++i)
-        ground.colours[i] = {0.5f + 0.5f * ground.positions[i].x, 0.5f, 0.5f + 0.5f * ground.positions[i].y, 1};
+        ground.colours[i] = {0.5f + 0.5f * ground.positions[i].x, 0.5f,
+                             0.5f + 0.5f * ground.positions[i].y, 1};
     // A ground plane from far behind the eye to beyond the far plane, wider than the view.
-    const glm::mat4 t = glm::rotate(glm::scale(glm::translate(glm::mat4(1.0f), {0, -2, 0}), {400, 1, 400}),
-                                    glm::radians(-90.0f), glm::vec3(1, 0, 0));
+    const glm::mat4 t =
+        glm::rotate(glm::scale(glm::translate(glm::mat4(1.0f), {0, -2, 0}), {400, 1, 400}),
+                    glm::radians(-90.0f), glm::vec3(1, 0, 0));
     s.objects.push_back({"ground", std::make_shared<const Mesh>(std::move(ground)), t, 0});
     s.objects.push_back({"ball", std::make_shared<const Mesh>(make_sphere(3.0f, 12, 24)),
                          glm::translate(glm::mat4(1.0f), {4, 1, 6}), 0});

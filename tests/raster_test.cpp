@@ -20,14 +20,20 @@ struct Canvas {
     std::vector<float> depth;
     std::vector<std::uint32_t> id;
     DepthChunk chunk() { return {{0, 0, w, h}, depth.data(), id.data()}; }
-    Canvas(int w_, int h_) : w(w_), h(h_), depth(std::size_t(w_) * h_), id(std::size_t(w_) * h_) {}
+    // Padded as the depth check's vector kernels need (DepthChunk).
+    Canvas(int w_, int h_)
+        : w(w_),
+          h(h_),
+          depth(std::size_t(w_) * h_ + kMaxSimdLanes),
+          id(std::size_t(w_) * h_ + kMaxSimdLanes) {}
 };
 
-bool setup(glm::vec2 a, glm::vec2 b, glm::vec2 c, int w, int h, Primitive& p, glm::vec3 z = {0.5f, 0.5f, 0.5f}) {
+bool setup(glm::vec2 a, glm::vec2 b, glm::vec2 c, int w, int h, Primitive& p,
+           glm::vec3 z = {0.5f, 0.5f, 0.5f}) {
     const ScreenVertex v[3] = {{a.x, a.y, z[0], 1}, {b.x, b.y, z[1], 1}, {c.x, c.y, z[2], 1}};
     VertexAttributes attr[3] = {};
-    return setup_triangle(v, attr, nullptr, nullptr, {.cull = CullMode::None, .width = w, .height = h}, p) ==
-           SetupResult::Ok;
+    return setup_triangle(v, attr, nullptr, nullptr,
+                          {.cull = CullMode::None, .width = w, .height = h}, p) == SetupResult::Ok;
 }
 
 // A pixel centre's position relative to a polygon: inside, outside, or within `eps` of its
@@ -39,7 +45,8 @@ int classify(glm::dvec2 p, const std::vector<glm::dvec2>& poly, double eps) {
         const glm::dvec2 ab = b - a;
         const double t = glm::clamp(glm::dot(p - a, ab) / glm::dot(ab, ab), 0.0, 1.0);
         if (glm::length(p - (a + t * ab)) < eps) return 2;
-        if ((a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) / (b.y - a.y) * (b.x - a.x)) inside = !inside;
+        if ((a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) / (b.y - a.y) * (b.x - a.x))
+            inside = !inside;
     }
     return inside ? 1 : 0;
 }
@@ -75,7 +82,8 @@ TEST(Watertight, RandomFansCoverEachPixelExactlyOnce) {
                 ASSERT_LE(c, 1) << "pixel covered twice: fan " << fan << " at " << x << "," << y;
                 const int where = classify({x + 0.5, y + 0.5}, poly, 1e-3);
                 if (where == 1) ASSERT_EQ(c, 1) << "gap: fan " << fan << " at " << x << "," << y;
-                if (where == 0) ASSERT_EQ(c, 0) << "outside: fan " << fan << " at " << x << "," << y;
+                if (where == 0)
+                    ASSERT_EQ(c, 0) << "outside: fan " << fan << " at " << x << "," << y;
             }
         }
     }
@@ -117,12 +125,15 @@ TEST(FillRule, PixelCentreExactEdgesFollowTopLeft) {
     const std::vector<int> count = coverage_count(tris, 10, 10);
     for (int y = 0; y < 10; ++y)
         for (int x = 0; x < 10; ++x)
-            EXPECT_EQ(count[std::size_t(y) * 10 + x], (x >= 2 && x <= 5 && y >= 2 && y <= 5) ? 1 : 0)
+            EXPECT_EQ(count[std::size_t(y) * 10 + x],
+                      (x >= 2 && x <= 5 && y >= 2 && y <= 5) ? 1 : 0)
                 << x << "," << y;
     // A single triangle whose only pixel centre lies on its bottom edge covers nothing; flipped
     // so that the centre lies on its top edge, it covers that pixel.
-    EXPECT_EQ(coverage_count({{glm::vec2(0, 0), glm::vec2(4, 0.5f), glm::vec2(0, 0.5f)}}, 4, 4)[0], 0);
-    EXPECT_EQ(coverage_count({{glm::vec2(0, 0.5f), glm::vec2(4, 0.5f), glm::vec2(0, 1.0f)}}, 4, 4)[0], 1);
+    EXPECT_EQ(coverage_count({{glm::vec2(0, 0), glm::vec2(4, 0.5f), glm::vec2(0, 0.5f)}}, 4, 4)[0],
+              0);
+    EXPECT_EQ(
+        coverage_count({{glm::vec2(0, 0.5f), glm::vec2(4, 0.5f), glm::vec2(0, 1.0f)}}, 4, 4)[0], 1);
 }
 
 TEST(Bin, ListsATriangleInExactlyTheChunksItOverlaps) {
@@ -133,7 +144,8 @@ TEST(Bin, ListsATriangleInExactlyTheChunksItOverlaps) {
         const ChunkGrid grid(size, w, h);
         for (int k = 0; k < 300; ++k) {
             auto on_grid = [](glm::vec2 q) { return glm::round(q * 256.0f) / 256.0f; };
-            const glm::vec2 a = on_grid({u(rng), u(rng)}), b = on_grid({u(rng), u(rng)}), c = on_grid({u(rng), u(rng)});
+            const glm::vec2 a = on_grid({u(rng), u(rng)}), b = on_grid({u(rng), u(rng)}),
+                            c = on_grid({u(rng), u(rng)});
             Primitive p;
             if (!setup(a, b, c, w, h, p)) continue;
             SliceBins bins;
@@ -145,26 +157,32 @@ TEST(Bin, ListsATriangleInExactlyTheChunksItOverlaps) {
                 const bool listed = !bins.chunk(ch).empty();
                 bool covers = false;
                 for (int y = r.y0; y < r.y0 + r.h; ++y)
-                    for (int x = r.x0; x < r.x0 + r.w; ++x) covers |= count[std::size_t(y) * w + x] > 0;
+                    for (int x = r.x0; x < r.x0 + r.w; ++x)
+                        covers |= count[std::size_t(y) * w + x] > 0;
                 // Every chunk with a covered pixel is listed ...
                 if (covers) ASSERT_TRUE(listed) << size << " " << k << " " << ch;
                 // ... and a listed chunk's pixel-centre rectangle (within the triangle's box)
                 // meets the triangle, by the separating axis theorem in double precision (exact
                 // here: every coordinate is a multiple of 1/256 below 2^9).
                 if (listed && !covers) {
-                    const double x0 = std::max(r.x0, p.xmin) + 0.5, x1 = std::min(r.x0 + r.w - 1, p.xmax) + 0.5;
-                    const double y0 = std::max(r.y0, p.ymin) + 0.5, y1 = std::min(r.y0 + r.h - 1, p.ymax) + 0.5;
+                    const double x0 = std::max(r.x0, p.xmin) + 0.5,
+                                 x1 = std::min(r.x0 + r.w - 1, p.xmax) + 0.5;
+                    const double y0 = std::max(r.y0, p.ymin) + 0.5,
+                                 y1 = std::min(r.y0 + r.h - 1, p.ymax) + 0.5;
                     auto e = [](glm::dvec2 p0, glm::dvec2 p1, glm::dvec2 q) {
                         return (p1.x - p0.x) * (q.y - p0.y) - (p1.y - p0.y) * (q.x - p0.x);
                     };
                     const glm::dvec2 t[3] = {a, b, c};
                     const double o = e(a, b, c) > 0 ? 1 : -1;
-                    bool separated = std::max({t[0].x, t[1].x, t[2].x}) < x0 || std::min({t[0].x, t[1].x, t[2].x}) > x1 ||
-                                     std::max({t[0].y, t[1].y, t[2].y}) < y0 || std::min({t[0].y, t[1].y, t[2].y}) > y1;
+                    bool separated = std::max({t[0].x, t[1].x, t[2].x}) < x0 ||
+                                     std::min({t[0].x, t[1].x, t[2].x}) > x1 ||
+                                     std::max({t[0].y, t[1].y, t[2].y}) < y0 ||
+                                     std::min({t[0].y, t[1].y, t[2].y}) > y1;
                     for (int i = 0; i < 3 && !separated; ++i) {
                         double best = -1e300;
                         for (double qx : {x0, x1})
-                            for (double qy : {y0, y1}) best = std::max(best, o * e(t[i], t[(i + 1) % 3], {qx, qy}));
+                            for (double qy : {y0, y1})
+                                best = std::max(best, o * e(t[i], t[(i + 1) % 3], {qx, qy}));
                         separated = best < 0;
                     }
                     EXPECT_FALSE(separated) << size << " " << k << " " << ch;
@@ -202,7 +220,8 @@ TEST(DepthCheck, InterpenetratingTrianglesMeetOnTheAnalyticLine) {
             if (dist < 1.0) continue;
             ++checked;
             ASSERT_EQ(canvas.id[std::size_t(y) * w + x], diff < 0 ? 1u : 2u) << x << "," << y;
-            ASSERT_NEAR(canvas.depth[std::size_t(y) * w + x], std::min(za(cx, cy), zb(cx, cy)), 1e-5);
+            ASSERT_NEAR(canvas.depth[std::size_t(y) * w + x], std::min(za(cx, cy), zb(cx, cy)),
+                        1e-5);
         }
     EXPECT_GT(checked, w * h / 2);
 }
@@ -213,13 +232,23 @@ TEST(Setup, CullsByWindingAndSkipsDegenerates) {
     // Counter-clockwise as the viewer sees it (y down on screen): front facing.
     const ScreenVertex ccw[3] = {{10, 10, 0.5f, 1}, {10, 30, 0.5f, 1}, {30, 30, 0.5f, 1}};
     const ScreenVertex cw[3] = {ccw[0], ccw[2], ccw[1]};
-    EXPECT_EQ(setup_triangle(ccw, attr, nullptr, nullptr, {.cull = CullMode::Back, .width = 64, .height = 64}, p), SetupResult::Ok);
-    EXPECT_EQ(setup_triangle(cw, attr, nullptr, nullptr, {.cull = CullMode::Back, .width = 64, .height = 64}, p), SetupResult::Culled);
-    EXPECT_EQ(setup_triangle(ccw, attr, nullptr, nullptr, {.cull = CullMode::Front, .width = 64, .height = 64}, p), SetupResult::Culled);
+    EXPECT_EQ(setup_triangle(ccw, attr, nullptr, nullptr,
+                             {.cull = CullMode::Back, .width = 64, .height = 64}, p),
+              SetupResult::Ok);
+    EXPECT_EQ(setup_triangle(cw, attr, nullptr, nullptr,
+                             {.cull = CullMode::Back, .width = 64, .height = 64}, p),
+              SetupResult::Culled);
+    EXPECT_EQ(setup_triangle(ccw, attr, nullptr, nullptr,
+                             {.cull = CullMode::Front, .width = 64, .height = 64}, p),
+              SetupResult::Culled);
     const ScreenVertex line[3] = {{1, 1, 0, 1}, {2, 2, 0, 1}, {3, 3, 0, 1}};
-    EXPECT_EQ(setup_triangle(line, attr, nullptr, nullptr, {.cull = CullMode::None, .width = 64, .height = 64}, p), SetupResult::Degenerate);
+    EXPECT_EQ(setup_triangle(line, attr, nullptr, nullptr,
+                             {.cull = CullMode::None, .width = 64, .height = 64}, p),
+              SetupResult::Degenerate);
     const ScreenVertex away[3] = {{-30, 1, 0, 1}, {-20, 1, 0, 1}, {-25, 9, 0, 1}};
-    EXPECT_EQ(setup_triangle(away, attr, nullptr, nullptr, {.cull = CullMode::None, .width = 64, .height = 64}, p), SetupResult::Offscreen);
+    EXPECT_EQ(setup_triangle(away, attr, nullptr, nullptr,
+                             {.cull = CullMode::None, .width = 64, .height = 64}, p),
+              SetupResult::Offscreen);
 }
 
 }  // namespace

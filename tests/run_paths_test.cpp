@@ -38,14 +38,17 @@ struct RandomTriangles {
         }
         SetupParams params;
         params.width = params.height = 256;
-        return setup_triangle(v, a, nullptr, textured ? &size : nullptr, params, p) == SetupResult::Ok;
+        return setup_triangle(v, a, nullptr, textured ? &size : nullptr, params, p) ==
+               SetupResult::Ok;
     }
 };
 
 TEST(RowSpans, InsideSpanHoldsExactlyThePixelsWhoseEdgeValueIsNonNegative) {
     std::mt19937_64 rng(7);
-    std::uniform_int_distribution<std::int64_t> big(-(std::int64_t{1} << 46), std::int64_t{1} << 46);
-    std::uniform_int_distribution<std::int64_t> step(-(std::int64_t{1} << 30), std::int64_t{1} << 30);
+    std::uniform_int_distribution<std::int64_t> big(-(std::int64_t{1} << 46),
+                                                    std::int64_t{1} << 46);
+    std::uniform_int_distribution<std::int64_t> step(-(std::int64_t{1} << 30),
+                                                     std::int64_t{1} << 30);
     std::uniform_int_distribution<int> small(-3, 3), len(0, 300);
     for (int trial = 0; trial < 20000; ++trial) {
         const std::int64_t last = len(rng);
@@ -72,7 +75,8 @@ TEST(RunPaths, ShadeRunIsShadePixelBitForBit) {
         shade_run(p, px0, py, n, run);
         for (int j = 0; j < n; ++j) {
             const glm::vec4 one = shade_pixel(p, px0 + j, py);
-            ASSERT_TRUE(same_bits(&one, &run[j], sizeof one)) << "trial " << trial << " pixel " << j;
+            ASSERT_TRUE(same_bits(&one, &run[j], sizeof one))
+                << "trial " << trial << " pixel " << j;
         }
         ++runs;
     }
@@ -96,7 +100,8 @@ TEST(RunPaths, FootprintRunIsTexelFootprintBitForBit) {
         footprint_run(p, px0, py, n, s, size, run);
         for (int j = 0; j < n; ++j) {
             const TexelFootprint one = texel_footprint(p, px0 + j, py, s, size);
-            ASSERT_TRUE(same_bits(&one, &run[j], sizeof one)) << "trial " << trial << " pixel " << j;
+            ASSERT_TRUE(same_bits(&one, &run[j], sizeof one))
+                << "trial " << trial << " pixel " << j;
         }
         ++runs;
     }
@@ -105,14 +110,16 @@ TEST(RunPaths, FootprintRunIsTexelFootprintBitForBit) {
 
 TEST(RunPaths, SampleRunIsSampleBitForBit) {
     std::mt19937 rng(99);
-    std::uniform_real_distribution<float> coord(-4.0f, 4.0f), lambda(-1.5f, 10.0f), axis(-0.05f, 0.05f);
+    std::uniform_real_distribution<float> coord(-4.0f, 4.0f), lambda(-1.5f, 10.0f),
+        axis(-0.05f, 0.05f);
     std::uniform_int_distribution<int> taps(1, 6);
     const auto checker = make_procedural_texture("checker", 256);
     const auto stone = make_procedural_texture("stone", 96);  // not a power of two
     for (const auto& texture : {checker, stone}) {
-        for (TextureFilter filter : {TextureFilter::Nearest, TextureFilter::Bilinear, TextureFilter::Trilinear,
-                                     TextureFilter::Anisotropic}) {
-            for (TextureWrap wrap : {TextureWrap::Repeat, TextureWrap::Clamp, TextureWrap::Mirror}) {
+        for (TextureFilter filter : {TextureFilter::Nearest, TextureFilter::Bilinear,
+                                     TextureFilter::Trilinear, TextureFilter::Anisotropic}) {
+            for (TextureWrap wrap :
+                 {TextureWrap::Repeat, TextureWrap::Clamp, TextureWrap::Mirror}) {
                 Sampler s;
                 s.filter = filter;
                 s.wrap_s = wrap;
@@ -127,9 +134,11 @@ TEST(RunPaths, SampleRunIsSampleBitForBit) {
                 sample_run(*texture, s, f, 64, run, run_counters);
                 for (int j = 0; j < 64; ++j) {
                     const glm::vec4 one =
-                        f[j].taps > 1 ? sample_anisotropic(*texture, s, f[j].u, f[j].v, f[j].lambda,
-                                                           {f[j].axis_u, f[j].axis_v}, f[j].taps, one_counters)
-                                      : sample(*texture, s, f[j].u, f[j].v, f[j].lambda, one_counters);
+                        f[j].taps > 1
+                            ? sample_anisotropic(*texture, s, f[j].u, f[j].v, f[j].lambda,
+                                                 {f[j].axis_u, f[j].axis_v}, f[j].taps,
+                                                 one_counters)
+                            : sample(*texture, s, f[j].u, f[j].v, f[j].lambda, one_counters);
                     ASSERT_TRUE(same_bits(&one, &run[j], sizeof one))
                         << to_string(filter) << " " << to_string(wrap) << " pixel " << j;
                 }

@@ -517,8 +517,8 @@ TEST(SceneLoaderTest, HostileInputDoesNotCrash) {
     const std::string deep = R"({"objects": [], "options": )" + std::string(100000, '[') +
                              std::string(100000, ']') + "}";
     EXPECT_EQ(scene_error(deep), "bad.json: values are nested more than 64 levels deep");
-    const std::string shallow = R"({"objects": [], "options": )" + std::string(60, '[') +
-                                std::string(60, ']') + "}";
+    const std::string shallow =
+        R"({"objects": [], "options": )" + std::string(60, '[') + std::string(60, ']') + "}";
     EXPECT_NE(scene_error(shallow).find("bad.json: options: expected an object, got an array"),
               std::string::npos);
     EXPECT_NE(scene_error(std::string("\xff\xfe{}", 4)).find("bad.json:1:"), std::string::npos);

@@ -88,9 +88,11 @@ TEST(SceneSchemaTest, EnumsMatchTheLoader) {
         EXPECT_TRUE(parse_cull_mode(v.get<std::string>()));
     EXPECT_EQ(o.at("clip").at("enum").size(), 2u);
     EXPECT_EQ(o.at("shading").at("enum").size(), 4u);
-    for (const char* material : {"/$defs/material/properties", "/$defs/inline_material/properties"}) {
+    for (const char* material :
+         {"/$defs/material/properties", "/$defs/inline_material/properties"}) {
         const json& m = s.at(json::json_pointer(material));
-        for (const json& v : m.at("shading").at("enum")) EXPECT_TRUE(parse_shading(v.get<std::string>()));
+        for (const json& v : m.at("shading").at("enum"))
+            EXPECT_TRUE(parse_shading(v.get<std::string>()));
         for (const json& v : m.at("lighting_model").at("enum"))
             EXPECT_TRUE(parse_lighting_model(v.get<std::string>()));
         EXPECT_EQ(m.at("shading").at("enum").size(), 4u);

@@ -10,8 +10,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "lighting/light_model.h"
-#include "raster/pixel_lighting.h"
 #include "lit_sphere_scene.h"
+#include "raster/pixel_lighting.h"
 #include "raster/setup.h"
 #include "tessera/loaders.h"
 #include "tessera/renderer.h"
@@ -46,7 +46,8 @@ double cook_torrance_rs_nl(dvec3 n, dvec3 l, dvec3 v, double m, double eta) {
 
 double strauss_f(double x) {
     const double kf = 1.12;
-    return (1 / ((x - kf) * (x - kf)) - 1 / (kf * kf)) / (1 / ((1 - kf) * (1 - kf)) - 1 / (kf * kf));
+    return (1 / ((x - kf) * (x - kf)) - 1 / (kf * kf)) /
+           (1 / ((1 - kf) * (1 - kf)) - 1 / (kf * kf));
 }
 double strauss_g(double x) {
     const double kg = 1.01;
@@ -80,12 +81,10 @@ struct Case {
     dvec3 l, v;
 };
 // Normal incidence, the specular peak off the normal, grazing light and grazing view.
-const Case kCases[] = {{"normal incidence", dir(0), dir(0)},
-                       {"specular peak", dir(40), dir(40, 180)},
-                       {"near the peak", dir(35), dir(42, 175)},
-                       {"grazing light", dir(88), dir(10, 180)},
-                       {"grazing view", dir(30), dir(87, 180)},
-                       {"off-specular", dir(70), dir(60, 180)}};
+const Case kCases[] = {
+    {"normal incidence", dir(0), dir(0)},     {"specular peak", dir(40), dir(40, 180)},
+    {"near the peak", dir(35), dir(42, 175)}, {"grazing light", dir(88), dir(10, 180)},
+    {"grazing view", dir(30), dir(87, 180)},  {"off-specular", dir(70), dir(60, 180)}};
 
 void expect_near(glm::vec3 got, dvec3 want, const char* what) {
     for (int k = 0; k < 3; ++k)
@@ -100,18 +99,21 @@ TEST(LightingModels, PhongAndBlinnMatchEquation32) {
         const double nl = glm::dot(n, c.l);
         const dvec3 want_phong = nl * 0.7 * od + 0.5 * dvec3(m.os) * phong_spec(n, c.l, c.v, 20);
         m.model = LightingModel::Phong;
-        expect_near(total(reflect_light(m, od, n, c.l, c.v, glm::vec3(1), glm::vec3(1), Profile::Thesis)),
-                    want_phong, c.name);
+        expect_near(
+            total(reflect_light(m, od, n, c.l, c.v, glm::vec3(1), glm::vec3(1), Profile::Thesis)),
+            want_phong, c.name);
         const dvec3 h = glm::normalize(c.l + c.v);
         const dvec3 want_blinn = nl * 0.7 * od + 0.5 * dvec3(m.os) * std::pow(glm::dot(n, h), 20.0);
         m.model = LightingModel::Blinn;
-        expect_near(total(reflect_light(m, od, n, c.l, c.v, glm::vec3(1), glm::vec3(1), Profile::Thesis)),
-                    want_blinn, c.name);
+        expect_near(
+            total(reflect_light(m, od, n, c.l, c.v, glm::vec3(1), glm::vec3(1), Profile::Thesis)),
+            want_blinn, c.name);
     }
     // At the peak both are ks Os + kd Od (N.L).
     const Case& peak = kCases[1];
     m.model = LightingModel::Phong;
-    expect_near(reflect_light(m, od, n, peak.l, peak.v, glm::vec3(1), glm::vec3(1), Profile::Thesis).specular,
+    expect_near(reflect_light(m, od, n, peak.l, peak.v, glm::vec3(1), glm::vec3(1), Profile::Thesis)
+                    .specular,
                 0.5 * dvec3(m.os), "peak");
 }
 
@@ -123,8 +125,10 @@ TEST(LightingModels, CookTorranceMatchesBeckmannAndFullFresnel) {
             m.kd = 0.4f, m.ks = 1.0f, m.roughness = float(rough), m.ior = float(eta);
             const dvec3 od(0.5, 0.5, 0.5), n(0, 0, 1);
             for (const Case& c : kCases) {
-                const dvec3 want = glm::dot(n, c.l) * 0.4 * od + dvec3(cook_torrance_rs_nl(n, c.l, c.v, rough, eta));
-                expect_near(total(reflect_light(m, od, n, c.l, c.v, glm::vec3(1), glm::vec3(1), Profile::Thesis)),
+                const dvec3 want = glm::dot(n, c.l) * 0.4 * od +
+                                   dvec3(cook_torrance_rs_nl(n, c.l, c.v, rough, eta));
+                expect_near(total(reflect_light(m, od, n, c.l, c.v, glm::vec3(1), glm::vec3(1),
+                                                Profile::Thesis)),
                             want, c.name);
             }
         }
@@ -148,7 +152,8 @@ TEST(LightingModels, StraussMatchesBags) {
             m.smoothness = float(s), m.metalness = float(metal), m.transparency = 0.2f;
             const dvec3 c(0.9, 0.6, 0.2), n(0, 0, 1);
             for (const Case& k : kCases) {
-                expect_near(total(reflect_light(m, c, n, k.l, k.v, glm::vec3(1), glm::vec3(1), Profile::Thesis)),
+                expect_near(total(reflect_light(m, c, n, k.l, k.v, glm::vec3(1), glm::vec3(1),
+                                                Profile::Thesis)),
                             strauss(n, k.l, k.v, c, s, metal, 0.2), k.name);
             }
         }
@@ -166,8 +171,8 @@ TEST(LightingModels, NoNegativeOrNanOverRandomDirections) {
         return glm::normalize(d);
     };
     std::vector<LightingMaterial> materials;
-    for (LightingModel model : {LightingModel::Phong, LightingModel::Blinn, LightingModel::CookTorrance,
-                                LightingModel::Strauss}) {
+    for (LightingModel model : {LightingModel::Phong, LightingModel::Blinn,
+                                LightingModel::CookTorrance, LightingModel::Strauss}) {
         for (float p : {0.0f, 0.5f, 1.0f}) {
             LightingMaterial m;
             m.model = model;
@@ -181,7 +186,8 @@ TEST(LightingModels, NoNegativeOrNanOverRandomDirections) {
     for (int i = 0; i < 100000; ++i) {
         const glm::vec3 n = unit(), l = unit(), v = unit();
         for (const LightingMaterial& m : materials) {
-            const glm::vec3 c = total(reflect_light(m, od, n, l, v, glm::vec3(1), glm::vec3(1), Profile::Thesis));
+            const glm::vec3 c =
+                total(reflect_light(m, od, n, l, v, glm::vec3(1), glm::vec3(1), Profile::Thesis));
             for (int k = 0; k < 3; ++k) ASSERT_TRUE(std::isfinite(c[k]) && c[k] >= 0.0f) << i;
         }
     }
@@ -205,7 +211,8 @@ void setup_lit(const Tri& t, Primitive& p, LitPlanes& planes) {
     ASSERT_EQ(setup_triangle(t.v, t.a, nullptr, nullptr, params, p, &planes), SetupResult::Ok);
 }
 
-float max_difference(const Tri& t, const LightingMaterial& m, const LightingEnvironment& env, int* pixels = nullptr) {
+float max_difference(const Tri& t, const LightingMaterial& m, const LightingEnvironment& env,
+                     int* pixels = nullptr) {
     Primitive p;
     LitPlanes planes;
     setup_lit(t, p, planes);
@@ -216,7 +223,8 @@ float max_difference(const Tri& t, const LightingMaterial& m, const LightingEnvi
     int count = 0;
     for (int y = p.ymin; y <= p.ymax; ++y)
         for (int x = p.xmin; x <= p.xmax; ++x) {
-            if (p.edge[0].at(x, y) < 0 || p.edge[1].at(x, y) < 0 || p.edge[2].at(x, y) < 0) continue;
+            if (p.edge[0].at(x, y) < 0 || p.edge[1].at(x, y) < 0 || p.edge[2].at(x, y) < 0)
+                continue;
             const glm::vec4 a = phong_pixel(p, planes, x, y, m, env);
             const glm::vec4 b = fast_phong_pixel(p, terms, table, x, y);
             worst = std::max(worst, glm::length(glm::vec3(a - b)) / std::sqrt(3.0f));
@@ -353,8 +361,8 @@ TEST(PixelShading, FastPhongIsTheSameForEveryChunkSizeAndThreadCount) {
 TEST(PixelShading, EveryModelUnderEveryShading) {
     Renderer r;
     FrameBuffer fb;
-    for (LightingModel model : {LightingModel::Phong, LightingModel::Blinn, LightingModel::CookTorrance,
-                                LightingModel::Strauss}) {
+    for (LightingModel model : {LightingModel::Phong, LightingModel::Blinn,
+                                LightingModel::CookTorrance, LightingModel::Strauss}) {
         ImageVector<std::uint8_t> previous;
         for (Shading sh : {Shading::Flat, Shading::Gouraud, Shading::Phong, Shading::FastPhong}) {
             Scene s = sphere_scene(sh, Antialias::None);
@@ -366,10 +374,13 @@ TEST(PixelShading, EveryModelUnderEveryShading) {
             EXPECT_GT(lit, 1000u) << to_string(model) << " " << to_string(sh);
             // Fast Phong covers the Phong and Blinn models; Cook-Torrance and Strauss primitives
             // fall back to Phong shading, the same image.
-            const bool fallback = sh == Shading::FastPhong && (model == LightingModel::CookTorrance ||
-                                                               model == LightingModel::Strauss);
-            if (fallback) EXPECT_EQ(fb.rgba, previous) << to_string(model);
-            else EXPECT_NE(fb.rgba, previous) << to_string(model) << " " << to_string(sh);
+            const bool fallback =
+                sh == Shading::FastPhong &&
+                (model == LightingModel::CookTorrance || model == LightingModel::Strauss);
+            if (fallback)
+                EXPECT_EQ(fb.rgba, previous) << to_string(model);
+            else
+                EXPECT_NE(fb.rgba, previous) << to_string(model) << " " << to_string(sh);
             previous = fb.rgba;
         }
     }

@@ -9,7 +9,6 @@
 #include <string>
 #include <vector>
 
-#include "tessera/simd.h"
 #include "raster/coverage.h"
 #include "raster/depth_check.h"
 #include "raster/framebuffer.h"
@@ -17,6 +16,7 @@
 #include "raster/shade.h"
 #include "raster/texture_sample.h"
 #include "tessera/loaders.h"
+#include "tessera/simd.h"
 #include "test_util.h"
 
 namespace tessera {
@@ -29,7 +29,8 @@ struct RandomPrimitives {
     int margin = 0;  // setup's sample margin (anti-aliasing), 1/256 pixel
 
     bool next(Primitive& p) {
-        std::uniform_real_distribution<float> centre(-20.0f, 532.0f), unit(0.0f, 1.0f), z(-0.2f, 1.2f);
+        std::uniform_real_distribution<float> centre(-20.0f, 532.0f), unit(0.0f, 1.0f),
+            z(-0.2f, 1.2f);
         // 32: vertices up to 64 pixels apart, at the edge of what the kernels take as small.
         const float sizes[4] = {4.0f, 32.0f, 40.0f, 400.0f};
         const float size = sizes[rng() % 4];
@@ -37,7 +38,8 @@ struct RandomPrimitives {
         const float cx = centre(rng), cy = centre(rng);
         ScreenVertex v[3];
         VertexAttributes a[3] = {};
-        for (int i = 0; i < 3; ++i) v[i] = {cx + offset(rng), cy + offset(rng), z(rng), 0.5f + unit(rng)};
+        for (int i = 0; i < 3; ++i)
+            v[i] = {cx + offset(rng), cy + offset(rng), z(rng), 0.5f + unit(rng)};
         SetupParams params;
         params.width = params.height = 512;
         params.sample_margin = margin;
@@ -51,7 +53,8 @@ struct RandomPrimitives {
 // random ones anywhere in a large viewport.
 TEST(SimdKernels, SmallPrimitivesEdgeValuesFitIn30Bits) {
     std::mt19937 rng(9);
-    std::uniform_real_distribution<float> pos(0.0f, 8000.0f), spread(0.0f, 64.0f), tiny(-0.01f, 0.01f);
+    std::uniform_real_distribution<float> pos(0.0f, 8000.0f), spread(0.0f, 64.0f),
+        tiny(-0.01f, 0.01f);
     const int margin = sample_pattern(Antialias::ABuffer16).margin;
     int small = 0;
     for (int trial = 0; trial < 20000; ++trial) {
@@ -70,7 +73,8 @@ TEST(SimdKernels, SmallPrimitivesEdgeValuesFitIn30Bits) {
         params.width = params.height = 8192;
         params.sample_margin = margin;
         Primitive p;
-        if (setup_triangle(v, a, nullptr, nullptr, params, p) != SetupResult::Ok || !p.small) continue;
+        if (setup_triangle(v, a, nullptr, nullptr, params, p) != SetupResult::Ok || !p.small)
+            continue;
         ++small;
         for (const EdgeFunction& e : p.edge) {
             const std::int64_t reach = e.reach(margin);
@@ -85,8 +89,8 @@ TEST(SimdKernels, SmallPrimitivesEdgeValuesFitIn30Bits) {
 }
 
 TEST(SimdKernels, DepthCheckIsTheScalarReferenceBitForBit) {
-    const DepthFunc funcs[] = {DepthFunc::Never,   DepthFunc::Less,     DepthFunc::Equal,
-                               DepthFunc::LessEqual, DepthFunc::Greater, DepthFunc::NotEqual,
+    const DepthFunc funcs[] = {DepthFunc::Never,        DepthFunc::Less,    DepthFunc::Equal,
+                               DepthFunc::LessEqual,    DepthFunc::Greater, DepthFunc::NotEqual,
                                DepthFunc::GreaterEqual, DepthFunc::Always};
     for_each_simd_target([&] {
         RandomPrimitives random;
@@ -103,7 +107,8 @@ TEST(SimdKernels, DepthCheckIsTheScalarReferenceBitForBit) {
             const std::size_t n = static_cast<std::size_t>(size) * size + kMaxSimdLanes;
             std::vector<float> depth_a(n, 1.0f), depth_b(n, 1.0f);
             std::vector<std::uint32_t> id_a(n, kNoPrimitive), id_b(n, kNoPrimitive);
-            DepthChunk a{rect, depth_a.data(), id_a.data(), 1}, b{rect, depth_b.data(), id_b.data(), 1};
+            DepthChunk a{rect, depth_a.data(), id_a.data(), 1},
+                b{rect, depth_b.data(), id_b.data(), 1};
             const DepthFunc func = funcs[trial % 8];
             const bool clip = trial % 3 == 0;
             DepthCheckCounters ca, cb;
@@ -116,7 +121,8 @@ TEST(SimdKernels, DepthCheckIsTheScalarReferenceBitForBit) {
                 depth_check(p, id, f, clip, a, ca);
                 depth_check_scalar(p, id, f, clip, b, cb);
             }
-            ASSERT_EQ(0, std::memcmp(depth_a.data(), depth_b.data(), n * sizeof(float))) << "trial " << trial;
+            ASSERT_EQ(0, std::memcmp(depth_a.data(), depth_b.data(), n * sizeof(float)))
+                << "trial " << trial;
             ASSERT_EQ(id_a, id_b) << "trial " << trial;
             ASSERT_EQ(ca.rasterized, cb.rasterized) << "trial " << trial;
             ASSERT_EQ(ca.passed, cb.passed) << "trial " << trial;
@@ -147,7 +153,8 @@ TEST(SimdKernels, SampleDepthCheckIsTheScalarReferenceBitForBit) {
                 const std::size_t len = static_cast<std::size_t>(size) * size * n + kMaxSimdLanes;
                 std::vector<float> depth_a(len, 1.0f), depth_b(len, 1.0f);
                 std::vector<std::uint32_t> id_a(len, kNoPrimitive), id_b(len, kNoPrimitive);
-                DepthChunk a{rect, depth_a.data(), id_a.data(), n}, b{rect, depth_b.data(), id_b.data(), n};
+                DepthChunk a{rect, depth_a.data(), id_a.data(), n},
+                    b{rect, depth_b.data(), id_b.data(), n};
                 const DepthFunc func = funcs[trial % 5];
                 const bool clip = trial % 3 == 0;
                 DepthCheckCounters ca, cb;
@@ -180,7 +187,7 @@ TEST(SimdKernels, WriteChunkQuantizesAsQuantize) {
         for (std::size_t i = 0; i < colours.size(); ++i) {
             glm::vec4& v = colours[i];
             v = {c(rng), c(rng), c(rng), c(rng)};
-            if (i % 7 == 0) v.x = static_cast<float>(i % 256) / 255.0f;          // exact levels
+            if (i % 7 == 0) v.x = static_cast<float>(i % 256) / 255.0f;            // exact levels
             if (i % 11 == 0) v.y = (static_cast<float>(i % 255) + 0.5f) / 255.0f;  // ties
         }
         std::vector<float> depth(128 * 128, 0.25f);
@@ -197,7 +204,8 @@ TEST(SimdKernels, WriteChunkQuantizesAsQuantize) {
                     std::uint32_t got;
                     std::memcpy(&got, &rgba[i * 4], 4);
                     const bool inside = x >= 2 && x < 2 + w;
-                    const std::uint32_t want = inside ? pack_rgba8(colours[y * w + x - 2]) : 0xABABABABu;
+                    const std::uint32_t want =
+                        inside ? pack_rgba8(colours[y * w + x - 2]) : 0xABABABABu;
                     ASSERT_EQ(got, want) << "w " << w << " x " << x << " y " << y;
                     ASSERT_EQ(fb_depth[i], inside ? 0.25f : 9.0f);
                 }
@@ -215,13 +223,16 @@ TEST(SimdKernels, ShadeRunIsShadePixelBitForBit) {
             Primitive p;
             if (!random.next(p)) continue;
             // Colours outside [0, 1] as well, so that the clamp matters.
-            for (int k = 0; k < 4; ++k) p.colour_w[k] = {0.01f * (k - 1.5f), -0.004f * k, 0.3f * k - 0.2f};
-            const int py = (p.ymin + p.ymax) / 2, px0 = p.xmin, n = 1 + static_cast<int>(rng() % 64);
+            for (int k = 0; k < 4; ++k)
+                p.colour_w[k] = {0.01f * (k - 1.5f), -0.004f * k, 0.3f * k - 0.2f};
+            const int py = (p.ymin + p.ymax) / 2, px0 = p.xmin,
+                      n = 1 + static_cast<int>(rng() % 64);
             glm::vec4 run[64];
             shade_run(p, px0, py, n, run);
             for (int j = 0; j < n; ++j) {
                 const glm::vec4 one = shade_pixel(p, px0 + j, py);
-                ASSERT_EQ(0, std::memcmp(&one, &run[j], sizeof one)) << "trial " << trial << " pixel " << j;
+                ASSERT_EQ(0, std::memcmp(&one, &run[j], sizeof one))
+                    << "trial " << trial << " pixel " << j;
             }
             ++runs;
         }
@@ -235,14 +246,16 @@ TEST(SimdKernels, ShadeRunIsShadePixelBitForBit) {
 TEST(SimdKernels, TrilinearRunIsSampleBitForBit) {
     const auto checker = make_procedural_texture("checker", 256);
     std::vector<std::uint8_t> wide(64 * 16 * 4);
-    for (std::size_t i = 0; i < wide.size(); ++i) wide[i] = static_cast<std::uint8_t>(i * 37 + i / 7);
+    for (std::size_t i = 0; i < wide.size(); ++i)
+        wide[i] = static_cast<std::uint8_t>(i * 37 + i / 7);
     const auto rect = Texture::create("wide", 64, 16, wide);
     const auto one = Texture::create("one", 1, 1, {10, 200, 30, 255});
     for_each_simd_target([&] {
         std::mt19937 rng(17);
         std::uniform_real_distribution<float> coord(-6.0f, 6.0f), lambda(-2.0f, 12.0f);
         for (const auto& texture : {checker, rect, one}) {
-            for (TextureWrap wrap : {TextureWrap::Repeat, TextureWrap::Clamp, TextureWrap::Mirror}) {
+            for (TextureWrap wrap :
+                 {TextureWrap::Repeat, TextureWrap::Clamp, TextureWrap::Mirror}) {
                 Sampler s;
                 s.filter = TextureFilter::Trilinear;
                 s.wrap_s = wrap;
@@ -260,9 +273,11 @@ TEST(SimdKernels, TrilinearRunIsSampleBitForBit) {
                     SampleCounters run_counters, one_counters;
                     sample_run(*texture, s, f, n, run, run_counters);
                     for (int j = 0; j < n; ++j) {
-                        const glm::vec4 want = sample(*texture, s, f[j].u, f[j].v, f[j].lambda, one_counters);
+                        const glm::vec4 want =
+                            sample(*texture, s, f[j].u, f[j].v, f[j].lambda, one_counters);
                         ASSERT_EQ(0, std::memcmp(&want, &run[j], sizeof want))
-                            << texture->name() << " " << to_string(wrap) << " n " << n << " pixel " << j;
+                            << texture->name() << " " << to_string(wrap) << " n " << n << " pixel "
+                            << j;
                     }
                     ASSERT_EQ(run_counters.texels, one_counters.texels);
                     for (int l = 0; l < kMaxMipLevels; ++l)

@@ -88,8 +88,9 @@ std::vector<int> coverage_count(const std::vector<ScreenTriangle>& tris, int w, 
                                 tessera::FillRule rule) {
     using namespace tessera;
     std::vector<int> count(std::size_t(w) * h, 0);
-    std::vector<float> depth(count.size());
-    std::vector<std::uint32_t> id(count.size());
+    // Padded as the depth check's vector kernels need (DepthChunk).
+    std::vector<float> depth(count.size() + kMaxSimdLanes);
+    std::vector<std::uint32_t> id(count.size() + kMaxSimdLanes);
     for (const ScreenTriangle& t : tris) {
         const ScreenVertex v[3] = {
             {t[0].x, t[0].y, 0.5f, 1}, {t[1].x, t[1].y, 0.5f, 1}, {t[2].x, t[2].y, 0.5f, 1}};

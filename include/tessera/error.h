@@ -9,7 +9,7 @@
 namespace tessera {
 
 class Error : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 

@@ -32,16 +32,22 @@ struct ImageAllocator {
         return static_cast<T*>(p);
     }
     void deallocate(T* p, std::size_t n) {
-        if (n * sizeof(T) < kImageMappingThreshold) std::allocator<T>().deallocate(p, n);
-        else unmap_image_memory(p, n * sizeof(T));
+        if (n * sizeof(T) < kImageMappingThreshold)
+            std::allocator<T>().deallocate(p, n);
+        else
+            unmap_image_memory(p, n * sizeof(T));
     }
     template <typename U, typename... Args>
     void construct(U* p, Args&&... args) {
-        if constexpr (sizeof...(Args) == 0) ::new (static_cast<void*>(p)) U;
-        else ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+        if constexpr (sizeof...(Args) == 0)
+            ::new (static_cast<void*>(p)) U;
+        else
+            ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
     }
     template <typename U>
-    bool operator==(const ImageAllocator<U>&) const { return true; }
+    bool operator==(const ImageAllocator<U>&) const {
+        return true;
+    }
 };
 
 // An image's pixels: a std::vector with that allocator.

@@ -42,7 +42,8 @@ enum class CullMode { None, Back, Front };
 // (attenuation clamped at 1, Phong's reflection vector), the top-left fill rule. GL: OpenGL's
 // fixed-function pipeline as Mesa implements it, for comparison with a GL reference
 // (docs/testing.md): attenuation 1/(kc + kl d + kq d^2) unclamped, Blinn's half vector, and the
-// fill rule llvmpipe uses for a window with y up (left and, in tessera's y-down image, bottom edges).
+// fill rule llvmpipe uses for a window with y up (left and, in tessera's y-down image, bottom
+// edges).
 enum class Profile { Thesis, GL };
 
 struct Options {

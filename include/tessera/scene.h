@@ -39,19 +39,19 @@ struct Mesh {
 // transparency and ior.
 struct Material {
     std::string name;
-    float ka = 1.0f;                   // ambient reflection coefficient
-    float kd = 1.0f;                   // diffuse reflection coefficient
-    float ks = 0.0f;                   // specular reflection coefficient W(theta) = ks
-    float n = 1.0f;                    // specular exponent
-    glm::vec3 od{0.8f, 0.8f, 0.8f};    // diffuse (object) colour Od
-    glm::vec3 os{1.0f, 1.0f, 1.0f};    // specular colour Os
-    float alpha = 1.0f;                // opacity: below 1, transparent (drawn as fragments)
-    std::optional<Shading> shading;    // none: the scene's Options::shading
+    float ka = 1.0f;                 // ambient reflection coefficient
+    float kd = 1.0f;                 // diffuse reflection coefficient
+    float ks = 0.0f;                 // specular reflection coefficient W(theta) = ks
+    float n = 1.0f;                  // specular exponent
+    glm::vec3 od{0.8f, 0.8f, 0.8f};  // diffuse (object) colour Od
+    glm::vec3 os{1.0f, 1.0f, 1.0f};  // specular colour Os
+    float alpha = 1.0f;              // opacity: below 1, transparent (drawn as fragments)
+    std::optional<Shading> shading;  // none: the scene's Options::shading
     LightingModel model = LightingModel::Phong;
-    float roughness = 0.3f;     // Cook-Torrance m: RMS slope of the microfacets, (0, 1]
-    float ior = 1.5f;           // index of refraction, >= 1: Cook-Torrance's Fresnel term, Strauss n
-    float smoothness = 0.5f;    // Strauss s in [0, 1]: 0 perfectly diffuse, 1 perfectly specular
-    float metalness = 0.0f;     // Strauss m in [0, 1]: 1 a metal
+    float roughness = 0.3f;   // Cook-Torrance m: RMS slope of the microfacets, (0, 1]
+    float ior = 1.5f;         // index of refraction, >= 1: Cook-Torrance's Fresnel term, Strauss n
+    float smoothness = 0.5f;  // Strauss s in [0, 1]: 0 perfectly diffuse, 1 perfectly specular
+    float metalness = 0.0f;   // Strauss m in [0, 1]: 1 a metal
     float transparency = 0.0f;  // Strauss t in [0, 1]: enters the reflectances only (see alpha)
     std::shared_ptr<const Texture> texture;  // none: untextured
     Sampler sampler;                         // how `texture` is filtered, wrapped and combined
@@ -61,12 +61,12 @@ enum class LightType { Ambient, Point, Directional };
 
 struct Light {
     LightType type = LightType::Point;
-    glm::vec3 colour{1.0f};      // Ia for ambient lights, Ip (diffuse intensity) otherwise
-    glm::vec3 specular{1.0f};    // Ip used for the specular term (OpenGL keeps it apart)
-    glm::vec3 ambient{0.0f};     // per-light ambient, attenuated like the rest (OpenGL's GL_AMBIENT)
-    glm::vec3 position{0.0f};    // world space, point lights
-    glm::vec3 direction{0.0f, 0.0f, -1.0f};  // world space, direction the light travels
-    glm::vec3 attenuation{1.0f, 0.0f, 0.0f}; // c1, c2, c3 of equation 3.1
+    glm::vec3 colour{1.0f};    // Ia for ambient lights, Ip (diffuse intensity) otherwise
+    glm::vec3 specular{1.0f};  // Ip used for the specular term (OpenGL keeps it apart)
+    glm::vec3 ambient{0.0f};   // per-light ambient, attenuated like the rest (OpenGL's GL_AMBIENT)
+    glm::vec3 position{0.0f};  // world space, point lights
+    glm::vec3 direction{0.0f, 0.0f, -1.0f};   // world space, direction the light travels
+    glm::vec3 attenuation{1.0f, 0.0f, 0.0f};  // c1, c2, c3 of equation 3.1
 };
 
 enum class Projection { Perspective, Parallel };
@@ -98,8 +98,8 @@ glm::vec3 eye_position(const Camera&);
 struct Object {
     std::string name;
     std::shared_ptr<const Mesh> mesh;
-    glm::mat4 transform{1.0f};  // object space -> world space, the composite of section 3.1.1
-    std::uint32_t material = 0; // index into Scene::materials
+    glm::mat4 transform{1.0f};   // object space -> world space, the composite of section 3.1.1
+    std::uint32_t material = 0;  // index into Scene::materials
 };
 
 struct Scene {

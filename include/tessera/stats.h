@@ -23,11 +23,11 @@ struct Stats {
     std::uint64_t vertices_transformed = 0;  // by the modeling transformation
     std::uint64_t vertices_lit = 0;          // by lighting (only those of accepted triangles)
     std::uint64_t triangles_in = 0;
-    std::uint64_t triangles_rejected = 0;    // trivially rejected (all vertices outside one plane)
-    std::uint64_t triangles_accepted = 0;    // trivially accepted (wholly inside)
-    std::uint64_t triangles_clipped = 0;     // needed clipping
-    std::uint64_t triangles_clipped_away = 0;// clipped to nothing
-    std::uint64_t triangles_from_clipping = 0; // fan triangles clipping made
+    std::uint64_t triangles_rejected = 0;  // trivially rejected (all vertices outside one plane)
+    std::uint64_t triangles_accepted = 0;  // trivially accepted (wholly inside)
+    std::uint64_t triangles_clipped = 0;   // needed clipping
+    std::uint64_t triangles_clipped_away = 0;   // clipped to nothing
+    std::uint64_t triangles_from_clipping = 0;  // fan triangles clipping made
     // rasterization half
     std::uint64_t triangles_culled = 0;      // back/front faces dropped
     std::uint64_t triangles_degenerate = 0;  // zero area after snapping to the sub-pixel grid
@@ -46,13 +46,13 @@ struct Stats {
     std::uint64_t mip_level_reads[kMaxMipLevels] = {};  // texel reads per mip level (histogram)
     // anti-aliasing and transparency (fragments, section 4.2; resolve, section 4.8)
     std::uint64_t fragments_made = 0;
-    std::uint64_t fragments_merged = 0;          // merges of a pixel's two nearest fragments
-    std::uint64_t fragments_discarded_early = 0; // hidden by the opaque surface at every sample
-    std::uint64_t fragments_shaded = 0;          // reached by the resolve and shaded
-    std::uint64_t peak_fragments_per_pixel = 0;  // the frame's maximum (not a sum)
-    std::uint64_t peak_fragments_per_chunk = 0;  // the frame's maximum (not a sum)
-    std::uint64_t fragment_pool_bytes = 0;       // one chunk's pool (not a sum)
-    std::uint64_t chunk_splits = 0;              // chunks rendered in halves: pool exhausted
+    std::uint64_t fragments_merged = 0;           // merges of a pixel's two nearest fragments
+    std::uint64_t fragments_discarded_early = 0;  // hidden by the opaque surface at every sample
+    std::uint64_t fragments_shaded = 0;           // reached by the resolve and shaded
+    std::uint64_t peak_fragments_per_pixel = 0;   // the frame's maximum (not a sum)
+    std::uint64_t peak_fragments_per_chunk = 0;   // the frame's maximum (not a sum)
+    std::uint64_t fragment_pool_bytes = 0;        // one chunk's pool (not a sum)
+    std::uint64_t chunk_splits = 0;               // chunks rendered in halves: pool exhausted
     // wall time, milliseconds
     double geometry_ms = 0, bin_ms = 0, raster_ms = 0, frame_ms = 0;
     StageTimes stage_ms;  // per stage, summed over threads

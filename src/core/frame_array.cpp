@@ -48,6 +48,8 @@ void unmap_frame_memory(void* p, std::size_t bytes) {
 }
 
 void* map_image_memory(std::size_t bytes) { return map_frame_memory(frame_memory_size(bytes)); }
-void unmap_image_memory(void* p, std::size_t bytes) { unmap_frame_memory(p, frame_memory_size(bytes)); }
+void unmap_image_memory(void* p, std::size_t bytes) {
+    unmap_frame_memory(p, frame_memory_size(bytes));
+}
 
 }  // namespace tessera

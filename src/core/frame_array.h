@@ -22,10 +22,11 @@ std::size_t frame_memory_size(std::size_t bytes);
 
 template <typename T>
 class FrameArray {
-    static_assert(std::is_trivially_default_constructible_v<T> && std::is_trivially_destructible_v<T>,
+    static_assert(std::is_trivially_default_constructible_v<T> &&
+                      std::is_trivially_destructible_v<T>,
                   "FrameArray holds plain values: it neither constructs nor destroys them");
 
-public:
+  public:
     FrameArray() = default;
     FrameArray(const FrameArray&) = delete;
     FrameArray& operator=(const FrameArray&) = delete;
@@ -51,7 +52,7 @@ public:
     std::span<T> span() { return {data_, capacity_}; }
     std::span<const T> span() const { return {data_, capacity_}; }
 
-private:
+  private:
     void release() {
         if (data_) unmap_frame_memory(data_, bytes_);
         data_ = nullptr;

@@ -18,7 +18,7 @@
 namespace tessera {
 
 class FrameHeap {
-public:
+  public:
     FrameHeap() = default;
     FrameHeap(const FrameHeap&) = delete;
     FrameHeap& operator=(const FrameHeap&) = delete;
@@ -30,7 +30,7 @@ public:
     // Bytes mapped so far.
     std::size_t mapped() const;
 
-private:
+  private:
     struct Block {
         void* start;
         std::size_t bytes;
@@ -46,7 +46,7 @@ private:
 // Without a heap (default-constructed, as in tests) it allocates and frees as std::allocator.
 template <typename T>
 class FrameAllocator {
-public:
+  public:
     using value_type = T;
     FrameAllocator() = default;
     explicit FrameAllocator(FrameHeap* heap) : heap_(heap) {}
@@ -63,14 +63,18 @@ public:
     }
     template <typename U, typename... Args>
     void construct(U* p, Args&&... args) {
-        if constexpr (sizeof...(Args) == 0) ::new (static_cast<void*>(p)) U;
-        else ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+        if constexpr (sizeof...(Args) == 0)
+            ::new (static_cast<void*>(p)) U;
+        else
+            ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
     }
     FrameHeap* heap() const { return heap_; }
     template <typename U>
-    bool operator==(const FrameAllocator<U>& o) const { return heap_ == o.heap(); }
+    bool operator==(const FrameAllocator<U>& o) const {
+        return heap_ == o.heap();
+    }
 
-private:
+  private:
     FrameHeap* heap_ = nullptr;
 };
 

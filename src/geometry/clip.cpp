@@ -21,8 +21,8 @@ ClipPlanes clip_planes(ClipMode mode, int width, int height, const glm::mat4& to
     }
     const double e = planes.xy_extent;
     // The planes in clip space, as the distance functions below write them, in bit order.
-    const glm::dvec4 in_clip[6] = {{1, 0, 0, e}, {-1, 0, 0, e}, {0, 1, 0, e},
-                                   {0, -1, 0, e}, {0, 0, 1, 1}, {0, 0, -1, 0}};
+    const glm::dvec4 in_clip[6] = {{1, 0, 0, e},  {-1, 0, 0, e}, {0, 1, 0, e},
+                                   {0, -1, 0, e}, {0, 0, 1, 1},  {0, 0, -1, 0}};
     planes.to_clip = glm::dmat4(to_clip);
     // A plane P (P . c >= 0 inside) in clip coordinates c = M x is the plane P M in x's space.
     for (int k = 0; k < 6; ++k) planes.plane[k] = in_clip[k] * planes.to_clip;
@@ -75,7 +75,8 @@ glm::dvec4 meet(const glm::dvec4& P, const glm::dvec4& p, const glm::dvec4& q) {
 // The new corner where edge (in, out) leaves the plane: its position by meet(), scaled to w = 1
 // (so that later planes see moderate numbers), its attributes interpolated from the inside corner
 // by the fraction of the way the plane lies along the edge.
-Corner intersect(const glm::dvec4& P, const Corner& in, double d_in, const Corner& out, double d_out) {
+Corner intersect(const glm::dvec4& P, const Corner& in, double d_in, const Corner& out,
+                 double d_out) {
     glm::dvec4 x = meet(P, in.x, out.x);
     x /= x.w;
     return {x, lerp(in.attr, out.attr, static_cast<float>(d_in / (d_in - d_out))), kNewVertex};
@@ -91,7 +92,8 @@ void clip_triangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c
     Corner* dst = buf[1];
     int count = 3;
     const ClipVertex* corners[3] = {&a, &b, &c};
-    for (int i = 0; i < 3; ++i) src[i] = {glm::dvec4(corners[i]->position), corners[i]->attr, idx[i]};
+    for (int i = 0; i < 3; ++i)
+        src[i] = {glm::dvec4(corners[i]->position), corners[i]->attr, idx[i]};
 
     const std::uint8_t active = crossing & planes.mask;
     for (int plane = 0; plane < 6 && count >= 3; ++plane) {
@@ -126,8 +128,8 @@ ClipCounters clip_object(std::span<const Triangle> triangles,
                          std::span<const TriangleClass> classes,
                          std::span<const std::uint8_t> codes, std::span<const glm::vec4> face_lit,
                          std::span<const glm::vec3> world, const ClipPlanes& planes,
-                         FrameVector<glm::vec4>& clip,
-                         FrameVector<std::uint8_t>& used, GeometryOutput& out) {
+                         FrameVector<glm::vec4>& clip, FrameVector<std::uint8_t>& used,
+                         GeometryOutput& out) {
     const bool flat = !face_lit.empty();
     ClipCounters counters;
     ClippedPolygon poly;
@@ -142,7 +144,8 @@ ClipCounters clip_object(std::span<const Triangle> triangles,
         }
         const std::uint8_t crossing = codes[tri.v[0]] | codes[tri.v[1]] | codes[tri.v[2]];
         ClipVertex cv[3];
-        for (int k = 0; k < 3; ++k) cv[k] = {glm::vec4(world[tri.v[k]], 1.0f), out.attributes[tri.v[k]]};
+        for (int k = 0; k < 3; ++k)
+            cv[k] = {glm::vec4(world[tri.v[k]], 1.0f), out.attributes[tri.v[k]]};
         clip_triangle(cv[0], cv[1], cv[2], tri.v, crossing, planes, poly);
         if (poly.count == 0) {
             ++counters.clipped_away;

@@ -53,8 +53,8 @@ ClipCounters clip_object(std::span<const Triangle> triangles,
                          std::span<const TriangleClass> classes,
                          std::span<const std::uint8_t> codes, std::span<const glm::vec4> face_lit,
                          std::span<const glm::vec3> world, const ClipPlanes& planes,
-                         FrameVector<glm::vec4>& clip,
-                         FrameVector<std::uint8_t>& used, GeometryOutput& out);
+                         FrameVector<glm::vec4>& clip, FrameVector<std::uint8_t>& used,
+                         GeometryOutput& out);
 
 // The signed distance of a point from a clip plane, >= 0 inside.
 float plane_distance(const glm::vec4& p, int plane_bit_index, float xy_extent);

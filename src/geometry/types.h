@@ -40,7 +40,7 @@ struct ClipPlanes {
     ClipMode mode = ClipMode::Clip;
     std::uint8_t mask = 0x3f;  // OutcodeBit set of planes that are clipped against
     float xy_extent = 1.0f;
-    glm::dmat4 to_clip{1.0};  // the corners' space -> clip coordinates
+    glm::dmat4 to_clip{1.0};   // the corners' space -> clip coordinates
     glm::dvec4 plane[6] = {};  // in the corners' space, in outcode bit order; >= 0 inside
 };
 

@@ -41,9 +41,10 @@ HWY_INLINE hn::Mask<D> DepthPasses(D d, V z, V stored) {
 // read and written back unchanged (the chunk's buffers are padded for the last row).
 // `lane` is Iota(0): made once, since Iota itself goes through memory.
 template <DepthFunc F, class DF, class VI>
-HWY_INLINE void TestAndWrite(DF df, VI lane, hn::Mask<DF> inside, float z_row, float a, int fx, bool depth_clip,
-                             std::uint32_t id, float* HWY_RESTRICT depth, std::uint32_t* HWY_RESTRICT ids,
-                             std::uint64_t& rasterized, std::uint64_t& passed) {
+HWY_INLINE void TestAndWrite(DF df, VI lane, hn::Mask<DF> inside, float z_row, float a, int fx,
+                             bool depth_clip, std::uint32_t id, float* HWY_RESTRICT depth,
+                             std::uint32_t* HWY_RESTRICT ids, std::uint64_t& rasterized,
+                             std::uint64_t& passed) {
     const hn::RebindToSigned<DF> di;
     const hn::RebindToUnsigned<DF> du;
     // Exact: pixel offsets are integers below 2^24.
@@ -51,7 +52,8 @@ HWY_INLINE void TestAndWrite(DF df, VI lane, hn::Mask<DF> inside, float z_row, f
     const auto z = hn::Add(hn::Set(df, z_row), hn::Mul(hn::Set(df, a), fxv));
     const auto stored = hn::LoadU(df, depth);
     auto pass = hn::And(inside, DepthPasses<F>(df, z, stored));
-    if (depth_clip) pass = hn::And(pass, hn::And(hn::Ge(z, hn::Zero(df)), hn::Le(z, hn::Set(df, 1.0f))));
+    if (depth_clip)
+        pass = hn::And(pass, hn::And(hn::Ge(z, hn::Zero(df)), hn::Le(z, hn::Set(df, 1.0f))));
     hn::StoreU(hn::IfThenElse(pass, z, stored), df, depth);
     const auto old_ids = hn::LoadU(du, ids);
     hn::StoreU(hn::IfThenElse(hn::RebindMask(du, pass), hn::Set(du, id), old_ids), du, ids);
@@ -62,11 +64,13 @@ HWY_INLINE void TestAndWrite(DF df, VI lane, hn::Mask<DF> inside, float z_row, f
 // Whether every edge value over columns [x0, xe] and rows [y0, y1] fits in 32 bits, and so does
 // a vector's step along a row: then the edge functions can be evaluated in 32-bit lanes exactly.
 // Edge functions are linear, so their extremes over the rectangle are at its corners.
-HWY_INLINE bool EdgesFitInt32(const Primitive& p, int x0, int xe, int y0, int y1, std::int64_t lanes) {
+HWY_INLINE bool EdgesFitInt32(const Primitive& p, int x0, int xe, int y0, int y1,
+                              std::int64_t lanes) {
     constexpr std::int64_t lo = std::numeric_limits<std::int32_t>::min();
     constexpr std::int64_t hi = std::numeric_limits<std::int32_t>::max();
     for (const EdgeFunction& e : p.edge) {
-        for (const std::int64_t v : {e.at(x0, y0), e.at(xe, y0), e.at(x0, y1), e.at(xe, y1), e.dx * lanes})
+        for (const std::int64_t v :
+             {e.at(x0, y0), e.at(xe, y0), e.at(x0, y1), e.at(xe, y1), e.dx * lanes})
             if (v < lo || v > hi) return false;
     }
     return true;
@@ -77,8 +81,8 @@ HWY_INLINE bool EdgesFitInt32(const Primitive& p, int x0, int xe, int y0, int y1
 constexpr int kBlockMaxVectors = 2;
 
 template <DepthFunc F>
-HWY_NOINLINE void DepthCheckRows(const Primitive& p, std::uint32_t id, bool depth_clip, DepthChunk& dc,
-                                 DepthCheckCounters& counters) {
+HWY_NOINLINE void DepthCheckRows(const Primitive& p, std::uint32_t id, bool depth_clip,
+                                 DepthChunk& dc, DepthCheckCounters& counters) {
     const hn::ScalableTag<float> df;
     const hn::RebindToSigned<decltype(df)> di;
     const int lanes = static_cast<int>(hn::Lanes(df));
@@ -89,7 +93,8 @@ HWY_NOINLINE void DepthCheckRows(const Primitive& p, std::uint32_t id, bool dept
     const int xe = box.x0 + vectors * lanes - 1;
     std::uint64_t rasterized = 0, passed = 0;
     const float a = p.z.a;
-    if (vectors <= kBlockMaxVectors && (p.small || EdgesFitInt32(p, box.x0, xe, box.y0, box.y1, lanes))) {
+    if (vectors <= kBlockMaxVectors &&
+        (p.small || EdgesFitInt32(p, box.x0, xe, box.y0, box.y1, lanes))) {
         const auto lane = hn::Iota(di, 0);
         hn::Vec<decltype(di)> step[3], offset[3];
         for (int k = 0; k < 3; ++k) {
@@ -102,13 +107,15 @@ HWY_NOINLINE void DepthCheckRows(const Primitive& p, std::uint32_t id, bool dept
             const float z_row = p.z.row(static_cast<float>(y - p.oy));
             hn::Vec<decltype(di)> e[3];
             for (int k = 0; k < 3; ++k)
-                e[k] = hn::Add(hn::Set(di, static_cast<std::int32_t>(p.edge[k].at(box.x0, y))), offset[k]);
+                e[k] = hn::Add(hn::Set(di, static_cast<std::int32_t>(p.edge[k].at(box.x0, y))),
+                               offset[k]);
             for (int x = box.x0; x <= box.x1; x += lanes) {
                 // Inside all three edges: no sign bit in their OR.
                 const auto all = hn::Or(hn::Or(e[0], e[1]), e[2]);
-                const auto inside = hn::And(hn::Gt(all, hn::Set(di, -1)), hn::FirstN(di, box.x1 - x + 1));
-                TestAndWrite<F>(df, lane, hn::RebindMask(df, inside), z_row, a, x - p.ox, depth_clip, id, depth + x,
-                                ids + x, rasterized, passed);
+                const auto inside =
+                    hn::And(hn::Gt(all, hn::Set(di, -1)), hn::FirstN(di, box.x1 - x + 1));
+                TestAndWrite<F>(df, lane, hn::RebindMask(df, inside), z_row, a, x - p.ox,
+                                depth_clip, id, depth + x, ids + x, rasterized, passed);
                 for (int k = 0; k < 3; ++k) e[k] = hn::Add(e[k], step[k]);
             }
         }
@@ -118,13 +125,15 @@ HWY_NOINLINE void DepthCheckRows(const Primitive& p, std::uint32_t id, bool dept
         for (int y = box.y0; y <= box.y1; ++y) {
             const Span span = row_span(p, box.x0, y, box.x1 - box.x0, none);
             if (span.first >= span.end) continue;
-            const int xs = box.x0 + static_cast<int>(span.first), xend = box.x0 + static_cast<int>(span.end);
+            const int xs = box.x0 + static_cast<int>(span.first),
+                      xend = box.x0 + static_cast<int>(span.end);
             float* depth = dc.depth + (y - r.y0) * r.w - r.x0;
             std::uint32_t* ids = dc.id + (y - r.y0) * r.w - r.x0;
             const float z_row = p.z.row(static_cast<float>(y - p.oy));
             for (int x = xs; x < xend; x += lanes)
-                TestAndWrite<F>(df, lane, hn::FirstN(df, static_cast<std::size_t>(xend - x)), z_row, a, x - p.ox,
-                                depth_clip, id, depth + x, ids + x, rasterized, passed);
+                TestAndWrite<F>(df, lane, hn::FirstN(df, static_cast<std::size_t>(xend - x)), z_row,
+                                a, x - p.ox, depth_clip, id, depth + x, ids + x, rasterized,
+                                passed);
         }
     }
     counters.rasterized += rasterized;
@@ -132,19 +141,20 @@ HWY_NOINLINE void DepthCheckRows(const Primitive& p, std::uint32_t id, bool dept
 }
 
 // A chunk's list of primitives in order, the depth function chosen once.
-void DepthCheckList(const Primitive* primitives, const std::uint32_t* ids, std::size_t count, DepthFunc func,
-                    bool depth_clip, DepthChunk& dc, DepthCheckCounters& counters) {
+void DepthCheckList(const Primitive* primitives, const std::uint32_t* ids, std::size_t count,
+                    DepthFunc func, bool depth_clip, DepthChunk& dc, DepthCheckCounters& counters) {
     with_depth_func(func, [&](auto f) {
         for (std::size_t i = 0; i < count; ++i)
-            DepthCheckRows<decltype(f)::value>(primitives[ids[i]], ids[i], depth_clip, dc, counters);
+            DepthCheckRows<decltype(f)::value>(primitives[ids[i]], ids[i], depth_clip, dc,
+                                               counters);
     });
 }
 
 void DepthCheckOpaque(const Primitive& p, std::uint32_t id, DepthFunc func, bool depth_clip,
-                                 DepthChunk& dc, DepthCheckCounters& counters) {
-    with_depth_func(func, [&](auto f) { DepthCheckRows<decltype(f)::value>(p, id, depth_clip, dc, counters); });
+                      DepthChunk& dc, DepthCheckCounters& counters) {
+    with_depth_func(
+        func, [&](auto f) { DepthCheckRows<decltype(f)::value>(p, id, depth_clip, dc, counters); });
 }
-
 
 // The per-sample depth check (anti-aliasing) of a small primitive: lanes over a row's samples,
 // pixel after pixel (the depth chunk keeps a pixel's samples together), each lane's edge values
@@ -154,7 +164,8 @@ constexpr int kSampleBlockMaxPixels = 32;
 
 template <DepthFunc F>
 HWY_NOINLINE bool DepthCheckSampleRows(const Primitive& p, std::uint32_t id, bool depth_clip,
-                                       const SamplePattern& pattern, DepthChunk& dc, DepthCheckCounters& counters) {
+                                       const SamplePattern& pattern, DepthChunk& dc,
+                                       DepthCheckCounters& counters) {
     const hn::ScalableTag<float> df;
     const hn::RebindToSigned<decltype(df)> di;
     const hn::RebindToUnsigned<decltype(df)> du;
@@ -173,9 +184,11 @@ HWY_NOINLINE bool DepthCheckSampleRows(const Primitive& p, std::uint32_t id, boo
     // 32-bit lanes are exact when every edge value at a sample of the box's pixels fits.
     constexpr std::int64_t lo = std::numeric_limits<std::int32_t>::min() / 2;
     constexpr std::int64_t hi = std::numeric_limits<std::int32_t>::max() / 2;
-    for (const EdgeFunction& e : p.small ? std::span<const EdgeFunction>() : std::span<const EdgeFunction>(p.edge)) {
+    for (const EdgeFunction& e :
+         p.small ? std::span<const EdgeFunction>() : std::span<const EdgeFunction>(p.edge)) {
         const std::int64_t reach = e.reach(pattern.margin);
-        for (const std::int64_t v : {e.at(box.x0, box.y0), e.at(xe, box.y0), e.at(box.x0, box.y1), e.at(xe, box.y1)})
+        for (const std::int64_t v :
+             {e.at(box.x0, box.y0), e.at(xe, box.y0), e.at(box.x0, box.y1), e.at(xe, box.y1)})
             if (v - reach < lo || v + reach > hi) return false;
         if (e.dx * per_period < lo || e.dx * per_period > hi) return false;
     }
@@ -188,8 +201,10 @@ HWY_NOINLINE bool DepthCheckSampleRows(const Primitive& p, std::uint32_t id, boo
         pix[i] = i / n;
         pfx[i] = pattern.fx[samp[i]];
         for (int k = 0; k < 3; ++k) {
-            const std::int64_t ax = p.edge[k].dx >> kSubpixelBits, ay = p.edge[k].dy >> kSubpixelBits;
-            off[k][i] = static_cast<std::int32_t>(ax * pattern.dx[samp[i]] + ay * pattern.dy[samp[i]]);
+            const std::int64_t ax = p.edge[k].dx >> kSubpixelBits,
+                               ay = p.edge[k].dy >> kSubpixelBits;
+            off[k][i] =
+                static_cast<std::int32_t>(ax * pattern.dx[samp[i]] + ay * pattern.dy[samp[i]]);
         }
     }
     const auto zero_i = hn::Zero(di), minus_one = hn::Set(di, -1);
@@ -213,26 +228,34 @@ HWY_NOINLINE bool DepthCheckSampleRows(const Primitive& p, std::uint32_t id, boo
                 const auto pv = hn::Load(di, pix + v);
                 auto all = zero_i;
                 for (int k = 0; k < 3; ++k) {
-                    const auto e = hn::Add(hn::Set(di, e_row[k] + static_cast<std::int32_t>(p.edge[k].dx) * (xp - box.x0)),
-                                           hn::Add(hn::Mul(pv, hn::Set(di, static_cast<std::int32_t>(p.edge[k].dx))),
-                                                   hn::Load(di, off[k] + v)));
+                    const auto e = hn::Add(
+                        hn::Set(di,
+                                e_row[k] + static_cast<std::int32_t>(p.edge[k].dx) * (xp - box.x0)),
+                        hn::Add(hn::Mul(pv, hn::Set(di, static_cast<std::int32_t>(p.edge[k].dx))),
+                                hn::Load(di, off[k] + v)));
                     all = hn::Or(all, e);
                 }
                 const auto in_box = hn::Lt(hn::Add(pv, hn::Set(di, xp)), hn::Set(di, box.x1 + 1));
                 const auto inside = hn::RebindMask(df, hn::And(hn::Gt(all, minus_one), in_box));
                 if (hn::AllFalse(df, inside)) continue;  // half a small primitive's box, about
-                const auto fx = hn::Add(hn::ConvertTo(df, hn::Add(pv, hn::Set(di, xp - p.ox))), hn::Load(df, pfx + v));
+                const auto fx = hn::Add(hn::ConvertTo(df, hn::Add(pv, hn::Set(di, xp - p.ox))),
+                                        hn::Load(df, pfx + v));
                 const auto z = hn::Add(hn::Load(df, zr + v), hn::Mul(a, fx));
                 const auto stored = hn::LoadU(df, depth + v);
                 auto pass = hn::And(inside, DepthPasses<F>(df, z, stored));
-                if (depth_clip) pass = hn::And(pass, hn::And(hn::Ge(z, hn::Zero(df)), hn::Le(z, hn::Set(df, 1.0f))));
+                if (depth_clip)
+                    pass = hn::And(pass,
+                                   hn::And(hn::Ge(z, hn::Zero(df)), hn::Le(z, hn::Set(df, 1.0f))));
                 hn::StoreU(hn::IfThenElse(pass, z, stored), df, depth + v);
-                hn::StoreU(hn::IfThenElse(hn::RebindMask(du, pass), id_v, hn::LoadU(du, ids + v)), du, ids + v);
+                hn::StoreU(hn::IfThenElse(hn::RebindMask(du, pass), id_v, hn::LoadU(du, ids + v)),
+                           du, ids + v);
                 std::uint8_t bits[8] = {};
                 hn::StoreMaskBits(df, inside, bits);
-                const std::uint32_t in_bits = static_cast<std::uint32_t>(bits[0]) | static_cast<std::uint32_t>(bits[1]) << 8;
+                const std::uint32_t in_bits =
+                    static_cast<std::uint32_t>(bits[0]) | static_cast<std::uint32_t>(bits[1]) << 8;
                 hn::StoreMaskBits(df, pass, bits);
-                const std::uint32_t pass_bits = static_cast<std::uint32_t>(bits[0]) | static_cast<std::uint32_t>(bits[1]) << 8;
+                const std::uint32_t pass_bits =
+                    static_cast<std::uint32_t>(bits[0]) | static_cast<std::uint32_t>(bits[1]) << 8;
                 any_inside |= in_bits << v;
                 any_pass |= pass_bits << v;
             }
@@ -252,7 +275,8 @@ HWY_NOINLINE bool DepthCheckSampleRows(const Primitive& p, std::uint32_t id, boo
 // True when the primitive was done here; false leaves it to the scalar walk (a wide box, or edge
 // values past 32 bits).
 bool DepthCheckSamplesSmall(const Primitive& p, std::uint32_t id, DepthFunc func, bool depth_clip,
-                            const SamplePattern& pattern, DepthChunk& dc, DepthCheckCounters& counters) {
+                            const SamplePattern& pattern, DepthChunk& dc,
+                            DepthCheckCounters& counters) {
     if (dc.samples != 8 && dc.samples != 16) return false;
     return with_depth_func(func, [&](auto f) {
         return DepthCheckSampleRows<decltype(f)::value>(p, id, depth_clip, pattern, dc, counters);

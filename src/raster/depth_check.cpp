@@ -100,7 +100,8 @@ HWY_EXPORT(DepthCheckSamplesSmall);
 void depth_check_samples(const Primitive& p, std::uint32_t id, DepthFunc func, bool depth_clip,
                          const SamplePattern& pattern, DepthChunk& dc,
                          DepthCheckCounters& counters) {
-    if (HWY_DYNAMIC_DISPATCH(DepthCheckSamplesSmall)(p, id, func, depth_clip, pattern, dc, counters))
+    if (HWY_DYNAMIC_DISPATCH(DepthCheckSamplesSmall)(p, id, func, depth_clip, pattern, dc,
+                                                     counters))
         return;
     depth_check_samples_scalar(p, id, func, depth_clip, pattern, dc, counters);
 }
@@ -117,9 +118,10 @@ HWY_EXPORT(DepthCheckOpaque);
 HWY_EXPORT(DepthCheckList);
 
 void depth_check_list(std::span<const Primitive> primitives, std::span<const std::uint32_t> ids,
-                      DepthFunc func, bool depth_clip, DepthChunk& dc, DepthCheckCounters& counters) {
-    HWY_DYNAMIC_DISPATCH(DepthCheckList)(primitives.data(), ids.data(), ids.size(), func, depth_clip, dc,
-                                         counters);
+                      DepthFunc func, bool depth_clip, DepthChunk& dc,
+                      DepthCheckCounters& counters) {
+    HWY_DYNAMIC_DISPATCH(DepthCheckList)
+    (primitives.data(), ids.data(), ids.size(), func, depth_clip, dc, counters);
 }
 
 void depth_check(const Primitive& p, std::uint32_t id, DepthFunc func, bool depth_clip,

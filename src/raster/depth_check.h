@@ -32,7 +32,8 @@ void depth_check(const Primitive& p, std::uint32_t id, DepthFunc func, bool dept
 
 // depth_check for the primitives `ids` (indices into `primitives`), in that order.
 void depth_check_list(std::span<const Primitive> primitives, std::span<const std::uint32_t> ids,
-                      DepthFunc func, bool depth_clip, DepthChunk& dc, DepthCheckCounters& counters);
+                      DepthFunc func, bool depth_clip, DepthChunk& dc,
+                      DepthCheckCounters& counters);
 
 // depth_check's scalar reference: the same bits, pixel by pixel along each row's span (the
 // vector kernels are tested against it on every SIMD target).
@@ -46,8 +47,9 @@ void depth_check_samples(const Primitive& p, std::uint32_t id, DepthFunc func, b
                          DepthCheckCounters& counters);
 
 // depth_check_samples' scalar reference (and its path for wide or huge primitives).
-void depth_check_samples_scalar(const Primitive& p, std::uint32_t id, DepthFunc func, bool depth_clip,
-                                const SamplePattern& pattern, DepthChunk& dc, DepthCheckCounters& counters);
+void depth_check_samples_scalar(const Primitive& p, std::uint32_t id, DepthFunc func,
+                                bool depth_clip, const SamplePattern& pattern, DepthChunk& dc,
+                                DepthCheckCounters& counters);
 
 // A transparent primitive, after every opaque one: the samples it covers that pass the depth test
 // against the opaque surface become one fragment per pixel; a pixel where none pass is discarded

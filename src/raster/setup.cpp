@@ -130,7 +130,8 @@ SetupResult setup_triangle(const ScreenVertex v[3], const VertexAttributes attrs
     out.ymax = static_cast<std::int32_t>(py1);
     out.ox = out.xmin;
     out.oy = out.ymin;
-    out.small = xmax - xmin <= kSmallPrimitive * kSubpixelOne && ymax - ymin <= kSmallPrimitive * kSubpixelOne;
+    out.small = xmax - xmin <= kSmallPrimitive * kSubpixelOne &&
+                ymax - ymin <= kSmallPrimitive * kSubpixelOne;
     for (int i = 0; i < 3; ++i) {
         const int j = (i + 1) % 3;
         out.edge[i] = make_edge(xs[i], ys[i], xs[j], ys[j], params.fill_rule);
@@ -192,7 +193,8 @@ SetupResult setup_triangle(const ScreenVertex v[3], const VertexAttributes attrs
     out.transparent =
         out.flat ? flat_colour->a < 1.0f
                  : std::min({attrs[0].colour.a, attrs[1].colour.a, attrs[2].colour.a}) < 1.0f;
-    if (out.flat) out.flat_colour = *flat_colour;
+    if (out.flat)
+        out.flat_colour = *flat_colour;
     else
         for (int k = 0; k < 4; ++k) out.colour_w[k] = in.out[colour + k];
     out.lit = lit ? PixelLit::Phong : PixelLit::None;

@@ -38,8 +38,8 @@ HWY_INLINE V ClampUnit(D d, V c) {
 
 // Pixels fx0 .. fx0 + n - 1 (relative to p's reference pixel) of one row whose plane bases are
 // inv_w_row and colour_row: clamped RGBA floats to out[0 .. 4n).
-HWY_INLINE void GouraudRunRow(const Primitive& p, float inv_w_row, const float colour_row[4], int fx0, int n,
-                              float* HWY_RESTRICT out) {
+HWY_INLINE void GouraudRunRow(const Primitive& p, float inv_w_row, const float colour_row[4],
+                              int fx0, int n, float* HWY_RESTRICT out) {
     const hn::ScalableTag<float> df;
     const hn::RebindToSigned<decltype(df)> di;
     const int lanes = static_cast<int>(hn::Lanes(df));
@@ -56,7 +56,8 @@ HWY_INLINE void GouraudRunRow(const Primitive& p, float inv_w_row, const float c
         const auto fx = hn::ConvertTo(df, hn::Add(hn::Set(di, fx0 + j), lane));  // exact below 2^24
         const auto w = hn::Div(one, hn::Add(q_row, hn::Mul(q_a, fx)));
         hn::Vec<decltype(df)> c[4];
-        for (int k = 0; k < 4; ++k) c[k] = ClampUnit(df, hn::Mul(hn::Add(c_row[k], hn::Mul(c_a[k], fx)), w));
+        for (int k = 0; k < 4; ++k)
+            c[k] = ClampUnit(df, hn::Mul(hn::Add(c_row[k], hn::Mul(c_a[k], fx)), w));
         if (j + lanes <= n) {
             hn::StoreInterleaved4(c[0], c[1], c[2], c[3], df, out + 4 * j);
         } else {
@@ -75,8 +76,8 @@ void ShadeRunGouraud(const Primitive& p, int px0, int py, int n, glm::vec4* out)
     GouraudRunRow(p, p.inv_w.row(fy), colour_row, px0 - p.ox, n, &out[0].x);
 }
 
-ShadeCounters ShadeChunk(const DepthChunk& dc, const Primitive* primitives, const ShadingContext& ctx,
-                         const glm::vec4& background, ColourChunk& out) {
+ShadeCounters ShadeChunk(const DepthChunk& dc, const Primitive* primitives,
+                         const ShadingContext& ctx, const glm::vec4& background, ColourChunk& out) {
     const ChunkRect& r = dc.rect;
     std::uint64_t shaded = 0, lit = 0;
     FastPhongState fast;

@@ -38,7 +38,8 @@ HWY_INLINE VI Split(DF df, VF x, VF& frac) {
     x = hn::IfThenElse(hn::Gt(x, hn::Neg(k)), x, hn::Neg(k));
     x = hn::IfThenElse(hn::Gt(x, k), k, x);
     VI i = hn::ConvertTo(di, x);
-    i = hn::IfThenElse(hn::RebindMask(di, hn::Lt(x, hn::ConvertTo(df, i))), hn::Sub(i, hn::Set(di, 1)), i);
+    i = hn::IfThenElse(hn::RebindMask(di, hn::Lt(x, hn::ConvertTo(df, i))),
+                       hn::Sub(i, hn::Set(di, 1)), i);
     frac = hn::Sub(x, hn::ConvertTo(df, i));
     return i;
 }
@@ -72,8 +73,8 @@ HWY_INLINE void Unpack(hn::Vec<DU> t, VF c[4]) {
 
 // linear() at level `l` of each lane: the 2x2 texels around (u w - 1/2, v h - 1/2), wrapped,
 // blended by two lerps along u and one along v. Lanes outside `active` read texel 0.
-HWY_INLINE void Linear(const LevelTables& t, const std::uint32_t* texels, const Sampler& sm, VI l, VF u, VF v,
-                       hn::Mask<DI> active, VF out[4]) {
+HWY_INLINE void Linear(const LevelTables& t, const std::uint32_t* texels, const Sampler& sm, VI l,
+                       VF u, VF v, hn::Mask<DI> active, VF out[4]) {
     const DF df;
     const DI di;
     const DU du;
@@ -116,8 +117,8 @@ HWY_INLINE void Linear(const LevelTables& t, const std::uint32_t* texels, const 
 }
 
 // trilinear() for footprints f[0 .. n) into texels[0 .. n), counting the texels read.
-void TrilinearRun(const Texture::Storage& s, const Sampler& sm, const TexelFootprint* f, int n, glm::vec4* texels,
-                  SampleCounters& counters) {
+void TrilinearRun(const Texture::Storage& s, const Sampler& sm, const TexelFootprint* f, int n,
+                  glm::vec4* texels, SampleCounters& counters) {
     const DF df;
     const DI di;
     const int lanes = static_cast<int>(hn::Lanes(df));

@@ -58,7 +58,7 @@ struct Primitive {
     std::int32_t xmin, ymin, xmax, ymax;  // pixel bounding box, inclusive, inside the viewport
     std::int32_t ox, oy;                  // reference pixel of the plane equations
     PlaneEquation z;                      // window depth
-    bool transparent;  // some alpha below 1: drawn as fragments (section 4.2)
+    bool transparent;                     // some alpha below 1: drawn as fragments (section 4.2)
     // At most kSmallPrimitive pixels across both ways: every edge value the raster kernels
     // evaluate for it (its box, a vector past its box, the samples around) fits in 31 bits.
     bool small;
@@ -129,7 +129,9 @@ struct FrameTarget {
 // [pixel * samples + sample]); without, one sample at the pixel centre, the same layout.
 struct DepthChunk {
     ChunkRect rect;
-    float* depth;       // rect.w * rect.h * samples
+    // Both hold rect.w * rect.h * samples elements and then kMaxSimdLanes more: the vector
+    // kernels' last vector along a row may reach past the buffer's end (core/limits.h).
+    float* depth;
     std::uint32_t* id;  // kNoPrimitive where nothing was drawn
     int samples = 1;
 };

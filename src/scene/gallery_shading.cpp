@@ -15,7 +15,8 @@ Scene two_light_scene(int width, int height, glm::vec3 eye) {
     s.width = width;
     s.height = height;
     s.background = {0.05f, 0.05f, 0.08f};
-    s.camera = look_at(eye, {0, 0, 0}, {0, 1, 0}, 40.0f, float(width) / float(height), 0.5f, 100.0f);
+    s.camera =
+        look_at(eye, {0, 0, 0}, {0, 1, 0}, 40.0f, float(width) / float(height), 0.5f, 100.0f);
     Light ambient;
     ambient.type = LightType::Ambient;
     ambient.colour = {0.08f, 0.08f, 0.08f};
@@ -67,12 +68,14 @@ GalleryScene lighting_models(int width, int height) {
     const Material materials[4] = {phong, blinn, cook, strauss};
     for (int i = 0; i < 4; ++i) {
         s.materials.push_back(materials[i]);
-        const glm::mat4 t = glm::translate(glm::mat4(1.0f), {2.1f * (static_cast<float>(i) - 1.5f), 0.0f, 0.0f});
-        s.objects.push_back({materials[i].name, sphere, t,
-                             static_cast<std::uint32_t>(s.materials.size() - 1)});
+        const glm::mat4 t =
+            glm::translate(glm::mat4(1.0f), {2.1f * (static_cast<float>(i) - 1.5f), 0.0f, 0.0f});
+        s.objects.push_back(
+            {materials[i].name, sphere, t, static_cast<std::uint32_t>(s.materials.size() - 1)});
     }
     return {"lighting_models",
-            "section 1.8: Phong, Blinn, Cook-Torrance, Strauss (BAGS), Phong shaded, two lights", s};
+            "section 1.8: Phong, Blinn, Cook-Torrance, Strauss (BAGS), Phong shaded, two lights",
+            s};
 }
 
 GalleryScene highlight_gouraud_phong(int width, int height) {
@@ -94,8 +97,10 @@ GalleryScene highlight_gouraud_phong(int width, int height) {
         m.n = 60.0f;
         m.shading = shadings[i];
         s.materials.push_back(m);
-        const glm::mat4 t = glm::translate(glm::mat4(1.0f), {3.0f * static_cast<float>(i - 1), 0.0f, 0.0f});
-        s.objects.push_back({m.name, sphere, t, static_cast<std::uint32_t>(s.materials.size() - 1)});
+        const glm::mat4 t =
+            glm::translate(glm::mat4(1.0f), {3.0f * static_cast<float>(i - 1), 0.0f, 0.0f});
+        s.objects.push_back(
+            {m.name, sphere, t, static_cast<std::uint32_t>(s.materials.size() - 1)});
     }
     return {"highlight_gouraud_phong",
             "section 1.15.1: a 96-triangle sphere, Gouraud (left) misses the highlight that Phong "

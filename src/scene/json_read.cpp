@@ -71,9 +71,7 @@ class DuplicateKeyFinder {
                     if (!f.keys.insert(f.key).second && !duplicate_) duplicate_ = path_and_key();
                 }
                 break;
-            case E::value:
-                next_element();
-                break;
+            case E::value: next_element(); break;
         }
         return true;
     }
@@ -170,22 +168,15 @@ std::string quote(std::string_view s) {
 
 std::string_view type_name(const Json& j) {
     switch (j.type()) {
-        case Json::value_t::null:
-            return "null";
-        case Json::value_t::boolean:
-            return "a boolean";
+        case Json::value_t::null: return "null";
+        case Json::value_t::boolean: return "a boolean";
         case Json::value_t::number_integer:
         case Json::value_t::number_unsigned:
-        case Json::value_t::number_float:
-            return "a number";
-        case Json::value_t::string:
-            return "a string";
-        case Json::value_t::array:
-            return "an array";
-        case Json::value_t::object:
-            return "an object";
-        default:
-            return "an unsupported value";
+        case Json::value_t::number_float: return "a number";
+        case Json::value_t::string: return "a string";
+        case Json::value_t::array: return "an array";
+        case Json::value_t::object: return "an object";
+        default: return "an unsupported value";
     }
 }
 

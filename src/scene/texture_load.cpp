@@ -288,11 +288,9 @@ std::shared_ptr<const Texture> load_jpeg(const std::string& path, std::FILE* f,
     switch (ci.jpeg_color_space) {
         case JCS_GRAYSCALE:
         case JCS_YCbCr:
-        case JCS_RGB:
-            break;
+        case JCS_RGB: break;
         case JCS_CMYK:
-        case JCS_YCCK:
-            throw fail("CMYK JPEG is not supported (convert it to RGB)");
+        case JCS_YCCK: throw fail("CMYK JPEG is not supported (convert it to RGB)");
         default:
             throw fail(
                 fmt::format("unsupported colour space with {} components", ci.num_components));

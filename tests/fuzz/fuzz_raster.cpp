@@ -32,22 +32,14 @@ class Bytes {
         const std::uint8_t kind = byte();
         if (kind < 160) return (static_cast<float>(byte()) - 128.0f) / 32.0f;
         switch (kind % 12) {
-            case 0:
-                return 0.0f;
-            case 1:
-                return 1e6f * (flag() ? 1 : -1);
-            case 2:
-                return 3e38f * (flag() ? 1 : -1);
-            case 3:
-                return 1e-30f;
-            case 4:
-                return std::numeric_limits<float>::denorm_min();
-            case 5:
-                return 1e12f * (flag() ? 1 : -1);
-            case 6:
-                return std::numeric_limits<float>::quiet_NaN();
-            case 7:
-                return std::numeric_limits<float>::infinity() * (flag() ? 1 : -1);
+            case 0: return 0.0f;
+            case 1: return 1e6f * (flag() ? 1 : -1);
+            case 2: return 3e38f * (flag() ? 1 : -1);
+            case 3: return 1e-30f;
+            case 4: return std::numeric_limits<float>::denorm_min();
+            case 5: return 1e12f * (flag() ? 1 : -1);
+            case 6: return std::numeric_limits<float>::quiet_NaN();
+            case 7: return std::numeric_limits<float>::infinity() * (flag() ? 1 : -1);
             default: {
                 std::uint32_t bits = 0;
                 for (int k = 0; k < 4; ++k) bits = bits << 8 | byte();

@@ -61,9 +61,8 @@ inline Threshold textured_plane_threshold(TextureFilter f) {
         case TextureFilter::Nearest:
             return {45.0, 0.001};  // 47.76 dB, 24 pixels over (level boundaries)
         case TextureFilter::Bilinear:
-            return {42.0, 0.008};  // 44.81 dB, 289 pixels over (level boundaries)
-        default:
-            return {50.0, 0.04};  // 52.11 dB, 1,526 pixels over (blend weight frac(lambda))
+            return {42.0, 0.008};      // 44.81 dB, 289 pixels over (level boundaries)
+        default: return {50.0, 0.04};  // 52.11 dB, 1,526 pixels over (blend weight frac(lambda))
     }
 }
 }  // namespace tessera::reference

@@ -89,12 +89,9 @@ void material4(GLenum what, glm::vec3 v, float a) {
 
 GLint gl_wrap(TextureWrap w) {
     switch (w) {
-        case TextureWrap::Repeat:
-            return GL_REPEAT;
-        case TextureWrap::Clamp:
-            return GL_CLAMP_TO_EDGE;
-        case TextureWrap::Mirror:
-            return GL_MIRRORED_REPEAT;
+        case TextureWrap::Repeat: return GL_REPEAT;
+        case TextureWrap::Clamp: return GL_CLAMP_TO_EDGE;
+        case TextureWrap::Mirror: return GL_MIRRORED_REPEAT;
     }
     return GL_REPEAT;
 }
@@ -523,7 +520,8 @@ void ReferenceRenderer::Impl::read_back(FrameBuffer& out) const {
     out.height = height / factor;
     out.depth.clear();
     if (factor > 1) {
-        const std::vector<std::uint8_t> small = downsample(buffer, out.width, out.height, factor, antialias);
+        const std::vector<std::uint8_t> small =
+            downsample(buffer, out.width, out.height, factor, antialias);
         out.rgba.assign(small.begin(), small.end());
         return;
     }

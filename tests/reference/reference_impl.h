@@ -23,22 +23,14 @@ namespace tessera::reference {
 
 inline GLenum gl_depth_func(DepthFunc f) {
     switch (f) {
-        case DepthFunc::Never:
-            return GL_NEVER;
-        case DepthFunc::Less:
-            return GL_LESS;
-        case DepthFunc::Equal:
-            return GL_EQUAL;
-        case DepthFunc::LessEqual:
-            return GL_LEQUAL;
-        case DepthFunc::Greater:
-            return GL_GREATER;
-        case DepthFunc::NotEqual:
-            return GL_NOTEQUAL;
-        case DepthFunc::GreaterEqual:
-            return GL_GEQUAL;
-        case DepthFunc::Always:
-            return GL_ALWAYS;
+        case DepthFunc::Never: return GL_NEVER;
+        case DepthFunc::Less: return GL_LESS;
+        case DepthFunc::Equal: return GL_EQUAL;
+        case DepthFunc::LessEqual: return GL_LEQUAL;
+        case DepthFunc::Greater: return GL_GREATER;
+        case DepthFunc::NotEqual: return GL_NOTEQUAL;
+        case DepthFunc::GreaterEqual: return GL_GEQUAL;
+        case DepthFunc::Always: return GL_ALWAYS;
     }
     return GL_LESS;
 }

@@ -9,22 +9,14 @@ namespace tessera::reference {
 
 bool depth_passes(DepthFunc func, float z, float stored) {
     switch (func) {
-        case DepthFunc::Never:
-            return false;
-        case DepthFunc::Less:
-            return z < stored;
-        case DepthFunc::Equal:
-            return z == stored;
-        case DepthFunc::LessEqual:
-            return z <= stored;
-        case DepthFunc::Greater:
-            return z > stored;
-        case DepthFunc::NotEqual:
-            return z != stored;
-        case DepthFunc::GreaterEqual:
-            return z >= stored;
-        case DepthFunc::Always:
-            return true;
+        case DepthFunc::Never: return false;
+        case DepthFunc::Less: return z < stored;
+        case DepthFunc::Equal: return z == stored;
+        case DepthFunc::LessEqual: return z <= stored;
+        case DepthFunc::Greater: return z > stored;
+        case DepthFunc::NotEqual: return z != stored;
+        case DepthFunc::GreaterEqual: return z >= stored;
+        case DepthFunc::Always: return true;
     }
     return false;
 }

@@ -34,12 +34,10 @@ Threshold wrap_threshold(TextureFilter) { return kNoOutliers; }
 // little below; the differences are the level selection's (docs/testing.md, item 11).
 Threshold receding_threshold(TextureFilter f) {
     switch (f) {
-        case TextureFilter::Nearest:
-            return kNoOutliers;  // 81.56-81.96 dB, none over
+        case TextureFilter::Nearest: return kNoOutliers;  // 81.56-81.96 dB, none over
         case TextureFilter::Bilinear:
-            return {44.0, 0.01};  // 45.70-46.78 dB, 390-399 pixels over (level boundaries)
-        default:
-            return {50.0, 0.02};  // 52.07-54.00 dB, 827-846 pixels over (frac(lambda))
+            return {44.0, 0.01};       // 45.70-46.78 dB, 390-399 pixels over (level boundaries)
+        default: return {50.0, 0.02};  // 52.07-54.00 dB, 827-846 pixels over (frac(lambda))
     }
 }
 Threshold steep_threshold() { return {50.0, 0.005}; }  // 52.97 dB, 169 pixels over (levels)
