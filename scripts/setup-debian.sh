@@ -8,7 +8,7 @@ packages=(
   libpng-dev libjpeg62-turbo-dev libtbb-dev libhwy-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libosmesa6-dev
-  clang libfuzzer-14-dev
+  clang libfuzzer-14-dev clang-format
   assimp-testmodels
 )
 missing=()

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds tessera twice and runs the whole test suite through ctest in each: Release (GCC), and
 # AddressSanitizer + UndefinedBehaviorSanitizer (clang, with libFuzzer's instrumentation, so the
-# same build holds the fuzz targets). Then runs each fuzz target briefly. All must pass.
+# same build holds the fuzz targets). Then runs each fuzz target briefly. First of all, every C++
+# file must be as clang-format writes it. All must pass.
 # A missing OSMesa is a configure error (TESSERA_REQUIRE_REFERENCE), and the differential
 # tests are counted, so they cannot drop out silently. docs/testing.md says what runs where.
 set -euo pipefail
@@ -22,6 +23,9 @@ check_reference() {
   fi
   echo "differential tests: $n"
 }
+
+echo "== Formatting (clang-format, the repository's .clang-format)"
+git ls-files '*.cpp' '*.h' | xargs clang-format --dry-run --Werror
 
 echo "== Release build"
 cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release -DTESSERA_REQUIRE_REFERENCE=ON
