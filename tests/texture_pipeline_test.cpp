@@ -85,6 +85,19 @@ TEST(TextureLevel, AnisotropicProbesOnlyWhereMinified) {
     EXPECT_NEAR(magnified.lambda, -1.0f, 1e-4f);
 }
 
+// A texture so large that the footprint overflows to infinity along both axes: its ratio is
+// inf / inf, no number, and the footprint takes the most probes the sampler allows (the cast of
+// that NaN to an integer would be undefined behaviour).
+TEST(TextureLevel, AnInfiniteFootprintTakesTheMostProbes) {
+    Sampler s;
+    s.filter = TextureFilter::Anisotropic;
+    s.max_anisotropy = 8;
+    const Primitive p = screen_square_half(64.0f, true);
+    const TexelFootprint f = texel_footprint(p, 40, 40, s, {3e38f, 3e38f});
+    EXPECT_EQ(f.taps, 8);
+    EXPECT_LE(f.lambda, s.max_lod);
+}
+
 // A quad at a steep angle to the view: the floor y = -1, x in [-2, 2], z in [-30, -2], with
 // u = (x + 2) / 4 and v = (z + 30) / 28.
 struct Floor {

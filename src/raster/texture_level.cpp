@@ -52,8 +52,11 @@ TexelFootprint texel_footprint(const Primitive& p, int px, int py, const Sampler
             // under a texel along both axes is magnified, one bilinear probe (OpenGL's
             // lambda <= 0), as llvmpipe does; spreading probes there would only blur.
             const float minor = std::max(std::min(rx, ry), 1e-30f);
-            const int taps = static_cast<int>(std::min<float>(
-                std::ceil(rho / minor), static_cast<float>(sampler.max_anisotropy)));
+            // A footprint infinite along both axes has no ratio (inf / inf): it counts as the
+            // most anisotropic, as does any ratio past the limit.
+            const float ratio = std::ceil(rho / minor);
+            const float most = static_cast<float>(sampler.max_anisotropy);
+            const int taps = static_cast<int>(ratio <= most ? ratio : most);
             f.taps = std::max(1, taps);
             f.axis_u = rx >= ry ? d.du_dx : d.du_dy;
             f.axis_v = rx >= ry ? d.dv_dx : d.dv_dy;
