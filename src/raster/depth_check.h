@@ -106,19 +106,26 @@ bool depth_check_transparent(const Primitive& p, std::uint32_t id, DepthFunc fun
     const ChunkRect& r = dc.rect;
     const PixelBox box = overlap(p, region);
     const int n = dc.samples;
-    return for_each_covered(
-        p, pattern, box, [](int) {},
-        [&](int x, int y, CoverageMask mask) {
-            const float fy = static_cast<float>(y - p.oy);
+    // The depth plane's row terms, once a row: the centre's and each sample's (the same
+    // operations as evaluating the plane at each pixel, so the same bits).
+    float centre_row = 0.0f, sample_rows[16];
+    const auto row = [&](int y) {
+        const float fy = static_cast<float>(y - p.oy);
+        centre_row = p.z.row(fy);
+        for (int s = 0; s < n; ++s) sample_rows[s] = p.z.row(fy + pattern.fy[s]);
+    };
+    return with_depth_func(func, [&](auto f) {
+        constexpr DepthFunc F = decltype(f)::value;
+        return for_each_covered(p, pattern, box, row, [&](int x, int y, CoverageMask mask) {
             ++counters.rasterized;
             const int pixel = (y - r.y0) * r.w + (x - r.x0);
             const float fx = static_cast<float>(x - p.ox);
+            const float* stored = dc.depth + pixel * n;
             CoverageMask visible = 0;
             for (int s = 0; s < n; ++s) {
                 if (!(mask & (1u << s))) continue;
-                const float z = p.z.at(p.z.row(fy + pattern.fy[s]), fx + pattern.fx[s]);
-                if ((!depth_clip || (z >= 0.0f && z <= 1.0f)) &&
-                    depth_passes(func, z, dc.depth[pixel * n + s]))
+                const float z = p.z.at(sample_rows[s], fx + pattern.fx[s]);
+                if ((!depth_clip || (z >= 0.0f && z <= 1.0f)) && depth_passes<F>(z, stored[s]))
                     visible = static_cast<CoverageMask>(visible | (1u << s));
             }
             if (!visible) {
@@ -127,9 +134,10 @@ bool depth_check_transparent(const Primitive& p, std::uint32_t id, DepthFunc fun
             }
             ++counters.passed;
             return pool.add(
-                pixel, id, p.z.at(p.z.row(fy), fx), visible, [&](Fragment& f) { shade(f, x, y); },
+                pixel, id, p.z.at(centre_row, fx), visible, [&](Fragment& fr) { shade(fr, x, y); },
                 fragments);
         });
+    });
 }
 
 }  // namespace tessera
