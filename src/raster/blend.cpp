@@ -25,6 +25,9 @@ glm::vec4 composite_pixel(const FragmentPool& pool, const std::uint32_t* frag, i
     glm::vec4 sum(0.0f);
     glm::vec3 first(0.0f);
     bool uniform = true;  // every sample the same colour: the pixel is that colour, exactly
+    // One sample at the centre: a fragment's depth there is the one it was made with, so the
+    // primitive (a scattered read per fragment) need not be fetched to evaluate it again.
+    const bool centre_only = n == 1 && pattern.dx[0] == 0 && pattern.dy[0] == 0;
     for (int s = 0; s < n; ++s) {
         glm::vec3 c(0.0f);
         float a = 0.0f;
@@ -37,7 +40,7 @@ glm::vec4 composite_pixel(const FragmentPool& pool, const std::uint32_t* frag, i
                 const Fragment& f = pool.at(frag[i]);
                 if (!(f.mask & (1u << s))) continue;
                 float z = f.depth;
-                if (f.prim != kNoPrimitive) {
+                if (f.prim != kNoPrimitive && !centre_only) {
                     const Primitive& p = primitives[f.prim];
                     z = p.z.at(p.z.row(static_cast<float>(py - p.oy) + pattern.fy[s]),
                                static_cast<float>(px - p.ox) + pattern.fx[s]);
