@@ -57,12 +57,6 @@ std::uint64_t max_memory(const Overrides& o) {
     return o.max_memory ? parse_size(*o.max_memory) : 0;
 }
 
-bool has_extension(const std::string& path, const char* ext) {
-    std::string e = fs::path(path).extension().string();
-    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
-    return e == ext;
-}
-
 void apply(const Overrides& o, Scene& s) {
     if (o.chunk_size) s.options.chunk_size = *o.chunk_size;
     if (o.threads) s.options.threads = *o.threads;
@@ -110,9 +104,21 @@ Scene load_input(const std::string& input, const Overrides& o) {
     Scene s;
     if (input.rfind("gallery:", 0) == 0) {
         s = gallery_scene(input, o);
-    } else if (has_extension(input, ".obj")) {
-        s = load_model_scene(input, o.width.value_or(800), o.height.value_or(600), max_memory(o));
+    } else if (is_model_file(input)) {
+        ModelSceneOptions mo;
+        mo.width = o.width.value_or(800);
+        mo.height = o.height.value_or(600);
+        mo.max_memory = max_memory(o);
+        mo.view = o.view.value_or(ModelView::ThreeQuarter);
+        mo.up = o.up.value_or(UpAxis::Y);
+        mo.camera = o.camera;
+        s = load_model_scene(input, mo);
     } else {
+        if (o.view || o.up || o.camera)
+            throw Error(
+                fmt::format("{}: --view, --up and --camera apply to model files "
+                            "(.obj, .gltf, .glb), not scene files",
+                            input));
         LoadOptions lo;
         lo.width = o.width;
         lo.height = o.height;

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "tessera/loaders.h"
 #include "tessera/options.h"
 #include "tessera/texture.h"
 
@@ -25,12 +26,16 @@ struct Overrides {
     std::optional<TextureFilter> filter;  // every textured material's
     std::optional<LodRule> lod;           // every textured material's
     std::optional<std::string> simd;      // the SIMD target the kernels run on (tessera/simd.h)
+    // Bare models only (tessera/loaders.h, ModelSceneOptions).
+    std::optional<ModelView> view;
+    std::optional<UpAxis> up;
+    std::optional<std::string> camera;  // a camera of the file, by index or name
 };
 
 enum class StatsFormat { None, Text, Json };
 
 struct RenderArgs {
-    std::string input;                  // scene .json, model .obj, or empty for the gallery
+    std::string input;  // scene .json, model .obj/.gltf/.glb, or empty for the gallery
     std::optional<std::string> output;  // PNG path, or the gallery's folder; given empty: an error
     StatsFormat stats = StatsFormat::None;
     Overrides overrides;

@@ -70,6 +70,17 @@ void add_overrides(CLI::App& cmd, cli::Overrides& o) {
              "every texture's level-of-detail rule");
     add_enum(cmd, "--profile", o.profile, {Profile::Thesis, Profile::GL},
              "OpenGL's lighting and fill rule");
+    add_enum(cmd, "--view", o.view,
+             {ModelView::ThreeQuarter, ModelView::Front, ModelView::Back, ModelView::Left,
+              ModelView::Right, ModelView::Top, ModelView::Bottom, ModelView::Iso},
+             "how a bare model is framed; default three-quarter");
+    cmd.add_option_function<std::string>(
+           "--up", [&o](const std::string& s) { o.up = s == "z" ? UpAxis::Z : UpAxis::Y; },
+           "a bare model's up axis: y (default, glTF's) | z (CAD files)")
+        ->type_name("")
+        ->check(CLI::IsMember({"y", "z"}));
+    cmd.add_option("--camera", o.camera,
+                   "a camera of the model file (glTF), by index or name, instead of the framing");
     cmd.add_option("--simd", o.simd,
                    "SIMD target of the vector kernels (default: the best this machine runs)");
 }
@@ -92,10 +103,12 @@ int main(int argc, char** argv) {
     cli::RenderArgs r;
     std::string stats;
     CLI::App* render = app.add_subcommand(
-        "render", "render a scene (.json), a model (.obj) or, with no input, the built-in gallery");
+        "render",
+        "render a scene (.json), a model (.obj, .gltf, .glb) or, with no input, the built-in "
+        "gallery");
     render->add_option(
         "input", r.input,
-        "scene file (.json), model (.obj) or gallery:NAME; none = the whole gallery");
+        "scene file (.json), model (.obj, .gltf, .glb) or gallery:NAME; none = the whole gallery");
     render->add_option("-o,--output", r.output,
                        "PNG to write (default out.png); for the gallery, the folder (default .)");
     render->add_option("--stats", stats, "print per-stage figures: text (default) | json")
@@ -107,7 +120,9 @@ int main(int argc, char** argv) {
     cli::BenchArgs b;
     CLI::App* bench =
         app.add_subcommand("bench", "render a scene repeatedly and print the median frame time");
-    bench->add_option("input", b.input, "scene file (.json), model (.obj) or gallery:NAME")
+    bench
+        ->add_option("input", b.input,
+                     "scene file (.json), model (.obj, .gltf, .glb) or gallery:NAME")
         ->required();
     bench->add_option("--frames", b.frames, "frames to time (default 10)")
         ->check(CLI::Range(1, 100000));

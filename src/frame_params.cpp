@@ -46,6 +46,7 @@ LightingMaterial lighting_material(const Material& m) {
     l.smoothness = m.smoothness;
     l.metalness = m.metalness;
     l.transparency = m.transparency;
+    l.emission = m.emission;
     return l;
 }
 

@@ -1,5 +1,5 @@
 // Building scenes from files and generators: scene files (JSON, docs/scene-format.md), bare OBJ
-// models, built-in generator meshes, and the built-in gallery.
+// and glTF models, built-in generator meshes, and the built-in gallery.
 #pragma once
 
 #include <cstdint>
@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "tessera/scene.h"
@@ -32,20 +33,69 @@ Scene load_scene(const std::string& path, const LoadOptions& = {});
 Scene parse_scene(const std::string& json_text, const std::string& name,
                   const std::string& base_dir, const LoadOptions& = {});
 
-// An OBJ model: one Mesh per material it uses (an OBJ face list may switch materials), each with
-// the index of its material in `materials`.
+// A camera a model file defines (glTF's "cameras", placed by the nodes that use them).
+struct ModelCamera {
+    std::string name;
+    glm::mat4 world{1.0f};  // camera space -> the model's world; the camera looks down its -Z
+    bool orthographic = false;
+    float yfov = 0.8f;    // perspective: vertical field of view, radians
+    float aspect = 0.0f;  // perspective: width / height; 0 when the file leaves it to the viewport
+    float znear = 0.1f;   // distance to the near plane, > 0
+    float zfar = 0.0f;    // distance to the far plane; 0: infinite (perspective only)
+    float xmag = 1.0f;    // orthographic: half the view's width and height in world units
+    float ymag = 1.0f;
+};
+
+// A model file: one Mesh per material it uses (an OBJ face list may switch materials; a glTF
+// primitive has one), each with the index of its material in `materials`. glTF files also place
+// their meshes by a node hierarchy (a mesh two nodes use is one Mesh placed twice), and may bring
+// cameras and lights.
 struct LoadedModel {
-    std::vector<Material> materials;  // from the MTL file, or one default
+    std::vector<Material> materials;  // from the MTL file or the glTF materials, or one default
     std::vector<std::shared_ptr<const Mesh>> parts;
     std::vector<std::uint32_t> part_material;  // index into materials, one per part
+    std::vector<glm::mat4> part_transform;     // mesh -> model space, one per part (or empty: all
+                                               // identity, as for OBJ)
+    std::vector<ModelCamera> cameras;          // in the order of the nodes that place them
+    std::vector<Light> lights;                 // in the model's space (KHR_lights_punctual)
+    bool back_faces_hidden = false;  // every part's material is single-sided (glTF doubleSided
+                                     // false), so the back faces may be culled
 };
 
 // Loads an OBJ (and its MTL), checked strictly (docs/scene-format.md). Meshes without normals
 // get smooth vertex normals, angle-weighted. `max_memory` as in LoadOptions.
 LoadedModel load_obj(const std::string& path, std::uint64_t max_memory = 0);
 
-// A scene around a bare model: the bounding sphere framed by a look-at camera on +Z looking down
-// -Z, a point light above the camera's left shoulder and a little ambient light.
+// Loads a glTF 2.0 file (.gltf with its buffers and images, or .glb), checked strictly
+// (docs/gltf.md): every count against the bytes present before anything is allocated, every
+// index in range. Throws tessera::Error naming the file and the JSON path or accessor.
+LoadedModel load_gltf(const std::string& path, std::uint64_t max_memory = 0);
+
+// load_obj or load_gltf by the file's extension (.obj, .gltf, .glb).
+LoadedModel load_model(const std::string& path, std::uint64_t max_memory = 0);
+// True when `path` names a model file load_model reads (by extension, any case).
+bool is_model_file(const std::string& path);
+
+// How a bare model is framed: a 3/4 view from above-front-right, or one of the six axis views or
+// the isometric one. Front is the side facing +Z for +Y up (glTF's convention), -Y for +Z up.
+enum class ModelView { ThreeQuarter, Front, Back, Left, Right, Top, Bottom, Iso };
+enum class UpAxis { Y, Z };
+std::string_view to_string(ModelView);
+std::optional<ModelView> parse_model_view(std::string_view);
+
+struct ModelSceneOptions {
+    int width = 800, height = 600;  // pixels
+    std::uint64_t max_memory = 0;   // as in LoadOptions
+    ModelView view = ModelView::ThreeQuarter;
+    UpAxis up = UpAxis::Y;
+    // A camera of the file, by index or name, instead of the framing.
+    std::optional<std::string> camera;
+};
+
+// A scene around a bare model: the bounding sphere framed from `view` (or the file's camera when
+// asked for), the file's lights or else a three-point rig (key, fill, rim) and a little ambient
+// light, back faces culled only when the file says every surface is single-sided.
+Scene load_model_scene(const std::string& path, const ModelSceneOptions& options);
 Scene load_model_scene(const std::string& path, int width, int height,
                        std::uint64_t max_memory = 0);
 

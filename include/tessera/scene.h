@@ -53,6 +53,9 @@ struct Material {
     float smoothness = 0.5f;  // Strauss s in [0, 1]: 0 perfectly diffuse, 1 perfectly specular
     float metalness = 0.0f;   // Strauss m in [0, 1]: 1 a metal
     float transparency = 0.0f;  // Strauss t in [0, 1]: enters the reflectances only (see alpha)
+    // Light the surface gives off itself (glTF's emissive), linear RGB added to the lit colour
+    // before it is clamped, whatever the model; not attenuated, not textured.
+    glm::vec3 emission{0.0f};
     std::shared_ptr<const Texture> texture;  // none: untextured
     Sampler sampler;                         // how `texture` is filtered, wrapped and combined
 };

@@ -93,6 +93,12 @@ class Texture {
 // allocating too; a JPEG is decoded into memory that grows with the rows actually decoded.
 std::shared_ptr<const Texture> load_texture(const std::string& path, std::uint64_t max_bytes = 0);
 
+// An encoded PNG or JPEG image held in memory (a glTF buffer view or data URI), read with the
+// same decoders and checks as load_texture; `name` stands for the image in messages.
+std::shared_ptr<const Texture> decode_texture(const std::string& name,
+                                              const std::vector<std::uint8_t>& bytes,
+                                              std::uint64_t max_bytes = 0);
+
 // Built-in procedural textures, `size` texels a side: "checker" (8x8 squares), "stone" (grey
 // mottled blocks), "rings" (a red ring on white). Throws tessera::Error for an unknown name.
 std::shared_ptr<const Texture> make_procedural_texture(const std::string& pattern, int size);

@@ -17,8 +17,9 @@ std::uint64_t light_vertices(std::span<const glm::vec3> positions,
         ++lit;
         const glm::vec4 od = colours.empty() ? material_od : colours[i];
         if (normals.empty()) {
-            out[i] = glm::vec4(glm::clamp(env.ambient * m.ka * glm::vec3(od), 0.0f, 1.0f),
-                               od.a * m.alpha);
+            out[i] =
+                glm::vec4(glm::clamp(m.emission + env.ambient * m.ka * glm::vec3(od), 0.0f, 1.0f),
+                          od.a * m.alpha);
         } else {
             out[i] = light_point(positions[i], normals[i], od, m, env);
         }

@@ -14,7 +14,7 @@ float attenuation_gl(const glm::vec3& c, float d) { return 1.0f / (c.x + c.y * d
 glm::vec4 light_point(const glm::vec3& p, const glm::vec3& n, const glm::vec4& od,
                       const LightingMaterial& m, const LightingEnvironment& env) {
     const glm::vec3 base(od);
-    glm::vec3 sum = ambient_light(env.ambient, m, base);
+    glm::vec3 sum = m.emission + ambient_light(env.ambient, m, base);
     const glm::vec3 v = env.eye_at_infinity ? env.eye : glm::normalize(env.eye - p);
     const bool gl = env.profile == Profile::GL;
     for (const LightSource& light : env.lights) {

@@ -22,6 +22,7 @@ struct LightingMaterial {
     float roughness = 0.3f;                 // Cook-Torrance m
     float ior = 1.5f;                       // Cook-Torrance's Fresnel term, Strauss n
     float smoothness = 0.5f, metalness = 0.0f, transparency = 0.0f;  // Strauss s, m, t
+    glm::vec3 emission{0.0f};  // light the surface gives off itself, added whatever the model
 };
 
 // Strauss's constants (1990): the Fresnel and shadowing approximations' poles and the

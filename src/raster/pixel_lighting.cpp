@@ -100,6 +100,8 @@ bool fast_phong_setup(const ScreenVertex v[3], const VertexAttributes a[3], cons
                       const LitPlanes& planes, const LightingMaterial& m,
                       const LightingEnvironment& env, FastPhongTerms& out) {
     if (m.model != LightingModel::Phong && m.model != LightingModel::Blinn) return false;
+    // Emission is a constant term; Phong adds it, the expansion's terms have no place for it.
+    if (m.emission != glm::vec3(0.0f)) return false;
     if (env.lights.size() > static_cast<std::size_t>(kFastPhongMaxLights)) return false;
     const double cx = (static_cast<double>(v[0].x) + v[1].x + v[2].x) / 3;
     const double cy = (static_cast<double>(v[0].y) + v[1].y + v[2].y) / 3;

@@ -125,9 +125,11 @@ void validate(const Scene& s, const std::string& where) {
         const Material& m = s.materials[i];
         const auto mw = [&] { return fmt::format("{}: materials[{}]", where, i); };
         require(finite(m.ka) && finite(m.kd) && finite(m.ks) && finite(m.n) && finite(m.od) &&
-                    finite(m.os) && finite(m.alpha),
+                    finite(m.os) && finite(m.alpha) && finite(m.emission),
                 mw, [] { return "has a number that is not finite"; });
         require(m.n >= 0, mw, [] { return "specular exponent must be >= 0"; });
+        require(m.emission.x >= 0 && m.emission.y >= 0 && m.emission.z >= 0, mw,
+                [] { return "emission must be >= 0"; });
         require(m.alpha >= 0 && m.alpha <= 1, mw, [] { return "alpha must lie in [0,1]"; });
         require(finite(m.roughness) && finite(m.ior) && finite(m.smoothness) &&
                     finite(m.metalness) && finite(m.transparency),

@@ -1,5 +1,5 @@
 // Helpers the mesh sources share (generators, OBJ models, inline meshes in scene files): smooth
-// normals, the triangle counts the generators will produce (known before they allocate) and OBJ
+// normals, the triangle counts the generators will produce (known before they allocate) and model
 // loading within a memory budget.
 #pragma once
 
@@ -24,7 +24,10 @@ std::uint64_t cone_triangles(int slices, bool cap);
 std::uint64_t cylinder_triangles(int slices, bool caps);
 std::uint64_t torus_triangles(int major_segments, int minor_segments);
 
-// load_obj() charging `budget` for the file and its textures before they are read.
+// load_obj(), load_gltf() and load_model() charging `budget` for the file and its textures
+// before they are read.
 LoadedModel load_obj_within(const std::string& path, memory::Budget& budget);
+LoadedModel load_gltf_within(const std::string& path, memory::Budget& budget);
+LoadedModel load_model_within(const std::string& path, memory::Budget& budget);
 
 }  // namespace tessera

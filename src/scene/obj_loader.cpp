@@ -1,5 +1,5 @@
 // Scene input: Wavefront OBJ/MTL files (through tinyobjloader) -> meshes with shared vertex lists,
-// one per material (chapter 2's object data), and the scene that frames a bare model.
+// one per material (chapter 2's object data).
 #include <fmt/format.h>
 #include <tiny_obj_loader.h>
 
@@ -307,66 +307,6 @@ LoadedModel load_obj_within(const std::string& path, memory::Budget& budget) {
         model.parts.push_back(std::make_shared<const Mesh>(std::move(part.mesh)));
     }
     return model;
-}
-
-Scene load_model_scene(const std::string& path, int width, int height, std::uint64_t max_memory) {
-    Scene s;
-    s.width = width;
-    s.height = height;
-    validate(s, path);  // the viewport, before it becomes an aspect ratio
-    memory::Budget budget(max_memory != 0 ? max_memory : default_max_memory());
-    budget.charge(
-        std::uint64_t(width) * height * memory::kFrameBytesPerPixel + memory::kFixedFrameBytes,
-        [&] { return path; });
-    LoadedModel model = load_obj_within(path, budget);
-    std::uint64_t triangles = 0;
-    for (const auto& part : model.parts) triangles += part->triangles.size();
-    budget.charge(triangles * memory::kFrameBytesPerTriangle, [&] { return path; });
-    const auto base = static_cast<std::uint32_t>(s.materials.size());
-    s.materials.insert(s.materials.end(), model.materials.begin(), model.materials.end());
-
-    const std::string stem = fs::path(path).stem().string();
-    glm::vec3 lo(INFINITY), hi(-INFINITY);
-    for (std::size_t k = 0; k < model.parts.size(); ++k) {
-        Object o;
-        o.name = model.parts.size() == 1 ? stem : fmt::format("{}/part{}", stem, k);
-        o.mesh = model.parts[k];
-        o.material = base + model.part_material[k];
-        for (const glm::vec3& p : o.mesh->positions) {
-            lo = glm::min(lo, p);
-            hi = glm::max(hi, p);
-        }
-        s.objects.push_back(std::move(o));
-    }
-
-    // Frame the bounding sphere (centred on the box, which is close to the smallest sphere and
-    // cheap): at distance r / sin(fovy / 2) the sphere touches the view cone; 10% more leaves a
-    // margin.
-    const glm::vec3 c = 0.5f * (lo + hi);
-    float r = 0.0f;
-    for (const Object& o : s.objects)
-        for (const glm::vec3& p : o.mesh->positions) r = std::max(r, glm::length(p - c));
-    if (!(r > 1e-20f) || !std::isfinite(r)) r = 1.0f;
-    constexpr float kFovy = 45.0f;
-    const float d = r / std::sin(glm::radians(kFovy) * 0.5f) * 1.1f;
-    const glm::vec3 eye = c + glm::vec3(0.0f, 0.0f, d);
-    const float aspect = static_cast<float>(width) / static_cast<float>(height);
-    s.camera = look_at(eye, c, glm::vec3(0.0f, 1.0f, 0.0f), kFovy, aspect,
-                       std::max(d - 2.0f * r, 0.01f * r), d + 2.0f * r);
-
-    Light ambient;
-    ambient.type = LightType::Ambient;
-    ambient.colour = glm::vec3(0.15f);
-    Light key;
-    key.type = LightType::Point;
-    key.position = eye + glm::vec3(-r, r, 0.0f);  // above the camera's left shoulder
-    key.colour = glm::vec3(0.9f);
-    key.specular = glm::vec3(0.9f);
-    key.attenuation = glm::vec3(1.0f, 0.0f, 0.0f);
-    s.lights = {ambient, key};
-    s.options.cull = CullMode::None;  // models are not always closed or consistently wound
-    validate(s, path);
-    return s;
 }
 
 }  // namespace tessera

@@ -521,7 +521,10 @@ class Loader {
             o.mesh = mesh.parts[k];
             if (!pattern.empty() || colour)
                 o.mesh = meshes_.recoloured(v, mesh, k, pattern, colour);
-            o.transform = transform;
+            // A glTF model's node hierarchy places each part within the model first.
+            o.transform = mesh.model && !mesh.model->part_transform.empty()
+                              ? transform * mesh.model->part_transform[k]
+                              : transform;
             o.material = material ? *material : model_material(mesh, k);
             scene_.objects.push_back(std::move(o));
         }

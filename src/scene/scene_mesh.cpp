@@ -172,7 +172,7 @@ MeshParts MeshReader::read_file(const Value& v) {
     auto it = models_.find(key);
     if (it == models_.end()) {
         try {
-            it = models_.emplace(key, load_obj_within(key, budget_)).first;
+            it = models_.emplace(key, load_model_within(key, budget_)).first;
         } catch (const Error& e) {
             throw Error(fmt::format("{} (referenced by {}: {})", e.what(), f.file(), f.path()));
         }

@@ -302,7 +302,37 @@ std::shared_ptr<const Texture> load_jpeg(const std::string& path, std::FILE* f,
     return Texture::create(path, static_cast<int>(w), static_cast<int>(h), rgba);
 }
 
+// The decoders read a FILE*, for files and for images held in memory (a glTF buffer or data
+// URI) alike, so both go through the same checks.
+std::shared_ptr<const Texture> decode_stream(const std::string& name, std::FILE* f,
+                                             std::uint64_t size, std::uint64_t max_bytes) {
+    // The format from the magic bytes, whatever the extension or MIME type says.
+    unsigned char magic[8] = {};
+    const std::size_t n = std::fread(magic, 1, sizeof magic, f);
+    if (std::ferror(f)) throw Error(fmt::format("{}: read error", name));
+    std::rewind(f);
+    if (n == sizeof magic && png_sig_cmp(magic, 0, sizeof magic) == 0)
+        return load_png(name, f, size, max_bytes);
+    if (n >= 3 && magic[0] == 0xff && magic[1] == 0xd8 && magic[2] == 0xff)
+        return load_jpeg(name, f, max_bytes);
+    throw Error(
+        fmt::format("{}: {}", name, n == 0 ? "the file is empty" : "not a PNG or JPEG file"));
+}
+
 }  // namespace
+
+std::shared_ptr<const Texture> decode_texture(const std::string& name,
+                                              const std::vector<std::uint8_t>& bytes,
+                                              std::uint64_t max_bytes) {
+    if (bytes.empty()) throw Error(fmt::format("{}: the image is empty", name));
+    std::FILE* f = fmemopen(const_cast<std::uint8_t*>(bytes.data()), bytes.size(), "rb");
+    if (!f) throw Error(fmt::format("{}: cannot read the image", name));
+    struct Close {
+        std::FILE* f;
+        ~Close() { std::fclose(f); }
+    } close{f};
+    return decode_stream(name, f, bytes.size(), max_bytes);
+}
 
 std::shared_ptr<const Texture> load_texture(const std::string& path, std::uint64_t max_bytes) {
     // Only regular files: opening a FIFO would wait for a writer, a device could be endless.
@@ -315,17 +345,7 @@ std::shared_ptr<const Texture> load_texture(const std::string& path, std::uint64
         std::FILE* f;
         ~Close() { std::fclose(f); }
     } close{f};
-    // The format from the magic bytes, whatever the extension says.
-    unsigned char magic[8] = {};
-    const std::size_t n = std::fread(magic, 1, sizeof magic, f);
-    if (std::ferror(f)) throw Error(fmt::format("{}: read error", path));
-    std::rewind(f);
-    if (n == sizeof magic && png_sig_cmp(magic, 0, sizeof magic) == 0)
-        return load_png(path, f, static_cast<std::uint64_t>(st.st_size), max_bytes);
-    if (n >= 3 && magic[0] == 0xff && magic[1] == 0xd8 && magic[2] == 0xff)
-        return load_jpeg(path, f, max_bytes);
-    throw Error(
-        fmt::format("{}: {}", path, n == 0 ? "the file is empty" : "not a PNG or JPEG file"));
+    return decode_stream(path, f, static_cast<std::uint64_t>(st.st_size), max_bytes);
 }
 
 std::shared_ptr<const Texture> make_procedural_texture(const std::string& pattern, int size) {
