@@ -320,7 +320,7 @@ class Builder {
                 const std::size_t c = static_cast<std::size_t>(colour_components) * i;
                 const glm::vec3 rgb(colours[c], colours[c + 1], colours[c + 2]);
                 const float alpha = colour_components == 4 ? colours[c + 3] : 1.0f;
-                m.colours.emplace_back(glm::clamp(rgb * info.base_colour, 0.0f, 1.0f),
+                m.colours.emplace_back(gltf::encode_srgb(rgb * info.base_colour),
                                        std::clamp(alpha, 0.0f, 1.0f));
             }
         };

@@ -78,6 +78,14 @@ glm::mat3 texture_transform(const tinygltf::Value& ext, int* texcoord) {
 
 }  // namespace
 
+glm::vec3 encode_srgb(glm::vec3 c) {
+    for (int k = 0; k < 3; ++k) {
+        const float x = std::clamp(c[k], 0.0f, 1.0f);
+        c[k] = x <= 0.0031308f ? 12.92f * x : 1.055f * std::pow(x, 1.0f / 2.4f) - 0.055f;
+    }
+    return c;
+}
+
 const MaterialInfo& MaterialReader::get(int index, const std::string& where) {
     if (index < -1 || index >= static_cast<int>(doc_.model.materials.size()))
         throw Error(fmt::format("{}: {}.material: material {} does not exist (the file has {})",
@@ -116,7 +124,7 @@ MaterialInfo MaterialReader::read(int index) {
         }
     }
     info.base_colour = glm::vec3(base);
-    m.od = glm::vec3(base);
+    m.od = encode_srgb(glm::vec3(base));
     if (!std::isfinite(pbr.metallicFactor) || !std::isfinite(pbr.roughnessFactor))
         fail("pbrMetallicRoughness", "metallicFactor or roughnessFactor is not finite");
     m.metalness = clamp01(pbr.metallicFactor);
@@ -136,12 +144,13 @@ MaterialInfo MaterialReader::read(int index) {
         if (g.emissiveFactor.size() != 3) fail("emissiveFactor", "expected 3 numbers");
         for (int k = 0; k < 3; ++k)
             m.emission[k] = clamp01(g.emissiveFactor[static_cast<std::size_t>(k)]);
+        m.emission = encode_srgb(m.emission);
     }
     if (g.extensions.count("KHR_materials_unlit")) {
         // Unlit: the base colour as it is, no light involved.
         m.model = LightingModel::Phong;
         m.ka = m.kd = m.ks = 0.0f;
-        m.emission = glm::min(m.emission + glm::vec3(base), glm::vec3(1.0f));
+        m.emission = glm::min(m.emission + m.od, glm::vec3(1.0f));
     }
 
     if (pbr.baseColorTexture.index >= 0) {
@@ -167,6 +176,28 @@ MaterialInfo MaterialReader::read(int index) {
                                             doc_.path, tex_info.index, t.sampler));
                 m.sampler = to_sampler(doc_.model.samplers[static_cast<std::size_t>(t.sampler)]);
             }
+        }
+    }
+    // An emissive texture on a surface with no base colour of its own (a label, a screen): all
+    // its colour is emitted, so the texture may modulate the emission as a base colour texture
+    // modulates the lit colour. Elsewhere the emissive texture is ignored (docs/gltf.md).
+    if (!m.texture && g.emissiveTexture.index >= 0 && m.od == glm::vec3(0.0f) &&
+        m.emission != glm::vec3(0.0f)) {
+        const int t = g.emissiveTexture.index;
+        const auto& textures = doc_.model.textures;
+        if (static_cast<std::size_t>(t) >= textures.size())
+            fail("emissiveTexture.index",
+                 fmt::format("texture {} does not exist (the file has {})", t, textures.size()));
+        const tinygltf::Texture& tex = textures[static_cast<std::size_t>(t)];
+        info.texcoord = g.emissiveTexture.texCoord;
+        if (info.texcoord < 0 || info.texcoord > 1)
+            fail("emissiveTexture.texCoord",
+                 fmt::format("TEXCOORD_{} is not supported (0 or 1)", info.texcoord));
+        if (tex.source >= 0) {
+            m.texture = image(tex.source, fmt::format("textures[{}].source", t));
+            if (tex.sampler >= 0 &&
+                static_cast<std::size_t>(tex.sampler) < doc_.model.samplers.size())
+                m.sampler = to_sampler(doc_.model.samplers[static_cast<std::size_t>(tex.sampler)]);
         }
     }
     return info;

@@ -16,13 +16,17 @@ namespace tessera::gltf {
 // A glTF material as tessera draws it, and what the mesh builder must do to its primitives.
 struct MaterialInfo {
     Material material;
-    glm::vec3 base_colour{1.0f};  // baseColorFactor's colour: COLOR_0 is multiplied by it
+    glm::vec3 base_colour{1.0f};  // baseColorFactor's colour, linear: COLOR_0 is multiplied by it
     bool double_sided = false;
     bool hidden = false;  // alphaMode MASK with a base alpha below alphaCutoff: nothing to draw
     int texcoord = 0;     // the TEXCOORD_n set the base colour texture reads
     // KHR_texture_transform: glTF texture coordinates (v down) -> transformed ones.
     glm::mat3 uv_transform{1.0f};
 };
+
+// glTF's colour factors and vertex colours are linear; tessera lights encoded values, as the
+// fixed-function pipeline did and as its textures are stored: sRGB's encoding of each channel.
+glm::vec3 encode_srgb(glm::vec3 linear);
 
 // Reads materials as primitives ask for them, each image decoded once.
 class MaterialReader {
