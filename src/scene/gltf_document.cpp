@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "scene/gltf_schema.h"
 #include "scene/scene_keys.h"
 #include "tessera/error.h"
 
@@ -39,7 +40,12 @@ bool inside(const fs::path& dir, const fs::path& file) {
 bool file_exists(const std::string& file, void* user) {
     auto* ctx = static_cast<Context*>(user);
     struct stat st {};
-    return inside(ctx->dir, file) && stat(file.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+    if (inside(ctx->dir, file) && stat(file.c_str(), &st) == 0 && S_ISREG(st.st_mode)) return true;
+    // tinygltf looks a buffer's file up in one place only: this is the message.
+    ctx->error =
+        fmt::format("{}: {}", file,
+                    inside(ctx->dir, file) ? "cannot open file" : "outside the glTF file's folder");
+    return false;
 }
 
 // tinygltf's own expansion once ran the name through wordexp(); a name is a name here.
@@ -173,6 +179,22 @@ Document read_document(const std::string& path, memory::Budget& budget) {
                       [&] { return path; });
     } else {
         budget.charge(size * kJsonBytesPerByte, [&] { return path; });
+    }
+
+    // The JSON's types first, by JSON path: tinygltf skips a key of the wrong type without a word.
+    {
+        const char* json_begin = reinterpret_cast<const char*>(bytes.data());
+        std::size_t json_size = bytes.size();
+        if (binary || ext == ".glb") {
+            json_begin += 20;
+            json_size = little32(bytes.data() + 12);
+        }
+        const nlohmann::json root =
+            nlohmann::json::parse(json_begin, json_begin + json_size, nullptr, false);
+        if (root.is_discarded())
+            throw Error(fmt::format("{}: not valid JSON{}", path,
+                                    binary || ext == ".glb" ? " in the JSON chunk" : ""));
+        check_schema(root, path);
     }
 
     Context ctx{doc.dir, &budget, path, ""};

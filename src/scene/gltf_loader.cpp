@@ -28,9 +28,6 @@ namespace {
 using gltf::AccessorUse;
 using gltf::Document;
 
-// Extensions tessera reads. A file that requires any other cannot be drawn as its author meant.
-constexpr std::array kSupportedExtensions{"KHR_materials_unlit", "KHR_texture_transform",
-                                          "KHR_lights_punctual"};
 // Node instances a file may place: a hierarchy that shares subtrees can name exponentially many.
 constexpr std::size_t kMaxNodeInstances = 1'000'000;
 
@@ -57,7 +54,6 @@ class Builder {
         : doc_(doc), budget_(budget), materials_(doc, budget) {}
 
     LoadedModel build() {
-        check_extensions();
         const auto& m = doc_.model;
         std::vector<int> roots;
         if (m.defaultScene >= 0 || !m.scenes.empty()) {
@@ -92,6 +88,14 @@ class Builder {
             std::fprintf(stderr,
                          "tessera: warning: %s: %s: mode %s is not drawn (triangles only)\n",
                          doc_.path.c_str(), skipped_where_.c_str(), mode_name(skipped_mode_));
+        bool morphs = false;
+        for (const auto& mesh : m.meshes)
+            for (const auto& p : mesh.primitives) morphs |= !p.targets.empty();
+        if (!m.skins.empty() || !m.animations.empty() || morphs)
+            std::fprintf(stderr,
+                         "tessera: warning: %s: skins, morph targets and animations are not "
+                         "supported: the static pose is drawn\n",
+                         doc_.path.c_str());
         out_.back_faces_hidden = all_single_sided_;
         return std::move(out_);
     }
@@ -99,17 +103,6 @@ class Builder {
   private:
     [[noreturn]] void fail(const std::string& where, const std::string& what) const {
         throw Error(fmt::format("{}: {}: {}", doc_.path, where, what));
-    }
-
-    void check_extensions() {
-        for (const std::string& e : doc_.model.extensionsRequired) {
-            if (std::find(kSupportedExtensions.begin(), kSupportedExtensions.end(), e) !=
-                kSupportedExtensions.end())
-                continue;
-            fail("extensionsRequired",
-                 fmt::format("the file requires {}, which tessera does not support",
-                             gltf::one_line(e)));
-        }
     }
 
     // A node's local matrix: `matrix`, or translation * rotation * scale.
