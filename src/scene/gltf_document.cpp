@@ -41,10 +41,12 @@ bool file_exists(const std::string& file, void* user) {
     auto* ctx = static_cast<Context*>(user);
     struct stat st {};
     if (inside(ctx->dir, file) && stat(file.c_str(), &st) == 0 && S_ISREG(st.st_mode)) return true;
-    // tinygltf looks a buffer's file up in one place only: this is the message.
-    ctx->error =
-        fmt::format("{}: {}", file,
-                    inside(ctx->dir, file) ? "cannot open file" : "outside the glTF file's folder");
+    // tinygltf looks beside the glTF first, then in the working folder (refused as outside):
+    // the first place is the one to name.
+    if (ctx->error.empty())
+        ctx->error = fmt::format(
+            "{}: {}", file,
+            inside(ctx->dir, file) ? "cannot open file" : "outside the glTF file's folder");
     return false;
 }
 
