@@ -271,6 +271,8 @@ std::vector<float> read_floats(const Document& doc, int index, const AccessorUse
                                memory::Budget& budget) {
     const tinygltf::Accessor& a = checked(doc, index, use);
     const int n = components(a.type);
+    // Every byte checked before anything is allocated: the count may be a lie.
+    for_each_element(doc, index, use, a, [](std::size_t, const std::uint8_t*) {});
     budget.charge(static_cast<std::uint64_t>(a.count) * n * sizeof(float),
                   [&] { return fmt::format("{}: accessors[{}]", doc.path, index); });
     // Without a buffer view, the elements are zeros (the spec's rule, for sparse accessors).
@@ -292,6 +294,7 @@ std::vector<float> read_floats(const Document& doc, int index, const AccessorUse
 std::vector<std::uint32_t> read_indices(const Document& doc, int index, const AccessorUse& use,
                                         memory::Budget& budget) {
     const tinygltf::Accessor& a = checked(doc, index, use);
+    for_each_element(doc, index, use, a, [](std::size_t, const std::uint8_t*) {});
     budget.charge(static_cast<std::uint64_t>(a.count) * sizeof(std::uint32_t),
                   [&] { return fmt::format("{}: accessors[{}]", doc.path, index); });
     std::vector<std::uint32_t> out(a.count, 0);

@@ -224,7 +224,7 @@ Document read_document(const std::string& path, memory::Budget& budget) {
         // nlohmann's own exceptions, should tinygltf let one through.
         throw Error(fmt::format("{}: {}", path, one_line(e.what())));
     }
-    if (!ctx.error.empty()) throw Error(fmt::format("{} (a buffer of {})", ctx.error, path));
+    if (!ctx.error.empty()) throw Error(fmt::format("{}: buffers: {}", path, ctx.error));
     if (!ok) {
         std::string e = one_line(err);
         if (e.empty()) e = "cannot parse the file";

@@ -238,7 +238,9 @@ class Builder {
                      fmt::format("accessor {} has {} elements, POSITION has {}", accessor, n, nv));
         };
 
-        // Triangles first: their indices, checked, tell how much the mesh will need.
+        // Positions first: reading them checks the vertex count against the bytes present, and
+        // every later allocation is bounded by it.
+        const std::vector<float> p = gltf::read_floats(doc_, position, use, budget_);
         std::vector<std::uint32_t> corners;
         if (prim.indices >= 0) {
             corners = gltf::read_indices(
@@ -261,7 +263,6 @@ class Builder {
         corners.shrink_to_fit();
 
         Mesh m;
-        const std::vector<float> p = gltf::read_floats(doc_, position, use, budget_);
         std::vector<float> normals, uv, colours;
         int colour_components = 0;
         if (const int a = attribute("NORMAL"); a >= 0) {
