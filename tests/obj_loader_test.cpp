@@ -191,7 +191,11 @@ TEST(ObjLoaderTest, DamagedModelsOnlyEverGiveErrors) {
 
 TEST(ObjLoaderTest, ModelSceneFramesTheModel) {
     const std::string path = source_path(kBox);
-    const Scene s = load_model_scene(path, 300, 200);
+    ModelSceneOptions opt;
+    opt.width = 300;
+    opt.height = 200;
+    opt.view = ModelView::Front;
+    const Scene s = load_model_scene(path, opt);
     EXPECT_EQ(s.width, 300);
     EXPECT_EQ(s.height, 200);
     ASSERT_EQ(s.objects.size(), 2u);
@@ -202,7 +206,8 @@ TEST(ObjLoaderTest, ModelSceneFramesTheModel) {
     EXPECT_EQ(s.materials[s.objects[1].material].name, "lid");
     EXPECT_EQ(s.options.cull, CullMode::None);
 
-    // The bounding sphere: centre 0, radius sqrt(3); the eye on +Z at r / sin(22.5 deg) * 1.1.
+    // The bounding sphere: centre 0, radius sqrt(3); the front view puts the eye on +Z at
+    // r / sin(22.5 deg) * 1.1 (the vertical field of view is the narrower one at 3:2).
     const double r = std::sqrt(3.0);
     const double dist = r / std::sin(22.5 * std::numbers::pi / 180) * 1.1;
     const glm::vec3 eye = eye_position(s.camera);
@@ -225,12 +230,19 @@ TEST(ObjLoaderTest, ModelSceneFramesTheModel) {
             EXPECT_LT(std::fabs(q.x) / depth, s.camera.umax);
         }
     }
-    ASSERT_EQ(s.lights.size(), 2u);
+    // Ambient light and the three-point rig, fixed to the camera: the key from above the
+    // camera's left shoulder, the fill from the right, the rim from behind.
+    ASSERT_EQ(s.lights.size(), 4u);
     EXPECT_EQ(s.lights[0].type, LightType::Ambient);
-    EXPECT_EQ(s.lights[0].colour, glm::vec3(0.15f));
-    EXPECT_EQ(s.lights[1].type, LightType::Point);
-    EXPECT_NEAR(glm::length(s.lights[1].position - (eye + glm::vec3(-r, r, 0))), 0.0f, 1e-4f);
-    EXPECT_EQ(s.lights[1].attenuation, glm::vec3(1, 0, 0));
+    for (int i = 1; i < 4; ++i) EXPECT_EQ(s.lights[i].type, LightType::Directional);
+    const glm::vec3 key = -s.lights[1].direction, fill = -s.lights[2].direction,
+                    rim = -s.lights[3].direction;
+    EXPECT_LT(key.x, 0.0f);
+    EXPECT_GT(key.y, 0.0f);
+    EXPECT_GT(key.z, 0.0f);
+    EXPECT_GT(fill.x, 0.0f);
+    EXPECT_LT(rim.z, 0.0f);
+    EXPECT_GT(s.lights[1].colour.x, 2.0f * s.lights[2].colour.x);
 
     EXPECT_NE(error_message([&] { load_model_scene(path, 0, 10); }).find(path), std::string::npos);
 }
