@@ -1,9 +1,10 @@
 # libFuzzer targets (docs/testing.md): one per parser and one for the raster core, each linked
 # with libFuzzer's driver. Built with -DTESSERA_FUZZ=ON under clang; scripts/test.sh runs each
 # briefly, scripts/fuzz.sh for as long as asked.
-set(TESSERA_FUZZ_TARGETS fuzz_scene fuzz_obj fuzz_png fuzz_jpeg fuzz_raster)
+set(TESSERA_FUZZ_TARGETS fuzz_scene fuzz_obj fuzz_gltf fuzz_png fuzz_jpeg fuzz_raster)
 add_executable(fuzz_scene fuzz_scene.cpp)
 add_executable(fuzz_obj fuzz_obj.cpp)
+add_executable(fuzz_gltf fuzz_gltf.cpp)
 add_executable(fuzz_png fuzz_texture.cpp)
 target_compile_definitions(fuzz_png PRIVATE TESSERA_FUZZ_PNG)
 add_executable(fuzz_jpeg fuzz_texture.cpp)
