@@ -139,7 +139,8 @@ TEST(GltfModels, FileCamerasSeeTheSquareWhereTheyMust) {
     o.camera = "7";
     const std::string e =
         error_message([&] { load_model_scene(kModels + "cameras/Cameras.gltf", o); });
-    EXPECT_NE(e.find("--camera 7: no such camera (the file has 0, 1)"), std::string::npos) << e;
+    EXPECT_NE(e.find("--camera 7: no such camera in the scene (it places 0, 1)"), std::string::npos)
+        << e;
 }
 
 TEST(GltfModels, EveryBrokenFileFailsWithOneLine) {

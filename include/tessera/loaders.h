@@ -36,6 +36,7 @@ Scene parse_scene(const std::string& json_text, const std::string& name,
 // A camera a model file defines (glTF's "cameras", placed by the nodes that use them).
 struct ModelCamera {
     std::string name;
+    int index = 0;          // in the file's "cameras"
     glm::mat4 world{1.0f};  // camera space -> the model's world; the camera looks down its -Z
     bool orthographic = false;
     float yfov = 0.8f;    // perspective: vertical field of view, radians

@@ -370,6 +370,7 @@ class Builder {
         const std::string where = fmt::format("cameras[{}]", index);
         ModelCamera out;
         out.name = c.name;
+        out.index = index;
         out.world = glm::mat4(world);
         const auto number = [&](double v, const char* key) {
             if (!std::isfinite(v)) fail(where + "." + key, "not finite");

@@ -137,25 +137,24 @@ Camera file_camera(const ModelCamera& c, const Sphere& s, float aspect) {
     return out;
 }
 
+// --camera N is the file's camera N, placed by the first node that uses it; --camera NAME the
+// first placed camera of that name.
 const ModelCamera& choose_camera(const LoadedModel& m, const std::string& wanted,
                                  const std::string& path) {
     if (m.cameras.empty())
-        throw Error(fmt::format("{}: --camera {}: the file has no cameras", path, wanted));
-    const bool number = !wanted.empty() && std::all_of(wanted.begin(), wanted.end(), [](char c) {
-        return std::isdigit(static_cast<unsigned char>(c));
-    });
-    if (number && wanted.size() < 9) {
-        const auto i = static_cast<std::size_t>(std::stoul(wanted));
-        if (i < m.cameras.size()) return m.cameras[i];
-    }
+        throw Error(fmt::format("{}: --camera {}: the scene places no camera", path, wanted));
+    const bool number = !wanted.empty() && wanted.size() < 9 &&
+                        std::all_of(wanted.begin(), wanted.end(), [](char c) {
+                            return std::isdigit(static_cast<unsigned char>(c));
+                        });
+    for (const ModelCamera& c : m.cameras)
+        if (number ? c.index == std::stoi(wanted) : c.name == wanted) return c;
     std::string names;
-    for (std::size_t i = 0; i < m.cameras.size(); ++i) {
-        if (m.cameras[i].name == wanted) return m.cameras[i];
-        names += fmt::format("{}{}{}", i ? ", " : "", i,
+    for (std::size_t i = 0; i < m.cameras.size(); ++i)
+        names += fmt::format("{}{}{}", i ? ", " : "", m.cameras[i].index,
                              m.cameras[i].name.empty() ? "" : " (" + m.cameras[i].name + ")");
-    }
-    throw Error(
-        fmt::format("{}: --camera {}: no such camera (the file has {})", path, wanted, names));
+    throw Error(fmt::format("{}: --camera {}: no such camera in the scene (it places {})", path,
+                            wanted, names));
 }
 
 // Key, fill and rim lights as photographers set them, fixed to the camera so that every view is
