@@ -315,3 +315,43 @@ TEST(Cli, StatsToAFullOutputFail) {
 }
 
 }  // namespace
+
+namespace {
+
+const std::string kSeeds = std::string(TESSERA_SOURCE_DIR) + "/tests/fuzz/corpus/gltf/";
+
+TEST(Cli, RendersGltfAndGlbModelsWithViewsAndCameras) {
+    const fs::path dir = scratch("gltf");
+    for (const std::string args :
+         {kSeeds + "embedded.gltf", kSeeds + "binary.glb --view top",
+          kSeeds + "sparse_modes.gltf --camera 1", kSeeds + "binary.glb --view iso --up z"}) {
+        const std::string png = (dir / "out.png").string();
+        fs::remove(png);
+        const RunResult r = run("render " + args + " -o " + png);
+        EXPECT_EQ(r.status, 0) << args << ": " << r.err;
+        EXPECT_TRUE(fs::exists(png)) << args;
+    }
+}
+
+TEST(Cli, BadGltfGivesOneLineExitStatus2AndNoImage) {
+    const fs::path dir = scratch("bad_gltf");
+    const std::string glb = write(dir / "one.glb", "g");
+    const std::string png = (dir / "out.png").string();
+    RunResult r = run("render " + glb + " -o " + png);
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(r.err.rfind("tessera: error: " + glb + ": ", 0), 0u) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(fs::exists(png));
+    r = run("render " + kSeeds + "sparse_modes.gltf --camera nobody -o " + png);
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_NE(r.err.find("--camera nobody: no such camera"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(png));
+    EXPECT_EQ(run("render " + kSeeds + "embedded.gltf --view sideways -o " + png).status, 2);
+    const std::string scene = write(dir / "s.json", kGood);
+    r = run("render " + scene + " --view top -o " + png);
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_NE(r.err.find("apply to model files"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(png));
+}
+
+}  // namespace
