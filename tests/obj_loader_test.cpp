@@ -249,3 +249,45 @@ TEST(ObjLoaderTest, ModelSceneFramesTheModel) {
 
 }  // namespace
 }  // namespace tessera
+
+namespace tessera {
+namespace {
+
+std::string slurp(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// Files written on Windows: folders separated by '\', names with spaces (in the MTL file's
+// name, the material's and the texture's), as other tools resolve them.
+TEST(ObjLoaderTest, WindowsPathsAndNamesWithSpacesResolve) {
+    const std::string dir = make_temp_dir();
+    write_file(dir, "textures/old wood.png", slurp(source_path("tests/fuzz/files/tex.png")));
+    write_file(dir, "mats/my materials.mtl",
+               "newmtl dark oak\nKd 1 1 1\nmap_Kd ..\\textures\\old wood.png\n");
+    const std::string obj = write_file(dir, "m.obj",
+                                       "mtllib mats\\my materials.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"
+                                       "vt 0 0\nvt 1 0\nvt 0 1\nusemtl dark oak\nf 1/1 2/2 3/3\n");
+    const LoadedModel m = load_obj(obj);
+    ASSERT_EQ(m.parts.size(), 1u);
+    const Material& mat = m.materials[m.part_material[0]];
+    EXPECT_EQ(mat.name, "dark oak");
+    ASSERT_NE(mat.texture, nullptr);
+    EXPECT_EQ(mat.texture->width(), load_texture(dir + "/textures/old wood.png")->width());
+}
+
+TEST(ObjLoaderTest, LinesAndPointsAreSkippedBesideFacesAndNamedWithout) {
+    const std::string body = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+    const LoadedModel m =
+        load_obj(write_temp_file("mixed.obj", body + "l 1 2\np 3\nf 1 2 3\nl 2 3 1\n"));
+    ASSERT_EQ(m.parts.size(), 1u);
+    EXPECT_EQ(m.parts[0]->triangles.size(), 1u);
+    const std::string path = write_temp_file("wire.obj", body + "l 1 2 3\np 1\n");
+    const std::string e = error_message([&] { load_obj(path); });
+    EXPECT_EQ(e, path +
+                     ": only lines and points (1 l, 1 p statements), no faces: tessera draws "
+                     "triangles only");
+}
+
+}  // namespace
+}  // namespace tessera

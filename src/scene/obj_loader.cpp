@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <numbers>
@@ -23,6 +24,109 @@ namespace tessera {
 namespace {
 
 namespace fs = std::filesystem;
+
+// tinyobjloader reads only the first word of "usemtl" (newmtl takes the whole rest of the line),
+// so a material name with spaces is handed to it with each run of spaces as this character and
+// turned back in to_material.
+constexpr char kNameSpace = '\x1f';
+
+std::string trimmed(std::string_view s) {
+    const std::size_t a = s.find_first_not_of(" \t"), b = s.find_last_not_of(" \t");
+    return a == std::string_view::npos ? std::string() : std::string(s.substr(a, b - a + 1));
+}
+
+// A material name with its runs of spaces and tabs as kNameSpace.
+std::string joined_name(std::string_view rest) {
+    std::string out;
+    bool space = false;
+    for (const char c : trimmed(rest)) {
+        if (c == ' ' || c == '\t') {
+            space = true;
+            continue;
+        }
+        if (space) out += kNameSpace;
+        space = false;
+        out += c;
+    }
+    return out;
+}
+
+// A file name as exporters on Windows write it ('\' between folders), in the form the file
+// system here resolves: '/' where the name as written does not exist but that form does.
+std::string resolvable(const fs::path& dir, const std::string& name) {
+    std::error_code ec;
+    if (name.find('\\') == std::string::npos || fs::exists(dir / name, ec)) return name;
+    std::string slashed = name;
+    std::replace(slashed.begin(), slashed.end(), '\\', '/');
+    return fs::exists(dir / slashed, ec) ? slashed : name;
+}
+
+// The checked OBJ text as tinyobjloader must see it: "mtllib" names that tinyobjloader would
+// split at spaces or unescape at '\' (the whole rest of the line, when that names a file, is one
+// name; otherwise each word is one), and "usemtl" names with spaces joined (kNameSpace).
+std::string for_tinyobj(const std::string& text, const fs::path& dir) {
+    std::string out;
+    out.reserve(text.size());
+    std::size_t start = 0;
+    while (start < text.size()) {
+        std::size_t end = text.find('\n', start);
+        if (end == std::string::npos) end = text.size();
+        const std::string_view line(text.data() + start, end - start);
+        const std::size_t lead = line.find_first_not_of(" \t");
+        const std::string_view body = lead == std::string_view::npos ? "" : line.substr(lead);
+        const auto keyword = [&](std::string_view k) {
+            return body.size() > k.size() && body.substr(0, k.size()) == k &&
+                   (body[k.size()] == ' ' || body[k.size()] == '\t');
+        };
+        if (keyword("mtllib")) {
+            const std::string rest = trimmed(body.substr(6));
+            std::vector<std::string> names;
+            std::error_code ec;
+            const std::string whole = resolvable(dir, rest);
+            if (fs::is_regular_file(dir / whole, ec)) {
+                names.push_back(whole);
+            } else {
+                std::istringstream words(rest);
+                for (std::string w; words >> w;) names.push_back(resolvable(dir, w));
+            }
+            out += "mtllib";
+            for (const std::string& n : names) {
+                out += ' ';
+                for (const char c : n) {
+                    if (c == ' ' || c == '\\') out += '\\';
+                    out += c;
+                }
+            }
+        } else if (keyword("usemtl")) {
+            out += "usemtl " + joined_name(body.substr(6));
+        } else {
+            out += line;
+        }
+        out += '\n';
+        start = end + 1;
+    }
+    return out;
+}
+
+// The same for MTL text: "newmtl" names with spaces joined as "usemtl" names are.
+std::string mtl_for_tinyobj(const std::string& text) {
+    std::string out;
+    std::size_t start = 0;
+    while (start < text.size()) {
+        std::size_t end = text.find('\n', start);
+        if (end == std::string::npos) end = text.size();
+        const std::string_view line(text.data() + start, end - start);
+        const std::size_t lead = line.find_first_not_of(" \t");
+        const std::string_view body = lead == std::string_view::npos ? "" : line.substr(lead);
+        if (body.size() > 6 && body.substr(0, 6) == "newmtl" && (body[6] == ' ' || body[6] == '\t'))
+            out += "newmtl " + joined_name(body.substr(6));
+        else
+            out += line;
+        out += '\n';
+        start = end + 1;
+    }
+    return out;
+}
 
 // tinyobj's messages may span lines; ours are one line each.
 std::string one_line(std::string_view s) {
@@ -71,6 +175,7 @@ Material to_material(const tinyobj::material_t& mt, const std::string& mtl_path,
                                 one_line(mt.name)));
     Material m;
     m.name = mt.name;
+    std::replace(m.name.begin(), m.name.end(), kNameSpace, ' ');
     const auto clamp01 = [](float v) { return std::clamp(v, 0.0f, 1.0f); };
     m.od = glm::vec3(clamp01(mt.diffuse[0]), clamp01(mt.diffuse[1]), clamp01(mt.diffuse[2]));
     m.kd = 1.0f;
@@ -88,13 +193,7 @@ Material to_material(const tinyobj::material_t& mt, const std::string& mtl_path,
     // where the name as written does not exist, the name with '/' is tried.
     if (!mt.diffuse_texname.empty()) {
         const fs::path dir = fs::path(mtl_path).parent_path();
-        std::string file = (dir / mt.diffuse_texname).string();
-        std::error_code ec;
-        if (!fs::exists(file, ec) && mt.diffuse_texname.find('\\') != std::string::npos) {
-            std::string name = mt.diffuse_texname;
-            std::replace(name.begin(), name.end(), '\\', '/');
-            if (fs::exists(dir / name, ec)) file = (dir / name).string();
-        }
+        const std::string file = (dir / resolvable(dir, trimmed(mt.diffuse_texname))).string();
         try {
             m.texture = load_texture(file, budget.remaining());
             budget.charge(std::uint64_t(m.texture->width()) * m.texture->height() *
@@ -125,7 +224,7 @@ class CheckedMaterials : public tinyobj::MaterialReader {
         budget_.charge(fs::file_size(file, ec) * memory::kObjBytesPerFileByte,
                        [&] { return file; });
         const obj_text::Text text = obj_text::read(file, scene_keys::kMaxModelFileBytes);
-        std::istringstream in(obj_text::check_mtl(text, file));
+        std::istringstream in(mtl_for_tinyobj(obj_text::check_mtl(text, file)));
         tinyobj::LoadMtl(names, materials, &in, warn, err);
         ends_.emplace_back(materials->size(), file);
         return true;
@@ -177,7 +276,18 @@ LoadedModel load_obj_within(const std::string& path, memory::Budget& budget) {
     const std::uintmax_t size = fs::file_size(path, ec);
     if (!ec) budget.charge(size * memory::kObjBytesPerFileByte, [&] { return path; });
     const obj_text::Text text = obj_text::read(path, scene_keys::kMaxModelFileBytes);
-    obj_text::check_obj(text, path);
+    const obj_text::ObjCounts counts = obj_text::check_obj(text, path);
+    if (counts.faces == 0 && counts.lines + counts.points > 0)
+        throw Error(
+            fmt::format("{}: only lines and points ({} l, {} p statements), no faces: "
+                        "tessera draws triangles only",
+                        path, counts.lines, counts.points));
+    if (counts.lines + counts.points > 0)
+        std::fprintf(stderr,
+                     "tessera: warning: %s: %llu line (l) and %llu point (p) statements are not "
+                     "drawn (triangles only)\n",
+                     path.c_str(), static_cast<unsigned long long>(counts.lines),
+                     static_cast<unsigned long long>(counts.points));
 
     // tinyobjloader parses the checked, normalised text; its MTL files come through
     // CheckedMaterials, which checks each the same way and remembers which file each material
@@ -187,7 +297,7 @@ LoadedModel load_obj_within(const std::string& path, memory::Budget& budget) {
     std::vector<tinyobj::material_t> materials;
     std::string warn, err;
     CheckedMaterials mtl(fs::path(path).parent_path(), budget);
-    std::istringstream stream(text.text);
+    std::istringstream stream(for_tinyobj(text.text, fs::path(path).parent_path()));
     if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &stream, &mtl,
                           /*triangulate=*/true, /*default_vcols_fallback=*/false)) {
         const std::string e = one_line(err);

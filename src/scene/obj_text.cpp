@@ -278,7 +278,8 @@ Text read(const std::string& path, std::uintmax_t max_bytes) {
     return t;
 }
 
-void check_obj(const Text& obj, const std::string& path) {
+ObjCounts check_obj(const Text& obj, const std::string& path) {
+    ObjCounts counts;
     IndexChecker v{"vertex"}, vt{"texture coordinate"}, vn{"normal"};
     ZeroNormals zero;
     for_each_statement(obj, path, [&](const Statement& st, std::string_view line) {
@@ -306,10 +307,13 @@ void check_obj(const Text& obj, const std::string& path) {
                 st.fail(fmt::format("a face with {} corners; at most {} are supported", st.args(),
                                     kMaxFaceCorners));
             check_corners(st, 3, v, vt, vn, zero);
+            ++counts.faces;
         } else if (k == "l") {
             check_corners(st, 2, v, vt, vn, zero);
+            ++counts.lines;
         } else if (k == "p") {
             check_corners(st, 1, v, vt, vn, zero);
+            ++counts.points;
         } else if (k == "s") {
             if (st.args() != 1) st.expect_args(1, 1, "off, on or a group number");
             const std::string_view a = st.arg(0);
@@ -331,6 +335,7 @@ void check_obj(const Text& obj, const std::string& path) {
     v.check_end(path);
     vt.check_end(path);
     vn.check_end(path);
+    return counts;
 }
 
 std::string check_mtl(const Text& mtl, const std::string& path) {

@@ -26,7 +26,11 @@ Text read(const std::string& path, std::uintmax_t max_bytes);
 // finite decimal numbers within float range, vertex colours outside [0, 1], faces using a zero
 // normal, face corners that are not integers, refer to no vertex or overflow, faces of fewer than
 // three corners, unknown statements.
-void check_obj(const Text& obj, const std::string& path);
+// Returns how many faces, lines (l) and points (p) the file has.
+struct ObjCounts {
+    std::uint64_t faces = 0, lines = 0, points = 0;
+};
+ObjCounts check_obj(const Text& obj, const std::string& path);
 
 // The same for an MTL file: colours outside [0, 1], negative exponents, dissolve outside
 // [0, 1], forms tinyobjloader cannot read (spectral or xyz colours, "d -halo"), values before any
