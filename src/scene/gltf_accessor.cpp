@@ -78,6 +78,12 @@ const std::uint8_t* view_data(const Document& doc, int view, std::size_t* length
                            buffers.size());
         return nullptr;
     }
+    if (bv.extensions.count("EXT_meshopt_compression") ||
+        bv.extensions.count("KHR_meshopt_compression")) {
+        *why = fmt::format("bufferViews[{}] is compressed (meshopt), which tessera does not decode",
+                           view);
+        return nullptr;
+    }
     const std::vector<unsigned char>& data = buffers[static_cast<std::size_t>(bv.buffer)].data;
     if (bv.byteOffset > data.size() || bv.byteLength > data.size() - bv.byteOffset) {
         *why = fmt::format(

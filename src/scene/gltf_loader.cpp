@@ -221,6 +221,10 @@ class Builder {
             }
             return part;
         }
+        // Compressed data: the accessors are placeholders, drawing them would draw nothing real.
+        if (prim.extensions.count("KHR_draco_mesh_compression"))
+            fail(where + ".extensions",
+                 "compressed with KHR_draco_mesh_compression, which tessera does not decode");
         const gltf::MaterialInfo& info = materials_.get(prim.material, where);
         const auto attribute = [&](const char* name) {
             const auto it = prim.attributes.find(name);
