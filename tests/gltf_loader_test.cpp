@@ -403,6 +403,17 @@ TEST(GltfHostile, StructureAndContainerErrorsNameWhatIsWrong) {
     expect_refused(spoiled(dir, "nomesh.gltf", [](Gltf& g) { g.doc["nodes"][1]["mesh"] = 3; }),
                    "nodes[1].mesh: mesh 3 does not exist");
     expect_refused(write_file(dir, "notjson.gltf", "{\"asset\": "), "not valid JSON");
+    expect_refused(spoiled(dir, "deep.gltf",
+                           [](Gltf& g) {
+                               // 2000 nodes, each the child of the one before: a deep chain, not
+                               // a loop.
+                               for (int i = 3; i < 2003; ++i) {
+                                   g.doc["nodes"].push_back(json::object());
+                                   g.doc["nodes"][i - 1]["children"] = {i};
+                               }
+                               g.doc["scenes"][0]["nodes"] = {2};
+                           }),
+                   "the node hierarchy is more than 1024 levels deep");
     {
         Gltf g = quad_file();
         add_primitive(g, g.accessor(g.view(kQuad), kFloat, 4, "VEC3"), -1, 4);

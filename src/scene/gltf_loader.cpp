@@ -30,6 +30,8 @@ using gltf::Document;
 
 // Node instances a file may place: a hierarchy that shares subtrees can name exponentially many.
 constexpr std::size_t kMaxNodeInstances = 1'000'000;
+// Levels of node hierarchy: the traversal recurses once a level, and real files nest a few dozen.
+constexpr std::size_t kMaxNodeDepth = 1024;
 
 const char* mode_name(int mode) {
     switch (mode) {
@@ -144,9 +146,13 @@ class Builder {
             fail(named_by,
                  fmt::format("node {} does not exist (the file has {})", index, nodes.size()));
         const std::string where = fmt::format("nodes[{}]", index);
-        if (std::find(stack_.begin(), stack_.end(), index) != stack_.end())
+        if (on_stack_.empty()) on_stack_.assign(nodes.size(), 0);
+        if (on_stack_[static_cast<std::size_t>(index)])
             fail(where, fmt::format("the node hierarchy loops back to nodes[{}] (through {})",
                                     index, named_by));
+        if (depth_ >= kMaxNodeDepth)
+            fail(where,
+                 fmt::format("the node hierarchy is more than {} levels deep", kMaxNodeDepth));
         if (++instances_ > kMaxNodeInstances)
             fail(where, fmt::format("the hierarchy places more than {} nodes", kMaxNodeInstances));
         const tinygltf::Node& n = nodes[static_cast<std::size_t>(index)];
@@ -160,10 +166,12 @@ class Builder {
         if (const auto e = n.extensions.find("KHR_lights_punctual"); e != n.extensions.end())
             if (e->second.Has("light") && e->second.Get("light").IsNumber())
                 add_light(e->second.Get("light").GetNumberAsInt(), world, where);
-        stack_.push_back(index);
+        on_stack_[static_cast<std::size_t>(index)] = 1;
+        ++depth_;
         for (std::size_t k = 0; k < n.children.size(); ++k)
             visit(n.children[k], world, fmt::format("{}.children[{}]", where, k));
-        stack_.pop_back();
+        --depth_;
+        on_stack_[static_cast<std::size_t>(index)] = 0;
     }
 
     void place_mesh(int index, const glm::mat4& world, const std::string& node) {
@@ -180,8 +188,7 @@ class Builder {
             const Part& part = primitive(index, static_cast<int>(p));
             if (!part.mesh) continue;
             // A mirroring transform turns the winding around: culling would hide the front.
-            if (!part.double_sided && mirrored) all_single_sided_ = false;
-            if (part.double_sided) all_single_sided_ = false;
+            if (part.double_sided || mirrored) all_single_sided_ = false;
             triangles_ += part.mesh->triangles.size();
             if (triangles_ > scene_keys::kMaxSceneTriangles)
                 fail(node, fmt::format("the model would draw more than {} triangles",
@@ -454,7 +461,8 @@ class Builder {
     LoadedModel out_;
     std::map<std::pair<int, int>, Part> parts_;
     std::map<int, std::uint32_t> material_slots_;
-    std::vector<int> stack_;  // the nodes from the root to the one visited
+    std::vector<std::uint8_t> on_stack_;  // per node: on the path from the root to the one visited
+    std::size_t depth_ = 0;
     std::size_t instances_ = 0;
     std::uint64_t triangles_ = 0;
     bool all_single_sided_ = true;
