@@ -307,6 +307,39 @@ TEST(GltfLoader, SharedMeshesAreOneMeshPlacedTwice) {
     EXPECT_TRUE(m.back_faces_hidden);
 }
 
+// KHR_lights_punctual: placed by their nodes; a point light's intensity I becomes equation 3.1's
+// c3 = 1 / I (fatt = I / d^2, the inverse-square law); a directional light shines along its
+// node's -Z, here turned 90 degrees about +Y so that it travels along -X.
+TEST(GltfLoader, PunctualLightsArePlacedByTheirNodes) {
+    const std::string dir = make_temp_dir();
+    Gltf g = quad_file();
+    add_quad(g);
+    g.doc["extensionsUsed"].push_back("KHR_lights_punctual");
+    g.doc["extensions"]["KHR_lights_punctual"]["lights"] = {
+        {{"type", "point"}, {"intensity", 40}, {"color", {1, 0.5, 0.25}}},
+        {{"type", "directional"}, {"intensity", 0.5}}};
+    const double h = std::sqrt(0.5);
+    g.doc["nodes"].push_back(
+        {{"translation", {1, 2, 3}}, {"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
+    g.doc["nodes"].push_back(
+        {{"rotation", {0, h, 0, h}}, {"extensions", {{"KHR_lights_punctual", {{"light", 1}}}}}});
+    g.doc["scenes"][0]["nodes"] = {0, 2, 3, 4};
+    const LoadedModel m = load_gltf(g.write_gltf(dir, "lights.gltf"));
+    ASSERT_EQ(m.lights.size(), 2u);
+    EXPECT_EQ(m.lights[0].type, LightType::Point);
+    EXPECT_EQ(m.lights[0].position, glm::vec3(1, 2, 3));
+    EXPECT_EQ(m.lights[0].colour, glm::vec3(1, 0.5f, 0.25f));
+    EXPECT_EQ(m.lights[0].attenuation, glm::vec3(0, 0, 1.0f / 40));
+    EXPECT_EQ(m.lights[1].type, LightType::Directional);
+    EXPECT_NEAR(glm::length(m.lights[1].direction - glm::vec3(-1, 0, 0)), 0.0f, 1e-6f);
+    EXPECT_EQ(m.lights[1].colour, glm::vec3(0.5f));
+    // The bare-model scene uses the file's lights, with a little ambient light, not the rig.
+    ModelSceneOptions o;
+    const Scene s = load_model_scene(dir + "/lights.gltf", o);
+    ASSERT_EQ(s.lights.size(), 3u);
+    EXPECT_EQ(s.lights[0].type, LightType::Ambient);
+}
+
 // ---- hostile input --------------------------------------------------------------------------
 
 // A valid quad file, then `spoil` applied to it before it is written.
