@@ -19,6 +19,7 @@
 #include "scene/mesh_build.h"
 #include "scene/scene_keys.h"
 #include "scene/scene_mesh.h"
+#include "scene/unit_vector.h"
 #include "tessera/error.h"
 #include "tessera/loaders.h"
 
@@ -314,7 +315,7 @@ class Builder {
             m.positions.emplace_back(p[3 * i], p[3 * i + 1], p[3 * i + 2]);
             if (!normals.empty() && !flat) {
                 const glm::vec3 n(normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]);
-                m.normals.push_back(glm::normalize(n));
+                m.normals.push_back(divided_by_length(n));  // in double where float cannot
             }
             if (!uv.empty()) {
                 // glTF's v runs down the image, tessera's up (texture.h).
@@ -335,11 +336,13 @@ class Builder {
                 const auto base = static_cast<std::uint32_t>(m.positions.size());
                 for (const std::uint32_t v : t.v) vertex(v);
                 m.triangles.push_back({{base, base + 1, base + 2}});
-                const glm::vec3 a = m.positions[base], b = m.positions[base + 1],
-                                c = m.positions[base + 2];
-                glm::vec3 n = glm::cross(b - a, c - a);
-                const float len = glm::length(n);
-                n = len > 0.0f && std::isfinite(len) ? n / len : glm::vec3(0.0f, 0.0f, 1.0f);
+                // In double: the cross product of finite float edges may leave float's range.
+                const glm::dvec3 a(m.positions[base]), b(m.positions[base + 1]),
+                    c(m.positions[base + 2]);
+                const glm::dvec3 d = glm::cross(b - a, c - a);
+                const double len = glm::length(d);
+                const glm::vec3 n = len > 0.0 && std::isfinite(len) ? glm::vec3(d / len)
+                                                                    : glm::vec3(0.0f, 0.0f, 1.0f);
                 for (int k = 0; k < 3; ++k) m.normals.push_back(n);
             }
         } else {
