@@ -191,7 +191,11 @@ TEST(ObjLoaderTest, DamagedModelsOnlyEverGiveErrors) {
 
 TEST(ObjLoaderTest, ModelSceneFramesTheModel) {
     const std::string path = source_path(kBox);
-    const Scene s = load_model_scene(path, 300, 200);
+    ModelSceneOptions opt;
+    opt.width = 300;
+    opt.height = 200;
+    opt.view = ModelView::Front;
+    const Scene s = load_model_scene(path, opt);
     EXPECT_EQ(s.width, 300);
     EXPECT_EQ(s.height, 200);
     ASSERT_EQ(s.objects.size(), 2u);
@@ -202,7 +206,8 @@ TEST(ObjLoaderTest, ModelSceneFramesTheModel) {
     EXPECT_EQ(s.materials[s.objects[1].material].name, "lid");
     EXPECT_EQ(s.options.cull, CullMode::None);
 
-    // The bounding sphere: centre 0, radius sqrt(3); the eye on +Z at r / sin(22.5 deg) * 1.1.
+    // The bounding sphere: centre 0, radius sqrt(3); the front view puts the eye on +Z at
+    // r / sin(22.5 deg) * 1.1 (the vertical field of view is the narrower one at 3:2).
     const double r = std::sqrt(3.0);
     const double dist = r / std::sin(22.5 * std::numbers::pi / 180) * 1.1;
     const glm::vec3 eye = eye_position(s.camera);
@@ -225,14 +230,63 @@ TEST(ObjLoaderTest, ModelSceneFramesTheModel) {
             EXPECT_LT(std::fabs(q.x) / depth, s.camera.umax);
         }
     }
-    ASSERT_EQ(s.lights.size(), 2u);
+    // Ambient light and the three-point rig, fixed to the camera: the key from above the
+    // camera's left shoulder, the fill from the right, the rim from behind.
+    ASSERT_EQ(s.lights.size(), 4u);
     EXPECT_EQ(s.lights[0].type, LightType::Ambient);
-    EXPECT_EQ(s.lights[0].colour, glm::vec3(0.15f));
-    EXPECT_EQ(s.lights[1].type, LightType::Point);
-    EXPECT_NEAR(glm::length(s.lights[1].position - (eye + glm::vec3(-r, r, 0))), 0.0f, 1e-4f);
-    EXPECT_EQ(s.lights[1].attenuation, glm::vec3(1, 0, 0));
+    for (int i = 1; i < 4; ++i) EXPECT_EQ(s.lights[i].type, LightType::Directional);
+    const glm::vec3 key = -s.lights[1].direction, fill = -s.lights[2].direction,
+                    rim = -s.lights[3].direction;
+    EXPECT_LT(key.x, 0.0f);
+    EXPECT_GT(key.y, 0.0f);
+    EXPECT_GT(key.z, 0.0f);
+    EXPECT_GT(fill.x, 0.0f);
+    EXPECT_LT(rim.z, 0.0f);
+    EXPECT_GT(s.lights[1].colour.x, 2.0f * s.lights[2].colour.x);
 
     EXPECT_NE(error_message([&] { load_model_scene(path, 0, 10); }).find(path), std::string::npos);
+}
+
+}  // namespace
+}  // namespace tessera
+
+namespace tessera {
+namespace {
+
+std::string slurp(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// Files written on Windows: folders separated by '\', names with spaces (in the MTL file's
+// name, the material's and the texture's), as other tools resolve them.
+TEST(ObjLoaderTest, WindowsPathsAndNamesWithSpacesResolve) {
+    const std::string dir = make_temp_dir();
+    write_file(dir, "textures/old wood.png", slurp(source_path("tests/fuzz/files/tex.png")));
+    write_file(dir, "mats/my materials.mtl",
+               "newmtl dark oak\nKd 1 1 1\nmap_Kd ..\\textures\\old wood.png\n");
+    const std::string obj = write_file(dir, "m.obj",
+                                       "mtllib mats\\my materials.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"
+                                       "vt 0 0\nvt 1 0\nvt 0 1\nusemtl dark oak\nf 1/1 2/2 3/3\n");
+    const LoadedModel m = load_obj(obj);
+    ASSERT_EQ(m.parts.size(), 1u);
+    const Material& mat = m.materials[m.part_material[0]];
+    EXPECT_EQ(mat.name, "dark oak");
+    ASSERT_NE(mat.texture, nullptr);
+    EXPECT_EQ(mat.texture->width(), load_texture(dir + "/textures/old wood.png")->width());
+}
+
+TEST(ObjLoaderTest, LinesAndPointsAreSkippedBesideFacesAndNamedWithout) {
+    const std::string body = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+    const LoadedModel m =
+        load_obj(write_temp_file("mixed.obj", body + "l 1 2\np 3\nf 1 2 3\nl 2 3 1\n"));
+    ASSERT_EQ(m.parts.size(), 1u);
+    EXPECT_EQ(m.parts[0]->triangles.size(), 1u);
+    const std::string path = write_temp_file("wire.obj", body + "l 1 2 3\np 1\n");
+    const std::string e = error_message([&] { load_obj(path); });
+    EXPECT_EQ(e, path +
+                     ": only lines and points (1 l, 1 p statements), no faces: tessera draws "
+                     "triangles only");
 }
 
 }  // namespace
