@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "outputs.h"
 #include "tessera/simd.h"
 #include "tessera/tessera.h"
 
@@ -136,7 +137,7 @@ void finish_stdout() {
         throw Error(fmt::format("standard output: cannot write: {}", std::strerror(errno)));
 }
 
-int render_gallery(const RenderArgs& a) {
+int render_gallery(const RenderArgs& a, const OutputList& outputs) {
     const fs::path dir = a.output ? fs::path(*a.output) : fs::path(".");
     std::error_code ec;
     fs::create_directories(dir, ec);
@@ -146,9 +147,9 @@ int render_gallery(const RenderArgs& a) {
     for (GalleryScene& g :
          gallery(a.overrides.width.value_or(640), a.overrides.height.value_or(480))) {
         apply(a.overrides, g.scene);
-        const Stats& st = renderer.render(g.scene, fb);
+        const Stats& st = renderer.render(g.scene, fb, outputs.extra);
         const std::string path = (dir / (g.name + ".png")).string();
-        write_png(fb, path);
+        write_outputs(fb, g.scene, outputs, path);
         if (a.stats != StatsFormat::Json) fmt::print("wrote {} ({})\n", path, g.title);
         print_stats(st, a.stats);
     }
@@ -162,19 +163,20 @@ int render(const RenderArgs& a) {
         max_memory(a.overrides);  // a bad size is an error for the gallery too
         if (a.output && a.output->empty())
             throw Error("-o: the output path is empty (leave -o out for out.png)");
+        const OutputList outputs = parse_outputs(a.outputs);
         remove_partial_output_on_signals();
         if (a.input.empty()) {
-            render_gallery(a);
+            render_gallery(a, outputs);
             finish_stdout();
             return 0;
         }
         Scene scene = load_input(a.input, a.overrides);
         Renderer renderer;
         FrameBuffer fb;
-        const Stats& st = renderer.render(scene, fb);
+        const Stats& st = renderer.render(scene, fb, outputs.extra);
         const std::string out = a.output.value_or("out.png");
-        write_png(fb, out);
-        if (a.stats != StatsFormat::Json) fmt::print("wrote {}\n", out);
+        for (const std::string& path : write_outputs(fb, scene, outputs, out))
+            if (a.stats != StatsFormat::Json) fmt::print("wrote {}\n", path);
         print_stats(st, a.stats);
         finish_stdout();
         return 0;

@@ -33,6 +33,7 @@ struct RenderArgs {
     std::string input;                  // scene .json, model .obj, or empty for the gallery
     std::optional<std::string> output;  // PNG path, or the gallery's folder; given empty: an error
     StatsFormat stats = StatsFormat::None;
+    std::string outputs;  // --outputs: "rgb,depth,..." (outputs.h); empty = the PNG only
     Overrides overrides;
 };
 

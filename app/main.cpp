@@ -102,6 +102,9 @@ int main(int argc, char** argv) {
         ->expected(0, 1)
         ->default_str("text")
         ->check(CLI::IsMember({"", "text", "json"}));
+    render->add_option("--outputs", r.outputs,
+                       "comma-separated: rgb | depth | object_id | primitive_id | normal "
+                       "(default rgb; written beside -o as NAME.depth.npy ..., docs/outputs.md)");
     add_overrides(*render, r.overrides);
 
     cli::BenchArgs b;

@@ -80,4 +80,22 @@ RasterParams raster_params(const Scene& scene) {
     return p;
 }
 
+OutputTarget output_view(const Scene& scene, const ViewTransform& view) {
+    // Window (x, y, depth) -> the canonical volume (viewport.cpp's mapping undone: depth is the
+    // negated canonical z) -> VRC by the normalization's inverse, in double so that the inverse
+    // adds no error of its own to the float depth.
+    glm::dmat4 window_to_canonical(1.0);
+    window_to_canonical[0][0] = 2.0 / scene.width;
+    window_to_canonical[3][0] = -1.0;
+    window_to_canonical[1][1] = -2.0 / scene.height;
+    window_to_canonical[3][1] = 1.0;
+    window_to_canonical[2][2] = -1.0;
+    OutputTarget t{};
+    t.window_to_vrc = glm::inverse(glm::dmat4(view.normalization)) * window_to_canonical;
+    t.prp_n = scene.camera.prp.z;
+    t.width = scene.width;
+    t.height = scene.height;
+    return t;
+}
+
 }  // namespace tessera

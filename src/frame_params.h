@@ -5,7 +5,9 @@
 
 #include <vector>
 
+#include "geometry/viewing.h"
 #include "lighting/light_model.h"
+#include "raster/framebuffer.h"
 #include "raster/raster_params.h"
 #include "tessera/scene.h"
 
@@ -27,5 +29,9 @@ void raster_materials(const Scene& scene, std::vector<RasterMaterial>& out);
 // The raster half's parameters; `shading` is left for the caller, who owns the per-primitive
 // lighting arrays it points into.
 RasterParams raster_params(const Scene& scene);
+
+// How the outputs turn window depth into eye depth for `scene`'s camera (`view` its transform);
+// the images and primitives are left for the caller.
+OutputTarget output_view(const Scene& scene, const ViewTransform& view);
 
 }  // namespace tessera

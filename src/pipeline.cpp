@@ -25,6 +25,7 @@
 #include "geometry/viewport.h"
 #include "raster/bin.h"
 #include "raster/chunk.h"
+#include "raster/framebuffer.h"
 #include "raster/pixel_lighting.h"
 #include "raster/setup.h"
 
@@ -60,6 +61,9 @@ struct FrameMemory {
     // have Phong (lit_planes) or Fast Phong (both) primitives, so Gouraud frames pay nothing.
     FrameArray<LitPlanes> lit_planes;
     FrameArray<FastPhongTerms> fast_terms;
+    // What each primitive stands for in the scene, indexed like them; sized only in frames that
+    // ask for outputs besides colour.
+    FrameArray<PrimitiveSource> sources;
     std::vector<SpecularTable> specular_tables;  // by material; filled for Fast Phong materials
     std::vector<SliceBins> slices;               // bins, one set per slice of primitives
     std::vector<RasterMaterial> materials;       // the scene's, in the stages' form
@@ -162,8 +166,11 @@ void geometry(const Object& object, Shading shading, const GeometryParams& gp, G
 }
 
 // Setup and binning of the frame's triangles [begin, end) (global indices) into one slice.
+// `objects` are the scene's when the frame has outputs (each primitive's source is recorded),
+// else empty.
 void setup_and_bin(FrameMemory& m, const SetupParams& params, const ChunkGrid& grid,
-                   std::size_t begin, std::size_t end, SliceBins& bins, Stats& st) {
+                   std::span<const Object> objects, std::size_t begin, std::size_t end,
+                   SliceBins& bins, Stats& st) {
     bins.clear();
     auto obj = std::upper_bound(m.first_triangle.begin(), m.first_triangle.end(), begin) - 1;
     std::size_t o = static_cast<std::size_t>(obj - m.first_triangle.begin());
@@ -190,6 +197,11 @@ void setup_and_bin(FrameMemory& m, const SetupParams& params, const ChunkGrid& g
                 continue;
             }
             ++st.triangles_binned;
+            if (!objects.empty()) {
+                const std::uint32_t t = m.objects[o].sources[g - m.first_triangle[o]];
+                m.sources[id] = {static_cast<std::uint32_t>(o + 1), t + 1,
+                                 world_face_normal(*objects[o].mesh, t, objects[o].transform)};
+            }
             ++id;
             st.bin_entries += static_cast<std::uint64_t>(entries);
         }
@@ -227,7 +239,8 @@ int hardware_threads() { return std::max(1, tbb::info::default_concurrency()); }
 
 }  // namespace
 
-Stats render_frame(const Scene& scene, FrameMemory& m, FrameBuffer& fb) {
+Stats render_frame(const Scene& scene, const RenderOutputs& outputs, FrameMemory& m,
+                   FrameBuffer& fb) {
     Stats total;
     const auto start = std::chrono::steady_clock::now();
     const Options& opt = scene.options;
@@ -244,6 +257,10 @@ Stats render_frame(const Scene& scene, FrameMemory& m, FrameBuffer& fb) {
     fb.rgba.resize(pixels * 4);
     fb.depth.resize(pixels);
     const FrameTarget target{fb.rgba.data(), fb.depth.data(), fb.width, fb.height};
+    fb.eye_depth.resize(outputs.depth ? pixels : 0);
+    fb.object_id.resize(outputs.object_id ? pixels : 0);
+    fb.primitive_id.resize(outputs.primitive_id ? pixels : 0);
+    fb.normal.resize(outputs.normal ? pixels * 3 : 0);
 
     // The frame's parameters, once.
     m.lighting = lighting_environment(scene);
@@ -255,6 +272,14 @@ Stats render_frame(const Scene& scene, FrameMemory& m, FrameBuffer& fb) {
         scene.width, scene.height,
         opt.shading};
     RasterParams rp = raster_params(scene);
+    const auto data_or_null = [](auto& image) { return image.empty() ? nullptr : image.data(); };
+    OutputTarget output_target = output_view(scene, view);
+    output_target.eye_depth = data_or_null(fb.eye_depth);
+    output_target.object = data_or_null(fb.object_id);
+    output_target.primitive = data_or_null(fb.primitive_id);
+    output_target.normal = data_or_null(fb.normal);
+    const std::span<const Object> source_objects =
+        outputs.any() ? std::span<const Object>(scene.objects) : std::span<const Object>();
 
     std::size_t slices = 0;  // of the frame's triangles, each set up and binned by one worker
     m.arena->execute([&] {
@@ -266,6 +291,7 @@ Stats render_frame(const Scene& scene, FrameMemory& m, FrameBuffer& fb) {
                 const Object& o = scene.objects[i];
                 const Shading shading =
                     object_shading(scene.materials[o.material], *o.mesh, opt.shading);
+                m.objects[i].record_sources = outputs.any();
                 geometry(o, shading, gp, m.geometry_scratch.local(), m.objects[i], m.stats.local());
             });
         }
@@ -278,6 +304,12 @@ Stats render_frame(const Scene& scene, FrameMemory& m, FrameBuffer& fb) {
             const std::size_t n = m.first_triangle.back();
             m.primitives.ensure(n);
             prepare_pixel_lighting(m, scene, n);
+            if (outputs.any()) {
+                m.sources.ensure(n);
+                output_target.primitives = m.primitives.span().data();
+                output_target.sources = m.sources.span().data();
+                rp.outputs = &output_target;
+            }
             rp.shading = ShadingContext{m.materials, &m.lighting, m.lit_planes.span(),
                                         m.fast_terms.span(), m.specular_tables};
             SetupParams sp;
@@ -292,8 +324,8 @@ Stats render_frame(const Scene& scene, FrameMemory& m, FrameBuffer& fb) {
                                            std::max<std::size_t>(1, n / 4096 + 1));
             while (m.slices.size() < slices) m.slices.emplace_back(&m.heap);
             tbb::parallel_for(std::size_t{0}, slices, [&](std::size_t s) {
-                setup_and_bin(m, sp, rp.grid, n * s / slices, n * (s + 1) / slices, m.slices[s],
-                              m.stats.local());
+                setup_and_bin(m, sp, rp.grid, source_objects, n * s / slices, n * (s + 1) / slices,
+                              m.slices[s], m.stats.local());
             });
         }
         // Rasterization half, per chunk.

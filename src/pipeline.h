@@ -19,7 +19,9 @@ struct FrameMemoryDeleter {
 using FrameMemoryPtr = std::unique_ptr<FrameMemory, FrameMemoryDeleter>;
 FrameMemoryPtr make_frame_memory();
 
-// Renders `scene` (already validated) into `fb`; returns the frame's statistics.
-Stats render_frame(const Scene& scene, FrameMemory& memory, FrameBuffer& fb);
+// Renders `scene` (already validated) into `fb`, with the outputs asked for; returns the frame's
+// statistics.
+Stats render_frame(const Scene& scene, const RenderOutputs& outputs, FrameMemory& memory,
+                   FrameBuffer& fb);
 
 }  // namespace tessera

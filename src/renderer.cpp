@@ -19,6 +19,10 @@ Renderer::Renderer() : impl_(std::make_unique<Impl>()) {}
 Renderer::~Renderer() = default;
 
 const Stats& Renderer::render(const Scene& scene, FrameBuffer& out) {
+    return render(scene, out, RenderOutputs{});
+}
+
+const Stats& Renderer::render(const Scene& scene, FrameBuffer& out, const RenderOutputs& outputs) {
     validate(scene, "scene");
     // More threads than cores is the caller's choice (Options::threads allows 1024): without
     // raising TBB's limit for the frame, TBB would run fewer and print a warning of its own.
@@ -26,7 +30,7 @@ const Stats& Renderer::render(const Scene& scene, FrameBuffer& out) {
     if (scene.options.threads > tbb::info::default_concurrency())
         allow.emplace(tbb::global_control::max_allowed_parallelism,
                       static_cast<std::size_t>(scene.options.threads));
-    impl_->stats = render_frame(scene, *impl_->memory, out);
+    impl_->stats = render_frame(scene, outputs, *impl_->memory, out);
     return impl_->stats;
 }
 

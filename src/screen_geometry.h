@@ -40,12 +40,17 @@ struct GeometryOutput {
         : vertices(FrameAllocator<ScreenVertex>(heap)),
           attributes(FrameAllocator<VertexAttributes>(heap)),
           triangles(FrameAllocator<IndexTriangle>(heap)),
-          face_colours(FrameAllocator<glm::vec4>(heap)) {}
+          face_colours(FrameAllocator<glm::vec4>(heap)),
+          sources(FrameAllocator<std::uint32_t>(heap)) {}
 
     FrameVector<ScreenVertex> vertices;
     FrameVector<VertexAttributes> attributes;  // one per vertex
     FrameVector<IndexTriangle> triangles;      // accepted and clipped-fan triangles
     FrameVector<glm::vec4> face_colours;       // one per triangle when flat shaded, else empty
+    // One per triangle when `record_sources`: the index of the mesh triangle it is (or is a
+    // clipped piece of), for the outputs that name triangles; else empty.
+    FrameVector<std::uint32_t> sources;
+    bool record_sources = false;
     std::uint32_t material = 0;
     Shading shading = Shading::Gouraud;  // the material's, or the scene's
 
@@ -54,6 +59,7 @@ struct GeometryOutput {
         attributes.clear();
         triangles.clear();
         face_colours.clear();
+        sources.clear();
     }
 };
 

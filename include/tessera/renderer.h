@@ -14,11 +14,32 @@
 
 namespace tessera {
 
+// The per-pixel outputs besides colour that a frame may also produce (docs/outputs.md). Each
+// costs only when asked for: a frame without them runs the colour path alone.
+struct RenderOutputs {
+    bool depth = false;         // FrameBuffer::eye_depth
+    bool object_id = false;     // FrameBuffer::object_id
+    bool primitive_id = false;  // FrameBuffer::primitive_id
+    bool normal = false;        // FrameBuffer::normal
+    bool any() const { return depth || object_id || primitive_id || normal; }
+};
+
+// Images are row-major, row 0 at the top. The outputs not asked for are left empty. With
+// anti-aliasing each output pixel describes the opaque surface most of its samples show
+// (docs/outputs.md); transparent surfaces appear in colour only.
 struct FrameBuffer {
     int width = 0;
     int height = 0;
-    ImageVector<std::uint8_t> rgba;  // width*height*4, row 0 at the top, sRGB-encoded as given
+    ImageVector<std::uint8_t> rgba;  // width*height*4, sRGB-encoded as given
     ImageVector<float> depth;        // width*height, window depth in [0,1], 1 = far / cleared
+    // width*height: linear eye depth in scene units, the distance along the viewing direction
+    // (-VPN) from the plane of the projection reference point (the eye); +inf where nothing
+    ImageVector<float> eye_depth;
+    ImageVector<std::uint32_t> object_id;     // width*height: 1 + index into Scene::objects, 0 none
+    ImageVector<std::uint32_t> primitive_id;  // width*height: 1 + index into the object's
+                                              // Mesh::triangles, 0 none
+    ImageVector<float> normal;  // width*height*3: world-space unit face normal (by the triangle's
+                                // winding, counter-clockwise = front); 0 where nothing
 };
 
 class Renderer {
@@ -31,6 +52,8 @@ class Renderer {
     // Renders one frame of `scene` into `out` (resized as needed). Throws tessera::Error for an
     // invalid scene. The returned stats are also kept in stats().
     const Stats& render(const Scene& scene, FrameBuffer& out);
+    // The same, and the outputs asked for in `outputs`; the colour is bit for bit the same.
+    const Stats& render(const Scene& scene, FrameBuffer& out, const RenderOutputs& outputs);
     const Stats& stats() const;
 
   private:

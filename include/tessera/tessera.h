@@ -4,6 +4,7 @@
 #include "tessera/error.h"
 #include "tessera/loaders.h"
 #include "tessera/options.h"
+#include "tessera/output_files.h"
 #include "tessera/renderer.h"
 #include "tessera/scene.h"
 #include "tessera/stats.h"

@@ -18,10 +18,12 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/atomic_file.h"
 #include "tessera/error.h"
 #include "tessera/renderer.h"
 
@@ -37,18 +39,41 @@ void on_png_error(png_structp png, png_const_charp msg) {
 }
 void on_png_warning(png_structp, png_const_charp) {}
 
-bool write_image(png_structp png, png_infop info, std::FILE* f, const FrameBuffer& fb) {
+// Rows of `bytes_per_row` bytes from `pixels`; 16-bit samples are given in native order and
+// swapped to PNG's big-endian order by libpng.
+bool write_image(png_structp png, png_infop info, std::FILE* f, int width, int height,
+                 int bit_depth, int colour_type, const std::uint8_t* pixels,
+                 std::size_t bytes_per_row) {
     if (setjmp(png_jmpbuf(png))) return false;
     png_init_io(png, f);
-    png_set_IHDR(png, info, static_cast<png_uint_32>(fb.width), static_cast<png_uint_32>(fb.height),
-                 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+    png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height),
+                 bit_depth, colour_type, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                  PNG_FILTER_TYPE_DEFAULT);
     png_set_compression_level(png, 3);  // fast: renders are written often, read rarely
     png_write_info(png, info);
-    for (int y = 0; y < fb.height; ++y)
-        png_write_row(png, fb.rgba.data() + static_cast<std::size_t>(y) * fb.width * 4);
+    if (bit_depth == 16) png_set_swap(png);
+    for (int y = 0; y < height; ++y)
+        png_write_row(
+            png, const_cast<std::uint8_t*>(pixels) + static_cast<std::size_t>(y) * bytes_per_row);
     png_write_end(png, nullptr);
     return true;
+}
+
+// One PNG into `f`; "" or why not.
+std::string write_png_file(std::FILE* f, int width, int height, int bit_depth, int colour_type,
+                           const std::uint8_t* pixels, std::size_t bytes_per_row) {
+    char error[256] = "";
+    std::string failure;
+    png_structp png =
+        png_create_write_struct(PNG_LIBPNG_VER_STRING, error, on_png_error, on_png_warning);
+    png_infop info = png ? png_create_info_struct(png) : nullptr;
+    if (!png || !info)
+        failure = "out of memory";
+    else if (!write_image(png, info, f, width, height, bit_depth, colour_type, pixels,
+                          bytes_per_row))
+        failure = error;
+    png_destroy_write_struct(png ? &png : nullptr, info ? &info : nullptr);
+    return failure;
 }
 
 // The temporary files being written, for the signal handler to remove: fixed slots of plain
@@ -143,14 +168,12 @@ void remove_partial_output_on_signals() {
     }
 }
 
-void write_png(const FrameBuffer& fb, const std::string& path) {
+void write_atomically(const std::string& path, const std::string& what,
+                      const std::function<std::string(std::FILE*)>& write) {
     const auto fail = [&](const std::string& why) {
-        return Error(fmt::format("{}: cannot write PNG: {}", path.empty() ? "''" : path, why));
+        return Error(fmt::format("{}: cannot write {}: {}", path.empty() ? "''" : path, what, why));
     };
     if (path.empty()) throw fail("the output path is empty");
-    if (fb.width <= 0 || fb.height <= 0 ||
-        fb.rgba.size() != static_cast<std::size_t>(fb.width) * fb.height * 4)
-        throw Error(fmt::format("{}: frame buffer is empty or inconsistent", path));
     if (const std::string why = refuse_target(path); !why.empty()) throw fail(why);
 
     // A hidden, unique name beside the target, so that the rename stays within one file system.
@@ -177,15 +200,7 @@ void write_png(const FrameBuffer& fb, const std::string& path) {
         failure = std::strerror(errno);
         close(fd);
     } else {
-        char error[256] = "";
-        png_structp png =
-            png_create_write_struct(PNG_LIBPNG_VER_STRING, error, on_png_error, on_png_warning);
-        png_infop info = png ? png_create_info_struct(png) : nullptr;
-        if (!png || !info)
-            failure = "out of memory";
-        else if (!write_image(png, info, f, fb))
-            failure = error;
-        png_destroy_write_struct(png ? &png : nullptr, info ? &info : nullptr);
+        failure = write(f);
         // Flushed and on disk before the rename, so that a crash after it cannot leave an
         // empty or partial file under the target's name.
         if (failure.empty() && (std::fflush(f) != 0 || fsync(fileno(f)) != 0))
@@ -203,6 +218,30 @@ void write_png(const FrameBuffer& fb, const std::string& path) {
         fsync(d);
         close(d);
     }
+}
+
+void write_png(const FrameBuffer& fb, const std::string& path) {
+    if (path.empty()) throw Error("'': cannot write PNG: the output path is empty");
+    if (fb.width <= 0 || fb.height <= 0 ||
+        fb.rgba.size() != static_cast<std::size_t>(fb.width) * fb.height * 4)
+        throw Error(fmt::format("{}: frame buffer is empty or inconsistent", path));
+    write_atomically(path, "PNG", [&](std::FILE* f) {
+        return write_png_file(f, fb.width, fb.height, 8, PNG_COLOR_TYPE_RGBA, fb.rgba.data(),
+                              static_cast<std::size_t>(fb.width) * 4);
+    });
+}
+
+void write_png16(const std::string& path, int width, int height, int channels,
+                 const std::uint16_t* samples) {
+    if (width <= 0 || height <= 0 || (channels != 1 && channels != 3))
+        throw Error(fmt::format("{}: a 16-bit PNG needs a non-empty image of 1 or 3 channels",
+                                path.empty() ? "''" : path));
+    write_atomically(path, "PNG", [&](std::FILE* f) {
+        return write_png_file(f, width, height, 16,
+                              channels == 1 ? PNG_COLOR_TYPE_GRAY : PNG_COLOR_TYPE_RGB,
+                              reinterpret_cast<const std::uint8_t*>(samples),
+                              static_cast<std::size_t>(width) * channels * 2);
+    });
 }
 
 }  // namespace tessera

@@ -140,6 +140,7 @@ ClipCounters clip_object(std::span<const Triangle> triangles,
         if (cls == TriangleClass::Accept) {
             out.triangles.push_back({{tri.v[0], tri.v[1], tri.v[2]}});
             if (flat) out.face_colours.push_back(face_lit[i]);
+            if (out.record_sources) out.sources.push_back(static_cast<std::uint32_t>(i));
             continue;
         }
         const std::uint8_t crossing = codes[tri.v[0]] | codes[tri.v[1]] | codes[tri.v[2]];
@@ -166,6 +167,7 @@ ClipCounters clip_object(std::span<const Triangle> triangles,
         for (int k = 1; k + 1 < poly.count; ++k) {
             out.triangles.push_back({{index[0], index[k], index[k + 1]}});
             if (flat) out.face_colours.push_back(face_lit[i]);
+            if (out.record_sources) out.sources.push_back(static_cast<std::uint32_t>(i));
         }
         counters.from_clipping += static_cast<std::uint64_t>(poly.count - 2);
     }

@@ -24,4 +24,14 @@ void modeling_transform(const Mesh& mesh, const ModelingMatrices& m, WorldMesh& 
     }
 }
 
+glm::vec3 world_face_normal(const Mesh& mesh, std::size_t t, const glm::mat4& transform) {
+    const glm::dmat4 m(transform);
+    glm::dvec3 w[3];
+    for (int k = 0; k < 3; ++k)
+        w[k] = glm::dvec3(m * glm::dvec4(glm::dvec3(mesh.positions[mesh.triangles[t].v[k]]), 1.0));
+    const glm::dvec3 n = glm::cross(w[1] - w[0], w[2] - w[0]);
+    const double len = glm::length(n);
+    return len > 0.0 ? glm::vec3(n / len) : glm::vec3(0.0f);
+}
+
 }  // namespace tessera

@@ -2,6 +2,8 @@
 // one composite matrix per object; normals through its inverse transpose.
 #pragma once
 
+#include <cstddef>
+
 #include <glm/glm.hpp>
 
 #include "geometry/types.h"
@@ -17,5 +19,10 @@ ModelingMatrices modeling_matrices(const glm::mat4& transform);
 
 // Transforms every vertex (and normal, if the mesh has them) into `out`, reusing its memory.
 void modeling_transform(const Mesh& mesh, const ModelingMatrices& m, WorldMesh& out);
+
+// The world-space unit normal of triangle `t` of `mesh` under `transform`, on its front side
+// (counter-clockwise corners), from the transformed corners in double; zero for a triangle that
+// has no area in float.
+glm::vec3 world_face_normal(const Mesh& mesh, std::size_t t, const glm::mat4& transform);
 
 }  // namespace tessera

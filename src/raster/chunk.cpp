@@ -80,6 +80,7 @@ void raster_chunk_opaque(const BinnedFrame& frame, const RasterParams& params,
     {
         ScopedTimer t(st.stage_ms.framebuffer);
         write_chunk(cc, dc.depth, fb);
+        if (params.outputs) write_chunk_outputs(dc, *params.outputs);
     }
 }
 
@@ -197,6 +198,7 @@ void raster_chunk_fragments(const BinnedFrame& frame, const RasterParams& params
     {
         ScopedTimer t(st.stage_ms.framebuffer);
         write_chunk(cc, cs.resolved_depth.data(), fb);
+        if (params.outputs) write_chunk_outputs(dc, *params.outputs);
     }
 }
 
@@ -213,6 +215,7 @@ void raster_chunk(const BinnedFrame& frame, const RasterParams& params, int chun
     if (empty) {  // nothing to depth-test, shade or blend: the background, at frame-buffer speed
         ScopedTimer t(st.stage_ms.framebuffer);
         write_empty_chunk(rect, params.background, fb);
+        if (params.outputs) write_empty_chunk_outputs(rect, *params.outputs);
         return;
     }
     if (!transparent && !params.antialiased())

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <bit>
 #include <cstring>
+#include <limits>
 
 namespace tessera {
 
@@ -33,6 +34,67 @@ void write_empty_chunk(const ChunkRect& r, const glm::vec4& background, const Fr
         for (int x = 0; x < r.w; ++x) std::memcpy(rgba + 4 * x, &packed, 4);
         std::fill_n(fb.depth + row, r.w, 1.0f);
     }
+}
+
+namespace {
+
+// The primitive most of a pixel's samples name; kNoPrimitive when the background wins.
+std::uint32_t majority(const std::uint32_t* ids, int n) {
+    std::uint32_t best = kNoPrimitive;
+    int best_count = 0;
+    for (int s = 0; s < n; ++s) {
+        int count = 0;
+        for (int t = 0; t < n; ++t) count += ids[t] == ids[s];
+        if (count > best_count || (count == best_count && ids[s] < best)) {
+            best = ids[s];
+            best_count = count;
+        }
+    }
+    return best;
+}
+
+void write_background(const OutputTarget& out, std::size_t pixel, int n) {
+    if (out.eye_depth)
+        std::fill_n(out.eye_depth + pixel, n, std::numeric_limits<float>::infinity());
+    if (out.object) std::fill_n(out.object + pixel, n, 0u);
+    if (out.primitive) std::fill_n(out.primitive + pixel, n, 0u);
+    if (out.normal) std::fill_n(out.normal + pixel * 3, 3 * n, 0.0f);
+}
+
+}  // namespace
+
+void write_chunk_outputs(const DepthChunk& dc, const OutputTarget& out) {
+    const ChunkRect& r = dc.rect;
+    for (int y = 0; y < r.h; ++y) {
+        const int py = r.y0 + y;
+        for (int x = 0; x < r.w; ++x) {
+            const int px = r.x0 + x;
+            const int local = y * r.w + x;
+            const std::size_t pixel = static_cast<std::size_t>(py) * out.width + px;
+            const std::uint32_t id =
+                dc.samples == 1 ? dc.id[local] : majority(dc.id + local * dc.samples, dc.samples);
+            if (id == kNoPrimitive) {
+                write_background(out, pixel, 1);
+                continue;
+            }
+            const PrimitiveSource& src = out.sources[id];
+            if (out.object) out.object[pixel] = src.object;
+            if (out.primitive) out.primitive[pixel] = src.triangle;
+            if (out.normal) std::memcpy(out.normal + pixel * 3, &src.normal, 3 * sizeof(float));
+            if (out.eye_depth) {
+                const Primitive& p = out.primitives[id];
+                const float window = dc.samples == 1 ? dc.depth[local] : p.eval(p.z, px, py);
+                const glm::dvec4 v =
+                    out.window_to_vrc * glm::dvec4(px + 0.5, py + 0.5, double(window), 1.0);
+                out.eye_depth[pixel] = static_cast<float>(out.prp_n - v.z / v.w);
+            }
+        }
+    }
+}
+
+void write_empty_chunk_outputs(const ChunkRect& r, const OutputTarget& out) {
+    for (int y = 0; y < r.h; ++y)
+        write_background(out, static_cast<std::size_t>(r.y0 + y) * out.width + r.x0, r.w);
 }
 
 }  // namespace tessera

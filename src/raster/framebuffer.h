@@ -27,4 +27,38 @@ void write_chunk(const ColourChunk& colour, const float* depth, const FrameTarge
 // A chunk no primitive touches: the background colour and the cleared depth (1), directly.
 void write_empty_chunk(const ChunkRect& rect, const glm::vec4& background, const FrameTarget& fb);
 
+// The outputs besides colour (docs/outputs.md): what a primitive stands for in the scene, kept
+// beside the frame's primitives (same index) only in frames that ask for outputs.
+struct PrimitiveSource {
+    std::uint32_t object;    // 1-based index into Scene::objects
+    std::uint32_t triangle;  // 1-based index into that object's Mesh::triangles (clipping's
+                             // pieces keep their triangle's)
+    glm::vec3 normal;        // world-space unit normal of the whole triangle, by its winding
+};
+
+// Where a frame's outputs go and how window depth becomes eye depth. A null image is not
+// requested. Built once per frame; every chunk reads it and writes only its own pixels.
+struct OutputTarget {
+    const Primitive* primitives;
+    const PrimitiveSource* sources;
+    // Window coordinates (x, y in pixels, depth in [0,1]) -> view reference coordinates: eye
+    // depth is the distance from the plane of the projection reference point along -VPN.
+    glm::dmat4 window_to_vrc;
+    double prp_n;           // the projection reference point's n coordinate in VRC
+    float* eye_depth;       // width * height; +inf where nothing was drawn
+    std::uint32_t* object;  // width * height; 0 where nothing was drawn
+    std::uint32_t* primitive;
+    float* normal;  // width * height * 3; 0 where nothing was drawn
+    int width, height;
+};
+
+// A chunk's outputs from its depth chunk, after the depth check: each pixel describes the opaque
+// primitive most of its samples show (ties to the earlier primitive, and to a primitive over the
+// background), its depth taken at the pixel centre. With one sample a pixel that is simply the
+// primitive the depth check kept, at the depth it kept.
+void write_chunk_outputs(const DepthChunk& dc, const OutputTarget& out);
+
+// A chunk no primitive touches: background in every output.
+void write_empty_chunk_outputs(const ChunkRect& rect, const OutputTarget& out);
+
 }  // namespace tessera

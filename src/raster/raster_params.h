@@ -11,6 +11,8 @@
 
 namespace tessera {
 
+struct OutputTarget;
+
 struct RasterParams {
     ChunkGrid grid;
     DepthFunc depth_func = DepthFunc::Less;
@@ -23,6 +25,7 @@ struct RasterParams {
     bool any_texture = false;   // some material is textured: else the texture stages are skipped
     int fragment_capacity = 0;  // fragments a chunk's pool holds (limits.h)
     ShadingContext shading;     // materials and per-pixel lighting
+    const OutputTarget* outputs = nullptr;  // depth, IDs, normals: only when asked for
 
     bool antialiased() const { return pattern->count > 1; }
 };

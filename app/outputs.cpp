@@ -1,0 +1,117 @@
+// The CLI's --outputs: parsing the list, naming the files, and the 16-bit PNG encodings of depth
+// and object IDs (docs/outputs.md). The values themselves come from Renderer::render.
+#include "outputs.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "tessera/error.h"
+#include "tessera/output_files.h"
+
+namespace tessera::cli {
+namespace {
+
+constexpr const char* kNames = "rgb, depth, object_id, primitive_id, normal";
+
+std::vector<std::size_t> shape(const FrameBuffer& fb, std::size_t channels = 1) {
+    std::vector<std::size_t> s{static_cast<std::size_t>(fb.height),
+                               static_cast<std::size_t>(fb.width)};
+    if (channels > 1) s.push_back(channels);
+    return s;
+}
+
+// Eye depth over the camera's depth range [near, far] to 1 .. 65535, linearly, rounded; 0 where
+// nothing was drawn. A preview a PNG viewer shows: the .npy holds the values.
+std::vector<std::uint16_t> depth_png(const FrameBuffer& fb, const Scene& scene) {
+    const double near = double(scene.camera.prp.z) - scene.camera.front;
+    const double far = double(scene.camera.prp.z) - scene.camera.back;
+    std::vector<std::uint16_t> out(fb.eye_depth.size());
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        const double d = fb.eye_depth[i];
+        if (std::isinf(d)) {
+            out[i] = 0;
+            continue;
+        }
+        const double t = std::clamp((d - near) / (far - near), 0.0, 1.0);
+        out[i] = static_cast<std::uint16_t>(1 + std::lround(t * 65534.0));
+    }
+    return out;
+}
+
+}  // namespace
+
+OutputList parse_outputs(const std::string& list) {
+    OutputList out;
+    if (list.empty()) return out;
+    out.rgb = false;
+    std::size_t start = 0;
+    while (start <= list.size()) {
+        const std::size_t comma = std::min(list.find(',', start), list.size());
+        const std::string name = list.substr(start, comma - start);
+        if (name == "rgb")
+            out.rgb = true;
+        else if (name == "depth")
+            out.extra.depth = true;
+        else if (name == "object_id")
+            out.extra.object_id = true;
+        else if (name == "primitive_id")
+            out.extra.primitive_id = true;
+        else if (name == "normal")
+            out.extra.normal = true;
+        else
+            throw Error(fmt::format("--outputs: unknown output '{}' (expected a list of: {})", name,
+                                    kNames));
+        start = comma + 1;
+    }
+    return out;
+}
+
+std::string output_path(const std::string& path, const std::string& name, const std::string& ext) {
+    std::string base = path;
+    if (base.size() >= 4) {
+        std::string tail = base.substr(base.size() - 4);
+        std::transform(tail.begin(), tail.end(), tail.begin(),
+                       [](unsigned char c) { return std::tolower(c); });
+        if (tail == ".png") base.resize(base.size() - 4);
+    }
+    return base + "." + name + ext;
+}
+
+std::vector<std::string> write_outputs(const FrameBuffer& fb, const Scene& scene,
+                                       const OutputList& list, const std::string& path) {
+    std::vector<std::string> written;
+    if (list.rgb) {
+        write_png(fb, path);
+        written.push_back(path);
+    }
+    const auto npy = [&](const std::string& name, const char* descr, const auto& image,
+                         std::size_t channels) {
+        const std::string p = output_path(path, name, ".npy");
+        write_npy(p, descr, shape(fb, channels), image.data(), image.size() * sizeof(image[0]));
+        written.push_back(p);
+    };
+    if (list.extra.depth) {
+        npy("depth", "<f4", fb.eye_depth, 1);
+        const std::string p = output_path(path, "depth", ".png");
+        write_png16(p, fb.width, fb.height, 1, depth_png(fb, scene).data());
+        written.push_back(p);
+    }
+    if (list.extra.object_id) {
+        npy("object_id", "<u4", fb.object_id, 1);
+        // Exact in 16 bits while the scene has fewer than 65,536 objects; else the .npy only.
+        if (scene.objects.size() <= std::numeric_limits<std::uint16_t>::max()) {
+            std::vector<std::uint16_t> ids(fb.object_id.begin(), fb.object_id.end());
+            const std::string p = output_path(path, "object_id", ".png");
+            write_png16(p, fb.width, fb.height, 1, ids.data());
+            written.push_back(p);
+        }
+    }
+    if (list.extra.primitive_id) npy("primitive_id", "<u4", fb.primitive_id, 1);
+    if (list.extra.normal) npy("normal", "<f4", fb.normal, 3);
+    return written;
+}
+
+}  // namespace tessera::cli
