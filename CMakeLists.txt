@@ -13,6 +13,7 @@ option(TESSERA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(TESSERA_BUILD_TESTS "Build the test suite" ON)
 option(TESSERA_BUILD_BENCH "Build the benchmarks" ON)
 option(TESSERA_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; docs/testing.md)" OFF)
+option(TESSERA_PYTHON "Build the Python module (pybind11) when pybind11 is found" ON)
 option(TESSERA_REQUIRE_REFERENCE
   "Fail to configure without OSMesa, so that the differential tests cannot vanish (scripts/test.sh)" OFF)
 
@@ -77,6 +78,18 @@ if(TESSERA_BUILD_TESTS)
 endif()
 if(TESSERA_FUZZ)
   add_subdirectory(tests/fuzz)
+endif()
+# The Python module: not under the sanitizers, whose runtime the interpreter would have to load
+# first.
+if(TESSERA_PYTHON AND NOT TESSERA_SANITIZE)
+  find_package(Python COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG QUIET)
+  if(pybind11_FOUND AND Python_FOUND)
+    add_subdirectory(python)
+  else()
+    message(STATUS "pybind11 or Python development files not found: no Python module "
+      "(scripts/setup-debian.sh installs pybind11-dev and python3-dev)")
+  endif()
 endif()
 if(TESSERA_BUILD_BENCH)
   find_package(benchmark QUIET)

@@ -198,9 +198,9 @@ void setup_and_bin(FrameMemory& m, const SetupParams& params, const ChunkGrid& g
             }
             ++st.triangles_binned;
             if (!objects.empty()) {
-                const std::uint32_t t = m.objects[o].sources[g - m.first_triangle[o]];
-                m.sources[id] = {static_cast<std::uint32_t>(o + 1), t + 1,
-                                 world_face_normal(*objects[o].mesh, t, objects[o].transform)};
+                const std::uint32_t tri = m.objects[o].sources[g - m.first_triangle[o]];
+                m.sources[id] = {static_cast<std::uint32_t>(o + 1), tri + 1,
+                                 world_face_normal(*objects[o].mesh, tri, objects[o].transform)};
             }
             ++id;
             st.bin_entries += static_cast<std::uint64_t>(entries);

@@ -182,7 +182,9 @@ TEST(Outputs, AntialiasingKeepsTheIdsOfPixelsWhollyInsideOneSurface) {
                 const std::size_t i = static_cast<std::size_t>(py) * kW + px;
                 ASSERT_EQ(fb.object_id[i], e.object) << px << "," << py;
                 ASSERT_EQ(fb.primitive_id[i], e.primitive) << px << "," << py;
-                if (e.object) ASSERT_NEAR(fb.eye_depth[i], plain.eye_depth[i], 1e-4f * e.depth);
+                if (e.object) {
+                    ASSERT_NEAR(fb.eye_depth[i], plain.eye_depth[i], 1e-4f * e.depth);
+                }
                 ++same;
             }
         EXPECT_GT(same, kW * kH / 2);

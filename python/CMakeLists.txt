@@ -1,0 +1,17 @@
+# The Python module (docs/python.md), built into build/python/tessera so that the build tree
+# imports it with PYTHONPATH=build/python; its pytest suite runs under ctest.
+pybind11_add_module(_tessera tessera_module.cpp)
+target_link_libraries(_tessera PRIVATE tessera)
+target_compile_options(_tessera PRIVATE ${TESSERA_WARNINGS})
+set(TESSERA_PYTHON_DIR ${PROJECT_BINARY_DIR}/python)
+set_target_properties(_tessera PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${TESSERA_PYTHON_DIR}/tessera)
+foreach(f __init__.py __init__.pyi py.typed)
+  configure_file(tessera/${f} ${TESSERA_PYTHON_DIR}/tessera/${f} COPYONLY)
+endforeach()
+
+if(TESSERA_BUILD_TESTS)
+  add_test(NAME Python.pytest
+    COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  set_tests_properties(Python.pytest PROPERTIES TIMEOUT 300
+    ENVIRONMENT "PYTHONPATH=${TESSERA_PYTHON_DIR};TESSERA_CLI=$<TARGET_FILE:tessera_cli>;TESSERA_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endif()

@@ -1,0 +1,167 @@
+"""The Python module against the CLI and against facts of the scene (docs/python.md).
+
+Run from the build tree: PYTHONPATH=build/python python3 -m pytest python/tests
+(ctest runs it as Python.pytest, with TESSERA_CLI set to the CLI it built).
+"""
+
+import os
+import struct
+import subprocess
+import threading
+import zlib
+
+import numpy as np
+import pytest
+
+import tessera
+
+SOURCE = os.environ.get(
+    "TESSERA_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", "..")
+)
+SCENE = os.path.join(SOURCE, "scenes", "examples", "look_at.json")
+ALL = ["rgb", "depth", "object_id", "primitive_id", "normal"]
+W, H = 96, 54
+
+
+def read_png(path):
+    """A non-interlaced 8- or 16-bit PNG (grey, RGB or RGBA) to an array: the decoder tessera's
+    outputs need, written here so that the test depends on nothing tessera wrote."""
+    data = open(path, "rb").read()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n"
+    pos, idat, header = 8, b"", None
+    while pos < len(data):
+        (length,) = struct.unpack(">I", data[pos : pos + 4])
+        kind, body = data[pos + 4 : pos + 8], data[pos + 8 : pos + 8 + length]
+        if kind == b"IHDR":
+            header = struct.unpack(">IIBBBBB", body)
+        elif kind == b"IDAT":
+            idat += body
+        pos += 12 + length
+    width, height, depth, colour, _, _, interlace = header
+    assert interlace == 0
+    channels = {0: 1, 2: 3, 6: 4}[colour]
+    bpp = channels * depth // 8
+    raw = zlib.decompress(idat)
+    stride = width * bpp
+    rows, prev = [], bytearray(stride)
+    for y in range(height):
+        f = raw[y * (stride + 1)]
+        line = bytearray(raw[y * (stride + 1) + 1 : (y + 1) * (stride + 1)])
+        for i in range(stride):
+            a = line[i - bpp] if i >= bpp else 0
+            b = prev[i]
+            c = prev[i - bpp] if i >= bpp else 0
+            if f == 1:
+                line[i] = (line[i] + a) & 255
+            elif f == 2:
+                line[i] = (line[i] + b) & 255
+            elif f == 3:
+                line[i] = (line[i] + (a + b) // 2) & 255
+            elif f == 4:
+                p = a + b - c
+                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+                pred = a if pa <= pb and pa <= pc else (b if pb <= pc else c)
+                line[i] = (line[i] + pred) & 255
+        rows.append(bytes(line))
+        prev = line
+    dtype = np.uint8 if depth == 8 else np.dtype(">u2")
+    return np.frombuffer(b"".join(rows), dtype=dtype).reshape(height, width, channels)
+
+
+@pytest.fixture(scope="module")
+def frame():
+    scene = tessera.load_scene(SCENE, width=W, height=H)
+    r = tessera.Renderer()
+    return scene, r.render(scene, ALL), r.stats
+
+
+def test_arrays_have_the_documented_shapes_and_types(frame):
+    _, images, _ = frame
+    assert images["rgb"].shape == (H, W, 4) and images["rgb"].dtype == np.uint8
+    assert images["depth"].shape == (H, W) and images["depth"].dtype == np.float32
+    assert images["object_id"].dtype == np.uint32
+    assert images["primitive_id"].dtype == np.uint32
+    assert images["normal"].shape == (H, W, 3) and images["normal"].dtype == np.float32
+    # Views of the frame's own memory, not copies.
+    assert all(not a.flags.owndata for a in images.values())
+
+
+def test_outputs_agree_with_each_other(frame):
+    scene, images, _ = frame
+    ids, depth, normal = images["object_id"], images["depth"], images["normal"]
+    background = ids == 0
+    assert set(np.unique(ids)) == set(range(scene.objects + 1))
+    assert np.all(np.isinf(depth[background])) and np.all(depth[~background] > 0)
+    assert np.all(images["primitive_id"][background] == 0)
+    assert np.all(images["primitive_id"][~background] > 0)
+    length = np.linalg.norm(normal, axis=2)
+    assert np.allclose(length[~background], 1.0, atol=1e-5)
+    assert np.all(length[background] == 0)
+
+
+def test_stats_are_a_dict(frame):
+    scene, _, stats = frame
+    assert stats["objects"] == scene.objects == 4
+    assert stats["triangles_in"] > 0 and stats["pixels_shaded"] > 0
+
+
+def test_python_and_the_cli_agree_bit_for_bit(frame, tmp_path):
+    _, images, _ = frame
+    out = tmp_path / "out.png"
+    cli = os.environ.get("TESSERA_CLI", "tessera")
+    subprocess.run(
+        [cli, "render", SCENE, "--width", str(W), "--height", str(H),
+         "--outputs", ",".join(ALL), "-o", str(out)],
+        check=True, capture_output=True,
+    )
+    assert np.array_equal(read_png(out), images["rgb"])
+    for name in ["depth", "object_id", "primitive_id", "normal"]:
+        a = np.load(tmp_path / f"out.{name}.npy")
+        assert a.dtype == images[name].dtype and a.shape == images[name].shape
+        assert a.tobytes() == images[name].tobytes(), name
+    ids_png = read_png(tmp_path / "out.object_id.png")[:, :, 0]
+    assert np.array_equal(ids_png.astype(np.uint32), images["object_id"])
+    depth_png = read_png(tmp_path / "out.depth.png")[:, :, 0]
+    assert np.array_equal(depth_png == 0, images["object_id"] == 0)
+
+
+def test_every_thread_count_gives_the_same_ids():
+    results = []
+    for threads in (1, 3):
+        scene = tessera.load_scene(SCENE, width=W, height=H)
+        scene.threads = threads
+        scene.antialias = "abuffer16"
+        images, _ = tessera.render(scene, ["object_id", "depth"])
+        results.append(images)
+    assert np.array_equal(results[0]["object_id"], results[1]["object_id"])
+    assert results[0]["depth"].tobytes() == results[1]["depth"].tobytes()
+
+
+def test_the_gil_is_released_while_rendering():
+    scene = tessera.gallery_scene("spheres", 640, 480)
+    scene.threads = 1
+    started, counted = threading.Event(), []
+
+    def work():
+        started.set()
+        tessera.Renderer().render(scene)
+
+    t = threading.Thread(target=work)
+    t.start()
+    started.wait()
+    n = 0
+    while t.is_alive():
+        n += 1
+    t.join()
+    # Holding the GIL, the render would leave this thread a handful of iterations at most.
+    assert n > 1000
+
+
+def test_bad_input_raises_tessera_error_naming_it(tmp_path):
+    with pytest.raises(tessera.Error, match="nothere.json"):
+        tessera.load_scene(str(tmp_path / "nothere.json"))
+    scene = tessera.load_scene(SCENE, width=16, height=16)
+    with pytest.raises(tessera.Error, match="unknown output 'albedo'"):
+        tessera.Renderer().render(scene, ["rgb", "albedo"])
+    with pytest.raises(tessera.Error, match="antialias"):
+        scene.antialias = "ssaa"
