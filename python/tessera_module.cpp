@@ -95,8 +95,7 @@ PYBIND11_MODULE(_tessera, m) {
             "chunk_size", [](const Scene& s) { return s.options.chunk_size; },
             [](Scene& s, int c) { s.options.chunk_size = c; })
         .def_property(
-            "antialias",
-            [](const Scene& s) { return std::string(to_string(s.options.antialias)); },
+            "antialias", [](const Scene& s) { return std::string(to_string(s.options.antialias)); },
             [](Scene& s, const std::string& a) {
                 set_enum(s.options.antialias, a, parse_antialias, "antialias");
             });
@@ -122,8 +121,8 @@ PYBIND11_MODULE(_tessera, m) {
                 if (g.name == name) return std::move(g.scene);
                 names += (names.empty() ? "" : ", ") + g.name;
             }
-            throw Error("gallery:" + name + ": no gallery scene of that name (expected one of: " +
-                        names + ")");
+            throw Error("gallery:" + name +
+                        ": no gallery scene of that name (expected one of: " + names + ")");
         },
         py::arg("name"), py::arg("width") = 640, py::arg("height") = 480);
 
@@ -132,6 +131,5 @@ PYBIND11_MODULE(_tessera, m) {
         .def("render", &render, py::arg("scene"),
              py::arg("outputs") = std::vector<std::string>{"rgb"},
              "Renders one frame; returns a dict of the outputs asked for as NumPy arrays.")
-        .def_property_readonly("stats",
-                               [](const Renderer& r) { return stats_dict(r.stats()); });
+        .def_property_readonly("stats", [](const Renderer& r) { return stats_dict(r.stats()); });
 }

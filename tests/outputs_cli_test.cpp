@@ -1,0 +1,108 @@
+// tessera render --outputs: the files docs/outputs.md names, readable by NumPy, holding what the
+// library renders; a bad output name is one line, exit 2, nothing written.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "tessera/tessera.h"
+#include "test_util.h"
+
+namespace tessera {
+namespace {
+
+namespace fs = std::filesystem;
+
+int run(const std::string& command, std::string* err = nullptr) {
+    const std::string err_path = make_temp_dir() + "/err";
+    const int raw = std::system((command + " 2>" + err_path).c_str());
+    if (err) {
+        std::ifstream f(err_path);
+        *err = std::string(std::istreambuf_iterator<char>(f), {});
+    }
+    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+}
+
+std::string slurp(const fs::path& p) {
+    std::ifstream f(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(f), {});
+}
+
+const std::string kScene = source_path("scenes/examples/look_at.json");
+constexpr int kW = 80, kH = 45;
+
+std::string render_command(const std::string& outputs, const fs::path& out) {
+    return std::string(TESSERA_CLI) + " render " + kScene + " --width 80 --height 45 --outputs " +
+           outputs + " -o " + out.string() + " >/dev/null";
+}
+
+TEST(OutputsCli, AnUnknownOutputIsOneLineAndWritesNothing) {
+    const fs::path dir = make_temp_dir();
+    std::string err;
+    EXPECT_EQ(run(render_command("rgb,albedo", dir / "out.png"), &err), 2);
+    EXPECT_EQ(err.rfind("tessera: error: --outputs: unknown output 'albedo'", 0), 0u) << err;
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+    EXPECT_TRUE(fs::is_empty(dir));
+}
+
+TEST(OutputsCli, FilesAreNamedBesideTheImageAndHoldWhatTheLibraryRenders) {
+    const fs::path dir = make_temp_dir();
+    ASSERT_EQ(run(render_command("depth,object_id,primitive_id,normal", dir / "f.png")), 0);
+    // Without rgb in the list there is no colour image; nothing temporary is left.
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename());
+    std::sort(names.begin(), names.end());
+    EXPECT_EQ(names, (std::vector<std::string>{"f.depth.npy", "f.depth.png", "f.normal.npy",
+                                               "f.object_id.npy", "f.object_id.png",
+                                               "f.primitive_id.npy"}));
+
+    LoadOptions lo;
+    lo.width = kW;
+    lo.height = kH;
+    Renderer r;
+    FrameBuffer fb;
+    r.render(load_scene(kScene, lo), fb, {true, true, true, true});
+    const auto check = [&](const std::string& name, const void* data, std::size_t bytes,
+                           const std::string& dtype, const std::string& shape) {
+        const fs::path p = dir / ("f." + name + ".npy");
+        // NumPy itself parses the header.
+        const std::string py = "python3 -c \"import numpy; a = numpy.load('" + p.string() +
+                               "'); assert a.dtype == numpy.dtype('" + dtype +
+                               "') and a.shape == " + shape + ", (a.dtype, a.shape)\"";
+        EXPECT_EQ(run(py), 0) << name;
+        const std::string file = slurp(p);
+        ASSERT_GT(file.size(), bytes) << name;
+        const std::size_t header = file.size() - bytes;
+        EXPECT_EQ(header % 64, 0u) << name;
+        EXPECT_EQ(std::memcmp(file.data() + header, data, bytes), 0) << name;
+    };
+    check("depth", fb.eye_depth.data(), fb.eye_depth.size() * 4, "<f4", "(45, 80)");
+    check("object_id", fb.object_id.data(), fb.object_id.size() * 4, "<u4", "(45, 80)");
+    check("primitive_id", fb.primitive_id.data(), fb.primitive_id.size() * 4, "<u4", "(45, 80)");
+    check("normal", fb.normal.data(), fb.normal.size() * 4, "<f4", "(45, 80, 3)");
+    for (const char* png : {"f.depth.png", "f.object_id.png"}) {
+        const std::string file = slurp(dir / png);
+        ASSERT_GT(file.size(), 26u);
+        EXPECT_EQ(file[24], 16) << png;  // IHDR bit depth
+        EXPECT_EQ(file[25], 0) << png;   // greyscale
+    }
+}
+
+TEST(OutputsCli, RgbInTheListWritesThePngThatPlainRenderWrites) {
+    const fs::path dir = make_temp_dir();
+    ASSERT_EQ(run(render_command("rgb,object_id", dir / "a.png")), 0);
+    ASSERT_EQ(run(std::string(TESSERA_CLI) + " render " + kScene + " --width 80 --height 45 -o " +
+                  (dir / "b.png").string() + " >/dev/null"),
+              0);
+    EXPECT_EQ(slurp(dir / "a.png"), slurp(dir / "b.png"));
+    EXPECT_TRUE(fs::exists(dir / "a.object_id.npy"));
+}
+
+}  // namespace
+}  // namespace tessera
