@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "frames.h"
 #include "outputs.h"
 #include "tessera/simd.h"
 #include "tessera/tessera.h"
@@ -158,6 +159,10 @@ int render_gallery(const RenderArgs& a, const OutputList& outputs) {
 
 }  // namespace
 
+Scene load_render_input(const std::string& input, const Overrides& o) {
+    return load_input(input, o);
+}
+
 int render(const RenderArgs& a) {
     try {
         max_memory(a.overrides);  // a bad size is an error for the gallery too
@@ -167,6 +172,11 @@ int render(const RenderArgs& a) {
         remove_partial_output_on_signals();
         if (a.input.empty()) {
             render_gallery(a, outputs);
+            finish_stdout();
+            return 0;
+        }
+        if (a.frames || a.shard) {
+            render_frames(a, outputs);
             finish_stdout();
             return 0;
         }

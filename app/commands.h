@@ -6,6 +6,7 @@
 #include <string>
 
 #include "tessera/options.h"
+#include "tessera/scene.h"
 #include "tessera/texture.h"
 
 namespace tessera::cli {
@@ -34,6 +35,8 @@ struct RenderArgs {
     std::optional<std::string> output;  // PNG path, or the gallery's folder; given empty: an error
     StatsFormat stats = StatsFormat::None;
     std::string outputs;  // --outputs: "rgb,depth,..." (outputs.h); empty = the PNG only
+    std::optional<std::string> frames;  // --frames A:B (frames.h): -o is then a name pattern
+    std::optional<std::string> shard;   // --shard I/N: every N-th of those frames from the I-th
     Overrides overrides;
 };
 
@@ -46,6 +49,9 @@ struct BenchArgs {
 };
 
 int render(const RenderArgs&);
+
+// A scene file, model or gallery:NAME with the overrides applied and validated, as render loads it.
+Scene load_render_input(const std::string& input, const Overrides& o);
 int bench(const BenchArgs&);
 
 }  // namespace tessera::cli

@@ -105,6 +105,11 @@ int main(int argc, char** argv) {
     render->add_option("--outputs", r.outputs,
                        "comma-separated: rgb | depth | object_id | primitive_id | normal "
                        "(default rgb; written beside -o as NAME.depth.npy ..., docs/outputs.md)");
+    render->add_option("--frames", r.frames,
+                       "A:B: render the scene file's animation frames A to B; -o is a pattern "
+                       "such as out/frame_{:04d}.png");
+    render->add_option("--shard", r.shard,
+                       "I/N: of those frames only every N-th, from the I-th (0-based)");
     add_overrides(*render, r.overrides);
 
     cli::BenchArgs b;

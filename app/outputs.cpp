@@ -41,6 +41,12 @@ std::vector<std::uint16_t> depth_png(const FrameBuffer& fb, const Scene& scene) 
     return out;
 }
 
+// Object IDs are exact in a 16-bit PNG while the scene has fewer than 65,536 objects; else only
+// the .npy holds them.
+bool object_ids_fit_png(const Scene& scene) {
+    return scene.objects.size() <= std::numeric_limits<std::uint16_t>::max();
+}
+
 }  // namespace
 
 OutputList parse_outputs(const std::string& list) {
@@ -80,6 +86,23 @@ std::string output_path(const std::string& path, const std::string& name, const 
     return base + "." + name + ext;
 }
 
+std::vector<std::string> output_paths(const Scene& scene, const OutputList& list,
+                                      const std::string& path) {
+    std::vector<std::string> out;
+    if (list.rgb) out.push_back(path);
+    if (list.extra.depth) {
+        out.push_back(output_path(path, "depth", ".npy"));
+        out.push_back(output_path(path, "depth", ".png"));
+    }
+    if (list.extra.object_id) {
+        out.push_back(output_path(path, "object_id", ".npy"));
+        if (object_ids_fit_png(scene)) out.push_back(output_path(path, "object_id", ".png"));
+    }
+    if (list.extra.primitive_id) out.push_back(output_path(path, "primitive_id", ".npy"));
+    if (list.extra.normal) out.push_back(output_path(path, "normal", ".npy"));
+    return out;
+}
+
 std::vector<std::string> write_outputs(const FrameBuffer& fb, const Scene& scene,
                                        const OutputList& list, const std::string& path) {
     std::vector<std::string> written;
@@ -101,8 +124,7 @@ std::vector<std::string> write_outputs(const FrameBuffer& fb, const Scene& scene
     }
     if (list.extra.object_id) {
         npy("object_id", "<u4", fb.object_id, 1);
-        // Exact in 16 bits while the scene has fewer than 65,536 objects; else the .npy only.
-        if (scene.objects.size() <= std::numeric_limits<std::uint16_t>::max()) {
+        if (object_ids_fit_png(scene)) {
             std::vector<std::uint16_t> ids(fb.object_id.begin(), fb.object_id.end());
             const std::string p = output_path(path, "object_id", ".png");
             write_png16(p, fb.width, fb.height, 1, ids.data());

@@ -23,6 +23,10 @@ OutputList parse_outputs(const std::string& list);
 // final ".png", then ".NAME" and `ext`.
 std::string output_path(const std::string& path, const std::string& name, const std::string& ext);
 
+// The files write_outputs writes for these arguments, in the same order.
+std::vector<std::string> output_paths(const Scene& scene, const OutputList& list,
+                                      const std::string& path);
+
 // Writes every output of `list` from `fb` (rendered from `scene`) under names made from `path`,
 // each atomically; returns the paths written, in order.
 std::vector<std::string> write_outputs(const FrameBuffer& fb, const Scene& scene,

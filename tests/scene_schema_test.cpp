@@ -58,6 +58,9 @@ TEST(SceneSchemaTest, KeysMatchTheLoader) {
         {"/$defs/cylinder_mesh", set_of(keys::kCylinderMesh)},
         {"/$defs/torus_mesh", set_of(keys::kTorusMesh)},
         {"/$defs/options", set_of(keys::kOptions)},
+        {"/$defs/animation", set_of(keys::kAnimation)},
+        {"/$defs/frames", set_of(keys::kFrames)},
+        {"/$defs/orbit", set_of(keys::kOrbit)},
     };
     for (const auto& [pointer, key_set] : expected) {
         SCOPED_TRACE(pointer);

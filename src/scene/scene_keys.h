@@ -12,8 +12,15 @@ namespace tessera::scene_keys {
 
 using std::string_view_literals::operator""sv;
 
-inline constexpr std::array kTop{"viewport"sv,  "camera"sv,  "lights"sv, "textures"sv,
-                                 "materials"sv, "objects"sv, "options"sv};
+inline constexpr std::array kTop{"viewport"sv,  "camera"sv,  "lights"sv,  "textures"sv,
+                                 "materials"sv, "objects"sv, "options"sv, "animation"sv};
+
+// Many frames (tessera/animation.h): how many, and the camera's turntable orbit.
+inline constexpr std::array kAnimation{"frames"sv, "orbit"sv};
+inline constexpr std::array kFrames{"count"sv, "fps"sv};
+inline constexpr std::array kOrbit{"center"sv, "axis"sv, "degrees"sv};
+// Frames an animation may have: a day at 24 frames a second, and far past any dataset's need.
+inline constexpr int kMaxFrames = 24 * 60 * 60 * 24;
 
 // A texture: an image file or a built-in procedural one, and how materials sample it.
 inline constexpr std::array kTexture{"name"sv,    "file"sv,          "procedural"sv, "size"sv,

@@ -11,6 +11,7 @@
 
 #include "core/limits.h"
 #include "lighting/reflectance.h"
+#include "scene/animation_read.h"
 #include "scene/json_read.h"
 #include "scene/memory_budget.h"
 #include "scene/scene_keys.h"
@@ -83,6 +84,8 @@ class Loader {
                 memory::kFixedFrameBytes,
             [&] { return file_ + ": viewport"; });
         if (const auto v = root.find("options")) read_options(*v);
+        // Checked here so that a bad animation is refused with the scene; load_animation reads it.
+        if (const auto v = root.find("animation")) read_animation(*v);
         read_camera(root);
         const Value objects = root["objects"];
         const std::size_t n = objects.array_size();

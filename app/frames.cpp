@@ -1,0 +1,151 @@
+// Many frames from the command line: which frames (--frames, --shard), their names (-o as a
+// pattern), resuming (a frame whose files all exist is skipped), and progress on a terminal.
+#include "frames.h"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "tessera/animation.h"
+#include "tessera/error.h"
+
+namespace tessera::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+// "A:B", both inclusive, or "A" alone.
+std::pair<int, int> parse_range(const std::string& text) {
+    const auto bad = [&] {
+        return Error(
+            fmt::format("--frames: '{}' is not a range of frames (expected A:B, such "
+                        "as 0:239)",
+                        text));
+    };
+    const std::size_t colon = text.find(':');
+    const auto number = [&](const std::string& s) {
+        if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos || s.size() > 9)
+            throw bad();
+        return std::stoi(s);
+    };
+    if (colon == std::string::npos) {
+        const int f = number(text);
+        return {f, f};
+    }
+    const int a = number(text.substr(0, colon)), b = number(text.substr(colon + 1));
+    if (b < a) throw bad();
+    return {a, b};
+}
+
+// "I/N" with 0 <= I < N.
+std::pair<int, int> parse_shard(const std::string& text) {
+    const std::size_t slash = text.find('/');
+    const std::string i = text.substr(0, slash),
+                      n = slash == std::string::npos ? "" : text.substr(slash + 1);
+    const auto digits = [](const std::string& s) {
+        return !s.empty() && s.size() <= 9 &&
+               s.find_first_not_of("0123456789") == std::string::npos;
+    };
+    if (!digits(i) || !digits(n) || std::stoi(n) < 1 || std::stoi(i) >= std::stoi(n))
+        throw Error(fmt::format(
+            "--shard: '{}' is not a shard (expected I/N with 0 <= I < N, such as 3/8)", text));
+    return {std::stoi(i), std::stoi(n)};
+}
+
+std::string frame_path(const std::string& pattern, int frame) {
+    try {
+        return fmt::format(fmt::runtime(pattern), frame);
+    } catch (const fmt::format_error& e) {
+        throw Error(
+            fmt::format("-o: '{}' is not a frame name pattern ({}; expected one such "
+                        "as out/frame_{{:04d}}.png)",
+                        pattern, e.what()));
+    }
+}
+
+// A progress line on a terminal, redrawn in place: frames done, rate, time left.
+class Progress {
+  public:
+    explicit Progress(std::size_t total) : total_(total), on_(isatty(STDERR_FILENO) == 1) {}
+    void step(std::size_t done, std::size_t rendered) {
+        if (!on_) return;
+        const double s = seconds();
+        const double rate = rendered > 0 && s > 0 ? static_cast<double>(rendered) / s : 0;
+        const double left = rate > 0 ? static_cast<double>(total_ - done) / rate : 0;
+        constexpr int kBar = 30;
+        const int filled = static_cast<int>(kBar * done / std::max<std::size_t>(total_, 1));
+        std::fprintf(stderr, "\r[%s%s] %zu/%zu frames, %.2f frames/s, %d:%02d left ",
+                     std::string(filled, '#').c_str(), std::string(kBar - filled, '.').c_str(),
+                     done, total_, rate, static_cast<int>(left) / 60, static_cast<int>(left) % 60);
+        if (done == total_) std::fputc('\n', stderr);
+        std::fflush(stderr);
+    }
+
+  private:
+    double seconds() const {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    }
+    std::size_t total_;
+    bool on_;
+    std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace
+
+void render_frames(const RenderArgs& a, const OutputList& outputs) {
+    if (!a.frames) throw Error("--shard needs --frames (the frames to share out)");
+    const auto [first, last] = parse_range(*a.frames);
+    const auto [shard, shards] = a.shard ? parse_shard(*a.shard) : std::pair{0, 1};
+    if (!a.output || a.output->find('{') == std::string::npos)
+        throw Error(
+            "--frames: -o must be a frame name pattern with a {} for the frame number, such as "
+            "out/frame_{:04d}.png");
+    if (a.input.empty() || a.input.rfind("gallery:", 0) == 0)
+        throw Error("--frames: needs a scene file (its \"animation\" key says the frames)");
+    const Scene scene = load_render_input(a.input, a.overrides);
+    const Animation animation = a.input.size() > 4 && a.input.substr(a.input.size() - 4) == ".obj"
+                                    ? Animation{}
+                                    : load_animation(a.input);
+    if (last >= animation.frames)
+        throw Error(fmt::format("--frames {}: {} has frames 0..{}", *a.frames, a.input,
+                                animation.frames - 1));
+    std::vector<int> frames;
+    for (int f = first + shard; f <= last; f += shards) frames.push_back(f);
+
+    Renderer renderer;
+    FrameBuffer fb;
+    Progress progress(frames.size());
+    std::size_t rendered = 0, skipped = 0;
+    for (std::size_t k = 0; k < frames.size(); ++k) {
+        const std::string path = frame_path(*a.output, frames[k]);
+        bool done = true;
+        for (const std::string& p : output_paths(scene, outputs, path)) done &= fs::exists(p);
+        if (done) {
+            ++skipped;
+        } else {
+            if (const fs::path dir = fs::path(path).parent_path(); !dir.empty()) {
+                std::error_code ec;
+                fs::create_directories(dir, ec);
+                if (ec)
+                    throw Error(
+                        fmt::format("{}: cannot create folder: {}", dir.string(), ec.message()));
+            }
+            const Scene at = scene_at_frame(scene, animation, frames[k]);
+            renderer.render(at, fb, outputs.extra);
+            write_outputs(fb, at, outputs, path);
+            ++rendered;
+        }
+        progress.step(k + 1, rendered);
+    }
+    if (a.stats != StatsFormat::Json)
+        fmt::print(
+            "rendered {} frames, skipped {} already written ({} frames {}..{}, shard {}/{})\n",
+            rendered, skipped, frames.size(), first, last, shard, shards);
+}
+
+}  // namespace tessera::cli
