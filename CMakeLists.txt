@@ -82,6 +82,11 @@ endif()
 # The Python module: not under the sanitizers, whose runtime the interpreter would have to load
 # first.
 if(TESSERA_PYTHON AND NOT TESSERA_SANITIZE)
+  # Debian's interpreter, for which python3-numpy and python3-pytest are installed, rather than
+  # one earlier on PATH (pyenv and the like) without them; -DPython_EXECUTABLE=... chooses another.
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
   find_package(Python COMPONENTS Interpreter Development.Module)
   find_package(pybind11 CONFIG QUIET)
   if(pybind11_FOUND AND Python_FOUND)

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "tessera/animation.h"
 #include "tessera/tessera.h"
 
 namespace py = pybind11;
@@ -125,6 +126,14 @@ PYBIND11_MODULE(_tessera, m) {
                         ": no gallery scene of that name (expected one of: " + names + ")");
         },
         py::arg("name"), py::arg("width") = 640, py::arg("height") = 480);
+
+    py::class_<Animation>(m, "Animation")
+        .def_readonly("frames", &Animation::frames)
+        .def_readonly("fps", &Animation::fps);
+    m.def("load_animation", &load_animation, py::arg("path"),
+          "The scene file's \"animation\" key (one still frame when it has none).");
+    m.def("scene_at_frame", &scene_at_frame, py::arg("scene"), py::arg("animation"),
+          py::arg("frame"), "The scene at one frame of its animation (the camera turned).");
 
     py::class_<Renderer>(m, "Renderer")
         .def(py::init<>())

@@ -1,8 +1,27 @@
 """tessera from Python: load a scene, render it to NumPy arrays (docs/python.md)."""
 
-from ._tessera import Error, Renderer, Scene, gallery_scene, load_scene
+from ._tessera import (
+    Animation,
+    Error,
+    Renderer,
+    Scene,
+    gallery_scene,
+    load_animation,
+    load_scene,
+    scene_at_frame,
+)
 
-__all__ = ["Error", "Renderer", "Scene", "gallery_scene", "load_scene", "render"]
+__all__ = [
+    "Animation",
+    "Error",
+    "Renderer",
+    "Scene",
+    "gallery_scene",
+    "load_animation",
+    "load_scene",
+    "render",
+    "scene_at_frame",
+]
 
 
 def render(scene, outputs=("rgb",)):

@@ -165,3 +165,29 @@ def test_bad_input_raises_tessera_error_naming_it(tmp_path):
         tessera.Renderer().render(scene, ["rgb", "albedo"])
     with pytest.raises(tessera.Error, match="antialias"):
         scene.antialias = "ssaa"
+
+
+def test_frames_agree_with_the_cli(tmp_path):
+    scene_file = tmp_path / "turn.json"
+    scene_file.write_text(
+        '{"viewport": {"width": 32, "height": 24},'
+        ' "camera": {"look_at": {"eye": [0, 1, 5], "target": [0, 0, 0], "up": [0, 1, 0]}},'
+        ' "objects": [{"mesh": {"generator": "cube"}}, {"mesh": {"generator": "sphere"},'
+        '   "transforms": [{"translate": [1.5, 0, 0]}]}],'
+        ' "animation": {"frames": {"count": 3}, "orbit": {"degrees": 120}}}'
+    )
+    cli = os.environ.get("TESSERA_CLI", "tessera")
+    subprocess.run(
+        [cli, "render", str(scene_file), "--frames", "0:2", "--outputs", "rgb,object_id",
+         "-o", str(tmp_path / "f_{:02d}.png")],
+        check=True, capture_output=True,
+    )
+    scene = tessera.load_scene(str(scene_file))
+    animation = tessera.load_animation(str(scene_file))
+    assert animation.frames == 3
+    r = tessera.Renderer()
+    for k in range(3):
+        images = r.render(tessera.scene_at_frame(scene, animation, k), ["rgb", "object_id"])
+        assert np.array_equal(read_png(tmp_path / f"f_{k:02d}.png"), images["rgb"])
+        ids = np.load(tmp_path / f"f_{k:02d}.object_id.npy")
+        assert ids.tobytes() == images["object_id"].tobytes()
