@@ -72,6 +72,25 @@ target_link_libraries(tessera_cli PRIVATE tessera CLI11::CLI11 fmt::fmt)
 add_executable(hello_tessera examples/hello_tessera.cpp)
 target_link_libraries(hello_tessera PRIVATE tessera)
 
+# Python: Debian's interpreter, for which python3-numpy and python3-pytest are installed, rather
+# than one earlier on PATH (pyenv and the like) without them; -DPython_EXECUTABLE=... chooses
+# another. The tests use it to read .npy files with NumPy; the module (python/) is not built under
+# the sanitizers, whose runtime the interpreter would have to load first.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python COMPONENTS Interpreter Development.Module)
+set(TESSERA_BUILD_PYTHON OFF)
+if(TESSERA_PYTHON AND NOT TESSERA_SANITIZE)
+  find_package(pybind11 CONFIG QUIET)
+  if(pybind11_FOUND AND Python_Development.Module_FOUND)
+    set(TESSERA_BUILD_PYTHON ON)
+  else()
+    message(STATUS "pybind11 or Python development files not found: no Python module "
+      "(scripts/setup-debian.sh installs pybind11-dev and python3-dev)")
+  endif()
+endif()
+
 if(TESSERA_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
@@ -79,23 +98,10 @@ endif()
 if(TESSERA_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
-# The Python module: not under the sanitizers, whose runtime the interpreter would have to load
-# first.
-if(TESSERA_PYTHON AND NOT TESSERA_SANITIZE)
-  # Debian's interpreter, for which python3-numpy and python3-pytest are installed, rather than
-  # one earlier on PATH (pyenv and the like) without them; -DPython_EXECUTABLE=... chooses another.
-  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
-    set(Python_EXECUTABLE /usr/bin/python3)
-  endif()
-  find_package(Python COMPONENTS Interpreter Development.Module)
-  find_package(pybind11 CONFIG QUIET)
-  if(pybind11_FOUND AND Python_FOUND)
-    add_subdirectory(python)
-  else()
-    message(STATUS "pybind11 or Python development files not found: no Python module "
-      "(scripts/setup-debian.sh installs pybind11-dev and python3-dev)")
-  endif()
+if(TESSERA_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
+
 if(TESSERA_BUILD_BENCH)
   find_package(benchmark QUIET)
   if(benchmark_FOUND)

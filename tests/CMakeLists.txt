@@ -10,6 +10,9 @@ target_compile_definitions(tessera_tests PRIVATE
   TESSERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TESSERA_CLI="$<TARGET_FILE:tessera_cli>")
 add_dependencies(tessera_tests tessera_cli)
+if(Python_Interpreter_FOUND)
+  target_compile_definitions(tessera_tests PRIVATE TESSERA_PYTHON3="${Python_EXECUTABLE}")
+endif()
 gtest_discover_tests(tessera_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # The installed package works for a project outside this tree (skipped under the sanitizers: the

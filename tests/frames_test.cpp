@@ -24,7 +24,7 @@ const char* kScene = R"({
   "viewport": {"width": 32, "height": 24},
   "camera": {"look_at": {"eye": [0, 0, 5], "target": [0, 0, 0], "up": [0, 1, 0], "fovy": 45}},
   "lights": [{"type": "ambient", "colour": [0.3, 0.3, 0.3]},
-             {"type": "directional", "direction": [-1, -1, -1]}],
+             {"type": "directional", "direction": [-1, -1, -1], "colour": [1, 1, 1]}],
   "objects": [{"mesh": {"generator": "cube"}, "transforms": [{"rotate_y": 20}]}],
   "animation": {"frames": {"count": 4, "fps": 30}, "orbit": {"degrees": 360}}
 })";

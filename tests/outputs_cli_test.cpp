@@ -71,11 +71,14 @@ TEST(OutputsCli, FilesAreNamedBesideTheImageAndHoldWhatTheLibraryRenders) {
     const auto check = [&](const std::string& name, const void* data, std::size_t bytes,
                            const std::string& dtype, const std::string& shape) {
         const fs::path p = dir / ("f." + name + ".npy");
-        // NumPy itself parses the header.
-        const std::string py = "python3 -c \"import numpy; a = numpy.load('" + p.string() +
+        // NumPy itself parses the header, where the build found a Python.
+#ifdef TESSERA_PYTHON3
+        const std::string py = std::string(TESSERA_PYTHON3) +
+                               " -c \"import numpy; a = numpy.load('" + p.string() +
                                "'); assert a.dtype == numpy.dtype('" + dtype +
                                "') and a.shape == " + shape + ", (a.dtype, a.shape)\"";
         EXPECT_EQ(run(py), 0) << name;
+#endif
         const std::string file = slurp(p);
         ASSERT_GT(file.size(), bytes) << name;
         const std::size_t header = file.size() - bytes;
