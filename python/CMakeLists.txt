@@ -2,6 +2,8 @@
 # imports it with PYTHONPATH=build/python; its pytest suite runs under ctest.
 pybind11_add_module(_tessera tessera_module.cpp)
 target_link_libraries(_tessera PRIVATE tessera)
+# Meshes from NumPy get smooth normals as scene files' meshes do (src/scene/mesh_build.h).
+target_include_directories(_tessera PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_options(_tessera PRIVATE ${TESSERA_WARNINGS})
 set(TESSERA_PYTHON_DIR ${PROJECT_BINARY_DIR}/python)
 set_target_properties(_tessera PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${TESSERA_PYTHON_DIR}/tessera)

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "scene/mesh_build.h"
 #include "tessera/animation.h"
 #include "tessera/tessera.h"
 
@@ -79,6 +80,96 @@ void set_enum(E& field, const std::string& name, std::optional<E> (*parse)(std::
     field = *v;
 }
 
+using FloatArray = py::array_t<float, py::array::c_style | py::array::forcecast>;
+using IndexArray = py::array_t<std::uint32_t, py::array::c_style | py::array::forcecast>;
+
+// A new scene with a look-at camera on +Z, an ambient and a directional light: somewhere to add
+// meshes from NumPy.
+Scene new_scene(int width, int height) {
+    Scene s;
+    s.width = width;
+    s.height = height;
+    s.camera =
+        look_at({0, 0, 5}, {0, 0, 0}, {0, 1, 0}, 45.0f, float(width) / float(height), 0.1f, 100.0f);
+    Light ambient{LightType::Ambient};
+    ambient.colour = glm::vec3(0.2f);
+    Light sun{LightType::Directional};
+    sun.direction = glm::vec3(-0.4f, -0.6f, -1.0f);
+    s.lights = {ambient, sun};
+    return s;
+}
+
+glm::vec3 vec3(const std::array<float, 3>& a) { return {a[0], a[1], a[2]}; }
+
+// An (n, k) array's rows, checked; `what` names it in messages.
+void check_rows(const py::buffer_info& b, py::ssize_t k, const char* what) {
+    if (b.ndim != 2 || b.shape[1] != k)
+        throw Error(std::string("add_mesh: ") + what + " must be an (n, " + std::to_string(k) +
+                    ") array");
+}
+
+// Adds a mesh as a new object (its own material, of colour `colour`); returns its object ID
+// (1-based, as the object_id output names it).
+std::size_t add_mesh(Scene& s, const FloatArray& positions, const IndexArray& triangles,
+                     const std::optional<FloatArray>& normals,
+                     const std::optional<FloatArray>& transform, const std::array<float, 3>& colour,
+                     const std::string& name) {
+    const py::buffer_info p = positions.request(), t = triangles.request();
+    check_rows(p, 3, "positions");
+    check_rows(t, 3, "triangles");
+    auto mesh = std::make_shared<Mesh>();
+    const float* pv = static_cast<const float*>(p.ptr);
+    for (py::ssize_t i = 0; i < p.shape[0]; ++i)
+        mesh->positions.emplace_back(pv[3 * i], pv[3 * i + 1], pv[3 * i + 2]);
+    const std::uint32_t* tv = static_cast<const std::uint32_t*>(t.ptr);
+    for (py::ssize_t i = 0; i < t.shape[0]; ++i)
+        mesh->triangles.push_back({{tv[3 * i], tv[3 * i + 1], tv[3 * i + 2]}});
+    for (const Triangle& tri : mesh->triangles)
+        for (const std::uint32_t v : tri.v)
+            if (v >= mesh->positions.size())
+                throw Error("add_mesh: triangles: vertex index " + std::to_string(v) +
+                            " is out of range (" + std::to_string(mesh->positions.size()) +
+                            " positions)");
+    if (normals) {
+        const py::buffer_info n = normals->request();
+        check_rows(n, 3, "normals");
+        if (n.shape[0] != p.shape[0])
+            throw Error("add_mesh: normals must have as many rows as positions");
+        const float* nv = static_cast<const float*>(n.ptr);
+        for (py::ssize_t i = 0; i < n.shape[0]; ++i)
+            mesh->normals.push_back(
+                glm::normalize(glm::vec3(nv[3 * i], nv[3 * i + 1], nv[3 * i + 2])));
+    } else {
+        compute_smooth_normals(*mesh);
+    }
+    Object o;
+    o.name = name;
+    o.mesh = std::move(mesh);
+    if (transform) {
+        const py::buffer_info m = transform->request();
+        if (m.ndim != 2 || m.shape[0] != 4 || m.shape[1] != 4)
+            throw Error("add_mesh: transform must be a 4x4 array");
+        // NumPy's rows are the matrix's rows (x' = M @ x); glm indexes [column][row].
+        const float* mv = static_cast<const float*>(m.ptr);
+        for (int r = 0; r < 4; ++r)
+            for (int c = 0; c < 4; ++c) o.transform[c][r] = mv[4 * r + c];
+    }
+    Material mat;
+    mat.name = name;
+    mat.od = vec3(colour);
+    s.materials.push_back(mat);
+    o.material = static_cast<std::uint32_t>(s.materials.size() - 1);
+    s.objects.push_back(std::move(o));
+    try {
+        validate(s, "scene");
+    } catch (const Error&) {  // the scene stays as it was
+        s.objects.pop_back();
+        s.materials.pop_back();
+        throw;
+    }
+    return s.objects.size();
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_tessera, m) {
@@ -86,6 +177,25 @@ PYBIND11_MODULE(_tessera, m) {
     py::register_exception<Error>(m, "Error", PyExc_ValueError);
 
     py::class_<Scene>(m, "Scene")
+        .def(py::init(&new_scene), py::arg("width") = 640, py::arg("height") = 480,
+             "An empty scene: a look-at camera at (0, 0, 5) towards the origin, an ambient and "
+             "a directional light.")
+        .def(
+            "look_at",
+            [](Scene& s, std::array<float, 3> eye, std::array<float, 3> target,
+               std::array<float, 3> up, float fovy, float near, float far) {
+                s.camera = look_at(vec3(eye), vec3(target), vec3(up), fovy,
+                                   float(s.width) / float(s.height), near, far);
+                validate(s, "scene");
+            },
+            py::arg("eye"), py::arg("target"), py::arg("up") = std::array<float, 3>{0, 1, 0},
+            py::arg("fovy") = 45.0f, py::arg("near") = 0.1f, py::arg("far") = 100.0f)
+        .def("add_mesh", &add_mesh, py::arg("positions"), py::arg("triangles"),
+             py::arg("normals") = py::none(), py::arg("transform") = py::none(),
+             py::arg("colour") = std::array<float, 3>{0.8f, 0.8f, 0.8f}, py::arg("name") = "",
+             "Adds a mesh from arrays (positions (n, 3) float, triangles (m, 3) int, "
+             "counter-clockwise from the front; normals (n, 3) or smooth ones; a 4x4 object "
+             "transform); returns its object ID.")
         .def_property_readonly("width", [](const Scene& s) { return s.width; })
         .def_property_readonly("height", [](const Scene& s) { return s.height; })
         .def_property_readonly("objects", [](const Scene& s) { return s.objects.size(); })

@@ -6,6 +6,25 @@ import numpy.typing as npt
 class Error(ValueError): ...
 
 class Scene:
+    def __init__(self, width: int = ..., height: int = ...) -> None: ...
+    def look_at(
+        self,
+        eye: Sequence[float],
+        target: Sequence[float],
+        up: Sequence[float] = ...,
+        fovy: float = ...,
+        near: float = ...,
+        far: float = ...,
+    ) -> None: ...
+    def add_mesh(
+        self,
+        positions: npt.ArrayLike,
+        triangles: npt.ArrayLike,
+        normals: Optional[npt.ArrayLike] = ...,
+        transform: Optional[npt.ArrayLike] = ...,
+        colour: Sequence[float] = ...,
+        name: str = ...,
+    ) -> int: ...
     @property
     def width(self) -> int: ...
     @property

@@ -191,3 +191,38 @@ def test_frames_agree_with_the_cli(tmp_path):
         assert np.array_equal(read_png(tmp_path / f"f_{k:02d}.png"), images["rgb"])
         ids = np.load(tmp_path / f"f_{k:02d}.object_id.npy")
         assert ids.tobytes() == images["object_id"].tobytes()
+
+
+def test_meshes_from_numpy_render_at_their_distance():
+    scene = tessera.Scene(48, 32)
+    scene.look_at([0, 0, 4], [0, 0, 0], fovy=40)
+    quad = np.array([[-1, -1, 0], [1, -1, 0], [1, 1, 0], [-1, 1, 0]], dtype=np.float32)
+    faces = np.array([[0, 1, 2], [0, 2, 3]])
+    far = np.diag([20.0, 20.0, 1.0, 1.0])
+    far[2, 3] = -3.0  # 7 from the eye, larger than the view
+    assert scene.add_mesh(quad, faces, transform=far, name="wall") == 1
+    near = np.eye(4)
+    near[:3, 3] = [0.5, 0.0, 1.0]  # 3 from the eye, right of centre
+    assert scene.add_mesh(quad * 0.5, faces, transform=near, colour=(1, 0, 0)) == 2
+    images, _ = tessera.render(scene, ["object_id", "depth", "normal"])
+    ids, depth = images["object_id"], images["depth"]
+    assert set(np.unique(ids)) == {1, 2}
+    assert np.allclose(depth[ids == 1], 7.0, rtol=1e-4)
+    assert np.allclose(depth[ids == 2], 3.0, rtol=1e-4)
+    assert np.allclose(images["normal"][ids > 0], [0, 0, 1], atol=1e-6)
+    # The near quad spans x in [0, 1] at distance 3: exactly the columns whose centres' rays
+    # meet that span, worked out by hand.
+    half_width = 3 * np.tan(np.radians(20)) * 48 / 32
+    centre_x = ((np.arange(48) + 0.5) / 48 * 2 - 1) * half_width
+    cols = (ids == 2).any(axis=0)
+    assert np.array_equal(cols, (centre_x > 0) & (centre_x < 1))
+
+
+def test_bad_meshes_raise_and_leave_the_scene_as_it_was():
+    scene = tessera.Scene(16, 16)
+    quad = np.zeros((4, 3), dtype=np.float32)
+    with pytest.raises(tessera.Error, match="out of range"):
+        scene.add_mesh(quad, [[0, 1, 4]])
+    with pytest.raises(tessera.Error, match="positions must be an"):
+        scene.add_mesh(np.zeros((4, 2)), [[0, 1, 2]])
+    assert scene.objects == 0
