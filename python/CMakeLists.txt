@@ -7,7 +7,7 @@ target_include_directories(_tessera PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_options(_tessera PRIVATE ${TESSERA_WARNINGS})
 set(TESSERA_PYTHON_DIR ${PROJECT_BINARY_DIR}/python)
 set_target_properties(_tessera PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${TESSERA_PYTHON_DIR}/tessera)
-foreach(f __init__.py __init__.pyi py.typed)
+foreach(f __init__.py __init__.pyi py.typed dask.py dask.pyi)
   configure_file(tessera/${f} ${TESSERA_PYTHON_DIR}/tessera/${f} COPYONLY)
 endforeach()
 

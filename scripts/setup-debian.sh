@@ -10,7 +10,7 @@ packages=(
   libosmesa6-dev
   clang libfuzzer-14-dev clang-format
   assimp-testmodels
-  pybind11-dev python3-dev python3-numpy python3-pytest
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-distributed
 )
 missing=()
 for p in "${packages[@]}"; do

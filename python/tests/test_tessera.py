@@ -226,3 +226,30 @@ def test_bad_meshes_raise_and_leave_the_scene_as_it_was():
     with pytest.raises(tessera.Error, match="positions must be an"):
         scene.add_mesh(np.zeros((4, 2)), [[0, 1, 2]])
     assert scene.objects == 0
+
+
+def test_dask_local_cluster_gives_the_frames_bit_for_bit(tmp_path):
+    distributed = pytest.importorskip("distributed")
+    import tessera.dask
+
+    scene_file = tmp_path / "turn.json"
+    scene_file.write_text(
+        '{"viewport": {"width": 32, "height": 24},'
+        ' "objects": [{"mesh": {"generator": "cube"}}],'
+        ' "animation": {"frames": {"count": 6}, "orbit": {"degrees": 90}}}'
+    )
+    frames = [5, 0, 3, 1]
+    with distributed.LocalCluster(
+        n_workers=2, threads_per_worker=1, host="127.0.0.1", dashboard_address=None,
+        processes=True,
+    ) as cluster, distributed.Client(cluster) as client:
+        results = tessera.dask.render_frames(
+            str(scene_file), frames, client, outputs=("rgb", "object_id", "depth")
+        )
+        # The cluster has its two worker processes.
+        assert len(client.scheduler_info()["workers"]) == 2
+    for k, images in zip(frames, results):
+        local = tessera.dask.render_frame(str(scene_file), k, ("rgb", "object_id", "depth"))
+        for name in local:
+            assert images[name].tobytes() == local[name].tobytes(), (k, name)
+    assert results[0]["rgb"].tobytes() != results[1]["rgb"].tobytes()
