@@ -150,8 +150,8 @@ int render_gallery(const RenderArgs& a, const OutputList& outputs) {
         apply(a.overrides, g.scene);
         const Stats& st = renderer.render(g.scene, fb, outputs.extra);
         const std::string path = (dir / (g.name + ".png")).string();
-        write_outputs(fb, g.scene, outputs, path);
-        if (a.stats != StatsFormat::Json) fmt::print("wrote {} ({})\n", path, g.title);
+        for (const std::string& p : write_outputs(fb, g.scene, outputs, path))
+            if (a.stats != StatsFormat::Json) fmt::print("wrote {} ({})\n", p, g.title);
         print_stats(st, a.stats);
     }
     return 0;
