@@ -13,6 +13,7 @@ option(TESSERA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(TESSERA_BUILD_TESTS "Build the test suite" ON)
 option(TESSERA_BUILD_BENCH "Build the benchmarks" ON)
 option(TESSERA_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; docs/testing.md)" OFF)
+option(TESSERA_PYTHON "Build the Python module (pybind11) when pybind11 is found" ON)
 option(TESSERA_REQUIRE_REFERENCE
   "Fail to configure without OSMesa, so that the differential tests cannot vanish (scripts/test.sh)" OFF)
 
@@ -69,13 +70,32 @@ target_link_libraries(tessera
     Threads::Threads hwy::hwy)
 set_target_properties(tessera PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-add_executable(tessera_cli app/main.cpp app/commands.cpp)
+add_executable(tessera_cli app/main.cpp app/commands.cpp app/outputs.cpp app/frames.cpp)
 set_target_properties(tessera_cli PROPERTIES OUTPUT_NAME tessera)
 target_compile_options(tessera_cli PRIVATE ${TESSERA_WARNINGS})
 target_link_libraries(tessera_cli PRIVATE tessera CLI11::CLI11 fmt::fmt)
 
 add_executable(hello_tessera examples/hello_tessera.cpp)
 target_link_libraries(hello_tessera PRIVATE tessera)
+
+# Python: Debian's interpreter, for which python3-numpy and python3-pytest are installed, rather
+# than one earlier on PATH (pyenv and the like) without them; -DPython_EXECUTABLE=... chooses
+# another. The tests use it to read .npy files with NumPy; the module (python/) is not built under
+# the sanitizers, whose runtime the interpreter would have to load first.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python COMPONENTS Interpreter Development.Module)
+set(TESSERA_BUILD_PYTHON OFF)
+if(TESSERA_PYTHON AND NOT TESSERA_SANITIZE)
+  find_package(pybind11 CONFIG QUIET)
+  if(pybind11_FOUND AND Python_Development.Module_FOUND)
+    set(TESSERA_BUILD_PYTHON ON)
+  else()
+    message(STATUS "pybind11 or Python development files not found: no Python module "
+      "(scripts/setup-debian.sh installs pybind11-dev and python3-dev)")
+  endif()
+endif()
 
 if(TESSERA_BUILD_TESTS)
   enable_testing()
@@ -84,6 +104,10 @@ endif()
 if(TESSERA_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
+if(TESSERA_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+
 if(TESSERA_BUILD_BENCH)
   find_package(benchmark QUIET)
   if(benchmark_FOUND)
