@@ -134,19 +134,6 @@ std::string check_glb(const std::vector<unsigned char>& b) {
 
 }  // namespace
 
-std::string one_line(const std::string& s) {
-    std::string out;
-    for (const char c : s) {
-        if (c == '\n' || c == '\r') {
-            if (!out.empty() && out.back() != ' ') out += ' ';
-        } else {
-            out += c;
-        }
-    }
-    while (!out.empty() && out.back() == ' ') out.pop_back();
-    return out;
-}
-
 Document read_document(const std::string& path, memory::Budget& budget) {
     Document doc;
     doc.path = path;

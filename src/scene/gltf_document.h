@@ -11,6 +11,7 @@
 #include <string>
 
 #include "scene/memory_budget.h"
+#include "scene/one_line.h"
 
 namespace tessera::gltf {
 
@@ -26,8 +27,5 @@ struct Document {
 // bytes in Image::image (as_is), a buffer view's not copied at all (gltf_loader reads them
 // through the checked buffer views). Throws tessera::Error "path: what is wrong" on one line.
 Document read_document(const std::string& path, memory::Budget& budget);
-
-// tinygltf's messages may span lines; ours are one line each.
-std::string one_line(const std::string& s);
 
 }  // namespace tessera::gltf

@@ -413,7 +413,7 @@ class Builder {
                 fail(where + ".orthographic", "needs 0 <= znear < zfar");
         } else {
             fail(where + ".type",
-                 fmt::format("'{}' is not perspective or orthographic", gltf::one_line(c.type)));
+                 fmt::format("'{}' is not perspective or orthographic", one_line(c.type)));
         }
         out_.cameras.push_back(out);
     }
@@ -452,7 +452,7 @@ class Builder {
             if (intensity == 0.0f) out.colour = out.specular = glm::vec3(0.0f);
         } else {
             fail(where + ".type",
-                 fmt::format("'{}' is not directional, point or spot", gltf::one_line(l.type)));
+                 fmt::format("'{}' is not directional, point or spot", one_line(l.type)));
         }
         if (!std::isfinite(out.direction.x)) out.direction = glm::vec3(0, 0, -1);
         out_.lights.push_back(out);

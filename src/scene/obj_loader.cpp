@@ -15,6 +15,7 @@
 
 #include "scene/mesh_build.h"
 #include "scene/obj_text.h"
+#include "scene/one_line.h"
 #include "scene/scene_keys.h"
 #include "scene/unit_vector.h"
 #include "tessera/error.h"
@@ -125,20 +126,6 @@ std::string mtl_for_tinyobj(const std::string& text) {
         out += '\n';
         start = end + 1;
     }
-    return out;
-}
-
-// tinyobj's messages may span lines; ours are one line each.
-std::string one_line(std::string_view s) {
-    std::string out;
-    for (const char c : s) {
-        if (c == '\n' || c == '\r') {
-            if (!out.empty() && out.back() != ' ') out += ' ';
-        } else {
-            out += c;
-        }
-    }
-    while (!out.empty() && out.back() == ' ') out.pop_back();
     return out;
 }
 
