@@ -44,6 +44,11 @@ add_compile_options(-ffp-contract=off -fno-trapping-math -fno-math-errno)
 if(TESSERA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # The sanitizer build checks memory and undefined behaviour; that every SIMD target gives the
+  # scalar reference's bits is the Release build's test. Of x86's targets it leaves out the
+  # four-lane ones (SSSE3, SSE4): they reach no further past a row than AVX2's and AVX-512's
+  # lanes, which stay, and compiling each kernel for them under the sanitizers costs minutes.
+  add_compile_definitions("HWY_DISABLED_TARGETS=(HWY_SSSE3|HWY_SSE4)")
 endif()
 # libFuzzer's coverage instrumentation for everything built; the fuzz targets link its driver.
 if(TESSERA_FUZZ)
