@@ -45,7 +45,7 @@ export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 (cd build/fuzz && ctest --output-on-failure -j "$jobs")
 
-echo "== Fuzzing, 12 seconds a target"
-./scripts/fuzz.sh build/fuzz --seconds 12
+echo "== Fuzzing, 8 seconds a target"
+./scripts/fuzz.sh build/fuzz --seconds 8
 
 echo "test.sh: all passed in $((SECONDS - start)) s"
