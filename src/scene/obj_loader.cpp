@@ -62,10 +62,16 @@ std::string resolvable(const fs::path& dir, const std::string& name) {
     return fs::exists(dir / slashed, ec) ? slashed : name;
 }
 
-// The checked OBJ text as tinyobjloader must see it: "mtllib" names that tinyobjloader would
-// split at spaces or unescape at '\' (the whole rest of the line, when that names a file, is one
-// name; otherwise each word is one), and "usemtl" names with spaces joined (kNameSpace).
-std::string for_tinyobj(const std::string& text, const fs::path& dir) {
+// Whether a line's text after its indentation starts with keyword k and a blank.
+bool has_keyword(std::string_view body, std::string_view k) {
+    return body.size() > k.size() && body.substr(0, k.size()) == k &&
+           (body[k.size()] == ' ' || body[k.size()] == '\t');
+}
+
+// text rewritten line by line: rewrite(line, body, out) appends the line's new form to out (body:
+// the line without its indentation); each line then ends in '\n'.
+template <typename Rewrite>
+std::string rewrite_lines(const std::string& text, Rewrite&& rewrite) {
     std::string out;
     out.reserve(text.size());
     std::size_t start = 0;
@@ -74,12 +80,19 @@ std::string for_tinyobj(const std::string& text, const fs::path& dir) {
         if (end == std::string::npos) end = text.size();
         const std::string_view line(text.data() + start, end - start);
         const std::size_t lead = line.find_first_not_of(" \t");
-        const std::string_view body = lead == std::string_view::npos ? "" : line.substr(lead);
-        const auto keyword = [&](std::string_view k) {
-            return body.size() > k.size() && body.substr(0, k.size()) == k &&
-                   (body[k.size()] == ' ' || body[k.size()] == '\t');
-        };
-        if (keyword("mtllib")) {
+        rewrite(line, lead == std::string_view::npos ? std::string_view() : line.substr(lead), out);
+        out += '\n';
+        start = end + 1;
+    }
+    return out;
+}
+
+// The checked OBJ text as tinyobjloader must see it: "mtllib" names that tinyobjloader would
+// split at spaces or unescape at '\' (the whole rest of the line, when that names a file, is one
+// name; otherwise each word is one), and "usemtl" names with spaces joined (kNameSpace).
+std::string for_tinyobj(const std::string& text, const fs::path& dir) {
+    return rewrite_lines(text, [&](std::string_view line, std::string_view body, std::string& out) {
+        if (has_keyword(body, "mtllib")) {
             const std::string rest = trimmed(body.substr(6));
             std::vector<std::string> names;
             std::error_code ec;
@@ -98,35 +111,22 @@ std::string for_tinyobj(const std::string& text, const fs::path& dir) {
                     out += c;
                 }
             }
-        } else if (keyword("usemtl")) {
+        } else if (has_keyword(body, "usemtl")) {
             out += "usemtl " + joined_name(body.substr(6));
         } else {
             out += line;
         }
-        out += '\n';
-        start = end + 1;
-    }
-    return out;
+    });
 }
 
 // The same for MTL text: "newmtl" names with spaces joined as "usemtl" names are.
 std::string mtl_for_tinyobj(const std::string& text) {
-    std::string out;
-    std::size_t start = 0;
-    while (start < text.size()) {
-        std::size_t end = text.find('\n', start);
-        if (end == std::string::npos) end = text.size();
-        const std::string_view line(text.data() + start, end - start);
-        const std::size_t lead = line.find_first_not_of(" \t");
-        const std::string_view body = lead == std::string_view::npos ? "" : line.substr(lead);
-        if (body.size() > 6 && body.substr(0, 6) == "newmtl" && (body[6] == ' ' || body[6] == '\t'))
+    return rewrite_lines(text, [](std::string_view line, std::string_view body, std::string& out) {
+        if (has_keyword(body, "newmtl"))
             out += "newmtl " + joined_name(body.substr(6));
         else
             out += line;
-        out += '\n';
-        start = end + 1;
-    }
-    return out;
+    });
 }
 
 // The first line of tinyobj's warnings that says a face refers to a missing vertex. tinyobj only
