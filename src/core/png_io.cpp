@@ -78,34 +78,47 @@ std::string write_png_file(std::FILE* f, int width, int height, int bit_depth, i
 
 // The temporary files being written, for the signal handler to remove: fixed slots of plain
 // characters, since a handler may only read memory and call async-signal-safe functions.
+// A slot is claimed before its file is created (kCreating), with the signals held back in the
+// creating thread, and marked kReady once the name is final. A process-directed signal may land
+// on any other thread meanwhile (a pool worker); that thread hands it to the creating one, where
+// it waits until the file is known, instead of dying with the file left behind.
 constexpr std::size_t kSlots = 16, kPathMax = 4096;
+enum SlotState : int { kFree, kClaimed, kCreating, kReady };
 struct Slot {
-    std::atomic<bool> used{false};
-    std::atomic<bool> ready{false};
+    std::atomic<int> state{kFree};
+    pthread_t owner{};
     char path[kPathMax];
 };
 std::array<Slot, kSlots> g_slots;
 
-// Claims a slot for `path` while it exists; a path too long or every slot busy is simply not
-// cleaned up on a signal (it still is on every error).
+// Claims a slot for a temporary file while it exists; a path too long or every slot busy is
+// simply not cleaned up on a signal (it still is on every error).
 class TemporaryFile {
   public:
-    explicit TemporaryFile(const std::string& path) {
-        if (path.size() >= kPathMax) return;
+    TemporaryFile() {
         for (Slot& s : g_slots) {
-            bool expected = false;
-            if (s.used.compare_exchange_strong(expected, true)) {
-                std::memcpy(s.path, path.c_str(), path.size() + 1);
-                s.ready.store(true);
+            int expected = kFree;
+            if (s.state.compare_exchange_strong(expected, kClaimed)) {
+                s.owner = pthread_self();  // read by the handler only once kCreating
+                s.state.store(kCreating);
                 slot_ = &s;
                 return;
             }
         }
     }
     ~TemporaryFile() {
+        if (slot_) slot_->state.store(kFree);
+    }
+    // The file's final name, from the moment it exists.
+    void created(const std::string& path) {
         if (!slot_) return;
-        slot_->ready.store(false);
-        slot_->used.store(false);
+        if (path.size() >= kPathMax) {
+            slot_->state.store(kFree);
+            slot_ = nullptr;
+            return;
+        }
+        std::memcpy(slot_->path, path.c_str(), path.size() + 1);
+        slot_->state.store(kReady);
     }
     TemporaryFile(const TemporaryFile&) = delete;
     TemporaryFile& operator=(const TemporaryFile&) = delete;
@@ -115,8 +128,15 @@ class TemporaryFile {
 };
 
 extern "C" void remove_temporaries_and_die(int sig) {
+    bool handed_on = false;
     for (Slot& s : g_slots)
-        if (s.ready.load()) unlink(s.path);
+        if (s.state.load() == kCreating && !pthread_equal(s.owner, pthread_self())) {
+            pthread_kill(s.owner, sig);
+            handed_on = true;
+        }
+    if (handed_on) return;
+    for (Slot& s : g_slots)
+        if (s.state.load() == kReady) unlink(s.path);
     std::signal(sig, SIG_DFL);
     raise(sig);
 }
@@ -184,10 +204,11 @@ void write_atomically(const std::string& path, const std::string& what,
     std::vector<char> name(tmp.begin(), tmp.end());
     name.push_back('\0');
     std::optional<SignalsHeld> held(std::in_place);
+    TemporaryFile cleanup;
     const int fd = mkostemp(name.data(), O_CLOEXEC);  // O_CREAT | O_EXCL: never an existing file
     if (fd < 0) throw fail(std::strerror(errno));
     tmp.assign(name.data());
-    const TemporaryFile cleanup(tmp);
+    cleanup.created(tmp);
     held.reset();
     // mkstemp makes the file 0600; an image is as readable as any file the user creates.
     const mode_t mask = umask(0);
