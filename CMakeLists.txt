@@ -45,10 +45,24 @@ if(TESSERA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
   # The sanitizer build checks memory and undefined behaviour; that every SIMD target gives the
-  # scalar reference's bits is the Release build's test. Of x86's targets it leaves out the
-  # four-lane ones (SSSE3, SSE4): they reach no further past a row than AVX2's and AVX-512's
-  # lanes, which stay, and compiling each kernel for them under the sanitizers costs minutes.
-  add_compile_definitions("HWY_DISABLED_TARGETS=(HWY_SSSE3|HWY_SSE4)")
+  # scalar reference's bits is the Release build's test. So it compiles the kernels only for the
+  # target this machine runs (the widest it has, whose lanes reach furthest past a row) beside
+  # the portable fallback: each further x86 target costs a minute of compiling under the
+  # sanitizers and would never run here.
+  set(_cpu_flags "")
+  if(EXISTS /proc/cpuinfo)
+    file(STRINGS /proc/cpuinfo _cpu_flags REGEX "^flags" LIMIT_COUNT 1)
+  endif()
+  if(_cpu_flags MATCHES " avx512f " AND _cpu_flags MATCHES " avx512bw "
+     AND _cpu_flags MATCHES " avx512dq " AND _cpu_flags MATCHES " avx512vl ")
+    set(_hwy_off "HWY_SSSE3|HWY_SSE4|HWY_AVX2")
+  elseif(_cpu_flags MATCHES " avx2 ")
+    set(_hwy_off "HWY_SSSE3|HWY_SSE4|HWY_AVX3")
+  else()
+    set(_hwy_off "HWY_SSSE3|HWY_AVX2|HWY_AVX3")
+  endif()
+  message(STATUS "Sanitizer build: Highway targets left out: ${_hwy_off}")
+  add_compile_definitions("HWY_DISABLED_TARGETS=(${_hwy_off})")
 endif()
 # libFuzzer's coverage instrumentation for everything built; the fuzz targets link its driver.
 if(TESSERA_FUZZ)

@@ -19,9 +19,13 @@ target_include_directories(tessera_reference_lib PUBLIC ${CMAKE_CURRENT_SOURCE_D
 target_compile_options(tessera_reference_lib PRIVATE ${TESSERA_WARNINGS})
 target_link_libraries(tessera_reference_lib PUBLIC tessera PkgConfig::OSMESA PRIVATE fmt::fmt)
 
-add_executable(tessera_reference main.cpp)
-target_compile_options(tessera_reference PRIVATE ${TESSERA_WARNINGS})
-target_link_libraries(tessera_reference PRIVATE tessera_reference_lib CLI11::CLI11 fmt::fmt)
+# The program is the benchmarks' peer and a user's tool; no test runs it, so the sanitizer build
+# (which builds no benchmarks) leaves it out.
+if(NOT TESSERA_SANITIZE)
+  add_executable(tessera_reference main.cpp)
+  target_compile_options(tessera_reference PRIVATE ${TESSERA_WARNINGS})
+  target_link_libraries(tessera_reference PRIVATE tessera_reference_lib CLI11::CLI11 fmt::fmt)
+endif()
 
 add_executable(tessera_reference_tests reference_test.cpp texture_reference_test.cpp
   blend_reference_test.cpp vertex_source_test.cpp differential.cpp)
