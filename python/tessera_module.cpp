@@ -243,7 +243,7 @@ PYBIND11_MODULE(_tessera, m) {
     m.def("load_animation", &load_animation, py::arg("path"),
           "The scene file's \"animation\" key (one still frame when it has none).");
     m.def("scene_at_frame", &scene_at_frame, py::arg("scene"), py::arg("animation"),
-          py::arg("frame"), "The scene at one frame of its animation (the camera turned).");
+          py::arg("frame"), "The scene at one frame of its animation (camera and objects moved).");
 
     py::class_<Renderer>(m, "Renderer")
         .def(py::init<>())

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/gtc/quaternion.hpp>
+
 #include "tessera/animation.h"
 #include "tessera/tessera.h"
 #include "test_util.h"
@@ -94,6 +96,142 @@ TEST(Animation, BadAnimationKeysAreRefusedWithTheScene) {
     zero.replace(zero.find("\"count\": 4"), 10, "\"count\": 0");
     EXPECT_NE(error_message([&] { load_scene(write_temp_file("zero.json", zero)); }).find("count"),
               std::string::npos);
+}
+
+// A scene whose animation is given as JSON text.
+std::string with_animation(const std::string& animation) {
+    std::string text = kScene;
+    const std::size_t at = text.find("\"animation\"");
+    return text.substr(0, at) + "\"animation\": " + animation + "\n}";
+}
+
+TEST(Animation, CameraKeysPlaceTheEyeOnTheLineBetweenThemAndHoldAfterTheLast) {
+    const std::string path =
+        write_temp_file("keys.json", with_animation(R"({"frames": {"count": 8}, "camera": [
+            {"frame": 0, "eye": [0, 0, 5], "target": [0, 0, 0]},
+            {"frame": 4, "eye": [4, 0, 5], "target": [4, 0, 0], "up": [0, 1, 0]}]})"));
+    const Scene scene = load_scene(path);
+    const Animation a = load_animation(path);
+    for (int k : {0, 1, 2, 4, 6, 7}) {
+        const Scene s = scene_at_frame(scene, a, k);
+        const float x = static_cast<float>(std::min(k, 4));
+        EXPECT_NEAR(glm::distance(eye_position(s.camera), glm::vec3(x, 0, 5)), 0.0f, 1e-5f) << k;
+        // Looking down -z: the view plane normal points back at the eye, up stays up.
+        EXPECT_NEAR(glm::distance(glm::normalize(s.camera.vpn), glm::vec3(0, 0, 1)), 0.0f, 1e-6f);
+        // The window and projection stay as the scene's look-at camera made them.
+        EXPECT_EQ(s.camera.prp, scene.camera.prp);
+        EXPECT_EQ(s.camera.umax, scene.camera.umax);
+    }
+}
+
+TEST(Animation, SmoothKeysFollowAQuadraticPathExactly) {
+    // Catmull-Rom reproduces a quadratic between interior keys spaced evenly: eye.x = frame^2 / 4
+    // at frames 0, 2, 4, 6 gives exactly 9 / 4 at frame 3 (straight lines would give 10 / 4).
+    const std::string path = write_temp_file(
+        "smooth.json", with_animation(R"({"frames": {"count": 7}, "interpolation": "smooth",
+            "camera": [{"frame": 0, "eye": [0, 0, 5], "target": [0, 0, 0]},
+                       {"frame": 2, "eye": [1, 0, 5], "target": [1, 0, 0]},
+                       {"frame": 4, "eye": [4, 0, 5], "target": [4, 0, 0]},
+                       {"frame": 6, "eye": [9, 0, 5], "target": [9, 0, 0]}]})"));
+    const Scene scene = load_scene(path);
+    const Animation a = load_animation(path);
+    EXPECT_NEAR(eye_position(scene_at_frame(scene, a, 3).camera).x, 9.0f / 4.0f, 1e-5f);
+    // And it passes through the keys.
+    EXPECT_NEAR(eye_position(scene_at_frame(scene, a, 4).camera).x, 4.0f, 1e-5f);
+    // Motion at a constant rate stays constant however unevenly the keys are spaced.
+    const std::string even = write_temp_file(
+        "even.json", with_animation(R"({"frames": {"count": 9}, "interpolation": "smooth",
+            "camera": [{"frame": 0, "eye": [0, 0, 5], "target": [0, 0, 0]},
+                       {"frame": 1, "eye": [1, 0, 5], "target": [1, 0, 0]},
+                       {"frame": 8, "eye": [8, 0, 5], "target": [8, 0, 0]}]})"));
+    const Animation b = load_animation(even);
+    for (int k = 0; k <= 8; ++k)
+        EXPECT_NEAR(eye_position(scene_at_frame(scene, b, k).camera).x, float(k), 1e-5f) << k;
+}
+
+TEST(Animation, ObjectTracksScaleRotateThenTranslateInWorldSpace) {
+    Scene scene = load_scene(write_temp_file("plain.json", kScene));
+    scene.objects.resize(1);
+    scene.objects[0].transform = glm::mat4(1.0f);
+    scene.objects[0].transform[3] = glm::vec4(0, 1, 0, 1);  // its own transform: up by 1
+    for (const char* name : {"m/part0", "m/part1", "mo", "m"}) {
+        Object o = scene.objects[0];
+        o.name = name;
+        scene.objects.push_back(o);
+    }
+    scene.objects.erase(scene.objects.begin());
+    Animation a;
+    a.frames = 11;
+    a.objects.push_back(
+        {"m",
+         {{0, glm::vec3(0), glm::quat(1, 0, 0, 0), glm::vec3(1)},
+          {10, glm::vec3(2, 0, 0), glm::angleAxis(glm::radians(90.0f), glm::vec3(0, 0, 1)),
+           glm::vec3(3)}}});
+    const Scene s = scene_at_frame(scene, a, 5);
+    // Halfway: scale 2, 45 degrees about z, then 1 along x; the point (1, 0, 0) of the object
+    // is first raised to (1, 1, 0) by its own transform.
+    const float c = std::cos(glm::radians(45.0f));
+    const glm::vec3 expected = glm::vec3(2 * c - 2 * c, 2 * c + 2 * c, 0) + glm::vec3(1, 0, 0);
+    for (const Object& o : s.objects) {
+        const glm::vec3 p = glm::vec3(o.transform * glm::vec4(1, 0, 0, 1));
+        if (o.name == "mo")
+            EXPECT_EQ(p, glm::vec3(1, 1, 0));  // a name that only begins the same: not moved
+        else
+            EXPECT_NEAR(glm::distance(p, expected), 0.0f, 1e-5f) << o.name;
+    }
+    a.objects[0].object = "nothing";
+    EXPECT_NE(error_message([&] { scene_at_frame(scene, a, 0); }).find("nothing"),
+              std::string::npos);
+}
+
+TEST(Animation, AnObjectMovedOutOfViewLeavesTheBackground) {
+    const std::string path =
+        write_temp_file("move.json", with_animation(R"({"frames": {"count": 2}, "objects": {"box": [
+            {"frame": 0}, {"frame": 1, "translate": [100, 0, 0]}]}})"));
+    std::string text = slurp_binary(path);
+    text.replace(text.find("{\"mesh\""), 1, "{\"name\": \"box\", ");
+    const std::string named = write_temp_file("named.json", text);
+    const Scene scene = load_scene(named);
+    const Animation a = load_animation(named);
+    Renderer r;
+    FrameBuffer first, second;
+    r.render(scene_at_frame(scene, a, 0), first);
+    r.render(scene_at_frame(scene, a, 1), second);
+    const std::size_t centre = (12 * 32 + 16) * 4;
+    EXPECT_NE(first.rgba[centre], 0);  // the lit cube fills the middle
+    EXPECT_TRUE(std::all_of(second.rgba.begin(), second.rgba.end(),
+                            [&](std::uint8_t v) { return v == 0 || v == 255; }));
+    for (std::size_t i = 0; i < second.rgba.size(); i += 4) EXPECT_EQ(second.rgba[i], 0) << i;
+}
+
+TEST(Animation, BadKeysAreOneLineNamingTheKey) {
+    const std::pair<std::string, std::string> cases[] = {
+        {R"({"frames": {"count": 4}, "camera": [{"frame": 2, "eye": [0, 0, 5], "target": [0, 0, 0]},
+             {"frame": 1, "eye": [0, 0, 4], "target": [0, 0, 0]}]})",
+         "animation.camera[1].frame: must be after the previous key's frame 2"},
+        {R"({"frames": {"count": 4}, "camera": [{"frame": 4, "eye": [0, 0, 5], "target": [0, 0, 0]}]})",
+         "animation.camera[0].frame"},
+        {R"({"camera": [{"frame": 0, "eye": [0, 5, 0], "target": [0, 0, 0]}]})",
+         "vertical: give \"up\""},
+        {R"({"camera": [{"frame": 0, "eye": [0, 0, 5], "target": [0, 0, 5]}]})",
+         "animation.camera[0].target: must differ"},
+        {R"({"orbit": {}, "camera": [{"frame": 0, "eye": [0, 0, 5], "target": [0, 0, 0]}]})",
+         "cannot be combined with \"orbit\""},
+        {R"({"interpolation": "cubic"})", "unknown interpolation"},
+        {R"({"objects": {"ghost": [{"frame": 0}]}})",
+         "animation.objects.ghost: the scene has no object of that name"},
+        {R"({"objects": {"object0": [{"frame": 0, "scale": [1, 0, 1]}]}})", "zero component"},
+        {R"({"objects": {"object0": [{"frame": 0, "rotate": {"axis": [0, 0, 0], "degrees": 9}}]}})",
+         "axis: must not be zero"},
+        {R"({"objects": {"object0": []}})", "needs at least one key"},
+    };
+    for (const auto& [animation, what] : cases) {
+        const std::string msg = error_message(
+            [&] { load_scene(write_temp_file("k.json", with_animation(animation))); });
+        EXPECT_NE(msg.find("k.json"), std::string::npos) << msg;
+        EXPECT_NE(msg.find(what), std::string::npos) << animation << "\n" << msg;
+        EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+    }
 }
 
 TEST(Frames, ShardsTogetherAreTheWholeRangeBitForBitAndResume) {

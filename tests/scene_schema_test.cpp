@@ -61,6 +61,9 @@ TEST(SceneSchemaTest, KeysMatchTheLoader) {
         {"/$defs/animation", set_of(keys::kAnimation)},
         {"/$defs/frames", set_of(keys::kFrames)},
         {"/$defs/orbit", set_of(keys::kOrbit)},
+        {"/$defs/camera_key", set_of(keys::kCameraKey)},
+        {"/$defs/transform_key", set_of(keys::kTransformKey)},
+        {"/$defs/key_rotation", set_of(keys::kKeyRotation)},
     };
     for (const auto& [pointer, key_set] : expected) {
         SCOPED_TRACE(pointer);

@@ -16,7 +16,11 @@ inline constexpr std::array kTop{"viewport"sv,  "camera"sv,  "lights"sv,  "textu
                                  "materials"sv, "objects"sv, "options"sv, "animation"sv};
 
 // Many frames (tessera/animation.h): how many, and the camera's turntable orbit.
-inline constexpr std::array kAnimation{"frames"sv, "orbit"sv};
+inline constexpr std::array kAnimation{"frames"sv, "orbit"sv, "interpolation"sv, "camera"sv,
+                                       "objects"sv};
+inline constexpr std::array kCameraKey{"frame"sv, "eye"sv, "target"sv, "up"sv};
+inline constexpr std::array kTransformKey{"frame"sv, "translate"sv, "rotate"sv, "scale"sv};
+inline constexpr std::array kKeyRotation{"axis"sv, "degrees"sv};
 inline constexpr std::array kFrames{"count"sv, "fps"sv};
 inline constexpr std::array kOrbit{"center"sv, "axis"sv, "degrees"sv};
 // Frames an animation may have: a day at 24 frames a second, and far past any dataset's need.

@@ -84,8 +84,6 @@ class Loader {
                 memory::kFixedFrameBytes,
             [&] { return file_ + ": viewport"; });
         if (const auto v = root.find("options")) read_options(*v);
-        // Checked here so that a bad animation is refused with the scene; load_animation reads it.
-        if (const auto v = root.find("animation")) read_animation(*v);
         read_camera(root);
         const Value objects = root["objects"];
         const std::size_t n = objects.array_size();
@@ -94,6 +92,12 @@ class Loader {
         read_materials(root);
         read_lights(root);
         for (std::size_t i = 0; i < n; ++i) read_object(objects.at(i), i);
+        // Checked here so that a bad animation is refused with the scene; load_animation reads it.
+        if (const auto v = root.find("animation")) {
+            const Animation a = read_animation(*v);
+            if (const std::string t = unmatched_track(scene_, a); !t.empty())
+                (*v)["objects"][t].fail("the scene has no object of that name");
+        }
         validate(scene_, file_);
         return std::move(scene_);
     }
