@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <vector>
 
 #include "frames.h"
@@ -137,13 +138,6 @@ void print_stats(const Stats& st, StatsFormat f) {
     if (f == StatsFormat::Json) fmt::print("{}\n", format_stats_json(st));
 }
 
-// What was printed must have reached standard output: a full disk or a closed pipe is an error,
-// not a silent success.
-void finish_stdout() {
-    if (std::fflush(stdout) != 0 || std::ferror(stdout))
-        throw Error(fmt::format("standard output: cannot write: {}", std::strerror(errno)));
-}
-
 int render_gallery(const RenderArgs& a, const OutputList& outputs) {
     const fs::path dir = a.output ? fs::path(*a.output) : fs::path(".");
     std::error_code ec;
@@ -165,12 +159,30 @@ int render_gallery(const RenderArgs& a, const OutputList& outputs) {
 
 }  // namespace
 
+int reported(const std::string& input, const std::function<void()>& command) {
+    try {
+        command();
+        return 0;
+    } catch (const Error& e) {
+        fmt::print(stderr, "tessera: error: {}\n", e.what());
+        return 2;
+    } catch (const std::bad_alloc&) {
+        fmt::print(stderr, "tessera: error: {}: out of memory\n", input);
+        return 2;
+    }
+}
+
+void finish_stdout() {
+    if (std::fflush(stdout) != 0 || std::ferror(stdout))
+        throw Error(fmt::format("standard output: cannot write: {}", std::strerror(errno)));
+}
+
 Scene load_render_input(const std::string& input, const Overrides& o) {
     return load_input(input, o);
 }
 
 int render(const RenderArgs& a) {
-    try {
+    return reported(a.input.empty() ? "gallery" : a.input, [&] {
         max_memory(a.overrides);  // a bad size is an error for the gallery too
         if (a.output && a.output->empty())
             throw Error("-o: the output path is empty (leave -o out for out.png)");
@@ -179,12 +191,12 @@ int render(const RenderArgs& a) {
         if (a.input.empty()) {
             render_gallery(a, outputs);
             finish_stdout();
-            return 0;
+            return;
         }
         if (a.frames || a.shard) {
             render_frames(a, outputs);
             finish_stdout();
-            return 0;
+            return;
         }
         Scene scene = load_input(a.input, a.overrides);
         Renderer renderer;
@@ -195,19 +207,11 @@ int render(const RenderArgs& a) {
             if (a.stats != StatsFormat::Json) fmt::print("wrote {}\n", path);
         print_stats(st, a.stats);
         finish_stdout();
-        return 0;
-    } catch (const Error& e) {
-        fmt::print(stderr, "tessera: error: {}\n", e.what());
-        return 2;
-    } catch (const std::bad_alloc&) {
-        fmt::print(stderr, "tessera: error: {}: out of memory\n",
-                   a.input.empty() ? "gallery" : a.input);
-        return 2;
-    }
+    });
 }
 
 int bench(const BenchArgs& a) {
-    try {
+    return reported(a.input, [&] {
         if (a.frames < 1 || a.warmup < 0)
             throw Error("bench: --frames must be >= 1 and --warmup >= 0");
         Scene scene = load_input(a.input, a.overrides);
@@ -231,14 +235,7 @@ int bench(const BenchArgs& a) {
             fmt::print("{}", format_stats_text(median));
         }
         finish_stdout();
-        return 0;
-    } catch (const Error& e) {
-        fmt::print(stderr, "tessera: error: {}\n", e.what());
-        return 2;
-    } catch (const std::bad_alloc&) {
-        fmt::print(stderr, "tessera: error: {}: out of memory\n", a.input);
-        return 2;
-    }
+    });
 }
 
 }  // namespace tessera::cli

@@ -2,6 +2,7 @@
 // bench. Each returns the process exit status; bad input is reported as one line on stderr.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -58,5 +59,13 @@ int render(const RenderArgs&);
 // A scene file, model or gallery:NAME with the overrides applied and validated, as render loads it.
 Scene load_render_input(const std::string& input, const Overrides& o);
 int bench(const BenchArgs&);
+
+// Runs a command: 0 when it returns, 2 with one line on stderr when it throws tessera::Error or
+// runs out of memory (`input` names what was being worked on).
+int reported(const std::string& input, const std::function<void()>& command);
+
+// What was printed must have reached standard output: a full disk or a closed pipe is an error
+// (tessera::Error), not a silent success.
+void finish_stdout();
 
 }  // namespace tessera::cli

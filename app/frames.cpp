@@ -42,6 +42,19 @@ std::pair<int, int> parse_range(const std::string& text) {
     return {a, b};
 }
 
+std::string frame_path(const std::string& pattern, int frame) {
+    try {
+        return fmt::format(fmt::runtime(pattern), frame);
+    } catch (const fmt::format_error& e) {
+        throw Error(
+            fmt::format("-o: '{}' is not a frame name pattern ({}; expected one such "
+                        "as out/frame_{{:04d}}.png)",
+                        pattern, e.what()));
+    }
+}
+
+}  // namespace
+
 // "I/N" with 0 <= I < N.
 std::pair<int, int> parse_shard(const std::string& text) {
     const std::size_t slash = text.find('/');
@@ -56,46 +69,6 @@ std::pair<int, int> parse_shard(const std::string& text) {
             "--shard: '{}' is not a shard (expected I/N with 0 <= I < N, such as 3/8)", text));
     return {std::stoi(i), std::stoi(n)};
 }
-
-std::string frame_path(const std::string& pattern, int frame) {
-    try {
-        return fmt::format(fmt::runtime(pattern), frame);
-    } catch (const fmt::format_error& e) {
-        throw Error(
-            fmt::format("-o: '{}' is not a frame name pattern ({}; expected one such "
-                        "as out/frame_{{:04d}}.png)",
-                        pattern, e.what()));
-    }
-}
-
-// A progress line on a terminal, redrawn in place: frames done, rate, time left.
-class Progress {
-  public:
-    explicit Progress(std::size_t total) : total_(total), on_(isatty(STDERR_FILENO) == 1) {}
-    void step(std::size_t done, std::size_t rendered) {
-        if (!on_) return;
-        const double s = seconds();
-        const double rate = rendered > 0 && s > 0 ? static_cast<double>(rendered) / s : 0;
-        const double left = rate > 0 ? static_cast<double>(total_ - done) / rate : 0;
-        constexpr int kBar = 30;
-        const int filled = static_cast<int>(kBar * done / std::max<std::size_t>(total_, 1));
-        std::fprintf(stderr, "\r[%s%s] %zu/%zu frames, %.2f frames/s, %d:%02d left ",
-                     std::string(filled, '#').c_str(), std::string(kBar - filled, '.').c_str(),
-                     done, total_, rate, static_cast<int>(left) / 60, static_cast<int>(left) % 60);
-        if (done == total_) std::fputc('\n', stderr);
-        std::fflush(stderr);
-    }
-
-  private:
-    double seconds() const {
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    }
-    std::size_t total_;
-    bool on_;
-    std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
-};
-
-}  // namespace
 
 void render_frames(const RenderArgs& a, const OutputList& outputs) {
     if (!a.frames) throw Error("--shard needs --frames (the frames to share out)");
@@ -119,7 +92,7 @@ void render_frames(const RenderArgs& a, const OutputList& outputs) {
 
     Renderer renderer;
     FrameBuffer fb;
-    Progress progress(frames.size());
+    Progress progress(frames.size(), "frames");
     std::size_t rendered = 0, skipped = 0;
     for (std::size_t k = 0; k < frames.size(); ++k) {
         const std::string path = frame_path(*a.output, frames[k]);

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "batch.h"
 #include "commands.h"
 
 namespace {
@@ -139,6 +140,17 @@ int main(int argc, char** argv) {
     bench->add_flag("--json", b.json, "print the median frame's stats as JSON");
     add_overrides(*bench, b.overrides);
 
+    cli::BatchArgs batch_args;
+    CLI::App* batch = app.add_subcommand(
+        "batch",
+        "render the jobs of a batch manifest (JSON Lines: scene, output, seed, randomization; "
+        "docs/batch.md), skipping jobs already written");
+    batch->add_option("manifest", batch_args.manifest, "the manifest (.jsonl)")->required();
+    batch->add_option("--shard", batch_args.shard,
+                      "I/N: of the jobs only every N-th, from the I-th (0-based)");
+    batch->add_option("--threads", batch_args.threads, "worker threads (0 = every core)")
+        ->check(CLI::Range(0, 1024));
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -157,5 +169,6 @@ int main(int argc, char** argv) {
             r.stats = stats == "json" ? cli::StatsFormat::Json : cli::StatsFormat::Text;
         return cli::render(r);
     }
+    if (*batch) return cli::batch(batch_args);
     return cli::bench(b);
 }

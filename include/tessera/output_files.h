@@ -24,4 +24,7 @@ std::string npy_header(const std::string& descr, const std::vector<std::size_t>&
 void write_png16(const std::string& path, int width, int height, int channels,
                  const std::uint16_t* samples);
 
+// A text file (a label file's JSON), written like the rest. Throws tessera::Error.
+void write_text_file(const std::string& path, const std::string& text);
+
 }  // namespace tessera

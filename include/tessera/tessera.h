@@ -1,6 +1,8 @@
 // tessera: a software model of the chunked 3D raster pipeline of Brown (1999).
 #pragma once
 
+#include "tessera/animation.h"
+#include "tessera/batch.h"
 #include "tessera/error.h"
 #include "tessera/loaders.h"
 #include "tessera/options.h"

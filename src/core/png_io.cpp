@@ -25,6 +25,7 @@
 
 #include "core/atomic_file.h"
 #include "tessera/error.h"
+#include "tessera/output_files.h"
 #include "tessera/renderer.h"
 
 namespace tessera {
@@ -239,6 +240,13 @@ void write_atomically(const std::string& path, const std::string& what,
         fsync(d);
         close(d);
     }
+}
+
+void write_text_file(const std::string& path, const std::string& text) {
+    write_atomically(path, "file", [&](std::FILE* f) -> std::string {
+        return std::fwrite(text.data(), 1, text.size(), f) == text.size() ? ""
+                                                                          : std::strerror(errno);
+    });
 }
 
 void write_png(const FrameBuffer& fb, const std::string& path) {

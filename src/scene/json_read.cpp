@@ -3,6 +3,9 @@
 
 #include <fmt/format.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
@@ -123,6 +126,30 @@ class DuplicateKeyFinder {
 std::string where(const std::string& path) { return path.empty() ? "top level" : path; }
 
 }  // namespace
+
+std::string read_file(const std::string& path, std::uintmax_t limit) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (fs::is_directory(path, ec)) throw Error(fmt::format("{}: is a directory", path));
+    const fs::file_status status = fs::status(path, ec);
+    if (fs::is_regular_file(status)) {
+        const std::uintmax_t size = fs::file_size(path, ec);
+        if (!ec && size > limit)
+            throw Error(fmt::format("{}: file is larger than {} bytes", path, limit));
+    }
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error(fmt::format("{}: cannot open file", path));
+    std::string text;
+    char block[1 << 16];
+    while (in) {
+        in.read(block, sizeof block);
+        text.append(block, static_cast<std::size_t>(in.gcount()));
+        if (text.size() > limit)
+            throw Error(fmt::format("{}: file is larger than {} bytes", path, limit));
+    }
+    if (in.bad()) throw Error(fmt::format("{}: read error", path));
+    return text;
+}
 
 Json parse(const std::string& text, const std::string& file) {
     DuplicateKeyFinder finder(file);

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -19,6 +20,11 @@ using Json = nlohmann::json;
 // Parses JSON text. Syntax errors throw tessera::Error "<file>:<line>:<column>: parse error:
 // <reason>"; an object with a key given twice throws "<file>: <path>: duplicate key 'k'".
 Json parse(const std::string& text, const std::string& file);
+
+// The whole of the file at `path`, refused if it is a folder or larger than `limit` bytes (the
+// size is checked before anything is read, and a pipe or device is read only up to the limit).
+// Throws tessera::Error "PATH: why".
+std::string read_file(const std::string& path, std::uintmax_t limit);
 
 // A user string made safe for a one-line message: control characters escaped, long ones cut.
 std::string quote(std::string_view);

@@ -14,6 +14,7 @@
 #include "scene/animation_read.h"
 #include "scene/json_read.h"
 #include "scene/memory_budget.h"
+#include "scene/options_read.h"
 #include "scene/scene_keys.h"
 #include "scene/scene_mesh.h"
 #include "scene/unit_vector.h"
@@ -83,7 +84,7 @@ class Loader {
             static_cast<std::uint64_t>(scene_.width) * scene_.height * memory::kFrameBytesPerPixel +
                 memory::kFixedFrameBytes,
             [&] { return file_ + ": viewport"; });
-        if (const auto v = root.find("options")) read_options(*v);
+        if (const auto v = root.find("options")) read_options(*v, scene_.options);
         read_camera(root);
         const Value objects = root["objects"];
         const std::size_t n = objects.array_size();
@@ -155,26 +156,6 @@ class Loader {
         };
         apply(overrides.width, scene_.width, "width");
         apply(overrides.height, scene_.height, "height");
-    }
-
-    void read_options(const Value& v) {
-        v.expect_object(keys::kOptions);
-        Options& o = scene_.options;
-        if (const auto c = v.find("chunk_size")) {
-            o.chunk_size = c->integer(1, kMaxChunkSize);
-            if (o.chunk_size != 8 && o.chunk_size != 16 && o.chunk_size != 32 &&
-                o.chunk_size != 64 && o.chunk_size != 128)
-                c->fail(fmt::format("must be 8, 16, 32, 64 or 128, got {}", o.chunk_size));
-        }
-        enum_or(v, "clip", parse_clip_mode, o.clip, "clip or scissor");
-        enum_or(v, "shading", parse_shading, o.shading, "flat, gouraud, phong or fast_phong");
-        enum_or(v, "depth_func", parse_depth_func, o.depth_func,
-                "never, less, equal, lequal, greater, notequal, gequal or always");
-        enum_or(v, "cull", parse_cull_mode, o.cull, "none, back or front");
-        enum_or(v, "profile", parse_profile, o.profile, "thesis or gl");
-        enum_or(v, "interpolation", parse_interpolation, o.interpolation, "perspective or affine");
-        enum_or(v, "antialias", parse_antialias, o.antialias, "none, abuffer8 or abuffer16");
-        o.threads = scene_json::integer_or(v, "threads", 0, 1024, o.threads);
     }
 
     void read_camera(const Value& root) {
@@ -567,6 +548,25 @@ class Loader {
 
 }  // namespace
 
+void read_options(const Value& v, Options& o) {
+    v.expect_object(keys::kOptions);
+    if (const auto c = v.find("chunk_size")) {
+        o.chunk_size = c->integer(1, kMaxChunkSize);
+        if (o.chunk_size != 8 && o.chunk_size != 16 && o.chunk_size != 32 && o.chunk_size != 64 &&
+            o.chunk_size != 128)
+            c->fail(fmt::format("must be 8, 16, 32, 64 or 128, got {}", o.chunk_size));
+    }
+    enum_or(v, "clip", parse_clip_mode, o.clip, "clip or scissor");
+    enum_or(v, "shading", parse_shading, o.shading, "flat, gouraud, phong or fast_phong");
+    enum_or(v, "depth_func", parse_depth_func, o.depth_func,
+            "never, less, equal, lequal, greater, notequal, gequal or always");
+    enum_or(v, "cull", parse_cull_mode, o.cull, "none, back or front");
+    enum_or(v, "profile", parse_profile, o.profile, "thesis or gl");
+    enum_or(v, "interpolation", parse_interpolation, o.interpolation, "perspective or affine");
+    enum_or(v, "antialias", parse_antialias, o.antialias, "none, abuffer8 or abuffer16");
+    o.threads = scene_json::integer_or(v, "threads", 0, 1024, o.threads);
+}
+
 Scene parse_scene(const std::string& json_text, const std::string& name,
                   const std::string& base_dir, const LoadOptions& overrides) {
     memory::Budget budget(overrides.max_memory != 0 ? overrides.max_memory : default_max_memory());
@@ -576,28 +576,7 @@ Scene parse_scene(const std::string& json_text, const std::string& name,
 }
 
 Scene load_scene(const std::string& path, const LoadOptions& overrides) {
-    std::error_code ec;
-    if (fs::is_directory(path, ec)) throw Error(fmt::format("{}: is a directory", path));
-    const fs::file_status status = fs::status(path, ec);
-    if (fs::is_regular_file(status)) {  // the size first, before reading any of it
-        const std::uintmax_t size = fs::file_size(path, ec);
-        if (!ec && size > keys::kMaxSceneFileBytes)
-            throw Error(
-                fmt::format("{}: file is larger than {} bytes", path, keys::kMaxSceneFileBytes));
-    }
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw Error(fmt::format("{}: cannot open file", path));
-    // Read in blocks up to the limit, so that a pipe or device cannot make us read forever.
-    std::string text;
-    char block[1 << 16];
-    while (in) {
-        in.read(block, sizeof block);
-        text.append(block, static_cast<std::size_t>(in.gcount()));
-        if (text.size() > keys::kMaxSceneFileBytes)
-            throw Error(
-                fmt::format("{}: file is larger than {} bytes", path, keys::kMaxSceneFileBytes));
-    }
-    if (in.bad()) throw Error(fmt::format("{}: read error", path));
+    const std::string text = scene_json::read_file(path, keys::kMaxSceneFileBytes);
     return parse_scene(text, path, fs::path(path).parent_path().string(), overrides);
 }
 
