@@ -31,6 +31,11 @@ find_package(Threads REQUIRED)
 # tinygltf (libtinygltf-dev) is compiled into the library from its header
 # (src/scene/tiny_gltf_impl.cpp), so that its hooks are tessera's and the fuzzers instrument it.
 find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
+# libsquish (libsquish-dev) encodes BC1 and BC3 blocks at load time (src/scene/texture_encode.cpp).
+# Debian ships no CMake config for it; linked by path, so that the installed package's consumers
+# link it too.
+find_path(SQUISH_INCLUDE_DIR squish.h REQUIRED)
+find_library(SQUISH_LIBRARY squish REQUIRED)
 
 # Warnings on; floating-point contraction off so that a build with or without FMA gives the same
 # bits (the determinism tests compare images bit for bit). -fno-trapping-math: tessera never
@@ -66,13 +71,13 @@ target_include_directories(tessera
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_options(tessera PRIVATE ${TESSERA_WARNINGS})
-target_include_directories(tessera SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
+target_include_directories(tessera SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR} ${SQUISH_INCLUDE_DIR})
 # Third-party code: its warnings are not ours to fix.
 set_source_files_properties(src/scene/tiny_gltf_impl.cpp PROPERTIES COMPILE_OPTIONS "-w")
 target_link_libraries(tessera
   PUBLIC glm::glm
   PRIVATE nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader fmt::fmt PNG::PNG JPEG::JPEG TBB::tbb
-    Threads::Threads hwy::hwy)
+    Threads::Threads hwy::hwy ${SQUISH_LIBRARY})
 set_target_properties(tessera PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_executable(tessera_cli app/main.cpp app/commands.cpp app/outputs.cpp app/frames.cpp)

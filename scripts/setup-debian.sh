@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   libglm-dev nlohmann-json3-dev libtinyobjloader-dev libtinygltf-dev libcli11-dev libfmt-dev
-  libpng-dev libjpeg62-turbo-dev libtbb-dev libhwy-dev
+  libpng-dev libjpeg62-turbo-dev libtbb-dev libhwy-dev libsquish-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libosmesa6-dev
   clang libfuzzer-14-dev clang-format

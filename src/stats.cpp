@@ -19,7 +19,8 @@ namespace tessera {
     X(triangles_culled) X(triangles_degenerate) X(triangles_offscreen) X(triangles_binned) \
     X(bin_entries) X(chunks) X(pixels_rasterized) X(pixels_depth_passed)                   \
     X(pixels_shaded) X(pixels_lit_per_pixel) X(pixels_textured) X(texels_fetched)          \
-    X(texture_bytes_read) X(fragments_made) X(fragments_merged)                            \
+    X(texture_bytes_read) X(texture_blocks_decoded) X(texture_block_hits)                  \
+    X(fragments_made) X(fragments_merged)                                                  \
     X(fragments_discarded_early) X(fragments_shaded) X(chunk_splits)
 // Maxima, combined by max rather than summed.
 #define TESSERA_STATS_PEAKS(X) \
@@ -81,6 +82,12 @@ std::string format_stats_text(const Stats& s) {
         line("texture level/mapping",
              fmt::format("{} pixels textured, {} texels fetched ({} bytes), reads per level:{}",
                          s.pixels_textured, s.texels_fetched, s.texture_bytes_read, levels));
+        if (s.texture_blocks_decoded)
+            line("compressed texels",
+                 fmt::format("{} blocks decoded, {} decoded-block cache hits ({:.1f}%)",
+                             s.texture_blocks_decoded, s.texture_block_hits,
+                             100.0 * double(s.texture_block_hits) /
+                                 double(s.texture_block_hits + s.texture_blocks_decoded)));
     }
     if (s.fragments_made || s.fragments_discarded_early) {
         line("fragments",

@@ -4,8 +4,10 @@ include(GoogleTest)
 file(GLOB TESSERA_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(tessera_tests ${TESSERA_TEST_SOURCES} test_util.cpp lighting_reference.cpp)
 target_include_directories(tessera_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+# libsquish's decoder is the BC1/BC3 decoders' oracle (texture_compress_test.cpp).
+target_include_directories(tessera_tests SYSTEM PRIVATE ${SQUISH_INCLUDE_DIR})
 target_link_libraries(tessera_tests PRIVATE tessera GTest::gtest GTest::gtest_main fmt::fmt
-  nlohmann_json::nlohmann_json TBB::tbb PNG::PNG JPEG::JPEG ZLIB::ZLIB)
+  nlohmann_json::nlohmann_json TBB::tbb PNG::PNG JPEG::JPEG ZLIB::ZLIB ${SQUISH_LIBRARY})
 target_compile_definitions(tessera_tests PRIVATE
   TESSERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TESSERA_CLI="$<TARGET_FILE:tessera_cli>")

@@ -27,15 +27,21 @@ enum class TextureMode { Off, Replace, Blend, Decal };
 // coordinates (OpenGL's lambda = log2 rho); primitive = once per primitive from the ratio of its
 // texel area to its pixel area (thesis section 4.3.1).
 enum class LodRule { Pixel, Primitive };
+// How the texels are stored (docs/textures.md, Compressed textures): rgba8 = 4 bytes a texel;
+// bc1 (DXT1) = 8 bytes a 4x4 block, RGB with 1-bit alpha; bc3 (DXT5) = 16 bytes a block, BC1's
+// colour with interpolated alpha; bc7 = 16 bytes a block, eight modes of RGB(A).
+enum class TextureFormat { RGBA8, BC1, BC3, BC7 };
 
 std::string_view to_string(TextureFilter);
 std::string_view to_string(TextureWrap);
 std::string_view to_string(TextureMode);
 std::string_view to_string(LodRule);
+std::string_view to_string(TextureFormat);
 std::optional<TextureFilter> parse_texture_filter(std::string_view);
 std::optional<TextureWrap> parse_texture_wrap(std::string_view);
 std::optional<TextureMode> parse_texture_mode(std::string_view);
 std::optional<LodRule> parse_lod_rule(std::string_view);
+std::optional<TextureFormat> parse_texture_format(std::string_view);
 
 struct Sampler {
     TextureFilter filter = TextureFilter::Trilinear;
@@ -63,6 +69,21 @@ class Texture {
     static std::shared_ptr<const Texture> create(std::string name, int width, int height,
                                                  const std::vector<std::uint8_t>& rgba);
 
+    // The mip chain of `source` (as it was built, level by level) encoded into blocks of
+    // `format` (bc1, bc3 or bc7; rgba8 returns `source` itself): BC1 and BC3 by libsquish's
+    // cluster fit, BC7 by tessera's own encoder (texture_encode.cpp).
+    static std::shared_ptr<const Texture> compress(const std::shared_ptr<const Texture>& source,
+                                                   TextureFormat format);
+    // A compressed texture from its blocks: levels[l] holds level l's blocks as .dds files store
+    // them (rows of blocks from the top of the picture, each block's texels from its top row).
+    // Levels missing from the end of the chain are made by decoding the last one given,
+    // filtering the chain down from it as create() does and encoding those levels.
+    // Throws tessera::Error naming `name` for a size out of range or a level of the wrong length.
+    static std::shared_ptr<const Texture> from_blocks(
+        std::string name, TextureFormat format, int width, int height,
+        const std::vector<std::vector<std::uint8_t>>& levels);
+
+    TextureFormat format() const;
     const std::string& name() const { return name_; }
     int width() const { return width_; }
     int height() const { return height_; }
@@ -85,12 +106,13 @@ class Texture {
     std::shared_ptr<const Storage> storage_;
 };
 
-// Reads a PNG or JPEG file (libpng, libjpeg-turbo). Throws tessera::Error "path: what is wrong"
-// for a missing, unreadable, corrupt, empty or too large file. The size is checked from the
-// header before any texel memory is allocated: at most kMaxTextureSize a side, and at most
-// `max_bytes` to decode and build the mip chain (16 bytes a texel at the peak; 0: no limit but
-// the side). A PNG whose image data is too short for the size it claims is refused before
-// allocating too; a JPEG is decoded into memory that grows with the rows actually decoded.
+// Reads a PNG or JPEG file (libpng, libjpeg-turbo), or a .dds file of BC1, BC3 or BC7 blocks
+// (DXT1, DXT5 or DX10 header; read by tessera, kept compressed), chosen by the first bytes. Throws
+// tessera::Error "path: what is wrong" for a missing, unreadable, corrupt, empty or too large file.
+// The size is checked from the header before any texel memory is allocated: at most kMaxTextureSize
+// a side, and at most `max_bytes` to decode and build the mip chain (16 bytes a texel at the peak;
+// 0: no limit but the side). A PNG whose image data is too short for the size it claims is refused
+// before allocating too; a JPEG is decoded into memory that grows with the rows actually decoded.
 std::shared_ptr<const Texture> load_texture(const std::string& path, std::uint64_t max_bytes = 0);
 
 // An encoded PNG or JPEG image held in memory (a glTF buffer view or data URI), read with the

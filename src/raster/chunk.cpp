@@ -20,7 +20,9 @@ namespace {
 
 void add_texture_counters(const SampleCounters& c, Stats& st) {
     st.texels_fetched += c.texels;
-    st.texture_bytes_read += c.texels * 4;
+    st.texture_bytes_read += (c.texels - c.compressed_texels) * 4 + c.blocks.bytes_read;
+    st.texture_blocks_decoded += c.blocks.misses;
+    st.texture_block_hits += c.blocks.hits;
     for (int l = 0; l < kMaxMipLevels; ++l) st.mip_level_reads[l] += c.level_reads[l];
 }
 

@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "core/enum_names.h"
+#include "raster/texture_block.h"
 #include "raster/texture_storage.h"
 #include "tessera/error.h"
 
@@ -34,6 +35,10 @@ constexpr NameTable<TextureMode, 4> kModeNames{{{TextureMode::Off, "off"},
                                                 {TextureMode::Decal, "decal"}}};
 constexpr NameTable<LodRule, 2> kLodNames{
     {{LodRule::Pixel, "pixel"}, {LodRule::Primitive, "primitive"}}};
+constexpr NameTable<TextureFormat, 4> kFormatNames{{{TextureFormat::RGBA8, "rgba8"},
+                                                    {TextureFormat::BC1, "bc1"},
+                                                    {TextureFormat::BC3, "bc3"},
+                                                    {TextureFormat::BC7, "bc7"}}};
 
 // ---- sRGB -----------------------------------------------------------------------------------
 
@@ -195,8 +200,9 @@ void store_level(Texture::Storage& s, int l, const LinearLevel& lin) {
     }
 }
 
-// Level sizes and tile offsets of the whole chain, then the zeroed tiles.
-std::shared_ptr<Texture::Storage> allocate(int width, int height) {
+}  // namespace
+
+std::shared_ptr<Texture::Storage> allocate_storage(int width, int height, bool with_tiles) {
     auto s = std::make_shared<Texture::Storage>();
     std::size_t tiles = 0;
     int w = width, h = height;
@@ -214,7 +220,7 @@ std::shared_ptr<Texture::Storage> allocate(int width, int height) {
         w = std::max(1, w / 2);
         h = std::max(1, h / 2);
     }
-    s->tiles.resize(tiles);  // value-initialised: padding texels are zero
+    if (with_tiles) s->tiles.resize(tiles);  // value-initialised: padding texels are zero
     for (int l = 0; l < 16; ++l) {
         const Texture::Storage::Level& lv = s->level[std::min(l, s->levels - 1)];
         s->tables.width[l] = lv.width;
@@ -226,8 +232,6 @@ std::shared_ptr<Texture::Storage> allocate(int width, int height) {
     }
     return s;
 }
-
-}  // namespace
 
 std::string_view to_string(TextureFilter f) { return name_of(kFilterNames, f); }
 std::string_view to_string(TextureWrap w) { return name_of(kWrapNames, w); }
@@ -243,6 +247,10 @@ std::optional<TextureMode> parse_texture_mode(std::string_view s) {
     return value_of(kModeNames, s);
 }
 std::optional<LodRule> parse_lod_rule(std::string_view s) { return value_of(kLodNames, s); }
+std::string_view to_string(TextureFormat f) { return name_of(kFormatNames, f); }
+std::optional<TextureFormat> parse_texture_format(std::string_view s) {
+    return value_of(kFormatNames, s);
+}
 
 std::shared_ptr<const Texture> Texture::create(std::string name, int width, int height,
                                                const std::vector<std::uint8_t>& rgba) {
@@ -254,7 +262,7 @@ std::shared_ptr<const Texture> Texture::create(std::string name, int width, int 
         throw Error(fmt::format("{}: texel data has {} bytes, expected {} for {}x{} RGBA8", name,
                                 rgba.size(), expected, width, height));
 
-    std::shared_ptr<Storage> s = allocate(width, height);
+    std::shared_ptr<Storage> s = allocate_storage(width, height);
     // Level 0 as given, flipped so that row y = 0 is the bottom (v = 0).
     for (int y = 0; y < height; ++y) {
         const std::uint8_t* p = rgba.data() + static_cast<std::size_t>(height - 1 - y) * width * 4;
@@ -287,6 +295,7 @@ Texture::Texture(std::string name, int width, int height, std::shared_ptr<const 
     : name_(std::move(name)), width_(width), height_(height), storage_(std::move(storage)) {}
 
 int Texture::levels() const { return storage_->levels; }
+TextureFormat Texture::format() const { return storage_->format; }
 
 int Texture::level_width(int level) const {
     if (level < 0 || level >= storage_->levels)
@@ -304,6 +313,7 @@ std::uint32_t Texture::texel(int level, int x, int y) const {
     if (x < 0 || x >= level_width(level) || y < 0 || y >= level_height(level))
         throw std::out_of_range(
             fmt::format("{}: texel ({}, {}) is outside mip level {}", name_, x, y, level));
+    if (storage_->format != TextureFormat::RGBA8) return compressed_texel(*storage_, level, x, y);
     return storage_->fetch(level, x, y);
 }
 

@@ -85,22 +85,50 @@ inline void count(SampleCounters& c, int level, std::uint64_t texels) {
     c.level_reads[level] += texels;
 }
 
+// Where the texels come from: an uncompressed texture's tiles, read in place, or a compressed
+// texture's blocks through the chunk's decoded-block cache. The filters are the same code for
+// both, so a compressed texture is filtered exactly as its decoded texels would be.
+struct Tiles {
+    const Storage& s;
+    static constexpr bool kCompressed = false;
+    std::uint32_t fetch(int l, int x, int y) const { return s.fetch(l, x, y); }
+};
+
+struct Blocks {
+    const Storage& s;
+    DecodedBlockCache& cache;
+    static constexpr bool kCompressed = true;
+    std::uint32_t fetch(int l, int x, int y) const {
+        int slot = 0;
+        const std::size_t b = s.block_index(l, x, y, slot);
+        return cache.get(s, b).texel[slot];
+    }
+};
+
+inline void count(SampleCounters& c, int level, std::uint64_t texels, bool compressed) {
+    count(c, level, texels);
+    if (compressed) c.compressed_texels += texels;
+}
+
 // GL_NEAREST in level l: the texel containing (u w, v h).
-Lanes nearest(const Storage& s, const Sampler& sm, int l, float u, float v, SampleCounters& c) {
-    const Storage::Level& lv = s.level[l];
+template <typename Source>
+Lanes nearest(const Source& src, const Sampler& sm, int l, float u, float v, SampleCounters& c) {
+    const Storage::Level& lv = src.s.level[l];
     float fu, fv;
     int i = split(u * lv.fwidth, fu), j = split(v * lv.fheight, fv);
     if (static_cast<unsigned>(i) >= static_cast<unsigned>(lv.width))
         i = wrap(sm.wrap_s, i, lv.width);
     if (static_cast<unsigned>(j) >= static_cast<unsigned>(lv.height))
         j = wrap(sm.wrap_t, j, lv.height);
-    count(c, l, 1);
-    return unpack(s.fetch(l, i, j));
+    count(c, l, 1, Source::kCompressed);
+    return unpack(src.fetch(l, i, j));
 }
 
 // GL_LINEAR in level l: the 2x2 texels around (u w - 1/2, v h - 1/2), each index wrapped.
-inline Lanes linear(const Storage& s, const Sampler& sm, int l, float u, float v,
+template <typename Source>
+inline Lanes linear(const Source& src, const Sampler& sm, int l, float u, float v,
                     SampleCounters& c) {
+    const Storage& s = src.s;
     const Storage::Level& lv = s.level[l];
     float a, b;
     int i0 = split(u * lv.fwidth - 0.5f, a);
@@ -115,17 +143,28 @@ inline Lanes linear(const Storage& s, const Sampler& sm, int l, float u, float v
         j1 = wrap(sm.wrap_t, j1, lv.height);
         j0 = wrap(sm.wrap_t, j0, lv.height);
     }
-    count(c, l, 4);
-    // The four texels' rows of tiles and places in them, computed once for both rows and columns.
-    const TexelTile* row0 =
-        &s.tiles[lv.first_tile + static_cast<std::size_t>(j0 >> kTileShift) * lv.tiles_x];
-    const TexelTile* row1 =
-        &s.tiles[lv.first_tile + static_cast<std::size_t>(j1 >> kTileShift) * lv.tiles_x];
-    const int c0 = i0 >> kTileShift, c1 = i1 >> kTileShift;
-    const int in0 = i0 & kTileMask, in1 = i1 & kTileMask;
-    const int r0 = (j0 & kTileMask) * kTileSide, r1 = (j1 & kTileMask) * kTileSide;
-    const Lanes t00 = unpack(row0[c0].texel[r0 + in0]), t10 = unpack(row0[c1].texel[r0 + in1]);
-    const Lanes t01 = unpack(row1[c0].texel[r1 + in0]), t11 = unpack(row1[c1].texel[r1 + in1]);
+    count(c, l, 4, Source::kCompressed);
+    Lanes t00, t10, t01, t11;
+    if constexpr (Source::kCompressed) {
+        t00 = unpack(src.fetch(l, i0, j0));
+        t10 = unpack(src.fetch(l, i1, j0));
+        t01 = unpack(src.fetch(l, i0, j1));
+        t11 = unpack(src.fetch(l, i1, j1));
+    } else {
+        // The four texels' rows of tiles and places in them, computed once for both rows and
+        // columns.
+        const TexelTile* row0 =
+            &s.tiles[lv.first_tile + static_cast<std::size_t>(j0 >> kTileShift) * lv.tiles_x];
+        const TexelTile* row1 =
+            &s.tiles[lv.first_tile + static_cast<std::size_t>(j1 >> kTileShift) * lv.tiles_x];
+        const int c0 = i0 >> kTileShift, c1 = i1 >> kTileShift;
+        const int in0 = i0 & kTileMask, in1 = i1 & kTileMask;
+        const int r0 = (j0 & kTileMask) * kTileSide, r1 = (j1 & kTileMask) * kTileSide;
+        t00 = unpack(row0[c0].texel[r0 + in0]);
+        t10 = unpack(row0[c1].texel[r0 + in1]);
+        t01 = unpack(row1[c0].texel[r1 + in0]);
+        t11 = unpack(row1[c1].texel[r1 + in1]);
+    }
     // (1-a)(1-b) t00 + a(1-b) t10 + (1-a)b t01 + ab t11, as two lerps: equal texels give exactly
     // themselves back, whatever a and b.
     const Lanes bottom = t00 + (t10 - t00) * a;
@@ -135,43 +174,56 @@ inline Lanes linear(const Storage& s, const Sampler& sm, int l, float u, float v
 
 // GL_LINEAR_MIPMAP_LINEAR (magnified: GL_LINEAR in level 0). A level whose weight is zero is not
 // read.
-inline Lanes trilinear(const Storage& s, const Sampler& sm, float u, float v, float lambda,
+template <typename Source>
+inline Lanes trilinear(const Source& src, const Sampler& sm, float u, float v, float lambda,
                        SampleCounters& c) {
-    const int last = s.levels - 1;
-    if (!(lambda > 0.0f)) return linear(s, sm, 0, u, v, c);
-    if (lambda >= static_cast<float>(last)) return linear(s, sm, last, u, v, c);
+    const int last = src.s.levels - 1;
+    if (!(lambda > 0.0f)) return linear(src, sm, 0, u, v, c);
+    if (lambda >= static_cast<float>(last)) return linear(src, sm, last, u, v, c);
     const int d = floor_int(lambda);  // 0 <= lambda < last here
     const float f = lambda - static_cast<float>(d);
-    const Lanes t1 = linear(s, sm, d, u, v, c);
+    const Lanes t1 = linear(src, sm, d, u, v, c);
     if (f == 0.0f) return t1;
-    const Lanes t2 = linear(s, sm, d + 1, u, v, c);
+    const Lanes t2 = linear(src, sm, d + 1, u, v, c);
     return t1 * (1.0f - f) + t2 * f;
+}
+
+// fn(source) with the texture's texel source.
+template <typename Fn>
+inline auto with_source(const Storage& s, SampleCounters& c, Fn&& fn) {
+    if (s.format == TextureFormat::RGBA8) return fn(Tiles{s});
+    return fn(Blocks{s, c.blocks});
+}
+
+Lanes filter(const Storage& s, const Sampler& sampler, float u, float v, float lambda,
+             SampleCounters& counters) {
+    return with_source(s, counters, [&](const auto& src) {
+        switch (sampler.filter) {
+            case TextureFilter::Nearest:
+            case TextureFilter::Bilinear: {
+                // The nearest level: d = ceil(lambda + 1/2) - 1, 0 when magnified, at most the
+                // last.
+                int d = 0;
+                if (lambda > 0.0f) {
+                    const float l = std::min(lambda, static_cast<float>(s.levels - 1));
+                    d = std::min(-floor_int(-(l + 0.5f)) - 1, s.levels - 1);  // ceil = -floor(-x)
+                }
+                return sampler.filter == TextureFilter::Nearest
+                           ? nearest(src, sampler, d, u, v, counters)
+                           : linear(src, sampler, d, u, v, counters);
+            }
+            case TextureFilter::Trilinear:
+            case TextureFilter::Anisotropic:  // one probe: sample_anisotropic takes more
+            default: return trilinear(src, sampler, u, v, lambda, counters);
+        }
+    });
 }
 
 }  // namespace
 
 glm::vec4 sample(const Texture& texture, const Sampler& sampler, float u, float v, float lambda,
                  SampleCounters& counters) {
-    const Storage& s = texture.storage();
-    Lanes t;
-    switch (sampler.filter) {
-        case TextureFilter::Nearest:
-        case TextureFilter::Bilinear: {
-            // The nearest level: d = ceil(lambda + 1/2) - 1, 0 when magnified, at most the last.
-            int d = 0;
-            if (lambda > 0.0f) {
-                const float l = std::min(lambda, static_cast<float>(s.levels - 1));
-                d = std::min(-floor_int(-(l + 0.5f)) - 1, s.levels - 1);  // ceil = -floor(-x)
-            }
-            t = sampler.filter == TextureFilter::Nearest ? nearest(s, sampler, d, u, v, counters)
-                                                         : linear(s, sampler, d, u, v, counters);
-            break;
-        }
-        case TextureFilter::Trilinear:
-        case TextureFilter::Anisotropic:  // one probe: sample_anisotropic takes more
-        default: t = trilinear(s, sampler, u, v, lambda, counters); break;
-    }
-    return to_vec4(t / 255.0f);
+    return to_vec4(filter(texture.storage(), sampler, u, v, lambda, counters) / 255.0f);
 }
 
 HWY_EXPORT(TrilinearRun);
@@ -186,13 +238,15 @@ void sample_run(const Texture& texture, const Sampler& sampler, const TexelFootp
         // The common case: trilinear (or its magnified bilinear) per pixel, in vector code where
         // the wraps are masks (sides that are powers of two); else inlined here.
         const auto pow2 = [](int x) { return (x & (x - 1)) == 0; };
-        if (pow2(texture.width()) && pow2(texture.height())) {
+        if (pow2(texture.width()) && pow2(texture.height()) && s.format == TextureFormat::RGBA8) {
             HWY_DYNAMIC_DISPATCH(TrilinearRun)(s, sampler, f, n, texels, counters);
             return;
         }
-        for (int j = 0; j < n; ++j)
-            texels[j] =
-                to_vec4(trilinear(s, sampler, f[j].u, f[j].v, f[j].lambda, counters) / 255.0f);
+        with_source(s, counters, [&](const auto& src) {
+            for (int j = 0; j < n; ++j)
+                texels[j] = to_vec4(trilinear(src, sampler, f[j].u, f[j].v, f[j].lambda, counters) /
+                                    255.0f);
+        });
         return;
     }
     for (int j = 0; j < n; ++j)
@@ -204,18 +258,19 @@ void sample_run(const Texture& texture, const Sampler& sampler, const TexelFootp
 
 glm::vec4 sample_anisotropic(const Texture& texture, const Sampler& sampler, float u, float v,
                              float lambda, glm::vec2 axis, int taps, SampleCounters& counters) {
-    const Storage& s = texture.storage();
-    if (taps <= 1) return to_vec4(trilinear(s, sampler, u, v, lambda, counters) / 255.0f);
-    taps = std::min(taps, 16);
-    // Probe k at offset (k + 1/2) / taps - 1/2 of the axis: evenly spread over the one-pixel-long
-    // axis, symmetric about (u, v).
-    Lanes sum = {0.0f, 0.0f, 0.0f, 0.0f};
-    const float step = 1.0f / static_cast<float>(taps);
-    for (int k = 0; k < taps; ++k) {
-        const float t = (static_cast<float>(k) + 0.5f) * step - 0.5f;
-        sum += trilinear(s, sampler, u + axis.x * t, v + axis.y * t, lambda, counters);
-    }
-    return to_vec4(sum / (static_cast<float>(taps) * 255.0f));
+    return with_source(texture.storage(), counters, [&](const auto& src) {
+        if (taps <= 1) return to_vec4(trilinear(src, sampler, u, v, lambda, counters) / 255.0f);
+        taps = std::min(taps, 16);
+        // Probe k at offset (k + 1/2) / taps - 1/2 of the axis: evenly spread over the
+        // one-pixel-long axis, symmetric about (u, v).
+        Lanes sum = {0.0f, 0.0f, 0.0f, 0.0f};
+        const float step = 1.0f / static_cast<float>(taps);
+        for (int k = 0; k < taps; ++k) {
+            const float t = (static_cast<float>(k) + 0.5f) * step - 0.5f;
+            sum += trilinear(src, sampler, u + axis.x * t, v + axis.y * t, lambda, counters);
+        }
+        return to_vec4(sum / (static_cast<float>(taps) * 255.0f));
+    });
 }
 
 }  // namespace tessera

@@ -7,6 +7,7 @@
 
 #include <glm/glm.hpp>
 
+#include "raster/texture_block.h"
 #include "raster/types.h"
 #include "tessera/texture.h"
 
@@ -15,6 +16,11 @@ namespace tessera {
 struct SampleCounters {
     std::uint64_t texels = 0;                       // texel reads, every probe of every filter
     std::uint64_t level_reads[kMaxMipLevels] = {};  // texel reads per mip level
+    std::uint64_t compressed_texels = 0;            // of `texels`, those of compressed textures
+    // Compressed textures' texels come through the decoded-block cache. It lives here because
+    // these counters already are what is made once per chunk and thread and handed to every
+    // sampling call: each chunk starts with an empty cache, as it starts with zero counts.
+    DecodedBlockCache blocks;
 };
 
 // One filtered sample. (u, v) in texture coordinates (1.0 = the texture's width or height);

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "tessera/texture.h"
@@ -25,6 +26,14 @@ struct alignas(64) TexelTile {
 static_assert(sizeof(TexelTile) == 64 && alignof(TexelTile) == 64);
 
 struct Texture::Storage {
+    // RGBA8: the texels are in `tiles`. BC1, BC3, BC7: in `blocks`, one 8- or 16-byte block per
+    // tile of the same grid (first_tile and tiles_x index blocks too), but each level's blocks in
+    // the order files store them: top row of blocks first, each block's texels top row first, so
+    // that a .dds level is copied as it is (texture_compressed.cpp, docs/textures.md).
+    TextureFormat format = TextureFormat::RGBA8;
+    int block_bytes = 0;               // 8 (BC1) or 16 (BC3, BC7); 0 for RGBA8
+    std::vector<std::uint8_t> blocks;  // compressed formats only
+
     struct Level {
         int width = 0, height = 0;            // texels
         float fwidth = 0.0f, fheight = 0.0f;  // the same as floats, for u * width in the sampler
@@ -56,8 +65,20 @@ struct Texture::Storage {
     std::uint32_t& at(int l, int x, int y) {
         return tiles[tile_index(l, x, y)].texel[(y & kTileMask) * kTileSide + (x & kTileMask)];
     }
+    // Block index and texel slot of texel (x, y) of level l in a compressed texture.
+    std::size_t block_index(int l, int x, int y, int& slot) const {
+        const Level& lv = level[l];
+        const int yf = lv.height - 1 - y;  // blocks are stored top row first
+        slot = (yf & kTileMask) * kTileSide + (x & kTileMask);
+        return lv.first_tile + static_cast<std::size_t>(yf >> kTileShift) * lv.tiles_x +
+               static_cast<std::size_t>(x >> kTileShift);
+    }
     // Bytes of texel memory, padding included.
-    std::size_t bytes() const { return tiles.size() * sizeof(TexelTile); }
+    std::size_t bytes() const { return tiles.size() * sizeof(TexelTile) + blocks.size(); }
 };
+
+// Level sizes and tile offsets of the chain of a width x height texture (texture.cpp); with
+// `tiles` the zeroed tiles too, else none (a compressed texture fills `blocks` instead).
+std::shared_ptr<Texture::Storage> allocate_storage(int width, int height, bool tiles = true);
 
 }  // namespace tessera

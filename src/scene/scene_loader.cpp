@@ -318,6 +318,16 @@ class Loader {
                 charge_texture(size, size, v);
                 entry.texture = make_procedural_texture(pattern.string(), size);
             }
+            if (const auto f = v.find("format")) {
+                TextureFormat format = TextureFormat::RGBA8;
+                enum_or(v, "format", parse_texture_format, format, "rgba8, bc1, bc3 or bc7");
+                // A .dds file is compressed already: its format is the file's, not a choice.
+                if (entry.texture->format() != TextureFormat::RGBA8 &&
+                    entry.texture->format() != format)
+                    f->fail(fmt::format("the file holds {} blocks",
+                                        to_string(entry.texture->format())));
+                entry.texture = Texture::compress(entry.texture, format);
+            }
             read_sampler(v, entry.sampler);
             textures_[name.string()] = std::move(entry);
         }

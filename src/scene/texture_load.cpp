@@ -16,6 +16,7 @@
 #include <jpeglib.h>
 #include <png.h>
 
+#include "scene/dds_load.h"
 #include "scene/memory_budget.h"
 #include "scene/patterns.h"
 #include "tessera/error.h"
@@ -315,8 +316,9 @@ std::shared_ptr<const Texture> decode_stream(const std::string& name, std::FILE*
         return load_png(name, f, size, max_bytes);
     if (n >= 3 && magic[0] == 0xff && magic[1] == 0xd8 && magic[2] == 0xff)
         return load_jpeg(name, f, max_bytes);
+    if (n >= 4 && std::memcmp(magic, "DDS ", 4) == 0) return load_dds(name, f, size, max_bytes);
     throw Error(
-        fmt::format("{}: {}", name, n == 0 ? "the file is empty" : "not a PNG or JPEG file"));
+        fmt::format("{}: {}", name, n == 0 ? "the file is empty" : "not a PNG, JPEG or DDS file"));
 }
 
 }  // namespace

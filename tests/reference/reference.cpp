@@ -161,6 +161,25 @@ GLuint ReferenceRenderer::Impl::texture_object(const std::shared_ptr<const Textu
     return id;
 }
 
+std::vector<std::uint32_t> ReferenceRenderer::decode_blocks(
+    unsigned gl_format, int w, int h, const std::vector<std::uint8_t>& blocks) {
+    impl_->make_current(4, 4);
+    GLuint id = 0;
+    glGenTextures(1, &id);
+    glBindTexture(GL_TEXTURE_2D, id);
+    glCompressedTexImage2D(GL_TEXTURE_2D, 0, gl_format, w, h, 0,
+                           static_cast<GLsizei>(blocks.size()), blocks.data());
+    std::vector<std::uint32_t> out(static_cast<std::size_t>(w) * h);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, out.data());
+    const GLenum err = glGetError();
+    glDeleteTextures(1, &id);
+    if (err != GL_NO_ERROR)
+        throw Error(fmt::format("reference: compressed format {:#x} refused (GL error {:#x})",
+                                gl_format, err));
+    return out;
+}
+
 std::string ReferenceRenderer::renderer_name() const {
     const GLubyte* r = glGetString(GL_RENDERER);
     const GLubyte* v = glGetString(GL_VERSION);

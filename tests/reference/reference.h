@@ -97,6 +97,14 @@ class ReferenceRenderer {
 
     std::string renderer_name() const;
 
+    // Mesa's own decoding of compressed texels: `blocks` (w/4 x h/4 blocks, w and h multiples of
+    // 4, rows of blocks in order) uploaded with glCompressedTexImage2D as `gl_format`
+    // (GL_COMPRESSED_RGBA_S3TC_DXT1_EXT, ..._DXT5_EXT, GL_COMPRESSED_RGBA_BPTC_UNORM) and read
+    // back with glGetTexImage: texel (x, y) at [y * w + x], y = 0 the first row of blocks' top
+    // row, RGBA8 packed with R in the low byte.
+    std::vector<std::uint32_t> decode_blocks(unsigned gl_format, int w, int h,
+                                             const std::vector<std::uint8_t>& blocks);
+
   private:
     struct Impl;
     std::unique_ptr<Impl> impl_;

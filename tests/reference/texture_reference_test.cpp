@@ -3,13 +3,16 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <glm/gtc/matrix_transform.hpp>
 #include <iostream>
+#include <random>
 #include <string>
 
 #include "differential.h"
+#include "raster/texture_block.h"
 
 namespace tessera::reference {
 namespace {
@@ -259,6 +262,65 @@ TEST(Reference, AnisotropicFilteringOnTheRecedingPlane) {
     EXPECT_GT(near.psnr, far.psnr + 2.0);
     EXPECT_LT(near.over, far.over);
 }
+
+// ---- compressed blocks
+// ----------------------------------------------------------------------------
+
+// tessera's block decoders against Mesa's (util/format's S3TC and BPTC code), on random blocks:
+// 64x64 texels, 256 blocks. BC7's blocks get their mode bits set in turn so that each of the
+// eight modes (and the reserved ninth) gets a ninth of them, over random partitions, rotations,
+// endpoints and indices; random BC1 colour halves take the three- and four-colour branches about
+// equally. BC7's arithmetic is exact in its specification: equal. BC1's and BC3's interpolated
+// values are rounded differently by llvmpipe (by 1 in 870 of 4096 BC1 texels and 1513 of 4096
+// BC3 texels; tessera's are libsquish's, texture_compress_test.cpp): within 1.
+struct BlockFormat {
+    const char* name;
+    TextureFormat format;
+    unsigned gl;
+    int bytes;
+    int tolerance;
+};
+
+class CompressedBlocks : public ::testing::TestWithParam<BlockFormat> {};
+
+TEST_P(CompressedBlocks, DecodeAsMesaDoes) {
+    const BlockFormat f = GetParam();
+    constexpr int kSide = 64, kBlocks = (kSide / 4) * (kSide / 4);
+    std::mt19937 rng(17);
+    std::vector<std::uint8_t> blocks(static_cast<std::size_t>(kBlocks) * f.bytes);
+    for (auto& b : blocks) b = static_cast<std::uint8_t>(rng());
+    if (f.format == TextureFormat::BC7)
+        for (int k = 0; k < kBlocks; ++k) {
+            const int mode = k % 9;
+            std::uint8_t& b0 = blocks[static_cast<std::size_t>(k) * 16];
+            b0 = mode == 8 ? 0 : static_cast<std::uint8_t>((b0 & ~((2u << mode) - 1)) | 1u << mode);
+        }
+    static ReferenceRenderer* renderer = new ReferenceRenderer;
+    const std::vector<std::uint32_t> mesa = renderer->decode_blocks(f.gl, kSide, kSide, blocks);
+    int wrong = 0;
+    for (int k = 0; k < kBlocks; ++k) {
+        std::uint32_t ours[16];
+        decode_block(f.format, blocks.data() + static_cast<std::size_t>(k) * f.bytes, ours);
+        const int bx = k % (kSide / 4), by = k / (kSide / 4);
+        for (int i = 0; i < 16; ++i) {
+            const std::uint32_t theirs =
+                mesa[static_cast<std::size_t>(by * 4 + i / 4) * kSide + bx * 4 + i % 4];
+            int d = 0;
+            for (int c = 0; c < 32; c += 8)
+                d = std::max(d, std::abs(int(ours[i] >> c & 0xFF) - int(theirs >> c & 0xFF)));
+            if (d > f.tolerance && wrong++ < 5)
+                ADD_FAILURE() << fmt::format("{} block {} texel {}: ours {:08x}, Mesa's {:08x}",
+                                             f.name, k, i, ours[i], theirs);
+        }
+    }
+    EXPECT_EQ(wrong, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Reference, CompressedBlocks,
+                         ::testing::Values(BlockFormat{"bc1", TextureFormat::BC1, 0x83F1, 8, 1},
+                                           BlockFormat{"bc3", TextureFormat::BC3, 0x83F3, 16, 1},
+                                           BlockFormat{"bc7", TextureFormat::BC7, 0x8E8C, 16, 0}),
+                         [](const auto& p) { return std::string(p.param.name); });
 
 }  // namespace
 }  // namespace tessera::reference
