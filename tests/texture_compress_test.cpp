@@ -90,10 +90,10 @@ TEST(CompressedBlocks, Bc7Mode6HandBlock) {
     }
 }
 
-// A 128x128 crop of a photograph (cracked ground, assimp-testmodels), RGBA8, as a texture.
+// A 64x64 crop of a photograph (cracked ground, assimp-testmodels), RGBA8, as a texture.
 std::shared_ptr<const Texture> photo() {
     const auto full = load_texture("/usr/share/assimp/models/IRRMesh/crackedground_1-6.jpg");
-    constexpr int n = 128;
+    constexpr int n = 64;
     std::vector<std::uint8_t> rgba(n * n * 4);
     for (int y = 0; y < n; ++y)
         for (int x = 0; x < n; ++x)
@@ -101,6 +101,22 @@ std::shared_ptr<const Texture> photo() {
                 rgba[(static_cast<std::size_t>(n - 1 - y) * n + x) * 4 + k] =
                     static_cast<std::uint8_t>(full->texel(0, x + 100, y + 100) >> (8 * k));
     return Texture::create("photo", n, n, rgba);
+}
+
+// The photograph and its three encodings, made once for the tests that read them.
+struct Encoded {
+    std::shared_ptr<const Texture> src, bc1, bc3, bc7;
+};
+const Encoded& encoded() {
+    static const Encoded e = [] {
+        Encoded x;
+        x.src = photo();
+        x.bc1 = Texture::compress(x.src, TextureFormat::BC1);
+        x.bc3 = Texture::compress(x.src, TextureFormat::BC3);
+        x.bc7 = Texture::compress(x.src, TextureFormat::BC7);
+        return x;
+    }();
+    return e;
 }
 
 // PSNR of level `l` of b against a, over R, G, B.
@@ -122,30 +138,30 @@ double psnr(const Texture& a, const Texture& b, int l) {
 // measure: BC1 and BC3 share libsquish's colour fit (4 colours a block from RGB565 endpoints);
 // BC7 (mode 6 alone) must beat them clearly, its endpoints having 7 bits and 16 steps between.
 TEST(CompressedTextures, EncodersQualityOnAPhotograph) {
-    const auto src = photo();
-    const double bc1 = psnr(*src, *Texture::compress(src, TextureFormat::BC1), 0);
-    const double bc3 = psnr(*src, *Texture::compress(src, TextureFormat::BC3), 0);
-    const double bc7 = psnr(*src, *Texture::compress(src, TextureFormat::BC7), 0);
-    std::cout << "[psnr] photo 128x128: bc1 " << bc1 << " dB, bc3 " << bc3 << " dB, bc7 " << bc7
+    const Encoded& e = encoded();
+    const double bc1 = psnr(*e.src, *e.bc1, 0);
+    const double bc3 = psnr(*e.src, *e.bc3, 0);
+    const double bc7 = psnr(*e.src, *e.bc7, 0);
+    std::cout << "[psnr] photo 64x64: bc1 " << bc1 << " dB, bc3 " << bc3 << " dB, bc7 " << bc7
               << " dB\n";
-    EXPECT_GT(bc1, 34.5);  // 35.94 dB
-    EXPECT_GT(bc3, 34.5);  // 35.94 dB: the same colour fit; alpha is 255 throughout
-    EXPECT_GT(bc7, 45.0);  // 46.94 dB
+    EXPECT_GT(bc1, 34.5);  // 35.76 dB
+    EXPECT_GT(bc3, 34.5);  // 35.76 dB: the same colour fit; alpha is 255 throughout
+    EXPECT_GT(bc7, 45.0);  // 46.51 dB
     EXPECT_GT(bc7, bc1 + 8.0);
 }
 
 // Every level is encoded, and the compressed chain keeps the source's sizes.
 TEST(CompressedTextures, EveryLevelIsEncodedCloseToTheSource) {
-    const auto src = photo();
-    const auto c = Texture::compress(src, TextureFormat::BC7);
+    const auto& src = encoded().src;
+    const auto& c = encoded().bc7;
     EXPECT_EQ(c->format(), TextureFormat::BC7);
     ASSERT_EQ(c->levels(), src->levels());
     for (int l = 0; l < c->levels(); ++l) {
         EXPECT_EQ(c->level_width(l), src->level_width(l));
         EXPECT_GT(psnr(*src, *c, l), 36.0) << "level " << l;
     }
-    // 128 -> 1: blocks per level 1024, 256, 64, 16, 4, 1, 1, 1 of 16 bytes.
-    EXPECT_EQ(c->storage().bytes(), (1024 + 256 + 64 + 16 + 4 + 1 + 1 + 1) * 16u);
+    // 64 -> 1: blocks per level 256, 64, 16, 4, 1, 1, 1 of 16 bytes.
+    EXPECT_EQ(c->storage().bytes(), (256 + 64 + 16 + 4 + 1 + 1 + 1) * 16u);
 }
 
 glm::dvec4 texel_colour(const Texture& t, int level, int x, int y) {
@@ -156,11 +172,11 @@ glm::dvec4 texel_colour(const Texture& t, int level, int x, int y) {
 // Bilinear filtering of a compressed texture is bilinear filtering of its decoded texels
 // (texel(), which decodes a block on its own, outside the cache), evaluated here in double.
 TEST(CompressedTextures, SamplingFiltersTheDecodedTexels) {
-    const auto c = Texture::compress(photo(), TextureFormat::BC1);
+    const auto& c = encoded().bc1;
     Sampler sm;
     sm.filter = TextureFilter::Bilinear;
     std::mt19937 rng(3);
-    std::uniform_real_distribution<double> uv(0.05, 0.95);
+    std::uniform_real_distribution<double> uv(0.1, 0.9);  // no wrap down to level 3 (8x8)
     SampleCounters counters;
     for (int k = 0; k < 500; ++k) {
         const int l = k % 4;
@@ -181,20 +197,23 @@ TEST(CompressedTextures, SamplingFiltersTheDecodedTexels) {
     EXPECT_EQ(counters.blocks.bytes_read, counters.blocks.misses * 8);
 }
 
-// The cache: the same texel twice is one miss and one hit; its block's neighbour in the next row
-// of blocks (b + tiles_x, with tiles_x 32 a multiple of the old direct map's size) is another
-// entry, so going back to the first is a hit too.
+// The cache: the same texel twice is one miss and one hit. In a 512-texel-wide texture a block
+// and the one below it are 128 blocks apart, the cache's size: a map by index modulo 128 would
+// put them in one entry and evict the first; the hashed map keeps both, so going back to the
+// first is a hit.
 TEST(CompressedTextures, DecodedBlockCacheCounts) {
-    const auto c = Texture::compress(photo(), TextureFormat::BC3);
+    const auto c = Texture::from_blocks("t", TextureFormat::BC3, 512, 8,
+                                        {std::vector<std::uint8_t>(128 * 2 * 16, 0x55)});
     Sampler sm;
     sm.filter = TextureFilter::Nearest;
     SampleCounters n;
-    sample(*c, sm, 0.5f, 0.5f, 0.0f, n);
+    const float top = 6.5f / 8, bottom = 1.5f / 8;  // texel rows 6 and 1: two rows of blocks
+    sample(*c, sm, 0.5f, top, 0.0f, n);
     EXPECT_EQ(n.blocks.misses, 1u);
-    sample(*c, sm, 0.5f, 0.5f, 0.0f, n);
+    sample(*c, sm, 0.5f, top, 0.0f, n);
     EXPECT_EQ(n.blocks.hits, 1u);
-    sample(*c, sm, 0.5f, 0.5f + 4.0f / 128, 0.0f, n);
-    sample(*c, sm, 0.5f, 0.5f, 0.0f, n);
+    sample(*c, sm, 0.5f, bottom, 0.0f, n);
+    sample(*c, sm, 0.5f, top, 0.0f, n);
     EXPECT_EQ(n.blocks.misses, 2u);
     EXPECT_EQ(n.blocks.hits, 2u);
     EXPECT_EQ(n.blocks.bytes_read, 32u);

@@ -267,12 +267,13 @@ TEST(Reference, AnisotropicFilteringOnTheRecedingPlane) {
 // ----------------------------------------------------------------------------
 
 // tessera's block decoders against Mesa's (util/format's S3TC and BPTC code), on random blocks:
-// 64x64 texels, 256 blocks. BC7's blocks get their mode bits set in turn so that each of the
-// eight modes (and the reserved ninth) gets a ninth of them, over random partitions, rotations,
-// endpoints and indices; random BC1 colour halves take the three- and four-colour branches about
-// equally. BC7's arithmetic is exact in its specification: equal. BC1's and BC3's interpolated
-// values are rounded differently by llvmpipe (by 1 in 870 of 4096 BC1 texels and 1513 of 4096
-// BC3 texels; tessera's are libsquish's, texture_compress_test.cpp): within 1.
+// 128x128 texels, 1,024 blocks. BC7's blocks get their mode bits set in turn so that each of the
+// eight modes (and the reserved ninth) gets a ninth of them, their partitions in turn, random
+// rotations, selectors, endpoints, p-bits and indices; random BC1 colour halves take the three- and
+// four-colour branches about equally. BC7's arithmetic is exact in its specification: equal. BC1's
+// and BC3's interpolated values are rounded differently by llvmpipe (tessera's are libsquish's,
+// texture_compress_test): 3,344 of the 16,384 BC1 texels differ by 1; 6,087 BC3 texels by 1 or, in
+// alpha, 2.
 struct BlockFormat {
     const char* name;
     TextureFormat format;
@@ -285,15 +286,29 @@ class CompressedBlocks : public ::testing::TestWithParam<BlockFormat> {};
 
 TEST_P(CompressedBlocks, DecodeAsMesaDoes) {
     const BlockFormat f = GetParam();
-    constexpr int kSide = 64, kBlocks = (kSide / 4) * (kSide / 4);
+    constexpr int kSide = 128, kBlocks = (kSide / 4) * (kSide / 4);
     std::mt19937 rng(17);
     std::vector<std::uint8_t> blocks(static_cast<std::size_t>(kBlocks) * f.bytes);
     for (auto& b : blocks) b = static_cast<std::uint8_t>(rng());
     if (f.format == TextureFormat::BC7)
         for (int k = 0; k < kBlocks; ++k) {
+            // Mode k % 9 (its bit, after `mode` zeros; 8: none, reserved), then partition
+            // (k / 9) % 64 in the partition field that follows the mode bits (modes 0-3 and 7,
+            // 4 or 6 bits): every partition of every partitioned mode at least once.
+            std::uint8_t* b = blocks.data() + static_cast<std::size_t>(k) * 16;
             const int mode = k % 9;
-            std::uint8_t& b0 = blocks[static_cast<std::size_t>(k) * 16];
-            b0 = mode == 8 ? 0 : static_cast<std::uint8_t>((b0 & ~((2u << mode) - 1)) | 1u << mode);
+            const int bits = mode == 0 ? 4 : (mode <= 3 || mode == 7) ? 6 : 0;
+            const unsigned partition = static_cast<unsigned>(k / 9) % (1u << bits);
+            for (int i = 0; i <= mode && i < 8; ++i) {
+                const bool one = i == mode;
+                b[0] = static_cast<std::uint8_t>(one ? b[0] | 1u << i : b[0] & ~(1u << i));
+            }
+            for (int i = 0; i < bits; ++i) {
+                const int at = mode + 1 + i;
+                const auto bit = static_cast<std::uint8_t>(1u << (at % 8));
+                b[at / 8] = static_cast<std::uint8_t>(partition >> i & 1 ? b[at / 8] | bit
+                                                                         : b[at / 8] & ~bit);
+            }
         }
     static ReferenceRenderer* renderer = new ReferenceRenderer;
     const std::vector<std::uint32_t> mesa = renderer->decode_blocks(f.gl, kSide, kSide, blocks);
@@ -318,7 +333,7 @@ TEST_P(CompressedBlocks, DecodeAsMesaDoes) {
 
 INSTANTIATE_TEST_SUITE_P(Reference, CompressedBlocks,
                          ::testing::Values(BlockFormat{"bc1", TextureFormat::BC1, 0x83F1, 8, 1},
-                                           BlockFormat{"bc3", TextureFormat::BC3, 0x83F3, 16, 1},
+                                           BlockFormat{"bc3", TextureFormat::BC3, 0x83F3, 16, 2},
                                            BlockFormat{"bc7", TextureFormat::BC7, 0x8E8C, 16, 0}),
                          [](const auto& p) { return std::string(p.param.name); });
 
