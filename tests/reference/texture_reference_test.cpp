@@ -65,6 +65,24 @@ INSTANTIATE_TEST_SUITE_P(Reference, TexturedPlane,
                                            TextureFilter::Trilinear),
                          [](const auto& p) { return std::string(to_string(p.param)); });
 
+// The same plane with its checker stored compressed: llvmpipe is given the decoded texels of
+// every level (reference.cpp uploads Texture::texel), so this compares the sampling of blocks
+// through the decoded-block cache with GL's sampling of those texels, trilinear, at the
+// uncompressed threshold.
+class CompressedPlane : public ::testing::TestWithParam<TextureFormat> {};
+
+TEST_P(CompressedPlane, MatchesLlvmpipe) {
+    Scene s = gallery_scene("checker_plane");
+    for (Material& m : s.materials)
+        if (m.texture) m.texture = Texture::compress(m.texture, GetParam());
+    expect_within(s, fmt::format("textured plane/{}", to_string(GetParam())),
+                  textured_plane_threshold(TextureFilter::Trilinear));
+}
+
+INSTANTIATE_TEST_SUITE_P(Reference, CompressedPlane,
+                         ::testing::Values(TextureFormat::BC1, TextureFormat::BC7),
+                         [](const auto& p) { return std::string(to_string(p.param)); });
+
 // Teeth: a renderer reading one level too coarse (lod_bias 1) must fail each filter's threshold.
 TEST(ThresholdTeeth, TexturedPlaneThresholdsRejectALevelTooCoarse) {
     for (const TextureFilter f :
