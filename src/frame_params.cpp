@@ -2,6 +2,7 @@
 #include "frame_params.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace tessera {
 
@@ -14,6 +15,12 @@ LightSource light_source(const Light& l) {
     s.position = l.position;
     s.direction = s.directional ? glm::normalize(l.direction) : l.direction;
     s.attenuation = l.attenuation;
+    if (l.type == LightType::Spot) {
+        s.spot = true;
+        s.direction = glm::normalize(l.direction);
+        s.spot_cos_cutoff = std::cos(glm::radians(l.spot_cutoff));
+        s.spot_exponent = l.spot_exponent;
+    }
     return s;
 }
 

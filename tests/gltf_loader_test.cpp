@@ -340,6 +340,40 @@ TEST(GltfLoader, PunctualLightsArePlacedByTheirNodes) {
     EXPECT_EQ(s.lights[0].type, LightType::Ambient);
 }
 
+// A spot light: GL's cone at outerConeAngle (0.5 rad = 28.648 degrees), no falloff inside
+// (exponent 0), pointing along its node's -Z, here turned 90 degrees about +Y: along -X. An
+// inner angle not below the outer one is refused.
+TEST(GltfLoader, SpotLightsKeepTheirOuterCone) {
+    const std::string dir = make_temp_dir();
+    Gltf g = quad_file();
+    add_quad(g);
+    g.doc["extensionsUsed"].push_back("KHR_lights_punctual");
+    g.doc["extensions"]["KHR_lights_punctual"]["lights"] = {
+        {{"type", "spot"},
+         {"intensity", 10},
+         {"spot", {{"innerConeAngle", 0.2}, {"outerConeAngle", 0.5}}}}};
+    const double h = std::sqrt(0.5);
+    g.doc["nodes"].push_back({{"translation", {1, 2, 3}},
+                              {"rotation", {0, h, 0, h}},
+                              {"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
+    g.doc["scenes"][0]["nodes"] = {0, 2, 3};
+    const LoadedModel m = load_gltf(g.write_gltf(dir, "spot.gltf"));
+    ASSERT_EQ(m.lights.size(), 1u);
+    EXPECT_EQ(m.lights[0].type, LightType::Spot);
+    EXPECT_EQ(m.lights[0].position, glm::vec3(1, 2, 3));
+    EXPECT_NEAR(glm::length(m.lights[0].direction - glm::vec3(-1, 0, 0)), 0.0f, 1e-6f);
+    EXPECT_NEAR(m.lights[0].spot_cutoff, 0.5 * 180 / 3.14159265358979, 1e-4);
+    EXPECT_EQ(m.lights[0].spot_exponent, 0.0f);
+    EXPECT_EQ(m.lights[0].attenuation, glm::vec3(0, 0, 0.1f));
+
+    g.doc["extensions"]["KHR_lights_punctual"]["lights"][0]["spot"]["innerConeAngle"] = 0.6;
+    const std::string bad = g.write_gltf(dir, "bad_spot.gltf");
+    const std::string msg = error_message([&] { load_gltf(bad); });
+    EXPECT_NE(msg.find("lights[0].spot: expected 0 <= innerConeAngle < outerConeAngle <= pi / 2"),
+              std::string::npos)
+        << msg;
+}
+
 // ---- hostile input --------------------------------------------------------------------------
 
 // A valid quad file, then `spoil` applied to it before it is written.

@@ -49,6 +49,45 @@ TEST(LightingGL, MatchesOpenGLEquationViewerAtInfinity) {
     }
 }
 
+// Spot lights against GL's spotlight effect as the reference evaluates it (double), under both
+// profiles: points all over a floor beneath the cone, inside it, outside it and on the way out.
+// Points within 1e-4 of the cone's edge (in cosine) are left out: there float and double may
+// fall on different sides of it.
+TEST(LightingGL, SpotLightsFollowOpenGLsSpotEquation) {
+    Light spot;
+    spot.type = LightType::Spot;
+    spot.position = {0.3f, 2.0f, -0.2f};
+    spot.direction = glm::normalize(glm::vec3(0.2f, -1.0f, 0.1f));
+    spot.spot_cutoff = 25.0f;
+    spot.spot_exponent = 6.0f;
+    spot.colour = {0.9f, 0.8f, 0.7f};
+    spot.specular = {1.0f, 1.0f, 1.0f};
+    spot.ambient = {0.05f, 0.04f, 0.03f};
+    spot.attenuation = {1.0f, 0.1f, 0.02f};
+    const Material m = test_material();
+    std::mt19937 rng(13);
+    std::uniform_real_distribution<float> u(-2.0f, 2.0f);
+    for (const Profile profile : {Profile::GL, Profile::Thesis}) {
+        const LightingEnvironment env =
+            test_environment({0.1f, 0.1f, 0.1f}, {spot}, {0, 3, 4}, false, profile);
+        int inside = 0, outside = 0;
+        for (int i = 0; i < 2000; ++i) {
+            const glm::vec3 p(u(rng), 0.0f, u(rng)), n(0, 1, 0);
+            const double c =
+                glm::dot(glm::normalize(glm::dvec3(p - spot.position)), glm::dvec3(spot.direction));
+            const double edge = std::cos(glm::radians(25.0));
+            if (std::abs(c - edge) < 1e-4) continue;
+            (c > edge ? inside : outside)++;
+            const glm::vec4 got = light_point(p, n, glm::vec4(m.od, 1), lighting_material(m), env);
+            const glm::dvec3 want =
+                reference_light(p, n, m.od, m, env.ambient, {spot}, env.eye, false, profile);
+            for (int k = 0; k < 3; ++k) EXPECT_NEAR(got[k], want[k], 2e-5) << i;
+        }
+        EXPECT_GT(inside, 200);
+        EXPECT_GT(outside, 200);
+    }
+}
+
 TEST(LightingGL, AttenuationIsNotClamped) {
     EXPECT_FLOAT_EQ(attenuation_gl({1, 0, 0}, 10.0f), 1.0f);
     EXPECT_FLOAT_EQ(attenuation_gl({0.1f, 0, 0}, 10.0f), 10.0f);  // the thesis clamps this to 1

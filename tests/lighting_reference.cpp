@@ -20,12 +20,20 @@ glm::dvec3 reference_light(glm::dvec3 p, glm::dvec3 n, glm::dvec3 od, const Mate
     for (const Light& l : lights) {
         glm::dvec3 vp;
         double att = 1.0;
-        if (l.type == LightType::Point) {
+        if (l.type == LightType::Point || l.type == LightType::Spot) {
             const double d = glm::length(glm::dvec3(l.position) - p);
             vp = (glm::dvec3(l.position) - p) / d;
             const glm::dvec3 k(l.attenuation);
             att = 1.0 / (k.x + k.y * d + k.z * d * d);
             if (!gl) att = std::min(att, 1.0);
+            if (l.type == LightType::Spot) {
+                // GL 2.1's spotlight effect: (max(-VP . s_dl, 0))^s_rl where -VP . s_dl >=
+                // cos(c_rl), else 0.
+                const double c = glm::dot(-vp, glm::normalize(glm::dvec3(l.direction)));
+                att *= c >= std::cos(glm::radians(double(l.spot_cutoff)))
+                           ? std::pow(std::max(c, 0.0), double(l.spot_exponent))
+                           : 0.0;
+            }
         } else {
             vp = -glm::normalize(glm::dvec3(l.direction));
         }

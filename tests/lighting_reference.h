@@ -12,11 +12,11 @@
 namespace tessera {
 
 // Profile::Thesis: equation 3.2 with equation 3.1's attenuation min(1 / (c1 + c2 d + c3 d^2), 1)
-// and Phong's R.V; Profile::GL: OpenGL 2.1's equation 2.1 (section 2.14.1) with e_cm = 0, no
-// spot lights, one-sided: c = a_cm a_cs + sum_i att_i [a_cm a_cli + (n . VP) d_cm d_cli +
-// f_i (n . h)^s s_cm s_cli], att_i unclamped, h = unit(VP + VPe), f_i = 1 where n . VP > 0.
-// a_cm = ka Od, d_cm = kd Od, s_cm = ks Os, s = n, a_cs = `ambient`; each light's own ambient is
-// attenuated with it under both. The result is clamped to [0, 1].
+// and Phong's R.V; Profile::GL: OpenGL 2.1's equation 2.1 (section 2.14.1) with e_cm = 0,
+// one-sided (spot lights' effect, GL's, in both): c = a_cm a_cs + sum_i att_i [a_cm a_cli + (n .
+// VP) d_cm d_cli + f_i (n . h)^s s_cm s_cli], att_i unclamped, h = unit(VP + VPe), f_i = 1 where n
+// . VP > 0. a_cm = ka Od, d_cm = kd Od, s_cm = ks Os, s = n, a_cs = `ambient`; each light's own
+// ambient is attenuated with it under both. The result is clamped to [0, 1].
 glm::dvec3 reference_light(glm::dvec3 p, glm::dvec3 n, glm::dvec3 od, const Material& m,
                            glm::dvec3 ambient, const std::vector<Light>& lights, glm::dvec3 eye,
                            bool eye_at_infinity, Profile profile);

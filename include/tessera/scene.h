@@ -60,7 +60,8 @@ struct Material {
     Sampler sampler;                         // how `texture` is filtered, wrapped and combined
 };
 
-enum class LightType { Ambient, Point, Directional };
+// Spot: a point light shining into a cone about `direction` (OpenGL's GL_SPOT_* lights).
+enum class LightType { Ambient, Point, Directional, Spot };
 
 struct Light {
     LightType type = LightType::Point;
@@ -70,6 +71,10 @@ struct Light {
     glm::vec3 position{0.0f};  // world space, point lights
     glm::vec3 direction{0.0f, 0.0f, -1.0f};   // world space, direction the light travels
     glm::vec3 attenuation{1.0f, 0.0f, 0.0f};  // c1, c2, c3 of equation 3.1
+    // Spot lights (OpenGL 2.1 section 2.14.1): no light beyond `spot_cutoff` degrees from
+    // `direction` (0..90), and (cos angle)^spot_exponent inside it (0..128).
+    float spot_cutoff = 180.0f;
+    float spot_exponent = 0.0f;
 };
 
 enum class Projection { Perspective, Parallel };

@@ -2,6 +2,7 @@
 #include "lighting/light_model.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace tessera {
 
@@ -10,6 +11,12 @@ float attenuation(const glm::vec3& c, float d) {
 }
 
 float attenuation_gl(const glm::vec3& c, float d) { return 1.0f / (c.x + c.y * d + c.z * d * d); }
+
+float spot_effect(const LightSource& light, const glm::vec3& to_point) {
+    const float c = glm::dot(to_point, light.direction);
+    if (!(c >= light.spot_cos_cutoff)) return 0.0f;
+    return light.spot_exponent == 0.0f ? 1.0f : std::pow(std::max(c, 0.0f), light.spot_exponent);
+}
 
 glm::vec4 light_point(const glm::vec3& p, const glm::vec3& n, const glm::vec4& od,
                       const LightingMaterial& m, const LightingEnvironment& env) {
@@ -25,6 +32,7 @@ glm::vec4 light_point(const glm::vec3& p, const glm::vec3& n, const glm::vec4& o
             const float d = glm::length(to_light);
             l = d > 0.0f ? to_light / d : n;
             f_att = gl ? attenuation_gl(light.attenuation, d) : attenuation(light.attenuation, d);
+            if (light.spot) f_att *= spot_effect(light, -l);
         } else {
             l = -light.direction;
         }

@@ -23,6 +23,11 @@ struct LightSource {
     glm::vec3 position{0.0f};  // world space, point lights
     glm::vec3 direction{0.0f, 0.0f, -1.0f};   // world space, unit, the direction light travels
     glm::vec3 attenuation{1.0f, 0.0f, 0.0f};  // c1, c2, c3 of equation 3.1
+    // A spot light's cone (a point light's `direction` is then the cone's axis, unit): cosine of
+    // the cutoff angle, and the exponent of GL's spotlight effect. No cone: spot = false.
+    bool spot = false;
+    float spot_cos_cutoff = -1.0f;
+    float spot_exponent = 0.0f;
 };
 
 // The lights of a frame, built once per frame (frame_params.cpp).
@@ -39,6 +44,10 @@ float attenuation(const glm::vec3& c, float distance);
 // OpenGL's attenuation (GL 2.1 section 2.14.1): 1 / (kc + kl d + kq d^2), not clamped, so a light
 // closer than where the denominator reaches 1 brightens beyond its intensity.
 float attenuation_gl(const glm::vec3& c, float distance);
+// OpenGL's spotlight effect (GL 2.1 section 2.14.1), the same in both profiles (the thesis has
+// no spot lights): for `to_point`, the unit vector from the light to the lit point,
+// (to_point . axis)^exponent inside the cone (to_point . axis >= cos cutoff), 0 outside.
+float spot_effect(const LightSource& light, const glm::vec3& to_point);
 
 // Equation 3.2 at one point, with the material's reflection model (reflectance.h) in place of
 // its diffuse and specular terms: position p, unit normal n, object colour od (alpha in .a). Under

@@ -117,7 +117,7 @@ void validate(const Scene& s, const std::string& where) {
         require(l.attenuation.x >= 0 && l.attenuation.y >= 0 && l.attenuation.z >= 0 &&
                     l.attenuation.x + l.attenuation.y + l.attenuation.z > 0,
                 lw, [] { return "attenuation constants must be >= 0 and not all zero"; });
-        if (l.type == LightType::Directional)
+        if (l.type == LightType::Directional || l.type == LightType::Spot)
             require(length(l.direction) > 0.0, lw, [] { return "direction is the zero vector"; });
     }
     require(!s.materials.empty(), where, [] { return "scene has no materials"; });

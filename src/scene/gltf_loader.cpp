@@ -419,7 +419,7 @@ class Builder {
     }
 
     // KHR_lights_punctual -> the thesis's lights (docs/gltf.md): colour times intensity as Ip,
-    // the inverse-square falloff as c3 of equation 3.1, spot lights as point lights.
+    // the inverse-square falloff as c3 of equation 3.1, spot lights as GL's with the outer cone.
     void add_light(int index, const glm::dmat4& world, const std::string& node) {
         const auto& lights = doc_.model.lights;
         if (index < 0 || static_cast<std::size_t>(index) >= lights.size())
@@ -445,6 +445,19 @@ class Builder {
             out.direction = glm::normalize(glm::vec3(world * glm::dvec4(0, 0, -1, 0)));
         } else if (l.type == "point" || l.type == "spot") {
             out.type = LightType::Point;
+            if (l.type == "spot") {
+                // GL's cone at outerConeAngle with no falloff inside it (exponent 0): glTF's
+                // smooth step from innerConeAngle to outerConeAngle has no fixed-function
+                // counterpart (docs/gltf.md).
+                const double inner = l.spot.innerConeAngle, outer = l.spot.outerConeAngle;
+                if (!(inner >= 0 && inner < outer && outer <= 1.5707963267948966))
+                    fail(where + ".spot",
+                         "expected 0 <= innerConeAngle < outerConeAngle <= pi / 2");
+                out.type = LightType::Spot;
+                out.direction = glm::normalize(glm::vec3(world * glm::dvec4(0, 0, -1, 0)));
+                out.spot_cutoff = static_cast<float>(glm::degrees(outer));
+                out.spot_exponent = 0.0f;
+            }
             out.position = glm::vec3(world * glm::dvec4(0, 0, 0, 1));
             // fatt = min(1 / (c3 d^2), 1) with c3 = 1 / intensity: the inverse-square law,
             // clamped where the thesis clamps it.

@@ -39,6 +39,9 @@ inline constexpr std::array kVrcCamera{"vrp"sv,    "vpn"sv,   "vup"sv,  "prp"sv,
 inline constexpr std::array kAmbientLight{"type"sv, "colour"sv};
 inline constexpr std::array kPointLight{"type"sv,     "position"sv, "colour"sv,
                                         "specular"sv, "ambient"sv,  "attenuation"sv};
+inline constexpr std::array kSpotLight{"type"sv,        "position"sv, "direction"sv,
+                                       "colour"sv,      "specular"sv, "ambient"sv,
+                                       "attenuation"sv, "cutoff"sv,   "exponent"sv};
 inline constexpr std::array kDirectionalLight{"type"sv, "direction"sv, "colour"sv, "specular"sv,
                                               "ambient"sv};
 

@@ -284,7 +284,7 @@ void ReferenceRenderer::Impl::begin_frame(const Scene& scene) {
         }
         const Light& l = *lights[i];
         glEnable(id);
-        if (l.type == LightType::Point) {
+        if (l.type == LightType::Point || l.type == LightType::Spot) {
             set4(id, GL_POSITION, l.position, 1.0f);
             glLightf(id, GL_CONSTANT_ATTENUATION, l.attenuation.x);
             glLightf(id, GL_LINEAR_ATTENUATION, l.attenuation.y);
@@ -295,7 +295,13 @@ void ReferenceRenderer::Impl::begin_frame(const Scene& scene) {
             glLightf(id, GL_LINEAR_ATTENUATION, 0.0f);
             glLightf(id, GL_QUADRATIC_ATTENUATION, 0.0f);
         }
-        glLightf(id, GL_SPOT_CUTOFF, 180.0f);
+        if (l.type == LightType::Spot) {
+            set4(id, GL_SPOT_DIRECTION, glm::normalize(l.direction), 0.0f);  // by the modelview
+            glLightf(id, GL_SPOT_CUTOFF, l.spot_cutoff);
+            glLightf(id, GL_SPOT_EXPONENT, l.spot_exponent);
+        } else {
+            glLightf(id, GL_SPOT_CUTOFF, 180.0f);
+        }
         set4(id, GL_SPECULAR, l.specular);
     }
 }

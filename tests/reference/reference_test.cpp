@@ -74,6 +74,10 @@ TEST(Reference, GouraudWithSeveralPointAndDirectionalLights) {
     expect_within(load("lights"), "lights", kLit);
 }
 
+// Two spot lights (a falloff exponent, a hard cone) and a point light on a tessellated floor and
+// a ball: GL_SPOT_DIRECTION, GL_SPOT_CUTOFF and GL_SPOT_EXPONENT against tessera's spot lights.
+TEST(Reference, GouraudWithSpotLights) { expect_within(load("spot"), "spot", kLit); }
+
 class DepthFuncs : public ::testing::TestWithParam<DepthFunc> {};
 
 TEST_P(DepthFuncs, MatchLlvmpipe) {
