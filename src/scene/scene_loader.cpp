@@ -13,6 +13,7 @@
 #include "lighting/reflectance.h"
 #include "scene/animation_read.h"
 #include "scene/json_read.h"
+#include "scene/light_read.h"
 #include "scene/memory_budget.h"
 #include "scene/options_read.h"
 #include "scene/scene_keys.h"
@@ -303,6 +304,16 @@ class Loader {
                 charge_texture(size, size, v);
                 entry.texture = make_procedural_texture(pattern.string(), size);
             }
+            if (const auto f = v.find("format")) {
+                TextureFormat format = TextureFormat::RGBA8;
+                enum_or(v, "format", parse_texture_format, format, "rgba8, bc1, bc3 or bc7");
+                // A .dds file is compressed already: its format is the file's, not a choice.
+                if (entry.texture->format() != TextureFormat::RGBA8 &&
+                    entry.texture->format() != format)
+                    f->fail(fmt::format("the file holds {} blocks",
+                                        to_string(entry.texture->format())));
+                entry.texture = Texture::compress(entry.texture, format);
+            }
             read_sampler(v, entry.sampler);
             textures_[name.string()] = std::move(entry);
         }
@@ -424,38 +435,7 @@ class Loader {
             const Value v = list->at(i);
             if (!v.is_object())
                 v.fail(fmt::format("expected an object, got {}", scene_json::type_name(v.json())));
-            const Value type = v["type"];
-            Light l;
-            if (type.string() == "ambient") {
-                v.expect_object(keys::kAmbientLight);
-                l.type = LightType::Ambient;
-            } else if (type.string() == "point") {
-                v.expect_object(keys::kPointLight);
-                l.type = LightType::Point;
-                l.position = v["position"].vec3();
-                if (const auto a = v.find("attenuation")) {
-                    l.attenuation = a->vec3();
-                    const glm::vec3 c = l.attenuation;
-                    if (!(c.x >= 0 && c.y >= 0 && c.z >= 0 && c.x + c.y + c.z > 0))
-                        a->fail("expected [c1, c2, c3], each >= 0 and not all 0");
-                }
-            } else if (type.string() == "directional") {
-                v.expect_object(keys::kDirectionalLight);
-                l.type = LightType::Directional;
-                const Value d = v["direction"];
-                l.direction = d.vec3();
-                if (!(length(l.direction) > 0.0)) d.fail("must not be the zero vector");
-                l.direction = normalized(l.direction);
-            } else {
-                type.fail(
-                    fmt::format("unknown light type {} (expected ambient, point or "
-                                "directional)",
-                                scene_json::quote(type.string())));
-            }
-            l.colour = v["colour"].intensity();
-            l.specular = v.has("specular") ? v["specular"].intensity() : l.colour;
-            l.ambient = v.has("ambient") ? v["ambient"].intensity() : glm::vec3(0.0f);
-            scene_.lights.push_back(l);
+            scene_.lights.push_back(read_light(v));
         }
     }
 

@@ -3,13 +3,16 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <glm/gtc/matrix_transform.hpp>
 #include <iostream>
+#include <random>
 #include <string>
 
 #include "differential.h"
+#include "raster/texture_block.h"
 
 namespace tessera::reference {
 namespace {
@@ -60,6 +63,24 @@ TEST_P(TexturedPlane, MatchesLlvmpipe) {
 INSTANTIATE_TEST_SUITE_P(Reference, TexturedPlane,
                          ::testing::Values(TextureFilter::Nearest, TextureFilter::Bilinear,
                                            TextureFilter::Trilinear),
+                         [](const auto& p) { return std::string(to_string(p.param)); });
+
+// The same plane with its checker stored compressed: llvmpipe is given the decoded texels of
+// every level (reference.cpp uploads Texture::texel), so this compares the sampling of blocks
+// through the decoded-block cache with GL's sampling of those texels, trilinear, at the
+// uncompressed threshold.
+class CompressedPlane : public ::testing::TestWithParam<TextureFormat> {};
+
+TEST_P(CompressedPlane, MatchesLlvmpipe) {
+    Scene s = gallery_scene("checker_plane");
+    for (Material& m : s.materials)
+        if (m.texture) m.texture = Texture::compress(m.texture, GetParam());
+    expect_within(s, fmt::format("textured plane/{}", to_string(GetParam())),
+                  textured_plane_threshold(TextureFilter::Trilinear));
+}
+
+INSTANTIATE_TEST_SUITE_P(Reference, CompressedPlane,
+                         ::testing::Values(TextureFormat::BC1, TextureFormat::BC7),
                          [](const auto& p) { return std::string(to_string(p.param)); });
 
 // Teeth: a renderer reading one level too coarse (lod_bias 1) must fail each filter's threshold.
@@ -259,6 +280,80 @@ TEST(Reference, AnisotropicFilteringOnTheRecedingPlane) {
     EXPECT_GT(near.psnr, far.psnr + 2.0);
     EXPECT_LT(near.over, far.over);
 }
+
+// ---- compressed blocks
+// ----------------------------------------------------------------------------
+
+// tessera's block decoders against Mesa's (util/format's S3TC and BPTC code), on random blocks:
+// 128x128 texels, 1,024 blocks. BC7's blocks get their mode bits set in turn so that each of the
+// eight modes (and the reserved ninth) gets a ninth of them, their partitions in turn, random
+// rotations, selectors, endpoints, p-bits and indices; random BC1 colour halves take the three- and
+// four-colour branches about equally. BC7's arithmetic is exact in its specification: equal. BC1's
+// and BC3's interpolated values are rounded differently by llvmpipe (tessera's are libsquish's,
+// texture_compress_test): 3,344 of the 16,384 BC1 texels differ by 1; 6,087 BC3 texels by 1 or, in
+// alpha, 2.
+struct BlockFormat {
+    const char* name;
+    TextureFormat format;
+    unsigned gl;
+    int bytes;
+    int tolerance;
+};
+
+class CompressedBlocks : public ::testing::TestWithParam<BlockFormat> {};
+
+TEST_P(CompressedBlocks, DecodeAsMesaDoes) {
+    const BlockFormat f = GetParam();
+    constexpr int kSide = 128, kBlocks = (kSide / 4) * (kSide / 4);
+    std::mt19937 rng(17);
+    std::vector<std::uint8_t> blocks(static_cast<std::size_t>(kBlocks) * f.bytes);
+    for (auto& b : blocks) b = static_cast<std::uint8_t>(rng());
+    if (f.format == TextureFormat::BC7)
+        for (int k = 0; k < kBlocks; ++k) {
+            // Mode k % 9 (its bit, after `mode` zeros; 8: none, reserved), then partition
+            // (k / 9) % 64 in the partition field that follows the mode bits (modes 0-3 and 7,
+            // 4 or 6 bits): every partition of every partitioned mode at least once.
+            std::uint8_t* b = blocks.data() + static_cast<std::size_t>(k) * 16;
+            const int mode = k % 9;
+            const int bits = mode == 0 ? 4 : (mode <= 3 || mode == 7) ? 6 : 0;
+            const unsigned partition = static_cast<unsigned>(k / 9) % (1u << bits);
+            for (int i = 0; i <= mode && i < 8; ++i) {
+                const bool one = i == mode;
+                b[0] = static_cast<std::uint8_t>(one ? b[0] | 1u << i : b[0] & ~(1u << i));
+            }
+            for (int i = 0; i < bits; ++i) {
+                const int at = mode + 1 + i;
+                const auto bit = static_cast<std::uint8_t>(1u << (at % 8));
+                b[at / 8] = static_cast<std::uint8_t>(partition >> i & 1 ? b[at / 8] | bit
+                                                                         : b[at / 8] & ~bit);
+            }
+        }
+    static ReferenceRenderer* renderer = new ReferenceRenderer;
+    const std::vector<std::uint32_t> mesa = renderer->decode_blocks(f.gl, kSide, kSide, blocks);
+    int wrong = 0;
+    for (int k = 0; k < kBlocks; ++k) {
+        std::uint32_t ours[16];
+        decode_block(f.format, blocks.data() + static_cast<std::size_t>(k) * f.bytes, ours);
+        const int bx = k % (kSide / 4), by = k / (kSide / 4);
+        for (int i = 0; i < 16; ++i) {
+            const std::uint32_t theirs =
+                mesa[static_cast<std::size_t>(by * 4 + i / 4) * kSide + bx * 4 + i % 4];
+            int d = 0;
+            for (int c = 0; c < 32; c += 8)
+                d = std::max(d, std::abs(int(ours[i] >> c & 0xFF) - int(theirs >> c & 0xFF)));
+            if (d > f.tolerance && wrong++ < 5)
+                ADD_FAILURE() << fmt::format("{} block {} texel {}: ours {:08x}, Mesa's {:08x}",
+                                             f.name, k, i, ours[i], theirs);
+        }
+    }
+    EXPECT_EQ(wrong, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Reference, CompressedBlocks,
+                         ::testing::Values(BlockFormat{"bc1", TextureFormat::BC1, 0x83F1, 8, 1},
+                                           BlockFormat{"bc3", TextureFormat::BC3, 0x83F3, 16, 2},
+                                           BlockFormat{"bc7", TextureFormat::BC7, 0x8E8C, 16, 0}),
+                         [](const auto& p) { return std::string(p.param.name); });
 
 }  // namespace
 }  // namespace tessera::reference
