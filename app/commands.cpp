@@ -62,6 +62,7 @@ std::uint64_t max_memory(const Overrides& o) {
 void apply(const Overrides& o, Scene& s) {
     if (o.chunk_size) s.options.chunk_size = *o.chunk_size;
     if (o.threads) s.options.threads = *o.threads;
+    if (o.count) s.options.counters = true;
     if (o.clip) s.options.clip = *o.clip;
     if (o.shading) {
         // The flag is for the whole scene: it replaces the materials' own choices too.

@@ -16,6 +16,7 @@ namespace tessera::cli {
 struct Overrides {
     std::optional<int> width, height;
     std::optional<int> chunk_size, threads;
+    bool count = false;                     // --count: Options::counters
     std::optional<std::string> max_memory;  // "4G", "512M", "1000000"
     std::optional<ClipMode> clip;
     std::optional<Shading> shading;

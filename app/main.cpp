@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "report.h"
 
 namespace {
 
@@ -46,6 +47,9 @@ void add_overrides(CLI::App& cmd, cli::Overrides& o) {
         ->check(CLI::IsMember({8, 16, 32, 64, 128}));
     cmd.add_option("--threads", o.threads, "worker threads (0 = every core)")
         ->check(CLI::Range(0, 1024));
+    cmd.add_flag("--count", o.count,
+                 "count each stage's operations (the instrumented model); --stats then prints "
+                 "them beside the thesis's formulas");
     cmd.add_option("--max-memory", o.max_memory,
                    "memory the scene may need, checked before allocating: bytes or with K, M, G "
                    "(default: half the physical memory)");
@@ -139,6 +143,19 @@ int main(int argc, char** argv) {
     bench->add_flag("--json", b.json, "print the median frame's stats as JSON");
     add_overrides(*bench, b.overrides);
 
+    cli::ReportArgs rep;
+    CLI::App* report = app.add_subcommand(
+        "report",
+        "render a scene with the instrumented model's counters and write report.json and a "
+        "self-contained index.html (docs/architecture-model.md)");
+    report->add_option("input", rep.input,
+                       "scene file (.json), model, gallery:NAME, or gallery: every gallery scene, "
+                       "each into a folder of its name")
+        ->required();
+    report->add_option("-o,--output", rep.output, "folder to write the report into")->required();
+    report->add_flag("!--no-sweep", rep.sweep, "leave out the chunk-size sweep (8..128)");
+    add_overrides(*report, rep.overrides);
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -157,5 +174,6 @@ int main(int argc, char** argv) {
             r.stats = stats == "json" ? cli::StatsFormat::Json : cli::StatsFormat::Text;
         return cli::render(r);
     }
+    if (*report) return cli::report(rep);
     return cli::bench(b);
 }

@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libosmesa6-dev
   clang libfuzzer-14-dev clang-format
+  chromium
   assimp-testmodels
   pybind11-dev python3-dev python3-numpy python3-pytest python3-distributed
 )

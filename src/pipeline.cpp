@@ -23,6 +23,7 @@
 #include "geometry/types.h"
 #include "geometry/viewing.h"
 #include "geometry/viewport.h"
+#include "model/work_counts.h"
 #include "raster/bin.h"
 #include "raster/chunk.h"
 #include "raster/framebuffer.h"
@@ -75,6 +76,9 @@ struct FrameMemory {
     tbb::enumerable_thread_specific<Stats> stats;
     std::unique_ptr<tbb::task_arena> arena;
     int arena_threads = -1;
+    // The instrumented model's, only with counters: figures and texture lines by chunk.
+    std::vector<ChunkFigures> figures;
+    std::vector<std::vector<std::uint64_t>> chunk_lines;
 };
 
 void FrameMemoryDeleter::operator()(FrameMemory* m) const { delete m; }
@@ -90,6 +94,7 @@ struct GeometryParams {
     ClipPlanes planes;
     int width, height;
     Shading shading;
+    bool count_work;  // Options::counters
 };
 
 // The shading an object gets: its material's, else the scene's. Per-pixel shading needs
@@ -163,6 +168,9 @@ void geometry(const Object& object, Shading shading, const GeometryParams& gp, G
         out.vertices.resize(s.clip.size());
         viewport_transform(s.clip, s.used, gp.width, gp.height, out.vertices);
     }
+    if (gp.count_work)
+        count_geometry_work(mesh, s.used, s.classes, flat, !flat && !per_pixel,
+                            gp.lighting->lights.size(), st.work);
 }
 
 // Setup and binning of the frame's triangles [begin, end) (global indices) into one slice.
@@ -170,7 +178,7 @@ void geometry(const Object& object, Shading shading, const GeometryParams& gp, G
 // else empty.
 void setup_and_bin(FrameMemory& m, const SetupParams& params, const ChunkGrid& grid,
                    std::span<const Object> objects, std::size_t begin, std::size_t end,
-                   SliceBins& bins, Stats& st) {
+                   bool count_work, SliceBins& bins, Stats& st) {
     bins.clear();
     auto obj = std::upper_bound(m.first_triangle.begin(), m.first_triangle.end(), begin) - 1;
     std::size_t o = static_cast<std::size_t>(obj - m.first_triangle.begin());
@@ -197,6 +205,7 @@ void setup_and_bin(FrameMemory& m, const SetupParams& params, const ChunkGrid& g
                 continue;
             }
             ++st.triangles_binned;
+            if (count_work) count_binning_work(p, grid, st.work);
             if (!objects.empty()) {
                 const std::uint32_t tri = m.objects[o].sources[g - m.first_triangle[o]];
                 m.sources[id] = {static_cast<std::uint32_t>(o + 1), tri + 1,
@@ -210,6 +219,7 @@ void setup_and_bin(FrameMemory& m, const SetupParams& params, const ChunkGrid& g
         ScopedTimer t(bin_ms);
         bins.finish(grid);
     }
+    if (count_work) st.work.primitives_set_up += end - begin;
     // Setup and the bin adds are interleaved; the adds are cheap next to setup, so the loop is
     // booked to setup and the sort to binning.
     st.stage_ms.setup += setup_ms;
@@ -270,8 +280,14 @@ Stats render_frame(const Scene& scene, const RenderOutputs& outputs, FrameMemory
         view,        &m.lighting,
         m.materials, clip_planes(opt.clip, scene.width, scene.height, view.world_to_clip),
         scene.width, scene.height,
-        opt.shading};
+        opt.shading, opt.counters};
     RasterParams rp = raster_params(scene);
+    if (opt.counters) {
+        m.figures.assign(static_cast<std::size_t>(rp.grid.count()), ChunkFigures{});
+        m.chunk_lines.assign(static_cast<std::size_t>(rp.grid.count()), {});
+        rp.figures = m.figures.data();
+        rp.chunk_lines = m.chunk_lines.data();
+    }
     const auto data_or_null = [](auto& image) { return image.empty() ? nullptr : image.data(); };
     OutputTarget output_target = output_view(scene, view);
     output_target.eye_depth = data_or_null(fb.eye_depth);
@@ -325,7 +341,7 @@ Stats render_frame(const Scene& scene, const RenderOutputs& outputs, FrameMemory
             while (m.slices.size() < slices) m.slices.emplace_back(&m.heap);
             tbb::parallel_for(std::size_t{0}, slices, [&](std::size_t s) {
                 setup_and_bin(m, sp, rp.grid, source_objects, n * s / slices, n * (s + 1) / slices,
-                              m.slices[s], m.stats.local());
+                              rp.count_work, m.slices[s], m.stats.local());
             });
         }
         // Rasterization half, per chunk.
@@ -342,6 +358,13 @@ Stats render_frame(const Scene& scene, const RenderOutputs& outputs, FrameMemory
     total.objects = scene.objects.size();
     total.chunks = static_cast<std::uint64_t>(rp.grid.count());
     total.threads = threads;
+    if (opt.counters) {
+        total.counters = true;
+        total.work.frame_pixels = pixels;
+        total.work.pixel_light_evaluations = total.pixels_lit_per_pixel * m.lighting.lights.size();
+        share_chunk_lines(rp.grid, m.chunk_lines, m.figures);
+        total.chunk_figures = m.figures;
+    }
     total.frame_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return total;

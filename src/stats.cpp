@@ -43,6 +43,8 @@ Stats& Stats::operator+=(const Stats& o) {
 #undef ADD_STAGE
     for (std::size_t i = 0; i < std::size(mip_level_reads); ++i)
         mip_level_reads[i] += o.mip_level_reads[i];
+    work += o.work;
+    counters = counters || o.counters;
     return *this;
 }
 
@@ -104,6 +106,7 @@ std::string format_stats_text(const Stats& s) {
         "frame buffer {:.3f}\n",
         t.modeling, t.trivial_reject, t.lighting, t.viewing, t.clip, t.viewport, t.setup, t.bin,
         t.depth_check, t.texture_level, t.shade, t.texture_map, t.blend, t.framebuffer);
+    if (s.counters) out += format_operations_text(operation_table(s));
     return out;
 }
 
@@ -120,6 +123,10 @@ std::string format_stats_json(const Stats& s) {
     j["threads"] = s.threads;
     j["simd_target"] = simd_target();
     j["mip_level_reads"] = s.mip_level_reads;
+    if (s.counters) {
+        j["work"] = nlohmann::ordered_json::parse(format_work_json(s.work));
+        j["operations"] = nlohmann::ordered_json::parse(format_operations_json(operation_table(s)));
+    }
     return j.dump(2);
 }
 

@@ -23,6 +23,15 @@ if(NOT TESSERA_SANITIZE)
   set_tests_properties(InstallConsumer.FindPackageBuildsAndRuns PROPERTIES TIMEOUT 300)
 endif()
 
+# tessera report's page, loaded in headless Chromium (Debian's chromium), when it is installed.
+find_program(TESSERA_CHROMIUM chromium)
+if(TESSERA_CHROMIUM AND NOT TESSERA_SANITIZE)
+  add_test(NAME ReportPage.LoadsInChromiumWithItsCharts
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_page_test.sh $<TARGET_FILE:tessera_cli>
+      ${TESSERA_CHROMIUM} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/report_page)
+  set_tests_properties(ReportPage.LoadsInChromiumWithItsCharts PROPERTIES TIMEOUT 300)
+endif()
+
 # Differential tests against Mesa's llvmpipe (built when OSMesa is installed).
 add_subdirectory(reference)
 

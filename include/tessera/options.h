@@ -56,6 +56,12 @@ struct Options {
     Antialias antialias = Antialias::None;
     Profile profile = Profile::Thesis;
     int threads = 0;  // worker threads for the frame; 0 = every core
+    // The instrumented model (docs/architecture-model.md): count each stage's loop trips for
+    // the operation table. Changes no bit of the image.
+    bool counters = false;
+    // The model's texture cache (set-associative, LRU, one per chunk): bytes, bytes a line,
+    // ways. Powers of two; only read with counters.
+    int cache_size = 16384, cache_line = 64, cache_ways = 4;
 };
 
 // Names as the scene format and the CLI spell them. parse_* return nullopt for an unknown name.

@@ -4,7 +4,9 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
+#include "tessera/operation_counts.h"
 #include "tessera/texture.h"
 
 namespace tessera {
@@ -57,6 +59,10 @@ struct Stats {
     double geometry_ms = 0, bin_ms = 0, raster_ms = 0, frame_ms = 0;
     StageTimes stage_ms;  // per stage, summed over threads
     int threads = 0;
+    // The instrumented model's trip counts (operation_counts.h), only with Options::counters.
+    bool counters = false;
+    WorkUnits work;
+    std::vector<ChunkFigures> chunk_figures;  // by chunk index (row-major), whole frame only
 
     Stats& operator+=(const Stats&);
 };

@@ -3,6 +3,7 @@
 
 #include "tessera/error.h"
 #include "tessera/loaders.h"
+#include "tessera/operation_counts.h"
 #include "tessera/options.h"
 #include "tessera/output_files.h"
 #include "tessera/renderer.h"

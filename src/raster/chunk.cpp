@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "core/timer.h"
+#include "model/work_counts.h"
 #include "raster/blend.h"
 #include "raster/coverage.h"
 #include "raster/depth_check.h"
@@ -60,6 +61,8 @@ void raster_chunk_opaque(const BinnedFrame& frame, const RasterParams& params,
                              params.depth_clip, dc, counters);
         add_depth_counters(counters, st);
     }
+    if (params.count_work)
+        count_depth_check_work(frame.primitives, frame.slices, chunk, rect, 1, st.work);
     std::uint64_t textured = 0;
     if (params.any_texture) {
         ScopedTimer t(st.stage_ms.texture_level);
@@ -77,6 +80,8 @@ void raster_chunk_opaque(const BinnedFrame& frame, const RasterParams& params,
         texture_map(dc, footprints, frame.primitives, params.shading.materials, cc, counters);
         add_texture_counters(counters, st);
     }
+    if (params.figures && textured)
+        record_texture_work(dc, footprints, frame.primitives, params, chunk, cs.trace);
     {
         ScopedTimer t(st.stage_ms.framebuffer);
         write_chunk(cc, dc.depth, fb);
@@ -165,6 +170,7 @@ void resolve_region(const BinnedFrame& frame, const RasterParams& params, const 
         composite(dc, region, cs.pool, pattern, frame.primitives.data(), cs.surface.data(),
                   cc.colour, cs.sample_colour.data(), params.background, cc.colour);
     }
+    if (params.count_work) count_blend_work(cs.pool, dc.rect.w * dc.rect.h, st.work);
     add_texture_counters(texture_counters, st);
 }
 
@@ -193,6 +199,8 @@ void raster_chunk_fragments(const BinnedFrame& frame, const RasterParams& params
         });
         add_depth_counters(counters, st);
     }
+    if (params.count_work)
+        count_depth_check_work(frame.primitives, frame.slices, chunk, rect, pattern.count, st.work);
     ColourChunk cc{rect, cs.colour.data()};
     resolve_region(frame, params, dc, rect, chunk, cs, cc, st);
     {
@@ -202,10 +210,8 @@ void raster_chunk_fragments(const BinnedFrame& frame, const RasterParams& params
     }
 }
 
-}  // namespace
-
-void raster_chunk(const BinnedFrame& frame, const RasterParams& params, int chunk, ChunkScratch& cs,
-                  const FrameTarget& fb, Stats& st) {
+void raster_chunk_work(const BinnedFrame& frame, const RasterParams& params, int chunk,
+                       ChunkScratch& cs, const FrameTarget& fb, Stats& st) {
     const ChunkRect rect = params.grid.rect(chunk);
     bool transparent = false, empty = true;
     for (const SliceBins& slice : frame.slices) {
@@ -229,6 +235,21 @@ void raster_chunk(const BinnedFrame& frame, const RasterParams& params, int chun
         cs.sample_colour.resize(need);
     }
     raster_chunk_fragments(frame, params, rect, chunk, cs, fb, st);
+}
+
+}  // namespace
+
+void raster_chunk(const BinnedFrame& frame, const RasterParams& params, int chunk, ChunkScratch& cs,
+                  const FrameTarget& fb, Stats& st) {
+    if (!params.figures) return raster_chunk_work(frame, params, chunk, cs, fb, st);
+    Stats own;  // the chunk's alone, for its figures
+    double ms = 0;
+    {
+        ScopedTimer t(ms);
+        raster_chunk_work(frame, params, chunk, cs, fb, own);
+    }
+    record_chunk_figures(own, ms, params.figures[chunk]);
+    st += own;
 }
 
 }  // namespace tessera

@@ -11,6 +11,7 @@
 
 #include "core/frame_heap.h"
 #include "core/limits.h"
+#include "model/texture_trace.h"
 #include "raster/bin.h"
 #include "raster/fragment.h"
 #include "raster/raster_params.h"
@@ -47,6 +48,7 @@ struct ChunkScratch {
     FragmentPool pool;
     FrameVector<std::uint32_t> surface;
     FrameVector<float> resolved_depth;
+    TextureTrace trace;  // the instrumented model's, used only with counters
 };
 
 // What setup and binning made of the frame, as a chunk reads it.

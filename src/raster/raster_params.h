@@ -2,11 +2,15 @@
 // the scene (frame_params.cpp) and read by every chunk, so that no raster stage sees the Scene.
 #pragma once
 
+#include <cstdint>
+#include <vector>
+
 #include <glm/glm.hpp>
 
 #include "raster/bin.h"
 #include "raster/coverage.h"
 #include "raster/pixel_lighting.h"
+#include "tessera/operation_counts.h"
 #include "tessera/options.h"
 
 namespace tessera {
@@ -26,6 +30,12 @@ struct RasterParams {
     int fragment_capacity = 0;  // fragments a chunk's pool holds (limits.h)
     ShadingContext shading;     // materials and per-pixel lighting
     const OutputTarget* outputs = nullptr;  // depth, IDs, normals: only when asked for
+    bool count_work = false;                // Options::counters: the model's trip counts
+    // With counters: each chunk's figures and its texture lines (by chunk index), and the
+    // model's texture cache (Options::cache_size, cache_line, cache_ways).
+    ChunkFigures* figures = nullptr;
+    std::vector<std::uint64_t>* chunk_lines = nullptr;
+    int cache_size = 0, cache_line = 0, cache_ways = 0;
 
     bool antialiased() const { return pattern->count > 1; }
 };

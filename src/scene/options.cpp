@@ -70,6 +70,13 @@ void validate(const Options& o, const std::string& where) {
     if (o.threads < 0 || o.threads > 1024)
         throw Error(
             fmt::format("{}: threads must be 0 (all cores) to 1024, not {}", where, o.threads));
+    const auto pow2 = [](int x) { return x > 0 && (x & (x - 1)) == 0; };
+    if (!pow2(o.cache_size) || !pow2(o.cache_line) || !pow2(o.cache_ways) ||
+        o.cache_line * o.cache_ways > o.cache_size)
+        throw Error(fmt::format(
+            "{}: the texture cache's size ({}), line ({}) and ways ({}) must be powers of two "
+            "with line x ways at most the size",
+            where, o.cache_size, o.cache_line, o.cache_ways));
 }
 
 }  // namespace tessera

@@ -171,6 +171,17 @@ class Loader {
         enum_or(v, "interpolation", parse_interpolation, o.interpolation, "perspective or affine");
         enum_or(v, "antialias", parse_antialias, o.antialias, "none, abuffer8 or abuffer16");
         o.threads = scene_json::integer_or(v, "threads", 0, 1024, o.threads);
+        o.counters = scene_json::boolean_or(v, "counters", o.counters);
+        const auto power_of_two = [&](const char* key, int lo, int hi, int& field) {
+            if (const auto c = v.find(key)) {
+                field = c->integer(lo, hi);
+                if ((field & (field - 1)) != 0)
+                    c->fail(fmt::format("must be a power of two, got {}", field));
+            }
+        };
+        power_of_two("cache_size", 64, 1 << 26, o.cache_size);
+        power_of_two("cache_line", 4, 4096, o.cache_line);
+        power_of_two("cache_ways", 1, 64, o.cache_ways);
     }
 
     void read_camera(const Value& root) {

@@ -1,0 +1,250 @@
+// tessera report: renders the scene with counters, writes the image, the per-chunk maps, the
+// chunk-size sweep, report.json (schema: docs/architecture-model.md) and index.html.
+#include "report.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "tessera/tessera.h"
+
+namespace tessera::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::ordered_json;
+
+void write_text(const fs::path& path, const std::string& text) {
+    const fs::path tmp = path.string() + ".tmp";
+    {
+        std::ofstream f(tmp, std::ios::binary);
+        f << text;
+        if (!f.flush()) throw Error(fmt::format("{}: cannot write", tmp.string()));
+    }
+    fs::rename(tmp, path);
+}
+
+json ops_json(const Ops& o) {
+    return {{"add", o.add},       {"mul", o.mul},       {"div", o.div},
+            {"sqrt", o.sqrt},     {"cmp", o.cmp},       {"lookup", o.lookup},
+            {"transcendental", o.transcendental}, {"total", o.total()}};
+}
+
+// The per-chunk figures the maps show: name, title, value of a chunk.
+struct MapSpec {
+    const char* name;
+    const char* title;
+    double (*value)(const ChunkFigures&, double chunk_pixels);
+};
+const MapSpec kMaps[] = {
+    {"pixels_tested", "pixels tested by the depth check, per chunk pixel",
+     [](const ChunkFigures& c, double n) { return double(c.box_pixels) / n; }},
+    {"depth_complexity", "depth complexity: pixel centres inside primitives, per chunk pixel",
+     [](const ChunkFigures& c, double n) { return double(c.rasterized) / n; }},
+    {"shaded", "pixels and fragments shaded, per chunk pixel",
+     [](const ChunkFigures& c, double n) { return double(c.shaded) / n; }},
+    {"lazy_savings", "lazy shading's savings: share of rasterized pixels not shaded",
+     [](const ChunkFigures& c, double) {
+         return c.rasterized ? 1.0 - double(c.shaded) / double(c.rasterized) : 0.0;
+     }},
+    {"fragments", "fragments made, per chunk pixel",
+     [](const ChunkFigures& c, double n) { return double(c.fragments) / n; }},
+    {"primitives", "primitives listed in the chunk",
+     [](const ChunkFigures& c, double) { return double(c.entries); }},
+    {"texture_lines", "distinct 64-byte texture lines read",
+     [](const ChunkFigures& c, double) { return double(c.distinct_lines); }},
+    {"cache_hit_rate", "texture cache hit rate",
+     [](const ChunkFigures& c, double) {
+         const double n = double(c.cache_hits + c.cache_misses);
+         return n > 0 ? double(c.cache_hits) / n : 0.0;
+     }},
+    {"chunk_ms", "chunk time, milliseconds (loaded machine: indicative)",
+     [](const ChunkFigures& c, double) { return c.ms; }},
+};
+
+// The map as a PNG the image's size, each pixel its chunk's colour.
+ReportMap write_map(const MapSpec& spec, const Stats& st, const Scene& s, const fs::path& dir) {
+    const int cs = s.options.chunk_size;
+    const int columns = (s.width + cs - 1) / cs;
+    const double n = double(cs) * cs;
+    ReportMap m{spec.name, spec.title, fmt::format("map_{}.png", spec.name), 0, 0};
+    std::vector<double> v(st.chunk_figures.size());
+    for (std::size_t c = 0; c < v.size(); ++c) v[c] = spec.value(st.chunk_figures[c], n);
+    if (!v.empty()) {
+        m.min = *std::min_element(v.begin(), v.end());
+        m.max = *std::max_element(v.begin(), v.end());
+    }
+    FrameBuffer fb;
+    fb.width = s.width;
+    fb.height = s.height;
+    fb.rgba.resize(std::size_t(s.width) * s.height * 4);
+    for (int y = 0; y < s.height; ++y)
+        for (int x = 0; x < s.width; ++x) {
+            const std::size_t c = std::size_t(y / cs) * columns + std::size_t(x / cs);
+            const double t = m.max > m.min ? (v[c] - m.min) / (m.max - m.min) : 0.0;
+            unsigned char* p = &fb.rgba[(std::size_t(y) * s.width + x) * 4];
+            heat_colour(t, p);
+            // A thin grid line at chunk borders, so that chunks read as units.
+            if ((x % cs == 0 || y % cs == 0) && cs >= 16)
+                for (int k = 0; k < 3; ++k) p[k] = static_cast<unsigned char>(p[k] * 0.8);
+            p[3] = 255;
+        }
+    write_png(fb, (dir / m.file).string());
+    return m;
+}
+
+json chunk_summary(const Stats& st) {
+    std::uint64_t texels = 0, distinct = 0, lines = 0, hits = 0, misses = 0, left = 0, up = 0,
+                  left_base = 0, textured = 0;
+    for (const ChunkFigures& c : st.chunk_figures) {
+        texels += c.texels;
+        distinct += c.distinct_texels;
+        lines += c.distinct_lines;
+        hits += c.cache_hits;
+        misses += c.cache_misses;
+        left += c.lines_shared_left;
+        up += c.lines_shared_up;
+        if (c.distinct_lines) {
+            ++textured;
+            left_base += c.distinct_lines;
+        }
+    }
+    const auto ratio = [](double a, double b) { return b > 0 ? a / b : 0.0; };
+    return {{"textured_chunks", textured},
+            {"texel_reads", texels},
+            {"distinct_texels", distinct},
+            {"distinct_lines", lines},
+            {"mean_lines_per_textured_chunk", ratio(double(lines), double(textured))},
+            {"cache_hits", hits},
+            {"cache_misses", misses},
+            {"cache_hit_rate", ratio(double(hits), double(hits + misses))},
+            {"reuse_within_chunk", ratio(double(texels), double(distinct))},
+            {"lines_shared_with_left_neighbour", ratio(double(left), double(left_base))},
+            {"lines_shared_with_upper_neighbour", ratio(double(up), double(left_base))}};
+}
+
+json frame_json(const Stats& st, const Scene& s) {
+    json j;
+    j["stats"] = json::parse(format_stats_json(st));
+    j["stats"].erase("operations");
+    j["operations"] = json::array();
+    for (const StageOps& r : operation_table(st))
+        j["operations"].push_back({{"stage", to_string(r.stage)},
+                                   {"ours", ops_json(r.ours)},
+                                   {"thesis", ops_json(r.thesis)},
+                                   {"ours_how", r.ours_how},
+                                   {"thesis_how", r.thesis_how},
+                                   {"why", r.why}});
+    j["memory_per_unit"] = json::array();
+    for (const MemoryFigure& m : memory_per_unit(st, s.options))
+        j["memory_per_unit"].push_back({{"unit", m.unit}, {"bytes", m.bytes}, {"how", m.how}});
+    j["traffic_per_frame"] = json::array();
+    for (const TrafficFigure& t : traffic_per_frame(st, s.options))
+        j["traffic_per_frame"].push_back(
+            {{"stage", t.stage}, {"read", t.read}, {"written", t.written}, {"what", t.what}});
+    j["texture_working_set"] = chunk_summary(st);
+    return j;
+}
+
+// The same scene at each chunk size: the trade-off of chapter 5, measured.
+json sweep(Scene s) {
+    json rows = json::array();
+    Renderer r;
+    FrameBuffer fb;
+    for (const int size : {8, 16, 32, 64, 128}) {
+        s.options.chunk_size = size;
+        r.render(s, fb);  // warm: the frame memory is sized
+        const Stats st = r.render(s, fb);
+        std::uint64_t total = 0;
+        for (const StageOps& o : operation_table(st)) total += o.ours.total();
+        std::uint64_t traffic = 0;
+        for (const TrafficFigure& t : traffic_per_frame(st, s.options))
+            traffic += t.read + t.written;
+        json memory;
+        for (const MemoryFigure& m : memory_per_unit(st, s.options)) memory[m.unit] = m.bytes;
+        rows.push_back({{"chunk_size", size},
+                        {"chunks", st.chunks},
+                        {"bin_entries", st.bin_entries},
+                        {"entries_per_primitive",
+                         st.triangles_binned ? double(st.bin_entries) / st.triangles_binned : 0.0},
+                        {"box_pixels", st.work.box_pixels},
+                        {"operations", total},
+                        {"traffic_bytes", traffic},
+                        {"frame_ms", st.frame_ms},
+                        {"memory_per_unit", memory}});
+    }
+    return rows;
+}
+
+int report_or_throw(const ReportArgs& a) {
+    if (a.output.empty()) throw Error("-o: the report's folder is empty");
+    Scene s = load_render_input(a.input, a.overrides);
+    s.options.counters = true;
+    const fs::path dir(a.output);
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) throw Error(fmt::format("{}: cannot create folder: {}", dir.string(), ec.message()));
+    Renderer r;
+    FrameBuffer fb;
+    r.render(s, fb);  // warm, so that the timed frame allocates nothing
+    const Stats st = r.render(s, fb);
+    write_png(fb, (dir / "image.png").string());
+    std::vector<ReportMap> maps;
+    for (const MapSpec& m : kMaps) maps.push_back(write_map(m, st, s, dir));
+
+    json j;
+    j["schema"] = "tessera-report/1";
+    j["input"] = a.input;
+    j["scene"] = {{"width", s.width},
+                  {"height", s.height},
+                  {"objects", s.objects.size()},
+                  {"chunk_size", s.options.chunk_size},
+                  {"shading", to_string(s.options.shading)},
+                  {"antialias", to_string(s.options.antialias)},
+                  {"cache", {{"size", s.options.cache_size},
+                             {"line", s.options.cache_line},
+                             {"ways", s.options.cache_ways}}}};
+    j["frame"] = frame_json(st, s);
+    j["maps"] = json::array();
+    for (const ReportMap& m : maps)
+        j["maps"].push_back(
+            {{"name", m.name}, {"title", m.title}, {"file", m.file}, {"min", m.min}, {"max", m.max}});
+    j["chunks"] = json::array();
+    for (const ChunkFigures& c : st.chunk_figures)
+        j["chunks"].push_back({c.entries, c.box_pixels, c.rasterized, c.shaded, c.fragments,
+                               c.distinct_lines, c.cache_hits, c.cache_misses, c.ms});
+    j["chunk_fields"] = {"entries",        "box_pixels", "rasterized",   "shaded", "fragments",
+                         "distinct_lines", "cache_hits", "cache_misses", "ms"};
+    if (a.sweep) j["sweep"] = sweep(s);
+    write_text(dir / "report.json", j.dump(1) + "\n");
+    write_text(dir / "index.html", report_html(j, dir.string(), maps));
+    fmt::print("{}: report.json, index.html, image.png and {} maps\n", dir.string(), maps.size());
+    return 0;
+}
+
+}  // namespace
+
+int report(const ReportArgs& a) {
+    try {
+        if (a.input != "gallery") return report_or_throw(a);
+        // Every gallery scene, each into its own folder.
+        for (const GalleryScene& g : gallery(640, 480)) {
+            ReportArgs one = a;
+            one.input = "gallery:" + g.name;
+            one.output = (fs::path(a.output) / g.name).string();
+            report_or_throw(one);
+        }
+        return 0;
+    } catch (const Error& e) {
+        fmt::print(stderr, "tessera: error: {}\n", e.what());
+        return 2;
+    } catch (const std::filesystem::filesystem_error& e) {
+        fmt::print(stderr, "tessera: error: {}\n", e.what());
+        return 2;
+    }
+}
+
+}  // namespace tessera::cli

@@ -1,0 +1,146 @@
+// The instrumented model's operation counts (docs/architecture-model.md): per stage, the
+// arithmetic tessera's code does and, beside it, the thesis's own "Complexity" formulas
+// (chapters 3-4) evaluated on the same frame's quantities. Counted only with
+// Options::counters; counting changes no bit of the image.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace tessera {
+
+struct Stats;
+
+// Scalar operations. Vector code is counted per lane, as a scalar version would do them.
+struct Ops {
+    std::uint64_t add = 0;             // additions and subtractions
+    std::uint64_t mul = 0;             // multiplications
+    std::uint64_t div = 0;             // divisions (also reciprocals)
+    std::uint64_t sqrt = 0;            // square roots
+    std::uint64_t cmp = 0;             // comparisons (min, max, clamp bounds, tests)
+    std::uint64_t lookup = 0;          // table and memory look-ups (texels, specular table)
+    std::uint64_t transcendental = 0;  // pow, exp, log2, cos
+
+    constexpr Ops& operator+=(const Ops& o) {
+        add += o.add;
+        mul += o.mul;
+        div += o.div;
+        sqrt += o.sqrt;
+        cmp += o.cmp;
+        lookup += o.lookup;
+        transcendental += o.transcendental;
+        return *this;
+    }
+    friend constexpr Ops operator+(Ops a, const Ops& b) { return a += b; }
+    friend constexpr Ops operator*(const Ops& o, std::uint64_t n) {
+        return {o.add * n, o.mul * n,    o.div * n,           o.sqrt * n,
+                o.cmp * n, o.lookup * n, o.transcendental * n};
+    }
+    std::uint64_t total() const { return add + mul + div + sqrt + cmp + lookup + transcendental; }
+    friend bool operator==(const Ops&, const Ops&) = default;
+};
+
+// The stages the thesis gives complexity figures for, in its order.
+enum class OpStage : int {
+    Modeling,       // 3.1.2
+    TrivialReject,  // 3.2.1
+    Lighting,       // 3.3.3
+    Viewing,        // 3.4.3
+    Clip,           // 3.5.3
+    Viewport,       // 3.6.3
+    Binning,        // 4.1.2 (setup and binning: active primitive determination)
+    DepthCheck,     // 4.2.2
+    TextureLevel,   // 4.3.2
+    Shade,          // 4.4.2 (Gouraud), 4.5.2 (Phong, Fast Phong: lighting at pixels)
+    AntiAlias,      // 4.6.2
+    TextureMap,     // 4.7.2
+    Blend,          // 4.8.2
+    FrameBuffer,    // 4.9 (no figure in the thesis)
+    Count
+};
+constexpr int kOpStages = static_cast<int>(OpStage::Count);
+std::string_view to_string(OpStage);
+
+// Trip counts of the loops that the always-on Stats do not already count, gathered only with
+// Options::counters. Each is the number of times one loop body ran (docs/architecture-model.md).
+struct WorkUnits {
+    std::uint64_t normals_transformed = 0;      // modeling: normals through the inverse transpose
+    std::uint64_t vertices_viewed = 0;          // viewing and viewport: vertices of kept triangles
+    std::uint64_t light_evaluations = 0;        // lighting: (vertex or face) x light
+    std::uint64_t pixel_light_evaluations = 0;  // Phong at pixels and fragments: pixel x light
+    std::uint64_t primitives_set_up = 0;        // setup: triangles that became primitives
+    std::uint64_t planes_set_up = 0;            // setup: plane equations made (z, 1/w, ...)
+    std::uint64_t chunks_tested = 0;            // binning: chunks of a box of several chunks
+    std::uint64_t chunk_rows_crossed = 0;       // binning: rows of chunks each primitive spans
+    std::uint64_t chunk_entries = 0;         // depth check: primitives listed, summed over chunks
+    std::uint64_t scan_lines = 0;            // depth check: rows of each primitive's box
+                                             // inside each chunk it is listed in
+    std::uint64_t box_pixels = 0;            // depth check: pixels of those boxes (tested)
+    std::uint64_t textured_entries = 0;      // chunk-list entries of textured primitives
+    std::uint64_t textured_scan_lines = 0;   // scan_lines of those
+    std::uint64_t samples_tested = 0;        // anti-aliasing: sample positions tested at box pixels
+    std::uint64_t fragments_composited = 0;  // blending: fragments composited at their samples
+    std::uint64_t frame_pixels = 0;          // frame buffer: pixels written
+    std::uint64_t vertex_bytes = 0;          // scene data read: positions, normals, colours, uv
+
+    WorkUnits& operator+=(const WorkUnits& o);
+};
+
+// One chunk's figures, for the maps and the texture working set (only with Options::counters).
+struct ChunkFigures {
+    std::uint64_t entries = 0;         // chunk-list entries: primitives listed in the chunk
+    std::uint64_t box_pixels = 0;      // pixels the depth check tested (the boxes')
+    std::uint64_t rasterized = 0;      // pixel centres (or pixels with samples) inside primitives
+    std::uint64_t shaded = 0;          // pixels and fragments shaded
+    std::uint64_t fragments = 0;       // fragments made
+    std::uint64_t peak_fragments = 0;  // the pool's peak use
+    // Texture mapping on the opaque path: texel reads as the filters define them, the distinct
+    // texels and lines among them, the chunk's cache's hits and misses, and the lines also read
+    // by the chunk to the left and the one above (the thesis's "textures within a chunk being
+    // similar", chapter 5).
+    std::uint64_t texels = 0, distinct_texels = 0, distinct_lines = 0;
+    std::uint64_t cache_hits = 0, cache_misses = 0;
+    std::uint64_t lines_shared_left = 0, lines_shared_up = 0;
+    double ms = 0;  // wall time on its worker
+};
+
+// Bytes a hardware unit holds for one unit of work, and bytes each stage moves in the frame.
+struct MemoryFigure {
+    std::string_view unit;
+    std::uint64_t bytes;
+    std::string_view how;
+};
+struct TrafficFigure {
+    std::string_view stage;
+    std::uint64_t read, written;
+    std::string_view what;
+};
+struct Options;
+std::vector<MemoryFigure> memory_per_unit(const Stats&, const Options&);
+std::vector<TrafficFigure> traffic_per_frame(const Stats&, const Options&);
+
+// One stage's row of the table: ours beside the thesis's formula, and why they differ.
+struct StageOps {
+    OpStage stage;
+    Ops ours;
+    Ops thesis;
+    std::string_view ours_how;    // which trip counts times which per-iteration cost
+    std::string_view thesis_how;  // the thesis's formula, with its section
+    std::string_view why;         // why the two differ
+};
+
+using OperationTable = std::array<StageOps, kOpStages>;
+
+// Evaluates both sides on the frame's figures (stats must come from a frame rendered with
+// Options::counters).
+OperationTable operation_table(const Stats& stats);
+
+std::string format_operations_text(const OperationTable&);
+std::string format_work_json(const WorkUnits&);
+// The table as a JSON array (docs/architecture-model.md gives its schema).
+std::string format_operations_json(const OperationTable&);
+
+}  // namespace tessera

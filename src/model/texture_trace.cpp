@@ -1,0 +1,155 @@
+// The texel addresses of a chunk's texture mapping, for the model's working set and cache.
+#include "model/texture_trace.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "model/texture_cache.h"
+#include "raster/raster_params.h"
+
+namespace tessera {
+namespace {
+
+// The sampler's index arithmetic (texture_sample.cpp): floor with the same clamp, the wraps.
+int split(float x) {
+    constexpr float kMaxCoord = 1073741824.0f;
+    if (!(x > -kMaxCoord)) x = -kMaxCoord;
+    if (x > kMaxCoord) x = kMaxCoord;
+    const int i = static_cast<int>(x);
+    return x < static_cast<float>(i) ? i - 1 : i;
+}
+
+int wrap(TextureWrap mode, int i, int size) {
+    if (i >= 0 && i < size) return i;
+    switch (mode) {
+        case TextureWrap::Repeat: {
+            const int r = i % size;
+            return r < 0 ? r + size : r;
+        }
+        case TextureWrap::Clamp: return i < 0 ? 0 : size - 1;
+        case TextureWrap::Mirror: {
+            int r = i % (2 * size);
+            if (r < 0) r += 2 * size;
+            r -= size;
+            return size - 1 - (r >= 0 ? r : -(1 + r));
+        }
+    }
+    return 0;
+}
+
+struct Reader {
+    const Texture& t;
+    const Sampler& s;
+    std::uint64_t texture;  // its index among the frame's materials, for the address
+    std::vector<std::uint64_t>& out;
+
+    // Tessera's layout: each level a row-major grid of 4x4-texel tiles of 64 bytes.
+    void read(int l, int x, int y) {
+        const auto tiles_x = static_cast<std::uint64_t>((t.level_width(l) + 3) / 4);
+        const std::uint64_t offset =
+            ((static_cast<std::uint64_t>(y >> 2) * tiles_x + static_cast<std::uint64_t>(x >> 2)) *
+                 16 +
+             static_cast<std::uint64_t>((y & 3) * 4 + (x & 3))) *
+            4;
+        out.push_back(texture << 48 | static_cast<std::uint64_t>(l) << 40 | offset);
+    }
+    void nearest(int l, float u, float v) {
+        const int w = t.level_width(l), h = t.level_height(l);
+        read(l, wrap(s.wrap_s, split(u * static_cast<float>(w)), w),
+             wrap(s.wrap_t, split(v * static_cast<float>(h)), h));
+    }
+    void linear(int l, float u, float v) {
+        const int w = t.level_width(l), h = t.level_height(l);
+        const int i0 = split(u * static_cast<float>(w) - 0.5f);
+        const int j0 = split(v * static_cast<float>(h) - 0.5f);
+        for (const int j : {j0, j0 + 1})
+            for (const int i : {i0, i0 + 1}) read(l, wrap(s.wrap_s, i, w), wrap(s.wrap_t, j, h));
+    }
+    void trilinear(float u, float v, float lambda) {
+        const int last = t.levels() - 1;
+        if (!(lambda > 0.0f)) return linear(0, u, v);
+        if (lambda >= static_cast<float>(last)) return linear(last, u, v);
+        const int d = split(lambda);
+        linear(d, u, v);
+        if (lambda - static_cast<float>(d) != 0.0f) linear(d + 1, u, v);
+    }
+    void footprint(const TexelFootprint& f) {
+        if (f.taps > 1) {
+            const int taps = std::min(f.taps, 16);
+            const float step = 1.0f / static_cast<float>(taps);
+            for (int k = 0; k < taps; ++k) {
+                const float q = (static_cast<float>(k) + 0.5f) * step - 0.5f;
+                trilinear(f.u + f.axis_u * q, f.v + f.axis_v * q, f.lambda);
+            }
+            return;
+        }
+        if (s.filter == TextureFilter::Trilinear || s.filter == TextureFilter::Anisotropic)
+            return trilinear(f.u, f.v, f.lambda);
+        int d = 0;
+        if (f.lambda > 0.0f) {
+            const int last = t.levels() - 1;
+            const float l = std::min(f.lambda, static_cast<float>(last));
+            d = std::min(-split(-(l + 0.5f)) - 1, last);
+        }
+        if (s.filter == TextureFilter::Nearest) return nearest(d, f.u, f.v);
+        linear(d, f.u, f.v);
+    }
+};
+
+}  // namespace
+
+void trace_texture_chunk(const DepthChunk& dc, const FootprintChunk& footprints,
+                         std::span<const Primitive> primitives,
+                         std::span<const RasterMaterial> materials, int cache_size, int cache_line,
+                         int cache_ways, TextureTrace& trace, ChunkFigures& out) {
+    trace.texels.clear();
+    const int n = dc.rect.w * dc.rect.h;
+    for (int i = 0; i < n; ++i) {
+        const std::uint32_t id = dc.id[i];
+        if (id == kNoPrimitive || !primitives[id].textured) continue;
+        const RasterMaterial& m = materials[primitives[id].material];
+        Reader{*m.texture, m.sampler, primitives[id].material, trace.texels}.footprint(
+            footprints.footprint[i]);
+    }
+    TextureCacheModel cache(cache_size, cache_line, cache_ways);
+    for (const std::uint64_t a : trace.texels) cache.access(a);
+    out.texels = trace.texels.size();
+    out.cache_hits = cache.hits();
+    out.cache_misses = cache.misses();
+    std::vector<std::uint64_t>& v = trace.texels;
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+    out.distinct_texels = v.size();
+    // 64-byte lines, tessera's tiles, whatever the modelled cache's line.
+    trace.lines.clear();
+    for (const std::uint64_t a : v)
+        if (trace.lines.empty() || trace.lines.back() != a >> 6) trace.lines.push_back(a >> 6);
+    out.distinct_lines = trace.lines.size();
+}
+
+void record_texture_work(const DepthChunk& dc, const FootprintChunk& footprints,
+                         std::span<const Primitive> primitives, const RasterParams& params,
+                         int chunk, TextureTrace& trace) {
+    const auto c = static_cast<std::size_t>(chunk);
+    trace_texture_chunk(dc, footprints, primitives, params.shading.materials, params.cache_size,
+                        params.cache_line, params.cache_ways, trace, params.figures[c]);
+    params.chunk_lines[c].assign(trace.lines.begin(), trace.lines.end());
+}
+
+std::uint64_t shared_lines(std::span<const std::uint64_t> a, std::span<const std::uint64_t> b) {
+    std::uint64_t n = 0;
+    for (std::size_t i = 0, j = 0; i < a.size() && j < b.size();) {
+        if (a[i] < b[j]) {
+            ++i;
+        } else if (b[j] < a[i]) {
+            ++j;
+        } else {
+            ++n;
+            ++i;
+            ++j;
+        }
+    }
+    return n;
+}
+
+}  // namespace tessera

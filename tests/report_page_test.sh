@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# tessera report's page in headless Chromium: it loads without errors, its charts and images are
+# present, and a screenshot is taken (left in the build tree to look at).
+# Usage: report_page_test.sh TESSERA_CLI CHROMIUM SOURCE_DIR WORK_DIR
+set -euo pipefail
+cli=$1 chromium=$2 src=$3 work=$4
+rm -rf "$work" && mkdir -p "$work"
+"$cli" report "$src/bench/textured.json" -o "$work/report" --width 192 --height 128 > /dev/null
+page="$work/report/index.html"
+test -s "$work/report/report.json"
+if grep -q -E 'src="(https?:)?//|href="(https?:)?//' "$page"; then
+  echo "the page refers to the network" >&2; exit 1
+fi
+flags=(--headless --no-sandbox --disable-gpu --no-first-run --disable-extensions
+       --user-data-dir="$work/profile" --enable-logging=stderr --v=0)
+timeout 120 "$chromium" "${flags[@]}" --dump-dom "file://$page" > "$work/dom.html" 2> "$work/chromium.log"
+# Rendered: the parsed document has every section, the charts as SVG, the image and maps decoded.
+for needle in '<h1>tessera report</h1>' 'Operations per stage' 'Memory traffic per frame' \
+              'Chunk size sweep' '</main>'; do
+  grep -q "$needle" "$work/dom.html" || { echo "missing in the rendered page: $needle" >&2; exit 1; }
+done
+charts=$(grep -o '<svg class="chart"' "$work/dom.html" | wc -l)
+images=$(grep -o '<img alt=' "$work/dom.html" | wc -l)
+[ "$charts" -ge 7 ] || { echo "only $charts charts" >&2; exit 1; }
+[ "$images" -ge 10 ] || { echo "only $images images" >&2; exit 1; }
+if grep -E 'Uncaught|ERROR:.*(CONSOLE|console)|Failed to load' "$work/chromium.log" >&2; then
+  echo "errors while loading the page" >&2; exit 1
+fi
+timeout 120 "$chromium" "${flags[@]}" --window-size=1280,3200 --hide-scrollbars \
+  --screenshot="$work/screenshot.png" "file://$page" 2>> "$work/chromium.log"
+test -s "$work/screenshot.png"
+echo "report page: $charts charts, $images images; screenshot $work/screenshot.png"
