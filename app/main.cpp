@@ -148,9 +148,10 @@ int main(int argc, char** argv) {
         "report",
         "render a scene with the instrumented model's counters and write report.json and a "
         "self-contained index.html (docs/architecture-model.md)");
-    report->add_option("input", rep.input,
-                       "scene file (.json), model, gallery:NAME, or gallery: every gallery scene, "
-                       "each into a folder of its name")
+    report
+        ->add_option("input", rep.input,
+                     "scene file (.json), model, gallery:NAME, or gallery: every gallery scene, "
+                     "each into a folder of its name")
         ->required();
     report->add_option("-o,--output", rep.output, "folder to write the report into")->required();
     report->add_flag("!--no-sweep", rep.sweep, "leave out the chunk-size sweep (8..128)");

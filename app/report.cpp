@@ -28,9 +28,14 @@ void write_text(const fs::path& path, const std::string& text) {
 }
 
 json ops_json(const Ops& o) {
-    return {{"add", o.add},       {"mul", o.mul},       {"div", o.div},
-            {"sqrt", o.sqrt},     {"cmp", o.cmp},       {"lookup", o.lookup},
-            {"transcendental", o.transcendental}, {"total", o.total()}};
+    return {{"add", o.add},
+            {"mul", o.mul},
+            {"div", o.div},
+            {"sqrt", o.sqrt},
+            {"cmp", o.cmp},
+            {"lookup", o.lookup},
+            {"transcendental", o.transcendental},
+            {"total", o.total()}};
 }
 
 // The per-chunk figures the maps show: name, title, value of a chunk.
@@ -165,16 +170,17 @@ json sweep(Scene s) {
             traffic += t.read + t.written;
         json memory;
         for (const MemoryFigure& m : memory_per_unit(st, s.options)) memory[m.unit] = m.bytes;
-        rows.push_back({{"chunk_size", size},
-                        {"chunks", st.chunks},
-                        {"bin_entries", st.bin_entries},
-                        {"entries_per_primitive",
-                         st.triangles_binned ? double(st.bin_entries) / st.triangles_binned : 0.0},
-                        {"box_pixels", st.work.box_pixels},
-                        {"operations", total},
-                        {"traffic_bytes", traffic},
-                        {"frame_ms", st.frame_ms},
-                        {"memory_per_unit", memory}});
+        rows.push_back(
+            {{"chunk_size", size},
+             {"chunks", st.chunks},
+             {"bin_entries", st.bin_entries},
+             {"entries_per_primitive",
+              st.triangles_binned ? double(st.bin_entries) / double(st.triangles_binned) : 0.0},
+             {"box_pixels", st.work.box_pixels},
+             {"operations", total},
+             {"traffic_bytes", traffic},
+             {"frame_ms", st.frame_ms},
+             {"memory_per_unit", memory}});
     }
     return rows;
 }
@@ -204,14 +210,18 @@ int report_or_throw(const ReportArgs& a) {
                   {"chunk_size", s.options.chunk_size},
                   {"shading", to_string(s.options.shading)},
                   {"antialias", to_string(s.options.antialias)},
-                  {"cache", {{"size", s.options.cache_size},
-                             {"line", s.options.cache_line},
-                             {"ways", s.options.cache_ways}}}};
+                  {"cache",
+                   {{"size", s.options.cache_size},
+                    {"line", s.options.cache_line},
+                    {"ways", s.options.cache_ways}}}};
     j["frame"] = frame_json(st, s);
     j["maps"] = json::array();
     for (const ReportMap& m : maps)
-        j["maps"].push_back(
-            {{"name", m.name}, {"title", m.title}, {"file", m.file}, {"min", m.min}, {"max", m.max}});
+        j["maps"].push_back({{"name", m.name},
+                             {"title", m.title},
+                             {"file", m.file},
+                             {"min", m.min},
+                             {"max", m.max}});
     j["chunks"] = json::array();
     for (const ChunkFigures& c : st.chunk_figures)
         j["chunks"].push_back({c.entries, c.box_pixels, c.rasterized, c.shaded, c.fragments,

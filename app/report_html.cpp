@@ -28,8 +28,7 @@ std::string base64_file(const std::string& path) {
         std::uint32_t v = 0;
         for (std::size_t j = 0; j < 3; ++j)
             v = v << 8 | (j < n ? static_cast<unsigned char>(in[i + j]) : 0u);
-        for (std::size_t j = 0; j < 4; ++j)
-            out += j <= n ? k[(v >> (18 - 6 * j)) & 63] : '=';
+        for (std::size_t j = 0; j < 4; ++j) out += j <= n ? k[(v >> (18 - 6 * j)) & 63] : '=';
     }
     return out;
 }
@@ -37,11 +36,16 @@ std::string base64_file(const std::string& path) {
 std::string escape(std::string_view s) {
     std::string out;
     for (const char c : s) {
-        if (c == '<') out += "&lt;";
-        else if (c == '>') out += "&gt;";
-        else if (c == '&') out += "&amp;";
-        else if (c == '"') out += "&quot;";
-        else out += c;
+        if (c == '<')
+            out += "&lt;";
+        else if (c == '>')
+            out += "&gt;";
+        else if (c == '&')
+            out += "&amp;";
+        else if (c == '"')
+            out += "&quot;";
+        else
+            out += c;
     }
     return out;
 }
@@ -104,9 +108,9 @@ std::string bar_chart(const std::vector<std::string>& labels, const std::vector<
         if (v <= 0) return 0.0;
         return log_scale ? bar_w * std::log10(1 + v) / std::log10(1 + max) : bar_w * v / max;
     };
-    std::string s = fmt::format(
-        "<svg class=\"chart\" viewBox=\"0 0 {} {}\" width=\"100%\" role=\"img\">",
-        label_w + bar_w + 110, h);
+    std::string s =
+        fmt::format("<svg class=\"chart\" viewBox=\"0 0 {} {}\" width=\"100%\" role=\"img\">",
+                    label_w + bar_w + 110, h);
     for (std::size_t i = 0; i < labels.size(); ++i) {
         const int y = static_cast<int>(i) * row + 4;
         s += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"end\">{}</text>", label_w - 8,
@@ -240,10 +244,10 @@ std::string report_html(const json& j, const std::string& dir, const std::vector
             "look-ups, {} transcendental\">{}</td><td class=\"n\">{}</td><td class=\"n\">{}</td>"
             "<td class=\"why\"><i>tessera:</i> {}<br><i>thesis:</i> {}<br><i>why:</i> {}</td>"
             "</tr>",
-            escape(r["stage"].get<std::string>()), k["add"].get<double>(),
-            k["mul"].get<double>(), k["div"].get<double>(), k["sqrt"].get<double>(),
-            k["cmp"].get<double>(), k["lookup"].get<double>(), k["transcendental"].get<double>(),
-            human(o), human(t), t > 0 ? fmt::format("{:.2f}", o / t) : "&ndash;",
+            escape(r["stage"].get<std::string>()), k["add"].get<double>(), k["mul"].get<double>(),
+            k["div"].get<double>(), k["sqrt"].get<double>(), k["cmp"].get<double>(),
+            k["lookup"].get<double>(), k["transcendental"].get<double>(), human(o), human(t),
+            t > 0 ? fmt::format("{:.2f}", o / t) : "&ndash;",
             escape(r["ours_how"].get<std::string>()), escape(r["thesis_how"].get<std::string>()),
             escape(r["why"].get<std::string>()));
     }
@@ -274,9 +278,9 @@ std::string report_html(const json& j, const std::string& dir, const std::vector
         human(tw["distinct_texels"].get<double>()), tw["reuse_within_chunk"].get<double>(),
         tw["mean_lines_per_textured_chunk"].get<double>(),
         100 * tw["lines_shared_with_left_neighbour"].get<double>(),
-        100 * tw["lines_shared_with_upper_neighbour"].get<double>(),
-        sc["cache"]["size"].get<int>(), sc["cache"]["line"].get<int>(),
-        sc["cache"]["ways"].get<int>(), 100 * tw["cache_hit_rate"].get<double>());
+        100 * tw["lines_shared_with_upper_neighbour"].get<double>(), sc["cache"]["size"].get<int>(),
+        sc["cache"]["line"].get<int>(), sc["cache"]["ways"].get<int>(),
+        100 * tw["cache_hit_rate"].get<double>());
 
     if (j.contains("sweep")) {
         const json& sw = j["sweep"];
