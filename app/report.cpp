@@ -27,17 +27,6 @@ void write_text(const fs::path& path, const std::string& text) {
     fs::rename(tmp, path);
 }
 
-json ops_json(const Ops& o) {
-    return {{"add", o.add},
-            {"mul", o.mul},
-            {"div", o.div},
-            {"sqrt", o.sqrt},
-            {"cmp", o.cmp},
-            {"lookup", o.lookup},
-            {"transcendental", o.transcendental},
-            {"total", o.total()}};
-}
-
 // The per-chunk figures the maps show: name, title, value of a chunk.
 struct MapSpec {
     const char* name;
@@ -135,14 +124,7 @@ json frame_json(const Stats& st, const Scene& s) {
     json j;
     j["stats"] = json::parse(format_stats_json(st));
     j["stats"].erase("operations");
-    j["operations"] = json::array();
-    for (const StageOps& r : operation_table(st))
-        j["operations"].push_back({{"stage", to_string(r.stage)},
-                                   {"ours", ops_json(r.ours)},
-                                   {"thesis", ops_json(r.thesis)},
-                                   {"ours_how", r.ours_how},
-                                   {"thesis_how", r.thesis_how},
-                                   {"why", r.why}});
+    j["operations"] = json::parse(format_operations_json(operation_table(st)));
     j["memory_per_unit"] = json::array();
     for (const MemoryFigure& m : memory_per_unit(st, s.options))
         j["memory_per_unit"].push_back({{"unit", m.unit}, {"bytes", m.bytes}, {"how", m.how}});

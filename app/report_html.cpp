@@ -204,7 +204,11 @@ std::string report_html(const json& j, const std::string& dir, const std::vector
     card(human(st["pixels_rasterized"].get<double>()), "pixels rasterized");
     card(human(st["pixels_shaded"].get<double>()), "pixels shaded (lazy)");
     card(fmt::format("{:.1f} ms", st["frame_ms"].get<double>()), "frame (loaded machine)");
-    card(fmt::format("{:.1f}%", 100 * tw["cache_hit_rate"].get<double>()), "texture cache hits");
+    // The fragment path's texels are not traced (docs/architecture-model.md): no rate then.
+    card(tw["texel_reads"].get<std::uint64_t>()
+             ? fmt::format("{:.1f}%", 100 * tw["cache_hit_rate"].get<double>())
+             : std::string("&ndash;"),
+         "texture cache hits (opaque path)");
     h += "</div>";
 
     h += "<h2>Image and maps</h2><p class=\"note\">Each map colours every chunk by one of its "

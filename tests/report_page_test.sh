@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # tessera report's page in headless Chromium: it loads without errors, its charts and images are
-# present, and a screenshot is taken (left in the build tree to look at).
+# present. With TESSERA_REPORT_SCREENSHOT=1 a screenshot is also taken (left in WORK_DIR to look
+# at); each Chromium start costs seconds, so the ctest leaves it out.
 # Usage: report_page_test.sh TESSERA_CLI CHROMIUM SOURCE_DIR WORK_DIR
 set -euo pipefail
 cli=$1 chromium=$2 src=$3 work=$4
@@ -26,7 +27,10 @@ images=$(grep -o '<img alt=' "$work/dom.html" | wc -l)
 if grep -E 'Uncaught|ERROR:.*(CONSOLE|console)|Failed to load' "$work/chromium.log" >&2; then
   echo "errors while loading the page" >&2; exit 1
 fi
-timeout 120 "$chromium" "${flags[@]}" --window-size=1280,3200 --hide-scrollbars \
-  --screenshot="$work/screenshot.png" "file://$page" 2>> "$work/chromium.log"
-test -s "$work/screenshot.png"
-echo "report page: $charts charts, $images images; screenshot $work/screenshot.png"
+echo "report page: $charts charts, $images images"
+if [ "${TESSERA_REPORT_SCREENSHOT:-0}" = 1 ]; then
+  timeout 120 "$chromium" "${flags[@]}" --window-size=1280,3200 --hide-scrollbars \
+    --screenshot="$work/screenshot.png" "file://$page" 2>> "$work/chromium.log"
+  test -s "$work/screenshot.png"
+  echo "screenshot $work/screenshot.png"
+fi

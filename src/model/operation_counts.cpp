@@ -214,7 +214,8 @@ OperationTable operation_table(const Stats& s) {
     tl.thesis_how = "4.3.2: 6M 11A 1 sqrt 2D per primitive";
     tl.why =
         "tessera chooses the level per pixel from the derivatives (OpenGL's rule); the thesis "
-        "once per primitive from its area";
+        "once per primitive from its area. On the fragment path (anti-aliasing, transparency) "
+        "the level is chosen inside shading and tessera counts no textured pixels here";
 
     StageOps& sh = row(OpStage::Shade);
     sh.ours = kGouraudPixel * s.pixels_shaded + kPerLight * w.pixel_light_evaluations +
@@ -281,7 +282,8 @@ nlohmann::ordered_json ops_json(const Ops& o) {
             {"sqrt", o.sqrt},
             {"cmp", o.cmp},
             {"lookup", o.lookup},
-            {"transcendental", o.transcendental}};
+            {"transcendental", o.transcendental},
+            {"total", o.total()}};
 }
 }  // namespace
 
