@@ -326,6 +326,20 @@ int integer_or(const Value& object, std::string_view key, int lo, int hi, int fa
     return v ? v->integer(lo, hi) : fallback;
 }
 
+int power_of_two_or(const Value& object, std::string_view key, int lo, int hi, int fallback) {
+    const auto v = object.find(key);
+    if (!v) return fallback;
+    const int x = v->integer(1, hi);
+    if (x >= lo && (x & (x - 1)) == 0) return x;
+    std::string allowed;
+    int count = 0;
+    for (int p = lo; p <= hi && p > 0; p *= 2) ++count;
+    for (int p = lo, i = 0; p <= hi && p > 0; p *= 2, ++i)
+        allowed += fmt::format("{}{}", i == 0 ? "" : i == count - 1 ? " or " : ", ", p);
+    v->fail(count <= 6 ? fmt::format("must be {}, got {}", allowed, x)
+                       : fmt::format("must be a power of two from {} to {}, got {}", lo, hi, x));
+}
+
 bool boolean_or(const Value& object, std::string_view key, bool fallback) {
     const auto v = object.find(key);
     return v ? v->boolean() : fallback;

@@ -79,6 +79,8 @@ class Value {
 float number_or(const Value& object, std::string_view key, float fallback);
 int integer_or(const Value& object, std::string_view key, int lo, int hi, int fallback);
 bool boolean_or(const Value& object, std::string_view key, bool fallback);
+// A power of two in [lo, hi]; the error lists the allowed values when they are few.
+int power_of_two_or(const Value& object, std::string_view key, int lo, int hi, int fallback);
 
 // "a string", "an array", ...: the JSON type as a message names it.
 std::string_view type_name(const Json&);

@@ -156,12 +156,7 @@ class Loader {
     void read_options(const Value& v) {
         v.expect_object(keys::kOptions);
         Options& o = scene_.options;
-        if (const auto c = v.find("chunk_size")) {
-            o.chunk_size = c->integer(1, kMaxChunkSize);
-            if (o.chunk_size != 8 && o.chunk_size != 16 && o.chunk_size != 32 &&
-                o.chunk_size != 64 && o.chunk_size != 128)
-                c->fail(fmt::format("must be 8, 16, 32, 64 or 128, got {}", o.chunk_size));
-        }
+        o.chunk_size = scene_json::power_of_two_or(v, "chunk_size", 8, kMaxChunkSize, o.chunk_size);
         enum_or(v, "clip", parse_clip_mode, o.clip, "clip or scissor");
         enum_or(v, "shading", parse_shading, o.shading, "flat, gouraud, phong or fast_phong");
         enum_or(v, "depth_func", parse_depth_func, o.depth_func,
@@ -172,16 +167,9 @@ class Loader {
         enum_or(v, "antialias", parse_antialias, o.antialias, "none, abuffer8 or abuffer16");
         o.threads = scene_json::integer_or(v, "threads", 0, 1024, o.threads);
         o.counters = scene_json::boolean_or(v, "counters", o.counters);
-        const auto power_of_two = [&](const char* key, int lo, int hi, int& field) {
-            if (const auto c = v.find(key)) {
-                field = c->integer(lo, hi);
-                if ((field & (field - 1)) != 0)
-                    c->fail(fmt::format("must be a power of two, got {}", field));
-            }
-        };
-        power_of_two("cache_size", 64, 1 << 26, o.cache_size);
-        power_of_two("cache_line", 4, 4096, o.cache_line);
-        power_of_two("cache_ways", 1, 64, o.cache_ways);
+        o.cache_size = scene_json::power_of_two_or(v, "cache_size", 64, 1 << 26, o.cache_size);
+        o.cache_line = scene_json::power_of_two_or(v, "cache_line", 4, 4096, o.cache_line);
+        o.cache_ways = scene_json::power_of_two_or(v, "cache_ways", 1, 64, o.cache_ways);
     }
 
     void read_camera(const Value& root) {
