@@ -9,6 +9,22 @@ rm -rf "$work" && mkdir -p "$work"
 "$cli" report "$src/bench/textured.json" -o "$work/report" --width 192 --height 128 > /dev/null
 page="$work/report/index.html"
 test -s "$work/report/report.json"
+# report.json has what docs/architecture-model.md documents.
+python3 - "$work/report/report.json" <<'PY'
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert j["schema"] == "tessera-report/1"
+for k in ("operations", "memory_per_unit", "traffic_per_frame", "texture_working_set", "stats"):
+    assert k in j["frame"], k
+assert len(j["frame"]["operations"]) == 14
+for r in j["frame"]["operations"]:
+    for k in ("stage", "ours", "thesis", "ours_how", "thesis_how", "why"):
+        assert k in r, k
+assert [r["chunk_size"] for r in j["sweep"]] == [8, 16, 32, 64, 128]
+assert len(j["chunks"]) == j["frame"]["stats"]["chunks"]
+assert all(len(c) == len(j["chunk_fields"]) for c in j["chunks"])
+assert len(j["maps"]) == 9
+PY
 if grep -q -E 'src="(https?:)?//|href="(https?:)?//' "$page"; then
   echo "the page refers to the network" >&2; exit 1
 fi
