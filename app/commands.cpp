@@ -63,6 +63,9 @@ void apply(const Overrides& o, Scene& s) {
     if (o.chunk_size) s.options.chunk_size = *o.chunk_size;
     if (o.threads) s.options.threads = *o.threads;
     if (o.count) s.options.counters = true;
+    if (o.cache_size) s.options.cache_size = *o.cache_size;
+    if (o.cache_line) s.options.cache_line = *o.cache_line;
+    if (o.cache_ways) s.options.cache_ways = *o.cache_ways;
     if (o.clip) s.options.clip = *o.clip;
     if (o.shading) {
         // The flag is for the whole scene: it replaces the materials' own choices too.

@@ -16,8 +16,9 @@ namespace tessera::cli {
 struct Overrides {
     std::optional<int> width, height;
     std::optional<int> chunk_size, threads;
-    bool count = false;                     // --count: Options::counters
-    std::optional<std::string> max_memory;  // "4G", "512M", "1000000"
+    bool count = false;                                     // --count: Options::counters
+    std::optional<int> cache_size, cache_line, cache_ways;  // the model's texture cache
+    std::optional<std::string> max_memory;                  // "4G", "512M", "1000000"
     std::optional<ClipMode> clip;
     std::optional<Shading> shading;
     std::optional<DepthFunc> depth_func;

@@ -50,6 +50,12 @@ void add_overrides(CLI::App& cmd, cli::Overrides& o) {
     cmd.add_flag("--count", o.count,
                  "count each stage's operations (the instrumented model); --stats then prints "
                  "them beside the thesis's formulas");
+    cmd.add_option("--cache-size", o.cache_size, "the model's texture cache: bytes (power of two)")
+        ->check(CLI::Range(64, 1 << 26));
+    cmd.add_option("--cache-line", o.cache_line, "the model's texture cache: bytes a line")
+        ->check(CLI::Range(4, 4096));
+    cmd.add_option("--cache-ways", o.cache_ways, "the model's texture cache: ways")
+        ->check(CLI::Range(1, 64));
     cmd.add_option("--max-memory", o.max_memory,
                    "memory the scene may need, checked before allocating: bytes or with K, M, G "
                    "(default: half the physical memory)");
