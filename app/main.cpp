@@ -8,6 +8,7 @@
 
 #include "batch.h"
 #include "commands.h"
+#include "report.h"
 
 namespace {
 
@@ -47,6 +48,15 @@ void add_overrides(CLI::App& cmd, cli::Overrides& o) {
         ->check(CLI::IsMember({8, 16, 32, 64, 128}));
     cmd.add_option("--threads", o.threads, "worker threads (0 = every core)")
         ->check(CLI::Range(0, 1024));
+    cmd.add_flag("--count", o.count,
+                 "count each stage's operations (the instrumented model); --stats then prints "
+                 "them beside the thesis's formulas");
+    cmd.add_option("--cache-size", o.cache_size, "the model's texture cache: bytes (power of two)")
+        ->check(CLI::Range(64, 1 << 26));
+    cmd.add_option("--cache-line", o.cache_line, "the model's texture cache: bytes a line")
+        ->check(CLI::Range(4, 4096));
+    cmd.add_option("--cache-ways", o.cache_ways, "the model's texture cache: ways")
+        ->check(CLI::Range(1, 64));
     cmd.add_option("--max-memory", o.max_memory,
                    "memory the scene may need, checked before allocating: bytes or with K, M, G "
                    "(default: half the physical memory)");
@@ -151,6 +161,20 @@ int main(int argc, char** argv) {
     batch->add_option("--threads", batch_args.threads, "worker threads (0 = every core)")
         ->check(CLI::Range(0, 1024));
 
+    cli::ReportArgs rep;
+    CLI::App* report = app.add_subcommand(
+        "report",
+        "render a scene with the instrumented model's counters and write report.json and a "
+        "self-contained index.html (docs/architecture-model.md)");
+    report
+        ->add_option("input", rep.input,
+                     "scene file (.json), model, gallery:NAME, or gallery: every gallery scene, "
+                     "each into a folder of its name")
+        ->required();
+    report->add_option("-o,--output", rep.output, "folder to write the report into")->required();
+    report->add_flag("!--no-sweep", rep.sweep, "leave out the chunk-size sweep (8..128)");
+    add_overrides(*report, rep.overrides);
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -170,5 +194,7 @@ int main(int argc, char** argv) {
         return cli::render(r);
     }
     if (*batch) return cli::batch(batch_args);
+
+    if (*report) return cli::report(rep);
     return cli::bench(b);
 }

@@ -530,12 +530,7 @@ class Loader {
 
 void read_options(const Value& v, Options& o) {
     v.expect_object(keys::kOptions);
-    if (const auto c = v.find("chunk_size")) {
-        o.chunk_size = c->integer(1, kMaxChunkSize);
-        if (o.chunk_size != 8 && o.chunk_size != 16 && o.chunk_size != 32 && o.chunk_size != 64 &&
-            o.chunk_size != 128)
-            c->fail(fmt::format("must be 8, 16, 32, 64 or 128, got {}", o.chunk_size));
-    }
+    o.chunk_size = scene_json::power_of_two_or(v, "chunk_size", 8, kMaxChunkSize, o.chunk_size);
     enum_or(v, "clip", parse_clip_mode, o.clip, "clip or scissor");
     enum_or(v, "shading", parse_shading, o.shading, "flat, gouraud, phong or fast_phong");
     enum_or(v, "depth_func", parse_depth_func, o.depth_func,
@@ -545,6 +540,10 @@ void read_options(const Value& v, Options& o) {
     enum_or(v, "interpolation", parse_interpolation, o.interpolation, "perspective or affine");
     enum_or(v, "antialias", parse_antialias, o.antialias, "none, abuffer8 or abuffer16");
     o.threads = scene_json::integer_or(v, "threads", 0, 1024, o.threads);
+    o.counters = scene_json::boolean_or(v, "counters", o.counters);
+    o.cache_size = scene_json::power_of_two_or(v, "cache_size", 64, 1 << 26, o.cache_size);
+    o.cache_line = scene_json::power_of_two_or(v, "cache_line", 4, 4096, o.cache_line);
+    o.cache_ways = scene_json::power_of_two_or(v, "cache_ways", 1, 64, o.cache_ways);
 }
 
 Scene parse_scene(const std::string& json_text, const std::string& name,
