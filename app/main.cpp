@@ -127,8 +127,9 @@ int main(int argc, char** argv) {
         ->default_str("text")
         ->check(CLI::IsMember({"", "text", "json"}));
     render->add_option("--outputs", r.outputs,
-                       "comma-separated: rgb | depth | object_id | primitive_id | normal "
-                       "(default rgb; written beside -o as NAME.depth.npy ..., docs/outputs.md)");
+                       "comma-separated: rgb | depth | object_id | primitive_id | normal | "
+                       "coverage (default rgb; written beside -o as NAME.depth.npy ..., "
+                       "docs/outputs.md)");
     render->add_option("--frames", r.frames,
                        "A:B: render the scene file's animation frames A to B; -o is a pattern "
                        "such as out/frame_{:04d}.png");

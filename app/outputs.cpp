@@ -14,7 +14,7 @@
 namespace tessera::cli {
 namespace {
 
-constexpr const char* kNames = "rgb, depth, object_id, primitive_id, normal";
+constexpr const char* kNames = "rgb, depth, object_id, primitive_id, normal, coverage";
 
 std::vector<std::size_t> shape(const FrameBuffer& fb, std::size_t channels = 1) {
     std::vector<std::size_t> s{static_cast<std::size_t>(fb.height),
@@ -67,6 +67,8 @@ OutputList parse_outputs(const std::string& list) {
             out.extra.primitive_id = true;
         else if (name == "normal")
             out.extra.normal = true;
+        else if (name == "coverage")
+            out.extra.coverage = true;
         else
             throw Error(fmt::format("--outputs: unknown output '{}' (expected a list of: {})", name,
                                     kNames));
@@ -100,6 +102,10 @@ std::vector<std::string> output_paths(const Scene& scene, const OutputList& list
     }
     if (list.extra.primitive_id) out.push_back(output_path(path, "primitive_id", ".npy"));
     if (list.extra.normal) out.push_back(output_path(path, "normal", ".npy"));
+    if (list.extra.coverage) {
+        out.push_back(output_path(path, "coverage_object", ".npy"));
+        out.push_back(output_path(path, "coverage", ".npy"));
+    }
     return out;
 }
 
@@ -133,6 +139,10 @@ std::vector<std::string> write_outputs(const FrameBuffer& fb, const Scene& scene
     }
     if (list.extra.primitive_id) npy("primitive_id", "<u4", fb.primitive_id, 1);
     if (list.extra.normal) npy("normal", "<f4", fb.normal, 3);
+    if (list.extra.coverage) {
+        npy("coverage_object", "<u4", fb.coverage_object, 2);
+        npy("coverage", "<f4", fb.coverage, 2);
+    }
     return written;
 }
 

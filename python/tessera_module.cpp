@@ -34,9 +34,11 @@ RenderOutputs parse_outputs(const std::vector<std::string>& names, bool& rgb) {
             o.primitive_id = true;
         else if (n == "normal")
             o.normal = true;
+        else if (n == "coverage")
+            o.coverage = true;
         else
             throw Error("outputs: unknown output '" + n +
-                        "' (expected rgb, depth, object_id, primitive_id, normal)");
+                        "' (expected rgb, depth, object_id, primitive_id, normal, coverage)");
     }
     return o;
 }
@@ -68,6 +70,10 @@ py::dict render(Renderer& renderer, const Scene& scene, const std::vector<std::s
     if (outputs.object_id) out["object_id"] = view<std::uint32_t>(raw->object_id, {h, w}, owner);
     if (outputs.primitive_id)
         out["primitive_id"] = view<std::uint32_t>(raw->primitive_id, {h, w}, owner);
+    if (outputs.coverage) {
+        out["coverage_object"] = view<std::uint32_t>(raw->coverage_object, {h, w, 2}, owner);
+        out["coverage"] = view<float>(raw->coverage, {h, w, 2}, owner);
+    }
     if (outputs.normal) out["normal"] = view<float>(raw->normal, {h, w, 3}, owner);
     return out;
 }

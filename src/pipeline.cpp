@@ -271,6 +271,8 @@ Stats render_frame(const Scene& scene, const RenderOutputs& outputs, FrameMemory
     fb.object_id.resize(outputs.object_id ? pixels : 0);
     fb.primitive_id.resize(outputs.primitive_id ? pixels : 0);
     fb.normal.resize(outputs.normal ? pixels * 3 : 0);
+    fb.coverage_object.resize(outputs.coverage ? pixels * 2 : 0);
+    fb.coverage.resize(outputs.coverage ? pixels * 2 : 0);
 
     // The frame's parameters, once.
     m.lighting = lighting_environment(scene);
@@ -294,6 +296,8 @@ Stats render_frame(const Scene& scene, const RenderOutputs& outputs, FrameMemory
     output_target.object = data_or_null(fb.object_id);
     output_target.primitive = data_or_null(fb.primitive_id);
     output_target.normal = data_or_null(fb.normal);
+    output_target.coverage_object = data_or_null(fb.coverage_object);
+    output_target.coverage = data_or_null(fb.coverage);
     const std::span<const Object> source_objects =
         outputs.any() ? std::span<const Object>(scene.objects) : std::span<const Object>();
 

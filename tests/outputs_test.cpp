@@ -11,6 +11,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -188,6 +189,61 @@ TEST(Outputs, AntialiasingKeepsTheIdsOfPixelsWhollyInsideOneSurface) {
                 ++same;
             }
         EXPECT_GT(same, kW * kH / 2);
+    }
+}
+
+// Two quads side by side facing the eye, meeting on a vertical line through the middle of pixel
+// column 32; the right one ends on the middle of column 39, with background beyond. Each quad is
+// two triangles (split along its diagonal): coverage counts by object, so they add up.
+TEST(Outputs, CoverageSharesPixelsAlongEdgesByTheirArea) {
+    const double tw = std::tan(glm::radians(double(kFovy)) / 2) * kW / kH;
+    const auto world_x = [&](double sx) { return (sx - kW / 2.0) / (kW / 2.0) * 5.0 * tw; };
+    const float a = static_cast<float>(world_x(32.5)), b = static_cast<float>(world_x(39.5));
+    const glm::mat4 left =
+        glm::scale(glm::translate(glm::mat4(1.0f), {a - 0.6f, 0, 0}), glm::vec3(0.6f, 0.6f, 1.0f));
+    const glm::mat4 right = glm::scale(glm::translate(glm::mat4(1.0f), {(a + b) / 2, 0, 0}),
+                                       glm::vec3((b - a) / 2, 0.6f, 1.0f));
+    Scene s = quads_scene({left, right});
+    RenderOutputs wanted;
+    wanted.object_id = wanted.coverage = true;
+    for (const Antialias aa : {Antialias::None, Antialias::ABuffer8, Antialias::ABuffer16}) {
+        s.options.antialias = aa;
+        const FrameBuffer fb = render(s, wanted);
+        ASSERT_EQ(fb.coverage.size(), static_cast<std::size_t>(kW) * kH * 2);
+        for (int py = kH / 2 - 3; py < kH / 2 + 3; ++py) {  // rows well inside both quads
+            const auto at = [&](int px, int k) {
+                const std::size_t i = (static_cast<std::size_t>(py) * kW + px) * 2 + k;
+                return std::pair{fb.coverage_object[i], fb.coverage[i]};
+            };
+            for (int px = 24; px < 32; ++px) {  // wholly the left quad, its diagonal included
+                EXPECT_EQ(at(px, 0), (std::pair{1u, 1.0f})) << px << "," << py;
+                EXPECT_EQ(at(px, 1), (std::pair{0u, 0.0f})) << px << "," << py;
+            }
+            const auto [o0, s0] = at(32, 0);
+            const auto [o1, s1] = at(33, 0);
+            EXPECT_EQ(o1, 2u);
+            EXPECT_EQ(s1, 1.0f);
+            if (aa == Antialias::None) {
+                // One sample at the centre, on the line: the top-left rule gives it to one quad.
+                EXPECT_EQ(s0, 1.0f);
+                EXPECT_EQ(o0, fb.object_id[static_cast<std::size_t>(py) * kW + 32]);
+                continue;
+            }
+            // The samples lie on a 4x4 grid, whose columns a line through the middle of the
+            // pixel leaves whole: half the samples on each side, give or take the samples of one
+            // grid column the rule may move (a quarter).
+            const auto [o0b, s0b] = at(32, 1);
+            EXPECT_EQ(s0 + s0b, 1.0f) << py;
+            EXPECT_NEAR(s0, 0.5f, 0.25f + 1e-6f);
+            EXPECT_GE(s0, s0b);
+            EXPECT_EQ((std::set<std::uint32_t>{o0, o0b}), (std::set<std::uint32_t>{1u, 2u}));
+            // The right quad's far edge: about half of column 39, background for the rest.
+            const auto [e0, es] = at(39, 0);
+            EXPECT_EQ(e0, 2u);
+            EXPECT_NEAR(es, 0.5f, 0.25f + 1e-6f);
+            EXPECT_EQ(at(39, 1), (std::pair{0u, 0.0f}));
+            EXPECT_EQ(at(41, 0), (std::pair{0u, 0.0f}));
+        }
     }
 }
 

@@ -21,7 +21,8 @@ struct RenderOutputs {
     bool object_id = false;     // FrameBuffer::object_id
     bool primitive_id = false;  // FrameBuffer::primitive_id
     bool normal = false;        // FrameBuffer::normal
-    bool any() const { return depth || object_id || primitive_id || normal; }
+    bool coverage = false;      // FrameBuffer::coverage and coverage_object
+    bool any() const { return depth || object_id || primitive_id || normal || coverage; }
 };
 
 // Images are row-major, row 0 at the top. The outputs not asked for are left empty. With
@@ -40,6 +41,12 @@ struct FrameBuffer {
                                               // Mesh::triangles, 0 none
     ImageVector<float> normal;  // width*height*3: world-space unit face normal (by the triangle's
                                 // winding, counter-clockwise = front); 0 where nothing
+    // width*height*2: the two objects (1 + index into Scene::objects) whose opaque surfaces
+    // cover most of the pixel's samples, most first, and the fraction of samples each covers
+    // (0 and 0 for a place nobody takes): a soft mask of every object at its edges under
+    // anti-aliasing, 1 or 0 without it.
+    ImageVector<std::uint32_t> coverage_object;
+    ImageVector<float> coverage;
 };
 
 class Renderer {

@@ -53,12 +53,51 @@ std::uint32_t majority(const std::uint32_t* ids, int n) {
     return best;
 }
 
+// The two objects most of a pixel's samples show and their shares (FrameBuffer::coverage):
+// counted by object, so the triangles of one mesh add up; ties to the lower object number.
+void write_coverage(const DepthChunk& dc, int local, const OutputTarget& out, std::size_t pixel) {
+    constexpr int kMaxSamples = 16;
+    std::uint32_t objects[kMaxSamples];
+    int counts[kMaxSamples];
+    int distinct = 0;
+    for (int s = 0; s < dc.samples; ++s) {
+        const std::uint32_t id = dc.id[local * dc.samples + s];
+        if (id == kNoPrimitive) continue;
+        const std::uint32_t object = out.sources[id].object;
+        int k = 0;
+        while (k < distinct && objects[k] != object) ++k;
+        if (k == distinct) {
+            objects[distinct] = object;
+            counts[distinct++] = 0;
+        }
+        ++counts[k];
+    }
+    std::uint32_t* ids = out.coverage_object + pixel * 2;
+    float* shares = out.coverage + pixel * 2;
+    for (int slot = 0; slot < 2; ++slot) {
+        int best = -1;
+        for (int k = 0; k < distinct; ++k)
+            if (counts[k] > 0 && (best < 0 || counts[k] > counts[best] ||
+                                  (counts[k] == counts[best] && objects[k] < objects[best])))
+                best = k;
+        ids[slot] = best < 0 ? 0u : objects[best];
+        shares[slot] = best < 0 ? 0.0f : static_cast<float>(counts[best]) / dc.samples;
+        if (best >= 0) counts[best] = 0;
+    }
+}
+
 void write_background(const OutputTarget& out, std::size_t pixel, int n) {
     if (out.eye_depth)
         std::fill_n(out.eye_depth + pixel, n, std::numeric_limits<float>::infinity());
     if (out.object) std::fill_n(out.object + pixel, n, 0u);
     if (out.primitive) std::fill_n(out.primitive + pixel, n, 0u);
     if (out.normal) std::fill_n(out.normal + pixel * 3, 3 * n, 0.0f);
+}
+
+void write_no_coverage(const OutputTarget& out, std::size_t pixel, int n) {
+    if (!out.coverage) return;
+    std::fill_n(out.coverage_object + pixel * 2, 2 * n, 0u);
+    std::fill_n(out.coverage + pixel * 2, 2 * n, 0.0f);
 }
 
 }  // namespace
@@ -73,6 +112,7 @@ void write_chunk_outputs(const DepthChunk& dc, const OutputTarget& out) {
             const std::size_t pixel = static_cast<std::size_t>(py) * out.width + px;
             const std::uint32_t id =
                 dc.samples == 1 ? dc.id[local] : majority(dc.id + local * dc.samples, dc.samples);
+            if (out.coverage) write_coverage(dc, local, out, pixel);
             if (id == kNoPrimitive) {
                 write_background(out, pixel, 1);
                 continue;
@@ -93,8 +133,10 @@ void write_chunk_outputs(const DepthChunk& dc, const OutputTarget& out) {
 }
 
 void write_empty_chunk_outputs(const ChunkRect& r, const OutputTarget& out) {
-    for (int y = 0; y < r.h; ++y)
+    for (int y = 0; y < r.h; ++y) {
         write_background(out, static_cast<std::size_t>(r.y0 + y) * out.width + r.x0, r.w);
+        write_no_coverage(out, static_cast<std::size_t>(r.y0 + y) * out.width + r.x0, r.w);
+    }
 }
 
 }  // namespace tessera

@@ -48,7 +48,9 @@ struct OutputTarget {
     float* eye_depth;       // width * height; +inf where nothing was drawn
     std::uint32_t* object;  // width * height; 0 where nothing was drawn
     std::uint32_t* primitive;
-    float* normal;  // width * height * 3; 0 where nothing was drawn
+    float* normal;                   // width * height * 3; 0 where nothing was drawn
+    std::uint32_t* coverage_object;  // width * height * 2 (FrameBuffer::coverage_object)
+    float* coverage;                 // width * height * 2
     int width, height;
 };
 
