@@ -24,6 +24,15 @@ check_reference() {
   echo "differential tests: $n"
 }
 
+# Tests registered only when their tool is found (Chromium for the report page) must be there.
+check_registered() {
+  local build=$1 name=$2
+  if ! (cd "$build" && ctest -N | grep -q "$name"); then
+    echo "test.sh: $name is not registered in $build (is its tool installed?)" >&2
+    exit 1
+  fi
+}
+
 echo "== Formatting (clang-format, the repository's .clang-format)"
 git ls-files '*.cpp' '*.h' | xargs clang-format --dry-run --Werror
 
@@ -31,6 +40,7 @@ echo "== Release build"
 cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release -DTESSERA_REQUIRE_REFERENCE=ON
 cmake --build build/release -j "$jobs"
 check_reference build/release
+check_registered build/release ReportPage.LoadsInChromiumWithItsCharts
 (cd build/release && ctest --output-on-failure -j "$jobs")
 
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer build (clang, with the fuzz targets)"
