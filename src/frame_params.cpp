@@ -62,6 +62,8 @@ void raster_materials(const Scene& scene, std::vector<RasterMaterial>& out) {
                                               static_cast<float>(m.texture->height()))
                                   : glm::vec2(0.0f);
         r.lighting = lighting_material(m);
+        r.line_width = m.line_width;
+        r.point_size = m.point_size;
     }
 }
 

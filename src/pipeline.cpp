@@ -18,6 +18,7 @@
 #include "frame_params.h"
 #include "geometry/clip.h"
 #include "geometry/lighting.h"
+#include "geometry/line_clip.h"
 #include "geometry/modeling.h"
 #include "geometry/trivial_reject.h"
 #include "geometry/types.h"
@@ -26,6 +27,7 @@
 #include "raster/bin.h"
 #include "raster/chunk.h"
 #include "raster/framebuffer.h"
+#include "raster/line_setup.h"
 #include "raster/pixel_lighting.h"
 #include "raster/setup.h"
 
@@ -40,13 +42,15 @@ struct GeometryScratch {
           classes(FrameAllocator<TriangleClass>(heap)),
           clip(FrameAllocator<glm::vec4>(heap)),
           lit(FrameAllocator<glm::vec4>(heap)),
-          face_lit(FrameAllocator<glm::vec4>(heap)) {}
+          face_lit(FrameAllocator<glm::vec4>(heap)),
+          lines(FrameAllocator<IndexLine>(heap)) {}
     WorldMesh world;
     FrameVector<std::uint8_t> codes, used;
     FrameVector<TriangleClass> classes;
     FrameVector<glm::vec4> clip;
     FrameVector<glm::vec4> lit;
     FrameVector<glm::vec4> face_lit;
+    FrameVector<IndexLine> lines;  // after clipping
 };
 
 struct FrameMemory {
@@ -90,6 +94,8 @@ struct GeometryParams {
     ClipPlanes planes;
     int width, height;
     Shading shading;
+    Antialias antialias;  // anti-aliased lines are rectangles
+    Interpolation interpolation;
 };
 
 // The shading an object gets: its material's, else the scene's. Per-pixel shading needs
@@ -130,6 +136,7 @@ void geometry(const Object& object, Shading shading, const GeometryParams& gp, G
         st.triangles_rejected += r.rejected;
         st.triangles_accepted += r.accepted;
         st.triangles_clipped += r.clipped;
+        mark_line_vertices(mesh.lines, s.codes, s.used);
     }
     const bool flat = shading == Shading::Flat;
     const bool per_pixel = shading == Shading::Phong || shading == Shading::FastPhong;
@@ -140,7 +147,11 @@ void geometry(const Object& object, Shading shading, const GeometryParams& gp, G
             light_faces(s.world.positions, mesh.triangles, s.classes, mesh.colours, material,
                         *gp.lighting, s.face_lit);
         s.lit.resize(nv);
-        if (!flat && !per_pixel)
+        // Lines have no face to light: under flat shading they take their last vertex's colour,
+        // as OpenGL's provoking vertex.
+        if (mesh.triangles.empty() && mesh.normals.empty())
+            unlit_vertices(mesh.colours, s.used, material, s.lit);
+        else if ((!flat || !mesh.lines.empty()) && !per_pixel)
             st.vertices_lit += light_vertices(s.world.positions, s.world.normals, mesh.colours,
                                               s.used, material, *gp.lighting, s.lit);
         out.attributes.resize(nv);
@@ -157,11 +168,30 @@ void geometry(const Object& object, Shading shading, const GeometryParams& gp, G
                                            s.world.positions, gp.planes, s.clip, s.used, out);
         st.triangles_clipped_away += c.clipped_away;
         st.triangles_from_clipping += c.from_clipping;
+        clip_lines(mesh.lines, s.codes, s.world.positions, gp.planes, s.clip, s.used,
+                   out.attributes, s.lines);
     }
     {
         ScopedTimer t(st.stage_ms.viewport);
         out.vertices.resize(s.clip.size());
         viewport_transform(s.clip, s.used, gp.width, gp.height, out.vertices);
+    }
+    if (!s.lines.empty()) {
+        ScopedTimer t(st.stage_ms.setup);
+        LineSetupParams lp;
+        lp.height = gp.height;
+        lp.width = gp.materials[object.material].line_width;
+        lp.rectangle = gp.antialias != Antialias::None;
+        lp.interpolation = gp.interpolation;
+        out.quads_from = out.triangles.size();
+        ScreenQuad quad;
+        const auto line_source = static_cast<std::uint32_t>(nt);
+        for (const IndexLine& l : s.lines) {
+            const std::uint32_t a = l.v[0], b = l.v[1];
+            if (line_setup(out.vertices[a], out.attributes[a], out.vertices[b], out.attributes[b],
+                           lp, quad))
+                append_quad(quad, out.attributes[b].colour, line_source + l.source, out);
+        }
     }
 }
 
@@ -266,11 +296,15 @@ Stats render_frame(const Scene& scene, const RenderOutputs& outputs, FrameMemory
     m.lighting = lighting_environment(scene);
     raster_materials(scene, m.materials);
     const ViewTransform view = view_transform(scene.camera);
-    const GeometryParams gp{
-        view,        &m.lighting,
-        m.materials, clip_planes(opt.clip, scene.width, scene.height, view.world_to_clip),
-        scene.width, scene.height,
-        opt.shading};
+    const GeometryParams gp{view,
+                            &m.lighting,
+                            m.materials,
+                            clip_planes(opt.clip, scene.width, scene.height, view.world_to_clip),
+                            scene.width,
+                            scene.height,
+                            opt.shading,
+                            opt.antialias,
+                            opt.interpolation};
     RasterParams rp = raster_params(scene);
     const auto data_or_null = [](auto& image) { return image.empty() ? nullptr : image.data(); };
     OutputTarget output_target = output_view(scene, view);

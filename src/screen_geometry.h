@@ -51,6 +51,10 @@ struct GeometryOutput {
     // clipped piece of), for the outputs that name triangles; else empty.
     FrameVector<std::uint32_t> sources;
     bool record_sources = false;
+    // The triangles from here on are lines' and points' quads (raster/line_setup.h): never culled,
+    // since a line has no facing.
+    std::size_t quads_from = kNoQuads;
+    static constexpr std::size_t kNoQuads = ~std::size_t{0};
     std::uint32_t material = 0;
     Shading shading = Shading::Gouraud;  // the material's, or the scene's
 
@@ -60,6 +64,7 @@ struct GeometryOutput {
         triangles.clear();
         face_colours.clear();
         sources.clear();
+        quads_from = kNoQuads;
     }
 };
 

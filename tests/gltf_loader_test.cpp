@@ -425,9 +425,6 @@ TEST(GltfHostile, StructureAndContainerErrorsNameWhatIsWrong) {
         spoiled(dir, "draco.gltf",
                 [](Gltf& g) { g.doc["extensionsRequired"] = {"KHR_draco_mesh_compression"}; }),
         "extensionsRequired[0]: the file requires \"KHR_draco_mesh_compression\"");
-    expect_refused(spoiled(dir, "points.gltf",
-                           [](Gltf& g) { g.doc["meshes"][0]["primitives"][0]["mode"] = 0; }),
-                   "meshes[0].primitives[0]: mode POINTS (0) is not drawn");
     expect_refused(
         spoiled(dir, "wrongtype.gltf", [](Gltf& g) { g.doc["nodes"][1]["mesh"] = "zero"; }),
         "nodes[1].mesh: expected an integer >= 0, got a string");

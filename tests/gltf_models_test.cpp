@@ -153,7 +153,7 @@ TEST(GltfModels, EveryBrokenFileFailsWithOneLine) {
         {"RecursiveNodes/RecursiveNodes.gltf", "loops back"},
         {"SchemaFailures/sceneWrongType.gltf", "scene: expected an integer >= 0, got a string"},
         {"TestNoRootNode/NoScene.gltf", "scene: scene 0 does not exist"},
-        {"TestNoRootNode/SceneWithoutNodes.gltf", "no triangles to draw"},
+        {"TestNoRootNode/SceneWithoutNodes.gltf", "nothing to draw"},
         {"draco/2CylinderEngine.gltf", "KHR_draco_mesh_compression"},
         {"BoxTextured-glTF-techniqueWebGL/BoxTextured.gltf", "KHR_technique_webgl"},
         {"wrongTypes/badArray.gltf", "meshes[0].primitives: expected an array, got an object"},
@@ -162,14 +162,6 @@ TEST(GltfModels, EveryBrokenFileFailsWithOneLine) {
         {"wrongTypes/badObject.gltf", "pbrMetallicRoughness: expected an object, got an array"},
         {"wrongTypes/badString.gltf", "scenes[0].name: expected a string, got an integer"},
         {"wrongTypes/badUint.gltf", "baseColorTexture.index: expected an integer >= 0, got -1"},
-        {"glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_00.gltf", "mode POINTS"},
-        {"glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_01.gltf", "mode LINES"},
-        {"glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_02.gltf", "mode LINE_LOOP"},
-        {"glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_03.gltf", "mode LINE_STRIP"},
-        {"glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_07.gltf", "mode POINTS"},
-        {"glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_08.gltf", "mode LINES"},
-        {"glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_09.gltf", "mode LINE_LOOP"},
-        {"glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_10.gltf", "mode LINE_STRIP"},
     };
     for (const auto& [file, says] : broken) {
         const std::string path = kModels + file;
@@ -199,6 +191,27 @@ TEST(GltfModels, SceneFilesPlaceAModelThroughItsNodes) {
     for (int c = 0; c < 4; ++c)
         for (int r = 0; r < 4; ++r) EXPECT_NEAR(s.objects[0].transform[c][r], expected[c][r], 1e-6);
     EXPECT_TRUE(s.materials[s.objects[0].material].texture != nullptr);
+}
+
+// The Asset Generator's point and line modes, with and without indices: 1024 points, and a
+// square's outline of 4 segments as LINES (8 corners or indices), LINE_LOOP (4) and LINE_STRIP
+// (5, the last back at the first).
+TEST(GltfModelsTest, PointAndLineModesLoad) {
+    const std::pair<const char*, std::pair<std::size_t, std::size_t>> modes[] = {
+        {"00", {0, 1024}}, {"01", {4, 0}}, {"02", {4, 0}}, {"03", {4, 0}},
+        {"07", {0, 1024}}, {"08", {4, 0}}, {"09", {4, 0}}, {"10", {4, 0}},
+    };
+    for (const auto& [n, counts] : modes) {
+        const std::string path = kModels + "glTF-Asset-Generator/Mesh_PrimitiveMode/" +
+                                 "Mesh_PrimitiveMode_" + n + ".gltf";
+        SCOPED_TRACE(path);
+        const LoadedModel m = load_gltf(path);
+        ASSERT_EQ(m.parts.size(), 1u);
+        EXPECT_TRUE(m.parts[0]->triangles.empty());
+        EXPECT_TRUE(m.parts[0]->normals.empty());  // none in the file: drawn unlit
+        EXPECT_EQ(m.parts[0]->lines.size(), counts.first);
+        EXPECT_EQ(m.parts[0]->points.size(), counts.second);
+    }
 }
 
 }  // namespace

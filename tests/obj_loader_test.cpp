@@ -134,7 +134,7 @@ TEST(ObjLoaderTest, FaceSizeIsBounded) {
 
 TEST(ObjLoaderTest, BadFilesNameThemselves) {
     const std::pair<std::string, std::string> cases[] = {
-        {"v 0 0 0\nv 1 0 0\n", ": no faces"},
+        {"v 0 0 0\nv 1 0 0\n", ": nothing to draw (no faces, lines or points)"},
         {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n",
          ":4: a face or line refers to vertex 9 but the file has 3"},
         {"v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 9 4\n",
@@ -276,17 +276,33 @@ TEST(ObjLoaderTest, WindowsPathsAndNamesWithSpacesResolve) {
     EXPECT_EQ(mat.texture->width(), load_texture(dir + "/textures/old wood.png")->width());
 }
 
-TEST(ObjLoaderTest, LinesAndPointsAreSkippedBesideFacesAndNamedWithout) {
+TEST(ObjLoaderTest, LinesAndPointsLoadBesideFacesAndAlone) {
     const std::string body = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+    // Faces first: the face's corners are vertices 0, 1, 2 of the one (default-material) part;
+    // `l 1 2` is one segment, `l 2 3 1` a polyline of two, `p 3` one point.
     const LoadedModel m =
-        load_obj(write_temp_file("mixed.obj", body + "l 1 2\np 3\nf 1 2 3\nl 2 3 1\n"));
+        load_obj(write_temp_file("mixed.obj", body + "f 1 2 3\nl 1 2\np 3\nl 2 3 1\n"));
     ASSERT_EQ(m.parts.size(), 1u);
-    EXPECT_EQ(m.parts[0]->triangles.size(), 1u);
-    const std::string path = write_temp_file("wire.obj", body + "l 1 2 3\np 1\n");
-    const std::string e = error_message([&] { load_obj(path); });
-    EXPECT_EQ(e, path +
-                     ": only lines and points (1 l, 1 p statements), no faces: tessera draws "
-                     "triangles only");
+    const Mesh& mesh = *m.parts[0];
+    EXPECT_EQ(mesh.triangles.size(), 1u);
+    EXPECT_EQ(mesh.positions.size(), 3u);
+    ASSERT_EQ(mesh.lines.size(), 3u);
+    const std::uint32_t expected[3][2] = {{0, 1}, {1, 2}, {2, 0}};
+    for (int i = 0; i < 3; ++i) {
+        EXPECT_EQ(mesh.lines[i].v[0], expected[i][0]) << i;
+        EXPECT_EQ(mesh.lines[i].v[1], expected[i][1]) << i;
+    }
+    ASSERT_EQ(mesh.points.size(), 1u);
+    EXPECT_EQ(mesh.points[0], 2u);
+    // Lines and points alone: a mesh without faces, and without normals (drawn unlit).
+    const LoadedModel wire = load_obj(write_temp_file("wire.obj", body + "l 1 2 3\np 1\n"));
+    ASSERT_EQ(wire.parts.size(), 1u);
+    EXPECT_TRUE(wire.parts[0]->triangles.empty());
+    EXPECT_TRUE(wire.parts[0]->normals.empty());
+    EXPECT_EQ(wire.parts[0]->lines.size(), 2u);
+    EXPECT_EQ(wire.parts[0]->points.size(), 1u);
+    const std::string path = write_temp_file("bad_line.obj", body + "l 1 7\n");
+    EXPECT_NE(error_message([&] { load_obj(path); }).find(path), std::string::npos);
 }
 
 }  // namespace

@@ -208,8 +208,7 @@ const fs::path kAssimp = "/usr/share/assimp/models";
 TEST(ObjStrictTest, RealModelsLoadAndBrokenOnesGiveTheirLine) {
     ASSERT_TRUE(fs::is_directory(kAssimp / "OBJ"))
         << "assimp-testmodels is missing: run scripts/setup-debian.sh";
-    // Files that must load, with their triangle counts (faces triangulated; point and line
-    // statements are not drawn).
+    // Files that must load, with their triangle counts (faces triangulated).
     const std::pair<const char*, std::size_t> good[] = {
         {"box.obj", 12},
         {"box_longline.obj", 0},  // one face of many repeated corners
@@ -241,15 +240,21 @@ TEST(ObjStrictTest, RealModelsLoadAndBrokenOnesGiveTheirLine) {
             ADD_FAILURE() << e.what();
         }
     }
+    // Lines and points alone: a wireframe cube of 6 polylines of 4 corners each (18 segments),
+    // and 6 `p` statements of 4 corners each (24 points).
+    const LoadedModel lines = load_obj((kAssimp / "OBJ" / "testline.obj").string());
+    ASSERT_EQ(lines.parts.size(), 1u);
+    EXPECT_EQ(lines.parts[0]->lines.size(), 18u);
+    const LoadedModel points = load_obj((kAssimp / "OBJ" / "testpoints.obj").string());
+    ASSERT_EQ(points.parts.size(), 1u);
+    EXPECT_EQ(points.parts[0]->points.size(), 24u);
     // Broken files: each message names the file and the line at fault.
     const std::pair<std::string, std::string> bad[] = {
         {"OBJ/box_UTF16BE.obj", ":1: control character"},
         {"OBJ/spider.obj", ":2902: 'f': normal 488 (line 1560) is zero"},
         {"OBJ/number_formats.obj", ":11: 'v': '3.1+e2' is not a number"},
-        {"OBJ/point_cloud.obj", ": no faces"},
-        {"OBJ/testline.obj", ": only lines and points (6 l, 0 p statements), no faces"},
-        {"OBJ/testpoints.obj", ": only lines and points (0 l, 6 p statements), no faces"},
-        {"invalid/empty.obj", ": no faces"},
+        {"OBJ/point_cloud.obj", ": nothing to draw"},  // vertices, and no `p` naming them
+        {"invalid/empty.obj", ": nothing to draw"},
         {"invalid/malformed.obj", ":"},
         {"invalid/malformed2.obj", ":"},
     };

@@ -22,14 +22,24 @@ struct Triangle {
     std::uint32_t v[3];
 };
 
+// One line segment of a mesh: two indices into its vertex lists (strips and loops are stored as
+// their segments).
+struct Line {
+    std::uint32_t v[2];
+};
+
 // Chapter 2's object data: a list each of vertices, colours, normals and texture coordinates, and
-// triangles indexing them. The attribute lists are either empty or as long as `positions`.
+// triangles indexing them; besides the triangles, line segments and points (Tayra's other
+// primitive kinds, thesis section 1.13.3). The attribute lists are either empty or as long as
+// `positions`.
 struct Mesh {
     std::vector<glm::vec3> positions;  // object space
     std::vector<glm::vec3> normals;    // object space, unit length
     std::vector<glm::vec4> colours;    // linear RGBA in [0,1]; when present they replace Od
     std::vector<glm::vec2> texcoords;  // (u, v)
     std::vector<Triangle> triangles;
+    std::vector<Line> lines;
+    std::vector<std::uint32_t> points;  // vertex indices
 };
 
 // A material: its reflection model and that model's parameters (section 1.8, docs/shading.md),
@@ -56,6 +66,8 @@ struct Material {
     // Light the surface gives off itself (glTF's emissive), linear RGB added to the lit colour
     // before it is clamped, whatever the model; not attenuated, not textured.
     glm::vec3 emission{0.0f};
+    float line_width = 1.0f;  // pixels, (0, 255]: OpenGL's glLineWidth (aliased: rounded, >= 1)
+    float point_size = 1.0f;  // pixels, (0, 255]: OpenGL's glPointSize
     std::shared_ptr<const Texture> texture;  // none: untextured
     Sampler sampler;                         // how `texture` is filtered, wrapped and combined
 };

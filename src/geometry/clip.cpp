@@ -49,15 +49,6 @@ struct Corner {
     std::uint32_t source;
 };
 
-VertexAttributes lerp(const VertexAttributes& a, const VertexAttributes& b, float t) {
-    VertexAttributes r;
-    r.colour = a.colour + t * (b.colour - a.colour);
-    r.uv = a.uv + t * (b.uv - a.uv);
-    r.normal = a.normal + t * (b.normal - a.normal);
-    r.position = a.position + t * (b.position - a.position);
-    return r;
-}
-
 // Where the line through p and q meets the plane P: (P . q) p - (P . p) q, written as
 // sum_k P_k (q_k p_i - p_k q_i). Each bracket is a 2x2 determinant of the two points'
 // coordinates: for a triangle's own corners (floats, w = 1) its products are exact in double and
@@ -79,7 +70,8 @@ Corner intersect(const glm::dvec4& P, const Corner& in, double d_in, const Corne
                  double d_out) {
     glm::dvec4 x = meet(P, in.x, out.x);
     x /= x.w;
-    return {x, lerp(in.attr, out.attr, static_cast<float>(d_in / (d_in - d_out))), kNewVertex};
+    return {x, interpolate(in.attr, out.attr, static_cast<float>(d_in / (d_in - d_out))),
+            kNewVertex};
 }
 
 }  // namespace

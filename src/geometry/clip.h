@@ -56,6 +56,17 @@ ClipCounters clip_object(std::span<const Triangle> triangles,
                          FrameVector<glm::vec4>& clip, FrameVector<std::uint8_t>& used,
                          GeometryOutput& out);
 
+// The attributes a fraction t of the way from a to b: a new vertex's where an edge (or a line)
+// crosses a plane.
+inline VertexAttributes interpolate(const VertexAttributes& a, const VertexAttributes& b, float t) {
+    VertexAttributes r;
+    r.colour = a.colour + t * (b.colour - a.colour);
+    r.uv = a.uv + t * (b.uv - a.uv);
+    r.normal = a.normal + t * (b.normal - a.normal);
+    r.position = a.position + t * (b.position - a.position);
+    return r;
+}
+
 // The signed distance of a point from a clip plane, >= 0 inside.
 float plane_distance(const glm::vec4& p, int plane_bit_index, float xy_extent);
 

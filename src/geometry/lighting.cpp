@@ -27,6 +27,19 @@ std::uint64_t light_vertices(std::span<const glm::vec3> positions,
     return lit;
 }
 
+std::uint64_t unlit_vertices(std::span<const glm::vec4> colours, std::span<const std::uint8_t> used,
+                             const LightingMaterial& m, std::span<glm::vec4> out) {
+    const glm::vec4 material_od(m.od, 1.0f);
+    std::uint64_t n = 0;
+    for (std::size_t i = 0; i < used.size(); ++i) {
+        if (!used[i]) continue;
+        ++n;
+        const glm::vec4 od = colours.empty() ? material_od : colours[i];
+        out[i] = glm::vec4(glm::clamp(glm::vec3(od) + m.emission, 0.0f, 1.0f), od.a * m.alpha);
+    }
+    return n;
+}
+
 void light_faces(std::span<const glm::vec3> positions, std::span<const Triangle> triangles,
                  std::span<const TriangleClass> classes, std::span<const glm::vec4> colours,
                  const LightingMaterial& m, const LightingEnvironment& env,

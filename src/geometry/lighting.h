@@ -22,6 +22,12 @@ std::uint64_t light_vertices(std::span<const glm::vec3> positions,
                              std::span<const std::uint8_t> used, const LightingMaterial& m,
                              const LightingEnvironment& env, std::span<glm::vec4> out);
 
+// The vertices marked in `used` of a mesh with neither faces nor normals (lines and points alone,
+// as a wireframe or a point cloud comes): not lit, their colour is Od (per vertex, else the
+// material's) plus the emission, clamped, with alpha times the material's. Returns how many.
+std::uint64_t unlit_vertices(std::span<const glm::vec4> colours, std::span<const std::uint8_t> used,
+                             const LightingMaterial& m, std::span<glm::vec4> out);
+
 // Constant (flat) shading, section 1.15: each triangle lit once, at its centroid, with its face
 // normal; Od is the mean of its vertices' colours (or the material's). Writes one colour per
 // triangle whose class is not Reject.

@@ -25,6 +25,7 @@ void modeling_transform(const Mesh& mesh, const ModelingMatrices& m, WorldMesh& 
 }
 
 glm::vec3 world_face_normal(const Mesh& mesh, std::size_t t, const glm::mat4& transform) {
+    if (t >= mesh.triangles.size()) return glm::vec3(0.0f);  // a line or a point: no face
     const glm::dmat4 m(transform);
     glm::dvec3 w[3];
     for (int k = 0; k < 3; ++k)

@@ -22,7 +22,7 @@ void modeling_transform(const Mesh& mesh, const ModelingMatrices& m, WorldMesh& 
 
 // The world-space unit normal of triangle `t` of `mesh` under `transform`, on its front side
 // (counter-clockwise corners), from the transformed corners in double; zero for a triangle that
-// has no area in float.
+// has no area in float, and for `t` past the triangles (a line's or a point's quad).
 glm::vec3 world_face_normal(const Mesh& mesh, std::size_t t, const glm::mat4& transform);
 
 }  // namespace tessera

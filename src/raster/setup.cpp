@@ -228,8 +228,15 @@ SetupResult setup_primitive(const GeometryOutput& go, std::size_t index, std::ui
     const RasterMaterial& material = params.shading.materials[go.material];
     const bool per_pixel = go.shading == Shading::Phong || go.shading == Shading::FastPhong;
     LitPlanes* lit = per_pixel ? &lit_planes[id] : nullptr;
-    const SetupResult r = setup_triangle(
-        v, a, flat, material.texture ? &material.texture_size : nullptr, params, out, lit);
+    const glm::vec2* texture_size = material.texture ? &material.texture_size : nullptr;
+    SetupResult r;
+    if (index >= go.quads_from && params.cull != CullMode::None) {
+        SetupParams uncull = params;
+        uncull.cull = CullMode::None;
+        r = setup_triangle(v, a, flat, texture_size, uncull, out, lit);
+    } else {
+        r = setup_triangle(v, a, flat, texture_size, params, out, lit);
+    }
     if (r != SetupResult::Ok) return r;
     out.material = go.material;
     if (go.shading == Shading::FastPhong &&

@@ -114,6 +114,8 @@ struct RasterMaterial {
     Sampler sampler;
     glm::vec2 texture_size{0.0f};  // level 0, texels
     LightingMaterial lighting;     // for per-pixel lighting (Phong, Fast Phong)
+    float line_width = 1.0f;       // pixels, for line setup
+    float point_size = 1.0f;       // pixels, for point setup
 };
 
 // Where finished chunks go: the frame's RGBA8 colour and float depth images, row-major.

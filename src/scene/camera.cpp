@@ -143,6 +143,10 @@ void validate(const Scene& s, const std::string& where) {
                 [] { return "metalness must lie in [0,1]"; });
         require(m.transparency >= 0 && m.transparency <= 1, mw,
                 [] { return "transparency must lie in [0,1]"; });
+        require(m.line_width > 0 && m.line_width <= 255, mw,
+                [] { return "line width must lie in (0,255]"; });
+        require(m.point_size > 0 && m.point_size <= 255, mw,
+                [] { return "point size must lie in (0,255]"; });
     }
     // A mesh shared by many objects is checked once.
     std::vector<const Mesh*> meshes;
@@ -174,7 +178,8 @@ void validate(const Scene& s, const std::string& where) {
         checked[slot] = 1;
         const Mesh& m = *o.mesh;
         const std::size_t nv = m.positions.size();
-        if (nv == 0 || m.triangles.empty()) fail("mesh is empty");
+        if (nv == 0 || (m.triangles.empty() && m.lines.empty() && m.points.empty()))
+            fail("mesh is empty");
         if (nv > kMaxMeshVertices) fail("mesh has too many vertices");
         if (!m.normals.empty() && m.normals.size() != nv)
             fail("normals list length differs from positions");
@@ -195,6 +200,15 @@ void validate(const Scene& s, const std::string& where) {
                 if (m.triangles[t].v[k] >= nv)
                     fail(fmt::format("triangle {} index {} out of range (mesh has {} vertices)", t,
                                      m.triangles[t].v[k], nv));
+        for (std::size_t l = 0; l < m.lines.size(); ++l)
+            for (int k = 0; k < 2; ++k)
+                if (m.lines[l].v[k] >= nv)
+                    fail(fmt::format("line {} index {} out of range (mesh has {} vertices)", l,
+                                     m.lines[l].v[k], nv));
+        for (std::size_t p = 0; p < m.points.size(); ++p)
+            if (m.points[p] >= nv)
+                fail(fmt::format("point {} index {} out of range (mesh has {} vertices)", p,
+                                 m.points[p], nv));
     }
 }
 

@@ -34,19 +34,9 @@ constexpr std::size_t kMaxNodeInstances = 1'000'000;
 // Levels of node hierarchy: the traversal recurses once a level, and real files nest a few dozen.
 constexpr std::size_t kMaxNodeDepth = 1024;
 
-const char* mode_name(int mode) {
-    switch (mode) {
-        case TINYGLTF_MODE_POINTS: return "POINTS";
-        case TINYGLTF_MODE_LINE: return "LINES";
-        case TINYGLTF_MODE_LINE_LOOP: return "LINE_LOOP";
-        case TINYGLTF_MODE_LINE_STRIP: return "LINE_STRIP";
-        default: return "unknown";
-    }
-}
-
 // One primitive, built once however many nodes place it.
 struct Part {
-    std::shared_ptr<const Mesh> mesh;  // null: nothing to draw (hidden, or no triangles)
+    std::shared_ptr<const Mesh> mesh;  // null: nothing to draw (hidden, or empty)
     std::uint32_t material = 0;        // index into LoadedModel::materials
     bool double_sided = false;
 };
@@ -76,21 +66,10 @@ class Builder {
                 if (!child[i]) roots.push_back(static_cast<int>(i));
         }
         for (const int r : roots) visit(r, glm::dmat4(1.0), "scene.nodes");
-        if (out_.parts.empty()) {
-            if (skipped_mode_ >= 0)
-                fail(skipped_where_,
-                     fmt::format("mode {} ({}) is not drawn: tessera draws triangles only, and "
-                                 "the file has none",
-                                 mode_name(skipped_mode_), skipped_mode_));
-            throw Error(
-                fmt::format("{}: no triangles to draw (the scene places no mesh with "
-                            "triangles)",
-                            doc_.path));
-        }
-        if (skipped_mode_ >= 0)
-            std::fprintf(stderr,
-                         "tessera: warning: %s: %s: mode %s is not drawn (triangles only)\n",
-                         doc_.path.c_str(), skipped_where_.c_str(), mode_name(skipped_mode_));
+        if (out_.parts.empty())
+            throw Error(fmt::format(
+                "{}: nothing to draw (the scene places no mesh with triangles, lines or points)",
+                doc_.path));
         bool morphs = false;
         for (const auto& mesh : m.meshes)
             for (const auto& p : mesh.primitives) morphs |= !p.targets.empty();
@@ -190,7 +169,9 @@ class Builder {
             if (!part.mesh) continue;
             // A mirroring transform turns the winding around: culling would hide the front.
             if (part.double_sided || mirrored) all_single_sided_ = false;
-            triangles_ += part.mesh->triangles.size();
+            // A line segment or a point is drawn as two triangles (raster/line_setup.h).
+            triangles_ += part.mesh->triangles.size() +
+                          2 * (part.mesh->lines.size() + part.mesh->points.size());
             if (triangles_ > scene_keys::kMaxSceneTriangles)
                 fail(node, fmt::format("the model would draw more than {} triangles",
                                        scene_keys::kMaxSceneTriangles));
@@ -222,13 +203,6 @@ class Builder {
         const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
         if (mode < 0 || mode > TINYGLTF_MODE_TRIANGLE_FAN)
             fail(where + ".mode", fmt::format("{} is not a primitive mode (0..6)", mode));
-        if (mode < TINYGLTF_MODE_TRIANGLES) {
-            if (skipped_mode_ < 0) {
-                skipped_mode_ = mode;
-                skipped_where_ = where;
-            }
-            return part;
-        }
         // Compressed data: the accessors are placeholders, drawing them would draw nothing real.
         if (prim.extensions.count("KHR_draco_mesh_compression"))
             fail(where + ".extensions",
@@ -269,8 +243,16 @@ class Builder {
             corners.resize(nv);
             for (std::size_t i = 0; i < nv; ++i) corners[i] = static_cast<std::uint32_t>(i);
         }
-        std::vector<Triangle> tris = assemble(corners, mode);
-        if (info.hidden || tris.empty()) return part;
+        std::vector<Triangle> tris;
+        std::vector<Line> lines;
+        std::vector<std::uint32_t> points;
+        if (mode >= TINYGLTF_MODE_TRIANGLES)
+            tris = assemble(corners, mode);
+        else if (mode == TINYGLTF_MODE_POINTS)
+            points = corners;
+        else
+            lines = assemble_lines(corners, mode);
+        if (info.hidden || (tris.empty() && lines.empty() && points.empty())) return part;
         corners.clear();
         corners.shrink_to_fit();
 
@@ -301,14 +283,16 @@ class Builder {
         }
 
         // Flat normals where the file gives none or a zero one (the spec asks for flat): every
-        // triangle its own three vertices.
-        bool flat = normals.empty();
-        for (std::size_t i = 0; i + 2 < normals.size() && !flat; i += 3)
+        // triangle its own three vertices. Lines and points keep the file's normals, and without
+        // them are drawn unlit (glTF 2.0 section 3.9.6), as tessera draws such meshes.
+        bool flat = normals.empty() && !tris.empty();
+        for (std::size_t i = 0; i + 2 < normals.size() && !flat && !tris.empty(); i += 3)
             if (normals[i] == 0.0f && normals[i + 1] == 0.0f && normals[i + 2] == 0.0f) flat = true;
         const std::uint64_t out_vertices = flat ? 3 * tris.size() : nv;
         if (out_vertices > kMaxMeshVertices) fail(where, "too many vertices");
         budget_.charge(
-            out_vertices * memory::kBytesPerVertex + tris.size() * memory::kBytesPerMeshTriangle,
+            out_vertices * memory::kBytesPerVertex +
+                (tris.size() + lines.size() + points.size()) * memory::kBytesPerMeshTriangle,
             [&] { return doc_.path + ": " + where; });
 
         const auto vertex = [&](std::uint32_t i) {
@@ -348,6 +332,8 @@ class Builder {
         } else {
             for (std::uint32_t i = 0; i < nv; ++i) vertex(i);
             m.triangles = std::move(tris);
+            m.lines = std::move(lines);
+            m.points = std::move(points);
         }
         part.mesh = std::make_shared<const Mesh>(std::move(m));
         part.material = material_slot(prim.material, info);
@@ -372,6 +358,23 @@ class Builder {
         } else {
             for (std::size_t i = 1; i + 1 < n; ++i) add(c[i], c[i + 1], c[0]);
         }
+        return out;
+    }
+
+    // LINES, LINE_STRIP and LINE_LOOP -> segments (section 3.7.2.1), leaving out those that
+    // join a vertex to itself.
+    static std::vector<Line> assemble_lines(const std::vector<std::uint32_t>& c, int mode) {
+        std::vector<Line> out;
+        const std::size_t n = c.size();
+        const auto add = [&](std::uint32_t a, std::uint32_t b) {
+            if (a != b) out.push_back({{a, b}});
+        };
+        if (mode == TINYGLTF_MODE_LINE) {
+            for (std::size_t i = 0; i + 1 < n; i += 2) add(c[i], c[i + 1]);
+            return out;
+        }
+        for (std::size_t i = 0; i + 1 < n; ++i) add(c[i], c[i + 1]);
+        if (mode == TINYGLTF_MODE_LINE_LOOP && n > 1) add(c[n - 1], c[0]);
         return out;
     }
 
@@ -469,8 +472,6 @@ class Builder {
     std::size_t instances_ = 0;
     std::uint64_t triangles_ = 0;
     bool all_single_sided_ = true;
-    int skipped_mode_ = -1;
-    std::string skipped_where_;
 };
 
 }  // namespace

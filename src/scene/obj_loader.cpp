@@ -263,18 +263,7 @@ LoadedModel load_obj_within(const std::string& path, memory::Budget& budget) {
     const std::uintmax_t size = fs::file_size(path, ec);
     if (!ec) budget.charge(size * memory::kObjBytesPerFileByte, [&] { return path; });
     const obj_text::Text text = obj_text::read(path, scene_keys::kMaxModelFileBytes);
-    const obj_text::ObjCounts counts = obj_text::check_obj(text, path);
-    if (counts.faces == 0 && counts.lines + counts.points > 0)
-        throw Error(
-            fmt::format("{}: only lines and points ({} l, {} p statements), no faces: "
-                        "tessera draws triangles only",
-                        path, counts.lines, counts.points));
-    if (counts.lines + counts.points > 0)
-        std::fprintf(stderr,
-                     "tessera: warning: %s: %llu line (l) and %llu point (p) statements are not "
-                     "drawn (triangles only)\n",
-                     path.c_str(), static_cast<unsigned long long>(counts.lines),
-                     static_cast<unsigned long long>(counts.points));
+    obj_text::check_obj(text, path);
 
     // tinyobjloader parses the checked, normalised text; its MTL files come through
     // CheckedMaterials, which checks each the same way and remembers which file each material
@@ -308,9 +297,81 @@ LoadedModel load_obj_within(const std::string& path, memory::Budget& budget) {
     const auto mtl_count = static_cast<int>(model.materials.size());
     int default_index = -1;  // appended when some face names no (known) material
 
+    // The part's vertex for an (v, vt, vn) corner, made the first time the part meets it.
+    const auto add_corner = [&](PartBuilder& part, const tinyobj::index_t& idx,
+                                const char* what) -> std::uint32_t {
+        if (idx.vertex_index < 0 || static_cast<std::size_t>(idx.vertex_index) >= nv)
+            throw Error(fmt::format("{}: a {} refers to vertex {} but the file has {}", path, what,
+                                    idx.vertex_index + 1, nv));
+        if (idx.normal_index < -1 ||
+            (idx.normal_index >= 0 && static_cast<std::size_t>(idx.normal_index) >= nn))
+            throw Error(fmt::format("{}: a {} refers to normal {} but the file has {}", path, what,
+                                    idx.normal_index + 1, nn));
+        if (idx.texcoord_index < -1 ||
+            (idx.texcoord_index >= 0 && static_cast<std::size_t>(idx.texcoord_index) >= nt))
+            throw Error(fmt::format("{}: a {} refers to texture coordinate {} but the file has {}",
+                                    path, what, idx.texcoord_index + 1, nt));
+        const CornerKey key{idx.vertex_index, idx.texcoord_index, idx.normal_index};
+        auto [corner, added] =
+            part.corners.try_emplace(key, static_cast<std::uint32_t>(part.mesh.positions.size()));
+        if (added) {
+            const auto v = static_cast<std::size_t>(key.v) * 3;
+            Mesh& m = part.mesh;
+            m.positions.emplace_back(attrib.vertices[v], attrib.vertices[v + 1],
+                                     attrib.vertices[v + 2]);
+            if (has_colours)
+                m.colours.emplace_back(std::clamp(attrib.colors[v], 0.0f, 1.0f),
+                                       std::clamp(attrib.colors[v + 1], 0.0f, 1.0f),
+                                       std::clamp(attrib.colors[v + 2], 0.0f, 1.0f), 1.0f);
+            glm::vec3 n(0.0f);
+            if (key.vn >= 0) {
+                const auto ni = static_cast<std::size_t>(key.vn) * 3;
+                n = glm::vec3(attrib.normals[ni], attrib.normals[ni + 1], attrib.normals[ni + 2]);
+            }
+            if (n == glm::vec3(0.0f))
+                part.all_normals = false;
+            else
+                n = divided_by_length(n);
+            m.normals.push_back(n);
+            glm::vec2 uv(0.0f);
+            if (key.vt >= 0) {
+                const auto ti = static_cast<std::size_t>(key.vt) * 2;
+                uv = glm::vec2(attrib.texcoords[ti], attrib.texcoords[ti + 1]);
+                part.any_texcoords = true;
+            }
+            m.texcoords.push_back(std::isfinite(uv.x) && std::isfinite(uv.y) ? uv
+                                                                             : glm::vec2(0.0f));
+        }
+        return corner->second;
+    };
+
     std::vector<PartBuilder> parts;
     std::unordered_map<int, std::size_t> part_of_material;  // parts in order of first use
+    // The part drawing material `mat` (an MTL index; any other value: the default material).
+    const auto part_for = [&](int mat) -> PartBuilder& {
+        if (mat < 0 || mat >= mtl_count) {
+            if (default_index < 0) {
+                default_index = static_cast<int>(model.materials.size());
+                Material d;
+                d.name = "default";
+                model.materials.push_back(d);
+            }
+            mat = default_index;
+        }
+        auto [it, fresh] = part_of_material.try_emplace(mat, parts.size());
+        if (fresh) {
+            parts.emplace_back();
+            model.part_material.push_back(static_cast<std::uint32_t>(mat));
+        }
+        return parts[it->second];
+    };
     std::uint64_t total = 0;
+    const auto count_one = [&](std::uint64_t triangles) {
+        total += triangles;
+        if (total > scene_keys::kMaxSceneTriangles)
+            throw Error(
+                fmt::format("{}: more than {} triangles", path, scene_keys::kMaxSceneTriangles));
+    };
     for (const tinyobj::shape_t& shape : shapes) {
         const tinyobj::mesh_t& sm = shape.mesh;
         std::size_t offset = 0;
@@ -321,85 +382,46 @@ LoadedModel load_obj_within(const std::string& path, memory::Budget& budget) {
                 offset += count;
                 continue;
             }
-            if (++total > scene_keys::kMaxSceneTriangles)
-                throw Error(fmt::format("{}: more than {} triangles", path,
-                                        scene_keys::kMaxSceneTriangles));
-            int mat = f < sm.material_ids.size() ? sm.material_ids[f] : -1;
-            if (mat < 0 || mat >= mtl_count) {
-                if (default_index < 0) {
-                    default_index = static_cast<int>(model.materials.size());
-                    {
-                        Material d;
-                        d.name = "default";
-                        model.materials.push_back(d);
-                    }
-                }
-                mat = default_index;
-            }
-            auto [it, fresh] = part_of_material.try_emplace(mat, parts.size());
-            if (fresh) {
-                parts.emplace_back();
-                model.part_material.push_back(static_cast<std::uint32_t>(mat));
-            }
-            PartBuilder& part = parts[it->second];
+            count_one(1);
+            PartBuilder& part = part_for(f < sm.material_ids.size() ? sm.material_ids[f] : -1);
             Triangle tri{};
-            for (std::size_t k = 0; k < 3; ++k) {
-                const tinyobj::index_t& idx = sm.indices[offset + k];
-                if (idx.vertex_index < 0 || static_cast<std::size_t>(idx.vertex_index) >= nv)
-                    throw Error(fmt::format("{}: a face refers to vertex {} but the file has {}",
-                                            path, idx.vertex_index + 1, nv));
-                if (idx.normal_index < -1 ||
-                    (idx.normal_index >= 0 && static_cast<std::size_t>(idx.normal_index) >= nn))
-                    throw Error(fmt::format("{}: a face refers to normal {} but the file has {}",
-                                            path, idx.normal_index + 1, nn));
-                if (idx.texcoord_index < -1 ||
-                    (idx.texcoord_index >= 0 && static_cast<std::size_t>(idx.texcoord_index) >= nt))
-                    throw Error(fmt::format(
-                        "{}: a face refers to texture coordinate {} but the file has {}", path,
-                        idx.texcoord_index + 1, nt));
-                const CornerKey key{idx.vertex_index, idx.texcoord_index, idx.normal_index};
-                auto [corner, added] = part.corners.try_emplace(
-                    key, static_cast<std::uint32_t>(part.mesh.positions.size()));
-                if (added) {
-                    const auto v = static_cast<std::size_t>(key.v) * 3;
-                    Mesh& m = part.mesh;
-                    m.positions.emplace_back(attrib.vertices[v], attrib.vertices[v + 1],
-                                             attrib.vertices[v + 2]);
-                    if (has_colours)
-                        m.colours.emplace_back(std::clamp(attrib.colors[v], 0.0f, 1.0f),
-                                               std::clamp(attrib.colors[v + 1], 0.0f, 1.0f),
-                                               std::clamp(attrib.colors[v + 2], 0.0f, 1.0f), 1.0f);
-                    glm::vec3 n(0.0f);
-                    if (key.vn >= 0) {
-                        const auto ni = static_cast<std::size_t>(key.vn) * 3;
-                        n = glm::vec3(attrib.normals[ni], attrib.normals[ni + 1],
-                                      attrib.normals[ni + 2]);
-                    }
-                    if (n == glm::vec3(0.0f))
-                        part.all_normals = false;
-                    else
-                        n = divided_by_length(n);
-                    m.normals.push_back(n);
-                    glm::vec2 uv(0.0f);
-                    if (key.vt >= 0) {
-                        const auto ti = static_cast<std::size_t>(key.vt) * 2;
-                        uv = glm::vec2(attrib.texcoords[ti], attrib.texcoords[ti + 1]);
-                        part.any_texcoords = true;
-                    }
-                    m.texcoords.push_back(
-                        std::isfinite(uv.x) && std::isfinite(uv.y) ? uv : glm::vec2(0.0f));
-                }
-                tri.v[k] = corner->second;
-            }
+            for (std::size_t k = 0; k < 3; ++k)
+                tri.v[k] = add_corner(part, sm.indices[offset + k], "face");
             part.mesh.triangles.push_back(tri);
             offset += count;
         }
+        // tinyobjloader keeps no material for `l` and `p`: they are drawn with the default
+        // material (an object's `material` in a scene file replaces it), each polyline as its
+        // segments, each counted as the two triangles setup draws it with.
+        const tinyobj::lines_t& lines = shape.lines;
+        const tinyobj::points_t& points = shape.points;
+        if (lines.indices.empty() && points.indices.empty()) continue;
+        PartBuilder& part = part_for(-1);
+        std::size_t at = 0;
+        for (const int n : lines.num_line_vertices) {
+            const auto count = static_cast<std::size_t>(n);
+            if (n < 2 || at + count > lines.indices.size()) break;
+            count_one(2 * (count - 1));
+            std::uint32_t previous = add_corner(part, lines.indices[at], "line");
+            for (std::size_t k = 1; k < count; ++k) {
+                const std::uint32_t next = add_corner(part, lines.indices[at + k], "line");
+                part.mesh.lines.push_back({{previous, next}});
+                previous = next;
+            }
+            at += count;
+        }
+        for (const tinyobj::index_t& idx : points.indices) {
+            count_one(2);
+            part.mesh.points.push_back(add_corner(part, idx, "point"));
+        }
     }
     if (parts.empty())
-        throw Error(fmt::format("{}: no faces (a model needs at least one triangle)", path));
+        throw Error(fmt::format("{}: nothing to draw (no faces, lines or points)", path));
     for (PartBuilder& part : parts) {
-        // Normals come from the file only if every corner has a usable one.
-        if (!part.all_normals) compute_smooth_normals(part.mesh);
+        // Normals come from the file only if every corner has a usable one; a part of lines and
+        // points alone without them has none (drawn unlit, in its colour).
+        if (!part.all_normals && part.mesh.triangles.empty()) part.mesh.normals.clear();
+        if (!part.all_normals && !part.mesh.triangles.empty()) compute_smooth_normals(part.mesh);
         if (!part.any_texcoords) part.mesh.texcoords.clear();
         model.parts.push_back(std::make_shared<const Mesh>(std::move(part.mesh)));
     }

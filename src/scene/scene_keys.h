@@ -58,20 +58,22 @@ inline constexpr std::array kMaterial{"name"sv,
                                       "ior"sv,
                                       "smoothness"sv,
                                       "metalness"sv,
-                                      "transparency"sv};
+                                      "transparency"sv,
+                                      "line_width"sv,
+                                      "point_size"sv};
 // A material given inline in an object: the same without a name.
 inline constexpr std::array kInlineMaterial{
-    "ka"sv,          "kd"sv,    "ks"sv,      "n"sv,          "od"sv,
-    "os"sv,          "alpha"sv, "texture"sv, "shading"sv,    "lighting_model"sv,
-    "roughness"sv,   "f0"sv,    "ior"sv,     "smoothness"sv, "metalness"sv,
-    "transparency"sv};
+    "ka"sv,           "kd"sv,         "ks"sv,        "n"sv,          "od"sv,
+    "os"sv,           "alpha"sv,      "texture"sv,   "shading"sv,    "lighting_model"sv,
+    "roughness"sv,    "f0"sv,         "ior"sv,       "smoothness"sv, "metalness"sv,
+    "transparency"sv, "line_width"sv, "point_size"sv};
 
 inline constexpr std::array kObject{"name"sv,       "mesh"sv,    "material"sv,
                                     "transforms"sv, "pattern"sv, "colour"sv};
 
 inline constexpr std::array kFileMesh{"file"sv};
-inline constexpr std::array kInlineMesh{"positions"sv, "normals"sv, "colours"sv, "texcoords"sv,
-                                        "triangles"sv};
+inline constexpr std::array kInlineMesh{"positions"sv, "normals"sv, "colours"sv,    "texcoords"sv,
+                                        "triangles"sv, "lines"sv,   "line_loops"sv, "points"sv};
 inline constexpr std::array kPlaneMesh{"generator"sv, "nx"sv, "ny"sv};
 inline constexpr std::array kCubeMesh{"generator"sv, "subdivisions"sv};
 inline constexpr std::array kSphereMesh{"generator"sv, "radius"sv, "stacks"sv, "slices"sv};

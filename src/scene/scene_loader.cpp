@@ -371,18 +371,18 @@ class Loader {
         }
         enum_or(v, "lighting_model", parse_lighting_model, m.model,
                 "phong, blinn, cook_torrance or strauss");
-        const auto in_unit = [&](std::string_view key, float& field) {
+        // In [lo, hi], or (lo, hi] when `open`.
+        const auto in_range = [&](std::string_view key, float& f, float lo, float hi, bool open) {
             if (const auto x = v.find(key)) {
-                field = x->number();
-                if (!(field >= 0.0f && field <= 1.0f))
-                    x->fail(fmt::format("must lie in [0, 1], got {}", field));
+                f = x->number();
+                if (!((open ? f > lo : f >= lo) && f <= hi))
+                    x->fail(
+                        fmt::format("must lie in {}{}, {}], got {}", open ? '(' : '[', lo, hi, f));
             }
         };
-        if (const auto r = v.find("roughness")) {
-            m.roughness = r->number();
-            if (!(m.roughness > 0.0f && m.roughness <= 1.0f))
-                r->fail(fmt::format("must lie in (0, 1], got {}", m.roughness));
-        }
+        in_range("roughness", m.roughness, 0.0f, 1.0f, true);
+        in_range("line_width", m.line_width, 0.0f, 255.0f, true);
+        in_range("point_size", m.point_size, 0.0f, 255.0f, true);
         if (v.find("f0") && v.find("ior")) v["f0"].fail("give f0 or ior, not both");
         if (const auto f = v.find("f0")) {
             const float f0 = f->number();
@@ -393,9 +393,9 @@ class Loader {
             m.ior = n->number();
             if (!(m.ior >= 1.0f)) n->fail(fmt::format("must be 1 or more, got {}", m.ior));
         }
-        in_unit("smoothness", m.smoothness);
-        in_unit("metalness", m.metalness);
-        in_unit("transparency", m.transparency);
+        in_range("smoothness", m.smoothness, 0.0f, 1.0f, false);
+        in_range("metalness", m.metalness, 0.0f, 1.0f, false);
+        in_range("transparency", m.transparency, 0.0f, 1.0f, false);
     }
 
     void read_materials(const Value& root) {

@@ -35,6 +35,51 @@ float length_or(const Value& v, std::string_view key, float fallback) {
     return x;
 }
 
+// What an inline mesh draws, counted as triangles (the limit's and the frame memory's unit): its
+// triangles, and two for each line segment and point (setup draws each as a quad).
+std::uint64_t inline_primitives(const Value& v) {
+    std::uint64_t n = 0;
+    if (const auto t = v.find("triangles")) n += t->array_size();
+    for (const bool loop : {false, true})
+        if (const auto list = v.find(loop ? "line_loops" : "lines"))
+            for (std::size_t i = 0; i < list->array_size(); ++i) {
+                const std::size_t k = list->at(i).array_size();
+                n += 2 * (loop ? k : k - std::min<std::size_t>(k, 1));
+            }
+    if (const auto p = v.find("points")) n += 2 * p->array_size();
+    return n;
+}
+
+// "lines" (polylines: each entry's consecutive indices are joined, so a pair is one segment),
+// "line_loops" (closed too: the last index back to the first) and "points" -> the mesh's
+// segments and points.
+void read_inline_lines(const Value& v, int last, Mesh& m) {
+    for (const bool loop : {false, true}) {
+        const auto list = v.find(loop ? "line_loops" : "lines");
+        if (!list) continue;
+        for (std::size_t i = 0; i < list->array_size(); ++i) {
+            const Value strip = list->at(i);
+            const std::size_t k = strip.array_size();
+            if (k < 2)
+                strip.fail(fmt::format("expected an array of 2 or more vertex indices, got {}", k));
+            const auto index = [&](std::size_t j) {
+                return static_cast<std::uint32_t>(strip.at(j).integer(0, last));
+            };
+            const std::uint32_t first = index(0);
+            std::uint32_t previous = first;
+            for (std::size_t j = 1; j < k; ++j) {
+                const std::uint32_t next = index(j);
+                m.lines.push_back({{previous, next}});
+                previous = next;
+            }
+            if (loop) m.lines.push_back({{previous, first}});
+        }
+    }
+    if (const auto list = v.find("points"))
+        for (std::size_t i = 0; i < list->array_size(); ++i)
+            m.points.push_back(static_cast<std::uint32_t>(list->at(i).integer(0, last)));
+}
+
 }  // namespace
 
 // The bytes of a mesh: its vertices and triangles.
@@ -62,8 +107,8 @@ MeshReader::Plan MeshReader::plan(const Value& v) {
             // Every generator makes at most 2 T + 2 vertices for T triangles.
             if (planned_.insert(v.json().dump()).second)
                 p.mesh_bytes = mesh_bytes(2 * g.triangles + 2, g.triangles);
-        } else if (!v.has("file") && v.has("positions") && v.has("triangles")) {
-            p.triangles = v["triangles"].array_size();
+        } else if (!v.has("file") && v.has("positions")) {
+            p.triangles = inline_primitives(v);
             p.mesh_bytes = mesh_bytes(v["positions"].array_size(), p.triangles);
         }
     } catch (const Error&) {
@@ -78,7 +123,9 @@ MeshParts MeshReader::read(const Value& v) {
     if (v.has("generator")) return read_generator(v);
     if (v.has("file")) return read_file(v);
     if (v.has("positions") || v.has("triangles")) return read_inline(v);
-    v.fail("expected \"file\", \"generator\" or an inline mesh (\"positions\" and \"triangles\")");
+    v.fail(
+        "expected \"file\", \"generator\" or an inline mesh (\"positions\" and \"triangles\", "
+        "\"lines\", \"line_loops\" or \"points\")");
 }
 
 MeshReader::Generator MeshReader::generator(const Value& v) {
@@ -195,11 +242,11 @@ MeshParts MeshReader::read_inline(const Value& v) {
     const std::size_t nv = positions.array_size();
     if (nv == 0) positions.fail("the mesh has no vertices");
     if (nv > kMaxMeshVertices) positions.fail("the mesh has too many vertices");
-    const Value triangles = v["triangles"];
-    const std::size_t nt = triangles.array_size();
-    if (nt == 0) triangles.fail("the mesh has no triangles");
-    charge(triangles, nt);
-    budget_.charge(mesh_bytes(nv, nt), [&] { return v.file() + ": " + v.path(); });
+    const auto triangles = v.find("triangles");
+    const std::size_t nt = triangles ? triangles->array_size() : 0;
+    const std::uint64_t drawn = inline_primitives(v);
+    charge(v, drawn);
+    budget_.charge(mesh_bytes(nv, drawn), [&] { return v.file() + ": " + v.path(); });
 
     m.positions.reserve(nv);
     for (std::size_t i = 0; i < nv; ++i) m.positions.push_back(positions.at(i).vec3());
@@ -230,7 +277,7 @@ MeshParts MeshReader::read_inline(const Value& v) {
     m.triangles.reserve(nt);
     const int last = static_cast<int>(nv - 1);
     for (std::size_t t = 0; t < nt; ++t) {
-        const Value tri = triangles.at(t);
+        const Value tri = triangles->at(t);
         const std::size_t n = tri.array_size();
         if (n != 3) tri.fail(fmt::format("expected an array of 3 vertex indices, got {}", n));
         Triangle out{};
@@ -238,7 +285,14 @@ MeshParts MeshReader::read_inline(const Value& v) {
             out.v[k] = static_cast<std::uint32_t>(tri.at(k).integer(0, last));
         m.triangles.push_back(out);
     }
-    if (m.normals.empty()) compute_smooth_normals(m);
+    read_inline_lines(v, last, m);  // a polyline of fewer than 2 indices is named there
+    if (drawn == 0)
+        v.fail(
+            "the mesh has no triangles, lines or points (\"triangles\", \"lines\", "
+            "\"line_loops\", \"points\")");
+    // Normals come from the faces; a mesh of lines and points alone has none (lit by the ambient
+    // term, as a mesh without normals is).
+    if (m.normals.empty() && nt > 0) compute_smooth_normals(m);
     MeshParts out;
     out.parts = {std::make_shared<const Mesh>(std::move(m))};
     return out;

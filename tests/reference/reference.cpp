@@ -192,6 +192,7 @@ void ReferenceRenderer::Impl::check(const Scene& scene, const ReferenceOptions& 
                             "fixed-function counterpart",
                             o.name, m.name, to_string(m.model)));
     }
+    check_lines_and_points(scene);
     if (scene.options.interpolation != Interpolation::Perspective)
         throw Error("reference: GL interpolates perspective-correctly; the scene asks for affine");
     if (options.msaa > 0 && options.transparency == Transparency::Layers) {
@@ -306,13 +307,16 @@ const glm::vec4* ReferenceRenderer::Impl::vertex_colours(const Scene& scene, con
     const Material& m = scene.materials[obj.material];
     const bool has_colours = !mesh.colours.empty();
     if (mesh.normals.empty()) {
-        // Tessera lights a mesh without normals by its ambient term alone, Ia ka Od.
+        // Tessera lights a mesh without normals by its ambient term alone, Ia ka Od; one of lines
+        // and points alone not at all: Od + emission.
+        const bool unlit = mesh.triangles.empty();
         scratch.resize(mesh.positions.size());
         const glm::vec4 od(m.od, 1.0f);
         for (std::size_t i = 0; i < scratch.size(); ++i) {
             const glm::vec4 c = has_colours ? mesh.colours[i] : od;
-            scratch[i] =
-                glm::vec4(glm::clamp(ambient_sum * m.ka * glm::vec3(c), 0.0f, 1.0f), c.a * m.alpha);
+            const glm::vec3 lit =
+                unlit ? glm::vec3(c) + m.emission : ambient_sum * m.ka * glm::vec3(c);
+            scratch[i] = glm::vec4(glm::clamp(lit, 0.0f, 1.0f), c.a * m.alpha);
         }
         return scratch.data();
     }
@@ -470,9 +474,11 @@ void ReferenceRenderer::Impl::draw(const Scene& scene, const ReferenceOptions& o
     for (std::size_t k = 0; k < scene.objects.size(); ++k) {
         any_transparent = any_transparent || has_transparent(scene, k);
         const TriangleSet opaque = triangle_set(scene, k, false);
-        if (opaque.count == 0) continue;
-        bind(scene, k, source);
-        draw_set(scene, scene.objects[k], opaque);
+        if (opaque.count != 0) {
+            bind(scene, k, source);
+            draw_set(scene, scene.objects[k], opaque);
+        }
+        draw_lines_and_points(scene, k);
     }
     if (any_transparent) {
         if (options.transparency == Transparency::Layers) {

@@ -101,6 +101,9 @@ struct GpuObject {
     GLuint opaque_list = 0, transparent_list = 0;  // display lists, 0 where there is none
 };
 
+// Throws for lines and points the reference cannot draw as tessera does (reference_lines.cpp).
+void check_lines_and_points(const Scene& scene);
+
 // One object's triangles of one kind (opaque or transparent) as the frame draws them.
 struct TriangleSet {
     const GLuint* cpu = nullptr;    // the indices in memory (the per-primitive level of detail)
@@ -186,6 +189,9 @@ struct ReferenceRenderer::Impl {
     void draw_triangles(const Scene& scene, const Object& obj, const GLuint* cpu, const void* gl,
                         std::size_t count, GLenum type = GL_UNSIGNED_INT);
     void draw_layers(const Scene& scene);
+    // Object k's lines and points (reference_lines.cpp), from client arrays, after its opaque
+    // triangles as tessera sets them up.
+    void draw_lines_and_points(const Scene& scene, std::size_t k);
     void draw(const Scene& scene, const ReferenceOptions& options);
     void read_back(FrameBuffer& out) const;
 };

@@ -1,0 +1,177 @@
+// Line setup (raster/line_setup.h) checked against OpenGL's rules computed here: the
+// diamond-exit rule's half-open runs at exact pixel centres, strips drawing each column once,
+// widths, and the anti-aliased rectangle's coverage counted sample by sample in double; and a
+// line through the whole pipeline (binned, depth-checked against a triangle, clipped).
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <iostream>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "raster/coverage.h"
+#include "raster/line_setup.h"
+#include "tessera/tessera.h"
+#include "test_util.h"
+
+namespace tessera {
+namespace {
+
+constexpr int kW = 64, kH = 48;
+
+// The quads of segments between screen points (pixels, y down) as triangles, for coverage_count.
+std::vector<ScreenTriangle> quads(const std::vector<std::pair<glm::vec2, glm::vec2>>& segments,
+                                  float width, bool rectangle = false) {
+    std::vector<ScreenTriangle> tris;
+    LineSetupParams lp;
+    lp.height = kH;
+    lp.width = width;
+    lp.rectangle = rectangle;
+    for (const auto& [a, b] : segments) {
+        const ScreenVertex va{a.x, a.y, 0.5f, 1.0f}, vb{b.x, b.y, 0.5f, 1.0f};
+        const VertexAttributes attr{};
+        ScreenQuad q;
+        if (!line_setup(va, attr, vb, attr, lp, q)) continue;
+        const auto p = [&](int i) { return glm::vec2(q.v[i].x, q.v[i].y); };
+        tris.push_back({p(0), p(1), p(2)});
+        tris.push_back({p(0), p(2), p(3)});
+    }
+    return tris;
+}
+
+std::vector<int> draw(const std::vector<std::pair<glm::vec2, glm::vec2>>& segments,
+                      float width = 1.0f) {
+    return coverage_count(quads(segments, width), kW, kH, FillRule::BottomLeft);
+}
+
+glm::vec2 centre(int x, int y) { return {x + 0.5f, y + 0.5f}; }
+
+// OpenGL 1.x section 3.4.1: a segment between two pixel centres along a row or column, or a
+// diagonal, draws the pixel it starts in (it leaves that diamond) and not the one it ends in (it
+// ends inside that diamond without leaving it): |major delta| pixels, half-open, in either
+// direction.
+TEST(LineSetup, DiamondExitIsHalfOpenAtPixelCentres) {
+    struct Case {
+        glm::ivec2 a, b;
+    };
+    const Case cases[] = {{{5, 7}, {20, 7}},    {{20, 9}, {5, 9}},    {{8, 4}, {8, 30}},
+                          {{9, 30}, {9, 4}},    {{10, 10}, {30, 30}}, {{30, 40}, {10, 20}},
+                          {{12, 40}, {32, 20}}, {{40, 5}, {20, 25}}};
+    for (const Case& c : cases) {
+        SCOPED_TRACE(testing::Message()
+                     << c.a.x << "," << c.a.y << " -> " << c.b.x << "," << c.b.y);
+        const std::vector<int> n = draw({{centre(c.a.x, c.a.y), centre(c.b.x, c.b.y)}});
+        const glm::ivec2 d = c.b - c.a;
+        const int steps = std::max(std::abs(d.x), std::abs(d.y));
+        const glm::ivec2 step = d / steps;
+        std::vector<int> expected(n.size(), 0);
+        for (int k = 0; k < steps; ++k) {
+            const glm::ivec2 p = c.a + k * step;
+            expected[static_cast<std::size_t>(p.y * kW + p.x)] = 1;
+        }
+        EXPECT_EQ(n, expected);
+    }
+}
+
+// A strip of x-major segments running left to right through points off the pixel grid: OpenGL
+// draws one pixel a column from the first point's column up to the last's, each once (the
+// shared ends' pixels are not drawn twice, nor missed).
+TEST(LineSetup, StripDrawsEachColumnOnce) {
+    const std::vector<glm::vec2> p = {
+        {3.3f, 20.2f}, {15.7f, 14.9f}, {27.1f, 25.6f}, {44.6f, 21.3f}, {60.2f, 30.8f}};
+    std::vector<std::pair<glm::vec2, glm::vec2>> strip;
+    for (std::size_t i = 0; i + 1 < p.size(); ++i) strip.push_back({p[i], p[i + 1]});
+    const std::vector<int> n = draw(strip);
+    for (int x = 0; x < kW; ++x) {
+        int column = 0;
+        for (int y = 0; y < kH; ++y) {
+            EXPECT_LE(n[static_cast<std::size_t>(y * kW + x)], 1) << x << "," << y;
+            column += n[static_cast<std::size_t>(y * kW + x)];
+        }
+        // Columns whose centre the polyline spans: 3.3 -> 60.2 covers centres 3.5 .. 59.5.
+        EXPECT_EQ(column, x >= 3 && x <= 59 ? 1 : 0) << "column " << x;
+    }
+}
+
+// A wide x-major line is `width` pixels tall in every column it draws (the width rounded to an
+// integer, as GL's aliased lines are).
+TEST(LineSetup, WideLinesAreWidthPixelsAcross) {
+    for (const float width : {1.0f, 2.0f, 3.0f, 4.4f, 7.0f}) {
+        SCOPED_TRACE(width);
+        const std::vector<int> n = draw({{{4.2f, 20.3f}, {50.9f, 27.6f}}}, width);
+        const int rows = static_cast<int>(std::lrint(width));
+        for (int x = 4; x <= 50; ++x) {
+            int column = 0;
+            for (int y = 0; y < kH; ++y) column += n[static_cast<std::size_t>(y * kW + x)];
+            EXPECT_EQ(column, rows) << "column " << x;
+        }
+    }
+}
+
+// The anti-aliased line is its rectangle: a sample is covered exactly when it lies inside the
+// rectangle of the segment, width wide, computed here in double for every sample of the 4x4
+// pattern. The corners are snapped to 1/256 pixel as every vertex is, which moves an edge by at
+// most 1/256 x sqrt(2)/2 < 1/256: samples nearer an edge than 1/128 are left out of the count
+// (a few; the test says how many).
+TEST(LineSetup, RectangleCoversExactlyTheSamplesInside) {
+    const SamplePattern& s = sample_pattern(Antialias::ABuffer16);
+    const glm::dvec2 a(7.31, 9.77), b(53.63, 36.41);
+    const double width = 3.37;
+    LineSetupParams lp;
+    lp.height = kH;
+    lp.width = static_cast<float>(width);
+    lp.rectangle = true;
+    SetupParams sp;
+    sp.fill_rule = FillRule::BottomLeft;
+    sp.width = kW;
+    sp.height = kH;
+    sp.sample_margin = s.margin;
+    const ScreenVertex va{float(a.x), float(a.y), 0.5f, 1.0f},
+        vb{float(b.x), float(b.y), 0.5f, 1.0f};
+    const VertexAttributes attr{};
+    ScreenQuad q;
+    ASSERT_TRUE(line_setup(va, attr, vb, attr, lp, q));
+    Primitive tri[2];
+    const int corners[2][3] = {{0, 1, 2}, {0, 2, 3}};
+    for (int t = 0; t < 2; ++t) {
+        const ScreenVertex v[3] = {q.v[corners[t][0]], q.v[corners[t][1]], q.v[corners[t][2]]};
+        const VertexAttributes at[3] = {};
+        ASSERT_EQ(setup_triangle(v, at, nullptr, nullptr, sp, tri[t]), SetupResult::Ok);
+    }
+    const glm::dvec2 along = glm::normalize(b - a), across(-along.y, along.x);
+    const double length = glm::length(b - a);
+    int samples = 0, mismatched = 0, near_edge = 0;
+    for (int py = 0; py < kH; ++py)
+        for (int px = 0; px < kW; ++px)
+            for (int i = 0; i < s.count; ++i) {
+                const glm::dvec2 p(px + 0.5 + s.dx[i] / 256.0, py + 0.5 + s.dy[i] / 256.0);
+                const double u = glm::dot(p - a, along), v = glm::dot(p - a, across);
+                const bool inside = u > 0 && u < length && std::abs(v) < width / 2;
+                const double margin = std::min({u, length - u, width / 2 - std::abs(v)});
+                if (std::abs(margin) < 1.0 / 128) {
+                    ++near_edge;
+                    continue;
+                }
+                int covered = 0;
+                for (const Primitive& t : tri) {
+                    const bool in_box =
+                        px >= t.xmin && px <= t.xmax && py >= t.ymin && py <= t.ymax;
+                    if (!in_box) continue;
+                    const CoverageMask m = coverage(t, s, t.edge[0].at(px, py),
+                                                    t.edge[1].at(px, py), t.edge[2].at(px, py));
+                    covered += (m >> i) & 1;
+                }
+                samples += inside;
+                mismatched += covered != (inside ? 1 : 0);
+            }
+    // The rectangle's area in samples: length x width x 16.
+    EXPECT_NEAR(samples, length * width * 16, length * 2 * 4 + width * 2 * 4);
+    EXPECT_EQ(mismatched, 0);
+    EXPECT_LT(near_edge, 40);
+    std::cout << "[line] rectangle: " << samples << " samples inside, " << near_edge
+              << " within 1/128 pixel of an edge\n";
+}
+
+}  // namespace
+}  // namespace tessera

@@ -1,0 +1,39 @@
+// The reference renderer's lines and points: GL_LINES with glLineWidth as the material's line
+// width, aliased (llvmpipe's diamond-exit rule is the oracle tessera's line setup is checked
+// against), read from the mesh's client arrays after the object's opaque triangles.
+#include <algorithm>
+
+#include "reference_impl.h"
+
+namespace tessera::reference {
+
+void check_lines_and_points(const Scene& scene) {
+    for (const Object& o : scene.objects) {
+        const Mesh& mesh = *o.mesh;
+        if (mesh.lines.empty() && mesh.points.empty()) continue;
+        if (scene.options.antialias != Antialias::None)
+            throw Error(fmt::format(
+                "reference: object '{}': anti-aliased lines and points are tessera's exact "
+                "coverage, which supersampling GL's aliased ones does not reproduce",
+                o.name));
+        bool transparent = scene.materials[o.material].alpha < 1.0f;
+        for (const glm::vec4& c : mesh.colours) transparent = transparent || c.a < 1.0f;
+        if (transparent)
+            throw Error(fmt::format(
+                "reference: object '{}': transparent lines and points are not drawn", o.name));
+    }
+}
+
+void ReferenceRenderer::Impl::draw_lines_and_points(const Scene& scene, std::size_t k) {
+    const Object& obj = scene.objects[k];
+    const Mesh& mesh = *obj.mesh;
+    if (mesh.lines.empty()) return;
+    bind(scene, k, VertexSource::ClientArrays);
+    glLineWidth(scene.materials[obj.material].line_width);
+    static_assert(sizeof(Line) == 2 * sizeof(GLuint));
+    glDrawElements(GL_LINES, static_cast<GLsizei>(mesh.lines.size() * 2), GL_UNSIGNED_INT,
+                   mesh.lines.data());
+    glLineWidth(1.0f);
+}
+
+}  // namespace tessera::reference
