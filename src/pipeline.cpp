@@ -20,6 +20,7 @@
 #include "geometry/lighting.h"
 #include "geometry/line_clip.h"
 #include "geometry/modeling.h"
+#include "geometry/point_clip.h"
 #include "geometry/trivial_reject.h"
 #include "geometry/types.h"
 #include "geometry/viewing.h"
@@ -29,6 +30,7 @@
 #include "raster/framebuffer.h"
 #include "raster/line_setup.h"
 #include "raster/pixel_lighting.h"
+#include "raster/point_setup.h"
 #include "raster/setup.h"
 
 namespace tessera {
@@ -43,7 +45,8 @@ struct GeometryScratch {
           clip(FrameAllocator<glm::vec4>(heap)),
           lit(FrameAllocator<glm::vec4>(heap)),
           face_lit(FrameAllocator<glm::vec4>(heap)),
-          lines(FrameAllocator<IndexLine>(heap)) {}
+          lines(FrameAllocator<IndexLine>(heap)),
+          points(FrameAllocator<IndexPoint>(heap)) {}
     WorldMesh world;
     FrameVector<std::uint8_t> codes, used;
     FrameVector<TriangleClass> classes;
@@ -51,6 +54,7 @@ struct GeometryScratch {
     FrameVector<glm::vec4> lit;
     FrameVector<glm::vec4> face_lit;
     FrameVector<IndexLine> lines;  // after clipping
+    FrameVector<IndexPoint> points;
 };
 
 struct FrameMemory {
@@ -137,6 +141,7 @@ void geometry(const Object& object, Shading shading, const GeometryParams& gp, G
         st.triangles_accepted += r.accepted;
         st.triangles_clipped += r.clipped;
         mark_line_vertices(mesh.lines, s.codes, s.used);
+        select_points(mesh.points, s.codes, gp.planes, s.used, s.points);
     }
     const bool flat = shading == Shading::Flat;
     const bool per_pixel = shading == Shading::Phong || shading == Shading::FastPhong;
@@ -176,7 +181,7 @@ void geometry(const Object& object, Shading shading, const GeometryParams& gp, G
         out.vertices.resize(s.clip.size());
         viewport_transform(s.clip, s.used, gp.width, gp.height, out.vertices);
     }
-    if (!s.lines.empty()) {
+    if (!s.lines.empty() || !s.points.empty()) {
         ScopedTimer t(st.stage_ms.setup);
         LineSetupParams lp;
         lp.height = gp.height;
@@ -191,6 +196,12 @@ void geometry(const Object& object, Shading shading, const GeometryParams& gp, G
             if (line_setup(out.vertices[a], out.attributes[a], out.vertices[b], out.attributes[b],
                            lp, quad))
                 append_quad(quad, out.attributes[b].colour, line_source + l.source, out);
+        }
+        const float size = gp.materials[object.material].point_size;
+        const auto point_source = line_source + static_cast<std::uint32_t>(mesh.lines.size());
+        for (const IndexPoint& p : s.points) {
+            point_setup(out.vertices[p.v], out.attributes[p.v], size, lp.rectangle, quad);
+            append_quad(quad, out.attributes[p.v].colour, point_source + p.source, out);
         }
     }
 }

@@ -1,7 +1,7 @@
 // Line setup (raster/line_setup.h) checked against OpenGL's rules computed here: the
 // diamond-exit rule's half-open runs at exact pixel centres, strips drawing each column once,
-// widths, and the anti-aliased rectangle's coverage counted sample by sample in double; and a
-// line through the whole pipeline (binned, depth-checked against a triangle, clipped).
+// widths, and the anti-aliased rectangle's coverage counted sample by sample in double; and the
+// scene keys' polylines, loops and points as the segments and points they stand for.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -12,6 +12,7 @@
 
 #include "raster/coverage.h"
 #include "raster/line_setup.h"
+#include "tessera/loaders.h"
 #include "tessera/tessera.h"
 #include "test_util.h"
 
@@ -171,6 +172,31 @@ TEST(LineSetup, RectangleCoversExactlyTheSamplesInside) {
     EXPECT_LT(near_edge, 40);
     std::cout << "[line] rectangle: " << samples << " samples inside, " << near_edge
               << " within 1/128 pixel of an edge\n";
+}
+
+// Polylines become their segments (3 indices: 2), loops one more back to the start (4: 4), and a
+// mesh of lines and points alone keeps no normals (it is drawn unlit).
+TEST(LineScene, LinesLoopsAndPointsBecomeSegmentsAndPoints) {
+    const Scene s = parse_scene(R"({"objects": [{"mesh": {
+        "positions": [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]],
+        "lines": [[0, 1, 2]], "line_loops": [[0, 1, 2, 3]], "points": [3, 1]},
+        "material": {"line_width": 2.5, "point_size": 4}}]})",
+                                "lines.json", make_temp_dir());
+    ASSERT_EQ(s.objects.size(), 1u);
+    const Mesh& m = *s.objects[0].mesh;
+    const std::vector<std::pair<std::uint32_t, std::uint32_t>> expected = {{0, 1}, {1, 2}, {0, 1},
+                                                                           {1, 2}, {2, 3}, {3, 0}};
+    ASSERT_EQ(m.lines.size(), expected.size());
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+        EXPECT_EQ(m.lines[i].v[0], expected[i].first) << i;
+        EXPECT_EQ(m.lines[i].v[1], expected[i].second) << i;
+    }
+    EXPECT_EQ(m.points, (std::vector<std::uint32_t>{3, 1}));
+    EXPECT_TRUE(m.triangles.empty());
+    EXPECT_TRUE(m.normals.empty());
+    const Material& mat = s.materials[s.objects[0].material];
+    EXPECT_EQ(mat.line_width, 2.5f);
+    EXPECT_EQ(mat.point_size, 4.0f);
 }
 
 }  // namespace

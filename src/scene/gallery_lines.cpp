@@ -1,4 +1,5 @@
-// A wireframe torus round a solid sphere, and a helix drawn as a wide line strip: lines binned,
+// A wireframe torus round a solid sphere, a helix drawn as a wide line strip and a ring of square
+// points: lines and points binned,
 // depth-checked against the sphere and each other, Gouraud-coloured along their length and,
 // with the gallery's anti-aliasing, covered exactly by their rectangles.
 #include "scene/gallery_lines.h"
@@ -92,7 +93,27 @@ GalleryScene wireframe_lines(int w, int h) {
     s.materials.push_back(thick);
     s.objects.push_back(
         {"helix", std::make_shared<const Mesh>(std::move(helix)), glm::mat4(1.0f), 3});
-    return {"lines_wireframe", "Tayra's lines: a wireframe torus and a helix round a sphere", s};
+    // A ring of square points under the torus, 3 pixels a side, inside the picture.
+    Mesh cloud;
+    constexpr int kPoints = 360;
+    for (int i = 0; i < kPoints; ++i) {
+        const float a = 2.0f * std::numbers::pi_v<float> * static_cast<float>(i) / kPoints;
+        const float r = 1.75f + 0.12f * std::sin(7.0f * a);
+        cloud.positions.push_back(
+            {r * std::cos(a), -0.85f + 0.08f * std::cos(5.0f * a), r * std::sin(a)});
+        cloud.colours.push_back({1.0f, 0.85f, 0.3f + 0.7f * std::abs(std::sin(3.0f * a)), 1.0f});
+        cloud.points.push_back(static_cast<std::uint32_t>(i));
+    }
+    Material dots;
+    dots.name = "dots";
+    dots.point_size = 3.0f;
+    s.materials.push_back(dots);
+    s.objects.push_back(
+        {"points", std::make_shared<const Mesh>(std::move(cloud)), glm::mat4(1.0f), 4});
+    return {
+        "lines_wireframe",
+        "Tayra's lines and points: a wireframe torus, a helix and a ring of points round a sphere",
+        s};
 }
 
 }  // namespace tessera

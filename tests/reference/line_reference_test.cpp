@@ -166,6 +166,45 @@ INSTANTIATE_TEST_SUITE_P(Reference, LineWidths, ::testing::Values(1.0f, 2.0f, 3.
                              return fmt::format("w{}", static_cast<int>(p.param));
                          });
 
+// Square (aliased) points of several sizes at random places (kept 1/64 pixel or more off the
+// places where a square's side falls on a pixel centre, a tie as the lines' ends are), each at
+// its own depth: the same pixels as llvmpipe's GL_POINTS, one colour each.
+class PointSizes : public ::testing::TestWithParam<float> {};
+
+TEST_P(PointSizes, SquarePointsCoverLlvmpipesPixels) {
+    const float size = GetParam();
+    Scene s = pixel_scene();
+    auto mesh = std::make_shared<Mesh>();
+    std::mt19937 rng(3u + static_cast<std::uint32_t>(size * 4.0f));
+    std::uniform_real_distribution<float> ux(4.0f, kW - 4.0f), uy(4.0f, kH - 4.0f), u01(0, 1);
+    // Aliased points are a whole number of pixels wide (4.5 draws 4, as OpenGL rounds).
+    const float half = std::max(1.0f, std::nearbyint(size)) / 2.0f;
+    for (int i = 0; i < 150; ++i) {
+        glm::vec2 p(ux(rng), uy(rng));
+        // Off the ties: the sides at x +- size/2 at least 1/64 pixel from a pixel centre.
+        for (int k = 0; k < 2; ++k) {
+            const float f = p[k] + half - std::floor(p[k] + half) - 0.5f;
+            if (std::abs(f) < 1.0f / 64.0f) p[k] += 1.0f / 32.0f;
+        }
+        mesh->positions.push_back({p, 3.0f - 6.0f * static_cast<float>(i) / 150.0f});
+        mesh->colours.push_back({u01(rng), u01(rng), u01(rng), 1.0f});
+        mesh->points.push_back(static_cast<std::uint32_t>(i));
+    }
+    Material m;
+    m.point_size = size;
+    s.materials.push_back(m);
+    s.objects.push_back({"points", mesh, glm::mat4(1.0f), 1});
+    const LineComparison c = compare_lines(s, fmt::format("points{}", size));
+    EXPECT_EQ(c.ours_only, 0);
+    EXPECT_EQ(c.theirs_only, 0);
+    EXPECT_EQ(c.max_difference, 0);  // one colour a point, no interpolation
+}
+
+INSTANTIATE_TEST_SUITE_P(Reference, PointSizes, ::testing::Values(1.0f, 2.0f, 3.0f, 4.5f),
+                         [](const auto& p) {
+                             return fmt::format("s{}", static_cast<int>(p.param * 10.0f));
+                         });
+
 // Lines crossing a tilted triangle, each running from behind it to in front of it: the depth test
 // decides per pixel, with the line's depth interpolated along it. Where the two depths cross they
 // are equal to float rounding (tessera's planes and llvmpipe's are set up differently): at most

@@ -1,6 +1,7 @@
-// The reference renderer's lines and points: GL_LINES with glLineWidth as the material's line
-// width, aliased (llvmpipe's diamond-exit rule is the oracle tessera's line setup is checked
-// against), read from the mesh's client arrays after the object's opaque triangles.
+// The reference renderer's lines and points: GL_LINES and GL_POINTS with glLineWidth and
+// glPointSize as the material's, aliased (llvmpipe's diamond-exit rule is the oracle tessera's line
+// setup is checked against), read from the mesh's client arrays after the object's opaque
+// triangles.
 #include <algorithm>
 
 #include "reference_impl.h"
@@ -27,13 +28,22 @@ void check_lines_and_points(const Scene& scene) {
 void ReferenceRenderer::Impl::draw_lines_and_points(const Scene& scene, std::size_t k) {
     const Object& obj = scene.objects[k];
     const Mesh& mesh = *obj.mesh;
-    if (mesh.lines.empty()) return;
+    if (mesh.lines.empty() && mesh.points.empty()) return;
     bind(scene, k, VertexSource::ClientArrays);
-    glLineWidth(scene.materials[obj.material].line_width);
-    static_assert(sizeof(Line) == 2 * sizeof(GLuint));
-    glDrawElements(GL_LINES, static_cast<GLsizei>(mesh.lines.size() * 2), GL_UNSIGNED_INT,
-                   mesh.lines.data());
-    glLineWidth(1.0f);
+    const Material& m = scene.materials[obj.material];
+    if (!mesh.lines.empty()) {
+        glLineWidth(m.line_width);
+        static_assert(sizeof(Line) == 2 * sizeof(GLuint));
+        glDrawElements(GL_LINES, static_cast<GLsizei>(mesh.lines.size() * 2), GL_UNSIGNED_INT,
+                       mesh.lines.data());
+        glLineWidth(1.0f);
+    }
+    if (!mesh.points.empty()) {
+        glPointSize(m.point_size);
+        glDrawElements(GL_POINTS, static_cast<GLsizei>(mesh.points.size()), GL_UNSIGNED_INT,
+                       mesh.points.data());
+        glPointSize(1.0f);
+    }
 }
 
 }  // namespace tessera::reference
