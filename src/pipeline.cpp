@@ -18,7 +18,9 @@
 #include "frame_params.h"
 #include "geometry/clip.h"
 #include "geometry/lighting.h"
+#include "geometry/line_clip.h"
 #include "geometry/modeling.h"
+#include "geometry/point_clip.h"
 #include "geometry/trivial_reject.h"
 #include "geometry/types.h"
 #include "geometry/viewing.h"
@@ -27,7 +29,9 @@
 #include "raster/bin.h"
 #include "raster/chunk.h"
 #include "raster/framebuffer.h"
+#include "raster/line_setup.h"
 #include "raster/pixel_lighting.h"
+#include "raster/point_setup.h"
 #include "raster/setup.h"
 
 namespace tessera {
@@ -41,13 +45,17 @@ struct GeometryScratch {
           classes(FrameAllocator<TriangleClass>(heap)),
           clip(FrameAllocator<glm::vec4>(heap)),
           lit(FrameAllocator<glm::vec4>(heap)),
-          face_lit(FrameAllocator<glm::vec4>(heap)) {}
+          face_lit(FrameAllocator<glm::vec4>(heap)),
+          lines(FrameAllocator<IndexLine>(heap)),
+          points(FrameAllocator<IndexPoint>(heap)) {}
     WorldMesh world;
     FrameVector<std::uint8_t> codes, used;
     FrameVector<TriangleClass> classes;
     FrameVector<glm::vec4> clip;
     FrameVector<glm::vec4> lit;
     FrameVector<glm::vec4> face_lit;
+    FrameVector<IndexLine> lines;  // after clipping
+    FrameVector<IndexPoint> points;
 };
 
 struct FrameMemory {
@@ -94,7 +102,9 @@ struct GeometryParams {
     ClipPlanes planes;
     int width, height;
     Shading shading;
-    bool count_work;  // Options::counters
+    bool count_work;      // Options::counters
+    Antialias antialias;  // anti-aliased lines are rectangles
+    Interpolation interpolation;
 };
 
 // The shading an object gets: its material's, else the scene's. Per-pixel shading needs
@@ -135,6 +145,8 @@ void geometry(const Object& object, Shading shading, const GeometryParams& gp, G
         st.triangles_rejected += r.rejected;
         st.triangles_accepted += r.accepted;
         st.triangles_clipped += r.clipped;
+        mark_line_vertices(mesh.lines, s.codes, s.used);
+        select_points(mesh.points, s.codes, gp.planes, s.used, s.points);
     }
     const bool flat = shading == Shading::Flat;
     const bool per_pixel = shading == Shading::Phong || shading == Shading::FastPhong;
@@ -145,7 +157,11 @@ void geometry(const Object& object, Shading shading, const GeometryParams& gp, G
             light_faces(s.world.positions, mesh.triangles, s.classes, mesh.colours, material,
                         *gp.lighting, s.face_lit);
         s.lit.resize(nv);
-        if (!flat && !per_pixel)
+        // Lines have no face to light: under flat shading they take their last vertex's colour,
+        // as OpenGL's provoking vertex.
+        if (mesh.triangles.empty() && mesh.normals.empty())
+            unlit_vertices(mesh.colours, s.used, material, s.lit);
+        else if ((!flat || !mesh.lines.empty()) && !per_pixel)
             st.vertices_lit += light_vertices(s.world.positions, s.world.normals, mesh.colours,
                                               s.used, material, *gp.lighting, s.lit);
         out.attributes.resize(nv);
@@ -162,6 +178,8 @@ void geometry(const Object& object, Shading shading, const GeometryParams& gp, G
                                            s.world.positions, gp.planes, s.clip, s.used, out);
         st.triangles_clipped_away += c.clipped_away;
         st.triangles_from_clipping += c.from_clipping;
+        clip_lines(mesh.lines, s.codes, s.world.positions, gp.planes, s.clip, s.used,
+                   out.attributes, s.lines);
     }
     {
         ScopedTimer t(st.stage_ms.viewport);
@@ -171,6 +189,29 @@ void geometry(const Object& object, Shading shading, const GeometryParams& gp, G
     if (gp.count_work)
         count_geometry_work(mesh, s.used, s.classes, flat, !flat && !per_pixel,
                             gp.lighting->lights.size(), st.work);
+    if (!s.lines.empty() || !s.points.empty()) {
+        ScopedTimer t(st.stage_ms.setup);
+        LineSetupParams lp;
+        lp.height = gp.height;
+        lp.width = gp.materials[object.material].line_width;
+        lp.rectangle = gp.antialias != Antialias::None;
+        lp.interpolation = gp.interpolation;
+        out.quads_from = out.triangles.size();
+        ScreenQuad quad;
+        const auto line_source = static_cast<std::uint32_t>(nt);
+        for (const IndexLine& l : s.lines) {
+            const std::uint32_t a = l.v[0], b = l.v[1];
+            if (line_setup(out.vertices[a], out.attributes[a], out.vertices[b], out.attributes[b],
+                           lp, quad))
+                append_quad(quad, out.attributes[b].colour, line_source + l.source, out);
+        }
+        const float size = gp.materials[object.material].point_size;
+        const auto point_source = line_source + static_cast<std::uint32_t>(mesh.lines.size());
+        for (const IndexPoint& p : s.points) {
+            point_setup(out.vertices[p.v], out.attributes[p.v], size, lp.rectangle, quad);
+            append_quad(quad, out.attributes[p.v].colour, point_source + p.source, out);
+        }
+    }
 }
 
 // Setup and binning of the frame's triangles [begin, end) (global indices) into one slice.
@@ -279,10 +320,11 @@ Stats render_frame(const Scene& scene, const RenderOutputs& outputs, FrameMemory
     raster_materials(scene, m.materials);
     const ViewTransform view = view_transform(scene.camera);
     const GeometryParams gp{
-        view,        &m.lighting,
-        m.materials, clip_planes(opt.clip, scene.width, scene.height, view.world_to_clip),
-        scene.width, scene.height,
-        opt.shading, opt.counters};
+        view,          &m.lighting,
+        m.materials,   clip_planes(opt.clip, scene.width, scene.height, view.world_to_clip),
+        scene.width,   scene.height,
+        opt.shading,   opt.counters,
+        opt.antialias, opt.interpolation};
     RasterParams rp = raster_params(scene);
     if (opt.counters) {
         m.figures.assign(static_cast<std::size_t>(rp.grid.count()), ChunkFigures{});
