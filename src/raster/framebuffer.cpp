@@ -81,7 +81,8 @@ void write_coverage(const DepthChunk& dc, int local, const OutputTarget& out, st
                                   (counts[k] == counts[best] && objects[k] < objects[best])))
                 best = k;
         ids[slot] = best < 0 ? 0u : objects[best];
-        shares[slot] = best < 0 ? 0.0f : static_cast<float>(counts[best]) / dc.samples;
+        shares[slot] =
+            best < 0 ? 0.0f : static_cast<float>(counts[best]) / static_cast<float>(dc.samples);
         if (best >= 0) counts[best] = 0;
     }
 }
