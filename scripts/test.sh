@@ -26,8 +26,9 @@ check_reference() {
 
 # Tests registered only when their tool is found (Chromium for the report page) must be there.
 check_registered() {
-  local build=$1 name=$2
-  if ! (cd "$build" && ctest -N | grep -q "$name"); then
+  local build=$1 name=$2 list
+  list=$(cd "$build" && ctest -N)  # whole, not piped: grep -q would cut the pipe short
+  if ! grep -q "$name" <<<"$list"; then
     echo "test.sh: $name is not registered in $build (is its tool installed?)" >&2
     exit 1
   fi
