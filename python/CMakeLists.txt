@@ -1,6 +1,7 @@
 # The Python module (docs/python.md), built into build/python/tessera so that the build tree
 # imports it with PYTHONPATH=build/python; its pytest suite runs under ctest.
-pybind11_add_module(_tessera tessera_module.cpp)
+# NO_EXTRAS: no link-time optimisation (the module is a thin binding; its link ran serially).
+pybind11_add_module(_tessera NO_EXTRAS tessera_module.cpp)
 target_link_libraries(_tessera PRIVATE tessera)
 # Meshes from NumPy get smooth normals as scene files' meshes do (src/scene/mesh_build.h).
 target_include_directories(_tessera PRIVATE ${PROJECT_SOURCE_DIR}/src)

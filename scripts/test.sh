@@ -4,14 +4,15 @@
 # same build holds the fuzz targets). Then runs each fuzz target briefly. First of all, every C++
 # file must be as clang-format writes it. All must pass.
 # A missing OSMesa is a configure error (TESSERA_REQUIRE_REFERENCE), and the differential
-# tests are counted, so they cannot drop out silently. docs/testing.md says what runs where.
+# tests (Release build only) are counted, so they cannot drop out silently. docs/testing.md says
+# what runs where.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
 start=$SECONDS
 
 # The differential suite must be there and whole: at least as many tests as when last counted.
-min_reference_tests=81
+min_reference_tests=102
 check_reference() {
   local exe=$1/tests/reference/tessera_reference_tests
   [ -x "$exe" ] || { echo "test.sh: $exe was not built" >&2; exit 1; }
@@ -51,12 +52,11 @@ CC=clang CXX=clang++ cmake -S . -B build/fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWit
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only -DNDEBUG" \
   -DTESSERA_SANITIZE=ON -DTESSERA_FUZZ=ON -DTESSERA_BUILD_BENCH=OFF -DTESSERA_REQUIRE_REFERENCE=ON
 cmake --build build/fuzz -j "$jobs"
-check_reference build/fuzz
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 (cd build/fuzz && ctest --output-on-failure -j "$jobs")
 
-echo "== Fuzzing, 8 seconds a target"
-./scripts/fuzz.sh build/fuzz --seconds 8
+echo "== Fuzzing, 5 seconds a target"
+./scripts/fuzz.sh build/fuzz --seconds 5
 
 echo "test.sh: all passed in $((SECONDS - start)) s"

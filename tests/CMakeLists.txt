@@ -35,7 +35,12 @@ if(TESSERA_CHROMIUM AND NOT TESSERA_SANITIZE)
 endif()
 
 # Differential tests against Mesa's llvmpipe (built when OSMesa is installed).
-add_subdirectory(reference)
+# The differential suite compares images with llvmpipe: the Release build's test. The sanitizer
+# build leaves it out; its tests (tessera_tests) run the same stages over the same gallery
+# scenes, and the suite's compiles and llvmpipe's runs under the sanitizers cost minutes.
+if(NOT TESSERA_SANITIZE)
+  add_subdirectory(reference)
+endif()
 
 # The fuzz targets' inputs replayed without libFuzzer (tests/fuzz/replay_main.cpp): the seed
 # corpora and every input a fuzzer found a crash with (tests/fuzz/regressions/TARGET), under this
