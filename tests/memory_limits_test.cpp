@@ -6,6 +6,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -34,6 +35,40 @@ void expect_cheap_refusal(const std::function<void()>& f, const std::string& say
     EXPECT_NE(message.find(says), std::string::npos) << message;
     EXPECT_EQ(message.find('\n'), std::string::npos) << message;
     EXPECT_LT(peak_rss() - std::min(before, peak_rss()), budget) << message;
+}
+
+// The error parse_scene gives for `json`, named bad.json.
+std::string parse_error_of(const std::string& json) {
+    return error_message([&] { parse_scene(json, "bad.json", make_temp_dir()); });
+}
+
+TEST(MemoryLimits, TheTriangleLimitCountsSharedMeshesOncePerUse) {
+    // 1300 objects sharing one 39,600-triangle sphere draw 51.5 million triangles.
+    std::string json = R"({"objects": [)";
+    for (int i = 0; i < 1300; ++i)
+        json += std::string(i ? "," : "") +
+                R"({"mesh": {"generator": "sphere", "stacks": 100, "slices": 200}})";
+    json += "]}";
+    LoadOptions unlimited;  // the triangle limit alone, not the memory limit that comes first
+    unlimited.max_memory = std::uint64_t{1} << 50;
+    const std::string message =
+        error_message([&] { parse_scene(json, "bad.json", make_temp_dir(), unlimited); });
+    EXPECT_NE(message.find("bad.json: objects[1262].mesh: the scene would have"), std::string::npos)
+        << message;
+}
+
+TEST(MemoryLimits, DeepNestingAndBinaryGarbageAreOneLineErrors) {
+    // Deep nesting stops the parse at the nesting limit (DeepJsonStopsAtTheNestingLimit below
+    // measures what it costs).
+    const std::string deep = R"({"objects": [], "options": )" + std::string(100000, '[') +
+                             std::string(100000, ']') + "}";
+    EXPECT_EQ(parse_error_of(deep), "bad.json: values are nested more than 64 levels deep");
+    const std::string shallow =
+        R"({"objects": [], "options": )" + std::string(60, '[') + std::string(60, ']') + "}";
+    EXPECT_NE(parse_error_of(shallow).find("bad.json: options: expected an object, got an array"),
+              std::string::npos);
+    EXPECT_NE(parse_error_of(std::string("\xff\xfe{}", 4)).find("bad.json:1:"), std::string::npos);
+    EXPECT_NE(parse_error_of("").find("bad.json:1:1: parse error"), std::string::npos);
 }
 
 TEST(MemoryLimits, DeepJsonStopsAtTheNestingLimit) {

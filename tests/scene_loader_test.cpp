@@ -514,34 +514,6 @@ TEST(SceneLoaderTest, BadInputNamesFileAndKey) {
     }
 }
 
-TEST(SceneLoaderTest, TriangleBudgetCoversSharedMeshes) {
-    // 1300 objects sharing one 39,600-triangle sphere draw 51.5 million triangles.
-    std::string json = R"({"objects": [)";
-    for (int i = 0; i < 1300; ++i)
-        json += std::string(i ? "," : "") +
-                R"({"mesh": {"generator": "sphere", "stacks": 100, "slices": 200}})";
-    json += "]}";
-    LoadOptions unlimited;  // the triangle limit alone, not the memory limit that comes first
-    unlimited.max_memory = std::uint64_t{1} << 50;
-    const std::string message =
-        error_message([&] { parse_scene(json, "bad.json", make_temp_dir(), unlimited); });
-    EXPECT_NE(message.find("bad.json: objects[1262].mesh: the scene would have"), std::string::npos)
-        << message;
-}
-
-TEST(SceneLoaderTest, HostileInputDoesNotCrash) {
-    // Deep nesting stops the parse at the nesting limit (memory_limits_test.cpp measures it).
-    const std::string deep = R"({"objects": [], "options": )" + std::string(100000, '[') +
-                             std::string(100000, ']') + "}";
-    EXPECT_EQ(scene_error(deep), "bad.json: values are nested more than 64 levels deep");
-    const std::string shallow =
-        R"({"objects": [], "options": )" + std::string(60, '[') + std::string(60, ']') + "}";
-    EXPECT_NE(scene_error(shallow).find("bad.json: options: expected an object, got an array"),
-              std::string::npos);
-    EXPECT_NE(scene_error(std::string("\xff\xfe{}", 4)).find("bad.json:1:"), std::string::npos);
-    EXPECT_NE(scene_error("").find("bad.json:1:1: parse error"), std::string::npos);
-}
-
 // Every prefix of a valid scene, and a few thousand random byte changes to it, either load or
 // throw tessera::Error with a one-line message naming the file (after the model's name, when the
 // damage is in a model path); nothing else escapes.

@@ -13,7 +13,8 @@ if(NOT OSMESA_FOUND)
   return()
 endif()
 
-add_library(tessera_reference_lib STATIC reference.cpp reference_blend.cpp reference_image.cpp
+add_library(tessera_reference_lib STATIC reference.cpp reference_blend.cpp reference_camera.cpp
+  reference_image.cpp
   reference_lines.cpp
   reference_vertices.cpp resolve.cpp)
 target_include_directories(tessera_reference_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
