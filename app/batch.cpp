@@ -62,9 +62,9 @@ Scene job_scene(const BatchJob& job, std::optional<int> threads, Drawn& drawn) {
     o.threads = threads;
     Scene scene = load_render_input(job.scene, o);
     if (job.frame) {
-        const bool model =
-            !fs::path(job.scene).has_extension() || fs::path(job.scene).extension() != ".json";
-        const Animation animation = model ? Animation{} : load_animation(job.scene);
+        // Models have no animation key; only scene files animate.
+        const bool scene_file = fs::path(job.scene).extension() == ".json";
+        const Animation animation = scene_file ? load_animation(job.scene) : Animation{};
         if (*job.frame >= animation.frames)
             throw Error(fmt::format("{}: frame: {} has frames 0..{}", job.where, job.scene,
                                     animation.frames - 1));
