@@ -81,9 +81,9 @@ void render_frames(const RenderArgs& a, const OutputList& outputs) {
     if (a.input.empty() || a.input.rfind("gallery:", 0) == 0)
         throw Error("--frames: needs a scene file (its \"animation\" key says the frames)");
     const Scene scene = load_render_input(a.input, a.overrides);
-    const Animation animation = a.input.size() > 4 && a.input.substr(a.input.size() - 4) == ".obj"
-                                    ? Animation{}
-                                    : load_animation(a.input);
+    // Models (.obj, .gltf, .glb) have no animation key; only scene files animate.
+    const Animation animation =
+        fs::path(a.input).extension() == ".json" ? load_animation(a.input) : Animation{};
     if (last >= animation.frames)
         throw Error(fmt::format("--frames {}: {} has frames 0..{}", *a.frames, a.input,
                                 animation.frames - 1));
