@@ -63,8 +63,8 @@ Scene job_scene(const BatchJob& job, std::optional<int> threads, Drawn& drawn) {
     Scene scene = load_render_input(job.scene, o);
     if (job.frame) {
         // Models have no animation key; only scene files animate.
-        const bool scene_file = fs::path(job.scene).extension() == ".json";
-        const Animation animation = scene_file ? load_animation(job.scene) : Animation{};
+        const Animation animation =
+            is_model_file(job.scene) ? Animation{} : load_animation(job.scene);
         if (*job.frame >= animation.frames)
             throw Error(fmt::format("{}: frame: {} has frames 0..{}", job.where, job.scene,
                                     animation.frames - 1));

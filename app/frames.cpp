@@ -82,8 +82,7 @@ void render_frames(const RenderArgs& a, const OutputList& outputs) {
         throw Error("--frames: needs a scene file (its \"animation\" key says the frames)");
     const Scene scene = load_render_input(a.input, a.overrides);
     // Models (.obj, .gltf, .glb) have no animation key; only scene files animate.
-    const Animation animation =
-        fs::path(a.input).extension() == ".json" ? load_animation(a.input) : Animation{};
+    const Animation animation = is_model_file(a.input) ? Animation{} : load_animation(a.input);
     if (last >= animation.frames)
         throw Error(fmt::format("--frames {}: {} has frames 0..{}", *a.frames, a.input,
                                 animation.frames - 1));
