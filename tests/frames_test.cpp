@@ -226,8 +226,8 @@ TEST(Animation, BadKeysAreOneLineNamingTheKey) {
         {R"({"objects": {"object0": []}})", "needs at least one key"},
     };
     for (const auto& [animation, what] : cases) {
-        const std::string msg = error_message(
-            [&] { load_scene(write_temp_file("k.json", with_animation(animation))); });
+        const std::string text = with_animation(animation);  // clang 14 captures no bindings
+        const std::string msg = error_message([&] { load_scene(write_temp_file("k.json", text)); });
         EXPECT_NE(msg.find("k.json"), std::string::npos) << msg;
         EXPECT_NE(msg.find(what), std::string::npos) << animation << "\n" << msg;
         EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
