@@ -31,7 +31,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         s.materials = m.materials;
         for (std::size_t k = 0; k < m.parts.size(); ++k) {
             const tessera::Mesh& mesh = *m.parts[k];
-            if (m.part_material[k] >= m.materials.size() || mesh.triangles.empty()) std::abort();
+            // Something to draw (validate() checks the indices).
+            if (m.part_material[k] >= m.materials.size() ||
+                (mesh.triangles.empty() && mesh.lines.empty() && mesh.points.empty()))
+                std::abort();
             for (const glm::vec3& n : mesh.normals)
                 if (!(std::fabs(glm::length(n) - 1.0f) < 1e-3f)) std::abort();
             s.objects.push_back({"part", m.parts[k], m.part_transform[k], m.part_material[k]});

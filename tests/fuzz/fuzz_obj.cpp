@@ -23,10 +23,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         if (m.parts.empty() || m.parts.size() != m.part_material.size()) std::abort();
         for (std::size_t k = 0; k < m.parts.size(); ++k) {
             const tessera::Mesh& mesh = *m.parts[k];
-            if (m.part_material[k] >= m.materials.size() || mesh.triangles.empty()) std::abort();
+            // Something to draw: triangles, lines or points, each naming vertices it has.
+            if (m.part_material[k] >= m.materials.size() ||
+                (mesh.triangles.empty() && mesh.lines.empty() && mesh.points.empty()))
+                std::abort();
+            const auto in_range = [&](std::uint32_t v) { return v < mesh.positions.size(); };
             for (const tessera::Triangle& t : mesh.triangles)
                 for (const std::uint32_t v : t.v)
-                    if (v >= mesh.positions.size()) std::abort();
+                    if (!in_range(v)) std::abort();
+            for (const tessera::Line& l : mesh.lines)
+                if (!in_range(l.v[0]) || !in_range(l.v[1])) std::abort();
+            for (const std::uint32_t v : mesh.points)
+                if (!in_range(v)) std::abort();
             for (const glm::vec3& n : mesh.normals)
                 if (!(std::fabs(glm::length(n) - 1.0f) < 1e-3f)) std::abort();
         }
