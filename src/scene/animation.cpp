@@ -11,6 +11,7 @@
 
 #include "scene/animation_read.h"
 #include "scene/scene_keys.h"
+#include "scene/unit_vector.h"
 #include "tessera/error.h"
 
 namespace tessera {
@@ -20,15 +21,8 @@ using scene_json::Value;
 
 namespace {
 
-// Whether x and y (neither zero) are too close to parallel to span a plane, in double so that
-// huge or tiny components do not overflow or vanish on the way.
-bool parallel(glm::dvec3 x, glm::dvec3 y) {
-    x /= glm::length(x);
-    y /= glm::length(y);
-    return !(glm::length(glm::cross(x, y)) > 1e-6);
-}
-
-bool is_zero(glm::vec3 v) { return !(glm::length(glm::dvec3(v)) > 0.0); }
+// Directions closer than this (the sine of their angle) span no plane for a camera.
+constexpr double kParallel = 1e-6;
 
 // A key's frame: within the animation and after the key before it.
 int read_key_frame(const Value& key, int frames, int previous) {
@@ -51,7 +45,7 @@ CameraKey read_camera_key(const Value& v, int frames, int previous) {
     }
     const glm::dvec3 view = glm::dvec3(k.target) - glm::dvec3(k.eye);
     if (!(glm::length(view) > 0.0)) v["target"].fail("must differ from \"eye\"");
-    if (parallel(view, glm::dvec3(k.up)))
+    if (parallel(view, glm::dvec3(k.up), kParallel))
         v.has("up") ? v["up"].fail("is parallel to the view direction (target - eye)")
                     : v.fail("the view direction (target - eye) is vertical: give \"up\"");
     return k;
@@ -129,7 +123,7 @@ glm::dvec3 along(const std::vector<Key>& keys, std::size_t i, double s, KeyInter
 // to the eye, as the scene's own camera has them (the PRP is the eye in view coordinates).
 void place_camera(Camera& cam, glm::dvec3 eye, glm::dvec3 target, glm::dvec3 up, int frame) {
     const glm::dvec3 view = target - eye;
-    if (!(glm::length(view) > 0.0) || parallel(view, up))
+    if (!(glm::length(view) > 0.0) || parallel(view, up, kParallel))
         throw Error(
             fmt::format("animation: frame {}: the camera's up direction lies along its "
                         "view (target - eye)",
@@ -144,13 +138,10 @@ void place_camera(Camera& cam, glm::dvec3 eye, glm::dvec3 target, glm::dvec3 up,
 }
 
 void turn_camera(Camera& cam, const Turntable& t, int frame, int frames) {
-    // Rodrigues' rotation in double: the same camera for frame k however it is reached.
+    // In double: the same camera for frame k however it is reached.
     const double angle = glm::radians(double(t.degrees) * frame / frames);
     const glm::dvec3 k = glm::normalize(glm::dvec3(t.axis));
-    const double c = std::cos(angle), sn = std::sin(angle);
-    const auto turn = [&](glm::dvec3 x) {
-        return x * c + glm::cross(k, x) * sn + k * glm::dot(k, x) * (1.0 - c);
-    };
+    const auto turn = [&](glm::dvec3 x) { return rotated(x, k, angle); };
     const glm::dvec3 centre(t.center);
     cam.vrp = glm::vec3(centre + turn(glm::dvec3(cam.vrp) - centre));
     cam.vpn = glm::vec3(turn(glm::dvec3(cam.vpn)));

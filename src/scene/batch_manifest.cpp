@@ -10,6 +10,7 @@
 #include "scene/json_read.h"
 #include "scene/options_read.h"
 #include "scene/scene_keys.h"
+#include "scene/unit_vector.h"
 #include "tessera/batch.h"
 #include "tessera/error.h"
 
@@ -41,8 +42,6 @@ Range read_range(const Value& v, float min, float max) {
     return {lo, hi};
 }
 
-bool is_zero(glm::vec3 v) { return !(glm::length(glm::dvec3(v)) > 0.0); }
-
 CameraDraw read_camera_draw(const Value& v) {
     v.expect_object(kCameraDraw);
     CameraDraw c;
@@ -52,8 +51,7 @@ CameraDraw read_camera_draw(const Value& v) {
             *field = d->vec3();
             if (is_zero(*field)) d->fail("must not be zero");
         }
-    const glm::dvec3 up = glm::normalize(glm::dvec3(c.up)), front = glm::dvec3(c.front);
-    if (!(glm::length(glm::cross(up, front / glm::length(front))) > 1e-6))
+    if (parallel(glm::dvec3(c.up), glm::dvec3(c.front), 1e-6))
         (v.has("front") ? v["front"] : v).fail("front must not be parallel to up");
     c.distance = read_range(v["distance"], 0.0f, 3.0e38f);
     if (!(c.distance.first > 0.0f)) v["distance"].fail("must be above 0");

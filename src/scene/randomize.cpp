@@ -3,6 +3,7 @@
 #include <cmath>
 #include <random>
 
+#include "scene/unit_vector.h"
 #include "tessera/batch.h"
 
 namespace tessera {
@@ -21,12 +22,6 @@ class Draw {
 };
 
 glm::dvec3 unit(glm::vec3 v) { return glm::normalize(glm::dvec3(v)); }
-
-// Rodrigues' rotation of x about the unit axis k.
-glm::dvec3 turn(glm::dvec3 x, glm::dvec3 k, double radians) {
-    const double c = std::cos(radians), s = std::sin(radians);
-    return x * c + glm::cross(k, x) * s + k * glm::dot(k, x) * (1.0 - c);
-}
 
 void place_camera(Scene& scene, const CameraDraw& c, Draw& draw, Drawn& out) {
     const double distance = draw.in(c.distance);
@@ -75,9 +70,9 @@ Scene randomized(const Scene& scene, const Randomization& r, std::uint64_t seed,
                 const glm::dvec3 a =
                     std::abs(d.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
                 const glm::dvec3 across = glm::normalize(glm::cross(d, a));
-                const glm::dvec3 axis = turn(across, d, 2.0 * M_PI * draw.unit());
+                const glm::dvec3 axis = rotated(across, d, 2.0 * M_PI * draw.unit());
                 const double angle = glm::radians(double(r.light_jitter)) * draw.unit();
-                l.direction = glm::vec3(turn(d, axis, angle));
+                l.direction = glm::vec3(rotated(d, axis, angle));
                 out.light_directions.push_back(l.direction);
             }
         }

@@ -67,10 +67,6 @@ void enum_or(const Value& obj, std::string_view key, Parse parse, T& field,
 // Lengths and cross products of finite float vectors, in double: |[1e20, 0, 0]|^2 overflows
 // float, and with it every test of a direction made in float.
 double length(glm::vec3 v) { return glm::length(glm::dvec3(v)); }
-bool parallel(glm::vec3 a, glm::vec3 b, double tolerance) {
-    const glm::dvec3 x(a), y(b);
-    return !(glm::length(glm::cross(x, y)) > tolerance * glm::length(x) * glm::length(y));
-}
 
 class Loader {
   public:
@@ -196,7 +192,7 @@ class Loader {
         // The checks validate() makes too, here with the key at fault.
         const auto at = [&](std::string_view key) { return c->has(key) ? (*c)[key] : *c; };
         if (!(length(cam.vpn) > 0.0)) at("vpn").fail("must not be the zero vector");
-        if (parallel(cam.vup, cam.vpn, 1e-12)) {
+        if (parallel(glm::dvec3(cam.vup), glm::dvec3(cam.vpn), 1e-12)) {
             if (!c->has("vup"))
                 at("vpn").fail("is parallel to the default vup [0, 1, 0]: give \"vup\"");
             at("vup").fail("must not be zero or parallel to vpn");
@@ -230,9 +226,9 @@ class Loader {
         glm::vec3 up(0, 1, 0);
         if (const auto u = v.find("up")) {
             up = u->vec3();
-            if (parallel(up, forward, 1e-6))
+            if (parallel(glm::dvec3(up), glm::dvec3(forward), 1e-6))
                 u->fail("must not be zero or parallel to the viewing direction");
-        } else if (parallel(up, forward, 1e-6)) {
+        } else if (parallel(glm::dvec3(up), glm::dvec3(forward), 1e-6)) {
             v.fail("the default up [0, 1, 0] is parallel to the viewing direction: give \"up\"");
         }
         const float fovy = scene_json::number_or(v, "fovy", 45.0f);

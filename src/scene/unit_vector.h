@@ -32,4 +32,19 @@ inline glm::vec3 divided_by_length(glm::vec3 v) {
     return v == glm::vec3(0.0f) ? v : unit_in_double(v);
 }
 
+// Tests and turns of directions in double: |[1e20, 0, 0]|^2 overflows float, and with it every
+// such test made in float.
+inline bool is_zero(glm::vec3 v) { return !(glm::length(glm::dvec3(v)) > 0.0); }
+
+// Whether x and y (neither zero) are parallel within `tolerance` (the sine of the angle).
+inline bool parallel(glm::dvec3 x, glm::dvec3 y, double tolerance) {
+    return !(glm::length(glm::cross(x, y)) > tolerance * glm::length(x) * glm::length(y));
+}
+
+// x turned by `radians` about the unit axis k (Rodrigues; counter-clockwise looking down k).
+inline glm::dvec3 rotated(glm::dvec3 x, glm::dvec3 k, double radians) {
+    const double c = std::cos(radians), s = std::sin(radians);
+    return x * c + glm::cross(k, x) * s + k * glm::dot(k, x) * (1.0 - c);
+}
+
 }  // namespace tessera
