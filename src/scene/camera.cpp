@@ -60,10 +60,6 @@ bool finite(glm::vec4 v) { return finite(v.x) && finite(v.y) && finite(v.z) && f
 // Squared lengths of finite float vectors overflow float (|[1e20, 0, 0]|^2 = 1e40): lengths and
 // cross products are taken in double.
 double length(glm::vec3 v) { return glm::length(glm::dvec3(v)); }
-bool parallel(glm::vec3 a, glm::vec3 b) {
-    const glm::dvec3 x(a), y(b);
-    return !(glm::length(glm::cross(x, y)) > 1e-12 * glm::length(x) * glm::length(y));
-}
 
 // Validation runs every frame: a message (and the "where" of a light or material) is formatted
 // only when its check fails. `where` is a string or a function returning one.
@@ -93,7 +89,8 @@ void validate(const Scene& s, const std::string& where) {
                 finite(c.back),
             where, [] { return "camera has a number that is not finite"; });
     require(length(c.vpn) > 0.0, where, [] { return "camera vpn is the zero vector"; });
-    require(!parallel(c.vup, c.vpn), where, [] { return "camera vup is zero or parallel to vpn"; });
+    require(!parallel(glm::dvec3(c.vup), glm::dvec3(c.vpn), 1e-12), where,
+            [] { return "camera vup is zero or parallel to vpn"; });
     require(c.umax > c.umin && c.vmax > c.vmin, where,
             [] { return "camera window is empty (umax <= umin or vmax <= vmin)"; });
     require(c.front > c.back, where,
