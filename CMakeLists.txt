@@ -27,6 +27,8 @@ find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)
 find_package(TBB REQUIRED)
 find_package(hwy REQUIRED)
+# OpenEXR (libopenexr-dev) writes the float depth output beside its .npy (src/core/exr_io.cpp).
+find_package(OpenEXR CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 # tinygltf (libtinygltf-dev) is compiled into the library from its header
 # (src/scene/tiny_gltf_impl.cpp), so that its hooks are tessera's and the fuzzers instrument it.
@@ -74,7 +76,21 @@ if(TESSERA_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "TESSERA_FUZZ needs clang (CXX=clang++): libFuzzer is part of clang")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link)
+  # Only the library (what the fuzzers explore) and the fuzz targets: the CLI and the tests have
+  # no use for the coverage callbacks, which cost their compiles a sixth more.
+  set(TESSERA_FUZZ_INSTRUMENT -fsanitize=fuzzer-no-link)
+endif()
+
+# The test programs' own code is light beside the library it calls, which does the rendering, but
+# gtest's macros make it slow to compile: at -O1, and at -O0 under the sanitizers (the library
+# keeps its level), the tests build in about 60% of the time. tests/ and tests/reference use it.
+set(TESSERA_TEST_OPTIMIZE "")
+if(CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo)$")
+  if(TESSERA_SANITIZE)
+    set(TESSERA_TEST_OPTIMIZE -O0)
+  else()
+    set(TESSERA_TEST_OPTIMIZE -O1)
+  endif()
 endif()
 
 # One stage, one file: every .cpp under src/ belongs to the library.
@@ -84,17 +100,17 @@ add_library(tessera::tessera ALIAS tessera)
 target_include_directories(tessera
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_compile_options(tessera PRIVATE ${TESSERA_WARNINGS})
+target_compile_options(tessera PRIVATE ${TESSERA_WARNINGS} ${TESSERA_FUZZ_INSTRUMENT})
 target_include_directories(tessera SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR} ${SQUISH_INCLUDE_DIR})
 # Third-party code: its warnings are not ours to fix.
 set_source_files_properties(src/scene/tiny_gltf_impl.cpp PROPERTIES COMPILE_OPTIONS "-w")
 target_link_libraries(tessera
   PUBLIC glm::glm
   PRIVATE nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader fmt::fmt PNG::PNG JPEG::JPEG TBB::tbb
-    Threads::Threads hwy::hwy ${SQUISH_LIBRARY})
+    Threads::Threads hwy::hwy OpenEXR::OpenEXR ${SQUISH_LIBRARY})
 set_target_properties(tessera PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-add_executable(tessera_cli app/main.cpp app/commands.cpp app/outputs.cpp app/frames.cpp
+add_executable(tessera_cli app/main.cpp app/commands.cpp app/frames.cpp
   app/batch.cpp app/report.cpp app/report_html.cpp)
 set_target_properties(tessera_cli PROPERTIES OUTPUT_NAME tessera)
 target_compile_options(tessera_cli PRIVATE ${TESSERA_WARNINGS})

@@ -9,7 +9,6 @@
 
 #include "commands.h"
 #include "frames.h"
-#include "outputs.h"
 #include "tessera/animation.h"
 #include "tessera/batch.h"
 #include "tessera/error.h"
@@ -84,13 +83,8 @@ int batch(const BatchArgs& a) {
         std::vector<const BatchJob*> jobs;
         std::vector<OutputList> outputs;
         for (std::size_t i = shard; i < all.size(); i += shards) jobs.push_back(&all[i]);
-        for (const BatchJob* j : jobs) {
-            try {
-                outputs.push_back(parse_outputs(j->outputs));
-            } catch (const Error& e) {
-                throw Error(fmt::format("{}: outputs: {}", j->where, e.what()));
-            }
-        }
+        for (const BatchJob* j : jobs)
+            outputs.push_back(parse_outputs(j->outputs, j->where + ": outputs"));
         remove_partial_output_on_signals();
         Renderer renderer;
         FrameBuffer fb;

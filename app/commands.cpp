@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "frames.h"
-#include "outputs.h"
+#include "tessera/output_files.h"
 #include "tessera/simd.h"
 #include "tessera/tessera.h"
 
@@ -197,7 +197,7 @@ int render(const RenderArgs& a) {
             finish_stdout();
             return;
         }
-        if (a.frames || a.shard) {
+        if (a.frames || a.shard || a.turntable) {
             render_frames(a, outputs);
             finish_stdout();
             return;

@@ -45,6 +45,7 @@ struct RenderArgs {
     std::string outputs;  // --outputs: "rgb,depth,..." (outputs.h); empty = the PNG only
     std::optional<std::string> frames;  // --frames A:B (frames.h): -o is then a name pattern
     std::optional<std::string> shard;   // --shard I/N: every N-th of those frames from the I-th
+    std::optional<int> turntable;       // --turntable N: a model turned once round in N frames
     Overrides overrides;
 };
 

@@ -71,8 +71,12 @@ std::pair<int, int> parse_shard(const std::string& text) {
 }
 
 void render_frames(const RenderArgs& a, const OutputList& outputs) {
-    if (!a.frames) throw Error("--shard needs --frames (the frames to share out)");
-    const auto [first, last] = parse_range(*a.frames);
+    if (!a.frames && !a.turntable) throw Error("--shard needs --frames (the frames to share out)");
+    if (a.turntable && *a.turntable < 1)
+        throw Error(
+            fmt::format("--turntable: {} is not a number of frames (at least 1)", *a.turntable));
+    const auto [first, last] =
+        a.frames ? parse_range(*a.frames) : std::pair{0, a.turntable.value_or(1) - 1};
     const auto [shard, shards] = a.shard ? parse_shard(*a.shard) : std::pair{0, 1};
     if (!a.output || a.output->find('{') == std::string::npos)
         throw Error(
@@ -80,9 +84,17 @@ void render_frames(const RenderArgs& a, const OutputList& outputs) {
             "out/frame_{:04d}.png");
     if (a.input.empty() || a.input.rfind("gallery:", 0) == 0)
         throw Error("--frames: needs a scene file (its \"animation\" key says the frames)");
+    if (a.turntable && !is_model_file(a.input))
+        throw Error(
+            fmt::format("--turntable: {} is a scene file, whose \"animation\" key says "
+                        "how it moves; --turntable turns a model file (.obj, .gltf, .glb)",
+                        a.input));
     const Scene scene = load_render_input(a.input, a.overrides);
-    // Models (.obj, .gltf, .glb) have no animation key; only scene files animate.
-    const Animation animation = is_model_file(a.input) ? Animation{} : load_animation(a.input);
+    // Models (.obj, .gltf, .glb) have no animation key: still, or on a turntable.
+    const glm::vec3 up = a.overrides.up == UpAxis::Z ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
+    const Animation animation = a.turntable              ? model_turntable(scene, *a.turntable, up)
+                                : is_model_file(a.input) ? Animation{}
+                                                         : load_animation(a.input);
     if (last >= animation.frames)
         throw Error(fmt::format("--frames {}: {} has frames 0..{}", *a.frames, a.input,
                                 animation.frames - 1));

@@ -11,7 +11,7 @@
 #include <utility>
 
 #include "commands.h"
-#include "outputs.h"
+#include "tessera/output_files.h"
 
 namespace tessera::cli {
 

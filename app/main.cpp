@@ -135,6 +135,9 @@ int main(int argc, char** argv) {
                        "such as out/frame_{:04d}.png");
     render->add_option("--shard", r.shard,
                        "I/N: of those frames only every N-th, from the I-th (0-based)");
+    render->add_option("--turntable", r.turntable,
+                       "N: a model file turned once round its up axis in N frames, camera and "
+                       "lights fixed (all N frames, or those --frames picks; -o a pattern)");
     add_overrides(*render, r.overrides);
 
     cli::BenchArgs b;

@@ -17,4 +17,9 @@ if(TESSERA_BUILD_TESTS)
     COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(Python.pytest PROPERTIES TIMEOUT 300
     ENVIRONMENT "PYTHONPATH=${TESSERA_PYTHON_DIR};TESSERA_CLI=$<TARGET_FILE:tessera_cli>;TESSERA_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  # pip install . with no index, from a copy of the tree, the module taken from this build.
+  add_test(NAME Python.PipInstallNeedsNoIndex
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/pip_install_test.sh ${Python_EXECUTABLE}
+      ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/pip_install)
+  set_tests_properties(Python.PipInstallNeedsNoIndex PROPERTIES TIMEOUT 300)
 endif()

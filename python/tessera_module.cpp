@@ -20,27 +20,12 @@ using namespace tessera;
 namespace {
 
 // The outputs named by the CLI's --outputs names (docs/outputs.md).
-RenderOutputs parse_outputs(const std::vector<std::string>& names, bool& rgb) {
-    RenderOutputs o;
-    rgb = false;
-    for (const std::string& n : names) {
-        if (n == "rgb")
-            rgb = true;
-        else if (n == "depth")
-            o.depth = true;
-        else if (n == "object_id")
-            o.object_id = true;
-        else if (n == "primitive_id")
-            o.primitive_id = true;
-        else if (n == "normal")
-            o.normal = true;
-        else if (n == "coverage")
-            o.coverage = true;
-        else
-            throw Error("outputs: unknown output '" + n +
-                        "' (expected rgb, depth, object_id, primitive_id, normal, coverage)");
-    }
-    return o;
+OutputList outputs_named(const std::vector<std::string>& names) {
+    OutputList list;
+    list.rgb = false;
+    for (const std::string& n : names)
+        if (!add_output(list, n)) throw Error("outputs: " + unknown_output(n));
+    return list;
 }
 
 // A view of `image` shaped `shape`, owned by `owner` (the frame buffer's capsule).
@@ -54,8 +39,9 @@ py::object stats_dict(const Stats& st) {
 }
 
 py::dict render(Renderer& renderer, const Scene& scene, const std::vector<std::string>& names) {
-    bool rgb = false;
-    const RenderOutputs outputs = parse_outputs(names, rgb);
+    const OutputList list = outputs_named(names);
+    const bool rgb = list.rgb;
+    const RenderOutputs& outputs = list.extra;
     auto fb = std::make_unique<FrameBuffer>();
     {
         py::gil_scoped_release released;
@@ -76,6 +62,23 @@ py::dict render(Renderer& renderer, const Scene& scene, const std::vector<std::s
     }
     if (outputs.normal) out["normal"] = view<float>(raw->normal, {h, w, 3}, owner);
     return out;
+}
+
+// Renders one frame and writes its outputs' files as the CLI does for `-o path`; returns the
+// paths written.
+std::vector<std::string> render_to_files(Renderer& renderer, const Scene& scene,
+                                         const std::string& path,
+                                         const std::vector<std::string>& names) {
+    const OutputList list = outputs_named(names);
+    py::gil_scoped_release released;
+    FrameBuffer fb;
+    renderer.render(scene, fb, list.extra);
+    return write_outputs(fb, scene, list, path);
+}
+
+std::vector<std::string> output_files(const Scene& scene, const std::string& path,
+                                      const std::vector<std::string>& names) {
+    return output_paths(scene, outputs_named(names), path);
 }
 
 template <typename E>
@@ -251,10 +254,19 @@ PYBIND11_MODULE(_tessera, m) {
     m.def("scene_at_frame", &scene_at_frame, py::arg("scene"), py::arg("animation"),
           py::arg("frame"), "The scene at one frame of its animation (camera and objects moved).");
 
+    m.def("output_files", &output_files, py::arg("scene"), py::arg("path"),
+          py::arg("outputs") = std::vector<std::string>{"rgb"},
+          "The files Renderer.render_to_files (and tessera render -o PATH) writes for these "
+          "outputs, in order.");
+
     py::class_<Renderer>(m, "Renderer")
         .def(py::init<>())
         .def("render", &render, py::arg("scene"),
              py::arg("outputs") = std::vector<std::string>{"rgb"},
              "Renders one frame; returns a dict of the outputs asked for as NumPy arrays.")
+        .def("render_to_files", &render_to_files, py::arg("scene"), py::arg("path"),
+             py::arg("outputs") = std::vector<std::string>{"rgb"},
+             "Renders one frame and writes the files `tessera render -o PATH --outputs ...` "
+             "writes (each atomically); returns their paths.")
         .def_property_readonly("stats", [](const Renderer& r) { return stats_dict(r.stats()); });
 }

@@ -5,13 +5,14 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   libglm-dev nlohmann-json3-dev libtinyobjloader-dev libtinygltf-dev libcli11-dev libfmt-dev
-  libpng-dev libjpeg62-turbo-dev libtbb-dev libhwy-dev libsquish-dev
+  libpng-dev libjpeg62-turbo-dev libtbb-dev libhwy-dev libsquish-dev libopenexr-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libosmesa6-dev
   clang libfuzzer-14-dev clang-format
   chromium
   assimp-testmodels
   pybind11-dev python3-dev python3-numpy python3-pytest python3-distributed
+  python3-venv python3-setuptools python3-wheel
 )
 missing=()
 for p in "${packages[@]}"; do

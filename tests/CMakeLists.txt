@@ -4,10 +4,12 @@ include(GoogleTest)
 file(GLOB TESSERA_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(tessera_tests ${TESSERA_TEST_SOURCES} test_util.cpp lighting_reference.cpp)
 target_include_directories(tessera_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(tessera_tests PRIVATE ${TESSERA_TEST_OPTIMIZE})
 # libsquish's decoder is the BC1/BC3 decoders' oracle (texture_compress_test.cpp).
 target_include_directories(tessera_tests SYSTEM PRIVATE ${SQUISH_INCLUDE_DIR})
 target_link_libraries(tessera_tests PRIVATE tessera GTest::gtest GTest::gtest_main fmt::fmt
-  nlohmann_json::nlohmann_json TBB::tbb PNG::PNG JPEG::JPEG ZLIB::ZLIB ${SQUISH_LIBRARY})
+  nlohmann_json::nlohmann_json TBB::tbb PNG::PNG JPEG::JPEG ZLIB::ZLIB OpenEXR::OpenEXR
+  ${SQUISH_LIBRARY})
 target_compile_definitions(tessera_tests PRIVATE
   TESSERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TESSERA_CLI="$<TARGET_FILE:tessera_cli>")
@@ -54,7 +56,7 @@ foreach(t scene obj gltf png jpeg raster)
     set(src ${TESSERA_FUZZ_DIR}/fuzz_texture.cpp)
   endif()
   add_executable(replay_${t} ${src} ${TESSERA_FUZZ_DIR}/replay_main.cpp)
-  target_compile_options(replay_${t} PRIVATE ${TESSERA_WARNINGS})
+  target_compile_options(replay_${t} PRIVATE ${TESSERA_WARNINGS} ${TESSERA_TEST_OPTIMIZE})
   target_link_libraries(replay_${t} PRIVATE tessera)
   target_compile_definitions(replay_${t} PRIVATE TESSERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   if(t STREQUAL "png")

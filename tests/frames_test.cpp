@@ -285,6 +285,8 @@ TEST(Frames, BadArgumentsAreOneLineWithExitTwo) {
         {"--frames 0:3 -o " + dir.string() + "/plain.png", "frame name pattern"},
         {"--frames 0:3 -o " + dir.string() + "/f_{:q}.png", "not a frame name pattern"},
         {"--shard 0/2" + o, "needs --frames"},
+        {"--turntable 8" + o, "is a scene file"},
+        {"--turntable 0" + o, "not a number of frames"},
     };
     for (const auto& [args, what] : cases) {
         const CliRun r = run("render " + scene + " " + args);
@@ -294,6 +296,72 @@ TEST(Frames, BadArgumentsAreOneLineWithExitTwo) {
         EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     }
     EXPECT_TRUE(fs::is_empty(dir));
+}
+
+// A box twice as tall as it is wide, away from the origin: a turntable must turn it about its own
+// centre, and a quarter turn about its vertical axis maps it onto itself.
+constexpr const char* kBox = R"(v 2.5 0 -2.5
+v 3.5 0 -2.5
+v 3.5 2 -2.5
+v 2.5 2 -2.5
+v 2.5 0 -1.5
+v 3.5 0 -1.5
+v 3.5 2 -1.5
+v 2.5 2 -1.5
+f 1 4 3 2
+f 5 6 7 8
+f 1 2 6 5
+f 4 8 7 3
+f 1 5 8 4
+f 2 3 7 6
+)";
+
+TEST(Frames, AModelTurntableTurnsItAboutItsCentreAndKeepsTheCamera) {
+    const std::string path = write_temp_file("box.obj", kBox);
+    const Scene scene = load_model_scene(path, 48, 48);
+    const Animation a = model_turntable(scene, 8, glm::vec3(0, 1, 0));
+    ASSERT_EQ(a.frames, 8);
+    const glm::dvec3 c(3.0, 1.0, -2.0);  // the box's centre
+    for (int k = 0; k < 8; ++k) {
+        const Scene s = scene_at_frame(scene, a, k);
+        EXPECT_EQ(eye_position(s.camera), eye_position(scene.camera)) << k;
+        // Counter-clockwise seen from above (+z towards +x), by 45 degrees a frame, about the
+        // vertical line through the centre.
+        const double t = glm::radians(45.0 * k), cs = std::cos(t), sn = std::sin(t);
+        for (const glm::vec3& p : scene.objects[0].mesh->positions) {
+            const glm::dvec3 d = glm::dvec3(scene.objects[0].transform * glm::vec4(p, 1)) - c;
+            const glm::dvec3 expected =
+                c + glm::dvec3(d.x * cs + d.z * sn, d.y, -d.x * sn + d.z * cs);
+            const glm::vec3 got(s.objects[0].transform * glm::vec4(p, 1));
+            EXPECT_NEAR(glm::distance(glm::dvec3(got), expected), 0.0, 1e-5) << k;
+        }
+    }
+}
+
+TEST(Frames, TheTurntableOfAModelFileWritesEveryFrame) {
+    const std::string path = write_temp_file("box.obj", kBox);
+    const fs::path dir = make_temp_dir();
+    ASSERT_EQ(
+        run("render " + path + " --turntable 4 --width 48 --height 48 --outputs rgb,object_id -o " +
+            dir.string() + "/t_{}.png")
+            .status,
+        0);
+    EXPECT_EQ(names_in(dir).size(), 12u);  // 4 frames: PNG, object_id .npy and .png
+    // Frame 0 is the model as `render` frames it; a quarter turn maps the box onto itself, so
+    // frame 1 covers the same pixels (but for pixels the turned corners' rounding moves).
+    const fs::path still = dir / "still.png";
+    ASSERT_EQ(run("render " + path + " --width 48 --height 48 -o " + still.string()).status, 0);
+    EXPECT_EQ(slurp_binary(still), slurp_binary(dir / "t_0.png"));
+    const std::string id0 = slurp_binary(dir / "t_0.object_id.npy"),
+                      id1 = slurp_binary(dir / "t_1.object_id.npy");
+    ASSERT_EQ(id0.size(), id1.size());
+    std::size_t covered = 0, differ = 0;
+    for (std::size_t i = id0.size() - 48 * 48 * 4; i < id0.size(); i += 4) {
+        covered += id0[i] != 0;
+        differ += id0[i] != id1[i];
+    }
+    EXPECT_GT(covered, 200u);
+    EXPECT_LE(differ, covered / 50) << differ << " of " << covered;
 }
 
 }  // namespace

@@ -1,10 +1,16 @@
 // tessera render --outputs: the files docs/outputs.md names, readable by NumPy, holding what the
-// library renders; a bad output name is one line, exit 2, nothing written.
+// library renders (the OpenEXR depth read back by OpenEXR's own reader); a bad output name is
+// one line, exit 2, nothing written.
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfInputFile.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -58,8 +64,8 @@ TEST(OutputsCli, FilesAreNamedBesideTheImageAndHoldWhatTheLibraryRenders) {
     std::vector<std::string> names;
     for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename());
     std::sort(names.begin(), names.end());
-    EXPECT_EQ(names, (std::vector<std::string>{"f.depth.npy", "f.depth.png", "f.normal.npy",
-                                               "f.object_id.npy", "f.object_id.png",
+    EXPECT_EQ(names, (std::vector<std::string>{"f.depth.exr", "f.depth.npy", "f.depth.png",
+                                               "f.normal.npy", "f.object_id.npy", "f.object_id.png",
                                                "f.primitive_id.npy"}));
 
     LoadOptions lo;
@@ -95,6 +101,29 @@ TEST(OutputsCli, FilesAreNamedBesideTheImageAndHoldWhatTheLibraryRenders) {
         EXPECT_EQ(file[24], 16) << png;  // IHDR bit depth
         EXPECT_EQ(file[25], 0) << png;   // greyscale
     }
+
+    // The OpenEXR depth: one float channel "Z" over the whole image, the same bits as the
+    // library's eye depth (+inf where nothing was drawn).
+    Imf::InputFile exr((dir / "f.depth.exr").c_str());
+    const Imath::Box2i window = exr.header().dataWindow();
+    EXPECT_EQ(window.max.x - window.min.x + 1, kW);
+    EXPECT_EQ(window.max.y - window.min.y + 1, kH);
+    std::vector<std::string> channels;
+    for (auto c = exr.header().channels().begin(); c != exr.header().channels().end(); ++c) {
+        channels.push_back(c.name());
+        EXPECT_EQ(c.channel().type, Imf::FLOAT) << c.name();
+    }
+    EXPECT_EQ(channels, std::vector<std::string>{"Z"});
+    std::vector<float> z(static_cast<std::size_t>(kW) * kH, -1.0f);
+    Imf::FrameBuffer slices;
+    slices.insert("Z", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(z.data()), sizeof(float),
+                                  sizeof(float) * kW));
+    exr.setFrameBuffer(slices);
+    exr.readPixels(window.min.y, window.max.y);
+    ASSERT_EQ(z.size(), fb.eye_depth.size());
+    EXPECT_EQ(std::memcmp(z.data(), fb.eye_depth.data(), z.size() * sizeof(float)), 0);
+    EXPECT_TRUE(std::any_of(z.begin(), z.end(), [](float d) { return std::isinf(d); }));
+    EXPECT_TRUE(std::any_of(z.begin(), z.end(), [](float d) { return std::isfinite(d); }));
 }
 
 TEST(OutputsCli, RgbInTheListWritesThePngThatPlainRenderWrites) {

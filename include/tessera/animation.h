@@ -72,4 +72,11 @@ Animation load_animation(const std::string& path);
 // direction lies along its view at that frame.
 Scene scene_at_frame(const Scene& scene, const Animation& animation, int frame);
 
+// A studio turntable for `scene` (a bare model's, as load_model_scene frames it): `frames`
+// frames over which every object turns once about the direction `up` (a unit vector) through
+// the centre of the objects' bounding box, counter-clockwise seen from above; the camera and the
+// lights stay where they are, so the model shows every side under the same light. One key a
+// frame, so frame k is turned by exactly 360 k / frames degrees.
+Animation model_turntable(const Scene& scene, int frames, const glm::vec3& up);
+
 }  // namespace tessera

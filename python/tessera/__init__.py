@@ -8,6 +8,7 @@ from ._tessera import (
     gallery_scene,
     load_animation,
     load_scene,
+    output_files,
     scene_at_frame,
 )
 
@@ -19,6 +20,7 @@ __all__ = [
     "gallery_scene",
     "load_animation",
     "load_scene",
+    "output_files",
     "render",
     "scene_at_frame",
 ]

@@ -1,35 +1,75 @@
 """Frames of a scene file's animation mapped over a Dask cluster (docs/python.md, "Dask").
 
 Each task loads the scene file on its worker and renders one frame, so only the file's path and
-the frame numbers travel to the workers, and the images travel back. A frame depends on nothing
-but the scene and its number: whichever worker renders it, the bits are those of
+the frame numbers travel to the workers. The images travel back, or each worker writes its
+frames' files to a path all of them share and only the file names travel back. A frame depends
+on nothing but the scene and its number: whichever worker renders it, the bits are those of
 Renderer.render and of the CLI's --frames.
 """
 
-from . import Renderer, load_animation, load_scene, scene_at_frame
+import os
+
+from . import Renderer, load_animation, load_scene, output_files, scene_at_frame
+
+
+def _scene_at(scene_path, frame, width, height):
+    scene = load_scene(scene_path, width=width, height=height)
+    return scene_at_frame(scene, load_animation(scene_path), frame)
 
 
 def render_frame(scene_path, frame, outputs=("rgb",), width=None, height=None):
     """Frame `frame` of the scene file at `scene_path`: a dict of NumPy arrays, as
     Renderer.render returns them (copied, so that they can be sent back from a worker)."""
-    scene = load_scene(scene_path, width=width, height=height)
-    animation = load_animation(scene_path)
-    images = Renderer().render(scene_at_frame(scene, animation, frame), list(outputs))
+    images = Renderer().render(_scene_at(scene_path, frame, width, height), list(outputs))
     return {name: array.copy() for name, array in images.items()}
 
 
-def render_frames(scene_path, frames, client, outputs=("rgb",), width=None, height=None):
+def write_frame(scene_path, frame, output, outputs=("rgb",), width=None, height=None,
+                skip_existing=True):
+    """Frame `frame` written as `tessera render SCENE --frames ... -o OUTPUT` writes it: OUTPUT is
+    a pattern such as "out/frame_{:04d}.png" (str.format of the frame number), every file written
+    atomically, folders made as needed. With `skip_existing`, a frame whose files all exist is
+    not rendered again (resuming, as --frames does). Returns the frame's file paths."""
+    path = output.format(frame)
+    scene = _scene_at(scene_path, frame, width, height)
+    paths = output_files(scene, path, list(outputs))
+    if skip_existing and all(os.path.exists(p) for p in paths):
+        return paths
+    folder = os.path.dirname(path)
+    if folder:
+        os.makedirs(folder, exist_ok=True)
+    return Renderer().render_to_files(scene, path, list(outputs))
+
+
+def render_frames(scene_path, frames, client, outputs=("rgb",), width=None, height=None,
+                  output=None, skip_existing=True):
     """Renders `frames` (an iterable of frame numbers) of the scene file at `scene_path` on the
-    Dask `client`'s cluster; returns their images in the order of `frames`. The scene file must
-    be readable at the same path on every worker (a shared file system)."""
+    Dask `client`'s cluster. Without `output`, returns their images (dicts of NumPy arrays) in
+    the order of `frames`. With `output` (a pattern, see write_frame), the workers write the
+    files to that path, which must be the same place for every worker (a shared file system),
+    and the call returns each frame's file paths. The scene file must be readable at the same
+    path on every worker."""
     frames = list(frames)
-    futures = client.map(
-        render_frame,
-        [scene_path] * len(frames),
-        frames,
-        outputs=tuple(outputs),
-        width=width,
-        height=height,
-        pure=True,
-    )
+    if output is None:
+        futures = client.map(
+            render_frame,
+            [scene_path] * len(frames),
+            frames,
+            outputs=tuple(outputs),
+            width=width,
+            height=height,
+            pure=True,
+        )
+    else:
+        futures = client.map(
+            write_frame,
+            [scene_path] * len(frames),
+            frames,
+            output=output,
+            outputs=tuple(outputs),
+            width=width,
+            height=height,
+            skip_existing=skip_existing,
+            pure=False,
+        )
     return client.gather(futures)

@@ -1,4 +1,4 @@
-from typing import Any, Dict, Iterable, List, Optional, Sequence
+from typing import Any, Dict, Iterable, List, Optional, Sequence, Union
 
 import numpy.typing as npt
 
@@ -9,6 +9,15 @@ def render_frame(
     width: Optional[int] = ...,
     height: Optional[int] = ...,
 ) -> Dict[str, npt.NDArray[Any]]: ...
+def write_frame(
+    scene_path: str,
+    frame: int,
+    output: str,
+    outputs: Sequence[str] = ...,
+    width: Optional[int] = ...,
+    height: Optional[int] = ...,
+    skip_existing: bool = ...,
+) -> List[str]: ...
 def render_frames(
     scene_path: str,
     frames: Iterable[int],
@@ -16,4 +25,6 @@ def render_frames(
     outputs: Sequence[str] = ...,
     width: Optional[int] = ...,
     height: Optional[int] = ...,
-) -> List[Dict[str, npt.NDArray[Any]]]: ...
+    output: Optional[str] = ...,
+    skip_existing: bool = ...,
+) -> Union[List[Dict[str, npt.NDArray[Any]]], List[List[str]]]: ...

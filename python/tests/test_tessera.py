@@ -248,6 +248,31 @@ def test_dask_local_cluster_gives_the_frames_bit_for_bit(tmp_path):
         )
         # The cluster has its two worker processes.
         assert len(client.scheduler_info()["workers"]) == 2
+        # Written by the workers to a shared path: the files the CLI's --frames writes.
+        pattern = str(tmp_path / "dask" / "f_{:02d}.png")
+        written = tessera.dask.render_frames(
+            str(scene_file), frames, client, outputs=("rgb", "depth"), output=pattern
+        )
+        # A second call finds every file there and renders nothing.
+        stamps = {p: os.stat(p).st_mtime_ns for paths in written for p in paths}
+        again = tessera.dask.render_frames(
+            str(scene_file), frames, client, outputs=("rgb", "depth"), output=pattern
+        )
+        assert again == written
+        assert all(os.stat(p).st_mtime_ns == t for p, t in stamps.items())
+    cli = os.environ.get("TESSERA_CLI", "tessera")
+    subprocess.run(
+        [cli, "render", str(scene_file), "--frames", "0:5", "--outputs", "rgb,depth",
+         "-o", str(tmp_path / "cli" / "f_{:02d}.png")],
+        check=True, capture_output=True,
+    )
+    for k, paths in zip(frames, written):
+        names = [os.path.basename(p) for p in paths]
+        assert names == [f"f_{k:02d}.png", f"f_{k:02d}.depth.npy", f"f_{k:02d}.depth.png",
+                         f"f_{k:02d}.depth.exr"]
+        for p in paths:
+            with open(p, "rb") as a, open(tmp_path / "cli" / os.path.basename(p), "rb") as b:
+                assert a.read() == b.read(), p
     for k, images in zip(frames, results):
         local = tessera.dask.render_frame(str(scene_file), k, ("rgb", "object_id", "depth"))
         for name in local:

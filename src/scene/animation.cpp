@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <iterator>
+#include <numbers>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -255,6 +256,37 @@ Scene scene_at_frame(const Scene& scene, const Animation& animation, int frame) 
             if (moves(t.object, o.name)) o.transform = glm::mat4(m * glm::dmat4(o.transform));
     }
     return s;
+}
+
+Animation model_turntable(const Scene& scene, int frames, const glm::vec3& up) {
+    if (frames < 1)
+        throw Error(fmt::format("a turntable needs at least one frame, not {}", frames));
+    glm::dvec3 lo(INFINITY), hi(-INFINITY);
+    for (const Object& o : scene.objects)
+        for (const glm::vec3& p : o.mesh->positions) {
+            const glm::dvec3 q(o.transform * glm::vec4(p, 1.0f));
+            lo = glm::min(lo, q);
+            hi = glm::max(hi, q);
+        }
+    const glm::dvec3 centre = scene.objects.empty() ? glm::dvec3(0.0) : 0.5 * (lo + hi);
+    Animation a;
+    a.frames = frames;
+    std::vector<TransformKey> keys;
+    for (int k = 0; k < frames; ++k) {
+        // Turning about the centre c: p' = R (p - c) + c, so the key's translation is c - R c.
+        const double angle = 2.0 * std::numbers::pi * k / frames;
+        const glm::dquat r = glm::angleAxis(angle, glm::dvec3(up));
+        TransformKey key;
+        key.frame = k;
+        key.rotate = glm::quat(r);
+        key.translate = glm::vec3(centre - r * centre);
+        keys.push_back(key);
+    }
+    for (const Object& o : scene.objects)
+        if (std::none_of(a.objects.begin(), a.objects.end(),
+                         [&](const ObjectTrack& t) { return t.object == o.name; }))
+            a.objects.push_back({o.name, keys});
+    return a;
 }
 
 }  // namespace tessera

@@ -18,7 +18,7 @@ add_library(tessera_reference_lib STATIC reference.cpp reference_blend.cpp refer
   reference_lines.cpp
   reference_vertices.cpp resolve.cpp)
 target_include_directories(tessera_reference_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_options(tessera_reference_lib PRIVATE ${TESSERA_WARNINGS})
+target_compile_options(tessera_reference_lib PRIVATE ${TESSERA_WARNINGS} ${TESSERA_TEST_OPTIMIZE})
 target_link_libraries(tessera_reference_lib PUBLIC tessera PkgConfig::OSMESA PRIVATE fmt::fmt)
 
 # The program is the benchmarks' peer and a user's tool; no test runs it, so the sanitizer build
@@ -33,7 +33,7 @@ add_executable(tessera_reference_tests reference_test.cpp texture_reference_test
   line_reference_test.cpp
   blend_reference_test.cpp vertex_source_test.cpp differential.cpp)
 target_include_directories(tessera_reference_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_compile_options(tessera_reference_tests PRIVATE ${TESSERA_WARNINGS})
+target_compile_options(tessera_reference_tests PRIVATE ${TESSERA_WARNINGS} ${TESSERA_TEST_OPTIMIZE})
 target_link_libraries(tessera_reference_tests PRIVATE tessera_reference_lib GTest::gtest fmt::fmt)
 target_compile_definitions(tessera_reference_tests PRIVATE
   TESSERA_REFERENCE_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes"

@@ -1,7 +1,5 @@
-// The CLI's --outputs: parsing the list, naming the files, and the 16-bit PNG encodings of depth
-// and object IDs (docs/outputs.md). The values themselves come from Renderer::render.
-#include "outputs.h"
-
+// The outputs' list, their files' names, and the 16-bit PNG encodings of depth and object IDs
+// (docs/outputs.md). The values themselves come from Renderer::render.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -11,7 +9,7 @@
 #include "tessera/error.h"
 #include "tessera/output_files.h"
 
-namespace tessera::cli {
+namespace tessera {
 namespace {
 
 constexpr const char* kNames = "rgb, depth, object_id, primitive_id, normal, coverage";
@@ -49,7 +47,29 @@ bool object_ids_fit_png(const Scene& scene) {
 
 }  // namespace
 
-OutputList parse_outputs(const std::string& list) {
+bool add_output(OutputList& list, const std::string& name) {
+    if (name == "rgb")
+        list.rgb = true;
+    else if (name == "depth")
+        list.extra.depth = true;
+    else if (name == "object_id")
+        list.extra.object_id = true;
+    else if (name == "primitive_id")
+        list.extra.primitive_id = true;
+    else if (name == "normal")
+        list.extra.normal = true;
+    else if (name == "coverage")
+        list.extra.coverage = true;
+    else
+        return false;
+    return true;
+}
+
+std::string unknown_output(const std::string& name) {
+    return fmt::format("unknown output '{}' (expected a list of: {})", name, kNames);
+}
+
+OutputList parse_outputs(const std::string& list, const std::string& what) {
     OutputList out;
     if (list.empty()) return out;
     out.rgb = false;
@@ -57,21 +77,7 @@ OutputList parse_outputs(const std::string& list) {
     while (start <= list.size()) {
         const std::size_t comma = std::min(list.find(',', start), list.size());
         const std::string name = list.substr(start, comma - start);
-        if (name == "rgb")
-            out.rgb = true;
-        else if (name == "depth")
-            out.extra.depth = true;
-        else if (name == "object_id")
-            out.extra.object_id = true;
-        else if (name == "primitive_id")
-            out.extra.primitive_id = true;
-        else if (name == "normal")
-            out.extra.normal = true;
-        else if (name == "coverage")
-            out.extra.coverage = true;
-        else
-            throw Error(fmt::format("--outputs: unknown output '{}' (expected a list of: {})", name,
-                                    kNames));
+        if (!add_output(out, name)) throw Error(what + ": " + unknown_output(name));
         start = comma + 1;
     }
     return out;
@@ -95,6 +101,7 @@ std::vector<std::string> output_paths(const Scene& scene, const OutputList& list
     if (list.extra.depth) {
         out.push_back(output_path(path, "depth", ".npy"));
         out.push_back(output_path(path, "depth", ".png"));
+        out.push_back(output_path(path, "depth", ".exr"));
     }
     if (list.extra.object_id) {
         out.push_back(output_path(path, "object_id", ".npy"));
@@ -127,6 +134,9 @@ std::vector<std::string> write_outputs(const FrameBuffer& fb, const Scene& scene
         const std::string p = output_path(path, "depth", ".png");
         write_png16(p, fb.width, fb.height, 1, depth_png(fb, scene).data());
         written.push_back(p);
+        const std::string e = output_path(path, "depth", ".exr");
+        write_exr(e, fb.width, fb.height, {"Z"}, fb.eye_depth.data());
+        written.push_back(e);
     }
     if (list.extra.object_id) {
         npy("object_id", "<u4", fb.object_id, 1);
@@ -146,4 +156,4 @@ std::vector<std::string> write_outputs(const FrameBuffer& fb, const Scene& scene
     return written;
 }
 
-}  // namespace tessera::cli
+}  // namespace tessera
