@@ -234,6 +234,27 @@ PYBIND11_MODULE(_tessera, m) {
         py::arg("path"), py::arg("width") = py::none(), py::arg("height") = py::none(),
         "Loads a scene file (docs/scene-format.md); width and height replace the file's.");
     m.def(
+        "load_model",
+        [](const std::string& path, int width, int height, const std::string& view,
+           const std::string& up) {
+            ModelSceneOptions o;
+            o.width = width;
+            o.height = height;
+            const std::optional<ModelView> v = parse_model_view(view);
+            if (!v) throw Error("load_model: view: unknown view '" + view + "'");
+            o.view = *v;
+            if (up != "y" && up != "z") throw Error("load_model: up: '" + up + "' is not y or z");
+            o.up = up == "z" ? UpAxis::Z : UpAxis::Y;
+            py::gil_scoped_release released;
+            Scene s = load_model_scene(path, o);
+            validate(s, path);
+            return s;
+        },
+        py::arg("path"), py::arg("width") = 800, py::arg("height") = 600,
+        py::arg("view") = "three-quarter", py::arg("up") = "y",
+        "A scene around a bare model file (.obj, .gltf, .glb), framed as `tessera render "
+        "model.glb --view VIEW --up UP` frames it.");
+    m.def(
         "gallery_scene",
         [](const std::string& name, int width, int height) {
             std::string names;
@@ -251,6 +272,17 @@ PYBIND11_MODULE(_tessera, m) {
         .def_readonly("fps", &Animation::fps);
     m.def("load_animation", &load_animation, py::arg("path"),
           "The scene file's \"animation\" key (one still frame when it has none).");
+    m.def(
+        "model_turntable",
+        [](const Scene& scene, int frames, const std::string& up) {
+            if (up != "y" && up != "z")
+                throw Error("model_turntable: up: '" + up + "' is not y or z");
+            return model_turntable(scene, frames,
+                                   up == "z" ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0));
+        },
+        py::arg("scene"), py::arg("frames"), py::arg("up") = "y",
+        "A model turned once round its up axis in `frames` frames, camera and lights fixed "
+        "(tessera render --turntable; docs/frames.md).");
     m.def("scene_at_frame", &scene_at_frame, py::arg("scene"), py::arg("animation"),
           py::arg("frame"), "The scene at one frame of its animation (camera and objects moved).");
 

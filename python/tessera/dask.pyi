@@ -8,6 +8,7 @@ def render_frame(
     outputs: Sequence[str] = ...,
     width: Optional[int] = ...,
     height: Optional[int] = ...,
+    turntable: Optional[int] = ...,
 ) -> Dict[str, npt.NDArray[Any]]: ...
 def write_frame(
     scene_path: str,
@@ -17,6 +18,7 @@ def write_frame(
     width: Optional[int] = ...,
     height: Optional[int] = ...,
     skip_existing: bool = ...,
+    turntable: Optional[int] = ...,
 ) -> List[str]: ...
 def render_frames(
     scene_path: str,
@@ -27,4 +29,5 @@ def render_frames(
     height: Optional[int] = ...,
     output: Optional[str] = ...,
     skip_existing: bool = ...,
+    turntable: Optional[int] = ...,
 ) -> Union[List[Dict[str, npt.NDArray[Any]]], List[List[str]]]: ...

@@ -260,12 +260,41 @@ def test_dask_local_cluster_gives_the_frames_bit_for_bit(tmp_path):
         )
         assert again == written
         assert all(os.stat(p).st_mtime_ns == t for p, t in stamps.items())
+        # A bare model on a turntable, written by the workers.
+        model = tmp_path / "wedge.obj"
+        model.write_text("v 0 0 0\nv 2 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n")
+        turned = tessera.dask.render_frames(
+            str(model), [0, 2, 3], client, outputs=("rgb", "object_id"), width=48, height=40,
+            output=str(tmp_path / "dask_turn" / "t_{}.png"), turntable=4,
+        )
     cli = os.environ.get("TESSERA_CLI", "tessera")
     subprocess.run(
         [cli, "render", str(scene_file), "--frames", "0:5", "--outputs", "rgb,depth",
          "-o", str(tmp_path / "cli" / "f_{:02d}.png")],
         check=True, capture_output=True,
     )
+    # The model's turntable: the CLI's --turntable, Python's own render_to_files and the Dask
+    # workers' files are the same bytes.
+    subprocess.run(
+        [cli, "render", str(model), "--turntable", "4", "--width", "48", "--height", "40",
+         "--outputs", "rgb,object_id", "-o", str(tmp_path / "cli_turn" / "t_{}.png")],
+        check=True, capture_output=True,
+    )
+    scene = tessera.load_model(str(model), 48, 40)
+    turn = tessera.model_turntable(scene, 4)
+    r = tessera.Renderer()
+    os.makedirs(tmp_path / "py_turn")
+    for k, paths in zip([0, 2, 3], turned):
+        local = r.render_to_files(tessera.scene_at_frame(scene, turn, k),
+                                  str(tmp_path / "py_turn" / f"t_{k}.png"), ["rgb", "object_id"])
+        assert [os.path.basename(p) for p in paths] == [os.path.basename(p) for p in local]
+        for p, q in zip(paths, local):
+            name = os.path.basename(p)
+            with open(p, "rb") as a, open(q, "rb") as b, \
+                    open(tmp_path / "cli_turn" / name, "rb") as c:
+                assert a.read() == b.read() == c.read(), name
+    with open(turned[0][0], "rb") as a, open(turned[1][0], "rb") as b:
+        assert a.read() != b.read()  # turned half round, the wedge shows another side
     for k, paths in zip(frames, written):
         names = [os.path.basename(p) for p in paths]
         assert names == [f"f_{k:02d}.png", f"f_{k:02d}.depth.npy", f"f_{k:02d}.depth.png",
