@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -15,6 +16,7 @@
 #include "outputs.h"
 #include "tessera/simd.h"
 #include "tessera/tessera.h"
+#include "tessera/vectors.h"
 
 namespace tessera::cli {
 namespace {
@@ -76,6 +78,7 @@ void apply(const Overrides& o, Scene& s) {
     if (o.depth_func) s.options.depth_func = *o.depth_func;
     if (o.cull) s.options.cull = *o.cull;
     if (o.profile) s.options.profile = *o.profile;
+    if (o.arithmetic) s.options.arithmetic = *o.arithmetic;
     if (o.interpolation) s.options.interpolation = *o.interpolation;
     if (o.antialias) s.options.antialias = *o.antialias;
     for (Material& m : s.materials) {
@@ -210,6 +213,36 @@ int render(const RenderArgs& a) {
         for (const std::string& path : write_outputs(fb, scene, outputs, out))
             if (a.stats != StatsFormat::Json) fmt::print("wrote {}\n", path);
         print_stats(st, a.stats);
+        finish_stdout();
+    });
+}
+
+int vectors(const VectorsArgs& a) {
+    if (!a.check.empty()) {
+        VectorCheck c;
+        const int status = reported(a.check, [&] { c = check_vectors(a.check); });
+        if (status != 0) return status;
+        if (!c.mismatch.empty()) {
+            fmt::print(stderr, "tessera: vectors: mismatch: {}\n", c.mismatch);
+            return 1;
+        }
+        fmt::print("{}: {} vector lines, every output matches\n", a.check, c.lines);
+        return 0;
+    }
+    return reported(a.input, [&] {
+        if (a.input.empty() || a.output.empty())
+            throw Error("vectors: give a scene and -o DIR, or --check DIR");
+        std::vector<std::array<int, 2>> chunks;
+        for (const std::string& c : a.chunks) {
+            int x = 0, y = 0;
+            char comma = 0, rest = 0;
+            if (std::sscanf(c.c_str(), "%d%c%d%c", &x, &comma, &y, &rest) != 3 || comma != ',')
+                throw Error(fmt::format("--chunk {}: expected a chunk's column and row, X,Y", c));
+            chunks.push_back({x, y});
+        }
+        Scene scene = load_input(a.input, a.overrides);
+        const int n = write_vectors(scene, a.output, chunks);
+        fmt::print("wrote {} chunk folders of vectors into {}\n", n, a.output);
         finish_stdout();
     });
 }

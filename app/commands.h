@@ -5,6 +5,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "tessera/loaders.h"
 #include "tessera/options.h"
@@ -25,6 +26,7 @@ struct Overrides {
     std::optional<DepthFunc> depth_func;
     std::optional<CullMode> cull;
     std::optional<Profile> profile;
+    std::optional<Arithmetic> arithmetic;
     std::optional<Interpolation> interpolation;
     std::optional<Antialias> antialias;
     std::optional<TextureFilter> filter;  // every textured material's
@@ -56,7 +58,18 @@ struct BenchArgs {
     Overrides overrides;
 };
 
+// tessera vectors: the golden model's test vectors of a scene (`output`, chunks "X,Y"), or with
+// `check` their replay: 0 when every line matches, 1 naming the first that does not.
+struct VectorsArgs {
+    std::string input;
+    std::string output;
+    std::vector<std::string> chunks;
+    std::string check;
+    Overrides overrides;
+};
+
 int render(const RenderArgs&);
+int vectors(const VectorsArgs&);
 
 // A scene file, model or gallery:NAME with the overrides applied and validated, as render loads it.
 Scene load_render_input(const std::string& input, const Overrides& o);

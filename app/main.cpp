@@ -81,6 +81,8 @@ void add_overrides(CLI::App& cmd, cli::Overrides& o) {
              "every texture's level-of-detail rule");
     add_enum(cmd, "--profile", o.profile, {Profile::Thesis, Profile::GL},
              "OpenGL's lighting and fill rule");
+    add_enum(cmd, "--arithmetic", o.arithmetic, {Arithmetic::Float, Arithmetic::Fixed},
+             "the raster half's: fixed = the golden model, docs/fixed-point.md");
     add_enum(cmd, "--view", o.view,
              {ModelView::ThreeQuarter, ModelView::Front, ModelView::Back, ModelView::Left,
               ModelView::Right, ModelView::Top, ModelView::Bottom, ModelView::Iso},
@@ -176,6 +178,20 @@ int main(int argc, char** argv) {
     report->add_flag("!--no-sweep", rep.sweep, "leave out the chunk-size sweep (8..128)");
     add_overrides(*report, rep.overrides);
 
+    cli::VectorsArgs vec;
+    CLI::App* vectors = app.add_subcommand(
+        "vectors",
+        "write the golden model's per-stage test vectors of a scene (fixed arithmetic; "
+        "docs/fixed-point.md), or check a folder of them by replaying every line");
+    vectors->add_option("input", vec.input, "scene file (.json), model or gallery:NAME");
+    vectors->add_option("-o,--output", vec.output, "folder to write the vectors into");
+    vectors->add_option("--chunk", vec.chunks,
+                        "X,Y: only this chunk (grid column, row); repeatable (default: every "
+                        "chunk with a primitive)");
+    vectors->add_option("--check", vec.check,
+                        "replay the vectors in this folder; exit 1 naming the first mismatch");
+    add_overrides(*vectors, vec.overrides);
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -197,5 +213,6 @@ int main(int argc, char** argv) {
     if (*batch) return cli::batch(batch_args);
 
     if (*report) return cli::report(rep);
+    if (*vectors) return cli::vectors(vec);
     return cli::bench(b);
 }

@@ -20,3 +20,8 @@ if(BENCH_OSMESA_FOUND)
   target_compile_options(gl_spheres PRIVATE ${TESSERA_WARNINGS})
   target_link_libraries(gl_spheres PRIVATE PkgConfig::BENCH_OSMESA PNG::PNG)
 endif()
+
+# The golden model's images against the float pipeline's (docs/fixed-point.md).
+add_executable(fixed_compare fixed_compare.cpp)
+target_compile_options(fixed_compare PRIVATE ${TESSERA_WARNINGS})
+target_link_libraries(fixed_compare PRIVATE tessera)

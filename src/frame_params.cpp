@@ -88,6 +88,7 @@ RasterParams raster_params(const Scene& scene) {
         [](const Material& m) { return m.texture && m.sampler.mode != TextureMode::Off; });
     p.fragment_capacity = kFragmentPoolPerPixel * opt.chunk_size * opt.chunk_size;
     p.count_work = opt.counters;
+    p.fixed = opt.arithmetic == Arithmetic::Fixed;
     p.cache_size = opt.cache_size;
     p.cache_line = opt.cache_line;
     p.cache_ways = opt.cache_ways;

@@ -291,7 +291,7 @@ int hardware_threads() { return std::max(1, tbb::info::default_concurrency()); }
 }  // namespace
 
 Stats render_frame(const Scene& scene, const RenderOutputs& outputs, FrameMemory& m,
-                   FrameBuffer& fb) {
+                   FrameBuffer& fb, golden::VectorRecorder* vectors) {
     Stats total;
     const auto start = std::chrono::steady_clock::now();
     const Options& opt = scene.options;
@@ -326,6 +326,7 @@ Stats render_frame(const Scene& scene, const RenderOutputs& outputs, FrameMemory
         opt.shading,   opt.counters,
         opt.antialias, opt.interpolation};
     RasterParams rp = raster_params(scene);
+    rp.vectors = vectors;
     if (opt.counters) {
         m.figures.assign(static_cast<std::size_t>(rp.grid.count()), ChunkFigures{});
         m.chunk_lines.assign(static_cast<std::size_t>(rp.grid.count()), {});

@@ -19,9 +19,13 @@ struct FrameMemoryDeleter {
 using FrameMemoryPtr = std::unique_ptr<FrameMemory, FrameMemoryDeleter>;
 FrameMemoryPtr make_frame_memory();
 
+namespace golden {
+struct VectorRecorder;
+}
+
 // Renders `scene` (already validated) into `fb`, with the outputs asked for; returns the frame's
-// statistics.
+// statistics. Under fixed arithmetic, `vectors` (when set) records the chunks it wants.
 Stats render_frame(const Scene& scene, const RenderOutputs& outputs, FrameMemory& memory,
-                   FrameBuffer& fb);
+                   FrameBuffer& fb, golden::VectorRecorder* vectors = nullptr);
 
 }  // namespace tessera

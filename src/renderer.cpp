@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "pipeline.h"
+#include "tessera/error.h"
 
 namespace tessera {
 
@@ -24,6 +25,8 @@ const Stats& Renderer::render(const Scene& scene, FrameBuffer& out) {
 
 const Stats& Renderer::render(const Scene& scene, FrameBuffer& out, const RenderOutputs& outputs) {
     validate(scene, "scene");
+    if (scene.options.arithmetic == Arithmetic::Fixed && outputs.any())
+        throw Error("scene: options.arithmetic: fixed does not support outputs besides rgb");
     // More threads than cores is the caller's choice (Options::threads allows 1024): without
     // raising TBB's limit for the frame, TBB would run fewer and print a warning of its own.
     std::optional<tbb::global_control> allow;

@@ -46,6 +46,10 @@ enum class CullMode { None, Back, Front };
 // edges).
 enum class Profile { Thesis, GL };
 
+// The rasterization half's arithmetic after setup: the float pipeline, or the golden model's
+// integer fixed point (docs/fixed-point.md), bit-exact across compilers and thread counts.
+enum class Arithmetic { Float, Fixed };
+
 struct Options {
     int chunk_size = 32;  // pixels per chunk side: 8, 16, 32, 64 or 128 (section 4: 32)
     ClipMode clip = ClipMode::Clip;
@@ -55,6 +59,7 @@ struct Options {
     Interpolation interpolation = Interpolation::Perspective;
     Antialias antialias = Antialias::None;
     Profile profile = Profile::Thesis;
+    Arithmetic arithmetic = Arithmetic::Float;
     int threads = 0;  // worker threads for the frame; 0 = every core
     // The instrumented model (docs/architecture-model.md): count each stage's loop trips for
     // the operation table. Changes no bit of the image.
@@ -73,6 +78,7 @@ std::string_view to_string(CullMode);
 std::string_view to_string(Profile);
 std::string_view to_string(Interpolation);
 std::string_view to_string(Antialias);
+std::string_view to_string(Arithmetic);
 std::optional<ClipMode> parse_clip_mode(std::string_view);
 std::optional<Shading> parse_shading(std::string_view);
 std::optional<LightingModel> parse_lighting_model(std::string_view);
@@ -81,6 +87,7 @@ std::optional<CullMode> parse_cull_mode(std::string_view);
 std::optional<Profile> parse_profile(std::string_view);
 std::optional<Interpolation> parse_interpolation(std::string_view);
 std::optional<Antialias> parse_antialias(std::string_view);
+std::optional<Arithmetic> parse_arithmetic(std::string_view);
 
 // Checks ranges (chunk size, thread count); throws tessera::Error naming `where`.
 void validate(const Options&, const std::string& where);

@@ -6,35 +6,19 @@
 
 #include "model/texture_cache.h"
 #include "raster/raster_params.h"
+#include "raster/texture_sample.h"
 
 namespace tessera {
 namespace {
 
-// The sampler's index arithmetic (texture_sample.cpp): floor with the same clamp, the wraps.
+// The sampler's index arithmetic (texture_sample.cpp): floor with the same clamp (the wraps are
+// texture_sample.h's).
 int split(float x) {
     constexpr float kMaxCoord = 1073741824.0f;
     if (!(x > -kMaxCoord)) x = -kMaxCoord;
     if (x > kMaxCoord) x = kMaxCoord;
     const int i = static_cast<int>(x);
     return x < static_cast<float>(i) ? i - 1 : i;
-}
-
-int wrap(TextureWrap mode, int i, int size) {
-    if (i >= 0 && i < size) return i;
-    switch (mode) {
-        case TextureWrap::Repeat: {
-            const int r = i % size;
-            return r < 0 ? r + size : r;
-        }
-        case TextureWrap::Clamp: return i < 0 ? 0 : size - 1;
-        case TextureWrap::Mirror: {
-            int r = i % (2 * size);
-            if (r < 0) r += 2 * size;
-            r -= size;
-            return size - 1 - (r >= 0 ? r : -(1 + r));
-        }
-    }
-    return 0;
 }
 
 struct Reader {

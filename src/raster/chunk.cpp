@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "core/timer.h"
+#include "golden/fixed_chunk.h"
 #include "model/work_counts.h"
 #include "raster/blend.h"
 #include "raster/coverage.h"
@@ -243,6 +244,7 @@ void raster_chunk_work(const BinnedFrame& frame, const RasterParams& params, int
 
 void raster_chunk(const BinnedFrame& frame, const RasterParams& params, int chunk, ChunkScratch& cs,
                   const FrameTarget& fb, Stats& st) {
+    if (params.fixed) return golden::raster_chunk_fixed(frame, params, chunk, fb);
     if (!params.figures) return raster_chunk_work(frame, params, chunk, cs, fb, st);
     Stats own;  // the chunk's alone, for its figures
     double ms = 0;

@@ -32,14 +32,15 @@ const SamplePattern& sample_pattern(Antialias mode);
 // The farthest a sample of the mode lies from its pixel centre along x or y, 1/256 pixel.
 int sample_margin(Antialias mode);
 
-// The coverage mask of primitive p at pixel (px, py), given the edge values at its centre.
-inline CoverageMask coverage(const Primitive& p, const SamplePattern& s, std::int64_t e0,
+// The coverage mask of a primitive with edges `edge` at a pixel, given the edge values at its
+// centre.
+inline CoverageMask coverage(const EdgeFunction edge[3], const SamplePattern& s, std::int64_t e0,
                              std::int64_t e1, std::int64_t e2) {
     // E at a sample = E at the centre + the edge's gradient times the offset. The gradients
     // (dx, dy per pixel) are multiples of 256, so the sums are exact.
-    const std::int64_t ax0 = p.edge[0].dx >> kSubpixelBits, ay0 = p.edge[0].dy >> kSubpixelBits;
-    const std::int64_t ax1 = p.edge[1].dx >> kSubpixelBits, ay1 = p.edge[1].dy >> kSubpixelBits;
-    const std::int64_t ax2 = p.edge[2].dx >> kSubpixelBits, ay2 = p.edge[2].dy >> kSubpixelBits;
+    const std::int64_t ax0 = edge[0].dx >> kSubpixelBits, ay0 = edge[0].dy >> kSubpixelBits;
+    const std::int64_t ax1 = edge[1].dx >> kSubpixelBits, ay1 = edge[1].dy >> kSubpixelBits;
+    const std::int64_t ax2 = edge[2].dx >> kSubpixelBits, ay2 = edge[2].dy >> kSubpixelBits;
     CoverageMask mask = 0;
     for (int i = 0; i < s.count; ++i) {
         const std::int64_t s0 = e0 + ax0 * s.dx[i] + ay0 * s.dy[i];
@@ -48,6 +49,11 @@ inline CoverageMask coverage(const Primitive& p, const SamplePattern& s, std::in
         if ((s0 | s1 | s2) >= 0) mask = static_cast<CoverageMask>(mask | (1u << i));
     }
     return mask;
+}
+
+inline CoverageMask coverage(const Primitive& p, const SamplePattern& s, std::int64_t e0,
+                             std::int64_t e1, std::int64_t e2) {
+    return coverage(p.edge, s, e0, e1, e2);
 }
 
 }  // namespace tessera

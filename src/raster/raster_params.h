@@ -16,6 +16,9 @@
 namespace tessera {
 
 struct OutputTarget;
+namespace golden {
+struct VectorRecorder;
+}
 
 struct RasterParams {
     ChunkGrid grid;
@@ -36,6 +39,10 @@ struct RasterParams {
     ChunkFigures* figures = nullptr;
     std::vector<std::uint64_t>* chunk_lines = nullptr;
     int cache_size = 0, cache_line = 0, cache_ways = 0;
+    // Options::arithmetic fixed: every chunk runs the golden model (golden/fixed_chunk.h), which
+    // records its stages' test vectors into `vectors` when set (tessera vectors).
+    bool fixed = false;
+    golden::VectorRecorder* vectors = nullptr;
 
     bool antialiased() const { return pattern->count > 1; }
 };

@@ -41,30 +41,6 @@ inline int split(float x, float& frac) {
     return i;
 }
 
-// GL's wrap of a texel index into [0, size): repeat = fmod(i, size), clamp-to-edge =
-// clamp(i, 0, size - 1), mirrored repeat = (size - 1) - mirror(fmod(i, 2 size) - size) with
-// mirror(a) = a >= 0 ? a : -(1 + a).
-// A power-of-two size (most textures, every level of one) takes a mask instead of the division:
-// the same residue, for negative i too (two's complement).
-inline int wrap(TextureWrap mode, int i, int size) {
-    const bool pow2 = (size & (size - 1)) == 0;
-    switch (mode) {
-        case TextureWrap::Repeat: {
-            if (pow2) return i & (size - 1);
-            const int r = i % size;
-            return r < 0 ? r + size : r;
-        }
-        case TextureWrap::Clamp: return i < 0 ? 0 : (i >= size ? size - 1 : i);
-        case TextureWrap::Mirror: {
-            int r = pow2 ? i & (2 * size - 1) : i % (2 * size);
-            if (r < 0) r += 2 * size;
-            r -= size;
-            return size - 1 - (r >= 0 ? r : -(1 + r));
-        }
-    }
-    return 0;
-}
-
 // R, G, B, A as one vector of four floats (GCC's and Clang's vector extension: SSE2 on x86-64,
 // NEON on ARM), so that a texel is unpacked and filtered in a few instructions. Each lane is IEEE
 // single precision, as scalar code is: the same bits.

@@ -13,6 +13,30 @@
 
 namespace tessera {
 
+// GL's wrap of a texel index into [0, size): repeat = fmod(i, size), clamp-to-edge =
+// clamp(i, 0, size - 1), mirrored repeat = (size - 1) - mirror(fmod(i, 2 size) - size) with
+// mirror(a) = a >= 0 ? a : -(1 + a).
+// A power-of-two size (most textures, every level of one) takes a mask instead of the division:
+// the same residue, for negative i too (two's complement).
+inline int wrap(TextureWrap mode, int i, int size) {
+    const bool pow2 = (size & (size - 1)) == 0;
+    switch (mode) {
+        case TextureWrap::Repeat: {
+            if (pow2) return i & (size - 1);
+            const int r = i % size;
+            return r < 0 ? r + size : r;
+        }
+        case TextureWrap::Clamp: return i < 0 ? 0 : (i >= size ? size - 1 : i);
+        case TextureWrap::Mirror: {
+            int r = pow2 ? i & (2 * size - 1) : i % (2 * size);
+            if (r < 0) r += 2 * size;
+            r -= size;
+            return size - 1 - (r >= 0 ? r : -(1 + r));
+        }
+    }
+    return 0;
+}
+
 struct SampleCounters {
     std::uint64_t texels = 0;                       // texel reads, every probe of every filter
     std::uint64_t level_reads[kMaxMipLevels] = {};  // texel reads per mip level

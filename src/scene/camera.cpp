@@ -11,6 +11,7 @@
 
 #include "core/limits.h"
 #include "geometry/viewing.h"
+#include "scene/fixed_support.h"
 #include "scene/scene_mesh.h"
 #include "scene/unit_vector.h"
 #include "tessera/error.h"
@@ -207,6 +208,7 @@ void validate(const Scene& s, const std::string& where) {
                 fail(fmt::format("point {} index {} out of range (mesh has {} vertices)", p,
                                  m.points[p], nv));
     }
+    validate_fixed_support(s, where);
 }
 
 }  // namespace tessera

@@ -40,8 +40,13 @@ constexpr NameTable<Antialias, 3> kAntialias{{{Antialias::None, "none"},
                                               {Antialias::ABuffer8, "abuffer8"},
                                               {Antialias::ABuffer16, "abuffer16"}}};
 
+constexpr NameTable<Arithmetic, 2> kArithmetic{
+    {{Arithmetic::Float, "float"}, {Arithmetic::Fixed, "fixed"}}};
+
 }  // namespace
 
+std::string_view to_string(Arithmetic v) { return name_of(kArithmetic, v); }
+std::optional<Arithmetic> parse_arithmetic(std::string_view s) { return value_of(kArithmetic, s); }
 std::string_view to_string(Antialias v) { return name_of(kAntialias, v); }
 std::optional<Antialias> parse_antialias(std::string_view s) { return value_of(kAntialias, s); }
 std::string_view to_string(Interpolation v) { return name_of(kInterpolation, v); }

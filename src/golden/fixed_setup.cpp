@@ -1,0 +1,98 @@
+// Golden model, end of triangle setup (section 4.1): the float plane equations of a Primitive to
+// the fixed-point FixedPrimitive every later stage reads. The only stage with floating point: each
+// conversion scales a float by a power of two (exact) and rounds it to the nearest integer, ties
+// to even (llrint in the default rounding mode).
+#include <algorithm>
+#include <cmath>
+
+#include "golden/fixed_stages.h"
+
+namespace tessera::golden {
+namespace {
+
+// v 2^shift rounded, saturated to [-limit, limit] (NaN: 0); `saturated` is set when either
+// happened.
+std::int64_t to_fixed(double v, int shift, std::int64_t limit, std::int32_t& saturated) {
+    const double d = std::ldexp(v, shift);
+    if (!(d == d)) {
+        saturated = 1;
+        return 0;
+    }
+    const double l = static_cast<double>(limit);
+    if (d > l || d < -l) {
+        saturated = 1;
+        return d > 0 ? limit : -limit;
+    }
+    return std::llrint(d);
+}
+
+FixedPlane plane(const PlaneEquation& p, int shift, std::int32_t& saturated) {
+    return {to_fixed(p.a, shift, kMaxGradient, saturated),
+            to_fixed(p.b, shift, kMaxGradient, saturated),
+            to_fixed(p.c, shift, kMaxValue, saturated)};
+}
+
+std::int32_t lod_fixed(float v) {
+    return static_cast<std::int32_t>(
+        std::llrint(std::ldexp(std::clamp(v, -4096.0f, 4096.0f), kLodBits)));
+}
+
+}  // namespace
+
+SetupInput setup_input(const Primitive& p, std::span<const RasterMaterial> materials) {
+    SetupInput in;
+    in.primitive = p;
+    const RasterMaterial& m = materials[p.material];
+    if (p.textured && m.texture) {
+        FixedTexture& t = in.texture;
+        t.width = m.texture->width();
+        t.height = m.texture->height();
+        t.levels = m.texture->levels();
+        t.filter = static_cast<std::int32_t>(m.sampler.filter);
+        t.wrap_s = static_cast<std::int32_t>(m.sampler.wrap_s);
+        t.wrap_t = static_cast<std::int32_t>(m.sampler.wrap_t);
+        t.mode = static_cast<std::int32_t>(m.sampler.mode);
+        in.lod_bias = m.sampler.lod_bias;
+        in.min_lod = m.sampler.min_lod;
+        in.max_lod = m.sampler.max_lod;
+    }
+    return in;
+}
+
+FixedPrimitive fixed_setup(const SetupInput& in) {
+    const Primitive& p = in.primitive;
+    FixedPrimitive f;
+    for (int i = 0; i < 3; ++i) f.edge[i] = p.edge[i];
+    f.xmin = p.xmin, f.ymin = p.ymin, f.xmax = p.xmax, f.ymax = p.ymax, f.ox = p.ox, f.oy = p.oy;
+    f.z = plane(p.z, kDepthBits + kPlaneExtraBits, f.saturated);
+    // 2^s: the bound on |1/w| over the box (one pixel more each way for the samples) just below
+    // 1, so that 1/w keeps 30 significant bits at its largest and every attribute/w shares it.
+    const double bound = std::abs(static_cast<double>(p.inv_w.c)) +
+                         std::abs(static_cast<double>(p.inv_w.a)) * (p.xmax - p.ox + 1) +
+                         std::abs(static_cast<double>(p.inv_w.b)) * (p.ymax - p.oy + 1);
+    int e = 0;
+    if (bound > 0 && std::isfinite(bound))
+        std::frexp(bound, &e);
+    else
+        f.saturated = 1;
+    const int shift = kPerspectiveBits + kPlaneExtraBits - e;
+    f.q = plane(p.inv_w, shift, f.saturated);
+    f.flat = p.flat, f.textured = p.textured, f.transparent = p.transparent;
+    for (int k = 0; k < 4; ++k) {
+        if (p.flat)
+            f.flat_colour[k] =
+                std::llrint(std::ldexp(std::clamp(p.flat_colour[k], 0.0f, 1.0f), kColourBits));
+        else
+            f.colour_w[k] = plane(p.colour_w[k], shift, f.saturated);
+    }
+    if (p.textured) {
+        for (int k = 0; k < 2; ++k) f.uv_w[k] = plane(p.uv_w[k], shift, f.saturated);
+        f.texture = in.texture;
+        f.texture.lod_bias = lod_fixed(in.lod_bias);
+        f.texture.min_lod = lod_fixed(in.min_lod);
+        f.texture.max_lod = lod_fixed(in.max_lod);
+    }
+    return f;
+}
+
+}  // namespace tessera::golden

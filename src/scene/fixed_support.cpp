@@ -1,0 +1,30 @@
+// The golden model's feature set, checked on a scene.
+#include "scene/fixed_support.h"
+
+#include <fmt/format.h>
+
+#include "tessera/error.h"
+
+namespace tessera {
+
+void validate_fixed_support(const Scene& s, const std::string& where) {
+    if (s.options.arithmetic != Arithmetic::Fixed) return;
+    const auto refuse = [&](const std::string& what) {
+        throw Error(fmt::format("{}: options.arithmetic: fixed does not support {}", where, what));
+    };
+    if (s.options.counters) refuse("counters (the instrumented model counts the float stages)");
+    for (std::size_t i = 0; i < s.materials.size(); ++i) {
+        const Material& m = s.materials[i];
+        const Shading sh = m.shading.value_or(s.options.shading);
+        if (sh == Shading::Phong || sh == Shading::FastPhong)
+            refuse(
+                fmt::format("{} shading (materials[{}]; flat and gouraud only)", to_string(sh), i));
+        if (!m.texture || m.sampler.mode == TextureMode::Off) continue;
+        if (m.sampler.filter == TextureFilter::Anisotropic)
+            refuse(fmt::format("the anisotropic filter (materials[{}])", i));
+        if (m.sampler.lod == LodRule::Primitive)
+            refuse(fmt::format("the primitive level-of-detail rule (materials[{}])", i));
+    }
+}
+
+}  // namespace tessera

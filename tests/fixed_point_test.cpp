@@ -1,0 +1,278 @@
+// The golden model (docs/fixed-point.md): hand-worked fixed-point values of one triangle from the
+// formats' formulas, images within the per-stage error bounds of the float pipeline's, the same
+// bits for every thread count and chunk size, and test vectors that replay (and fail when one bit
+// of a recorded output is flipped).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "golden/fixed_stages.h"
+#include "raster/setup.h"
+#include "tessera/tessera.h"
+#include "tessera/vectors.h"
+#include "test_util.h"
+
+namespace tessera {
+namespace {
+
+using namespace golden;
+
+// A triangle through setup: vertices at pixel centres, attributes at the vertices.
+struct Made {
+    Primitive p;
+    FixedPrimitive f;
+};
+
+Made make(const ScreenVertex v[3], const VertexAttributes a[3], Interpolation interp) {
+    SetupParams sp;
+    sp.width = sp.height = 128;
+    sp.interpolation = interp;
+    Made m;
+    EXPECT_EQ(setup_triangle(v, a, nullptr, nullptr, sp, m.p), SetupResult::Ok);
+    m.p.material = 0;
+    RasterMaterial material;
+    m.f = fixed_setup(setup_input(m.p, std::span(&material, 1)));
+    return m;
+}
+
+// The right triangle (0.5, 0.5), (64.5, 0.5), (0.5, 64.5): its planes' gradients are 1/64 of the
+// attribute's differences, exact in binary, so every format's formula can be worked by hand.
+TEST(FixedPoint, HandWorkedDepthAndColourOfOneTriangle) {
+    const ScreenVertex v[3] = {
+        {0.5f, 0.5f, 0.25f, 1}, {64.5f, 0.5f, 0.75f, 1}, {0.5f, 64.5f, 0.5f, 1}};
+    VertexAttributes a[3] = {};
+    a[0].colour = {0.0f, 1.0f, 0.2f, 1};
+    a[1].colour = {1.0f, 0.0f, 0.2f, 1};
+    a[2].colour = {0.5f, 0.0f, 0.2f, 1};
+    const Made m = make(v, a, Interpolation::Affine);
+    const SamplePattern& centre = sample_pattern(Antialias::None);
+    const SamplePattern& grid = sample_pattern(Antialias::ABuffer16);
+    for (const auto& [px, py] : {std::pair{0, 0}, {10, 20}, {3, 50}, {40, 7}}) {
+        // z = 0.25 + 0.5 x/64 + 0.25 y/64 at the centre, x, y from vertex 0; depth 1.0 = 2^24.
+        const double z = 0.25 + 0.5 * px / 64.0 + 0.25 * py / 64.0;
+        const DepthResult d =
+            fixed_depth_check(m.f, centre, DepthFunc::Less, false, px, py, 0, kDepthOne);
+        EXPECT_EQ(d.z, std::llround(z * 16777216.0)) << px << "," << py;
+        EXPECT_TRUE(d.pass);
+        // At a sample (dx, dy)/256 from the centre: the same formula there.
+        for (int s = 0; s < 16; ++s) {
+            const double zs = z + (0.5 * grid.dx[s] + 0.25 * grid.dy[s]) / (64.0 * 256.0);
+            EXPECT_EQ(fixed_depth_check(m.f, grid, DepthFunc::Always, false, px, py, s, 0).z,
+                      std::llround(zs * 16777216.0))
+                << px << "," << py << " sample " << s;
+        }
+        // Colour, 1.0 = 2^16, rounded: r = x/64 + 0.5 y/64, g = 1 - x/64 - y/64, b = 0.2.
+        const double r = px / 64.0 + 0.5 * py / 64.0, g = 1.0 - px / 64.0 - py / 64.0;
+        const FixedColour c = fixed_shade(m.f, px, py);
+        EXPECT_EQ(c.c[0], std::llround(r * 65536.0)) << px << "," << py;
+        EXPECT_EQ(c.c[1], std::llround(g * 65536.0)) << px << "," << py;
+        // 0.2f is not 0.2: the float vertex colour, whose plane is constant, rounded once.
+        EXPECT_EQ(c.c[2], std::llround(static_cast<double>(0.2f) * 65536.0));
+        // And to 8 bits as the frame buffer rounds: (c 255 + 2^15) >> 16.
+        const Rgb8 b = fixed_resolve(std::span(&c, 1));
+        EXPECT_EQ(b.r, static_cast<std::int64_t>(std::llround(r * 65536.0) * 255 + 32768) >> 16);
+    }
+    // Perspective: w = 1, 2, 4 at the vertices. The exact perspective-correct colour
+    // (sum of l_i c_i / w_i over sum of l_i / w_i, l the affine weights) within the shading
+    // stage's bound, one unit of 2^-16.
+    const ScreenVertex vp[3] = {
+        {0.5f, 0.5f, 0.25f, 1.0f}, {64.5f, 0.5f, 0.75f, 0.5f}, {0.5f, 64.5f, 0.5f, 0.25f}};
+    const Made mp = make(vp, a, Interpolation::Perspective);
+    for (const auto& [px, py] : {std::pair{1, 1}, {10, 20}, {30, 30}, {60, 2}}) {
+        const double l1 = px / 64.0, l2 = py / 64.0, l0 = 1 - l1 - l2;
+        const double q = l0 * 1.0 + l1 * 0.5 + l2 * 0.25;
+        const double r = (l0 * 0.0 * 1.0 + l1 * 1.0 * 0.5 + l2 * 0.5 * 0.25) / q;
+        EXPECT_LE(std::abs(static_cast<double>(fixed_shade(mp.f, px, py).c[0]) - r * 65536.0), 1.0)
+            << px << "," << py;
+    }
+}
+
+// The per-stage bounds of docs/fixed-point.md, in colour units (1.0 = full scale), from the
+// formats' bits.
+struct Bound {
+    double colour = 0;
+    int layers = 0;  // transparent fragments a sample composites at most
+};
+
+double texture_error(int side, TextureFilter filter) {
+    // A bilinear weight: rounded to 1/256 (half a unit), and u's error (2^-16 texture units,
+    // from its rounding and the planes') times the level's side; two axes, and the division to
+    // 2^-16 at the end.
+    const double weight = 0.5 / (1 << kSubtexelBits) + side / double(1 << kUvBits);
+    double e = 2 * weight + 0.5 / double(kColourOne);
+    // Trilinear: lambda truncated to 2^-8, the bias rounded to 2^-9, the derivatives' relative
+    // error (side 2^-16 per texel) through log2: the level weight's error, times at most 1.
+    if (filter == TextureFilter::Trilinear)
+        e += 1.0 / (1 << kLodBits) + 0.5 / (1 << kLodBits) + 1.5 * side / double(1 << kUvBits);
+    return e;
+}
+
+Bound scene_bound(const Scene& s) {
+    Bound b;
+    b.colour = 1.0 / double(kColourOne);  // shading: rounding and the planes, one unit of 2^-16
+    double texture = 0;
+    for (const Material& m : s.materials) {
+        if (!m.texture || m.sampler.mode == TextureMode::Off) continue;
+        texture = std::max(texture, texture_error(std::max(m.texture->width(), m.texture->height()),
+                                                  m.sampler.filter));
+    }
+    b.colour += texture;
+    return b;
+}
+
+// Bytes: each layer's alpha rounded to 8 bits moves its colour by half a unit of 1/255, the
+// float pipeline's own rounding (2^-18 is generous), and the last rounding to 8 bits.
+int byte_bound(const Bound& b) {
+    return static_cast<int>(
+               std::floor(255.0 * (b.colour + std::ldexp(1.0, -18)) + 0.5 * b.layers)) +
+           1;
+}
+
+FrameBuffer render(Scene s, Arithmetic arithmetic, int chunk = 32, int threads = 0) {
+    s.options.arithmetic = arithmetic;
+    s.options.chunk_size = chunk;
+    s.options.threads = threads;
+    Renderer r;
+    FrameBuffer fb;
+    r.render(s, fb);
+    return fb;
+}
+
+// The gallery's scenes that fixed arithmetic supports, and the cone anti-aliased.
+std::vector<GalleryScene> supported_scenes(int w, int h) {
+    std::vector<GalleryScene> out;
+    for (GalleryScene& g : gallery(w, h)) {
+        bool ok = true;
+        for (const Material& m : g.scene.materials)
+            ok = ok && m.shading.value_or(g.scene.options.shading) != Shading::Phong &&
+                 m.shading.value_or(g.scene.options.shading) != Shading::FastPhong;
+        if (ok) out.push_back(std::move(g));
+    }
+    for (const GalleryScene& g : std::vector<GalleryScene>(out))
+        if (g.name == "fig5_2_cone" || g.name == "fig5_3_transparent_quad") {
+            GalleryScene aa = g;
+            aa.name += "_abuffer16";
+            aa.scene.options.antialias = Antialias::ABuffer16;
+            out.push_back(aa);
+        }
+    return out;
+}
+
+TEST(FixedPoint, ImagesWithinThePerStageBoundOfFloat) {
+    int checked = 0;
+    for (const GalleryScene& g : supported_scenes(96, 72)) {
+        Bound b = scene_bound(g.scene);
+        for (const Material& m : g.scene.materials) b.layers += m.alpha < 1.0f ? 1 : 0;
+        const int bound = byte_bound(b);
+        const FrameBuffer f = render(g.scene, Arithmetic::Float);
+        const FrameBuffer x = render(g.scene, Arithmetic::Fixed);
+        int worst = 0;
+        double worst_depth = 0;
+        for (std::size_t i = 0; i < f.rgba.size(); ++i)
+            worst = std::max(worst, std::abs(int(f.rgba[i]) - int(x.rgba[i])));
+        // Depth: half a unit of 2^-24 in fixed, the float plane's own rounding (a few units):
+        // a depth test can only decide differently between surfaces as close as that.
+        for (std::size_t i = 0; i < f.depth.size(); ++i)
+            worst_depth = std::max(worst_depth, double(std::abs(f.depth[i] - x.depth[i])));
+        EXPECT_LE(worst, bound) << g.name;
+        EXPECT_LE(worst_depth, std::ldexp(1.0, -20)) << g.name;
+        ++checked;
+    }
+    EXPECT_GE(checked, 8);
+}
+
+TEST(FixedPoint, BitIdenticalAcrossThreadsAndChunkSizes) {
+    for (const GalleryScene& g : supported_scenes(67, 45)) {  // partial chunks at the edges
+        const FrameBuffer ref = render(g.scene, Arithmetic::Fixed, 32, 1);
+        for (const auto& [chunk, threads] : {std::pair{8, 2}, {16, 3}, {128, 1}, {64, 7}}) {
+            const FrameBuffer fb = render(g.scene, Arithmetic::Fixed, chunk, threads);
+            ASSERT_EQ(fb.rgba, ref.rgba) << g.name << " chunk " << chunk << " threads " << threads;
+            ASSERT_EQ(fb.depth, ref.depth) << g.name << " chunk " << chunk;
+        }
+    }
+}
+
+TEST(FixedPoint, UnsupportedOptionsAreOneLineErrors) {
+    Scene s = gallery(32, 24).front().scene;
+    s.options.arithmetic = Arithmetic::Fixed;
+    s.options.shading = Shading::Phong;
+    for (Material& m : s.materials) m.shading.reset();
+    FrameBuffer fb;
+    Renderer r;
+    EXPECT_EQ(error_message([&] { r.render(s, fb); }),
+              "scene: options.arithmetic: fixed does not support phong shading (materials[0]; "
+              "flat and gouraud only)");
+}
+
+int cli(const std::string& args) {
+    const int raw =
+        std::system((std::string(TESSERA_CLI) + " " + args + " >/dev/null 2>&1").c_str());
+    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+}
+
+// Flips the lowest bit of the last output of the first line of `file`; returns that line's number.
+int flip_first_output(const std::string& file) {
+    std::ifstream in(file);
+    std::vector<std::string> lines;
+    for (std::string l; std::getline(in, l);) lines.push_back(l);
+    in.close();
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+        if (lines[i].empty() || lines[i][0] == '#') continue;
+        std::string& l = lines[i];
+        const std::size_t end = l.find_last_not_of(' ');
+        const char c = l[end];
+        const int digit = c <= '9' ? c - '0' : c - 'a' + 10;
+        l[end] = "0123456789abcdef"[digit ^ 1];
+        std::ofstream out(file);
+        for (const std::string& k : lines) out << k << "\n";
+        return static_cast<int>(i + 1);
+    }
+    return 0;
+}
+
+TEST(FixedPoint, VectorsReplayAndAFlippedBitFails) {
+    // The transparent quad over the textured stone, anti-aliased: every stage has lines.
+    Scene s = gallery(48, 40)[1].scene;
+    ASSERT_EQ(gallery(48, 40)[1].name, "fig5_3_transparent_quad");
+    s.options.antialias = Antialias::ABuffer8;
+    s.options.chunk_size = 16;
+    const std::string dir = make_temp_dir() + "/vectors";
+    ASSERT_EQ(write_vectors(s, dir, {{1, 1}}), 1);
+    const VectorCheck ok = check_vectors(dir);
+    EXPECT_EQ(ok.mismatch, "");
+    EXPECT_GT(ok.lines, 1000u);
+    for (const char* stage : {"setup", "coverage", "depth_check", "shade", "texture_level",
+                              "texel_address", "texture_filter", "blend", "resolve"}) {
+        std::ifstream f(dir + "/chunk_1_1/" + stage + ".txt");
+        std::string l;
+        int data = 0;
+        while (std::getline(f, l)) data += !l.empty() && l[0] != '#';
+        EXPECT_GT(data, 0) << stage;
+    }
+    for (const char* stage : {"depth_check", "texture_filter", "blend"}) {
+        const std::string copy = make_temp_dir() + "/v";
+        std::filesystem::copy(dir, copy, std::filesystem::copy_options::recursive);
+        const std::string file = copy + "/chunk_1_1/" + stage + ".txt";
+        const int line = flip_first_output(file);
+        const VectorCheck bad = check_vectors(copy);
+        EXPECT_EQ(bad.mismatch.rfind(file + ":" + std::to_string(line) + ": " + stage, 0), 0u)
+            << bad.mismatch;
+        if (std::string(stage) == "blend") {
+            EXPECT_EQ(cli("vectors --check " + copy), 1);
+            EXPECT_EQ(cli("vectors --check " + dir), 0);
+        }
+    }
+    EXPECT_EQ(cli("render gallery:highlight_gouraud_phong --width 16 --height 16 --arithmetic "
+                  "fixed -o " +
+                  make_temp_dir() + "/x.png"),
+              2);
+}
+
+}  // namespace
+}  // namespace tessera
