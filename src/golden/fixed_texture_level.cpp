@@ -1,5 +1,5 @@
 // Golden model, texture level determination (section 4.3): u, v at the pixel centre from their
-// planes over 1/w's (2^-16), and lambda = log2 rho with OpenGL's rho (the longer of the
+// planes over 1/w's (2^-24), and lambda = log2 rho with OpenGL's rho (the longer of the
 // footprint's two axes in level-0 texels) from the exact derivatives of the planes' ratio,
 // d/dx (U / Q) = (dU/dx - u dQ/dx) / Q, in integers: an integer log2 (7 bits of fraction of
 // log2 rho^2, truncated), the sampler's bias and clamp.
@@ -10,7 +10,7 @@
 namespace tessera::golden {
 namespace {
 
-// Texture coordinates and derivatives are kept within +-2^40 (2^24 textures' widths, 2^-16
+// Texture coordinates and derivatives are kept within +-2^40 (2^16 textures' widths, 2^-24
 // units): the products below then stay inside 128 bits.
 constexpr std::int64_t kMaxUv = std::int64_t{1} << 40;
 
@@ -59,7 +59,7 @@ FixedFootprint fixed_texture_level(const FixedPrimitive& p, int px, int py) {
         };
         const Int128 dux = d(U.a, Q.a, f.u) * t.width, dvx = d(V.a, Q.a, f.v) * t.height;
         const Int128 duy = d(U.b, Q.b, f.u) * t.width, dvy = d(V.b, Q.b, f.v) * t.height;
-        const Int128 rho2 = std::max(dux * dux + dvx * dvx, duy * duy + dvy * dvy);  // 2^-32
+        const Int128 rho2 = std::max(dux * dux + dvx * dvx, duy * duy + dvy * dvy);  // 2^-48
         if (rho2 > 0) lambda = log2_fixed(rho2, kLodBits - 1) - (2 * kUvBits << (kLodBits - 1));
     }
     f.lambda = std::clamp<std::int64_t>(lambda + t.lod_bias, t.min_lod, t.max_lod);

@@ -10,8 +10,8 @@
 namespace tessera::golden {
 namespace {
 
-// Texel coordinates are clamped to +-2^30 texels (2^-16 units) as the float sampler clamps them.
-constexpr std::int64_t kMaxTexel = std::int64_t{1} << 46;
+// Texel coordinates are clamped to +-2^30 texels as the float sampler clamps them.
+constexpr std::int64_t kMaxTexel = std::int64_t{1} << (30 + kUvBits);
 
 int level_side(int side, int level) { return std::max(1, side >> level); }
 
@@ -19,7 +19,7 @@ int level_side(int side, int level) { return std::max(1, side >> level); }
 // u size - 1/2 with the weight toward the second in 1/256.
 void axis(std::int64_t u, int size, TextureWrap wrap_mode, bool linear, std::int32_t& i0,
           std::int32_t& i1, std::int32_t& w) {
-    const std::int64_t t = std::clamp(u * size, -kMaxTexel, kMaxTexel);  // 2^-16 texels
+    const std::int64_t t = std::clamp(u * size, -kMaxTexel, kMaxTexel);  // 2^-24 texels
     if (!linear) {
         i0 = i1 = wrap(wrap_mode, static_cast<int>(t >> kUvBits), size);
         w = 0;

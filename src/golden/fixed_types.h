@@ -22,7 +22,7 @@ inline constexpr std::int64_t kDepthOne = std::int64_t{1} << kDepthBits;
 inline constexpr int kPerspectiveBits = 30;
 inline constexpr int kColourBits = 16;  // colour channels: unsigned, 1.0 = 2^16
 inline constexpr std::int64_t kColourOne = std::int64_t{1} << kColourBits;
-inline constexpr int kUvBits = 16;       // texture coordinates: signed, 1.0 = 2^16
+inline constexpr int kUvBits = 24;       // texture coordinates: signed, 1.0 = 2^24
 inline constexpr int kSubtexelBits = 8;  // bilinear weights: 1/256 texel
 inline constexpr int kLodBits = 8;       // lambda: signed, 1.0 = 2^8
 inline constexpr int kAlphaMax = 255;    // blending's alpha: 8 bits, 255 = opaque
@@ -102,7 +102,7 @@ struct FixedColour {
     std::int64_t c[4] = {0, 0, 0, 0};
 };
 
-// Where texture level determination puts a pixel: u, v (2^-16) and lambda (2^-8).
+// Where texture level determination puts a pixel: u, v (2^-24) and lambda (2^-8).
 struct FixedFootprint {
     std::int64_t u = 0, v = 0, lambda = 0;
 };
