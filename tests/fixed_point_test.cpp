@@ -117,15 +117,18 @@ struct Bound {
 };
 
 double texture_error(int side, TextureFilter filter) {
-    // A bilinear weight: rounded to 1/256 (half a unit), and u's error (one unit of 2^-24 from
-    // its rounding and the planes') times the level's side; two axes, and the division to 2^-16
-    // at the end.
-    const double weight = 0.5 / (1 << kSubtexelBits) + side / double(1 << kUvBits);
+    // u's error in texture units: half a unit of 2^-24 from its rounding, and the planes'
+    // rounding (2^13 raw units at most) over 1/w (at least 2^45 r raw, r = the least over the
+    // most 1/w in the primitive's box), times 1 + |u|: below 2^-16 when (1 + |u|) / r <= 2^15.
+    const double du = std::ldexp(1.0, -16);
+    // A bilinear weight: rounded to 1/256 (half a unit), plus u's error times the level's side;
+    // two axes, each moving the value by at most the weight's error; the division to 2^-16.
+    const double weight = 0.5 / (1 << kSubtexelBits) + side * du;
     double e = 2 * weight + 0.5 / double(kColourOne);
-    // Trilinear: lambda truncated to 2^-8, the bias rounded to 2^-9, the derivatives' relative
-    // error (side 2^-24 per texel) through log2: the level weight's error, times at most 1.
+    // Trilinear: lambda truncated to 2^-8, the bias rounded to 2^-9, and log2 of rho's relative
+    // error (side du for rho >= 1 texel) over ln 2: the level weight's error, times at most 1.
     if (filter == TextureFilter::Trilinear)
-        e += 1.0 / (1 << kLodBits) + 0.5 / (1 << kLodBits) + 1.5 * side / double(1 << kUvBits);
+        e += 1.0 / (1 << kLodBits) + 0.5 / (1 << kLodBits) + 1.5 * side * du;
     return e;
 }
 
