@@ -57,55 +57,45 @@ void walk_address(TexelAddress& a, F&& f) {
     f(a.level_weight);
 }
 
-std::vector<std::int64_t> encode_setup(SetupInput in) {
+namespace {
+
+// A value's fields, walked by `walk(value, f)`, to integers and back.
+template <typename T, typename Walk>
+std::vector<std::int64_t> encode_all(T value, Walk&& walk) {
     std::vector<std::int64_t> v;
-    walk_setup(in, [&](auto& x) { v.push_back(encode(x)); });
+    walk(value, [&](auto& x) { v.push_back(encode(x)); });
     return v;
 }
 
+template <typename T, typename Walk>
+T decode_all(std::span<const std::int64_t> v, bool& ok, Walk&& walk) {
+    T value{};
+    std::size_t i = 0;
+    walk(value, [&](auto& x) {
+        if (i < v.size()) decode(x, v[i]);
+        ++i;
+    });
+    ok = i == v.size();
+    return value;
+}
+
+const auto kSetup = [](SetupInput& in, auto&& f) { walk_setup(in, f); };
+const auto kPrimitive = [](FixedPrimitive& p, auto&& f) { p.fields(f); };
+const auto kAddress = [](TexelAddress& a, auto&& f) { walk_address(a, f); };
+
+}  // namespace
+
+std::vector<std::int64_t> encode_setup(SetupInput in) { return encode_all(in, kSetup); }
 SetupInput decode_setup(std::span<const std::int64_t> v, bool& ok) {
-    SetupInput in;
-    std::size_t i = 0;
-    walk_setup(in, [&](auto& x) {
-        if (i < v.size()) decode(x, v[i]);
-        ++i;
-    });
-    ok = i == v.size();
-    return in;
+    return decode_all<SetupInput>(v, ok, kSetup);
 }
-
-std::vector<std::int64_t> encode_primitive(FixedPrimitive p) {
-    std::vector<std::int64_t> v;
-    p.fields([&](auto& x) { v.push_back(encode(x)); });
-    return v;
-}
-
+std::vector<std::int64_t> encode_primitive(FixedPrimitive p) { return encode_all(p, kPrimitive); }
 FixedPrimitive decode_primitive(std::span<const std::int64_t> v, bool& ok) {
-    FixedPrimitive p;
-    std::size_t i = 0;
-    p.fields([&](auto& x) {
-        if (i < v.size()) decode(x, v[i]);
-        ++i;
-    });
-    ok = i == v.size();
-    return p;
+    return decode_all<FixedPrimitive>(v, ok, kPrimitive);
 }
-
-std::vector<std::int64_t> encode_address(TexelAddress a) {
-    std::vector<std::int64_t> v;
-    walk_address(a, [&](auto& x) { v.push_back(encode(x)); });
-    return v;
-}
-
+std::vector<std::int64_t> encode_address(TexelAddress a) { return encode_all(a, kAddress); }
 TexelAddress decode_address(std::span<const std::int64_t> v, bool& ok) {
-    TexelAddress a;
-    std::size_t i = 0;
-    walk_address(a, [&](auto& x) {
-        if (i < v.size()) decode(x, v[i]);
-        ++i;
-    });
-    ok = i == v.size();
-    return a;
+    return decode_all<TexelAddress>(v, ok, kAddress);
 }
 
 namespace {
