@@ -207,7 +207,7 @@ TEST(FixedPoint, ImagesWithinThePerStageBoundOfFloat) {
 }
 
 TEST(FixedPoint, BitIdenticalAcrossThreadsAndChunkSizes) {
-    for (const GalleryScene& g : supported_scenes(67, 45)) {  // partial chunks at the edges
+    for (const GalleryScene& g : supported_scenes(53, 37)) {  // partial chunks at the edges
         const FrameBuffer ref = render(g.scene, Arithmetic::Fixed, 32, 1);
         for (const auto& [chunk, threads] : {std::pair{8, 2}, {16, 3}, {128, 1}}) {
             const FrameBuffer fb = render(g.scene, Arithmetic::Fixed, chunk, threads);

@@ -51,11 +51,11 @@ FixedFootprint fixed_texture_level(const FixedPrimitive& p, int px, int py) {
         q *= sign;
         const FixedPlane U = signed_plane(p.uv_w[0], sign), V = signed_plane(p.uv_w[1], sign);
         const FixedPlane Q = signed_plane(p.q, sign);
-        f.u = clamp_uv(div_round(static_cast<Int128>(U.at(dx, dy)) << kUvBits, q));
-        f.v = clamp_uv(div_round(static_cast<Int128>(V.at(dx, dy)) << kUvBits, q));
+        f.u = clamp_uv(div_round(static_cast<Int128>(U.at(dx, dy)) * (Int128{1} << kUvBits), q));
+        f.v = clamp_uv(div_round(static_cast<Int128>(V.at(dx, dy)) * (Int128{1} << kUvBits), q));
         const auto d = [&](std::int64_t ua, std::int64_t qa, std::int64_t u) {
             return static_cast<Int128>(clamp_uv(
-                div_round((static_cast<Int128>(ua) << kUvBits) - static_cast<Int128>(u) * qa, q)));
+                div_round(static_cast<Int128>(ua) * (Int128{1} << kUvBits) - static_cast<Int128>(u) * qa, q)));
         };
         const Int128 dux = d(U.a, Q.a, f.u) * t.width, dvx = d(V.a, Q.a, f.v) * t.height;
         const Int128 duy = d(U.b, Q.b, f.u) * t.width, dvy = d(V.b, Q.b, f.v) * t.height;
