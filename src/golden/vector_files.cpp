@@ -70,7 +70,7 @@ int write_vectors(const Scene& input, const std::string& dir,
     rec.chunks.resize(static_cast<std::size_t>(grid.count()));
     for (const auto& c : chunks) {
         if (c[0] < 0 || c[0] >= grid.columns || c[1] < 0 || c[1] >= grid.rows)
-            throw Error(fmt::format("--chunk {},{}: outside the {} x {} chunks of the frame", c[0],
+            throw Error(fmt::format("chunk {},{}: outside the {} x {} chunks of the frame", c[0],
                                     c[1], grid.columns, grid.rows));
         rec.chunks[static_cast<std::size_t>(c[1] * grid.columns + c[0])].wanted = true;
     }
@@ -269,6 +269,7 @@ VectorCheck check_vectors(const std::string& dir) {
         if (e.is_directory() && e.path().filename().string().rfind("chunk_", 0) == 0)
             folders.push_back(e.path());
     if (ec) throw Error(fmt::format("{}: cannot read folder: {}", dir, ec.message()));
+    if (folders.empty()) throw Error(fmt::format("{}: no chunk_X_Y folders of vectors", dir));
     std::sort(folders.begin(), folders.end());
     VectorCheck result;
     for (const fs::path& folder : folders) {
