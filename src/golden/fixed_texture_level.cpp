@@ -51,11 +51,12 @@ FixedFootprint fixed_texture_level(const FixedPrimitive& p, int px, int py) {
         q *= sign;
         const FixedPlane U = signed_plane(p.uv_w[0], sign), V = signed_plane(p.uv_w[1], sign);
         const FixedPlane Q = signed_plane(p.q, sign);
-        f.u = clamp_uv(div_round(static_cast<Int128>(U.at(dx, dy)) * (Int128{1} << kUvBits), q));
-        f.v = clamp_uv(div_round(static_cast<Int128>(V.at(dx, dy)) * (Int128{1} << kUvBits), q));
+        const Int128 one = Int128{1} << kUvBits;
+        f.u = clamp_uv(div_round(U.at(dx, dy) * one, q));
+        f.v = clamp_uv(div_round(V.at(dx, dy) * one, q));
+        // d/dx (U / Q) = (dU/dx - u dQ/dx) / Q, in 2^-24 per pixel.
         const auto d = [&](std::int64_t ua, std::int64_t qa, std::int64_t u) {
-            return static_cast<Int128>(clamp_uv(
-                div_round(static_cast<Int128>(ua) * (Int128{1} << kUvBits) - static_cast<Int128>(u) * qa, q)));
+            return Int128{clamp_uv(div_round(ua * one - Int128{u} * qa, q))};
         };
         const Int128 dux = d(U.a, Q.a, f.u) * t.width, dvx = d(V.a, Q.a, f.v) * t.height;
         const Int128 duy = d(U.b, Q.b, f.u) * t.width, dvy = d(V.b, Q.b, f.v) * t.height;
