@@ -286,6 +286,9 @@ TEST(FixedPoint, VectorsReplayAndAFlippedBitFails) {
         if (std::string(stage) == "blend") {
             EXPECT_EQ(cli("vectors --check " + copy), 1);
             EXPECT_EQ(cli("vectors --check " + dir), 0);
+            EXPECT_EQ(
+                cli("vectors gallery:fig5_2_cone --width 32 --height 32 --chunk 1,0 -o " + copy),
+                2);  // the frame has one chunk
         }
     }
     EXPECT_EQ(cli("render gallery:highlight_gouraud_phong --width 16 --height 16 --arithmetic "
