@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "golden/fixed_stages.h"
@@ -216,6 +217,36 @@ TEST(FixedPoint, BitIdenticalAcrossThreadsAndChunkSizes) {
             ASSERT_TRUE(fb.depth == ref.depth) << g.name << " chunk " << chunk;
         }
     }
+}
+
+// Every distinct vector line of the frame, but setup's (whose primitive is whole in every chunk
+// it reaches) and coverage's (whose pixels are the box cut to the chunk): the stages' 16- and
+// 24-bit values, which an 8-bit image can hide.
+std::set<std::string> stage_lines(const Scene& s, int chunk) {
+    Scene c = s;
+    c.options.chunk_size = chunk;
+    const std::string dir = make_temp_dir() + "/v";
+    write_vectors(c, dir, {});
+    std::set<std::string> lines;
+    for (const auto& folder : std::filesystem::directory_iterator(dir)) {
+        if (!folder.is_directory()) continue;
+        for (const char* stage : {"depth_check", "shade", "texture_level", "texel_address",
+                                  "texture_filter", "blend", "resolve"}) {
+            std::ifstream f(folder.path() / (std::string(stage) + ".txt"));
+            for (std::string l; std::getline(f, l);)
+                if (!l.empty() && l[0] != '#') lines.insert(std::string(stage) + ": " + l);
+        }
+    }
+    return lines;
+}
+
+TEST(FixedPoint, StageValuesIdenticalAcrossChunkSizes) {
+    // Textured, transparent, anti-aliased: every stage runs.
+    Scene s = gallery(40, 30)[1].scene;
+    s.options.antialias = Antialias::ABuffer8;
+    const std::set<std::string> ref = stage_lines(s, 32);
+    EXPECT_GT(ref.size(), 1000u);
+    for (int chunk : {8, 16}) EXPECT_TRUE(stage_lines(s, chunk) == ref) << "chunk " << chunk;
 }
 
 TEST(FixedPoint, UnsupportedOptionsAreOneLineErrors) {
