@@ -95,7 +95,7 @@ target_link_libraries(tessera
 set_target_properties(tessera PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_executable(tessera_cli app/main.cpp app/commands.cpp app/outputs.cpp app/frames.cpp
-  app/batch.cpp app/report.cpp app/report_html.cpp)
+  app/batch.cpp app/report.cpp app/report_html.cpp app/compare.cpp)
 set_target_properties(tessera_cli PROPERTIES OUTPUT_NAME tessera)
 target_compile_options(tessera_cli PRIVATE ${TESSERA_WARNINGS})
 target_link_libraries(tessera_cli PRIVATE tessera CLI11::CLI11 fmt::fmt)

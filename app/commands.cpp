@@ -78,6 +78,7 @@ void apply(const Overrides& o, Scene& s) {
     if (o.profile) s.options.profile = *o.profile;
     if (o.interpolation) s.options.interpolation = *o.interpolation;
     if (o.antialias) s.options.antialias = *o.antialias;
+    if (o.organisation) s.options.organisation = *o.organisation;
     for (Material& m : s.materials) {
         if (o.filter) m.sampler.filter = *o.filter;
         if (o.lod) m.sampler.lod = *o.lod;

@@ -27,6 +27,7 @@ struct Overrides {
     std::optional<Profile> profile;
     std::optional<Interpolation> interpolation;
     std::optional<Antialias> antialias;
+    std::optional<Organisation> organisation;
     std::optional<TextureFilter> filter;  // every textured material's
     std::optional<LodRule> lod;           // every textured material's
     std::optional<std::string> simd;      // the SIMD target the kernels run on (tessera/simd.h)

@@ -8,6 +8,7 @@
 
 #include "batch.h"
 #include "commands.h"
+#include "compare.h"
 #include "report.h"
 
 namespace {
@@ -71,6 +72,10 @@ void add_overrides(CLI::App& cmd, cli::Overrides& o) {
     add_enum(cmd, "--cull", o.cull, {CullMode::None, CullMode::Back, CullMode::Front}, "");
     add_enum(cmd, "--antialias", o.antialias,
              {Antialias::None, Antialias::ABuffer8, Antialias::ABuffer16}, "");
+    add_enum(
+        cmd, "--organisation", o.organisation,
+        {Organisation::Tessera, Organisation::Heresy, Organisation::Talisman, Organisation::Tayra},
+        "the raster organisation (docs/three-machines.md)");
     add_enum(cmd, "--interpolation", o.interpolation,
              {Interpolation::Perspective, Interpolation::Affine}, "");
     add_enum(cmd, "--filter", o.filter,
@@ -176,6 +181,21 @@ int main(int argc, char** argv) {
     report->add_flag("!--no-sweep", rep.sweep, "leave out the chunk-size sweep (8..128)");
     add_overrides(*report, rep.overrides);
 
+    cli::CompareArgs cmp;
+    CLI::App* compare = app.add_subcommand(
+        "compare",
+        "render a scene with each raster organisation (tessera, heresy, talisman, tayra) and "
+        "write compare.json and index.html: memory, traffic, work, speed-up "
+        "(docs/three-machines.md)");
+    compare
+        ->add_option("input", cmp.input,
+                     "scene file (.json), model, gallery:NAME, or gallery: every gallery scene, "
+                     "each into a folder of its name")
+        ->required();
+    compare->add_option("-o,--output", cmp.output, "folder to write the comparison into")
+        ->required();
+    add_overrides(*compare, cmp.overrides);
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -197,5 +217,6 @@ int main(int argc, char** argv) {
     if (*batch) return cli::batch(batch_args);
 
     if (*report) return cli::report(rep);
+    if (*compare) return cli::compare(cmp);
     return cli::bench(b);
 }

@@ -2,6 +2,8 @@
 // chunk-size sweep, report.json (schema: docs/architecture-model.md) and index.html.
 #include "report.h"
 
+#include "compare.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -133,6 +135,7 @@ json frame_json(const Stats& st, const Scene& s) {
         j["traffic_per_frame"].push_back(
             {{"stage", t.stage}, {"read", t.read}, {"written", t.written}, {"what", t.what}});
     j["texture_working_set"] = chunk_summary(st);
+    j["organisation"] = organisation_json(st, s);
     return j;
 }
 

@@ -26,6 +26,7 @@
 #include "geometry/viewing.h"
 #include "geometry/viewport.h"
 #include "model/work_counts.h"
+#include "organisation/organisation.h"
 #include "raster/bin.h"
 #include "raster/chunk.h"
 #include "raster/framebuffer.h"
@@ -394,9 +395,23 @@ Stats render_frame(const Scene& scene, const RenderOutputs& outputs, FrameMemory
         {
             ScopedTimer t(total.raster_ms);
             const BinnedFrame frame{m.primitives.span(), std::span(m.slices.data(), slices)};
-            tbb::parallel_for(0, rp.grid.count(), [&](int c) {
-                raster_chunk(frame, rp, c, m.chunk_scratch.local(), target, m.stats.local());
-            });
+            switch (opt.organisation) {
+                case Organisation::Tessera:
+                    tbb::parallel_for(0, rp.grid.count(), [&](int c) {
+                        raster_chunk(frame, rp, c, m.chunk_scratch.local(), target,
+                                     m.stats.local());
+                    });
+                    break;
+                case Organisation::Heresy:
+                    raster_heresy(frame, rp, target, m.stats, total.organisation);
+                    break;
+                case Organisation::Talisman:
+                    raster_talisman(frame, rp, target, m.stats, total.organisation);
+                    break;
+                case Organisation::Tayra:
+                    raster_tayra(frame, rp, target, m.stats, total.organisation);
+                    break;
+            }
         }
     });
 
@@ -411,6 +426,8 @@ Stats render_frame(const Scene& scene, const RenderOutputs& outputs, FrameMemory
         share_chunk_lines(rp.grid, m.chunk_lines, m.figures);
         total.chunk_figures = m.figures;
     }
+    if (opt.organisation == Organisation::Tessera)
+        total.organisation = tessera_organisation(total, rp.grid);
     total.frame_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return total;

@@ -100,6 +100,10 @@ std::string format_stats_text(const Stats& s) {
                  s.fragments_shaded, s.peak_fragments_per_pixel, s.peak_fragments_per_chunk,
                  s.fragment_pool_bytes, s.chunk_splits));
     }
+    if (s.organisation.units)
+        line("organisation", fmt::format("{} units of {} pixels, {} primitives read {} times",
+                                         s.organisation.units, s.organisation.unit_pixels,
+                                         s.organisation.primitives, s.organisation.visits));
     out += fmt::format(
         "time (ms, wall): frame {:.3f} = geometry {:.3f} + binning {:.3f} + raster {:.3f}, {} "
         "threads\n",
@@ -130,6 +134,20 @@ std::string format_stats_json(const Stats& s) {
     j["threads"] = s.threads;
     j["simd_target"] = simd_target();
     j["mip_level_reads"] = s.mip_level_reads;
+    const OrganisationStats& o = s.organisation;
+    auto& org = j["organisation"];
+    org["units"] = o.units;
+    org["unit_pixels"] = o.unit_pixels;
+    org["primitives"] = o.primitives;
+    org["visits"] = o.visits;
+    org["unit_buffer_bytes"] = o.unit_buffer_bytes;
+    org["bucket_entries"] = o.bucket_entries;
+    org["depth_bytes_read"] = o.depth_bytes_read;
+    org["depth_bytes_written"] = o.depth_bytes_written;
+    org["colour_bytes_written"] = o.colour_bytes_written;
+    auto& units = org["unit_work"];
+    units = nlohmann::ordered_json::array();
+    for (const UnitWork& u : o.unit_work) units.push_back({u.visits, u.rasterized, u.shaded});
     if (s.counters) {
         j["work"] = nlohmann::ordered_json::parse(format_work_json(s.work));
         j["operations"] = nlohmann::ordered_json::parse(format_operations_json(operation_table(s)));

@@ -46,6 +46,14 @@ enum class CullMode { None, Back, Front };
 // edges).
 enum class Profile { Thesis, GL };
 
+// The raster organisation that consumes the set-up primitives (docs/three-machines.md): tessera's
+// own (chunks, every primitive binned, lazy shading), Heresy's (bands of scan lines the width of
+// the screen, primitives bucket-sorted by their first band and kept on an active list, lazy
+// shading), Talisman's (32x32 chunks, every primitive binned, pixels shaded as they are
+// generated) or Tayra's (immediate mode over the whole frame in submission order, shaded as
+// generated). Every organisation draws the same image; they differ in work, memory and traffic.
+enum class Organisation { Tessera, Heresy, Talisman, Tayra };
+
 struct Options {
     int chunk_size = 32;  // pixels per chunk side: 8, 16, 32, 64 or 128 (section 4: 32)
     ClipMode clip = ClipMode::Clip;
@@ -55,6 +63,7 @@ struct Options {
     Interpolation interpolation = Interpolation::Perspective;
     Antialias antialias = Antialias::None;
     Profile profile = Profile::Thesis;
+    Organisation organisation = Organisation::Tessera;
     int threads = 0;  // worker threads for the frame; 0 = every core
     // The instrumented model (docs/architecture-model.md): count each stage's loop trips for
     // the operation table. Changes no bit of the image.
@@ -73,6 +82,7 @@ std::string_view to_string(CullMode);
 std::string_view to_string(Profile);
 std::string_view to_string(Interpolation);
 std::string_view to_string(Antialias);
+std::string_view to_string(Organisation);
 std::optional<ClipMode> parse_clip_mode(std::string_view);
 std::optional<Shading> parse_shading(std::string_view);
 std::optional<LightingModel> parse_lighting_model(std::string_view);
@@ -81,6 +91,7 @@ std::optional<CullMode> parse_cull_mode(std::string_view);
 std::optional<Profile> parse_profile(std::string_view);
 std::optional<Interpolation> parse_interpolation(std::string_view);
 std::optional<Antialias> parse_antialias(std::string_view);
+std::optional<Organisation> parse_organisation(std::string_view);
 
 // Checks ranges (chunk size, thread count); throws tessera::Error naming `where`.
 void validate(const Options&, const std::string& where);

@@ -18,6 +18,33 @@ struct StageTimes {
            blend = 0, framebuffer = 0;
 };
 
+// One unit of a raster organisation's work (a chunk, a band, the frame), as its code counted it:
+// what the throughput model of docs/three-machines.md spreads over N raster units.
+struct UnitWork {
+    std::uint64_t visits = 0;      // primitives the unit read (bin or active-list entries)
+    std::uint64_t rasterized = 0;  // pixel centres (or pixels with samples) depth-tested
+    std::uint64_t shaded = 0;      // pixels and fragments shaded
+};
+
+// What the organisation that rasterized the frame did (Options::organisation), counted by its
+// own code. Tessera's chunks fill it only with counters (from its chunk figures); the others
+// always.
+struct OrganisationStats {
+    std::uint64_t units = 0;        // chunks, bands or frames rasterized
+    std::uint64_t unit_pixels = 0;  // pixels of the largest unit (its buffers' size)
+    std::uint64_t primitives = 0;   // distinct primitives handed to the raster half
+    std::uint64_t visits = 0;       // (primitive, unit) pairs read: bin entries, active-list
+                                    // entries (a primitive once per band it spans), or primitives
+    // Bytes of one unit's depth, ID and colour buffers as the organisation allocated them (the
+    // largest unit's, one worker's), beside the formula's figure (model/organisation_model.h).
+    std::uint64_t unit_buffer_bytes = 0;
+    std::uint64_t bucket_entries = 0;  // Heresy: primitive IDs bucket-sorted by first band
+    // Tayra's depth and colour buffers are the frame's, in external memory: every depth test
+    // reads it, every pass writes both.
+    std::uint64_t depth_bytes_read = 0, depth_bytes_written = 0, colour_bytes_written = 0;
+    std::vector<UnitWork> unit_work;  // by unit index (row-major chunks, bands top down)
+};
+
 struct Stats {
     // geometry half
     std::uint64_t objects = 0;
@@ -67,6 +94,7 @@ struct Stats {
     bool counters = false;
     WorkUnits work;
     std::vector<ChunkFigures> chunk_figures;  // by chunk index (row-major), whole frame only
+    OrganisationStats organisation;           // whole frame only: not summed by +=
 
     Stats& operator+=(const Stats&);
 };

@@ -6,6 +6,7 @@
 #include "tessera/error.h"
 #include "tessera/loaders.h"
 #include "tessera/operation_counts.h"
+#include "tessera/organisation_model.h"
 #include "tessera/options.h"
 #include "tessera/output_files.h"
 #include "tessera/renderer.h"

@@ -11,6 +11,7 @@
 #include "raster/depth_check.h"
 #include "raster/framebuffer.h"
 #include "raster/shade.h"
+#include "raster/stage_counters.h"
 #include "raster/surface.h"
 #include "raster/texture_level.h"
 #include "raster/texture_map.h"
@@ -18,25 +19,6 @@
 
 namespace tessera {
 namespace {
-
-void add_texture_counters(const SampleCounters& c, Stats& st) {
-    st.texels_fetched += c.texels;
-    st.texture_bytes_read += (c.texels - c.compressed_texels) * 4 + c.blocks.bytes_read;
-    st.texture_blocks_decoded += c.blocks.misses;
-    st.texture_block_hits += c.blocks.hits;
-    for (int l = 0; l < kMaxMipLevels; ++l) st.mip_level_reads[l] += c.level_reads[l];
-}
-
-void add_shade_counters(const ShadeCounters& c, Stats& st) {
-    st.pixels_shaded += c.shaded;
-    st.fragments_shaded += c.fragments_shaded;
-    st.pixels_lit_per_pixel += c.lit_per_pixel;
-}
-
-void add_depth_counters(const DepthCheckCounters& c, Stats& st) {
-    st.pixels_rasterized += c.rasterized;
-    st.pixels_depth_passed += c.passed;
-}
 
 // Calls fn(id) for the chunk's primitives in submission order.
 template <typename Fn>

@@ -40,8 +40,17 @@ constexpr NameTable<Antialias, 3> kAntialias{{{Antialias::None, "none"},
                                               {Antialias::ABuffer8, "abuffer8"},
                                               {Antialias::ABuffer16, "abuffer16"}}};
 
+constexpr NameTable<Organisation, 4> kOrganisation{{{Organisation::Tessera, "tessera"},
+                                                    {Organisation::Heresy, "heresy"},
+                                                    {Organisation::Talisman, "talisman"},
+                                                    {Organisation::Tayra, "tayra"}}};
+
 }  // namespace
 
+std::string_view to_string(Organisation v) { return name_of(kOrganisation, v); }
+std::optional<Organisation> parse_organisation(std::string_view s) {
+    return value_of(kOrganisation, s);
+}
 std::string_view to_string(Antialias v) { return name_of(kAntialias, v); }
 std::optional<Antialias> parse_antialias(std::string_view s) { return value_of(kAntialias, s); }
 std::string_view to_string(Interpolation v) { return name_of(kInterpolation, v); }
@@ -77,6 +86,12 @@ void validate(const Options& o, const std::string& where) {
             "{}: the texture cache's size ({}), line ({}) and ways ({}) must be powers of two "
             "with line x ways at most the size",
             where, o.cache_size, o.cache_line, o.cache_ways));
+    // Neither Heresy's specification nor Tayra's single-pass pipeline has coverage-mask
+    // anti-aliasing (thesis 1.17.4, 1.17.6: Tayra's is multi-pass, through the host).
+    if ((o.organisation == Organisation::Heresy || o.organisation == Organisation::Tayra) &&
+        o.antialias != Antialias::None)
+        throw Error(fmt::format("{}: organisation {} has no anti-aliasing (antialias must be none)",
+                                where, to_string(o.organisation)));
 }
 
 }  // namespace tessera

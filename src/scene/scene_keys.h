@@ -97,9 +97,9 @@ inline constexpr std::array kTransform{"translate"sv, "scale"sv,    "rotate_x"sv
                                        "rotate_y"sv,  "rotate_z"sv, "matrix"sv};
 
 inline constexpr std::array kOptions{
-    "chunk_size"sv, "clip"sv,          "shading"sv,   "depth_func"sv, "cull"sv,
-    "profile"sv,    "interpolation"sv, "antialias"sv, "threads"sv,    "counters"sv,
-    "cache_size"sv, "cache_line"sv,    "cache_ways"sv};
+    "chunk_size"sv, "clip"sv,          "shading"sv,    "depth_func"sv,  "cull"sv,
+    "profile"sv,    "interpolation"sv, "antialias"sv,  "threads"sv,     "counters"sv,
+    "cache_size"sv, "cache_line"sv,    "cache_ways"sv, "organisation"sv};
 
 inline constexpr std::array kPatterns{"rings"sv, "stone"sv, "checker"sv};
 

@@ -535,6 +535,8 @@ void read_options(const Value& v, Options& o) {
     enum_or(v, "profile", parse_profile, o.profile, "thesis or gl");
     enum_or(v, "interpolation", parse_interpolation, o.interpolation, "perspective or affine");
     enum_or(v, "antialias", parse_antialias, o.antialias, "none, abuffer8 or abuffer16");
+    enum_or(v, "organisation", parse_organisation, o.organisation,
+            "tessera, heresy, talisman or tayra");
     o.threads = scene_json::integer_or(v, "threads", 0, 1024, o.threads);
     o.counters = scene_json::boolean_or(v, "counters", o.counters);
     o.cache_size = scene_json::power_of_two_or(v, "cache_size", 64, 1 << 26, o.cache_size);

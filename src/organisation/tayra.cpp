@@ -1,0 +1,53 @@
+// Tayra's organisation (White; thesis 1.3, 1.12.3, figure 1.10): a conventional immediate-mode
+// pipeline over the whole frame. Full-frame depth and colour buffers; each primitive, in
+// submission order, scan converted, depth-tested and its passing pixels shaded and textured as
+// it arrives (no binning, no lazy shading). One unit: the frame.
+#include <algorithm>
+
+#include "core/timer.h"
+#include "organisation/immediate.h"
+#include "organisation/organisation.h"
+#include "raster/depth_check.h"
+#include "raster/framebuffer.h"
+
+namespace tessera {
+
+void raster_tayra(const BinnedFrame& frame, const RasterParams& params, const FrameTarget& fb,
+                  ThreadStats& stats, OrganisationStats& org) {
+    const std::vector<std::uint32_t> ids = submission_order(frame);
+    require_opaque(frame.primitives, ids, Organisation::Tayra);
+    Stats& st = stats.local();
+    const ChunkRect rect{0, 0, fb.width, fb.height};
+    const auto pixels = static_cast<std::size_t>(fb.width) * fb.height;
+    RegionBuffers buffers, box;
+    buffers.ensure(pixels);
+    DepthChunk dc = buffers.depth_chunk(rect);
+    {
+        ScopedTimer t(st.stage_ms.framebuffer);
+        clear_depth_chunk(dc);
+        std::fill_n(buffers.colour.data(), pixels, params.background);
+    }
+    const Stats before = st;
+    for (std::uint32_t id : ids)
+        immediate_primitive(frame.primitives, id, params, dc, buffers.colour.data(), box, st);
+    {
+        ScopedTimer t(st.stage_ms.framebuffer);
+        write_chunk(buffers.colour_chunk(rect), dc.depth, fb);
+        if (params.outputs) write_chunk_outputs(dc, *params.outputs);
+    }
+    const std::uint64_t tested = st.pixels_rasterized - before.pixels_rasterized;
+    const std::uint64_t passed = st.pixels_depth_passed - before.pixels_depth_passed;
+    org.units = 1;
+    org.unit_pixels = pixels;
+    org.primitives = ids.size();
+    org.visits = ids.size();
+    org.unit_buffer_bytes = buffers.bytes();
+    org.unit_work = {{ids.size(), tested, st.pixels_shaded - before.pixels_shaded}};
+    // The frame's buffers are external memory: cleared once (4-byte depth, RGBA8), each depth
+    // test reads a depth, each pass writes a depth and a colour.
+    org.depth_bytes_read = 4 * tested;
+    org.depth_bytes_written = 4 * (pixels + passed);
+    org.colour_bytes_written = 4 * (pixels + passed);
+}
+
+}  // namespace tessera
