@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -178,6 +179,22 @@ TEST(Cli, RendersOneGallerySceneByNameUnderEitherProfile) {
     EXPECT_NE(r.err.find("gallery:no_such_scene: no gallery scene of that name"), std::string::npos)
         << r.err;
     EXPECT_EQ(run("render gallery:fig5_2_cone --profile opengl -o " + png).status, 2);
+}
+
+TEST(Cli, OrganisationsRefuseWhatTheyCannotDrawInOneLine) {
+    const std::string png = (scratch("organisation") / "cone.png").string();
+    // The gallery anti-aliases; Heresy has no anti-aliasing: refused in one line.
+    RunResult r =
+        run("render gallery:fig5_2_cone --width 32 --height 24 --organisation heresy -o " + png);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("organisation heresy has no anti-aliasing"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(run("render gallery:fig5_2_cone --organisation voodoo -o " + png).status, 2);
+    EXPECT_EQ(run("render gallery:fig5_2_cone --width 32 --height 24 --antialias none "
+                  "--organisation tayra -o " +
+                  png)
+                  .status,
+              0);
 }
 
 TEST(Cli, EveryErrorIsOneLinePrefixedTessera) {

@@ -186,10 +186,32 @@ TEST(Organisation, VisitsAndUnitBuffers) {
     EXPECT_EQ(heresy.organisation.unit_buffer_bytes, std::uint64_t{kW} * b * per_pixel);
     EXPECT_EQ(talisman.organisation.unit_buffer_bytes, std::uint64_t{b} * b * per_pixel);
     EXPECT_EQ(tayra.organisation.unit_buffer_bytes, std::uint64_t{kW} * kH * per_pixel);
+    // The model's formula, which the comparison extrapolates to 16384 x 16384, is the allocation.
+    EXPECT_EQ(unit_buffer_bytes(Organisation::Heresy, kW, kH, b, 1),
+              heresy.organisation.unit_buffer_bytes);
+    EXPECT_EQ(unit_buffer_bytes(Organisation::Talisman, kW, kH, b, 1),
+              talisman.organisation.unit_buffer_bytes);
+    EXPECT_EQ(unit_buffer_bytes(Organisation::Tayra, kW, kH, b, 1),
+              tayra.organisation.unit_buffer_bytes);
     // Tayra's frame buffers in external memory: a depth read per test, a depth and a colour
     // written per pass, both cleared once.
     EXPECT_EQ(tayra.organisation.depth_bytes_read, 4 * tayra.pixels_rasterized);
     EXPECT_EQ(tayra.organisation.depth_bytes_written, 4 * (kW * kH + tayra.pixels_depth_passed));
+}
+
+// The throughput model on hand-made units of 10, 20, 30 and 40 cycles: two raster units take
+// 10 + 30 and 20 + 40, four take one each.
+TEST(Organisation, ThroughputModelOfAlternatingUnits) {
+    // A unit: a visit costs kVisitCost, a pixel tested one cycle, a pixel shaded one.
+    const std::vector<UnitWork> work = {
+        {0, 10, 0}, {0, 15, 5}, {1, 30 - kVisitCost, 0}, {0, 40, 0}};
+    const double total = 100;
+    const ParallelFigure two = parallel_figure(work, 2);
+    EXPECT_DOUBLE_EQ(two.speedup, total / 60.0);
+    EXPECT_DOUBLE_EQ(two.balance, total / 2.0 / 60.0);
+    EXPECT_DOUBLE_EQ(parallel_figure(work, 4).speedup, total / 40.0);
+    EXPECT_DOUBLE_EQ(parallel_figure(work, 64).speedup, total / 40.0);
+    EXPECT_DOUBLE_EQ(parallel_figure(work, 1).speedup, 1.0);
 }
 
 TEST(Organisation, RefusesWhatItCannotDraw) {
