@@ -104,7 +104,11 @@ json organisation_json(const Stats& st, const Scene& s) {
     j["unit_pixels"] = g.unit_pixels;
     j["unit_bytes_formula"] =
         unit_buffer_bytes(o, s.width, s.height, s.options.chunk_size, samples);
-    j["unit_bytes_allocated"] = g.unit_buffer_bytes;
+    // Tessera's chunk buffers are sized once for the largest chunk (128 x 128): not the unit's.
+    if (o == Organisation::Tessera)
+        j["unit_bytes_allocated"] = nullptr;
+    else
+        j["unit_bytes_allocated"] = g.unit_buffer_bytes;
     j["primitives"] = g.primitives;
     j["visits"] = g.visits;
     j["visits_per_primitive"] = g.primitives ? double(g.visits) / double(g.primitives) : 0.0;
@@ -113,6 +117,24 @@ json organisation_json(const Stats& st, const Scene& s) {
     j["pixels_shaded"] = st.pixels_shaded;
     j["fragments_made"] = st.fragments_made;
     j["texture_bytes_read"] = st.texture_bytes_read;
+    std::uint64_t busy = 0, textures = 0, textures_max = 0, lines = 0, misses = 0;
+    for (const UnitWork& u : g.unit_work) {
+        busy += u.visits > 0;
+        lines += u.texture_lines;
+        misses += u.cache_misses;
+        textures += u.textures;
+        textures_max = std::max(textures_max, u.textures);
+    }
+    // Traced only where shading is lazy (each visible pixel reads its texels once, in the
+    // unit's pixel order); shading as generated reads more, counted in texture_bytes_read.
+    if (o == Organisation::Tessera || o == Organisation::Heresy) {
+        j["texture_lines_per_unit"] = busy ? double(lines) / double(busy) : 0.0;
+        j["texture_cache_miss_bytes"] = misses * static_cast<std::uint64_t>(s.options.cache_line);
+    }
+    if (o != Organisation::Tessera) {  // tessera's chunks are Talisman's: see its row
+        j["textures_per_unit"] = busy ? double(textures) / double(busy) : 0.0;
+        j["textures_per_unit_max"] = textures_max;
+    }
     j["traffic"] = {{"primitives", t.primitives},
                     {"bins", t.bins},
                     {"texels", t.texels},
@@ -154,10 +176,22 @@ std::string page(const std::string& input, const json& rows) {
     for (const json& r : rows)
         h += fmt::format("<th>{}</th>", r["organisation"].get<std::string>());
     h += "</tr>";
-    const char* keys[] = {
-        "same_image",           "units",          "unit_pixels",          "unit_bytes_formula",
-        "unit_bytes_allocated", "visits",         "visits_per_primitive", "pixels_depth_tested",
-        "pixels_shaded",        "fragments_made", "texture_bytes_read",   "frame_ms"};
+    const char* keys[] = {"same_image",
+                          "units",
+                          "unit_pixels",
+                          "unit_bytes_formula",
+                          "unit_bytes_allocated",
+                          "visits",
+                          "visits_per_primitive",
+                          "pixels_depth_tested",
+                          "pixels_shaded",
+                          "fragments_made",
+                          "texture_bytes_read",
+                          "textures_per_unit",
+                          "textures_per_unit_max",
+                          "texture_lines_per_unit",
+                          "texture_cache_miss_bytes",
+                          "frame_ms"};
     for (const char* k : keys) {
         h += fmt::format("<tr><th>{}</th>", k);
         for (const json& r : rows) h += "<td>" + cell(r, k) + "</td>";

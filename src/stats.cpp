@@ -147,7 +147,9 @@ std::string format_stats_json(const Stats& s) {
     org["colour_bytes_written"] = o.colour_bytes_written;
     auto& units = org["unit_work"];
     units = nlohmann::ordered_json::array();
-    for (const UnitWork& u : o.unit_work) units.push_back({u.visits, u.rasterized, u.shaded});
+    for (const UnitWork& u : o.unit_work)
+        units.push_back(
+            {u.visits, u.rasterized, u.shaded, u.textures, u.texture_lines, u.cache_misses});
     if (s.counters) {
         j["work"] = nlohmann::ordered_json::parse(format_work_json(s.work));
         j["operations"] = nlohmann::ordered_json::parse(format_operations_json(operation_table(s)));

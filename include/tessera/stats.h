@@ -24,6 +24,11 @@ struct UnitWork {
     std::uint64_t visits = 0;      // primitives the unit read (bin or active-list entries)
     std::uint64_t rasterized = 0;  // pixel centres (or pixels with samples) depth-tested
     std::uint64_t shaded = 0;      // pixels and fragments shaded
+    std::uint64_t textures = 0;    // distinct textured materials among the primitives read
+    // With counters, on the lazy organisations (tessera, Heresy): the unit's texel reads traced
+    // through a cold texture cache of its own (docs/architecture-model.md).
+    std::uint64_t texture_lines = 0;  // distinct cache lines read
+    std::uint64_t cache_misses = 0;
 };
 
 // What the organisation that rasterized the frame did (Options::organisation), counted by its

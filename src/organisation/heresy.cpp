@@ -10,6 +10,7 @@
 #include <tbb/parallel_for.h>
 
 #include "core/timer.h"
+#include "model/texture_trace.h"
 #include "organisation/organisation.h"
 #include "organisation/region_buffers.h"
 #include "raster/depth_check.h"
@@ -58,9 +59,10 @@ ActiveLists active_lists(std::span<const Primitive> primitives, std::span<const 
 
 // One band: the depth check of its active primitives, then for the winners only texture level
 // determination, shading and texture mapping, then the frame buffer.
+// With counters, the band's texel reads through a texture cache of its own into `unit`.
 void raster_band(std::span<const Primitive> primitives, std::span<const std::uint32_t> active,
                  const RasterParams& params, const ChunkRect& rect, RegionBuffers& band,
-                 const FrameTarget& fb, Stats& st) {
+                 TextureTrace& trace, const FrameTarget& fb, UnitWork& unit, Stats& st) {
     DepthChunk dc = band.depth_chunk(rect);
     ColourChunk cc = band.colour_chunk(rect);
     FootprintChunk footprints = band.footprint_chunk(rect);
@@ -87,6 +89,13 @@ void raster_band(std::span<const Primitive> primitives, std::span<const std::uin
         texture_map(dc, footprints, primitives, params.shading.materials, cc, counters);
         add_texture_counters(counters, st);
     }
+    if (params.count_work && textured) {
+        ChunkFigures f;
+        trace_texture_chunk(dc, footprints, primitives, params.shading.materials, params.cache_size,
+                            params.cache_line, params.cache_ways, trace, f);
+        unit.texture_lines = f.distinct_lines;
+        unit.cache_misses = f.cache_misses;
+    }
     {
         ScopedTimer t(st.stage_ms.framebuffer);
         write_chunk(cc, dc.depth, fb);
@@ -109,6 +118,7 @@ void raster_heresy(const BinnedFrame& frame, const RasterParams& params, const F
     }
     const auto band_pixels = static_cast<std::size_t>(fb.width) * band_height;
     tbb::enumerable_thread_specific<RegionBuffers> buffers;
+    tbb::enumerable_thread_specific<TextureTrace> traces;
     org.unit_work.assign(static_cast<std::size_t>(bands), {});
     // The one raster engine takes the bands top down; here workers take them in any order (each
     // band writes only its own rows), which changes no bit.
@@ -118,9 +128,13 @@ void raster_heresy(const BinnedFrame& frame, const RasterParams& params, const F
         const ChunkRect rect{0, b * band_height, fb.width,
                              std::min(band_height, fb.height - b * band_height)};
         Stats own;
-        raster_band(frame.primitives, active.band(b), params, rect, band, fb, own);
-        org.unit_work[static_cast<std::size_t>(b)] = {active.band(b).size(), own.pixels_rasterized,
-                                                      own.pixels_shaded};
+        UnitWork& unit = org.unit_work[static_cast<std::size_t>(b)];
+        raster_band(frame.primitives, active.band(b), params, rect, band, traces.local(), fb, unit,
+                    own);
+        unit.visits = active.band(b).size();
+        unit.rasterized = own.pixels_rasterized;
+        unit.shaded = own.pixels_shaded;
+        unit.textures = textures_used(frame.primitives, active.band(b));
         stats.local() += own;
     });
     org.units = static_cast<std::uint64_t>(bands);

@@ -3,6 +3,8 @@
 // described in the same figures.
 #include "organisation/organisation.h"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "tessera/error.h"
@@ -15,6 +17,16 @@ std::vector<std::uint32_t> submission_order(const BinnedFrame& frame) {
         for (std::uint32_t id : slice.entry_prim)
             if (ids.empty() || ids.back() != id) ids.push_back(id);
     return ids;
+}
+
+std::uint64_t textures_used(std::span<const Primitive> primitives,
+                            std::span<const std::uint32_t> ids) {
+    std::vector<std::uint32_t> materials;
+    for (std::uint32_t id : ids)
+        if (primitives[id].textured) materials.push_back(primitives[id].material);
+    std::sort(materials.begin(), materials.end());
+    return static_cast<std::uint64_t>(std::unique(materials.begin(), materials.end()) -
+                                      materials.begin());
 }
 
 void require_opaque(std::span<const Primitive> primitives, std::span<const std::uint32_t> ids,
@@ -34,7 +46,8 @@ OrganisationStats tessera_organisation(const Stats& frame, const ChunkGrid& grid
     org.primitives = frame.triangles_binned;
     org.visits = frame.bin_entries;
     for (const ChunkFigures& c : frame.chunk_figures)
-        org.unit_work.push_back({c.entries, c.rasterized, c.shaded});
+        org.unit_work.push_back(
+            {c.entries, c.rasterized, c.shaded, 0, c.distinct_lines, c.cache_misses});
     return org;
 }
 

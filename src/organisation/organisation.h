@@ -23,6 +23,11 @@ using ThreadStats = tbb::enumerable_thread_specific<Stats>;
 // entries are consecutive and slices are in order).
 std::vector<std::uint32_t> submission_order(const BinnedFrame& frame);
 
+// How many distinct textured materials the primitives `ids` use: the textures a unit that reads
+// them needs (chapter 5: "the textures within a particular chunk will tend to be similar").
+std::uint64_t textures_used(std::span<const Primitive> primitives,
+                            std::span<const std::uint32_t> ids);
+
 // Throws tessera::Error when one of `ids` is transparent: `organisation` has no fragment buffer
 // to sort and blend it (Heresy's and Tayra's specifications, thesis 1.18).
 void require_opaque(std::span<const Primitive> primitives, std::span<const std::uint32_t> ids,

@@ -20,7 +20,8 @@ namespace {
 
 struct TalismanScratch {
     RegionBuffers chunk, box;
-    ChunkScratch fragments;  // tessera's, for the fragment path
+    ChunkScratch fragments;             // tessera's, for the fragment path
+    std::vector<std::uint32_t> listed;  // the chunk's primitives, in submission order
 };
 
 // An opaque chunk: its listed primitives in submission order, each shaded as generated.
@@ -56,19 +57,20 @@ void raster_talisman(const BinnedFrame& frame, const RasterParams& params, const
     tbb::parallel_for(0, chunks, [&](int c) {
         TalismanScratch& s = scratch.local();
         s.chunk.ensure(chunk_pixels);
-        std::uint64_t listed = 0;
-        bool transparent = false;
-        for (const SliceBins& slice : frame.slices) {
-            listed += slice.chunk(c).size();
-            for (std::uint32_t id : slice.chunk(c)) transparent |= frame.primitives[id].transparent;
-        }
+        s.listed.clear();
+        for (const SliceBins& slice : frame.slices)
+            s.listed.insert(s.listed.end(), slice.chunk(c).begin(), slice.chunk(c).end());
+        const bool transparent =
+            std::any_of(s.listed.begin(), s.listed.end(),
+                        [&](std::uint32_t id) { return frame.primitives[id].transparent; });
         Stats own;
-        if (listed == 0 || transparent || params.antialiased())
+        if (s.listed.empty() || transparent || params.antialiased())
             raster_chunk(frame, params, c, s.fragments, fb, own);
         else
             raster_chunk_immediate(frame, params, c, s, fb, own);
-        org.unit_work[static_cast<std::size_t>(c)] = {listed, own.pixels_rasterized,
-                                                      own.pixels_shaded};
+        org.unit_work[static_cast<std::size_t>(c)] = {s.listed.size(), own.pixels_rasterized,
+                                                      own.pixels_shaded,
+                                                      textures_used(frame.primitives, s.listed)};
         stats.local() += own;
     });
     org.units = static_cast<std::uint64_t>(chunks);

@@ -42,7 +42,8 @@ void raster_tayra(const BinnedFrame& frame, const RasterParams& params, const Fr
     org.primitives = ids.size();
     org.visits = ids.size();
     org.unit_buffer_bytes = buffers.bytes();
-    org.unit_work = {{ids.size(), tested, st.pixels_shaded - before.pixels_shaded}};
+    org.unit_work = {{ids.size(), tested, st.pixels_shaded - before.pixels_shaded,
+                      textures_used(frame.primitives, ids)}};
     // The frame's buffers are external memory: cleared once (4-byte depth, RGBA8), each depth
     // test reads a depth, each pass writes a depth and a colour.
     org.depth_bytes_read = 4 * tested;
