@@ -88,8 +88,8 @@ Mesh rect_mesh(const PixelRect& r) {
     // Seen from z = 10 with a 60-degree vertical field of view: at depth z one world unit is
     // (kH / 2) / ((10 - z) tan 30deg) pixels.
     const float s = kH / 2.0f / ((10.0f - r.z) * std::tan(glm::radians(30.0f)));
-    const auto at = [&](float x, float y) {
-        return glm::vec3((x - kW / 2.0f) / s, (kH / 2.0f - y) / s, r.z);
+    const auto at = [&](int x, int y) {
+        return glm::vec3((float(x) - kW / 2.0f) / s, (kH / 2.0f - float(y)) / s, r.z);
     };
     Mesh m;
     m.positions = {at(r.x0, r.y0), at(r.x1, r.y0), at(r.x1, r.y1), at(r.x0, r.y1)};
