@@ -109,6 +109,9 @@ json organisation_json(const Stats& st, const Scene& s) {
         j["unit_bytes_allocated"] = nullptr;
     else
         j["unit_bytes_allocated"] = g.unit_buffer_bytes;
+    // One chunk's fragment pool as allocated (tessera, Talisman: only in frames with
+    // anti-aliasing or transparency); Heresy and Tayra keep no fragments.
+    j["fragment_storage_bytes"] = st.fragment_pool_bytes;
     j["primitives"] = g.primitives;
     j["visits"] = g.visits;
     j["visits_per_primitive"] = g.primitives ? double(g.visits) / double(g.primitives) : 0.0;
@@ -181,6 +184,7 @@ std::string page(const std::string& input, const json& rows) {
                           "unit_pixels",
                           "unit_bytes_formula",
                           "unit_bytes_allocated",
+                          "fragment_storage_bytes",
                           "visits",
                           "visits_per_primitive",
                           "pixels_depth_tested",

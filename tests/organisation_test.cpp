@@ -176,6 +176,18 @@ TEST(Organisation, VisitsAndUnitBuffers) {
     EXPECT_EQ(heresy.organisation.units, static_cast<std::uint64_t>(kH / b));
     EXPECT_EQ(tayra.organisation.visits, 6u);
     EXPECT_EQ(tayra.organisation.units, 1u);
+    // Tayra's work by scan line: both triangles of each rectangle covering the row.
+    ASSERT_EQ(tayra.organisation.unit_work.size(), std::size_t{kH});
+    std::uint64_t tested = 0, shaded = 0;
+    for (int y = 0; y < kH; ++y) {
+        std::uint64_t reaching = 0;
+        for (const PixelRect& r : rects) reaching += 2 * (y >= r.y0 && y < r.y1);
+        EXPECT_EQ(tayra.organisation.unit_work[std::size_t(y)].visits, reaching) << y;
+        tested += tayra.organisation.unit_work[std::size_t(y)].rasterized;
+        shaded += tayra.organisation.unit_work[std::size_t(y)].shaded;
+    }
+    EXPECT_EQ(tested, tayra.pixels_rasterized);
+    EXPECT_EQ(shaded, tayra.pixels_shaded);
     // Each chunk of a rectangle's box holds one or both of its triangles.
     EXPECT_GE(talisman.organisation.visits, chunk_visits);
     EXPECT_LE(talisman.organisation.visits, 2 * chunk_visits);

@@ -10,18 +10,19 @@
 #include "organisation/region_buffers.h"
 #include "raster/raster_params.h"
 #include "raster/types.h"
+#include "tessera/stats.h"
 
 namespace tessera {
-
-struct Stats;
 
 // Primitive `id` over the unit `unit` (its depths, IDs and colours, row-major over unit.rect):
 // its pixels that pass the depth test take its depth, ID and shaded, textured colour. The
 // stages are tessera's own (depth_check, texture_level, shade_chunk, texture_map), run on the
 // part of the unit inside the primitive's box, in `box` (scratch), so every pixel gets the bits
-// tessera's lazy path gives it when it wins. Counts into `st`.
+// tessera's lazy path gives it when it wins. Counts into `st`, and when `rows` is not empty
+// (one per row of the unit) into each of the rows its box spans: a visit, its pixels tested and
+// shaded.
 void immediate_primitive(std::span<const Primitive> primitives, std::uint32_t id,
                          const RasterParams& params, DepthChunk& unit, glm::vec4* colour,
-                         RegionBuffers& box, Stats& st);
+                         RegionBuffers& box, std::span<UnitWork> rows, Stats& st);
 
 }  // namespace tessera

@@ -37,7 +37,8 @@ void raster_chunk_immediate(const BinnedFrame& frame, const RasterParams& params
     }
     for (const SliceBins& slice : frame.slices)
         for (std::uint32_t id : slice.chunk(chunk))
-            immediate_primitive(frame.primitives, id, params, dc, s.chunk.colour.data(), s.box, st);
+            immediate_primitive(frame.primitives, id, params, dc, s.chunk.colour.data(), s.box, {},
+                                st);
     {
         ScopedTimer t(st.stage_ms.framebuffer);
         write_chunk(s.chunk.colour_chunk(rect), dc.depth, fb);

@@ -28,8 +28,12 @@ void raster_tayra(const BinnedFrame& frame, const RasterParams& params, const Fr
         std::fill_n(buffers.colour.data(), pixels, params.background);
     }
     const Stats before = st;
+    // The work by scan line, for the throughput model's Tayra: N units owning alternating scan
+    // lines of the frame, every primitive sent to each unit its rows reach.
+    org.unit_work.assign(static_cast<std::size_t>(fb.height), {});
     for (std::uint32_t id : ids)
-        immediate_primitive(frame.primitives, id, params, dc, buffers.colour.data(), box, st);
+        immediate_primitive(frame.primitives, id, params, dc, buffers.colour.data(), box,
+                            org.unit_work, st);
     {
         ScopedTimer t(st.stage_ms.framebuffer);
         write_chunk(buffers.colour_chunk(rect), dc.depth, fb);
@@ -42,8 +46,9 @@ void raster_tayra(const BinnedFrame& frame, const RasterParams& params, const Fr
     org.primitives = ids.size();
     org.visits = ids.size();
     org.unit_buffer_bytes = buffers.bytes();
-    org.unit_work = {{ids.size(), tested, st.pixels_shaded - before.pixels_shaded,
-                      textures_used(frame.primitives, ids)}};
+    // One unit of memory (the frame) whose every scan line needs the frame's textures.
+    const std::uint64_t textures = textures_used(frame.primitives, ids);
+    for (UnitWork& w : org.unit_work) w.textures = textures;
     // The frame's buffers are external memory: cleared once (4-byte depth, RGBA8), each depth
     // test reads a depth, each pass writes a depth and a colour.
     org.depth_bytes_read = 4 * tested;
