@@ -16,7 +16,7 @@ namespace tessera {
 
 void immediate_primitive(std::span<const Primitive> primitives, std::uint32_t id,
                          const RasterParams& params, DepthChunk& unit, glm::vec4* colour,
-                         RegionBuffers& box, Stats& st) {
+                         RegionBuffers& box, std::span<UnitWork> rows, Stats& st) {
     const Primitive& p = primitives[id];
     const ChunkRect& u = unit.rect;
     const PixelBox b = overlap(p, u);
@@ -36,7 +36,19 @@ void immediate_primitive(std::span<const Primitive> primitives, std::uint32_t id
     {
         ScopedTimer t(st.stage_ms.depth_check);
         DepthCheckCounters counters;
-        depth_check(p, id, params.depth_func, params.depth_clip, dc, counters);
+        if (rows.empty()) {
+            depth_check(p, id, params.depth_func, params.depth_clip, dc, counters);
+        } else {
+            // Row by row, for each row's count: every pixel is tested alone, so the same bits.
+            for (int y = 0; y < r.h; ++y) {
+                DepthChunk row{{r.x0, r.y0 + y, r.w, 1}, dc.depth + y * r.w, dc.id + y * r.w, 1};
+                const std::uint64_t before = counters.rasterized;
+                depth_check(p, id, params.depth_func, params.depth_clip, row, counters);
+                UnitWork& w = rows[static_cast<std::size_t>(r.y0 + y - u.y0)];
+                ++w.visits;
+                w.rasterized += counters.rasterized - before;
+            }
+        }
         add_depth_counters(counters, st);
     }
     FootprintChunk footprints = box.footprint_chunk(r);
@@ -63,6 +75,7 @@ void immediate_primitive(std::span<const Primitive> primitives, std::uint32_t id
             unit.depth[j] = dc.depth[i];
             unit.id[j] = id;
             colour[j] = cc.colour[i];
+            if (!rows.empty()) ++rows[static_cast<std::size_t>(r.y0 + y - u.y0)].shaded;
         }
     }
 }
