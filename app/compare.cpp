@@ -152,7 +152,8 @@ json organisation_json(const Stats& st, const Scene& s) {
     j["parallel"] = json::array();
     for (const int n : kUnits) {
         const ParallelFigure p = parallel_figure(g.unit_work, n);
-        j["parallel"].push_back({{"n", n}, {"speedup", p.speedup}, {"balance", p.balance}});
+        j["parallel"].push_back(
+            {{"n", n}, {"speedup", p.speedup}, {"balance", p.balance}, {"cycles", p.cycles}});
     }
     j["frame_ms"] = st.frame_ms;
     return j;

@@ -221,6 +221,7 @@ TEST(Organisation, ThroughputModelOfAlternatingUnits) {
     const ParallelFigure two = parallel_figure(work, 2);
     EXPECT_DOUBLE_EQ(two.speedup, total / 60.0);
     EXPECT_DOUBLE_EQ(two.balance, total / 2.0 / 60.0);
+    EXPECT_EQ(two.cycles, 60u);
     EXPECT_DOUBLE_EQ(parallel_figure(work, 4).speedup, total / 40.0);
     EXPECT_DOUBLE_EQ(parallel_figure(work, 64).speedup, total / 40.0);
     EXPECT_DOUBLE_EQ(parallel_figure(work, 1).speedup, 1.0);

@@ -42,6 +42,7 @@ std::uint64_t unit_cycles(const UnitWork& u);
 struct ParallelFigure {
     int units;  // N
     double speedup, balance;
+    std::uint64_t cycles;  // the busiest unit's: the frame's time in the model
 };
 ParallelFigure parallel_figure(std::span<const UnitWork> work, int n);
 

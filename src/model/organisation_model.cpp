@@ -65,8 +65,9 @@ ParallelFigure parallel_figure(std::span<const UnitWork> work, int n) {
         total += c;
     }
     const std::uint64_t busiest = *std::max_element(busy.begin(), busy.end());
-    if (busiest == 0) return {n, 1.0, 1.0};
-    return {n, double(total) / double(busiest), double(total) / double(n) / double(busiest)};
+    if (busiest == 0) return {n, 1.0, 1.0, 0};
+    return {n, double(total) / double(busiest), double(total) / double(n) / double(busiest),
+            busiest};
 }
 
 }  // namespace tessera
