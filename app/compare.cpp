@@ -40,7 +40,7 @@ void write_text(const fs::path& path, const std::string& text) {
 std::string line_chart(const std::string& title, const std::vector<double>& xs,
                        const std::vector<std::pair<std::string, std::vector<double>>>& series,
                        bool log_y, const std::string& x_label, const std::string& y_label) {
-    const double W = 560, H = 300, L = 70, R = 130, T = 30, B = 40;
+    const double W = 580, H = 300, L = 90, R = 130, T = 30, B = 40;
     double lo = 1e300, hi = -1e300;
     for (const auto& [name, ys] : series)
         for (double y : ys)

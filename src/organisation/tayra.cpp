@@ -48,7 +48,8 @@ void raster_tayra(const BinnedFrame& frame, const RasterParams& params, const Fr
     org.unit_buffer_bytes = buffers.bytes();
     // One unit of memory (the frame) whose every scan line needs the frame's textures.
     const std::uint64_t textures = textures_used(frame.primitives, ids);
-    for (UnitWork& w : org.unit_work) w.textures = textures;
+    for (UnitWork& w : org.unit_work)
+        if (w.visits) w.textures = textures;
     // The frame's buffers are external memory: cleared once (4-byte depth, RGBA8), each depth
     // test reads a depth, each pass writes a depth and a colour.
     org.depth_bytes_read = 4 * tested;
