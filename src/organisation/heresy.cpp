@@ -116,7 +116,7 @@ void raster_heresy(const BinnedFrame& frame, const RasterParams& params, const F
         ScopedTimer t(stats.local().stage_ms.bin);
         active = active_lists(frame.primitives, ids, band_height, bands);
     }
-    const auto band_pixels = static_cast<std::size_t>(fb.width) * band_height;
+    const auto band_pixels = static_cast<std::size_t>(fb.width) * std::min(band_height, fb.height);
     tbb::enumerable_thread_specific<RegionBuffers> buffers;
     tbb::enumerable_thread_specific<TextureTrace> traces;
     org.unit_work.assign(static_cast<std::size_t>(bands), {});
