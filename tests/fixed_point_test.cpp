@@ -259,6 +259,12 @@ TEST(FixedPoint, UnsupportedOptionsAreOneLineErrors) {
     EXPECT_EQ(error_message([&] { r.render(s, fb); }),
               "scene: options.arithmetic: fixed does not support phong shading (materials[0]; "
               "flat and gouraud only)");
+    s.options.shading = Shading::Gouraud;
+    s.options.organisation = Organisation::Heresy;
+    s.options.antialias = Antialias::None;  // which Heresy refuses first
+    EXPECT_EQ(error_message([&] { r.render(s, fb); }),
+              "scene: options.arithmetic: fixed does not support organisation heresy (the golden "
+              "model is of tessera's own chunks)");
 }
 
 int cli(const std::string& args) {

@@ -49,6 +49,13 @@ enum class Profile { Thesis, GL };
 // The rasterization half's arithmetic after setup: the float pipeline, or the golden model's
 // integer fixed point (docs/fixed-point.md), bit-exact across compilers and thread counts.
 enum class Arithmetic { Float, Fixed };
+// The raster organisation that consumes the set-up primitives (docs/three-machines.md): tessera's
+// own (chunks, every primitive binned, lazy shading), Heresy's (bands of scan lines the width of
+// the screen, primitives bucket-sorted by their first band and kept on an active list, lazy
+// shading), Talisman's (32x32 chunks, every primitive binned, pixels shaded as they are
+// generated) or Tayra's (immediate mode over the whole frame in submission order, shaded as
+// generated). Every organisation draws the same image; they differ in work, memory and traffic.
+enum class Organisation { Tessera, Heresy, Talisman, Tayra };
 
 struct Options {
     int chunk_size = 32;  // pixels per chunk side: 8, 16, 32, 64 or 128 (section 4: 32)
@@ -60,6 +67,7 @@ struct Options {
     Antialias antialias = Antialias::None;
     Profile profile = Profile::Thesis;
     Arithmetic arithmetic = Arithmetic::Float;
+    Organisation organisation = Organisation::Tessera;
     int threads = 0;  // worker threads for the frame; 0 = every core
     // The instrumented model (docs/architecture-model.md): count each stage's loop trips for
     // the operation table. Changes no bit of the image.
@@ -79,6 +87,7 @@ std::string_view to_string(Profile);
 std::string_view to_string(Interpolation);
 std::string_view to_string(Antialias);
 std::string_view to_string(Arithmetic);
+std::string_view to_string(Organisation);
 std::optional<ClipMode> parse_clip_mode(std::string_view);
 std::optional<Shading> parse_shading(std::string_view);
 std::optional<LightingModel> parse_lighting_model(std::string_view);
@@ -88,6 +97,7 @@ std::optional<Profile> parse_profile(std::string_view);
 std::optional<Interpolation> parse_interpolation(std::string_view);
 std::optional<Antialias> parse_antialias(std::string_view);
 std::optional<Arithmetic> parse_arithmetic(std::string_view);
+std::optional<Organisation> parse_organisation(std::string_view);
 
 // Checks ranges (chunk size, thread count); throws tessera::Error naming `where`.
 void validate(const Options&, const std::string& where);

@@ -7,6 +7,7 @@
 #include "tessera/loaders.h"
 #include "tessera/operation_counts.h"
 #include "tessera/options.h"
+#include "tessera/organisation_model.h"
 #include "tessera/output_files.h"
 #include "tessera/renderer.h"
 #include "tessera/scene.h"

@@ -13,6 +13,9 @@ void validate_fixed_support(const Scene& s, const std::string& where) {
         throw Error(fmt::format("{}: options.arithmetic: fixed does not support {}", where, what));
     };
     if (s.options.counters) refuse("counters (the instrumented model counts the float stages)");
+    if (s.options.organisation != Organisation::Tessera)
+        refuse(fmt::format("organisation {} (the golden model is of tessera's own chunks)",
+                           to_string(s.options.organisation)));
     for (std::size_t i = 0; i < s.materials.size(); ++i) {
         const Material& m = s.materials[i];
         const Shading sh = m.shading.value_or(s.options.shading);

@@ -99,7 +99,7 @@ inline constexpr std::array kTransform{"translate"sv, "scale"sv,    "rotate_x"sv
 inline constexpr std::array kOptions{
     "chunk_size"sv, "clip"sv,          "shading"sv,    "depth_func"sv, "cull"sv,
     "profile"sv,    "interpolation"sv, "antialias"sv,  "threads"sv,    "counters"sv,
-    "cache_size"sv, "cache_line"sv,    "cache_ways"sv, "arithmetic"sv};
+    "cache_size"sv, "cache_line"sv,    "cache_ways"sv, "arithmetic"sv, "organisation"sv};
 
 inline constexpr std::array kPatterns{"rings"sv, "stone"sv, "checker"sv};
 
