@@ -4,9 +4,12 @@
 # supports (and two anti-aliased) and writes the vectors of a transparent, textured, anti-aliased
 # chunk with each, and compares the PNGs and the vector files byte for byte. Not part of
 # scripts/test.sh (two extra builds); run by hand: scripts/fixed-crosscheck.sh [OUT_DIR].
+# With --compare CLI_A CLI_B OUT_DIR (labelled by their build folders) it compares two CLIs already built instead: scripts/test.sh
+# so holds its GCC -O3 Release build against its Clang sanitizer build on every run.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-out=${1:-$root/build/crosscheck}
+out=$root/build/crosscheck
+[ "${1:-}" = --compare ] || out=${1:-$out}
 jobs=${JOBS:-2}
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
@@ -20,8 +23,8 @@ build() {  # name compiler flags
 
 scenes=(fig5_1_stone_quad fig5_3_transparent_quad fig5_2_cone fig5_4_ring_cube checker_plane
         spheres)
-run() {  # name
-    local bin="$out/$1/tessera" dir="$out/$1.out"
+run() {  # cli out_dir
+    local bin=$1 dir=$2
     rm -rf "$dir" && mkdir -p "$dir"
     for s in "${scenes[@]}"; do
         "$bin" render "gallery:$s" --width 160 --height 120 --arithmetic fixed -o "$dir/$s.png" \
@@ -33,16 +36,25 @@ run() {  # name
         --chunk 1,1 -o "$dir/vectors" >/dev/null
 }
 
+compare() {  # cli_a cli_b out_dir label_a label_b
+    run "$1" "$3/$4.out"
+    run "$2" "$3/$5.out"
+    "$1" vectors --check "$3/$5.out/vectors"
+    "$2" vectors --check "$3/$4.out/vectors"
+    if diff -r "$3/$4.out" "$3/$5.out" >/dev/null; then
+        echo "fixed-crosscheck: $4 and $5 agree: $(find "$3/$4.out" -type f | wc -l) files identical"
+    else
+        diff -rq "$3/$4.out" "$3/$5.out" || true
+        echo "fixed-crosscheck: $4 and $5 differ" >&2
+        exit 1
+    fi
+}
+
+if [ "${1:-}" = --compare ]; then
+    compare "$(realpath "$2")" "$(realpath "$3")" "${4:?usage: --compare CLI_A CLI_B OUT_DIR}" \
+        "$(basename "$(dirname "$(realpath "$2")")")" "$(basename "$(dirname "$(realpath "$3")")")"
+    exit 0
+fi
 build gcc-O3 g++ -O3
 build clang-O0 clang++ -O0
-run gcc-O3
-run clang-O0
-"$out/gcc-O3/tessera" vectors --check "$out/clang-O0.out/vectors"
-"$out/clang-O0/tessera" vectors --check "$out/gcc-O3.out/vectors"
-if diff -r "$out/gcc-O3.out" "$out/clang-O0.out" >/dev/null; then
-    echo "fixed-crosscheck: GCC -O3 and Clang -O0 agree: $(find "$out/gcc-O3.out" -type f | wc -l) files identical"
-else
-    diff -rq "$out/gcc-O3.out" "$out/clang-O0.out" || true
-    echo "fixed-crosscheck: GCC -O3 and Clang -O0 differ" >&2
-    exit 1
-fi
+compare "$out/gcc-O3/tessera" "$out/clang-O0/tessera" "$out" gcc-O3 clang-O0

@@ -56,6 +56,9 @@ export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 (cd build/fuzz && ctest --output-on-failure -j "$jobs")
 
+echo "== The golden model across compilers: GCC -O3 (Release) against Clang with the sanitizers"
+scripts/fixed-crosscheck.sh --compare build/release/tessera build/fuzz/tessera build/crosscheck
+
 echo "== Fuzzing, 5 seconds a target"
 ./scripts/fuzz.sh build/fuzz --seconds 5
 
