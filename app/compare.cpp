@@ -162,7 +162,7 @@ json organisation_json(const Stats& st, const Scene& s) {
 namespace {
 
 std::string cell(const json& row, const char* key) {
-    if (!row.contains(key)) return "&ndash;";
+    if (!row.contains(key) || row[key].is_null()) return "&ndash;";
     const json& v = row[key];
     if (v.is_number_float()) return fmt::format("{:.3g}", v.get<double>());
     return v.dump();
@@ -180,38 +180,43 @@ std::string page(const std::string& input, const json& rows) {
     for (const json& r : rows)
         h += fmt::format("<th>{}</th>", r["organisation"].get<std::string>());
     h += "</tr>";
-    const char* keys[] = {"same_image",
-                          "units",
-                          "unit_pixels",
-                          "unit_bytes_formula",
-                          "unit_bytes_allocated",
-                          "fragment_storage_bytes",
-                          "visits",
-                          "visits_per_primitive",
-                          "pixels_depth_tested",
-                          "pixels_shaded",
-                          "fragments_made",
-                          "texture_bytes_read",
-                          "textures_per_unit",
-                          "textures_per_unit_max",
-                          "texture_lines_per_unit",
-                          "texture_cache_miss_bytes",
-                          "frame_ms"};
-    for (const char* k : keys) {
-        h += fmt::format("<tr><th>{}</th>", k);
+    // Each figure with what it counts and in which unit (docs/three-machines.md).
+    const std::pair<const char*, const char*> figures[] = {
+        {"same_image", "same image as tessera's"},
+        {"units", "units (chunks, bands or the frame)"},
+        {"unit_pixels", "pixels a unit"},
+        {"unit_bytes_formula", "unit buffers, bytes (formula)"},
+        {"unit_bytes_allocated", "unit buffers, bytes (as allocated)"},
+        {"fragment_storage_bytes", "fragment storage, bytes"},
+        {"visits", "primitive visits (bins or active lists)"},
+        {"visits_per_primitive", "visits a primitive"},
+        {"pixels_depth_tested", "pixels depth-tested"},
+        {"pixels_shaded", "pixels shaded"},
+        {"fragments_made", "fragments made"},
+        {"texture_bytes_read", "texel bytes read"},
+        {"textures_per_unit", "textures a unit (mean)"},
+        {"textures_per_unit_max", "textures a unit (most)"},
+        {"texture_lines_per_unit", "64-byte texel lines a unit"},
+        {"texture_cache_miss_bytes", "texel bytes missed, a cold 16 KiB cache a unit"},
+        {"frame_ms", "frame, ms (warm, counters on: tessera and Heresy also trace texels)"}};
+    for (const auto& [k, label] : figures) {
+        h += fmt::format("<tr><th>{}</th>", label);
         for (const json& r : rows) h += "<td>" + cell(r, k) + "</td>";
         h += "</tr>";
     }
     for (const char* k : {"primitives", "bins", "texels", "frame_buffer", "total"}) {
-        h += fmt::format("<tr><th>traffic: {}</th>", k);
+        h += fmt::format("<tr><th>external traffic, bytes: {}</th>", k);
         for (const json& r : rows)
             h += "<td>" + (r.contains("traffic") ? cell(r["traffic"], k) : "&ndash;") + "</td>";
         h += "</tr>";
     }
-    h += "<tr><th>refused</th>";
-    for (const json& r : rows)
-        h += "<td>" + (r.contains("error") ? r["error"].get<std::string>() : "") + "</td>";
-    h += "</tr></table>";
+    if (std::any_of(rows.begin(), rows.end(), [](const json& r) { return r.contains("error"); })) {
+        h += "<tr><th>refused</th>";
+        for (const json& r : rows)
+            h += "<td>" + (r.contains("error") ? r["error"].get<std::string>() : "") + "</td>";
+        h += "</tr>";
+    }
+    h += "</table>";
     std::vector<std::pair<std::string, std::vector<double>>> memory, speed;
     std::vector<double> screens, units;
     for (const auto& sz : kScreens) screens.push_back(double(sz[0]));
@@ -227,6 +232,7 @@ std::string page(const std::string& input, const json& rows) {
     h += "<h2>On-chip memory of one unit against the screen size</h2>";
     h += line_chart("unit buffers, bytes (log)", screens, memory, true,
                     "screen width (640x480 .. 16384x16384)", "bytes");
+    h += "<p>tessera's and Talisman's units are the same chunks: their lines coincide.</p>";
     h += "<h2>Modelled speed-up of N raster units on alternating units</h2>";
     h += line_chart("speed-up (log)", units, speed, true, "raster units N", "speed-up");
     return h + "</body></html>\n";
@@ -243,6 +249,7 @@ json compare_one(const std::string& input, const Scene& base, const fs::path& di
         Renderer r;
         FrameBuffer fb;
         try {
+            r.render(s, fb);  // the first frame allocates; the second is the one timed
             const Stats st = r.render(s, fb);
             json row = organisation_json(st, s);
             if (o == Organisation::Tessera) ref = fb;
