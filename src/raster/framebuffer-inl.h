@@ -8,8 +8,8 @@
 #define TESSERA_RASTER_FRAMEBUFFER_INL_H_
 #endif
 
+#include <algorithm>
 #include <cstdint>
-#include <cstring>
 
 #include <hwy/highway.h>
 
@@ -46,7 +46,12 @@ void WriteChunk(const ColourChunk& colour, const float* depth, const FrameTarget
         const std::size_t row = static_cast<std::size_t>(r.y0 + y) * fb.width + r.x0;
         // R, G, B, A of each pixel in memory order, as pack_rgba8 lays them out.
         QuantizeRun(&colour.colour[y * r.w].x, 4 * r.w, fb.rgba + row * 4);
-        std::memcpy(fb.depth + row, depth + y * r.w, sizeof(float) * r.w);
+        // A primitive clipped at the front plane has a depth plane that can round a little below
+        // 0 (about 1e-16) where its clipped edge crosses a pixel: the window depth is clamped to
+        // [0, 1], as OpenGL clamps it to the depth range. NaN stays NaN, for the tests to see.
+        const float* d = depth + y * r.w;
+        float* out = fb.depth + row;
+        for (int x = 0; x < r.w; ++x) out[x] = std::min(std::max(d[x], 0.0f), 1.0f);
     }
 }
 

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <vector>
@@ -121,6 +122,12 @@ Scene make_scene(Bytes& in) {
     return s;
 }
 
+// A property broken: says which, for the crash report, and stops.
+[[noreturn]] void broken(const char* what) {
+    std::fprintf(stderr, "fuzz_raster: %s\n", what);
+    std::abort();
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -140,11 +147,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (a.width != scene.width || a.height != scene.height ||
         a.rgba.size() != static_cast<std::size_t>(a.width) * a.height * 4 ||
         a.depth.size() != static_cast<std::size_t>(a.width) * a.height)
-        std::abort();
+        broken("the image is not of the frame's size");
     for (const float d : a.depth)
-        if (!(d >= 0.0f && d <= 1.0f)) std::abort();
+        if (!(d >= 0.0f && d <= 1.0f)) broken("a depth outside [0, 1]");
     scene.options.chunk_size = 8;
     renderer.render(scene, b);
-    if (a.rgba != b.rgba) std::abort();  // the image does not depend on the chunk size
+    if (a.rgba != b.rgba) broken("the image differs between chunk sizes 32 and 8");
     return 0;
 }
