@@ -17,11 +17,17 @@ constexpr int kSize = 64;  // viewport side, pixels
 
 // A triangle with its corners at the given pixel positions (y down), in the plane z = 0 seen
 // from z = 10 with a 60-degree field of view: one world unit is h / 2 / (10 tan 30deg) pixels.
+// A corner on the screen's edge (pixel coordinate 0) would lie on a frustum plane, and whether
+// clipping cuts it would hang on the last bit of tan (a library's against the compiler's folded
+// constant): such a corner is kept 1/1000 pixel inside, which moves no pixel centre across an
+// edge.
 Mesh pixel_triangle(glm::vec2 a, glm::vec2 b, glm::vec2 c) {
     const float s = kSize / 2.0f / (10.0f * std::tan(glm::radians(30.0f)));
+    const auto inside = [](float v) { return v == 0.0f ? 1e-3f : v; };
     Mesh m;
     for (const glm::vec2 p : {a, b, c})
-        m.positions.push_back({(p.x - kSize / 2.0f) / s, (kSize / 2.0f - p.y) / s, 0.0f});
+        m.positions.push_back(
+            {(inside(p.x) - kSize / 2.0f) / s, (kSize / 2.0f - inside(p.y)) / s, 0.0f});
     m.normals.assign(3, {0, 0, 1});
     m.triangles = {{{0, 1, 2}}};
     return m;
