@@ -282,10 +282,14 @@ Animation model_turntable(const Scene& scene, int frames, const glm::vec3& up) {
         key.translate = glm::vec3(centre - r * centre);
         keys.push_back(key);
     }
-    for (const Object& o : scene.objects)
+    // One track a model: a track moves the objects of its name and their parts ("NAME/part3"),
+    // so the parts of one file share their model's track.
+    for (const Object& o : scene.objects) {
+        const std::string model = o.name.substr(0, o.name.find('/'));
         if (std::none_of(a.objects.begin(), a.objects.end(),
-                         [&](const ObjectTrack& t) { return t.object == o.name; }))
-            a.objects.push_back({o.name, keys});
+                         [&](const ObjectTrack& t) { return t.object == model; }))
+            a.objects.push_back({model, keys});
+    }
     return a;
 }
 
