@@ -275,6 +275,31 @@ TEST(GltfLoader, StridesSparseAccessorsAndEveryContainerReadTheSameBytes) {
     expect_placed_quad(g.write_glb(dir, "binary.glb"));
 }
 
+TEST(GltfLoader, LinesKeepTheirNormalsUnlessOneIsZero) {
+    const std::string dir = make_temp_dir();
+    for (const bool zero : {false, true}) {
+        Gltf g = quad_file();
+        const int pos = g.accessor(g.view(kQuad), kFloat, 4, "VEC3");
+        std::vector<float> normals = {0, 0, 2, 0, 0, 2, 0, 0, 2, 0, 0, 2};  // unit after loading
+        if (zero) normals[3 * 2 + 2] = 0;  // the third vertex's normal is zero
+        const int nrm = g.accessor(g.view(normals), kFloat, 4, "VEC3");
+        add_primitive(g, pos, -1, 2);  // LINE_LOOP
+        g.doc["meshes"][0]["primitives"][0]["attributes"]["NORMAL"] = nrm;
+        const LoadedModel m = load_gltf(g.write_gltf(dir, zero ? "zero.gltf" : "unit.gltf"));
+        ASSERT_EQ(m.parts.size(), 1u);
+        const Mesh& mesh = *m.parts[0];
+        EXPECT_EQ(mesh.lines.size(), 4u);
+        // A zero normal has no flat stand-in for a line: the lines are drawn unlit, as lines
+        // without normals are.
+        if (zero) {
+            EXPECT_TRUE(mesh.normals.empty());
+        } else {
+            ASSERT_EQ(mesh.normals.size(), 4u);
+            for (const glm::vec3& n : mesh.normals) EXPECT_EQ(n, glm::vec3(0, 0, 1));
+        }
+    }
+}
+
 TEST(GltfLoader, BaseColourIsLinearAndEncodedToSrgb) {
     // Linear 0.5 is sRGB 188 (0.7354 * 255): a fact of the sRGB curve, not of the code.
     const std::string dir = make_temp_dir();

@@ -211,7 +211,9 @@ Document read_document(const std::string& path, memory::Budget& budget) {
         // nlohmann's own exceptions, should tinygltf let one through.
         throw Error(fmt::format("{}: {}", path, one_line(e.what())));
     }
-    if (!ctx.error.empty()) throw Error(fmt::format("{}: buffers: {}", path, ctx.error));
+    // A buffer's or an image's name comes from the file and may hold line breaks.
+    if (!ctx.error.empty())
+        throw Error(fmt::format("{}: buffers: {}", path, one_line(ctx.error)));
     if (!ok) {
         std::string e = one_line(err);
         if (e.empty()) e = "cannot parse the file";

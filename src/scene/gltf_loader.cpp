@@ -284,10 +284,13 @@ class Builder {
 
         // Flat normals where the file gives none or a zero one (the spec asks for flat): every
         // triangle its own three vertices. Lines and points keep the file's normals, and without
-        // them are drawn unlit (glTF 2.0 section 3.9.6), as tessera draws such meshes.
-        bool flat = normals.empty() && !tris.empty();
-        for (std::size_t i = 0; i + 2 < normals.size() && !flat && !tris.empty(); i += 3)
-            if (normals[i] == 0.0f && normals[i + 1] == 0.0f && normals[i + 2] == 0.0f) flat = true;
+        // them are drawn unlit (glTF 2.0 section 3.9.6), as tessera draws such meshes; a zero
+        // normal among theirs, which has no flat stand-in, leaves them so too.
+        bool zero_normal = false;
+        for (std::size_t i = 0; i + 2 < normals.size() && !zero_normal; i += 3)
+            zero_normal = normals[i] == 0.0f && normals[i + 1] == 0.0f && normals[i + 2] == 0.0f;
+        const bool flat = !tris.empty() && (normals.empty() || zero_normal);
+        if (tris.empty() && zero_normal) normals.clear();
         const std::uint64_t out_vertices = flat ? 3 * tris.size() : nv;
         if (out_vertices > kMaxMeshVertices) fail(where, "too many vertices");
         budget_.charge(
