@@ -212,8 +212,7 @@ Document read_document(const std::string& path, memory::Budget& budget) {
         throw Error(fmt::format("{}: {}", path, one_line(e.what())));
     }
     // A buffer's or an image's name comes from the file and may hold line breaks.
-    if (!ctx.error.empty())
-        throw Error(fmt::format("{}: buffers: {}", path, one_line(ctx.error)));
+    if (!ctx.error.empty()) throw Error(fmt::format("{}: buffers: {}", path, one_line(ctx.error)));
     if (!ok) {
         std::string e = one_line(err);
         if (e.empty()) e = "cannot parse the file";
