@@ -307,6 +307,12 @@ class Builder {
             if (!uv.empty()) {
                 // glTF's v runs down the image, tessera's up (texture.h).
                 const glm::vec3 t = info.uv_transform * glm::vec3(uv[2 * i], uv[2 * i + 1], 1.0f);
+                // Finite coordinates scaled by the material's transform can leave float's range.
+                if (!std::isfinite(t.x) || !std::isfinite(t.y))
+                    fail(at + tc,
+                         fmt::format("vertex {}: the texture coordinate is not finite once "
+                                     "KHR_texture_transform is applied",
+                                     i));
                 m.texcoords.emplace_back(t.x, 1.0f - t.y);
             }
             if (!colours.empty()) {
