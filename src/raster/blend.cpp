@@ -17,6 +17,42 @@ bool before(float da, const glm::vec4& ca, float db, const glm::vec4& cb) {
     return false;
 }
 
+// Inserts fragment `f` at depth z into the first m of (depth, order), kept sorted by
+// (depth, colour).
+inline void insert_by_depth(const FragmentPool& pool, std::uint32_t f, float z, float* depth,
+                            std::uint32_t* order, int m) {
+    const glm::vec4& colour = pool.at(f).colour;
+    int j = m;
+    while (j > 0 &&
+           (z < depth[j - 1] ||
+            (z == depth[j - 1] && before(z, colour, depth[j - 1], pool.at(order[j - 1]).colour)))) {
+        depth[j] = depth[j - 1];
+        order[j] = order[j - 1];
+        --j;
+    }
+    depth[j] = z;
+    order[j] = f;
+}
+
+// composite_pixel with one sample, at the pixel centre: every fragment covers it, at the depth it
+// was made with, so no primitive (a scattered read per fragment) is fetched to evaluate it again.
+glm::vec4 composite_centre(const FragmentPool& pool, const std::uint32_t* frag, int nf,
+                           const glm::vec4& opaque) {
+    float depth[kMaxFragmentsPerPixel];
+    std::uint32_t order[kMaxFragmentsPerPixel];
+    for (int i = 0; i < nf; ++i)
+        insert_by_depth(pool, frag[i], pool.at(frag[i]).depth, depth, order, i);
+    glm::vec3 c(0.0f);
+    float a = 0.0f;
+    for (int i = 0; i < nf && a < 1.0f; ++i) {
+        const glm::vec4& fragment = pool.at(order[i]).colour;
+        c += (1.0f - a) * fragment.a * glm::vec3(fragment);
+        a += (1.0f - a) * fragment.a;
+    }
+    c += (1.0f - a) * glm::vec3(opaque);
+    return glm::clamp(glm::vec4(c, 1.0f), 0.0f, 1.0f);
+}
+
 // One pixel's samples: its fragments (at most kMaxFragmentsPerPixel, `frag`) in depth order at
 // each sample, composited front to back over the opaque colour there.
 glm::vec4 composite_pixel(const FragmentPool& pool, const std::uint32_t* frag, int nf,
@@ -25,9 +61,6 @@ glm::vec4 composite_pixel(const FragmentPool& pool, const std::uint32_t* frag, i
     glm::vec4 sum(0.0f);
     glm::vec3 first(0.0f);
     bool uniform = true;  // every sample the same colour: the pixel is that colour, exactly
-    // One sample at the centre: a fragment's depth there is the one it was made with, so the
-    // primitive (a scattered read per fragment) need not be fetched to evaluate it again.
-    const bool centre_only = n == 1 && pattern.dx[0] == 0 && pattern.dy[0] == 0;
     for (int s = 0; s < n; ++s) {
         glm::vec3 c(0.0f);
         float a = 0.0f;
@@ -40,22 +73,12 @@ glm::vec4 composite_pixel(const FragmentPool& pool, const std::uint32_t* frag, i
                 const Fragment& f = pool.at(frag[i]);
                 if (!(f.mask & (1u << s))) continue;
                 float z = f.depth;
-                if (f.prim != kNoPrimitive && !centre_only) {
+                if (f.prim != kNoPrimitive) {
                     const Primitive& p = primitives[f.prim];
                     z = p.z.at(p.z.row(static_cast<float>(py - p.oy) + pattern.fy[s]),
                                static_cast<float>(px - p.ox) + pattern.fx[s]);
                 }
-                int j = m++;
-                // Insertion by (depth, colour): colours only when depths tie.
-                while (j > 0 && (z < depth[j - 1] ||
-                                 (z == depth[j - 1] && before(z, f.colour, depth[j - 1],
-                                                              pool.at(order[j - 1]).colour)))) {
-                    depth[j] = depth[j - 1];
-                    order[j] = order[j - 1];
-                    --j;
-                }
-                depth[j] = z;
-                order[j] = frag[i];
+                insert_by_depth(pool, frag[i], z, depth, order, m++);
             }
             for (int i = 0; i < m && a < 1.0f; ++i) {
                 const glm::vec4& fragment = pool.at(order[i]).colour;
@@ -107,11 +130,16 @@ void composite(const DepthChunk& dc, const ChunkRect& region, const FragmentPool
         for (int x = xa; x < xb; ++x) {
             const int pixel = y * r.w + x;
             const std::uint32_t id = surface[pixel];
-            if (id != kMixedSurface && pool.head(pixel) == kNoFragment) {  // most pixels
+            const int nf = pool.count(pixel);
+            if (id != kMixedSurface && nf == 0) {  // most pixels
                 out[pixel] =
                     id == kNoPrimitive
                         ? background
                         : glm::clamp(glm::vec4(glm::vec3(colour[pixel]), 1.0f), 0.0f, 1.0f);
+                continue;
+            }
+            if (n == 1) {  // the pixel centre alone: never mixed
+                out[pixel] = composite_centre(pool, pool.of_pixel(pixel), nf, colour[pixel]);
                 continue;
             }
             glm::vec4 opaque[16];
@@ -119,12 +147,8 @@ void composite(const DepthChunk& dc, const ChunkRect& region, const FragmentPool
                 std::copy_n(sample_colour + pixel * n, n, opaque);
             else
                 std::fill_n(opaque, n, colour[pixel]);
-            std::uint32_t frag[kMaxFragmentsPerPixel];
-            int nf = 0;
-            for (std::uint32_t f = pool.head(pixel); f != kNoFragment; f = pool.at(f).next)
-                frag[nf++] = f;
-            out[pixel] =
-                composite_pixel(pool, frag, nf, pattern, primitives, r.x0 + x, r.y0 + y, opaque, n);
+            out[pixel] = composite_pixel(pool, pool.of_pixel(pixel), nf, pattern, primitives,
+                                         r.x0 + x, r.y0 + y, opaque, n);
         }
     }
 }

@@ -22,7 +22,8 @@ void classify_pixels(const DepthChunk& dc, const ChunkRect& region, std::uint32_
 // Step two, after shading: every pixel of `region` into `out`. A pixel of one surface and no
 // fragment is that surface's colour (`colour`, opaque); the rest composite their fragments
 // (shaded: surface.h's shade_fragments) over the opaque colour at each sample (`colour`, or
-// `sample_colour` at mixed pixels), sample by sample. `out` may be `colour`.
+// `sample_colour` at mixed pixels), sample by sample; `pool` laid out by pixel
+// (FragmentPool::order_by_pixel). `out` may be `colour`.
 void composite(const DepthChunk& dc, const ChunkRect& region, const FragmentPool& pool,
                const SamplePattern& pattern, const Primitive* primitives,
                const std::uint32_t* surface, const glm::vec4* colour,

@@ -105,9 +105,9 @@ void resolve_region(const BinnedFrame& frame, const RasterParams& params, const 
         st.fragments_merged += fragments.merged;
         st.fragments_discarded_early += fragments.discarded_early;
         st.peak_fragments_per_pixel =
-            std::max(st.peak_fragments_per_pixel, fragments.peak_per_pixel);
+            std::max<std::uint64_t>(st.peak_fragments_per_pixel, cs.pool.peak_per_pixel());
         st.peak_fragments_per_chunk =
-            std::max(st.peak_fragments_per_chunk, fragments.peak_per_chunk);
+            std::max<std::uint64_t>(st.peak_fragments_per_chunk, cs.pool.used());
         st.fragment_pool_bytes = cs.pool.bytes();
     }
     // Merges shaded fragments inside the depth check: their time and counts are shading's.
@@ -152,6 +152,7 @@ void resolve_region(const BinnedFrame& frame, const RasterParams& params, const 
     }
     {
         ScopedTimer t(st.stage_ms.blend);
+        cs.pool.order_by_pixel();
         composite(dc, region, cs.pool, pattern, frame.primitives.data(), cs.surface.data(),
                   cc.colour, cs.sample_colour.data(), params.background, cc.colour);
     }

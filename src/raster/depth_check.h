@@ -98,11 +98,75 @@ inline bool depth_passes(DepthFunc func, float z, float stored) {
                            [&](auto f) { return depth_passes<decltype(f)::value>(z, stored); });
 }
 
+// depth_check_transparent with one sample at the pixel centre (no anti-aliasing): a pixel is
+// covered exactly when its centre is inside, so each row is one span and each pixel one test, and
+// the fragment's depth is the sample's.
+template <typename Shade>
+bool depth_check_transparent_centre(const Primitive& p, std::uint32_t id, DepthFunc func,
+                                    bool depth_clip, const DepthChunk& dc, const ChunkRect& region,
+                                    FragmentPool& pool, Shade&& shade, DepthCheckCounters& counters,
+                                    FragmentCounters& fragments) {
+    const ChunkRect& r = dc.rect;
+    const PixelBox box = overlap(p, region);
+    if (box.x1 < box.x0) return true;
+    const std::int64_t none[3] = {0, 0, 0};
+    const std::int64_t last = box.x1 - box.x0;
+    // The loop's values in locals: the pool's rare merges are calls after which anything
+    // reached through a reference would be loaded again.
+    const float* const stored = dc.depth;
+    const int ox = p.ox;
+    const bool clip = depth_clip;
+    return with_depth_func(func, [&](auto f) {
+        constexpr DepthFunc F = decltype(f)::value;
+        // Each row's pixels that pass, then their fragments: the test loop has no call in it.
+        int pass_x[kMaxChunkSize];
+        float pass_z[kMaxChunkSize];
+        for (int y = box.y0; y <= box.y1; ++y) {
+            const Span span = row_span(p, box.x0, y, last, none);
+            if (span.first >= span.end) continue;
+            counters.rasterized += static_cast<std::uint64_t>(span.end - span.first);
+            const float z_row = p.z.row(static_cast<float>(y - p.oy));
+            const int row = (y - r.y0) * r.w - r.x0;
+            const int xend = box.x0 + static_cast<int>(span.end);
+            int n = 0;
+            for (int x = box.x0 + static_cast<int>(span.first); x < xend; ++x) {
+                const float z = p.z.at(z_row, static_cast<float>(x - ox));
+                const bool pass =
+                    (!clip || (z >= 0.0f && z <= 1.0f)) && depth_passes<F>(z, stored[row + x]);
+                pass_x[n] = x;
+                pass_z[n] = z;
+                n += pass ? 1 : 0;
+            }
+            fragments.discarded_early +=
+                static_cast<std::uint64_t>(xend - box.x0 - static_cast<int>(span.first) - n);
+            counters.passed += static_cast<std::uint64_t>(n);
+            for (int i = 0; i < n; ++i) {
+                const int x = pass_x[i];
+                if (!pool.add(
+                        row + x, id, pass_z[i], CoverageMask{1},
+                        [&](Fragment& fr) { shade(fr, x, y); }, fragments)) {
+                    // The counts stop at this pixel, as a walk that stopped here would.
+                    const int beyond = xend - 1 - x, passing_beyond = n - 1 - i;
+                    counters.rasterized -= static_cast<std::uint64_t>(beyond);
+                    counters.passed -= static_cast<std::uint64_t>(passing_beyond);
+                    fragments.discarded_early -=
+                        static_cast<std::uint64_t>(beyond - passing_beyond);
+                    return false;
+                }
+            }
+        }
+        return true;
+    });
+}
+
 template <typename Shade>
 bool depth_check_transparent(const Primitive& p, std::uint32_t id, DepthFunc func, bool depth_clip,
                              const SamplePattern& pattern, const DepthChunk& dc,
                              const ChunkRect& region, FragmentPool& pool, Shade&& shade,
                              DepthCheckCounters& counters, FragmentCounters& fragments) {
+    if (pattern.count == 1)  // the pixel centre
+        return depth_check_transparent_centre(p, id, func, depth_clip, dc, region, pool, shade,
+                                              counters, fragments);
     const ChunkRect& r = dc.rect;
     const PixelBox box = overlap(p, region);
     const int n = dc.samples;

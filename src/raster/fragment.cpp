@@ -2,6 +2,7 @@
 // O(primitives^2) sorted insertion: lists are ordered once, at the resolve).
 #include "raster/fragment.h"
 
+#include <algorithm>
 #include <bit>
 
 namespace tessera {
@@ -14,6 +15,31 @@ void FragmentPool::reset(int pixels, int capacity) {
     free_ = kNoFragment;
     used_ = 0;
     capacity_ = capacity;
+}
+
+int FragmentPool::peak_per_pixel() const {
+    int peak = 0;
+    for (const std::uint16_t c : count_) peak = std::max<int>(peak, c);
+    return peak;
+}
+
+void FragmentPool::order_by_pixel() {
+    // A counting sort by pixel, in the order fragments arrived.
+    const std::size_t pixels = count_.size();
+    first_.resize(pixels + 1);
+    std::uint32_t sum = 0;
+    for (std::size_t i = 0; i < pixels; ++i) {
+        first_[i] = sum;
+        sum += count_[i];
+    }
+    first_[pixels] = sum;
+    by_pixel_.resize(sum);
+    std::vector<std::uint32_t>& next = cursor_;
+    next.assign(first_.begin(), first_.end() - 1);
+    for (int i = 0; i < used_; ++i) {
+        const Fragment& f = frags_[static_cast<std::size_t>(i)];
+        if (f.mask) by_pixel_[next[f.pixel]++] = static_cast<std::uint32_t>(i);
+    }
 }
 
 glm::vec4 merge_colours(const glm::vec4& front, CoverageMask front_mask, const glm::vec4& back,

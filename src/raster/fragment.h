@@ -32,7 +32,6 @@ static_assert(sizeof(Fragment) == 36, "the fragment pool's budget assumes 36-byt
 
 struct FragmentCounters {
     std::uint64_t made = 0, merged = 0, discarded_early = 0;
-    std::uint64_t peak_per_pixel = 0, peak_per_chunk = 0;
 };
 
 class FragmentPool {
@@ -46,6 +45,14 @@ class FragmentPool {
              FragmentCounters& counters);
     std::uint32_t head(int pixel) const { return head_[pixel]; }
     int count(int pixel) const { return count_[pixel]; }
+    // The most fragments any pixel holds now; a pixel's count only falls in a merge that an add
+    // follows at once, so after the depth check this is the peak over the whole pass.
+    int peak_per_pixel() const;
+    // Lays each pixel's fragments out as one contiguous run of indices, for the resolve: its
+    // reads are then independent, where walking a list waits for each load before the next.
+    // Valid until the next add or merge.
+    void order_by_pixel();
+    const std::uint32_t* of_pixel(int pixel) const { return by_pixel_.data() + first_[pixel]; }
     Fragment& at(std::uint32_t i) { return frags_[i]; }
     const Fragment& at(std::uint32_t i) const { return frags_[i]; }
     int used() const { return used_; }
@@ -58,8 +65,11 @@ class FragmentPool {
 
     std::vector<Fragment> frags_;
     std::vector<std::uint32_t> head_;
-    std::vector<std::uint8_t> count_;
-    std::uint32_t free_ = kNoFragment;  // fragments freed by merges
+    // Not a char type: stores through a char may alias anything, which would make the compiler
+    // reload every pointer of the pool after each add.
+    std::vector<std::uint16_t> count_;
+    std::vector<std::uint32_t> first_, by_pixel_, cursor_;  // order_by_pixel's runs
+    std::uint32_t free_ = kNoFragment;                      // fragments freed by merges
     int used_ = 0, capacity_ = 0;
 };
 
@@ -88,9 +98,6 @@ bool FragmentPool::add(int pixel, std::uint32_t prim, float depth, CoverageMask 
     head_[pixel] = slot;
     ++count_[pixel];
     ++counters.made;
-    counters.peak_per_pixel = std::max<std::uint64_t>(counters.peak_per_pixel, count_[pixel]);
-    counters.peak_per_chunk =
-        std::max<std::uint64_t>(counters.peak_per_chunk, static_cast<std::uint64_t>(used_));
     return true;
 }
 
@@ -127,6 +134,7 @@ void FragmentPool::merge_farthest_pair(int pixel, Shade&& shade) {
     frags_[gone].next = free_;
     frags_[gone].prim = kNoPrimitive;  // free: nothing to shade
     frags_[gone].shaded = true;
+    frags_[gone].mask = 0;  // and in no pixel's run (order_by_pixel)
     free_ = gone;
     --count_[pixel];
 }

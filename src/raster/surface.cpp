@@ -2,6 +2,8 @@
 // the passes that colour fragments and opaque surfaces before the resolve.
 #include "raster/surface.h"
 
+#include <algorithm>
+
 #include "core/timer.h"
 #include "raster/texture_level.h"
 #include "raster/texture_map.h"
@@ -54,12 +56,13 @@ void shade_fragments(FragmentPool& pool, const ChunkRect& rect,
             ++i;
             continue;
         }
+        // A run: the primitive's next fragments at the next pixels of the same row.
+        const int row_end = (f.pixel / rect.w + 1) * rect.w;
+        const int last = std::min({pool.used(), i + 64, i + (row_end - f.pixel)});
         int end = i + 1;
-        while (end < pool.used() && end - i < 64) {
+        while (end < last) {
             const Fragment& g = pool.at(static_cast<std::uint32_t>(end));
-            if (g.shaded || g.prim != f.prim || g.pixel != f.pixel + (end - i) ||
-                g.pixel / rect.w != f.pixel / rect.w)
-                break;
+            if (g.shaded || g.prim != f.prim || g.pixel != f.pixel + (end - i)) break;
             ++end;
         }
         const Primitive& p = primitives[f.prim];
