@@ -43,8 +43,10 @@ void add_enum(CLI::App& cmd, const std::string& flag, std::optional<E>& field,
 }
 
 void add_overrides(CLI::App& cmd, cli::Overrides& o) {
-    cmd.add_option("--width", o.width, "viewport width in pixels")->check(CLI::Range(1, 8192));
-    cmd.add_option("--height", o.height, "viewport height in pixels")->check(CLI::Range(1, 8192));
+    cmd.add_option("--width", o.width, "viewport width in pixels")
+        ->check(CLI::Range(1, tessera::kMaxViewport));
+    cmd.add_option("--height", o.height, "viewport height in pixels")
+        ->check(CLI::Range(1, tessera::kMaxViewport));
     cmd.add_option("--chunk-size", o.chunk_size, "chunk side in pixels: 8 | 16 | 32 | 64 | 128")
         ->check(CLI::IsMember({8, 16, 32, 64, 128}));
     cmd.add_option("--threads", o.threads, "worker threads (0 = every core)")

@@ -265,6 +265,13 @@ TEST(FixedPoint, UnsupportedOptionsAreOneLineErrors) {
     EXPECT_EQ(error_message([&] { r.render(s, fb); }),
               "scene: options.arithmetic: fixed does not support organisation heresy (the golden "
               "model is of tessera's own chunks)");
+    // Its planes' budget (fixed_types.h) holds to 8192 pixels a side; the float pipeline's to
+    // kMaxViewport. Refused before anything is allocated.
+    s.options.organisation = Organisation::Tessera;
+    s.width = 8193;
+    EXPECT_EQ(error_message([&] { r.render(s, fb); }),
+              "scene: options.arithmetic: fixed does not support a 8193x24 viewport (at most 8192 "
+              "pixels a side: its planes' int64 budget)");
 }
 
 int cli(const std::string& args) {

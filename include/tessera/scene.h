@@ -122,8 +122,13 @@ struct Object {
     std::uint32_t material = 0;  // index into Scene::materials
 };
 
+// Largest viewport side in pixels: a 16384 x 16384 frame (2 GiB of colour and depth) renders
+// with the same per-chunk memory as a small one. The raster half's integer budget is set by the
+// guard band (src/core/limits.h), twice this side, not by the viewport.
+inline constexpr int kMaxViewport = 16384;
+
 struct Scene {
-    int width = 640;
+    int width = 640;  // 1..kMaxViewport
     int height = 480;
     glm::vec3 background{0.0f, 0.0f, 0.0f};
     Camera camera;

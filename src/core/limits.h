@@ -14,8 +14,7 @@ namespace tessera {
 inline constexpr int kSubpixelBits = 8;
 inline constexpr std::int64_t kSubpixelOne = std::int64_t{1} << kSubpixelBits;
 
-// Largest viewport side in pixels (the 7680x4320 benchmark fits).
-inline constexpr int kMaxViewport = 8192;
+// The largest viewport side, kMaxViewport, is public: tessera/scene.h.
 
 // The guard band: after clipping (or, when scissoring, after clipping against these planes alone)
 // every screen coordinate lies in [-kGuardBand, kGuardBand] pixels. Overflow budget of the edge

@@ -27,8 +27,9 @@ inline constexpr int kSubtexelBits = 8;  // bilinear weights: 1/256 texel
 inline constexpr int kLodBits = 8;       // lambda: signed, 1.0 = 2^8
 inline constexpr int kAlphaMax = 255;    // blending's alpha: 8 bits, 255 = opaque
 // A plane stays exact in int64 when its gradients are at most 2^48 raw per pixel and its value at
-// the reference pixel at most 2^61 raw: c + a dx + b dy with dx, dy < 2^13 (kMaxViewport) is
+// the reference pixel at most 2^61 raw: c + a dx + b dy with dx, dy < 2^13 (kMaxFixedViewport) is
 // below 3 * 2^61 < 2^63. Setup saturates coefficients beyond (FixedPrimitive::saturated).
+inline constexpr int kMaxFixedViewport = 8192;
 inline constexpr std::int64_t kMaxGradient = std::int64_t{1} << 48;
 inline constexpr std::int64_t kMaxValue = std::int64_t{1} << 61;
 

@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include "golden/fixed_types.h"
 #include "tessera/error.h"
 
 namespace tessera {
@@ -12,6 +13,9 @@ void validate_fixed_support(const Scene& s, const std::string& where) {
     const auto refuse = [&](const std::string& what) {
         throw Error(fmt::format("{}: options.arithmetic: fixed does not support {}", where, what));
     };
+    if (s.width > golden::kMaxFixedViewport || s.height > golden::kMaxFixedViewport)
+        refuse(fmt::format("a {}x{} viewport (at most {} pixels a side: its planes' int64 budget)",
+                           s.width, s.height, golden::kMaxFixedViewport));
     if (s.options.counters) refuse("counters (the instrumented model counts the float stages)");
     if (s.options.organisation != Organisation::Tessera)
         refuse(fmt::format("organisation {} (the golden model is of tessera's own chunks)",

@@ -80,8 +80,9 @@ int main(int argc, char** argv) {
     int explain = 0;
     app.add_option("input", input, "scene file (.json) or gallery:NAME")->required();
     app.add_option("-o,--output", output, "PNG of llvmpipe's image");
-    app.add_option("--width", width, "viewport width")->check(CLI::Range(1, 8192));
-    app.add_option("--height", height, "viewport height")->check(CLI::Range(1, 8192));
+    app.add_option("--width", width, "viewport width")->check(CLI::Range(1, tessera::kMaxViewport));
+    app.add_option("--height", height, "viewport height")
+        ->check(CLI::Range(1, tessera::kMaxViewport));
     app.add_option("--profile", profile, "override the scene's profile: thesis | gl")
         ->check(CLI::IsMember({"thesis", "gl"}));
     app.add_option("--antialias", antialias,
