@@ -119,10 +119,37 @@ void classify_pixels(const DepthChunk& dc, const ChunkRect& region, std::uint32_
     }
 }
 
+namespace {
+
+// composite with one sample a pixel: never a mixed pixel.
+void composite_centres(const DepthChunk& dc, const ChunkRect& region, const FragmentPool& pool,
+                       const std::uint32_t* surface, const glm::vec4* colour,
+                       const glm::vec4& background, glm::vec4* out) {
+    const ChunkRect& r = dc.rect;
+    const int xa = region.x0 - r.x0, xb = xa + region.w;
+    for (int y = region.y0 - r.y0; y < region.y0 - r.y0 + region.h; ++y) {
+        for (int x = xa; x < xb; ++x) {
+            const int pixel = y * r.w + x;
+            const int nf = pool.count(pixel);
+            if (nf == 0)
+                out[pixel] =
+                    surface[pixel] == kNoPrimitive
+                        ? background
+                        : glm::clamp(glm::vec4(glm::vec3(colour[pixel]), 1.0f), 0.0f, 1.0f);
+            else
+                out[pixel] = composite_centre(pool, pool.of_pixel(pixel), nf, colour[pixel]);
+        }
+    }
+}
+
+}  // namespace
+
 void composite(const DepthChunk& dc, const ChunkRect& region, const FragmentPool& pool,
                const SamplePattern& pattern, const Primitive* primitives,
                const std::uint32_t* surface, const glm::vec4* colour,
                const glm::vec4* sample_colour, const glm::vec4& background, glm::vec4* out) {
+    if (dc.samples == 1)
+        return composite_centres(dc, region, pool, surface, colour, background, out);
     const ChunkRect& r = dc.rect;
     const int n = dc.samples;
     const int xa = region.x0 - r.x0, xb = xa + region.w;
@@ -138,17 +165,13 @@ void composite(const DepthChunk& dc, const ChunkRect& region, const FragmentPool
                         : glm::clamp(glm::vec4(glm::vec3(colour[pixel]), 1.0f), 0.0f, 1.0f);
                 continue;
             }
-            if (n == 1) {  // the pixel centre alone: never mixed
-                out[pixel] = composite_centre(pool, pool.of_pixel(pixel), nf, colour[pixel]);
-                continue;
-            }
             glm::vec4 opaque[16];
             if (id == kMixedSurface)
                 std::copy_n(sample_colour + pixel * n, n, opaque);
             else
                 std::fill_n(opaque, n, colour[pixel]);
-            out[pixel] = composite_pixel(pool, pool.of_pixel(pixel), nf, pattern, primitives,
-                                         r.x0 + x, r.y0 + y, opaque, n);
+            out[pixel] = composite_pixel(pool, nf ? pool.of_pixel(pixel) : nullptr, nf, pattern,
+                                         primitives, r.x0 + x, r.y0 + y, opaque, n);
         }
     }
 }

@@ -24,6 +24,7 @@ int FragmentPool::peak_per_pixel() const {
 }
 
 void FragmentPool::order_by_pixel() {
+    if (used_ == 0) return;  // no run to lay out (of_pixel is only asked of pixels with some)
     // A counting sort by pixel, in the order fragments arrived.
     const std::size_t pixels = count_.size();
     first_.resize(pixels + 1);

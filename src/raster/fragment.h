@@ -50,7 +50,7 @@ class FragmentPool {
     int peak_per_pixel() const;
     // Lays each pixel's fragments out as one contiguous run of indices, for the resolve: its
     // reads are then independent, where walking a list waits for each load before the next.
-    // Valid until the next add or merge.
+    // Valid until the next add or merge; of_pixel only for a pixel with fragments.
     void order_by_pixel();
     const std::uint32_t* of_pixel(int pixel) const { return by_pixel_.data() + first_[pixel]; }
     Fragment& at(std::uint32_t i) { return frags_[i]; }
