@@ -145,6 +145,7 @@ std::string format_stats_json(const Stats& s) {
     org["depth_bytes_read"] = o.depth_bytes_read;
     org["depth_bytes_written"] = o.depth_bytes_written;
     org["colour_bytes_written"] = o.colour_bytes_written;
+    org["colour_bytes_read"] = o.colour_bytes_read;
     auto& units = org["unit_work"];
     units = nlohmann::ordered_json::array();
     for (const UnitWork& u : o.unit_work)

@@ -25,7 +25,9 @@ FrameBuffer render(Scene s, Organisation o, int threads, Stats* stats = nullptr)
     return fb;
 }
 
-bool supports_transparency(Organisation o) {
+// Tessera's and Talisman's fragments blend in depth order, whatever the order of arrival;
+// Tayra blends in submission order (TayraBlendsTransparencyInSubmissionOrder); Heresy refuses.
+bool blends_in_depth_order(Organisation o) {
     return o == Organisation::Tessera || o == Organisation::Talisman;
 }
 
@@ -44,11 +46,12 @@ TEST(Organisation, SameImageAsTesseraOnTheGallery) {
                 for (const int threads : {1, 2}) {
                     SCOPED_TRACE(g.name + " " + std::string(to_string(o)) + " threads " +
                                  std::to_string(threads) + " " + std::string(to_string(aa)));
-                    if (transparent && !supports_transparency(o)) {
+                    if (transparent && o == Organisation::Heresy) {
                         const std::string e = error_message([&] { render(g.scene, o, threads); });
                         EXPECT_NE(e.find("draws no transparent primitive"), std::string::npos);
                         continue;
                     }
+                    if (transparent && !blends_in_depth_order(o)) continue;
                     const FrameBuffer fb = render(g.scene, o, threads);
                     ASSERT_EQ(fb.rgba, ref.rgba);
                     ASSERT_EQ(fb.depth, ref.depth);
@@ -59,6 +62,48 @@ TEST(Organisation, SameImageAsTesseraOnTheGallery) {
 }
 
 // A bench scene (textured, trilinear) at a small size, band and chunk sizes other than 16.
+// Tayra draws transparent primitives after the opaque ones, each blended over the colour buffer
+// as it arrives, without writing depth. Given back to front that is the exact composite: tessera's
+// image, to within one rounding of the 8-bit result (the two evaluate the same over operators in
+// float, front to back and back to front: a few ulps apart). Given front to back it is wrong where
+// panes overlap, and the same whatever the thread count.
+TEST(Organisation, TayraBlendsTransparencyInSubmissionOrder) {
+    const auto scene = [](const std::string& name) {
+        for (GalleryScene& g : gallery(83, 61)) {
+            if (g.name != name) continue;
+            g.scene.options.antialias = Antialias::None;  // Tayra's single pass has none
+            return g.scene;
+        }
+        ADD_FAILURE() << name;
+        return Scene{};
+    };
+    const Scene back_to_front = scene("fig5_4_transparent_back_to_front");
+    Stats st, ours_st;
+    const FrameBuffer ours = render(back_to_front, Organisation::Tessera, 1, &ours_st);
+    const FrameBuffer tayra = render(back_to_front, Organisation::Tayra, 2, &st);
+    ASSERT_EQ(tayra.rgba.size(), ours.rgba.size());
+    int worst = 0;
+    for (std::size_t i = 0; i < ours.rgba.size(); ++i)
+        worst = std::max(worst, std::abs(int(ours.rgba[i]) - int(tayra.rgba[i])));
+    EXPECT_LE(worst, 1);
+    EXPECT_EQ(tayra.depth, ours.depth);  // the opaque surface's: transparent passes write none
+    // Each transparent pass reads and writes one colour and no depth: as many passes as
+    // tessera makes fragments (the same depth test against the same opaque depths).
+    EXPECT_GT(ours_st.fragments_made, 1000u);
+    EXPECT_EQ(st.organisation.colour_bytes_read, 4 * ours_st.fragments_made);
+    EXPECT_EQ(st.organisation.depth_bytes_written,
+              4 * (83 * 61 + st.pixels_depth_passed - ours_st.fragments_made));
+
+    const Scene front_to_back = scene("fig5_4_transparent_front_to_back");
+    const FrameBuffer exact = render(front_to_back, Organisation::Tessera, 1);
+    const FrameBuffer wrong = render(front_to_back, Organisation::Tayra, 1);
+    int differing = 0;
+    for (std::size_t i = 0; i < exact.rgba.size(); ++i)
+        differing += std::abs(int(exact.rgba[i]) - int(wrong.rgba[i])) > 8;
+    EXPECT_GT(differing, 100);
+    EXPECT_EQ(render(front_to_back, Organisation::Tayra, 2).rgba, wrong.rgba);
+}
+
 TEST(Organisation, SameImageOnTheTexturedBenchScene) {
     LoadOptions lo;
     Scene s = load_scene(source_path("bench/textured.json"), lo);

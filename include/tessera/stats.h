@@ -45,8 +45,9 @@ struct OrganisationStats {
     std::uint64_t unit_buffer_bytes = 0;
     std::uint64_t bucket_entries = 0;  // Heresy: primitive IDs bucket-sorted by first band
     // Tayra's depth and colour buffers are the frame's, in external memory: every depth test
-    // reads it, every pass writes both.
+    // reads it, every opaque pass writes both, every transparent pass reads and writes colour.
     std::uint64_t depth_bytes_read = 0, depth_bytes_written = 0, colour_bytes_written = 0;
+    std::uint64_t colour_bytes_read = 0;
     std::vector<UnitWork> unit_work;  // by unit index (row-major chunks, bands top down)
 };
 

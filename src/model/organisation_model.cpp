@@ -46,7 +46,8 @@ OrganisationTraffic organisation_traffic(Organisation o, const Stats& s, int wid
             t.frame_buffer = pixels * (4 + sizeof(float));
             break;
         case Organisation::Tayra:
-            t.frame_buffer = g.depth_bytes_read + g.depth_bytes_written + g.colour_bytes_written;
+            t.frame_buffer = g.depth_bytes_read + g.depth_bytes_written + g.colour_bytes_written +
+                             g.colour_bytes_read;
             break;
     }
     return t;

@@ -72,10 +72,17 @@ void immediate_primitive(std::span<const Primitive> primitives, std::uint32_t id
             const int i = y * r.w + x;
             if (dc.id[i] != id) continue;
             const std::size_t j = unit_index(r.x0 + x, r.y0 + y);
+            if (!rows.empty()) ++rows[static_cast<std::size_t>(r.y0 + y - u.y0)].shaded;
+            if (p.transparent) {
+                // The frame stays opaque: only colour is blended (the alpha written is 1).
+                const glm::vec4& src = cc.colour[i];
+                colour[j] =
+                    glm::vec4(glm::vec3(src) * src.a + glm::vec3(colour[j]) * (1.0f - src.a), 1.0f);
+                continue;
+            }
             unit.depth[j] = dc.depth[i];
             unit.id[j] = id;
             colour[j] = cc.colour[i];
-            if (!rows.empty()) ++rows[static_cast<std::size_t>(r.y0 + y - u.y0)].shaded;
         }
     }
 }

@@ -20,7 +20,9 @@ namespace tessera {
 // part of the unit inside the primitive's box, in `box` (scratch), so every pixel gets the bits
 // tessera's lazy path gives it when it wins. Counts into `st`, and when `rows` is not empty
 // (one per row of the unit) into each of the rows its box spans: a visit, its pixels tested and
-// shaded.
+// shaded. A transparent primitive (Tayra's, after the opaque ones) instead blends its passing
+// pixels over the unit's colours, source alpha over, and writes no depth or ID: OpenGL's
+// glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA) with glDepthMask(GL_FALSE).
 void immediate_primitive(std::span<const Primitive> primitives, std::uint32_t id,
                          const RasterParams& params, DepthChunk& unit, glm::vec4* colour,
                          RegionBuffers& box, std::span<UnitWork> rows, Stats& st);

@@ -35,7 +35,9 @@ void require_opaque(std::span<const Primitive> primitives, std::span<const std::
         if (primitives[id].transparent)
             throw Error(fmt::format(
                 "scene: organisation {} draws no transparent primitive (it has no fragment "
-                "buffer to sort and blend them): use tessera or talisman",
+                "buffer to sort and blend them): use tessera, talisman or tayra (which blends them "
+                "in submission "
+                "order)",
                 to_string(organisation)));
 }
 

@@ -1,7 +1,9 @@
 // Tayra's organisation (White; thesis 1.3, 1.12.3, figure 1.10): a conventional immediate-mode
 // pipeline over the whole frame. Full-frame depth and colour buffers; each primitive, in
 // submission order, scan converted, depth-tested and its passing pixels shaded and textured as
-// it arrives (no binning, no lazy shading). One unit: the frame.
+// it arrives (no binning, no lazy shading). One unit: the frame. Transparent primitives come
+// after the opaque ones and blend in their submission order, as an OpenGL application draws
+// them: the image is tessera's only where they arrive back to front (docs/three-machines.md).
 #include <algorithm>
 
 #include "core/timer.h"
@@ -14,8 +16,9 @@ namespace tessera {
 
 void raster_tayra(const BinnedFrame& frame, const RasterParams& params, const FrameTarget& fb,
                   ThreadStats& stats, OrganisationStats& org) {
-    const std::vector<std::uint32_t> ids = submission_order(frame);
-    require_opaque(frame.primitives, ids, Organisation::Tayra);
+    std::vector<std::uint32_t> ids = submission_order(frame);
+    std::stable_partition(ids.begin(), ids.end(),
+                          [&](std::uint32_t id) { return !frame.primitives[id].transparent; });
     Stats& st = stats.local();
     const ChunkRect rect{0, 0, fb.width, fb.height};
     const auto pixels = static_cast<std::size_t>(fb.width) * fb.height;
@@ -31,9 +34,13 @@ void raster_tayra(const BinnedFrame& frame, const RasterParams& params, const Fr
     // The work by scan line, for the throughput model's Tayra: N units owning alternating scan
     // lines of the frame, every primitive sent to each unit its rows reach.
     org.unit_work.assign(static_cast<std::size_t>(fb.height), {});
-    for (std::uint32_t id : ids)
+    std::uint64_t blended = 0;  // transparent pixels that passed: colour read and written
+    for (std::uint32_t id : ids) {
+        const std::uint64_t passed_before = st.pixels_depth_passed;
         immediate_primitive(frame.primitives, id, params, dc, buffers.colour.data(), box,
                             org.unit_work, st);
+        if (frame.primitives[id].transparent) blended += st.pixels_depth_passed - passed_before;
+    }
     {
         ScopedTimer t(st.stage_ms.framebuffer);
         write_chunk(buffers.colour_chunk(rect), dc.depth, fb);
@@ -51,10 +58,12 @@ void raster_tayra(const BinnedFrame& frame, const RasterParams& params, const Fr
     for (UnitWork& w : org.unit_work)
         if (w.visits) w.textures = textures;
     // The frame's buffers are external memory: cleared once (4-byte depth, RGBA8), each depth
-    // test reads a depth, each pass writes a depth and a colour.
+    // test reads a depth, each opaque pass writes a depth and a colour, each transparent one
+    // reads and writes a colour.
     org.depth_bytes_read = 4 * tested;
-    org.depth_bytes_written = 4 * (pixels + passed);
+    org.depth_bytes_written = 4 * (pixels + passed - blended);
     org.colour_bytes_written = 4 * (pixels + passed);
+    org.colour_bytes_read = 4 * blended;
 }
 
 }  // namespace tessera

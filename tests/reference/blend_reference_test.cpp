@@ -41,6 +41,20 @@ TEST(Reference, BlendingInSubmissionOrderIsToldApart) {
     EXPECT_TRUE(c.psnr < kLit.min_psnr || c.over_fraction() > kLit.max_over);
 }
 
+// Tayra's immediate-mode organisation blends transparent primitives as they arrive, after the
+// opaque ones, without writing depth: what llvmpipe does with GL's blending in submission order.
+// The same threshold as tessera's own against the layers; GL blends in 8-bit unorm, Tayra in
+// float, one rounding at the end (docs/testing.md).
+TEST(Reference, TayraBlendsInSubmissionOrderAsOpenGl) {
+    ReferenceOptions submission;
+    submission.transparency = Transparency::Submission;
+    for (const char* name : {"fig5_4_transparent_front_to_back", "fig5_4_transparent_shuffled"}) {
+        Scene s = gallery_scene(name);
+        s.options.organisation = Organisation::Tayra;
+        expect_within(s, fmt::format("{} under tayra", name), kLit, submission);
+    }
+}
+
 // The oracle itself: the reference's layers give the same bits whatever order the panes come in,
 // and GL's own blending agrees with them when the panes are given back to front.
 TEST(Reference, ReferenceLayersDoNotDependOnOrder) {
