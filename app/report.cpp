@@ -57,16 +57,70 @@ const MapSpec kMaps[] = {
          const double n = double(c.cache_hits + c.cache_misses);
          return n > 0 ? double(c.cache_hits) / n : 0.0;
      }},
+    {"shared_cache_hit_rate", "texture cache hit rate, one cache kept from chunk to chunk",
+     [](const ChunkFigures& c, double) {
+         const double n = double(c.shared_cache_hits + c.shared_cache_misses);
+         return n > 0 ? double(c.shared_cache_hits) / n : 0.0;
+     }},
     {"chunk_ms", "chunk time, milliseconds (loaded machine: indicative)",
      [](const ChunkFigures& c, double) { return c.ms; }},
 };
+
+// The per-pixel figures the maps show: name, title, value of a pixel (NaN: not on the scale).
+struct PixelMapSpec {
+    const char* name;
+    const char* title;
+    double (*value)(const PixelFigures&, std::size_t pixel);
+};
+const PixelMapSpec kPixelMaps[] = {
+    {"px_tested", "primitives whose box the depth check tested the pixel in (overdraw of boxes)",
+     [](const PixelFigures& f, std::size_t i) { return double(f.tested[i]); }},
+    {"px_depth_complexity", "depth complexity: primitives covering the pixel",
+     [](const PixelFigures& f, std::size_t i) { return double(f.covered[i]); }},
+    {"px_fragments", "fragments in the pixel's list at the resolve",
+     [](const PixelFigures& f, std::size_t i) { return double(f.fragments[i]); }},
+    {"px_mip_level", "mip level read (level of detail, lambda); grey: nothing textured",
+     [](const PixelFigures& f, std::size_t i) { return double(f.lambda[i]); }},
+    {"px_lazy_savings", "lazy shading's savings: primitives covering the pixel, not shaded",
+     [](const PixelFigures& f, std::size_t i) { return double(f.covered[i]) - f.shaded[i]; }},
+};
+
+// The map as a PNG the image's size, each pixel its own value's colour; grey where it has none.
+ReportMap write_pixel_map(const PixelMapSpec& spec, const Stats& st, const fs::path& dir) {
+    const PixelFigures& f = st.pixel_figures;
+    ReportMap m{spec.name, spec.title, fmt::format("map_{}.png", spec.name), 0, 0, "pixel"};
+    const std::size_t n = std::size_t(f.width) * f.height;
+    std::vector<double> v(n);
+    bool any = false;
+    for (std::size_t i = 0; i < n; ++i) {
+        v[i] = spec.value(f, i);
+        if (std::isnan(v[i])) continue;
+        m.min = any ? std::min(m.min, v[i]) : v[i];
+        m.max = any ? std::max(m.max, v[i]) : v[i];
+        any = true;
+    }
+    FrameBuffer fb;
+    fb.width = f.width;
+    fb.height = f.height;
+    fb.rgba.resize(n * 4);
+    for (std::size_t i = 0; i < n; ++i) {
+        unsigned char* p = &fb.rgba[i * 4];
+        if (std::isnan(v[i]))
+            p[0] = p[1] = p[2] = 128;
+        else
+            heat_colour(m.max > m.min ? (v[i] - m.min) / (m.max - m.min) : 0.0, p);
+        p[3] = 255;
+    }
+    write_png(fb, (dir / m.file).string());
+    return m;
+}
 
 // The map as a PNG the image's size, each pixel its chunk's colour.
 ReportMap write_map(const MapSpec& spec, const Stats& st, const Scene& s, const fs::path& dir) {
     const int cs = s.options.chunk_size;
     const int columns = (s.width + cs - 1) / cs;
     const double n = double(cs) * cs;
-    ReportMap m{spec.name, spec.title, fmt::format("map_{}.png", spec.name), 0, 0};
+    ReportMap m{spec.name, spec.title, fmt::format("map_{}.png", spec.name), 0, 0, "chunk"};
     std::vector<double> v(st.chunk_figures.size());
     for (std::size_t c = 0; c < v.size(); ++c) v[c] = spec.value(st.chunk_figures[c], n);
     if (!v.empty()) {
@@ -94,8 +148,10 @@ ReportMap write_map(const MapSpec& spec, const Stats& st, const Scene& s, const 
 
 json chunk_summary(const Stats& st) {
     std::uint64_t texels = 0, distinct = 0, lines = 0, hits = 0, misses = 0, left = 0, up = 0,
-                  left_base = 0, textured = 0;
+                  left_base = 0, textured = 0, shared_hits = 0, shared_misses = 0;
     for (const ChunkFigures& c : st.chunk_figures) {
+        shared_hits += c.shared_cache_hits;
+        shared_misses += c.shared_cache_misses;
         texels += c.texels;
         distinct += c.distinct_texels;
         lines += c.distinct_lines;
@@ -109,31 +165,31 @@ json chunk_summary(const Stats& st) {
         }
     }
     const auto ratio = [](double a, double b) { return b > 0 ? a / b : 0.0; };
-    return {{"textured_chunks", textured},
-            {"texel_reads", texels},
-            {"distinct_texels", distinct},
-            {"distinct_lines", lines},
-            {"mean_lines_per_textured_chunk", ratio(double(lines), double(textured))},
-            {"cache_hits", hits},
-            {"cache_misses", misses},
-            {"cache_hit_rate", ratio(double(hits), double(hits + misses))},
-            {"reuse_within_chunk", ratio(double(texels), double(distinct))},
-            {"lines_shared_with_left_neighbour", ratio(double(left), double(left_base))},
-            {"lines_shared_with_upper_neighbour", ratio(double(up), double(left_base))}};
+    return {
+        {"textured_chunks", textured},
+        {"texel_reads", texels},
+        {"distinct_texels", distinct},
+        {"distinct_lines", lines},
+        {"mean_lines_per_textured_chunk", ratio(double(lines), double(textured))},
+        {"cache_hits", hits},
+        {"cache_misses", misses},
+        {"cache_hit_rate", ratio(double(hits), double(hits + misses))},
+        {"shared_cache_hits", shared_hits},
+        {"shared_cache_misses", shared_misses},
+        {"shared_cache_hit_rate", ratio(double(shared_hits), double(shared_hits + shared_misses))},
+        {"reuse_within_chunk", ratio(double(texels), double(distinct))},
+        {"lines_shared_with_left_neighbour", ratio(double(left), double(left_base))},
+        {"lines_shared_with_upper_neighbour", ratio(double(up), double(left_base))}};
 }
 
 json frame_json(const Stats& st, const Scene& s) {
     json j;
     j["stats"] = json::parse(format_stats_json(st));
-    j["stats"].erase("operations");
-    j["operations"] = json::parse(format_operations_json(operation_table(st)));
-    j["memory_per_unit"] = json::array();
-    for (const MemoryFigure& m : memory_per_unit(st, s.options))
-        j["memory_per_unit"].push_back({{"unit", m.unit}, {"bytes", m.bytes}, {"how", m.how}});
-    j["traffic_per_frame"] = json::array();
-    for (const TrafficFigure& t : traffic_per_frame(st, s.options))
-        j["traffic_per_frame"].push_back(
-            {{"stage", t.stage}, {"read", t.read}, {"written", t.written}, {"what", t.what}});
+    // The statistics carry the model's tables; the report keeps them beside the statistics.
+    for (const char* k : {"operations", "memory_per_unit", "traffic_per_frame"}) {
+        j[k] = j["stats"][k];
+        j["stats"].erase(k);
+    }
     j["texture_working_set"] = chunk_summary(st);
     j["organisation"] = organisation_json(st, s);
     return j;
@@ -185,6 +241,7 @@ int report_or_throw(const ReportArgs& a) {
     write_png(fb, (dir / "image.png").string());
     std::vector<ReportMap> maps;
     for (const MapSpec& m : kMaps) maps.push_back(write_map(m, st, s, dir));
+    for (const PixelMapSpec& m : kPixelMaps) maps.push_back(write_pixel_map(m, st, dir));
 
     json j;
     j["schema"] = "tessera-report/1";
@@ -203,6 +260,7 @@ int report_or_throw(const ReportArgs& a) {
     j["maps"] = json::array();
     for (const ReportMap& m : maps)
         j["maps"].push_back({{"name", m.name},
+                             {"per", m.per},
                              {"title", m.title},
                              {"file", m.file},
                              {"min", m.min},
@@ -210,9 +268,11 @@ int report_or_throw(const ReportArgs& a) {
     j["chunks"] = json::array();
     for (const ChunkFigures& c : st.chunk_figures)
         j["chunks"].push_back({c.entries, c.box_pixels, c.rasterized, c.shaded, c.fragments,
-                               c.distinct_lines, c.cache_hits, c.cache_misses, c.ms});
-    j["chunk_fields"] = {"entries",        "box_pixels", "rasterized",   "shaded", "fragments",
-                         "distinct_lines", "cache_hits", "cache_misses", "ms"};
+                               c.distinct_lines, c.cache_hits, c.cache_misses, c.shared_cache_hits,
+                               c.shared_cache_misses, c.ms});
+    j["chunk_fields"] = {"entries",           "box_pixels",          "rasterized", "shaded",
+                         "fragments",         "distinct_lines",      "cache_hits", "cache_misses",
+                         "shared_cache_hits", "shared_cache_misses", "ms"};
     if (a.sweep) j["sweep"] = sweep(s);
     write_text(dir / "report.json", j.dump(1) + "\n");
     write_text(dir / "index.html", report_html(j, dir.string(), maps));

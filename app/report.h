@@ -20,10 +20,11 @@ struct ReportArgs {
 
 int report(const ReportArgs&);
 
-// A map beside the image: a PNG of one figure per chunk, its name and scale.
+// A map beside the image: a PNG of one figure per chunk or per pixel, its name and scale.
 struct ReportMap {
     std::string name, title, file;
     double min = 0, max = 0;
+    std::string per;  // "chunk" or "pixel"
 };
 
 // The page, from the report's JSON, its image's and maps' files in `dir`.

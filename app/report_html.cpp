@@ -204,13 +204,21 @@ std::string report_html(const json& j, const std::string& dir, const std::vector
     card(human(st["pixels_rasterized"].get<double>()), "pixels rasterized");
     card(human(st["pixels_shaded"].get<double>()), "pixels shaded (lazy)");
     card(fmt::format("{:.1f} ms", st["frame_ms"].get<double>()), "frame (loaded machine)");
-    // The fragment path's texels are not traced (docs/architecture-model.md): no rate then.
     card(tw["texel_reads"].get<std::uint64_t>()
-             ? fmt::format("{:.1f}%", 100 * tw["cache_hit_rate"].get<double>())
+             ? fmt::format("{:.1f}% / {:.1f}%", 100 * tw["cache_hit_rate"].get<double>(),
+                           100 * tw["shared_cache_hit_rate"].get<double>())
              : std::string("&ndash;"),
-         "texture cache hits (opaque path)");
+         "texture cache hits: cold per chunk / kept across chunks");
     h += "</div>";
 
+    const auto map_figure = [&](const ReportMap& m) {
+        h += fmt::format(
+            "<figure><img alt=\"{}\" src=\"data:image/png;base64,{}\"><figcaption>{}"
+            "<div class=\"scale\" style=\"background:{}\"></div><div class=\"scale-labels\">"
+            "<span>{}</span><span>{}</span></div></figcaption></figure>",
+            escape(m.name), base64_file(dir + "/" + m.file), escape(m.title), css_gradient(),
+            human(m.min), human(m.max));
+    };
     h += "<h2>Image and maps</h2><p class=\"note\">Each map colours every chunk by one of its "
          "figures, from the lowest chunk (dark) to the highest (yellow).</p><div class=\"maps\">";
     h += fmt::format(
@@ -218,12 +226,12 @@ std::string report_html(const json& j, const std::string& dir, const std::vector
         "</figcaption></figure>",
         base64_file(dir + "/image.png"));
     for (const ReportMap& m : maps)
-        h += fmt::format(
-            "<figure><img alt=\"{}\" src=\"data:image/png;base64,{}\"><figcaption>{}"
-            "<div class=\"scale\" style=\"background:{}\"></div><div class=\"scale-labels\">"
-            "<span>{}</span><span>{}</span></div></figcaption></figure>",
-            escape(m.name), base64_file(dir + "/" + m.file), escape(m.title), css_gradient(),
-            human(m.min), human(m.max));
+        if (m.per == "chunk") map_figure(m);
+    h += "</div><h2>Per-pixel maps</h2><p class=\"note\">Each map colours every pixel by one "
+         "of its figures, from the frame's lowest pixel (dark) to its highest (yellow).</p>"
+         "<div class=\"maps\">";
+    for (const ReportMap& m : maps)
+        if (m.per == "pixel") map_figure(m);
     h += "</div>";
 
     h += "<h2>Operations per stage: tessera beside the thesis</h2><p class=\"note legend\">"
@@ -276,15 +284,16 @@ std::string report_html(const json& j, const std::string& dir, const std::vector
         "texels ({:.1f} reads each), {:.0f} distinct 64-byte lines a chunk on average. Of a "
         "chunk's lines, {:.1f}% were also read by the chunk to its left and {:.1f}% by the one "
         "above (the thesis's claim that textures within a chunk, and between neighbours, are "
-        "similar). The modelled cache ({} bytes, {}-byte lines, {} ways, LRU, cold at each "
-        "chunk) hits {:.1f}% of the reads.</p>",
+        "similar). The modelled cache ({} bytes, {}-byte lines, {} ways, LRU) hits {:.1f}% of "
+        "the reads when it is cold at each chunk, {:.1f}% when it is kept from chunk to chunk "
+        "in chunk order.</p>",
         tw["textured_chunks"].get<std::uint64_t>(), human(tw["texel_reads"].get<double>()),
         human(tw["distinct_texels"].get<double>()), tw["reuse_within_chunk"].get<double>(),
         tw["mean_lines_per_textured_chunk"].get<double>(),
         100 * tw["lines_shared_with_left_neighbour"].get<double>(),
         100 * tw["lines_shared_with_upper_neighbour"].get<double>(), sc["cache"]["size"].get<int>(),
         sc["cache"]["line"].get<int>(), sc["cache"]["ways"].get<int>(),
-        100 * tw["cache_hit_rate"].get<double>());
+        100 * tw["cache_hit_rate"].get<double>(), 100 * tw["shared_cache_hit_rate"].get<double>());
 
     if (j.contains("sweep")) {
         const json& sw = j["sweep"];

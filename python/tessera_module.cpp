@@ -215,6 +215,9 @@ PYBIND11_MODULE(_tessera, m) {
             "chunk_size", [](const Scene& s) { return s.options.chunk_size; },
             [](Scene& s, int c) { s.options.chunk_size = c; })
         .def_property(
+            "counters", [](const Scene& s) { return s.options.counters; },
+            [](Scene& s, bool c) { s.options.counters = c; })
+        .def_property(
             "antialias", [](const Scene& s) { return std::string(to_string(s.options.antialias)); },
             [](Scene& s, const std::string& a) {
                 set_enum(s.options.antialias, a, parse_antialias, "antialias");

@@ -25,6 +25,7 @@
 #include "geometry/types.h"
 #include "geometry/viewing.h"
 #include "geometry/viewport.h"
+#include "model/texture_trace.h"
 #include "model/work_counts.h"
 #include "organisation/organisation.h"
 #include "raster/bin.h"
@@ -88,6 +89,8 @@ struct FrameMemory {
     // The instrumented model's, only with counters: figures and texture lines by chunk.
     std::vector<ChunkFigures> figures;
     std::vector<std::vector<std::uint64_t>> chunk_lines;
+    std::vector<std::vector<std::uint64_t>> chunk_reads;
+    PixelFigures pixels;
 };
 
 void FrameMemoryDeleter::operator()(FrameMemory* m) const { delete m; }
@@ -331,8 +334,12 @@ Stats render_frame(const Scene& scene, const RenderOutputs& outputs, FrameMemory
     if (opt.counters) {
         m.figures.assign(static_cast<std::size_t>(rp.grid.count()), ChunkFigures{});
         m.chunk_lines.assign(static_cast<std::size_t>(rp.grid.count()), {});
+        m.chunk_reads.assign(static_cast<std::size_t>(rp.grid.count()), {});
+        m.pixels.reset(scene.width, scene.height);
         rp.figures = m.figures.data();
         rp.chunk_lines = m.chunk_lines.data();
+        rp.chunk_reads = m.chunk_reads.data();
+        rp.pixels = &m.pixels;
     }
     const auto data_or_null = [](auto& image) { return image.empty() ? nullptr : image.data(); };
     OutputTarget output_target = output_view(scene, view);
@@ -420,12 +427,16 @@ Stats render_frame(const Scene& scene, const RenderOutputs& outputs, FrameMemory
     total.objects = scene.objects.size();
     total.chunks = static_cast<std::uint64_t>(rp.grid.count());
     total.threads = threads;
+    total.options = opt;
     if (opt.counters) {
         total.counters = true;
         total.work.frame_pixels = pixels;
         total.work.pixel_light_evaluations = total.pixels_lit_per_pixel * m.lighting.lights.size();
         share_chunk_lines(rp.grid, m.chunk_lines, m.figures);
+        share_texture_cache(opt.cache_size, opt.cache_line, opt.cache_ways, m.chunk_reads,
+                            m.figures);
         total.chunk_figures = m.figures;
+        total.pixel_figures = std::move(m.pixels);
     }
     if (opt.organisation == Organisation::Tessera)
         total.organisation = tessera_organisation(total, rp.grid);

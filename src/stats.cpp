@@ -153,6 +153,15 @@ std::string format_stats_json(const Stats& s) {
     if (s.counters) {
         j["work"] = nlohmann::ordered_json::parse(format_work_json(s.work));
         j["operations"] = nlohmann::ordered_json::parse(format_operations_json(operation_table(s)));
+        auto& memory = j["memory_per_unit"];
+        memory = nlohmann::ordered_json::array();
+        for (const MemoryFigure& m : memory_per_unit(s, s.options))
+            memory.push_back({{"unit", m.unit}, {"bytes", m.bytes}, {"how", m.how}});
+        auto& traffic = j["traffic_per_frame"];
+        traffic = nlohmann::ordered_json::array();
+        for (const TrafficFigure& t : traffic_per_frame(s, s.options))
+            traffic.push_back(
+                {{"stage", t.stage}, {"read", t.read}, {"written", t.written}, {"what", t.what}});
     }
     return j.dump(2);
 }

@@ -4,10 +4,12 @@
 #include <cmath>
 #include <cstring>
 #include <memory>
+#include <numeric>
 
 #include <gtest/gtest.h>
 
 #include "model/texture_cache.h"
+#include "model/texture_trace.h"
 #include "tessera/tessera.h"
 
 namespace tessera {
@@ -21,15 +23,28 @@ constexpr int kSize = 64;  // viewport side, pixels
 // clipping cuts it would hang on the last bit of tan (a library's against the compiler's folded
 // constant): such a corner is kept 1/1000 pixel inside, which moves no pixel centre across an
 // edge.
-Mesh pixel_triangle(glm::vec2 a, glm::vec2 b, glm::vec2 c) {
+glm::vec3 pixel_to_world(glm::vec2 p) {
     const float s = kSize / 2.0f / (10.0f * std::tan(glm::radians(30.0f)));
     const auto inside = [](float v) { return v == 0.0f ? 1e-3f : v; };
+    return {(inside(p.x) - kSize / 2.0f) / s, (kSize / 2.0f - inside(p.y)) / s, 0.0f};
+}
+
+Mesh pixel_triangle(glm::vec2 a, glm::vec2 b, glm::vec2 c) {
     Mesh m;
-    for (const glm::vec2 p : {a, b, c})
-        m.positions.push_back(
-            {(inside(p.x) - kSize / 2.0f) / s, (kSize / 2.0f - inside(p.y)) / s, 0.0f});
+    for (const glm::vec2 p : {a, b, c}) m.positions.push_back(pixel_to_world(p));
     m.normals.assign(3, {0, 0, 1});
     m.triangles = {{{0, 1, 2}}};
+    return m;
+}
+
+// The square of pixels [x0, x1) x [y0, y1), textured once over: u along x, v along y.
+Mesh pixel_square(float x0, float y0, float x1, float y1) {
+    Mesh m;
+    for (const glm::vec2 p : {glm::vec2{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}})
+        m.positions.push_back(pixel_to_world(p));
+    m.normals.assign(4, {0, 0, 1});
+    m.texcoords = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    m.triangles = {{{0, 1, 2}}, {{0, 2, 3}}};
     return m;
 }
 
@@ -171,23 +186,27 @@ TEST(OperationCounts, AntiAliasingTestsEverySampleOfTheBox) {
 
 // Counting reads the stages' bounds only: the image is the same bits with it on or off.
 TEST(OperationCounts, CountingChangesNoBit) {
-    for (Antialias aa : {Antialias::None, Antialias::ABuffer8}) {
-        Scene s = scene_of({triangle_a(), triangle_b()}, 16);
-        s.materials.push_back(s.materials[0]);
-        s.materials[1].alpha = 0.4f;
-        s.objects[1].material = 1;
-        s.options.antialias = aa;
-        Renderer r;
-        FrameBuffer on, off;
-        r.render(s, on);
-        s.options.counters = false;
-        const Stats st = r.render(s, off);
-        EXPECT_FALSE(st.counters);
-        EXPECT_EQ(st.work.scan_lines, 0u);
-        ASSERT_EQ(on.rgba.size(), off.rgba.size());
-        EXPECT_EQ(std::memcmp(on.rgba.data(), off.rgba.data(), on.rgba.size()), 0);
-        EXPECT_EQ(std::memcmp(on.depth.data(), off.depth.data(), on.depth.size() * 4), 0);
-    }
+    for (int textured = 0; textured < 2; ++textured)
+        for (Antialias aa : {Antialias::None, Antialias::ABuffer8}) {
+            Mesh a = triangle_a();
+            a.texcoords = {{0, 0}, {0, 1}, {1, 0}};
+            Scene s = scene_of({a, triangle_b()}, 16);
+            if (textured) s.materials[0].texture = make_procedural_texture("checker", 64);
+            s.materials.push_back(s.materials[0]);
+            s.materials[1].alpha = 0.4f;
+            s.objects[1].material = 1;
+            s.options.antialias = aa;
+            Renderer r;
+            FrameBuffer on, off;
+            r.render(s, on);
+            s.options.counters = false;
+            const Stats st = r.render(s, off);
+            EXPECT_FALSE(st.counters);
+            EXPECT_EQ(st.work.scan_lines, 0u);
+            ASSERT_EQ(on.rgba.size(), off.rgba.size());
+            EXPECT_EQ(std::memcmp(on.rgba.data(), off.rgba.data(), on.rgba.size()), 0);
+            EXPECT_EQ(std::memcmp(on.depth.data(), off.depth.data(), on.depth.size() * 4), 0);
+        }
 }
 
 // A cache of 4 lines of 16 bytes, 2 ways (2 sets: even lines in set 0, odd in set 1), worked by
@@ -241,6 +260,182 @@ TEST(OperationCounts, TextureTraceReadsWhatTheSamplerReads) {
         // Misses at least the distinct lines (a cold cache), 16-KiB cache: at most a few more.
         EXPECT_GE(misses, lines);
     }
+}
+
+// The thesis's anti-aliasing figure (4.6.2) on triangle A with 16 samples at ((c + 1/2) / 4,
+// (r + 1/2) / 4) of each pixel. A sample is inside when 2x + y <= 32 (the other two edges lie on
+// pixel borders, outside every sample's reach): in eighths of a pixel, 2X + Y <= 256, never equal
+// (2X + Y is odd). A pixel is partially covered when some of its samples are inside, not all.
+TEST(OperationCounts, AntiAliasingPartiallyCoveredPixelsByHand) {
+    std::uint64_t partial = 0;
+    for (int i = 0; i < kSize; ++i)
+        for (int j = 0; j < kSize; ++j) {
+            int in = 0;
+            for (int r = 0; r < 4; ++r)
+                for (int c = 0; c < 4; ++c)
+                    in += 2 * (8 * i + 2 * c + 1) + 8 * j + 2 * r + 1 <= 256;
+            partial += in > 0 && in < 16;
+        }
+    EXPECT_EQ(partial, 32u);  // 2i + j = 30 or 31, 16 pixels each
+    Scene s = scene_of({triangle_a()});
+    s.options.antialias = Antialias::ABuffer16;
+    Renderer r;
+    FrameBuffer fb;
+    const Stats st = r.render(s, fb);
+    EXPECT_EQ(st.work.partial_pixels, partial);
+    EXPECT_EQ(st.work.partial_subpixels, 16 * partial);
+    // 2A 1D per partially covered pixel, at most 8A 4D per sub-pixel of it.
+    EXPECT_EQ(row(operation_table(st), OpStage::AntiAlias).thesis,
+              (Ops{2 * partial + 8 * 16 * partial, 0, partial + 4 * 16 * partial}));
+    // Without anti-aliasing no pixel is partial.
+    s.options.antialias = Antialias::None;
+    EXPECT_EQ(r.render(s, fb).work.partial_pixels, 0u);
+}
+
+// Per pixel, two overlapping opaque triangles: depth complexity 2 exactly where both hold a
+// pixel centre (2i + j <= 30 and i + 2j <= 30), 1 where one does; A's box (16 x 32) and B's
+// (32 x 16) both test the 16 x 16 pixels at the origin; one colour is shaded where either
+// covers, so lazy shading saves one colour at each pixel of the overlap.
+TEST(PixelFigures, TwoOverlappingTrianglesByHand) {
+    Renderer r;
+    FrameBuffer fb;
+    const Stats st = r.render(scene_of({triangle_a(), triangle_b()}, 16), fb);
+    const PixelFigures& f = st.pixel_figures;
+    ASSERT_EQ(f.width, kSize);
+    ASSERT_EQ(f.covered.size(), std::size_t{kSize} * kSize);
+    for (int j = 0; j < kSize; ++j)
+        for (int i = 0; i < kSize; ++i) {
+            const std::size_t o = f.index(i, j);
+            const unsigned a = 2 * i + j <= 30, b = i + 2 * j <= 30;
+            const unsigned box = (i < 16 && j < 32) + (i < 32 && j < 16);
+            ASSERT_EQ(f.covered[o], a + b) << i << "," << j;
+            ASSERT_EQ(f.tested[o], box) << i << "," << j;
+            ASSERT_EQ(f.shaded[o], a | b) << i << "," << j;
+            ASSERT_EQ(f.fragments[o], 0u);
+            ASSERT_TRUE(std::isnan(f.lambda[o]));
+        }
+    // The per-pixel maps add up to the frame's counts.
+    EXPECT_EQ(std::accumulate(f.covered.begin(), f.covered.end(), std::uint64_t{0}),
+              st.pixels_rasterized);
+    EXPECT_EQ(std::accumulate(f.tested.begin(), f.tested.end(), std::uint64_t{0}),
+              st.work.box_pixels);
+}
+
+// Both triangles transparent: each covered pixel centre makes a fragment (transparent primitives
+// are tested against the opaque surface only), so fragments per pixel = primitives covering it,
+// and each fragment is shaded once.
+TEST(PixelFigures, FragmentsPerPixelByHand) {
+    Scene s = scene_of({triangle_a(), triangle_b()});
+    s.materials[0].alpha = 0.5f;
+    Renderer r;
+    FrameBuffer fb;
+    const Stats st = r.render(s, fb);
+    const PixelFigures& f = st.pixel_figures;
+    for (int j = 0; j < kSize; ++j)
+        for (int i = 0; i < kSize; ++i) {
+            const std::size_t o = f.index(i, j);
+            const unsigned n = (2 * i + j <= 30) + (i + 2 * j <= 30);
+            ASSERT_EQ(f.fragments[o], n) << i << "," << j;
+            ASSERT_EQ(f.shaded[o], n) << i << "," << j;
+            ASSERT_EQ(f.covered[o], n) << i << "," << j;
+        }
+}
+
+// A 32 x 32-pixel square carrying a 128 x 128 texture once: 4 texels a pixel along each axis, so
+// the level of detail is log2 4 = 2 at every pixel it covers (the square faces the camera: the
+// derivatives are the same everywhere), on the opaque path and on the fragment path.
+TEST(PixelFigures, MipLevelIsLog2OfTexelsPerPixel) {
+    for (const bool transparent : {false, true}) {
+        Scene s = scene_of({pixel_square(16, 16, 48, 48)});
+        s.materials[0].texture = make_procedural_texture("checker", 128);
+        if (transparent) s.materials[0].alpha = 0.5f;
+        Renderer r;
+        FrameBuffer fb;
+        const Stats st = r.render(s, fb);
+        const PixelFigures& f = st.pixel_figures;
+        for (int j = 0; j < kSize; ++j)
+            for (int i = 0; i < kSize; ++i) {
+                const float l = f.lambda[f.index(i, j)];
+                if (i >= 16 && i < 48 && j >= 16 && j < 48)
+                    ASSERT_NEAR(l, std::log2(128.0f / 32.0f), 1e-3f) << i << "," << j;
+                else
+                    ASSERT_TRUE(std::isnan(l)) << i << "," << j;
+            }
+        // Magnified (an 8-texel texture over 32 pixels: lambda = -2), level 0 is read.
+        s.materials[0].texture = make_procedural_texture("checker", 8);
+        const Stats mag = r.render(s, fb);
+        EXPECT_EQ(mag.pixel_figures.lambda[mag.pixel_figures.index(20, 20)], 0.0f);
+    }
+}
+
+// The fragment path's texels (transparent, anti-aliased) are traced too: exactly as many as the
+// sampler read, for every filter.
+TEST(OperationCounts, FragmentPathTextureTraceReadsWhatTheSamplerReads) {
+    for (const bool transparent : {true, false})
+        for (TextureFilter filter : {TextureFilter::Nearest, TextureFilter::Bilinear,
+                                     TextureFilter::Trilinear, TextureFilter::Anisotropic}) {
+            Mesh m = triangle_a();
+            m.texcoords = {{0, 0}, {0, 1}, {1, 0}};
+            Scene s = scene_of({m, triangle_b()});
+            s.materials[0].texture = make_procedural_texture("checker", 64);
+            s.materials[0].sampler.filter = filter;
+            if (transparent)
+                s.materials[0].alpha = 0.5f;
+            else
+                s.options.antialias = Antialias::ABuffer8;  // opaque, at mixed pixels by sample
+            Renderer r;
+            FrameBuffer fb;
+            const Stats st = r.render(s, fb);
+            std::uint64_t texels = 0, hits = 0, misses = 0;
+            for (const ChunkFigures& c : st.chunk_figures) {
+                texels += c.texels;
+                hits += c.cache_hits;
+                misses += c.cache_misses;
+            }
+            EXPECT_EQ(st.fragments_merged, 0u);
+            EXPECT_GT(st.texels_fetched, 0u);
+            EXPECT_EQ(texels, st.texels_fetched) << to_string(filter) << transparent;
+            EXPECT_EQ(hits + misses, texels);
+        }
+}
+
+// A cache of 4 lines of 16 bytes, 2 ways, kept from chunk to chunk, worked by hand. Chunk 0 reads
+// lines 0, 1, 2 (misses: set 0 = {2, 0}, set 1 = {1}); chunk 1 reads lines 0, 1 (hits, where a
+// cache cold at the chunk would miss both), then 4 (miss, evicts 2); chunk 2 reads line 2 (miss).
+TEST(TextureCacheModel, SharedAcrossChunksHandWorked) {
+    const std::vector<std::vector<std::uint64_t>> reads = {{0, 16, 32}, {0, 16, 64}, {32}};
+    std::vector<ChunkFigures> f(3);
+    share_texture_cache(64, 16, 2, reads, f);
+    EXPECT_EQ(f[0].shared_cache_hits, 0u);
+    EXPECT_EQ(f[0].shared_cache_misses, 3u);
+    EXPECT_EQ(f[1].shared_cache_hits, 2u);
+    EXPECT_EQ(f[1].shared_cache_misses, 1u);
+    EXPECT_EQ(f[2].shared_cache_hits, 0u);
+    EXPECT_EQ(f[2].shared_cache_misses, 1u);
+}
+
+// A 4 x 4 texture is one 64-byte tile: the four 32 x 32 chunks a 64 x 64 square covers each read
+// a quarter of it, all in that one line. A cache cold at each chunk misses it once a chunk (4);
+// one kept from chunk to chunk misses it once in the frame, and hits every other read.
+TEST(TextureCacheModel, NeighbouringChunksShareTheirTextureLines) {
+    Scene s = scene_of({pixel_square(0, 0, 64, 64)});
+    s.materials[0].texture = make_procedural_texture("checker", 4);
+    s.materials[0].sampler.filter = TextureFilter::Nearest;
+    Renderer r;
+    FrameBuffer fb;
+    const Stats st = r.render(s, fb);
+    std::uint64_t texels = 0, misses = 0, shared_hits = 0, shared_misses = 0;
+    for (const ChunkFigures& c : st.chunk_figures) {
+        EXPECT_EQ(c.distinct_lines, 1u);
+        texels += c.texels;
+        misses += c.cache_misses;
+        shared_hits += c.shared_cache_hits;
+        shared_misses += c.shared_cache_misses;
+    }
+    EXPECT_EQ(texels, std::uint64_t{kSize} * kSize);  // nearest: one texel a pixel
+    EXPECT_EQ(misses, 4u);
+    EXPECT_EQ(shared_misses, 1u);
+    EXPECT_EQ(shared_hits, texels - 1);
 }
 
 }  // namespace

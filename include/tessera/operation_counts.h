@@ -82,6 +82,9 @@ struct WorkUnits {
     std::uint64_t textured_entries = 0;      // chunk-list entries of textured primitives
     std::uint64_t textured_scan_lines = 0;   // scan_lines of those
     std::uint64_t samples_tested = 0;        // anti-aliasing: sample positions tested at box pixels
+    std::uint64_t partial_pixels = 0;        // anti-aliasing: (primitive, pixel) pairs whose mask
+                                             // has some samples covered, not all (edge pixels)
+    std::uint64_t partial_subpixels = 0;     // the sub-pixels (samples) of those pixels
     std::uint64_t fragments_composited = 0;  // blending: fragments composited at their samples
     std::uint64_t frame_pixels = 0;          // frame buffer: pixels written
     std::uint64_t vertex_bytes = 0;          // scene data read: positions, normals, colours, uv
@@ -104,7 +107,30 @@ struct ChunkFigures {
     std::uint64_t texels = 0, distinct_texels = 0, distinct_lines = 0;
     std::uint64_t cache_hits = 0, cache_misses = 0;
     std::uint64_t lines_shared_left = 0, lines_shared_up = 0;
+    // The same reads through one cache that persists from chunk to chunk in chunk order (row by
+    // row), instead of one cold at each chunk: its hits and misses during this chunk.
+    std::uint64_t shared_cache_hits = 0, shared_cache_misses = 0;
     double ms = 0;  // wall time on its worker
+};
+
+// Per pixel of the frame, row-major (only with Options::counters), for the per-pixel maps
+// (docs/architecture-model.md).
+struct PixelFigures {
+    int width = 0, height = 0;
+    std::vector<std::uint32_t> tested;     // listed primitives whose box holds it: depth-tested
+    std::vector<std::uint32_t> covered;    // primitives covering its centre or one of its samples
+                                           // (depth complexity)
+    std::vector<std::uint32_t> shaded;     // colours computed at it: visible surfaces, fragments
+    std::vector<std::uint32_t> fragments;  // fragments in its list at the resolve
+    // Level of detail (log2 of texels per pixel) of its visible textured surface, else of its
+    // nearest textured fragment; NaN where nothing textured is seen.
+    std::vector<float> lambda;
+
+    void reset(int w, int h);
+    std::size_t index(int x, int y) const {
+        return static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+               static_cast<std::size_t>(x);
+    }
 };
 
 // Bytes a hardware unit holds for one unit of work, and bytes each stage moves in the frame.

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "tessera/operation_counts.h"
+#include "tessera/options.h"
 #include "tessera/texture.h"
 
 namespace tessera {
@@ -99,7 +100,9 @@ struct Stats {
     bool counters = false;
     WorkUnits work;
     std::vector<ChunkFigures> chunk_figures;  // by chunk index (row-major), whole frame only
-    OrganisationStats organisation;           // whole frame only: not summed by +=
+    PixelFigures pixel_figures;               // whole frame only, not summed by +=
+    Options options;  // the frame's, for the model's memory and traffic (not summed by +=)
+    OrganisationStats organisation;  // whole frame only: not summed by +=
 
     Stats& operator+=(const Stats&);
 };

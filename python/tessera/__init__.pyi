@@ -34,6 +34,7 @@ class Scene:
     threads: int
     chunk_size: int
     antialias: str
+    counters: bool
 
 class Animation:
     @property

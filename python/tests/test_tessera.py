@@ -105,6 +105,36 @@ def test_stats_are_a_dict(frame):
     assert stats["triangles_in"] > 0 and stats["pixels_shaded"] > 0
 
 
+def test_counters_reach_the_stats_dict():
+    """With counting on, the stats carry the operation table, the trip counts, memory and
+    traffic (docs/architecture-model.md), checked against what one triangle must give; the
+    image is the same bits as with counting off."""
+    scene = tessera.Scene(64, 64)
+    scene.look_at([0, 0, 3], [0, 0, 0])
+    scene.add_mesh([[-1, -1, 0], [1, -1, 0], [0, 1, 0]], [[0, 1, 2]])
+    r = tessera.Renderer()
+    off = r.render(scene)["rgb"].copy()
+    assert "operations" not in r.stats and "traffic_per_frame" not in r.stats
+    scene.counters = True
+    on = r.render(scene)["rgb"]
+    assert np.array_equal(on, off)
+    stats = r.stats
+    work = stats["work"]
+    assert work["frame_pixels"] == 64 * 64
+    ops = {row["stage"]: row for row in stats["operations"]}
+    assert len(ops) == 14
+    # 3.1.2: 9A 9M per vertex and as many again per normal: three of each.
+    assert ops["modeling"]["thesis"]["add"] == 54 and ops["modeling"]["thesis"]["mul"] == 54
+    # 4.2.2: 1A per pixel rasterized, 6A per primitive, 5A per scan line.
+    assert ops["depth_check"]["thesis"]["add"] == (
+        6 * stats["bin_entries"] + 5 * work["scan_lines"] + stats["pixels_rasterized"]
+    )
+    traffic = {t["stage"]: t for t in stats["traffic_per_frame"]}
+    assert traffic["frame buffer"]["written"] == 64 * 64 * (4 + 4)  # RGBA8 and float depth
+    memory = {m["unit"]: m["bytes"] for m in stats["memory_per_unit"]}
+    assert memory["depth chunk"] == 32 * 32 * 8  # 4-byte depth and 4-byte ID per pixel
+
+
 def test_python_and_the_cli_agree_bit_for_bit(frame, tmp_path):
     _, images, _ = frame
     out = tmp_path / "out.png"

@@ -5,6 +5,7 @@
 #include "tessera/operation_counts.h"
 
 #include <fmt/format.h>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "tessera/stats.h"
@@ -26,10 +27,23 @@ WorkUnits& WorkUnits::operator+=(const WorkUnits& o) {
     textured_entries += o.textured_entries;
     textured_scan_lines += o.textured_scan_lines;
     samples_tested += o.samples_tested;
+    partial_pixels += o.partial_pixels;
+    partial_subpixels += o.partial_subpixels;
     fragments_composited += o.fragments_composited;
     frame_pixels += o.frame_pixels;
     vertex_bytes += o.vertex_bytes;
     return *this;
+}
+
+void PixelFigures::reset(int w, int h) {
+    width = w;
+    height = h;
+    const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+    tested.assign(n, 0);
+    covered.assign(n, 0);
+    shaded.assign(n, 0);
+    fragments.assign(n, 0);
+    lambda.assign(n, std::numeric_limits<float>::quiet_NaN());
 }
 
 std::string_view to_string(OpStage s) {
@@ -231,13 +245,17 @@ OperationTable operation_table(const Stats& s) {
 
     StageOps& aa = row(OpStage::AntiAlias);
     aa.ours = kSample * w.samples_tested;
-    aa.thesis = Ops{};
+    aa.thesis = op(2, 0, 1) * w.partial_pixels + op(8, 0, 4) * w.partial_subpixels;
     aa.ours_how = "samples at box pixels x (1M 4A 2C)";
-    aa.thesis_how = "4.6.2: 2A 1D per partially covered pixel + up to 8A 4D per sub-pixel";
+    aa.thesis_how =
+        "4.6.2: 2A 1D per partially covered pixel + at most 8A 4D per sub-pixel of it (its "
+        "bound, evaluated over the mode's samples)";
     aa.why =
-        "tessera tests each sample against the edge functions (a coverage mask per pixel); "
-        "the thesis's figure needs the count of partially covered pixels, which tessera does "
-        "not count, so it is not evaluated";
+        "the thesis walks each primitive's edges and works out the mask of the pixels they "
+        "cross from the entry and exit points (a division per pixel, more per sub-pixel); "
+        "tessera steps the edge functions to every sample of every box pixel (additions and a "
+        "sign test, no division), fully covered and uncovered pixels included, and tests depth "
+        "at each covered sample, which the thesis charges to the depth check";
 
     StageOps& tm = row(OpStage::TextureMap);
     tm.ours = kTexel * s.texels_fetched + kTexturePixel * s.pixels_textured;
@@ -302,6 +320,8 @@ std::string format_work_json(const WorkUnits& w) {
                                       {"textured_entries", w.textured_entries},
                                       {"textured_scan_lines", w.textured_scan_lines},
                                       {"samples_tested", w.samples_tested},
+                                      {"partial_pixels", w.partial_pixels},
+                                      {"partial_subpixels", w.partial_subpixels},
                                       {"fragments_composited", w.fragments_composited},
                                       {"frame_pixels", w.frame_pixels},
                                       {"vertex_bytes", w.vertex_bytes}};

@@ -2,10 +2,13 @@
 #include "model/texture_trace.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
+#include "model/pixel_figures.h"
 #include "model/texture_cache.h"
 #include "raster/raster_params.h"
+#include "raster/texture_level.h"
 #include "raster/texture_sample.h"
 
 namespace tessera {
@@ -82,19 +85,36 @@ struct Reader {
 
 }  // namespace
 
-void trace_texture_chunk(const DepthChunk& dc, const FootprintChunk& footprints,
+void trace_opaque_texels(const DepthChunk& dc, const FootprintChunk& footprints,
                          std::span<const Primitive> primitives,
-                         std::span<const RasterMaterial> materials, int cache_size, int cache_line,
-                         int cache_ways, TextureTrace& trace, ChunkFigures& out) {
-    trace.texels.clear();
+                         std::span<const RasterMaterial> materials,
+                         std::vector<std::uint64_t>& texels) {
     const int n = dc.rect.w * dc.rect.h;
     for (int i = 0; i < n; ++i) {
         const std::uint32_t id = dc.id[i];
         if (id == kNoPrimitive || !primitives[id].textured) continue;
         const RasterMaterial& m = materials[primitives[id].material];
-        Reader{*m.texture, m.sampler, primitives[id].material, trace.texels}.footprint(
+        Reader{*m.texture, m.sampler, primitives[id].material, texels}.footprint(
             footprints.footprint[i]);
     }
+}
+
+void trace_fragment_texels(const DepthChunk& dc, const ChunkRect& region, const FragmentPool& pool,
+                           const std::uint32_t* surface, std::span<const Primitive> primitives,
+                           std::span<const RasterMaterial> materials,
+                           std::vector<std::uint64_t>& texels) {
+    for_each_shaded(dc, region, pool, surface,
+                    [&](std::uint32_t id, int x, int y, const Fragment*) {
+                        const Primitive& p = primitives[id];
+                        if (!p.textured) return;
+                        const RasterMaterial& m = materials[p.material];
+                        Reader{*m.texture, m.sampler, p.material, texels}.footprint(
+                            texel_footprint(p, x, y, m.sampler, m.texture_size));
+                    });
+}
+
+void summarize_texture_chunk(int cache_size, int cache_line, int cache_ways, TextureTrace& trace,
+                             ChunkFigures& out) {
     TextureCacheModel cache(cache_size, cache_line, cache_ways);
     for (const std::uint64_t a : trace.texels) cache.access(a);
     out.texels = trace.texels.size();
@@ -111,13 +131,44 @@ void trace_texture_chunk(const DepthChunk& dc, const FootprintChunk& footprints,
     out.distinct_lines = trace.lines.size();
 }
 
-void record_texture_work(const DepthChunk& dc, const FootprintChunk& footprints,
-                         std::span<const Primitive> primitives, const RasterParams& params,
-                         int chunk, TextureTrace& trace) {
+void trace_texture_chunk(const DepthChunk& dc, const FootprintChunk& footprints,
+                         std::span<const Primitive> primitives,
+                         std::span<const RasterMaterial> materials, int cache_size, int cache_line,
+                         int cache_ways, TextureTrace& trace, ChunkFigures& out) {
+    trace.texels.clear();
+    trace_opaque_texels(dc, footprints, primitives, materials, trace.texels);
+    summarize_texture_chunk(cache_size, cache_line, cache_ways, trace, out);
+}
+
+void record_texture_work(const RasterParams& params, int chunk, TextureTrace& trace) {
     const auto c = static_cast<std::size_t>(chunk);
-    trace_texture_chunk(dc, footprints, primitives, params.shading.materials, params.cache_size,
-                        params.cache_line, params.cache_ways, trace, params.figures[c]);
+    std::vector<std::uint64_t>& reads = params.chunk_reads[c];
+    reads.clear();
+    const int shift = std::countr_zero(static_cast<unsigned>(params.cache_line));
+    std::uint64_t repeats = 0;
+    for (const std::uint64_t a : trace.texels) {
+        const std::uint64_t line = a >> shift << shift;
+        if (!reads.empty() && reads.back() == line)
+            ++repeats;
+        else
+            reads.push_back(line);
+    }
+    ChunkFigures& f = params.figures[c];
+    f.shared_cache_hits = repeats;
+    summarize_texture_chunk(params.cache_size, params.cache_line, params.cache_ways, trace, f);
     params.chunk_lines[c].assign(trace.lines.begin(), trace.lines.end());
+}
+
+void share_texture_cache(int cache_size, int cache_line, int cache_ways,
+                         std::span<const std::vector<std::uint64_t>> chunk_reads,
+                         std::span<ChunkFigures> figures) {
+    TextureCacheModel cache(cache_size, cache_line, cache_ways);
+    for (std::size_t c = 0; c < chunk_reads.size(); ++c) {
+        const std::uint64_t hits = cache.hits(), misses = cache.misses();
+        for (const std::uint64_t a : chunk_reads[c]) cache.access(a);
+        figures[c].shared_cache_hits += cache.hits() - hits;
+        figures[c].shared_cache_misses = cache.misses() - misses;
+    }
 }
 
 std::uint64_t shared_lines(std::span<const std::uint64_t> a, std::span<const std::uint64_t> b) {

@@ -5,6 +5,7 @@
 #include <bit>
 
 #include "model/texture_trace.h"
+#include "raster/edge_span.h"
 #include "tessera/stats.h"
 
 namespace tessera {
@@ -42,22 +43,40 @@ void count_binning_work(const Primitive& p, const ChunkGrid& grid, WorkUnits& w)
 
 void count_depth_check_work(std::span<const Primitive> primitives,
                             std::span<const SliceBins> slices, int chunk, const ChunkRect& rect,
-                            int samples, WorkUnits& w) {
+                            const SamplePattern& pattern, PixelFigures* pixels, WorkUnits& w) {
+    const int samples = pattern.count;
+    const CoverageMask all = pattern.all();
     for (const SliceBins& slice : slices) {
         for (const std::uint32_t id : slice.chunk(chunk)) {
             const Primitive& p = primitives[id];
             const PixelBox b = overlap(p, rect);
             if (b.x1 < b.x0 || b.y1 < b.y0) continue;
             const auto lines = static_cast<std::uint64_t>(b.y1 - b.y0 + 1);
-            const auto pixels = lines * static_cast<std::uint64_t>(b.x1 - b.x0 + 1);
+            const auto pixels_in_box = lines * static_cast<std::uint64_t>(b.x1 - b.x0 + 1);
             ++w.chunk_entries;
             w.scan_lines += lines;
-            w.box_pixels += pixels;
-            if (samples > 1) w.samples_tested += pixels * static_cast<std::uint64_t>(samples);
+            w.box_pixels += pixels_in_box;
+            if (samples > 1)
+                w.samples_tested += pixels_in_box * static_cast<std::uint64_t>(samples);
             if (p.textured) {
                 ++w.textured_entries;
                 w.textured_scan_lines += lines;
             }
+            if (pixels)
+                for (int y = b.y0; y <= b.y1; ++y)
+                    for (int x = b.x0; x <= b.x1; ++x) ++pixels->tested[pixels->index(x, y)];
+            if (samples == 1 && !pixels) continue;
+            // The pixels the depth check's walk visits: one sample covered at least.
+            for_each_covered(
+                p, pattern, b, [](int) {},
+                [&](int x, int y, CoverageMask mask) {
+                    if (mask != all) {
+                        ++w.partial_pixels;
+                        w.partial_subpixels += static_cast<std::uint64_t>(samples);
+                    }
+                    if (pixels) ++pixels->covered[pixels->index(x, y)];
+                    return true;
+                });
         }
     }
 }

@@ -26,10 +26,12 @@ void count_geometry_work(const Mesh& mesh, std::span<const std::uint8_t> used,
 void count_binning_work(const Primitive& p, const ChunkGrid& grid, WorkUnits& w);
 
 // The depth check over one chunk: each listed primitive's box inside the chunk (its scan lines
-// and pixels, the kernels' trip counts) and, with `samples` > 1, the samples at those pixels.
+// and pixels, the kernels' trip counts), with anti-aliasing the samples at those pixels and the
+// partially covered pixels (the thesis's edge pixels, 4.6.2) and, when `pixels` is set, each
+// pixel's boxes and covering primitives.
 void count_depth_check_work(std::span<const Primitive> primitives,
                             std::span<const SliceBins> slices, int chunk, const ChunkRect& rect,
-                            int samples, WorkUnits& w);
+                            const SamplePattern& pattern, PixelFigures* pixels, WorkUnits& w);
 
 // One chunk's figures from its own Stats (`ms` its wall time); the texture fields are
 // record_texture_work's.

@@ -6,6 +6,8 @@
 
 #include "core/timer.h"
 #include "golden/fixed_chunk.h"
+#include "model/pixel_figures.h"
+#include "model/texture_trace.h"
 #include "model/work_counts.h"
 #include "raster/blend.h"
 #include "raster/coverage.h"
@@ -47,7 +49,8 @@ void raster_chunk_opaque(const BinnedFrame& frame, const RasterParams& params,
         add_depth_counters(counters, st);
     }
     if (params.count_work)
-        count_depth_check_work(frame.primitives, frame.slices, chunk, rect, 1, st.work);
+        count_depth_check_work(frame.primitives, frame.slices, chunk, rect, *params.pattern,
+                               params.pixels, st.work);
     std::uint64_t textured = 0;
     if (params.any_texture) {
         ScopedTimer t(st.stage_ms.texture_level);
@@ -65,8 +68,15 @@ void raster_chunk_opaque(const BinnedFrame& frame, const RasterParams& params,
         texture_map(dc, footprints, frame.primitives, params.shading.materials, cc, counters);
         add_texture_counters(counters, st);
     }
-    if (params.figures && textured)
-        record_texture_work(dc, footprints, frame.primitives, params, chunk, cs.trace);
+    if (params.pixels)
+        record_opaque_pixels(dc, footprints, frame.primitives, params.shading.materials,
+                             *params.pixels);
+    if (params.figures && textured) {
+        cs.trace.texels.clear();
+        trace_opaque_texels(dc, footprints, frame.primitives, params.shading.materials,
+                            cs.trace.texels);
+        record_texture_work(params, chunk, cs.trace);
+    }
     {
         ScopedTimer t(st.stage_ms.framebuffer);
         write_chunk(cc, dc.depth, fb);
@@ -156,6 +166,12 @@ void resolve_region(const BinnedFrame& frame, const RasterParams& params, const 
                   cc.colour, cs.sample_colour.data(), params.background, cc.colour);
     }
     if (params.count_work) count_blend_work(cs.pool, dc.rect.w * dc.rect.h, st.work);
+    if (params.pixels) {
+        record_fragment_pixels(dc, region, cs.pool, cs.surface.data(), frame.primitives,
+                               params.shading.materials, *params.pixels);
+        trace_fragment_texels(dc, region, cs.pool, cs.surface.data(), frame.primitives,
+                              params.shading.materials, cs.trace.texels);
+    }
     add_texture_counters(texture_counters, st);
 }
 
@@ -185,9 +201,12 @@ void raster_chunk_fragments(const BinnedFrame& frame, const RasterParams& params
         add_depth_counters(counters, st);
     }
     if (params.count_work)
-        count_depth_check_work(frame.primitives, frame.slices, chunk, rect, pattern.count, st.work);
+        count_depth_check_work(frame.primitives, frame.slices, chunk, rect, pattern, params.pixels,
+                               st.work);
     ColourChunk cc{rect, cs.colour.data()};
+    if (params.figures) cs.trace.texels.clear();
     resolve_region(frame, params, dc, rect, chunk, cs, cc, st);
+    if (params.figures && !cs.trace.texels.empty()) record_texture_work(params, chunk, cs.trace);
     {
         ScopedTimer t(st.stage_ms.framebuffer);
         write_chunk(cc, cs.resolved_depth.data(), fb);

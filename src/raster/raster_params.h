@@ -34,10 +34,13 @@ struct RasterParams {
     ShadingContext shading;     // materials and per-pixel lighting
     const OutputTarget* outputs = nullptr;  // depth, IDs, normals: only when asked for
     bool count_work = false;                // Options::counters: the model's trip counts
-    // With counters: each chunk's figures and its texture lines (by chunk index), and the
-    // model's texture cache (Options::cache_size, cache_line, cache_ways).
+    // With counters: each chunk's figures, its texture lines and reads (by chunk index), the
+    // frame's per-pixel figures, and the model's texture cache (Options::cache_size,
+    // cache_line, cache_ways).
     ChunkFigures* figures = nullptr;
     std::vector<std::uint64_t>* chunk_lines = nullptr;
+    std::vector<std::uint64_t>* chunk_reads = nullptr;  // texel reads as cache lines
+    PixelFigures* pixels = nullptr;                     // the frame's per-pixel figures
     int cache_size = 0, cache_line = 0, cache_ways = 0;
     // Options::arithmetic fixed: every chunk runs the golden model (golden/fixed_chunk.h), which
     // records its stages' test vectors into `vectors` when set (tessera vectors).
