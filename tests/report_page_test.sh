@@ -23,7 +23,10 @@ for r in j["frame"]["operations"]:
 assert [r["chunk_size"] for r in j["sweep"]] == [8, 16, 32, 64, 128]
 assert len(j["chunks"]) == j["frame"]["stats"]["chunks"]
 assert all(len(c) == len(j["chunk_fields"]) for c in j["chunks"])
-assert len(j["maps"]) == 9
+assert [m["per"] for m in j["maps"]].count("chunk") == 10
+assert [m["per"] for m in j["maps"]].count("pixel") == 5
+for k in ("cache_hit_rate", "shared_cache_hit_rate"):
+    assert 0 < j["frame"]["texture_working_set"][k] <= 1, k
 PY
 if grep -q -E 'src="(https?:)?//|href="(https?:)?//' "$page"; then
   echo "the page refers to the network" >&2; exit 1
@@ -32,14 +35,14 @@ flags=(--headless --no-sandbox --disable-gpu --no-first-run --disable-extensions
        --user-data-dir="$work/profile" --enable-logging=stderr --v=0)
 timeout 120 "$chromium" "${flags[@]}" --dump-dom "file://$page" > "$work/dom.html" 2> "$work/chromium.log"
 # Rendered: the parsed document has every section, the charts as SVG, the image and maps decoded.
-for needle in '<h1>tessera report</h1>' 'Operations per stage' 'Memory traffic per frame' \
-              'Chunk size sweep' '</main>'; do
+for needle in '<h1>tessera report</h1>' 'Per-pixel maps' 'Operations per stage' \
+              'Memory traffic per frame' 'Chunk size sweep' '</main>'; do
   grep -q "$needle" "$work/dom.html" || { echo "missing in the rendered page: $needle" >&2; exit 1; }
 done
 charts=$(grep -o '<svg class="chart"' "$work/dom.html" | wc -l)
 images=$(grep -o '<img alt=' "$work/dom.html" | wc -l)
 [ "$charts" -ge 7 ] || { echo "only $charts charts" >&2; exit 1; }
-[ "$images" -ge 10 ] || { echo "only $images images" >&2; exit 1; }
+[ "$images" -ge 16 ] || { echo "only $images images" >&2; exit 1; }
 if grep -E 'Uncaught|ERROR:.*(CONSOLE|console)|Failed to load' "$work/chromium.log" >&2; then
   echo "errors while loading the page" >&2; exit 1
 fi

@@ -53,7 +53,7 @@ std::vector<TrafficFigure> traffic_per_frame(const Stats& s, const Options& o) {
          "each listed primitive's edges and planes, once per chunk"},
         {"texture mapping, texels", s.texels_fetched * 4, 0, "every texel read, 4 bytes"},
         {"texture mapping, cache misses", misses * static_cast<std::uint64_t>(o.cache_line), 0,
-         "the model cache's misses x its line (opaque path)"},
+         "the model cache's misses x its line (cold at each chunk)"},
         {"frame buffer", 0, w.frame_pixels * (4 + sizeof(float)), "RGBA8 and float depth"},
     };
 }
