@@ -86,8 +86,7 @@ const PixelMapSpec kPixelMaps[] = {
 };
 
 // The map as a PNG the image's size, each pixel its own value's colour; grey where it has none.
-ReportMap write_pixel_map(const PixelMapSpec& spec, const Stats& st, const fs::path& dir) {
-    const PixelFigures& f = st.pixel_figures;
+ReportMap write_pixel_map(const PixelMapSpec& spec, const PixelFigures& f, const fs::path& dir) {
     ReportMap m{spec.name, spec.title, fmt::format("map_{}.png", spec.name), 0, 0, "pixel"};
     const std::size_t n = std::size_t(f.width) * f.height;
     std::vector<double> v(n);
@@ -241,7 +240,8 @@ int report_or_throw(const ReportArgs& a) {
     write_png(fb, (dir / "image.png").string());
     std::vector<ReportMap> maps;
     for (const MapSpec& m : kMaps) maps.push_back(write_map(m, st, s, dir));
-    for (const PixelMapSpec& m : kPixelMaps) maps.push_back(write_pixel_map(m, st, dir));
+    for (const PixelMapSpec& m : kPixelMaps)
+        maps.push_back(write_pixel_map(m, fb.pixel_figures, dir));
 
     json j;
     j["schema"] = "tessera-report/1";

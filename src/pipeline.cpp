@@ -90,7 +90,6 @@ struct FrameMemory {
     std::vector<ChunkFigures> figures;
     std::vector<std::vector<std::uint64_t>> chunk_lines;
     std::vector<std::vector<std::uint64_t>> chunk_reads;
-    PixelFigures pixels;
 };
 
 void FrameMemoryDeleter::operator()(FrameMemory* m) const { delete m; }
@@ -335,11 +334,13 @@ Stats render_frame(const Scene& scene, const RenderOutputs& outputs, FrameMemory
         m.figures.assign(static_cast<std::size_t>(rp.grid.count()), ChunkFigures{});
         m.chunk_lines.assign(static_cast<std::size_t>(rp.grid.count()), {});
         m.chunk_reads.assign(static_cast<std::size_t>(rp.grid.count()), {});
-        m.pixels.reset(scene.width, scene.height);
+        fb.pixel_figures.reset(scene.width, scene.height);
         rp.figures = m.figures.data();
         rp.chunk_lines = m.chunk_lines.data();
         rp.chunk_reads = m.chunk_reads.data();
-        rp.pixels = &m.pixels;
+        rp.pixels = &fb.pixel_figures;
+    } else if (fb.pixel_figures.width) {
+        fb.pixel_figures = PixelFigures{};
     }
     const auto data_or_null = [](auto& image) { return image.empty() ? nullptr : image.data(); };
     OutputTarget output_target = output_view(scene, view);
@@ -436,7 +437,6 @@ Stats render_frame(const Scene& scene, const RenderOutputs& outputs, FrameMemory
         share_texture_cache(opt.cache_size, opt.cache_line, opt.cache_ways, m.chunk_reads,
                             m.figures);
         total.chunk_figures = m.figures;
-        total.pixel_figures = std::move(m.pixels);
     }
     if (opt.organisation == Organisation::Tessera)
         total.organisation = tessera_organisation(total, rp.grid);

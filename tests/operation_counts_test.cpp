@@ -300,7 +300,7 @@ TEST(PixelFigures, TwoOverlappingTrianglesByHand) {
     Renderer r;
     FrameBuffer fb;
     const Stats st = r.render(scene_of({triangle_a(), triangle_b()}, 16), fb);
-    const PixelFigures& f = st.pixel_figures;
+    const PixelFigures& f = fb.pixel_figures;
     ASSERT_EQ(f.width, kSize);
     ASSERT_EQ(f.covered.size(), std::size_t{kSize} * kSize);
     for (int j = 0; j < kSize; ++j)
@@ -330,7 +330,7 @@ TEST(PixelFigures, FragmentsPerPixelByHand) {
     Renderer r;
     FrameBuffer fb;
     const Stats st = r.render(s, fb);
-    const PixelFigures& f = st.pixel_figures;
+    const PixelFigures& f = fb.pixel_figures;
     for (int j = 0; j < kSize; ++j)
         for (int i = 0; i < kSize; ++i) {
             const std::size_t o = f.index(i, j);
@@ -352,7 +352,7 @@ TEST(PixelFigures, MipLevelIsLog2OfTexelsPerPixel) {
         Renderer r;
         FrameBuffer fb;
         const Stats st = r.render(s, fb);
-        const PixelFigures& f = st.pixel_figures;
+        const PixelFigures& f = fb.pixel_figures;
         for (int j = 0; j < kSize; ++j)
             for (int i = 0; i < kSize; ++i) {
                 const float l = f.lambda[f.index(i, j)];
@@ -363,8 +363,8 @@ TEST(PixelFigures, MipLevelIsLog2OfTexelsPerPixel) {
             }
         // Magnified (an 8-texel texture over 32 pixels: lambda = -2), level 0 is read.
         s.materials[0].texture = make_procedural_texture("checker", 8);
-        const Stats mag = r.render(s, fb);
-        EXPECT_EQ(mag.pixel_figures.lambda[mag.pixel_figures.index(20, 20)], 0.0f);
+        r.render(s, fb);
+        EXPECT_EQ(fb.pixel_figures.lambda[fb.pixel_figures.index(20, 20)], 0.0f);
     }
 }
 

@@ -10,6 +10,8 @@
 #include <string_view>
 #include <vector>
 
+#include "tessera/image_memory.h"
+
 namespace tessera {
 
 struct Stats;
@@ -114,17 +116,18 @@ struct ChunkFigures {
 };
 
 // Per pixel of the frame, row-major (only with Options::counters), for the per-pixel maps
-// (docs/architecture-model.md).
+// (docs/architecture-model.md). Kept in the FrameBuffer, like the other images, so that a
+// renderer's next frame reuses its memory.
 struct PixelFigures {
     int width = 0, height = 0;
-    std::vector<std::uint32_t> tested;     // listed primitives whose box holds it: depth-tested
-    std::vector<std::uint32_t> covered;    // primitives covering its centre or one of its samples
-                                           // (depth complexity)
-    std::vector<std::uint32_t> shaded;     // colours computed at it: visible surfaces, fragments
-    std::vector<std::uint32_t> fragments;  // fragments in its list at the resolve
+    ImageVector<std::uint32_t> tested;     // listed primitives whose box holds it: depth-tested
+    ImageVector<std::uint32_t> covered;    // primitives covering its centre or one of its
+                                           // samples (depth complexity)
+    ImageVector<std::uint32_t> shaded;     // colours computed at it: visible surfaces, fragments
+    ImageVector<std::uint32_t> fragments;  // fragments in its list at the resolve
     // Level of detail (log2 of texels per pixel) of its visible textured surface, else of its
     // nearest textured fragment; NaN where nothing textured is seen.
-    std::vector<float> lambda;
+    ImageVector<float> lambda;
 
     void reset(int w, int h);
     std::size_t index(int x, int y) const {

@@ -100,7 +100,6 @@ struct Stats {
     bool counters = false;
     WorkUnits work;
     std::vector<ChunkFigures> chunk_figures;  // by chunk index (row-major), whole frame only
-    PixelFigures pixel_figures;               // whole frame only, not summed by +=
     Options options;  // the frame's, for the model's memory and traffic (not summed by +=)
     OrganisationStats organisation;  // whole frame only: not summed by +=
 
