@@ -321,16 +321,21 @@ TEST(PixelFigures, TwoOverlappingTrianglesByHand) {
               st.work.box_pixels);
 }
 
+// The frame's per-pixel figures, rendered into `fb` (which holds them).
+const PixelFigures& pixel_figures_of(const Scene& s, FrameBuffer& fb) {
+    Renderer r;
+    r.render(s, fb);
+    return fb.pixel_figures;
+}
+
 // Both triangles transparent: each covered pixel centre makes a fragment (transparent primitives
 // are tested against the opaque surface only), so fragments per pixel = primitives covering it,
 // and each fragment is shaded once.
 TEST(PixelFigures, FragmentsPerPixelByHand) {
     Scene s = scene_of({triangle_a(), triangle_b()});
     s.materials[0].alpha = 0.5f;
-    Renderer r;
     FrameBuffer fb;
-    const Stats st = r.render(s, fb);
-    const PixelFigures& f = fb.pixel_figures;
+    const PixelFigures& f = pixel_figures_of(s, fb);
     for (int j = 0; j < kSize; ++j)
         for (int i = 0; i < kSize; ++i) {
             const std::size_t o = f.index(i, j);
@@ -349,10 +354,8 @@ TEST(PixelFigures, MipLevelIsLog2OfTexelsPerPixel) {
         Scene s = scene_of({pixel_square(16, 16, 48, 48)});
         s.materials[0].texture = make_procedural_texture("checker", 128);
         if (transparent) s.materials[0].alpha = 0.5f;
-        Renderer r;
         FrameBuffer fb;
-        const Stats st = r.render(s, fb);
-        const PixelFigures& f = fb.pixel_figures;
+        const PixelFigures& f = pixel_figures_of(s, fb);
         for (int j = 0; j < kSize; ++j)
             for (int i = 0; i < kSize; ++i) {
                 const float l = f.lambda[f.index(i, j)];
@@ -363,8 +366,8 @@ TEST(PixelFigures, MipLevelIsLog2OfTexelsPerPixel) {
             }
         // Magnified (an 8-texel texture over 32 pixels: lambda = -2), level 0 is read.
         s.materials[0].texture = make_procedural_texture("checker", 8);
-        r.render(s, fb);
-        EXPECT_EQ(fb.pixel_figures.lambda[fb.pixel_figures.index(20, 20)], 0.0f);
+        const PixelFigures& magnified = pixel_figures_of(s, fb);
+        EXPECT_EQ(magnified.lambda[magnified.index(20, 20)], 0.0f);
     }
 }
 
