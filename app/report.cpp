@@ -77,6 +77,8 @@ const PixelMapSpec kPixelMaps[] = {
      [](const PixelFigures& f, std::size_t i) { return double(f.tested[i]); }},
     {"px_depth_complexity", "depth complexity: primitives covering the pixel",
      [](const PixelFigures& f, std::size_t i) { return double(f.covered[i]); }},
+    {"px_shaded", "colours shaded at the pixel: its visible surfaces and fragments",
+     [](const PixelFigures& f, std::size_t i) { return double(f.shaded[i]); }},
     {"px_fragments", "fragments in the pixel's list at the resolve",
      [](const PixelFigures& f, std::size_t i) { return double(f.fragments[i]); }},
     {"px_mip_level", "mip level read (level of detail, lambda); grey: nothing textured",

@@ -24,7 +24,7 @@ assert [r["chunk_size"] for r in j["sweep"]] == [8, 16, 32, 64, 128]
 assert len(j["chunks"]) == j["frame"]["stats"]["chunks"]
 assert all(len(c) == len(j["chunk_fields"]) for c in j["chunks"])
 assert [m["per"] for m in j["maps"]].count("chunk") == 10
-assert [m["per"] for m in j["maps"]].count("pixel") == 5
+assert [m["per"] for m in j["maps"]].count("pixel") == 6
 for k in ("cache_hit_rate", "shared_cache_hit_rate"):
     assert 0 < j["frame"]["texture_working_set"][k] <= 1, k
 PY
@@ -42,7 +42,7 @@ done
 charts=$(grep -o '<svg class="chart"' "$work/dom.html" | wc -l)
 images=$(grep -o '<img alt=' "$work/dom.html" | wc -l)
 [ "$charts" -ge 7 ] || { echo "only $charts charts" >&2; exit 1; }
-[ "$images" -ge 16 ] || { echo "only $images images" >&2; exit 1; }
+[ "$images" -ge 17 ] || { echo "only $images images" >&2; exit 1; }
 if grep -E 'Uncaught|ERROR:.*(CONSOLE|console)|Failed to load' "$work/chromium.log" >&2; then
   echo "errors while loading the page" >&2; exit 1
 fi
