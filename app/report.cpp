@@ -242,8 +242,9 @@ int report_or_throw(const ReportArgs& a) {
     write_png(fb, (dir / "image.png").string());
     std::vector<ReportMap> maps;
     for (const MapSpec& m : kMaps) maps.push_back(write_map(m, st, s, dir));
-    for (const PixelMapSpec& m : kPixelMaps)
-        maps.push_back(write_pixel_map(m, fb.pixel_figures, dir));
+    if (fb.pixel_figures.width)
+        for (const PixelMapSpec& m : kPixelMaps)
+            maps.push_back(write_pixel_map(m, fb.pixel_figures, dir));
 
     json j;
     j["schema"] = "tessera-report/1";

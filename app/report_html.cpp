@@ -227,12 +227,16 @@ std::string report_html(const json& j, const std::string& dir, const std::vector
         base64_file(dir + "/image.png"));
     for (const ReportMap& m : maps)
         if (m.per == "chunk") map_figure(m);
-    h += "</div><h2>Per-pixel maps</h2><p class=\"note\">Each map colours every pixel by one "
-         "of its figures, from the frame's lowest pixel (dark) to its highest (yellow).</p>"
-         "<div class=\"maps\">";
-    for (const ReportMap& m : maps)
-        if (m.per == "pixel") map_figure(m);
     h += "</div>";
+    if (std::any_of(maps.begin(), maps.end(),
+                    [](const ReportMap& m) { return m.per == "pixel"; })) {
+        h += "<h2>Per-pixel maps</h2><p class=\"note\">Each map colours every pixel by one of its "
+             "figures, from the frame's lowest pixel (dark) to its highest (yellow).</p>"
+             "<div class=\"maps\">";
+        for (const ReportMap& m : maps)
+            if (m.per == "pixel") map_figure(m);
+        h += "</div>";
+    }
 
     h += "<h2>Operations per stage: tessera beside the thesis</h2><p class=\"note legend\">"
          "<span style=\"background:#3b6fd6\"></span>tessera, counted (trip counts x the "

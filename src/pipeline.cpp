@@ -334,10 +334,13 @@ Stats render_frame(const Scene& scene, const RenderOutputs& outputs, FrameMemory
         m.figures.assign(static_cast<std::size_t>(rp.grid.count()), ChunkFigures{});
         m.chunk_lines.assign(static_cast<std::size_t>(rp.grid.count()), {});
         m.chunk_reads.assign(static_cast<std::size_t>(rp.grid.count()), {});
-        fb.pixel_figures.reset(scene.width, scene.height);
         rp.figures = m.figures.data();
         rp.chunk_lines = m.chunk_lines.data();
         rp.chunk_reads = m.chunk_reads.data();
+    }
+    // Per pixel only where tessera's chunks run: the other organisations do not fill them.
+    if (opt.counters && opt.organisation == Organisation::Tessera) {
+        fb.pixel_figures.reset(scene.width, scene.height);
         rp.pixels = &fb.pixel_figures;
     } else if (fb.pixel_figures.width) {
         fb.pixel_figures = PixelFigures{};

@@ -39,7 +39,8 @@ struct FrameBuffer {
     ImageVector<std::uint32_t> object_id;     // width*height: 1 + index into Scene::objects, 0 none
     ImageVector<std::uint32_t> primitive_id;  // width*height: 1 + index into the object's
                                               // Mesh::triangles, 0 none
-    // With Options::counters, the instrumented model's per-pixel figures; empty otherwise.
+    // With Options::counters and tessera's organisation, the instrumented model's per-pixel
+    // figures (docs/architecture-model.md); empty otherwise.
     PixelFigures pixel_figures;
     ImageVector<float> normal;  // width*height*3: world-space unit face normal (by the triangle's
                                 // winding, counter-clockwise = front); 0 where nothing
