@@ -5,6 +5,7 @@
 #include <cstring>
 #include <memory>
 #include <numeric>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -268,6 +269,7 @@ TEST(OperationCounts, TextureTraceReadsWhatTheSamplerReads) {
 // (2X + Y is odd). A pixel is partially covered when some of its samples are inside, not all.
 TEST(OperationCounts, AntiAliasingPartiallyCoveredPixelsByHand) {
     std::uint64_t partial = 0;
+    std::vector<unsigned> touched(std::size_t{kSize} * kSize);  // some sample inside
     for (int i = 0; i < kSize; ++i)
         for (int j = 0; j < kSize; ++j) {
             int in = 0;
@@ -275,6 +277,7 @@ TEST(OperationCounts, AntiAliasingPartiallyCoveredPixelsByHand) {
                 for (int c = 0; c < 4; ++c)
                     in += 2 * (8 * i + 2 * c + 1) + 8 * j + 2 * r + 1 <= 256;
             partial += in > 0 && in < 16;
+            touched[std::size_t(j) * kSize + i] = in > 0;
         }
     EXPECT_EQ(partial, 32u);  // 2i + j = 30 or 31, 16 pixels each
     Scene s = scene_of({triangle_a()});
@@ -284,6 +287,11 @@ TEST(OperationCounts, AntiAliasingPartiallyCoveredPixelsByHand) {
     const Stats st = r.render(s, fb);
     EXPECT_EQ(st.work.partial_pixels, partial);
     EXPECT_EQ(st.work.partial_subpixels, 16 * partial);
+    // Depth complexity with samples: the pixels with a sample inside, as the depth check counts.
+    for (std::size_t o = 0; o < touched.size(); ++o)
+        ASSERT_EQ(fb.pixel_figures.covered[o], touched[o]) << o;
+    EXPECT_EQ(std::accumulate(touched.begin(), touched.end(), std::uint64_t{0}),
+              st.pixels_rasterized);
     // 2A 1D per partially covered pixel, at most 8A 4D per sub-pixel of it.
     EXPECT_EQ(row(operation_table(st), OpStage::AntiAlias).thesis,
               (Ops{2 * partial + 8 * 16 * partial, 0, partial + 4 * 16 * partial}));
