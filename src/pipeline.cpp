@@ -435,7 +435,10 @@ Stats render_frame(const Scene& scene, const RenderOutputs& outputs, FrameMemory
     if (opt.counters) {
         total.counters = true;
         total.work.frame_pixels = pixels;
-        total.work.pixel_light_evaluations = total.pixels_lit_per_pixel * m.lighting.lights.size();
+        const std::uint64_t lights = m.lighting.lights.size();
+        total.work.pixel_light_evaluations =
+            (total.pixels_lit_per_pixel - total.pixels_fast_phong) * lights;
+        total.work.fast_phong_light_evaluations = total.pixels_fast_phong * lights;
         share_chunk_lines(rp.grid, m.chunk_lines, m.figures);
         share_texture_cache(opt.cache_size, opt.cache_line, opt.cache_ways, m.chunk_reads,
                             m.figures);

@@ -18,7 +18,8 @@ namespace tessera {
     X(triangles_clipped) X(triangles_clipped_away) X(triangles_from_clipping)              \
     X(triangles_culled) X(triangles_degenerate) X(triangles_offscreen) X(triangles_binned) \
     X(bin_entries) X(chunks) X(pixels_rasterized) X(pixels_depth_passed)                   \
-    X(pixels_shaded) X(pixels_lit_per_pixel) X(pixels_textured) X(texels_fetched)          \
+    X(pixels_shaded) X(pixels_lit_per_pixel) X(pixels_fast_phong) X(pixels_textured)     \
+    X(texels_fetched)                                                                      \
     X(texture_bytes_read) X(texture_blocks_decoded) X(texture_block_hits)                  \
     X(fragments_made) X(fragments_merged)                                                  \
     X(fragments_discarded_early) X(fragments_shaded) X(chunk_splits)

@@ -300,6 +300,34 @@ TEST(OperationCounts, AntiAliasingPartiallyCoveredPixelsByHand) {
     EXPECT_EQ(r.render(s, fb).work.partial_pixels, 0u);
 }
 
+// Triangle A under Fast Phong with one point light: its 256 pixels are shaded by Fast Phong, one
+// light each; the thesis's figure is 4.5.2's (3D, nine dot products of 3M 2A and a square root
+// for the primitive; 5A for the intensity and 3M 2A for the colour at each pixel), Gouraud's
+// 4.4.2 for nothing else. Under Phong no pixel is Fast Phong's.
+TEST(OperationCounts, FastPhongTriangleByHand) {
+    Scene s = scene_of({triangle_a()});
+    Light point;
+    point.position = {0, 0, 5};
+    s.lights.push_back(point);
+    s.options.shading = Shading::FastPhong;
+    Renderer r;
+    FrameBuffer fb;
+    const Stats st = r.render(s, fb);
+    EXPECT_EQ(st.pixels_shaded, 256u);
+    EXPECT_EQ(st.pixels_fast_phong, 256u);
+    EXPECT_EQ(st.work.fast_phong_primitives, 1u);
+    EXPECT_EQ(st.work.fast_phong_light_evaluations, 256u);
+    EXPECT_EQ(st.work.pixel_light_evaluations, 0u);
+    EXPECT_EQ(row(operation_table(st), OpStage::Shade).thesis,
+              (Ops{18 + 256 * (5 + 2), 27 + 256 * 3, 3, 1}));
+    s.options.shading = Shading::Phong;
+    const Stats phong = r.render(s, fb);
+    EXPECT_EQ(phong.pixels_fast_phong, 0u);
+    EXPECT_EQ(phong.work.pixel_light_evaluations, 256u);
+    EXPECT_EQ(row(operation_table(phong), OpStage::Shade).thesis,
+              (Ops{24 + 24 * 32 + 4 * 256, 0, 12 + 12 * 32}));
+}
+
 // Per pixel, two overlapping opaque triangles: depth complexity 2 exactly where both hold a
 // pixel centre (2i + j <= 30 and i + 2j <= 30), 1 where one does; A's box (16 x 32) and B's
 // (32 x 16) both test the 16 x 16 pixels at the origin; one colour is shaded where either

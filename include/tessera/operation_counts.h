@@ -73,10 +73,14 @@ struct WorkUnits {
     std::uint64_t vertices_viewed = 0;          // viewing and viewport: vertices of kept triangles
     std::uint64_t light_evaluations = 0;        // lighting: (vertex or face) x light
     std::uint64_t pixel_light_evaluations = 0;  // Phong at pixels and fragments: pixel x light
-    std::uint64_t primitives_set_up = 0;        // setup: triangles that became primitives
-    std::uint64_t planes_set_up = 0;            // setup: plane equations made (z, 1/w, ...)
-    std::uint64_t chunks_tested = 0;            // binning: chunks of a box of several chunks
-    std::uint64_t chunk_rows_crossed = 0;       // binning: rows of chunks each primitive spans
+    std::uint64_t fast_phong_light_evaluations = 0;  // Fast Phong's: pixel x light
+    std::uint64_t fast_phong_primitives = 0;         // binned primitives lit by Fast Phong
+    std::uint64_t fast_phong_entries = 0;            // chunk-list entries of those
+    std::uint64_t fast_phong_scan_lines = 0;         // scan_lines of those
+    std::uint64_t primitives_set_up = 0;             // setup: triangles that became primitives
+    std::uint64_t planes_set_up = 0;                 // setup: plane equations made (z, 1/w, ...)
+    std::uint64_t chunks_tested = 0;                 // binning: chunks of a box of several chunks
+    std::uint64_t chunk_rows_crossed = 0;            // binning: rows of chunks each primitive spans
     std::uint64_t chunk_entries = 0;         // depth check: primitives listed, summed over chunks
     std::uint64_t scan_lines = 0;            // depth check: rows of each primitive's box
                                              // inside each chunk it is listed in

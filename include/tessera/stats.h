@@ -75,6 +75,7 @@ struct Stats {
     std::uint64_t pixels_shaded = 0;         // visible pixels shaded (lazy shading)
     std::uint64_t pixels_lit_per_pixel = 0;  // lighting evaluations at pixels and fragments
                                              // (Phong, Fast Phong): visible ones only
+    std::uint64_t pixels_fast_phong = 0;     // of those, by Fast Phong
     std::uint64_t pixels_textured = 0;       // visible pixels of textured primitives
     std::uint64_t texels_fetched = 0;        // texel reads by every filter probe
     // Bytes read from texture memory: 4 a texel fetched from an RGBA8 texture (read in place, no

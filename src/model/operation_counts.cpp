@@ -17,6 +17,10 @@ WorkUnits& WorkUnits::operator+=(const WorkUnits& o) {
     vertices_viewed += o.vertices_viewed;
     light_evaluations += o.light_evaluations;
     pixel_light_evaluations += o.pixel_light_evaluations;
+    fast_phong_light_evaluations += o.fast_phong_light_evaluations;
+    fast_phong_primitives += o.fast_phong_primitives;
+    fast_phong_entries += o.fast_phong_entries;
+    fast_phong_scan_lines += o.fast_phong_scan_lines;
     primitives_set_up += o.primitives_set_up;
     planes_set_up += o.planes_set_up;
     chunks_tested += o.chunks_tested;
@@ -127,6 +131,13 @@ constexpr Ops kTexturePixel = op(4, 4, 0, 0, 2);
 // Gouraud, a shaded pixel: 1/w (1M 1A 1D), four colour planes (4 x (1M 1A)) times w (4M), the
 // clamps (8C). Per-pixel lighting adds one light_point per (pixel, light).
 constexpr Ops kGouraudPixel = op(5, 9, 1, 0, 8);
+// Fast Phong (fast_phong_colour), a pixel: Od interpolated as Gouraud's colour (1/w 2M 2A 1D,
+// four planes 4 x 2M 2A, times w 4M; not special-cased when Od is constant), the ambient term
+// (3M) and the clamps (8C); per light: the forward differences' step (4A), the N.L test (1C),
+// diffuse (6M 3A), the specular table's look-up (2 reads, 2M 3A 3C) and specular (3M 3A). The
+// row's restart every 8 pixels (16M 14A a light) is not counted.
+constexpr Ops kFastPhongPixel = op(10, 17, 1, 0, 8);
+constexpr Ops kFastPhongLight = op(13, 11, 0, 0, 4, 2);
 // Blending, a fragment at its samples: 1 - a (1A), colour * a + dst * (1 - a) (6M 3A) over
 // three channels, the opacity accumulation (1M 1A) and the stop test (1C).
 constexpr Ops kFragment = op(5, 7, 0, 0, 1);
@@ -232,16 +243,29 @@ OperationTable operation_table(const Stats& s) {
         "the level is chosen inside shading and tessera counts no textured pixels here";
 
     StageOps& sh = row(OpStage::Shade);
-    sh.ours = kGouraudPixel * s.pixels_shaded + kPerLight * w.pixel_light_evaluations +
-              kPerLitPoint * s.pixels_lit_per_pixel;
-    sh.thesis =
-        op(24, 0, 12) * s.bin_entries + op(24, 0, 12) * w.scan_lines + op(4, 0) * s.pixels_shaded;
-    sh.ours_how = "shaded pixels x (9M 5A 1D 8C) + per-pixel lighting as in the lighting stage";
-    sh.thesis_how = "4.4.2: 12D 24A per primitive + 24A 12D per scan line + 4A per pixel";
+    const std::uint64_t fast = s.pixels_fast_phong;
+    sh.ours = kGouraudPixel * (s.pixels_shaded - fast) + kPerLight * w.pixel_light_evaluations +
+              kPerLitPoint * (s.pixels_lit_per_pixel - fast) + kFastPhongPixel * fast +
+              kFastPhongLight * w.fast_phong_light_evaluations;
+    sh.thesis = op(24, 0, 12) * (s.bin_entries - w.fast_phong_entries) +
+                op(24, 0, 12) * (w.scan_lines - w.fast_phong_scan_lines) +
+                op(4, 0) * (s.pixels_shaded - fast) + op(18, 27, 3, 1) * w.fast_phong_primitives +
+                op(7, 3) * fast;
+    sh.ours_how =
+        "shaded pixels x (9M 5A 1D 8C) + Phong's per-pixel lighting as in the lighting stage + "
+        "Fast Phong pixels x (17M 10A 1D 8C) + their (pixel, light) pairs x (11M 13A 4C 2 "
+        "look-ups)";
+    sh.thesis_how =
+        "4.4.2: 12D 24A per primitive + 24A 12D per scan line + 4A per pixel; 4.5.2 for Fast "
+        "Phong primitives: 3D, nine dot products (27M 18A) and 1 sqrt per primitive + 5A and "
+        "3M 2A per pixel";
     sh.why =
         "tessera shades only the pixels that survived the depth check (lazy) with planes made "
         "at setup; it divides by 1/w per pixel for perspective correction, the thesis's affine "
-        "interpolation does not";
+        "interpolation does not. Fast Phong: the thesis's per-pixel figure is one light's "
+        "intensity, and it leaves out the specular term and the setup's \"large number of "
+        "multiplications and additions\"; tessera steps two polynomials per light and pixel and "
+        "reads the specular from a table";
 
     StageOps& aa = row(OpStage::AntiAlias);
     aa.ours = kSample * w.samples_tested;
@@ -306,25 +330,30 @@ nlohmann::ordered_json ops_json(const Ops& o) {
 }  // namespace
 
 std::string format_work_json(const WorkUnits& w) {
-    const nlohmann::ordered_json j = {{"normals_transformed", w.normals_transformed},
-                                      {"vertices_viewed", w.vertices_viewed},
-                                      {"light_evaluations", w.light_evaluations},
-                                      {"pixel_light_evaluations", w.pixel_light_evaluations},
-                                      {"primitives_set_up", w.primitives_set_up},
-                                      {"planes_set_up", w.planes_set_up},
-                                      {"chunks_tested", w.chunks_tested},
-                                      {"chunk_rows_crossed", w.chunk_rows_crossed},
-                                      {"chunk_entries", w.chunk_entries},
-                                      {"scan_lines", w.scan_lines},
-                                      {"box_pixels", w.box_pixels},
-                                      {"textured_entries", w.textured_entries},
-                                      {"textured_scan_lines", w.textured_scan_lines},
-                                      {"samples_tested", w.samples_tested},
-                                      {"partial_pixels", w.partial_pixels},
-                                      {"partial_subpixels", w.partial_subpixels},
-                                      {"fragments_composited", w.fragments_composited},
-                                      {"frame_pixels", w.frame_pixels},
-                                      {"vertex_bytes", w.vertex_bytes}};
+    const nlohmann::ordered_json j = {
+        {"normals_transformed", w.normals_transformed},
+        {"vertices_viewed", w.vertices_viewed},
+        {"light_evaluations", w.light_evaluations},
+        {"pixel_light_evaluations", w.pixel_light_evaluations},
+        {"fast_phong_light_evaluations", w.fast_phong_light_evaluations},
+        {"fast_phong_primitives", w.fast_phong_primitives},
+        {"fast_phong_entries", w.fast_phong_entries},
+        {"fast_phong_scan_lines", w.fast_phong_scan_lines},
+        {"primitives_set_up", w.primitives_set_up},
+        {"planes_set_up", w.planes_set_up},
+        {"chunks_tested", w.chunks_tested},
+        {"chunk_rows_crossed", w.chunk_rows_crossed},
+        {"chunk_entries", w.chunk_entries},
+        {"scan_lines", w.scan_lines},
+        {"box_pixels", w.box_pixels},
+        {"textured_entries", w.textured_entries},
+        {"textured_scan_lines", w.textured_scan_lines},
+        {"samples_tested", w.samples_tested},
+        {"partial_pixels", w.partial_pixels},
+        {"partial_subpixels", w.partial_subpixels},
+        {"fragments_composited", w.fragments_composited},
+        {"frame_pixels", w.frame_pixels},
+        {"vertex_bytes", w.vertex_bytes}};
     return j.dump(2);
 }
 

@@ -37,6 +37,7 @@ void count_binning_work(const Primitive& p, const ChunkGrid& grid, WorkUnits& w)
     const int s = grid.chunk_size;
     const int columns = p.xmax / s - p.xmin / s + 1, rows = p.ymax / s - p.ymin / s + 1;
     w.chunk_rows_crossed += static_cast<std::uint64_t>(rows);
+    if (p.lit == PixelLit::FastPhong) ++w.fast_phong_primitives;
     // SliceBins::add lists a primitive inside one chunk's box without testing it.
     if (columns * rows > 1) w.chunks_tested += static_cast<std::uint64_t>(columns * rows);
 }
@@ -61,6 +62,10 @@ void count_depth_check_work(std::span<const Primitive> primitives,
             if (p.textured) {
                 ++w.textured_entries;
                 w.textured_scan_lines += lines;
+            }
+            if (p.lit == PixelLit::FastPhong) {
+                ++w.fast_phong_entries;
+                w.fast_phong_scan_lines += lines;
             }
             if (pixels)
                 for (int y = b.y0; y <= b.y1; ++y)

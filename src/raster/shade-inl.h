@@ -79,7 +79,7 @@ void ShadeRunGouraud(const Primitive& p, int px0, int py, int n, glm::vec4* out)
 ShadeCounters ShadeChunk(const DepthChunk& dc, const Primitive* primitives,
                          const ShadingContext& ctx, const glm::vec4& background, ColourChunk& out) {
     const ChunkRect& r = dc.rect;
-    std::uint64_t shaded = 0, lit = 0;
+    std::uint64_t shaded = 0, lit = 0, fast_lit = 0;
     FastPhongState fast;
     for (int y = 0; y < r.h; ++y) {
         // Neighbouring pixels mostly show the same primitive: its row bases are computed once
@@ -114,6 +114,7 @@ ShadeCounters ShadeChunk(const DepthChunk& dc, const Primitive* primitives,
                 fast_phong_advance(ctx.fast[id], r.x0 + x, r.y0 + y, fast);
                 out.colour[i] = fast_phong_colour(*p, ctx.fast[id], ctx.tables[p->material], fast);
                 ++lit;
+                ++fast_lit;
                 continue;
             }
             if (p->lit == PixelLit::Phong) {
@@ -130,7 +131,7 @@ ShadeCounters ShadeChunk(const DepthChunk& dc, const Primitive* primitives,
             x = end - 1;
         }
     }
-    return {shaded, 0, lit};
+    return {shaded, 0, lit, fast_lit};
 }
 
 }  // namespace HWY_NAMESPACE

@@ -40,6 +40,7 @@ void count(const Primitive& p, std::uint64_t n, bool fragments, ShadeCounters& c
     counters.shaded += n;
     counters.fragments_shaded += fragments ? n : 0u;
     counters.lit_per_pixel += p.lit != PixelLit::None ? n : 0u;
+    counters.fast_phong += p.lit == PixelLit::FastPhong ? n : 0u;
 }
 
 }  // namespace
