@@ -166,12 +166,12 @@ void resolve_region(const BinnedFrame& frame, const RasterParams& params, const 
                   cc.colour, cs.sample_colour.data(), params.background, cc.colour);
     }
     if (params.count_work) count_blend_work(cs.pool, dc.rect.w * dc.rect.h, st.work);
-    if (params.pixels) {
+    if (params.pixels)
         record_fragment_pixels(dc, region, cs.pool, cs.surface.data(), frame.primitives,
                                params.shading.materials, *params.pixels);
+    if (params.figures && params.any_texture)
         trace_fragment_texels(dc, region, cs.pool, cs.surface.data(), frame.primitives,
                               params.shading.materials, cs.trace.texels);
-    }
     add_texture_counters(texture_counters, st);
 }
 
