@@ -237,8 +237,10 @@ int report_or_throw(const ReportArgs& a) {
     if (ec) throw Error(fmt::format("{}: cannot create folder: {}", dir.string(), ec.message()));
     Renderer r;
     FrameBuffer fb;
-    r.render(s, fb);  // warm, so that the timed frame allocates nothing
-    const Stats st = r.render(s, fb);
+    RenderOutputs per_pixel;
+    per_pixel.pixel_figures = true;
+    r.render(s, fb, per_pixel);  // warm, so that the timed frame allocates nothing
+    const Stats st = r.render(s, fb, per_pixel);
     write_png(fb, (dir / "image.png").string());
     std::vector<ReportMap> maps;
     for (const MapSpec& m : kMaps) maps.push_back(write_map(m, st, s, dir));

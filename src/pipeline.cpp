@@ -339,7 +339,7 @@ Stats render_frame(const Scene& scene, const RenderOutputs& outputs, FrameMemory
         rp.chunk_reads = m.chunk_reads.data();
     }
     // Per pixel only where tessera's chunks run: the other organisations do not fill them.
-    if (opt.counters && opt.organisation == Organisation::Tessera) {
+    if (opt.counters && outputs.pixel_figures && opt.organisation == Organisation::Tessera) {
         fb.pixel_figures.reset(scene.width, scene.height);
         rp.pixels = &fb.pixel_figures;
     } else if (fb.pixel_figures.width) {

@@ -73,6 +73,12 @@ Mesh triangle_b() { return pixel_triangle({0, 0}, {0, 16}, {32, 0}); }
 
 const StageOps& row(const OperationTable& t, OpStage s) { return t[static_cast<int>(s)]; }
 
+RenderOutputs with_pixel_figures() {
+    RenderOutputs o;
+    o.pixel_figures = true;
+    return o;
+}
+
 TEST(OperationCounts, OneTriangleInOneChunk) {
     Renderer r;
     FrameBuffer fb;
@@ -199,7 +205,7 @@ TEST(OperationCounts, CountingChangesNoBit) {
             s.options.antialias = aa;
             Renderer r;
             FrameBuffer on, off;
-            r.render(s, on);
+            r.render(s, on, with_pixel_figures());
             s.options.counters = false;
             const Stats st = r.render(s, off);
             EXPECT_FALSE(st.counters);
@@ -284,7 +290,7 @@ TEST(OperationCounts, AntiAliasingPartiallyCoveredPixelsByHand) {
     s.options.antialias = Antialias::ABuffer16;
     Renderer r;
     FrameBuffer fb;
-    const Stats st = r.render(s, fb);
+    const Stats st = r.render(s, fb, with_pixel_figures());
     EXPECT_EQ(st.work.partial_pixels, partial);
     EXPECT_EQ(st.work.partial_subpixels, 16 * partial);
     // Depth complexity with samples: the pixels with a sample inside, as the depth check counts.
@@ -335,7 +341,7 @@ TEST(OperationCounts, FastPhongTriangleByHand) {
 TEST(PixelFigures, TwoOverlappingTrianglesByHand) {
     Renderer r;
     FrameBuffer fb;
-    const Stats st = r.render(scene_of({triangle_a(), triangle_b()}, 16), fb);
+    const Stats st = r.render(scene_of({triangle_a(), triangle_b()}, 16), fb, with_pixel_figures());
     const PixelFigures& f = fb.pixel_figures;
     ASSERT_EQ(f.width, kSize);
     ASSERT_EQ(f.covered.size(), std::size_t{kSize} * kSize);
@@ -355,12 +361,16 @@ TEST(PixelFigures, TwoOverlappingTrianglesByHand) {
               st.pixels_rasterized);
     EXPECT_EQ(std::accumulate(f.tested.begin(), f.tested.end(), std::uint64_t{0}),
               st.work.box_pixels);
+    // Not asked for, they are not collected.
+    r.render(scene_of({triangle_a(), triangle_b()}, 16), fb);
+    EXPECT_EQ(fb.pixel_figures.width, 0);
+    EXPECT_TRUE(fb.pixel_figures.covered.empty());
 }
 
 // The frame's per-pixel figures, rendered into `fb` (which holds them).
 const PixelFigures& pixel_figures_of(const Scene& s, FrameBuffer& fb) {
     Renderer r;
-    r.render(s, fb);
+    r.render(s, fb, with_pixel_figures());
     return fb.pixel_figures;
 }
 

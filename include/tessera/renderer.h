@@ -22,6 +22,9 @@ struct RenderOutputs {
     bool primitive_id = false;  // FrameBuffer::primitive_id
     bool normal = false;        // FrameBuffer::normal
     bool coverage = false;      // FrameBuffer::coverage and coverage_object
+    // FrameBuffer::pixel_figures, with Options::counters: the instrumented model's per-pixel
+    // figures (docs/architecture-model.md). Not an output of the scene, so not in any().
+    bool pixel_figures = false;
     bool any() const { return depth || object_id || primitive_id || normal || coverage; }
 };
 
@@ -39,8 +42,8 @@ struct FrameBuffer {
     ImageVector<std::uint32_t> object_id;     // width*height: 1 + index into Scene::objects, 0 none
     ImageVector<std::uint32_t> primitive_id;  // width*height: 1 + index into the object's
                                               // Mesh::triangles, 0 none
-    // With Options::counters and tessera's organisation, the instrumented model's per-pixel
-    // figures (docs/architecture-model.md); empty otherwise.
+    // Asked for (RenderOutputs::pixel_figures) with Options::counters and tessera's
+    // organisation: the instrumented model's per-pixel figures; empty otherwise.
     PixelFigures pixel_figures;
     ImageVector<float> normal;  // width*height*3: world-space unit face normal (by the triangle's
                                 // winding, counter-clockwise = front); 0 where nothing
