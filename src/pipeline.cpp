@@ -25,6 +25,7 @@
 #include "geometry/types.h"
 #include "geometry/viewing.h"
 #include "geometry/viewport.h"
+#include "model/texture_trace.h"
 #include "model/work_counts.h"
 #include "organisation/organisation.h"
 #include "raster/bin.h"
@@ -88,6 +89,7 @@ struct FrameMemory {
     // The instrumented model's, only with counters: figures and texture lines by chunk.
     std::vector<ChunkFigures> figures;
     std::vector<std::vector<std::uint64_t>> chunk_lines;
+    std::vector<std::vector<std::uint64_t>> chunk_reads;
 };
 
 void FrameMemoryDeleter::operator()(FrameMemory* m) const { delete m; }
@@ -331,8 +333,17 @@ Stats render_frame(const Scene& scene, const RenderOutputs& outputs, FrameMemory
     if (opt.counters) {
         m.figures.assign(static_cast<std::size_t>(rp.grid.count()), ChunkFigures{});
         m.chunk_lines.assign(static_cast<std::size_t>(rp.grid.count()), {});
+        m.chunk_reads.assign(static_cast<std::size_t>(rp.grid.count()), {});
         rp.figures = m.figures.data();
         rp.chunk_lines = m.chunk_lines.data();
+        rp.chunk_reads = m.chunk_reads.data();
+    }
+    // Per pixel only where tessera's chunks run: the other organisations do not fill them.
+    if (opt.counters && outputs.pixel_figures && opt.organisation == Organisation::Tessera) {
+        fb.pixel_figures.reset(scene.width, scene.height);
+        rp.pixels = &fb.pixel_figures;
+    } else if (fb.pixel_figures.width) {
+        fb.pixel_figures = PixelFigures{};
     }
     const auto data_or_null = [](auto& image) { return image.empty() ? nullptr : image.data(); };
     OutputTarget output_target = output_view(scene, view);
@@ -420,11 +431,17 @@ Stats render_frame(const Scene& scene, const RenderOutputs& outputs, FrameMemory
     total.objects = scene.objects.size();
     total.chunks = static_cast<std::uint64_t>(rp.grid.count());
     total.threads = threads;
+    total.options = opt;
     if (opt.counters) {
         total.counters = true;
         total.work.frame_pixels = pixels;
-        total.work.pixel_light_evaluations = total.pixels_lit_per_pixel * m.lighting.lights.size();
+        const std::uint64_t lights = m.lighting.lights.size();
+        total.work.pixel_light_evaluations =
+            (total.pixels_lit_per_pixel - total.pixels_fast_phong) * lights;
+        total.work.fast_phong_light_evaluations = total.pixels_fast_phong * lights;
         share_chunk_lines(rp.grid, m.chunk_lines, m.figures);
+        share_texture_cache(opt.cache_size, opt.cache_line, opt.cache_ways, m.chunk_reads,
+                            m.figures);
         total.chunk_figures = m.figures;
     }
     if (opt.organisation == Organisation::Tessera)

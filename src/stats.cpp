@@ -18,7 +18,8 @@ namespace tessera {
     X(triangles_clipped) X(triangles_clipped_away) X(triangles_from_clipping)              \
     X(triangles_culled) X(triangles_degenerate) X(triangles_offscreen) X(triangles_binned) \
     X(bin_entries) X(chunks) X(pixels_rasterized) X(pixels_depth_passed)                   \
-    X(pixels_shaded) X(pixels_lit_per_pixel) X(pixels_textured) X(texels_fetched)          \
+    X(pixels_shaded) X(pixels_lit_per_pixel) X(pixels_fast_phong) X(pixels_textured)     \
+    X(texels_fetched)                                                                      \
     X(texture_bytes_read) X(texture_blocks_decoded) X(texture_block_hits)                  \
     X(fragments_made) X(fragments_merged)                                                  \
     X(fragments_discarded_early) X(fragments_shaded) X(chunk_splits)
@@ -154,6 +155,15 @@ std::string format_stats_json(const Stats& s) {
     if (s.counters) {
         j["work"] = nlohmann::ordered_json::parse(format_work_json(s.work));
         j["operations"] = nlohmann::ordered_json::parse(format_operations_json(operation_table(s)));
+        auto& memory = j["memory_per_unit"];
+        memory = nlohmann::ordered_json::array();
+        for (const MemoryFigure& m : memory_per_unit(s, s.options))
+            memory.push_back({{"unit", m.unit}, {"bytes", m.bytes}, {"how", m.how}});
+        auto& traffic = j["traffic_per_frame"];
+        traffic = nlohmann::ordered_json::array();
+        for (const TrafficFigure& t : traffic_per_frame(s, s.options))
+            traffic.push_back(
+                {{"stage", t.stage}, {"read", t.read}, {"written", t.written}, {"what", t.what}});
     }
     return j.dump(2);
 }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "tessera/operation_counts.h"
+#include "tessera/options.h"
 #include "tessera/texture.h"
 
 namespace tessera {
@@ -75,6 +76,7 @@ struct Stats {
     std::uint64_t pixels_shaded = 0;         // visible pixels shaded (lazy shading)
     std::uint64_t pixels_lit_per_pixel = 0;  // lighting evaluations at pixels and fragments
                                              // (Phong, Fast Phong): visible ones only
+    std::uint64_t pixels_fast_phong = 0;     // of those, by Fast Phong
     std::uint64_t pixels_textured = 0;       // visible pixels of textured primitives
     std::uint64_t texels_fetched = 0;        // texel reads by every filter probe
     // Bytes read from texture memory: 4 a texel fetched from an RGBA8 texture (read in place, no
@@ -100,7 +102,8 @@ struct Stats {
     bool counters = false;
     WorkUnits work;
     std::vector<ChunkFigures> chunk_figures;  // by chunk index (row-major), whole frame only
-    OrganisationStats organisation;           // whole frame only: not summed by +=
+    Options options;  // the frame's, for the model's memory and traffic (not summed by +=)
+    OrganisationStats organisation;  // whole frame only: not summed by +=
 
     Stats& operator+=(const Stats&);
 };
