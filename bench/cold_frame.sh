@@ -7,7 +7,8 @@
 #   warm: `tessera bench SCENE --json`: the median frame after warm-up frames, one Renderer
 #   whole process: wall time of `tessera render bench/spheres_100k.json -o PNG` and of
 #         `gl_spheres --stacks 14 -o PNG` (plain and tuned malloc), alternated, best and median;
-#         and what PNG encoding costs by zlib level and filter (tessera's write_png: level 3)
+#         and what PNG encoding costs by zlib level, filter and strategy (tessera's write_png: level 1,
+#         Paeth, run-length)
 # Usage: bench/cold_frame.sh [build-dir]   (default build/release)
 # Environment: RUNS (fresh processes per figure, 5), FRAMES (warm frames, 10), THREADS (2),
 #              SCENES (default: the bench scenes), WHOLE (1: the whole-process table; 0: skip it).
@@ -104,17 +105,18 @@ echo "gl_spheres' own split (last run): $(sed 's/^wrote [^:]*: //' "$tmp/gl.txt"
 echo
 echo "### PNG encoding of the spheres_100k image (gl_spheres, libpng; best of $runs)"
 echo
-echo "| zlib level | filter | encode (ms) | bytes |"
-echo "|---:|---|---:|---:|"
-for level in 1 3 6; do
-  for filter in adaptive none; do
-    flag=()
-    [ "$filter" = none ] && flag=(--png-no-filter)
-    : > "$tmp/p"
-    for ((r = 0; r < runs; r++)); do
-      "$gl" --stacks 14 --png-level "$level" "${flag[@]}" -o "$tmp/p.png" |
-        sed -n 's/.*png \([0-9.]*\) ms.*/\1/p' >> "$tmp/p"
-    done
-    echo "| $level | $filter | $(minimum < "$tmp/p") | $(size "$tmp/p.png") |"
+echo "| zlib level | filter | zlib strategy | encode (ms) | bytes |"
+echo "|---:|---|---|---:|---:|"
+# tessera's (level 1, Paeth, run-length) first, then the alternatives it was chosen from.
+for cfg in "1 paeth rle" "1 up rle" "1 up default" "1 sub default" "1 adaptive default" \
+  "1 none default" "3 adaptive default" "3 none default" "6 adaptive default"; do
+  read -r level filter strategy <<< "$cfg"
+  flag=()
+  [ "$strategy" = default ] && flag=(--png-zlib-default)
+  : > "$tmp/p"
+  for ((r = 0; r < runs; r++)); do
+    "$gl" --stacks 14 --png-level "$level" --png-filter "$filter" "${flag[@]}" -o "$tmp/p.png" |
+      sed -n 's/.*png \([0-9.]*\) ms.*/\1/p' >> "$tmp/p"
   done
+  echo "| $level | $filter | $strategy | $(minimum < "$tmp/p") | $(size "$tmp/p.png") |"
 done

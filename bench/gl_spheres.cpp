@@ -8,6 +8,7 @@
 #include <GL/glext.h>
 // clang-format on
 #include <png.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <chrono>
@@ -87,8 +88,25 @@ void make_sphere(float radius, int stacks, int slices, std::vector<Vertex>& v,
         }
 }
 
-void write_png(const char* path, const std::vector<unsigned char>& rgba, int w, int h, int level,
-               bool no_filter) {
+// How the PNG is encoded: tessera's write_png's settings by default (level 1, Paeth, run-length
+// strategy), so that the whole-process comparison encodes alike.
+struct PngSettings {
+    int level = 1;
+    std::string filter = "paeth";  // adaptive, none, sub, up or paeth
+    bool rle = true;               // zlib's Z_RLE strategy, else its default
+};
+
+int png_filter(const std::string& name) {
+    if (name == "adaptive") return PNG_ALL_FILTERS;
+    if (name == "none") return PNG_FILTER_NONE;
+    if (name == "sub") return PNG_FILTER_SUB;
+    if (name == "up") return PNG_FILTER_UP;
+    if (name == "paeth") return PNG_FILTER_PAETH;
+    return -1;
+}
+
+void write_png(const char* path, const std::vector<unsigned char>& rgba, int w, int h,
+               const PngSettings& settings) {
     std::FILE* f = std::fopen(path, "wb");
     if (!f) fail("cannot open the output");
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
@@ -97,8 +115,9 @@ void write_png(const char* path, const std::vector<unsigned char>& rgba, int w, 
     png_init_io(png, f);
     png_set_IHDR(png, info, png_uint_32(w), png_uint_32(h), 8, PNG_COLOR_TYPE_RGBA,
                  PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-    png_set_compression_level(png, level);
-    if (no_filter) png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
+    png_set_compression_level(png, settings.level);
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, png_filter(settings.filter));
+    png_set_compression_strategy(png, settings.rle ? Z_RLE : Z_DEFAULT_STRATEGY);
     png_write_info(png, info);
     // OSMesa's row 0 is the bottom one.
     for (int y = h - 1; y >= 0; --y)
@@ -169,9 +188,9 @@ double draw_frame(int width, int height, GLsizei count, bool short_indices) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    int stacks = 14, width = 1920, height = 1080, level = 3;  // level: tessera's write_png's
+    int stacks = 14, width = 1920, height = 1080;
     int frames = 0;
-    bool no_filter = false;
+    PngSettings png;
     const char* out = "gl_spheres.png";
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
@@ -183,9 +202,11 @@ int main(int argc, char** argv) {
         else if (a == "--height" && more)
             height = std::atoi(argv[++i]);
         else if (a == "--png-level" && more)
-            level = std::atoi(argv[++i]);
-        else if (a == "--png-no-filter")
-            no_filter = true;
+            png.level = std::atoi(argv[++i]);
+        else if (a == "--png-filter" && more)
+            png.filter = argv[++i];
+        else if (a == "--png-zlib-default")
+            png.rle = false;
         else if (a == "--frames" && more)
             frames = std::atoi(argv[++i]);
         else if (a == "-o" && more)
@@ -193,13 +214,17 @@ int main(int argc, char** argv) {
         else {
             std::fprintf(stderr,
                          "usage: gl_spheres [--stacks S (14)] [--width W] [--height H] [-o PNG] "
-                         "[--png-level 0-9 (3)] [--png-no-filter] [--frames N]\n"
+                         "[--png-level 0-9 (1)] [--png-filter adaptive|none|sub|up|paeth (paeth)] "
+                         "[--png-zlib-default] [--frames N]\n"
+                         "The PNG defaults are tessera's; --png-zlib-default: zlib's default "
+                         "strategy instead of run-length.\n"
                          "--frames: N warm frames after the first, their median printed too.\n"
                          "LP_NUM_THREADS sets llvmpipe's rasterizer threads.\n");
             return 2;
         }
     }
-    if (stacks < 2 || width < 1 || height < 1 || level < 0 || level > 9 || frames < 0)
+    if (stacks < 2 || width < 1 || height < 1 || png.level < 0 || png.level > 9 || frames < 0 ||
+        png_filter(png.filter) < 0)
         fail("bad argument");
 
     const auto t0 = Clock::now();
@@ -252,7 +277,7 @@ int main(int argc, char** argv) {
     }
 
     const auto t3 = Clock::now();
-    write_png(out, rgba, width, height, level, no_filter);
+    write_png(out, rgba, width, height, png);
     const double png_ms = ms_since(t3);
     std::printf(
         "wrote %s: %dx%d, %zu triangles; context %.1f ms, mesh and upload %.1f ms, first frame "

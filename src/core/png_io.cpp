@@ -8,6 +8,7 @@
 #include <pthread.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <zlib.h>
 
 #include <array>
 #include <atomic>
@@ -50,7 +51,13 @@ bool write_image(png_structp png, png_infop info, std::FILE* f, int width, int h
     png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height),
                  bit_depth, colour_type, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                  PNG_FILTER_TYPE_DEFAULT);
-    png_set_compression_level(png, 3);  // fast: renders are written often, read rarely
+    // For speed: renders are written often (a frame sequence, a dataset), read rarely. Level 1
+    // with every row Paeth-filtered and zlib's run-length strategy encodes a 1080p render 2.3-2.7x
+    // faster than level 3 with libpng's adaptive filters, for files 3% and 12% larger and 11%
+    // smaller on three bench scenes (docs/benchmarks.md, 2026-12-22).
+    png_set_compression_level(png, 1);
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_PAETH);
+    png_set_compression_strategy(png, Z_RLE);
     png_write_info(png, info);
     if (bit_depth == 16) png_set_swap(png);
     for (int y = 0; y < height; ++y)
