@@ -4,7 +4,8 @@
 ground plane and seeded random placement tessera's generators cannot express directly).
 Deterministic: rerunning it rewrites the same files, byte for byte.
 With --stacks S it writes one sphere grid of S stacks (4 S (S - 1) triangles in all) to -o instead:
-the growth sweep's scenes (bench/sweep.sh)."""
+the growth sweep's scenes (bench/sweep.sh). With --points N or --lines N a point cloud or a field of
+random segments (bench/lines_points.sh)."""
 import argparse, json, math, os, random
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -62,6 +63,54 @@ def spheres(stacks, antialias=False, width=1920, height=1080):
         "objects": objects,
         "options": options,
     }
+
+def point_cloud(n, size=2, width=1920, height=1080):
+    """n points on a seeded random shell of radius 4 around the origin, each its own colour,
+    squares of `size` pixels, unlit: the lines-and-points bench's point cloud."""
+    rng = random.Random(11)
+    pos, col = [], []
+    for _ in range(n):
+        z = rng.uniform(-1, 1)
+        t = rng.uniform(0, 2 * math.pi)
+        r = 4 * (0.9 + 0.1 * rng.random())
+        q = math.sqrt(1 - z * z)
+        pos.append([round(r * q * math.cos(t), 4), round(r * z, 4), round(r * q * math.sin(t), 4)])
+        col.append([round(0.5 + 0.5 * q * math.cos(t), 3), round(0.5 + 0.5 * z, 3), round(0.5 + 0.5 * q * math.sin(t), 3)])
+    return {
+        "viewport": {"width": width, "height": height, "background": [0.02, 0.02, 0.03]},
+        "camera": camera([0, 0, 11.11], [0, 0, 0]),
+        "lights": [],
+        "materials": [{"name": "cloud", "ka": 1, "kd": 0, "ks": 0, "od": [1, 1, 1], "point_size": size}],
+        "objects": [{"name": "cloud", "mesh": {"positions": pos, "colours": col, "points": list(range(n))},
+                     "material": "cloud"}],
+        "options": {"cull": "none"},
+    }
+
+
+def line_field(n, width_px=1, width=1920, height=1080):
+    """n seeded random segments of every slope, 0.05 to 1.5 units long, in a 12 x 7 x 4 box, each
+    its own colour, `width_px` pixels wide, unlit: the lines-and-points bench's lines."""
+    rng = random.Random(12)
+    pos, col, lines = [], [], []
+    for i in range(n):
+        x, y, z = rng.uniform(-6, 6), rng.uniform(-3.5, 3.5), rng.uniform(-2, 2)
+        t, u, l = rng.uniform(0, 2 * math.pi), rng.uniform(-1, 1), rng.uniform(0.05, 1.5)
+        q = math.sqrt(1 - u * u)
+        pos += [[round(x, 4), round(y, 4), round(z, 4)],
+                [round(x + l * q * math.cos(t), 4), round(y + l * u, 4), round(z + l * q * math.sin(t), 4)]]
+        c = [round(rng.random(), 3) for _ in range(3)]
+        col += [c, c]
+        lines.append([2 * i, 2 * i + 1])
+    return {
+        "viewport": {"width": width, "height": height, "background": [0.02, 0.02, 0.03]},
+        "camera": camera([0, 0, 11.11], [0, 0, 0]),
+        "lights": [],
+        "materials": [{"name": "ink", "ka": 1, "kd": 0, "ks": 0, "od": [1, 1, 1], "line_width": width_px}],
+        "objects": [{"name": "lines", "mesh": {"positions": pos, "colours": col, "lines": lines},
+                     "material": "ink"}],
+        "options": {"cull": "none"},
+    }
+
 
 def textured():
     rnd = random.Random(1)
@@ -140,8 +189,19 @@ def main():
     ap.add_argument("--antialias", action="store_true", help="with --stacks: abuffer8")
     ap.add_argument("--width", type=int, default=1920)
     ap.add_argument("--height", type=int, default=1080)
-    ap.add_argument("-o", "--output", help="with --stacks: the scene file to write")
+    ap.add_argument("--points", type=int, help="write a point cloud of N points to -o")
+    ap.add_argument("--lines", type=int, help="write N random segments to -o")
+    ap.add_argument("--size", type=float, default=None, help="with --points / --lines: pixels")
+    ap.add_argument("-o", "--output", help="with --stacks, --points or --lines: the scene file")
     a = ap.parse_args()
+    if a.points is not None or a.lines is not None:
+        if not a.output:
+            ap.error("--points and --lines need -o")
+        scene = (point_cloud(a.points, a.size or 2, a.width, a.height) if a.points is not None
+                 else line_field(a.lines, a.size or 1, a.width, a.height))
+        with open(a.output, "w") as f:
+            json.dump(scene, f, separators=(",", ":"))
+        return
     if a.stacks is not None:
         if not a.output:
             ap.error("--stacks needs -o")
