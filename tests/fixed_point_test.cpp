@@ -117,7 +117,7 @@ struct Bound {
     int layers = 0;  // transparent fragments a sample composites at most
 };
 
-double texture_error(int side, TextureFilter filter) {
+double texture_error(int side, TextureFilter filter, LodRule lod = LodRule::Pixel) {
     // u's error in texture units: half a unit of 2^-24 from its rounding, and the planes'
     // rounding (2^13 raw units at most) over 1/w (at least 2^45 r raw, r = the least over the
     // most 1/w in the primitive's box), times 1 + |u|: below 2^-16 when (1 + |u|) / r <= 2^15.
@@ -126,10 +126,12 @@ double texture_error(int side, TextureFilter filter) {
     // two axes, each moving the value by at most the weight's error; the division to 2^-16.
     const double weight = 0.5 / (1 << kSubtexelBits) + side * du;
     double e = 2 * weight + 0.5 / double(kColourOne);
-    // Trilinear: lambda truncated to 2^-8, the bias rounded to 2^-9, and log2 of rho's relative
-    // error (side du for rho >= 1 texel) over ln 2: the level weight's error, times at most 1.
+    // Trilinear: lambda truncated to 2^-8, the bias rounded to 2^-9, and (per pixel) log2 of
+    // rho's relative error (side du for rho >= 1 texel) over ln 2: the level weight's error, times
+    // at most 1. The primitive rule's lambda is exact but for its truncation.
     if (filter == TextureFilter::Trilinear)
-        e += 1.0 / (1 << kLodBits) + 0.5 / (1 << kLodBits) + 1.5 * side * du;
+        e += 1.0 / (1 << kLodBits) + 0.5 / (1 << kLodBits) +
+             (lod == LodRule::Pixel ? 1.5 * side * du : 0.0);
     return e;
 }
 
@@ -140,7 +142,7 @@ Bound scene_bound(const Scene& s) {
     for (const Material& m : s.materials) {
         if (!m.texture || m.sampler.mode == TextureMode::Off) continue;
         texture = std::max(texture, texture_error(std::max(m.texture->width(), m.texture->height()),
-                                                  m.sampler.filter));
+                                                  m.sampler.filter, m.sampler.lod));
     }
     b.colour += texture;
     return b;
@@ -184,27 +186,110 @@ std::vector<GalleryScene> supported_scenes(int w, int h) {
     return out;
 }
 
+// The scene drawn both ways: every byte within its bound, every depth within 2^-20.
+void expect_within_bound_of_float(const Scene& s, const std::string& name) {
+    Bound b = scene_bound(s);
+    for (const Material& m : s.materials) b.layers += m.alpha < 1.0f ? 1 : 0;
+    const int bound = byte_bound(b);
+    const FrameBuffer f = render(s, Arithmetic::Float);
+    const FrameBuffer x = render(s, Arithmetic::Fixed);
+    int worst = 0;
+    double worst_depth = 0;
+    for (std::size_t i = 0; i < f.rgba.size(); ++i)
+        worst = std::max(worst, std::abs(int(f.rgba[i]) - int(x.rgba[i])));
+    // Depth: half a unit of 2^-24 in fixed, the float plane's own rounding (a few units): a depth
+    // test can only decide differently between surfaces as close as that.
+    for (std::size_t i = 0; i < f.depth.size(); ++i)
+        worst_depth = std::max(worst_depth, double(std::abs(f.depth[i] - x.depth[i])));
+    EXPECT_LE(worst, bound) << name;
+    EXPECT_LE(worst_depth, std::ldexp(1.0, -20)) << name;
+}
+
 TEST(FixedPoint, ImagesWithinThePerStageBoundOfFloat) {
     int checked = 0;
     for (const GalleryScene& g : supported_scenes(96, 72)) {
-        Bound b = scene_bound(g.scene);
-        for (const Material& m : g.scene.materials) b.layers += m.alpha < 1.0f ? 1 : 0;
-        const int bound = byte_bound(b);
-        const FrameBuffer f = render(g.scene, Arithmetic::Float);
-        const FrameBuffer x = render(g.scene, Arithmetic::Fixed);
-        int worst = 0;
-        double worst_depth = 0;
-        for (std::size_t i = 0; i < f.rgba.size(); ++i)
-            worst = std::max(worst, std::abs(int(f.rgba[i]) - int(x.rgba[i])));
-        // Depth: half a unit of 2^-24 in fixed, the float plane's own rounding (a few units):
-        // a depth test can only decide differently between surfaces as close as that.
-        for (std::size_t i = 0; i < f.depth.size(); ++i)
-            worst_depth = std::max(worst_depth, double(std::abs(f.depth[i] - x.depth[i])));
-        EXPECT_LE(worst, bound) << g.name;
-        EXPECT_LE(worst_depth, std::ldexp(1.0, -20)) << g.name;
+        expect_within_bound_of_float(g.scene, g.name);
         ++checked;
     }
     EXPECT_GE(checked, 8);
+}
+
+// A textured primitive by hand: texel area ratio `ratio`, the primitive rule, u = v = 1/2.
+FixedPrimitive primitive_rule(float ratio, float bias = 0, float max_lod = 1000) {
+    SetupInput in;
+    in.primitive.textured = true;
+    in.primitive.inv_w = {0, 0, 1};
+    in.primitive.uv_w[0] = in.primitive.uv_w[1] = {0, 0, 0.5f};
+    in.primitive.texel_area_ratio = ratio;
+    in.texture.width = in.texture.height = 64;
+    in.texture.levels = 7;
+    in.texture.lod_rule = static_cast<std::int32_t>(LodRule::Primitive);
+    in.lod_bias = bias, in.min_lod = -1000, in.max_lod = max_lod;
+    return fixed_setup(in);
+}
+
+// Section 4.3.1's lambda = log2(texel area / pixel area) / 2, in 2^-8: floor(2^7 log2 ratio),
+// exact for powers of two and never more than one unit below the exact value.
+TEST(FixedPoint, PrimitiveLambdaIsTheFloorOfHalfTheLog2OfTheAreaRatio) {
+    for (const auto& [ratio, lambda] : {std::pair{1.0f, 0},
+                                        {2.0f, 128},
+                                        {4.0f, 256},
+                                        {0.25f, -256},
+                                        {0x1p20f, 2560},
+                                        {0x1p-30f, -3840},
+                                        {0.5f, -128}}) {
+        EXPECT_EQ(primitive_rule(ratio).primitive_lambda, lambda) << ratio;
+        // Through texture level determination: the same at every pixel, then bias and clamp.
+        EXPECT_EQ(fixed_texture_level(primitive_rule(ratio), 3, 5).lambda, lambda) << ratio;
+    }
+    // 2^7 log2 3 = 202.87; the float 1/3 is a little above 1/3: -202.87.
+    EXPECT_EQ(primitive_rule(3.0f).primitive_lambda, 202);
+    EXPECT_EQ(primitive_rule(1.0f / 3.0f).primitive_lambda, -203);
+    // Below 2^-100 (the float pipeline's 1e-30): -50; infinity saturates.
+    for (float r : {0.0f, 1e-35f, -1.0f, std::nanf("")})
+        EXPECT_EQ(primitive_rule(r).primitive_lambda, -50 * 256) << r;
+    EXPECT_EQ(primitive_rule(INFINITY).primitive_lambda, 64 * 256);
+    EXPECT_EQ(primitive_rule(INFINITY).saturated, 1);
+    // The bound against the exact value, over ratios from 2^-27 to 2^27.
+    for (int i = -60; i <= 60; ++i) {
+        const float r = static_cast<float>(std::pow(1.37, i));
+        const double exact = 256.0 * 0.5 * std::log2(static_cast<double>(r));
+        const double l = static_cast<double>(primitive_rule(r).primitive_lambda);
+        EXPECT_LE(l, exact) << r;
+        EXPECT_GT(l, exact - 1.0) << r;
+    }
+    // Bias 1/4 (64 units), then the clamp to max_lod 1.5.
+    EXPECT_EQ(fixed_texture_level(primitive_rule(2.0f, 0.25f), 0, 0).lambda, 128 + 64);
+    EXPECT_EQ(fixed_texture_level(primitive_rule(0x1p20f, 0.25f, 1.5f), 0, 0).lambda, 384);
+    // u, v still per pixel.
+    EXPECT_EQ(fixed_texture_level(primitive_rule(2.0f), 7, 9).u, 1 << 23);
+}
+
+// Every textured gallery scene with the primitive rule, as drawn and with trilinear filtering:
+// within the bound, whose lambda term is the truncation's and the bias's only. And the vectors
+// of such a frame replay.
+TEST(FixedPoint, PrimitiveLodRuleImagesWithinThePerStageBoundOfFloat) {
+    int checked = 0;
+    for (GalleryScene& g : supported_scenes(96, 72)) {
+        bool textured = false;
+        for (Material& m : g.scene.materials) {
+            if (!m.texture || m.sampler.mode == TextureMode::Off) continue;
+            m.sampler.lod = LodRule::Primitive;
+            textured = true;
+        }
+        if (!textured) continue;
+        expect_within_bound_of_float(g.scene, g.name);
+        for (Material& m : g.scene.materials) m.sampler.filter = TextureFilter::Trilinear;
+        expect_within_bound_of_float(g.scene, g.name + " trilinear");
+        if (checked++ == 0) {
+            Scene s = g.scene;
+            s.width = s.height = 32;
+            const std::string dir = make_temp_dir() + "/v";
+            EXPECT_GT(write_vectors(s, dir, {}), 0);
+            EXPECT_EQ(check_vectors(dir).mismatch, "") << g.name;
+        }
+    }
+    EXPECT_GE(checked, 3);
 }
 
 TEST(FixedPoint, BitIdenticalAcrossThreadsAndChunkSizes) {

@@ -32,6 +32,21 @@ FixedPlane plane(const PlaneEquation& p, int shift, std::int32_t& saturated) {
             to_fixed(p.c, shift, kMaxValue, saturated)};
 }
 
+// The primitive rule's lambda = log2(ratio) / 2 in 2^-8: the float ratio is exactly M 2^(e - 24)
+// with M its 24-bit significand, so floor(2^7 log2 ratio) = floor(2^7 log2 M) + 2^7 (e - 24),
+// exact. Ratios below 2^-100 (zero, NaN) count as 2^-100; infinity saturates to 2^128.
+std::int64_t primitive_lambda(float ratio, std::int32_t& saturated) {
+    constexpr std::int64_t kHalfUnits = std::int64_t{1} << (kLodBits - 1);
+    if (std::isinf(ratio)) {
+        saturated = 1;
+        return 128 * kHalfUnits;
+    }
+    if (!(ratio >= std::ldexp(1.0f, kMinRatioExponent))) return kMinRatioExponent * kHalfUnits;
+    int e = 0;
+    const std::int64_t m = std::llrint(std::ldexp(std::frexp(ratio, &e), 24));
+    return log2_floor(m, kLodBits - 1) + (e - 24) * kHalfUnits;
+}
+
 std::int32_t lod_fixed(float v) {
     return static_cast<std::int32_t>(
         std::llrint(std::ldexp(std::clamp(v, -4096.0f, 4096.0f), kLodBits)));
@@ -42,6 +57,12 @@ std::int32_t lod_fixed(float v) {
 SetupInput setup_input(const Primitive& p, std::span<const RasterMaterial> materials) {
     SetupInput in;
     in.primitive = p;
+    if (!p.textured) {
+        // Unspecified in an untextured primitive (the frame's arrays are not cleared): zero, so
+        // that its vector line is the same bits in every run.
+        in.primitive.uv_w[0] = in.primitive.uv_w[1] = PlaneEquation{};
+        in.primitive.texel_area_ratio = 0;
+    }
     const RasterMaterial& m = materials[p.material];
     if (p.textured && m.texture) {
         FixedTexture& t = in.texture;
@@ -52,6 +73,7 @@ SetupInput setup_input(const Primitive& p, std::span<const RasterMaterial> mater
         t.wrap_s = static_cast<std::int32_t>(m.sampler.wrap_s);
         t.wrap_t = static_cast<std::int32_t>(m.sampler.wrap_t);
         t.mode = static_cast<std::int32_t>(m.sampler.mode);
+        t.lod_rule = static_cast<std::int32_t>(m.sampler.lod);
         in.lod_bias = m.sampler.lod_bias;
         in.min_lod = m.sampler.min_lod;
         in.max_lod = m.sampler.max_lod;
@@ -88,6 +110,7 @@ FixedPrimitive fixed_setup(const SetupInput& in) {
     if (p.textured) {
         for (int k = 0; k < 2; ++k) f.uv_w[k] = plane(p.uv_w[k], shift, f.saturated);
         f.texture = in.texture;
+        f.primitive_lambda = primitive_lambda(p.texel_area_ratio, f.saturated);
         f.texture.lod_bias = lod_fixed(in.lod_bias);
         f.texture.min_lod = lod_fixed(in.min_lod);
         f.texture.max_lod = lod_fixed(in.max_lod);

@@ -25,7 +25,10 @@ inline constexpr std::int64_t kColourOne = std::int64_t{1} << kColourBits;
 inline constexpr int kUvBits = 24;       // texture coordinates: signed, 1.0 = 2^24
 inline constexpr int kSubtexelBits = 8;  // bilinear weights: 1/256 texel
 inline constexpr int kLodBits = 8;       // lambda: signed, 1.0 = 2^8
-inline constexpr int kAlphaMax = 255;    // blending's alpha: 8 bits, 255 = opaque
+// The primitive rule's lambda = log2(texel area ratio) / 2 for ratios below 2^-100 (the float
+// pipeline's floor is 1e-30, 2^-99.66): -50.
+inline constexpr int kMinRatioExponent = -100;
+inline constexpr int kAlphaMax = 255;  // blending's alpha: 8 bits, 255 = opaque
 // A plane stays exact in int64 when its gradients are at most 2^48 raw per pixel and its value at
 // the reference pixel at most 2^61 raw: c + a dx + b dy with dx, dy < 2^13 (kMaxFixedViewport) is
 // below 3 * 2^61 < 2^63. Setup saturates coefficients beyond (FixedPrimitive::saturated).
@@ -43,6 +46,24 @@ inline std::int64_t div_round(Int128 num, Int128 den) {
     Int128 q = (2 * num + den) / (2 * den);
     if ((2 * num + den) % (2 * den) != 0 && (2 * num + den) < 0) --q;  // floor, not truncation
     return static_cast<std::int64_t>(q);
+}
+
+// floor(2^frac log2 x) for x > 0: the integer part from the highest set bit, the fraction bit by
+// bit by squaring the mantissa (kept to 62 bits): exact, the floor of the true value.
+inline std::int64_t log2_floor(Int128 x, int frac) {
+    int n = 0;
+    while ((x >> (n + 1)) != 0) ++n;
+    const Int128 one = Int128{1} << 62;
+    Int128 m = n >= 62 ? x >> (n - 62) : x << (62 - n);
+    std::int64_t r = static_cast<std::int64_t>(n) * (std::int64_t{1} << frac);
+    for (int i = frac - 1; i >= 0; --i) {
+        m = (m * m) >> 62;
+        if (m >= 2 * one) {
+            m >>= 1;
+            r |= std::int64_t{1} << i;
+        }
+    }
+    return r;
 }
 
 // An affine plane in raw units: f = c + a (px - ox) + b (py - oy) at pixel centres.
@@ -66,6 +87,7 @@ struct FixedTexture {
     std::int32_t filter = 0;                         // TextureFilter: nearest, bilinear, trilinear
     std::int32_t wrap_s = 0, wrap_t = 0;             // TextureWrap
     std::int32_t mode = 0;                           // TextureMode
+    std::int32_t lod_rule = 0;                       // LodRule: per pixel or per primitive
     std::int32_t lod_bias = 0, min_lod = 0, max_lod = 0;  // lambda units (2^-8)
 };
 
@@ -80,6 +102,9 @@ struct FixedPrimitive {
     std::int64_t flat_colour[4] = {0, 0, 0, 0};  // 1.0 = 2^16
     std::int32_t flat = 0, textured = 0, transparent = 0;
     std::int32_t saturated = 0;  // some coefficient was out of range and saturated
+    // The primitive rule's lambda (section 4.3.1), before bias and clamp: floor(2^7 log2 ratio)
+    // of the texel area ratio, 1.0 = 2^8.
+    std::int64_t primitive_lambda = 0;
     FixedTexture texture;
 
     // Every field in one order: the vectors' encoding (vectors.cpp) walks it both ways.
@@ -91,9 +116,10 @@ struct FixedPrimitive {
              {&z, &q, &colour_w[0], &colour_w[1], &colour_w[2], &colour_w[3], &uv_w[0], &uv_w[1]})
             f(p->a), f(p->b), f(p->c);
         for (std::int64_t& c : flat_colour) f(c);
-        f(flat), f(textured), f(transparent), f(saturated);
+        f(flat), f(textured), f(transparent), f(saturated), f(primitive_lambda);
         FixedTexture& t = texture;
         f(t.width), f(t.height), f(t.levels), f(t.filter), f(t.wrap_s), f(t.wrap_t), f(t.mode);
+        f(t.lod_rule);
         f(t.lod_bias), f(t.min_lod), f(t.max_lod);
     }
 };

@@ -24,10 +24,11 @@ using namespace golden;
 constexpr std::array<const char*, kStages> kFields = {
     "id, the float primitive (edges c dx dy x3, box xmin ymin xmax ymax ox oy, planes a b c "
     "of z 1/w r/w g/w b/w a/w u/w v/w as float bits, flat rgba as float bits, transparent flat "
-    "textured material, texture width height levels filter wrap_s wrap_t mode, lod_bias min_lod "
-    "max_lod as float bits) | the fixed primitive (edges, box, planes a b c of z q r g b a u v, "
-    "flat rgba, flat textured transparent saturated, texture width height levels filter wrap_s "
-    "wrap_t mode lod_bias min_lod max_lod)",
+    "textured material, texture width height levels filter wrap_s wrap_t mode lod_rule, "
+    "texel_area_ratio lod_bias min_lod max_lod as float bits) | the fixed primitive (edges, box, "
+    "planes a b c of z q r g b a u v, flat rgba, flat textured transparent saturated "
+    "primitive_lambda, texture width height levels filter wrap_s wrap_t mode lod_rule lod_bias "
+    "min_lod max_lod)",
     "id px py | mask",
     "id px py sample stored_z | z pass",
     "id px py | r g b a",

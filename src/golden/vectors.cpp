@@ -46,6 +46,7 @@ void walk_setup(SetupInput& in, F&& f) {
     f(p.transparent), f(p.flat), f(p.textured), f(p.material);
     FixedTexture& t = in.texture;
     f(t.width), f(t.height), f(t.levels), f(t.filter), f(t.wrap_s), f(t.wrap_t), f(t.mode);
+    f(t.lod_rule), f(p.texel_area_ratio);
     f(in.lod_bias), f(in.min_lod), f(in.max_lod);
 }
 
