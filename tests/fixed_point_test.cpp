@@ -265,9 +265,9 @@ TEST(FixedPoint, PrimitiveLambdaIsTheFloorOfHalfTheLog2OfTheAreaRatio) {
     EXPECT_EQ(fixed_texture_level(primitive_rule(2.0f), 7, 9).u, 1 << 23);
 }
 
-// Every textured gallery scene with the primitive rule, as drawn and with trilinear filtering:
-// within the bound, whose lambda term is the truncation's and the bias's only. And the vectors
-// of such a frame replay.
+// Every textured gallery scene with the primitive rule, bilinear (the nearest level) and
+// trilinear: within the bound, whose lambda term is the truncation's and the bias's only. And the
+// vectors of such a frame replay.
 TEST(FixedPoint, PrimitiveLodRuleImagesWithinThePerStageBoundOfFloat) {
     int checked = 0;
     for (GalleryScene& g : supported_scenes(96, 72)) {
@@ -278,9 +278,10 @@ TEST(FixedPoint, PrimitiveLodRuleImagesWithinThePerStageBoundOfFloat) {
             textured = true;
         }
         if (!textured) continue;
-        expect_within_bound_of_float(g.scene, g.name);
-        for (Material& m : g.scene.materials) m.sampler.filter = TextureFilter::Trilinear;
-        expect_within_bound_of_float(g.scene, g.name + " trilinear");
+        for (TextureFilter filter : {TextureFilter::Bilinear, TextureFilter::Trilinear}) {
+            for (Material& m : g.scene.materials) m.sampler.filter = filter;
+            expect_within_bound_of_float(g.scene, g.name + " " + std::string(to_string(filter)));
+        }
         if (checked++ == 0) {
             Scene s = g.scene;
             s.width = s.height = 32;
