@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The golden model's bit-exactness across compilers and optimisation levels (docs/fixed-point.md):
-# builds the CLI with GCC -O3 and with Clang -O0, renders every gallery scene that fixed arithmetic
-# supports (and two anti-aliased) and writes the vectors of a transparent, textured, anti-aliased
-# chunk with each, and compares the PNGs and the vector files byte for byte. Not part of
+# builds the CLI with GCC -O3 and with Clang -O0, renders the gallery scenes that fixed arithmetic
+# supports (each also anti-aliased, two textured ones also with the primitive level-of-detail
+# rule) and writes the vectors of a transparent, textured, anti-aliased chunk with each, and
+# compares the PNGs and the vector files byte for byte. Not part of
 # scripts/test.sh (two extra builds); run by hand: scripts/fixed-crosscheck.sh [OUT_DIR].
 # With --compare CLI_A CLI_B OUT_DIR (labelled by their build folders) it compares two CLIs already built instead: scripts/test.sh
 # so holds its GCC -O3 Release build against its Clang sanitizer build on every run.
@@ -31,6 +32,10 @@ run() {  # cli out_dir
             >/dev/null
         "$bin" render "gallery:$s" --width 160 --height 120 --arithmetic fixed \
             --antialias abuffer16 --threads 3 --chunk-size 16 -o "$dir/${s}_aa.png" >/dev/null
+    done
+    for s in fig5_1_stone_quad checker_plane; do  # textured: the primitive level-of-detail rule
+        "$bin" render "gallery:$s" --width 160 --height 120 --arithmetic fixed --lod primitive \
+            -o "$dir/${s}_lod_primitive.png" >/dev/null
     done
     "$bin" vectors gallery:fig5_3_transparent_quad --width 96 --height 64 --antialias abuffer8 \
         --chunk 1,1 -o "$dir/vectors" >/dev/null
