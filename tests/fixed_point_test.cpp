@@ -15,6 +15,7 @@
 
 #include "golden/fixed_stages.h"
 #include "raster/setup.h"
+#include "raster/texture_level.h"
 #include "tessera/tessera.h"
 #include "tessera/vectors.h"
 #include "test_util.h"
@@ -129,7 +130,10 @@ double texture_error(int side, TextureFilter filter, LodRule lod = LodRule::Pixe
     // Trilinear: lambda truncated to 2^-8, the bias rounded to 2^-9, and (per pixel) log2 of
     // rho's relative error (side du for rho >= 1 texel) over ln 2: the level weight's error, times
     // at most 1. The primitive rule's lambda is exact but for its truncation.
-    if (filter == TextureFilter::Trilinear)
+    // The anisotropic filter's probes are trilinear, and their mean errs no more than they do
+    // (plus 2^-17 for its rounding; a probe's position is off by 2^-25 more).
+    if (filter == TextureFilter::Anisotropic) e += 0.5 / double(kColourOne);
+    if (filter == TextureFilter::Trilinear || filter == TextureFilter::Anisotropic)
         e += 1.0 / (1 << kLodBits) + 0.5 / (1 << kLodBits) +
              (lod == LodRule::Pixel ? 1.5 * side * du : 0.0);
     return e;
@@ -265,6 +269,88 @@ TEST(FixedPoint, PrimitiveLambdaIsTheFloorOfHalfTheLog2OfTheAreaRatio) {
     EXPECT_EQ(fixed_texture_level(primitive_rule(2.0f), 7, 9).u, 1 << 23);
 }
 
+// An affine primitive by hand whose footprint is `rx` texels along x and `ry` along y of a 64x64
+// texture, anisotropic filtering with at most `most` probes.
+Primitive footprint_primitive(float rx, float ry) {
+    Primitive p{};
+    p.textured = true;
+    p.xmax = p.ymax = 15;
+    p.inv_w = {0, 0, 1};
+    p.uv_w[0] = {rx / 64, 0, 0.5f};
+    p.uv_w[1] = {0, ry / 64, 0.5f};
+    return p;
+}
+
+FixedFootprint anisotropic(float rx, float ry, int most) {
+    SetupInput in;
+    in.primitive = footprint_primitive(rx, ry);
+    in.texture.width = in.texture.height = 64;
+    in.texture.levels = 7;
+    in.texture.filter = static_cast<std::int32_t>(TextureFilter::Anisotropic);
+    in.texture.max_anisotropy = most;
+    in.min_lod = -1000, in.max_lod = 1000;
+    return fixed_texture_level(fixed_setup(in), 2, 3);
+}
+
+// EXT_texture_filter_anisotropic: N = min(ceil(major / minor), limit) probes along the major
+// axis, lambda = log2(major / N); the probes at (k + 1/2) / N - 1/2 of the axis. Worked by hand
+// and against the float pipeline's texel_footprint of the same primitive.
+TEST(FixedPoint, AnisotropicProbesWorkedByHand) {
+    struct Case {
+        float rx, ry;
+        int most, taps;
+        std::int64_t lambda;
+    };
+    // 8 by 2 texels: 4 probes at log2(8 / 4) = 1; 8 by 3: ceil(2.67) = 3 at log2(8 / 3) = 1.415
+    // (362.25 units); a limit of 2: 2 at log2 4; 2 by 8: the y axis; magnified: one probe.
+    for (const Case& c :
+         {Case{8, 2, 16, 4, 256}, Case{8, 3, 16, 3, 362}, Case{8, 2, 2, 2, 512},
+          Case{2, 8, 16, 4, 256}, Case{0.5f, 0.25f, 16, 1, -256}, Case{3, 3, 16, 1, 405}}) {
+        const FixedFootprint f = anisotropic(c.rx, c.ry, c.most);
+        EXPECT_EQ(f.taps, c.taps) << c.rx << " x " << c.ry;
+        EXPECT_EQ(f.lambda, c.lambda) << c.rx << " x " << c.ry;
+        Sampler s;
+        s.filter = TextureFilter::Anisotropic;
+        s.max_anisotropy = c.most;
+        s.min_lod = -1000;
+        const TexelFootprint t =
+            texel_footprint(footprint_primitive(c.rx, c.ry), 2, 3, s, {64, 64});
+        EXPECT_EQ(f.taps, t.taps) << c.rx << " x " << c.ry;
+        EXPECT_NEAR(static_cast<double>(f.lambda), 256.0 * t.lambda, 1.0) << c.rx;
+        if (c.taps > 1) {
+            EXPECT_EQ(f.axis_u, std::llround(t.axis_u * 0x1p24)) << c.rx << " x " << c.ry;
+            EXPECT_EQ(f.axis_v, std::llround(t.axis_v * 0x1p24)) << c.rx << " x " << c.ry;
+        }
+    }
+    // The 4 probes of 8 by 2 at pixel (2, 3), u = 3/4 and v = 19/32, at u + (2k - 3) / 8 of 1/8
+    // in level 1 (32 texels, lambda exactly 1: one level): u 32 - 1/2 = 22, 23, 24, 25 exactly,
+    // weight 0; v 32 - 1/2 = 18.5.
+    FixedTexture t;
+    t.width = t.height = 64, t.levels = 7;
+    t.filter = static_cast<std::int32_t>(TextureFilter::Anisotropic);
+    const FixedFootprint f = anisotropic(8, 2, 16);
+    for (int k = 0; k < 4; ++k) {
+        const TexelAddress a = fixed_texel_address(t, f, k);
+        EXPECT_EQ(a.count, 1);
+        EXPECT_EQ(a.level[0], 1);
+        EXPECT_EQ(a.x0[0], 22 + k) << k;
+        EXPECT_EQ(a.wx[0], 0) << k;
+        EXPECT_EQ(a.y0[0], 18);
+        EXPECT_EQ(a.wy[0], 128);
+    }
+    // Their mean: four texels of 0, 64, 128, 255 in red give (0 + 64 + 128 + 255) / 4 / 255.
+    TexelProbe probes[4];
+    const std::uint32_t reds[4] = {0, 64, 128, 255};
+    for (int k = 0; k < 4; ++k) {
+        probes[k].address = fixed_texel_address(t, f, k);
+        for (std::uint32_t& x : probes[k].texels[0]) x = reds[k] | 0xff000000u;
+    }
+    t.mode = static_cast<std::int32_t>(TextureMode::Replace);
+    const FixedColour c = fixed_texture_filter(t, probes, FixedColour{});
+    EXPECT_EQ(c.c[0], std::llround(447.0 / 4.0 / 255.0 * 65536.0));
+    EXPECT_EQ(c.c[3], kColourOne);
+}
+
 // Every textured gallery scene with the primitive rule, bilinear (the nearest level) and
 // trilinear: within the bound, whose lambda term is the truncation's and the bias's only. And the
 // vectors of such a frame replay.
@@ -289,6 +375,32 @@ TEST(FixedPoint, PrimitiveLodRuleImagesWithinThePerStageBoundOfFloat) {
             EXPECT_GT(write_vectors(s, dir, {}), 0);
             EXPECT_EQ(check_vectors(dir).mismatch, "") << g.name;
         }
+    }
+    EXPECT_GE(checked, 3);
+}
+
+// The same with the anisotropic filter (at most 8 probes): within the trilinear bound plus the
+// mean's rounding, and its vectors (several probes a pixel) replay.
+TEST(FixedPoint, AnisotropicImagesWithinThePerStageBoundOfFloat) {
+    int checked = 0;
+    for (GalleryScene& g : supported_scenes(96, 72)) {
+        bool textured = false;
+        for (Material& m : g.scene.materials) {
+            if (!m.texture || m.sampler.mode == TextureMode::Off) continue;
+            m.sampler.filter = TextureFilter::Anisotropic;
+            m.sampler.max_anisotropy = 8;
+            textured = true;
+        }
+        if (!textured) continue;
+        expect_within_bound_of_float(g.scene, g.name);
+        if (g.name == "checker_plane") {
+            Scene s = g.scene;
+            s.width = s.height = 32;
+            const std::string dir = make_temp_dir() + "/v";
+            EXPECT_GT(write_vectors(s, dir, {}), 0);
+            EXPECT_EQ(check_vectors(dir).mismatch, "") << g.name;
+        }
+        ++checked;
     }
     EXPECT_GE(checked, 3);
 }

@@ -127,18 +127,21 @@ class Chunk {
         if (!p.textured) return shaded;
         const FixedFootprint f = fixed_texture_level(p, px, py);
         if (rec_) rec_->texture_level(id, px, py, f);
-        const TexelAddress a = fixed_texel_address(p.texture, f);
-        if (rec_) rec_->texel_address(id, f, a);
         const Texture& t = *params_.shading.materials[frame_.primitives[id].material].texture;
-        std::uint32_t texels[2][4] = {};
-        for (int l = 0; l < a.count; ++l) {
-            texels[l][0] = t.texel(a.level[l], a.x0[l], a.y0[l]);
-            texels[l][1] = t.texel(a.level[l], a.x1[l], a.y0[l]);
-            texels[l][2] = t.texel(a.level[l], a.x0[l], a.y1[l]);
-            texels[l][3] = t.texel(a.level[l], a.x1[l], a.y1[l]);
+        TexelProbe probes[kMaxProbes];
+        for (int j = 0; j < f.taps; ++j) {
+            const TexelAddress& a = probes[j].address = fixed_texel_address(p.texture, f, j);
+            if (rec_) rec_->texel_address(id, f, j, a);
+            for (int l = 0; l < a.count; ++l) {
+                probes[j].texels[l][0] = t.texel(a.level[l], a.x0[l], a.y0[l]);
+                probes[j].texels[l][1] = t.texel(a.level[l], a.x1[l], a.y0[l]);
+                probes[j].texels[l][2] = t.texel(a.level[l], a.x0[l], a.y1[l]);
+                probes[j].texels[l][3] = t.texel(a.level[l], a.x1[l], a.y1[l]);
+            }
         }
-        const FixedColour out = fixed_texture_filter(p.texture, a, texels, shaded);
-        if (rec_) rec_->texture_filter(id, a, texels, shaded, out);
+        const std::span<const TexelProbe> used(probes, static_cast<std::size_t>(f.taps));
+        const FixedColour out = fixed_texture_filter(p.texture, used, shaded);
+        if (rec_) rec_->texture_filter(id, used, shaded, out);
         return out;
     }
 

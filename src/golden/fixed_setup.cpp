@@ -32,6 +32,10 @@ FixedPlane plane(const PlaneEquation& p, int shift, std::int32_t& saturated) {
             to_fixed(p.c, shift, kMaxValue, saturated)};
 }
 
+// The primitive rule's lambda = log2(texel area ratio) / 2 for ratios below 2^-100 (the float
+// pipeline's floor is 1e-30, 2^-99.66): -50.
+constexpr int kMinRatioExponent = -100;
+
 // The primitive rule's lambda = log2(ratio) / 2 in 2^-8: the float ratio is exactly M 2^(e - 24)
 // with M its 24-bit significand, so floor(2^7 log2 ratio) = floor(2^7 log2 M) + 2^7 (e - 24),
 // exact. Ratios below 2^-100 (zero, NaN) count as 2^-100; infinity saturates to 2^128.
@@ -74,6 +78,7 @@ SetupInput setup_input(const Primitive& p, std::span<const RasterMaterial> mater
         t.wrap_t = static_cast<std::int32_t>(m.sampler.wrap_t);
         t.mode = static_cast<std::int32_t>(m.sampler.mode);
         t.lod_rule = static_cast<std::int32_t>(m.sampler.lod);
+        t.max_anisotropy = m.sampler.max_anisotropy;
         in.lod_bias = m.sampler.lod_bias;
         in.min_lod = m.sampler.min_lod;
         in.max_lod = m.sampler.max_lod;

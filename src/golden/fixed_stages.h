@@ -40,12 +40,13 @@ FixedColour fixed_shade(const FixedPrimitive& p, int px, int py);
 // Texture level determination (fixed_texture_level.cpp): u, v and lambda at (px, py).
 FixedFootprint fixed_texture_level(const FixedPrimitive& p, int px, int py);
 
-// Texture mapping, first half (fixed_texture_map.cpp): the level(s), texels and weights.
-TexelAddress fixed_texel_address(const FixedTexture& t, const FixedFootprint& f);
-// Texture mapping, second half: the fetched texels (RGBA8, R in the low byte; [level][x0y0, x1y0,
-// x0y1, x1y1]) filtered and combined with the shaded colour by the texture's mode.
-FixedColour fixed_texture_filter(const FixedTexture& t, const TexelAddress& a,
-                                 const std::uint32_t texels[2][4], const FixedColour& shaded);
+// Texture mapping, first half (fixed_texture_map.cpp): the level(s), texels and weights of probe
+// `probe` (0 .. f.taps - 1; the anisotropic filter's probes lie along its axis).
+TexelAddress fixed_texel_address(const FixedTexture& t, const FixedFootprint& f, int probe = 0);
+// Texture mapping, second half: the probes' fetched texels filtered, averaged, and combined with
+// the shaded colour by the texture's mode.
+FixedColour fixed_texture_filter(const FixedTexture& t, std::span<const TexelProbe> probes,
+                                 const FixedColour& shaded);
 
 // Alpha blending (fixed_blend.cpp): one sample's fragments (any order; sorted here by depth, then
 // colour) composited front to back over the opaque colour. Returns RGB, 1.0 = 2^16.

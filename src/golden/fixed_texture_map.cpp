@@ -48,11 +48,20 @@ std::int64_t lerp8(std::int64_t a, std::int64_t b, std::int64_t w) {
 
 }  // namespace
 
-TexelAddress fixed_texel_address(const FixedTexture& t, const FixedFootprint& f) {
+TexelAddress fixed_texel_address(const FixedTexture& t, const FixedFootprint& probes, int probe) {
+    // Probe k of N at (k + 1/2) / N - 1/2 of the axis (one pixel long), about (u, v), as the
+    // float sampler spreads them; each probe trilinear.
+    FixedFootprint f = probes;
+    if (f.taps > 1) {
+        const std::int64_t k = 2 * probe + 1 - f.taps, n = 2 * std::int64_t{f.taps};
+        f.u += div_round(Int128{f.axis_u} * k, n);
+        f.v += div_round(Int128{f.axis_v} * k, n);
+    }
     TexelAddress a;
     const int last = t.levels - 1;
     const std::int64_t one = std::int64_t{1} << kLodBits;
-    const auto filter = static_cast<TextureFilter>(t.filter);
+    auto filter = static_cast<TextureFilter>(t.filter);
+    if (filter == TextureFilter::Anisotropic) filter = TextureFilter::Trilinear;
     if (filter != TextureFilter::Trilinear) {
         // The nearest level: ceil(lambda + 1/2) - 1, 0 when magnified, at most the last.
         int d = 0;
@@ -77,24 +86,34 @@ TexelAddress fixed_texel_address(const FixedTexture& t, const FixedFootprint& f)
     return a;
 }
 
-FixedColour fixed_texture_filter(const FixedTexture& t, const TexelAddress& a,
-                                 const std::uint32_t texels[2][4], const FixedColour& shaded) {
-    // Each level's bilinear value per channel, in texel bytes times 2^16.
-    std::int64_t level[2][4] = {};
-    for (int k = 0; k < a.count; ++k) {
+FixedColour fixed_texture_filter(const FixedTexture& t, std::span<const TexelProbe> probes,
+                                 const FixedColour& shaded) {
+    // Each probe's value per channel, in texel bytes times 2^16, summed over the probes.
+    std::int64_t sum[4] = {};
+    for (const TexelProbe& p : probes) {
+        const TexelAddress& a = p.address;
+        std::int64_t level[2][4] = {};
+        for (int k = 0; k < a.count; ++k) {
+            for (int ch = 0; ch < 4; ++ch) {
+                const auto byte = [&](int i) {
+                    return std::int64_t{(p.texels[k][i] >> (8 * ch)) & 255};
+                };
+                const std::int64_t bottom = lerp8(byte(0), byte(1), a.wx[k]);
+                const std::int64_t top = lerp8(byte(2), byte(3), a.wx[k]);
+                level[k][ch] = lerp8(bottom, top, a.wy[k]);
+            }
+        }
         for (int ch = 0; ch < 4; ++ch) {
-            const auto byte = [&](int i) { return std::int64_t{(texels[k][i] >> (8 * ch)) & 255}; };
-            const std::int64_t bottom = lerp8(byte(0), byte(1), a.wx[k]);
-            const std::int64_t top = lerp8(byte(2), byte(3), a.wx[k]);
-            level[k][ch] = lerp8(bottom, top, a.wy[k]);
+            std::int64_t v = level[0][ch];
+            if (a.count == 2)
+                v = round_shift(lerp8(v, level[1][ch], a.level_weight), kSubtexelBits);
+            sum[ch] += v;
         }
     }
     FixedColour texel;
-    for (int ch = 0; ch < 4; ++ch) {
-        std::int64_t v = level[0][ch];
-        if (a.count == 2) v = round_shift(lerp8(v, level[1][ch], a.level_weight), kSubtexelBits);
-        texel.c[ch] = div_round(v, 255);  // bytes times 2^16 over 255: 1.0 = 2^16
-    }
+    const std::int64_t n = static_cast<std::int64_t>(probes.size());
+    // Bytes times 2^16 over 255 and the probes' number: 1.0 = 2^16.
+    for (int ch = 0; ch < 4; ++ch) texel.c[ch] = div_round(sum[ch], 255 * n);
     FixedColour out = shaded;
     switch (static_cast<TextureMode>(t.mode)) {
         case TextureMode::Off: break;

@@ -25,10 +25,8 @@ inline constexpr std::int64_t kColourOne = std::int64_t{1} << kColourBits;
 inline constexpr int kUvBits = 24;       // texture coordinates: signed, 1.0 = 2^24
 inline constexpr int kSubtexelBits = 8;  // bilinear weights: 1/256 texel
 inline constexpr int kLodBits = 8;       // lambda: signed, 1.0 = 2^8
-// The primitive rule's lambda = log2(texel area ratio) / 2 for ratios below 2^-100 (the float
-// pipeline's floor is 1e-30, 2^-99.66): -50.
-inline constexpr int kMinRatioExponent = -100;
-inline constexpr int kAlphaMax = 255;  // blending's alpha: 8 bits, 255 = opaque
+inline constexpr int kAlphaMax = 255;    // blending's alpha: 8 bits, 255 = opaque
+inline constexpr int kMaxProbes = 16;    // anisotropic probes: max_anisotropy's limit (scenes)
 // A plane stays exact in int64 when its gradients are at most 2^48 raw per pixel and its value at
 // the reference pixel at most 2^61 raw: c + a dx + b dy with dx, dy < 2^13 (kMaxFixedViewport) is
 // below 3 * 2^61 < 2^63. Setup saturates coefficients beyond (FixedPrimitive::saturated).
@@ -88,6 +86,7 @@ struct FixedTexture {
     std::int32_t wrap_s = 0, wrap_t = 0;             // TextureWrap
     std::int32_t mode = 0;                           // TextureMode
     std::int32_t lod_rule = 0;                       // LodRule: per pixel or per primitive
+    std::int32_t max_anisotropy = 0;                 // the anisotropic filter's most probes
     std::int32_t lod_bias = 0, min_lod = 0, max_lod = 0;  // lambda units (2^-8)
 };
 
@@ -119,7 +118,7 @@ struct FixedPrimitive {
         f(flat), f(textured), f(transparent), f(saturated), f(primitive_lambda);
         FixedTexture& t = texture;
         f(t.width), f(t.height), f(t.levels), f(t.filter), f(t.wrap_s), f(t.wrap_t), f(t.mode);
-        f(t.lod_rule);
+        f(t.lod_rule), f(t.max_anisotropy);
         f(t.lod_bias), f(t.min_lod), f(t.max_lod);
     }
 };
@@ -129,9 +128,12 @@ struct FixedColour {
     std::int64_t c[4] = {0, 0, 0, 0};
 };
 
-// Where texture level determination puts a pixel: u, v (2^-24) and lambda (2^-8).
+// Where texture level determination puts a pixel: u, v (2^-24) and lambda (2^-8); for the
+// anisotropic filter, its probes along the footprint's major axis (u, v per pixel, 2^-24).
 struct FixedFootprint {
     std::int64_t u = 0, v = 0, lambda = 0;
+    std::int32_t taps = 1;
+    std::int64_t axis_u = 0, axis_v = 0;
 };
 
 // Texture addressing's output: one or two levels, each a 2x2 of texel indices with weights
@@ -142,6 +144,13 @@ struct TexelAddress {
     std::int32_t x0[2] = {0, 0}, x1[2] = {0, 0}, y0[2] = {0, 0}, y1[2] = {0, 0};
     std::int32_t wx[2] = {0, 0}, wy[2] = {0, 0};  // 1/256 toward x1, y1
     std::int32_t level_weight = 0;                // 1/256 toward level[1]
+};
+
+// One probe of texture filtering: its address and the texels fetched there (RGBA8, R in the low
+// byte; [level][x0y0, x1y0, x0y1, x1y1]).
+struct TexelProbe {
+    TexelAddress address;
+    std::uint32_t texels[2][4] = {};
 };
 
 }  // namespace tessera::golden

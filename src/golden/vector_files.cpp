@@ -32,11 +32,11 @@ constexpr std::array<const char*, kStages> kFields = {
     "id px py | mask",
     "id px py sample stored_z | z pass",
     "id px py | r g b a",
-    "id px py | u v lambda",
-    "id u v lambda | count, level x0 x1 y0 y1 for levels 0 and 1, wx wy for 0 and 1, "
-    "level_weight",
-    "id, the texel address as texel_address's output, texels [level][x0y0 x1y0 x0y1 x1y1] (RGBA8, "
-    "R low), shaded r g b a | r g b a",
+    "id px py | u v lambda taps axis_u axis_v",
+    "id u v lambda taps axis_u axis_v probe | count, level x0 x1 y0 y1 for levels 0 and 1, wx wy "
+    "for 0 and 1, level_weight",
+    "id, n, n x (the texel address as texel_address's output, texels [level][x0y0 x1y0 x0y1 x1y1] "
+    "(RGBA8, R low)), shaded r g b a | r g b a",
     "opaque r g b, n, n x (z r g b a) | r g b",
     "n, n x (r g b) | r8 g8 b8",
 };
@@ -171,23 +171,31 @@ std::vector<std::int64_t> replay(Stage stage, std::span<const std::int64_t> in,
         case Stage::TextureLevel: {
             const auto [px, py] = xy(3);
             const FixedFootprint f = fixed_texture_level(prim(), px, py);
-            return {f.u, f.v, f.lambda};
+            return {f.u, f.v, f.lambda, f.taps, f.axis_u, f.axis_v};
         }
         case Stage::TexelAddress: {
-            need(in.size() == 4);
-            return encode_address(fixed_texel_address(prim().texture, {in[1], in[2], in[3]}));
+            need(in.size() == 8 && in[4] >= 1 && in[4] <= kMaxProbes && in[7] >= 0 &&
+                 in[7] < in[4]);
+            const FixedFootprint f{in[1], in[2], in[3], static_cast<std::int32_t>(in[4]),
+                                   in[5], in[6]};
+            return encode_address(fixed_texel_address(prim().texture, f, static_cast<int>(in[7])));
         }
         case Stage::TextureFilter: {
-            need(in.size() == 1 + 16 + 8 + 4);
-            bool ok = false;
-            const TexelAddress a = decode_address(in.subspan(1, 16), ok);
-            need(ok && (a.count == 1 || a.count == 2));
-            std::uint32_t texels[2][4];
-            for (int i = 0; i < 8; ++i)
-                texels[i / 4][i % 4] = static_cast<std::uint32_t>(in[17 + i]);
+            constexpr std::size_t kProbe = 16 + 8;  // an address and its texels
+            need(in.size() >= 2 && in[1] >= 1 && in[1] <= kMaxProbes &&
+                 in.size() == 2 + kProbe * static_cast<std::size_t>(in[1]) + 4);
+            std::vector<TexelProbe> probes(static_cast<std::size_t>(in[1]));
+            for (std::size_t p = 0; p < probes.size(); ++p) {
+                const std::span<const std::int64_t> v = in.subspan(2 + kProbe * p, kProbe);
+                bool ok = false;
+                probes[p].address = decode_address(v.first(16), ok);
+                need(ok && (probes[p].address.count == 1 || probes[p].address.count == 2));
+                for (int i = 0; i < 8; ++i)
+                    probes[p].texels[i / 4][i % 4] = static_cast<std::uint32_t>(v[16 + i]);
+            }
             FixedColour shaded;
-            for (int k = 0; k < 4; ++k) shaded.c[k] = in[25 + k];
-            return colour(fixed_texture_filter(prim().texture, a, texels, shaded), 4);
+            for (int k = 0; k < 4; ++k) shaded.c[k] = in[in.size() - 4 + k];
+            return colour(fixed_texture_filter(prim().texture, probes, shaded), 4);
         }
         case Stage::Blend: {
             need(in.size() >= 4 && in[3] >= 0 &&

@@ -46,7 +46,7 @@ void walk_setup(SetupInput& in, F&& f) {
     f(p.transparent), f(p.flat), f(p.textured), f(p.material);
     FixedTexture& t = in.texture;
     f(t.width), f(t.height), f(t.levels), f(t.filter), f(t.wrap_s), f(t.wrap_t), f(t.mode);
-    f(t.lod_rule), f(p.texel_area_ratio);
+    f(t.lod_rule), f(t.max_anisotropy), f(p.texel_area_ratio);
     f(in.lod_bias), f(in.min_lod), f(in.max_lod);
 }
 
@@ -132,21 +132,24 @@ void ChunkVectors::shade(std::uint32_t id, int px, int py, const FixedColour& ou
 }
 
 void ChunkVectors::texture_level(std::uint32_t id, int px, int py, const FixedFootprint& out) {
-    add(*this, Stage::TextureLevel, {id, px, py}, {out.u, out.v, out.lambda});
+    add(*this, Stage::TextureLevel, {id, px, py},
+        {out.u, out.v, out.lambda, out.taps, out.axis_u, out.axis_v});
 }
 
-void ChunkVectors::texel_address(std::uint32_t id, const FixedFootprint& in,
+void ChunkVectors::texel_address(std::uint32_t id, const FixedFootprint& in, int probe,
                                  const TexelAddress& out) {
-    add(*this, Stage::TexelAddress, {id, in.u, in.v, in.lambda}, encode_address(out));
+    add(*this, Stage::TexelAddress,
+        {id, in.u, in.v, in.lambda, in.taps, in.axis_u, in.axis_v, probe}, encode_address(out));
 }
 
-void ChunkVectors::texture_filter(std::uint32_t id, const TexelAddress& a,
-                                  const std::uint32_t texels[2][4], const FixedColour& shaded,
-                                  const FixedColour& out) {
-    std::vector<std::int64_t> in{id};
-    for (std::int64_t x : encode_address(a)) in.push_back(x);
-    for (int l = 0; l < 2; ++l)
-        for (int i = 0; i < 4; ++i) in.push_back(texels[l][i]);
+void ChunkVectors::texture_filter(std::uint32_t id, std::span<const TexelProbe> probes,
+                                  const FixedColour& shaded, const FixedColour& out) {
+    std::vector<std::int64_t> in{id, static_cast<std::int64_t>(probes.size())};
+    for (const TexelProbe& p : probes) {
+        for (std::int64_t x : encode_address(p.address)) in.push_back(x);
+        for (int l = 0; l < 2; ++l)
+            for (int i = 0; i < 4; ++i) in.push_back(p.texels[l][i]);
+    }
     for (std::int64_t x : colour(shaded)) in.push_back(x);
     add(*this, Stage::TextureFilter, std::move(in), colour(out));
 }

@@ -43,8 +43,9 @@ struct ChunkVectors {
                const DepthResult& out);
     void shade(std::uint32_t id, int px, int py, const FixedColour& out);
     void texture_level(std::uint32_t id, int px, int py, const FixedFootprint& out);
-    void texel_address(std::uint32_t id, const FixedFootprint& in, const TexelAddress& out);
-    void texture_filter(std::uint32_t id, const TexelAddress& a, const std::uint32_t texels[2][4],
+    void texel_address(std::uint32_t id, const FixedFootprint& in, int probe,
+                       const TexelAddress& out);
+    void texture_filter(std::uint32_t id, std::span<const TexelProbe> probes,
                         const FixedColour& shaded, const FixedColour& out);
     void blend(const FixedColour& opaque, std::span<const BlendFragment> in,
                const FixedColour& out);

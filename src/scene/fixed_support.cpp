@@ -26,9 +26,6 @@ void validate_fixed_support(const Scene& s, const std::string& where) {
         if (sh == Shading::Phong || sh == Shading::FastPhong)
             refuse(
                 fmt::format("{} shading (materials[{}]; flat and gouraud only)", to_string(sh), i));
-        if (m.texture && m.sampler.mode != TextureMode::Off &&
-            m.sampler.filter == TextureFilter::Anisotropic)
-            refuse(fmt::format("the anisotropic filter (materials[{}])", i));
     }
 }
 
