@@ -2,8 +2,8 @@
 # The golden model's bit-exactness across compilers and optimisation levels (docs/fixed-point.md):
 # builds the CLI with GCC -O3 and with Clang -O0, renders the gallery scenes that fixed arithmetic
 # supports (each also anti-aliased, two textured ones also with the primitive level-of-detail
-# rule) and writes the vectors of a transparent, textured, anti-aliased chunk with each, and
-# compares the PNGs and the vector files byte for byte. Not part of
+# rule and the anisotropic filter) and writes the vectors of a transparent, textured,
+# anti-aliased chunk and of an anisotropic one with each, and compares the PNGs and the vector files byte for byte. Not part of
 # scripts/test.sh (two extra builds); run by hand: scripts/fixed-crosscheck.sh [OUT_DIR].
 # With --compare CLI_A CLI_B OUT_DIR (labelled by their build folders) it compares two CLIs already built instead: scripts/test.sh
 # so holds its GCC -O3 Release build against its Clang sanitizer build on every run.
@@ -33,10 +33,14 @@ run() {  # cli out_dir
         "$bin" render "gallery:$s" --width 160 --height 120 --arithmetic fixed \
             --antialias abuffer16 --threads 3 --chunk-size 16 -o "$dir/${s}_aa.png" >/dev/null
     done
-    for s in fig5_1_stone_quad checker_plane; do  # textured: the primitive level-of-detail rule
+    for s in fig5_1_stone_quad checker_plane; do  # textured: the primitive rule, anisotropy
         "$bin" render "gallery:$s" --width 160 --height 120 --arithmetic fixed --lod primitive \
             -o "$dir/${s}_lod_primitive.png" >/dev/null
+        "$bin" render "gallery:$s" --width 160 --height 120 --arithmetic fixed \
+            --filter anisotropic -o "$dir/${s}_anisotropic.png" >/dev/null
     done
+    "$bin" vectors gallery:checker_plane --width 64 --height 48 --filter anisotropic \
+        --chunk 1,1 -o "$dir/vectors_anisotropic" >/dev/null
     "$bin" vectors gallery:fig5_3_transparent_quad --width 96 --height 64 --antialias abuffer8 \
         --chunk 1,1 -o "$dir/vectors" >/dev/null
 }
@@ -44,8 +48,10 @@ run() {  # cli out_dir
 compare() {  # cli_a cli_b out_dir label_a label_b
     run "$1" "$3/$4.out"
     run "$2" "$3/$5.out"
-    "$1" vectors --check "$3/$5.out/vectors"
-    "$2" vectors --check "$3/$4.out/vectors"
+    for v in vectors vectors_anisotropic; do
+        "$1" vectors --check "$3/$5.out/$v"
+        "$2" vectors --check "$3/$4.out/$v"
+    done
     if diff -r "$3/$4.out" "$3/$5.out" >/dev/null; then
         echo "fixed-crosscheck: $4 and $5 agree: $(find "$3/$4.out" -type f | wc -l) files identical"
     else
