@@ -1,7 +1,7 @@
 // Golden model, texture mapping (section 4.7), in two halves an HDL design would pipeline apart:
 // addressing (level selection as OpenGL's, the nearest texel or the bilinear 2x2 with 8-bit
-// weights, wrap modes) and filtering (bilinear as two lerps, the level blend, the texture
-// environment), all in integers.
+// weights, wrap modes; per probe of the anisotropic filter) and filtering (bilinear as two lerps,
+// the level blend, the probes' mean, the texture environment), all in integers.
 #include <algorithm>
 
 #include "golden/fixed_stages.h"
