@@ -2,8 +2,9 @@
 // ways, and per scene the largest difference of a channel (8-bit units), the PSNR of the fixed
 // image against the float one, the pixels that differ at all and those differing by more than
 // `bound`. Scenes: gallery:NAME or scene files; fixed arithmetic's unsupported options (Phong and
-// Fast Phong shading) are replaced by Gouraud, and the row says so.
-//   fixed_compare [--size WxH] [--bound N] [--antialias MODE] SCENE...
+// Fast Phong shading) are replaced by Gouraud, and the row says so. --filter and --lod set every
+// texture's filter and level-of-detail rule.
+//   fixed_compare [--size WxH] [--bound N] [--antialias MODE] [--filter F] [--lod RULE] SCENE...
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -16,7 +17,7 @@ using namespace tessera;
 
 int main(int argc, char** argv) {
     int w = 320, h = 240, bound = 1;
-    std::string aa;
+    std::string aa, filter, lod;
     std::vector<std::string> inputs;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
@@ -26,6 +27,10 @@ int main(int argc, char** argv) {
             bound = std::atoi(argv[++i]);
         else if (a == "--antialias" && i + 1 < argc)
             aa = argv[++i];
+        else if (a == "--filter" && i + 1 < argc)
+            filter = argv[++i];
+        else if (a == "--lod" && i + 1 < argc)
+            lod = argv[++i];
         else
             inputs.push_back(a);
     }
@@ -51,6 +56,10 @@ int main(int argc, char** argv) {
         for (Material& m : s.materials)
             if (m.shading && per_pixel(*m.shading)) m.shading = Shading::Gouraud, gouraud = true;
         if (!aa.empty()) s.options.antialias = *parse_antialias(aa);
+        for (Material& m : s.materials) {
+            if (!filter.empty()) m.sampler.filter = *parse_texture_filter(filter);
+            if (!lod.empty()) m.sampler.lod = *parse_lod_rule(lod);
+        }
         Renderer r;
         FrameBuffer f, x;
         r.render(s, f);
