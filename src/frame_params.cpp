@@ -57,7 +57,37 @@ LightingMaterial lighting_material(const Material& m) {
     return l;
 }
 
-void raster_materials(const Scene& scene, std::vector<RasterMaterial>& out) {
+namespace {
+
+// The pass's write masks, depth function and stencil (or the material's stencil).
+DrawState draw_state(const Scene& scene, const Material& m, int pass) {
+    DrawState d;
+    d.depth_func = scene.options.depth_func;
+    std::optional<Stencil> stencil = m.stencil;
+    if (!scene.passes.empty()) {
+        const Pass& p = scene.passes[static_cast<std::size_t>(pass)];
+        d.pass = static_cast<std::uint16_t>(pass);
+        d.depth_func = p.depth_func.value_or(d.depth_func);
+        d.depth_write = p.depth_write;
+        d.colour_write = p.colour_write;
+        if (p.stencil) stencil = p.stencil;
+    }
+    d.stencil_test = stencil.has_value();
+    if (stencil) d.stencil = *stencil;
+    return d;
+}
+
+}  // namespace
+
+bool needs_stencil_stage(const Scene& scene) {
+    if (!scene.passes.empty()) return true;
+    for (const Material& m : scene.materials)
+        if (m.stencil) return true;
+    return false;
+}
+
+void raster_materials(const Scene& scene, const std::vector<int>& material_pass,
+                      std::vector<RasterMaterial>& out) {
     out.resize(scene.materials.size());
     for (std::size_t i = 0; i < scene.materials.size(); ++i) {
         const Material& m = scene.materials[i];
@@ -71,6 +101,7 @@ void raster_materials(const Scene& scene, std::vector<RasterMaterial>& out) {
         r.lighting = lighting_material(m);
         r.line_width = m.line_width;
         r.point_size = m.point_size;
+        r.state = draw_state(scene, m, material_pass[i]);
     }
 }
 
@@ -88,6 +119,10 @@ RasterParams raster_params(const Scene& scene) {
         [](const Material& m) { return m.texture && m.sampler.mode != TextureMode::Off; });
     p.fragment_capacity = kFragmentPoolPerPixel * opt.chunk_size * opt.chunk_size;
     p.count_work = opt.counters;
+    p.stencil = needs_stencil_stage(scene);
+    p.pass_clears_depth.assign(std::max<std::size_t>(1, scene.passes.size()), 0);
+    for (std::size_t i = 0; i < scene.passes.size(); ++i)
+        p.pass_clears_depth[i] = scene.passes[i].clear_depth;
     p.fixed = opt.arithmetic == Arithmetic::Fixed;
     p.cache_size = opt.cache_size;
     p.cache_line = opt.cache_line;
@@ -110,7 +145,16 @@ OutputTarget output_view(const Scene& scene, const ViewTransform& view) {
     t.prp_n = scene.camera.prp.z;
     t.width = scene.width;
     t.height = scene.height;
+    t.prp = glm::dvec3(scene.camera.prp);
     return t;
+}
+
+FogParams fog_params(const Fog& fog, const OutputTarget& view) {
+    FogParams f;
+    f.fog = fog;
+    f.window_to_vrc = view.window_to_vrc;
+    f.eye = view.prp;
+    return f;
 }
 
 }  // namespace tessera

@@ -23,8 +23,14 @@ LightingEnvironment lighting_environment(const Scene& scene);
 // The material as the lighting equations see it (field for field).
 LightingMaterial lighting_material(const Material& m);
 
-// Every material of the scene in raster form, into `out` (index for index).
-void raster_materials(const Scene& scene, std::vector<RasterMaterial>& out);
+// Every material of the scene in raster form, into `out` (index for index); material i is drawn
+// in pass material_pass[i] (passes.h), whose state its DrawState takes.
+void raster_materials(const Scene& scene, const std::vector<int>& material_pass,
+                      std::vector<RasterMaterial>& out);
+
+// Whether the frame's depth check needs the stencil stage: a material with a stencil test, or
+// passes.
+bool needs_stencil_stage(const Scene& scene);
 
 // The raster half's parameters; `shading` is left for the caller, who owns the per-primitive
 // lighting arrays it points into.
@@ -33,5 +39,8 @@ RasterParams raster_params(const Scene& scene);
 // How the outputs turn window depth into eye depth for `scene`'s camera (`view` its transform);
 // the images and primitives are left for the caller.
 OutputTarget output_view(const Scene& scene, const ViewTransform& view);
+
+// The fog in raster form: its window-to-eye map from `view` (output_view's).
+FogParams fog_params(const Fog& fog, const OutputTarget& view);
 
 }  // namespace tessera

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <vector>
 
 #include <tbb/enumerable_thread_specific.h>
@@ -27,6 +28,7 @@
 #include "geometry/viewport.h"
 #include "model/work_counts.h"
 #include "organisation/organisation.h"
+#include "passes.h"
 #include "raster/bin.h"
 #include "raster/chunk.h"
 #include "raster/framebuffer.h"
@@ -291,9 +293,15 @@ int hardware_threads() { return std::max(1, tbb::info::default_concurrency()); }
 
 }  // namespace
 
-Stats render_frame(const Scene& scene, const RenderOutputs& outputs, FrameMemory& m,
+Stats render_frame(const Scene& retained, const RenderOutputs& outputs, FrameMemory& m,
                    FrameBuffer& fb, golden::VectorRecorder* vectors) {
     Stats total;
+    // With passes, the scene as drawn: an object per (pass, object), a material per (pass,
+    // material); without, the scene itself, every material in the one pass.
+    std::optional<Scene> drawn;
+    std::vector<int> material_pass(retained.materials.size(), 0);
+    if (!retained.passes.empty()) drawn = expand_passes(retained, material_pass);
+    const Scene& scene = drawn ? *drawn : retained;
     const auto start = std::chrono::steady_clock::now();
     const Options& opt = scene.options;
     const int threads = opt.threads > 0 ? opt.threads : hardware_threads();
@@ -318,7 +326,7 @@ Stats render_frame(const Scene& scene, const RenderOutputs& outputs, FrameMemory
 
     // The frame's parameters, once.
     m.lighting = lighting_environment(scene);
-    raster_materials(scene, m.materials);
+    raster_materials(scene, material_pass, m.materials);
     const ViewTransform view = view_transform(scene.camera);
     const GeometryParams gp{
         view,          &m.lighting,
@@ -342,6 +350,7 @@ Stats render_frame(const Scene& scene, const RenderOutputs& outputs, FrameMemory
     output_target.normal = data_or_null(fb.normal);
     output_target.coverage_object = data_or_null(fb.coverage_object);
     output_target.coverage = data_or_null(fb.coverage);
+    if (scene.fog) rp.fog = fog_params(*scene.fog, output_target);
     const std::span<const Object> source_objects =
         outputs.any() ? std::span<const Object>(scene.objects) : std::span<const Object>();
 
@@ -374,8 +383,9 @@ Stats render_frame(const Scene& scene, const RenderOutputs& outputs, FrameMemory
                 output_target.sources = m.sources.span().data();
                 rp.outputs = &output_target;
             }
-            rp.shading = ShadingContext{m.materials, &m.lighting, m.lit_planes.span(),
-                                        m.fast_terms.span(), m.specular_tables};
+            rp.shading =
+                ShadingContext{m.materials,         &m.lighting,       m.lit_planes.span(),
+                               m.fast_terms.span(), m.specular_tables, rp.fog ? &*rp.fog : nullptr};
             SetupParams sp;
             sp.cull = opt.cull;
             sp.interpolation = opt.interpolation;
@@ -418,6 +428,7 @@ Stats render_frame(const Scene& scene, const RenderOutputs& outputs, FrameMemory
 
     for (const Stats& s : m.stats) total += s;
     total.objects = scene.objects.size();
+    total.passes = std::max<std::size_t>(1, scene.passes.size());
     total.chunks = static_cast<std::uint64_t>(rp.grid.count());
     total.threads = threads;
     if (opt.counters) {

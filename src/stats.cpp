@@ -19,16 +19,20 @@ namespace tessera {
     X(triangles_culled) X(triangles_degenerate) X(triangles_offscreen) X(triangles_binned) \
     X(bin_entries) X(chunks) X(pixels_rasterized) X(pixels_depth_passed)                   \
     X(pixels_shaded) X(pixels_lit_per_pixel) X(pixels_textured) X(texels_fetched)          \
+    X(pixels_fogged)                                                                       \
     X(texture_bytes_read) X(texture_blocks_decoded) X(texture_block_hits)                  \
     X(fragments_made) X(fragments_merged)                                                  \
-    X(fragments_discarded_early) X(fragments_shaded) X(chunk_splits)
+    X(fragments_discarded_early) X(fragments_shaded) X(chunk_splits)                       \
+    X(samples_stencil_tested) X(samples_stencil_failed)
 // Maxima, combined by max rather than summed.
-#define TESSERA_STATS_PEAKS(X) \
-    X(peak_fragments_per_pixel) X(peak_fragments_per_chunk) X(fragment_pool_bytes)
+#define TESSERA_STATS_PEAKS(X)                                                     \
+    X(peak_fragments_per_pixel) X(peak_fragments_per_chunk) X(fragment_pool_bytes) \
+    X(passes)
 #define TESSERA_STATS_TIMES(X) X(geometry_ms) X(bin_ms) X(raster_ms) X(frame_ms)
 #define TESSERA_STAGE_TIMES(X)                                                          \
     X(modeling) X(trivial_reject) X(lighting) X(viewing) X(clip) X(viewport) X(setup) \
-    X(bin) X(depth_check) X(texture_level) X(shade) X(texture_map) X(blend) X(framebuffer)
+    X(bin) X(depth_check) X(texture_level) X(shade) X(texture_map) X(fog) X(blend)   \
+    X(framebuffer)
 // clang-format on
 
 Stats& Stats::operator+=(const Stats& o) {
@@ -91,6 +95,11 @@ std::string format_stats_text(const Stats& s) {
                              100.0 * double(s.texture_block_hits) /
                                  double(s.texture_block_hits + s.texture_blocks_decoded)));
     }
+    if (s.pixels_fogged) line("fog", fmt::format("{} pixels fogged", s.pixels_fogged));
+    if (s.samples_stencil_tested || s.passes > 1)
+        line("stencil test",
+             fmt::format("{} samples tested, {} failed; {} passes", s.samples_stencil_tested,
+                         s.samples_stencil_failed, s.passes));
     if (s.fragments_made || s.fragments_discarded_early) {
         line("fragments",
              fmt::format(
@@ -113,10 +122,10 @@ std::string format_stats_text(const Stats& s) {
         "time (ms, summed over threads): modeling {:.3f}, trivial reject {:.3f}, lighting {:.3f}, "
         "viewing {:.3f}, clipping {:.3f}, viewport {:.3f}, setup {:.3f}, binning {:.3f}, depth "
         "check "
-        "{:.3f}, texture level {:.3f}, shading {:.3f}, texture mapping {:.3f}, blending {:.3f}, "
-        "frame buffer {:.3f}\n",
+        "{:.3f}, texture level {:.3f}, shading {:.3f}, texture mapping {:.3f}, fog {:.3f}, "
+        "blending {:.3f}, frame buffer {:.3f}\n",
         t.modeling, t.trivial_reject, t.lighting, t.viewing, t.clip, t.viewport, t.setup, t.bin,
-        t.depth_check, t.texture_level, t.shade, t.texture_map, t.blend, t.framebuffer);
+        t.depth_check, t.texture_level, t.shade, t.texture_map, t.fog, t.blend, t.framebuffer);
     if (s.counters) out += format_operations_text(operation_table(s));
     return out;
 }

@@ -168,7 +168,8 @@ FrameBuffer render(Scene s, Arithmetic arithmetic, int chunk = 32, int threads =
 std::vector<GalleryScene> supported_scenes(int w, int h) {
     std::vector<GalleryScene> out;
     for (GalleryScene& g : gallery(w, h)) {
-        bool ok = true;
+        // The golden model ends at texture mapping and has no stencil stage.
+        bool ok = !g.scene.fog && g.scene.passes.empty();
         for (const Material& m : g.scene.materials)
             ok = ok && m.shading.value_or(g.scene.options.shading) != Shading::Phong &&
                  m.shading.value_or(g.scene.options.shading) != Shading::FastPhong;

@@ -44,6 +44,11 @@ TEST(Organisation, SameImageAsTesseraOnTheGallery) {
                 for (const int threads : {1, 2}) {
                     SCOPED_TRACE(g.name + " " + std::string(to_string(o)) + " threads " +
                                  std::to_string(threads) + " " + std::string(to_string(aa)));
+                    if (!g.scene.passes.empty()) {
+                        const std::string e = error_message([&] { render(g.scene, o, threads); });
+                        EXPECT_NE(e.find("has no stencil stage"), std::string::npos) << e;
+                        continue;
+                    }
                     if (transparent && !supports_transparency(o)) {
                         const std::string e = error_message([&] { render(g.scene, o, threads); });
                         EXPECT_NE(e.find("draws no transparent primitive"), std::string::npos);

@@ -64,6 +64,9 @@ TEST(SceneSchemaTest, KeysMatchTheLoader) {
         {"/$defs/camera_key", set_of(keys::kCameraKey)},
         {"/$defs/transform_key", set_of(keys::kTransformKey)},
         {"/$defs/key_rotation", set_of(keys::kKeyRotation)},
+        {"/$defs/fog", set_of(keys::kFog)},
+        {"/$defs/stencil", set_of(keys::kStencil)},
+        {"/$defs/pass", set_of(keys::kPass)},
     };
     for (const auto& [pointer, key_set] : expected) {
         SCOPED_TRACE(pointer);

@@ -11,7 +11,9 @@
 
 #include <glm/glm.hpp>
 
+#include "tessera/fog.h"
 #include "tessera/options.h"
+#include "tessera/stencil.h"
 #include "tessera/texture.h"
 
 namespace tessera {
@@ -70,6 +72,9 @@ struct Material {
     float point_size = 1.0f;  // pixels, (0, 255]: OpenGL's glPointSize
     std::shared_ptr<const Texture> texture;  // none: untextured
     Sampler sampler;                         // how `texture` is filtered, wrapped and combined
+    // The stencil test and operations its primitives meet (docs/stencil.md); none: no stencil
+    // test. A pass's own stencil state replaces it.
+    std::optional<Stencil> stencil;
 };
 
 // Spot: a point light shining into a cone about `direction` (OpenGL's GL_SPOT_* lights).
@@ -131,6 +136,10 @@ struct Scene {
     std::vector<Material> materials{Material{}};
     std::vector<Object> objects;
     Options options;
+    std::optional<Fog> fog;  // none: no fog
+    // Drawn in order, each over the objects it names, all of them in a chunk before the next
+    // chunk; none: one pass of every object with the options' depth function.
+    std::vector<Pass> passes;
 };
 
 // Throws tessera::Error if anything is inconsistent: an index out of range, NaN or infinite

@@ -15,7 +15,7 @@ struct StageTimes {
     // Summed over worker threads: the cost of each stage, not the wall time it took.
     double modeling = 0, trivial_reject = 0, lighting = 0, viewing = 0, clip = 0, viewport = 0;
     double setup = 0, bin = 0, depth_check = 0, texture_level = 0, shade = 0, texture_map = 0,
-           blend = 0, framebuffer = 0;
+           fog = 0, blend = 0, framebuffer = 0;
 };
 
 // One unit of a raster organisation's work (a chunk, a band, the frame), as its code counted it:
@@ -76,6 +76,7 @@ struct Stats {
                                              // (Phong, Fast Phong): visible ones only
     std::uint64_t pixels_textured = 0;       // visible pixels of textured primitives
     std::uint64_t texels_fetched = 0;        // texel reads by every filter probe
+    std::uint64_t pixels_fogged = 0;         // visible pixels blended with fog (opaque path)
     // Bytes read from texture memory: 4 a texel fetched from an RGBA8 texture (read in place, no
     // cache); for a compressed texture the block bytes (8 or 16) of each decoded-block cache miss.
     std::uint64_t texture_bytes_read = 0;
@@ -91,6 +92,10 @@ struct Stats {
     std::uint64_t peak_fragments_per_chunk = 0;   // the frame's maximum (not a sum)
     std::uint64_t fragment_pool_bytes = 0;        // one chunk's pool (not a sum)
     std::uint64_t chunk_splits = 0;               // chunks rendered in halves: pool exhausted
+    // the stencil buffer and passes (docs/stencil.md)
+    std::uint64_t samples_stencil_tested = 0;
+    std::uint64_t samples_stencil_failed = 0;
+    std::uint64_t passes = 0;  // passes over the scene: 1 without passes (not summed over chunks)
     // wall time, milliseconds
     double geometry_ms = 0, bin_ms = 0, raster_ms = 0, frame_ms = 0;
     StageTimes stage_ms;  // per stage, summed over threads

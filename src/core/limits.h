@@ -17,6 +17,11 @@ inline constexpr std::int64_t kSubpixelOne = std::int64_t{1} << kSubpixelBits;
 // Largest viewport side in pixels (the 7680x4320 benchmark fits).
 inline constexpr int kMaxViewport = 8192;
 
+// Passes a scene may have (docs/stencil.md): each copies the scene's materials and draws its
+// objects again, so the frame's triangles and materials grow with the count; a pass index fits
+// DrawState's 16 bits with room to spare.
+inline constexpr std::size_t kMaxPasses = 64;
+
 // The guard band: after clipping (or, when scissoring, after clipping against these planes alone)
 // every screen coordinate lies in [-kGuardBand, kGuardBand] pixels. Overflow budget of the edge
 // functions, in 1/256 pixel units: a coordinate needs 15 + 8 + 1 = 24 bits, a difference of two 25,

@@ -89,6 +89,10 @@ void raster_band(std::span<const Primitive> primitives, std::span<const std::uin
         texture_map(dc, footprints, primitives, params.shading.materials, cc, counters);
         add_texture_counters(counters, st);
     }
+    if (params.shading.fog) {
+        ScopedTimer t(st.stage_ms.fog);
+        st.pixels_fogged += fog_chunk(dc, primitives.data(), *params.shading.fog, cc);
+    }
     if (params.count_work && textured) {
         ChunkFigures f;
         trace_texture_chunk(dc, footprints, primitives, params.shading.materials, params.cache_size,

@@ -67,6 +67,10 @@ void immediate_primitive(std::span<const Primitive> primitives, std::uint32_t id
         texture_map(dc, footprints, primitives, params.shading.materials, cc, counters);
         add_texture_counters(counters, st);
     }
+    if (params.shading.fog) {
+        ScopedTimer t(st.stage_ms.fog);
+        st.pixels_fogged += fog_chunk(dc, primitives.data(), *params.shading.fog, cc);
+    }
     for (int y = 0; y < r.h; ++y) {
         for (int x = 0; x < r.w; ++x) {
             const int i = y * r.w + x;

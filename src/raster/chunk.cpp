@@ -10,9 +10,11 @@
 #include "raster/blend.h"
 #include "raster/coverage.h"
 #include "raster/depth_check.h"
+#include "raster/fog.h"
 #include "raster/framebuffer.h"
 #include "raster/shade.h"
 #include "raster/stage_counters.h"
+#include "raster/stencil.h"
 #include "raster/surface.h"
 #include "raster/texture_level.h"
 #include "raster/texture_map.h"
@@ -28,6 +30,30 @@ void for_each_listed(const BinnedFrame& frame, int chunk, Fn&& fn) {
         for (std::uint32_t id : slice.chunk(chunk)) fn(id);
 }
 
+// The depth check of a frame with stencil or passes: the chunk's opaque primitives in submission
+// order (pass by pass) through the stencil stage, the stencil buffer cleared to 0 first and the
+// depth cleared again where a pass asks (even a pass that draws nothing in this chunk).
+void depth_check_stencil(const BinnedFrame& frame, const RasterParams& params, int chunk,
+                         DepthChunk& dc, std::uint8_t* stencil, DepthCheckCounters& counters,
+                         Stats& st) {
+    const int n = dc.rect.w * dc.rect.h * dc.samples;
+    std::fill_n(stencil, n, std::uint8_t{0});
+    StencilCounters sc;
+    int pass = 0;
+    for_each_listed(frame, chunk, [&](std::uint32_t id) {
+        const Primitive& p = frame.primitives[id];
+        if (p.transparent) return;
+        const DrawState& s = params.shading.materials[p.material].state;
+        bool clear = false;
+        for (; pass < s.pass; ++pass) clear = clear || params.pass_clears_depth[pass + 1u];
+        if (clear) std::fill_n(dc.depth, n, 1.0f);
+        depth_stencil_check(p, id, s, params.depth_clip, *params.pattern, dc, stencil, counters,
+                            sc);
+    });
+    st.samples_stencil_tested += sc.tested;
+    st.samples_stencil_failed += sc.failed;
+}
+
 // Chapter 4 for one chunk without anti-aliasing or transparency: depth check of every listed
 // primitive, then for the survivors only (lazy): texture level determination, shading, texture
 // mapping; then the frame buffer write.
@@ -41,9 +67,12 @@ void raster_chunk_opaque(const BinnedFrame& frame, const RasterParams& params,
         ScopedTimer t(st.stage_ms.depth_check);
         clear_depth_chunk(dc);
         DepthCheckCounters counters;
-        for (const SliceBins& slice : frame.slices)
-            depth_check_list(frame.primitives, slice.chunk(chunk), params.depth_func,
-                             params.depth_clip, dc, counters);
+        if (params.stencil)
+            depth_check_stencil(frame, params, chunk, dc, cs.stencil.data(), counters, st);
+        else
+            for (const SliceBins& slice : frame.slices)
+                depth_check_list(frame.primitives, slice.chunk(chunk), params.depth_func,
+                                 params.depth_clip, dc, counters);
         add_depth_counters(counters, st);
     }
     if (params.count_work)
@@ -67,6 +96,10 @@ void raster_chunk_opaque(const BinnedFrame& frame, const RasterParams& params,
     }
     if (params.figures && textured)
         record_texture_work(dc, footprints, frame.primitives, params, chunk, cs.trace);
+    if (params.shading.fog) {
+        ScopedTimer t(st.stage_ms.fog);
+        st.pixels_fogged += fog_chunk(dc, frame.primitives.data(), *params.shading.fog, cc);
+    }
     {
         ScopedTimer t(st.stage_ms.framebuffer);
         write_chunk(cc, dc.depth, fb);
@@ -173,15 +206,18 @@ void raster_chunk_fragments(const BinnedFrame& frame, const RasterParams& params
         DepthCheckCounters counters;
         // One sample a pixel (transparency without anti-aliasing) is the opaque path's depth
         // check: the same positions, the same bits.
-        for_each_listed(frame, chunk, [&](std::uint32_t id) {
-            const Primitive& p = frame.primitives[id];
-            if (p.transparent) return;
-            if (pattern.count == 1)
-                depth_check(p, id, params.depth_func, params.depth_clip, dc, counters);
-            else
-                depth_check_samples(p, id, params.depth_func, params.depth_clip, pattern, dc,
-                                    counters);
-        });
+        if (params.stencil)
+            depth_check_stencil(frame, params, chunk, dc, cs.stencil.data(), counters, st);
+        else
+            for_each_listed(frame, chunk, [&](std::uint32_t id) {
+                const Primitive& p = frame.primitives[id];
+                if (p.transparent) return;
+                if (pattern.count == 1)
+                    depth_check(p, id, params.depth_func, params.depth_clip, dc, counters);
+                else
+                    depth_check_samples(p, id, params.depth_func, params.depth_clip, pattern, dc,
+                                        counters);
+            });
         add_depth_counters(counters, st);
     }
     if (params.count_work)
@@ -209,11 +245,12 @@ void raster_chunk_work(const BinnedFrame& frame, const RasterParams& params, int
         if (params.outputs) write_empty_chunk_outputs(rect, *params.outputs);
         return;
     }
-    if (!transparent && !params.antialiased())
-        return raster_chunk_opaque(frame, params, rect, chunk, cs, fb, st);
     const std::size_t samples = static_cast<std::size_t>(params.pattern->count);
     const std::size_t need =
         static_cast<std::size_t>(params.grid.chunk_size) * params.grid.chunk_size * samples;
+    if (params.stencil && cs.stencil.size() < need) cs.stencil.resize(need);
+    if (!transparent && !params.antialiased())
+        return raster_chunk_opaque(frame, params, rect, chunk, cs, fb, st);
     if (cs.sample_depth.size() < need + kMaxSimdLanes) {
         cs.sample_depth.resize(need + kMaxSimdLanes);
         cs.sample_id.resize(need + kMaxSimdLanes);

@@ -32,7 +32,8 @@ struct ChunkScratch {
           sample_id(FrameAllocator<std::uint32_t>(heap)),
           sample_colour(FrameAllocator<glm::vec4>(heap)),
           surface(kPixels, FrameAllocator<std::uint32_t>(heap)),
-          resolved_depth(kPixels, FrameAllocator<float>(heap)) {}
+          resolved_depth(kPixels, FrameAllocator<float>(heap)),
+          stencil(FrameAllocator<std::uint8_t>(heap)) {}
 
     static constexpr std::size_t kPixels = std::size_t{kMaxChunkSize} * kMaxChunkSize;
     FrameVector<float> depth;
@@ -48,7 +49,8 @@ struct ChunkScratch {
     FragmentPool pool;
     FrameVector<std::uint32_t> surface;
     FrameVector<float> resolved_depth;
-    TextureTrace trace;  // the instrumented model's, used only with counters
+    FrameVector<std::uint8_t> stencil;  // per sample, sized when a frame has stencil or passes
+    TextureTrace trace;                 // the instrumented model's, used only with counters
 };
 
 // What setup and binning made of the frame, as a chunk reads it.

@@ -45,6 +45,7 @@ struct OutputTarget {
     // depth is the distance from the plane of the projection reference point along -VPN.
     glm::dmat4 window_to_vrc;
     double prp_n;           // the projection reference point's n coordinate in VRC
+    glm::dvec3 prp;         // the projection reference point in VRC
     float* eye_depth;       // width * height; +inf where nothing was drawn
     std::uint32_t* object;  // width * height; 0 where nothing was drawn
     std::uint32_t* primitive;

@@ -3,12 +3,14 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <glm/glm.hpp>
 
 #include "raster/bin.h"
 #include "raster/coverage.h"
+#include "raster/fog.h"
 #include "raster/pixel_lighting.h"
 #include "tessera/operation_counts.h"
 #include "tessera/options.h"
@@ -31,7 +33,13 @@ struct RasterParams {
     glm::vec4 background{0.0f, 0.0f, 0.0f, 1.0f};
     bool any_texture = false;   // some material is textured: else the texture stages are skipped
     int fragment_capacity = 0;  // fragments a chunk's pool holds (limits.h)
-    ShadingContext shading;     // materials and per-pixel lighting
+    ShadingContext shading;     // materials, per-pixel lighting, fog (pointing into `fog`)
+    std::optional<FogParams> fog;
+    // Some material has a stencil test or the frame has passes: the depth check goes through
+    // the stencil stage (raster/stencil.h), per sample, with each material's DrawState; a pass
+    // whose flag is set here clears the chunk's depth before it draws.
+    bool stencil = false;
+    std::vector<std::uint8_t> pass_clears_depth;
     const OutputTarget* outputs = nullptr;  // depth, IDs, normals: only when asked for
     bool count_work = false;                // Options::counters: the model's trip counts
     // With counters: each chunk's figures and its texture lines (by chunk index), and the

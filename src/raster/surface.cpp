@@ -3,6 +3,7 @@
 #include "raster/surface.h"
 
 #include "core/timer.h"
+#include "raster/fog.h"
 #include "raster/texture_level.h"
 #include "raster/texture_map.h"
 
@@ -10,12 +11,14 @@ namespace tessera {
 
 glm::vec4 surface_colour(const Primitive& p, std::uint32_t id, int px, int py,
                          const ShadingContext& ctx, SampleCounters& counters) {
-    const glm::vec4 shaded =
-        p.lit != PixelLit::None ? lit_pixel(p, id, px, py, ctx) : shade_pixel(p, px, py);
-    if (!p.textured) return shaded;
-    const RasterMaterial& m = ctx.materials[p.material];
-    const TexelFootprint f = texel_footprint(p, px, py, m.sampler, m.texture_size);
-    return map_texel(m, f, shaded, counters);
+    glm::vec4 c = p.lit != PixelLit::None ? lit_pixel(p, id, px, py, ctx) : shade_pixel(p, px, py);
+    if (p.textured) {
+        const RasterMaterial& m = ctx.materials[p.material];
+        const TexelFootprint f = texel_footprint(p, px, py, m.sampler, m.texture_size);
+        c = map_texel(m, f, c, counters);
+    }
+    if (ctx.fog) fog_run(p, px, py, 1, *ctx.fog, &c);
+    return c;
 }
 
 void surface_run(const Primitive& p, std::uint32_t id, int px0, int py, int n,
@@ -25,13 +28,15 @@ void surface_run(const Primitive& p, std::uint32_t id, int px0, int py, int n,
         return;
     }
     shade_run(p, px0, py, n, out);
-    if (!p.textured) return;
-    const RasterMaterial& m = ctx.materials[p.material];
-    TexelFootprint footprints[64];
-    glm::vec4 texels[64];
-    footprint_run(p, px0, py, n, m.sampler, m.texture_size, footprints);
-    sample_run(*m.texture, m.sampler, footprints, n, texels, counters);
-    for (int j = 0; j < n; ++j) out[j] = combine(m.sampler.mode, out[j], texels[j]);
+    if (p.textured) {
+        const RasterMaterial& m = ctx.materials[p.material];
+        TexelFootprint footprints[64];
+        glm::vec4 texels[64];
+        footprint_run(p, px0, py, n, m.sampler, m.texture_size, footprints);
+        sample_run(*m.texture, m.sampler, footprints, n, texels, counters);
+        for (int j = 0; j < n; ++j) out[j] = combine(m.sampler.mode, out[j], texels[j]);
+    }
+    if (ctx.fog) fog_run(p, px0, py, n, *ctx.fog, out);
 }
 
 namespace {

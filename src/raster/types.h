@@ -9,6 +9,7 @@
 
 #include "core/limits.h"
 #include "lighting/reflectance.h"
+#include "tessera/stencil.h"
 #include "tessera/texture.h"
 
 namespace tessera {
@@ -108,6 +109,17 @@ inline PixelBox overlap(const Primitive& p, const ChunkRect& r) {
             std::min(r.y0 + r.h - 1, p.ymax)};
 }
 
+// How a material's primitives meet the depth and stencil buffers in the pass that draws them
+// (raster/stencil.h): what the depth check reads when the frame has stencil or passes.
+struct DrawState {
+    bool stencil_test = false;
+    Stencil stencil;
+    DepthFunc depth_func = DepthFunc::Less;
+    bool depth_write = true;
+    bool colour_write = true;  // lazily: the sample's ID is written, its colour comes later
+    std::uint16_t pass = 0;    // index into the frame's passes (0 without passes)
+};
+
 // A material in the form the raster stages use, built once per frame from the scene's.
 struct RasterMaterial {
     const Texture* texture = nullptr;  // set when the material is textured and its mode is not Off
@@ -116,6 +128,7 @@ struct RasterMaterial {
     LightingMaterial lighting;     // for per-pixel lighting (Phong, Fast Phong)
     float line_width = 1.0f;       // pixels, for line setup
     float point_size = 1.0f;       // pixels, for point setup
+    DrawState state;
 };
 
 // Where finished chunks go: the frame's RGBA8 colour and float depth images, row-major.

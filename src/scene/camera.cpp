@@ -73,6 +73,46 @@ void require(bool ok, const Where& where, const Message& what) {
         throw Error(fmt::format("{}: {}", where, what()));
 }
 
+bool transparent(const Scene& s, const Object& o) {
+    if (s.materials[o.material].alpha < 1.0f) return true;
+    for (const glm::vec4& c : o.mesh->colours)
+        if (c.a < 1.0f) return true;
+    return false;
+}
+
+// Passes name objects of the scene; the stencil stage draws opaque primitives (transparent ones
+// are resolved after every pass: docs/stencil.md) in tessera's own chunks.
+void validate_passes(const Scene& s, const std::string& where) {
+    bool stencil = !s.passes.empty();
+    require(s.passes.size() <= kMaxPasses, where, [&] {
+        return fmt::format("{} passes, more than the limit of {}", s.passes.size(), kMaxPasses);
+    });
+    for (std::size_t i = 0; i < s.passes.size(); ++i)
+        for (const std::string& name : s.passes[i].objects) {
+            bool found = false;
+            for (const Object& o : s.objects) found = found || o.name == name;
+            require(found, where, [&] {
+                return fmt::format("passes[{}] names object '{}', which the scene does not have", i,
+                                   name);
+            });
+        }
+    for (const Material& m : s.materials) stencil = stencil || m.stencil.has_value();
+    if (!stencil) return;
+    require(s.options.organisation == Organisation::Tessera, where, [&] {
+        return fmt::format("organisation {} has no stencil stage (passes, stencil): use tessera",
+                           to_string(s.options.organisation));
+    });
+    for (const Object& o : s.objects) {
+        if (o.material >= s.materials.size() || !o.mesh) continue;  // reported below
+        const bool in_pass = !s.passes.empty();
+        require(!((in_pass || s.materials[o.material].stencil) && transparent(s, o)), where, [&] {
+            return fmt::format(
+                "object '{}' is transparent: passes and the stencil test draw opaque objects",
+                o.name);
+        });
+    }
+}
+
 }  // namespace
 
 void validate(const Scene& s, const std::string& where) {
@@ -118,7 +158,20 @@ void validate(const Scene& s, const std::string& where) {
         if (l.type == LightType::Directional || l.type == LightType::Spot)
             require(length(l.direction) > 0.0, lw, [] { return "direction is the zero vector"; });
     }
+    if (s.fog) {
+        const Fog& f = *s.fog;
+        const auto fw = [&] { return fmt::format("{}: fog", where); };
+        require(finite(f.start) && finite(f.end) && finite(f.density) && finite(f.colour), fw,
+                [] { return "has a number that is not finite"; });
+        require(f.density >= 0, fw, [] { return "density must be >= 0"; });
+        require(f.mode != FogMode::Linear || f.end - f.start != 0.0f, fw,
+                [] { return "linear fog's end must differ from its start"; });
+        require(f.colour.r >= 0 && f.colour.g >= 0 && f.colour.b >= 0 && f.colour.r <= 1 &&
+                    f.colour.g <= 1 && f.colour.b <= 1,
+                fw, [] { return "colour components must lie in [0, 1]"; });
+    }
     require(!s.materials.empty(), where, [] { return "scene has no materials"; });
+    validate_passes(s, where);
     for (std::size_t i = 0; i < s.materials.size(); ++i) {
         const Material& m = s.materials[i];
         const auto mw = [&] { return fmt::format("{}: materials[{}]", where, i); };

@@ -13,6 +13,11 @@ void validate_fixed_support(const Scene& s, const std::string& where) {
         throw Error(fmt::format("{}: options.arithmetic: fixed does not support {}", where, what));
     };
     if (s.options.counters) refuse("counters (the instrumented model counts the float stages)");
+    if (s.fog) refuse("fog (the golden model's stages end at texture mapping)");
+    if (!s.passes.empty()) refuse("passes (the golden model has no stencil stage)");
+    for (std::size_t i = 0; i < s.materials.size(); ++i)
+        if (s.materials[i].stencil)
+            refuse(fmt::format("the stencil test (materials[{}]; no stencil stage)", i));
     if (s.options.organisation != Organisation::Tessera)
         refuse(fmt::format("organisation {} (the golden model is of tessera's own chunks)",
                            to_string(s.options.organisation)));

@@ -13,7 +13,18 @@ namespace tessera::scene_keys {
 using std::string_view_literals::operator""sv;
 
 inline constexpr std::array kTop{"viewport"sv,  "camera"sv,  "lights"sv,  "textures"sv,
-                                 "materials"sv, "objects"sv, "options"sv, "animation"sv};
+                                 "materials"sv, "objects"sv, "options"sv, "animation"sv,
+                                 "fog"sv,       "passes"sv};
+
+// The stencil test of a material or pass, and one pass (tessera/stencil.h).
+inline constexpr std::array kStencil{"func"sv, "ref"sv,        "read_mask"sv, "write_mask"sv,
+                                     "fail"sv, "depth_fail"sv, "pass"sv};
+inline constexpr std::array kPass{"objects"sv,    "transforms"sv, "colour_write"sv, "depth_write"sv,
+                                  "depth_func"sv, "stencil"sv,    "clear_depth"sv};
+
+// OpenGL's fog (tessera/fog.h).
+inline constexpr std::array kFog{"mode"sv, "coordinate"sv, "start"sv,
+                                 "end"sv,  "density"sv,    "colour"sv};
 
 // Many frames (tessera/animation.h): how many, and the camera's turntable orbit.
 inline constexpr std::array kAnimation{"frames"sv, "orbit"sv, "interpolation"sv, "camera"sv,
@@ -67,13 +78,14 @@ inline constexpr std::array kMaterial{"name"sv,
                                       "metalness"sv,
                                       "transparency"sv,
                                       "line_width"sv,
-                                      "point_size"sv};
+                                      "point_size"sv,
+                                      "stencil"sv};
 // A material given inline in an object: the same without a name.
 inline constexpr std::array kInlineMaterial{
-    "ka"sv,           "kd"sv,         "ks"sv,        "n"sv,          "od"sv,
-    "os"sv,           "alpha"sv,      "texture"sv,   "shading"sv,    "lighting_model"sv,
-    "roughness"sv,    "f0"sv,         "ior"sv,       "smoothness"sv, "metalness"sv,
-    "transparency"sv, "line_width"sv, "point_size"sv};
+    "ka"sv,           "kd"sv,         "ks"sv,         "n"sv,          "od"sv,
+    "os"sv,           "alpha"sv,      "texture"sv,    "shading"sv,    "lighting_model"sv,
+    "roughness"sv,    "f0"sv,         "ior"sv,        "smoothness"sv, "metalness"sv,
+    "transparency"sv, "line_width"sv, "point_size"sv, "stencil"sv};
 
 inline constexpr std::array kObject{"name"sv,       "mesh"sv,    "material"sv,
                                     "transforms"sv, "pattern"sv, "colour"sv};

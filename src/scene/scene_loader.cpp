@@ -12,12 +12,14 @@
 #include "core/limits.h"
 #include "lighting/reflectance.h"
 #include "scene/animation_read.h"
+#include "scene/fog_read.h"
 #include "scene/json_read.h"
 #include "scene/light_read.h"
 #include "scene/memory_budget.h"
 #include "scene/options_read.h"
 #include "scene/scene_keys.h"
 #include "scene/scene_mesh.h"
+#include "scene/stencil_read.h"
 #include "scene/unit_vector.h"
 #include "tessera/error.h"
 #include "tessera/loaders.h"
@@ -89,6 +91,10 @@ class Loader {
         read_textures(root);
         read_materials(root);
         read_lights(root);
+        if (const auto v = root.find("fog")) scene_.fog = read_fog(*v);
+        if (const auto v = root.find("passes"))
+            for (std::size_t i = 0; i < v->array_size(); ++i)
+                scene_.passes.push_back(read_pass(v->at(i)));
         for (std::size_t i = 0; i < n; ++i) read_object(objects.at(i), i);
         // Checked here so that a bad animation is refused with the scene; load_animation reads it.
         if (const auto v = root.find("animation")) {
@@ -388,6 +394,7 @@ class Loader {
         in_range("smoothness", m.smoothness, 0.0f, 1.0f, false);
         in_range("metalness", m.metalness, 0.0f, 1.0f, false);
         in_range("transparency", m.transparency, 0.0f, 1.0f, false);
+        if (const auto s = v.find("stencil")) m.stencil = read_stencil(*s);
     }
 
     void read_materials(const Value& root) {

@@ -100,16 +100,6 @@ Scene antialiased(Scene s, Antialias a) {
     return s;
 }
 
-// Every triangle one constant, unlit colour: what each pixel shows is then its samples' coverage
-// alone, and the two sides must agree to rounding.
-Scene constant_colours(const Scene& in) {
-    return unlit_triangles(in, [](std::uint32_t id) {
-        const std::uint32_t h = (id + 1) * 2654435761u;
-        return glm::vec4(float(h & 255) / 255.0f, float((h >> 8) & 255) / 255.0f,
-                         float((h >> 16) & 255) / 255.0f, 1.0f);
-    });
-}
-
 // Triangles of every slope and size, overlapping at distinct constant depths, with their vertices
 // on the 1/256-pixel grid under a parallel camera whose window is the viewport (one unit, one
 // pixel). Both sides then snap every vertex to itself (tessera to 1/256 of a pixel, llvmpipe to

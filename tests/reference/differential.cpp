@@ -88,6 +88,14 @@ void expect_within(const Scene& scene, const std::string& label, Threshold t,
     }
 }
 
+Scene constant_colours(const Scene& in) {
+    return unlit_triangles(in, [](std::uint32_t id) {
+        const std::uint32_t h = (id + 1) * 2654435761u;
+        return glm::vec4(float(h & 255) / 255.0f, float((h >> 8) & 255) / 255.0f,
+                         float((h >> 16) & 255) / 255.0f, 1.0f);
+    });
+}
+
 Scene gallery_scene(const std::string& name) {
     for (GalleryScene& g : gallery(kWidth, kHeight))
         if (g.name == name) return gl_profile(g.scene);

@@ -40,6 +40,10 @@ Scene gl_profile(const Scene& in);
 // A gallery scene at kWidth x kHeight under gl_profile.
 Scene gallery_scene(const std::string& name);
 
+// Every triangle one constant, unlit colour: what each pixel shows is then its samples' coverage
+// alone, and the two sides must agree to rounding.
+Scene constant_colours(const Scene& in);
+
 // Renders with both (tessera on one thread) and prints the figures docs/testing.md quotes.
 Comparison render_and_compare(const Scene& scene, const std::string& label,
                               FrameBuffer* ours_out = nullptr, const ReferenceOptions& ro = {},

@@ -197,6 +197,7 @@ void ReferenceRenderer::Impl::begin_frame(const Scene& scene) {
     glEnable(GL_NORMALIZE);
     // Tessera interpolates texture coordinates perspective-correctly (affine is refused).
     glHint(GL_PERSPECTIVE_CORRECTION_HINT, GL_NICEST);
+    set_fog(scene);
 
     cam = gl_camera(scene.camera);
     glMatrixMode(GL_PROJECTION);
@@ -435,16 +436,32 @@ void ReferenceRenderer::Impl::draw(const Scene& scene, const ReferenceOptions& o
     // Opaque triangles first, in submission order, as an application would draw them; the
     // transparent ones after (a triangle is transparent where a vertex's alpha is below 1, as in
     // tessera's set-up).
+    // Each object with its material's stencil state; with passes, pass by pass (transparent
+    // objects are refused there), from the client arrays.
     bool any_transparent = false;
-    for (std::size_t k = 0; k < scene.objects.size(); ++k) {
-        any_transparent = any_transparent || has_transparent(scene, k);
-        const TriangleSet opaque = triangle_set(scene, k, false);
-        if (opaque.count != 0) {
-            bind(scene, k, source);
-            draw_set(scene, scene.objects[k], opaque);
+    const auto draw_opaque = [&](const Scene& s, const std::optional<Stencil>& pass_stencil) {
+        for (std::size_t k = 0; k < s.objects.size(); ++k) {
+            any_transparent = any_transparent || has_transparent(s, k);
+            set_stencil(pass_stencil ? pass_stencil : s.materials[s.objects[k].material].stencil);
+            const TriangleSet opaque = triangle_set(s, k, false);
+            if (opaque.count != 0) {
+                bind(s, k, source);
+                draw_set(s, s.objects[k], opaque);
+            }
+            draw_lines_and_points(s, k);
         }
-        draw_lines_and_points(scene, k);
+    };
+    if (scene.passes.empty()) {
+        draw_opaque(scene, std::nullopt);
+    } else {
+        if (source != VertexSource::ClientArrays)
+            throw Error("reference: passes are drawn from client arrays only");
+        for (const Pass& p : scene.passes) {
+            begin_pass(p, scene.options.depth_func);
+            draw_opaque(pass_scene(scene, p), p.stencil);
+        }
     }
+    end_passes(scene.options.depth_func);
     if (any_transparent) {
         if (options.transparency == Transparency::Layers) {
             draw_layers(scene);

@@ -104,6 +104,17 @@ struct GpuObject {
 // Throws for lines and points the reference cannot draw as tessera does (reference_lines.cpp).
 void check_lines_and_points(const Scene& scene);
 
+// The scene's fog as glFog state, or fog disabled (reference_fog.cpp).
+void set_fog(const Scene& scene);
+
+// reference_stencil.cpp: a stencil state (none: the test disabled); a pass's masks, depth
+// function and depth clear, and their reset after the last pass; the objects a pass draws, with
+// its transformation after their own.
+void set_stencil(const std::optional<Stencil>& s);
+void begin_pass(const Pass& p, DepthFunc scene_depth_func);
+void end_passes(DepthFunc scene_depth_func);
+Scene pass_scene(const Scene& scene, const Pass& p);
+
 // One object's triangles of one kind (opaque or transparent) as the frame draws them.
 struct TriangleSet {
     const GLuint* cpu = nullptr;    // the indices in memory (the per-primitive level of detail)

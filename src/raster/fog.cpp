@@ -1,0 +1,75 @@
+// Fog (OpenGL 1.x section 3.10): the fog coordinate from the window back in eye coordinates, the
+// three fog equations, and the blend towards the fog colour.
+#include "raster/fog.h"
+
+#include <cmath>
+
+#include "core/enum_names.h"
+
+namespace tessera {
+namespace {
+
+constexpr NameTable<FogMode, 3> kModeNames{
+    {{FogMode::Linear, "linear"}, {FogMode::Exp, "exp"}, {FogMode::Exp2, "exp2"}}};
+constexpr NameTable<FogCoordinate, 2> kCoordinateNames{
+    {{FogCoordinate::Depth, "depth"}, {FogCoordinate::Distance, "distance"}}};
+
+}  // namespace
+
+std::string_view to_string(FogMode m) { return name_of(kModeNames, m); }
+std::string_view to_string(FogCoordinate c) { return name_of(kCoordinateNames, c); }
+std::optional<FogMode> parse_fog_mode(std::string_view s) { return value_of(kModeNames, s); }
+std::optional<FogCoordinate> parse_fog_coordinate(std::string_view s) {
+    return value_of(kCoordinateNames, s);
+}
+
+float fog_coordinate(const FogParams& fp, int px, int py, float depth) {
+    // In double: the window-to-VRC map is projective, and near the back plane a float inverse
+    // would lose more than the depth's own 2^-24 (docs/fog.md, the error model).
+    const glm::dvec4 v = fp.window_to_vrc * glm::dvec4(px + 0.5, py + 0.5, double(depth), 1.0);
+    const glm::dvec3 p = glm::dvec3(v) / v.w;
+    if (fp.fog.coordinate == FogCoordinate::Distance)
+        return static_cast<float>(glm::length(p - fp.eye));
+    return static_cast<float>(std::abs(fp.eye.z - p.z));
+}
+
+float fog_factor(const Fog& fog, float c) {
+    float f = 1.0f;
+    switch (fog.mode) {
+        case FogMode::Linear: f = (fog.end - c) / (fog.end - fog.start); break;
+        case FogMode::Exp: f = std::exp(-(fog.density * c)); break;
+        case FogMode::Exp2: {
+            const float dc = fog.density * c;
+            f = std::exp(-(dc * dc));
+            break;
+        }
+    }
+    return f > 0.0f ? (f < 1.0f ? f : 1.0f) : 0.0f;  // NaN (an infinite coordinate) to 0: fog
+}
+
+std::uint64_t fog_chunk(const DepthChunk& dc, const Primitive* primitives, const FogParams& fp,
+                        ColourChunk& out) {
+    const ChunkRect& r = dc.rect;
+    std::uint64_t fogged = 0;
+    for (int y = 0; y < r.h; ++y) {
+        for (int x = 0; x < r.w; ++x) {
+            const int i = y * r.w + x;
+            if (dc.id[i] == kNoPrimitive) continue;
+            const Primitive& p = primitives[dc.id[i]];
+            const int px = r.x0 + x, py = r.y0 + y;
+            const float c = fog_coordinate(fp, px, py, p.eval(p.z, px, py));
+            out.colour[i] = apply_fog(fp.fog, out.colour[i], fog_factor(fp.fog, c));
+            ++fogged;
+        }
+    }
+    return fogged;
+}
+
+void fog_run(const Primitive& p, int px0, int py, int n, const FogParams& fp, glm::vec4* colours) {
+    for (int j = 0; j < n; ++j) {
+        const float c = fog_coordinate(fp, px0 + j, py, p.eval(p.z, px0 + j, py));
+        colours[j] = apply_fog(fp.fog, colours[j], fog_factor(fp.fog, c));
+    }
+}
+
+}  // namespace tessera

@@ -1,0 +1,41 @@
+// Scene input, fog: a JSON fog object -> Fog (docs/scene-format.md, fog).
+#include "scene/fog_read.h"
+
+#include <fmt/format.h>
+
+#include "scene/scene_keys.h"
+
+namespace tessera {
+
+Fog read_fog(const scene_json::Value& v) {
+    v.expect_object(scene_keys::kFog);
+    Fog f;
+    if (const auto m = v.find("mode")) {
+        const auto mode = parse_fog_mode(m->string());
+        if (!mode)
+            m->fail(fmt::format("unknown fog mode {} (expected linear, exp or exp2)",
+                                scene_json::quote(m->string())));
+        f.mode = *mode;
+    }
+    if (const auto c = v.find("coordinate")) {
+        const auto coordinate = parse_fog_coordinate(c->string());
+        if (!coordinate)
+            c->fail(fmt::format("unknown fog coordinate {} (expected depth or distance)",
+                                scene_json::quote(c->string())));
+        f.coordinate = *coordinate;
+    }
+    f.start = scene_json::number_or(v, "start", f.start);
+    f.end = scene_json::number_or(v, "end", f.end);
+    f.density = scene_json::number_or(v, "density", f.density);
+    if (!(f.density >= 0.0f))
+        v["density"].fail(fmt::format("must be 0 or more, got {}", f.density));
+    // GL divides by end - start; tessera refuses the division by zero it would make.
+    if (f.mode == FogMode::Linear && !(f.end - f.start != 0.0f))
+        (v.has("end") ? v["end"] : v)
+            .fail(fmt::format("linear fog's end ({}) must differ from its start ({})", f.end,
+                              f.start));
+    if (const auto c = v.find("colour")) f.colour = c->rgb();
+    return f;
+}
+
+}  // namespace tessera

@@ -1,0 +1,147 @@
+// Tayra's buffers in the gallery. A colonnade receding into fog: two rows of columns and a
+// tessellated floor, lit per vertex, fading by OpenGL's exp2 fog towards the sky colour, which the
+// background shares, so that the far columns dissolve into it. A mirror masked by the stencil
+// buffer: the scene reflected in the mirror's plane appears only where the mirror is.
+#include "scene/gallery_buffers.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <memory>
+
+namespace tessera {
+
+GalleryScene fog_colonnade(int w, int h) {
+    Scene s;
+    s.width = w;
+    s.height = h;
+    const glm::vec3 sky{0.62f, 0.66f, 0.72f};
+    s.background = sky;
+    s.camera = look_at({0, 1.6f, 6.0f}, {0, 1.2f, -10.0f}, {0, 1, 0}, 45.0f, float(w) / float(h),
+                       0.5f, 100.0f);
+    Light ambient;
+    ambient.type = LightType::Ambient;
+    ambient.colour = {0.25f, 0.25f, 0.25f};
+    Light sun;
+    sun.type = LightType::Directional;
+    sun.direction = glm::normalize(glm::vec3(-0.6f, -1.0f, -0.4f));
+    sun.colour = {0.85f, 0.8f, 0.7f};
+    s.lights = {ambient, sun};
+    s.options.antialias = Antialias::ABuffer8;
+    Fog fog;
+    fog.mode = FogMode::Exp2;
+    fog.density = 0.08f;
+    fog.colour = sky;
+    s.fog = fog;
+
+    Material stone;
+    stone.name = "column";
+    stone.od = {0.85f, 0.78f, 0.66f};
+    s.materials.push_back(stone);
+    Material floor;
+    floor.name = "floor";
+    floor.od = {0.45f, 0.5f, 0.42f};
+    s.materials.push_back(floor);
+
+    auto column = std::make_shared<const Mesh>(make_cylinder(0.3f, 3.0f, 24, true));
+    for (int k = 0; k < 10; ++k)
+        for (const float x : {-1.8f, 1.8f}) {
+            const glm::mat4 t =
+                glm::translate(glm::mat4(1.0f), glm::vec3(x, 1.5f, 2.0f - 4.0f * float(k)));
+            s.objects.push_back({"column", column, t, 1});
+        }
+    const glm::mat4 ground = glm::rotate(glm::scale(glm::mat4(1.0f), {8, 1, 40}),
+                                         glm::radians(-90.0f), glm::vec3(1, 0, 0));
+    s.objects.push_back({"floor", std::make_shared<const Mesh>(make_plane(16, 80)), ground, 2});
+    return {"fog_colonnade", "fog: a colonnade fading into exp2 fog the colour of the sky", s};
+}
+
+GalleryScene stencil_mirror(int w, int h) {
+    Scene s;
+    s.width = w;
+    s.height = h;
+    s.background = {0.04f, 0.04f, 0.06f};
+    s.camera = look_at({2.6f, 1.9f, 4.2f}, {0, 0.8f, -1.0f}, {0, 1, 0}, 45.0f, float(w) / float(h),
+                       0.5f, 100.0f);
+    Light ambient;
+    ambient.type = LightType::Ambient;
+    ambient.colour = {0.2f, 0.2f, 0.2f};
+    Light key;
+    key.type = LightType::Point;
+    key.position = {-2.0f, 4.0f, 3.0f};
+    key.colour = {0.9f, 0.9f, 0.85f};
+    s.lights = {ambient, key};
+    s.options.antialias = Antialias::ABuffer8;
+
+    const auto material = [&](const char* name, glm::vec3 od, float ks) {
+        Material m;
+        m.name = name;
+        m.od = od;
+        m.ks = ks;
+        m.n = 30.0f;
+        s.materials.push_back(m);
+        return static_cast<std::uint32_t>(s.materials.size() - 1);
+    };
+    const std::uint32_t gold = material("gold", {0.9f, 0.65f, 0.2f}, 0.6f);
+    const std::uint32_t blue = material("blue", {0.2f, 0.35f, 0.9f}, 0.5f);
+    const std::uint32_t tiles = material("floor", {0.55f, 0.55f, 0.5f}, 0.0f);
+    const std::uint32_t wood = material("frame", {0.4f, 0.25f, 0.12f}, 0.1f);
+    const std::uint32_t glass = material("mirror", {0.8f, 0.8f, 0.8f}, 0.0f);
+    const auto add = [&](const char* name, Mesh mesh, glm::mat4 t, std::uint32_t m) {
+        s.objects.push_back({name, std::make_shared<const Mesh>(std::move(mesh)), t, m});
+    };
+    add("torus", make_torus(0.6f, 0.22f, 48, 24),
+        glm::rotate(glm::translate(glm::mat4(1.0f), {-0.3f, 0.9f, -0.4f}), glm::radians(60.0f),
+                    glm::vec3(1, 0.3f, 0)),
+        gold);
+    add("ball", make_sphere(0.45f, 24, 48), glm::translate(glm::mat4(1.0f), {1.1f, 0.45f, 0.6f}),
+        blue);
+    // The floor ends at the mirror's plane, z = -2.
+    add("floor", make_plane(12, 9),
+        glm::rotate(
+            glm::translate(glm::mat4(1.0f), {0, 0, 1.0f}) * glm::scale(glm::mat4(1.0f), {4, 1, 3}),
+            glm::radians(-90.0f), glm::vec3(1, 0, 0)),
+        tiles);
+    const glm::vec3 centre{0, 1.3f, -2.0f}, half{1.6f, 1.1f, 0};
+    add("mirror", make_plane(1, 1),
+        glm::scale(glm::translate(glm::mat4(1.0f), centre), {half.x, half.y, 1}), glass);
+    // The frame's bars meet without overlapping (no coplanar faces to tie in depth).
+    for (const float sx : {-1.0f, 1.0f}) {
+        add("frame", make_cube(1),
+            glm::scale(
+                glm::translate(glm::mat4(1.0f), centre + glm::vec3(sx * (half.x + 0.06f), 0, 0)),
+                {0.06f, half.y + 0.12f, 0.06f}),
+            wood);
+        add("frame", make_cube(1),
+            glm::scale(
+                glm::translate(glm::mat4(1.0f), centre + glm::vec3(0, sx * (half.y + 0.06f), 0)),
+                {half.x, 0.06f, 0.06f}),
+            wood);
+    }
+    // 1: the mirror into the stencil buffer alone (no colour, no depth); 2: the scene reflected in
+    // the plane z = -2, only where the stencil holds 1; 3: the scene itself, the mirror not drawn.
+    Pass mask;
+    mask.objects = {"mirror"};
+    mask.colour_write = false;
+    mask.depth_write = false;
+    Stencil mark;
+    mark.ref = 1;
+    mark.pass = StencilOp::Replace;
+    mask.stencil = mark;
+    Pass reflection;
+    reflection.objects = {"torus", "ball", "floor"};
+    reflection.transform = glm::translate(glm::mat4(1.0f), {0, 0, -2.0f}) *
+                           glm::scale(glm::mat4(1.0f), {1, 1, -1}) *
+                           glm::translate(glm::mat4(1.0f), {0, 0, 2.0f});
+    Stencil inside;
+    inside.func = StencilFunc::Equal;
+    inside.ref = 1;
+    reflection.stencil = inside;
+    Pass world;
+    world.objects = {"torus", "ball", "floor", "frame"};
+    s.passes = {mask, reflection, world};
+    return {"stencil_mirror",
+            "stencil: a mirror, its reflection drawn in a second pass only where a first pass "
+            "marked the stencil buffer",
+            s};
+}
+
+}  // namespace tessera
