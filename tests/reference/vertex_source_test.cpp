@@ -47,7 +47,8 @@ std::vector<Case> cases() {
         bool fixed_function = true;
         for (const Material& m : s.materials)
             fixed_function = fixed_function && m.model == LightingModel::Phong && !m.shading;
-        if (!fixed_function) continue;
+        // The reference draws passes from the client arrays only (reference_stencil.cpp).
+        if (!fixed_function || !s.passes.empty()) continue;
         out.push_back({"gallery:" + g.name, s, {}});
         // The per-primitive level of detail draws each triangle alone with its own level (not on
         // the checker plane: it crosses the eye plane, which the reference refuses).
