@@ -209,8 +209,16 @@ void geometry(const Object& object, Shading shading, const GeometryParams& gp, G
                 append_quad(quad, out.attributes[b].colour, line_source + l.source, out);
         }
         const float size = gp.materials[object.material].point_size;
+        const bool smooth = gp.materials[object.material].point_smooth;
         const auto point_source = line_source + static_cast<std::uint32_t>(mesh.lines.size());
+        ScreenQuad fan[kMaxSmoothPointQuads];
         for (const IndexPoint& p : s.points) {
+            if (smooth) {
+                const int n = smooth_point_setup(out.vertices[p.v], out.attributes[p.v], size, fan);
+                for (int k = 0; k < n; ++k)
+                    append_quad(fan[k], out.attributes[p.v].colour, point_source + p.source, out);
+                continue;
+            }
             point_setup(out.vertices[p.v], out.attributes[p.v], size, lp.rectangle, quad);
             append_quad(quad, out.attributes[p.v].colour, point_source + p.source, out);
         }

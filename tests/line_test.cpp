@@ -1,7 +1,8 @@
 // Line setup (raster/line_setup.h) checked against OpenGL's rules computed here: the
 // diamond-exit rule's half-open runs at exact pixel centres, strips drawing each column once,
-// widths, and the anti-aliased rectangle's coverage counted sample by sample in double; and the
-// scene keys' polylines, loops and points as the segments and points they stand for.
+// widths, and the anti-aliased rectangle's coverage counted sample by sample in double; smooth
+// points' covered area against the disc's; and the scene keys' polylines, loops and points as the
+// segments and points they stand for.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -10,8 +11,10 @@
 
 #include <gtest/gtest.h>
 
+#include "pixel_scene.h"
 #include "raster/coverage.h"
 #include "raster/line_setup.h"
+#include "raster/point_setup.h"
 #include "tessera/loaders.h"
 #include "tessera/tessera.h"
 #include "test_util.h"
@@ -197,6 +200,69 @@ TEST(LineScene, LinesLoopsAndPointsBecomeSegmentsAndPoints) {
     const Material& mat = s.materials[s.objects[0].material];
     EXPECT_EQ(mat.line_width, 2.5f);
     EXPECT_EQ(mat.point_size, 4.0f);
+}
+
+// A white smooth point on black under abuffer16, against the disc of diameter `size` (OpenGL's
+// smooth point) and the polygon's promised 1/32 pixel: the image's sum is the area its samples
+// cover, which lies within the disc shrunk and grown by that, by half a sample cell's diagonal
+// (each sample is the centre of a 1/4-pixel cell of the 4x4 grid) and the corners' 1/256-pixel
+// snapping; a pixel wholly inside the shrunk disc is white, one wholly outside the grown disc
+// black.
+TEST(Points, SmoothPointCoversTheDiscsArea) {
+    constexpr int w = 48, h = 40;
+    const glm::dvec2 centre{20.37, 17.81};  // window units, y up
+    for (const bool smooth : {true, false})
+        for (const float size : {3.0f, 7.5f, 12.0f, 25.0f}) {
+            Scene s = window_scene::pixel_scene(w, h);
+            s.options.antialias = Antialias::ABuffer16;
+            auto mesh = std::make_shared<Mesh>();
+            mesh->positions = {glm::vec3(glm::vec2(centre), 0.0f)};
+            mesh->colours = {glm::vec4(1.0f)};
+            mesh->points = {0};
+            Material m;
+            m.point_size = size;
+            m.point_smooth = smooth;
+            s.materials.push_back(m);
+            s.objects.push_back({"point", mesh, glm::mat4(1.0f), 1});
+            Renderer r;
+            FrameBuffer fb;
+            r.render(s, fb);
+            const double radius = 0.5 * size, slack = 1.0 / 32.0 + 1.0 / 128.0;
+            const double cell = 0.25 / std::sqrt(2.0);
+            const double lo = M_PI * std::pow(radius - slack - cell, 2.0);
+            const double hi = M_PI * std::pow(radius + slack + cell, 2.0);
+            double area = 0.0;
+            int wrong_pixels = 0;
+            for (int row = 0; row < h; ++row)
+                for (int x = 0; x < w; ++x) {
+                    const int v = fb.rgba[(std::size_t(row) * w + x) * 4];
+                    area += v / 255.0;
+                    // The pixel's nearest and farthest points from the centre.
+                    const double x0 = x, x1 = x + 1.0, y0 = h - row - 1.0, y1 = h - row;
+                    const double nx = std::clamp(centre.x, x0, x1) - centre.x;
+                    const double ny = std::clamp(centre.y, y0, y1) - centre.y;
+                    const double fx = std::max(std::abs(x0 - centre.x), std::abs(x1 - centre.x));
+                    const double fy = std::max(std::abs(y0 - centre.y), std::abs(y1 - centre.y));
+                    if (std::hypot(fx, fy) < radius - slack) wrong_pixels += v != 255;
+                    if (std::hypot(nx, ny) > radius + slack) wrong_pixels += v != 0;
+                }
+            SCOPED_TRACE(::testing::Message()
+                         << "size " << size << (smooth ? " smooth" : " square") << ": area " << area
+                         << ", bound [" << lo << ", " << hi << "]");
+            if (smooth) {
+                EXPECT_GE(area, lo);
+                EXPECT_LE(area, hi);
+                EXPECT_EQ(wrong_pixels, 0);
+            } else if (size > 5.0f) {
+                // The square is outside the bound (at 3 pixels the bound's slack is wider than
+                // the square's excess).
+                EXPECT_GT(area, hi);
+                EXPECT_GT(wrong_pixels, 0);
+            }
+            std::cout << "[points] " << (smooth ? "smooth" : "square") << " " << size << ": area "
+                      << area << " in [" << lo << ", " << hi << "], disc " << M_PI * size * size / 4
+                      << ", " << wrong_pixels << " pixels off\n";
+        }
 }
 
 }  // namespace

@@ -10,15 +10,15 @@
 
 #include <gtest/gtest.h>
 
+#include "pixel_scene.h"
 #include "raster/coverage.h"
 #include "raster/stencil.h"
-#include "stencil_scene.h"
 #include "test_util.h"
 
 namespace tessera {
 namespace {
 
-using namespace stencil_scene;
+using namespace window_scene;
 
 TEST(Stencil, ComparisonsAreGlStencilFunc) {
     for (int ref = 0; ref < 256; ref += 17)

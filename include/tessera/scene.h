@@ -70,6 +70,8 @@ struct Material {
     glm::vec3 emission{0.0f};
     float line_width = 1.0f;  // pixels, (0, 255]: OpenGL's glLineWidth (aliased: rounded, >= 1)
     float point_size = 1.0f;  // pixels, (0, 255]: OpenGL's glPointSize
+    // OpenGL's GL_POINT_SMOOTH: round points, discs of diameter point_size (docs/lines.md).
+    bool point_smooth = false;
     std::shared_ptr<const Texture> texture;  // none: untextured
     Sampler sampler;                         // how `texture` is filtered, wrapped and combined
     // The stencil test and operations its primitives meet (docs/stencil.md); none: no stencil

@@ -128,6 +128,7 @@ struct RasterMaterial {
     LightingMaterial lighting;     // for per-pixel lighting (Phong, Fast Phong)
     float line_width = 1.0f;       // pixels, for line setup
     float point_size = 1.0f;       // pixels, for point setup
+    bool point_smooth = false;     // round points (point_setup.h)
     DrawState state;
 };
 

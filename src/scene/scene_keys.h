@@ -79,13 +79,19 @@ inline constexpr std::array kMaterial{"name"sv,
                                       "transparency"sv,
                                       "line_width"sv,
                                       "point_size"sv,
+                                      "point_smooth"sv,
                                       "stencil"sv};
 // A material given inline in an object: the same without a name.
-inline constexpr std::array kInlineMaterial{
-    "ka"sv,           "kd"sv,         "ks"sv,         "n"sv,          "od"sv,
-    "os"sv,           "alpha"sv,      "texture"sv,    "shading"sv,    "lighting_model"sv,
-    "roughness"sv,    "f0"sv,         "ior"sv,        "smoothness"sv, "metalness"sv,
-    "transparency"sv, "line_width"sv, "point_size"sv, "stencil"sv};
+inline constexpr std::array kInlineMaterial{"ka"sv,           "kd"sv,
+                                            "ks"sv,           "n"sv,
+                                            "od"sv,           "os"sv,
+                                            "alpha"sv,        "texture"sv,
+                                            "shading"sv,      "lighting_model"sv,
+                                            "roughness"sv,    "f0"sv,
+                                            "ior"sv,          "smoothness"sv,
+                                            "metalness"sv,    "transparency"sv,
+                                            "line_width"sv,   "point_size"sv,
+                                            "point_smooth"sv, "stencil"sv};
 
 inline constexpr std::array kObject{"name"sv,       "mesh"sv,    "material"sv,
                                     "transforms"sv, "pattern"sv, "colour"sv};

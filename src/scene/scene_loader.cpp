@@ -381,6 +381,7 @@ class Loader {
         in_range("roughness", m.roughness, 0.0f, 1.0f, true);
         in_range("line_width", m.line_width, 0.0f, 255.0f, true);
         in_range("point_size", m.point_size, 0.0f, 255.0f, true);
+        m.point_smooth = scene_json::boolean_or(v, "point_smooth", m.point_smooth);
         if (v.find("f0") && v.find("ior")) v["f0"].fail("give f0 or ior, not both");
         if (const auto f = v.find("f0")) {
             const float f0 = f->number();

@@ -11,13 +11,13 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "../stencil_scene.h"
+#include "../pixel_scene.h"
 #include "differential.h"
 
 namespace tessera::reference {
 namespace {
 
-using namespace stencil_scene;
+using namespace window_scene;
 
 constexpr int kW = 96, kH = 72;
 constexpr StencilOp kOps[] = {StencilOp::Keep,     StencilOp::Zero,     StencilOp::Replace,

@@ -1,6 +1,7 @@
-// Scenes for the stencil tests (stencil_test.cpp, reference/stencil_reference_test.cpp): a
-// parallel camera whose window is the viewport, unlit rectangles at chosen depths, and passes
-// that show the stencil buffer's values as colours, one pass per value.
+// Scenes in window units for the stencil and point tests (stencil_test.cpp, line_test.cpp,
+// reference/stencil_reference_test.cpp): a parallel camera whose window is the viewport, unlit
+// rectangles at chosen depths, and passes that show the stencil buffer's values as colours, one
+// pass per value.
 #pragma once
 
 #include <memory>
@@ -9,7 +10,7 @@
 
 #include "tessera/tessera.h"
 
-namespace tessera::stencil_scene {
+namespace tessera::window_scene {
 
 // World (x, y) is window position (x, y) with y up, so image row h - 1 - floor(y); depth runs
 // from z = 4 (front) to z = -4 (back). One ambient light of 1: unlit colours show as they are.
@@ -82,4 +83,4 @@ inline void add_stencil_view(Scene& s, const std::vector<int>& values) {
     }
 }
 
-}  // namespace tessera::stencil_scene
+}  // namespace tessera::window_scene
