@@ -10,20 +10,8 @@ namespace tessera {
 Fog read_fog(const scene_json::Value& v) {
     v.expect_object(scene_keys::kFog);
     Fog f;
-    if (const auto m = v.find("mode")) {
-        const auto mode = parse_fog_mode(m->string());
-        if (!mode)
-            m->fail(fmt::format("unknown fog mode {} (expected linear, exp or exp2)",
-                                scene_json::quote(m->string())));
-        f.mode = *mode;
-    }
-    if (const auto c = v.find("coordinate")) {
-        const auto coordinate = parse_fog_coordinate(c->string());
-        if (!coordinate)
-            c->fail(fmt::format("unknown fog coordinate {} (expected depth or distance)",
-                                scene_json::quote(c->string())));
-        f.coordinate = *coordinate;
-    }
+    scene_json::enum_or(v, "mode", parse_fog_mode, f.mode, "linear, exp or exp2");
+    scene_json::enum_or(v, "coordinate", parse_fog_coordinate, f.coordinate, "depth or distance");
     f.start = scene_json::number_or(v, "start", f.start);
     f.end = scene_json::number_or(v, "end", f.end);
     f.density = scene_json::number_or(v, "density", f.density);

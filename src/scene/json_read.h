@@ -88,7 +88,25 @@ bool boolean_or(const Value& object, std::string_view key, bool fallback);
 // A power of two in [lo, hi]; the error lists the allowed values when they are few.
 int power_of_two_or(const Value& object, std::string_view key, int lo, int hi, int fallback);
 
+// An enum-valued key: `field` set from the name at obj[key] when present; an unknown name fails,
+// listing the `expected` ones.
+template <typename Parse, typename T>
+void enum_or(const Value& obj, std::string_view key, Parse parse, T& field,
+             std::string_view expected);
+
 // "a string", "an array", ...: the JSON type as a message names it.
 std::string_view type_name(const Json&);
+
+template <typename Parse, typename T>
+void enum_or(const Value& obj, std::string_view key, Parse parse, T& field,
+             std::string_view expected) {
+    const auto v = obj.find(key);
+    if (!v) return;
+    const auto parsed = parse(v->string());
+    if (!parsed)
+        v->fail("unknown value " + quote(v->string()) + " (expected " + std::string(expected) +
+                ")");
+    field = *parsed;
+}
 
 }  // namespace tessera::scene_json

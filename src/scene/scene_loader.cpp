@@ -52,19 +52,7 @@ float non_negative_or(const Value& obj, std::string_view key, float fallback) {
     return f;
 }
 
-// An enum-valued key: `field` set from the name at obj[key] when present; an unknown name fails,
-// listing the `expected` ones.
-template <typename Parse, typename T>
-void enum_or(const Value& obj, std::string_view key, Parse parse, T& field,
-             std::string_view expected) {
-    const auto v = obj.find(key);
-    if (!v) return;
-    const auto parsed = parse(v->string());
-    if (!parsed)
-        v->fail(fmt::format("unknown value {} (expected {})", scene_json::quote(v->string()),
-                            expected));
-    field = *parsed;
-}
+using scene_json::enum_or;
 
 // Lengths and cross products of finite float vectors, in double: |[1e20, 0, 0]|^2 overflows
 // float, and with it every test of a direction made in float.

@@ -11,18 +11,6 @@ namespace {
 
 using scene_json::Value;
 
-template <typename Parse, typename T>
-void name_or(const Value& obj, std::string_view key, Parse parse, T& field,
-             std::string_view expected) {
-    const auto v = obj.find(key);
-    if (!v) return;
-    const auto parsed = parse(v->string());
-    if (!parsed)
-        v->fail(fmt::format("unknown value {} (expected {})", scene_json::quote(v->string()),
-                            expected));
-    field = *parsed;
-}
-
 constexpr std::string_view kFuncs =
     "never, less, lequal, greater, gequal, equal, notequal or always";
 constexpr std::string_view kOps = "keep, zero, replace, incr, incr_wrap, decr, decr_wrap or invert";
@@ -32,16 +20,16 @@ constexpr std::string_view kOps = "keep, zero, replace, incr, incr_wrap, decr, d
 Stencil read_stencil(const Value& v) {
     v.expect_object(scene_keys::kStencil);
     Stencil s;
-    name_or(v, "func", parse_stencil_func, s.func, kFuncs);
+    scene_json::enum_or(v, "func", parse_stencil_func, s.func, kFuncs);
     const auto byte = [&](std::string_view key, std::uint8_t fallback) {
         return static_cast<std::uint8_t>(scene_json::integer_or(v, key, 0, 255, fallback));
     };
     s.ref = byte("ref", s.ref);
     s.read_mask = byte("read_mask", s.read_mask);
     s.write_mask = byte("write_mask", s.write_mask);
-    name_or(v, "fail", parse_stencil_op, s.fail, kOps);
-    name_or(v, "depth_fail", parse_stencil_op, s.depth_fail, kOps);
-    name_or(v, "pass", parse_stencil_op, s.pass, kOps);
+    scene_json::enum_or(v, "fail", parse_stencil_op, s.fail, kOps);
+    scene_json::enum_or(v, "depth_fail", parse_stencil_op, s.depth_fail, kOps);
+    scene_json::enum_or(v, "pass", parse_stencil_op, s.pass, kOps);
     return s;
 }
 
@@ -54,12 +42,10 @@ Pass read_pass(const Value& v) {
     if (const auto t = v.find("transforms")) p.transform = read_transforms(*t);
     p.colour_write = scene_json::boolean_or(v, "colour_write", p.colour_write);
     p.depth_write = scene_json::boolean_or(v, "depth_write", p.depth_write);
-    if (const auto f = v.find("depth_func")) {
-        const auto parsed = parse_depth_func(f->string());
-        if (!parsed)
-            f->fail(fmt::format("unknown value {} (expected {})", scene_json::quote(f->string()),
-                                kFuncs));
-        p.depth_func = *parsed;
+    if (v.has("depth_func")) {
+        DepthFunc f = DepthFunc::Less;
+        scene_json::enum_or(v, "depth_func", parse_depth_func, f, kFuncs);
+        p.depth_func = f;
     }
     if (const auto s = v.find("stencil")) p.stencil = read_stencil(*s);
     p.clear_depth = scene_json::boolean_or(v, "clear_depth", p.clear_depth);
