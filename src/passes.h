@@ -11,7 +11,8 @@
 
 namespace tessera {
 
-// The drawn scene of a scene with passes; `material_pass[i]` is the pass of its material i.
+// The drawn scene of a scene with passes or rectangles (rect_overlay.h, after every pass);
+// `material_pass[i]` is the pass of its material i.
 Scene expand_passes(const Scene& scene, std::vector<int>& material_pass);
 
 }  // namespace tessera

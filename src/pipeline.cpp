@@ -308,7 +308,8 @@ Stats render_frame(const Scene& retained, const RenderOutputs& outputs, FrameMem
     // material); without, the scene itself, every material in the one pass.
     std::optional<Scene> drawn;
     std::vector<int> material_pass(retained.materials.size(), 0);
-    if (!retained.passes.empty()) drawn = expand_passes(retained, material_pass);
+    if (!retained.passes.empty() || !retained.rects.empty())
+        drawn = expand_passes(retained, material_pass);
     const Scene& scene = drawn ? *drawn : retained;
     const auto start = std::chrono::steady_clock::now();
     const Options& opt = scene.options;

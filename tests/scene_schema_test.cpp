@@ -67,6 +67,7 @@ TEST(SceneSchemaTest, KeysMatchTheLoader) {
         {"/$defs/fog", set_of(keys::kFog)},
         {"/$defs/stencil", set_of(keys::kStencil)},
         {"/$defs/pass", set_of(keys::kPass)},
+        {"/$defs/rect", set_of(keys::kRect)},
     };
     for (const auto& [pointer, key_set] : expected) {
         SCOPED_TRACE(pointer);

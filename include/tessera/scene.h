@@ -129,6 +129,18 @@ struct Object {
     std::uint32_t material = 0;  // index into Scene::materials
 };
 
+// A rectangle overlaid on the image (Tayra's rectangles, thesis section 1.13.3): a screen-space
+// fill or textured blit, drawn after every object, on top of them or depth-tested at a window
+// depth of its own (docs/rects.md).
+struct ScreenRect {
+    glm::vec2 position{0.0f};  // its top-left corner, pixels from the image's top-left corner
+    glm::vec2 size{1.0f};      // pixels, > 0
+    glm::vec3 colour{1.0f};    // RGB in [0,1]; modulates the texture as the sampler's mode says
+    std::shared_ptr<const Texture> texture;  // none: a fill; else (0,0) at its bottom-left
+    Sampler sampler;
+    std::optional<float> depth;  // window depth in [0,1], depth-tested; none: on top
+};
+
 struct Scene {
     int width = 640;
     int height = 480;
@@ -142,6 +154,7 @@ struct Scene {
     // Drawn in order, each over the objects it names, all of them in a chunk before the next
     // chunk; none: one pass of every object with the options' depth function.
     std::vector<Pass> passes;
+    std::vector<ScreenRect> rects;  // in order, after every pass
 };
 
 // Throws tessera::Error if anything is inconsistent: an index out of range, NaN or infinite

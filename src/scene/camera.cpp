@@ -83,7 +83,23 @@ bool transparent(const Scene& s, const Object& o) {
 // Passes name objects of the scene; the stencil stage draws opaque primitives (transparent ones
 // are resolved after every pass: docs/stencil.md) in tessera's own chunks.
 void validate_passes(const Scene& s, const std::string& where) {
-    bool stencil = !s.passes.empty();
+    for (std::size_t i = 0; i < s.rects.size(); ++i) {
+        const ScreenRect& r = s.rects[i];
+        const auto rw = [&] { return fmt::format("{}: rects[{}]", where, i); };
+        require(finite(r.position) && finite(r.size) && finite(r.colour) &&
+                    (!r.depth || finite(*r.depth)),
+                rw, [] { return "has a number that is not finite"; });
+        require(r.size.x > 0 && r.size.y > 0, rw, [] { return "size must be > 0"; });
+        require(std::abs(r.position.x) <= kMaxViewport && std::abs(r.position.y) <= kMaxViewport &&
+                    r.size.x <= 2 * kMaxViewport && r.size.y <= 2 * kMaxViewport,
+                rw, [] { return "lies too far outside the viewport"; });
+        require(glm::all(glm::greaterThanEqual(r.colour, glm::vec3(0.0f))) &&
+                    glm::all(glm::lessThanEqual(r.colour, glm::vec3(1.0f))),
+                rw, [] { return "colour components must lie in [0, 1]"; });
+        require(!r.depth || (*r.depth >= 0.0f && *r.depth <= 1.0f), rw,
+                [] { return "depth must lie in [0, 1]"; });
+    }
+    bool stencil = !s.passes.empty() || !s.rects.empty();
     require(s.passes.size() <= kMaxPasses, where, [&] {
         return fmt::format("{} passes, more than the limit of {}", s.passes.size(), kMaxPasses);
     });
@@ -99,15 +115,17 @@ void validate_passes(const Scene& s, const std::string& where) {
     for (const Material& m : s.materials) stencil = stencil || m.stencil.has_value();
     if (!stencil) return;
     require(s.options.organisation == Organisation::Tessera, where, [&] {
-        return fmt::format("organisation {} has no stencil stage (passes, stencil): use tessera",
-                           to_string(s.options.organisation));
+        return fmt::format(
+            "organisation {} has no stencil stage (passes, rects, stencil): use tessera",
+            to_string(s.options.organisation));
     });
     for (const Object& o : s.objects) {
         if (o.material >= s.materials.size() || !o.mesh) continue;  // reported below
-        const bool in_pass = !s.passes.empty();
+        const bool in_pass = !s.passes.empty() || !s.rects.empty();
         require(!((in_pass || s.materials[o.material].stencil) && transparent(s, o)), where, [&] {
             return fmt::format(
-                "object '{}' is transparent: passes and the stencil test draw opaque objects",
+                "object '{}' is transparent: passes, rects and the stencil test draw opaque "
+                "objects",
                 o.name);
         });
     }

@@ -15,6 +15,7 @@ void validate_fixed_support(const Scene& s, const std::string& where) {
     if (s.options.counters) refuse("counters (the instrumented model counts the float stages)");
     if (s.fog) refuse("fog (the golden model's stages end at texture mapping)");
     if (!s.passes.empty()) refuse("passes (the golden model has no stencil stage)");
+    if (!s.rects.empty()) refuse("rects (drawn in passes of their own)");
     for (std::size_t i = 0; i < s.materials.size(); ++i)
         if (s.materials[i].stencil)
             refuse(fmt::format("the stencil test (materials[{}]; no stencil stage)", i));

@@ -14,7 +14,10 @@ using std::string_view_literals::operator""sv;
 
 inline constexpr std::array kTop{"viewport"sv,  "camera"sv,  "lights"sv,  "textures"sv,
                                  "materials"sv, "objects"sv, "options"sv, "animation"sv,
-                                 "fog"sv,       "passes"sv};
+                                 "fog"sv,       "passes"sv,  "rects"sv};
+
+// A screen rectangle overlaid on the image (tessera/scene.h's ScreenRect).
+inline constexpr std::array kRect{"position"sv, "size"sv, "colour"sv, "texture"sv, "depth"sv};
 
 // The stencil test of a material or pass, and one pass (tessera/stencil.h).
 inline constexpr std::array kStencil{"func"sv, "ref"sv,        "read_mask"sv, "write_mask"sv,

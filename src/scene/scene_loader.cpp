@@ -83,6 +83,8 @@ class Loader {
         if (const auto v = root.find("passes"))
             for (std::size_t i = 0; i < v->array_size(); ++i)
                 scene_.passes.push_back(read_pass(v->at(i)));
+        if (const auto v = root.find("rects"))
+            for (std::size_t i = 0; i < v->array_size(); ++i) read_rect(v->at(i));
         for (std::size_t i = 0; i < n; ++i) read_object(objects.at(i), i);
         // Checked here so that a bad animation is refused with the scene; load_animation reads it.
         if (const auto v = root.find("animation")) {
@@ -329,6 +331,29 @@ class Loader {
         if (!(s.min_lod <= s.max_lod))
             v.fail(fmt::format("min_lod ({}) must not exceed max_lod ({})", s.min_lod, s.max_lod));
         s.max_anisotropy = scene_json::integer_or(v, "max_anisotropy", 1, 16, s.max_anisotropy);
+    }
+
+    // A screen rectangle (docs/rects.md): pixels, a colour or a texture of "textures", a depth.
+    void read_rect(const Value& v) {
+        v.expect_object(keys::kRect);
+        ScreenRect r;
+        r.position = v["position"].vec2();
+        r.size = v["size"].vec2();
+        if (!(r.size.x > 0.0f && r.size.y > 0.0f)) v["size"].fail("must be > 0 both ways");
+        if (const auto c = v.find("colour")) r.colour = c->rgb();
+        if (const auto t = v.find("texture")) {
+            const auto it = textures_.find(t->string());
+            if (it == textures_.end())
+                t->fail(fmt::format("unknown texture {}", scene_json::quote(t->string())));
+            r.texture = it->second.texture;
+            r.sampler = it->second.sampler;
+        }
+        if (const auto d = v.find("depth")) {
+            r.depth = d->number();
+            if (!(*r.depth >= 0.0f && *r.depth <= 1.0f))
+                d->fail(fmt::format("must lie in [0, 1], got {}", *r.depth));
+        }
+        scene_.rects.push_back(r);
     }
 
     void read_material_fields(const Value& v, Material& m) {

@@ -327,13 +327,17 @@ void ReferenceRenderer::Impl::bind(const Scene& scene, std::size_t k, VertexSour
             light_colours(1.0f, 1.0f);
         }
     }
-    const bool textured = m.texture && m.sampler.mode != TextureMode::Off;
-    if (!textured) {
+    bind_texture(m.texture, m.sampler);
+}
+
+// The texture and its sampler as GL texture state, or texturing off.
+void ReferenceRenderer::Impl::bind_texture(const std::shared_ptr<const Texture>& texture,
+                                           const Sampler& sm) {
+    if (!texture || sm.mode == TextureMode::Off) {
         glDisable(GL_TEXTURE_2D);
         return;
     }
-    const Sampler& sm = m.sampler;
-    glBindTexture(GL_TEXTURE_2D, texture_object(m.texture));
+    glBindTexture(GL_TEXTURE_2D, texture_object(texture));
     GLint min_filter = GL_LINEAR_MIPMAP_LINEAR, mag_filter = GL_LINEAR;
     if (sm.filter == TextureFilter::Nearest) {
         min_filter = GL_NEAREST_MIPMAP_NEAREST;
@@ -462,6 +466,7 @@ void ReferenceRenderer::Impl::draw(const Scene& scene, const ReferenceOptions& o
         }
     }
     end_passes(scene.options.depth_func);
+    draw_rects(scene);
     if (any_transparent) {
         if (options.transparency == Transparency::Layers) {
             draw_layers(scene);

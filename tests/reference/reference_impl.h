@@ -188,6 +188,9 @@ struct ReferenceRenderer::Impl {
     void light_colours(float sa, float sd) const;
     // Object k's state (modelview, lighting, material, texture) and its vertex arrays from `from`.
     void bind(const Scene& scene, std::size_t k, VertexSource from);
+    void bind_texture(const std::shared_ptr<const Texture>& texture, const Sampler& sampler);
+    // The scene's rectangles after everything else (reference_stencil.cpp).
+    void draw_rects(const Scene& scene);
     const glm::vec4* vertex_colours(const Scene& scene, const Object& obj,
                                     std::vector<glm::vec4>& scratch) const;
     void bind_arrays(const Scene& scene, std::size_t k, VertexSource from);
