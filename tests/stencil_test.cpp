@@ -201,6 +201,27 @@ TEST(Stencil, PassClearsDepth) {
         "clear_depth");
 }
 
+// A stencil test that always passes and keeps changes nothing: the stencil stage's coverage and
+// depths are the vector depth check's, bit for bit, with and without anti-aliasing.
+TEST(Stencil, AlwaysKeepIsTheImageWithoutStencil) {
+    for (const char* name : {"fig5_2_cone", "spheres", "lines_wireframe"})
+        for (const Antialias aa : {Antialias::None, Antialias::ABuffer8}) {
+            Scene s;
+            for (GalleryScene& g : gallery(120, 90))
+                if (g.name == name) s = g.scene;
+            ASSERT_FALSE(s.objects.empty()) << name;
+            s.options.antialias = aa;
+            Renderer r;
+            FrameBuffer plain, stenciled;
+            r.render(s, plain);
+            for (Material& m : s.materials) m.stencil = Stencil{};
+            const Stats& st = r.render(s, stenciled);
+            EXPECT_GT(st.samples_stencil_tested, 0u);
+            EXPECT_EQ(plain.rgba, stenciled.rgba) << name << " " << to_string(aa);
+            EXPECT_EQ(plain.depth, stenciled.depth) << name << " " << to_string(aa);
+        }
+}
+
 TEST(Stencil, SceneKeysAreReadAndBadOnesRefused) {
     const std::string objects =
         "\"objects\": [{\"name\": \"a\", \"mesh\": {\"generator\": \"cube\"}, \"material\": "

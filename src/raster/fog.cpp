@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/enum_names.h"
+#include "core/limits.h"
 
 namespace tessera {
 namespace {
@@ -26,11 +27,16 @@ std::optional<FogCoordinate> parse_fog_coordinate(std::string_view s) {
 float fog_coordinate(const FogParams& fp, int px, int py, float depth) {
     // In double: the window-to-VRC map is projective, and near the back plane a float inverse
     // would lose more than the depth's own 2^-24 (docs/fog.md, the error model).
-    const glm::dvec4 v = fp.window_to_vrc * glm::dvec4(px + 0.5, py + 0.5, double(depth), 1.0);
-    const glm::dvec3 p = glm::dvec3(v) / v.w;
-    if (fp.fog.coordinate == FogCoordinate::Distance)
-        return static_cast<float>(glm::length(p - fp.eye));
-    return static_cast<float>(std::abs(fp.eye.z - p.z));
+    const glm::dvec4 q(px + 0.5, py + 0.5, double(depth), 1.0);
+    const glm::dmat4& m = fp.window_to_vrc;
+    if (fp.fog.coordinate == FogCoordinate::Distance) {
+        const glm::dvec4 v = m * q;
+        return static_cast<float>(glm::length(glm::dvec3(v) / v.w - fp.eye));
+    }
+    // |z| needs only the point's n and w (glm is column-major: m[column][row]).
+    const double n = m[0][2] * q.x + m[1][2] * q.y + m[2][2] * q.z + m[3][2];
+    const double w = m[0][3] * q.x + m[1][3] * q.y + m[2][3] * q.z + m[3][3];
+    return static_cast<float>(std::abs(fp.eye.z - n / w));
 }
 
 float fog_factor(const Fog& fog, float c) {
@@ -51,14 +57,21 @@ std::uint64_t fog_chunk(const DepthChunk& dc, const Primitive* primitives, const
                         ColourChunk& out) {
     const ChunkRect& r = dc.rect;
     std::uint64_t fogged = 0;
+    float c[kMaxChunkSize];
     for (int y = 0; y < r.h; ++y) {
+        const int py = r.y0 + y;
+        const std::uint32_t* ids = dc.id + y * r.w;
+        // The coordinates first, then the factors and the blend: two loops the compiler can
+        // keep tight (fog_coordinate's arithmetic, pixel for pixel, so the same bits).
         for (int x = 0; x < r.w; ++x) {
-            const int i = y * r.w + x;
-            if (dc.id[i] == kNoPrimitive) continue;
-            const Primitive& p = primitives[dc.id[i]];
-            const int px = r.x0 + x, py = r.y0 + y;
-            const float c = fog_coordinate(fp, px, py, p.eval(p.z, px, py));
-            out.colour[i] = apply_fog(fp.fog, out.colour[i], fog_factor(fp.fog, c));
+            if (ids[x] == kNoPrimitive) continue;
+            const Primitive& p = primitives[ids[x]];
+            c[x] = fog_coordinate(fp, r.x0 + x, py, p.eval(p.z, r.x0 + x, py));
+        }
+        glm::vec4* colour = out.colour + y * r.w;
+        for (int x = 0; x < r.w; ++x) {
+            if (ids[x] == kNoPrimitive) continue;
+            colour[x] = apply_fog(fp.fog, colour[x], fog_factor(fp.fog, c[x]));
             ++fogged;
         }
     }
