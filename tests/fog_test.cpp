@@ -156,6 +156,11 @@ TEST(Fog, CountsTheFoggedPixels) {
     Renderer r;
     FrameBuffer fb;
     EXPECT_EQ(r.render(s, fb).pixels_fogged, std::uint64_t{kW} * kH);
+    // Anti-aliased: each (primitive, pixel) colour shaded is fogged once, edge pixels' several.
+    s.options.antialias = Antialias::ABuffer8;
+    const Stats& st = r.render(s, fb);
+    EXPECT_EQ(st.pixels_fogged, st.pixels_shaded);
+    EXPECT_GT(st.pixels_fogged, std::uint64_t{kW} * kH);
     s.fog.reset();
     EXPECT_EQ(r.render(s, fb).pixels_fogged, 0u);
 }

@@ -26,11 +26,13 @@ struct ShadeCounters {
     std::uint64_t shaded = 0;            // (primitive, pixel) colours computed: visible ones only
     std::uint64_t fragments_shaded = 0;  // of those, transparent fragments
     std::uint64_t lit_per_pixel = 0;     // of those, lit per pixel (Phong, Fast Phong)
+    std::uint64_t fogged = 0;            // of those, fogged (the fragment path fogs as it shades)
 
     ShadeCounters& operator+=(const ShadeCounters& o) {
         shaded += o.shaded;
         fragments_shaded += o.fragments_shaded;
         lit_per_pixel += o.lit_per_pixel;
+        fogged += o.fogged;
         return *this;
     }
 };

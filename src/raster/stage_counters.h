@@ -21,6 +21,7 @@ inline void add_shade_counters(const ShadeCounters& c, Stats& st) {
     st.pixels_shaded += c.shaded;
     st.fragments_shaded += c.fragments_shaded;
     st.pixels_lit_per_pixel += c.lit_per_pixel;
+    st.pixels_fogged += c.fogged;
 }
 
 inline void add_depth_counters(const DepthCheckCounters& c, Stats& st) {

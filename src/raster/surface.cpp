@@ -41,10 +41,12 @@ void surface_run(const Primitive& p, std::uint32_t id, int px0, int py, int n,
 
 namespace {
 
-void count(const Primitive& p, std::uint64_t n, bool fragments, ShadeCounters& counters) {
+void count(const Primitive& p, std::uint64_t n, bool fragments, const ShadingContext& ctx,
+           ShadeCounters& counters) {
     counters.shaded += n;
     counters.fragments_shaded += fragments ? n : 0u;
     counters.lit_per_pixel += p.lit != PixelLit::None ? n : 0u;
+    counters.fogged += ctx.fog ? n : 0u;
 }
 
 }  // namespace
@@ -75,7 +77,7 @@ void shade_fragments(FragmentPool& pool, const ChunkRect& rect,
             g.colour = colours[k - i];
             g.shaded = true;
         }
-        count(p, static_cast<std::uint64_t>(end - i), true, counters);
+        count(p, static_cast<std::uint64_t>(end - i), true, ctx, counters);
         i = end;
     }
 }
@@ -99,7 +101,7 @@ void shade_surfaces(const DepthChunk& dc, const ChunkRect& region, const std::ui
             } else if (id != kMixedSurface) {
                 const Primitive& p = primitives[id];
                 surface_run(p, id, r.x0 + x, r.y0 + y, end - x, ctx, samples, out + x);
-                count(p, static_cast<std::uint64_t>(end - x), false, counters);
+                count(p, static_cast<std::uint64_t>(end - x), false, ctx, counters);
             } else {
                 for (int k = x; k < end; ++k) {
                     const int pixel = y * r.w + k;
@@ -118,7 +120,7 @@ void shade_surfaces(const DepthChunk& dc, const ChunkRect& region, const std::ui
                         }
                         const Primitive& p = primitives[sid[s]];
                         sc[s] = surface_colour(p, sid[s], r.x0 + k, r.y0 + y, ctx, samples);
-                        count(p, 1, false, counters);
+                        count(p, 1, false, ctx, counters);
                     }
                 }
             }
@@ -132,7 +134,7 @@ void FragmentShader::operator()(Fragment& f, int px, int py) {
     const Primitive& p = primitives_[f.prim];
     f.colour = surface_colour(p, f.prim, px, py, ctx_, samples_);
     f.shaded = true;
-    count(p, 1, true, counters_);
+    count(p, 1, true, ctx_, counters_);
 }
 
 }  // namespace tessera
