@@ -74,6 +74,10 @@ DrawState draw_state(const Scene& scene, const Material& m, int pass) {
     }
     d.stencil_test = stencil.has_value();
     if (stencil) d.stencil = *stencil;
+    if (m.line_stipple) {
+        d.stipple_factor = m.line_stipple->factor;
+        d.stipple_pattern = m.line_stipple->pattern;
+    }
     return d;
 }
 
@@ -82,7 +86,7 @@ DrawState draw_state(const Scene& scene, const Material& m, int pass) {
 bool needs_stencil_stage(const Scene& scene) {
     if (!scene.passes.empty()) return true;
     for (const Material& m : scene.materials)
-        if (m.stencil) return true;
+        if (m.stencil || m.line_stipple) return true;
     return false;
 }
 

@@ -28,8 +28,8 @@ LightingMaterial lighting_material(const Material& m);
 void raster_materials(const Scene& scene, const std::vector<int>& material_pass,
                       std::vector<RasterMaterial>& out);
 
-// Whether the frame's depth check needs the stencil stage: a material with a stencil test, or
-// passes.
+// Whether the frame's depth check needs the stencil stage: a material with a stencil test or a
+// line stipple, or passes.
 bool needs_stencil_stage(const Scene& scene);
 
 // The raster half's parameters; `shading` is left for the caller, who owns the per-primitive

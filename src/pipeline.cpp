@@ -76,6 +76,8 @@ struct FrameMemory {
     // What each primitive stands for in the scene, indexed like them; sized only in frames that
     // ask for outputs besides colour.
     FrameArray<PrimitiveSource> sources;
+    // Beside the primitives in frames with stippled lines.
+    FrameArray<LineStippleStart> stipple_starts;
     std::vector<SpecularTable> specular_tables;  // by material; filled for Fast Phong materials
     std::vector<SliceBins> slices;               // bins, one set per slice of primitives
     std::vector<RasterMaterial> materials;       // the scene's, in the stages' form
@@ -202,11 +204,17 @@ void geometry(const Object& object, Shading shading, const GeometryParams& gp, G
         out.quads_from = out.triangles.size();
         ScreenQuad quad;
         const auto line_source = static_cast<std::uint32_t>(nt);
+        const bool stippled = gp.materials[object.material].state.stipple_factor > 0;
         for (const IndexLine& l : s.lines) {
             const std::uint32_t a = l.v[0], b = l.v[1];
-            if (line_setup(out.vertices[a], out.attributes[a], out.vertices[b], out.attributes[b],
-                           lp, quad))
-                append_quad(quad, out.attributes[b].colour, line_source + l.source, out);
+            if (!line_setup(out.vertices[a], out.attributes[a], out.vertices[b], out.attributes[b],
+                            lp, quad))
+                continue;
+            append_quad(quad, out.attributes[b].colour, line_source + l.source, out);
+            if (stippled) {
+                const LineStippleStart st = line_stipple_start(out.vertices[a], out.vertices[b]);
+                out.stipple_starts.insert(out.stipple_starts.end(), {st, st});
+            }
         }
         const float size = gp.materials[object.material].point_size;
         const bool smooth = gp.materials[object.material].point_smooth;
@@ -230,7 +238,7 @@ void geometry(const Object& object, Shading shading, const GeometryParams& gp, G
 // else empty.
 void setup_and_bin(FrameMemory& m, const SetupParams& params, const ChunkGrid& grid,
                    std::span<const Object> objects, std::size_t begin, std::size_t end,
-                   bool count_work, SliceBins& bins, Stats& st) {
+                   bool count_work, bool stippled, SliceBins& bins, Stats& st) {
     bins.clear();
     auto obj = std::upper_bound(m.first_triangle.begin(), m.first_triangle.end(), begin) - 1;
     std::size_t o = static_cast<std::size_t>(obj - m.first_triangle.begin());
@@ -262,6 +270,15 @@ void setup_and_bin(FrameMemory& m, const SetupParams& params, const ChunkGrid& g
                 const std::uint32_t tri = m.objects[o].sources[g - m.first_triangle[o]];
                 m.sources[id] = {static_cast<std::uint32_t>(o + 1), tri + 1,
                                  world_face_normal(*objects[o].mesh, tri, objects[o].transform)};
+            }
+            if (stippled) {
+                const GeometryOutput& go = m.objects[o];
+                const std::size_t k = g - m.first_triangle[o];
+                m.stipple_starts[id] = go.quads_from != GeometryOutput::kNoQuads &&
+                                               k >= go.quads_from &&
+                                               k - go.quads_from < go.stipple_starts.size()
+                                           ? go.stipple_starts[k - go.quads_from]
+                                           : kNoStipple;
             }
             ++id;
             st.bin_entries += static_cast<std::uint64_t>(entries);
@@ -386,6 +403,13 @@ Stats render_frame(const Scene& retained, const RenderOutputs& outputs, FrameMem
             const std::size_t n = m.first_triangle.back();
             m.primitives.ensure(n);
             prepare_pixel_lighting(m, scene, n);
+            const bool stippled =
+                std::any_of(m.materials.begin(), m.materials.end(),
+                            [](const RasterMaterial& r) { return r.state.stipple_factor > 0; });
+            if (stippled) {
+                m.stipple_starts.ensure(n);
+                rp.stipple_starts = m.stipple_starts.span();
+            }
             if (outputs.any()) {
                 m.sources.ensure(n);
                 output_target.primitives = m.primitives.span().data();
@@ -408,7 +432,7 @@ Stats render_frame(const Scene& retained, const RenderOutputs& outputs, FrameMem
             while (m.slices.size() < slices) m.slices.emplace_back(&m.heap);
             tbb::parallel_for(std::size_t{0}, slices, [&](std::size_t s) {
                 setup_and_bin(m, sp, rp.grid, source_objects, n * s / slices, n * (s + 1) / slices,
-                              rp.count_work, m.slices[s], m.stats.local());
+                              rp.count_work, stippled, m.slices[s], m.stats.local());
             });
         }
         // Rasterization half, per chunk.

@@ -29,6 +29,16 @@ struct ScreenVertex {
     float inv_w;  // 1/w, for perspective-correct interpolation
 };
 
+// Where a stippled segment's fragment count starts (raster/stencil.h): the major axis (0 x, 1 y;
+// -1 for a primitive that is no stippled segment), its first vertex's coordinate on it (pixels,
+// the image's frame) and the direction it runs (+1, -1). Beside the primitives, indexed like them.
+struct LineStippleStart {
+    float start;
+    std::int8_t axis;
+    std::int8_t dir;
+};
+inline constexpr LineStippleStart kNoStipple{0.0f, -1, 1};
+
 // Three indices into an object's screen vertices, as the mesh wound them.
 struct IndexTriangle {
     std::uint32_t v[3];
@@ -41,7 +51,8 @@ struct GeometryOutput {
           attributes(FrameAllocator<VertexAttributes>(heap)),
           triangles(FrameAllocator<IndexTriangle>(heap)),
           face_colours(FrameAllocator<glm::vec4>(heap)),
-          sources(FrameAllocator<std::uint32_t>(heap)) {}
+          sources(FrameAllocator<std::uint32_t>(heap)),
+          stipple_starts(FrameAllocator<LineStippleStart>(heap)) {}
 
     FrameVector<ScreenVertex> vertices;
     FrameVector<VertexAttributes> attributes;  // one per vertex
@@ -51,6 +62,9 @@ struct GeometryOutput {
     // clipped piece of), for the outputs that name triangles; else empty.
     FrameVector<std::uint32_t> sources;
     bool record_sources = false;
+    // With a stippled material: one per triangle from quads_from on, for its segment (points'
+    // quads after the segments' have none); else empty.
+    FrameVector<LineStippleStart> stipple_starts;
     // The triangles from here on are lines' and points' quads (raster/line_setup.h): never culled,
     // since a line has no facing.
     std::size_t quads_from = kNoQuads;
@@ -64,6 +78,7 @@ struct GeometryOutput {
         triangles.clear();
         face_colours.clear();
         sources.clear();
+        stipple_starts.clear();
         quads_from = kNoQuads;
     }
 };

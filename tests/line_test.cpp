@@ -265,5 +265,58 @@ TEST(Points, SmoothPointCoversTheDiscsArea) {
         }
 }
 
+// Line stipple: a stippled segment draws exactly the solid segment's pixels whose fragment index
+// i (the pixel centre's distance from the first vertex along the major axis, rounded, as llvmpipe
+// counts) has bit (i / factor) mod 16 of the pattern set; every slope, both directions, with and
+// without anti-aliasing.
+TEST(LineStipple, DrawsTheSolidLinesPixelsThePatternKeeps) {
+    constexpr int w = 96, h = 72;
+    const glm::vec2 ends[][2] = {{{5.3f, 30.55f}, {90.8f, 30.55f}},   // x-major, rightwards
+                                 {{88.3f, 12.2f}, {7.6f, 40.9f}},     // x-major, leftwards
+                                 {{40.3f, 3.45f}, {52.8f, 69.7f}},    // y-major, up (y up)
+                                 {{20.45f, 66.3f}, {20.45f, 4.8f}}};  // y-major, down
+    const std::pair<int, std::uint16_t> stipples[] = {{1, 0x00ff}, {3, 0x1c47}, {2, 0xaaaa}};
+    for (const Antialias aa : {Antialias::None, Antialias::ABuffer8})
+        for (const auto& end : ends)
+            for (const auto& [factor, pattern] : stipples) {
+                const auto render = [&](bool stippled) {
+                    Scene s = window_scene::pixel_scene(w, h);
+                    s.options.antialias = aa;
+                    auto mesh = std::make_shared<Mesh>();
+                    mesh->positions = {glm::vec3(end[0], 0.0f), glm::vec3(end[1], 0.0f)};
+                    mesh->colours.assign(2, glm::vec4(1.0f));
+                    mesh->lines = {{{0, 1}}};
+                    Material m;
+                    if (stippled) m.line_stipple = LineStipple{factor, pattern};
+                    s.materials.push_back(m);
+                    s.objects.push_back({"line", mesh, glm::mat4(1.0f), 1});
+                    Renderer r;
+                    FrameBuffer fb;
+                    r.render(s, fb);
+                    return fb;
+                };
+                const FrameBuffer solid = render(false), dashed = render(true);
+                // The first vertex and the direction in the image's frame (y down).
+                const glm::vec2 a(end[0].x, float(h) - end[0].y), b(end[1].x, float(h) - end[1].y);
+                const bool x_major = std::abs(b.x - a.x) >= std::abs(b.y - a.y);
+                const float dir = (x_major ? b.x >= a.x : b.y >= a.y) ? 1.0f : -1.0f;
+                int kept = 0, wrong = 0;
+                for (int y = 0; y < h; ++y)
+                    for (int x = 0; x < w; ++x) {
+                        const std::size_t i = (std::size_t(y) * w + x) * 4;
+                        const float c = (x_major ? float(x) : float(y)) + 0.5f;
+                        const float start = x_major ? a.x : a.y;
+                        const int index = std::max(0, int(std::floor(dir * (c - start) + 0.5f)));
+                        const bool on = (pattern >> ((index / factor) % 16)) & 1;
+                        const int expected = on ? solid.rgba[i] : 0;
+                        wrong += dashed.rgba[i] != expected;
+                        kept += on && solid.rgba[i] > 0;
+                    }
+                EXPECT_EQ(wrong, 0) << to_string(aa) << " factor " << factor << " pattern "
+                                    << pattern << " from " << end[0].x << ", " << end[0].y;
+                EXPECT_GT(kept, 10);
+            }
+}
+
 }  // namespace
 }  // namespace tessera

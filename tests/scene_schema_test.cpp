@@ -68,6 +68,7 @@ TEST(SceneSchemaTest, KeysMatchTheLoader) {
         {"/$defs/stencil", set_of(keys::kStencil)},
         {"/$defs/pass", set_of(keys::kPass)},
         {"/$defs/rect", set_of(keys::kRect)},
+        {"/$defs/line_stipple", set_of(keys::kLineStipple)},
     };
     for (const auto& [pointer, key_set] : expected) {
         SCOPED_TRACE(pointer);

@@ -44,6 +44,13 @@ struct Mesh {
     std::vector<std::uint32_t> points;  // vertex indices
 };
 
+// OpenGL's glLineStipple: fragment i of a segment (counted along its major axis from its first
+// vertex) is drawn when bit (i / factor) mod 16 of `pattern` is set (docs/lines.md).
+struct LineStipple {
+    int factor = 1;                  // 1..256
+    std::uint16_t pattern = 0xffff;  // bit 0 first
+};
+
 // A material: its reflection model and that model's parameters (section 1.8, docs/shading.md),
 // and how it is shaded. Phong and Blinn follow equation 3.2,
 // I = Ia ka Od + sum fatt Ip [kd Od cos(theta) + ks Os cos^n(alpha)]; Cook-Torrance uses ka, kd,
@@ -69,7 +76,8 @@ struct Material {
     // before it is clamped, whatever the model; not attenuated, not textured.
     glm::vec3 emission{0.0f};
     float line_width = 1.0f;  // pixels, (0, 255]: OpenGL's glLineWidth (aliased: rounded, >= 1)
-    float point_size = 1.0f;  // pixels, (0, 255]: OpenGL's glPointSize
+    std::optional<LineStipple> line_stipple;  // none: solid lines
+    float point_size = 1.0f;                  // pixels, (0, 255]: OpenGL's glPointSize
     // OpenGL's GL_POINT_SMOOTH: round points, discs of diameter point_size (docs/lines.md).
     bool point_smooth = false;
     std::shared_ptr<const Texture> texture;  // none: untextured

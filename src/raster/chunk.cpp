@@ -47,8 +47,10 @@ void depth_check_stencil(const BinnedFrame& frame, const RasterParams& params, i
         bool clear = false;
         for (; pass < s.pass; ++pass) clear = clear || params.pass_clears_depth[pass + 1u];
         if (clear) std::fill_n(dc.depth, n, 1.0f);
-        depth_stencil_check(p, id, s, params.depth_clip, *params.pattern, dc, stencil, counters,
-                            sc);
+        const LineStippleStart* stipple =
+            params.stipple_starts.empty() ? nullptr : &params.stipple_starts[id];
+        depth_stencil_check(p, id, s, params.depth_clip, *params.pattern, dc, stencil, stipple,
+                            counters, sc);
     });
     st.samples_stencil_tested += sc.tested;
     st.samples_stencil_failed += sc.failed;

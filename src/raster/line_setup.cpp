@@ -204,6 +204,16 @@ bool line_setup(const ScreenVertex& a, const VertexAttributes& attr_a, const Scr
     return true;
 }
 
+LineStippleStart line_stipple_start(const ScreenVertex& a, const ScreenVertex& b) {
+    // The same major axis as line_setup's (|dx| >= |dy|: x), in either frame.
+    const bool x_major = std::fabs(a.x - b.x) >= std::fabs(a.y - b.y);
+    LineStippleStart s = kNoStipple;
+    s.axis = x_major ? 0 : 1;
+    s.start = x_major ? a.x : a.y;
+    s.dir = (x_major ? b.x >= a.x : b.y >= a.y) ? 1 : -1;
+    return s;
+}
+
 void append_quad(const ScreenQuad& quad, const glm::vec4& flat_colour, std::uint32_t source,
                  GeometryOutput& out) {
     const auto base = static_cast<std::uint32_t>(out.vertices.size());

@@ -35,6 +35,10 @@ struct ScreenQuad {
 bool line_setup(const ScreenVertex& a, const VertexAttributes& attr_a, const ScreenVertex& b,
                 const VertexAttributes& attr_b, const LineSetupParams& params, ScreenQuad& out);
 
+// Where a stippled segment a -> b counts its fragments from (types.h's LineStippleStart): its
+// major axis as line setup takes it, a's coordinate on it and the direction to b.
+LineStippleStart line_stipple_start(const ScreenVertex& a, const ScreenVertex& b);
+
 // Appends the quad to the object: its corners to the vertices and attributes, its two triangles
 // after the others; `flat_colour` is their face colour when the object is flat shaded, `source`
 // their source when the object records sources.

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -40,6 +41,8 @@ struct RasterParams {
     // whose flag is set here clears the chunk's depth before it draws.
     bool stencil = false;
     std::vector<std::uint8_t> pass_clears_depth;
+    // Beside the primitives when some material stipples its lines (else empty).
+    std::span<const LineStippleStart> stipple_starts;
     const OutputTarget* outputs = nullptr;  // depth, IDs, normals: only when asked for
     bool count_work = false;                // Options::counters: the model's trip counts
     // With counters: each chunk's figures and its texture lines (by chunk index), and the

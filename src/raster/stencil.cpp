@@ -37,11 +37,12 @@ std::optional<StencilOp> parse_stencil_op(std::string_view s) { return value_of(
 
 void depth_stencil_check(const Primitive& p, std::uint32_t id, const DrawState& state,
                          bool depth_clip, const SamplePattern& pattern, DepthChunk& dc,
-                         std::uint8_t* stencil, DepthCheckCounters& counters,
-                         StencilCounters& stencil_counters) {
+                         std::uint8_t* stencil, const LineStippleStart* stipple,
+                         DepthCheckCounters& counters, StencilCounters& stencil_counters) {
     const ChunkRect& r = dc.rect;
     const int n = dc.samples;
     const Stencil& st = state.stencil;
+    const bool stippled = stipple && stipple->axis >= 0 && state.stipple_factor > 0;
     float z_rows[16];
     const auto row = [&](int y) {
         const float fy = static_cast<float>(y - p.oy);
@@ -50,6 +51,9 @@ void depth_stencil_check(const Primitive& p, std::uint32_t id, const DrawState& 
     with_depth_func(state.depth_func, [&](auto f) {
         constexpr DepthFunc F = decltype(f)::value;
         for_each_covered(p, pattern, overlap(p, r), row, [&](int x, int y, CoverageMask mask) {
+            if (stippled &&
+                !stipple_draws(*stipple, state.stipple_factor, state.stipple_pattern, x, y))
+                return true;
             ++counters.rasterized;
             const int base = ((y - r.y0) * r.w + (x - r.x0)) * n;
             const float fx = static_cast<float>(x - p.ox);

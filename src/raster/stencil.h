@@ -59,9 +59,12 @@ struct StencilCounters {
 // with state.depth_func, the `depth_fail` or `pass` operation, and where both pass the depth
 // (with depth_write) and the ID (with colour_write) written. `stencil` is the chunk's, laid out
 // as dc.depth is.
+// `stipple`, when not null and p is a stippled segment's (axis >= 0 and state.stipple_factor),
+// drops the pixels line stipple leaves out before any test (OpenGL's stipple comes before the
+// fragment operations).
 void depth_stencil_check(const Primitive& p, std::uint32_t id, const DrawState& state,
                          bool depth_clip, const SamplePattern& pattern, DepthChunk& dc,
-                         std::uint8_t* stencil, DepthCheckCounters& counters,
-                         StencilCounters& stencil_counters);
+                         std::uint8_t* stencil, const LineStippleStart* stipple,
+                         DepthCheckCounters& counters, StencilCounters& stencil_counters);
 
 }  // namespace tessera

@@ -3,12 +3,14 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 #include <glm/glm.hpp>
 
 #include "core/limits.h"
 #include "lighting/reflectance.h"
+#include "screen_geometry.h"
 #include "tessera/stencil.h"
 #include "tessera/texture.h"
 
@@ -118,7 +120,26 @@ struct DrawState {
     bool depth_write = true;
     bool colour_write = true;  // lazily: the sample's ID is written, its colour comes later
     std::uint16_t pass = 0;    // index into the frame's passes (0 without passes)
+    // Line stipple (the material's): 0 none; else glLineStipple's factor and pattern, applied to
+    // the primitives that have a LineStippleStart.
+    int stipple_factor = 0;
+    std::uint16_t stipple_pattern = 0xffff;
 };
+
+// Fragment index of pixel (px, py) along the segment: the pixel's centre measured from the first
+// vertex along the major axis, rounded, as llvmpipe's stipple stage splits a line at whole
+// pixels from its first vertex; 0 for the pixels before it.
+inline int stipple_index(const LineStippleStart& s, int px, int py) {
+    const float c = (s.axis == 0 ? static_cast<float>(px) : static_cast<float>(py)) + 0.5f;
+    const float i = std::floor(static_cast<float>(s.dir) * (c - s.start) + 0.5f);
+    return i > 0.0f ? static_cast<int>(i) : 0;
+}
+
+inline bool stipple_draws(const LineStippleStart& s, int factor, std::uint16_t pattern, int px,
+                          int py) {
+    const int bit = (stipple_index(s, px, py) / factor) % 16;
+    return (pattern >> bit) & 1u;
+}
 
 // A material in the form the raster stages use, built once per frame from the scene's.
 struct RasterMaterial {

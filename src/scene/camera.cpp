@@ -112,20 +112,26 @@ void validate_passes(const Scene& s, const std::string& where) {
                                    name);
             });
         }
-    for (const Material& m : s.materials) stencil = stencil || m.stencil.has_value();
+    for (const Material& m : s.materials) {
+        stencil = stencil || m.stencil.has_value() || m.line_stipple.has_value();
+        require(!m.line_stipple || (m.line_stipple->factor >= 1 && m.line_stipple->factor <= 256),
+                where, [] { return "a line stipple's factor must be 1..256"; });
+    }
     if (!stencil) return;
     require(s.options.organisation == Organisation::Tessera, where, [&] {
         return fmt::format(
-            "organisation {} has no stencil stage (passes, rects, stencil): use tessera",
+            "organisation {} has no stencil stage (passes, rects, stencil, line stipple): use "
+            "tessera",
             to_string(s.options.organisation));
     });
     for (const Object& o : s.objects) {
         if (o.material >= s.materials.size() || !o.mesh) continue;  // reported below
         const bool in_pass = !s.passes.empty() || !s.rects.empty();
-        require(!((in_pass || s.materials[o.material].stencil) && transparent(s, o)), where, [&] {
+        const Material& m = s.materials[o.material];
+        require(!((in_pass || m.stencil || m.line_stipple) && transparent(s, o)), where, [&] {
             return fmt::format(
-                "object '{}' is transparent: passes, rects and the stencil test draw opaque "
-                "objects",
+                "object '{}' is transparent: passes, rects, the stencil test and line stipple "
+                "draw opaque objects",
                 o.name);
         });
     }

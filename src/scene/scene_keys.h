@@ -25,6 +25,9 @@ inline constexpr std::array kStencil{"func"sv, "ref"sv,        "read_mask"sv, "w
 inline constexpr std::array kPass{"objects"sv,    "transforms"sv, "colour_write"sv, "depth_write"sv,
                                   "depth_func"sv, "stencil"sv,    "clear_depth"sv};
 
+// glLineStipple's state (tessera/scene.h's LineStipple).
+inline constexpr std::array kLineStipple{"factor"sv, "pattern"sv};
+
 // OpenGL's fog (tessera/fog.h).
 inline constexpr std::array kFog{"mode"sv, "coordinate"sv, "start"sv,
                                  "end"sv,  "density"sv,    "colour"sv};
@@ -83,7 +86,8 @@ inline constexpr std::array kMaterial{"name"sv,
                                       "line_width"sv,
                                       "point_size"sv,
                                       "point_smooth"sv,
-                                      "stencil"sv};
+                                      "stencil"sv,
+                                      "line_stipple"sv};
 // A material given inline in an object: the same without a name.
 inline constexpr std::array kInlineMaterial{"ka"sv,           "kd"sv,
                                             "ks"sv,           "n"sv,
@@ -94,7 +98,8 @@ inline constexpr std::array kInlineMaterial{"ka"sv,           "kd"sv,
                                             "ior"sv,          "smoothness"sv,
                                             "metalness"sv,    "transparency"sv,
                                             "line_width"sv,   "point_size"sv,
-                                            "point_smooth"sv, "stencil"sv};
+                                            "point_smooth"sv, "stencil"sv,
+                                            "line_stipple"sv};
 
 inline constexpr std::array kObject{"name"sv,       "mesh"sv,    "material"sv,
                                     "transforms"sv, "pattern"sv, "colour"sv};

@@ -409,6 +409,7 @@ class Loader {
         in_range("metalness", m.metalness, 0.0f, 1.0f, false);
         in_range("transparency", m.transparency, 0.0f, 1.0f, false);
         if (const auto s = v.find("stencil")) m.stencil = read_stencil(*s);
+        if (const auto s = v.find("line_stipple")) m.line_stipple = read_line_stipple(*s);
     }
 
     void read_materials(const Value& root) {

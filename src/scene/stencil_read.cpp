@@ -33,6 +33,15 @@ Stencil read_stencil(const Value& v) {
     return s;
 }
 
+LineStipple read_line_stipple(const Value& v) {
+    v.expect_object(scene_keys::kLineStipple);
+    LineStipple s;
+    s.factor = scene_json::integer_or(v, "factor", 1, 256, s.factor);
+    s.pattern =
+        static_cast<std::uint16_t>(scene_json::integer_or(v, "pattern", 0, 0xffff, s.pattern));
+    return s;
+}
+
 Pass read_pass(const Value& v) {
     v.expect_object(scene_keys::kPass);
     Pass p;

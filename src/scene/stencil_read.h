@@ -3,7 +3,7 @@
 #pragma once
 
 #include "scene/json_read.h"
-#include "tessera/stencil.h"
+#include "tessera/scene.h"
 
 namespace tessera {
 
@@ -13,5 +13,8 @@ Stencil read_stencil(const scene_json::Value& v);
 
 // The same for one entry of "passes"; object names are checked against the scene by validate().
 Pass read_pass(const scene_json::Value& v);
+
+// A material's "line_stipple": factor 1..256, pattern 0..65535.
+LineStipple read_line_stipple(const scene_json::Value& v);
 
 }  // namespace tessera

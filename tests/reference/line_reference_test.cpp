@@ -166,6 +166,45 @@ INSTANTIATE_TEST_SUITE_P(Reference, LineWidths, ::testing::Values(1.0f, 2.0f, 3.
                              return fmt::format("w{}", static_cast<int>(p.param));
                          });
 
+// Stippled lines (glLineStipple): horizontal and vertical segments both ways, ends at random
+// places (kept off the ties as above), several factors and patterns: the same pixels as
+// llvmpipe's, which splits a segment at whole pixels from its first vertex as tessera counts.
+// Sloped segments: measured, not demanded (docs/testing.md, "Lines").
+TEST(Reference, StippledLinesCoverLlvmpipesPixels) {
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> ux(6.0f, kW - 6.0f), uy(6.0f, kH - 6.0f);
+    const std::pair<int, std::uint16_t> stipples[] = {
+        {1, 0x00ff}, {2, 0x0f0f}, {3, 0xaaaa}, {1, 0x1c47}, {4, 0x3333}};
+    for (const bool sloped : {false, true}) {
+        Scene s = pixel_scene();
+        int k = 0;
+        for (const auto& [factor, pattern] : stipples) {
+            std::vector<Segment> segs;
+            for (int i = 0; i < 8; ++i, ++k) {
+                glm::vec2 a(ux(rng), uy(rng)), b(ux(rng), uy(rng));
+                a = glm::floor(a) + glm::vec2(0.3f, 0.55f);  // off the diamond-exit ties
+                b = glm::floor(b) + glm::vec2(0.8f, 0.45f);
+                if (!sloped) b = i % 2 ? glm::vec2(b.x, a.y) : glm::vec2(a.x, b.y);
+                const float z = 3.0f - 0.1f * static_cast<float>(k);
+                segs.push_back({{a, z}, {b, z}, {1, 1, 1, 1}, {1, 1, 1, 1}});
+            }
+            add_lines(s, segs, 1.0f);
+            s.materials.back().line_stipple = LineStipple{factor, pattern};
+        }
+        const LineComparison c = compare_lines(s, sloped ? "stipple_sloped" : "stipple_axes");
+        if (!sloped) {
+            EXPECT_EQ(c.ours_only, 0);
+            EXPECT_EQ(c.theirs_only, 0);
+        } else {
+            // A sloped segment leaves a pixel's diamond before or after its centre's column
+            // boundary: llvmpipe counts the pixel where it leaves, tessera at its centre, so a
+            // dash end may move one pixel (measured 38 of 869 pixels).
+            EXPECT_LE(c.ours_only + c.theirs_only, c.both / 16);
+        }
+        EXPECT_GT(c.both, 100);
+    }
+}
+
 // Square (aliased) points of several sizes at random places (kept 1/64 pixel or more off the
 // places where a square's side falls on a pixel centre, a tie as the lines' ends are), each at
 // its own depth: the same pixels as llvmpipe's GL_POINTS, one colour each.

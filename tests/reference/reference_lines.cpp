@@ -33,10 +33,15 @@ void ReferenceRenderer::Impl::draw_lines_and_points(const Scene& scene, std::siz
     const Material& m = scene.materials[obj.material];
     if (!mesh.lines.empty()) {
         glLineWidth(m.line_width);
+        if (m.line_stipple) {
+            glEnable(GL_LINE_STIPPLE);
+            glLineStipple(m.line_stipple->factor, m.line_stipple->pattern);
+        }
         static_assert(sizeof(Line) == 2 * sizeof(GLuint));
         glDrawElements(GL_LINES, static_cast<GLsizei>(mesh.lines.size() * 2), GL_UNSIGNED_INT,
                        mesh.lines.data());
         glLineWidth(1.0f);
+        glDisable(GL_LINE_STIPPLE);
     }
     if (!mesh.points.empty()) {
         glPointSize(m.point_size);
