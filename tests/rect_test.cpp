@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "pixel_scene.h"
 #include "tessera/tessera.h"
 #include "test_util.h"
 
@@ -15,31 +16,13 @@ namespace {
 
 constexpr int kW = 64, kH = 48;
 
-// A grey background and, in front of everything the rectangles will meet, a red square filling
-// the middle of the image at window depth about 0.5 (a parallel camera: depth is linear in z).
+// A grey background and a red square filling the middle of the image at window depth 1/2 (a
+// parallel camera whose window is the viewport, pixel_scene.h: depth is linear in z).
 Scene base_scene() {
-    Scene s;
-    s.width = kW;
-    s.height = kH;
+    Scene s = window_scene::pixel_scene(kW, kH);
     s.background = {0.5f, 0.5f, 0.5f};
-    s.camera.projection = Projection::Parallel;
-    s.camera.prp = {0, 0, 10};
-    s.camera.umin = -float(kW) / 2;
-    s.camera.umax = float(kW) / 2;
-    s.camera.vmin = -float(kH) / 2;
-    s.camera.vmax = float(kH) / 2;
-    s.camera.front = 1;
-    s.camera.back = -1;
-    Light ambient;
-    ambient.type = LightType::Ambient;
-    ambient.colour = glm::vec3(1.0f);
-    s.lights = {ambient};
-    auto mesh = std::make_shared<Mesh>();
-    // Window x 16..48, y 12..36 (y down): world x -16..16, y -12..12, at z 0 (depth 0.5).
-    mesh->positions = {{-16, -12, 0}, {16, -12, 0}, {16, 12, 0}, {-16, 12, 0}};
-    mesh->colours.assign(4, glm::vec4(1, 0, 0, 1));
-    mesh->triangles = {{{0, 1, 2}}, {{0, 2, 3}}};
-    s.objects.push_back({"square", mesh, glm::mat4(1.0f), 0});
+    // Image columns 16..47, rows 12..35 (y down): world x 16..48, y 12..36 (y up), z 0.
+    window_scene::add_rect(s, "square", {16, 12, 48, 36, 0}, {1, 0, 0});
     return s;
 }
 
@@ -56,7 +39,6 @@ TEST(Rects, FillsOnTopAndAtTheirDepth) {
     for (const CullMode cull : {CullMode::None, CullMode::Back, CullMode::Front}) {
         Scene s = base_scene();
         s.options.cull = cull;
-        s.objects[0].transform = glm::mat4(1.0f);
         ScreenRect top;  // over the square's left edge, on top
         top.position = {10.3f, 20.4f};
         top.size = {12.0f, 8.0f};  // pixel centres x + 1/2 in [10.3, 22.3): 10..21; 20..27
