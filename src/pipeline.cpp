@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <vector>
 
 #include <tbb/enumerable_thread_specific.h>
@@ -28,6 +29,7 @@
 #include "model/texture_trace.h"
 #include "model/work_counts.h"
 #include "organisation/organisation.h"
+#include "passes.h"
 #include "raster/bin.h"
 #include "raster/chunk.h"
 #include "raster/framebuffer.h"
@@ -75,6 +77,8 @@ struct FrameMemory {
     // What each primitive stands for in the scene, indexed like them; sized only in frames that
     // ask for outputs besides colour.
     FrameArray<PrimitiveSource> sources;
+    // Beside the primitives in frames with stippled lines.
+    FrameArray<LineStippleStart> stipple_starts;
     std::vector<SpecularTable> specular_tables;  // by material; filled for Fast Phong materials
     std::vector<SliceBins> slices;               // bins, one set per slice of primitives
     std::vector<RasterMaterial> materials;       // the scene's, in the stages' form
@@ -202,15 +206,29 @@ void geometry(const Object& object, Shading shading, const GeometryParams& gp, G
         out.quads_from = out.triangles.size();
         ScreenQuad quad;
         const auto line_source = static_cast<std::uint32_t>(nt);
+        const bool stippled = gp.materials[object.material].state.stipple_factor > 0;
         for (const IndexLine& l : s.lines) {
             const std::uint32_t a = l.v[0], b = l.v[1];
-            if (line_setup(out.vertices[a], out.attributes[a], out.vertices[b], out.attributes[b],
-                           lp, quad))
-                append_quad(quad, out.attributes[b].colour, line_source + l.source, out);
+            if (!line_setup(out.vertices[a], out.attributes[a], out.vertices[b], out.attributes[b],
+                            lp, quad))
+                continue;
+            append_quad(quad, out.attributes[b].colour, line_source + l.source, out);
+            if (stippled) {
+                const LineStippleStart st = line_stipple_start(out.vertices[a], out.vertices[b]);
+                out.stipple_starts.insert(out.stipple_starts.end(), {st, st});
+            }
         }
         const float size = gp.materials[object.material].point_size;
+        const bool smooth = gp.materials[object.material].point_smooth;
         const auto point_source = line_source + static_cast<std::uint32_t>(mesh.lines.size());
+        ScreenQuad fan[kMaxSmoothPointQuads];
         for (const IndexPoint& p : s.points) {
+            if (smooth) {
+                const int n = smooth_point_setup(out.vertices[p.v], out.attributes[p.v], size, fan);
+                for (int k = 0; k < n; ++k)
+                    append_quad(fan[k], out.attributes[p.v].colour, point_source + p.source, out);
+                continue;
+            }
             point_setup(out.vertices[p.v], out.attributes[p.v], size, lp.rectangle, quad);
             append_quad(quad, out.attributes[p.v].colour, point_source + p.source, out);
         }
@@ -222,7 +240,7 @@ void geometry(const Object& object, Shading shading, const GeometryParams& gp, G
 // else empty.
 void setup_and_bin(FrameMemory& m, const SetupParams& params, const ChunkGrid& grid,
                    std::span<const Object> objects, std::size_t begin, std::size_t end,
-                   bool count_work, SliceBins& bins, Stats& st) {
+                   bool count_work, bool stippled, SliceBins& bins, Stats& st) {
     bins.clear();
     auto obj = std::upper_bound(m.first_triangle.begin(), m.first_triangle.end(), begin) - 1;
     std::size_t o = static_cast<std::size_t>(obj - m.first_triangle.begin());
@@ -254,6 +272,15 @@ void setup_and_bin(FrameMemory& m, const SetupParams& params, const ChunkGrid& g
                 const std::uint32_t tri = m.objects[o].sources[g - m.first_triangle[o]];
                 m.sources[id] = {static_cast<std::uint32_t>(o + 1), tri + 1,
                                  world_face_normal(*objects[o].mesh, tri, objects[o].transform)};
+            }
+            if (stippled) {
+                const GeometryOutput& go = m.objects[o];
+                const std::size_t k = g - m.first_triangle[o];
+                m.stipple_starts[id] = go.quads_from != GeometryOutput::kNoQuads &&
+                                               k >= go.quads_from &&
+                                               k - go.quads_from < go.stipple_starts.size()
+                                           ? go.stipple_starts[k - go.quads_from]
+                                           : kNoStipple;
             }
             ++id;
             st.bin_entries += static_cast<std::uint64_t>(entries);
@@ -293,9 +320,16 @@ int hardware_threads() { return std::max(1, tbb::info::default_concurrency()); }
 
 }  // namespace
 
-Stats render_frame(const Scene& scene, const RenderOutputs& outputs, FrameMemory& m,
+Stats render_frame(const Scene& retained, const RenderOutputs& outputs, FrameMemory& m,
                    FrameBuffer& fb, golden::VectorRecorder* vectors) {
     Stats total;
+    // With passes, the scene as drawn: an object per (pass, object), a material per (pass,
+    // material); without, the scene itself, every material in the one pass.
+    std::optional<Scene> drawn;
+    std::vector<int> material_pass(retained.materials.size(), 0);
+    if (!retained.passes.empty() || !retained.rects.empty())
+        drawn = expand_passes(retained, material_pass);
+    const Scene& scene = drawn ? *drawn : retained;
     const auto start = std::chrono::steady_clock::now();
     const Options& opt = scene.options;
     const int threads = opt.threads > 0 ? opt.threads : hardware_threads();
@@ -320,7 +354,7 @@ Stats render_frame(const Scene& scene, const RenderOutputs& outputs, FrameMemory
 
     // The frame's parameters, once.
     m.lighting = lighting_environment(scene);
-    raster_materials(scene, m.materials);
+    raster_materials(scene, material_pass, m.materials);
     const ViewTransform view = view_transform(scene.camera);
     const GeometryParams gp{
         view,          &m.lighting,
@@ -353,6 +387,7 @@ Stats render_frame(const Scene& scene, const RenderOutputs& outputs, FrameMemory
     output_target.normal = data_or_null(fb.normal);
     output_target.coverage_object = data_or_null(fb.coverage_object);
     output_target.coverage = data_or_null(fb.coverage);
+    if (scene.fog) rp.fog = fog_params(*scene.fog, output_target);
     const std::span<const Object> source_objects =
         outputs.any() ? std::span<const Object>(scene.objects) : std::span<const Object>();
 
@@ -379,14 +414,22 @@ Stats render_frame(const Scene& scene, const RenderOutputs& outputs, FrameMemory
             const std::size_t n = m.first_triangle.back();
             m.primitives.ensure(n);
             prepare_pixel_lighting(m, scene, n);
+            const bool stippled =
+                std::any_of(m.materials.begin(), m.materials.end(),
+                            [](const RasterMaterial& r) { return r.state.stipple_factor > 0; });
+            if (stippled) {
+                m.stipple_starts.ensure(n);
+                rp.stipple_starts = m.stipple_starts.span();
+            }
             if (outputs.any()) {
                 m.sources.ensure(n);
                 output_target.primitives = m.primitives.span().data();
                 output_target.sources = m.sources.span().data();
                 rp.outputs = &output_target;
             }
-            rp.shading = ShadingContext{m.materials, &m.lighting, m.lit_planes.span(),
-                                        m.fast_terms.span(), m.specular_tables};
+            rp.shading =
+                ShadingContext{m.materials,         &m.lighting,       m.lit_planes.span(),
+                               m.fast_terms.span(), m.specular_tables, rp.fog ? &*rp.fog : nullptr};
             SetupParams sp;
             sp.cull = opt.cull;
             sp.interpolation = opt.interpolation;
@@ -400,7 +443,7 @@ Stats render_frame(const Scene& scene, const RenderOutputs& outputs, FrameMemory
             while (m.slices.size() < slices) m.slices.emplace_back(&m.heap);
             tbb::parallel_for(std::size_t{0}, slices, [&](std::size_t s) {
                 setup_and_bin(m, sp, rp.grid, source_objects, n * s / slices, n * (s + 1) / slices,
-                              rp.count_work, m.slices[s], m.stats.local());
+                              rp.count_work, stippled, m.slices[s], m.stats.local());
             });
         }
         // Rasterization half, per chunk.
@@ -429,6 +472,7 @@ Stats render_frame(const Scene& scene, const RenderOutputs& outputs, FrameMemory
 
     for (const Stats& s : m.stats) total += s;
     total.objects = scene.objects.size();
+    total.passes = std::max<std::size_t>(1, scene.passes.size());
     total.chunks = static_cast<std::uint64_t>(rp.grid.count());
     total.threads = threads;
     total.options = opt;

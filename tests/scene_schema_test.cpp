@@ -64,6 +64,11 @@ TEST(SceneSchemaTest, KeysMatchTheLoader) {
         {"/$defs/camera_key", set_of(keys::kCameraKey)},
         {"/$defs/transform_key", set_of(keys::kTransformKey)},
         {"/$defs/key_rotation", set_of(keys::kKeyRotation)},
+        {"/$defs/fog", set_of(keys::kFog)},
+        {"/$defs/stencil", set_of(keys::kStencil)},
+        {"/$defs/pass", set_of(keys::kPass)},
+        {"/$defs/rect", set_of(keys::kRect)},
+        {"/$defs/line_stipple", set_of(keys::kLineStipple)},
     };
     for (const auto& [pointer, key_set] : expected) {
         SCOPED_TRACE(pointer);

@@ -11,7 +11,9 @@
 
 #include <glm/glm.hpp>
 
+#include "tessera/fog.h"
 #include "tessera/options.h"
+#include "tessera/stencil.h"
 #include "tessera/texture.h"
 
 namespace tessera {
@@ -42,6 +44,13 @@ struct Mesh {
     std::vector<std::uint32_t> points;  // vertex indices
 };
 
+// OpenGL's glLineStipple: fragment i of a segment (counted along its major axis from its first
+// vertex) is drawn when bit (i / factor) mod 16 of `pattern` is set (docs/lines.md).
+struct LineStipple {
+    int factor = 1;                  // 1..256
+    std::uint16_t pattern = 0xffff;  // bit 0 first
+};
+
 // A material: its reflection model and that model's parameters (section 1.8, docs/shading.md),
 // and how it is shaded. Phong and Blinn follow equation 3.2,
 // I = Ia ka Od + sum fatt Ip [kd Od cos(theta) + ks Os cos^n(alpha)]; Cook-Torrance uses ka, kd,
@@ -67,9 +76,15 @@ struct Material {
     // before it is clamped, whatever the model; not attenuated, not textured.
     glm::vec3 emission{0.0f};
     float line_width = 1.0f;  // pixels, (0, 255]: OpenGL's glLineWidth (aliased: rounded, >= 1)
-    float point_size = 1.0f;  // pixels, (0, 255]: OpenGL's glPointSize
+    std::optional<LineStipple> line_stipple;  // none: solid lines
+    float point_size = 1.0f;                  // pixels, (0, 255]: OpenGL's glPointSize
+    // OpenGL's GL_POINT_SMOOTH: round points, discs of diameter point_size (docs/lines.md).
+    bool point_smooth = false;
     std::shared_ptr<const Texture> texture;  // none: untextured
     Sampler sampler;                         // how `texture` is filtered, wrapped and combined
+    // The stencil test and operations its primitives meet (docs/stencil.md); none: no stencil
+    // test. A pass's own stencil state replaces it.
+    std::optional<Stencil> stencil;
 };
 
 // Spot: a point light shining into a cone about `direction` (OpenGL's GL_SPOT_* lights).
@@ -127,6 +142,18 @@ struct Object {
 // guard band (src/core/limits.h), twice this side, not by the viewport.
 inline constexpr int kMaxViewport = 16384;
 
+// A rectangle overlaid on the image (Tayra's rectangles, thesis section 1.13.3): a screen-space
+// fill or textured blit, drawn after every object, on top of them or depth-tested at a window
+// depth of its own (docs/rects.md).
+struct ScreenRect {
+    glm::vec2 position{0.0f};  // its top-left corner, pixels from the image's top-left corner
+    glm::vec2 size{1.0f};      // pixels, > 0
+    glm::vec3 colour{1.0f};    // RGB in [0,1]; modulates the texture as the sampler's mode says
+    std::shared_ptr<const Texture> texture;  // none: a fill; else (0,0) at its bottom-left
+    Sampler sampler;
+    std::optional<float> depth;  // window depth in [0,1], depth-tested; none: on top
+};
+
 struct Scene {
     int width = 640;  // 1..kMaxViewport
     int height = 480;
@@ -136,6 +163,11 @@ struct Scene {
     std::vector<Material> materials{Material{}};
     std::vector<Object> objects;
     Options options;
+    std::optional<Fog> fog;  // none: no fog
+    // Drawn in order, each over the objects it names, all of them in a chunk before the next
+    // chunk; none: one pass of every object with the options' depth function.
+    std::vector<Pass> passes;
+    std::vector<ScreenRect> rects;  // in order, after every pass
 };
 
 // Throws tessera::Error if anything is inconsistent: an index out of range, NaN or infinite

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "core/timer.h"
+#include "raster/fog.h"
 #include "raster/texture_level.h"
 #include "raster/texture_map.h"
 
@@ -12,12 +13,14 @@ namespace tessera {
 
 glm::vec4 surface_colour(const Primitive& p, std::uint32_t id, int px, int py,
                          const ShadingContext& ctx, SampleCounters& counters) {
-    const glm::vec4 shaded =
-        p.lit != PixelLit::None ? lit_pixel(p, id, px, py, ctx) : shade_pixel(p, px, py);
-    if (!p.textured) return shaded;
-    const RasterMaterial& m = ctx.materials[p.material];
-    const TexelFootprint f = texel_footprint(p, px, py, m.sampler, m.texture_size);
-    return map_texel(m, f, shaded, counters);
+    glm::vec4 c = p.lit != PixelLit::None ? lit_pixel(p, id, px, py, ctx) : shade_pixel(p, px, py);
+    if (p.textured) {
+        const RasterMaterial& m = ctx.materials[p.material];
+        const TexelFootprint f = texel_footprint(p, px, py, m.sampler, m.texture_size);
+        c = map_texel(m, f, c, counters);
+    }
+    if (ctx.fog) fog_run(p, px, py, 1, *ctx.fog, &c);
+    return c;
 }
 
 void surface_run(const Primitive& p, std::uint32_t id, int px0, int py, int n,
@@ -27,22 +30,26 @@ void surface_run(const Primitive& p, std::uint32_t id, int px0, int py, int n,
         return;
     }
     shade_run(p, px0, py, n, out);
-    if (!p.textured) return;
-    const RasterMaterial& m = ctx.materials[p.material];
-    TexelFootprint footprints[64];
-    glm::vec4 texels[64];
-    footprint_run(p, px0, py, n, m.sampler, m.texture_size, footprints);
-    sample_run(*m.texture, m.sampler, footprints, n, texels, counters);
-    for (int j = 0; j < n; ++j) out[j] = combine(m.sampler.mode, out[j], texels[j]);
+    if (p.textured) {
+        const RasterMaterial& m = ctx.materials[p.material];
+        TexelFootprint footprints[64];
+        glm::vec4 texels[64];
+        footprint_run(p, px0, py, n, m.sampler, m.texture_size, footprints);
+        sample_run(*m.texture, m.sampler, footprints, n, texels, counters);
+        for (int j = 0; j < n; ++j) out[j] = combine(m.sampler.mode, out[j], texels[j]);
+    }
+    if (ctx.fog) fog_run(p, px0, py, n, *ctx.fog, out);
 }
 
 namespace {
 
-void count(const Primitive& p, std::uint64_t n, bool fragments, ShadeCounters& counters) {
+void count(const Primitive& p, std::uint64_t n, bool fragments, const ShadingContext& ctx,
+           ShadeCounters& counters) {
     counters.shaded += n;
     counters.fragments_shaded += fragments ? n : 0u;
     counters.lit_per_pixel += p.lit != PixelLit::None ? n : 0u;
     counters.fast_phong += p.lit == PixelLit::FastPhong ? n : 0u;
+    counters.fogged += ctx.fog ? n : 0u;
 }
 
 }  // namespace
@@ -74,7 +81,7 @@ void shade_fragments(FragmentPool& pool, const ChunkRect& rect,
             g.colour = colours[k - i];
             g.shaded = true;
         }
-        count(p, static_cast<std::uint64_t>(end - i), true, counters);
+        count(p, static_cast<std::uint64_t>(end - i), true, ctx, counters);
         i = end;
     }
 }
@@ -98,7 +105,7 @@ void shade_surfaces(const DepthChunk& dc, const ChunkRect& region, const std::ui
             } else if (id != kMixedSurface) {
                 const Primitive& p = primitives[id];
                 surface_run(p, id, r.x0 + x, r.y0 + y, end - x, ctx, samples, out + x);
-                count(p, static_cast<std::uint64_t>(end - x), false, counters);
+                count(p, static_cast<std::uint64_t>(end - x), false, ctx, counters);
             } else {
                 for (int k = x; k < end; ++k) {
                     const int pixel = y * r.w + k;
@@ -117,7 +124,7 @@ void shade_surfaces(const DepthChunk& dc, const ChunkRect& region, const std::ui
                         }
                         const Primitive& p = primitives[sid[s]];
                         sc[s] = surface_colour(p, sid[s], r.x0 + k, r.y0 + y, ctx, samples);
-                        count(p, 1, false, counters);
+                        count(p, 1, false, ctx, counters);
                     }
                 }
             }
@@ -131,7 +138,7 @@ void FragmentShader::operator()(Fragment& f, int px, int py) {
     const Primitive& p = primitives_[f.prim];
     f.colour = surface_colour(p, f.prim, px, py, ctx_, samples_);
     f.shaded = true;
-    count(p, 1, true, counters_);
+    count(p, 1, true, ctx_, counters_);
 }
 
 }  // namespace tessera

@@ -3,12 +3,15 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 #include <glm/glm.hpp>
 
 #include "core/limits.h"
 #include "lighting/reflectance.h"
+#include "screen_geometry.h"
+#include "tessera/stencil.h"
 #include "tessera/texture.h"
 
 namespace tessera {
@@ -108,6 +111,36 @@ inline PixelBox overlap(const Primitive& p, const ChunkRect& r) {
             std::min(r.y0 + r.h - 1, p.ymax)};
 }
 
+// How a material's primitives meet the depth and stencil buffers in the pass that draws them
+// (raster/stencil.h): what the depth check reads when the frame has stencil or passes.
+struct DrawState {
+    bool stencil_test = false;
+    Stencil stencil;
+    DepthFunc depth_func = DepthFunc::Less;
+    bool depth_write = true;
+    bool colour_write = true;  // lazily: the sample's ID is written, its colour comes later
+    std::uint16_t pass = 0;    // index into the frame's passes (0 without passes)
+    // Line stipple (the material's): 0 none; else glLineStipple's factor and pattern, applied to
+    // the primitives that have a LineStippleStart.
+    int stipple_factor = 0;
+    std::uint16_t stipple_pattern = 0xffff;
+};
+
+// Fragment index of pixel (px, py) along the segment: the pixel's centre measured from the first
+// vertex along the major axis, rounded, as llvmpipe's stipple stage splits a line at whole
+// pixels from its first vertex; 0 for the pixels before it.
+inline int stipple_index(const LineStippleStart& s, int px, int py) {
+    const float c = (s.axis == 0 ? static_cast<float>(px) : static_cast<float>(py)) + 0.5f;
+    const float i = std::floor(static_cast<float>(s.dir) * (c - s.start) + 0.5f);
+    return i > 0.0f ? static_cast<int>(i) : 0;
+}
+
+inline bool stipple_draws(const LineStippleStart& s, int factor, std::uint16_t pattern, int px,
+                          int py) {
+    const int bit = (stipple_index(s, px, py) / factor) % 16;
+    return (pattern >> bit) & 1u;
+}
+
 // A material in the form the raster stages use, built once per frame from the scene's.
 struct RasterMaterial {
     const Texture* texture = nullptr;  // set when the material is textured and its mode is not Off
@@ -116,6 +149,8 @@ struct RasterMaterial {
     LightingMaterial lighting;     // for per-pixel lighting (Phong, Fast Phong)
     float line_width = 1.0f;       // pixels, for line setup
     float point_size = 1.0f;       // pixels, for point setup
+    bool point_smooth = false;     // round points (point_setup.h)
+    DrawState state;
 };
 
 // Where finished chunks go: the frame's RGBA8 colour and float depth images, row-major.

@@ -12,12 +12,14 @@
 #include "core/limits.h"
 #include "lighting/reflectance.h"
 #include "scene/animation_read.h"
+#include "scene/fog_read.h"
 #include "scene/json_read.h"
 #include "scene/light_read.h"
 #include "scene/memory_budget.h"
 #include "scene/options_read.h"
 #include "scene/scene_keys.h"
 #include "scene/scene_mesh.h"
+#include "scene/stencil_read.h"
 #include "scene/unit_vector.h"
 #include "tessera/error.h"
 #include "tessera/loaders.h"
@@ -50,19 +52,7 @@ float non_negative_or(const Value& obj, std::string_view key, float fallback) {
     return f;
 }
 
-// An enum-valued key: `field` set from the name at obj[key] when present; an unknown name fails,
-// listing the `expected` ones.
-template <typename Parse, typename T>
-void enum_or(const Value& obj, std::string_view key, Parse parse, T& field,
-             std::string_view expected) {
-    const auto v = obj.find(key);
-    if (!v) return;
-    const auto parsed = parse(v->string());
-    if (!parsed)
-        v->fail(fmt::format("unknown value {} (expected {})", scene_json::quote(v->string()),
-                            expected));
-    field = *parsed;
-}
+using scene_json::enum_or;
 
 // Lengths and cross products of finite float vectors, in double: |[1e20, 0, 0]|^2 overflows
 // float, and with it every test of a direction made in float.
@@ -89,6 +79,12 @@ class Loader {
         read_textures(root);
         read_materials(root);
         read_lights(root);
+        if (const auto v = root.find("fog")) scene_.fog = read_fog(*v);
+        if (const auto v = root.find("passes"))
+            for (std::size_t i = 0; i < v->array_size(); ++i)
+                scene_.passes.push_back(read_pass(v->at(i)));
+        if (const auto v = root.find("rects"))
+            for (std::size_t i = 0; i < v->array_size(); ++i) read_rect(v->at(i));
         for (std::size_t i = 0; i < n; ++i) read_object(objects.at(i), i);
         // Checked here so that a bad animation is refused with the scene; load_animation reads it.
         if (const auto v = root.find("animation")) {
@@ -337,6 +333,29 @@ class Loader {
         s.max_anisotropy = scene_json::integer_or(v, "max_anisotropy", 1, 16, s.max_anisotropy);
     }
 
+    // A screen rectangle (docs/rects.md): pixels, a colour or a texture of "textures", a depth.
+    void read_rect(const Value& v) {
+        v.expect_object(keys::kRect);
+        ScreenRect r;
+        r.position = v["position"].vec2();
+        r.size = v["size"].vec2();
+        if (!(r.size.x > 0.0f && r.size.y > 0.0f)) v["size"].fail("must be > 0 both ways");
+        if (const auto c = v.find("colour")) r.colour = c->rgb();
+        if (const auto t = v.find("texture")) {
+            const auto it = textures_.find(t->string());
+            if (it == textures_.end())
+                t->fail(fmt::format("unknown texture {}", scene_json::quote(t->string())));
+            r.texture = it->second.texture;
+            r.sampler = it->second.sampler;
+        }
+        if (const auto d = v.find("depth")) {
+            r.depth = d->number();
+            if (!(*r.depth >= 0.0f && *r.depth <= 1.0f))
+                d->fail(fmt::format("must lie in [0, 1], got {}", *r.depth));
+        }
+        scene_.rects.push_back(r);
+    }
+
     void read_material_fields(const Value& v, Material& m) {
         if (const auto t = v.find("texture")) {
             const auto it = textures_.find(t->string());
@@ -375,6 +394,7 @@ class Loader {
         in_range("roughness", m.roughness, 0.0f, 1.0f, true);
         in_range("line_width", m.line_width, 0.0f, 255.0f, true);
         in_range("point_size", m.point_size, 0.0f, 255.0f, true);
+        m.point_smooth = scene_json::boolean_or(v, "point_smooth", m.point_smooth);
         if (v.find("f0") && v.find("ior")) v["f0"].fail("give f0 or ior, not both");
         if (const auto f = v.find("f0")) {
             const float f0 = f->number();
@@ -388,6 +408,8 @@ class Loader {
         in_range("smoothness", m.smoothness, 0.0f, 1.0f, false);
         in_range("metalness", m.metalness, 0.0f, 1.0f, false);
         in_range("transparency", m.transparency, 0.0f, 1.0f, false);
+        if (const auto s = v.find("stencil")) m.stencil = read_stencil(*s);
+        if (const auto s = v.find("line_stipple")) m.line_stipple = read_line_stipple(*s);
     }
 
     void read_materials(const Value& root) {

@@ -104,6 +104,17 @@ struct GpuObject {
 // Throws for lines and points the reference cannot draw as tessera does (reference_lines.cpp).
 void check_lines_and_points(const Scene& scene);
 
+// The scene's fog as glFog state, or fog disabled (reference_fog.cpp).
+void set_fog(const Scene& scene);
+
+// reference_stencil.cpp: a stencil state (none: the test disabled); a pass's masks, depth
+// function and depth clear, and their reset after the last pass; the objects a pass draws, with
+// its transformation after their own.
+void set_stencil(const std::optional<Stencil>& s);
+void begin_pass(const Pass& p, DepthFunc scene_depth_func);
+void end_passes(DepthFunc scene_depth_func);
+Scene pass_scene(const Scene& scene, const Pass& p);
+
 // One object's triangles of one kind (opaque or transparent) as the frame draws them.
 struct TriangleSet {
     const GLuint* cpu = nullptr;    // the indices in memory (the per-primitive level of detail)
@@ -177,6 +188,9 @@ struct ReferenceRenderer::Impl {
     void light_colours(float sa, float sd) const;
     // Object k's state (modelview, lighting, material, texture) and its vertex arrays from `from`.
     void bind(const Scene& scene, std::size_t k, VertexSource from);
+    void bind_texture(const std::shared_ptr<const Texture>& texture, const Sampler& sampler);
+    // The scene's rectangles after everything else (reference_stencil.cpp).
+    void draw_rects(const Scene& scene);
     const glm::vec4* vertex_colours(const Scene& scene, const Object& obj,
                                     std::vector<glm::vec4>& scratch) const;
     void bind_arrays(const Scene& scene, std::size_t k, VertexSource from);
