@@ -18,6 +18,7 @@ void FragmentPool::reset(int pixels, int capacity) {
 }
 
 int FragmentPool::peak_per_pixel() const {
+    if (used_ == 0) return 0;  // the anti-aliased opaque chunks: no scan
     int peak = 0;
     for (const std::uint16_t c : count_) peak = std::max<int>(peak, c);
     return peak;
