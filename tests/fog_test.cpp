@@ -190,7 +190,8 @@ TEST(Fog, SceneKeysAreReadAndBadOnesRefused) {
           {"{\"mode\": \"linear\", \"start\": 3, \"end\": 3}", "fog.end"},
           {"{\"colour\": [2, 0, 0]}", "fog.colour"},
           {"{\"start\": 1, \"far\": 2}", "far"}}) {
-        const std::string e = error_message([&] { parse_scene(scene(fog), "f.json", "."); });
+        const std::string text = scene(fog);  // a lambda may not capture a structured binding
+        const std::string e = error_message([&] { parse_scene(text, "f.json", "."); });
         EXPECT_NE(e.find("f.json"), std::string::npos) << e;
         EXPECT_NE(e.find(key), std::string::npos) << fog << ": " << e;
     }

@@ -278,7 +278,9 @@ TEST(LineStipple, DrawsTheSolidLinesPixelsThePatternKeeps) {
     const std::pair<int, std::uint16_t> stipples[] = {{1, 0x00ff}, {3, 0x1c47}, {2, 0xaaaa}};
     for (const Antialias aa : {Antialias::None, Antialias::ABuffer8})
         for (const auto& end : ends)
-            for (const auto& [factor, pattern] : stipples) {
+            for (const auto& stipple : stipples) {
+                const auto factor = stipple.first;  // lambdas below may not capture bindings
+                const auto pattern = stipple.second;
                 const auto render = [&](bool stippled) {
                     Scene s = window_scene::pixel_scene(w, h);
                     s.options.antialias = aa;

@@ -115,19 +115,17 @@ TEST(Rects, SceneKeysAreReadAndBadOnesRefused) {
           {"{\"position\": [1, 2], \"size\": [3, 4], \"texture\": \"none\"}", "rects[0].texture"},
           {"{\"position\": [1, 2], \"size\": [3, 4], \"colour\": [2, 0, 0]}", "rects[0].colour"},
           {"{\"position\": [1, 2], \"size\": [3, 4], \"at\": 1}", "at"}}) {
-        const std::string e =
-            error_message([&] { parse_scene(head + rect + "]}", "r.json", "."); });
+        const std::string text = head + rect + "]}";  // a lambda may not capture a binding
+        const std::string e = error_message([&] { parse_scene(text, "r.json", "."); });
         EXPECT_NE(e.find("r.json"), std::string::npos) << e;
         EXPECT_NE(e.find(key), std::string::npos) << rect << ": " << e;
     }
     for (const auto& [options, key] :
          {std::pair<std::string, std::string>{"{\"arithmetic\": \"fixed\"}", "rects"},
           {"{\"organisation\": \"tayra\"}", "no stencil stage"}}) {
-        const std::string e = error_message([&] {
-            parse_scene(
-                head + "{\"position\": [1, 2], \"size\": [3, 4]}], \"options\": " + options + "}",
-                "r.json", ".");
-        });
+        const std::string text =
+            head + "{\"position\": [1, 2], \"size\": [3, 4]}], \"options\": " + options + "}";
+        const std::string e = error_message([&] { parse_scene(text, "r.json", "."); });
         EXPECT_NE(e.find(key), std::string::npos) << options << ": " << e;
     }
 }
