@@ -323,6 +323,7 @@ int hardware_threads() { return std::max(1, tbb::info::default_concurrency()); }
 Stats render_frame(const Scene& retained, const RenderOutputs& outputs, FrameMemory& m,
                    FrameBuffer& fb, golden::VectorRecorder* vectors) {
     Stats total;
+    const auto start = std::chrono::steady_clock::now();  // the passes' expansion is the frame's
     // With passes, the scene as drawn: an object per (pass, object), a material per (pass,
     // material); without, the scene itself, every material in the one pass.
     std::optional<Scene> drawn;
@@ -330,7 +331,6 @@ Stats render_frame(const Scene& retained, const RenderOutputs& outputs, FrameMem
     if (!retained.passes.empty() || !retained.rects.empty())
         drawn = expand_passes(retained, material_pass);
     const Scene& scene = drawn ? *drawn : retained;
-    const auto start = std::chrono::steady_clock::now();
     const Options& opt = scene.options;
     const int threads = opt.threads > 0 ? opt.threads : hardware_threads();
     if (m.arena_threads != threads) {
