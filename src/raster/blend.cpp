@@ -122,9 +122,9 @@ void classify_pixels(const DepthChunk& dc, const ChunkRect& region, std::uint32_
 namespace {
 
 // composite with one sample a pixel: never a mixed pixel.
-void composite_centres(const DepthChunk& dc, const ChunkRect& region, const FragmentPool& pool,
-                       const std::uint32_t* surface, const glm::vec4* colour,
-                       const glm::vec4& background, glm::vec4* out) {
+void composite_one_sample(const DepthChunk& dc, const ChunkRect& region, const FragmentPool& pool,
+                          const std::uint32_t* surface, const glm::vec4* colour,
+                          const glm::vec4& background, glm::vec4* out) {
     const ChunkRect& r = dc.rect;
     const int xa = region.x0 - r.x0, xb = xa + region.w;
     for (int y = region.y0 - r.y0; y < region.y0 - r.y0 + region.h; ++y) {
@@ -149,7 +149,7 @@ void composite(const DepthChunk& dc, const ChunkRect& region, const FragmentPool
                const std::uint32_t* surface, const glm::vec4* colour,
                const glm::vec4* sample_colour, const glm::vec4& background, glm::vec4* out) {
     if (dc.samples == 1)
-        return composite_centres(dc, region, pool, surface, colour, background, out);
+        return composite_one_sample(dc, region, pool, surface, colour, background, out);
     const ChunkRect& r = dc.rect;
     const int n = dc.samples;
     const int xa = region.x0 - r.x0, xb = xa + region.w;
