@@ -63,7 +63,7 @@ TEST(Coverage, SampleCountsMatchTheAnalyticArea) {
             SetupParams params;
             params.width = params.height = 64;
             params.sample_margin = sample_margin(mode);
-            Primitive p;
+            Primitive p{};
             ASSERT_EQ(setup_triangle(v, attr, nullptr, nullptr, params, p), SetupResult::Ok);
             const CoverageMask mask = coverage(p, pattern, p.edge[0].at(10, 10),
                                                p.edge[1].at(10, 10), p.edge[2].at(10, 10));

@@ -146,7 +146,7 @@ TEST(Bin, ListsATriangleInExactlyTheChunksItOverlaps) {
             auto on_grid = [](glm::vec2 q) { return glm::round(q * 256.0f) / 256.0f; };
             const glm::vec2 a = on_grid({u(rng), u(rng)}), b = on_grid({u(rng), u(rng)}),
                             c = on_grid({u(rng), u(rng)});
-            Primitive p;
+            Primitive p{};
             if (!setup(a, b, c, w, h, p)) continue;
             SliceBins bins;
             bins.add(p, 0, grid);
@@ -227,7 +227,7 @@ TEST(DepthCheck, InterpenetratingTrianglesMeetOnTheAnalyticLine) {
 }
 
 TEST(Setup, CullsByWindingAndSkipsDegenerates) {
-    Primitive p;
+    Primitive p{};
     VertexAttributes attr[3] = {};
     // Counter-clockwise as the viewer sees it (y down on screen): front facing.
     const ScreenVertex ccw[3] = {{10, 10, 0.5f, 1}, {10, 30, 0.5f, 1}, {30, 30, 0.5f, 1}};

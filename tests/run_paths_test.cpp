@@ -68,7 +68,7 @@ TEST(RunPaths, ShadeRunIsShadePixelBitForBit) {
     RandomTriangles t;
     int runs = 0;
     for (int trial = 0; trial < 400; ++trial) {
-        Primitive p;
+        Primitive p{};
         if (!t.next(p, false, {})) continue;
         const int py = (p.ymin + p.ymax) / 2, px0 = p.xmin, n = std::min(64, p.xmax - p.xmin + 1);
         glm::vec4 run[64];
@@ -88,7 +88,7 @@ TEST(RunPaths, FootprintRunIsTexelFootprintBitForBit) {
     const glm::vec2 size(256, 128);
     int runs = 0;
     for (int trial = 0; trial < 400; ++trial) {
-        Primitive p;
+        Primitive p{};
         if (!t.next(p, true, size)) continue;
         Sampler s;
         s.lod_bias = trial % 4 == 0 ? 0.75f : 0.0f;

@@ -213,7 +213,7 @@ void setup_lit(const Tri& t, Primitive& p, LitPlanes& planes) {
 
 float max_difference(const Tri& t, const LightingMaterial& m, const LightingEnvironment& env,
                      int* pixels = nullptr) {
-    Primitive p;
+    Primitive p{};
     LitPlanes planes;
     setup_lit(t, p, planes);
     FastPhongTerms terms;

@@ -72,7 +72,7 @@ TEST(SimdKernels, SmallPrimitivesEdgeValuesFitIn30Bits) {
         SetupParams params;
         params.width = params.height = 8192;
         params.sample_margin = margin;
-        Primitive p;
+        Primitive p{};
         if (setup_triangle(v, a, nullptr, nullptr, params, p) != SetupResult::Ok || !p.small)
             continue;
         ++small;
@@ -113,7 +113,7 @@ TEST(SimdKernels, DepthCheckIsTheScalarReferenceBitForBit) {
             const bool clip = trial % 3 == 0;
             DepthCheckCounters ca, cb;
             for (std::uint32_t id = 0; id < 40; ++id) {
-                Primitive p;
+                Primitive p{};
                 if (!random.next(p)) continue;
                 // Every other primitive drawn with Less, so that Equal and the rest meet depths
                 // a primitive wrote.
@@ -159,7 +159,7 @@ TEST(SimdKernels, SampleDepthCheckIsTheScalarReferenceBitForBit) {
                 const bool clip = trial % 3 == 0;
                 DepthCheckCounters ca, cb;
                 for (std::uint32_t id = 0; id < 30; ++id) {
-                    Primitive p;
+                    Primitive p{};
                     if (!random.next(p)) continue;
                     const DepthFunc f = id % 2 ? func : DepthFunc::Less;
                     depth_check_samples(p, id, f, clip, pattern, a, ca);
@@ -220,7 +220,7 @@ TEST(SimdKernels, ShadeRunIsShadePixelBitForBit) {
         std::mt19937 rng(8);
         int runs = 0;
         for (int trial = 0; trial < 400; ++trial) {
-            Primitive p;
+            Primitive p{};
             if (!random.next(p)) continue;
             // Colours outside [0, 1] as well, so that the clamp matters.
             for (int k = 0; k < 4; ++k)

@@ -99,7 +99,7 @@ std::vector<int> coverage_count(const std::vector<ScreenTriangle>& tris, int w, 
         params.fill_rule = rule;
         params.width = w;
         params.height = h;
-        Primitive p;
+        Primitive p{};
         if (setup_triangle(v, attr, nullptr, nullptr, params, p) != SetupResult::Ok) continue;
         DepthChunk dc{{0, 0, w, h}, depth.data(), id.data()};
         clear_depth_chunk(dc);

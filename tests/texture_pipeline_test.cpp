@@ -30,7 +30,7 @@ Primitive screen_square_half(float side, bool upper) {
         sv[i] = v[t[i]];
         a[i] = {{1, 1, 1, 1}, uv[t[i]]};
     }
-    Primitive p;
+    Primitive p{};
     const glm::vec2 size(64, 64);  // the caller's texture size only matters for the ratio
     SetupParams params;
     params.width = params.height = 1024;
@@ -123,7 +123,7 @@ TEST(Perspective, TextureCoordinatesMatchTheInverseProjection) {
                 sv[i] = to_screen(view.world_to_clip * glm::vec4(w, 1), f.size, f.size);
                 a[i] = {{1, 1, 1, 1}, f.uv_of(w)};
             }
-            Primitive p;
+            Primitive p{};
             const glm::vec2 tex(256, 256);
             SetupParams params;
             params.width = params.height = f.size;
