@@ -1,9 +1,9 @@
 // The golden model against the float pipeline (docs/fixed-point.md): each scene rendered both
 // ways, and per scene the largest difference of a channel (8-bit units), the PSNR of the fixed
 // image against the float one, the pixels that differ at all and those differing by more than
-// `bound`. Scenes: gallery:NAME or scene files; fixed arithmetic's unsupported options (Phong and
-// Fast Phong shading) are replaced by Gouraud, and the row says so. --filter and --lod set every
-// texture's filter and level-of-detail rule.
+// `bound`. Scenes: gallery:NAME or scene files; Phong shading is replaced by Fast Phong, or by
+// Gouraud where fixed arithmetic refuses Fast Phong too (its lights or model), and the row says so.
+// --filter and --lod set every texture's filter and level-of-detail rule.
 //   fixed_compare [--size WxH] [--bound N] [--antialias MODE] [--filter F] [--lod RULE] SCENE...
 #include <cmath>
 #include <cstdio>
@@ -48,23 +48,35 @@ int main(int argc, char** argv) {
             lo.height = h;
             s = load_scene(in, lo);
         }
-        bool gouraud = false;
         const auto per_pixel = [](Shading x) {
             return x == Shading::Phong || x == Shading::FastPhong;
         };
-        if (per_pixel(s.options.shading)) s.options.shading = Shading::Gouraud, gouraud = true;
-        for (Material& m : s.materials)
-            if (m.shading && per_pixel(*m.shading)) m.shading = Shading::Gouraud, gouraud = true;
+        // Per-pixel lighting as Fast Phong where the golden model takes it, else Gouraud.
+        const auto replace = [&](Shading by) {
+            bool replaced = false;
+            if (per_pixel(s.options.shading)) s.options.shading = by, replaced = true;
+            for (Material& m : s.materials)
+                if (m.shading && per_pixel(*m.shading)) m.shading = by, replaced = true;
+            return replaced;
+        };
         if (!aa.empty()) s.options.antialias = *parse_antialias(aa);
         for (Material& m : s.materials) {
             if (!filter.empty()) m.sampler.filter = *parse_texture_filter(filter);
             if (!lod.empty()) m.sampler.lod = *parse_lod_rule(lod);
         }
+        const char* mark = replace(Shading::FastPhong) ? " (fast_phong)" : "";
         Renderer r;
         FrameBuffer f, x;
-        r.render(s, f);
         s.options.arithmetic = Arithmetic::Fixed;
-        r.render(s, x);
+        try {
+            r.render(s, x);
+        } catch (const Error&) {
+            if (!replace(Shading::Gouraud)) throw;
+            mark = " (gouraud)";
+            r.render(s, x);
+        }
+        s.options.arithmetic = Arithmetic::Float;
+        r.render(s, f);
         int worst = 0;
         std::size_t differ = 0, beyond = 0;
         double se = 0;
@@ -81,8 +93,8 @@ int main(int argc, char** argv) {
         }
         const double mse = se / (3.0 * double(f.rgba.size() / 4));
         const double psnr = mse == 0 ? INFINITY : 10 * std::log10(255.0 * 255.0 / mse);
-        std::printf("| %s%s | %dx%d | %d | %.1f | %zu | %zu |\n", in.c_str(),
-                    gouraud ? " (gouraud)" : "", s.width, s.height, worst, psnr, differ, beyond);
+        std::printf("| %s%s | %dx%d | %d | %.1f | %zu | %zu |\n", in.c_str(), mark, s.width,
+                    s.height, worst, psnr, differ, beyond);
     }
     return 0;
 }

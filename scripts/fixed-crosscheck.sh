@@ -39,6 +39,10 @@ run() {  # cli out_dir
         "$bin" render "gallery:$s" --width 160 --height 120 --arithmetic fixed \
             --filter anisotropic -o "$dir/${s}_anisotropic.png" >/dev/null
     done
+    "$bin" render gallery:highlight_gouraud_phong --width 160 --height 120 --arithmetic fixed \
+        --shading fast_phong -o "$dir/highlight_fast_phong.png" >/dev/null
+    "$bin" vectors gallery:highlight_gouraud_phong --width 64 --height 48 --shading fast_phong \
+        --chunk 0,0 -o "$dir/vectors_fast_phong" >/dev/null
     "$bin" vectors gallery:checker_plane --width 64 --height 48 --filter anisotropic \
         --chunk 1,1 -o "$dir/vectors_anisotropic" >/dev/null
     "$bin" vectors gallery:fig5_3_transparent_quad --width 96 --height 64 --antialias abuffer8 \

@@ -16,6 +16,7 @@
 #include "golden/fixed_stages.h"
 #include "raster/setup.h"
 #include "raster/texture_level.h"
+#include "scene/fixed_support.h"
 #include "tessera/tessera.h"
 #include "tessera/vectors.h"
 #include "test_util.h"
@@ -27,7 +28,7 @@ using namespace golden;
 
 // A triangle through setup: vertices at pixel centres, attributes at the vertices.
 struct Made {
-    Primitive p;
+    Primitive p{};
     FixedPrimitive f;
 };
 
@@ -39,7 +40,9 @@ Made make(const ScreenVertex v[3], const VertexAttributes a[3], Interpolation in
     EXPECT_EQ(setup_triangle(v, a, nullptr, nullptr, sp, m.p), SetupResult::Ok);
     m.p.material = 0;
     RasterMaterial material;
-    m.f = fixed_setup(setup_input(m.p, std::span(&material, 1)));
+    ShadingContext shading;
+    shading.materials = std::span(&material, 1);
+    m.f = fixed_setup(setup_input(m.p, 0, shading));
     return m;
 }
 
@@ -139,9 +142,37 @@ double texture_error(int side, TextureFilter filter, LodRule lod = LodRule::Pixe
     return e;
 }
 
+// Fast Phong (section 4.5), against the float pipeline's forward differences of the same
+// polynomials. A cosine errs by e_cos = 2^-15: the centre rounded to 2^-16 pixel (2^-17 each way,
+// times the polynomial's gradient, under 1 a pixel on primitives that span pixels), the rounding
+// to 2^-16 (2^-17), and the float side's seven forward-difference steps and row start (about
+// 2^-20). cos^n moves by n e_cos, its table entries and interpolation by 2^-15; Od by one unit
+// of 2^-16 (Gouraud's bound); each colour term's rounding to 2^-16 by 2^-17. Not bounded: a pixel
+// whose N.L lies within e_cos of 0, where the light's term is a decision.
+double fast_phong_error(const Scene& s, const Material& m) {
+    const double unit = 1.0 / double(kColourOne), e_cos = 2 * unit;
+    double ambient = 0, e = 0.5 * unit;  // the sum's final rounding
+    for (const Light& l : s.lights) {
+        const double bright = std::max({l.colour.r, l.colour.g, l.colour.b});
+        if (l.type == LightType::Ambient) {
+            ambient += bright;
+            continue;
+        }
+        const double att = l.type == LightType::Directional ? 1.0 : 1.0 / l.attenuation.x;
+        const double spec = std::max({l.specular.r, l.specular.g, l.specular.b}) * att * m.ks;
+        const double diffuse = bright * att * m.kd;
+        ambient += std::max({l.ambient.r, l.ambient.g, l.ambient.b}) * att;
+        e += diffuse * (e_cos + unit) + 0.5 * unit + spec * (m.n * e_cos + 2 * unit) + 0.5 * unit;
+    }
+    return e + ambient * m.ka * unit + 0.5 * unit;
+}
+
 Bound scene_bound(const Scene& s) {
     Bound b;
     b.colour = 1.0 / double(kColourOne);  // shading: rounding and the planes, one unit of 2^-16
+    for (const Material& m : s.materials)
+        if (m.shading.value_or(s.options.shading) == Shading::FastPhong)
+            b.colour = std::max(b.colour, fast_phong_error(s, m));
     double texture = 0;
     for (const Material& m : s.materials) {
         if (!m.texture || m.sampler.mode == TextureMode::Off) continue;
@@ -181,6 +212,27 @@ std::vector<GalleryScene> supported_scenes(int w, int h) {
                  m.shading.value_or(g.scene.options.shading) != Shading::FastPhong;
         if (ok) out.push_back(std::move(g));
     }
+    // Scenes with per-pixel lighting, Fast Phong throughout, where the golden model takes them.
+    for (GalleryScene& g : gallery(w, h)) {
+        bool lit = false;
+        for (Material& m : g.scene.materials) {
+            const Shading sh = m.shading.value_or(g.scene.options.shading);
+            lit = lit || sh == Shading::Phong || sh == Shading::FastPhong;
+            if (sh == Shading::Phong) m.shading = Shading::FastPhong;
+        }
+        Scene fixed = g.scene;
+        fixed.options.arithmetic = Arithmetic::Fixed;
+        bool supported = lit;
+        try {
+            validate_fixed_support(fixed, "scene");
+        } catch (const Error&) {
+            supported = false;
+        }
+        if (supported) {
+            g.name += "_fast_phong";
+            out.push_back(std::move(g));
+        }
+    }
     for (const GalleryScene& g : std::vector<GalleryScene>(out))
         if (g.name == "fig5_2_cone" || g.name == "fig5_3_transparent_quad") {
             GalleryScene aa = g;
@@ -210,18 +262,94 @@ void expect_within_bound_of_float(const Scene& s, const std::string& name) {
     EXPECT_LE(worst_depth, std::ldexp(1.0, -20)) << name;
 }
 
+// Section 4.5 by hand: two lights' Taylor polynomials given to setup, the colour at pixels from
+// the polynomials evaluated in double and Phong's sum with the exact cos^n. The bound: each colour
+// coefficient rounded to 2^-16 (2^-17 each), a cosine's error (the centre's 2^-17 pixel times
+// the gradient, under 0.1 here, plus its rounding, 2^-17), cos^n's n times that, the table's
+// entries (2^-17 each) and its linear interpolation (h^2 / 8 max (cos^n)'' with h = 2^-10), the
+// final rounding 2^-17.
+TEST(FixedPoint, FastPhongWorkedByHand) {
+    SetupInput in{};
+    in.primitive.inv_w = {0, 0, 1};
+    in.fast_phong = 1;
+    FastPhongTerms& t = in.fast;
+    t.cx = 10.3f, t.cy = 20.7f;
+    t.lights = 2;
+    t.constant_od = true;
+    t.od = {0.8f, 0.5f, 0.25f, 0.75f};
+    t.ambient = {0.1f, 0.05f, 0.2f};
+    t.diffuse[0] = {0.7f, 0.6f, 0.5f};
+    t.specular[0] = {0.4f, 0.3f, 0.2f};
+    t.n_dot_l[0] = {0.6f, 0.01f, -0.02f, 0.0005f, -0.0003f, 0.0002f};
+    t.spec_cos[0] = {0.97f, 0.004f, 0.002f, -0.0001f, 0.00005f, -0.00002f};
+    // The second light is behind the surface over the whole box: it adds nothing.
+    t.diffuse[1] = {0.9f, 0.9f, 0.9f};
+    t.specular[1] = {0.9f, 0.9f, 0.9f};
+    t.n_dot_l[1] = {-0.3f, 0.001f, 0, 0, 0, 0};
+    t.spec_cos[1] = {0.99f, 0, 0, 0, 0, 0};
+    const float n = 20;
+    in.specular_exponent = n;
+    const FixedPrimitive p = fixed_setup(in);
+    ASSERT_EQ(p.saturated, 0);
+    const auto poly = [](const Quadratic& q, double u, double v) {
+        return q.c0 + q.cu * u + q.cv * v + q.cuu * u * u + q.cuv * u * v + q.cvv * v * v;
+    };
+    const double unit = 1.0 / 65536, e_cos = 0.1 * unit / 2 + unit / 2;
+    const double interpolation = std::ldexp(1.0, -20) / 8 * n * (n - 1);
+    int lit_pixels = 0, saturated_pixels = 0;
+    for (int py = 16; py <= 26; py += 2) {
+        for (int px = 4; px <= 16; px += 3) {
+            const double u = px + 0.5 - t.cx, v = py + 0.5 - t.cy;
+            const double nl = poly(t.n_dot_l[0], u, v), sc = poly(t.spec_cos[0], u, v);
+            ASSERT_GT(nl, 0);
+            ASSERT_LT(poly(t.n_dot_l[1], u, v), 0);
+            const double spec = std::pow(std::min(sc, 1.0), n);
+            lit_pixels += sc < 1 ? 1 : 0;
+            saturated_pixels += sc >= 1 ? 1 : 0;
+            FixedColour od;
+            for (int k = 0; k < 4; ++k) od.c[k] = std::llrint(t.od[k] * 65536.0);
+            const FixedColour c = fixed_fast_phong(p.fast, od, px, py);
+            for (int k = 0; k < 3; ++k) {
+                const double exact =
+                    std::clamp(t.ambient[k] * t.od[k] + t.diffuse[0][k] * t.od[k] * nl +
+                                   t.specular[0][k] * spec,
+                               0.0, 1.0);
+                const double bound = 3 * unit / 2 + t.diffuse[0][k] * e_cos +
+                                     t.specular[0][k] * (n * e_cos + unit + interpolation) +
+                                     unit / 2;
+                EXPECT_LE(std::abs(c.c[k] * unit - exact), bound)
+                    << px << "," << py << " channel " << k;
+            }
+            EXPECT_EQ(c.c[3], od.c[3]);
+        }
+    }
+    EXPECT_GT(lit_pixels, 10);  // both sides of the table's end
+    EXPECT_GT(saturated_pixels, 0);
+    // Through the shading stage: Od from setup, the same colour.
+    const FixedColour via_shade = fixed_shade(p, 7, 18);
+    FixedColour od;
+    for (int k = 0; k < 4; ++k) od.c[k] = p.fast.od[k];
+    EXPECT_EQ(via_shade.c[0], fixed_fast_phong(p.fast, od, 7, 18).c[0]);
+    // A centre far outside any viewport saturates instead of overflowing the 128-bit sums.
+    t.cx = 1e30f;
+    EXPECT_EQ(fixed_setup(in).saturated, 1);
+    fixed_fast_phong(fixed_setup(in).fast, od, 8191, 8191);
+}
+
 TEST(FixedPoint, ImagesWithinThePerStageBoundOfFloat) {
-    int checked = 0;
+    int checked = 0, fast_phong = 0;
     for (const GalleryScene& g : supported_scenes(96, 72)) {
         expect_within_bound_of_float(g.scene, g.name);
         ++checked;
+        fast_phong += g.name.ends_with("_fast_phong") ? 1 : 0;
     }
     EXPECT_GE(checked, 8);
+    EXPECT_GE(fast_phong, 1);
 }
 
 // A textured primitive by hand: texel area ratio `ratio`, the primitive rule, u = v = 1/2.
 FixedPrimitive primitive_rule(float ratio, float bias = 0, float max_lod = 1000) {
-    SetupInput in;
+    SetupInput in{};  // every field zero: Primitive leaves its members uninitialised
     in.primitive.textured = true;
     in.primitive.inv_w = {0, 0, 1};
     in.primitive.uv_w[0] = in.primitive.uv_w[1] = {0, 0, 0.5f};
@@ -283,7 +411,7 @@ Primitive footprint_primitive(float rx, float ry) {
 }
 
 FixedFootprint anisotropic(float rx, float ry, int most) {
-    SetupInput in;
+    SetupInput in{};
     in.primitive = footprint_primitive(rx, ry);
     in.texture.width = in.texture.height = 64;
     in.texture.levels = 7;
@@ -456,8 +584,24 @@ TEST(FixedPoint, UnsupportedOptionsAreOneLineErrors) {
     FrameBuffer fb;
     Renderer r;
     EXPECT_EQ(error_message([&] { r.render(s, fb); }),
-              "scene: options.arithmetic: fixed does not support phong shading (materials[0]; "
-              "flat and gouraud only)");
+              "scene: options.arithmetic: fixed does not support phong shading of materials[0] "
+              "(flat, gouraud and fast_phong only: Phong's per-pixel square roots are no stage "
+              "of section 4's)");
+    // Fast Phong where setup would fall back to Phong.
+    s.options.shading = Shading::FastPhong;
+    s.materials[0].model = LightingModel::CookTorrance;
+    EXPECT_EQ(error_message([&] { r.render(s, fb); }),
+              "scene: options.arithmetic: fixed does not support fast_phong shading of "
+              "materials[0] (with the cook_torrance model: Fast Phong expands phong and blinn "
+              "only)");
+    s.materials[0].model = LightingModel::Phong;
+    Light spot;
+    spot.type = LightType::Spot;
+    s.lights.push_back(spot);
+    EXPECT_EQ(error_message([&] { r.render(s, fb); }),
+              "scene: options.arithmetic: fixed does not support fast_phong shading of "
+              "materials[0] (under a spot light: its cone is no low-order polynomial)");
+    s.lights.pop_back();
     s.options.shading = Shading::Gouraud;
     s.options.organisation = Organisation::Heresy;
     s.options.antialias = Antialias::None;  // which Heresy refuses first

@@ -54,7 +54,7 @@ class Chunk {
   private:
     void setup() {
         for (std::uint32_t id : ids_) {
-            const SetupInput in = setup_input(frame_.primitives[id], params_.shading.materials);
+            const SetupInput in = setup_input(frame_.primitives[id], id, params_.shading);
             prims_.push_back(fixed_setup(in));
             if (rec_) rec_->setup(id, in, prims_.back());
         }

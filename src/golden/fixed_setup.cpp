@@ -56,9 +56,39 @@ std::int32_t lod_fixed(float v) {
         std::llrint(std::ldexp(std::clamp(v, -4096.0f, 4096.0f), kLodBits)));
 }
 
+// Fast Phong's expansion (section 4.5): the centre to 2^-16 pixel (within 2^15 pixels), the colour
+// terms to 2^-16 and the Taylor coefficients to 2^-48 per pixel^k, saturated at 2^61 like planes.
+FixedFastPhong fast_phong(const FastPhongTerms& t, float exponent, std::int32_t& saturated) {
+    FixedFastPhong f;
+    f.on = 1;
+    f.lights = std::clamp(t.lights, 0, kFastPhongMaxLights);
+    f.constant_od = t.constant_od ? 1 : 0;
+    const auto colour = [&](float v) { return to_fixed(v, kColourBits, kMaxValue, saturated); };
+    f.cx = to_fixed(t.cx, kCentreBits, kMaxCentre, saturated);
+    f.cy = to_fixed(t.cy, kCentreBits, kMaxCentre, saturated);
+    for (int k = 0; k < 4; ++k)
+        f.od[k] = std::llrint(std::ldexp(std::clamp(t.od[k], 0.0f, 1.0f), kColourBits));
+    for (int k = 0; k < 3; ++k) f.ambient[k] = colour(t.ambient[k]);
+    for (int i = 0; i < f.lights; ++i) {
+        for (int k = 0; k < 3; ++k) {
+            f.diffuse[i][k] = colour(t.diffuse[i][k]);
+            f.specular[i][k] = colour(t.specular[i][k]);
+        }
+        const auto poly = [&](const Quadratic& q, std::int64_t(&out)[6]) {
+            const float c[6] = {q.c0, q.cu, q.cv, q.cuu, q.cuv, q.cvv};
+            for (int j = 0; j < 6; ++j) out[j] = to_fixed(c[j], kPolyBits, kMaxValue, saturated);
+        };
+        poly(t.n_dot_l[i], f.n_dot_l[i]);
+        poly(t.spec_cos[i], f.spec_cos[i]);
+    }
+    f.exponent = exponent;
+    return f;
+}
+
 }  // namespace
 
-SetupInput setup_input(const Primitive& p, std::span<const RasterMaterial> materials) {
+SetupInput setup_input(const Primitive& p, std::uint32_t id, const ShadingContext& shading) {
+    const std::span<const RasterMaterial> materials = shading.materials;
     SetupInput in;
     in.primitive = p;
     if (!p.textured) {
@@ -82,6 +112,11 @@ SetupInput setup_input(const Primitive& p, std::span<const RasterMaterial> mater
         in.lod_bias = m.sampler.lod_bias;
         in.min_lod = m.sampler.min_lod;
         in.max_lod = m.sampler.max_lod;
+    }
+    if (p.lit == PixelLit::FastPhong) {
+        in.fast_phong = 1;
+        in.fast = shading.fast[id];
+        in.specular_exponent = shading.tables[p.material].n;
     }
     return in;
 }
@@ -120,6 +155,7 @@ FixedPrimitive fixed_setup(const SetupInput& in) {
         f.texture.min_lod = lod_fixed(in.min_lod);
         f.texture.max_lod = lod_fixed(in.max_lod);
     }
+    if (in.fast_phong) f.fast = fast_phong(in.fast, in.specular_exponent, f.saturated);
     return f;
 }
 

@@ -14,12 +14,18 @@ namespace tessera::golden {
 
 // Setup's last step (fixed_setup.cpp): the float primitive's planes to fixed point, rounded to
 // nearest (ties to even), with the texture's sampling parameters of its material.
+// A Fast Phong primitive (section 4.5) brings the float setup's expansion and its material's
+// specular exponent.
 struct SetupInput {
     Primitive primitive;
     FixedTexture texture;  // zero when untextured
     float lod_bias = 0, min_lod = 0, max_lod = 0;
+    std::int32_t fast_phong = 0;
+    FastPhongTerms fast{};  // zero unless fast_phong
+    float specular_exponent = 1.0f;
 };
-SetupInput setup_input(const Primitive& p, std::span<const RasterMaterial> materials);
+// Primitive `id` of the frame with what its material and the frame's lighting give it.
+SetupInput setup_input(const Primitive& p, std::uint32_t id, const ShadingContext& shading);
 FixedPrimitive fixed_setup(const SetupInput& in);
 
 // Anti-aliasing (fixed_coverage.cpp): the samples of pixel (px, py) inside the primitive.
@@ -34,8 +40,13 @@ struct DepthResult {
 DepthResult fixed_depth_check(const FixedPrimitive& p, const SamplePattern& s, DepthFunc func,
                               bool depth_clip, int px, int py, int sample, std::int64_t stored);
 
-// Gouraud or flat shading (fixed_shade.cpp): the perspective-correct colour at (px, py).
+// Gouraud or flat shading (fixed_shade.cpp): the perspective-correct colour at (px, py); for a
+// Fast Phong primitive, that colour as Od lit by fixed_fast_phong.
 FixedColour fixed_shade(const FixedPrimitive& p, int px, int py);
+
+// Fast Phong shading (fixed_fast_phong.cpp): the expansion's cosines at (px, py) and the colour
+// they light Od to.
+FixedColour fixed_fast_phong(const FixedFastPhong& f, const FixedColour& od, int px, int py);
 
 // Texture level determination (fixed_texture_level.cpp): u, v and lambda at (px, py).
 FixedFootprint fixed_texture_level(const FixedPrimitive& p, int px, int py);

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 
+#include "raster/pixel_lighting.h"
 #include "raster/types.h"
 
 namespace tessera::golden {
@@ -90,6 +91,28 @@ struct FixedTexture {
     std::int32_t lod_bias = 0, min_lod = 0, max_lod = 0;  // lambda units (2^-8)
 };
 
+// Fast Phong shading (section 4.5): setup's Taylor expansion of each light's cosines about the
+// triangle's centre, in fixed point. The cosines come out in 1.0 = 2^16 (kColourBits).
+inline constexpr int kCentreBits = 16;  // the centre and pixel offsets: 2^-16 pixel
+// The centre within 2^15 pixels of the origin (saturated beyond): offsets below 2^32, so a
+// coefficient (under 2^62) times an offset squared stays below 2^126.
+inline constexpr std::int64_t kMaxCentre = std::int64_t{1} << (15 + kCentreBits);
+inline constexpr int kPolyBits = 48;           // Taylor coefficients: 2^-48 per pixel^k
+inline constexpr int kSpecularIndexBits = 10;  // the specular table: 2^10 intervals over [0, 1]
+struct FixedFastPhong {
+    std::int32_t on = 0;  // the primitive is Fast Phong shaded
+    std::int32_t lights = 0, constant_od = 0;
+    std::int64_t cx = 0, cy = 0;   // expansion centre, 2^-16 pixel
+    std::int64_t od[4] = {};       // Od when the same at the three vertices, 1.0 = 2^16
+    std::int64_t ambient[3] = {};  // the ambient sum times ka, 1.0 = 2^16
+    std::int64_t diffuse[kFastPhongMaxLights][3] = {};   // fatt Ip kd, 1.0 = 2^16
+    std::int64_t specular[kFastPhongMaxLights][3] = {};  // fatt Is ks Os, 1.0 = 2^16
+    // c0 cu cv cuu cuv cvv of N.L and of the specular cosine, 2^-48 per pixel^k.
+    std::int64_t n_dot_l[kFastPhongMaxLights][6] = {};
+    std::int64_t spec_cos[kFastPhongMaxLights][6] = {};
+    float exponent = 1.0f;  // n of the specular table (its entries: fixed_fast_phong.cpp)
+};
+
 // A primitive after the golden model's setup: the float planes in fixed point.
 struct FixedPrimitive {
     EdgeFunction edge[3];
@@ -105,6 +128,7 @@ struct FixedPrimitive {
     // of the texel area ratio, 1.0 = 2^8.
     std::int64_t primitive_lambda = 0;
     FixedTexture texture;
+    FixedFastPhong fast;
 
     // Every field in one order: the vectors' encoding (vectors.cpp) walks it both ways.
     template <typename F>
@@ -120,6 +144,16 @@ struct FixedPrimitive {
         f(t.width), f(t.height), f(t.levels), f(t.filter), f(t.wrap_s), f(t.wrap_t), f(t.mode);
         f(t.lod_rule), f(t.max_anisotropy);
         f(t.lod_bias), f(t.min_lod), f(t.max_lod);
+        f(fast.on), f(fast.lights), f(fast.constant_od), f(fast.cx), f(fast.cy);
+        for (std::int64_t& c : fast.od) f(c);
+        for (std::int64_t& c : fast.ambient) f(c);
+        for (int i = 0; i < kFastPhongMaxLights; ++i) {
+            for (std::int64_t& c : fast.diffuse[i]) f(c);
+            for (std::int64_t& c : fast.specular[i]) f(c);
+            for (std::int64_t& c : fast.n_dot_l[i]) f(c);
+            for (std::int64_t& c : fast.spec_cos[i]) f(c);
+        }
+        f(fast.exponent);
     }
 };
 

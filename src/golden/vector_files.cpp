@@ -24,11 +24,15 @@ using namespace golden;
 constexpr std::array<const char*, kStages> kFields = {
     "id, the float primitive (edges c dx dy x3, box xmin ymin xmax ymax ox oy, planes a b c "
     "of z 1/w r/w g/w b/w a/w u/w v/w as float bits, flat rgba as float bits, transparent flat "
-    "textured material, texture width height levels filter wrap_s wrap_t mode lod_rule, "
-    "texel_area_ratio lod_bias min_lod max_lod as float bits) | the fixed primitive (edges, box, "
-    "planes a b c of z q r g b a u v, flat rgba, flat textured transparent saturated "
-    "primitive_lambda, texture width height levels filter wrap_s wrap_t mode lod_rule lod_bias "
-    "min_lod max_lod)",
+    "textured material, texture width height levels filter wrap_s wrap_t mode lod_rule "
+    "max_anisotropy, texel_area_ratio lod_bias min_lod max_lod as float bits, fast_phong, then "
+    "Fast Phong's cx cy (float bits) lights constant_od, od rgba ambient rgb, 4 x (diffuse rgb "
+    "specular rgb, c0 cu cv cuu cuv cvv of n_dot_l and spec_cos), specular_exponent, as float "
+    "bits) | the fixed primitive (edges, box, planes a b c of z q r g b a u v, flat rgba, flat "
+    "textured transparent saturated primitive_lambda, texture width height levels filter wrap_s "
+    "wrap_t mode lod_rule max_anisotropy lod_bias min_lod max_lod, Fast Phong's on lights "
+    "constant_od cx cy, od rgba, ambient rgb, 4 x (diffuse rgb, specular rgb, n_dot_l and "
+    "spec_cos c0 cu cv cuu cuv cvv), exponent as float bits)",
     "id px py | mask",
     "id px py sample stored_z | z pass",
     "id px py | r g b a",

@@ -48,6 +48,17 @@ void walk_setup(SetupInput& in, F&& f) {
     f(t.width), f(t.height), f(t.levels), f(t.filter), f(t.wrap_s), f(t.wrap_t), f(t.mode);
     f(t.lod_rule), f(t.max_anisotropy), f(p.texel_area_ratio);
     f(in.lod_bias), f(in.min_lod), f(in.max_lod);
+    FastPhongTerms& fp = in.fast;
+    f(in.fast_phong), f(fp.cx), f(fp.cy), f(fp.lights), f(fp.constant_od);
+    for (int k = 0; k < 4; ++k) f(fp.od[k]);
+    for (int k = 0; k < 3; ++k) f(fp.ambient[k]);
+    for (int i = 0; i < kFastPhongMaxLights; ++i) {
+        for (int k = 0; k < 3; ++k) f(fp.diffuse[i][k]);
+        for (int k = 0; k < 3; ++k) f(fp.specular[i][k]);
+        for (Quadratic* q : {&fp.n_dot_l[i], &fp.spec_cos[i]})
+            f(q->c0), f(q->cu), f(q->cv), f(q->cuu), f(q->cuv), f(q->cvv);
+    }
+    f(in.specular_exponent);
 }
 
 template <typename F>

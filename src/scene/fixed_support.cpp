@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "golden/fixed_types.h"
+#include "raster/pixel_lighting.h"
 #include "tessera/error.h"
 
 namespace tessera {
@@ -27,12 +28,32 @@ void validate_fixed_support(const Scene& s, const std::string& where) {
     if (s.options.organisation != Organisation::Tessera)
         refuse(fmt::format("organisation {} (the golden model is of tessera's own chunks)",
                            to_string(s.options.organisation)));
+    // Fast Phong is section 4.5's stage; a primitive it cannot expand is Phong shaded, which the
+    // golden model does not have (its square roots per pixel are no stage of the thesis's).
+    int lights = 0;
+    bool spot = false;
+    for (const Light& l : s.lights) {
+        lights += l.type == LightType::Ambient ? 0 : 1;
+        spot |= l.type == LightType::Spot;
+    }
     for (std::size_t i = 0; i < s.materials.size(); ++i) {
         const Material& m = s.materials[i];
         const Shading sh = m.shading.value_or(s.options.shading);
-        if (sh == Shading::Phong || sh == Shading::FastPhong)
-            refuse(
-                fmt::format("{} shading (materials[{}]; flat and gouraud only)", to_string(sh), i));
+        const auto why = [&](const std::string& what) {
+            refuse(fmt::format("{} shading of materials[{}] ({})", to_string(sh), i, what));
+        };
+        if (sh == Shading::Phong)
+            why("flat, gouraud and fast_phong only: Phong's per-pixel square roots are no stage "
+                "of section 4's");
+        if (sh != Shading::FastPhong) continue;
+        if (m.model != LightingModel::Phong && m.model != LightingModel::Blinn)
+            why(fmt::format("with the {} model: Fast Phong expands phong and blinn only",
+                            to_string(m.model)));
+        if (m.emission != glm::vec3(0.0f)) why("with emission: no term of the expansion");
+        if (lights > kFastPhongMaxLights)
+            why(fmt::format("under {} lights: Fast Phong expands at most {}", lights,
+                            kFastPhongMaxLights));
+        if (spot) why("under a spot light: its cone is no low-order polynomial");
     }
 }
 
