@@ -18,10 +18,18 @@ endif()
 if(BENCH_OSMESA_FOUND)
   add_executable(gl_spheres gl_spheres.cpp)
   target_compile_options(gl_spheres PRIVATE ${TESSERA_WARNINGS})
-  target_link_libraries(gl_spheres PRIVATE PkgConfig::BENCH_OSMESA PNG::PNG)
+  # tessera's PNG encoder, so that both sides of the whole-process comparison encode alike.
+  target_include_directories(gl_spheres PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(gl_spheres PRIVATE PkgConfig::BENCH_OSMESA PNG::PNG tessera)
 endif()
 
 # The golden model's images against the float pipeline's (docs/fixed-point.md).
 add_executable(fixed_compare fixed_compare.cpp)
 target_compile_options(fixed_compare PRIVATE ${TESSERA_WARNINGS})
 target_link_libraries(fixed_compare PRIVATE tessera)
+
+# tessera's PNG encoder against libpng's with the same settings (docs/benchmarks.md).
+add_executable(png_encode png_encode.cpp)
+target_compile_options(png_encode PRIVATE ${TESSERA_WARNINGS})
+target_include_directories(png_encode PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(png_encode PRIVATE tessera PNG::PNG TBB::tbb)

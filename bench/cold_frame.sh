@@ -7,8 +7,8 @@
 #   warm: `tessera bench SCENE --json`: the median frame after warm-up frames, one Renderer
 #   whole process: wall time of `tessera render bench/spheres_100k.json -o PNG` and of
 #         `gl_spheres --stacks 14 -o PNG` (plain and tuned malloc), alternated, best and median;
-#         and what PNG encoding costs by zlib level, filter and strategy (tessera's write_png: level 1,
-#         Paeth, run-length)
+#         and what PNG encoding costs by zlib level, filter and strategy (libpng's; tessera's own
+#         encoder, and gl_spheres by default, use level 1, Paeth, run-length, in bands)
 # Usage: bench/cold_frame.sh [build-dir]   (default build/release)
 # Environment: RUNS (fresh processes per figure, 5), FRAMES (warm frames, 10), THREADS (2),
 #              SCENES (default: the bench scenes), WHOLE (1: the whole-process table; 0: skip it).

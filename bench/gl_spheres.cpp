@@ -10,6 +10,8 @@
 #include <png.h>
 #include <zlib.h>
 
+#include "core/png_encode.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -88,9 +90,11 @@ void make_sphere(float radius, int stacks, int slices, std::vector<Vertex>& v,
         }
 }
 
-// How the PNG is encoded: tessera's write_png's settings by default (level 1, Paeth, run-length
-// strategy), so that the whole-process comparison encodes alike.
+// How the PNG is encoded: by tessera's own encoder (in bands on every core; level 1, Paeth,
+// run-length strategy) by default, so that the whole-process comparison encodes alike; by libpng
+// when any of the settings below is given.
 struct PngSettings {
+    bool libpng = false;
     int level = 1;
     std::string filter = "paeth";  // adaptive, none, sub, up or paeth
     bool rle = true;               // zlib's Z_RLE strategy, else its default
@@ -109,6 +113,15 @@ void write_png(const char* path, const std::vector<unsigned char>& rgba, int w, 
                const PngSettings& settings) {
     std::FILE* f = std::fopen(path, "wb");
     if (!f) fail("cannot open the output");
+    if (!settings.libpng) {
+        // OSMesa's row 0 is the bottom one: the top row is the last, rows -4 w bytes apart.
+        const std::vector<std::uint8_t> file =
+            tessera::encode_png(w, h, 8, 4, rgba.data() + std::size_t(h - 1) * std::size_t(w) * 4,
+                                -std::ptrdiff_t(w) * 4);
+        if (std::fwrite(file.data(), 1, file.size(), f) != file.size() || std::fclose(f) != 0)
+            fail("cannot write the output");
+        return;
+    }
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
     png_infop info = png_create_info_struct(png);
     if (!png || !info || setjmp(png_jmpbuf(png))) fail("libpng failed");
@@ -202,11 +215,13 @@ int main(int argc, char** argv) {
         else if (a == "--height" && more)
             height = std::atoi(argv[++i]);
         else if (a == "--png-level" && more)
-            png.level = std::atoi(argv[++i]);
+            png.level = std::atoi(argv[++i]), png.libpng = true;
         else if (a == "--png-filter" && more)
-            png.filter = argv[++i];
+            png.filter = argv[++i], png.libpng = true;
         else if (a == "--png-zlib-default")
-            png.rle = false;
+            png.rle = false, png.libpng = true;
+        else if (a == "--png-libpng")
+            png.libpng = true;
         else if (a == "--frames" && more)
             frames = std::atoi(argv[++i]);
         else if (a == "-o" && more)
@@ -215,9 +230,10 @@ int main(int argc, char** argv) {
             std::fprintf(stderr,
                          "usage: gl_spheres [--stacks S (14)] [--width W] [--height H] [-o PNG] "
                          "[--png-level 0-9 (1)] [--png-filter adaptive|none|sub|up|paeth (paeth)] "
-                         "[--png-zlib-default] [--frames N]\n"
-                         "The PNG defaults are tessera's; --png-zlib-default: zlib's default "
-                         "strategy instead of run-length.\n"
+                         "[--png-zlib-default] [--png-libpng] [--frames N]\n"
+                         "The PNG is tessera's encoder's by default; any --png option encodes "
+                         "with libpng (level 1, Paeth, run-length unless given otherwise); "
+                         "--png-zlib-default: zlib's default strategy instead of run-length.\n"
                          "--frames: N warm frames after the first, their median printed too.\n"
                          "LP_NUM_THREADS sets llvmpipe's rasterizer threads.\n");
             return 2;

@@ -1,19 +1,16 @@
-// PNG output through libpng, written safely: the image goes to a new file with a unique name in
-// the target's folder (created with O_EXCL, so no planted file or link is ever written through),
-// is flushed to disk and only then renamed over the target, so a reader sees the old image or the
-// whole new one. Only regular files are replaced (docs/scene-format.md, "Output").
+// PNG output (encoded by png_encode.cpp), written safely: the image goes to a new file with a
+// unique name in the target's folder (created with O_EXCL, so no planted file or link is ever
+// written through), is flushed to disk and only then renamed over the target, so a reader sees the
+// old image or the whole new one. Only regular files are replaced (docs/scene-format.md, "Output").
 #include <fcntl.h>
 #include <fmt/format.h>
-#include <png.h>
 #include <pthread.h>
 #include <sys/stat.h>
 #include <unistd.h>
-#include <zlib.h>
 
 #include <array>
 #include <atomic>
 #include <cerrno>
-#include <csetjmp>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -25,6 +22,7 @@
 #include <vector>
 
 #include "core/atomic_file.h"
+#include "core/png_encode.h"
 #include "tessera/error.h"
 #include "tessera/output_files.h"
 #include "tessera/renderer.h"
@@ -32,56 +30,17 @@
 namespace tessera {
 namespace {
 
-// libpng reports errors by longjmp; this function keeps only plain data in scope across the
-// setjmp, and returns false with the message in `error` (a buffer of 256 bytes).
-void on_png_error(png_structp png, png_const_charp msg) {
-    char* error = static_cast<char*>(png_get_error_ptr(png));
-    std::snprintf(error, 256, "%s", msg);
-    png_longjmp(png, 1);
-}
-void on_png_warning(png_structp, png_const_charp) {}
-
-// Rows of `bytes_per_row` bytes from `pixels`; 16-bit samples are given in native order and
-// swapped to PNG's big-endian order by libpng.
-bool write_image(png_structp png, png_infop info, std::FILE* f, int width, int height,
-                 int bit_depth, int colour_type, const std::uint8_t* pixels,
-                 std::size_t bytes_per_row) {
-    if (setjmp(png_jmpbuf(png))) return false;
-    png_init_io(png, f);
-    png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height),
-                 bit_depth, colour_type, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-                 PNG_FILTER_TYPE_DEFAULT);
-    // For speed: renders are written often (a frame sequence, a dataset), read rarely. Level 1
-    // with every row Paeth-filtered and zlib's run-length strategy encodes a 1080p render 2.3-2.7x
-    // faster than level 3 with libpng's adaptive filters, for files 3% and 12% larger and 11%
-    // smaller on three bench scenes (docs/benchmarks.md, 2026-12-22).
-    png_set_compression_level(png, 1);
-    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_PAETH);
-    png_set_compression_strategy(png, Z_RLE);
-    png_write_info(png, info);
-    if (bit_depth == 16) png_set_swap(png);
-    for (int y = 0; y < height; ++y)
-        png_write_row(
-            png, const_cast<std::uint8_t*>(pixels) + static_cast<std::size_t>(y) * bytes_per_row);
-    png_write_end(png, nullptr);
-    return true;
-}
-
 // One PNG into `f`; "" or why not.
-std::string write_png_file(std::FILE* f, int width, int height, int bit_depth, int colour_type,
+std::string write_png_file(std::FILE* f, int width, int height, int bit_depth, int channels,
                            const std::uint8_t* pixels, std::size_t bytes_per_row) {
-    char error[256] = "";
-    std::string failure;
-    png_structp png =
-        png_create_write_struct(PNG_LIBPNG_VER_STRING, error, on_png_error, on_png_warning);
-    png_infop info = png ? png_create_info_struct(png) : nullptr;
-    if (!png || !info)
-        failure = "out of memory";
-    else if (!write_image(png, info, f, width, height, bit_depth, colour_type, pixels,
-                          bytes_per_row))
-        failure = error;
-    png_destroy_write_struct(png ? &png : nullptr, info ? &info : nullptr);
-    return failure;
+    std::vector<std::uint8_t> png;
+    try {
+        png = encode_png(width, height, bit_depth, channels, pixels,
+                         static_cast<std::ptrdiff_t>(bytes_per_row));
+    } catch (const std::bad_alloc&) {
+        return "out of memory";
+    }
+    return std::fwrite(png.data(), 1, png.size(), f) == png.size() ? "" : std::strerror(errno);
 }
 
 // The temporary files being written, for the signal handler to remove: fixed slots of plain
@@ -262,7 +221,7 @@ void write_png(const FrameBuffer& fb, const std::string& path) {
         fb.rgba.size() != static_cast<std::size_t>(fb.width) * fb.height * 4)
         throw Error(fmt::format("{}: frame buffer is empty or inconsistent", path));
     write_atomically(path, "PNG", [&](std::FILE* f) {
-        return write_png_file(f, fb.width, fb.height, 8, PNG_COLOR_TYPE_RGBA, fb.rgba.data(),
+        return write_png_file(f, fb.width, fb.height, 8, 4, fb.rgba.data(),
                               static_cast<std::size_t>(fb.width) * 4);
     });
 }
@@ -273,8 +232,7 @@ void write_png16(const std::string& path, int width, int height, int channels,
         throw Error(fmt::format("{}: a 16-bit PNG needs a non-empty image of 1 or 3 channels",
                                 path.empty() ? "''" : path));
     write_atomically(path, "PNG", [&](std::FILE* f) {
-        return write_png_file(f, width, height, 16,
-                              channels == 1 ? PNG_COLOR_TYPE_GRAY : PNG_COLOR_TYPE_RGB,
+        return write_png_file(f, width, height, 16, channels,
                               reinterpret_cast<const std::uint8_t*>(samples),
                               static_cast<std::size_t>(width) * channels * 2);
     });
