@@ -207,15 +207,22 @@ void geometry(const Object& object, Shading shading, const GeometryParams& gp, G
         ScreenQuad quad;
         const auto line_source = static_cast<std::uint32_t>(nt);
         const bool stippled = gp.materials[object.material].state.stipple_factor > 0;
+        StippleCount count(mesh.line_continues);
         for (const IndexLine& l : s.lines) {
             const std::uint32_t a = l.v[0], b = l.v[1];
+            const std::uint32_t counter =
+                stippled
+                    ? count.before(l.source, line_stipple_length(out.vertices[a], out.vertices[b]))
+                    : 0;
             if (!line_setup(out.vertices[a], out.attributes[a], out.vertices[b], out.attributes[b],
                             lp, quad))
                 continue;
             append_quad(quad, out.attributes[b].colour, line_source + l.source, out);
             if (stippled) {
-                const LineStippleStart st = line_stipple_start(out.vertices[a], out.vertices[b]);
-                out.stipple_starts.insert(out.stipple_starts.end(), {st, st});
+                LineStippleStart start =
+                    line_stipple_start(out.vertices[a], out.vertices[b], lp.rectangle);
+                start.counter = counter;
+                out.stipple_starts.insert(out.stipple_starts.end(), {start, start});
             }
         }
         const float size = gp.materials[object.material].point_size;

@@ -30,14 +30,21 @@ struct ScreenVertex {
 };
 
 // Where a stippled segment's fragment count starts (raster/stencil.h): the major axis (0 x, 1 y;
-// -1 for a primitive that is no stippled segment), its first vertex's coordinate on it (pixels,
-// the image's frame) and the direction it runs (+1, -1). Beside the primitives, indexed like them.
+// -1 for a primitive that is no stippled segment), its first vertex's coordinates on it and on
+// the minor axis (pixels, the image's frame), the direction it runs (+1, -1), the minor axis'
+// change per pixel along the major one, whether it is drawn as a rectangle (anti-aliased), and
+// the count its strip reached before it (0 for a segment that starts a strip or stands alone).
+// Beside the primitives, indexed like them.
 struct LineStippleStart {
     float start;
     std::int8_t axis;
     std::int8_t dir;
+    bool rectangle;
+    float minor;
+    float slope;
+    std::uint32_t counter;
 };
-inline constexpr LineStippleStart kNoStipple{0.0f, -1, 1};
+inline constexpr LineStippleStart kNoStipple{0.0f, -1, 1, false, 0.0f, 0.0f, 0};
 
 // Three indices into an object's screen vertices, as the mesh wound them.
 struct IndexTriangle {

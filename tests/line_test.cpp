@@ -269,6 +269,24 @@ TEST(Points, SmoothPointCoversTheDiscsArea) {
 // i (the pixel centre's distance from the first vertex along the major axis, rounded, as llvmpipe
 // counts) has bit (i / factor) mod 16 of the pattern set; every slope, both directions, with and
 // without anti-aliasing.
+// The stipple index of an aliased line's pixel (px, py) in the image's frame (y down), found by
+// walking the segment a -> b in steps of 1/1024 pixel: the number of whole pixels along the major
+// axis from a to the last point inside the pixel's diamond (where the line leaves it), as
+// llvmpipe cuts a line into one-pixel pieces and the piece leaving a diamond draws its pixel.
+int diamond_exit_index(glm::vec2 a, glm::vec2 b, int px, int py) {
+    const glm::vec2 c(float(px) + 0.5f, float(py) + 0.5f);
+    const bool x_major = std::abs(b.x - a.x) >= std::abs(b.y - a.y);
+    const double major = x_major ? std::abs(double(b.x) - a.x) : std::abs(double(b.y) - a.y);
+    double exit = -1;
+    const int steps = static_cast<int>(major * 1024.0);
+    for (int i = 0; i <= steps; ++i) {
+        const double t = double(i) / steps;
+        const double x = a.x + t * (double(b.x) - a.x), y = a.y + t * (double(b.y) - a.y);
+        if (std::abs(x - c.x) + std::abs(y - c.y) < 0.5) exit = t * major;
+    }
+    return exit <= 0 ? 0 : std::max(0, static_cast<int>(std::ceil(exit)) - 1);
+}
+
 TEST(LineStipple, DrawsTheSolidLinesPixelsThePatternKeeps) {
     constexpr int w = 96, h = 72;
     const glm::vec2 ends[][2] = {{{5.3f, 30.55f}, {90.8f, 30.55f}},   // x-major, rightwards
@@ -306,9 +324,15 @@ TEST(LineStipple, DrawsTheSolidLinesPixelsThePatternKeeps) {
                 for (int y = 0; y < h; ++y)
                     for (int x = 0; x < w; ++x) {
                         const std::size_t i = (std::size_t(y) * w + x) * 4;
+                        if (!solid.rgba[i]) continue;
+                        // Anti-aliased (a rectangle, no diamond): the pixel's centre along the
+                        // major axis, rounded; aliased: where the line leaves its diamond.
                         const float c = (x_major ? float(x) : float(y)) + 0.5f;
                         const float start = x_major ? a.x : a.y;
-                        const int index = std::max(0, int(std::floor(dir * (c - start) + 0.5f)));
+                        const int index =
+                            aa != Antialias::None
+                                ? std::max(0, int(std::floor(dir * (c - start) + 0.5f)))
+                                : diamond_exit_index(a, b, x, y);
                         const bool on = (pattern >> ((index / factor) % 16)) & 1;
                         const int expected = on ? solid.rgba[i] : 0;
                         wrong += dashed.rgba[i] != expected;
@@ -318,6 +342,46 @@ TEST(LineStipple, DrawsTheSolidLinesPixelsThePatternKeeps) {
                                     << pattern << " from " << end[0].x << ", " << end[0].y;
                 EXPECT_GT(kept, 10);
             }
+}
+
+// A strip of two segments along a row, joined at x = 37.8: the second's fragments are counted on
+// from the first's, which adds its length rounded up (ceil(37.8 - 5.3) = 33, llvmpipe's rule);
+// apart (GL_LINES), the second starts at 0. The pixel whose diamond holds the joint (x = 37) is
+// the second segment's first (diamond exit). The row is 0.05 off the pixel centres, so that
+// each diamond is left 0.45 past its centre.
+TEST(LineStipple, AStripCountsOnFromSegmentToSegment) {
+    constexpr int w = 96, h = 24;
+    const std::uint16_t pattern = 0x0f0f;
+    for (const bool joined : {true, false}) {
+        Scene s = window_scene::pixel_scene(w, h);
+        auto mesh = std::make_shared<Mesh>();
+        mesh->positions = {{5.3f, 12.45f, 0}, {37.8f, 12.45f, 0}, {90.8f, 12.45f, 0}};
+        mesh->colours.assign(3, glm::vec4(1.0f));
+        mesh->lines = {{{0, 1}}, {{1, 2}}};
+        mesh->line_continues = {0, static_cast<std::uint8_t>(joined ? 1 : 0)};
+        Material m;
+        m.line_stipple = LineStipple{1, pattern};
+        s.materials.push_back(m);
+        s.objects.push_back({"strip", mesh, glm::mat4(1.0f), 1});
+        Renderer r;
+        FrameBuffer fb;
+        r.render(s, fb);
+        const int y = h - 1 - 12;  // the row, y down
+        const float yd = float(h) - 12.45f;
+        int wrong = 0, on_pixels = 0;
+        for (int x = 5; x <= 89; ++x) {
+            const bool second = x >= 37;
+            const int counter = second && joined ? 33 : 0;
+            const int index = second ? diamond_exit_index({37.8f, yd}, {90.8f, yd}, x, y)
+                                     : diamond_exit_index({5.3f, yd}, {37.8f, yd}, x, y);
+            const bool on = (pattern >> ((counter + index) % 16)) & 1;
+            const bool drawn = fb.rgba[(static_cast<std::size_t>(y) * w + x) * 4] > 0;
+            wrong += drawn != on;
+            on_pixels += on;
+        }
+        EXPECT_EQ(wrong, 0) << (joined ? "joined" : "apart");
+        EXPECT_GT(on_pixels, 30);
+    }
 }
 
 }  // namespace

@@ -41,11 +41,16 @@ struct Mesh {
     std::vector<glm::vec2> texcoords;  // (u, v)
     std::vector<Triangle> triangles;
     std::vector<Line> lines;
+    // One flag a segment of `lines`, or empty: 1 where the segment continues the one before it
+    // (a strip or loop), so that a line stipple runs on along them as OpenGL's does along a
+    // GL_LINE_STRIP; 0 (or empty) where it starts afresh, as each of GL_LINES does.
+    std::vector<std::uint8_t> line_continues;
     std::vector<std::uint32_t> points;  // vertex indices
 };
 
-// OpenGL's glLineStipple: fragment i of a segment (counted along its major axis from its first
-// vertex) is drawn when bit (i / factor) mod 16 of `pattern` is set (docs/lines.md).
+// OpenGL's glLineStipple: fragment i of a strip (counted along each segment's major axis from its
+// first vertex, on along the strip: Mesh::line_continues) is drawn when bit (i / factor) mod 16
+// of `pattern` is set (docs/lines.md).
 struct LineStipple {
     int factor = 1;                  // 1..256
     std::uint16_t pattern = 0xffff;  // bit 0 first

@@ -2,6 +2,7 @@
 #include "raster/line_setup.h"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <utility>
 
@@ -204,13 +205,34 @@ bool line_setup(const ScreenVertex& a, const VertexAttributes& attr_a, const Scr
     return true;
 }
 
-LineStippleStart line_stipple_start(const ScreenVertex& a, const ScreenVertex& b) {
+std::uint32_t line_stipple_length(const ScreenVertex& a, const ScreenVertex& b) {
+    const float length = std::max(std::fabs(a.x - b.x), std::fabs(a.y - b.y));
+    if (!std::isfinite(length)) return 0;
+    return static_cast<std::uint32_t>(std::min(std::ceil(length), 4.0e9f));
+}
+
+std::uint32_t StippleCount::before(std::uint32_t source, std::uint32_t length) {
+    bool same_strip = last_ >= 0 && !continues_.empty();
+    for (std::int64_t j = last_ + 1; same_strip && j <= source; ++j)
+        same_strip = continues_[static_cast<std::size_t>(j)] != 0;
+    if (!same_strip) count_ = 0;
+    const std::uint32_t before = count_;
+    count_ = length > UINT32_MAX - count_ ? UINT32_MAX : count_ + length;
+    last_ = source;
+    return before;
+}
+
+LineStippleStart line_stipple_start(const ScreenVertex& a, const ScreenVertex& b, bool rectangle) {
     // The same major axis as line_setup's (|dx| >= |dy|: x), in either frame.
     const bool x_major = std::fabs(a.x - b.x) >= std::fabs(a.y - b.y);
     LineStippleStart s = kNoStipple;
     s.axis = x_major ? 0 : 1;
     s.start = x_major ? a.x : a.y;
+    s.minor = x_major ? a.y : a.x;
     s.dir = (x_major ? b.x >= a.x : b.y >= a.y) ? 1 : -1;
+    s.rectangle = rectangle;
+    const float along = x_major ? b.x - a.x : b.y - a.y, across = x_major ? b.y - a.y : b.x - a.x;
+    s.slope = along != 0.0f ? std::clamp(across / along, -1.0f, 1.0f) : 0.0f;
     return s;
 }
 

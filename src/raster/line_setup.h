@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 
 #include "screen_geometry.h"
 #include "tessera/options.h"
@@ -36,8 +37,27 @@ bool line_setup(const ScreenVertex& a, const VertexAttributes& attr_a, const Scr
                 const VertexAttributes& attr_b, const LineSetupParams& params, ScreenQuad& out);
 
 // Where a stippled segment a -> b counts its fragments from (types.h's LineStippleStart): its
-// major axis as line setup takes it, a's coordinate on it and the direction to b.
-LineStippleStart line_stipple_start(const ScreenVertex& a, const ScreenVertex& b);
+// major axis as line setup takes it, a's coordinates, the direction to b and the slope.
+LineStippleStart line_stipple_start(const ScreenVertex& a, const ScreenVertex& b, bool rectangle);
+// What the segment from a to b adds to its strip's stipple count: its length in pixels along the
+// major axis, rounded up, as llvmpipe's stipple stage counts aliased lines after clipping (0 when
+// not finite). Anti-aliased lines count the same way (llvmpipe's count their Euclidean length).
+std::uint32_t line_stipple_length(const ScreenVertex& a, const ScreenVertex& b);
+
+// A line stipple's count along an object's strips (Mesh::line_continues), its clipped segments
+// asked in the mesh's order: the count runs on through a strip's segments (one clipped away
+// adds nothing, as after llvmpipe's clipping) and starts at 0 with each strip.
+class StippleCount {
+  public:
+    explicit StippleCount(std::span<const std::uint8_t> continues) : continues_(continues) {}
+    // The count before segment `source` (its index in the mesh), which then adds `length`.
+    std::uint32_t before(std::uint32_t source, std::uint32_t length);
+
+  private:
+    std::span<const std::uint8_t> continues_;
+    std::int64_t last_ = -1;  // the segment asked before
+    std::uint32_t count_ = 0;
+};
 
 // Appends the quad to the object: its corners to the vertices and attributes, its two triangles
 // after the others; `flat_colour` is their face colour when the object is flat shaded, `source`

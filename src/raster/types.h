@@ -126,18 +126,34 @@ struct DrawState {
     std::uint16_t stipple_pattern = 0xffff;
 };
 
-// Fragment index of pixel (px, py) along the segment: the pixel's centre measured from the first
-// vertex along the major axis, rounded, as llvmpipe's stipple stage splits a line at whole
-// pixels from its first vertex; 0 for the pixels before it.
+// Fragment index of pixel (px, py) along the segment, 0 for the pixels before it. llvmpipe's
+// stipple stage cuts an aliased line into pieces one pixel long along the major axis from its
+// first vertex, and a pixel is drawn by the piece that leaves its diamond (diamond exit): the
+// index is the number of whole pieces before that exit point. |u| + |e + k u| = 1/2 there, u the
+// distance past the centre in the direction of travel, e the line's offset from the centre
+// across, k its slope in that direction (|k| <= 1, so the left side grows with u: one root).
+// A rectangle (anti-aliased line) has no diamond: its pixels count at their centres.
 inline int stipple_index(const LineStippleStart& s, int px, int py) {
-    const float c = (s.axis == 0 ? static_cast<float>(px) : static_cast<float>(py)) + 0.5f;
-    const float i = std::floor(static_cast<float>(s.dir) * (c - s.start) + 0.5f);
-    return i > 0.0f ? static_cast<int>(i) : 0;
+    const float fx = static_cast<float>(px) + 0.5f, fy = static_cast<float>(py) + 0.5f;
+    const float major = s.axis == 0 ? fx : fy, across = s.axis == 0 ? fy : fx;
+    const float dir = static_cast<float>(s.dir);
+    float d;
+    if (s.rectangle) {
+        d = std::floor(dir * (major - s.start) + 0.5f);
+    } else {
+        const float e = s.minor + s.slope * (major - s.start) - across;
+        const float k = s.slope * dir;
+        float u = (0.5f - e) / (1.0f + k);
+        if (e + k * u < 0.0f && k < 1.0f) u = (0.5f + e) / (1.0f - k);
+        d = std::ceil(dir * (major - s.start) + u) - 1.0f;
+    }
+    return d > 0.0f ? static_cast<int>(std::min(d, 1.0e9f)) : 0;
 }
 
 inline bool stipple_draws(const LineStippleStart& s, int factor, std::uint16_t pattern, int px,
                           int py) {
-    const int bit = (stipple_index(s, px, py) / factor) % 16;
+    const int bit = static_cast<int>(
+        ((static_cast<std::int64_t>(s.counter) + stipple_index(s, px, py)) / factor) % 16);
     return (pattern >> bit) & 1u;
 }
 

@@ -280,6 +280,9 @@ void validate(const Scene& s, const std::string& where) {
                 if (m.lines[l].v[k] >= nv)
                     fail(fmt::format("line {} index {} out of range (mesh has {} vertices)", l,
                                      m.lines[l].v[k], nv));
+        if (!m.line_continues.empty() && m.line_continues.size() != m.lines.size())
+            fail(fmt::format("line_continues has {} flags for {} lines", m.line_continues.size(),
+                             m.lines.size()));
         for (std::size_t p = 0; p < m.points.size(); ++p)
             if (m.points[p] >= nv)
                 fail(fmt::format("point {} index {} out of range (mesh has {} vertices)", p,

@@ -245,13 +245,14 @@ class Builder {
         }
         std::vector<Triangle> tris;
         std::vector<Line> lines;
+        std::vector<std::uint8_t> continues;
         std::vector<std::uint32_t> points;
         if (mode >= TINYGLTF_MODE_TRIANGLES)
             tris = assemble(corners, mode);
         else if (mode == TINYGLTF_MODE_POINTS)
             points = corners;
         else
-            lines = assemble_lines(corners, mode);
+            lines = assemble_lines(corners, mode, continues);
         if (info.hidden || (tris.empty() && lines.empty() && points.empty())) return part;
         corners.clear();
         corners.shrink_to_fit();
@@ -342,6 +343,7 @@ class Builder {
             for (std::uint32_t i = 0; i < nv; ++i) vertex(i);
             m.triangles = std::move(tris);
             m.lines = std::move(lines);
+            m.line_continues = std::move(continues);
             m.points = std::move(points);
         }
         part.mesh = std::make_shared<const Mesh>(std::move(m));
@@ -371,19 +373,22 @@ class Builder {
     }
 
     // LINES, LINE_STRIP and LINE_LOOP -> segments (section 3.7.2.1), leaving out those that
-    // join a vertex to itself.
-    static std::vector<Line> assemble_lines(const std::vector<std::uint32_t>& c, int mode) {
+    // join a vertex to itself; a strip's or loop's segments after its first continue it.
+    static std::vector<Line> assemble_lines(const std::vector<std::uint32_t>& c, int mode,
+                                            std::vector<std::uint8_t>& continues) {
         std::vector<Line> out;
         const std::size_t n = c.size();
-        const auto add = [&](std::uint32_t a, std::uint32_t b) {
-            if (a != b) out.push_back({{a, b}});
+        const auto add = [&](std::uint32_t a, std::uint32_t b, bool continued) {
+            if (a == b) return;
+            out.push_back({{a, b}});
+            continues.push_back(continued ? 1 : 0);
         };
         if (mode == TINYGLTF_MODE_LINE) {
-            for (std::size_t i = 0; i + 1 < n; i += 2) add(c[i], c[i + 1]);
+            for (std::size_t i = 0; i + 1 < n; i += 2) add(c[i], c[i + 1], false);
             return out;
         }
-        for (std::size_t i = 0; i + 1 < n; ++i) add(c[i], c[i + 1]);
-        if (mode == TINYGLTF_MODE_LINE_LOOP && n > 1) add(c[n - 1], c[0]);
+        for (std::size_t i = 0; i + 1 < n; ++i) add(c[i], c[i + 1], i > 0);
+        if (mode == TINYGLTF_MODE_LINE_LOOP && n > 1) add(c[n - 1], c[0], true);
         return out;
     }
 

@@ -406,6 +406,7 @@ LoadedModel load_obj_within(const std::string& path, memory::Budget& budget) {
             for (std::size_t k = 1; k < count; ++k) {
                 const std::uint32_t next = add_corner(part, lines.indices[at + k], "line");
                 part.mesh.lines.push_back({{previous, next}});
+                part.mesh.line_continues.push_back(k > 1 ? 1 : 0);  // a polyline: one strip
                 previous = next;
             }
             at += count;

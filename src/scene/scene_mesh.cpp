@@ -70,9 +70,13 @@ void read_inline_lines(const Value& v, int last, Mesh& m) {
             for (std::size_t j = 1; j < k; ++j) {
                 const std::uint32_t next = index(j);
                 m.lines.push_back({{previous, next}});
+                m.line_continues.push_back(j > 1 ? 1 : 0);
                 previous = next;
             }
-            if (loop) m.lines.push_back({{previous, first}});
+            if (loop) {
+                m.lines.push_back({{previous, first}});
+                m.line_continues.push_back(1);
+            }
         }
     }
     if (const auto list = v.find("points"))

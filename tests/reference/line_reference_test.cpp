@@ -191,17 +191,57 @@ TEST(Reference, StippledLinesCoverLlvmpipesPixels) {
             add_lines(s, segs, 1.0f);
             s.materials.back().line_stipple = LineStipple{factor, pattern};
         }
+        // tessera counts a pixel where the segment leaves its diamond, as llvmpipe's one-pixel
+        // pieces do, for every slope: the same pixels, demanded (counted at pixel centres
+        // instead, 38 of 869 sloped pixels moved).
         const LineComparison c = compare_lines(s, sloped ? "stipple_sloped" : "stipple_axes");
-        if (!sloped) {
-            EXPECT_EQ(c.ours_only, 0);
-            EXPECT_EQ(c.theirs_only, 0);
-        } else {
-            // A sloped segment leaves a pixel's diamond before or after its centre's column
-            // boundary: llvmpipe counts the pixel where it leaves, tessera at its centre, so a
-            // dash end may move one pixel (measured 38 of 869 pixels).
-            EXPECT_LE(c.ours_only + c.theirs_only, c.both / 16);
-        }
+        EXPECT_EQ(c.ours_only, 0);
+        EXPECT_EQ(c.theirs_only, 0);
         EXPECT_GT(c.both, 100);
+    }
+}
+
+// Stippled strips and loops (axis-aligned segments, so that dash ends are no diamond-exit
+// question): llvmpipe's stipple count runs on along a GL_LINE_STRIP, each segment adding its
+// length rounded up; the same pixels, demanded. Drawn as independent segments, the same strips
+// differ (the check that the comparison sees the count at all).
+TEST(Reference, StippledStripsContinueTheCountAsLlvmpipe) {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> u(8.0f, 0.9f * kW), v(8.0f, 0.9f * kH);
+    for (const bool joined : {true, false}) {
+        Scene s = pixel_scene();
+        for (const auto& [factor, pattern] : {std::pair{1, 0x00ff}, {2, 0x0f0f}, {3, 0x1c47}}) {
+            auto mesh = std::make_shared<Mesh>();
+            for (int strip = 0; strip < 3; ++strip) {
+                glm::vec2 p = glm::floor(glm::vec2(u(rng), v(rng))) + glm::vec2(0.3f, 0.55f);
+                const float z = 3.0f - static_cast<float>(s.objects.size() * 3 + strip) * 0.1f;
+                for (int k = 0; k < 5; ++k) {
+                    const auto i = static_cast<std::uint32_t>(mesh->positions.size());
+                    mesh->positions.push_back({p, z});
+                    mesh->colours.push_back({1, 1, 1, 1});
+                    if (k > 0) {
+                        mesh->lines.push_back({{i - 1, i}});
+                        mesh->line_continues.push_back(joined && k > 1 ? 1 : 0);
+                    }
+                    // Alternately along x and y, 7.5 to 19.5 pixels a segment, inside the image:
+                    // ends at fractions .3 and .8 across, .55 and .05 along, never on a diamond.
+                    const float step = 7.5f + static_cast<float>((k * 5 + strip * 3) % 13);
+                    glm::vec2 q = p + (k % 2 ? glm::vec2(0, step) : glm::vec2(step, 0));
+                    if (q.x > kW - 4.0f) q.x = p.x - step;
+                    if (q.y > kH - 4.0f) q.y = p.y - step;
+                    p = q;
+                }
+            }
+            Material m;
+            m.line_stipple = LineStipple{factor, static_cast<std::uint16_t>(pattern)};
+            s.materials.push_back(m);
+            s.objects.push_back({fmt::format("strips{}", s.objects.size()), mesh, glm::mat4(1.0f),
+                                 static_cast<std::uint32_t>(s.materials.size() - 1)});
+        }
+        const LineComparison c = compare_lines(s, joined ? "stipple_strips" : "stipple_apart");
+        EXPECT_EQ(c.ours_only, 0) << joined;
+        EXPECT_EQ(c.theirs_only, 0) << joined;
+        EXPECT_GT(c.both, 150);
     }
 }
 

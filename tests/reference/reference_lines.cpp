@@ -3,6 +3,7 @@
 // setup is checked against), read from the mesh's client arrays after the object's opaque
 // triangles.
 #include <algorithm>
+#include <vector>
 
 #include "reference_impl.h"
 
@@ -38,8 +39,29 @@ void ReferenceRenderer::Impl::draw_lines_and_points(const Scene& scene, std::siz
             glLineStipple(m.line_stipple->factor, m.line_stipple->pattern);
         }
         static_assert(sizeof(Line) == 2 * sizeof(GLuint));
-        glDrawElements(GL_LINES, static_cast<GLsizei>(mesh.lines.size() * 2), GL_UNSIGNED_INT,
-                       mesh.lines.data());
+        if (m.line_stipple && !mesh.line_continues.empty()) {
+            // Each strip as a GL_LINE_STRIP, whose stipple count runs on along it (GL_LINES
+            // restarts it at every segment).
+            std::vector<GLuint> strip;
+            const auto draw = [&] {
+                if (!strip.empty())
+                    glDrawElements(GL_LINE_STRIP, static_cast<GLsizei>(strip.size()),
+                                   GL_UNSIGNED_INT, strip.data());
+                strip.clear();
+            };
+            for (std::size_t i = 0; i < mesh.lines.size(); ++i) {
+                const Line& l = mesh.lines[i];
+                if (!mesh.line_continues[i] || strip.empty() || strip.back() != l.v[0]) {
+                    draw();
+                    strip.push_back(l.v[0]);
+                }
+                strip.push_back(l.v[1]);
+            }
+            draw();
+        } else {
+            glDrawElements(GL_LINES, static_cast<GLsizei>(mesh.lines.size() * 2), GL_UNSIGNED_INT,
+                           mesh.lines.data());
+        }
         glLineWidth(1.0f);
         glDisable(GL_LINE_STIPPLE);
     }
