@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -62,7 +63,31 @@ std::uint64_t max_memory(const Overrides& o) {
     return o.max_memory ? parse_size(*o.max_memory) : 0;
 }
 
+// --layer-reuse: "off", or the threshold in pixels, a number 0 or more.
+void apply_layer_reuse(const Overrides& o, Scene& s) {
+    if (o.layer_reuse) {
+        const std::string& t = *o.layer_reuse;
+        if (t == "off") {
+            s.layer_reuse.enabled = false;
+        } else {
+            std::size_t used = 0;
+            float px = -1.0f;
+            try {
+                px = std::stof(t, &used);
+            } catch (const std::exception&) {
+            }
+            if (used != t.size() || !(px >= 0.0f) || !std::isfinite(px))
+                throw Error(fmt::format(
+                    "--layer-reuse: '{}' is not a threshold (pixels, 0 or more, or off)", t));
+            s.layer_reuse.enabled = true;
+            s.layer_reuse.threshold = px;
+        }
+    }
+    if (o.layer_budget) s.layer_reuse.budget = *o.layer_budget;
+}
+
 void apply(const Overrides& o, Scene& s) {
+    apply_layer_reuse(o, s);
     if (o.chunk_size) s.options.chunk_size = *o.chunk_size;
     if (o.threads) s.options.threads = *o.threads;
     if (o.count) s.options.counters = true;

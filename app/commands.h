@@ -37,6 +37,10 @@ struct Overrides {
     std::optional<ModelView> view;
     std::optional<UpAxis> up;
     std::optional<std::string> camera;  // a camera of the file, by index or name
+    // Image layers' reuse across frames (docs/layers.md): --layer-reuse PIXELS | off (the
+    // scene's "layer_reuse" otherwise), --layer-budget K.
+    std::optional<std::string> layer_reuse;
+    std::optional<int> layer_budget;
 };
 
 enum class StatsFormat { None, Text, Json };

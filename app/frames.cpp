@@ -101,16 +101,30 @@ void render_frames(const RenderArgs& a, const OutputList& outputs) {
     std::vector<int> frames;
     for (int f = first + shard; f <= last; f += shards) frames.push_back(f);
 
+    // Image layers re-used across frames (docs/layers.md) make a frame depend on the frames
+    // before it in this process's sequence: a frame already written is still rendered (not
+    // written) while a later one is to be made, so that a resumed run gives the same bits.
+    const bool chained = !scene.layers.empty() && scene.layer_reuse.enabled;
+    std::vector<char> written(frames.size());
+    std::size_t last_needed = 0;
+    for (std::size_t k = 0; k < frames.size(); ++k) {
+        bool done = true;
+        for (const std::string& p : output_paths(scene, outputs, frame_path(*a.output, frames[k])))
+            done &= fs::exists(p);
+        written[k] = done;
+        if (!done) last_needed = k + 1;
+    }
+
     Renderer renderer;
     FrameBuffer fb;
     Progress progress(frames.size(), "frames");
     std::size_t rendered = 0, skipped = 0;
     for (std::size_t k = 0; k < frames.size(); ++k) {
         const std::string path = frame_path(*a.output, frames[k]);
-        bool done = true;
-        for (const std::string& p : output_paths(scene, outputs, path)) done &= fs::exists(p);
-        if (done) {
+        if (written[k]) {
             ++skipped;
+            if (chained && k < last_needed)
+                renderer.render(scene_at_frame(scene, animation, frames[k]), fb, outputs.extra);
         } else {
             if (const fs::path dir = fs::path(path).parent_path(); !dir.empty()) {
                 std::error_code ec;

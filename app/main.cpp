@@ -101,6 +101,12 @@ void add_overrides(CLI::App& cmd, cli::Overrides& o) {
         ->check(CLI::IsMember({"y", "z"}));
     cmd.add_option("--camera", o.camera,
                    "a camera of the model file (glTF), by index or name, instead of the framing");
+    cmd.add_option("--layer-reuse", o.layer_reuse,
+                   "image layers: re-use a layer warped while its warp error is within PIXELS "
+                   "(docs/layers.md) | off");
+    cmd.add_option("--layer-budget", o.layer_budget,
+                   "image layers: at most K layers rendered again a frame (0 = no limit)")
+        ->check(CLI::Range(0, 1 << 20));
     cmd.add_option("--simd", o.simd,
                    "SIMD target of the vector kernels (default: the best this machine runs)");
 }

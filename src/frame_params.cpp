@@ -118,7 +118,9 @@ RasterParams raster_params(const Scene& scene) {
     p.depth_func = opt.depth_func;
     p.depth_clip = opt.clip == ClipMode::Scissor;
     p.pattern = &pattern;
-    p.background = glm::vec4(scene.background, 1.0f);
+    // Premultiplied: a transparent clear is no colour at all.
+    p.background =
+        scene.transparent_background ? glm::vec4(0.0f) : glm::vec4(scene.background, 1.0f);
     p.any_texture = std::any_of(
         scene.materials.begin(), scene.materials.end(),
         [](const Material& m) { return m.texture && m.sampler.mode != TextureMode::Off; });

@@ -6,6 +6,7 @@
 
 #include <optional>
 
+#include "layers.h"
 #include "pipeline.h"
 #include "tessera/error.h"
 
@@ -13,6 +14,7 @@ namespace tessera {
 
 struct Renderer::Impl {
     FrameMemoryPtr memory = make_frame_memory();
+    LayerMemory layers;  // each layer's last rendering, for reuse across frames
     Stats stats;
 };
 
@@ -33,9 +35,16 @@ const Stats& Renderer::render(const Scene& scene, FrameBuffer& out, const Render
     if (scene.options.threads > tbb::info::default_concurrency())
         allow.emplace(tbb::global_control::max_allowed_parallelism,
                       static_cast<std::size_t>(scene.options.threads));
-    impl_->stats = render_frame(scene, outputs, *impl_->memory, out);
+    if (!scene.layers.empty()) {
+        validate_layers(scene, outputs, "scene");
+        impl_->stats = render_layers(scene, *impl_->memory, impl_->layers, out);
+    } else {
+        impl_->stats = render_frame(scene, outputs, *impl_->memory, out);
+    }
     return impl_->stats;
 }
+
+void Renderer::reset_layers() { impl_->layers.reset(); }
 
 const Stats& Renderer::stats() const { return impl_->stats; }
 

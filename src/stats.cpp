@@ -23,12 +23,13 @@ namespace tessera {
     X(texture_bytes_read) X(texture_blocks_decoded) X(texture_block_hits)                  \
     X(fragments_made) X(fragments_merged)                                                  \
     X(fragments_discarded_early) X(fragments_shaded) X(chunk_splits)                       \
-    X(samples_stencil_tested) X(samples_stencil_failed)
+    X(samples_stencil_tested) X(samples_stencil_failed)                                    \
+    X(layers) X(layers_rendered) X(compositor_taps)
 // Maxima, combined by max rather than summed.
 #define TESSERA_STATS_PEAKS(X)                                                     \
     X(peak_fragments_per_pixel) X(peak_fragments_per_chunk) X(fragment_pool_bytes) \
     X(passes)
-#define TESSERA_STATS_TIMES(X) X(geometry_ms) X(bin_ms) X(raster_ms) X(frame_ms)
+#define TESSERA_STATS_TIMES(X) X(geometry_ms) X(bin_ms) X(raster_ms) X(frame_ms) X(compositor_ms)
 #define TESSERA_STAGE_TIMES(X)                                                          \
     X(modeling) X(trivial_reject) X(lighting) X(viewing) X(clip) X(viewport) X(setup) \
     X(bin) X(depth_check) X(texture_level) X(shade) X(texture_map) X(fog) X(blend)   \

@@ -69,6 +69,8 @@ TEST(SceneSchemaTest, KeysMatchTheLoader) {
         {"/$defs/pass", set_of(keys::kPass)},
         {"/$defs/rect", set_of(keys::kRect)},
         {"/$defs/line_stipple", set_of(keys::kLineStipple)},
+        {"/$defs/layer", set_of(keys::kLayer)},
+        {"/$defs/layer_reuse", set_of(keys::kLayerReuse)},
     };
     for (const auto& [pointer, key_set] : expected) {
         SCOPED_TRACE(pointer);

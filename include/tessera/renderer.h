@@ -68,6 +68,9 @@ class Renderer {
     // The same, and the outputs asked for in `outputs`; the colour is bit for bit the same.
     const Stats& render(const Scene& scene, FrameBuffer& out, const RenderOutputs& outputs);
     const Stats& stats() const;
+    // Forgets the layers' last renderings (docs/layers.md), so that the next frame renders every
+    // layer: for a caller that changed what the reuse test cannot see (materials, lights).
+    void reset_layers();
 
   private:
     struct Impl;

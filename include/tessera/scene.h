@@ -12,6 +12,7 @@
 #include <glm/glm.hpp>
 
 #include "tessera/fog.h"
+#include "tessera/layers.h"
 #include "tessera/options.h"
 #include "tessera/stencil.h"
 #include "tessera/texture.h"
@@ -135,6 +136,7 @@ struct Object {
     std::shared_ptr<const Mesh> mesh;
     glm::mat4 transform{1.0f};   // object space -> world space, the composite of section 3.1.1
     std::uint32_t material = 0;  // index into Scene::materials
+    std::uint32_t layer = 0;     // index into Scene::layers when it has any (docs/layers.md)
 };
 
 // Largest viewport side in pixels: a 16384 x 16384 frame (2 GiB of colour and depth) renders
@@ -168,6 +170,13 @@ struct Scene {
     // chunk; none: one pass of every object with the options' depth function.
     std::vector<Pass> passes;
     std::vector<ScreenRect> rects;  // in order, after every pass
+    // Image layers (docs/layers.md): none, one image as always; else each object in the layer
+    // Object::layer names, each layer rendered alone and composited by the compositor.
+    std::vector<Layer> layers;
+    LayerReuse layer_reuse;
+    // The clear colour's alpha is 0 and the image premultiplied (a layer over others); false:
+    // the background is opaque.
+    bool transparent_background = false;
 };
 
 // Throws tessera::Error if anything is inconsistent: an index out of range, NaN or infinite

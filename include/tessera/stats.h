@@ -99,9 +99,14 @@ struct Stats {
     std::uint64_t samples_stencil_tested = 0;
     std::uint64_t samples_stencil_failed = 0;
     std::uint64_t passes = 0;  // passes over the scene: 1 without passes (not summed over chunks)
+    // image layers (docs/layers.md): zero in a frame without layers
+    std::uint64_t layers = 0;           // layers composited
+    std::uint64_t layers_rendered = 0;  // rendered in this frame; the others re-used warped
+    std::uint64_t compositor_taps = 0;  // bilinear samples the compositor took
     // wall time, milliseconds
     double geometry_ms = 0, bin_ms = 0, raster_ms = 0, frame_ms = 0;
-    StageTimes stage_ms;  // per stage, summed over threads
+    double compositor_ms = 0;  // image layers: the reuse test and the compositor
+    StageTimes stage_ms;       // per stage, summed over threads
     int threads = 0;
     // The instrumented model's trip counts (operation_counts.h), only with Options::counters.
     bool counters = false;

@@ -34,6 +34,11 @@ inline void insert_by_depth(const FragmentPool& pool, std::uint32_t f, float z, 
     order[j] = f;
 }
 
+// The opacity of fragments of accumulated opacity `a` over what lies below them: exactly 1 over
+// an opaque surface (its interpolated alpha may sit a rounding below 1) or an opaque background;
+// over a layer's transparent background (alpha 0, docs/layers.md) the fragments' own.
+float under(float a, float below) { return below == 0.0f ? a : 1.0f; }
+
 // composite_pixel with one sample, at the pixel centre: every fragment covers it, at the depth it
 // was made with, so no primitive (a scattered read per fragment) is fetched to evaluate it again.
 glm::vec4 composite_centre(const FragmentPool& pool, const std::uint32_t* frag, int nf,
@@ -50,7 +55,7 @@ glm::vec4 composite_centre(const FragmentPool& pool, const std::uint32_t* frag, 
         a += (1.0f - a) * fragment.a;
     }
     c += (1.0f - a) * glm::vec3(opaque);
-    return glm::clamp(glm::vec4(c, 1.0f), 0.0f, 1.0f);
+    return glm::clamp(glm::vec4(c, under(a, opaque.a)), 0.0f, 1.0f);
 }
 
 // One pixel's samples: its fragments (at most kMaxFragmentsPerPixel, `frag`) in depth order at
@@ -60,6 +65,7 @@ glm::vec4 composite_pixel(const FragmentPool& pool, const std::uint32_t* frag, i
                           const glm::vec4* opaque, int n) {
     glm::vec4 sum(0.0f);
     glm::vec3 first(0.0f);
+    float first_alpha = 1.0f;
     bool uniform = true;  // every sample the same colour: the pixel is that colour, exactly
     for (int s = 0; s < n; ++s) {
         glm::vec3 c(0.0f);
@@ -87,11 +93,13 @@ glm::vec4 composite_pixel(const FragmentPool& pool, const std::uint32_t* frag, i
             }
         }
         c += (1.0f - a) * glm::vec3(opaque[s]);
-        if (s == 0) first = c;
-        uniform = uniform && c == first;
-        sum += glm::vec4(c, 1.0f);
+        const float alpha = under(a, opaque[s].a);
+        if (s == 0) first = c, first_alpha = alpha;
+        uniform = uniform && c == first && alpha == first_alpha;
+        sum += glm::vec4(c, alpha);
     }
-    return glm::clamp(uniform ? glm::vec4(first, 1.0f) : sum / static_cast<float>(n), 0.0f, 1.0f);
+    return glm::clamp(uniform ? glm::vec4(first, first_alpha) : sum / static_cast<float>(n), 0.0f,
+                      1.0f);
 }
 
 }  // namespace

@@ -12,9 +12,16 @@ namespace tessera::scene_keys {
 
 using std::string_view_literals::operator""sv;
 
-inline constexpr std::array kTop{"viewport"sv,  "camera"sv,  "lights"sv,  "textures"sv,
-                                 "materials"sv, "objects"sv, "options"sv, "animation"sv,
-                                 "fog"sv,       "passes"sv,  "rects"sv};
+inline constexpr std::array kTop{"viewport"sv, "camera"sv, "lights"sv, "textures"sv, "materials"sv,
+                                 "objects"sv, "options"sv, "animation"sv, "fog"sv, "passes"sv,
+                                 "rects"sv,
+                                 // image layers (docs/layers.md)
+                                 "layers"sv, "layer_reuse"sv};
+
+// Image layers (tessera/layers.h) and their reuse across frames.
+inline constexpr std::array kLayer{"name"sv, "priority"sv, "depth"sv,
+                                   "warp"sv, "update"sv,   "threshold"sv};
+inline constexpr std::array kLayerReuse{"enabled"sv, "threshold"sv, "budget"sv};
 
 // A screen rectangle overlaid on the image (tessera/scene.h's ScreenRect).
 inline constexpr std::array kRect{"position"sv, "size"sv, "colour"sv, "texture"sv, "depth"sv};
@@ -101,8 +108,8 @@ inline constexpr std::array kInlineMaterial{"ka"sv,           "kd"sv,
                                             "point_smooth"sv, "stencil"sv,
                                             "line_stipple"sv};
 
-inline constexpr std::array kObject{"name"sv,       "mesh"sv,    "material"sv,
-                                    "transforms"sv, "pattern"sv, "colour"sv};
+inline constexpr std::array kObject{"name"sv,    "mesh"sv,   "material"sv, "transforms"sv,
+                                    "pattern"sv, "colour"sv, "layer"sv};
 
 inline constexpr std::array kFileMesh{"file"sv};
 inline constexpr std::array kInlineMesh{"positions"sv, "normals"sv, "colours"sv,    "texcoords"sv,

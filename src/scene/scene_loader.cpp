@@ -14,6 +14,7 @@
 #include "scene/animation_read.h"
 #include "scene/fog_read.h"
 #include "scene/json_read.h"
+#include "scene/layers_read.h"
 #include "scene/light_read.h"
 #include "scene/memory_budget.h"
 #include "scene/options_read.h"
@@ -85,7 +86,10 @@ class Loader {
                 scene_.passes.push_back(read_pass(v->at(i)));
         if (const auto v = root.find("rects"))
             for (std::size_t i = 0; i < v->array_size(); ++i) read_rect(v->at(i));
+        if (const auto v = root.find("layers")) scene_.layers = read_layers(*v);
+        if (const auto v = root.find("layer_reuse")) scene_.layer_reuse = read_layer_reuse(*v);
         for (std::size_t i = 0; i < n; ++i) read_object(objects.at(i), i);
+        drop_unused_default_layer(scene_.layers, scene_.objects);
         // Checked here so that a bad animation is refused with the scene; load_animation reads it.
         if (const auto v = root.find("animation")) {
             const Animation a = read_animation(*v);
@@ -501,6 +505,13 @@ class Loader {
             colour = c->rgba();
         }
 
+        std::uint32_t layer = 0;
+        if (const auto l = v.find("layer")) {
+            if (scene_.layers.empty()) l->fail("the scene has no \"layers\" list");
+            layer = layer_index(scene_.layers, &*l);
+        } else if (!scene_.layers.empty()) {
+            layer = layer_index(scene_.layers, nullptr);
+        }
         for (std::size_t k = 0; k < mesh.parts.size(); ++k) {
             Object o;
             o.name = mesh.parts.size() == 1 ? name : fmt::format("{}/part{}", name, k);
@@ -512,6 +523,7 @@ class Loader {
                               ? transform * mesh.model->part_transform[k]
                               : transform;
             o.material = material ? *material : model_material(mesh, k);
+            o.layer = layer;
             scene_.objects.push_back(std::move(o));
         }
     }

@@ -1,0 +1,164 @@
+// Compositor (section 1.2.1): warped, filtered layers over one another, chunk by chunk.
+#include "compositor/compositor.h"
+
+#include <fmt/format.h>
+#include <tbb/blocked_range.h>
+#include <tbb/combinable.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "raster/framebuffer.h"
+#include "tessera/error.h"
+
+namespace tessera {
+namespace {
+
+glm::dvec2 apply(const Affine2& a, double x, double y) {
+    return {a.m[0] * x + a.m[1] * y + a.m[2], a.m[3] * x + a.m[4] * y + a.m[5]};
+}
+
+glm::vec4 texel(const LayerImage& l, int x, int y) {
+    if (x < 0 || y < 0 || x >= l.width || y >= l.height) return glm::vec4(0.0f);
+    const std::uint8_t* p = l.rgba + (static_cast<std::size_t>(y) * l.width + x) * 4;
+    return glm::vec4(p[0], p[1], p[2], p[3]) * (1.0f / 255.0f);
+}
+
+// Window depth at the texel nearest layer point (x, y); far (1) outside the layer.
+float depth_at(const LayerImage& l, double x, double y) {
+    const double fx = std::floor(x), fy = std::floor(y);
+    if (fx < 0 || fy < 0 || fx >= l.width || fy >= l.height) return 1.0f;
+    return l.depth[static_cast<std::size_t>(fy) * l.width + static_cast<std::size_t>(fx)];
+}
+
+// One layer's colour at output pixel (px, py): the mean of taps.x by taps.y bilinear samples
+// spread evenly over the pixel, mapped into the layer by `inv`.
+glm::vec4 filtered(const LayerImage& l, const Affine2& inv, glm::ivec2 taps, int px, int py) {
+    if (taps.x == 1 && taps.y == 1) {
+        const glm::dvec2 p = apply(inv, px + 0.5, py + 0.5);
+        return sample_bilinear(l, p.x, p.y);
+    }
+    glm::vec4 sum(0.0f);
+    for (int j = 0; j < taps.y; ++j)
+        for (int i = 0; i < taps.x; ++i) {
+            const glm::dvec2 p = apply(inv, px + (i + 0.5) / taps.x, py + (j + 0.5) / taps.y);
+            sum += sample_bilinear(l, p.x, p.y);
+        }
+    return sum / static_cast<float>(taps.x * taps.y);
+}
+
+glm::vec4 over(const glm::vec4& front, const glm::vec4& back) {
+    return front + (1.0f - front.a) * back;
+}
+
+struct PreparedLayer {
+    const LayerImage* image;
+    Affine2 inv;
+    glm::ivec2 taps;
+};
+
+}  // namespace
+
+Affine2 inverse(const Affine2& a) {
+    const double det = a.m[0] * a.m[4] - a.m[1] * a.m[3];
+    if (!(std::abs(det) > 1e-12) || !std::isfinite(det))
+        throw Error(
+            fmt::format("layer warp [{}, {}, {}, {}, {}, {}] is singular: it has no inverse",
+                        a.m[0], a.m[1], a.m[2], a.m[3], a.m[4], a.m[5]));
+    Affine2 r;
+    r.m[0] = a.m[4] / det;
+    r.m[1] = -a.m[1] / det;
+    r.m[3] = -a.m[3] / det;
+    r.m[4] = a.m[0] / det;
+    r.m[2] = -(r.m[0] * a.m[2] + r.m[1] * a.m[5]);
+    r.m[5] = -(r.m[3] * a.m[2] + r.m[4] * a.m[5]);
+    // The identity's inverse is the identity exactly, so that a layer left in place is read
+    // texel for texel (-0.0 from the negations would be harmless, but say so plainly).
+    if (a.identity()) r = Affine2{};
+    return r;
+}
+
+glm::ivec2 footprint_taps(const Affine2& inv) {
+    // Output x steps the layer by (m0, m3), output y by (m1, m4).
+    const auto taps = [](double dx, double dy) {
+        const double len = std::sqrt(dx * dx + dy * dy);
+        return static_cast<int>(
+            std::clamp(std::ceil(len - kOneTapFootprint + 1.0), 1.0, double(kMaxCompositorTaps)));
+    };
+    return {taps(inv.m[0], inv.m[3]), taps(inv.m[1], inv.m[4])};
+}
+
+glm::vec4 sample_bilinear(const LayerImage& l, double x, double y) {
+    const double u = x - 0.5, v = y - 0.5;
+    const double fu = std::floor(u), fv = std::floor(v);
+    // Far outside: transparent, and no int overflow from a huge coordinate.
+    if (!(fu > -2.0 && fv > -2.0 && fu < l.width + 1.0 && fv < l.height + 1.0))
+        return glm::vec4(0.0f);
+    const int x0 = static_cast<int>(fu), y0 = static_cast<int>(fv);
+    const float a = static_cast<float>(u - fu), b = static_cast<float>(v - fv);
+    const glm::vec4 top = (1.0f - a) * texel(l, x0, y0) + a * texel(l, x0 + 1, y0);
+    const glm::vec4 bottom = (1.0f - a) * texel(l, x0, y0 + 1) + a * texel(l, x0 + 1, y0 + 1);
+    return (1.0f - b) * top + b * bottom;
+}
+
+CompositorCounters composite_layers(std::span<const LayerImage> layers, const glm::vec3& background,
+                                    int width, int height, int chunk, std::uint8_t* out) {
+    std::vector<PreparedLayer> prepared;
+    prepared.reserve(layers.size());
+    for (const LayerImage& l : layers) {
+        const Affine2 inv = inverse(l.warp);
+        prepared.push_back({&l, inv, footprint_taps(inv)});
+    }
+    const int cx = (width + chunk - 1) / chunk, cy = (height + chunk - 1) / chunk;
+    tbb::combinable<CompositorCounters> counters;
+    tbb::parallel_for(0, cx * cy, [&](int c) {
+        CompositorCounters& k = counters.local();
+        const int x0 = (c % cx) * chunk, y0 = (c / cx) * chunk;
+        const int x1 = std::min(width, x0 + chunk), y1 = std::min(height, y0 + chunk);
+        // A run of depth layers, sorted per pixel far to near before laying them over: at most
+        // as many as there are layers.
+        std::vector<std::pair<float, glm::vec4>> run;
+        for (int y = y0; y < y1; ++y)
+            for (int x = x0; x < x1; ++x) {
+                glm::vec4 acc(0.0f);
+                for (std::size_t i = 0; i < prepared.size();) {
+                    const PreparedLayer& p = prepared[i];
+                    if (!p.image->by_depth) {
+                        acc = over(filtered(*p.image, p.inv, p.taps, x, y), acc);
+                        k.taps += static_cast<std::uint64_t>(p.taps.x * p.taps.y);
+                        ++i;
+                        continue;
+                    }
+                    run.clear();
+                    for (; i < prepared.size() && prepared[i].image->by_depth; ++i) {
+                        const PreparedLayer& q = prepared[i];
+                        const glm::dvec2 centre = apply(q.inv, x + 0.5, y + 0.5);
+                        run.emplace_back(depth_at(*q.image, centre.x, centre.y),
+                                         filtered(*q.image, q.inv, q.taps, x, y));
+                        k.taps += static_cast<std::uint64_t>(q.taps.x * q.taps.y);
+                    }
+                    // Far first; equal depths keep their priority order (stable).
+                    std::stable_sort(run.begin(), run.end(), [](const auto& a, const auto& b) {
+                        return a.first > b.first;
+                    });
+                    for (const auto& [d, colour] : run) acc = over(colour, acc);
+                }
+                const glm::vec4 final = over(acc, glm::vec4(background, 1.0f));
+                const std::uint32_t packed = pack_rgba8(final);
+                std::uint8_t* o = out + (static_cast<std::size_t>(y) * width + x) * 4;
+                for (int b = 0; b < 4; ++b) o[b] = static_cast<std::uint8_t>(packed >> (8 * b));
+                ++k.pixels;
+            }
+    });
+    CompositorCounters total;
+    counters.combine_each([&](const CompositorCounters& k) {
+        total.taps += k.taps;
+        total.pixels += k.pixels;
+    });
+    return total;
+}
+
+}  // namespace tessera

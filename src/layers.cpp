@@ -1,0 +1,170 @@
+// Image layers (section 1.2.1), orchestrated: the reuse test per layer, the chosen layers
+// rendered by the pipeline, the compositor over them all.
+#include "layers.h"
+
+#include <fmt/format.h>
+#include <tbb/info.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "compositor/compositor.h"
+#include "compositor/layer_reuse.h"
+#include "tessera/error.h"
+
+namespace tessera {
+namespace {
+
+// The layers back to front: by priority, equal priorities in the order the scene lists them.
+std::vector<std::uint32_t> back_to_front(const Scene& scene) {
+    std::vector<std::uint32_t> order(scene.layers.size());
+    std::iota(order.begin(), order.end(), 0u);
+    std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+        return scene.layers[a].priority < scene.layers[b].priority;
+    });
+    return order;
+}
+
+// The scene of one layer alone: its objects; the back layer over the scene's background, the
+// others over a transparent one, so that one layer in place is the plain render bit for bit.
+Scene layer_scene(const Scene& scene, std::uint32_t layer, bool back) {
+    Scene s;
+    s.width = scene.width;
+    s.height = scene.height;
+    s.background = scene.background;
+    s.transparent_background = !back;
+    s.camera = scene.camera;
+    s.lights = scene.lights;
+    s.materials = scene.materials;
+    s.options = scene.options;
+    s.fog = scene.fog;
+    for (const Object& o : scene.objects)
+        if (o.layer == layer) s.objects.push_back(o);
+    return s;
+}
+
+}  // namespace
+
+void validate_layers(const Scene& scene, const RenderOutputs& outputs, const std::string& where) {
+    const auto fail = [&](const std::string& what) {
+        throw Error(fmt::format("{}: layers: {}", where, what));
+    };
+    if (outputs.any()) fail("only the colour output is composited (no depth, ids or normals)");
+    if (!scene.passes.empty() || !scene.rects.empty())
+        fail("cannot be combined with passes or rects");
+    if (scene.options.arithmetic == Arithmetic::Fixed) fail("need arithmetic float");
+    if (scene.options.organisation != Organisation::Tessera) fail("need organisation tessera");
+    for (std::size_t i = 0; i < scene.objects.size(); ++i)
+        if (scene.objects[i].layer >= scene.layers.size())
+            throw Error(fmt::format("{}: objects[{}]: layer {} out of range ({} layers)", where, i,
+                                    scene.objects[i].layer, scene.layers.size()));
+    for (std::size_t i = 0; i < scene.layers.size(); ++i) {
+        const Layer& l = scene.layers[i];
+        const std::string at = fmt::format("{}: layers[{}]", where, i);
+        for (double v : l.warp.m)
+            if (!std::isfinite(v)) throw Error(at + ": warp has a number that is not finite");
+        try {
+            inverse(l.warp);
+        } catch (const Error& e) {
+            throw Error(fmt::format("{}: {}", at, e.what()));
+        }
+        if (l.threshold && !(*l.threshold >= 0.0f))
+            throw Error(fmt::format("{}: threshold must be 0 or more, got {}", at, *l.threshold));
+    }
+    const LayerReuse& r = scene.layer_reuse;
+    if (!(r.threshold >= 0.0f) || r.budget < 0)
+        throw Error(fmt::format("{}: layer_reuse: threshold and budget must be 0 or more", where));
+}
+
+Stats render_layers(const Scene& scene, FrameMemory& memory, LayerMemory& mem, FrameBuffer& fb) {
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<std::string> names;
+    for (const Layer& l : scene.layers) names.push_back(l.name);
+    if (names != mem.names || mem.width != scene.width || mem.height != scene.height) {
+        mem.reset();
+        mem.names = names;
+        mem.width = scene.width;
+        mem.height = scene.height;
+    }
+    mem.kept.resize(scene.layers.size());
+    const std::vector<std::uint32_t> order = back_to_front(scene);
+    const LayerReuse& reuse = scene.layer_reuse;
+
+    // The reuse test: each layer's bounding points now against those of its last rendering.
+    std::vector<std::vector<glm::dvec2>> points(scene.layers.size());
+    std::vector<WarpFit> fits(scene.layers.size());
+    std::vector<LayerCheck> checks(scene.layers.size());
+    for (std::uint32_t i = 0; i < scene.layers.size(); ++i) {
+        const Layer& l = scene.layers[i];
+        const bool projected = layer_bounding_points(scene, i, points[i]);
+        LayerCheck& c = checks[i];
+        c.priority = l.priority;
+        c.unrendered = !reuse.enabled || !mem.kept[i].valid;
+        if (c.unrendered) continue;
+        fits[i] = projected ? fit_affine(mem.kept[i].points, points[i])
+                            : WarpFit{Affine2{}, std::numeric_limits<double>::infinity()};
+        c.error = l.update == LayerUpdate::Always ? std::numeric_limits<double>::infinity()
+                                                  : fits[i].error;
+        c.wants = c.error > l.threshold.value_or(reuse.threshold);
+    }
+    const std::vector<bool> render = plan_updates(checks, reuse.budget);
+
+    Stats total;
+    for (std::size_t k = 0; k < order.size(); ++k) {
+        const std::uint32_t i = order[k];
+        if (!render[i]) continue;
+        LayerMemory::Kept& kept = mem.kept[i];
+        const Stats s =
+            render_frame(layer_scene(scene, i, k == 0), RenderOutputs{}, memory, kept.image);
+        const int threads = total.threads;
+        total += s;
+        total.threads = std::max(threads, s.threads);
+        kept.points = points[i];
+        kept.valid = true;
+        fits[i] = WarpFit{};  // rendered now: in place
+        ++total.layers_rendered;
+    }
+
+    const auto composite_start = std::chrono::steady_clock::now();
+    std::vector<LayerImage> images;
+    for (const std::uint32_t i : order) {
+        const Layer& l = scene.layers[i];
+        const FrameBuffer& image = mem.kept[i].image;
+        LayerImage li;
+        li.width = image.width;
+        li.height = image.height;
+        li.rgba = image.rgba.data();
+        li.depth = image.depth.data();
+        li.by_depth = l.depth;
+        // The old rendering carried to where its content is now, then the layer's own warp.
+        li.warp = fits[i].warp.identity() ? l.warp : compose(l.warp, fits[i].warp);
+        images.push_back(li);
+    }
+    fb.width = scene.width;
+    fb.height = scene.height;
+    const std::size_t pixels = static_cast<std::size_t>(scene.width) * scene.height;
+    fb.rgba.resize(pixels * 4);
+    // The composited frame has colour only: a depth of its own is not made (validate_layers).
+    fb.depth.assign(pixels, 1.0f);
+    const int threads = scene.options.threads > 0 ? scene.options.threads
+                                                  : std::max(1, tbb::info::default_concurrency());
+    tbb::task_arena arena(threads);
+    const CompositorCounters cc = arena.execute([&] {
+        return composite_layers(images, scene.background, scene.width, scene.height,
+                                scene.options.chunk_size, fb.rgba.data());
+    });
+    const auto end = std::chrono::steady_clock::now();
+    total.layers = scene.layers.size();
+    total.compositor_taps = cc.taps;
+    total.compositor_ms = std::chrono::duration<double, std::milli>(end - composite_start).count();
+    total.frame_ms = std::chrono::duration<double, std::milli>(end - start).count();
+    total.threads = threads;
+    total.options = scene.options;
+    return total;
+}
+
+}  // namespace tessera
