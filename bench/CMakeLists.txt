@@ -25,3 +25,8 @@ endif()
 add_executable(fixed_compare fixed_compare.cpp)
 target_compile_options(fixed_compare PRIVATE ${TESSERA_WARNINGS})
 target_link_libraries(fixed_compare PRIVATE tessera)
+
+# Image layers re-used across frames against the full render (docs/layers.md, bench/layer_reuse.py).
+add_executable(layer_reuse layer_reuse.cpp)
+target_compile_options(layer_reuse PRIVATE ${TESSERA_WARNINGS})
+target_link_libraries(layer_reuse PRIVATE tessera fmt::fmt)
