@@ -5,8 +5,16 @@
 #include <gtest/gtest.h>
 #include <tbb/task_arena.h>
 
+#include <fmt/format.h>
+#include <sys/wait.h>
+
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <glm/gtc/matrix_transform.hpp>
 #include <random>
 #include <string>
 #include <vector>
@@ -191,7 +199,8 @@ TEST(Compositor, TheSameBitsForEveryThreadCount) {
 
 // --- layers of a scene -----------------------------------------------------------------------
 
-// Two full-screen-ish quads under a parallel camera and an ambient light of 1 with ka 1, kd 0:
+// Two quads under a parallel camera (16 pixels a unit), the back one past the window, the front
+// one within it (pixels 8..32 by 8..40), and an ambient light of 1 with ka 1, kd 0:
 // each pixel's colour is its material's Od (alpha its material's alpha).
 std::string quads_scene(const std::string& layers, const std::string& back_layer,
                         const std::string& front_layer, double front_alpha,
@@ -212,7 +221,7 @@ std::string quads_scene(const std::string& layers, const std::string& back_layer
                   "triangles": [[0, 1, 2], [0, 2, 3]]}},
         {"name": "front", "material": "f", )" +
            front_layer + R"(
-         "mesh": {"positions": [[-3, -3, 1], [0, -3, 1], [0, 3, 1], [-3, 3, 1]],
+         "mesh": {"positions": [[-1.5, -1, 1], [0, -1, 1], [0, 1, 1], [-1.5, 1, 1]],
                   "triangles": [[0, 1, 2], [0, 2, 3]]}}]})";
 }
 
@@ -228,7 +237,7 @@ const std::uint8_t* pixel(const FrameBuffer& fb, int x, int y) {
 }
 
 TEST(Layers, TransparentLayerOverAnOpaqueOneIsTheOverOperator) {
-    // The front quad (left half, alpha 0.4) alone in a front layer, the back quad in the back
+    // The front quad (on the left, alpha 0.4) alone in a front layer, the back quad in the back
     // layer: left pixels are 0.4 front + 0.6 back, right ones the back colour. Two roundings to
     // 8 bits (the front layer's premultiplied colour, then the composite): within 1.
     const Scene s = parse_scene(
@@ -434,6 +443,63 @@ TEST(LayerReuse, WithinTheThresholdAMovingLayerIsWarpedAndStaysClose) {
         const std::vector<FrameBuffer> other = frames(scene, t, nullptr);
         for (std::size_t k = 0; k < reuse.size(); ++k) EXPECT_EQ(other[k].rgba, reuse[k].rgba);
     }
+}
+
+TEST(LayerReuse, AnExactMotionIsWarpedToTheFullRenderBitForBit) {
+    // Under the parallel camera 16 pixels are one unit: the front quad moving 0.5 units right
+    // moves its image exactly 8 pixels, which the fit finds (error 0), and the re-used layer
+    // warped by the whole-pixel translation is the full render of frame 1 bit for bit.
+    const std::string scene =
+        quads_scene(R"([{"name": "far", "priority": 0}, {"name": "near", "priority": 1}])",
+                    R"("layer": "far",)", R"("layer": "near",)", 0.5,
+                    R"(, "layer_reuse": {"threshold": 0.01},
+                       "animation": {"frames": {"count": 2}, "objects": {"front": [
+                         {"frame": 0}, {"frame": 1, "translate": [0.5, 0, 0]}]}})");
+    std::vector<Stats> st;
+    const std::vector<FrameBuffer> reuse = frames(scene, 2, &st);
+    const std::string full_scene =
+        std::string(scene).replace(scene.find("0.01}"), 5, "0.01, \"enabled\": false}");
+    const std::vector<FrameBuffer> full = frames(full_scene, 2, nullptr);
+    EXPECT_EQ(st[1].layers_rendered, 0u);
+    EXPECT_EQ(reuse[1].rgba, full[1].rgba);
+    EXPECT_NE(full[1].rgba, full[0].rgba);  // it did move
+    std::vector<glm::dvec2> before, after;
+    const Scene s0 = parse_scene(scene, "q.json", ".");
+    ASSERT_TRUE(layer_bounding_points(s0, 1, before));
+    Scene s1 = s0;
+    s1.objects[1].transform = glm::translate(glm::mat4(1.0f), glm::vec3(0.5f, 0, 0));
+    ASSERT_TRUE(layer_bounding_points(s1, 1, after));
+    const WarpFit fit = fit_affine(before, after);
+    EXPECT_LT(fit.error, 1e-9);
+    EXPECT_NEAR(fit.warp.m[2], 8.0, 1e-9);
+    EXPECT_NEAR(fit.warp.m[5], 0.0, 1e-9);
+}
+
+TEST(LayerReuse, ResumedFramesAreTheSameBitsAndBadFlagsExit2) {
+    // With reuse a frame depends on those before it: a run resumed after frames were deleted
+    // renders the written ones again (without writing them) and writes the same bits.
+    const std::string dir = make_temp_dir();
+    const std::string scene = write_file(dir, "moving.json", moving_scene(R"({"threshold": 2})"));
+    const std::string cli = std::string(TESSERA_CLI) + " render " + scene + " --frames 0:5 ";
+    const auto slurp = [](const std::string& p) {
+        std::ifstream f(p, std::ios::binary);
+        return std::string(std::istreambuf_iterator<char>(f), {});
+    };
+    ASSERT_EQ(std::system((cli + "-o " + dir + "/a/f_{:02d}.png >/dev/null").c_str()), 0);
+    ASSERT_EQ(std::system((cli + "-o " + dir + "/b/f_{:02d}.png >/dev/null").c_str()), 0);
+    for (const char* f : {"/b/f_03.png", "/b/f_05.png"}) std::filesystem::remove(dir + f);
+    ASSERT_EQ(std::system((cli + "-o " + dir + "/b/f_{:02d}.png >/dev/null").c_str()), 0);
+    for (int k = 0; k <= 5; ++k) {
+        const std::string name = fmt::format("/f_{:02d}.png", k);
+        EXPECT_EQ(slurp(dir + "/a" + name), slurp(dir + "/b" + name)) << k;
+    }
+    const std::string err = dir + "/err";
+    const int raw = std::system(
+        (cli + "-o " + dir + "/c/f_{:02d}.png --layer-reuse abc >/dev/null 2>" + err).c_str());
+    EXPECT_EQ(WEXITSTATUS(raw), 2);
+    const std::string msg = slurp(err);
+    EXPECT_NE(msg.find("--layer-reuse: 'abc'"), std::string::npos) << msg;
+    EXPECT_EQ(std::count(msg.begin(), msg.end(), '\n'), 1);
 }
 
 TEST(LayerReuse, SceneKeysAreCheckedAndNameTheKey) {
