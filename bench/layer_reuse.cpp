@@ -1,6 +1,7 @@
 // Image layers re-used across frames (docs/layers.md): the frames of an animated scene rendered
 // in full (every layer every frame) and with reuse at each threshold given: per frame the time,
-// pixels shaded, layers rendered and the PSNR against the full render, as CSV on stdout.
+// pixels shaded, layers rendered and the PSNR against the full render, as CSV on stdout; last
+// the same frames as one image without layers ("plain").
 // Usage: layer_reuse SCENE.json [--thresholds 0,0.25,0.5,1,2] [--budget K] [--threads N]
 //        [--png-frame K --png-dir DIR]  (frame K of the full render and of each threshold as PNG)
 #include <fmt/format.h>
@@ -34,8 +35,9 @@ double psnr(const FrameBuffer& a, const FrameBuffer& b) {
 
 int main(int argc, char** argv) {
     if (argc < 2) {
-        std::fprintf(stderr, "usage: layer_reuse SCENE.json [--thresholds LIST] [--budget K] "
-                             "[--threads N] [--png-frame K --png-dir DIR]\n");
+        std::fprintf(stderr,
+                     "usage: layer_reuse SCENE.json [--thresholds LIST] [--budget K] "
+                     "[--threads N] [--png-frame K --png-dir DIR]\n");
         return 2;
     }
     const std::string path = argv[1];
@@ -63,7 +65,8 @@ int main(int argc, char** argv) {
         scene.options.threads = threads;
         const Animation animation = load_animation(path);
         std::vector<FrameBuffer> full(animation.frames);
-        std::printf("mode,threshold,frame,ms,pixels_shaded,layers,layers_rendered,psnr\n");
+        std::printf(
+            "mode,threshold,frame,ms,compositor_ms,pixels_shaded,layers,layers_rendered,psnr\n");
         const auto run = [&](bool reuse, double threshold) {
             Scene s = scene;
             s.layer_reuse.enabled = reuse;
@@ -75,8 +78,8 @@ int main(int argc, char** argv) {
                 FrameBuffer& out = reuse ? fb : full[k];
                 const Stats& st = r.render(scene_at_frame(s, animation, k), out);
                 const double q = reuse ? psnr(out, full[k]) : INFINITY;
-                std::printf("%s,%g,%d,%.3f,%llu,%llu,%llu,%.3f\n", reuse ? "reuse" : "full",
-                            reuse ? threshold : -1.0, k, st.frame_ms,
+                std::printf("%s,%g,%d,%.3f,%.3f,%llu,%llu,%llu,%.3f\n", reuse ? "reuse" : "full",
+                            reuse ? threshold : -1.0, k, st.frame_ms, st.compositor_ms,
                             static_cast<unsigned long long>(st.pixels_shaded),
                             static_cast<unsigned long long>(st.layers),
                             static_cast<unsigned long long>(st.layers_rendered), q);
@@ -87,6 +90,19 @@ int main(int argc, char** argv) {
         };
         run(false, 0);
         for (double t : thresholds) run(true, t);
+        // The same frames as one image without layers, for what layering itself costs.
+        Scene plain = scene;
+        plain.layers.clear();
+        for (Object& o : plain.objects) o.layer = 0;
+        Renderer r;
+        FrameBuffer fb;
+        for (int k = 0; k < animation.frames; ++k) {
+            const Stats& st = r.render(scene_at_frame(plain, animation, k), fb);
+            std::printf("plain,-1,%d,%.3f,0,%llu,1,1,%.3f\n", k, st.frame_ms,
+                        static_cast<unsigned long long>(st.pixels_shaded), psnr(fb, full[k]));
+            if (k == png_frame && !png_dir.empty())
+                write_png(fb, fmt::format("{}/plain.png", png_dir));
+        }
     } catch (const Error& e) {
         std::fprintf(stderr, "layer_reuse: error: %s\n", e.what());
         return 2;

@@ -35,12 +35,12 @@ def main():
     rows = list(csv.DictReader(io.StringIO(text)))
     modes = []
     for r in rows:
-        key = ("full", None) if r["mode"] == "full" else ("reuse", float(r["threshold"]))
+        key = (r["mode"], None) if r["mode"] != "reuse" else ("reuse", float(r["threshold"]))
         if key not in modes:
             modes.append(key)
 
     def of(key):
-        return [r for r in rows if (r["mode"], None if r["mode"] == "full" else float(r["threshold"])) == key]
+        return [r for r in rows if (r["mode"], None if r["mode"] != "reuse" else float(r["threshold"])) == key]
 
     lines = ["| render | ms a frame (mean) | pixels shaded a frame (mean) | layers rendered (of "
              f"{rows[0]['layers']} a frame, {len(of(modes[0]))} frames) | PSNR dB mean | PSNR dB worst |",
@@ -54,9 +54,14 @@ def main():
         finite = [p for p in ps if math.isfinite(p)]
         mean = f"{sum(finite) / len(finite):.1f}" if finite else "exact"
         worst = f"{min(ps):.1f}" if ps and math.isfinite(min(ps)) else "exact"
-        name = "full" if key[0] == "full" else f"reuse, threshold {key[1]:g} px"
+        names = {"full": "full: every layer every frame", "plain": "plain: one image, no layers"}
+        name = names[key[0]] if key[0] in names else f"reuse, threshold {key[1]:g} px"
         if key[0] == "full":
             mean = worst = "(reference)"
+        if key[0] == "plain":
+            ps = [float(r["psnr"]) for r in rs]
+            mean, worst = f"{sum(ps) / len(ps):.1f}", f"{min(ps):.1f}"
+            lr = "-"
         lines.append(f"| {name} | {ms:.1f} | {px:,.0f} | {lr} | {mean} | {worst} |")
     with open(os.path.join(out, "layer_reuse.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
@@ -66,7 +71,10 @@ def main():
     for key in modes:
         rs = of(key)
         frames = [int(r["frame"]) for r in rs]
-        label = "full" if key[0] == "full" else f"{key[1]:g} px"
+        label = key[0] if key[0] != "reuse" else f"{key[1]:g} px"
+        if key[0] == "plain":
+            axes[2].plot([int(r["frame"]) for r in rs], [float(r["ms"]) for r in rs], label=label, linestyle=":")
+            continue
         if key[0] == "reuse":
             axes[0].plot(frames[1:], [min(float(r["psnr"]), 80.0) for r in rs[1:]], label=label)
         axes[1].plot(frames, [int(r["layers_rendered"]) for r in rs], label=label)

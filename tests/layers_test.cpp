@@ -184,17 +184,18 @@ TEST(Compositor, MinifiedLayersAverageTheirFootprint) {
 TEST(Compositor, TheSameBitsForEveryThreadCount) {
     std::mt19937 rng(5);
     std::uniform_int_distribution<int> v(0, 255);
-    const Image a = make_image(90, 70, [&](int, int) {
+    // Large enough (165 chunks) that every worker takes chunks.
+    const Image a = make_image(400, 300, [&](int, int) {
         return std::array<int, 4>{v(rng), v(rng), v(rng), 255};
     });
-    const Image b = make_image(90, 70, [&](int x, int) {
+    const Image b = make_image(400, 300, [&](int x, int) {
         const int al = x % 3 ? 128 : 0;
         return std::array<int, 4>{al / 2, al / 3, al, al};
     });
     const std::vector<LayerImage> layers{a.layer(affine(0.8, 0.3, 4, -0.3, 0.8, 20)),
                                          b.layer(affine(0.3, 0.0, 10, 0, 1.7, -5))};
-    const std::vector<std::uint8_t> one = composite(layers, glm::vec3(0.2f), 100, 80, 1);
-    for (int t : {2, 3, 5}) EXPECT_EQ(composite(layers, glm::vec3(0.2f), 100, 80, t), one);
+    const std::vector<std::uint8_t> one = composite(layers, glm::vec3(0.2f), 480, 352, 1);
+    for (int t : {2, 3, 5}) EXPECT_EQ(composite(layers, glm::vec3(0.2f), 480, 352, t), one);
 }
 
 // --- layers of a scene -----------------------------------------------------------------------

@@ -54,11 +54,55 @@ glm::vec4 over(const glm::vec4& front, const glm::vec4& back) {
     return front + (1.0f - front.a) * back;
 }
 
+// Tiles of a layer's image (texels a side) marked when any texel in them is not transparent,
+// so that a chunk skips the layers with nothing where it samples: a layer of one small object
+// costs the compositor its object's chunks, not the frame's. Skipping is exact: over a
+// transparent sample changes nothing.
+inline constexpr int kOccupancyTile = 16;
+
 struct PreparedLayer {
     const LayerImage* image;
     Affine2 inv;
     glm::ivec2 taps;
+    int tiles_x, tiles_y;
+    std::vector<std::uint8_t> occupied;  // tiles_x * tiles_y
 };
+
+void mark_occupied(PreparedLayer& p) {
+    const LayerImage& l = *p.image;
+    p.tiles_x = (l.width + kOccupancyTile - 1) / kOccupancyTile;
+    p.tiles_y = (l.height + kOccupancyTile - 1) / kOccupancyTile;
+    p.occupied.assign(static_cast<std::size_t>(p.tiles_x) * p.tiles_y, 0);
+    for (int y = 0; y < l.height; ++y) {
+        const std::uint8_t* row = l.rgba + static_cast<std::size_t>(y) * l.width * 4;
+        std::uint8_t* tiles = p.occupied.data() + (y / kOccupancyTile) * p.tiles_x;
+        for (int x = 0; x < l.width; ++x)
+            if (row[4 * x + 3] | row[4 * x] | row[4 * x + 1] | row[4 * x + 2])
+                tiles[x / kOccupancyTile] = 1;
+    }
+}
+
+// Whether output rectangle [x0, x1) x [y0, y1) samples any texel of an occupied tile: the
+// bounding box of its corners mapped into the layer, widened by the bilinear taps' one texel.
+bool samples_anything(const PreparedLayer& p, int x0, int y0, int x1, int y1) {
+    double lo_x = INFINITY, lo_y = INFINITY, hi_x = -INFINITY, hi_y = -INFINITY;
+    for (const glm::dvec2 corner :
+         {glm::dvec2(x0, y0), glm::dvec2(x1, y0), glm::dvec2(x0, y1), glm::dvec2(x1, y1)}) {
+        const glm::dvec2 q = apply(p.inv, corner.x, corner.y);
+        lo_x = std::min(lo_x, q.x), hi_x = std::max(hi_x, q.x);
+        lo_y = std::min(lo_y, q.y), hi_y = std::max(hi_y, q.y);
+    }
+    const double w = p.image->width, h = p.image->height;
+    if (!(hi_x + 1.0 > 0.0 && hi_y + 1.0 > 0.0 && lo_x - 1.0 < w && lo_y - 1.0 < h)) return false;
+    const int tx0 = static_cast<int>(std::max(0.0, lo_x - 1.0)) / kOccupancyTile;
+    const int ty0 = static_cast<int>(std::max(0.0, lo_y - 1.0)) / kOccupancyTile;
+    const int tx1 = static_cast<int>(std::min(w - 1.0, hi_x + 1.0)) / kOccupancyTile;
+    const int ty1 = static_cast<int>(std::min(h - 1.0, hi_y + 1.0)) / kOccupancyTile;
+    for (int ty = ty0; ty <= ty1; ++ty)
+        for (int tx = tx0; tx <= tx1; ++tx)
+            if (p.occupied[static_cast<std::size_t>(ty) * p.tiles_x + tx]) return true;
+    return false;
+}
 
 }  // namespace
 
@@ -106,44 +150,52 @@ glm::vec4 sample_bilinear(const LayerImage& l, double x, double y) {
 
 CompositorCounters composite_layers(std::span<const LayerImage> layers, const glm::vec3& background,
                                     int width, int height, int chunk, std::uint8_t* out) {
-    std::vector<PreparedLayer> prepared;
-    prepared.reserve(layers.size());
-    for (const LayerImage& l : layers) {
-        const Affine2 inv = inverse(l.warp);
-        prepared.push_back({&l, inv, footprint_taps(inv)});
-    }
+    std::vector<PreparedLayer> prepared(layers.size());
+    tbb::parallel_for(std::size_t{0}, layers.size(), [&](std::size_t i) {
+        PreparedLayer& p = prepared[i];
+        p.image = &layers[i];
+        p.inv = inverse(layers[i].warp);
+        p.taps = footprint_taps(p.inv);
+        mark_occupied(p);
+    });
     const int cx = (width + chunk - 1) / chunk, cy = (height + chunk - 1) / chunk;
     tbb::combinable<CompositorCounters> counters;
     tbb::parallel_for(0, cx * cy, [&](int c) {
         CompositorCounters& k = counters.local();
         const int x0 = (c % cx) * chunk, y0 = (c / cx) * chunk;
         const int x1 = std::min(width, x0 + chunk), y1 = std::min(height, y0 + chunk);
-        // A run of depth layers, sorted per pixel far to near before laying them over: at most
-        // as many as there are layers.
+        std::vector<char> active(prepared.size());
+        for (std::size_t i = 0; i < prepared.size(); ++i)
+            active[i] = samples_anything(prepared[i], x0, y0, x1, y1);
+        // A run of depth layers, sorted per pixel far to near before laying them over.
         std::vector<std::pair<float, glm::vec4>> run;
+        run.reserve(prepared.size());
         for (int y = y0; y < y1; ++y)
             for (int x = x0; x < x1; ++x) {
                 glm::vec4 acc(0.0f);
                 for (std::size_t i = 0; i < prepared.size();) {
                     const PreparedLayer& p = prepared[i];
                     if (!p.image->by_depth) {
-                        acc = over(filtered(*p.image, p.inv, p.taps, x, y), acc);
-                        k.taps += static_cast<std::uint64_t>(p.taps.x * p.taps.y);
+                        if (active[i]) {
+                            acc = over(filtered(*p.image, p.inv, p.taps, x, y), acc);
+                            k.taps += static_cast<std::uint64_t>(p.taps.x * p.taps.y);
+                        }
                         ++i;
                         continue;
                     }
                     run.clear();
                     for (; i < prepared.size() && prepared[i].image->by_depth; ++i) {
                         const PreparedLayer& q = prepared[i];
+                        if (!active[i]) continue;
                         const glm::dvec2 centre = apply(q.inv, x + 0.5, y + 0.5);
                         run.emplace_back(depth_at(*q.image, centre.x, centre.y),
                                          filtered(*q.image, q.inv, q.taps, x, y));
                         k.taps += static_cast<std::uint64_t>(q.taps.x * q.taps.y);
+                        // Far first; equal depths keep their priority order (insertion: stable).
+                        for (std::size_t j = run.size() - 1;
+                             j > 0 && run[j - 1].first < run[j].first; --j)
+                            std::swap(run[j - 1], run[j]);
                     }
-                    // Far first; equal depths keep their priority order (stable).
-                    std::stable_sort(run.begin(), run.end(), [](const auto& a, const auto& b) {
-                        return a.first > b.first;
-                    });
                     for (const auto& [d, colour] : run) acc = over(colour, acc);
                 }
                 const glm::vec4 final = over(acc, glm::vec4(background, 1.0f));
