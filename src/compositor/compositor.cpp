@@ -143,6 +143,19 @@ glm::vec4 sample_bilinear(const LayerImage& l, double x, double y) {
         return glm::vec4(0.0f);
     const int x0 = static_cast<int>(fu), y0 = static_cast<int>(fv);
     const float a = static_cast<float>(u - fu), b = static_cast<float>(v - fv);
+    // On a texel centre (a layer in place, or moved by whole pixels) the weights are 1 and 0:
+    // the texel itself, the same value the general formula gives, without three more reads.
+    if (a == 0.0f && b == 0.0f) return texel(l, x0, y0);
+    if (x0 >= 0 && y0 >= 0 && x0 + 1 < l.width && y0 + 1 < l.height) {
+        const std::uint8_t* p = l.rgba + (static_cast<std::size_t>(y0) * l.width + x0) * 4;
+        const std::uint8_t* q = p + static_cast<std::size_t>(l.width) * 4;
+        const auto at = [](const std::uint8_t* t) {
+            return glm::vec4(t[0], t[1], t[2], t[3]) * (1.0f / 255.0f);
+        };
+        const glm::vec4 top = (1.0f - a) * at(p) + a * at(p + 4);
+        const glm::vec4 bottom = (1.0f - a) * at(q) + a * at(q + 4);
+        return (1.0f - b) * top + b * bottom;
+    }
     const glm::vec4 top = (1.0f - a) * texel(l, x0, y0) + a * texel(l, x0 + 1, y0);
     const glm::vec4 bottom = (1.0f - a) * texel(l, x0, y0 + 1) + a * texel(l, x0 + 1, y0 + 1);
     return (1.0f - b) * top + b * bottom;
