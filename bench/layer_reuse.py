@@ -42,13 +42,14 @@ def main():
     def of(key):
         return [r for r in rows if (r["mode"], None if r["mode"] != "reuse" else float(r["threshold"])) == key]
 
-    lines = ["| render | ms a frame (mean) | pixels shaded a frame (mean) | layers rendered (of "
+    lines = ["| render | ms a frame (mean) | of which compositing | pixels shaded a frame (mean) | layers rendered (of "
              f"{rows[0]['layers']} a frame, {len(of(modes[0]))} frames) | PSNR dB mean | PSNR dB worst |",
-             "|---|---|---|---|---|---|"]
+             "|---|---|---|---|---|---|---|"]
     for key in modes:
         rs = of(key)
         ms = sum(float(r["ms"]) for r in rs) / len(rs)
         px = sum(int(r["pixels_shaded"]) for r in rs) / len(rs)
+        cm = sum(float(r["compositor_ms"]) for r in rs) / len(rs)
         lr = sum(int(r["layers_rendered"]) for r in rs)
         ps = [float(r["psnr"]) for r in rs[1:]]
         finite = [p for p in ps if math.isfinite(p)]
@@ -62,28 +63,31 @@ def main():
             ps = [float(r["psnr"]) for r in rs]
             mean, worst = f"{sum(ps) / len(ps):.1f}", f"{min(ps):.1f}"
             lr = "-"
-        lines.append(f"| {name} | {ms:.1f} | {px:,.0f} | {lr} | {mean} | {worst} |")
+        lines.append(f"| {name} | {ms:.1f} | {cm:.1f} | {px:,.0f} | {lr} | {mean} | {worst} |")
     with open(os.path.join(out, "layer_reuse.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     print("\n".join(lines))
 
-    fig, axes = plt.subplots(1, 3, figsize=(15, 4.5))
-    for key in modes:
+    fig, axes = plt.subplots(1, 4, figsize=(19, 4.5))
+    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    for n, key in enumerate(modes):
         rs = of(key)
         frames = [int(r["frame"]) for r in rs]
-        label = key[0] if key[0] != "reuse" else f"{key[1]:g} px"
-        if key[0] == "plain":
-            axes[2].plot([int(r["frame"]) for r in rs], [float(r["ms"]) for r in rs], label=label, linestyle=":")
-            continue
+        label = key[0] if key[0] != "reuse" else f"reuse {key[1]:g} px"
+        style = {"color": colours[n % len(colours)], "label": label,
+                 "linestyle": ":" if key[0] == "plain" else "-"}
         if key[0] == "reuse":
-            axes[0].plot(frames[1:], [min(float(r["psnr"]), 80.0) for r in rs[1:]], label=label)
-        axes[1].plot(frames, [int(r["layers_rendered"]) for r in rs], label=label)
-        axes[2].plot(frames, [float(r["ms"]) for r in rs], label=label)
+            axes[0].plot(frames[1:], [min(float(r["psnr"]), 80.0) for r in rs[1:]], **style)
+        if key[0] != "plain":
+            axes[1].step(frames, [int(r["layers_rendered"]) for r in rs], where="mid", **style)
+        axes[2].plot(frames, [int(r["pixels_shaded"]) / 1000 for r in rs], **style)
+        axes[3].plot(frames, [float(r["ms"]) for r in rs], **style)
     axes[0].set(title="PSNR against the full render (80 = identical)", xlabel="frame", ylabel="dB")
-    axes[1].set(title="layers rendered", xlabel="frame", ylabel="layers")
-    axes[2].set(title="time a frame (loaded 2-core machine)", xlabel="frame", ylabel="ms")
+    axes[1].set(title="layers rendered (of 4)", xlabel="frame", ylabel="layers")
+    axes[2].set(title="pixels shaded", xlabel="frame", ylabel="thousands")
+    axes[3].set(title="time a frame (2 threads, loaded machine)", xlabel="frame", ylabel="ms")
     for a in axes:
-        a.legend(fontsize=8)
+        a.legend(fontsize=7)
         a.grid(alpha=0.3)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "layer_reuse.png"), dpi=90)
