@@ -110,6 +110,11 @@ std::string format_stats_text(const Stats& s) {
                  s.fragments_shaded, s.peak_fragments_per_pixel, s.peak_fragments_per_chunk,
                  s.fragment_pool_bytes, s.chunk_splits));
     }
+    if (s.layers)
+        line("compositor",
+             fmt::format("{} layers, {} rendered (the rest re-used warped), {} "
+                         "bilinear taps, {:.3f} ms",
+                         s.layers, s.layers_rendered, s.compositor_taps, s.compositor_ms));
     if (s.organisation.units)
         line("organisation", fmt::format("{} units of {} pixels, {} primitives read {} times",
                                          s.organisation.units, s.organisation.unit_pixels,

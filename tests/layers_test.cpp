@@ -522,6 +522,9 @@ TEST(LayerReuse, SceneKeysAreCheckedAndNameTheKey) {
     EXPECT_NE(load(R"([{"name": "a"}])", "", R"(, "layer_reuse": {"budget": -1})")
                   .find("layer_reuse.budget"),
               std::string::npos);
+    EXPECT_NE(load(R"([{"name": "a"}])", "", R"(, "options": {"arithmetic": "fixed"})")
+                  .find("q.json: layers: need options.arithmetic float"),
+              std::string::npos);
     const std::string msg = load(R"([{"name": "a", "colour": 1}])", "");
     EXPECT_NE(msg.find("q.json"), std::string::npos) << msg;
 }

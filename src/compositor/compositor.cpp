@@ -209,7 +209,7 @@ CompositorCounters composite_layers(std::span<const LayerImage> layers, const gl
                              j > 0 && run[j - 1].first < run[j].first; --j)
                             std::swap(run[j - 1], run[j]);
                     }
-                    for (const auto& [d, colour] : run) acc = over(colour, acc);
+                    for (const auto& entry : run) acc = over(entry.second, acc);
                 }
                 const glm::vec4 final = over(acc, glm::vec4(background, 1.0f));
                 const std::uint32_t packed = pack_rgba8(final);

@@ -64,6 +64,14 @@ void drop_unused_default_layer(std::vector<Layer>& layers, std::span<const Objec
         layers.pop_back();
 }
 
+void check_layer_scene(const scene_json::Value& key, const Scene& scene) {
+    if (!scene.passes.empty() || !scene.rects.empty())
+        key.fail("cannot be combined with \"passes\" or \"rects\"");
+    if (scene.options.arithmetic == Arithmetic::Fixed) key.fail("need options.arithmetic float");
+    if (scene.options.organisation != Organisation::Tessera)
+        key.fail("need options.organisation tessera");
+}
+
 LayerReuse read_layer_reuse(const scene_json::Value& v) {
     v.expect_object(scene_keys::kLayerReuse);
     LayerReuse r;

@@ -22,6 +22,10 @@ std::vector<Layer> read_layers(const scene_json::Value& v);
 // object is in it (it is the last layer, so no object's index changes).
 void drop_unused_default_layer(std::vector<Layer>& layers, std::span<const Object> objects);
 
+// Fails naming `key` (the "layers" value) when the rest of the scene is what layers cannot be
+// combined with: passes, rects, fixed arithmetic, an organisation other than tessera's.
+void check_layer_scene(const scene_json::Value& key, const Scene& scene);
+
 LayerReuse read_layer_reuse(const scene_json::Value& v);
 
 // The index of the layer an object's "layer" key names (`key`: that value), or of "default"

@@ -90,6 +90,7 @@ class Loader {
         if (const auto v = root.find("layer_reuse")) scene_.layer_reuse = read_layer_reuse(*v);
         for (std::size_t i = 0; i < n; ++i) read_object(objects.at(i), i);
         drop_unused_default_layer(scene_.layers, scene_.objects);
+        if (const auto v = root.find("layers")) check_layer_scene(*v, scene_);
         // Checked here so that a bad animation is refused with the scene; load_animation reads it.
         if (const auto v = root.find("animation")) {
             const Animation a = read_animation(*v);
