@@ -84,6 +84,7 @@ void apply_layer_reuse(const Overrides& o, Scene& s) {
         }
     }
     if (o.layer_budget) s.layer_reuse.budget = *o.layer_budget;
+    if (o.layer_margin) s.layer_reuse.margin = *o.layer_margin;
 }
 
 void apply(const Overrides& o, Scene& s) {

@@ -40,7 +40,7 @@ struct Overrides {
     // Image layers' reuse across frames (docs/layers.md): --layer-reuse PIXELS | off (the
     // scene's "layer_reuse" otherwise), --layer-budget K.
     std::optional<std::string> layer_reuse;
-    std::optional<int> layer_budget;
+    std::optional<int> layer_budget, layer_margin;
 };
 
 enum class StatsFormat { None, Text, Json };

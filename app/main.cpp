@@ -107,6 +107,9 @@ void add_overrides(CLI::App& cmd, cli::Overrides& o) {
     cmd.add_option("--layer-budget", o.layer_budget,
                    "image layers: at most K layers rendered again a frame (0 = no limit)")
         ->check(CLI::Range(0, 1 << 20));
+    cmd.add_option("--layer-margin", o.layer_margin,
+                   "image layers: pixels rendered beyond each edge, for re-used warps to bring in")
+        ->check(CLI::Range(0, 4096));
     cmd.add_option("--simd", o.simd,
                    "SIMD target of the vector kernels (default: the best this machine runs)");
 }

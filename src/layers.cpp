@@ -31,13 +31,22 @@ std::vector<std::uint32_t> back_to_front(const Scene& scene) {
 
 // The scene of one layer alone: its objects; the back layer over the scene's background, the
 // others over a transparent one, so that one layer in place is the plain render bit for bit.
-Scene layer_scene(const Scene& scene, std::uint32_t layer, bool back) {
+Scene layer_scene(const Scene& scene, std::uint32_t layer, bool back, int margin) {
     Scene s;
-    s.width = scene.width;
-    s.height = scene.height;
+    s.width = scene.width + 2 * margin;
+    s.height = scene.height + 2 * margin;
     s.background = scene.background;
     s.transparent_background = !back;
     s.camera = scene.camera;
+    if (margin > 0) {
+        // The window spans the frame's pixels; widened by as many pixels' worth each side.
+        Camera& c = s.camera;
+        const float du =
+            (c.umax - c.umin) / static_cast<float>(scene.width) * static_cast<float>(margin);
+        const float dv =
+            (c.vmax - c.vmin) / static_cast<float>(scene.height) * static_cast<float>(margin);
+        c.umin -= du, c.umax += du, c.vmin -= dv, c.vmax += dv;
+    }
     s.lights = scene.lights;
     s.materials = scene.materials;
     s.options = scene.options;
@@ -76,19 +85,28 @@ void validate_layers(const Scene& scene, const RenderOutputs& outputs, const std
             throw Error(fmt::format("{}: threshold must be 0 or more, got {}", at, *l.threshold));
     }
     const LayerReuse& r = scene.layer_reuse;
-    if (!(r.threshold >= 0.0f) || r.budget < 0)
-        throw Error(fmt::format("{}: layer_reuse: threshold and budget must be 0 or more", where));
+    if (!(r.threshold >= 0.0f) || r.budget < 0 || r.margin < 0 || r.margin > kMaxLayerMargin)
+        throw Error(
+            fmt::format("{}: layer_reuse: threshold and budget must be 0 or more, margin 0..{}",
+                        where, kMaxLayerMargin));
+    if (r.enabled && r.margin > 0 &&
+        std::max(scene.width, scene.height) + 2 * r.margin > kMaxViewport)
+        throw Error(fmt::format("{}: layer_reuse: margin {} makes the layers larger than {} pixels",
+                                where, r.margin, kMaxViewport));
 }
 
 Stats render_layers(const Scene& scene, FrameMemory& memory, LayerMemory& mem, FrameBuffer& fb) {
     const auto start = std::chrono::steady_clock::now();
     std::vector<std::string> names;
     for (const Layer& l : scene.layers) names.push_back(l.name);
-    if (names != mem.names || mem.width != scene.width || mem.height != scene.height) {
+    const int margin = scene.layer_reuse.enabled ? scene.layer_reuse.margin : 0;
+    if (names != mem.names || mem.width != scene.width || mem.height != scene.height ||
+        mem.margin != margin) {
         mem.reset();
         mem.names = names;
         mem.width = scene.width;
         mem.height = scene.height;
+        mem.margin = margin;
     }
     mem.kept.resize(scene.layers.size());
     const std::vector<std::uint32_t> order = back_to_front(scene);
@@ -118,8 +136,8 @@ Stats render_layers(const Scene& scene, FrameMemory& memory, LayerMemory& mem, F
         const std::uint32_t i = order[k];
         if (!render[i]) continue;
         LayerMemory::Kept& kept = mem.kept[i];
-        const Stats s =
-            render_frame(layer_scene(scene, i, k == 0), RenderOutputs{}, memory, kept.image);
+        const Stats s = render_frame(layer_scene(scene, i, k == 0, margin), RenderOutputs{}, memory,
+                                     kept.image);
         const int threads = total.threads;
         total += s;
         total.threads = std::max(threads, s.threads);
@@ -142,6 +160,11 @@ Stats render_layers(const Scene& scene, FrameMemory& memory, LayerMemory& mem, F
         li.by_depth = l.depth;
         // The old rendering carried to where its content is now, then the layer's own warp.
         li.warp = fits[i].warp.identity() ? l.warp : compose(l.warp, fits[i].warp);
+        if (margin > 0) {
+            Affine2 into_frame;  // the image's pixel (margin, margin) is the frame's (0, 0)
+            into_frame.m[2] = into_frame.m[5] = -margin;
+            li.warp = compose(li.warp, into_frame);
+        }
         images.push_back(li);
     }
     fb.width = scene.width;

@@ -25,9 +25,11 @@ struct LayerMemory {
     };
     std::vector<Kept> kept;
     std::vector<std::string> names;
-    int width = 0, height = 0;
+    int width = 0, height = 0, margin = 0;
     void reset() { kept.clear(), names.clear(); }
 };
+
+inline constexpr int kMaxLayerMargin = 4096;  // pixels: past it a layer is mostly margin
 
 // Throws tessera::Error naming `where` for layers the compositor cannot take.
 void validate_layers(const Scene& scene, const RenderOutputs& outputs, const std::string& where);

@@ -49,7 +49,8 @@ Image make_image(int w, int h, F texel) {
         for (int x = 0; x < w; ++x) {
             const std::array<int, 4> t = texel(x, y);
             for (int c = 0; c < 4; ++c)
-                im.rgba[(static_cast<std::size_t>(y) * w + x) * 4 + c] = t[c];
+                im.rgba[(static_cast<std::size_t>(y) * w + x) * 4 + c] =
+                    static_cast<std::uint8_t>(t[c]);
         }
     return im;
 }
@@ -438,8 +439,8 @@ TEST(LayerReuse, WithinTheThresholdAMovingLayerIsWarpedAndStaysClose) {
     for (std::size_t i = 0; i < full[5].rgba.size(); i += 4, ++n)
         for (int c = 0; c < 3; ++c)
             diff += std::abs(int(full[5].rgba[i + c]) - int(reuse[5].rgba[i + c])) / 255.0;
-    EXPECT_LT(diff / (3 * n), 0.05);  // mean absolute error below 5%
-    EXPECT_GT(diff, 0.0);             // warped, not rendered
+    EXPECT_LT(diff / double(3 * n), 0.05);  // mean absolute error below 5%
+    EXPECT_GT(diff, 0.0);                   // warped, not rendered
     for (int t : {2, 3}) {
         const std::vector<FrameBuffer> other = frames(scene, t, nullptr);
         for (std::size_t k = 0; k < reuse.size(); ++k) EXPECT_EQ(other[k].rgba, reuse[k].rgba);
@@ -474,6 +475,41 @@ TEST(LayerReuse, AnExactMotionIsWarpedToTheFullRenderBitForBit) {
     EXPECT_LT(fit.error, 1e-9);
     EXPECT_NEAR(fit.warp.m[2], 8.0, 1e-9);
     EXPECT_NEAR(fit.warp.m[5], 0.0, 1e-9);
+}
+
+TEST(LayerReuse, AMarginBringsInWhatWasOffScreen) {
+    // The front quad now reaching past the left edge moves 8 pixels right. Without a margin its
+    // re-used image has nothing for the 8 columns the move uncovers (they show the back quad);
+    // with a 16-pixel margin they hold the front quad as the full render does (within 1: the
+    // widened window rounds the viewport mapping differently).
+    std::string scene =
+        quads_scene(R"([{"name": "far", "priority": 0}, {"name": "near", "priority": 1}])",
+                    R"("layer": "far",)", R"("layer": "near",)", 0.5,
+                    R"(, "layer_reuse": {"threshold": 0.01, "margin": MARGIN},
+                       "animation": {"frames": {"count": 2}, "objects": {"front": [
+                         {"frame": 0}, {"frame": 1, "translate": [0.5, 0, 0]}]}})");
+    const std::string quad = "[[-1.5, -1, 1], [0, -1, 1], [0, 1, 1], [-1.5, 1, 1]]";
+    scene.replace(scene.find(quad), quad.size(),
+                  "[[-3, -1, 1], [0, -1, 1], [0, 1, 1], [-3, 1, 1]]");
+    const auto with = [&](const std::string& margin) {
+        std::string s = scene;
+        return s.replace(s.find("MARGIN"), 6, margin);
+    };
+    std::vector<Stats> st;
+    const std::vector<FrameBuffer> none = frames(with("0"), 2, &st);
+    const std::vector<FrameBuffer> margin = frames(with("16"), 2, &st);
+    std::string full_scene = with("0");
+    full_scene.replace(full_scene.find("0.01,"), 5, "0.01, \"enabled\": false,");
+    const std::vector<FrameBuffer> full = frames(full_scene, 2, nullptr);
+    EXPECT_EQ(st[1].layers_rendered, 0u);
+    EXPECT_EQ(st[3].layers_rendered, 0u);
+    for (int y = 10; y < 38; ++y)
+        for (int x = 0; x < 8; ++x)
+            for (int c = 0; c < 3; ++c) {
+                const int want = pixel(full[1], x, y)[c];
+                ASSERT_NEAR(pixel(margin[1], x, y)[c], want, 1) << x << "," << y;
+                ASSERT_NE(pixel(none[1], x, y)[c], want) << x << "," << y;
+            }
 }
 
 TEST(LayerReuse, ResumedFramesAreTheSameBitsAndBadFlagsExit2) {

@@ -39,6 +39,9 @@ struct LayerReuse {
     bool enabled = false;
     float threshold = 0.5f;  // pixels: the largest warp error of a bounding-box corner accepted
     int budget = 0;          // layers rendered again at most per frame past the first; 0: no limit
+    // Pixels rendered beyond each edge of the frame in every layer (the camera's window widened
+    // to match), so that a warp moving a layer brings in what was just off screen; 0: none.
+    int margin = 0;
 };
 
 }  // namespace tessera

@@ -80,6 +80,7 @@ LayerReuse read_layer_reuse(const scene_json::Value& v) {
     if (!(r.threshold >= 0.0f))
         v["threshold"].fail(fmt::format("must be 0 or more pixels, got {}", r.threshold));
     r.budget = scene_json::integer_or(v, "budget", 0, 1 << 20, 0);
+    r.margin = scene_json::integer_or(v, "margin", 0, 4096, 0);
     return r;
 }
 

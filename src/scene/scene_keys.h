@@ -21,7 +21,7 @@ inline constexpr std::array kTop{"viewport"sv, "camera"sv, "lights"sv, "textures
 // Image layers (tessera/layers.h) and their reuse across frames.
 inline constexpr std::array kLayer{"name"sv, "priority"sv, "depth"sv,
                                    "warp"sv, "update"sv,   "threshold"sv};
-inline constexpr std::array kLayerReuse{"enabled"sv, "threshold"sv, "budget"sv};
+inline constexpr std::array kLayerReuse{"enabled"sv, "threshold"sv, "budget"sv, "margin"sv};
 
 // A screen rectangle overlaid on the image (tessera/scene.h's ScreenRect).
 inline constexpr std::array kRect{"position"sv, "size"sv, "colour"sv, "texture"sv, "depth"sv};
