@@ -530,6 +530,15 @@ TEST(LayerReuse, ResumedFramesAreTheSameBitsAndBadFlagsExit2) {
         const std::string name = fmt::format("/f_{:02d}.png", k);
         EXPECT_EQ(slurp(dir + "/a" + name), slurp(dir + "/b" + name)) << k;
     }
+    // Each shard starts fresh at its first frame: shard 1/2's frame 1 renders every layer, so
+    // it is frame 1 without reuse.
+    ASSERT_EQ(std::system((cli + "--shard 1/2 -o " + dir + "/s/f_{:02d}.png >/dev/null").c_str()),
+              0);
+    ASSERT_EQ(
+        std::system((cli + "--layer-reuse off -o " + dir + "/n/f_{:02d}.png >/dev/null").c_str()),
+        0);
+    EXPECT_EQ(slurp(dir + "/s/f_01.png"), slurp(dir + "/n/f_01.png"));
+    EXPECT_NE(slurp(dir + "/a/f_01.png"), slurp(dir + "/n/f_01.png"));  // re-used in one process
     const std::string err = dir + "/err";
     const int raw = std::system(
         (cli + "-o " + dir + "/c/f_{:02d}.png --layer-reuse abc >/dev/null 2>" + err).c_str());
