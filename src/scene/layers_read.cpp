@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "scene/scene_keys.h"
+#include "tessera/error.h"
 
 namespace tessera {
 
@@ -88,8 +89,9 @@ std::uint32_t layer_index(const std::vector<Layer>& layers, const scene_json::Va
     const std::string name = key ? key->string() : "default";
     for (std::size_t i = 0; i < layers.size(); ++i)
         if (layers[i].name == name) return static_cast<std::uint32_t>(i);
+    // read_layers always adds "default", so only a named layer can be missing.
+    if (!key) throw Error("layers: no layer \"default\"");
     key->fail(fmt::format("no layer named {} in \"layers\"", scene_json::quote(name)));
-    return 0;
 }
 
 }  // namespace tessera
