@@ -33,3 +33,8 @@ add_executable(png_encode png_encode.cpp)
 target_compile_options(png_encode PRIVATE ${TESSERA_WARNINGS})
 target_include_directories(png_encode PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(png_encode PRIVATE tessera PNG::PNG TBB::tbb)
+
+# Image layers re-used across frames against the full render (docs/layers.md, bench/layer_reuse.py).
+add_executable(layer_reuse layer_reuse.cpp)
+target_compile_options(layer_reuse PRIVATE ${TESSERA_WARNINGS})
+target_link_libraries(layer_reuse PRIVATE tessera fmt::fmt)

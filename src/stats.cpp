@@ -23,12 +23,13 @@ namespace tessera {
     X(texture_bytes_read) X(texture_blocks_decoded) X(texture_block_hits)                  \
     X(fragments_made) X(fragments_merged)                                                  \
     X(fragments_discarded_early) X(fragments_shaded) X(chunk_splits)                       \
-    X(samples_stencil_tested) X(samples_stencil_failed)
+    X(samples_stencil_tested) X(samples_stencil_failed)                                    \
+    X(layers) X(layers_rendered) X(compositor_taps)
 // Maxima, combined by max rather than summed.
 #define TESSERA_STATS_PEAKS(X)                                                     \
     X(peak_fragments_per_pixel) X(peak_fragments_per_chunk) X(fragment_pool_bytes) \
     X(passes)
-#define TESSERA_STATS_TIMES(X) X(geometry_ms) X(bin_ms) X(raster_ms) X(frame_ms)
+#define TESSERA_STATS_TIMES(X) X(geometry_ms) X(bin_ms) X(raster_ms) X(frame_ms) X(compositor_ms)
 #define TESSERA_STAGE_TIMES(X)                                                          \
     X(modeling) X(trivial_reject) X(lighting) X(viewing) X(clip) X(viewport) X(setup) \
     X(bin) X(depth_check) X(texture_level) X(shade) X(texture_map) X(fog) X(blend)   \
@@ -109,6 +110,11 @@ std::string format_stats_text(const Stats& s) {
                  s.fragments_shaded, s.peak_fragments_per_pixel, s.peak_fragments_per_chunk,
                  s.fragment_pool_bytes, s.chunk_splits));
     }
+    if (s.layers)
+        line("compositor",
+             fmt::format("{} layers, {} rendered (the rest re-used warped), {} "
+                         "bilinear taps, {:.3f} ms",
+                         s.layers, s.layers_rendered, s.compositor_taps, s.compositor_ms));
     if (s.organisation.units)
         line("organisation", fmt::format("{} units of {} pixels, {} primitives read {} times",
                                          s.organisation.units, s.organisation.unit_pixels,
