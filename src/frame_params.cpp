@@ -26,11 +26,14 @@ LightSource light_source(const Light& l) {
 
 LightingEnvironment lighting_environment(const Scene& scene) {
     LightingEnvironment env;
+    int shadows = 0;
     for (const Light& l : scene.lights) {
         if (l.type == LightType::Ambient)
             env.ambient += l.colour;
         else
             env.lights.push_back(light_source(l));
+        // Maps are made in the order of the lights that cast shadows (shadow_pass.cpp).
+        if (l.shadow && l.type != LightType::Ambient) env.lights.back().shadow = shadows++;
     }
     env.eye_at_infinity = scene.camera.projection == Projection::Parallel;
     env.eye = eye_position(scene.camera);

@@ -37,6 +37,7 @@
 #include "raster/pixel_lighting.h"
 #include "raster/point_setup.h"
 #include "raster/setup.h"
+#include "shadow_pass.h"
 
 namespace tessera {
 
@@ -94,6 +95,7 @@ struct FrameMemory {
     std::vector<ChunkFigures> figures;
     std::vector<std::vector<std::uint64_t>> chunk_lines;
     std::vector<std::vector<std::uint64_t>> chunk_reads;
+    ShadowPass shadow;  // the maps of the frame's shadowing lights, and the pass's own memory
 };
 
 void FrameMemoryDeleter::operator()(FrameMemory* m) const { delete m; }
@@ -115,9 +117,14 @@ struct GeometryParams {
 };
 
 // The shading an object gets: its material's, else the scene's. Per-pixel shading needs
-// normals; a mesh without them is Gouraud shaded (lit by the ambient term alone).
-Shading object_shading(const Material& material, const Mesh& mesh, Shading scene_default) {
-    const Shading s = material.shading.value_or(scene_default);
+// normals; a mesh without them is Gouraud shaded (lit by the ambient term alone). Under
+// shadowing lights every object with normals is lit per pixel (docs/shadows.md): a shadow's
+// edge crosses triangles, and vertex colours cannot carry it.
+Shading object_shading(const Material& material, const Mesh& mesh, Shading scene_default,
+                       bool shadows) {
+    Shading s = material.shading.value_or(scene_default);
+    if (shadows && !mesh.normals.empty() && (s == Shading::Flat || s == Shading::Gouraud))
+        s = Shading::Phong;
     const bool per_pixel = s == Shading::Phong || s == Shading::FastPhong;
     return per_pixel && mesh.normals.empty() ? Shading::Gouraud : s;
 }
@@ -352,8 +359,13 @@ Stats render_frame(const Scene& retained, const RenderOutputs& outputs, FrameMem
     fb.coverage_object.resize(outputs.coverage ? pixels * 2 : 0);
     fb.coverage.resize(outputs.coverage ? pixels * 2 : 0);
 
+    // Multi-pass effects: the shadowing lights' depth maps first, by this same pipeline.
+    const bool shadows = has_shadows(retained);
+    if (shadows) render_shadow_maps(retained, m.shadow, total);
+
     // The frame's parameters, once.
     m.lighting = lighting_environment(scene);
+    if (shadows) m.lighting.shadows = &m.shadow.maps;
     raster_materials(scene, material_pass, m.materials);
     const ViewTransform view = view_transform(scene.camera);
     const GeometryParams gp{
@@ -400,7 +412,7 @@ Stats render_frame(const Scene& retained, const RenderOutputs& outputs, FrameMem
             tbb::parallel_for(std::size_t{0}, scene.objects.size(), [&](std::size_t i) {
                 const Object& o = scene.objects[i];
                 const Shading shading =
-                    object_shading(scene.materials[o.material], *o.mesh, opt.shading);
+                    object_shading(scene.materials[o.material], *o.mesh, opt.shading, shadows);
                 m.objects[i].record_sources = outputs.any();
                 geometry(o, shading, gp, m.geometry_scratch.local(), m.objects[i], m.stats.local());
             });
@@ -471,6 +483,7 @@ Stats render_frame(const Scene& retained, const RenderOutputs& outputs, FrameMem
     });
 
     for (const Stats& s : m.stats) total += s;
+    if (shadows) add_shadow_lookups(m.shadow, total);
     total.objects = scene.objects.size();
     total.passes = std::max<std::size_t>(1, scene.passes.size());
     total.chunks = static_cast<std::uint64_t>(rp.grid.count());

@@ -23,12 +23,16 @@ namespace tessera {
     X(texture_bytes_read) X(texture_blocks_decoded) X(texture_block_hits)                  \
     X(fragments_made) X(fragments_merged)                                                  \
     X(fragments_discarded_early) X(fragments_shaded) X(chunk_splits)                       \
-    X(samples_stencil_tested) X(samples_stencil_failed)
+    X(samples_stencil_tested) X(samples_stencil_failed)                                    \
+    TESSERA_SHADOW_COUNTERS(X)
+#define TESSERA_SHADOW_COUNTERS(X)                                                         \
+    X(shadow_maps) X(shadow_pixels_rasterized) X(shadow_pixels_depth_passed)               \
+    X(shadow_map_bytes) X(shadow_lookups) X(shadow_texel_reads)
 // Maxima, combined by max rather than summed.
 #define TESSERA_STATS_PEAKS(X)                                                     \
     X(peak_fragments_per_pixel) X(peak_fragments_per_chunk) X(fragment_pool_bytes) \
     X(passes)
-#define TESSERA_STATS_TIMES(X) X(geometry_ms) X(bin_ms) X(raster_ms) X(frame_ms)
+#define TESSERA_STATS_TIMES(X) X(geometry_ms) X(bin_ms) X(raster_ms) X(frame_ms) X(shadow_ms)
 #define TESSERA_STAGE_TIMES(X)                                                          \
     X(modeling) X(trivial_reject) X(lighting) X(viewing) X(clip) X(viewport) X(setup) \
     X(bin) X(depth_check) X(texture_level) X(shade) X(texture_map) X(fog) X(blend)   \
@@ -100,6 +104,13 @@ std::string format_stats_text(const Stats& s) {
         line("stencil test",
              fmt::format("{} samples tested, {} failed; {} passes", s.samples_stencil_tested,
                          s.samples_stencil_failed, s.passes));
+    if (s.shadow_maps)
+        line("shadow pass",
+             fmt::format("{} maps of {} bytes, {} texels depth-tested ({} passed), {:.3f} ms; "
+                         "{} lookups read {} texels",
+                         s.shadow_maps, s.shadow_map_bytes, s.shadow_pixels_rasterized,
+                         s.shadow_pixels_depth_passed, s.shadow_ms, s.shadow_lookups,
+                         s.shadow_texel_reads));
     if (s.fragments_made || s.fragments_discarded_early) {
         line("fragments",
              fmt::format(

@@ -46,6 +46,8 @@ TEST(SceneSchemaTest, KeysMatchTheLoader) {
         {"/$defs/ambient_light", set_of(keys::kAmbientLight)},
         {"/$defs/point_light", set_of(keys::kPointLight)},
         {"/$defs/directional_light", set_of(keys::kDirectionalLight)},
+        {"/$defs/spot_light", set_of(keys::kSpotLight)},
+        {"/$defs/shadow", set_of(keys::kShadow)},
         {"/$defs/material", set_of(keys::kMaterial)},
         {"/$defs/inline_material", set_of(keys::kInlineMaterial)},
         {"/$defs/object", set_of(keys::kObject)},

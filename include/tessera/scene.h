@@ -13,6 +13,7 @@
 
 #include "tessera/fog.h"
 #include "tessera/options.h"
+#include "tessera/shadow.h"
 #include "tessera/stencil.h"
 #include "tessera/texture.h"
 
@@ -102,6 +103,9 @@ struct Light {
     // `direction` (0..90), and (cos angle)^spot_exponent inside it (0..128).
     float spot_cutoff = 180.0f;
     float spot_exponent = 0.0f;
+    // Point, spot and directional lights: a depth map from the light shadows what it lights
+    // (docs/shadows.md); none: no shadows.
+    std::optional<LightShadow> shadow;
 };
 
 enum class Projection { Perspective, Parallel };

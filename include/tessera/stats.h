@@ -99,6 +99,15 @@ struct Stats {
     std::uint64_t samples_stencil_tested = 0;
     std::uint64_t samples_stencil_failed = 0;
     std::uint64_t passes = 0;  // passes over the scene: 1 without passes (not summed over chunks)
+    // the shadow pass (docs/shadows.md): the maps' depth-only frames, and the shading stage's
+    // lookups into them (lookups and texel reads only with Options::counters)
+    std::uint64_t shadow_maps = 0;                 // depth maps rendered (a cube light's six)
+    std::uint64_t shadow_pixels_rasterized = 0;    // texel centres depth-tested in the maps
+    std::uint64_t shadow_pixels_depth_passed = 0;  // of those, passed
+    std::uint64_t shadow_map_bytes = 0;            // of the maps' depths, 4 a texel
+    std::uint64_t shadow_lookups = 0;              // lit fractions taken inside a map
+    std::uint64_t shadow_texel_reads = 0;          // depth texels compared by them
+    double shadow_ms = 0;                          // wall time of the shadow pass, in frame_ms
     // wall time, milliseconds
     double geometry_ms = 0, bin_ms = 0, raster_ms = 0, frame_ms = 0;
     StageTimes stage_ms;  // per stage, summed over threads

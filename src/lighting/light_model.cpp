@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "raster/shadow_map.h"
+
 namespace tessera {
 
 float attenuation(const glm::vec3& c, float d) {
@@ -40,8 +42,12 @@ glm::vec4 light_point(const glm::vec3& p, const glm::vec3& n, const glm::vec4& o
         glm::vec3 term = ambient_light(light.ambient, m, base);
         const Reflected r =
             reflect_light(m, base, n, l, v, light.colour, light.specular, env.profile);
-        term += r.diffuse;
-        term += r.specular;
+        // A lit fraction of exactly 1 leaves the sum's bits as they are without shadows.
+        const float lit = light.shadow >= 0 && env.shadows
+                              ? shadow_lit_fraction(*env.shadows, light.shadow, p, n, l)
+                              : 1.0f;
+        term += lit * r.diffuse;
+        term += lit * r.specular;
         sum += f_att * term;
     }
     return glm::vec4(glm::clamp(sum, 0.0f, 1.0f), std::clamp(od.a * m.alpha, 0.0f, 1.0f));

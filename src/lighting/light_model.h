@@ -28,7 +28,11 @@ struct LightSource {
     bool spot = false;
     float spot_cos_cutoff = -1.0f;
     float spot_exponent = 0.0f;
+    // The light's shadow map in the environment's ShadowMaps (raster/shadow_map.h); -1: none.
+    int shadow = -1;
 };
+
+struct ShadowMaps;
 
 // The lights of a frame, built once per frame (frame_params.cpp).
 struct LightingEnvironment {
@@ -37,6 +41,8 @@ struct LightingEnvironment {
     glm::vec3 eye{0.0f};              // world-space centre of projection (local viewer)
     bool eye_at_infinity = false;  // parallel projection: `eye` is the unit direction to the viewer
     Profile profile = Profile::Thesis;  // whose lighting equation (options.h)
+    // The frame's shadow maps, once the shadow pass made them; none: nothing is shadowed.
+    const ShadowMaps* shadows = nullptr;
 };
 
 // Equation 3.1: min(1 / (c1 + c2 d + c3 d^2), 1).
@@ -52,7 +58,8 @@ float spot_effect(const LightSource& light, const glm::vec3& to_point);
 // Equation 3.2 at one point, with the material's reflection model (reflectance.h) in place of
 // its diffuse and specular terms: position p, unit normal n, object colour od (alpha in .a). Under
 // Profile::GL the same sum with OpenGL's terms: attenuation_gl, and the specular term
-// ks Os (N.H)^n with H = unit(L + V), gated by N.L > 0 as the thesis's is.
+// ks Os (N.H)^n with H = unit(L + V), gated by N.L > 0 as the thesis's is. A light with a shadow
+// map has its diffuse and specular terms scaled by the fraction of it reaching p.
 glm::vec4 light_point(const glm::vec3& p, const glm::vec3& n, const glm::vec4& od,
                       const LightingMaterial& m, const LightingEnvironment& env);
 

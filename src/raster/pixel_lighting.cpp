@@ -104,8 +104,9 @@ bool fast_phong_setup(const ScreenVertex v[3], const VertexAttributes a[3], cons
     if (m.emission != glm::vec3(0.0f)) return false;
     if (env.lights.size() > static_cast<std::size_t>(kFastPhongMaxLights)) return false;
     // A spot light's cone edge is no low-order polynomial across a triangle: Phong instead.
+    // Nor is a shadow's edge: a shadowing light is Phong shaded as well.
     for (const LightSource& light : env.lights)
-        if (light.spot) return false;
+        if (light.spot || light.shadow >= 0) return false;
     const double cx = (static_cast<double>(v[0].x) + v[1].x + v[2].x) / 3;
     const double cy = (static_cast<double>(v[0].y) + v[1].y + v[2].y) / 3;
     const double fx = cx - 0.5 - p.ox, fy = cy - 0.5 - p.oy;

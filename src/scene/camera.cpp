@@ -181,6 +181,24 @@ void validate(const Scene& s, const std::string& where) {
                 lw, [] { return "attenuation constants must be >= 0 and not all zero"; });
         if (l.type == LightType::Directional || l.type == LightType::Spot)
             require(length(l.direction) > 0.0, lw, [] { return "direction is the zero vector"; });
+        if (l.shadow) {
+            const LightShadow& sh = *l.shadow;
+            require(l.type != LightType::Ambient, lw,
+                    [] { return "an ambient light casts no shadow"; });
+            require(sh.size >= kShadowMinSize && sh.size <= kShadowMaxSize, lw,
+                    [] { return "shadow size must be 16..8192"; });
+            require(sh.pcf == 1 || sh.pcf == 2 || sh.pcf == 3 || sh.pcf == 5, lw,
+                    [] { return "shadow pcf must be 1, 2, 3 or 5"; });
+            require(finite(sh.slope_bias) && sh.slope_bias >= 0, lw,
+                    [] { return "shadow slope_bias must be finite and >= 0"; });
+            require(!sh.bias || (finite(*sh.bias) && *sh.bias >= 0), lw,
+                    [] { return "shadow bias must be finite and >= 0"; });
+            require(!sh.near || (finite(*sh.near) && *sh.near > 0), lw,
+                    [] { return "shadow near must be finite and > 0"; });
+            require(!sh.bounds || (finite(sh.bounds->min) && finite(sh.bounds->max) &&
+                                   glm::all(glm::lessThan(sh.bounds->min, sh.bounds->max))),
+                    lw, [] { return "shadow bounds must be finite with min < max"; });
+        }
     }
     if (s.fog) {
         const Fog& f = *s.fog;

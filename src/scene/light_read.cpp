@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "scene/scene_keys.h"
+#include "scene/shadow_read.h"
 #include "scene/unit_vector.h"
 
 namespace tessera {
@@ -67,6 +68,7 @@ Light read_light(const Value& v) {
     l.colour = v["colour"].intensity();
     l.specular = v.has("specular") ? v["specular"].intensity() : l.colour;
     l.ambient = v.has("ambient") ? v["ambient"].intensity() : glm::vec3(0.0f);
+    if (const auto shadow = v.find("shadow")) l.shadow = read_shadow(*shadow, l.type);
     return l;
 }
 

@@ -58,13 +58,16 @@ inline constexpr std::array kVrcCamera{"vrp"sv,    "vpn"sv,   "vup"sv,  "prp"sv,
                                        "window"sv, "front"sv, "back"sv, "projection"sv};
 
 inline constexpr std::array kAmbientLight{"type"sv, "colour"sv};
-inline constexpr std::array kPointLight{"type"sv,     "position"sv, "colour"sv,
-                                        "specular"sv, "ambient"sv,  "attenuation"sv};
-inline constexpr std::array kSpotLight{"type"sv,        "position"sv, "direction"sv,
-                                       "colour"sv,      "specular"sv, "ambient"sv,
-                                       "attenuation"sv, "cutoff"sv,   "exponent"sv};
-inline constexpr std::array kDirectionalLight{"type"sv, "direction"sv, "colour"sv, "specular"sv,
-                                              "ambient"sv};
+inline constexpr std::array kPointLight{"type"sv,    "position"sv,    "colour"sv, "specular"sv,
+                                        "ambient"sv, "attenuation"sv, "shadow"sv};
+inline constexpr std::array kSpotLight{"type"sv,     "position"sv, "direction"sv,   "colour"sv,
+                                       "specular"sv, "ambient"sv,  "attenuation"sv, "cutoff"sv,
+                                       "exponent"sv, "shadow"sv};
+inline constexpr std::array kDirectionalLight{"type"sv,     "direction"sv, "colour"sv,
+                                              "specular"sv, "ambient"sv,   "shadow"sv};
+// A light's shadow map (tessera/shadow.h, docs/shadows.md).
+inline constexpr std::array kShadow{"size"sv, "bias"sv,   "slope_bias"sv,
+                                    "pcf"sv,  "bounds"sv, "near"sv};
 
 inline constexpr std::array kMaterial{"name"sv,
                                       "ka"sv,
