@@ -8,6 +8,7 @@
 #include "scene/gallery_buffers.h"
 #include "scene/gallery_lines.h"
 #include "scene/gallery_shading.h"
+#include "scene/gallery_shadows.h"
 #include "tessera/loaders.h"
 
 namespace tessera {
@@ -202,7 +203,8 @@ std::vector<GalleryScene> gallery(int width, int height) {
             highlight_gouraud_phong(width, height),
             wireframe_lines(width, height),
             fog_colonnade(width, height),
-            stencil_mirror(width, height)};
+            stencil_mirror(width, height),
+            shadow_courtyard(width, height)};
 }
 
 }  // namespace tessera

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <string>
+#include <utility>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -53,6 +54,11 @@ TEST_P(Gallery, MatchesLlvmpipe) {
                 m.model = LightingModel::Phong;
             }
         }
+        // Fixed-function GL has no shadow maps: the shadowing scenes compare unshadowed (their
+        // shadows are tested against geometry in tests/shadow_test.cpp).
+        bool shadowed = false;
+        for (Light& l : s.lights) shadowed = std::exchange(l.shadow, std::nullopt) || shadowed;
+        if (shadowed) label += " (no shadows)";
         expect_within(s, label, gallery_threshold(g.name));
         return;
     }
