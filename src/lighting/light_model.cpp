@@ -42,10 +42,12 @@ glm::vec4 light_point(const glm::vec3& p, const glm::vec3& n, const glm::vec4& o
         glm::vec3 term = ambient_light(light.ambient, m, base);
         const Reflected r =
             reflect_light(m, base, n, l, v, light.colour, light.specular, env.profile);
-        // A lit fraction of exactly 1 leaves the sum's bits as they are without shadows.
-        const float lit = light.shadow >= 0 && env.shadows
-                              ? shadow_lit_fraction(*env.shadows, light.shadow, p, n, l)
-                              : 1.0f;
+        // A lit fraction of exactly 1 leaves the sum's bits as they are without shadows; where
+        // the light adds nothing (facing away, outside a cone) its map is not read.
+        const bool shadowed =
+            light.shadow >= 0 && env.shadows && f_att > 0.0f && glm::dot(n, l) > 0.0f;
+        const float lit =
+            shadowed ? shadow_lit_fraction(*env.shadows, light.shadow, p, n, l) : 1.0f;
         term += lit * r.diffuse;
         term += lit * r.specular;
         sum += f_att * term;

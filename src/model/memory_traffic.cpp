@@ -19,7 +19,7 @@ std::vector<MemoryFigure> memory_per_unit(const Stats& s, const Options& o) {
                                                                        : 1;
     std::uint64_t max_entries = 0;
     for (const ChunkFigures& c : s.chunk_figures) max_entries = std::max(max_entries, c.entries);
-    return {
+    std::vector<MemoryFigure> out = {
         {"depth chunk", pixels * samples * (sizeof(float) + sizeof(std::uint32_t)),
          "chunk pixels x samples x (4-byte depth + 4-byte primitive ID)"},
         {"colour chunk", pixels * sizeof(glm::vec4), "chunk pixels x RGBA as 4 floats"},
@@ -37,13 +37,17 @@ std::vector<MemoryFigure> memory_per_unit(const Stats& s, const Options& o) {
         {"texture cache", static_cast<std::uint64_t>(o.cache_size),
          "the model's cache (cache_size)"},
     };
+    if (s.shadow_maps)
+        out.push_back({"shadow maps (frame)", s.shadow_map_bytes,
+                       "every shadowing light's maps, a float depth a texel (docs/shadows.md)"});
+    return out;
 }
 
 std::vector<TrafficFigure> traffic_per_frame(const Stats& s, const Options& o) {
     const WorkUnits& w = s.work;
     std::uint64_t misses = 0;
     for (const ChunkFigures& c : s.chunk_figures) misses += c.cache_misses;
-    return {
+    std::vector<TrafficFigure> out = {
         {"geometry", w.vertex_bytes, 0, "meshes' positions, normals, colours, uv and indices"},
         {"binning", 0, s.bin_entries * 2 * sizeof(std::uint32_t) + s.bin_entries * 4,
          "each entry's chunk and ID, then sorted by chunk"},
@@ -56,6 +60,12 @@ std::vector<TrafficFigure> traffic_per_frame(const Stats& s, const Options& o) {
          "the model cache's misses x its line (cold at each chunk)"},
         {"frame buffer", 0, w.frame_pixels * (4 + sizeof(float)), "RGBA8 and float depth"},
     };
+    if (s.shadow_maps)
+        out.push_back({"shadow pass, maps", s.shadow_texel_reads * sizeof(float),
+                       s.shadow_map_bytes,
+                       "the maps' depths written by the shadow pass; their texels read by the "
+                       "shading stage's percentage-closer filter"});
+    return out;
 }
 
 }  // namespace tessera
