@@ -179,6 +179,17 @@ ExactCounts check_exact(const FrameBuffer& fb, const Outline& outline, Lit&& lit
     return r;
 }
 
+// The image and its object IDs (1 + object index: the ground is 1); `stats` when asked for.
+FrameBuffer render_with_ids(const Scene& s, Stats* stats = nullptr) {
+    Renderer r;
+    FrameBuffer fb;
+    RenderOutputs outputs;
+    outputs.object_id = true;
+    const Stats& st = r.render(s, fb, outputs);
+    if (stats) *stats = st;
+    return fb;
+}
+
 Light directional_light(int pcf, int size) {
     Light l;
     l.type = LightType::Directional;
@@ -206,11 +217,7 @@ TEST(Shadows, DirectionalShadowIsTheOccludersProjection) {
         const ShadowBounds& b = *s.lights[1].shadow->bounds;
         const double texel = 1.02 * glm::length(glm::dvec3(b.max - b.min)) / size;
         const double margin = (0.5 * pcf + 1.0) * texel / cos_ground;
-        Renderer r;
-        FrameBuffer fb;
-        RenderOutputs outputs;
-        outputs.object_id = true;
-        r.render(s, fb, outputs);
+        const FrameBuffer fb = render_with_ids(s);
         const ExactCounts c = check_exact(
             fb, outline, [&](glm::dvec2) { return lit; }, [&](glm::dvec2) { return margin; },
             [](glm::dvec2) { return true; });
@@ -283,11 +290,7 @@ TEST(Shadows, SpotShadowIsTheOccludersCentralProjection) {
     const double texel = 2.0 * std::tan(glm::radians(cutoff + 1.0)) / 512;
     const PointGround pg{glm::dvec3(at), texel, 2};
     const Outline outline = shadow_outline(kTilted, false, glm::dvec3(at), {});
-    Renderer r;
-    FrameBuffer fb;
-    RenderOutputs outputs;
-    outputs.object_id = true;
-    r.render(s, fb, outputs);
+    const FrameBuffer fb = render_with_ids(s);
     // Away from the cone's own edge, where the spot effect cuts the light off.
     const auto in_cone = [&](glm::dvec2 g) {
         const glm::dvec3 d = glm::normalize(glm::dvec3(g.x, 0, g.y) - glm::dvec3(at));
@@ -325,18 +328,15 @@ TEST(Shadows, PointShadowAcrossCubeFaces) {
     const Outline outline = shadow_outline(high, false, glm::dvec3(at), {});
     ASSERT_LT(outline.corners[0].x, at.x + at.y);  // the shadow crosses the seam
     ASSERT_GT(outline.corners[2].x, at.x + at.y);
-    Renderer r;
-    FrameBuffer fb;
-    RenderOutputs outputs;
-    outputs.object_id = true;
-    r.render(s, fb, outputs);
+    Stats st;
+    const FrameBuffer fb = render_with_ids(s, &st);
     const ExactCounts c = check_exact(
         fb, outline, [&](glm::dvec2 g) { return pg.lit(g); },
         [&](glm::dvec2 g) { return pg.margin(g); }, [](glm::dvec2) { return true; });
     EXPECT_EQ(c.wrong, 0) << c.first_wrong;
     EXPECT_GT(c.lit, kSide * kSide / 4);
     EXPECT_GT(c.shadowed, 200);
-    EXPECT_EQ(r.stats().shadow_maps, 6u);
+    EXPECT_EQ(st.shadow_maps, 6u);
 }
 
 // Three shadowing lights over planes that shadow nothing: the same bits as without shadows.
