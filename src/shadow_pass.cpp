@@ -27,6 +27,7 @@ Scene depth_only_scene(const Scene& scene, const ShadowMap& map, const Camera& c
     s.options.organisation = Organisation::Tessera;
     s.options.shading = Shading::Flat;
     s.options.depth_func = DepthFunc::Less;
+    s.options.counters = false;  // the pass's own totals are the always-on figures
     Pass depth;
     depth.colour_write = false;
     s.passes.push_back(depth);

@@ -8,6 +8,7 @@
 // and the image is the same for every thread count and chunk size.
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -442,12 +443,47 @@ TEST(Shadows, SceneKeysAreReadAndBadOnesRefused) {
          "[1, 1, 1], \"shadow\": {\"sise\": 64}}",
          "sise"},
     };
-    for (const auto& [light, key] : bad) {
+    for (const auto& bad_key : bad) {
+        const std::string& light = bad_key.first;
+        const std::string& key = bad_key.second;
         const std::string msg = error_message([&] { parse_scene(scene(light), "s.json", "."); });
         EXPECT_NE(msg.find("s.json"), std::string::npos) << msg;
         EXPECT_NE(msg.find(key), std::string::npos) << msg;
         EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
     }
+}
+
+// A scene built in code meets the same limits when it is rendered.
+TEST(Shadows, ValidationRefusesBadShadowsBuiltInCode) {
+    const std::pair<std::function<void(LightShadow&)>, std::string> bad[] = {
+        {[](LightShadow& s) { s.size = 8; }, "shadow size"},
+        {[](LightShadow& s) { s.pcf = 4; }, "shadow pcf"},
+        {[](LightShadow& s) { s.bias = -1.0f; }, "shadow bias"},
+        {[](LightShadow& s) { s.slope_bias = std::nanf(""); }, "shadow slope_bias"},
+        {[](LightShadow& s) {
+             s.bounds = ShadowBounds{{0, 0, 0}, {1, 0, 1}};
+         },
+         "shadow bounds"},
+    };
+    for (const auto& b : bad) {
+        Scene s = shadow_scene(directional_light(2, 64), {});
+        b.first(*s.lights[1].shadow);
+        Renderer r;
+        FrameBuffer fb;
+        const std::string msg = error_message([&] { r.render(s, fb); });
+        EXPECT_NE(msg.find("lights[1]"), std::string::npos) << msg;
+        EXPECT_NE(msg.find(b.second), std::string::npos) << msg;
+    }
+}
+
+TEST(Shadows, FixedArithmeticRefusesShadows) {
+    Scene s = shadow_scene(directional_light(2, 64), {});
+    s.options.shading = Shading::Gouraud;
+    s.options.arithmetic = Arithmetic::Fixed;
+    Renderer r;
+    FrameBuffer fb;
+    const std::string msg = error_message([&] { r.render(s, fb); });
+    EXPECT_NE(msg.find("fixed does not support shadows (lights[1]"), std::string::npos) << msg;
 }
 
 }  // namespace
