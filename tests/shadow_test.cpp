@@ -357,15 +357,20 @@ TEST(Shadows, NothingOccludedRendersAsWithoutShadows) {
     s.lights.push_back(spot_light({1, 3, 1}, 40));
     s.lights.push_back(point);
     s.options.shading = Shading::Phong;
-    Renderer r;
-    FrameBuffer with, without;
-    r.render(s, with);
-    EXPECT_EQ(r.stats().shadow_maps, 8u);
-    for (Light& l : s.lights) l.shadow.reset();
-    r.render(s, without);
-    EXPECT_EQ(r.stats().shadow_maps, 0u);
-    ASSERT_EQ(with.rgba.size(), without.rgba.size());
-    EXPECT_TRUE(with.rgba == without.rgba);
+    for (const int pcf : {1, 2, 3, 5}) {
+        Scene t = s;
+        for (Light& l : t.lights)
+            if (l.shadow) l.shadow->pcf = pcf;
+        Renderer r;
+        FrameBuffer with, without;
+        r.render(t, with);
+        EXPECT_EQ(r.stats().shadow_maps, 8u);
+        for (Light& l : t.lights) l.shadow.reset();
+        r.render(t, without);
+        EXPECT_EQ(r.stats().shadow_maps, 0u);
+        ASSERT_EQ(with.rgba.size(), without.rgba.size());
+        EXPECT_TRUE(with.rgba == without.rgba) << "pcf " << pcf;
+    }
 }
 
 TEST(Shadows, SameImageForEveryThreadCountAndChunkSize) {

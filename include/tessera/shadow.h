@@ -33,5 +33,6 @@ struct LightShadow {
 // map like a point light.
 inline constexpr float kShadowMaxSpotMap = 60.0f;
 inline constexpr int kShadowMinSize = 16, kShadowMaxSize = 8192;
+inline constexpr int kShadowMaxPcf = 5;  // the widest filter block, texels a side
 
 }  // namespace tessera

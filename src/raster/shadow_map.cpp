@@ -155,22 +155,33 @@ float pcf_fraction(const std::vector<float>& depth, int size, int pcf, float x, 
         ++reads;
         return lit(static_cast<int>(std::floor(x)), static_cast<int>(std::floor(y)));
     }
-    const int taps = pcf - 1;
-    const float first = -0.5f * static_cast<float>(taps - 1);
+    // The mean of (pcf-1)^2 bilinear taps one texel apart is separable: along each axis a texel
+    // of the block gets (1 - f) from the tap it starts and f from the one before, over pcf - 1,
+    // so the block's pcf^2 texels are each read once.
+    const float first = -0.5f * static_cast<float>(pcf - 2);
+    const float sx = x - 0.5f + first, sy = y - 0.5f + first;
+    const float x0 = std::floor(sx), y0 = std::floor(sy);
+    const float fx = sx - x0, fy = sy - y0;
+    const int i0 = static_cast<int>(x0), j0 = static_cast<int>(y0);
+    const auto weight = [pcf](int m, float f) {
+        return ((m < pcf - 1) ? 1.0f - f : 0.0f) + (m > 0 ? f : 0.0f);
+    };
+    // A block all lit (or all shadowed) is exactly 1 (or 0), whatever the weights' rounding: an
+    // unoccluded surface's light keeps its bits.
+    float lit_at[kShadowMaxPcf][kShadowMaxPcf];
+    int lit_count = 0;
+    for (int m = 0; m < pcf; ++m)
+        for (int k = 0; k < pcf; ++k) lit_count += (lit_at[m][k] = lit(i0 + k, j0 + m)) > 0.0f;
+    reads += static_cast<std::uint64_t>(pcf * pcf);
+    if (lit_count == 0 || lit_count == pcf * pcf) return lit_count == 0 ? 0.0f : 1.0f;
     float sum = 0.0f;
-    for (int ty = 0; ty < taps; ++ty)
-        for (int tx = 0; tx < taps; ++tx) {
-            // Bilinear weights of the four texel centres about the tap.
-            const float sx = x - 0.5f + first + static_cast<float>(tx);
-            const float sy = y - 0.5f + first + static_cast<float>(ty);
-            const float fx0 = std::floor(sx), fy0 = std::floor(sy);
-            const float fx = sx - fx0, fy = sy - fy0;
-            const int i = static_cast<int>(fx0), j = static_cast<int>(fy0);
-            sum += (1.0f - fy) * ((1.0f - fx) * lit(i, j) + fx * lit(i + 1, j)) +
-                   fy * ((1.0f - fx) * lit(i, j + 1) + fx * lit(i + 1, j + 1));
-        }
-    reads += static_cast<std::uint64_t>(taps * taps * 4);
-    return sum / static_cast<float>(taps * taps);
+    for (int m = 0; m < pcf; ++m) {
+        float row = 0.0f;
+        for (int k = 0; k < pcf; ++k) row += weight(k, fx) * lit_at[m][k];
+        sum += weight(m, fy) * row;
+    }
+    const auto taps = static_cast<float>(pcf - 1);
+    return sum / (taps * taps);
 }
 
 float shadow_lit_fraction(const ShadowMaps& maps, int index, const glm::vec3& p, const glm::vec3& n,

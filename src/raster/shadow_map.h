@@ -63,8 +63,8 @@ int cube_face(const glm::vec3& d);
 
 // The percentage-closer filtered fraction of comparisons z <= stored at window position (x, y)
 // (pixels, texel centres at half-integers) of a size x size map: pcf 1 the nearest texel, else
-// the mean of (pcf-1)^2 bilinear taps one texel apart (a pcf x pcf block). Texels past the edge
-// are the edge's. Adds the texels read to `reads`.
+// the mean of (pcf-1)^2 bilinear taps one texel apart, a tent-weighted pcf x pcf block, each of
+// its texels read once. Texels past the edge are the edge's. Adds the texels read to `reads`.
 float pcf_fraction(const std::vector<float>& depth, int size, int pcf, float x, float y, float z,
                    std::uint64_t& reads);
 
