@@ -14,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include "flat_quad.h"
 #include "tessera/tessera.h"
 #include "test_util.h"
 
@@ -25,18 +26,6 @@ constexpr float kHalfView = 4.0f;  // the camera sees x, z in [-4, 4]
 constexpr float kIa = 0.2f, kIp = 0.8f;
 const glm::vec3 kOd{0.9f, 0.7f, 0.5f};
 const glm::vec3 kGround[4] = {{-6, 0, -6}, {-6, 0, 6}, {6, 0, 6}, {6, 0, -6}};
-
-// A planar quadrilateral a b c d (counter-clockwise seen from its front), flat normal.
-std::shared_ptr<Mesh> quad(const glm::vec3 (&q)[4]) {
-    auto m = std::make_shared<Mesh>();
-    const glm::vec3 n = glm::normalize(glm::cross(q[1] - q[0], q[2] - q[0]));
-    for (const glm::vec3& p : q) {
-        m->positions.push_back(p);
-        m->normals.push_back(n);
-    }
-    m->triangles = {{{0, 1, 2}}, {{0, 2, 3}}};
-    return m;
-}
 
 // Looking straight down at the ground from above, parallel projection: pixel (px, py) shows the
 // ground at (x, z) = ground_point(px, py).
@@ -79,13 +68,13 @@ Scene shadow_scene(const Light& light, const std::vector<std::array<glm::vec3, 4
     s.options.cull = CullMode::None;
     Object ground;
     ground.name = "ground";
-    ground.mesh = quad(kGround);
+    ground.mesh = flat_quad(kGround);
     s.objects.push_back(ground);
     for (const auto& q : occluders) {
         Object o;
         o.name = "occluder";
         const glm::vec3 corners[4] = {q[0], q[1], q[2], q[3]};
-        o.mesh = quad(corners);
+        o.mesh = flat_quad(corners);
         s.objects.push_back(o);
     }
     return s;

@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "../flat_quad.h"
 #include "differential.h"
 #include "raster/shadow_map.h"
 #include "reference_impl.h"
@@ -22,17 +23,6 @@ namespace tessera::reference {
 namespace {
 
 constexpr int kSide = 128;  // the image's and the map's side
-
-std::shared_ptr<Mesh> quad(const glm::vec3 (&q)[4]) {
-    auto m = std::make_shared<Mesh>();
-    const glm::vec3 n = glm::normalize(glm::cross(q[1] - q[0], q[2] - q[0]));
-    for (const glm::vec3& p : q) {
-        m->positions.push_back(p);
-        m->normals.push_back(n);
-    }
-    m->triangles = {{{0, 1, 2}}, {{0, 2, 3}}};
-    return m;
-}
 
 // Looking straight down at a ground plane (object 0, y = 0) with a tilted parallelogram above it
 // (object 1), lit by one directional light of 1 (ka = 0, kd = 1, Od = 1: a ground pixel is
@@ -70,8 +60,8 @@ Scene ground_scene(int pcf) {
     const glm::vec3 ground[4] = {{-6, 0, -6}, {-6, 0, 6}, {6, 0, 6}, {6, 0, -6}};
     const glm::vec3 tilted[4] = {
         {-1.0f, 1.0f, -1.0f}, {-0.6f, 1.0f, 1.0f}, {1.4f, 1.6f, 1.0f}, {1.0f, 1.6f, -1.0f}};
-    s.objects.push_back({"ground", quad(ground), glm::mat4(1.0f), 0});
-    s.objects.push_back({"occluder", quad(tilted), glm::mat4(1.0f), 0});
+    s.objects.push_back({"ground", flat_quad(ground), glm::mat4(1.0f), 0});
+    s.objects.push_back({"occluder", flat_quad(tilted), glm::mat4(1.0f), 0});
     return s;
 }
 
