@@ -103,6 +103,15 @@ struct Stats {
     std::uint64_t layers = 0;           // layers composited
     std::uint64_t layers_rendered = 0;  // rendered in this frame; the others re-used warped
     std::uint64_t compositor_taps = 0;  // bilinear samples the compositor took
+    // the shadow pass (docs/shadows.md): the maps' depth-only frames, and the shading stage's
+    // lookups into them (lookups and texel reads only with Options::counters)
+    std::uint64_t shadow_maps = 0;                 // depth maps rendered (a cube light's six)
+    std::uint64_t shadow_pixels_rasterized = 0;    // texel centres depth-tested in the maps
+    std::uint64_t shadow_pixels_depth_passed = 0;  // of those, passed
+    std::uint64_t shadow_map_bytes = 0;            // of the maps' depths, 4 a texel
+    std::uint64_t shadow_lookups = 0;              // lit fractions taken inside a map
+    std::uint64_t shadow_texel_reads = 0;          // depth texels compared by them
+    double shadow_ms = 0;                          // wall time of the shadow pass, in frame_ms
     // wall time, milliseconds
     double geometry_ms = 0, bin_ms = 0, raster_ms = 0, frame_ms = 0;
     double compositor_ms = 0;  // image layers: the reuse test and the compositor
