@@ -107,6 +107,7 @@ void raster_materials(const Scene& scene, const std::vector<int>& material_pass,
         r.point_size = m.point_size;
         r.point_smooth = m.point_smooth;
         r.state = draw_state(scene, m, material_pass[i]);
+        r.environment = m.environment.get();
     }
 }
 

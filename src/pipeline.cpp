@@ -32,6 +32,7 @@
 #include "passes.h"
 #include "raster/bin.h"
 #include "raster/chunk.h"
+#include "raster/environment_map.h"
 #include "raster/framebuffer.h"
 #include "raster/line_setup.h"
 #include "raster/pixel_lighting.h"
@@ -114,10 +115,13 @@ struct GeometryParams {
     Interpolation interpolation;
 };
 
-// The shading an object gets: its material's, else the scene's. Per-pixel shading needs
-// normals; a mesh without them is Gouraud shaded (lit by the ambient term alone).
+// The shading an object gets: its material's, else the scene's; Phong for a reflective one
+// unless it asks for Fast Phong. Per-pixel shading needs normals; a mesh without them is
+// Gouraud shaded (lit by the ambient term alone) and reflects nothing.
 Shading object_shading(const Material& material, const Mesh& mesh, Shading scene_default) {
-    const Shading s = material.shading.value_or(scene_default);
+    Shading s = material.shading.value_or(scene_default);
+    // A reflection needs the normal and position at each pixel: what Phong interpolates.
+    if (material.environment && s != Shading::FastPhong) s = Shading::Phong;
     const bool per_pixel = s == Shading::Phong || s == Shading::FastPhong;
     return per_pixel && mesh.normals.empty() ? Shading::Gouraud : s;
 }
@@ -388,6 +392,11 @@ Stats render_frame(const Scene& retained, const RenderOutputs& outputs, FrameMem
     output_target.coverage_object = data_or_null(fb.coverage_object);
     output_target.coverage = data_or_null(fb.coverage);
     if (scene.fog) rp.fog = fog_params(*scene.fog, output_target);
+    const bool reflective =
+        std::any_of(m.materials.begin(), m.materials.end(),
+                    [](const RasterMaterial& r) { return r.environment != nullptr; });
+    const ViewBasis axes = view_basis(scene.camera);
+    const EnvironmentView environment{axes.u, axes.v, axes.n};
     const std::span<const Object> source_objects =
         outputs.any() ? std::span<const Object>(scene.objects) : std::span<const Object>();
 
@@ -430,6 +439,7 @@ Stats render_frame(const Scene& retained, const RenderOutputs& outputs, FrameMem
             rp.shading =
                 ShadingContext{m.materials,         &m.lighting,       m.lit_planes.span(),
                                m.fast_terms.span(), m.specular_tables, rp.fog ? &*rp.fog : nullptr};
+            if (reflective) rp.shading.environment = &environment;
             SetupParams sp;
             sp.cull = opt.cull;
             sp.interpolation = opt.interpolation;

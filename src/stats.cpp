@@ -23,7 +23,8 @@ namespace tessera {
     X(texture_bytes_read) X(texture_blocks_decoded) X(texture_block_hits)                  \
     X(fragments_made) X(fragments_merged)                                                  \
     X(fragments_discarded_early) X(fragments_shaded) X(chunk_splits)                       \
-    X(samples_stencil_tested) X(samples_stencil_failed)
+    X(samples_stencil_tested) X(samples_stencil_failed)                                    \
+    X(pixels_reflected)
 // Maxima, combined by max rather than summed.
 #define TESSERA_STATS_PEAKS(X)                                                     \
     X(peak_fragments_per_pixel) X(peak_fragments_per_chunk) X(fragment_pool_bytes) \
@@ -95,6 +96,8 @@ std::string format_stats_text(const Stats& s) {
                              100.0 * double(s.texture_block_hits) /
                                  double(s.texture_block_hits + s.texture_blocks_decoded)));
     }
+    if (s.pixels_reflected)
+        line("environment", fmt::format("{} pixels reflected", s.pixels_reflected));
     if (s.pixels_fogged) line("fog", fmt::format("{} pixels fogged", s.pixels_fogged));
     if (s.samples_stencil_tested || s.passes > 1)
         line("stencil test",

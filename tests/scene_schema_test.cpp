@@ -69,6 +69,7 @@ TEST(SceneSchemaTest, KeysMatchTheLoader) {
         {"/$defs/pass", set_of(keys::kPass)},
         {"/$defs/rect", set_of(keys::kRect)},
         {"/$defs/line_stipple", set_of(keys::kLineStipple)},
+        {"/$defs/environment", set_of(keys::kEnvironment)},
     };
     for (const auto& [pointer, key_set] : expected) {
         SCOPED_TRACE(pointer);

@@ -11,6 +11,7 @@
 
 #include <glm/glm.hpp>
 
+#include "tessera/environment.h"
 #include "tessera/fog.h"
 #include "tessera/options.h"
 #include "tessera/stencil.h"
@@ -85,6 +86,8 @@ struct Material {
     // The stencil test and operations its primitives meet (docs/stencil.md); none: no stencil
     // test. A pass's own stencil state replaces it.
     std::optional<Stencil> stencil;
+    // A reflective material: the environment it mirrors (docs/environment-maps.md); none: none.
+    std::shared_ptr<const EnvironmentMap> environment;
 };
 
 // Spot: a point light shining into a cone about `direction` (OpenGL's GL_SPOT_* lights).

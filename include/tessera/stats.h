@@ -80,6 +80,7 @@ struct Stats {
     std::uint64_t pixels_textured = 0;       // visible pixels of textured primitives
     std::uint64_t texels_fetched = 0;        // texel reads by every filter probe
     std::uint64_t pixels_fogged = 0;         // visible pixels and fragments blended with fog
+    std::uint64_t pixels_reflected = 0;      // visible pixels and fragments environment-mapped
     // Bytes read from texture memory: 4 a texel fetched from an RGBA8 texture (read in place, no
     // cache); for a compressed texture the block bytes (8 or 16) of each decoded-block cache miss.
     std::uint64_t texture_bytes_read = 0;

@@ -14,6 +14,7 @@
 #include "organisation/organisation.h"
 #include "organisation/region_buffers.h"
 #include "raster/depth_check.h"
+#include "raster/environment_map.h"
 #include "raster/framebuffer.h"
 #include "raster/shade.h"
 #include "raster/stage_counters.h"
@@ -87,6 +88,12 @@ void raster_band(std::span<const Primitive> primitives, std::span<const std::uin
         ScopedTimer t(st.stage_ms.texture_map);
         SampleCounters counters;
         texture_map(dc, footprints, primitives, params.shading.materials, cc, counters);
+        add_texture_counters(counters, st);
+    }
+    if (params.shading.environment) {
+        ScopedTimer t(st.stage_ms.texture_map);
+        SampleCounters counters;
+        st.pixels_reflected += environment_chunk(dc, primitives, params.shading, cc, counters);
         add_texture_counters(counters, st);
     }
     if (params.shading.fog) {

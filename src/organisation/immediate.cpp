@@ -6,6 +6,7 @@
 
 #include "core/timer.h"
 #include "raster/depth_check.h"
+#include "raster/environment_map.h"
 #include "raster/shade.h"
 #include "raster/stage_counters.h"
 #include "raster/texture_level.h"
@@ -65,6 +66,12 @@ void immediate_primitive(std::span<const Primitive> primitives, std::uint32_t id
         ScopedTimer t(st.stage_ms.texture_map);
         SampleCounters counters;
         texture_map(dc, footprints, primitives, params.shading.materials, cc, counters);
+        add_texture_counters(counters, st);
+    }
+    if (params.shading.environment) {
+        ScopedTimer t(st.stage_ms.texture_map);
+        SampleCounters counters;
+        st.pixels_reflected += environment_chunk(dc, primitives, params.shading, cc, counters);
         add_texture_counters(counters, st);
     }
     if (params.shading.fog) {

@@ -12,6 +12,7 @@
 #include "raster/blend.h"
 #include "raster/coverage.h"
 #include "raster/depth_check.h"
+#include "raster/environment_map.h"
 #include "raster/fog.h"
 #include "raster/framebuffer.h"
 #include "raster/shade.h"
@@ -107,6 +108,13 @@ void raster_chunk_opaque(const BinnedFrame& frame, const RasterParams& params,
         trace_opaque_texels(dc, footprints, frame.primitives, params.shading.materials,
                             cs.trace.texels);
         record_texture_work(params, chunk, cs.trace);
+    }
+    if (params.shading.environment) {
+        ScopedTimer t(st.stage_ms.texture_map);
+        SampleCounters counters;
+        st.pixels_reflected +=
+            environment_chunk(dc, frame.primitives, params.shading, cc, counters);
+        add_texture_counters(counters, st);
     }
     if (params.shading.fog) {
         ScopedTimer t(st.stage_ms.fog);

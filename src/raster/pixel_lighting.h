@@ -57,6 +57,7 @@ SpecularTable make_specular_table(float n);
 // What the shading stages need of the frame: the materials, and for per-pixel lighting the
 // lights and what setup made per primitive. Part of the frame's RasterParams (raster_params.h).
 struct FogParams;
+struct EnvironmentView;
 
 struct ShadingContext {
     std::span<const RasterMaterial> materials;
@@ -65,6 +66,8 @@ struct ShadingContext {
     std::span<const FastPhongTerms> fast;   // by primitive ID (empty: no Fast Phong)
     std::span<const SpecularTable> tables;  // by material index (empty table: not needed)
     const FogParams* fog = nullptr;         // none: no fog (raster/fog.h)
+    // The camera's axes, when some material reflects an environment (raster/environment_map.h).
+    const EnvironmentView* environment = nullptr;
 };
 
 // The Taylor polynomials of a primitive that setup made with LitPlanes; false when Fast Phong

@@ -28,6 +28,7 @@ struct ShadeCounters {
     std::uint64_t lit_per_pixel = 0;     // of those, lit per pixel (Phong, Fast Phong)
     std::uint64_t fast_phong = 0;        // of those, by Fast Phong
     std::uint64_t fogged = 0;            // of those, fogged (the fragment path fogs as it shades)
+    std::uint64_t reflected = 0;         // of those, environment-mapped (fragment path)
 
     ShadeCounters& operator+=(const ShadeCounters& o) {
         shaded += o.shaded;
@@ -35,6 +36,7 @@ struct ShadeCounters {
         lit_per_pixel += o.lit_per_pixel;
         fast_phong += o.fast_phong;
         fogged += o.fogged;
+        reflected += o.reflected;
         return *this;
     }
 };

@@ -23,6 +23,7 @@ inline void add_shade_counters(const ShadeCounters& c, Stats& st) {
     st.pixels_lit_per_pixel += c.lit_per_pixel;
     st.pixels_fast_phong += c.fast_phong;
     st.pixels_fogged += c.fogged;
+    st.pixels_reflected += c.reflected;
 }
 
 inline void add_depth_counters(const DepthCheckCounters& c, Stats& st) {

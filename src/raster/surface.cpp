@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "core/timer.h"
+#include "raster/environment_map.h"
 #include "raster/fog.h"
 #include "raster/texture_level.h"
 #include "raster/texture_map.h"
@@ -19,6 +20,7 @@ glm::vec4 surface_colour(const Primitive& p, std::uint32_t id, int px, int py,
         const TexelFootprint f = texel_footprint(p, px, py, m.sampler, m.texture_size);
         c = map_texel(m, f, c, counters);
     }
+    environment_run(p, id, px, py, 1, ctx, counters, &c);
     if (ctx.fog) fog_run(p, px, py, 1, *ctx.fog, &c);
     return c;
 }
@@ -50,6 +52,7 @@ void count(const Primitive& p, std::uint64_t n, bool fragments, const ShadingCon
     counters.lit_per_pixel += p.lit != PixelLit::None ? n : 0u;
     counters.fast_phong += p.lit == PixelLit::FastPhong ? n : 0u;
     counters.fogged += ctx.fog ? n : 0u;
+    counters.reflected += reflects(p, ctx) ? n : 0u;
 }
 
 }  // namespace

@@ -31,6 +31,14 @@ inline void footprint_lengths(const UvDerivatives& d, glm::vec2 size, float& rx,
 
 }  // namespace
 
+float isotropic_lambda(float du_dx, float dv_dx, float du_dy, float dv_dy, glm::vec2 size,
+                       const Sampler& sampler) {
+    float rx, ry;
+    footprint_lengths({du_dx, dv_dx, du_dy, dv_dy}, size, rx, ry);
+    const float lambda = std::log2(std::max(std::max(rx, ry), 1e-30f));
+    return std::clamp(lambda + sampler.lod_bias, sampler.min_lod, sampler.max_lod);
+}
+
 TexelFootprint texel_footprint(const Primitive& p, int px, int py, const Sampler& sampler,
                                glm::vec2 size) {
     const float fx = static_cast<float>(px - p.ox), fy = static_cast<float>(py - p.oy);

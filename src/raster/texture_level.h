@@ -17,6 +17,12 @@ namespace tessera {
 TexelFootprint texel_footprint(const Primitive& p, int px, int py, const Sampler& sampler,
                                glm::vec2 size);
 
+// OpenGL's isotropic level of detail from the derivatives of (u, v) per pixel along x and y
+// (texture coordinates): log2 of the longer footprint side in level-0 texels, biased and clamped
+// by `sampler`. What texel_footprint's pixel rule takes for isotropic filters.
+float isotropic_lambda(float du_dx, float dv_dx, float du_dy, float dv_dy, glm::vec2 size,
+                       const Sampler& sampler);
+
 // texel_footprint for pixels px0 .. px0 + n - 1 of row py (n <= 64), into out[0 .. n-1]: the same
 // values, in vector code for the per-pixel rule with an isotropic filter.
 void footprint_run(const Primitive& p, int px0, int py, int n, const Sampler& sampler,

@@ -11,6 +11,7 @@
 #include "core/limits.h"
 #include "lighting/reflectance.h"
 #include "screen_geometry.h"
+#include "tessera/environment.h"
 #include "tessera/stencil.h"
 #include "tessera/texture.h"
 
@@ -151,6 +152,8 @@ struct RasterMaterial {
     float point_size = 1.0f;       // pixels, for point setup
     bool point_smooth = false;     // round points (point_setup.h)
     DrawState state;
+    // A reflective material's environment (raster/environment_map.h); none: not reflective.
+    const EnvironmentMap* environment = nullptr;
 };
 
 // Where finished chunks go: the frame's RGBA8 colour and float depth images, row-major.

@@ -21,6 +21,9 @@ void validate_fixed_support(const Scene& s, const std::string& where) {
     if (!s.passes.empty()) refuse("passes (the golden model has no stencil stage)");
     if (!s.rects.empty()) refuse("rects (drawn in passes of their own)");
     for (std::size_t i = 0; i < s.materials.size(); ++i)
+        if (s.materials[i].environment)
+            refuse(fmt::format("environment maps (materials[{}]; Phong shading only)", i));
+    for (std::size_t i = 0; i < s.materials.size(); ++i)
         if (s.materials[i].stencil || s.materials[i].line_stipple)
             refuse(fmt::format("the stencil test or line stipple (materials[{}]; no stencil stage)",
                                i));

@@ -1,11 +1,13 @@
 // The built-in gallery: the thesis's comparison figures 5.1-5.4 rebuilt (figure 5.3's transparent
 // quad, figure 5.4's panes in three orders), a receding checkerboard for minification, and the
 // benchmark's sphere grid; Tayra's lines (gallery_lines.cpp); fog and stencil
-// (gallery_buffers.cpp). Textures are procedural, so the gallery needs no files.
+// (gallery_buffers.cpp); environment maps (gallery_environment.cpp). Textures are procedural, so
+// the gallery needs no files.
 #include <glm/gtc/matrix_transform.hpp>
 #include <memory>
 
 #include "scene/gallery_buffers.h"
+#include "scene/gallery_environment.h"
 #include "scene/gallery_lines.h"
 #include "scene/gallery_shading.h"
 #include "tessera/loaders.h"
@@ -202,7 +204,8 @@ std::vector<GalleryScene> gallery(int width, int height) {
             highlight_gouraud_phong(width, height),
             wireframe_lines(width, height),
             fog_colonnade(width, height),
-            stencil_mirror(width, height)};
+            stencil_mirror(width, height),
+            environment_maps(width, height)};
 }
 
 }  // namespace tessera

@@ -43,6 +43,9 @@ inline constexpr std::array kOrbit{"center"sv, "axis"sv, "degrees"sv};
 // Frames an animation may have: a day at 24 frames a second, and far past any dataset's need.
 inline constexpr int kMaxFrames = 24 * 60 * 60 * 24;
 
+// A reflective material's environment map (tessera/environment.h).
+inline constexpr std::array kEnvironment{"sphere"sv, "cube"sv, "reflectivity"sv};
+
 // A texture: an image file or a built-in procedural one, and how materials sample it.
 inline constexpr std::array kTexture{
     "name"sv,     "file"sv,    "procedural"sv, "size"sv,           "filter"sv,
@@ -87,7 +90,8 @@ inline constexpr std::array kMaterial{"name"sv,
                                       "point_size"sv,
                                       "point_smooth"sv,
                                       "stencil"sv,
-                                      "line_stipple"sv};
+                                      "line_stipple"sv,
+                                      "environment"sv};
 // A material given inline in an object: the same without a name.
 inline constexpr std::array kInlineMaterial{"ka"sv,           "kd"sv,
                                             "ks"sv,           "n"sv,
@@ -99,7 +103,7 @@ inline constexpr std::array kInlineMaterial{"ka"sv,           "kd"sv,
                                             "metalness"sv,    "transparency"sv,
                                             "line_width"sv,   "point_size"sv,
                                             "point_smooth"sv, "stencil"sv,
-                                            "line_stipple"sv};
+                                            "line_stipple"sv, "environment"sv};
 
 inline constexpr std::array kObject{"name"sv,       "mesh"sv,    "material"sv,
                                     "transforms"sv, "pattern"sv, "colour"sv};

@@ -12,6 +12,7 @@
 #include "core/limits.h"
 #include "lighting/reflectance.h"
 #include "scene/animation_read.h"
+#include "scene/environment_read.h"
 #include "scene/fog_read.h"
 #include "scene/json_read.h"
 #include "scene/light_read.h"
@@ -410,6 +411,13 @@ class Loader {
         in_range("transparency", m.transparency, 0.0f, 1.0f, false);
         if (const auto s = v.find("stencil")) m.stencil = read_stencil(*s);
         if (const auto s = v.find("line_stipple")) m.line_stipple = read_line_stipple(*s);
+        if (const auto e = v.find("environment"))
+            m.environment = read_environment(*e, [&](const Value& name) {
+                const auto it = textures_.find(name.string());
+                if (it == textures_.end())
+                    name.fail(fmt::format("unknown texture {}", scene_json::quote(name.string())));
+                return EnvironmentTexture{it->second.texture, it->second.sampler};
+            });
     }
 
     void read_materials(const Value& root) {

@@ -22,6 +22,8 @@ namespace {
 // The gallery: the textured scenes with their own thresholds.
 Threshold gallery_threshold(const std::string& name) {
     if (name == "checker_plane") return textured_plane_threshold(TextureFilter::Trilinear);
+    // Its floor is checker_plane's texture, trilinear; compared without its reflections.
+    if (name == "environment_maps") return textured_plane_threshold(TextureFilter::Trilinear);
     if (name == "fig5_4_ring_cube") return {58.0, 0.0005};  // 63.26 dB, 12 over by 3/255
     return kLit;
 }
@@ -38,7 +40,8 @@ TEST_P(Gallery, MatchesLlvmpipe) {
         Scene s = gl_profile(g.scene);
         // Per-pixel shading and the lighting models past Phong's have no fixed-function
         // counterpart: such scenes compare Gouraud-shaded with the Phong model (in the gl
-        // profile, Blinn's), which still checks their geometry and visibility.
+        // profile, Blinn's), which still checks their geometry and visibility. Nor have
+        // per-pixel environment maps (GL's texgen is per vertex): compared without them.
         bool fixed_function =
             s.options.shading == Shading::Flat || s.options.shading == Shading::Gouraud;
         for (const Material& m : s.materials)
@@ -51,6 +54,7 @@ TEST_P(Gallery, MatchesLlvmpipe) {
             for (Material& m : s.materials) {
                 m.shading.reset();
                 m.model = LightingModel::Phong;
+                m.environment.reset();
             }
         }
         expect_within(s, label, gallery_threshold(g.name));
