@@ -106,14 +106,21 @@ class Texture {
     std::shared_ptr<const Storage> storage_;
 };
 
-// Reads a PNG or JPEG file (libpng, libjpeg-turbo), or a .dds file of BC1, BC3 or BC7 blocks
-// (DXT1, DXT5 or DX10 header; read by tessera, kept compressed), chosen by the first bytes. Throws
+// Reads a PNG or JPEG file (libpng, libjpeg-turbo), a .dds file of BC1, BC3 or BC7 blocks
+// (DXT1, DXT5 or DX10 header; read by tessera, kept compressed), or a 2D KTX 2.0 file, chosen by
+// the first bytes. Throws
 // tessera::Error "path: what is wrong" for a missing, unreadable, corrupt, empty or too large file.
 // The size is checked from the header before any texel memory is allocated: at most kMaxTextureSize
 // a side, and at most `max_bytes` to decode and build the mip chain (16 bytes a texel at the peak;
 // 0: no limit but the side). A PNG whose image data is too short for the size it claims is refused
 // before allocating too; a JPEG is decoded into memory that grows with the rows actually decoded.
 std::shared_ptr<const Texture> load_texture(const std::string& path, std::uint64_t max_bytes = 0);
+
+// The same, and a KTX 2.0 file (tessera's own reader: RGBA8, BC1, BC3, BC7, UNORM or SRGB, no
+// supercompression) 2D or a cube map: a cube map's six faces +x, -x, +y, -y, +z, -z, else the one
+// texture. load_texture refuses a cube map.
+std::vector<std::shared_ptr<const Texture>> load_texture_faces(const std::string& path,
+                                                               std::uint64_t max_bytes = 0);
 
 // An encoded PNG or JPEG image held in memory (a glTF buffer view or data URI), read with the
 // same decoders and checks as load_texture; `name` stands for the image in messages.

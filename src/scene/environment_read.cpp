@@ -33,10 +33,17 @@ std::array<std::shared_ptr<const Texture>, 6> split_cross(const Texture& cross) 
     return faces;
 }
 
-std::shared_ptr<const EnvironmentMap> read_environment(const scene_json::Value& v,
-                                                       const EnvironmentTextureLookup& texture) {
+std::shared_ptr<const EnvironmentMap> read_environment(
+    const scene_json::Value& v, const EnvironmentTextureLookup& texture_entry) {
     v.expect_object(scene_keys::kEnvironment);
     auto map = std::make_shared<EnvironmentMap>();
+    // Every name must be a 2D texture but a single cube's, which may be a cube map file.
+    const auto texture = [&](const scene_json::Value& name) {
+        EnvironmentTexture t = texture_entry(name);
+        if (t.cube[0] && !(v.find("cube") && v["cube"].is_string()))
+            name.fail("is a cube map: give it as the environment's cube");
+        return t;
+    };
     const auto sphere = v.find("sphere"), cube = v.find("cube");
     if (sphere && cube) v["cube"].fail("give sphere or cube, not both");
     if (!sphere && !cube) v.fail("needs \"sphere\" (one texture) or \"cube\" (six, or a cross)");
@@ -47,7 +54,11 @@ std::shared_ptr<const EnvironmentMap> read_environment(const scene_json::Value& 
         map->sampler = t.sampler;
     } else {
         map->kind = EnvironmentKind::Cube;
-        if (cube->is_string()) {
+        if (cube->is_string() && texture(*cube).cube[0]) {
+            const EnvironmentTexture t = texture(*cube);
+            map->faces = t.cube;
+            map->sampler = t.sampler;
+        } else if (cube->is_string()) {
             const EnvironmentTexture t = texture(*cube);
             const int w = t.texture->width(), h = t.texture->height();
             if (w % 4 != 0 || w / 4 * 3 != h)

@@ -16,15 +16,17 @@ namespace tessera {
 struct EnvironmentTexture {
     std::shared_ptr<const Texture> texture;
     Sampler sampler;
+    std::array<std::shared_ptr<const Texture>, 6> cube;  // a cube map file's faces, else none
 };
 using EnvironmentTextureLookup = std::function<EnvironmentTexture(const scene_json::Value& name)>;
 
-// {"sphere": name} | {"cube": [six names] | name of a horizontal cross}, "reflectivity" in
+// {"sphere": name} | {"cube": [six names] | name of a cube map file or of a horizontal cross},
+// "reflectivity" in
 // [0, 1]. Throws tessera::Error naming the file and JSON path for an unknown key, a missing or
 // doubled kind, a reflectivity out of range, cube faces that are not square or not all one size,
 // or a cross whose size is not 4n x 3n.
-std::shared_ptr<const EnvironmentMap> read_environment(const scene_json::Value& v,
-                                                       const EnvironmentTextureLookup& texture);
+std::shared_ptr<const EnvironmentMap> read_environment(
+    const scene_json::Value& v, const EnvironmentTextureLookup& texture_entry);
 
 // The six faces (+x, -x, +y, -y, +z, -z) of a horizontal-cross image 4n x 3n: -x, +z, +x, -z
 // along the middle row, +y above +z and -y below it, each face as it appears in the image (its

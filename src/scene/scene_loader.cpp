@@ -272,16 +272,21 @@ class Loader {
                 const Value file = v["file"];
                 const std::string path = (fs::path(base_dir_) / file.string()).string();
                 auto& cached = texture_files_[path];
-                if (!cached) {
+                if (cached.empty()) {
                     try {
-                        cached = load_texture(path, budget_.remaining());
+                        cached = load_texture_faces(path, budget_.remaining());
                     } catch (const Error& e) {
                         throw Error(
                             fmt::format("{} (referenced by {}: {})", e.what(), file_, file.path()));
                     }
-                    charge_texture(cached->width(), cached->height(), file);
+                    for (const auto& face : cached)
+                        charge_texture(face->width(), face->height(), file);
                 }
-                entry.texture = cached;
+                entry.texture = cached[0];
+                // A cube map (a KTX2 file of six faces) serves environments only.
+                if (cached.size() == 6) std::copy(cached.begin(), cached.end(), entry.cube.begin());
+                if (entry.cube[0] && v.has("format"))
+                    v["format"].fail("applies to 2D textures only: the file is a cube map");
             } else {
                 const Value pattern = v["procedural"];
                 if (!contains(keys::kProceduralTextures, pattern.string()))
@@ -343,11 +348,9 @@ class Loader {
         if (!(r.size.x > 0.0f && r.size.y > 0.0f)) v["size"].fail("must be > 0 both ways");
         if (const auto c = v.find("colour")) r.colour = c->rgb();
         if (const auto t = v.find("texture")) {
-            const auto it = textures_.find(t->string());
-            if (it == textures_.end())
-                t->fail(fmt::format("unknown texture {}", scene_json::quote(t->string())));
-            r.texture = it->second.texture;
-            r.sampler = it->second.sampler;
+            const TextureEntry& e = texture_2d(*t);
+            r.texture = e.texture;
+            r.sampler = e.sampler;
         }
         if (const auto d = v.find("depth")) {
             r.depth = d->number();
@@ -359,11 +362,9 @@ class Loader {
 
     void read_material_fields(const Value& v, Material& m) {
         if (const auto t = v.find("texture")) {
-            const auto it = textures_.find(t->string());
-            if (it == textures_.end())
-                t->fail(fmt::format("unknown texture {}", scene_json::quote(t->string())));
-            m.texture = it->second.texture;
-            m.sampler = it->second.sampler;
+            const TextureEntry& e = texture_2d(*t);
+            m.texture = e.texture;
+            m.sampler = e.sampler;
         }
         m.ka = non_negative_or(v, "ka", m.ka);
         m.kd = non_negative_or(v, "kd", m.kd);
@@ -416,7 +417,7 @@ class Loader {
                 const auto it = textures_.find(name.string());
                 if (it == textures_.end())
                     name.fail(fmt::format("unknown texture {}", scene_json::quote(name.string())));
-                return EnvironmentTexture{it->second.texture, it->second.sampler};
+                return EnvironmentTexture{it->second.texture, it->second.sampler, it->second.cube};
             });
     }
 
@@ -537,16 +538,29 @@ class Loader {
     }
 
     struct TextureEntry {
-        std::shared_ptr<const Texture> texture;
+        std::shared_ptr<const Texture> texture;  // a cube map's: its first face
         Sampler sampler;
+        std::array<std::shared_ptr<const Texture>, 6> cube;  // a cube map's faces, else none
     };
+
+    // The entry named at `name` as a 2D texture (of a material or rect).
+    const TextureEntry& texture_2d(const Value& name) const {
+        const auto it = textures_.find(name.string());
+        if (it == textures_.end())
+            name.fail(fmt::format("unknown texture {}", scene_json::quote(name.string())));
+        if (it->second.cube[0])
+            name.fail(fmt::format("texture {} is a cube map (an environment's cube only)",
+                                  scene_json::quote(name.string())));
+        return it->second;
+    }
 
     const std::string& file_;
     const std::string base_dir_;
     memory::Budget& budget_;
     Scene scene_;
-    std::map<std::string, TextureEntry> textures_;                         // by name
-    std::map<std::string, std::shared_ptr<const Texture>> texture_files_;  // by path, loaded once
+    std::map<std::string, TextureEntry> textures_;  // by name
+    // By path, loaded once: one texture, or a cube map's six faces.
+    std::map<std::string, std::vector<std::shared_ptr<const Texture>>> texture_files_;
     std::map<std::string, std::uint32_t> materials_;        // the file's named materials
     std::map<std::string, std::uint32_t> model_materials_;  // first of each model's, once added
     MeshReader meshes_;

@@ -17,6 +17,7 @@
 #include <png.h>
 
 #include "scene/dds_load.h"
+#include "scene/ktx2_load.h"
 #include "scene/memory_budget.h"
 #include "scene/patterns.h"
 #include "tessera/error.h"
@@ -308,17 +309,25 @@ std::shared_ptr<const Texture> load_jpeg(const std::string& path, std::FILE* f,
 std::shared_ptr<const Texture> decode_stream(const std::string& name, std::FILE* f,
                                              std::uint64_t size, std::uint64_t max_bytes) {
     // The format from the magic bytes, whatever the extension or MIME type says.
-    unsigned char magic[8] = {};
+    unsigned char magic[12] = {};
     const std::size_t n = std::fread(magic, 1, sizeof magic, f);
     if (std::ferror(f)) throw Error(fmt::format("{}: read error", name));
     std::rewind(f);
-    if (n == sizeof magic && png_sig_cmp(magic, 0, sizeof magic) == 0)
-        return load_png(name, f, size, max_bytes);
+    if (n >= 8 && png_sig_cmp(magic, 0, 8) == 0) return load_png(name, f, size, max_bytes);
     if (n >= 3 && magic[0] == 0xff && magic[1] == 0xd8 && magic[2] == 0xff)
         return load_jpeg(name, f, max_bytes);
     if (n >= 4 && std::memcmp(magic, "DDS ", 4) == 0) return load_dds(name, f, size, max_bytes);
-    throw Error(
-        fmt::format("{}: {}", name, n == 0 ? "the file is empty" : "not a PNG, JPEG or DDS file"));
+    if (n == sizeof magic && std::memcmp(magic, kKtx2Identifier, sizeof magic) == 0) {
+        auto faces = load_ktx2(name, f, size, max_bytes);
+        if (faces.size() != 1)
+            throw Error(
+                fmt::format("{}: a KTX2 cube map is not a 2D texture (a material's "
+                            "environment takes it as its cube)",
+                            name));
+        return faces[0];
+    }
+    throw Error(fmt::format("{}: {}", name,
+                            n == 0 ? "the file is empty" : "not a PNG, JPEG, DDS or KTX2 file"));
 }
 
 }  // namespace
@@ -336,7 +345,11 @@ std::shared_ptr<const Texture> decode_texture(const std::string& name,
     return decode_stream(name, f, bytes.size(), max_bytes);
 }
 
-std::shared_ptr<const Texture> load_texture(const std::string& path, std::uint64_t max_bytes) {
+namespace {
+
+// fn(file, size) on the regular file at `path`, closed afterwards.
+template <typename Fn>
+auto with_file(const std::string& path, Fn&& fn) {
     // Only regular files: opening a FIFO would wait for a writer, a device could be endless.
     struct stat st {};
     if (stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode))
@@ -347,7 +360,27 @@ std::shared_ptr<const Texture> load_texture(const std::string& path, std::uint64
         std::FILE* f;
         ~Close() { std::fclose(f); }
     } close{f};
-    return decode_stream(path, f, static_cast<std::uint64_t>(st.st_size), max_bytes);
+    return fn(f, static_cast<std::uint64_t>(st.st_size));
+}
+
+}  // namespace
+
+std::shared_ptr<const Texture> load_texture(const std::string& path, std::uint64_t max_bytes) {
+    return with_file(path, [&](std::FILE* f, std::uint64_t size) {
+        return decode_stream(path, f, size, max_bytes);
+    });
+}
+
+std::vector<std::shared_ptr<const Texture>> load_texture_faces(const std::string& path,
+                                                               std::uint64_t max_bytes) {
+    return with_file(path, [&](std::FILE* f, std::uint64_t size) {
+        std::uint8_t magic[sizeof kKtx2Identifier] = {};
+        const std::size_t n = std::fread(magic, 1, sizeof magic, f);
+        std::rewind(f);
+        if (n == sizeof magic && std::memcmp(magic, kKtx2Identifier, sizeof magic) == 0)
+            return load_ktx2(path, f, size, max_bytes);
+        return std::vector<std::shared_ptr<const Texture>>{decode_stream(path, f, size, max_bytes)};
+    });
 }
 
 std::shared_ptr<const Texture> make_procedural_texture(const std::string& pattern, int size) {
