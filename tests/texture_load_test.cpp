@@ -245,7 +245,8 @@ TEST(TextureLoadErrors, MissingEmptyAndUnknownFiles) {
     expect_refused(dir + "/nothing.png", "cannot open file");
     expect_refused(dir, "cannot open file");  // a folder
     expect_refused(write_file(dir, "empty.png", ""), "empty");
-    expect_refused(write_file(dir, "text.png", "hello, world\n"), "not a PNG, JPEG, DDS or KTX2 file");
+    expect_refused(write_file(dir, "text.png", "hello, world\n"),
+                   "not a PNG, JPEG, DDS or KTX2 file");
 }
 
 TEST(TextureLoadErrors, CorruptPng) {
