@@ -2,7 +2,7 @@
 # Runs tessera's libFuzzer targets (tests/fuzz, docs/testing.md) from a build made with
 # -DTESSERA_FUZZ=ON, each for a time or a number of executions, seeded from the tests' files.
 # Usage: scripts/fuzz.sh BUILD_DIR (--seconds N | --runs N) [TARGET...]
-# Targets: scene obj gltf png jpeg raster (default: all). The corpus each run grows is kept in
+# Targets: scene obj gltf png jpeg raster ktx2 (default: all). The corpus each run grows is kept in
 # BUILD_DIR/fuzz-corpus/TARGET, crashes in BUILD_DIR/fuzz-artifacts/. Exits non-zero if any
 # target finds a crash, a leak, a sanitizer report or a time-out.
 set -euo pipefail
@@ -16,7 +16,7 @@ case "${2:-}" in
 esac
 shift 3
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(scene obj gltf png jpeg raster)
+[ ${#targets[@]} -gt 0 ] || targets=(scene obj gltf png jpeg raster ktx2)
 
 seeds() {  # the read-only seed folders of a target
   local t=$1
@@ -36,7 +36,7 @@ max_len() {
     scene) echo 16384 ;;
     obj) echo 8192 ;;
     gltf) echo 16384 ;;
-    png | jpeg) echo 4096 ;;
+    png | jpeg | ktx2) echo 4096 ;;
     raster) echo 512 ;;
   esac
 }

@@ -50,7 +50,7 @@ endif()
 # hold on coordinates) holds findings in the raster half not yet fixed there: replayed by disabled
 # tests until they are (docs/testing.md).
 set(TESSERA_FUZZ_DIR ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
-foreach(t scene obj gltf png jpeg raster)
+foreach(t scene obj gltf png jpeg raster ktx2)
   set(src ${TESSERA_FUZZ_DIR}/fuzz_${t}.cpp)
   if(t STREQUAL "png" OR t STREQUAL "jpeg")
     set(src ${TESSERA_FUZZ_DIR}/fuzz_texture.cpp)
