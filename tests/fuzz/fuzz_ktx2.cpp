@@ -20,15 +20,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         for (const auto& t : faces) {
             if (t->width() != faces[0]->width() || t->height() != faces[0]->height()) std::abort();
             if (faces.size() == 6 && t->width() != t->height()) std::abort();
-            int w = t->width(), h = t->height();
-            for (int l = 0; l < t->levels(); ++l) {
-                if (t->level_width(l) != w || t->level_height(l) != h) std::abort();
-                (void)t->texel(l, w - 1, h - 1);
-                w = w > 1 ? w / 2 : 1;
-                h = h > 1 ? h / 2 : 1;
-            }
-            if (t->level_width(t->levels() - 1) != 1 || t->level_height(t->levels() - 1) != 1)
-                std::abort();
+            tessera::fuzz::check_chain(*t);
         }
     } catch (const tessera::Error& e) {
         tessera::fuzz::check_message(e.what(), path + ": ");

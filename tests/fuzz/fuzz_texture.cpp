@@ -22,16 +22,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string path = tessera::fuzz::write_file(
         "t.img", reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
     try {
-        const auto t = tessera::load_texture(path, tessera::fuzz::kMaxMemory);
-        int w = t->width(), h = t->height();
-        for (int l = 0; l < t->levels(); ++l) {
-            if (t->level_width(l) != w || t->level_height(l) != h) std::abort();
-            (void)t->texel(l, w - 1, h - 1);
-            w = w > 1 ? w / 2 : 1;
-            h = h > 1 ? h / 2 : 1;
-        }
-        if (t->level_width(t->levels() - 1) != 1 || t->level_height(t->levels() - 1) != 1)
-            std::abort();
+        tessera::fuzz::check_chain(*tessera::load_texture(path, tessera::fuzz::kMaxMemory));
     } catch (const tessera::Error& e) {
         tessera::fuzz::check_message(e.what(), path + ": ");
     }

@@ -10,6 +10,8 @@
 #include <cstring>
 #include <string>
 
+#include "tessera/texture.h"
+
 namespace tessera::fuzz {
 
 // Memory a fuzzed input may ask for: well inside libFuzzer's 2 GB RSS limit.
@@ -43,6 +45,18 @@ inline void check_message(const char* what, const std::string& must_start) {
                      what);
         std::abort();
     }
+}
+
+// A texture's mip chain must halve down to 1x1, and every level's last texel must be readable.
+inline void check_chain(const Texture& t) {
+    int w = t.width(), h = t.height();
+    for (int l = 0; l < t.levels(); ++l) {
+        if (t.level_width(l) != w || t.level_height(l) != h) std::abort();
+        (void)t.texel(l, w - 1, h - 1);
+        w = w > 1 ? w / 2 : 1;
+        h = h > 1 ? h / 2 : 1;
+    }
+    if (t.level_width(t.levels() - 1) != 1 || t.level_height(t.levels() - 1) != 1) std::abort();
 }
 
 }  // namespace tessera::fuzz
