@@ -411,6 +411,30 @@ TEST(EnvironmentMap, SceneKeysAreReadAndBadOnesRefused) {
     }
 }
 
+TEST(EnvironmentMap, MapsBuiltInCodeAreValidated) {
+    // A scene built in code meets the same checks as a file's: no face missing, square faces
+    // of one size, reflectivity in [0, 1]; refused by render in one line, not dereferenced.
+    const auto refused = [](std::shared_ptr<EnvironmentMap> map, const std::string& what) {
+        Scene s = mirror_sphere(map);
+        Renderer r;
+        FrameBuffer fb;
+        const std::string e = error_message([&] { r.render(s, fb); });
+        EXPECT_NE(e.find("materials[1]"), std::string::npos) << e;
+        EXPECT_NE(e.find(what), std::string::npos) << e;
+    };
+    auto sphere = std::make_shared<EnvironmentMap>();
+    refused(sphere, "no texture for face 0");
+    auto cube = cube_map();
+    cube->faces[4] = nullptr;
+    refused(cube, "no texture for face 4");
+    cube = cube_map();
+    cube->faces[2] = sphere_texture();
+    refused(cube, "face 2 is 64x64");
+    cube = cube_map();
+    cube->reflectivity = -0.5f;
+    refused(cube, "reflectivity");
+}
+
 TEST(EnvironmentMap, CrossIsSplitIntoTheSixFacesAsLaidOut) {
     // A 4n x 3n cross: -x, +z, +x, -z along the middle row, +y above +z, -y below. Each square
     // filled with its face's index; the split faces must hold those, their top rows the

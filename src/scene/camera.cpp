@@ -11,6 +11,7 @@
 
 #include "core/limits.h"
 #include "geometry/viewing.h"
+#include "scene/environment_read.h"
 #include "scene/fixed_support.h"
 #include "scene/scene_mesh.h"
 #include "scene/unit_vector.h"
@@ -222,6 +223,10 @@ void validate(const Scene& s, const std::string& where) {
                 [] { return "line width must lie in (0,255]"; });
         require(m.point_size > 0 && m.point_size <= 255, mw,
                 [] { return "point size must lie in (0,255]"; });
+        if (m.environment) {
+            const std::string problem = environment_problem(*m.environment);
+            require(problem.empty(), mw, [&] { return problem; });
+        }
     }
     // A mesh shared by many objects is checked once.
     std::vector<const Mesh*> meshes;

@@ -33,6 +33,20 @@ std::array<std::shared_ptr<const Texture>, 6> split_cross(const Texture& cross) 
     return faces;
 }
 
+std::string environment_problem(const EnvironmentMap& map) {
+    if (!(map.reflectivity >= 0.0f && map.reflectivity <= 1.0f))
+        return fmt::format("environment reflectivity must lie in [0,1], got {}", map.reflectivity);
+    const std::size_t n = map.kind == EnvironmentKind::Sphere ? 1 : 6;
+    for (std::size_t f = 0; f < n; ++f) {
+        const Texture* t = map.faces[f].get();
+        if (!t) return fmt::format("environment map has no texture for face {}", f);
+        if (n == 6 && (t->width() != t->height() || t->width() != map.faces[0]->width()))
+            return fmt::format("environment cube face {} is {}x{}: faces are square, all one size",
+                               f, t->width(), t->height());
+    }
+    return "";
+}
+
 std::shared_ptr<const EnvironmentMap> read_environment(
     const scene_json::Value& v, const EnvironmentTextureLookup& texture_entry) {
     v.expect_object(scene_keys::kEnvironment);

@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <memory>
+#include <string>
 
 #include "scene/json_read.h"
 #include "tessera/environment.h"
@@ -27,6 +28,10 @@ using EnvironmentTextureLookup = std::function<EnvironmentTexture(const scene_js
 // or a cross whose size is not 4n x 3n.
 std::shared_ptr<const EnvironmentMap> read_environment(
     const scene_json::Value& v, const EnvironmentTextureLookup& texture_entry);
+
+// What is wrong with an environment map built in code (empty: nothing): a missing texture, cube
+// faces not square or not all one size, a reflectivity outside [0, 1].
+std::string environment_problem(const EnvironmentMap& map);
 
 // The six faces (+x, -x, +y, -y, +z, -z) of a horizontal-cross image 4n x 3n: -x, +z, +x, -z
 // along the middle row, +y above +z and -y below it, each face as it appears in the image (its
