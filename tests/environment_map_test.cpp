@@ -372,6 +372,39 @@ TEST(EnvironmentMap, SameBitsForEveryThreadCountChunkSizeAndPath) {
     }
 }
 
+// ---- the instrumented model ----
+
+TEST(EnvironmentMap, ModelTracesTheTexelsTheLookupsRead) {
+    // With counters, the chunks' traced texel reads (the texture cache model's input) are the
+    // sampler's own count, environment lookups included, on both paths.
+    auto cube = cube_map();
+    cube->sampler.filter = TextureFilter::Trilinear;
+    auto sphere = std::make_shared<EnvironmentMap>();
+    sphere->kind = EnvironmentKind::Sphere;
+    sphere->faces[0] = sphere_texture();
+    for (const Antialias aa : {Antialias::None, Antialias::ABuffer8}) {
+        Scene s;
+        s.width = 64;
+        s.height = 48;
+        s.camera = look_at({0.3f, 0.8f, 3.5f}, {0, 0, 0}, {0, 1, 0}, 45.0f, 4.0f / 3.0f, 0.5f, 20);
+        s.options.antialias = aa;
+        s.options.counters = true;
+        const std::uint32_t a = add_mirror(s, cube, glm::vec3(0.5f));
+        const std::uint32_t b = add_mirror(s, sphere, glm::vec3(0.5f));
+        s.objects.push_back({"ring", std::make_shared<Mesh>(make_torus(0.6f, 0.25f, 32, 16)),
+                             glm::translate(glm::mat4(1.0f), {-0.6f, 0, 0}), a});
+        s.objects.push_back({"ball", std::make_shared<Mesh>(make_sphere(0.5f, 16, 32)),
+                             glm::translate(glm::mat4(1.0f), {0.8f, 0, 0}), b});
+        Renderer r;
+        FrameBuffer fb;
+        const Stats st = r.render(s, fb);
+        std::uint64_t texels = 0;
+        for (const ChunkFigures& c : st.chunk_figures) texels += c.texels;
+        EXPECT_GT(st.pixels_reflected, 500u);
+        EXPECT_EQ(texels, st.texels_fetched) << to_string(aa);
+    }
+}
+
 // ---- the scene keys ----
 
 TEST(EnvironmentMap, SceneKeysAreReadAndBadOnesRefused) {

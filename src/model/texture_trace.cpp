@@ -1,6 +1,8 @@
 // The texel addresses of a chunk's texture mapping, for the model's working set and cache.
 #include "model/texture_trace.h"
 
+#include "raster/environment_map.h"
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -99,17 +101,46 @@ void trace_opaque_texels(const DepthChunk& dc, const FootprintChunk& footprints,
     }
 }
 
+namespace {
+
+// Primitive id's environment lookup at (x, y), if it reflects. An environment face's address
+// tag follows the materials' (their textures' tags), six a material.
+void trace_environment(std::span<const Primitive> primitives, std::uint32_t id, int x, int y,
+                       const ShadingContext& ctx, std::vector<std::uint64_t>& texels) {
+    const Primitive& p = primitives[id];
+    if (!reflects(p, ctx)) return;
+    const EnvironmentMap& map = *ctx.materials[p.material].environment;
+    const EnvironmentLookup l =
+        environment_lookup(map, p, ctx.planes[id], x, y, *ctx.lighting, *ctx.environment);
+    const std::uint64_t tag =
+        ctx.materials.size() + std::uint64_t{p.material} * 6 + static_cast<std::uint64_t>(l.face);
+    Reader{*map.faces[static_cast<std::size_t>(l.face)], map.sampler, tag, texels}.footprint(l.at);
+}
+
+}  // namespace
+
+void trace_environment_texels(const DepthChunk& dc, std::span<const Primitive> primitives,
+                              const ShadingContext& ctx, std::vector<std::uint64_t>& texels) {
+    for (int y = 0; y < dc.rect.h; ++y)
+        for (int x = 0; x < dc.rect.w; ++x) {
+            const std::uint32_t id = dc.id[y * dc.rect.w + x];
+            if (id != kNoPrimitive)
+                trace_environment(primitives, id, dc.rect.x0 + x, dc.rect.y0 + y, ctx, texels);
+        }
+}
+
 void trace_fragment_texels(const DepthChunk& dc, const ChunkRect& region, const FragmentPool& pool,
                            const std::uint32_t* surface, std::span<const Primitive> primitives,
-                           std::span<const RasterMaterial> materials,
-                           std::vector<std::uint64_t>& texels) {
+                           const ShadingContext& ctx, std::vector<std::uint64_t>& texels) {
     for_each_shaded(dc, region, pool, surface,
                     [&](std::uint32_t id, int x, int y, const Fragment*) {
                         const Primitive& p = primitives[id];
-                        if (!p.textured) return;
-                        const RasterMaterial& m = materials[p.material];
-                        Reader{*m.texture, m.sampler, p.material, texels}.footprint(
-                            texel_footprint(p, x, y, m.sampler, m.texture_size));
+                        if (p.textured) {
+                            const RasterMaterial& m = ctx.materials[p.material];
+                            Reader{*m.texture, m.sampler, p.material, texels}.footprint(
+                                texel_footprint(p, x, y, m.sampler, m.texture_size));
+                        }
+                        trace_environment(primitives, id, x, y, ctx, texels);
                     });
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "raster/fragment.h"
+#include "raster/pixel_lighting.h"
 #include "raster/types.h"
 #include "tessera/operation_counts.h"
 
@@ -28,12 +29,18 @@ void trace_opaque_texels(const DepthChunk& dc, const FootprintChunk& footprints,
                          std::span<const RasterMaterial> materials,
                          std::vector<std::uint64_t>& texels);
 
-// The fragment path's textured (primitive, pixel) pairs of `region` after its resolve, in
-// shading's order (for_each_shaded of pixel_figures.h), appended to `texels`.
+// The opaque chunk's reflective visible pixels' environment lookups (raster/environment_map.h),
+// appended to `texels` in the chunk's pixel order, as environment_chunk reads them after
+// texture mapping.
+void trace_environment_texels(const DepthChunk& dc, std::span<const Primitive> primitives,
+                              const ShadingContext& ctx, std::vector<std::uint64_t>& texels);
+
+// The fragment path's textured or reflective (primitive, pixel) pairs of `region` after its
+// resolve, in shading's order (for_each_shaded of pixel_figures.h), each pixel's texture reads
+// and then its environment's, appended to `texels`.
 void trace_fragment_texels(const DepthChunk& dc, const ChunkRect& region, const FragmentPool& pool,
                            const std::uint32_t* surface, std::span<const Primitive> primitives,
-                           std::span<const RasterMaterial> materials,
-                           std::vector<std::uint64_t>& texels);
+                           const ShadingContext& ctx, std::vector<std::uint64_t>& texels);
 
 // A chunk's listed texels (trace.texels, in reading order) through a cold cache: texel reads,
 // distinct texels and lines, hits and misses into `out`; the sorted distinct lines into

@@ -103,10 +103,12 @@ void raster_chunk_opaque(const BinnedFrame& frame, const RasterParams& params,
     if (params.pixels)
         record_opaque_pixels(dc, footprints, frame.primitives, params.shading.materials,
                              *params.pixels);
-    if (params.figures && textured) {
+    if (params.figures && (textured || params.shading.environment)) {
         cs.trace.texels.clear();
         trace_opaque_texels(dc, footprints, frame.primitives, params.shading.materials,
                             cs.trace.texels);
+        if (params.shading.environment)
+            trace_environment_texels(dc, frame.primitives, params.shading, cs.trace.texels);
         record_texture_work(params, chunk, cs.trace);
     }
     if (params.shading.environment) {
@@ -213,9 +215,9 @@ void resolve_region(const BinnedFrame& frame, const RasterParams& params, const 
     if (params.pixels)
         record_fragment_pixels(dc, region, cs.pool, cs.surface.data(), frame.primitives,
                                params.shading.materials, *params.pixels);
-    if (params.figures && params.any_texture)
+    if (params.figures && (params.any_texture || params.shading.environment))
         trace_fragment_texels(dc, region, cs.pool, cs.surface.data(), frame.primitives,
-                              params.shading.materials, cs.trace.texels);
+                              params.shading, cs.trace.texels);
     add_texture_counters(texture_counters, st);
 }
 

@@ -72,19 +72,18 @@ glm::vec3 reflection_at(const Primitive& p, const LitPlanes& planes, int px, int
     return reflect_eye(e, n);
 }
 
-glm::vec4 environment_texel(const EnvironmentMap& map, const Primitive& p, const LitPlanes& planes,
-                            int px, int py, const LightingEnvironment& env,
-                            const EnvironmentView& view, SampleCounters& counters) {
+EnvironmentLookup environment_lookup(const EnvironmentMap& map, const Primitive& p,
+                                     const LitPlanes& planes, int px, int py,
+                                     const LightingEnvironment& env, const EnvironmentView& view) {
     const glm::vec3 r = reflection_at(p, planes, px, py, env);
     const glm::vec3 rx = reflection_at(p, planes, px + 1, py, env);
     const glm::vec3 ry = reflection_at(p, planes, px, py + 1, env);
-    const Texture* texture;
+    int face = 0;
     glm::vec2 st, st_x, st_y;
     if (map.kind == EnvironmentKind::Sphere) {
         const auto eye = [&](const glm::vec3& w) {
             return glm::vec3(glm::dot(view.u, w), glm::dot(view.v, w), glm::dot(view.n, w));
         };
-        texture = map.faces[0].get();
         st = sphere_map_coordinates(eye(r));
         st_x = sphere_map_coordinates(eye(rx));
         st_y = sphere_map_coordinates(eye(ry));
@@ -92,7 +91,7 @@ glm::vec4 environment_texel(const EnvironmentMap& map, const Primitive& p, const
         // The neighbours' coordinates on this pixel's face: continuous across the face's edge,
         // so a pixel beside a seam gets the level its footprint has, not a jump across the face.
         const CubeLookup c = cube_map_coordinates(r);
-        texture = map.faces[static_cast<std::size_t>(c.face)].get();
+        face = c.face;
         st = c.st;
         st_x = cube_face_coordinates(c.face, rx);
         st_y = cube_face_coordinates(c.face, ry);
@@ -101,11 +100,19 @@ glm::vec4 environment_texel(const EnvironmentMap& map, const Primitive& p, const
         st_x.y = 1.0f - st_x.y;
         st_y.y = 1.0f - st_y.y;
     }
-    const glm::vec2 size(static_cast<float>(texture->width()),
-                         static_cast<float>(texture->height()));
+    const Texture& texture = *map.faces[static_cast<std::size_t>(face)];
+    const glm::vec2 size(static_cast<float>(texture.width()), static_cast<float>(texture.height()));
     const glm::vec2 dx = st_x - st, dy = st_y - st;
     const float lambda = isotropic_lambda(dx.x, dx.y, dy.x, dy.y, size, map.sampler);
-    return sample(*texture, map.sampler, st.x, st.y, lambda, counters);
+    return {face, {st.x, st.y, lambda, 0.0f, 0.0f, 1}};
+}
+
+glm::vec4 environment_texel(const EnvironmentMap& map, const Primitive& p, const LitPlanes& planes,
+                            int px, int py, const LightingEnvironment& env,
+                            const EnvironmentView& view, SampleCounters& counters) {
+    const EnvironmentLookup l = environment_lookup(map, p, planes, px, py, env, view);
+    return sample(*map.faces[static_cast<std::size_t>(l.face)], map.sampler, l.at.u, l.at.v,
+                  l.at.lambda, counters);
 }
 
 int environment_run(const Primitive& p, std::uint32_t id, int px0, int py, int n,

@@ -55,8 +55,19 @@ inline bool reflects(const Primitive& p, const ShadingContext& ctx) {
 glm::vec3 reflection_at(const Primitive& p, const LitPlanes& planes, int px, int py,
                         const LightingEnvironment& env);
 
-// The environment's filtered colour at pixel (px, py) of p, mip-mapped at the level of detail
-// of the lookup coordinates' differences to the next pixel right and up.
+// Where pixel (px, py) of p reads the map: the face (0 for a sphere map) and its footprint, the
+// texture coordinates and the level of detail of their differences to the next pixel right and
+// up.
+struct EnvironmentLookup {
+    int face;
+    TexelFootprint at;
+};
+EnvironmentLookup environment_lookup(const EnvironmentMap& map, const Primitive& p,
+                                     const LitPlanes& planes, int px, int py,
+                                     const LightingEnvironment& env, const EnvironmentView& view);
+
+// The environment's filtered colour at pixel (px, py) of p: environment_lookup's footprint
+// sampled.
 glm::vec4 environment_texel(const EnvironmentMap& map, const Primitive& p, const LitPlanes& planes,
                             int px, int py, const LightingEnvironment& env,
                             const EnvironmentView& view, SampleCounters& counters);
