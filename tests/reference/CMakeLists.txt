@@ -14,7 +14,7 @@ if(NOT OSMESA_FOUND)
 endif()
 
 add_library(tessera_reference_lib STATIC reference.cpp reference_blend.cpp reference_camera.cpp
-  reference_fog.cpp
+  reference_fog.cpp reference_environment.cpp
   reference_image.cpp
   reference_lines.cpp reference_stencil.cpp
   reference_vertices.cpp resolve.cpp)
@@ -32,7 +32,7 @@ endif()
 
 add_executable(tessera_reference_tests reference_test.cpp texture_reference_test.cpp
   line_reference_test.cpp fog_reference_test.cpp stencil_reference_test.cpp
-  rect_reference_test.cpp
+  rect_reference_test.cpp environment_reference_test.cpp
   blend_reference_test.cpp vertex_source_test.cpp differential.cpp)
 target_include_directories(tessera_reference_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_options(tessera_reference_tests PRIVATE ${TESSERA_WARNINGS} ${TESSERA_TEST_OPTIMIZE})

@@ -141,7 +141,7 @@ void ReferenceRenderer::Impl::check(const Scene& scene, const ReferenceOptions& 
         // Fixed-function GL lights at the vertices with one model: Phong's (Blinn's half vector,
         // which is what tessera's Phong model is under the gl profile).
         const Shading shading = m.shading.value_or(scene.options.shading);
-        if (shading != Shading::Flat && shading != Shading::Gouraud)
+        if (shading != Shading::Flat && shading != Shading::Gouraud && !reflects_in_gl(m))
             throw Error(
                 fmt::format("reference: object '{}': {} shading has no fixed-function counterpart",
                             o.name, to_string(shading)));
@@ -328,6 +328,7 @@ void ReferenceRenderer::Impl::bind(const Scene& scene, std::size_t k, VertexSour
         }
     }
     bind_texture(m.texture, m.sampler);
+    bind_environment(m);
 }
 
 // The texture and its sampler as GL texture state, or texturing off.
@@ -466,6 +467,7 @@ void ReferenceRenderer::Impl::draw(const Scene& scene, const ReferenceOptions& o
         }
     }
     end_passes(scene.options.depth_func);
+    bind_environment(Material{});
     draw_rects(scene);
     if (any_transparent) {
         if (options.transparency == Transparency::Layers) {
@@ -489,6 +491,7 @@ void ReferenceRenderer::Impl::draw(const Scene& scene, const ReferenceOptions& o
     }
     if (glIsEnabled(GL_COLOR_MATERIAL)) glDisable(GL_COLOR_MATERIAL);
     glDisable(GL_TEXTURE_2D);
+    bind_environment(Material{});
     unbind_buffers();
     glDisableClientState(GL_TEXTURE_COORD_ARRAY);
     glDisableClientState(GL_COLOR_ARRAY);

@@ -103,6 +103,9 @@ struct GpuObject {
 
 // Throws for lines and points the reference cannot draw as tessera does (reference_lines.cpp).
 void check_lines_and_points(const Scene& scene);
+// A perfect cube-mapped mirror, which the reference draws with GL_REFLECTION_MAP
+// (reference_environment.cpp): per-pixel shading is then allowed, the lighting not showing.
+bool reflects_in_gl(const Material& m);
 
 // The scene's fog as glFog state, or fog disabled (reference_fog.cpp).
 void set_fog(const Scene& scene);
@@ -189,6 +192,9 @@ struct ReferenceRenderer::Impl {
     // Object k's state (modelview, lighting, material, texture) and its vertex arrays from `from`.
     void bind(const Scene& scene, std::size_t k, VertexSource from);
     void bind_texture(const std::shared_ptr<const Texture>& texture, const Sampler& sampler);
+    // The material's cube map and texgen, or none (reference_environment.cpp).
+    void bind_environment(const Material& m);
+    std::map<const Texture*, GLuint> cube_textures;  // by the first face
     // The scene's rectangles after everything else (reference_stencil.cpp).
     void draw_rects(const Scene& scene);
     const glm::vec4* vertex_colours(const Scene& scene, const Object& obj,

@@ -189,6 +189,9 @@ void ReferenceRenderer::Impl::release() {
     gpu.clear();
     uploaded = nullptr;
     buffers_made = lists_made = false;
+    // Cube maps are the frame's, like its geometry: no later scene finds one at the same address.
+    for (auto& entry : cube_textures) glDeleteTextures(1, &entry.second);
+    cube_textures.clear();
 }
 
 // Whether object k has transparent triangles to draw after the opaque ones. From client arrays
