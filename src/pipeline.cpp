@@ -32,6 +32,7 @@
 #include "passes.h"
 #include "raster/bin.h"
 #include "raster/chunk.h"
+#include "raster/environment_map.h"
 #include "raster/framebuffer.h"
 #include "raster/line_setup.h"
 #include "raster/pixel_lighting.h"
@@ -116,13 +117,16 @@ struct GeometryParams {
     Interpolation interpolation;
 };
 
-// The shading an object gets: its material's, else the scene's. Per-pixel shading needs
-// normals; a mesh without them is Gouraud shaded (lit by the ambient term alone). Under
-// shadowing lights every object with normals is lit per pixel (docs/shadows.md): a shadow's
-// edge crosses triangles, and vertex colours cannot carry it.
+// The shading an object gets: its material's, else the scene's; Phong for a reflective one
+// unless it asks for Fast Phong. Per-pixel shading needs normals; a mesh without them is
+// Gouraud shaded (lit by the ambient term alone) and reflects nothing. Under shadowing lights
+// every object with normals is lit per pixel (docs/shadows.md): a shadow's edge crosses
+// triangles, and vertex colours cannot carry it.
 Shading object_shading(const Material& material, const Mesh& mesh, Shading scene_default,
                        bool shadows) {
     Shading s = material.shading.value_or(scene_default);
+    // A reflection needs the normal and position at each pixel: what Phong interpolates.
+    if (material.environment && s != Shading::FastPhong) s = Shading::Phong;
     if (shadows && !mesh.normals.empty() && (s == Shading::Flat || s == Shading::Gouraud))
         s = Shading::Phong;
     const bool per_pixel = s == Shading::Phong || s == Shading::FastPhong;
@@ -407,6 +411,11 @@ Stats render_frame(const Scene& retained, const RenderOutputs& outputs, FrameMem
     output_target.coverage_object = data_or_null(fb.coverage_object);
     output_target.coverage = data_or_null(fb.coverage);
     if (scene.fog) rp.fog = fog_params(*scene.fog, output_target);
+    const bool reflective =
+        std::any_of(m.materials.begin(), m.materials.end(),
+                    [](const RasterMaterial& r) { return r.environment != nullptr; });
+    const ViewBasis axes = view_basis(scene.camera);
+    const EnvironmentView environment{axes.u, axes.v, axes.n};
     const std::span<const Object> source_objects =
         outputs.any() ? std::span<const Object>(scene.objects) : std::span<const Object>();
 
@@ -449,6 +458,7 @@ Stats render_frame(const Scene& retained, const RenderOutputs& outputs, FrameMem
             rp.shading =
                 ShadingContext{m.materials,         &m.lighting,       m.lit_planes.span(),
                                m.fast_terms.span(), m.specular_tables, rp.fog ? &*rp.fog : nullptr};
+            if (reflective) rp.shading.environment = &environment;
             SetupParams sp;
             sp.cull = opt.cull;
             sp.interpolation = opt.interpolation;

@@ -24,7 +24,7 @@ namespace tessera {
     X(fragments_made) X(fragments_merged)                                                  \
     X(fragments_discarded_early) X(fragments_shaded) X(chunk_splits)                       \
     X(samples_stencil_tested) X(samples_stencil_failed)                                    \
-    X(layers) X(layers_rendered) X(compositor_taps)                                        \
+    X(layers) X(layers_rendered) X(compositor_taps) X(pixels_reflected)                    \
     TESSERA_SHADOW_COUNTERS(X)
 #define TESSERA_SHADOW_COUNTERS(X)                                                         \
     X(shadow_maps) X(shadow_pixels_rasterized) X(shadow_pixels_depth_passed)               \
@@ -101,6 +101,8 @@ std::string format_stats_text(const Stats& s) {
                              100.0 * double(s.texture_block_hits) /
                                  double(s.texture_block_hits + s.texture_blocks_decoded)));
     }
+    if (s.pixels_reflected)
+        line("environment", fmt::format("{} pixels reflected", s.pixels_reflected));
     if (s.pixels_fogged) line("fog", fmt::format("{} pixels fogged", s.pixels_fogged));
     if (s.samples_stencil_tested || s.passes > 1)
         line("stencil test",

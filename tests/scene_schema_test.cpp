@@ -73,6 +73,7 @@ TEST(SceneSchemaTest, KeysMatchTheLoader) {
         {"/$defs/line_stipple", set_of(keys::kLineStipple)},
         {"/$defs/layer", set_of(keys::kLayer)},
         {"/$defs/layer_reuse", set_of(keys::kLayerReuse)},
+        {"/$defs/environment", set_of(keys::kEnvironment)},
     };
     for (const auto& [pointer, key_set] : expected) {
         SCOPED_TRACE(pointer);

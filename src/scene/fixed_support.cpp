@@ -25,6 +25,9 @@ void validate_fixed_support(const Scene& s, const std::string& where) {
         if (s.lights[i].shadow)
             refuse(fmt::format("shadows (lights[{}]; shadows are lit per pixel)", i));
     for (std::size_t i = 0; i < s.materials.size(); ++i)
+        if (s.materials[i].environment)
+            refuse(fmt::format("environment maps (materials[{}]; Phong shading only)", i));
+    for (std::size_t i = 0; i < s.materials.size(); ++i)
         if (s.materials[i].stencil || s.materials[i].line_stipple)
             refuse(fmt::format("the stencil test or line stipple (materials[{}]; no stencil stage)",
                                i));
