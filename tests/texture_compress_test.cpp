@@ -303,7 +303,7 @@ TEST(CompressedTextures, SceneKeyChoosesTheFormat) {
     bad.replace(bad.find("bc7"), 3, "bc9");
     const std::string bad_path = write_temp_file("bad.json", bad);
     const std::string m = error_message([&] { load_scene(bad_path); });
-    EXPECT_NE(m.find("textures[0].format: unknown value 'bc9' (expected rgba8, bc1, bc3 or bc7)"),
+    EXPECT_NE(m.find("textures[0].format: unknown value 'bc9' (expected rgba8, bc1, bc3, bc7 or trec)"),
               std::string::npos)
         << m;
 }

@@ -29,8 +29,14 @@ enum class TextureMode { Off, Replace, Blend, Decal };
 enum class LodRule { Pixel, Primitive };
 // How the texels are stored (docs/textures.md, Compressed textures): rgba8 = 4 bytes a texel;
 // bc1 (DXT1) = 8 bytes a 4x4 block, RGB with 1-bit alpha; bc3 (DXT5) = 16 bytes a block, BC1's
-// colour with interpolated alpha; bc7 = 16 bytes a block, eight modes of RGB(A).
-enum class TextureFormat { RGBA8, BC1, BC3, BC7 };
+// colour with interpolated alpha; bc7 = 16 bytes a block, eight modes of RGB(A); trec = Talisman's
+// JPEG-like codec: 8x8-texel tiles of baseline JPEG (DCT, quantization, Huffman), RGB only, of
+// a size that varies with the picture and the quality.
+enum class TextureFormat { RGBA8, BC1, BC3, BC7, TREC };
+
+// TREC's quality knob: libjpeg's 1..100 (the IJG quantization tables scaled); 75 is libjpeg's
+// default.
+inline constexpr int kMinTrecQuality = 1, kMaxTrecQuality = 100, kDefaultTrecQuality = 75;
 
 std::string_view to_string(TextureFilter);
 std::string_view to_string(TextureWrap);
@@ -71,9 +77,12 @@ class Texture {
 
     // The mip chain of `source` (as it was built, level by level) encoded into blocks of
     // `format` (bc1, bc3 or bc7; rgba8 returns `source` itself): BC1 and BC3 by libsquish's
-    // cluster fit, BC7 by tessera's own encoder (texture_encode.cpp).
+    // cluster fit, BC7 by tessera's own encoder (texture_encode.cpp), TREC by libjpeg at
+    // `trec_quality` (trec_encode.cpp). TREC holds no alpha: a source with a texel of alpha
+    // below 255 in any level throws tessera::Error naming the texture.
     static std::shared_ptr<const Texture> compress(const std::shared_ptr<const Texture>& source,
-                                                   TextureFormat format);
+                                                   TextureFormat format,
+                                                   int trec_quality = kDefaultTrecQuality);
     // A compressed texture from its blocks: levels[l] holds level l's blocks as .dds files store
     // them (rows of blocks from the top of the picture, each block's texels from its top row).
     // Levels missing from the end of the chain are made by decoding the last one given,

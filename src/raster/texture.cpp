@@ -35,10 +35,11 @@ constexpr NameTable<TextureMode, 4> kModeNames{{{TextureMode::Off, "off"},
                                                 {TextureMode::Decal, "decal"}}};
 constexpr NameTable<LodRule, 2> kLodNames{
     {{LodRule::Pixel, "pixel"}, {LodRule::Primitive, "primitive"}}};
-constexpr NameTable<TextureFormat, 4> kFormatNames{{{TextureFormat::RGBA8, "rgba8"},
+constexpr NameTable<TextureFormat, 5> kFormatNames{{{TextureFormat::RGBA8, "rgba8"},
                                                     {TextureFormat::BC1, "bc1"},
                                                     {TextureFormat::BC3, "bc3"},
-                                                    {TextureFormat::BC7, "bc7"}}};
+                                                    {TextureFormat::BC7, "bc7"},
+                                                    {TextureFormat::TREC, "trec"}}};
 
 // ---- sRGB -----------------------------------------------------------------------------------
 

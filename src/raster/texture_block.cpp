@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "raster/bc7_tables.h"
+#include "raster/trec_decode.h"
 
 namespace tessera {
 namespace {
@@ -207,7 +208,8 @@ void decode_block(TextureFormat format, const std::uint8_t* block, std::uint32_t
         case TextureFormat::BC1: decode_bc1(block, texel); return;
         case TextureFormat::BC3: decode_bc3(block, texel); return;
         case TextureFormat::BC7: decode_bc7(block, texel); return;
-        case TextureFormat::RGBA8: break;
+        case TextureFormat::RGBA8:
+        case TextureFormat::TREC: break;  // TREC decodes whole tiles (trec_decode.h)
     }
     for (int i = 0; i < 16; ++i) texel[i] = 0;
 }
@@ -215,6 +217,13 @@ void decode_block(TextureFormat format, const std::uint8_t* block, std::uint32_t
 std::uint32_t compressed_texel(const Texture::Storage& s, int l, int x, int y) {
     int slot = 0;
     const std::size_t b = s.block_index(l, x, y, slot);
+    if (s.format == TextureFormat::TREC) {
+        int sub_x = 0, sub_y = 0;
+        std::uint32_t tile[kTrecTexels];
+        decode_trec_tile(s, trec_tile_of_block(s, b, sub_x, sub_y), tile);
+        return tile[(4 * sub_y + (slot >> kTileShift)) * kTrecTileSide + 4 * sub_x +
+                    (slot & kTileMask)];
+    }
     std::uint32_t texel[16];
     decode_block(s.format, s.blocks.data() + b * static_cast<std::size_t>(s.block_bytes), texel);
     return texel[slot];

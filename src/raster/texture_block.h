@@ -38,16 +38,20 @@ struct DecodedBlockCache {
     std::uint64_t hits = 0, misses = 0;
     std::uint64_t bytes_read = 0;  // block bytes read from texture memory (the misses')
 
+    // Fibonacci hashing: a block and the one below it in the grid (b + tiles_x) fall in
+    // different entries whatever the width, which b mod kEntries would not give.
+    static int entry(std::size_t b) {
+        return static_cast<int>((static_cast<std::uint32_t>(b) * 2654435769u) >> (32 - kShift));
+    }
+
     const TexelTile& get(const Texture::Storage& s, std::size_t b) {
-        // Fibonacci hashing: a block and the one below it in the grid (b + tiles_x) fall in
-        // different entries whatever the width, which b mod kEntries would not give.
-        const auto e =
-            static_cast<int>((static_cast<std::uint32_t>(b) * 2654435769u) >> (32 - kShift));
+        const int e = entry(b);
         if (owner[e] == &s && block[e] == b) {
             ++hits;
             return tile[e];
         }
         ++misses;
+        if (s.format == TextureFormat::TREC) return fill_trec(s, b);
         bytes_read += static_cast<std::uint64_t>(s.block_bytes);
         owner[e] = &s;
         block[e] = b;
@@ -55,6 +59,11 @@ struct DecodedBlockCache {
                      tile[e].texel);
         return tile[e];
     }
+
+    // A TREC miss (trec_decode.cpp): decodes the 8x8 tile holding block b and puts its four
+    // blocks in the cache, as a texture cache fills lines from one decompressed tile; counts
+    // the tile's bytes (its entropy data and its offset) as read. Returns block b's entry.
+    const TexelTile& fill_trec(const Texture::Storage& s, std::size_t b);
 };
 
 }  // namespace tessera

@@ -31,8 +31,20 @@ struct Texture::Storage {
     // the order files store them: top row of blocks first, each block's texels top row first, so
     // that a .dds level is copied as it is (texture_compressed.cpp, docs/textures.md).
     TextureFormat format = TextureFormat::RGBA8;
-    int block_bytes = 0;               // 8 (BC1) or 16 (BC3, BC7); 0 for RGBA8
+    int block_bytes = 0;               // 8 (BC1) or 16 (BC3, BC7); 0 for RGBA8 and TREC
     std::vector<std::uint8_t> blocks;  // compressed formats only
+
+    // TREC (trec_decode.h): each level is a grid of 8x8-texel tiles, 2x2 of the 4x4 blocks, top
+    // row of tiles first. `blocks` holds each tile's entropy-coded JPEG data, one after another;
+    // tile t's bytes are [trec_offset[t], trec_offset[t + 1]). The JPEG tables (DQT, DHT) and
+    // the frame and scan headers (SOI, SOF0, SOS) are the same for every tile: stored once.
+    struct Trec {
+        int quality = 0;                             // libjpeg's 1..100
+        std::vector<std::uint32_t> offset;           // tiles + 1 entries
+        std::vector<std::uint8_t> tables;            // a tables-only JPEG datastream
+        std::vector<std::uint8_t> header;            // SOI, SOF0 (8x8, 3 components, 4:4:4), SOS
+        std::size_t first_tile[kMaxMipLevels] = {};  // each level's first tile in `offset`
+    } trec;
 
     struct Level {
         int width = 0, height = 0;            // texels
@@ -74,7 +86,10 @@ struct Texture::Storage {
                static_cast<std::size_t>(x >> kTileShift);
     }
     // Bytes of texel memory, padding included.
-    std::size_t bytes() const { return tiles.size() * sizeof(TexelTile) + blocks.size(); }
+    std::size_t bytes() const {
+        return tiles.size() * sizeof(TexelTile) + blocks.size() +
+               trec.offset.size() * sizeof(std::uint32_t) + trec.tables.size() + trec.header.size();
+    }
 };
 
 // Level sizes and tile offsets of the chain of a width x height texture (texture.cpp); with

@@ -45,9 +45,9 @@ inline constexpr int kMaxFrames = 24 * 60 * 60 * 24;
 
 // A texture: an image file or a built-in procedural one, and how materials sample it.
 inline constexpr std::array kTexture{
-    "name"sv,     "file"sv,    "procedural"sv, "size"sv,           "filter"sv,
-    "wrap"sv,     "wrap_s"sv,  "wrap_t"sv,     "mode"sv,           "lod"sv,
-    "lod_bias"sv, "min_lod"sv, "max_lod"sv,    "max_anisotropy"sv, "format"sv};
+    "name"sv,    "file"sv,           "procedural"sv, "size"sv,        "filter"sv,   "wrap"sv,
+    "wrap_s"sv,  "wrap_t"sv,         "mode"sv,       "lod"sv,         "lod_bias"sv, "min_lod"sv,
+    "max_lod"sv, "max_anisotropy"sv, "format"sv,     "trec_quality"sv};
 inline constexpr std::array kProceduralTextures{"checker"sv, "stone"sv, "rings"sv};
 inline constexpr std::array kViewport{"width"sv, "height"sv, "background"sv};
 

@@ -298,17 +298,35 @@ class Loader {
             }
             if (const auto f = v.find("format")) {
                 TextureFormat format = TextureFormat::RGBA8;
-                enum_or(v, "format", parse_texture_format, format, "rgba8, bc1, bc3 or bc7");
+                enum_or(v, "format", parse_texture_format, format, "rgba8, bc1, bc3, bc7 or trec");
                 // A .dds file is compressed already: its format is the file's, not a choice.
                 if (entry.texture->format() != TextureFormat::RGBA8 &&
                     entry.texture->format() != format)
                     f->fail(fmt::format("the file holds {} blocks",
                                         to_string(entry.texture->format())));
-                entry.texture = Texture::compress(entry.texture, format);
+                const int quality = read_trec_quality(v, format);
+                try {
+                    entry.texture = Texture::compress(entry.texture, format, quality);
+                } catch (const Error& e) {
+                    f->fail(e.what());
+                }
+            } else if (const auto q = v.find("trec_quality")) {
+                q->fail("applies to \"format\": \"trec\" only");
             }
             read_sampler(v, entry.sampler);
             textures_[name.string()] = std::move(entry);
         }
+    }
+
+    // TREC's quality knob, libjpeg's 1..100; the key belongs to trec alone.
+    static int read_trec_quality(const Value& v, TextureFormat format) {
+        if (format != TextureFormat::TREC) {
+            if (const auto q = v.find("trec_quality"))
+                q->fail("applies to \"format\": \"trec\" only");
+            return kDefaultTrecQuality;
+        }
+        return scene_json::integer_or(v, "trec_quality", kMinTrecQuality, kMaxTrecQuality,
+                                      kDefaultTrecQuality);
     }
 
     void charge_texture(int width, int height, const Value& where) {

@@ -10,6 +10,7 @@
 #include "raster/texture_block.h"
 #include "raster/texture_storage.h"
 #include "scene/bc7_encode.h"
+#include "scene/trec_encode.h"
 #include "tessera/error.h"
 #include "tessera/texture.h"
 
@@ -68,8 +69,9 @@ void encode_level(const Texture& source, int l, Texture::Storage& s) {
 }  // namespace
 
 std::shared_ptr<const Texture> Texture::compress(const std::shared_ptr<const Texture>& source,
-                                                 TextureFormat format) {
+                                                 TextureFormat format, int trec_quality) {
     if (format == TextureFormat::RGBA8 || source->format() == format) return source;
+    if (format == TextureFormat::TREC) return encode_trec(*source, trec_quality);
     std::shared_ptr<Storage> s = compressed_storage(source->width(), source->height(), format);
     for (int l = 0; l < s->levels; ++l) encode_level(*source, l, *s);
     return std::make_shared<const Texture>(source->name(), source->width(), source->height(),
@@ -79,8 +81,8 @@ std::shared_ptr<const Texture> Texture::compress(const std::shared_ptr<const Tex
 std::shared_ptr<const Texture> Texture::from_blocks(
     std::string name, TextureFormat format, int width, int height,
     const std::vector<std::vector<std::uint8_t>>& levels) {
-    if (format == TextureFormat::RGBA8)
-        throw Error(fmt::format("{}: from_blocks needs a compressed format", name));
+    if (format == TextureFormat::RGBA8 || format == TextureFormat::TREC)
+        throw Error(fmt::format("{}: from_blocks needs a block format (bc1, bc3 or bc7)", name));
     if (width < 1 || width > kMaxTextureSize || height < 1 || height > kMaxTextureSize)
         throw Error(fmt::format("{}: texture size {}x{} is out of range (1..{} texels a side)",
                                 name, width, height, kMaxTextureSize));

@@ -1,0 +1,181 @@
+// TREC tile decoding (section 1.2.2, Talisman's texture compression; section 4.7, texture
+// mapping): a tile's entropy-coded JPEG data, read with the texture's tables and headers ->
+// 8x8 RGBA8 texels, and the decoded-block cache's fill from one tile.
+#include "raster/trec_decode.h"
+
+// clang-format off
+#include <cstdio>  // jpeglib.h needs FILE first
+#include <jpeglib.h>
+// clang-format on
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <csetjmp>
+
+#include "raster/texture_block.h"
+#include "tessera/error.h"
+
+namespace tessera {
+namespace {
+
+struct TrecError {
+    jpeg_error_mgr mgr;  // first: libjpeg's pointer to it is a pointer to the whole
+    std::jmp_buf jump;
+    char message[JMSG_LENGTH_MAX];
+};
+
+[[noreturn]] void on_error(j_common_ptr ci) {
+    auto* e = reinterpret_cast<TrecError*>(ci->err);
+    (*ci->err->format_message)(ci, e->message);
+    std::longjmp(e->jump, 1);
+}
+// A warning (corrupt data) is an error too; trace messages are ignored.
+void on_message(j_common_ptr ci, int level) {
+    if (level < 0) on_error(ci);
+}
+
+// A source that hands libjpeg up to three pieces of memory in turn (tables; or headers, the
+// tile's data, EOI), so that a tile is decoded without copying it next to its headers.
+struct Pieces {
+    jpeg_source_mgr mgr;  // first, as above
+    const std::uint8_t* data[3];
+    std::size_t size[3];
+    int count, next;
+};
+
+void init_source(j_decompress_ptr) {}
+void term_source(j_decompress_ptr) {}
+boolean fill_input_buffer(j_decompress_ptr ci) {
+    auto* p = reinterpret_cast<Pieces*>(ci->src);
+    // Past the last piece: an end-of-image marker, as jpeg_mem_src gives a truncated stream.
+    static const JOCTET kEoi[2] = {0xFF, JPEG_EOI};
+    if (p->next < p->count) {
+        p->mgr.next_input_byte = p->data[p->next];
+        p->mgr.bytes_in_buffer = p->size[p->next];
+        ++p->next;
+    } else {
+        p->mgr.next_input_byte = kEoi;
+        p->mgr.bytes_in_buffer = 2;
+    }
+    return TRUE;
+}
+void skip_input_data(j_decompress_ptr ci, long n) {
+    while (n > 0) {
+        if (ci->src->bytes_in_buffer == 0) fill_input_buffer(ci);
+        const auto k = std::min<std::size_t>(static_cast<std::size_t>(n), ci->src->bytes_in_buffer);
+        ci->src->next_input_byte += k;
+        ci->src->bytes_in_buffer -= k;
+        n -= static_cast<long>(k);
+    }
+}
+
+void set_pieces(Pieces& p, int count) {
+    p.count = count;
+    p.next = 0;
+    p.mgr.bytes_in_buffer = 0;
+    p.mgr.next_input_byte = nullptr;
+}
+
+// Plain data across the setjmp: the decompressor, its error and source managers and the output
+// live in the caller.
+bool decode(jpeg_decompress_struct* ci, TrecError* err, Pieces* src, const Texture::Storage* s,
+            std::size_t t, std::uint32_t* texel, bool* created) {
+    if (setjmp(err->jump)) return false;
+    ci->err = jpeg_std_error(&err->mgr);
+    err->mgr.error_exit = on_error;
+    err->mgr.emit_message = on_message;
+    jpeg_create_decompress(ci);
+    *created = true;
+    src->mgr.init_source = init_source;
+    src->mgr.fill_input_buffer = fill_input_buffer;
+    src->mgr.skip_input_data = skip_input_data;
+    src->mgr.resync_to_restart = jpeg_resync_to_restart;
+    src->mgr.term_source = term_source;
+    ci->src = &src->mgr;
+    // The tables, kept by the decompressor for the abbreviated image that follows.
+    src->data[0] = s->trec.tables.data();
+    src->size[0] = s->trec.tables.size();
+    set_pieces(*src, 1);
+    if (jpeg_read_header(ci, FALSE) != JPEG_HEADER_TABLES_ONLY) return false;
+    static const JOCTET kEoi[2] = {0xFF, JPEG_EOI};
+    src->data[0] = s->trec.header.data();
+    src->size[0] = s->trec.header.size();
+    src->data[1] = s->blocks.data() + s->trec.offset[t];
+    src->size[1] = s->trec.offset[t + 1] - s->trec.offset[t];
+    src->data[2] = kEoi;
+    src->size[2] = 2;
+    set_pieces(*src, 3);
+    jpeg_read_header(ci, TRUE);
+    ci->out_color_space = JCS_EXT_RGBA;  // alpha 255; R in the first byte
+    ci->dct_method = JDCT_ISLOW;
+    jpeg_start_decompress(ci);
+    while (ci->output_scanline < ci->output_height) {
+        JSAMPROW row = reinterpret_cast<JSAMPROW>(texel + ci->output_scanline * kTrecTileSide);
+        jpeg_read_scanlines(ci, &row, 1);
+    }
+    jpeg_finish_decompress(ci);
+    return true;
+}
+
+// The level block b of the 4x4 grid lies in.
+int level_of_block(const Texture::Storage& s, std::size_t b) {
+    int l = 0;
+    while (l + 1 < s.levels && s.level[l + 1].first_tile <= b) ++l;
+    return l;
+}
+
+}  // namespace
+
+void decode_trec_tile(const Texture::Storage& s, std::size_t t, std::uint32_t texel[kTrecTexels]) {
+    static_assert(sizeof(std::uint32_t) == 4, "RGBA8 texels are written as 4 bytes each");
+    jpeg_decompress_struct ci{};
+    TrecError err{};
+    Pieces src{};
+    bool created = false;
+    const bool ok = decode(&ci, &err, &src, &s, t, texel, &created);
+    if (created) jpeg_destroy_decompress(&ci);
+    if (!ok) throw Error(fmt::format("TREC tile {}: libjpeg: {}", t, err.message));
+}
+
+std::size_t trec_tile_of_block(const Texture::Storage& s, std::size_t b, int& sub_x, int& sub_y) {
+    const int l = level_of_block(s, b);
+    const Texture::Storage::Level& lv = s.level[l];
+    const std::size_t local = b - lv.first_tile;
+    const std::size_t by = local / static_cast<std::size_t>(lv.tiles_x);
+    const std::size_t bx = local % static_cast<std::size_t>(lv.tiles_x);
+    sub_x = static_cast<int>(bx & 1);
+    sub_y = static_cast<int>(by & 1);
+    return s.trec.first_tile[l] + (by >> 1) * static_cast<std::size_t>(trec_tiles_x(lv)) +
+           (bx >> 1);
+}
+
+const TexelTile& DecodedBlockCache::fill_trec(const Texture::Storage& s, std::size_t b) {
+    int sub_x = 0, sub_y = 0;
+    const std::size_t t = trec_tile_of_block(s, b, sub_x, sub_y);
+    std::uint32_t texel[kTrecTexels];
+    decode_trec_tile(s, t, texel);
+    bytes_read += s.trec.offset[t + 1] - s.trec.offset[t] + sizeof(std::uint32_t);
+    // The tile's blocks that exist in the grid, block b last so that a sibling sharing its entry
+    // cannot evict it.
+    const Texture::Storage::Level& lv = s.level[level_of_block(s, b)];
+    const std::size_t rows = static_cast<std::size_t>((lv.height + kTileMask) >> kTileShift);
+    const std::size_t local = b - lv.first_tile;
+    const std::size_t by0 = local / static_cast<std::size_t>(lv.tiles_x) - sub_y;
+    const std::size_t bx0 = local % static_cast<std::size_t>(lv.tiles_x) - sub_x;
+    for (int k = 3; k >= 0; --k) {
+        const int sx = (k & 1) ^ sub_x, sy = (k >> 1) ^ sub_y;  // k = 0: block b
+        const std::size_t bx = bx0 + sx, by = by0 + sy;
+        if (bx >= static_cast<std::size_t>(lv.tiles_x) || by >= rows) continue;
+        const std::size_t nb = lv.first_tile + by * lv.tiles_x + bx;
+        const int e = entry(nb);
+        owner[e] = &s;
+        block[e] = nb;
+        for (int i = 0; i < 16; ++i)
+            tile[e].texel[i] =
+                texel[(4 * sy + (i >> kTileShift)) * kTrecTileSide + 4 * sx + (i & kTileMask)];
+    }
+    return tile[entry(b)];
+}
+
+}  // namespace tessera
