@@ -289,7 +289,8 @@ FrameBuffer render(Scene s, int chunk, int threads) {
 // Through the pipeline, every pixel is a convex combination (trilinear weights, coverage) of
 // texels at the same places in both textures, so it differs from the rgba8 frame's by at most
 // the codec's largest texel error over the levels (measured here from the texels), plus 1 for
-// rounding; the frame is the same for every chunk size and thread count.
+// rounding; it is bit for bit the frame of an rgba8 texture holding the decoded texels; and it is
+// the same for every chunk size and thread count.
 TEST(Trec, RenderIsWithinTheCodecErrorOfTheUncompressedRender) {
     const std::string dir = make_temp_dir();
     const Scene plain =
@@ -322,6 +323,19 @@ TEST(Trec, RenderIsWithinTheCodecErrorOfTheUncompressedRender) {
     EXPECT_GT(textured, a.rgba.size() / 16);  // a quarter of the pixels at least
     EXPECT_GT(worst, 0);                      // the codec is lossy: the frames do differ
     EXPECT_LE(worst, codec_error + 1);
+    // Sampled through the decoded-block cache, the TREC texture is filtered exactly as an
+    // uncompressed texture holding its decoded texels at every level would be.
+    auto storage = allocate_storage(t.width(), t.height());
+    for (int l = 0; l < t.levels(); ++l) {
+        const std::vector<std::uint32_t> d = decoded_level(t, l);
+        for (int y = 0; y < t.level_height(l); ++y)
+            for (int x = 0; x < t.level_width(l); ++x)
+                storage->at(l, x, y) = d[std::size_t(y) * t.level_width(l) + x];
+    }
+    Scene as_rgba8 = plain;
+    as_rgba8.materials.back().texture =
+        std::make_shared<const Texture>("decoded", t.width(), t.height(), std::move(storage));
+    EXPECT_EQ(render(as_rgba8, 32, 1).rgba, b.rgba);
     for (int chunk : {8, 16, 64})
         for (int threads : {1, 2, 7})
             ASSERT_EQ(render(trec, chunk, threads).rgba, b.rgba)
