@@ -303,8 +303,9 @@ TEST(CompressedTextures, SceneKeyChoosesTheFormat) {
     bad.replace(bad.find("bc7"), 3, "bc9");
     const std::string bad_path = write_temp_file("bad.json", bad);
     const std::string m = error_message([&] { load_scene(bad_path); });
-    EXPECT_NE(m.find("textures[0].format: unknown value 'bc9' (expected rgba8, bc1, bc3, bc7 or trec)"),
-              std::string::npos)
+    EXPECT_NE(
+        m.find("textures[0].format: unknown value 'bc9' (expected rgba8, bc1, bc3, bc7 or trec)"),
+        std::string::npos)
         << m;
 }
 
