@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <csetjmp>
+#include <cstdint>
 #include <cstring>
 #include <vector>
 
@@ -184,6 +185,9 @@ std::shared_ptr<const Texture> encode_trec(const Texture& source, int quality) {
                                      stream.begin() + start))
                     throw fail("libjpeg wrote tiles with different headers");
                 s->blocks.insert(s->blocks.end(), stream.begin() + start, stream.end() - 2);
+                // Offsets are 32-bit: 4 GiB of scan data, far past what the largest texture
+                // (16384^2, about 5.6 million tiles of some 10-300 bytes) needs.
+                if (s->blocks.size() > UINT32_MAX) throw fail("more than 4 GiB of tiles");
                 s->trec.offset.push_back(static_cast<std::uint32_t>(s->blocks.size()));
             }
     }
