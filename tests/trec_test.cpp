@@ -262,6 +262,30 @@ TEST(Trec, DecodedBlockCacheReadsATileOnce) {
     EXPECT_EQ(c.blocks.bytes_read, s.trec.offset[2] + 8u);
 }
 
+// One chunk's cache keeps one decompressor and the tables of the texture it last decoded: two
+// textures of different qualities (different tables) sampled in turn through one cache give
+// each its own decoded texels, as Texture::texel (a decompressor of its own) decodes them.
+TEST(Trec, OneCacheDecodesTexturesOfDifferentTablesInTurn) {
+    const auto src = photo(64, 64);
+    const auto a = Texture::compress(src, TextureFormat::TREC, 20);
+    const auto b = Texture::compress(src, TextureFormat::TREC, 90);
+    Sampler sm;
+    sm.filter = TextureFilter::Nearest;
+    SampleCounters c;
+    int wrong = 0;
+    for (int k = 0; k < 64; ++k) {
+        const int x = (k * 8) % 64, y = (k / 8) * 8;  // a new tile each time, so every read misses
+        const float u = (float(x) + 0.5f) / 64.0f, v = (float(y) + 0.5f) / 64.0f;
+        for (const Texture* t : {a.get(), b.get()}) {
+            const glm::vec4 got = sample(*t, sm, u, v, 0.0f, c);
+            for (int ch = 0; ch < 3; ++ch)
+                wrong += std::lround(got[ch] * 255) != long(channel(t->texel(0, x, y), ch));
+        }
+    }
+    EXPECT_EQ(c.blocks.misses, 128u);
+    EXPECT_EQ(wrong, 0);
+}
+
 // A plane receding from the camera, the whole photograph on it twice over, trilinear.
 std::string receding_scene(const std::string& format) {
     return R"({"viewport": {"width": 120, "height": 80},

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 
 #include "raster/texture_storage.h"
 
@@ -23,6 +24,10 @@ void decode_block(TextureFormat format, const std::uint8_t* block, std::uint32_t
 // Texel (x, y) of level l of a compressed texture, decoding its block (for Texture::texel).
 std::uint32_t compressed_texel(const Texture::Storage& s, int l, int x, int y);
 
+// A libjpeg decompressor for TREC tiles (trec_decode.cpp), made at a cache's first TREC miss.
+struct TrecDecoder;
+void destroy_trec_decoder(TrecDecoder*);
+
 // The decoded-block cache of one chunk's texture mapping: direct-mapped, kEntries blocks of
 // 64 bytes (8 KiB, in L1 beside the chunk's buffers), keyed by the texture's storage and the
 // block's index. A 32x32 chunk sampling a texture at one texel a pixel touches about 81 blocks
@@ -37,6 +42,8 @@ struct DecodedBlockCache {
     TexelTile tile[kEntries];
     std::uint64_t hits = 0, misses = 0;
     std::uint64_t bytes_read = 0;  // block bytes read from texture memory (the misses')
+    // TREC's decompressor, kept from the chunk's first TREC miss to its end.
+    std::unique_ptr<TrecDecoder, void (*)(TrecDecoder*)> trec{nullptr, &destroy_trec_decoder};
 
     // Fibonacci hashing: a block and the one below it in the grid (b + tiles_x) fall in
     // different entries whatever the width, which b mod kEntries would not give.

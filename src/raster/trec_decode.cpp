@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <csetjmp>
+#include <memory>
 
 #include "raster/texture_block.h"
 #include "tessera/error.h"
@@ -77,27 +78,53 @@ void set_pieces(Pieces& p, int count) {
     p.mgr.next_input_byte = nullptr;
 }
 
-// Plain data across the setjmp: the decompressor, its error and source managers and the output
-// live in the caller.
-bool decode(jpeg_decompress_struct* ci, TrecError* err, Pieces* src, const Texture::Storage* s,
-            std::size_t t, std::uint32_t* texel, bool* created) {
-    if (setjmp(err->jump)) return false;
-    ci->err = jpeg_std_error(&err->mgr);
-    err->mgr.error_exit = on_error;
-    err->mgr.emit_message = on_message;
-    jpeg_create_decompress(ci);
-    *created = true;
-    src->mgr.init_source = init_source;
-    src->mgr.fill_input_buffer = fill_input_buffer;
-    src->mgr.skip_input_data = skip_input_data;
-    src->mgr.resync_to_restart = jpeg_resync_to_restart;
-    src->mgr.term_source = term_source;
-    ci->src = &src->mgr;
-    // The tables, kept by the decompressor for the abbreviated image that follows.
-    src->data[0] = s->trec.tables.data();
-    src->size[0] = s->trec.tables.size();
-    set_pieces(*src, 1);
-    if (jpeg_read_header(ci, FALSE) != JPEG_HEADER_TABLES_ONLY) return false;
+}  // namespace
+
+// A libjpeg decompressor with its error and source managers, and the texture whose tables it
+// holds; libjpeg keeps tables from one datastream to the next, so a chunk's decoder reads a
+// texture's tables once, not once a tile.
+struct TrecDecoder {
+    jpeg_decompress_struct ci{};
+    TrecError err{};
+    Pieces src{};
+    bool created = false;
+    const Texture::Storage* tables_of = nullptr;
+};
+
+void destroy_trec_decoder(TrecDecoder* d) {
+    if (d && d->created) jpeg_destroy_decompress(&d->ci);
+    delete d;
+}
+
+namespace {
+
+// Plain data across the setjmp: the decoder and the output live in the caller.
+bool decode(TrecDecoder* d, const Texture::Storage* s, std::size_t t, std::uint32_t* texel) {
+    jpeg_decompress_struct* ci = &d->ci;
+    Pieces* src = &d->src;
+    if (setjmp(d->err.jump)) return false;
+    if (!d->created) {
+        ci->err = jpeg_std_error(&d->err.mgr);
+        d->err.mgr.error_exit = on_error;
+        d->err.mgr.emit_message = on_message;
+        jpeg_create_decompress(ci);
+        d->created = true;
+        src->mgr.init_source = init_source;
+        src->mgr.fill_input_buffer = fill_input_buffer;
+        src->mgr.skip_input_data = skip_input_data;
+        src->mgr.resync_to_restart = jpeg_resync_to_restart;
+        src->mgr.term_source = term_source;
+        ci->src = &src->mgr;
+    }
+    if (d->tables_of != s) {
+        // The tables, kept by the decompressor for the abbreviated images that follow.
+        d->tables_of = nullptr;
+        src->data[0] = s->trec.tables.data();
+        src->size[0] = s->trec.tables.size();
+        set_pieces(*src, 1);
+        if (jpeg_read_header(ci, FALSE) != JPEG_HEADER_TABLES_ONLY) return false;
+        d->tables_of = s;
+    }
     static const JOCTET kEoi[2] = {0xFF, JPEG_EOI};
     src->data[0] = s->trec.header.data();
     src->size[0] = s->trec.header.size();
@@ -127,15 +154,20 @@ int level_of_block(const Texture::Storage& s, std::size_t b) {
 
 }  // namespace
 
-void decode_trec_tile(const Texture::Storage& s, std::size_t t, std::uint32_t texel[kTrecTexels]) {
+void decode_trec_tile(TrecDecoder& d, const Texture::Storage& s, std::size_t t,
+                      std::uint32_t texel[kTrecTexels]) {
     static_assert(sizeof(std::uint32_t) == 4, "RGBA8 texels are written as 4 bytes each");
-    jpeg_decompress_struct ci{};
-    TrecError err{};
-    Pieces src{};
-    bool created = false;
-    const bool ok = decode(&ci, &err, &src, &s, t, texel, &created);
-    if (created) jpeg_destroy_decompress(&ci);
-    if (!ok) throw Error(fmt::format("TREC tile {}: libjpeg: {}", t, err.message));
+    if (decode(&d, &s, t, texel)) return;
+    // After an error libjpeg's state is undefined until it is reset: start from no tables.
+    if (d.created) jpeg_abort_decompress(&d.ci);
+    d.tables_of = nullptr;
+    throw Error(fmt::format("TREC tile {}: libjpeg: {}", t, d.err.message));
+}
+
+void decode_trec_tile(const Texture::Storage& s, std::size_t t, std::uint32_t texel[kTrecTexels]) {
+    const std::unique_ptr<TrecDecoder, void (*)(TrecDecoder*)> d(new TrecDecoder,
+                                                                 &destroy_trec_decoder);
+    decode_trec_tile(*d, s, t, texel);
 }
 
 std::size_t trec_tile_of_block(const Texture::Storage& s, std::size_t b, int& sub_x, int& sub_y) {
@@ -154,7 +186,8 @@ const TexelTile& DecodedBlockCache::fill_trec(const Texture::Storage& s, std::si
     int sub_x = 0, sub_y = 0;
     const std::size_t t = trec_tile_of_block(s, b, sub_x, sub_y);
     std::uint32_t texel[kTrecTexels];
-    decode_trec_tile(s, t, texel);
+    if (!trec) trec.reset(new TrecDecoder);
+    decode_trec_tile(*trec, s, t, texel);
     bytes_read += s.trec.offset[t + 1] - s.trec.offset[t] + sizeof(std::uint32_t);
     // The tile's blocks that exist in the grid, block b last so that a sibling sharing its entry
     // cannot evict it.

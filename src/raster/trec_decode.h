@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "raster/texture_block.h"
 #include "raster/texture_storage.h"
 
 namespace tessera {
@@ -27,6 +28,10 @@ inline int trec_tiles_y(const Texture::Storage::Level& lv) {
 // the texture's tables, then the tile's headers and data as one abbreviated datastream.
 // Throws tessera::Error if libjpeg refuses the data (never for data trec_encode wrote).
 void decode_trec_tile(const Texture::Storage& s, std::size_t t, std::uint32_t texel[kTrecTexels]);
+// The same with a decoder kept by the caller (the decoded-block cache's, one per chunk), which
+// reads a texture's tables once instead of once a tile.
+void decode_trec_tile(TrecDecoder& d, const Texture::Storage& s, std::size_t t,
+                      std::uint32_t texel[kTrecTexels]);
 
 // The tile holding block b (an index of the 4x4 block grid, as Storage::block_index gives it)
 // and the block's place in the tile: column and row of 4x4 blocks (0 or 1), row 0 at the top.
