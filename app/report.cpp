@@ -274,10 +274,10 @@ int report_or_throw(const ReportArgs& a) {
     for (const ChunkFigures& c : st.chunk_figures)
         j["chunks"].push_back({c.entries, c.box_pixels, c.rasterized, c.shaded, c.fragments,
                                c.distinct_lines, c.cache_hits, c.cache_misses, c.shared_cache_hits,
-                               c.shared_cache_misses, c.ms});
+                               c.shared_cache_misses, c.ms, c.texture_bytes});
     j["chunk_fields"] = {"entries",           "box_pixels",          "rasterized", "shaded",
                          "fragments",         "distinct_lines",      "cache_hits", "cache_misses",
-                         "shared_cache_hits", "shared_cache_misses", "ms"};
+                         "shared_cache_hits", "shared_cache_misses", "ms",         "texture_bytes"};
     if (a.sweep) j["sweep"] = sweep(s);
     write_text(dir / "report.json", j.dump(1) + "\n");
     write_text(dir / "index.html", report_html(j, dir.string(), maps));

@@ -286,6 +286,40 @@ TEST(Trec, OneCacheDecodesTexturesOfDifferentTablesInTurn) {
     EXPECT_EQ(wrong, 0);
 }
 
+// With the instrumented model on, each chunk's figures carry the texture bytes its texture
+// mapping read (for TREC its tiles'); over the chunks they are the frame's.
+TEST(Trec, ChunkFiguresCountEachChunksTileBytes) {
+    Scene s;
+    s.width = 96;
+    s.height = 64;
+    s.camera.projection = Projection::Parallel;
+    s.camera.prp = {0, 0, 1};
+    s.camera.front = 1;
+    s.camera.back = -1;
+    Light amb;
+    amb.type = LightType::Ambient;
+    amb.colour = {1, 1, 1};
+    s.lights = {amb};
+    s.materials[0].texture = Texture::compress(photo(64, 64), TextureFormat::TREC, 60);
+    s.materials[0].sampler.filter = TextureFilter::Nearest;
+    s.objects.push_back(
+        {"quad", std::make_shared<const Mesh>(make_plane(1, 1)), glm::mat4(1.0f), 0});
+    s.options.counters = true;
+    Renderer r;
+    FrameBuffer fb;
+    const Stats& st = r.render(s, fb);
+    ASSERT_EQ(st.chunk_figures.size(), 6u);  // 3 x 2 chunks of 32
+    std::uint64_t sum = 0;
+    int reading = 0;
+    for (const ChunkFigures& c : st.chunk_figures) {
+        sum += c.texture_bytes;
+        reading += c.texture_bytes > 0;
+    }
+    EXPECT_GT(st.texture_blocks_decoded, 0u);
+    EXPECT_EQ(sum, st.texture_bytes_read);
+    EXPECT_EQ(reading, 6);
+}
+
 // A plane receding from the camera, the whole photograph on it twice over, trilinear.
 std::string receding_scene(const std::string& format) {
     return R"({"viewport": {"width": 120, "height": 80},

@@ -116,6 +116,10 @@ struct ChunkFigures {
     // The same reads through one cache that persists from chunk to chunk in chunk order (row by
     // row), instead of one cold at each chunk: its hits and misses during this chunk.
     std::uint64_t shared_cache_hits = 0, shared_cache_misses = 0;
+    // Texture memory the chunk's texture mapping read (Stats::texture_bytes_read of the chunk):
+    // 4 bytes a texel of an RGBA8 texture, a compressed texture's block (BC) or tile (TREC) bytes
+    // at each miss of its decoded-block cache.
+    std::uint64_t texture_bytes = 0;
     double ms = 0;  // wall time on its worker
 };
 

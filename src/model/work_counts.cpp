@@ -93,6 +93,7 @@ void record_chunk_figures(const Stats& c, double ms, ChunkFigures& out) {
     out.shaded = c.pixels_shaded;
     out.fragments = c.fragments_made;
     out.peak_fragments = c.peak_fragments_per_chunk;
+    out.texture_bytes = c.texture_bytes_read;
     out.ms = ms;
 }
 
