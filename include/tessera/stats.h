@@ -81,10 +81,12 @@ struct Stats {
     std::uint64_t texels_fetched = 0;        // texel reads by every filter probe
     std::uint64_t pixels_fogged = 0;         // visible pixels and fragments blended with fog
     // Bytes read from texture memory: 4 a texel fetched from an RGBA8 texture (read in place, no
-    // cache); for a compressed texture the block bytes (8 or 16) of each decoded-block cache miss.
+    // cache); for a compressed texture the block bytes (8 or 16) of each decoded-block cache miss,
+    // for TREC the missed tile's scan data and its 4-byte offset.
     std::uint64_t texture_bytes_read = 0;
-    std::uint64_t texture_blocks_decoded = 0;  // compressed: cache misses, each one block decoded
-    std::uint64_t texture_block_hits = 0;      // compressed: block lookups the cache answered
+    // Compressed: cache misses, each one block decoded (BC) or one 8x8 tile (TREC).
+    std::uint64_t texture_blocks_decoded = 0;
+    std::uint64_t texture_block_hits = 0;  // compressed: block lookups the cache answered
     std::uint64_t mip_level_reads[kMaxMipLevels] = {};  // texel reads per mip level (histogram)
     // anti-aliasing and transparency (fragments, section 4.2; resolve, section 4.8)
     std::uint64_t fragments_made = 0;
