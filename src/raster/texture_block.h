@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 
 #include "raster/texture_storage.h"
 
@@ -23,6 +24,10 @@ void decode_block(TextureFormat format, const std::uint8_t* block, std::uint32_t
 // Texel (x, y) of level l of a compressed texture, decoding its block (for Texture::texel).
 std::uint32_t compressed_texel(const Texture::Storage& s, int l, int x, int y);
 
+// A libjpeg decompressor for TREC tiles (trec_decode.cpp), made at a cache's first TREC miss.
+struct TrecDecoder;
+void destroy_trec_decoder(TrecDecoder*);
+
 // The decoded-block cache of one chunk's texture mapping: direct-mapped, kEntries blocks of
 // 64 bytes (8 KiB, in L1 beside the chunk's buffers), keyed by the texture's storage and the
 // block's index. A 32x32 chunk sampling a texture at one texel a pixel touches about 81 blocks
@@ -37,17 +42,23 @@ struct DecodedBlockCache {
     TexelTile tile[kEntries];
     std::uint64_t hits = 0, misses = 0;
     std::uint64_t bytes_read = 0;  // block bytes read from texture memory (the misses')
+    // TREC's decompressor, kept from the chunk's first TREC miss to its end.
+    std::unique_ptr<TrecDecoder, void (*)(TrecDecoder*)> trec{nullptr, &destroy_trec_decoder};
+
+    // Fibonacci hashing: a block and the one below it in the grid (b + tiles_x) fall in
+    // different entries whatever the width, which b mod kEntries would not give.
+    static int entry(std::size_t b) {
+        return static_cast<int>((static_cast<std::uint32_t>(b) * 2654435769u) >> (32 - kShift));
+    }
 
     const TexelTile& get(const Texture::Storage& s, std::size_t b) {
-        // Fibonacci hashing: a block and the one below it in the grid (b + tiles_x) fall in
-        // different entries whatever the width, which b mod kEntries would not give.
-        const auto e =
-            static_cast<int>((static_cast<std::uint32_t>(b) * 2654435769u) >> (32 - kShift));
+        const int e = entry(b);
         if (owner[e] == &s && block[e] == b) {
             ++hits;
             return tile[e];
         }
         ++misses;
+        if (s.format == TextureFormat::TREC) return fill_trec(s, b);
         bytes_read += static_cast<std::uint64_t>(s.block_bytes);
         owner[e] = &s;
         block[e] = b;
@@ -55,6 +66,11 @@ struct DecodedBlockCache {
                      tile[e].texel);
         return tile[e];
     }
+
+    // A TREC miss (trec_decode.cpp): decodes the 8x8 tile holding block b and puts its four
+    // blocks in the cache, as a texture cache fills lines from one decompressed tile; counts
+    // the tile's bytes (its entropy data and its offset) as read. Returns block b's entry.
+    const TexelTile& fill_trec(const Texture::Storage& s, std::size_t b);
 };
 
 }  // namespace tessera
