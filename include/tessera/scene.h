@@ -114,7 +114,7 @@ struct Light {
     float spot_exponent = 0.0f;
     // Point, spot and directional lights: a depth map from the light shadows what it lights
     // (docs/shadows.md); none: no shadows.
-    std::optional<LightShadow> shadow;
+    std::optional<LightShadow> shadow{};
 };
 
 enum class Projection { Perspective, Parallel };
