@@ -65,6 +65,14 @@ void validate_layers(const Scene& scene, const RenderOutputs& outputs, const std
     if (outputs.any()) fail("only the colour output is composited (no depth, ids or normals)");
     if (!scene.passes.empty() || !scene.rects.empty())
         fail("cannot be combined with passes or rects");
+    // A layer is its own frame of its own objects: with more than one, a layer's shadow maps
+    // would hold no other layer's casters.
+    for (std::size_t i = 0; i < scene.lights.size() && scene.layers.size() > 1; ++i)
+        if (scene.lights[i].shadow)
+            fail(
+                fmt::format("cannot be combined with shadows (lights[{}].shadow: a layer's maps "
+                            "would see only its own objects)",
+                            i));
     if (scene.options.arithmetic == Arithmetic::Fixed) fail("need arithmetic float");
     if (scene.options.organisation != Organisation::Tessera) fail("need organisation tessera");
     for (std::size_t i = 0; i < scene.objects.size(); ++i)

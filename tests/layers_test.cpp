@@ -570,6 +570,16 @@ TEST(LayerReuse, SceneKeysAreCheckedAndNameTheKey) {
     EXPECT_NE(load(R"([{"name": "a"}])", "", R"(, "options": {"arithmetic": "fixed"})")
                   .find("q.json: layers: need options.arithmetic float"),
               std::string::npos);
+    Scene shadowed =
+        parse_scene(quads_scene(R"([{"name": "a"}, {"name": "b"}])", "", "", 1.0), "q.json", ".");
+    Light sun;
+    sun.type = LightType::Directional;
+    sun.shadow = LightShadow{};
+    shadowed.lights.push_back(sun);
+    EXPECT_NE(error_message([&] {
+                  render(shadowed);
+              }).find("layers: cannot be combined with shadows (lights[1].shadow"),
+              std::string::npos);
     const std::string msg = load(R"([{"name": "a", "colour": 1}])", "");
     EXPECT_NE(msg.find("q.json"), std::string::npos) << msg;
 }
