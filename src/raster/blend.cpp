@@ -36,11 +36,17 @@ inline void insert_by_depth(const FragmentPool& pool, std::uint32_t f, float z, 
 
 // The opacity of fragments of accumulated opacity `a` over what lies below them: exactly 1 over
 // an opaque surface (its interpolated alpha may sit a rounding below 1) or an opaque background;
-// over a layer's transparent background (alpha 0, docs/layers.md) the fragments' own.
-float under(float a, float below) { return below == 0.0f ? a : 1.0f; }
+// over a layer's transparent background (alpha 0, docs/layers.md) the fragments' own. Only a
+// frame with a transparent background (kLayer) can have the latter: the others' composites are
+// opaque without a test per sample.
+template <bool kLayer>
+float under(float a, float below) {
+    return kLayer && below == 0.0f ? a : 1.0f;
+}
 
 // composite_pixel with one sample, at the pixel centre: every fragment covers it, at the depth it
 // was made with, so no primitive (a scattered read per fragment) is fetched to evaluate it again.
+template <bool kLayer>
 glm::vec4 composite_centre(const FragmentPool& pool, const std::uint32_t* frag, int nf,
                            const glm::vec4& opaque) {
     float depth[kMaxFragmentsPerPixel];
@@ -55,11 +61,12 @@ glm::vec4 composite_centre(const FragmentPool& pool, const std::uint32_t* frag, 
         a += (1.0f - a) * fragment.a;
     }
     c += (1.0f - a) * glm::vec3(opaque);
-    return glm::clamp(glm::vec4(c, under(a, opaque.a)), 0.0f, 1.0f);
+    return glm::clamp(glm::vec4(c, under<kLayer>(a, opaque.a)), 0.0f, 1.0f);
 }
 
 // One pixel's samples: its fragments (at most kMaxFragmentsPerPixel, `frag`) in depth order at
 // each sample, composited front to back over the opaque colour there.
+template <bool kLayer>
 glm::vec4 composite_pixel(const FragmentPool& pool, const std::uint32_t* frag, int nf,
                           const SamplePattern& pattern, const Primitive* primitives, int px, int py,
                           const glm::vec4* opaque, int n) {
@@ -93,7 +100,7 @@ glm::vec4 composite_pixel(const FragmentPool& pool, const std::uint32_t* frag, i
             }
         }
         c += (1.0f - a) * glm::vec3(opaque[s]);
-        const float alpha = under(a, opaque[s].a);
+        const float alpha = under<kLayer>(a, opaque[s].a);
         if (s == 0) first = c, first_alpha = alpha;
         uniform = uniform && c == first && alpha == first_alpha;
         sum += glm::vec4(c, alpha);
@@ -130,6 +137,7 @@ void classify_pixels(const DepthChunk& dc, const ChunkRect& region, std::uint32_
 namespace {
 
 // composite with one sample a pixel: never a mixed pixel.
+template <bool kLayer>
 void composite_one_sample(const DepthChunk& dc, const ChunkRect& region, const FragmentPool& pool,
                           const std::uint32_t* surface, const glm::vec4* colour,
                           const glm::vec4& background, glm::vec4* out) {
@@ -145,19 +153,18 @@ void composite_one_sample(const DepthChunk& dc, const ChunkRect& region, const F
                         ? background
                         : glm::clamp(glm::vec4(glm::vec3(colour[pixel]), 1.0f), 0.0f, 1.0f);
             else
-                out[pixel] = composite_centre(pool, pool.of_pixel(pixel), nf, colour[pixel]);
+                out[pixel] =
+                    composite_centre<kLayer>(pool, pool.of_pixel(pixel), nf, colour[pixel]);
         }
     }
 }
 
-}  // namespace
-
-void composite(const DepthChunk& dc, const ChunkRect& region, const FragmentPool& pool,
-               const SamplePattern& pattern, const Primitive* primitives,
-               const std::uint32_t* surface, const glm::vec4* colour,
-               const glm::vec4* sample_colour, const glm::vec4& background, glm::vec4* out) {
-    if (dc.samples == 1)
-        return composite_one_sample(dc, region, pool, surface, colour, background, out);
+template <bool kLayer>
+void composite_samples(const DepthChunk& dc, const ChunkRect& region, const FragmentPool& pool,
+                       const SamplePattern& pattern, const Primitive* primitives,
+                       const std::uint32_t* surface, const glm::vec4* colour,
+                       const glm::vec4* sample_colour, const glm::vec4& background,
+                       glm::vec4* out) {
     const ChunkRect& r = dc.rect;
     const int n = dc.samples;
     const int xa = region.x0 - r.x0, xb = xa + region.w;
@@ -178,10 +185,30 @@ void composite(const DepthChunk& dc, const ChunkRect& region, const FragmentPool
                 std::copy_n(sample_colour + pixel * n, n, opaque);
             else
                 std::fill_n(opaque, n, colour[pixel]);
-            out[pixel] = composite_pixel(pool, nf ? pool.of_pixel(pixel) : nullptr, nf, pattern,
-                                         primitives, r.x0 + x, r.y0 + y, opaque, n);
+            out[pixel] =
+                composite_pixel<kLayer>(pool, nf ? pool.of_pixel(pixel) : nullptr, nf, pattern,
+                                        primitives, r.x0 + x, r.y0 + y, opaque, n);
         }
     }
+}
+
+}  // namespace
+
+void composite(const DepthChunk& dc, const ChunkRect& region, const FragmentPool& pool,
+               const SamplePattern& pattern, const Primitive* primitives,
+               const std::uint32_t* surface, const glm::vec4* colour,
+               const glm::vec4* sample_colour, const glm::vec4& background, glm::vec4* out) {
+    const bool layer = background.a == 0.0f;
+    if (dc.samples == 1) {
+        if (layer)
+            return composite_one_sample<true>(dc, region, pool, surface, colour, background, out);
+        return composite_one_sample<false>(dc, region, pool, surface, colour, background, out);
+    }
+    if (layer)
+        return composite_samples<true>(dc, region, pool, pattern, primitives, surface, colour,
+                                       sample_colour, background, out);
+    composite_samples<false>(dc, region, pool, pattern, primitives, surface, colour, sample_colour,
+                             background, out);
 }
 
 }  // namespace tessera
