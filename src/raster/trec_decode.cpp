@@ -14,27 +14,12 @@
 #include <csetjmp>
 #include <memory>
 
+#include "core/jpeg_error.h"
 #include "raster/texture_block.h"
 #include "tessera/error.h"
 
 namespace tessera {
 namespace {
-
-struct TrecError {
-    jpeg_error_mgr mgr;  // first: libjpeg's pointer to it is a pointer to the whole
-    std::jmp_buf jump;
-    char message[JMSG_LENGTH_MAX];
-};
-
-[[noreturn]] void on_error(j_common_ptr ci) {
-    auto* e = reinterpret_cast<TrecError*>(ci->err);
-    (*ci->err->format_message)(ci, e->message);
-    std::longjmp(e->jump, 1);
-}
-// A warning (corrupt data) is an error too; trace messages are ignored.
-void on_message(j_common_ptr ci, int level) {
-    if (level < 0) on_error(ci);
-}
 
 // A source that hands libjpeg up to three pieces of memory in turn (tables; or headers, the
 // tile's data, EOI), so that a tile is decoded without copying it next to its headers.
@@ -85,7 +70,7 @@ void set_pieces(Pieces& p, int count) {
 // texture's tables once, not once a tile.
 struct TrecDecoder {
     jpeg_decompress_struct ci{};
-    TrecError err{};
+    JpegError err{};
     Pieces src{};
     bool created = false;
     const Texture::Storage* tables_of = nullptr;
@@ -104,9 +89,7 @@ bool decode(TrecDecoder* d, const Texture::Storage* s, std::size_t t, std::uint3
     Pieces* src = &d->src;
     if (setjmp(d->err.jump)) return false;
     if (!d->created) {
-        ci->err = jpeg_std_error(&d->err.mgr);
-        d->err.mgr.error_exit = on_error;
-        d->err.mgr.emit_message = on_message;
+        ci->err = jpeg_errors_to(d->err, true);
         jpeg_create_decompress(ci);
         d->created = true;
         src->mgr.init_source = init_source;

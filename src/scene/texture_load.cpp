@@ -16,6 +16,7 @@
 #include <jpeglib.h>
 #include <png.h>
 
+#include "core/jpeg_error.h"
 #include "scene/dds_load.h"
 #include "scene/ktx2_load.h"
 #include "scene/memory_budget.h"
@@ -176,27 +177,7 @@ std::shared_ptr<const Texture> load_png(const std::string& path, std::FILE* f,
 
 // ---- JPEG -----------------------------------------------------------------------------------
 
-// libjpeg's error manager, extended with where to jump and the message. Plain data.
-struct JpegError {
-    jpeg_error_mgr mgr;  // first: libjpeg's pointer to it is a pointer to the whole
-    std::jmp_buf jump;
-    char message[kMessageSize];
-};
-static_assert(JMSG_LENGTH_MAX <= kMessageSize);
-
-[[noreturn]] void jpeg_on_error(j_common_ptr cinfo) {
-    auto* e = reinterpret_cast<JpegError*>(cinfo->err);
-    (*cinfo->err->format_message)(cinfo, e->message);
-    std::longjmp(e->jump, 1);
-}
-
-// libjpeg reports corrupt entropy data and premature ends as warnings and carries on with grey;
-// a texture that is partly grey is wrong, so every warning is an error. Trace messages (level
-// >= 0) are ignored.
-void jpeg_on_message(j_common_ptr cinfo, int level) {
-    if (level < 0) jpeg_on_error(cinfo);
-}
-void jpeg_on_output(j_common_ptr) {}
+static_assert(kJpegMessageSize == kMessageSize);
 
 struct JpegProgress {
     jpeg_progress_mgr mgr;  // first, as above
@@ -215,10 +196,8 @@ void jpeg_on_progress(j_common_ptr cinfo) {
 bool jpeg_read_header_of(jpeg_decompress_struct* ci, JpegError* err, JpegProgress* progress,
                          std::FILE* f, bool* created) {
     if (setjmp(err->jump)) return false;
-    ci->err = jpeg_std_error(&err->mgr);
-    err->mgr.error_exit = jpeg_on_error;
-    err->mgr.emit_message = jpeg_on_message;
-    err->mgr.output_message = jpeg_on_output;
+    // A texture that is partly grey is wrong: libjpeg's warnings are errors here.
+    ci->err = jpeg_errors_to(*err, true);
     jpeg_create_decompress(ci);
     *created = true;
     progress->mgr.progress_monitor = jpeg_on_progress;

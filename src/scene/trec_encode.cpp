@@ -16,25 +16,13 @@
 #include <cstring>
 #include <vector>
 
+#include "core/jpeg_error.h"
 #include "raster/texture_storage.h"
 #include "raster/trec_decode.h"
 #include "tessera/error.h"
 
 namespace tessera {
 namespace {
-
-struct TrecError {
-    jpeg_error_mgr mgr;  // first: libjpeg's pointer to it is a pointer to the whole
-    std::jmp_buf jump;
-    char message[JMSG_LENGTH_MAX];
-};
-
-[[noreturn]] void on_error(j_common_ptr ci) {
-    auto* e = reinterpret_cast<TrecError*>(ci->err);
-    (*ci->err->format_message)(ci, e->message);
-    std::longjmp(e->jump, 1);
-}
-void on_message(j_common_ptr, int) {}
 
 // A destination that appends to a vector: the datastream of one jpeg_write_tables or one tile.
 struct VectorDest {
@@ -68,11 +56,9 @@ using TileRgb = std::uint8_t[kTrecTileSide][kTrecTileSide * 3];
 // 8x8 blocks), the IJG tables scaled to `quality` (forced to baseline, 8-bit entries), the
 // standard Huffman tables (one set for every tile, so they can be written once), islow DCT, no
 // JFIF marker (the tile is never a file).
-bool setup(jpeg_compress_struct* ci, TrecError* err, VectorDest* dest, int quality, bool* created) {
+bool setup(jpeg_compress_struct* ci, JpegError* err, VectorDest* dest, int quality, bool* created) {
     if (setjmp(err->jump)) return false;
-    ci->err = jpeg_std_error(&err->mgr);
-    err->mgr.error_exit = on_error;
-    err->mgr.emit_message = on_message;
+    ci->err = jpeg_errors_to(*err, false);
     jpeg_create_compress(ci);
     *created = true;
     dest->mgr.init_destination = init_destination;
@@ -96,7 +82,7 @@ bool setup(jpeg_compress_struct* ci, TrecError* err, VectorDest* dest, int quali
     return true;
 }
 
-bool write_tile(jpeg_compress_struct* ci, TrecError* err, TileRgb* rgb) {
+bool write_tile(jpeg_compress_struct* ci, JpegError* err, TileRgb* rgb) {
     if (setjmp(err->jump)) return false;
     jpeg_start_compress(ci, FALSE);
     for (int y = 0; y < kTrecTileSide; ++y) {
@@ -145,7 +131,7 @@ std::shared_ptr<const Texture> encode_trec(const Texture& source, int quality) {
     s->trec.offset.push_back(0);
 
     jpeg_compress_struct ci{};
-    TrecError err{};
+    JpegError err{};
     VectorDest dest{};
     std::vector<std::uint8_t> stream;
     dest.out = &stream;
