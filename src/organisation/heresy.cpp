@@ -13,6 +13,7 @@
 #include "model/texture_trace.h"
 #include "organisation/organisation.h"
 #include "organisation/region_buffers.h"
+#include "raster/chunk.h"
 #include "raster/depth_check.h"
 #include "raster/environment_map.h"
 #include "raster/framebuffer.h"
@@ -90,16 +91,7 @@ void raster_band(std::span<const Primitive> primitives, std::span<const std::uin
         texture_map(dc, footprints, primitives, params.shading.materials, cc, counters);
         add_texture_counters(counters, st);
     }
-    if (params.shading.environment) {
-        ScopedTimer t(st.stage_ms.texture_map);
-        SampleCounters counters;
-        st.pixels_reflected += environment_chunk(dc, primitives, params.shading, cc, counters);
-        add_texture_counters(counters, st);
-    }
-    if (params.shading.fog) {
-        ScopedTimer t(st.stage_ms.fog);
-        st.pixels_fogged += fog_chunk(dc, primitives.data(), *params.shading.fog, cc);
-    }
+    reflect_and_fog(dc, primitives, params, cc, st);
     if (params.count_work && textured) {
         ChunkFigures f;
         trace_texture_chunk(dc, footprints, primitives, params.shading.materials, params.cache_size,

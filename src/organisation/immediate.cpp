@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "core/timer.h"
+#include "raster/chunk.h"
 #include "raster/depth_check.h"
 #include "raster/environment_map.h"
 #include "raster/shade.h"
@@ -68,16 +69,7 @@ void immediate_primitive(std::span<const Primitive> primitives, std::uint32_t id
         texture_map(dc, footprints, primitives, params.shading.materials, cc, counters);
         add_texture_counters(counters, st);
     }
-    if (params.shading.environment) {
-        ScopedTimer t(st.stage_ms.texture_map);
-        SampleCounters counters;
-        st.pixels_reflected += environment_chunk(dc, primitives, params.shading, cc, counters);
-        add_texture_counters(counters, st);
-    }
-    if (params.shading.fog) {
-        ScopedTimer t(st.stage_ms.fog);
-        st.pixels_fogged += fog_chunk(dc, primitives.data(), *params.shading.fog, cc);
-    }
+    reflect_and_fog(dc, primitives, params, cc, st);
     for (int y = 0; y < r.h; ++y) {
         for (int x = 0; x < r.w; ++x) {
             const int i = y * r.w + x;

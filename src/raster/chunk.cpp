@@ -111,17 +111,7 @@ void raster_chunk_opaque(const BinnedFrame& frame, const RasterParams& params,
             trace_environment_texels(dc, frame.primitives, params.shading, cs.trace.texels);
         record_texture_work(params, chunk, cs.trace);
     }
-    if (params.shading.environment) {
-        ScopedTimer t(st.stage_ms.texture_map);
-        SampleCounters counters;
-        st.pixels_reflected +=
-            environment_chunk(dc, frame.primitives, params.shading, cc, counters);
-        add_texture_counters(counters, st);
-    }
-    if (params.shading.fog) {
-        ScopedTimer t(st.stage_ms.fog);
-        st.pixels_fogged += fog_chunk(dc, frame.primitives.data(), *params.shading.fog, cc);
-    }
+    reflect_and_fog(dc, frame.primitives, params, cc, st);
     {
         ScopedTimer t(st.stage_ms.framebuffer);
         write_chunk(cc, dc.depth, fb);
@@ -292,6 +282,20 @@ void raster_chunk_work(const BinnedFrame& frame, const RasterParams& params, int
 }
 
 }  // namespace
+
+void reflect_and_fog(const DepthChunk& dc, std::span<const Primitive> primitives,
+                     const RasterParams& params, ColourChunk& cc, Stats& st) {
+    if (params.shading.environment) {
+        ScopedTimer t(st.stage_ms.texture_map);
+        SampleCounters counters;
+        st.pixels_reflected += environment_chunk(dc, primitives, params.shading, cc, counters);
+        add_texture_counters(counters, st);
+    }
+    if (params.shading.fog) {
+        ScopedTimer t(st.stage_ms.fog);
+        st.pixels_fogged += fog_chunk(dc, primitives.data(), *params.shading.fog, cc);
+    }
+}
 
 void raster_chunk(const BinnedFrame& frame, const RasterParams& params, int chunk, ChunkScratch& cs,
                   const FrameTarget& fb, Stats& st) {

@@ -63,4 +63,9 @@ struct BinnedFrame {
 void raster_chunk(const BinnedFrame& frame, const RasterParams& params, int chunk, ChunkScratch& cs,
                   const FrameTarget& fb, Stats& st);
 
+// The stages after texture mapping on a unit's visible pixels, the same in every organisation:
+// environment mapping, then fog (each only in frames that have it).
+void reflect_and_fog(const DepthChunk& dc, std::span<const Primitive> primitives,
+                     const RasterParams& params, ColourChunk& cc, Stats& st);
+
 }  // namespace tessera
