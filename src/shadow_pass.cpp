@@ -3,6 +3,8 @@
 
 #include <chrono>
 
+#include "shadow_views.h"
+
 namespace tessera {
 
 namespace {
@@ -50,9 +52,11 @@ void render_shadow_maps(const Scene& scene, ShadowPass& pass, Stats& total) {
     const ShadowBounds casters = shadow_caster_bounds(scene);
     for (const Light& light : scene.lights) {
         if (!light.shadow || light.type == LightType::Ambient) continue;
-        ShadowMap map = shadow_map_views(light, casters);
-        for (ShadowFace& face : map.faces) {
-            const Scene s = depth_only_scene(scene, map, face.camera);
+        ShadowViews views = shadow_views(light, casters);
+        ShadowMap& map = views.map;
+        for (std::size_t i = 0; i < map.faces.size(); ++i) {
+            ShadowFace& face = map.faces[i];
+            const Scene s = depth_only_scene(scene, map, views.cameras[i]);
             const Stats st = render_frame(s, RenderOutputs{}, *pass.memory, pass.image);
             face.depth.assign(pass.image.depth.begin(), pass.image.depth.end());
             ++total.shadow_maps;

@@ -1,8 +1,8 @@
 // The shadow pass (thesis section 1.2.4, Talisman's multi-pass rendering): before a frame, the
 // scene's shadow casters drawn depth-only from each shadowing light, by this same pipeline
 // (binning, the chunked depth check; no colour written, nothing shaded), into depth maps the
-// frame owns (raster/shadow_map.h). Only this file, passes.cpp, frame_params.cpp and
-// pipeline.cpp see the Scene.
+// frame owns (raster/shadow_map.h), through the views of shadow_views.h. Of the shadow code only
+// these two files see the Scene.
 #pragma once
 
 #include "pipeline.h"

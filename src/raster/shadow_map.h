@@ -11,7 +11,7 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <glm/glm.hpp>
 
-#include "tessera/scene.h"
+#include "tessera/shadow.h"
 
 namespace tessera {
 
@@ -20,7 +20,6 @@ enum class ShadowProjection { Orthographic, Perspective, Cube };
 // One depth map: the light's view (the pipeline's own world -> clip matrix) and the window
 // depths the pipeline's depth check left, row 0 at the top as in FrameBuffer.
 struct ShadowFace {
-    Camera camera;
     glm::mat4 world_to_clip{1.0f};
     std::vector<float> depth;  // size * size, in [0, 1], 1 where nothing was drawn
 };
@@ -49,14 +48,6 @@ struct ShadowMaps {
     std::vector<ShadowMap> maps;
     tbb::enumerable_thread_specific<ShadowCounters>* counters = nullptr;  // none: not counted
 };
-
-// The world-space box of the scene's shadow casters (shadow_casts), for fitting maps.
-ShadowBounds shadow_caster_bounds(const Scene& scene);
-// Whether an object is drawn into the maps: opaque triangles (transparent objects cast none).
-bool shadow_casts(const Scene& scene, const Object& o);
-
-// The maps' views for a light (depths empty), fitted to `casters` as LightShadow says.
-ShadowMap shadow_map_views(const Light& light, const ShadowBounds& casters);
 
 // The cube face a direction from the light falls in: the axis of its largest component.
 int cube_face(const glm::vec3& d);

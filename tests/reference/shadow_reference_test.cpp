@@ -18,6 +18,7 @@
 #include "differential.h"
 #include "raster/shadow_map.h"
 #include "reference_impl.h"
+#include "shadow_views.h"
 
 namespace tessera::reference {
 namespace {
@@ -79,10 +80,10 @@ void vertices(const Object& o, const glm::mat4& to_map, float r_offset, bool tex
     glEnd();
 }
 
-// GL's lit fraction (0..255) at each pixel of the ground (row 0 at the top), `map`'s view of
-// the scene's objects as the depth texture, its r less `r_offset` (tessera's bias, in window
-// depth) compared with GL_LEQUAL.
-std::vector<std::uint8_t> gl_fraction(const Scene& s, const ShadowMap& map, bool linear,
+// GL's lit fraction (0..255) at each pixel of the ground (row 0 at the top), the light camera's
+// view of the scene's objects as the depth texture, its r less `r_offset` (tessera's bias, in
+// window depth) compared with GL_LEQUAL.
+std::vector<std::uint8_t> gl_fraction(const Scene& s, const Camera& camera, bool linear,
                                       float r_offset) {
     std::vector<std::uint8_t> buffer(std::size_t(kSide) * kSide * 4);
     OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
@@ -98,7 +99,7 @@ std::vector<std::uint8_t> gl_fraction(const Scene& s, const ShadowMap& map, bool
     glClearColor(0, 0, 0, 1);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     // Pass 1: depth from the light.
-    const GLCamera light = gl_camera(map.faces[0].camera);
+    const GLCamera light = gl_camera(camera);
     glMatrixMode(GL_PROJECTION);
     glLoadMatrixf(glm::value_ptr(light.projection));
     glMatrixMode(GL_MODELVIEW);
@@ -148,14 +149,15 @@ TEST_P(ShadowFilters, MatchLlvmpipeDepthTextures) {
     const int pcf = GetParam();
     const Scene s = ground_scene(pcf);
     const Light& light = s.lights[0];
-    const ShadowMap map = shadow_map_views(light, shadow_caster_bounds(s));
+    const ShadowViews views = shadow_views(light, shadow_caster_bounds(s));
+    const ShadowMap& map = views.map;
     // tessera's bias on the ground (docs/shadows.md), in the orthographic map's window depth.
     const double cos_theta = -double(light.direction.y);
     const double tan_theta = std::sqrt(1.0 - cos_theta * cos_theta) / cos_theta;
     const double offset = map.bias + map.slope_bias * 0.70710678 * pcf * map.texel * tan_theta;
-    const Camera& lc = map.faces[0].camera;
+    const Camera& lc = views.cameras[0];
     const std::vector<std::uint8_t> gl =
-        gl_fraction(s, map, pcf == 2, float(offset / (lc.front - lc.back)));
+        gl_fraction(s, lc, pcf == 2, float(offset / (lc.front - lc.back)));
 
     Renderer r;
     FrameBuffer fb;
