@@ -339,15 +339,7 @@ void ReferenceRenderer::Impl::bind_texture(const std::shared_ptr<const Texture>&
         return;
     }
     glBindTexture(GL_TEXTURE_2D, texture_object(texture));
-    GLint min_filter = GL_LINEAR_MIPMAP_LINEAR, mag_filter = GL_LINEAR;
-    if (sm.filter == TextureFilter::Nearest) {
-        min_filter = GL_NEAREST_MIPMAP_NEAREST;
-        mag_filter = GL_NEAREST;
-    } else if (sm.filter == TextureFilter::Bilinear) {
-        min_filter = GL_LINEAR_MIPMAP_NEAREST;
-    }
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, min_filter);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, mag_filter);
+    set_gl_filters(GL_TEXTURE_2D, sm.filter);
     // EXT_texture_filter_anisotropic: llvmpipe's probes are its own (docs/testing.md).
     glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT,
                     sm.filter == TextureFilter::Anisotropic ? float(sm.max_anisotropy) : 1.0f);

@@ -58,15 +58,7 @@ void ReferenceRenderer::Impl::bind_environment(const Material& m) {
     }
     glBindTexture(GL_TEXTURE_CUBE_MAP, id);
     const Sampler& sm = map.sampler;
-    GLint min_filter = GL_LINEAR_MIPMAP_LINEAR, mag_filter = GL_LINEAR;
-    if (sm.filter == TextureFilter::Nearest) {
-        min_filter = GL_NEAREST_MIPMAP_NEAREST;
-        mag_filter = GL_NEAREST;
-    } else if (sm.filter == TextureFilter::Bilinear) {
-        min_filter = GL_LINEAR_MIPMAP_NEAREST;
-    }
-    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, min_filter);
-    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, mag_filter);
+    set_gl_filters(GL_TEXTURE_CUBE_MAP, sm.filter);
     for (const GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
         glTexParameteri(GL_TEXTURE_CUBE_MAP, wrap, GL_CLAMP_TO_EDGE);
     glTexParameterf(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_LOD_BIAS, sm.lod_bias + lod_shift);

@@ -21,6 +21,20 @@
 
 namespace tessera::reference {
 
+// A sampler's filter as GL's minification and magnification filters of a mip-mapped texture
+// bound to `target`.
+inline void set_gl_filters(GLenum target, TextureFilter filter) {
+    GLint min_filter = GL_LINEAR_MIPMAP_LINEAR, mag_filter = GL_LINEAR;
+    if (filter == TextureFilter::Nearest) {
+        min_filter = GL_NEAREST_MIPMAP_NEAREST;
+        mag_filter = GL_NEAREST;
+    } else if (filter == TextureFilter::Bilinear) {
+        min_filter = GL_LINEAR_MIPMAP_NEAREST;
+    }
+    glTexParameteri(target, GL_TEXTURE_MIN_FILTER, min_filter);
+    glTexParameteri(target, GL_TEXTURE_MAG_FILTER, mag_filter);
+}
+
 inline GLenum gl_depth_func(DepthFunc f) {
     switch (f) {
         case DepthFunc::Never: return GL_NEVER;
