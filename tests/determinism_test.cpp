@@ -3,25 +3,17 @@
 #include <gtest/gtest.h>
 
 #include "tessera/tessera.h"
+#include "test_util.h"
 
 namespace tessera {
 namespace {
 
-FrameBuffer render(Scene s, int chunk, int threads) {
-    s.options.chunk_size = chunk;
-    s.options.threads = threads;
-    Renderer r;
-    FrameBuffer fb;
-    r.render(s, fb);
-    return fb;
-}
-
 TEST(Determinism, ChunkSizesAndThreadCountsGiveIdenticalImages) {
     for (const GalleryScene& g : gallery(203, 141)) {  // odd sizes: partial chunks at the edges
-        const FrameBuffer ref = render(g.scene, 32, 1);
+        const FrameBuffer ref = render_at(g.scene, 32, 1);
         for (int chunk : {8, 16, 32, 64}) {
             for (int threads : {1, 2, 7}) {
-                const FrameBuffer fb = render(g.scene, chunk, threads);
+                const FrameBuffer fb = render_at(g.scene, chunk, threads);
                 ASSERT_EQ(fb.rgba, ref.rgba)
                     << g.name << " chunk " << chunk << " threads " << threads;
                 ASSERT_EQ(fb.depth, ref.depth)

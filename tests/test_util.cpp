@@ -67,6 +67,30 @@ std::string write_temp_file(const std::string& name, const std::string& text) {
     return write_file(make_temp_dir(), name, text);
 }
 
+tessera::FrameBuffer render_at(tessera::Scene s, int chunk, int threads) {
+    s.options.chunk_size = chunk;
+    s.options.threads = threads;
+    tessera::Renderer r;
+    tessera::FrameBuffer fb;
+    r.render(s, fb);
+    return fb;
+}
+
+tessera::Scene parallel_ambient_scene(int w, int h) {
+    tessera::Scene s;
+    s.width = w;
+    s.height = h;
+    s.camera.projection = tessera::Projection::Parallel;
+    s.camera.prp = {0, 0, 1};
+    s.camera.front = 1;
+    s.camera.back = -1;
+    tessera::Light ambient;
+    ambient.type = tessera::LightType::Ambient;
+    ambient.colour = {1, 1, 1};
+    s.lights = {ambient};
+    return s;
+}
+
 std::string error_message(const std::function<void()>& f) {
     try {
         f();

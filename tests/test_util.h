@@ -11,6 +11,7 @@
 
 #include "raster/setup.h"
 #include "tessera/simd.h"
+#include "tessera/tessera.h"
 
 // A fresh, empty directory under the system's temporary directory, removed when the test binary
 // exits.
@@ -28,6 +29,14 @@ std::string error_message(const std::function<void()>& f);
 
 // The path of a file in the source tree, from the repository root.
 std::string source_path(const std::string& relative);
+
+// `s` rendered with chunks of `chunk` pixels on `threads` threads (0: all).
+tessera::FrameBuffer render_at(tessera::Scene s, int chunk, int threads);
+
+// A w x h scene under a parallel camera whose window is [-1, 1]^2 of the z = 0 plane, lit by an
+// ambient light of 1 alone (with ka = 1 a surface shows its colour); its one material is the
+// default.
+tessera::Scene parallel_ambient_scene(int w, int h);
 
 // A triangle in window coordinates (pixels, y down).
 using ScreenTriangle = std::array<glm::vec2, 3>;

@@ -11,6 +11,7 @@
 #include "raster/setup.h"
 #include "raster/texture_level.h"
 #include "tessera/tessera.h"
+#include "test_util.h"
 
 namespace tessera {
 namespace {
@@ -163,16 +164,7 @@ TEST(Perspective, TextureCoordinatesMatchTheInverseProjection) {
 TEST(TextureLevel, WholePipelineReadsTheLevelTheScaleAsksFor) {
     for (LodRule rule : {LodRule::Pixel, LodRule::Primitive}) {
         for (int k = 0; k <= 3; ++k) {
-            Scene s;
-            s.width = s.height = 64;
-            s.camera.projection = Projection::Parallel;
-            s.camera.prp = {0, 0, 1};
-            s.camera.front = 1;
-            s.camera.back = -1;
-            Light amb;
-            amb.type = LightType::Ambient;
-            amb.colour = {1, 1, 1};
-            s.lights = {amb};
+            Scene s = parallel_ambient_scene(64, 64);
             Mesh quad = make_plane(1, 1);  // [-1,1]^2: the whole parallel view window
             s.materials[0].texture = make_procedural_texture("checker", 64 << k);
             s.materials[0].sampler.filter = TextureFilter::Nearest;

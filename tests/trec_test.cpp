@@ -289,17 +289,7 @@ TEST(Trec, OneCacheDecodesTexturesOfDifferentTablesInTurn) {
 // With the instrumented model on, each chunk's figures carry the texture bytes its texture
 // mapping read (for TREC its tiles'); over the chunks they are the frame's.
 TEST(Trec, ChunkFiguresCountEachChunksTileBytes) {
-    Scene s;
-    s.width = 96;
-    s.height = 64;
-    s.camera.projection = Projection::Parallel;
-    s.camera.prp = {0, 0, 1};
-    s.camera.front = 1;
-    s.camera.back = -1;
-    Light amb;
-    amb.type = LightType::Ambient;
-    amb.colour = {1, 1, 1};
-    s.lights = {amb};
+    Scene s = parallel_ambient_scene(96, 64);
     s.materials[0].texture = Texture::compress(photo(64, 64), TextureFormat::TREC, 60);
     s.materials[0].sampler.filter = TextureFilter::Nearest;
     s.objects.push_back(
@@ -335,15 +325,6 @@ std::string receding_scene(const std::string& format) {
             "texcoords": [[0, 0], [2, 0], [2, 4], [0, 4]], "triangles": [[0, 1, 2], [0, 2, 3]]}}]})";
 }
 
-FrameBuffer render(Scene s, int chunk, int threads) {
-    s.options.chunk_size = chunk;
-    s.options.threads = threads;
-    Renderer r;
-    FrameBuffer fb;
-    r.render(s, fb);
-    return fb;
-}
-
 // Through the pipeline, every pixel is a convex combination (trilinear weights, coverage) of
 // texels at the same places in both textures, so it differs from the rgba8 frame's by at most
 // the codec's largest texel error over the levels (measured here from the texels), plus 1 for
@@ -364,7 +345,7 @@ TEST(Trec, RenderIsWithinTheCodecErrorOfTheUncompressedRender) {
         psnr(*src, t, l, &e);
         codec_error = std::max(codec_error, e);
     }
-    const FrameBuffer a = render(plain, 32, 1), b = render(trec, 32, 1);
+    const FrameBuffer a = render_at(plain, 32, 1), b = render_at(trec, 32, 1);
     int worst = 0;
     double se = 0;
     std::size_t textured = 0;
@@ -393,10 +374,10 @@ TEST(Trec, RenderIsWithinTheCodecErrorOfTheUncompressedRender) {
     Scene as_rgba8 = plain;
     as_rgba8.materials.back().texture =
         std::make_shared<const Texture>("decoded", t.width(), t.height(), std::move(storage));
-    EXPECT_EQ(render(as_rgba8, 32, 1).rgba, b.rgba);
+    EXPECT_EQ(render_at(as_rgba8, 32, 1).rgba, b.rgba);
     for (int chunk : {8, 16, 64})
         for (int threads : {1, 2, 7})
-            ASSERT_EQ(render(trec, chunk, threads).rgba, b.rgba)
+            ASSERT_EQ(render_at(trec, chunk, threads).rgba, b.rgba)
                 << "chunk " << chunk << " threads " << threads;
 }
 
