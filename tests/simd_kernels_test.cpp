@@ -240,6 +240,62 @@ TEST(SimdKernels, ShadeRunIsShadePixelBitForBit) {
     });
 }
 
+// Shading straight into the frame against shading into the float chunk and write_chunk's
+// quantization: the same bytes in the chunk's pixels, none outside it, and the same counts; on
+// rows of runs of random Gouraud primitives (colours out of [0, 1], and 1/w through zero, so
+// NaN and infinities, where a plane is evaluated past its triangle), flat ones and background,
+// runs from one pixel to the whole row, partial chunks at every offset.
+TEST(SimdKernels, ShadeChunkToFrameIsShadeChunkThenWriteChunk) {
+    for_each_simd_target([] {
+        RandomPrimitives random;
+        std::mt19937 rng(21);
+        std::vector<Primitive> prims;
+        while (prims.size() < 24) {
+            Primitive p{};
+            if (!random.next(p)) continue;
+            for (int k = 0; k < 4; ++k)
+                p.colour_w[k] = {0.01f * (k - 1.5f), -0.004f * k, 0.3f * k - 0.2f};
+            if (prims.size() % 5 == 0) {
+                p.flat = true;
+                p.flat_colour = {1.2f, 0.5f, -0.1f, 0.75f};
+            }
+            prims.push_back(p);
+        }
+        const ShadingContext ctx;
+        const glm::vec4 background(0.25f, 0.5f, 0.75f, 1.0f);
+        const int fw = 200, fh = 90;
+        int chunks = 0;
+        for (int trial = 0; trial < 60; ++trial) {
+            const int w = 1 + static_cast<int>(rng() % 64), h = 1 + static_cast<int>(rng() % 8);
+            const ChunkRect rect{static_cast<int>(rng() % (fw - w)),
+                                 static_cast<int>(rng() % (fh - h)), w, h};
+            std::vector<std::uint32_t> id(static_cast<std::size_t>(w) * h);
+            for (std::size_t i = 0; i < id.size();) {
+                const std::size_t run = 1 + rng() % (trial % 3 == 0 ? 64 : 6);
+                const std::uint32_t pick = static_cast<std::uint32_t>(rng() % (prims.size() + 1));
+                for (std::size_t j = 0; j < run && i < id.size(); ++j, ++i)
+                    id[i] = pick == prims.size() ? kNoPrimitive : pick;
+            }
+            std::vector<float> depth(id.size() + kMaxSimdLanes, 0.5f);
+            const DepthChunk dc{rect, depth.data(), id.data(), 1};
+            std::vector<glm::vec4> colours(id.size());
+            ColourChunk cc{rect, colours.data()};
+            std::vector<std::uint8_t> want(fw * fh * 4, 0xCD), got(fw * fh * 4, 0xCD);
+            std::vector<float> want_depth(fw * fh, 7.0f), got_depth(fw * fh, 7.0f);
+            const ShadeCounters a = shade_chunk(dc, prims, ctx, background, cc);
+            write_chunk(cc, depth.data(), {want.data(), want_depth.data(), fw, fh});
+            const ShadeCounters b =
+                shade_chunk_to_frame(dc, prims, ctx, background, {got.data(), nullptr, fw, fh});
+            write_chunk_depth(rect, depth.data(), {nullptr, got_depth.data(), fw, fh});
+            ASSERT_EQ(0, std::memcmp(want.data(), got.data(), want.size())) << "trial " << trial;
+            ASSERT_EQ(want_depth, got_depth) << "trial " << trial;
+            ASSERT_EQ(a.shaded, b.shaded);
+            ++chunks;
+        }
+        EXPECT_EQ(chunks, 60);
+    });
+}
+
 // Trilinear runs in power-of-two textures (square and not, a 1x1 one) against one sample() per
 // footprint: every wrap, levels of detail from magnified to past the last level, exact level
 // boundaries, coordinates far outside the texture and NaN.

@@ -89,10 +89,16 @@ void raster_chunk_opaque(const BinnedFrame& frame, const RasterParams& params,
         textured = texture_level(dc, frame.primitives, params.shading.materials, footprints);
         st.pixels_textured += textured;
     }
+    // Where shading is the last stage to touch the colours, its kernel writes the frame's RGBA8
+    // itself (and the frame buffer's time is then the depths' alone).
+    const bool shading_last = !textured && !params.shading.environment && !params.shading.fog;
     {
         ScopedTimer t(st.stage_ms.shade);
-        add_shade_counters(shade_chunk(dc, frame.primitives, params.shading, params.background, cc),
-                           st);
+        add_shade_counters(
+            shading_last
+                ? shade_chunk_to_frame(dc, frame.primitives, params.shading, params.background, fb)
+                : shade_chunk(dc, frame.primitives, params.shading, params.background, cc),
+            st);
     }
     if (textured) {
         ScopedTimer t(st.stage_ms.texture_map);
@@ -114,7 +120,10 @@ void raster_chunk_opaque(const BinnedFrame& frame, const RasterParams& params,
     reflect_and_fog(dc, frame.primitives, params, cc, st);
     {
         ScopedTimer t(st.stage_ms.framebuffer);
-        write_chunk(cc, dc.depth, fb);
+        if (shading_last)
+            write_chunk_depth(rect, dc.depth, fb);
+        else
+            write_chunk(cc, dc.depth, fb);
         if (params.outputs) write_chunk_outputs(dc, *params.outputs);
     }
 }

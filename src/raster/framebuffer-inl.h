@@ -14,30 +14,33 @@
 #include <hwy/highway.h>
 
 #include "raster/framebuffer.h"
+#include "raster/quantize-inl.h"
 
 HWY_BEFORE_NAMESPACE();
 namespace tessera {
 namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-// `n` channels in [0,1] (clamped, NaN to 0) to bytes: truncating c * 255 + 1/2, which lies in
-// [0.5, 255.5], so the signed conversion and the narrowing to a byte agree with quantize().
+// `n` channels to bytes, as quantize() gives them.
 void QuantizeRun(const float* HWY_RESTRICT c, int n, std::uint8_t* HWY_RESTRICT out) {
     const hn::ScalableTag<float> df;
-    const hn::RebindToSigned<decltype(df)> di;
     const hn::Rebind<std::uint8_t, decltype(df)> du8;
     const int lanes = static_cast<int>(hn::Lanes(df));
-    const auto zero = hn::Zero(df), one = hn::Set(df, 1.0f), scale = hn::Set(df, 255.0f),
-               half = hn::Set(df, 0.5f);
     int i = 0;
-    for (; i + lanes <= n; i += lanes) {
-        auto v = hn::LoadU(df, c + i);
-        v = hn::IfThenElse(hn::Gt(v, zero), v, zero);  // NaN too
-        v = hn::IfThenElse(hn::Lt(one, v), one, v);
-        const auto q = hn::ConvertTo(di, hn::Add(hn::Mul(v, scale), half));
-        hn::StoreU(hn::DemoteTo(du8, q), du8, out + i);
-    }
+    for (; i + lanes <= n; i += lanes)
+        hn::StoreU(hn::DemoteTo(du8, Quantize(df, hn::LoadU(df, c + i))), du8, out + i);
     for (; i < n; ++i) out[i] = static_cast<std::uint8_t>(quantize(c[i]));
+}
+
+void WriteChunkDepth(const ChunkRect& r, const float* depth, const FrameTarget& fb) {
+    for (int y = 0; y < r.h; ++y) {
+        // A primitive clipped at the front plane has a depth plane that can round a little below
+        // 0 (about 1e-16) where its clipped edge crosses a pixel: the window depth is clamped to
+        // [0, 1], as OpenGL clamps it to the depth range. NaN stays NaN, for the tests to see.
+        const float* d = depth + y * r.w;
+        float* out = fb.depth + static_cast<std::size_t>(r.y0 + y) * fb.width + r.x0;
+        for (int x = 0; x < r.w; ++x) out[x] = std::min(std::max(d[x], 0.0f), 1.0f);
+    }
 }
 
 void WriteChunk(const ColourChunk& colour, const float* depth, const FrameTarget& fb) {
@@ -46,13 +49,8 @@ void WriteChunk(const ColourChunk& colour, const float* depth, const FrameTarget
         const std::size_t row = static_cast<std::size_t>(r.y0 + y) * fb.width + r.x0;
         // R, G, B, A of each pixel in memory order, as pack_rgba8 lays them out.
         QuantizeRun(&colour.colour[y * r.w].x, 4 * r.w, fb.rgba + row * 4);
-        // A primitive clipped at the front plane has a depth plane that can round a little below
-        // 0 (about 1e-16) where its clipped edge crosses a pixel: the window depth is clamped to
-        // [0, 1], as OpenGL clamps it to the depth range. NaN stays NaN, for the tests to see.
-        const float* d = depth + y * r.w;
-        float* out = fb.depth + row;
-        for (int x = 0; x < r.w; ++x) out[x] = std::min(std::max(d[x], 0.0f), 1.0f);
     }
+    WriteChunkDepth(r, depth, fb);
 }
 
 }  // namespace HWY_NAMESPACE

@@ -20,10 +20,15 @@ namespace tessera {
 static_assert(std::endian::native == std::endian::little, "pack_rgba8 puts R in the low byte");
 
 HWY_EXPORT(WriteChunk);
+HWY_EXPORT(WriteChunkDepth);
 
 void write_chunk(const ColourChunk& colour, const float* depth, const FrameTarget& fb) {
     static_assert(sizeof(glm::vec4) == 4 * sizeof(float));
     HWY_DYNAMIC_DISPATCH(WriteChunk)(colour, depth, fb);
+}
+
+void write_chunk_depth(const ChunkRect& rect, const float* depth, const FrameTarget& fb) {
+    HWY_DYNAMIC_DISPATCH(WriteChunkDepth)(rect, depth, fb);
 }
 
 void write_empty_chunk(const ChunkRect& r, const glm::vec4& background, const FrameTarget& fb) {

@@ -24,6 +24,10 @@ inline std::uint32_t pack_rgba8(const glm::vec4& c) {
 // copied.
 void write_chunk(const ColourChunk& colour, const float* depth, const FrameTarget& fb);
 
+// write_chunk's depth half alone, for a chunk whose colours shading wrote to the frame itself
+// (shade_chunk_to_frame, shade.h).
+void write_chunk_depth(const ChunkRect& rect, const float* depth, const FrameTarget& fb);
+
 // A chunk no primitive touches: the background colour and the cleared depth (1), directly.
 void write_empty_chunk(const ChunkRect& rect, const glm::vec4& background, const FrameTarget& fb);
 

@@ -1,7 +1,8 @@
 // Gouraud shading (section 4.4): the vector kernels, compiled once per SIMD target
 // (tessera/simd.h). Lanes run along a row of one primitive's pixels; each is shade_pixel's
 // arithmetic (colour/w and 1/w from their planes, one IEEE division, the clamp of std::min and
-// std::max), so every target gives its bits.
+// std::max), so every target gives its bits; where shading is the chunk's last stage, followed by
+// the frame buffer's quantization (quantize-inl.h).
 #if defined(TESSERA_RASTER_SHADE_INL_H_) == defined(HWY_TARGET_TOGGLE)
 #ifdef TESSERA_RASTER_SHADE_INL_H_
 #undef TESSERA_RASTER_SHADE_INL_H_
@@ -10,9 +11,12 @@
 #endif
 
 #include <algorithm>
+#include <cstring>
 
 #include <hwy/highway.h>
 
+#include "raster/framebuffer.h"
+#include "raster/quantize-inl.h"
 #include "raster/shade.h"
 
 HWY_BEFORE_NAMESPACE();
@@ -36,6 +40,25 @@ HWY_INLINE V ClampUnit(D d, V c) {
     return hn::IfThenElse(hn::Lt(hn::Set(d, 1.0f), c), hn::Set(d, 1.0f), c);
 }
 
+// The planes of a Gouraud run along one row: colour/w and 1/w at fx, as vectors of lanes.
+template <class DF>
+struct GouraudPlanes {
+    hn::Vec<DF> q_row, q_a, c_row[4], c_a[4];
+
+    GouraudPlanes(DF df, const Primitive& p, float inv_w_row, const float colour_row[4])
+        : q_row(hn::Set(df, inv_w_row)), q_a(hn::Set(df, p.inv_w.a)) {
+        for (int k = 0; k < 4; ++k) {
+            c_row[k] = hn::Set(df, colour_row[k]);
+            c_a[k] = hn::Set(df, p.colour_w[k].a);
+        }
+    }
+    // RGBA at the lanes' pixels fx, not yet clamped.
+    HWY_INLINE void at(DF df, hn::Vec<DF> fx, hn::Vec<DF> c[4]) const {
+        const auto w = hn::Div(hn::Set(df, 1.0f), hn::Add(q_row, hn::Mul(q_a, fx)));
+        for (int k = 0; k < 4; ++k) c[k] = hn::Mul(hn::Add(c_row[k], hn::Mul(c_a[k], fx)), w);
+    }
+};
+
 // Pixels fx0 .. fx0 + n - 1 (relative to p's reference pixel) of one row whose plane bases are
 // inv_w_row and colour_row: clamped RGBA floats to out[0 .. 4n).
 HWY_INLINE void GouraudRunRow(const Primitive& p, float inv_w_row, const float colour_row[4],
@@ -44,20 +67,13 @@ HWY_INLINE void GouraudRunRow(const Primitive& p, float inv_w_row, const float c
     const hn::RebindToSigned<decltype(df)> di;
     const int lanes = static_cast<int>(hn::Lanes(df));
     const auto lane = hn::Iota(di, 0);
-    const auto one = hn::Set(df, 1.0f);
-    const auto q_row = hn::Set(df, inv_w_row), q_a = hn::Set(df, p.inv_w.a);
-    hn::Vec<decltype(df)> c_row[4], c_a[4];
-    for (int k = 0; k < 4; ++k) {
-        c_row[k] = hn::Set(df, colour_row[k]);
-        c_a[k] = hn::Set(df, p.colour_w[k].a);
-    }
+    const GouraudPlanes planes(df, p, inv_w_row, colour_row);
     HWY_ALIGN float tail[4 * 16];
     for (int j = 0; j < n; j += lanes) {
         const auto fx = hn::ConvertTo(df, hn::Add(hn::Set(di, fx0 + j), lane));  // exact below 2^24
-        const auto w = hn::Div(one, hn::Add(q_row, hn::Mul(q_a, fx)));
         hn::Vec<decltype(df)> c[4];
-        for (int k = 0; k < 4; ++k)
-            c[k] = ClampUnit(df, hn::Mul(hn::Add(c_row[k], hn::Mul(c_a[k], fx)), w));
+        planes.at(df, fx, c);
+        for (int k = 0; k < 4; ++k) c[k] = ClampUnit(df, c[k]);
         if (j + lanes <= n) {
             hn::StoreInterleaved4(c[0], c[1], c[2], c[3], df, out + 4 * j);
         } else {
@@ -69,6 +85,28 @@ HWY_INLINE void GouraudRunRow(const Primitive& p, float inv_w_row, const float c
     }
 }
 
+// GouraudRunRow's pixels as the frame buffer stores them: pack_rgba8 of each, to out[0 .. n).
+// Its clamp is quantize()'s, which gives the clamped colour's bytes (NaN: 0 either way).
+HWY_INLINE void GouraudRunRowPacked(const Primitive& p, float inv_w_row, const float colour_row[4],
+                                    int fx0, int n, std::uint32_t* HWY_RESTRICT out) {
+    const hn::ScalableTag<float> df;
+    const hn::RebindToSigned<decltype(df)> di;
+    const hn::RebindToUnsigned<decltype(df)> du;
+    const int lanes = static_cast<int>(hn::Lanes(df));
+    const auto lane = hn::Iota(di, 0);
+    const GouraudPlanes planes(df, p, inv_w_row, colour_row);
+    for (int j = 0; j < n; j += lanes) {
+        const auto fx = hn::ConvertTo(df, hn::Add(hn::Set(di, fx0 + j), lane));
+        hn::Vec<decltype(df)> c[4];
+        planes.at(df, fx, c);
+        const auto packed = PackRgba8(df, c[0], c[1], c[2], c[3]);
+        if (j + lanes <= n)
+            hn::StoreU(packed, du, out + j);
+        else  // past the run are other primitives' pixels, or another chunk's
+            hn::BlendedStore(packed, hn::FirstN(du, static_cast<std::size_t>(n - j)), du, out + j);
+    }
+}
+
 void ShadeRunGouraud(const Primitive& p, int px0, int py, int n, glm::vec4* out) {
     const float fy = static_cast<float>(py - p.oy);
     float colour_row[4];
@@ -76,12 +114,54 @@ void ShadeRunGouraud(const Primitive& p, int px0, int py, int n, glm::vec4* out)
     GouraudRunRow(p, p.inv_w.row(fy), colour_row, px0 - p.ox, n, &out[0].x);
 }
 
-ShadeCounters ShadeChunk(const DepthChunk& dc, const Primitive* primitives,
-                         const ShadingContext& ctx, const glm::vec4& background, ColourChunk& out) {
+// Where ShadeChunk puts a row's colours: the chunk's float colours, for the stages after
+// shading...
+struct IntoColourChunk {
+    ColourChunk& cc;
+    const glm::vec4& background;
+    float* row = nullptr;
+
+    void start_row(int y) { row = &cc.colour[y * cc.rect.w].x; }
+    void put_background(int x) { Put(row + 4 * x, &background.x); }
+    void put(int x, const glm::vec4& c) { Put(row + 4 * x, &c.x); }
+    void gouraud(int x, const Primitive& p, float inv_w_row, const float colour_row[4], int fx0,
+                 int n) {
+        GouraudRunRow(p, inv_w_row, colour_row, fx0, n, row + 4 * x);
+    }
+};
+
+// ... or, where none follows, the frame buffer's RGBA8 pixels of the row, quantized as
+// write_chunk quantizes, without the float colours between.
+struct IntoFrame {
+    const FrameTarget& fb;
+    const ChunkRect& rect;
+    std::uint32_t background;
+    std::uint8_t* row = nullptr;
+
+    void start_row(int y) {
+        row = fb.rgba + (static_cast<std::size_t>(rect.y0 + y) * fb.width + rect.x0) * 4;
+    }
+    void put_background(int x) { std::memcpy(row + 4 * x, &background, 4); }
+    void put(int x, const glm::vec4& c) {
+        const std::uint32_t packed = pack_rgba8(c);
+        std::memcpy(row + 4 * x, &packed, 4);
+    }
+    void gouraud(int x, const Primitive& p, float inv_w_row, const float colour_row[4], int fx0,
+                 int n) {
+        // The frame's rows are 4-byte aligned (its RGBA8 pixels are stored whole).
+        GouraudRunRowPacked(p, inv_w_row, colour_row, fx0, n,
+                            reinterpret_cast<std::uint32_t*>(row) + x);
+    }
+};
+
+template <class Into>
+ShadeCounters ShadeChunkInto(const DepthChunk& dc, const Primitive* primitives,
+                             const ShadingContext& ctx, Into& out) {
     const ChunkRect& r = dc.rect;
     std::uint64_t shaded = 0, lit = 0, fast_lit = 0;
     FastPhongState fast;
     for (int y = 0; y < r.h; ++y) {
+        out.start_row(y);
         // Neighbouring pixels mostly show the same primitive: its row bases are computed once
         // per run of equal IDs along the row.
         std::uint32_t current = kNoPrimitive;
@@ -91,7 +171,7 @@ ShadeCounters ShadeChunk(const DepthChunk& dc, const Primitive* primitives,
             const int i = y * r.w + x;
             const std::uint32_t id = dc.id[i];
             if (id == kNoPrimitive) {
-                Put(&out.colour[i].x, &background.x);
+                out.put_background(x);
                 continue;
             }
             ++shaded;
@@ -105,33 +185,46 @@ ShadeCounters ShadeChunk(const DepthChunk& dc, const Primitive* primitives,
                 }
             }
             if (p->flat) {
-                Put(&out.colour[i].x, &p->flat_colour.x);
+                out.put(x, p->flat_colour);
                 continue;
             }
             if (p->lit == PixelLit::FastPhong) {
                 // The state carries over while the same primitive continues along the row.
                 if (x == 0 || dc.id[i - 1] != id) fast.y = -1;
                 fast_phong_advance(ctx.fast[id], r.x0 + x, r.y0 + y, fast);
-                out.colour[i] = fast_phong_colour(*p, ctx.fast[id], ctx.tables[p->material], fast);
+                out.put(x, fast_phong_colour(*p, ctx.fast[id], ctx.tables[p->material], fast));
                 ++lit;
                 ++fast_lit;
                 continue;
             }
             if (p->lit == PixelLit::Phong) {
-                out.colour[i] = phong_pixel(*p, ctx.planes[id], r.x0 + x, r.y0 + y,
-                                            ctx.materials[p->material].lighting, *ctx.lighting);
+                out.put(x, phong_pixel(*p, ctx.planes[id], r.x0 + x, r.y0 + y,
+                                       ctx.materials[p->material].lighting, *ctx.lighting));
                 ++lit;
                 continue;
             }
             // Gouraud: the whole run of this primitive along the row at once.
             int end = x + 1;
             while (end < r.w && dc.id[y * r.w + end] == id) ++end;
-            GouraudRunRow(*p, inv_w_row, colour_row, r.x0 + x - p->ox, end - x, &out.colour[i].x);
+            out.gouraud(x, *p, inv_w_row, colour_row, r.x0 + x - p->ox, end - x);
             shaded += static_cast<std::uint64_t>(end - x - 1);
             x = end - 1;
         }
     }
     return {shaded, 0, lit, fast_lit};
+}
+
+ShadeCounters ShadeChunk(const DepthChunk& dc, const Primitive* primitives,
+                         const ShadingContext& ctx, const glm::vec4& background, ColourChunk& out) {
+    IntoColourChunk into{out, background};
+    return ShadeChunkInto(dc, primitives, ctx, into);
+}
+
+ShadeCounters ShadeChunkToFrame(const DepthChunk& dc, const Primitive* primitives,
+                                const ShadingContext& ctx, const glm::vec4& background,
+                                const FrameTarget& fb) {
+    IntoFrame into{fb, dc.rect, pack_rgba8(background)};
+    return ShadeChunkInto(dc, primitives, ctx, into);
 }
 
 }  // namespace HWY_NAMESPACE

@@ -14,6 +14,7 @@ namespace tessera {
 
 HWY_EXPORT(ShadeRunGouraud);
 HWY_EXPORT(ShadeChunk);
+HWY_EXPORT(ShadeChunkToFrame);
 
 glm::vec4 shade_pixel(const Primitive& p, int px, int py) {
     return glm::clamp(p.flat ? p.flat_colour : p.colour_at(px, py), 0.0f, 1.0f);
@@ -31,6 +32,12 @@ ShadeCounters shade_chunk(const DepthChunk& dc, std::span<const Primitive> primi
                           const ShadingContext& ctx, const glm::vec4& background,
                           ColourChunk& out) {
     return HWY_DYNAMIC_DISPATCH(ShadeChunk)(dc, primitives.data(), ctx, background, out);
+}
+
+ShadeCounters shade_chunk_to_frame(const DepthChunk& dc, std::span<const Primitive> primitives,
+                                   const ShadingContext& ctx, const glm::vec4& background,
+                                   const FrameTarget& fb) {
+    return HWY_DYNAMIC_DISPATCH(ShadeChunkToFrame)(dc, primitives.data(), ctx, background, fb);
 }
 
 }  // namespace tessera

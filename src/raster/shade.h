@@ -46,4 +46,12 @@ struct ShadeCounters {
 ShadeCounters shade_chunk(const DepthChunk& dc, std::span<const Primitive> primitives,
                           const ShadingContext& ctx, const glm::vec4& background, ColourChunk& out);
 
+// shade_chunk then write_chunk's colours (framebuffer.h), for a chunk where no stage follows
+// shading (no texture mapping, reflection or fog): the same RGBA8 in the frame, the same counts,
+// without the chunk's float colours between (a Gouraud run is quantized in the registers that
+// shaded it). The chunk's depths are still write_chunk_depth's to copy.
+ShadeCounters shade_chunk_to_frame(const DepthChunk& dc, std::span<const Primitive> primitives,
+                                   const ShadingContext& ctx, const glm::vec4& background,
+                                   const FrameTarget& fb);
+
 }  // namespace tessera
