@@ -14,6 +14,7 @@
 #include "raster/texture_level.h"
 #include "raster/texture_sample.h"
 #include "tessera/tessera.h"
+#include "test_util.h"
 
 namespace tessera {
 namespace {
@@ -83,29 +84,33 @@ TEST(RunPaths, ShadeRunIsShadePixelBitForBit) {
     EXPECT_GT(runs, 300);
 }
 
+// On every SIMD target this machine runs: the isotropic per-pixel rule is a vector kernel.
 TEST(RunPaths, FootprintRunIsTexelFootprintBitForBit) {
-    RandomTriangles t;
-    const glm::vec2 size(256, 128);
-    int runs = 0;
-    for (int trial = 0; trial < 400; ++trial) {
-        Primitive p{};
-        if (!t.next(p, true, size)) continue;
-        Sampler s;
-        s.lod_bias = trial % 4 == 0 ? 0.75f : 0.0f;
-        s.min_lod = trial % 5 == 0 ? -2.0f : 0.0f;
-        s.filter = trial % 7 == 0 ? TextureFilter::Anisotropic : TextureFilter::Trilinear;
-        s.lod = trial % 11 == 0 ? LodRule::Primitive : LodRule::Pixel;
-        const int py = (p.ymin + p.ymax) / 2, px0 = p.xmin, n = std::min(64, p.xmax - p.xmin + 1);
-        TexelFootprint run[64];
-        footprint_run(p, px0, py, n, s, size, run);
-        for (int j = 0; j < n; ++j) {
-            const TexelFootprint one = texel_footprint(p, px0 + j, py, s, size);
-            ASSERT_TRUE(same_bits(&one, &run[j], sizeof one))
-                << "trial " << trial << " pixel " << j;
+    for_each_simd_target([] {
+        RandomTriangles t;
+        const glm::vec2 size(256, 128);
+        int runs = 0;
+        for (int trial = 0; trial < 400; ++trial) {
+            Primitive p{};
+            if (!t.next(p, true, size)) continue;
+            Sampler s;
+            s.lod_bias = trial % 4 == 0 ? 0.75f : 0.0f;
+            s.min_lod = trial % 5 == 0 ? -2.0f : 0.0f;
+            s.filter = trial % 7 == 0 ? TextureFilter::Anisotropic : TextureFilter::Trilinear;
+            s.lod = trial % 11 == 0 ? LodRule::Primitive : LodRule::Pixel;
+            const int py = (p.ymin + p.ymax) / 2, px0 = p.xmin,
+                      n = std::min(64, p.xmax - p.xmin + 1);
+            TexelFootprint run[64];
+            footprint_run(p, px0, py, n, s, size, run);
+            for (int j = 0; j < n; ++j) {
+                const TexelFootprint one = texel_footprint(p, px0 + j, py, s, size);
+                ASSERT_TRUE(same_bits(&one, &run[j], sizeof one))
+                    << "trial " << trial << " pixel " << j;
+            }
+            ++runs;
         }
-        ++runs;
-    }
-    EXPECT_GT(runs, 300);
+        EXPECT_GT(runs, 300);
+    });
 }
 
 TEST(RunPaths, SampleRunIsSampleBitForBit) {

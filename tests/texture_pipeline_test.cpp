@@ -57,6 +57,23 @@ TEST(TextureLevel, OneTexelPerPixelIsLevelZeroAndEachHalvingOneLevelMore) {
     }
 }
 
+// level_log2 against log2 in double. Error model (texture_level.h): the fraction log2 m, |.| <=
+// 1/2, is t s 2/ln 2 with t and s each within a few float roundings (t: a subtraction, an
+// addition, a division; s: eight operations on terms that shrink with t^2), so within 2^-21
+// (4.8e-7) of its exact value; adding the exponent then rounds once more, half an ulp of the
+// result. Powers of two are exact (t = 0).
+TEST(TextureLevel, LevelLog2IsLog2WithinItsErrorModel) {
+    for (float x = 1e-30f; x < 1e30f; x *= 1.0009765625f) {
+        const double exact = std::log2(static_cast<double>(x));
+        const float got = level_log2(x);
+        const double ulp = std::nextafter(std::fabs(got), 1e30f) - std::fabs(got);
+        ASSERT_LE(std::fabs(got - exact), std::ldexp(1.0, -21) + 0.5 * ulp) << "x " << x;
+    }
+    for (int e = -99; e < 100; ++e) EXPECT_EQ(level_log2(std::ldexp(1.0f, e)), float(e));
+    EXPECT_EQ(level_log2(INFINITY), INFINITY);
+    EXPECT_TRUE(std::isnan(level_log2(NAN)));
+}
+
 TEST(TextureLevel, BiasAndClampApply) {
     Sampler s;
     s.lod_bias = 1.5f;

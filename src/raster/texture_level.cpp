@@ -1,10 +1,21 @@
-// Texture level determination (section 4.3): texture coordinates and lambda per visible pixel.
+// Texture level determination (section 4.3): texture coordinates and lambda per visible pixel;
+// the per-pixel reference, and the dispatch to the vector kernel of texture_level-inl.h.
 #include "raster/texture_level.h"
 
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "raster/texture_level.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+#include <hwy/highway.h>
+
+#include "raster/texture_level-inl.h"
+
+#if HWY_ONCE
 #include <algorithm>
 #include <cmath>
 
 namespace tessera {
+
+HWY_EXPORT(IsotropicRun);
 
 namespace {
 
@@ -35,7 +46,7 @@ float isotropic_lambda(float du_dx, float dv_dx, float du_dy, float dv_dy, glm::
                        const Sampler& sampler) {
     float rx, ry;
     footprint_lengths({du_dx, dv_dx, du_dy, dv_dy}, size, rx, ry);
-    const float lambda = std::log2(std::max(std::max(rx, ry), 1e-30f));
+    const float lambda = level_log2(std::max(std::max(rx, ry), 1e-30f));
     return std::clamp(lambda + sampler.lod_bias, sampler.min_lod, sampler.max_lod);
 }
 
@@ -48,7 +59,7 @@ TexelFootprint texel_footprint(const Primitive& p, int px, int py, const Sampler
     TexelFootprint f{u, v, 0.0f, 0.0f, 0.0f, 1};
     if (sampler.lod == LodRule::Primitive) {
         // lambda = log2 sqrt(texel area / pixel area).
-        f.lambda = 0.5f * std::log2(std::max(p.texel_area_ratio, 1e-30f));
+        f.lambda = 0.5f * level_log2(std::max(p.texel_area_ratio, 1e-30f));
     } else {
         const UvDerivatives d = uv_derivatives(p, u, v, q);
         float rx, ry;
@@ -70,48 +81,16 @@ TexelFootprint texel_footprint(const Primitive& p, int px, int py, const Sampler
             f.axis_v = rx >= ry ? d.dv_dx : d.dv_dy;
             rho /= static_cast<float>(f.taps);
         }
-        f.lambda = std::log2(std::max(rho, 1e-30f));
+        f.lambda = level_log2(std::max(rho, 1e-30f));
     }
     f.lambda = std::clamp(f.lambda + sampler.lod_bias, sampler.min_lod, sampler.max_lod);
     return f;
 }
 
-namespace {
-
-// texel_footprint's pixel rule for `n` consecutive pixels of one row of one primitive (n <= 64),
-// isotropic filters only: the same operations in the same order, arranged so that the compiler
-// can run the divisions and square roots four pixels at a time (IEEE division and square root
-// round alike in vector and scalar code, so the bits are texel_footprint's).
-void isotropic_run(const Primitive& p, int px0, int py, int n, const Sampler& sampler,
-                   glm::vec2 size, TexelFootprint* out) {
-    const float fy = static_cast<float>(py - p.oy);
-    const float q_row = p.inv_w.row(fy), u_row = p.uv_w[0].row(fy), v_row = p.uv_w[1].row(fy);
-    const PlaneEquation &Q = p.inv_w, &U = p.uv_w[0], &V = p.uv_w[1];
-    float us[64], vs[64], rho[64];
-    for (int j = 0; j < n; ++j) {
-        const float fx = static_cast<float>(px0 + j - p.ox);  // exact: integers below 2^24
-        const float q = Q.at(q_row, fx);
-        const float u = U.at(u_row, fx) / q, v = V.at(v_row, fx) / q;
-        float rx, ry;
-        footprint_lengths(uv_derivatives(p, u, v, q), size, rx, ry);
-        us[j] = u;
-        vs[j] = v;
-        rho[j] = std::max(rx, ry);
-    }
-    for (int j = 0; j < n; ++j) {
-        const float lambda = std::log2(std::max(rho[j], 1e-30f));
-        out[j] = {
-            us[j], vs[j], std::clamp(lambda + sampler.lod_bias, sampler.min_lod, sampler.max_lod),
-            0.0f,  0.0f,  1};
-    }
-}
-
-}  // namespace
-
 void footprint_run(const Primitive& p, int px0, int py, int n, const Sampler& sampler,
                    glm::vec2 size, TexelFootprint* out) {
     if (sampler.lod == LodRule::Pixel && sampler.filter != TextureFilter::Anisotropic) {
-        isotropic_run(p, px0, py, n, sampler, size, out);
+        HWY_DYNAMIC_DISPATCH(IsotropicRun)(p, px0, py, n, sampler, size, out);
         return;
     }
     for (int j = 0; j < n; ++j) out[j] = texel_footprint(p, px0 + j, py, sampler, size);
@@ -144,3 +123,4 @@ std::uint64_t texture_level(const DepthChunk& dc, std::span<const Primitive> pri
 }
 
 }  // namespace tessera
+#endif  // HWY_ONCE

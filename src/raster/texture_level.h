@@ -5,12 +5,36 @@
 // per primitive from its texel-to-pixel area ratio (the thesis's rule, section 4.3.1).
 #pragma once
 
+#include <bit>
 #include <cstdint>
+#include <limits>
 #include <span>
 
 #include "raster/types.h"
 
 namespace tessera {
+
+// log2(x) for lambda, written so that a vector lane computes the same bits (texture_level-inl.h):
+// x = 2^e m with m in [sqrt(1/2), sqrt(2)), log2 m = 2/ln 2 atanh t for t = (m - 1) / (m + 1),
+// |t| <= 0.172, by the series to t^9 (the first term left out, 2/ln 2 t^11 / 11, is below 1e-9);
+// each operation rounds in float, so the result is within about 5e-7 of log2 x plus the rounding
+// of e + log2 m. For normal x > 0; infinity and NaN are returned as they are (as std::log2's).
+inline float level_log2(float x) {
+    if (!(x < std::numeric_limits<float>::infinity())) return x;
+    const std::uint32_t bits = std::bit_cast<std::uint32_t>(x);
+    int e = static_cast<int>(bits >> 23) - 127;
+    float m = std::bit_cast<float>((bits & 0x7FFFFFu) | 0x3F800000u);
+    if (m > 1.41421356f) {
+        m *= 0.5f;
+        ++e;
+    }
+    const float t = (m - 1.0f) / (m + 1.0f), t2 = t * t;
+    float s = t2 * (1.0f / 9.0f) + (1.0f / 7.0f);
+    s = s * t2 + (1.0f / 5.0f);
+    s = s * t2 + (1.0f / 3.0f);
+    s = s * t2 + 1.0f;
+    return static_cast<float>(e) + t * s * 2.88539008f;  // 2 / ln 2
+}
 
 // The footprint of primitive p at pixel (px, py), for `sampler` on a texture of level-0 size
 // `size` (texels).
