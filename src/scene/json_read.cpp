@@ -348,6 +348,14 @@ float number_or(const Value& object, std::string_view key, float fallback) {
     return v ? v->number() : fallback;
 }
 
+float positive_or(const Value& object, std::string_view key, float fallback) {
+    const auto v = object.find(key);
+    if (!v) return fallback;
+    const float x = v->number();
+    if (!(x > 0.0f)) v->fail(fmt::format("must be greater than 0, got {}", x));
+    return x;
+}
+
 int integer_or(const Value& object, std::string_view key, int lo, int hi, int fallback) {
     const auto v = object.find(key);
     return v ? v->integer(lo, hi) : fallback;

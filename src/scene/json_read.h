@@ -83,6 +83,8 @@ class Value {
 
 // Optional members with defaults.
 float number_or(const Value& object, std::string_view key, float fallback);
+// A number greater than 0 (a length, a distance); 0, below or NaN fails.
+float positive_or(const Value& object, std::string_view key, float fallback);
 int integer_or(const Value& object, std::string_view key, int lo, int hi, int fallback);
 bool boolean_or(const Value& object, std::string_view key, bool fallback);
 // A power of two in [lo, hi]; the error lists the allowed values when they are few.

@@ -27,14 +27,6 @@ int count_or(const Value& v, std::string_view key, int lo, int fallback) {
     return scene_json::integer_or(v, key, lo, keys::kMaxTessellation, fallback);
 }
 
-float length_or(const Value& v, std::string_view key, float fallback) {
-    const auto f = v.find(key);
-    if (!f) return fallback;
-    const float x = f->number();
-    if (!(x > 0.0f)) f->fail(fmt::format("must be greater than 0, got {}", x));
-    return x;
-}
-
 // What an inline mesh draws, counted as triangles (the limit's and the frame memory's unit): its
 // triangles, and two for each line segment and point (setup draws each as a quad).
 std::uint64_t inline_primitives(const Value& v) {
@@ -150,31 +142,31 @@ MeshReader::Generator MeshReader::generator(const Value& v) {
         make = [=] { return make_cube(s); };
     } else if (kind == "sphere") {
         v.expect_object(keys::kSphereMesh);
-        const float r = length_or(v, "radius", 1.0f);
+        const float r = scene_json::positive_or(v, "radius", 1.0f);
         const int stacks = count_or(v, "stacks", 2, 16);
         const int slices = count_or(v, "slices", 3, std::min(2 * stacks, keys::kMaxTessellation));
         triangles = sphere_triangles(stacks, slices);
         make = [=] { return make_sphere(r, stacks, slices); };
     } else if (kind == "cone") {
         v.expect_object(keys::kConeMesh);
-        const float r = length_or(v, "radius", 1.0f);
-        const float h = length_or(v, "height", 2.0f);
+        const float r = scene_json::positive_or(v, "radius", 1.0f);
+        const float h = scene_json::positive_or(v, "height", 2.0f);
         const int slices = count_or(v, "slices", 3, 32);
         const bool cap = scene_json::boolean_or(v, "cap", true);
         triangles = cone_triangles(slices, cap);
         make = [=] { return make_cone(r, h, slices, cap); };
     } else if (kind == "cylinder") {
         v.expect_object(keys::kCylinderMesh);
-        const float r = length_or(v, "radius", 1.0f);
-        const float h = length_or(v, "height", 2.0f);
+        const float r = scene_json::positive_or(v, "radius", 1.0f);
+        const float h = scene_json::positive_or(v, "height", 2.0f);
         const int slices = count_or(v, "slices", 3, 32);
         const bool caps = scene_json::boolean_or(v, "caps", true);
         triangles = cylinder_triangles(slices, caps);
         make = [=] { return make_cylinder(r, h, slices, caps); };
     } else if (kind == "torus") {
         v.expect_object(keys::kTorusMesh);
-        const float major = length_or(v, "major_radius", 1.0f);
-        const float minor = length_or(v, "minor_radius", 0.25f);
+        const float major = scene_json::positive_or(v, "major_radius", 1.0f);
+        const float minor = scene_json::positive_or(v, "minor_radius", 0.25f);
         if (minor > major)
             v["minor_radius"].fail(
                 fmt::format("must not exceed major_radius ({}), got {}", major, minor));
