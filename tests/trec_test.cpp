@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <iostream>
 #include <numeric>
 #include <random>
@@ -308,6 +309,91 @@ TEST(Trec, ChunkFiguresCountEachChunksTileBytes) {
     EXPECT_GT(st.texture_blocks_decoded, 0u);
     EXPECT_EQ(sum, st.texture_bytes_read);
     EXPECT_EQ(reading, 6);
+}
+
+// Each chunk decodes each tile it uses once. A 704x128 noise texture on 128x128 pixels, nearest
+// with max_lod 0 (level 0): pixel (px, py) reads texel floor(5.5 (px + 0.5)) across and 127 - py
+// up, never at a tile's edge. A chunk's row of pixels crosses 23 tiles, whose four blocks each
+// (92) collide in the decoded-block cache's 128 direct-mapped entries, and the next 7 rows
+// cross the same tiles again: behind the block cache alone they would be decoded again. The
+// tiles each chunk sees are computed here from the layout (tiles row by row from the top,
+// docs/textures.md); the chunk's texture bytes must be their scan data and offsets, each once.
+TEST(Trec, EachChunkReadsEachOfItsTilesOnce) {
+    constexpr int kW = 704, kH = 128, kPixels = 128, kTilesX = kW / 8;
+    std::vector<std::uint8_t> rgba(std::size_t(kW) * kH * 4, 255);
+    std::uint32_t lcg = 1;
+    for (std::size_t i = 0; i < rgba.size(); ++i)
+        if (i % 4 != 3) rgba[i] = std::uint8_t((lcg = lcg * 1664525u + 1013904223u) >> 24);
+    const auto t =
+        Texture::compress(Texture::create("noise", kW, kH, rgba), TextureFormat::TREC, 70);
+    Scene s = parallel_ambient_scene(kPixels, kPixels);
+    s.materials[0].texture = t;
+    s.materials[0].sampler.filter = TextureFilter::Nearest;
+    s.materials[0].sampler.max_lod = 0.0f;
+    s.objects.push_back(
+        {"quad", std::make_shared<const Mesh>(make_plane(1, 1)), glm::mat4(1.0f), 0});
+    s.options.counters = true;
+    const Texture::Storage& st = t->storage();
+    Renderer r;
+    FrameBuffer fb;
+    const Stats& stats = r.render(s, fb);
+    ASSERT_EQ(stats.chunk_figures.size(), 16u);
+    std::uint64_t tiles = 0;
+    for (int c = 0; c < 16; ++c) {
+        std::vector<bool> seen(std::size_t(kTilesX) * (kH / 8), false);
+        std::uint64_t bytes = 0, seen_here = 0;
+        for (int py = (c / 4) * 32; py < (c / 4) * 32 + 32; ++py)
+            for (int px = (c % 4) * 32; px < (c % 4) * 32 + 32; ++px) {
+                const int x = int(std::floor(5.5 * (px + 0.5))), y = kH - 1 - py;
+                const std::size_t tile = std::size_t((kH - 1 - y) / 8) * kTilesX + x / 8;
+                if (seen[tile]) continue;
+                seen[tile] = true;
+                bytes += st.trec.offset[tile + 1] - st.trec.offset[tile] + 4;
+                ++seen_here;
+            }
+        EXPECT_EQ(stats.chunk_figures[std::size_t(c)].texture_bytes, bytes) << "chunk " << c;
+        EXPECT_LE(seen_here, std::uint64_t(kTrecTiles));
+        tiles += seen_here;
+    }
+    EXPECT_EQ(stats.texture_blocks_decoded, tiles);
+    EXPECT_GE(tiles, 16u * 4u * 22u);
+}
+
+// The decoded tiles change no texel: trilinear samples over a receding footprint (lambda 0 to
+// 3, many tiles of four levels) are the same bits through a cache that keeps one decoded tile,
+// two, or the chunk's kTrecTiles; keeping fewer only decodes more.
+TEST(Trec, DecodedTilesKeptChangeNoTexel) {
+    const auto t = Texture::compress(photo(128, 128), TextureFormat::TREC, 50);
+    Sampler sm;
+    sm.filter = TextureFilter::Trilinear;
+    std::vector<TexelFootprint> fp;
+    for (int j = 0; j < 48; ++j)
+        for (int i = 0; i < 48; ++i) {
+            TexelFootprint f{};
+            f.u = (float(i) + 0.5f) / 48.0f;
+            f.v = std::pow((float(j) + 0.5f) / 48.0f, 0.5f);
+            f.lambda = 3.0f * float(j) / 47.0f;
+            f.taps = 1;
+            fp.push_back(f);
+        }
+    std::vector<glm::vec4> want(fp.size());
+    SampleCounters full;
+    ASSERT_EQ(full.blocks.trec_capacity, kTrecTiles);
+    for (std::size_t k = 0; k < fp.size(); k += 48)
+        sample_run(*t, sm, fp.data() + k, 48, want.data() + k, full);
+    for (int capacity : {1, 2}) {
+        SampleCounters few;
+        few.blocks.trec_capacity = capacity;
+        std::vector<glm::vec4> got(fp.size());
+        for (std::size_t k = 0; k < fp.size(); k += 48)
+            sample_run(*t, sm, fp.data() + k, 48, got.data() + k, few);
+        int differ = 0;
+        for (std::size_t k = 0; k < fp.size(); ++k)
+            differ += std::memcmp(&got[k], &want[k], sizeof(glm::vec4)) != 0;
+        EXPECT_EQ(differ, 0) << capacity << " tiles kept";
+        EXPECT_GT(few.blocks.misses, full.blocks.misses) << capacity << " tiles kept";
+        EXPECT_EQ(few.blocks.hits + few.blocks.misses, full.blocks.hits + full.blocks.misses);
+    }
 }
 
 // A plane receding from the camera, the whole photograph on it twice over, trilinear.

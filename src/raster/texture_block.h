@@ -24,15 +24,25 @@ void decode_block(TextureFormat format, const std::uint8_t* block, std::uint32_t
 // Texel (x, y) of level l of a compressed texture, decoding its block (for Texture::texel).
 std::uint32_t compressed_texel(const Texture::Storage& s, int l, int x, int y);
 
-// A libjpeg decompressor for TREC tiles (trec_decode.cpp), made at a cache's first TREC miss.
-struct TrecDecoder;
-void destroy_trec_decoder(TrecDecoder*);
+// TREC's part of a chunk's cache (trec_decode.cpp): its libjpeg decompressor and the 8x8 tiles
+// it decoded, made at the cache's first TREC miss.
+struct TrecTiles;
+void destroy_trec_tiles(TrecTiles*);
+
+// Decoded 8x8 TREC tiles a chunk keeps (256 bytes each: 32 KiB, made at its first TREC miss).
+// A 32x32 chunk sampling at about one texel a pixel touches 25 tiles of a level, 34 with
+// trilinear's second level; where a chunk spans levels and primitives, more: at most 109 in any
+// chunk of bench/textured.json (docs/textures.md, TREC), so that every chunk there decodes each
+// of its tiles once. The smallest power of two above that.
+inline constexpr int kTrecTiles = 128;
 
 // The decoded-block cache of one chunk's texture mapping: direct-mapped, kEntries blocks of
 // 64 bytes (8 KiB, in L1 beside the chunk's buffers), keyed by the texture's storage and the
 // block's index. A 32x32 chunk sampling a texture at one texel a pixel touches about 81 blocks
 // of a level, 100-odd with trilinear's second level. Hits and misses are counted: a miss reads
-// the block (8 or 16 bytes) from texture memory, a hit reads nothing from it.
+// the block (8 or 16 bytes) from texture memory, a hit reads nothing from it. A TREC texture's
+// blocks come from the chunk's decoded tiles behind this cache: a block missed here whose tile
+// is decoded already is a hit (nothing read), so a miss is a tile decoded and read.
 struct DecodedBlockCache {
     static constexpr int kShift = 7;
     static constexpr int kEntries = 1 << kShift;
@@ -42,8 +52,9 @@ struct DecodedBlockCache {
     TexelTile tile[kEntries];
     std::uint64_t hits = 0, misses = 0;
     std::uint64_t bytes_read = 0;  // block bytes read from texture memory (the misses')
-    // TREC's decompressor, kept from the chunk's first TREC miss to its end.
-    std::unique_ptr<TrecDecoder, void (*)(TrecDecoder*)> trec{nullptr, &destroy_trec_decoder};
+    // Decoded TREC tiles kept (1..kTrecTiles; fewer only in tests, to compare with).
+    int trec_capacity = kTrecTiles;
+    std::unique_ptr<TrecTiles, void (*)(TrecTiles*)> trec{nullptr, &destroy_trec_tiles};
 
     // Fibonacci hashing: a block and the one below it in the grid (b + tiles_x) fall in
     // different entries whatever the width, which b mod kEntries would not give.
@@ -57,8 +68,8 @@ struct DecodedBlockCache {
             ++hits;
             return tile[e];
         }
-        ++misses;
         if (s.format == TextureFormat::TREC) return fill_trec(s, b);
+        ++misses;
         bytes_read += static_cast<std::uint64_t>(s.block_bytes);
         owner[e] = &s;
         block[e] = b;
@@ -67,9 +78,10 @@ struct DecodedBlockCache {
         return tile[e];
     }
 
-    // A TREC miss (trec_decode.cpp): decodes the 8x8 tile holding block b and puts its four
-    // blocks in the cache, as a texture cache fills lines from one decompressed tile; counts
-    // the tile's bytes (its entropy data and its offset) as read. Returns block b's entry.
+    // A TREC block not in the cache (trec_decode.cpp): finds the 8x8 tile holding block b among
+    // the chunk's decoded tiles, or decodes it there (a miss: counts the tile's bytes, its
+    // entropy data and its offset, as read), and puts its four blocks in the cache, as a
+    // texture cache fills lines from one decompressed tile. Returns block b's entry.
     const TexelTile& fill_trec(const Texture::Storage& s, std::size_t b);
 };
 

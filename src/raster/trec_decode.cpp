@@ -1,6 +1,6 @@
 // TREC tile decoding (section 1.2.2, Talisman's texture compression; section 4.7, texture
 // mapping): a tile's entropy-coded JPEG data, read with the texture's tables and headers ->
-// 8x8 RGBA8 texels, and the decoded-block cache's fill from one tile.
+// 8x8 RGBA8 texels; a chunk's decoded tiles, and the decoded-block cache's fill from them.
 #include "raster/trec_decode.h"
 
 // clang-format off
@@ -11,8 +11,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <csetjmp>
 #include <memory>
+#include <vector>
 
 #include "core/jpeg_error.h"
 #include "raster/texture_block.h"
@@ -165,13 +167,69 @@ std::size_t trec_tile_of_block(const Texture::Storage& s, std::size_t b, int& su
            (bx >> 1);
 }
 
+// The tiles a chunk's TREC textures decoded, keyed by texture and tile: an open-addressed table
+// (linear probing, at most half full) over `capacity` decoded tiles. When all are in use the
+// table starts over empty: a chunk that needs more tiles than it holds decodes some of them
+// again, which costs time and counted bytes, never a wrong texel.
+struct TrecTiles {
+    struct Key {
+        const Texture::Storage* owner = nullptr;  // nullptr: the slot is empty
+        std::size_t tile = 0;
+        int data = 0;  // index into `texels`
+    };
+
+    std::unique_ptr<TrecDecoder, void (*)(TrecDecoder*)> decoder{new TrecDecoder,
+                                                                 &destroy_trec_decoder};
+    int capacity, used = 0;
+    std::vector<Key> slot;  // a power of two, at least 2 capacity
+    std::vector<std::array<std::uint32_t, kTrecTexels>> texels;
+
+    explicit TrecTiles(int tiles)
+        : capacity(std::max(1, tiles)), texels(static_cast<std::size_t>(capacity)) {
+        std::size_t n = 2;
+        while (n < 2 * static_cast<std::size_t>(capacity)) n *= 2;
+        slot.resize(n);
+    }
+
+    // Tile t of s's texels, row 0 at the top; `decoded` says whether it was decoded now.
+    const std::uint32_t* find_or_decode(const Texture::Storage& s, std::size_t t, bool& decoded) {
+        const std::size_t mask = slot.size() - 1;
+        const std::uint64_t key =
+            static_cast<std::uint64_t>(t) ^
+            (static_cast<std::uint64_t>(reinterpret_cast<std::uintptr_t>(&s)) << 20);
+        std::size_t i = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 40) & mask;
+        for (; slot[i].owner; i = (i + 1) & mask)
+            if (slot[i].owner == &s && slot[i].tile == t) {
+                decoded = false;
+                return texels[static_cast<std::size_t>(slot[i].data)].data();
+            }
+        if (used == capacity) {
+            std::fill(slot.begin(), slot.end(), Key{});
+            used = 0;
+            return find_or_decode(s, t, decoded);
+        }
+        // Decoded before the slot is taken, so that a tile libjpeg refuses leaves no entry.
+        decode_trec_tile(*decoder, s, t, texels[static_cast<std::size_t>(used)].data());
+        slot[i] = {&s, t, used++};
+        decoded = true;
+        return texels[static_cast<std::size_t>(slot[i].data)].data();
+    }
+};
+
+void destroy_trec_tiles(TrecTiles* t) { delete t; }
+
 const TexelTile& DecodedBlockCache::fill_trec(const Texture::Storage& s, std::size_t b) {
     int sub_x = 0, sub_y = 0;
     const std::size_t t = trec_tile_of_block(s, b, sub_x, sub_y);
-    std::uint32_t texel[kTrecTexels];
-    if (!trec) trec.reset(new TrecDecoder);
-    decode_trec_tile(*trec, s, t, texel);
-    bytes_read += s.trec.offset[t + 1] - s.trec.offset[t] + sizeof(std::uint32_t);
+    if (!trec) trec.reset(new TrecTiles(trec_capacity));
+    bool decoded = false;
+    const std::uint32_t* texel = trec->find_or_decode(s, t, decoded);
+    if (decoded) {
+        ++misses;
+        bytes_read += s.trec.offset[t + 1] - s.trec.offset[t] + sizeof(std::uint32_t);
+    } else {
+        ++hits;
+    }
     // The tile's blocks that exist in the grid, block b last so that a sibling sharing its entry
     // cannot evict it.
     const Texture::Storage::Level& lv = s.level[level_of_block(s, b)];

@@ -22,13 +22,18 @@ inline int trec_tiles_y(const Texture::Storage::Level& lv) {
     return (lv.height + kTrecTileSide - 1) / kTrecTileSide;
 }
 
+// A libjpeg decompressor that keeps the tables of the texture it last decoded (one a chunk, in
+// its TrecTiles).
+struct TrecDecoder;
+void destroy_trec_decoder(TrecDecoder*);
+
 // Tile `t` of `s` (an index into s.trec.offset) -> texel[i], i = row * 8 + column, row 0 the
 // tile's top row, RGBA8 packed with R in the low byte and alpha 255. libjpeg's baseline decoder
 // with its defaults (islow IDCT, which is exact in its specification's integer arithmetic) reads
 // the texture's tables, then the tile's headers and data as one abbreviated datastream.
 // Throws tessera::Error if libjpeg refuses the data (never for data trec_encode wrote).
 void decode_trec_tile(const Texture::Storage& s, std::size_t t, std::uint32_t texel[kTrecTexels]);
-// The same with a decoder kept by the caller (the decoded-block cache's, one per chunk), which
+// The same with a decoder kept by the caller (a chunk's, in its decoded tiles), which
 // reads a texture's tables once instead of once a tile.
 void decode_trec_tile(TrecDecoder& d, const Texture::Storage& s, std::size_t t,
                       std::uint32_t texel[kTrecTexels]);
