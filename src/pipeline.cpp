@@ -39,6 +39,7 @@
 #include "raster/point_setup.h"
 #include "raster/setup.h"
 #include "shadow_pass.h"
+#include "tessera/error.h"
 
 namespace tessera {
 
@@ -339,7 +340,15 @@ int hardware_threads() { return std::max(1, tbb::info::default_concurrency()); }
 }  // namespace
 
 Stats render_frame(const Scene& retained, const RenderOutputs& outputs, FrameMemory& m,
-                   FrameBuffer& fb, golden::VectorRecorder* vectors) {
+                   FrameBuffer& fb, golden::VectorRecorder* vectors, FrameKind kind) {
+    const bool depth_only = kind == FrameKind::DepthOnly;
+    if (depth_only &&
+        (retained.options.antialias != Antialias::None || !retained.passes.empty() ||
+         !retained.rects.empty() || retained.options.organisation != Organisation::Tessera ||
+         retained.options.arithmetic != Arithmetic::Float || outputs.any()))
+        throw Error(
+            "render_frame: a depth-only frame is one opaque pass of tessera's float "
+            "chunks, one sample a pixel, with no outputs");
     Stats total;
     const auto start = std::chrono::steady_clock::now();  // the passes' expansion is the frame's
     // With passes, the scene as drawn: an object per (pass, object), a material per (pass,
@@ -360,9 +369,10 @@ Stats render_frame(const Scene& retained, const RenderOutputs& outputs, FrameMem
     fb.width = scene.width;
     fb.height = scene.height;
     const std::size_t pixels = static_cast<std::size_t>(scene.width) * scene.height;
-    fb.rgba.resize(pixels * 4);
+    fb.rgba.resize(depth_only ? 0 : pixels * 4);
     fb.depth.resize(pixels);
-    const FrameTarget target{fb.rgba.data(), fb.depth.data(), fb.width, fb.height};
+    const FrameTarget target{depth_only ? nullptr : fb.rgba.data(), fb.depth.data(), fb.width,
+                             fb.height};
     fb.eye_depth.resize(outputs.depth ? pixels : 0);
     fb.object_id.resize(outputs.object_id ? pixels : 0);
     fb.primitive_id.resize(outputs.primitive_id ? pixels : 0);
@@ -387,6 +397,7 @@ Stats render_frame(const Scene& retained, const RenderOutputs& outputs, FrameMem
         opt.antialias, opt.interpolation};
     RasterParams rp = raster_params(scene);
     rp.vectors = vectors;
+    rp.depth_only = depth_only;
     if (opt.counters) {
         m.figures.assign(static_cast<std::size_t>(rp.grid.count()), ChunkFigures{});
         m.chunk_lines.assign(static_cast<std::size_t>(rp.grid.count()), {});

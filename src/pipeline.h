@@ -23,9 +23,16 @@ namespace golden {
 struct VectorRecorder;
 }
 
+// What a frame draws: its colours (and the outputs asked for), or the depth check's window
+// depths alone (the shadow pass's maps): nothing shaded, textured, fogged or blended, no colour
+// written, FrameBuffer::rgba left empty. A depth-only frame is opaque, one sample a pixel, one
+// pass, tessera's chunks in float arithmetic; render_frame refuses it otherwise.
+enum class FrameKind { Colour, DepthOnly };
+
 // Renders `scene` (already validated) into `fb`, with the outputs asked for; returns the frame's
 // statistics. Under fixed arithmetic, `vectors` (when set) records the chunks it wants.
 Stats render_frame(const Scene& scene, const RenderOutputs& outputs, FrameMemory& memory,
-                   FrameBuffer& fb, golden::VectorRecorder* vectors = nullptr);
+                   FrameBuffer& fb, golden::VectorRecorder* vectors = nullptr,
+                   FrameKind kind = FrameKind::Colour);
 
 }  // namespace tessera

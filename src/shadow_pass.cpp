@@ -9,9 +9,9 @@ namespace tessera {
 
 namespace {
 
-// The scene as one map face sees it: the casters, one plain material, no lights, fog or
-// rectangles, and one pass that writes depth and no colour, so the raster half depth-tests and
-// shades nothing. Tessera's own chunks, one sample a pixel.
+// The scene as one map face sees it: the casters, one plain material, no lights, fog, passes
+// or rectangles, drawn as a depth-only frame (pipeline.h): tessera's own chunks, one sample a
+// pixel, each chunk's depth check and its depths alone.
 Scene depth_only_scene(const Scene& scene, const ShadowMap& map, const Camera& camera) {
     Scene s;
     s.width = s.height = map.size;
@@ -29,10 +29,8 @@ Scene depth_only_scene(const Scene& scene, const ShadowMap& map, const Camera& c
     s.options.organisation = Organisation::Tessera;
     s.options.shading = Shading::Flat;
     s.options.depth_func = DepthFunc::Less;
-    s.options.counters = false;  // the pass's own totals are the always-on figures
-    Pass depth;
-    depth.colour_write = false;
-    s.passes.push_back(depth);
+    s.options.arithmetic = Arithmetic::Float;  // (validation refuses shadows with fixed)
+    s.options.counters = false;                // the pass's own totals are the always-on figures
     return s;
 }
 
@@ -57,7 +55,8 @@ void render_shadow_maps(const Scene& scene, ShadowPass& pass, Stats& total) {
         for (std::size_t i = 0; i < map.faces.size(); ++i) {
             ShadowFace& face = map.faces[i];
             const Scene s = depth_only_scene(scene, map, views.cameras[i]);
-            const Stats st = render_frame(s, RenderOutputs{}, *pass.memory, pass.image);
+            const Stats st = render_frame(s, RenderOutputs{}, *pass.memory, pass.image, nullptr,
+                                          FrameKind::DepthOnly);
             face.depth.assign(pass.image.depth.begin(), pass.image.depth.end());
             ++total.shadow_maps;
             total.shadow_pixels_rasterized += st.pixels_rasterized;

@@ -10,7 +10,8 @@
 
 namespace tessera {
 
-// What the shadow pass keeps from frame to frame: its own frame memory and image, and the maps.
+// What the shadow pass keeps from frame to frame: its own frame memory, its depth-only image
+// (depths alone, no colour) and the maps.
 struct ShadowPass {
     FrameMemoryPtr memory;
     FrameBuffer image;

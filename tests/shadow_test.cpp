@@ -9,12 +9,16 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <iostream>
 #include <memory>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "flat_quad.h"
+#include "geometry/viewport.h"
+#include "pipeline.h"
+#include "shadow_pass.h"
 #include "tessera/tessera.h"
 #include "test_util.h"
 
@@ -376,6 +380,121 @@ TEST(Shadows, SameImageForEveryThreadCountAndChunkSize) {
             r.render(s, fb);
             EXPECT_TRUE(fb.rgba == first.rgba) << threads << " threads, chunk " << chunk;
         }
+}
+
+// A level square at height 1 over the ground, corners counter-clockwise seen from above.
+const std::array<glm::vec3, 4> kLevel = {glm::vec3(-1.0f, 1.0f, -1.0f),
+                                         glm::vec3(-1.0f, 1.0f, 1.0f), glm::vec3(1.0f, 1.0f, 1.0f),
+                                         glm::vec3(1.0f, 1.0f, -1.0f)};
+
+// A map's texels hold the window depth of the caster nearest the light along each texel's ray.
+// The light is directional, so its view is orthographic and a level plane's map window (x, y)
+// and depth are affine in the world (x, z): the test takes that map from three points 10 units
+// apart (the face's matrix and the viewport mapping, stages of their own), inverts it at each
+// texel centre and so knows the world point the square and the ground show there and the depth
+// of each. Texels whose point lies within 3 texels (the oblique rays' footprint on a plane) of an
+// edge are left out; the rest must be the square's depth inside it, else the ground's inside the
+// ground, else 1 (nothing drawn), to within 2e-5 (float interpolation over the map).
+TEST(Shadows, MapDepthsAreTheNearestCastersSeenFromTheLight) {
+    const int size = 256;
+    const Scene s = shadow_scene(directional_light(2, size), {kLevel});
+    ShadowPass pass;
+    Stats total;
+    render_shadow_maps(s, pass, total);
+    ASSERT_EQ(pass.maps.maps.size(), 1u);
+    const ShadowMap& m = pass.maps.maps[0];
+    ASSERT_EQ(m.faces.size(), 1u);
+    const ShadowFace& face = m.faces[0];
+    ASSERT_EQ(face.depth.size(), std::size_t(size) * size);
+    const auto screen = [&](double x, double y, double z) {
+        const ScreenVertex v = to_screen(
+            face.world_to_clip * glm::vec4(float(x), float(y), float(z), 1.0f), size, size);
+        return glm::dvec3(v.x, v.y, v.z);
+    };
+    struct Plane {
+        glm::dvec3 o, dx, dz;  // window of world (-5, h, -5), and per world unit along x and z
+    };
+    const auto plane = [&](double h) {
+        const glm::dvec3 o = screen(-5, h, -5);
+        return Plane{o, (screen(5, h, -5) - o) / 10.0, (screen(-5, h, 5) - o) / 10.0};
+    };
+    // The world (x, z) plane p shows at window (wx, wy), and its depth there.
+    const auto at = [](const Plane& p, double wx, double wy, glm::dvec2& xz) {
+        const double det = p.dx.x * p.dz.y - p.dz.x * p.dx.y;
+        const double rx = wx - p.o.x, ry = wy - p.o.y;
+        const glm::dvec2 ab{(p.dz.y * rx - p.dz.x * ry) / det, (p.dx.x * ry - p.dx.y * rx) / det};
+        xz = ab - glm::dvec2(5.0);
+        return p.o.z + ab.x * p.dx.z + ab.y * p.dz.z;
+    };
+    const Plane top = plane(1.0), ground = plane(0.0);
+    const double margin = 3.0 * m.texel;
+    const auto inside = [](glm::dvec2 xz, double half) {
+        return std::abs(xz.x) < half && std::abs(xz.y) < half;
+    };
+    int wrong = 0, on_square = 0, on_ground = 0, empty = 0;
+    std::string first_wrong;
+    for (int j = 0; j < size; ++j)
+        for (int i = 0; i < size; ++i) {
+            glm::dvec2 xz;
+            double want = at(top, i + 0.5, j + 0.5, xz);
+            if (inside(xz, 1.0 + margin)) {
+                if (!inside(xz, 1.0 - margin)) continue;
+                ++on_square;
+            } else {
+                want = at(ground, i + 0.5, j + 0.5, xz);
+                if (inside(xz, 6.0 - margin)) {
+                    ++on_ground;
+                } else if (!inside(xz, 6.0 + margin)) {
+                    want = 1.0;
+                    ++empty;
+                } else {
+                    continue;
+                }
+            }
+            const float got = face.depth[std::size_t(j) * size + i];
+            if (!(std::abs(got - want) <= 2e-5)) {
+                if (!wrong++)
+                    first_wrong = "texel (" + std::to_string(i) + ", " + std::to_string(j) +
+                                  "): " + std::to_string(got) + ", want " + std::to_string(want);
+            }
+        }
+    EXPECT_EQ(wrong, 0) << first_wrong;
+    EXPECT_GT(on_square, 300);
+    EXPECT_GT(on_ground, size * size / 4);
+    std::cout << "[shadows] map texels checked: " << on_square << " on the square, " << on_ground
+              << " on the ground, " << empty << " empty\n";
+}
+
+// A depth-only frame (the shadow pass's) is the depth chunk alone: of a textured, lit scene it
+// writes the depths the colour frame writes, bit for bit, no colour, and no stage after the depth
+// check runs (their times are exactly 0: their timers never start) or counts anything.
+TEST(Shadows, DepthOnlyFrameDrawsTheDepthChunkAlone) {
+    Light light = directional_light(2, 64);
+    light.shadow.reset();
+    Scene s = shadow_scene(light, {kTilted});
+    std::vector<std::uint8_t> rgba(8 * 8 * 4, 200);
+    s.materials[0].texture = Texture::create("t", 8, 8, rgba);
+    FrameMemoryPtr memory = make_frame_memory();
+    FrameBuffer colour, depth;
+    const Stats c = render_frame(s, RenderOutputs{}, *memory, colour);
+    const Stats d = render_frame(s, RenderOutputs{}, *memory, depth, nullptr, FrameKind::DepthOnly);
+    ASSERT_GT(c.pixels_shaded, 0u);
+    ASSERT_GT(c.texels_fetched, 0u);
+    EXPECT_TRUE(depth.rgba.empty());
+    EXPECT_TRUE(depth.depth == colour.depth);
+    EXPECT_EQ(d.pixels_depth_passed, c.pixels_depth_passed);
+    EXPECT_EQ(d.pixels_shaded + d.fragments_shaded + d.pixels_textured + d.texels_fetched, 0u);
+    EXPECT_EQ(d.stage_ms.texture_level, 0.0);
+    EXPECT_EQ(d.stage_ms.shade, 0.0);
+    EXPECT_EQ(d.stage_ms.texture_map, 0.0);
+    EXPECT_EQ(d.stage_ms.fog, 0.0);
+    EXPECT_EQ(d.stage_ms.blend, 0.0);
+    EXPECT_GT(d.stage_ms.depth_check, 0.0);
+    s.options.antialias = Antialias::ABuffer8;
+    EXPECT_NE(error_message([&] {
+                  render_frame(s, RenderOutputs{}, *memory, depth, nullptr, FrameKind::DepthOnly);
+              }).find("depth-only"),
+              std::string::npos);
 }
 
 // The shadow pass's figures: the maps' bytes, the texels their depth checks tested, and with

@@ -262,9 +262,28 @@ void raster_chunk_fragments(const BinnedFrame& frame, const RasterParams& params
     }
 }
 
+// A depth-only frame's chunk (the shadow pass's maps): section 4.2's depth chunk alone, every
+// listed primitive depth-tested and the depths written; no shading, texture or colour.
+void raster_chunk_depth(const BinnedFrame& frame, const RasterParams& params, const ChunkRect& rect,
+                        int chunk, ChunkScratch& cs, const FrameTarget& fb, Stats& st) {
+    DepthChunk dc{rect, cs.depth.data(), cs.id.data(), 1};
+    {
+        ScopedTimer t(st.stage_ms.depth_check);
+        clear_depth_chunk(dc);
+        DepthCheckCounters counters;
+        for (const SliceBins& slice : frame.slices)
+            depth_check_list(frame.primitives, slice.chunk(chunk), params.depth_func,
+                             params.depth_clip, dc, counters);
+        add_depth_counters(counters, st);
+    }
+    ScopedTimer t(st.stage_ms.framebuffer);
+    write_chunk_depth(rect, dc.depth, fb);
+}
+
 void raster_chunk_work(const BinnedFrame& frame, const RasterParams& params, int chunk,
                        ChunkScratch& cs, const FrameTarget& fb, Stats& st) {
     const ChunkRect rect = params.grid.rect(chunk);
+    if (params.depth_only) return raster_chunk_depth(frame, params, rect, chunk, cs, fb, st);
     bool transparent = false, empty = true;
     for (const SliceBins& slice : frame.slices) {
         empty = empty && slice.chunk(chunk).empty();

@@ -32,7 +32,10 @@ struct RasterParams {
     // The anti-aliasing mode's samples; one at the pixel centre when it is off.
     const SamplePattern* pattern = nullptr;
     glm::vec4 background{0.0f, 0.0f, 0.0f, 1.0f};
-    bool any_texture = false;   // some material is textured: else the texture stages are skipped
+    bool any_texture = false;  // some material is textured: else the texture stages are skipped
+    // A depth-only frame (pipeline.h, FrameKind): each chunk's depth check and its depths
+    // written, nothing else; the frame target has no colour.
+    bool depth_only = false;
     int fragment_capacity = 0;  // fragments a chunk's pool holds (limits.h)
     ShadingContext shading;     // materials, per-pixel lighting, fog (pointing into `fog`)
     std::optional<FogParams> fog;
