@@ -182,10 +182,13 @@ struct TrecTiles {
                                                                  &destroy_trec_decoder};
     int capacity, used = 0;
     std::vector<Key> slot;  // a power of two, at least 2 capacity
-    std::vector<std::array<std::uint32_t, kTrecTexels>> texels;
+    // `capacity` tiles, left uninitialized (32 KiB a chunk not to clear): each is written by
+    // its decode before a slot names it.
+    std::unique_ptr<std::array<std::uint32_t, kTrecTexels>[]> texels;
 
     explicit TrecTiles(int tiles)
-        : capacity(std::max(1, tiles)), texels(static_cast<std::size_t>(capacity)) {
+        : capacity(std::max(1, tiles)),
+          texels(new std::array<std::uint32_t, kTrecTexels>[static_cast<std::size_t>(capacity)]) {
         std::size_t n = 2;
         while (n < 2 * static_cast<std::size_t>(capacity)) n *= 2;
         slot.resize(n);
