@@ -6,9 +6,12 @@
 #include <gtest/gtest.h>
 #include <squish.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <random>
+#include <vector>
 
 #include "raster/texture_block.h"
 #include "raster/texture_sample.h"
@@ -134,23 +137,140 @@ double psnr(const Texture& a, const Texture& b, int l) {
     return 10.0 * std::log10(255.0 * 255.0 / mse);
 }
 
-// The encoders' quality on the photograph's level 0, thresholds set 1.5-2 dB under what they
-// measure: BC1 and BC3 share libsquish's colour fit (4 colours a block from RGB565 endpoints);
-// BC7 (mode 6 alone) must beat them clearly, its endpoints having 7 bits and 16 steps between.
-TEST(CompressedTextures, EncodersQualityOnAPhotograph) {
+// The simplest legal encodings, worked here: each 4x4 block's endpoints the corners of its
+// colours' bounding box at the format's endpoint precision, each texel the nearest colour of the
+// palette they make. An encoder searches for its endpoints and this does not, so over an image it
+// must do at least as well: the baselines' PSNR are the thresholds, not figures the encoders once
+// reached. BC1: RGB565 endpoints (5 and 6 bits widened by repeating the top bits), the two
+// colours between at 1/3 and 2/3 (the opaque four-colour palette). BC7 mode 6: RGBA endpoints of
+// 7 bits and a p bit each (the four p choices, the best by RGBA error, which the encoder also
+// minimises), 16 weights. PSNR over R, G, B of both.
+struct Baseline {
+    double bc1 = 0, bc7 = 0;  // PSNR over R, G, B
+};
+
+Baseline baseline_psnr(const Texture& src, int l) {
+    const int w = src.level_width(l), h = src.level_height(l);
+    const int weight[16] = {0, 4, 9, 13, 17, 21, 26, 30, 34, 38, 43, 47, 51, 55, 60, 64};
+    double se1 = 0, se7 = 0;
+    for (int by = 0; by < h; by += 4)
+        for (int bx = 0; bx < w; bx += 4) {
+            int px[16][4], n = 0, lo[4] = {255, 255, 255, 255}, hi[4] = {0, 0, 0, 0};
+            for (int y = by; y < std::min(by + 4, h); ++y)
+                for (int x = bx; x < std::min(bx + 4, w); ++x, ++n)
+                    for (int k = 0; k < 4; ++k) {
+                        px[n][k] = static_cast<int>(channel(src.texel(l, x, y), k));
+                        lo[k] = std::min(lo[k], px[n][k]);
+                        hi[k] = std::max(hi[k], px[n][k]);
+                    }
+            // Each texel's nearest palette entry over the channels the format fits (BC1 RGB,
+            // BC7 RGBA, as the encoders measure): the squared errors over those and over RGB.
+            struct Error {
+                double fitted = 0, rgb = 0;
+            };
+            const auto nearest = [&](const std::vector<std::array<int, 4>>& palette, int chans) {
+                Error total;
+                for (int i = 0; i < n; ++i) {
+                    double best = 1e30, best_rgb = 0;
+                    for (const auto& c : palette) {
+                        double d = 0, rgb = 0;
+                        for (int k = 0; k < chans; ++k) {
+                            const double e = px[i][k] - c[k];
+                            d += e * e;
+                            if (k < 3) rgb += e * e;
+                        }
+                        if (d < best) best = d, best_rgb = rgb;
+                    }
+                    total.fitted += best;
+                    total.rgb += best_rgb;
+                }
+                return total;
+            };
+            const auto widen = [](int v, int bits) {
+                const int q = (v * ((1 << bits) - 1) + 127) / 255;
+                return q << (8 - bits) | q >> (2 * bits - 8);
+            };
+            std::array<int, 4> e0{}, e1{};
+            for (int k = 0; k < 3; ++k) {
+                e0[k] = widen(hi[k], k == 1 ? 6 : 5);
+                e1[k] = widen(lo[k], k == 1 ? 6 : 5);
+            }
+            std::vector<std::array<int, 4>> p1 = {e0, e1, {}, {}};
+            for (int k = 0; k < 3; ++k) {
+                p1[2][k] = (2 * e0[k] + e1[k]) / 3;
+                p1[3][k] = (e0[k] + 2 * e1[k]) / 3;
+            }
+            se1 += nearest(p1, 3).rgb;
+            Error best7{1e30, 0};
+            for (int p0 = 0; p0 < 2; ++p0)
+                for (int q1 = 0; q1 < 2; ++q1) {
+                    std::array<int, 4> a{}, b{};
+                    for (int k = 0; k < 4; ++k) {
+                        a[k] = std::clamp((lo[k] - p0 + 1) / 2, 0, 127) << 1 | p0;
+                        b[k] = std::clamp((hi[k] - q1 + 1) / 2, 0, 127) << 1 | q1;
+                    }
+                    std::vector<std::array<int, 4>> p7(16);
+                    for (int i = 0; i < 16; ++i)
+                        for (int k = 0; k < 4; ++k)
+                            p7[i][k] = ((64 - weight[i]) * a[k] + weight[i] * b[k] + 32) >> 6;
+                    if (const Error e = nearest(p7, 4); e.fitted < best7.fitted) best7 = e;
+                }
+            se7 += best7.rgb;
+        }
+    const auto to_psnr = [&](double se) {
+        return 10.0 * std::log10(255.0 * 255.0 * 3.0 * w * h / std::max(se, 1e-9));
+    };
+    return {to_psnr(se1), to_psnr(se7)};
+}
+
+// Level l of src through libsquish's range fit (endpoints at the extremes of the colours' principal
+// axis, no search), decoded by libsquish: PSNR over R, G, B. The cluster fit tessera asks for
+// searches the orderings of the colours along that axis, so over an image it must do better.
+double squish_range_fit_psnr(const Texture& src, int l) {
+    const int w = src.level_width(l), h = src.level_height(l);
+    double se = 0;
+    for (int by = 0; by < h; by += 4)
+        for (int bx = 0; bx < w; bx += 4) {
+            std::uint8_t rgba[64] = {}, out[64];
+            int mask = 0;
+            for (int i = 0; i < 16; ++i) {
+                const int x = bx + i % 4, y = by + i / 4;
+                if (x >= w || y >= h) continue;
+                mask |= 1 << i;
+                for (int k = 0; k < 4; ++k)
+                    rgba[4 * i + k] = static_cast<std::uint8_t>(channel(src.texel(l, x, y), k));
+            }
+            std::uint8_t block[8];
+            squish::CompressMasked(rgba, mask, block, squish::kDxt1 | squish::kColourRangeFit);
+            squish::Decompress(out, block, squish::kDxt1);
+            for (int i = 0; i < 16; ++i)
+                if (mask >> i & 1)
+                    for (int k = 0; k < 3; ++k) {
+                        const double d = double(rgba[4 * i + k]) - double(out[4 * i + k]);
+                        se += d * d;
+                    }
+        }
+    return 10.0 * std::log10(255.0 * 255.0 * 3.0 * w * h / std::max(se, 1e-9));
+}
+
+TEST(CompressedTextures, EncodersBeatTheBoundingBoxEncodingOfAPhotograph) {
     const Encoded& e = encoded();
     const double bc1 = psnr(*e.src, *e.bc1, 0);
     const double bc3 = psnr(*e.src, *e.bc3, 0);
     const double bc7 = psnr(*e.src, *e.bc7, 0);
+    const Baseline base = baseline_psnr(*e.src, 0);
     std::cout << "[psnr] photo 64x64: bc1 " << bc1 << " dB, bc3 " << bc3 << " dB, bc7 " << bc7
+              << " dB; bounding-box encodings: bc1 " << base.bc1 << " dB, bc7 " << base.bc7
               << " dB\n";
-    EXPECT_GT(bc1, 34.5);  // 35.76 dB
-    EXPECT_GT(bc3, 34.5);  // 35.76 dB: the same colour fit; alpha is 255 throughout
-    EXPECT_GT(bc7, 45.0);  // 46.51 dB
-    EXPECT_GT(bc7, bc1 + 8.0);
+    EXPECT_GE(bc1, base.bc1);
+    EXPECT_GE(bc3, base.bc1);  // the same colour fit; alpha is 255 throughout
+    EXPECT_GT(bc1, squish_range_fit_psnr(*e.src, 0));
+    EXPECT_GE(bc7, base.bc7);
+    EXPECT_GT(bc7, bc1);  // 7-bit endpoints and 16 steps against 5-6 bits and 4
 }
 
-// Every level is encoded, and the compressed chain keeps the source's sizes.
+// Every level is encoded, each at least as well as its bounding-box encoding, and the compressed
+// chain keeps the source's sizes.
 TEST(CompressedTextures, EveryLevelIsEncodedCloseToTheSource) {
     const auto& src = encoded().src;
     const auto& c = encoded().bc7;
@@ -158,7 +278,7 @@ TEST(CompressedTextures, EveryLevelIsEncodedCloseToTheSource) {
     ASSERT_EQ(c->levels(), src->levels());
     for (int l = 0; l < c->levels(); ++l) {
         EXPECT_EQ(c->level_width(l), src->level_width(l));
-        EXPECT_GT(psnr(*src, *c, l), 36.0) << "level " << l;
+        EXPECT_GE(psnr(*src, *c, l), baseline_psnr(*src, l).bc7) << "level " << l;
     }
     // 64 -> 1: blocks per level 256, 64, 16, 4, 1, 1, 1 of 16 bytes.
     EXPECT_EQ(c->storage().bytes(), (256 + 64 + 16 + 4 + 1 + 1 + 1) * 16u);
