@@ -179,8 +179,8 @@ HWY_NOINLINE bool DepthCheckSampleRows(const Primitive& p, std::uint32_t id, boo
     const int per_period = period / n;
     const int width = box.x1 - box.x0 + 1;
     if (width > kSampleBlockMaxPixels) return false;
-    const int periods = (width + per_period - 1) / per_period;
-    const int xe = box.x0 + periods * per_period - 1;
+    // The last pixel a period can reach: a row's periods start where its samples may be inside.
+    const int xe = box.x1 + per_period - 1;
     // 32-bit lanes are exact when every edge value at a sample of the box's pixels fits.
     constexpr std::int64_t lo = std::numeric_limits<std::int32_t>::min() / 2;
     constexpr std::int64_t hi = std::numeric_limits<std::int32_t>::max() / 2;
@@ -211,7 +211,18 @@ HWY_NOINLINE bool DepthCheckSampleRows(const Primitive& p, std::uint32_t id, boo
     const auto a = hn::Set(df, p.z.a);
     const auto id_v = hn::Set(du, id);
     std::uint64_t rasterized = 0, passed = 0;
+    std::int64_t whole_shift[3], maybe_shift[3];
+    sample_reach_shifts(p, pattern, whole_shift, maybe_shift);
     for (int y = box.y0; y <= box.y1; ++y) {
+        // Only the pixels of the row that may have a sample inside: the rest of the box, about
+        // half of it, would be vectors of samples all outside. Not in a box of two periods or
+        // less, where the span's divisions cost more than the vectors they save.
+        const Span maybe = width <= 2 * per_period
+                               ? Span{0, width}
+                               : row_span(p, box.x0, y, box.x1 - box.x0, maybe_shift);
+        if (maybe.first >= maybe.end) continue;
+        const int xs = box.x0 + static_cast<int>(maybe.first);
+        const int periods = static_cast<int>(maybe.end - maybe.first + per_period - 1) / per_period;
         const float fy = static_cast<float>(y - p.oy);
         float zrow[16];
         for (int s = 0; s < n; ++s) zrow[s] = p.z.row(fy + pattern.fy[s]);
@@ -220,7 +231,7 @@ HWY_NOINLINE bool DepthCheckSampleRows(const Primitive& p, std::uint32_t id, boo
         for (int k = 0; k < 3; ++k) e_row[k] = static_cast<std::int32_t>(p.edge[k].at(box.x0, y));
         const int row = (y - r.y0) * r.w - r.x0;
         for (int q = 0; q < periods; ++q) {
-            const int xp = box.x0 + q * per_period;  // the period's first pixel
+            const int xp = xs + q * per_period;  // the period's first pixel
             float* depth = dc.depth + static_cast<std::ptrdiff_t>(row + xp) * n;
             std::uint32_t* ids = dc.id + static_cast<std::ptrdiff_t>(row + xp) * n;
             std::uint32_t any_inside = 0, any_pass = 0;  // bit per lane of the period
