@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "golden/fixed_stages.h"
+#include "layers.h"
 #include "raster/setup.h"
 #include "raster/texture_level.h"
 #include "scene/fixed_support.h"
@@ -201,12 +202,25 @@ FrameBuffer render(Scene s, Arithmetic arithmetic, int chunk = 32, int threads =
     return fb;
 }
 
+// Whether a scene's image layers (if any) can be composited under fixed arithmetic: the
+// compositor's own check (they cannot).
+bool layers_take_fixed(Scene s) {
+    s.options.arithmetic = Arithmetic::Fixed;
+    if (s.layers.empty()) return true;
+    try {
+        validate_layers(s, {}, "scene");
+    } catch (const Error&) {
+        return false;
+    }
+    return true;
+}
+
 // The gallery's scenes that fixed arithmetic supports, and the cone anti-aliased.
 std::vector<GalleryScene> supported_scenes(int w, int h) {
     std::vector<GalleryScene> out;
     for (GalleryScene& g : gallery(w, h)) {
         // The golden model ends at texture mapping and has no stencil stage.
-        bool ok = !g.scene.fog && g.scene.passes.empty();
+        bool ok = !g.scene.fog && g.scene.passes.empty() && layers_take_fixed(g.scene);
         for (const Material& m : g.scene.materials)
             ok = ok && m.shading.value_or(g.scene.options.shading) != Shading::Phong &&
                  m.shading.value_or(g.scene.options.shading) != Shading::FastPhong;
@@ -222,7 +236,7 @@ std::vector<GalleryScene> supported_scenes(int w, int h) {
         }
         Scene fixed = g.scene;
         fixed.options.arithmetic = Arithmetic::Fixed;
-        bool supported = lit;
+        bool supported = lit && layers_take_fixed(fixed);
         try {
             validate_fixed_support(fixed, "scene");
         } catch (const Error&) {

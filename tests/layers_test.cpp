@@ -290,6 +290,7 @@ TEST(Layers, OneLayerInPlaceIsThePlainRenderBitForBit) {
         if (!s.passes.empty() || !s.rects.empty() || s.options.arithmetic != Arithmetic::Float ||
             s.options.organisation != Organisation::Tessera)
             continue;
+        if (!s.layers.empty()) continue;  // layered already: its own warps and priorities
         const FrameBuffer plain = render(s);
         Scene layered = s;
         layered.layers.push_back(Layer{});

@@ -51,6 +51,11 @@ TEST(Organisation, SameImageAsTesseraOnTheGallery) {
                         EXPECT_NE(e.find("has no stencil stage"), std::string::npos) << e;
                         continue;
                     }
+                    if (!g.scene.layers.empty()) {  // the compositor is tessera's alone
+                        const std::string e = error_message([&] { render(g.scene, o, threads); });
+                        EXPECT_NE(e.find("need organisation tessera"), std::string::npos) << e;
+                        continue;
+                    }
                     if (transparent && o == Organisation::Heresy) {
                         const std::string e = error_message([&] { render(g.scene, o, threads); });
                         EXPECT_NE(e.find("draws no transparent primitive"), std::string::npos);

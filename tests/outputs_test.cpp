@@ -252,6 +252,11 @@ TEST(Outputs, ColourIsBitForBitTheSameWhenOutputsAreAskedFor) {
     for (GalleryScene& g : gallery(96, 72)) scenes.push_back(std::move(g.scene));
     scenes.push_back(quads_scene(three_quads()));
     for (Scene& s : scenes) {
+        if (!s.layers.empty()) {  // a composited frame is colour only: the outputs are refused
+            const std::string e = error_message([&] { render(s); });
+            EXPECT_NE(e.find("only the colour output is composited"), std::string::npos) << e;
+            continue;
+        }
         for (const Antialias aa : {Antialias::None, Antialias::ABuffer16}) {
             s.options.antialias = aa;
             const FrameBuffer plain = render(s, {});

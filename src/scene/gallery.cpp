@@ -1,16 +1,19 @@
 // The built-in gallery: the thesis's comparison figures 5.1-5.4 rebuilt (figure 5.3's transparent
 // quad, figure 5.4's panes in three orders), a receding checkerboard for minification, and the
 // benchmark's sphere grid; Tayra's lines (gallery_lines.cpp); fog and stencil
-// (gallery_buffers.cpp); environment maps (gallery_environment.cpp). Textures are procedural, so
-// the gallery needs no files.
+// (gallery_buffers.cpp); environment maps (gallery_environment.cpp); Talisman's image layers
+// (gallery_layers.cpp) and TREC textures (gallery_trec.cpp). Textures are procedural, so the
+// gallery needs no files.
 #include <glm/gtc/matrix_transform.hpp>
 #include <memory>
 
 #include "scene/gallery_buffers.h"
 #include "scene/gallery_environment.h"
+#include "scene/gallery_layers.h"
 #include "scene/gallery_lines.h"
 #include "scene/gallery_shading.h"
 #include "scene/gallery_shadows.h"
+#include "scene/gallery_trec.h"
 #include "tessera/loaders.h"
 
 namespace tessera {
@@ -192,22 +195,15 @@ GalleryScene spheres(int w, int h) {
 }  // namespace
 
 std::vector<GalleryScene> gallery(int width, int height) {
-    return {stone_quad(width, height),
-            transparent_quad(width, height),
-            cone(width, height),
-            ring_cube(width, height),
-            ring_cube_transparent(width, height, 0),
-            ring_cube_transparent(width, height, 1),
-            ring_cube_transparent(width, height, 2),
-            checker_plane(width, height),
-            spheres(width, height),
-            lighting_models(width, height),
-            highlight_gouraud_phong(width, height),
-            wireframe_lines(width, height),
-            fog_colonnade(width, height),
-            stencil_mirror(width, height),
-            shadow_courtyard(width, height),
-            environment_maps(width, height)};
+    return {stone_quad(width, height), transparent_quad(width, height), cone(width, height),
+            ring_cube(width, height), ring_cube_transparent(width, height, 0),
+            ring_cube_transparent(width, height, 1), ring_cube_transparent(width, height, 2),
+            checker_plane(width, height), spheres(width, height), lighting_models(width, height),
+            highlight_gouraud_phong(width, height), wireframe_lines(width, height),
+            fog_colonnade(width, height), stencil_mirror(width, height),
+            shadow_courtyard(width, height), environment_maps(width, height),
+            // Talisman: image layers, TREC textures
+            layers_composited(width, height), trec_textures(width, height)};
 }
 
 }  // namespace tessera

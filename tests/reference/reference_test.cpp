@@ -26,6 +26,8 @@ Threshold gallery_threshold(const std::string& name) {
     // Its floor is checker_plane's texture, trilinear; compared without its reflections.
     if (name == "environment_maps") return textured_plane_threshold(TextureFilter::Trilinear);
     if (name == "fig5_4_ring_cube") return {58.0, 0.0005};  // 63.26 dB, 12 over by 3/255
+    // Its ground is checker_plane's texture, trilinear, under the ring cube's.
+    if (name == "layers_composited") return textured_plane_threshold(TextureFilter::Trilinear);
     return kLit;
 }
 
@@ -63,6 +65,13 @@ TEST_P(Gallery, MatchesLlvmpipe) {
         bool shadowed = false;
         for (Light& l : s.lights) shadowed = std::exchange(l.shadow, std::nullopt) || shadowed;
         if (shadowed) label += " (no shadows)";
+        // Nor image layers: a layered scene compares as one image of all its objects (the
+        // compositor is tested against formulas in tests/layers_test.cpp).
+        if (!s.layers.empty()) {
+            s.layers.clear();
+            for (Object& o : s.objects) o.layer = 0;
+            label += " (one layer)";
+        }
         expect_within(s, label, gallery_threshold(g.name));
         return;
     }
