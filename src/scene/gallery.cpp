@@ -195,15 +195,24 @@ GalleryScene spheres(int w, int h) {
 }  // namespace
 
 std::vector<GalleryScene> gallery(int width, int height) {
-    return {stone_quad(width, height), transparent_quad(width, height), cone(width, height),
-            ring_cube(width, height), ring_cube_transparent(width, height, 0),
-            ring_cube_transparent(width, height, 1), ring_cube_transparent(width, height, 2),
-            checker_plane(width, height), spheres(width, height), lighting_models(width, height),
-            highlight_gouraud_phong(width, height), wireframe_lines(width, height),
-            fog_colonnade(width, height), stencil_mirror(width, height),
-            shadow_courtyard(width, height), environment_maps(width, height),
-            // Talisman: image layers, TREC textures
-            layers_composited(width, height), trec_textures(width, height)};
+    return {stone_quad(width, height),
+            transparent_quad(width, height),
+            cone(width, height),
+            ring_cube(width, height),
+            ring_cube_transparent(width, height, 0),
+            ring_cube_transparent(width, height, 1),
+            ring_cube_transparent(width, height, 2),
+            checker_plane(width, height),
+            spheres(width, height),
+            lighting_models(width, height),
+            highlight_gouraud_phong(width, height),
+            wireframe_lines(width, height),
+            fog_colonnade(width, height),
+            stencil_mirror(width, height),
+            shadow_courtyard(width, height),
+            environment_maps(width, height),
+            layers_composited(width, height),
+            trec_textures(width, height)};
 }
 
 }  // namespace tessera
