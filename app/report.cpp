@@ -204,6 +204,7 @@ json sweep(Scene s) {
     for (const int size : {8, 16, 32, 64, 128}) {
         s.options.chunk_size = size;
         r.render(s, fb);  // warm: the frame memory is sized
+        r.reset_layers();  // image layers: every layer rendered, none re-used from the warm frame
         const Stats st = r.render(s, fb);
         std::uint64_t total = 0;
         for (const StageOps& o : operation_table(st)) total += o.ours.total();
@@ -240,10 +241,16 @@ int report_or_throw(const ReportArgs& a) {
     RenderOutputs per_pixel;
     per_pixel.pixel_figures = true;
     r.render(s, fb, per_pixel);  // warm, so that the timed frame allocates nothing
+    r.reset_layers();            // image layers: every layer rendered, none re-used
     const Stats st = r.render(s, fb, per_pixel);
     write_png(fb, (dir / "image.png").string());
     std::vector<ReportMap> maps;
-    for (const MapSpec& m : kMaps) maps.push_back(write_map(m, st, s, dir));
+    // The chunk maps need the frame's chunks (layers rendered with a margin have others).
+    const std::size_t chunks =
+        std::size_t((s.width + s.options.chunk_size - 1) / s.options.chunk_size) *
+        std::size_t((s.height + s.options.chunk_size - 1) / s.options.chunk_size);
+    if (st.chunk_figures.size() == chunks)
+        for (const MapSpec& m : kMaps) maps.push_back(write_map(m, st, s, dir));
     if (fb.pixel_figures.width)
         for (const PixelMapSpec& m : kPixelMaps)
             maps.push_back(write_pixel_map(m, fb.pixel_figures, dir));

@@ -166,6 +166,39 @@ std::string line_chart(const json& sweep, const char* field, const char* title) 
     return s + "</svg>";
 }
 
+// Image layers: the compositor's totals and one row a layer (docs/architecture-model.md).
+std::string compositor_section(const json& st) {
+    const auto n = [&](const char* k) { return st[k].get<double>(); };
+    std::string h = fmt::format(
+        "<h2>Compositor (image layers)</h2><p>{} layers: {} rendered in this frame, {} re-used "
+        "warped. The compositor wrote {} output pixels from {} layer samples, {} of them not "
+        "transparent (pixels composited), taking {} bilinear taps that read {} layer texels and "
+        "{} depths ({} read, {} written); the layers' images hold {}.</p>",
+        st["layers"].get<std::uint64_t>(), st["layers_rendered"].get<std::uint64_t>(),
+        st["layers_reused"].get<std::uint64_t>(), human(n("compositor_pixels")),
+        human(n("compositor_samples")), human(n("compositor_layer_pixels")),
+        human(n("compositor_taps")), human(n("compositor_texels_read")),
+        human(n("compositor_depth_reads")),
+        human(4 * (n("compositor_texels_read") + n("compositor_depth_reads")), "B"),
+        human(4 * n("compositor_pixels"), "B"), human(n("layer_image_bytes"), "B"));
+    h += "<table><tr><th>layer</th><th>priority</th><th>this frame</th><th>pixels shaded</th>"
+         "<th>samples</th><th>composited</th><th>taps</th><th>texels read</th><th>image</th>"
+         "<th>chunk footprint</th></tr>";
+    for (const json& l : st["layer_figures"])
+        h += fmt::format(
+            "<tr><td>{}</td><td class=\"n\">{}{}</td><td>{}</td><td class=\"n\">{}</td>"
+            "<td class=\"n\">{}</td><td class=\"n\">{}</td><td class=\"n\">{}</td>"
+            "<td class=\"n\">{}</td><td class=\"n\">{}</td><td class=\"n\">{}</td></tr>",
+            escape(l["name"].get<std::string>()), l["priority"].get<int>(),
+            l["depth"].get<bool>() ? " (depth)" : "",
+            l["rendered"].get<bool>() ? "rendered" : "re-used", human(l["pixels_shaded"].get<double>()),
+            human(l["samples"].get<double>()), human(l["covered"].get<double>()),
+            human(l["taps"].get<double>()), human(l["texels_read"].get<double>()),
+            human(l["image_bytes"].get<double>(), "B"),
+            human(l["footprint_bytes"].get<double>(), "B"));
+    return h + "</table>";
+}
+
 }  // namespace
 
 void heat_colour(double t, unsigned char rgb[3]) {
@@ -283,6 +316,7 @@ std::string report_html(const json& j, const std::string& dir, const std::vector
                          escape(m["unit"].get<std::string>()), human(m["bytes"].get<double>(), "B"),
                          escape(m["how"].get<std::string>()));
     h += "</table>";
+    if (st["layers"].get<std::uint64_t>() > 0) h += compositor_section(st);
     h += fmt::format(
         "<h2>Texture working set</h2><p>Over {} textured chunks: {} texel reads, {} distinct "
         "texels ({:.1f} reads each), {:.0f} distinct 64-byte lines a chunk on average. Of a "

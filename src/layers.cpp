@@ -56,6 +56,29 @@ Scene layer_scene(const Scene& scene, std::uint32_t layer, bool back, int margin
     return s;
 }
 
+// The layers' chunk figures summed chunk by chunk (peaks by max): what the frame's chunks cost
+// over all the layers rendered in it.
+void add_chunk_figures(std::vector<ChunkFigures>& sum, const std::vector<ChunkFigures>& layer) {
+    if (sum.empty()) {
+        sum = layer;
+        return;
+    }
+    if (sum.size() != layer.size()) return;
+    for (std::size_t c = 0; c < sum.size(); ++c) {
+        ChunkFigures& a = sum[c];
+        const ChunkFigures& b = layer[c];
+        a.entries += b.entries, a.box_pixels += b.box_pixels, a.rasterized += b.rasterized;
+        a.shaded += b.shaded, a.fragments += b.fragments;
+        a.peak_fragments = std::max(a.peak_fragments, b.peak_fragments);
+        a.texels += b.texels, a.distinct_texels += b.distinct_texels;
+        a.distinct_lines += b.distinct_lines, a.cache_hits += b.cache_hits;
+        a.cache_misses += b.cache_misses, a.lines_shared_left += b.lines_shared_left;
+        a.lines_shared_up += b.lines_shared_up, a.shared_cache_hits += b.shared_cache_hits;
+        a.shared_cache_misses += b.shared_cache_misses, a.texture_bytes += b.texture_bytes;
+        a.ms += b.ms;
+    }
+}
+
 }  // namespace
 
 void validate_layers(const Scene& scene, const RenderOutputs& outputs, const std::string& where) {
@@ -140,6 +163,7 @@ Stats render_layers(const Scene& scene, FrameMemory& memory, LayerMemory& mem, F
     const std::vector<bool> render = plan_updates(checks, reuse.budget);
 
     Stats total;
+    std::vector<LayerFigures> figures(scene.layers.size());
     for (std::size_t k = 0; k < order.size(); ++k) {
         const std::uint32_t i = order[k];
         if (!render[i]) continue;
@@ -149,6 +173,11 @@ Stats render_layers(const Scene& scene, FrameMemory& memory, LayerMemory& mem, F
         const int threads = total.threads;
         total += s;
         total.threads = std::max(threads, s.threads);
+        // Without a margin every layer has the frame's chunks: the maps show their sum.
+        if (margin == 0) add_chunk_figures(total.chunk_figures, s.chunk_figures);
+        figures[i].rendered = true;
+        figures[i].pixels_shaded = s.pixels_shaded;
+        figures[i].fragments_shaded = s.fragments_shaded;
         kept.points = points[i];
         kept.valid = true;
         fits[i] = WarpFit{};  // rendered now: in place
@@ -191,6 +220,34 @@ Stats render_layers(const Scene& scene, FrameMemory& memory, LayerMemory& mem, F
     const auto end = std::chrono::steady_clock::now();
     total.layers = scene.layers.size();
     total.compositor_taps = cc.taps;
+    total.layers_reused = total.layers - total.layers_rendered;
+    total.compositor_pixels = cc.pixels;
+    total.compositor_samples = cc.samples;
+    total.compositor_layer_pixels = cc.covered;
+    total.compositor_texels_read = cc.texels_read;
+    total.compositor_depth_lookups = cc.depth_lookups;
+    total.compositor_depth_reads = cc.depth_reads;
+    total.compositor_texels_scanned = cc.texels_scanned;
+    total.layer_image_bytes = 0;
+    for (std::size_t k = 0; k < order.size(); ++k) {
+        const std::uint32_t i = order[k];
+        const Layer& l = scene.layers[i];
+        const LayerCounters& c = cc.layers[k];
+        const FrameBuffer& image = mem.kept[i].image;
+        LayerFigures& f = figures[i];
+        f.name = l.name;
+        f.priority = l.priority;
+        f.depth = l.depth;
+        f.samples = c.samples;
+        f.covered = c.covered;
+        f.taps = c.taps;
+        f.texels_read = c.texels_read;
+        f.depth_reads = c.depth_reads;
+        f.image_bytes = image.rgba.size() + image.depth.size() * sizeof(float);
+        f.footprint_bytes = c.footprint_texels * 4;
+        total.layer_image_bytes += f.image_bytes;
+    }
+    total.layer_figures = std::move(figures);
     total.compositor_ms = std::chrono::duration<double, std::milli>(end - composite_start).count();
     total.frame_ms = std::chrono::duration<double, std::milli>(end - start).count();
     total.threads = threads;

@@ -25,14 +25,20 @@ namespace tessera {
     X(fragments_discarded_early) X(fragments_shaded) X(chunk_splits)                       \
     X(samples_stencil_tested) X(samples_stencil_failed)                                    \
     X(layers) X(layers_rendered) X(compositor_taps) X(pixels_reflected)                    \
-    TESSERA_SHADOW_COUNTERS(X)
+    TESSERA_SHADOW_COUNTERS(X)                                                             \
+    TESSERA_COMPOSITOR_COUNTERS(X)
+#define TESSERA_COMPOSITOR_COUNTERS(X)                                                     \
+    X(layers_reused) X(compositor_pixels) X(compositor_samples) X(compositor_layer_pixels) \
+    X(compositor_texels_read) X(compositor_depth_lookups) X(compositor_depth_reads)        \
+    X(compositor_texels_scanned)
 #define TESSERA_SHADOW_COUNTERS(X)                                                         \
     X(shadow_maps) X(shadow_pixels_rasterized) X(shadow_pixels_depth_passed)               \
     X(shadow_map_bytes) X(shadow_lookups) X(shadow_texel_reads)
 // Maxima, combined by max rather than summed.
 #define TESSERA_STATS_PEAKS(X)                                                     \
     X(peak_fragments_per_pixel) X(peak_fragments_per_chunk) X(fragment_pool_bytes) \
-    X(passes)
+    X(passes)                                                                      \
+    X(layer_image_bytes)
 #define TESSERA_STATS_TIMES(X) \
     X(geometry_ms) X(bin_ms) X(raster_ms) X(frame_ms) X(compositor_ms) X(shadow_ms)
 #define TESSERA_STAGE_TIMES(X)                                                          \
@@ -129,6 +135,13 @@ std::string format_stats_text(const Stats& s) {
              fmt::format("{} layers, {} rendered (the rest re-used warped), {} "
                          "bilinear taps, {:.3f} ms",
                          s.layers, s.layers_rendered, s.compositor_taps, s.compositor_ms));
+    if (s.layers)
+        line("compositor work",
+             fmt::format("{} pixels written from {} layer samples ({} composited), {} layer "
+                         "texels read, {} depths; layer images {} bytes",
+                         s.compositor_pixels, s.compositor_samples, s.compositor_layer_pixels,
+                         s.compositor_texels_read, s.compositor_depth_reads,
+                         s.layer_image_bytes));
     if (s.organisation.units)
         line("organisation", fmt::format("{} units of {} pixels, {} primitives read {} times",
                                          s.organisation.units, s.organisation.unit_pixels,
@@ -163,6 +176,23 @@ std::string format_stats_json(const Stats& s) {
     j["threads"] = s.threads;
     j["simd_target"] = simd_target();
     j["mip_level_reads"] = s.mip_level_reads;
+    if (!s.layer_figures.empty()) {
+        auto& layers = j["layer_figures"];
+        for (const LayerFigures& l : s.layer_figures)
+            layers.push_back({{"name", l.name},
+                              {"priority", l.priority},
+                              {"depth", l.depth},
+                              {"rendered", l.rendered},
+                              {"pixels_shaded", l.pixels_shaded},
+                              {"fragments_shaded", l.fragments_shaded},
+                              {"samples", l.samples},
+                              {"covered", l.covered},
+                              {"taps", l.taps},
+                              {"texels_read", l.texels_read},
+                              {"depth_reads", l.depth_reads},
+                              {"image_bytes", l.image_bytes},
+                              {"footprint_bytes", l.footprint_bytes}});
+    }
     const OrganisationStats& o = s.organisation;
     auto& org = j["organisation"];
     org["units"] = o.units;

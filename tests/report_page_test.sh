@@ -16,7 +16,7 @@ j = json.load(open(sys.argv[1]))
 assert j["schema"] == "tessera-report/1"
 for k in ("operations", "memory_per_unit", "traffic_per_frame", "texture_working_set", "stats"):
     assert k in j["frame"], k
-assert len(j["frame"]["operations"]) == 14
+assert len(j["frame"]["operations"]) == 15
 for r in j["frame"]["operations"]:
     for k in ("stage", "ours", "thesis", "ours_how", "thesis_how", "why"):
         assert k in r, k

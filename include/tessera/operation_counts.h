@@ -61,6 +61,7 @@ enum class OpStage : int {
     TextureMap,     // 4.7.2
     Blend,          // 4.8.2
     FrameBuffer,    // 4.9 (no figure in the thesis)
+    Compositor,     // 1.2.1, Talisman's image layers (no figure in the thesis)
     Count
 };
 constexpr int kOpStages = static_cast<int>(OpStage::Count);

@@ -52,6 +52,24 @@ struct OrganisationStats {
     std::vector<UnitWork> unit_work;  // by unit index (row-major chunks, bands top down)
 };
 
+// One image layer's figures in a frame with layers (docs/architecture-model.md, the compositor),
+// in the scene's order of layers.
+struct LayerFigures {
+    std::string name;
+    int priority = 0;
+    bool depth = false;     // composited by depth
+    bool rendered = false;  // rendered in this frame; else its last rendering re-used warped
+    std::uint64_t pixels_shaded = 0;     // by its rendering in this frame (0 when re-used)
+    std::uint64_t fragments_shaded = 0;  // likewise
+    std::uint64_t samples = 0;           // output pixels the compositor sampled it at
+    std::uint64_t covered = 0;           // of those, not transparent: pixels composited
+    std::uint64_t taps = 0;              // bilinear samples
+    std::uint64_t texels_read = 0;       // its texels the taps read, 4 bytes each
+    std::uint64_t depth_reads = 0;       // its depths read to sort a run of depth layers, 4 bytes
+    std::uint64_t image_bytes = 0;       // its kept rendering: RGBA8 and float depth a pixel
+    std::uint64_t footprint_bytes = 0;   // RGBA8 texels one output chunk samples from it
+};
+
 struct Stats {
     // geometry half
     std::uint64_t objects = 0;
@@ -106,6 +124,17 @@ struct Stats {
     std::uint64_t layers = 0;           // layers composited
     std::uint64_t layers_rendered = 0;  // rendered in this frame; the others re-used warped
     std::uint64_t compositor_taps = 0;  // bilinear samples the compositor took
+    // the compositor's work and memory (docs/architecture-model.md): zero without layers
+    std::uint64_t layers_reused = 0;            // their last rendering warped, not rendered
+    std::uint64_t compositor_pixels = 0;        // output pixels written, 4 bytes each
+    std::uint64_t compositor_samples = 0;       // (output pixel, layer) pairs sampled
+    std::uint64_t compositor_layer_pixels = 0;  // of those, not transparent: pixels composited
+    std::uint64_t compositor_texels_read = 0;   // layer texels the taps read, 4 bytes each
+    std::uint64_t compositor_depth_lookups = 0;  // depth samples of runs of depth layers
+    std::uint64_t compositor_depth_reads = 0;    // of those, inside the layer: 4 bytes read
+    std::uint64_t compositor_texels_scanned = 0;  // read by the occupancy pass, 4 bytes each
+    std::uint64_t layer_image_bytes = 0;  // the layers' kept renderings (not a sum: the frame's)
+    std::vector<LayerFigures> layer_figures;  // by the scene's layers, whole frame only
     // the shadow pass (docs/shadows.md): the maps' depth-only frames, and the shading stage's
     // lookups into them (lookups and texel reads only with Options::counters)
     std::uint64_t shadow_maps = 0;                 // depth maps rendered (a cube light's six)

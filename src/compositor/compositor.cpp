@@ -21,31 +21,34 @@ glm::dvec2 apply(const Affine2& a, double x, double y) {
     return {a.m[0] * x + a.m[1] * y + a.m[2], a.m[3] * x + a.m[4] * y + a.m[5]};
 }
 
-glm::vec4 texel(const LayerImage& l, int x, int y) {
+glm::vec4 texel(const LayerImage& l, int x, int y, std::uint64_t& reads) {
     if (x < 0 || y < 0 || x >= l.width || y >= l.height) return glm::vec4(0.0f);
+    ++reads;
     const std::uint8_t* p = l.rgba + (static_cast<std::size_t>(y) * l.width + x) * 4;
     return glm::vec4(p[0], p[1], p[2], p[3]) * (1.0f / 255.0f);
 }
 
 // Window depth at the texel nearest layer point (x, y); far (1) outside the layer.
-float depth_at(const LayerImage& l, double x, double y) {
+float depth_at(const LayerImage& l, double x, double y, std::uint64_t& reads) {
     const double fx = std::floor(x), fy = std::floor(y);
     if (fx < 0 || fy < 0 || fx >= l.width || fy >= l.height) return 1.0f;
+    ++reads;
     return l.depth[static_cast<std::size_t>(fy) * l.width + static_cast<std::size_t>(fx)];
 }
 
 // One layer's colour at output pixel (px, py): the mean of taps.x by taps.y bilinear samples
 // spread evenly over the pixel, mapped into the layer by `inv`.
-glm::vec4 filtered(const LayerImage& l, const Affine2& inv, glm::ivec2 taps, int px, int py) {
+glm::vec4 filtered(const LayerImage& l, const Affine2& inv, glm::ivec2 taps, int px, int py,
+                   std::uint64_t& reads) {
     if (taps.x == 1 && taps.y == 1) {
         const glm::dvec2 p = apply(inv, px + 0.5, py + 0.5);
-        return sample_bilinear(l, p.x, p.y);
+        return sample_bilinear(l, p.x, p.y, reads);
     }
     glm::vec4 sum(0.0f);
     for (int j = 0; j < taps.y; ++j)
         for (int i = 0; i < taps.x; ++i) {
             const glm::dvec2 p = apply(inv, px + (i + 0.5) / taps.x, py + (j + 0.5) / taps.y);
-            sum += sample_bilinear(l, p.x, p.y);
+            sum += sample_bilinear(l, p.x, p.y, reads);
         }
     return sum / static_cast<float>(taps.x * taps.y);
 }
@@ -104,6 +107,23 @@ bool samples_anything(const PreparedLayer& p, int x0, int y0, int x1, int y1) {
     return false;
 }
 
+// The statistics of one layer's sample at one pixel.
+void count_sample(LayerCounters& k, const PreparedLayer& p, const glm::vec4& v) {
+    ++k.samples;
+    k.taps += static_cast<std::uint64_t>(p.taps.x * p.taps.y);
+    if (v != glm::vec4(0.0f)) ++k.covered;
+}
+
+// Texels a chunk of `chunk` pixels samples through `inv`: the bounding box of its footprint
+// and one texel each side for the bilinear taps (docs/layers.md, memory of a compositor).
+std::uint64_t footprint_texels(const Affine2& inv, int chunk) {
+    const double n = chunk;
+    const auto side = [&](double a, double b) {
+        return static_cast<std::uint64_t>(std::ceil(n * (std::abs(a) + std::abs(b)))) + 2;
+    };
+    return side(inv.m[0], inv.m[1]) * side(inv.m[3], inv.m[4]);
+}
+
 }  // namespace
 
 Affine2 inverse(const Affine2& a) {
@@ -135,7 +155,22 @@ glm::ivec2 footprint_taps(const Affine2& inv) {
     return {taps(inv.m[0], inv.m[3]), taps(inv.m[1], inv.m[4])};
 }
 
+LayerCounters& LayerCounters::operator+=(const LayerCounters& o) {
+    samples += o.samples;
+    covered += o.covered;
+    taps += o.taps;
+    texels_read += o.texels_read;
+    depth_reads += o.depth_reads;
+    footprint_texels = std::max(footprint_texels, o.footprint_texels);
+    return *this;
+}
+
 glm::vec4 sample_bilinear(const LayerImage& l, double x, double y) {
+    std::uint64_t reads = 0;
+    return sample_bilinear(l, x, y, reads);
+}
+
+glm::vec4 sample_bilinear(const LayerImage& l, double x, double y, std::uint64_t& reads) {
     const double u = x - 0.5, v = y - 0.5;
     const double fu = std::floor(u), fv = std::floor(v);
     // Far outside: transparent, and no int overflow from a huge coordinate.
@@ -145,8 +180,9 @@ glm::vec4 sample_bilinear(const LayerImage& l, double x, double y) {
     const float a = static_cast<float>(u - fu), b = static_cast<float>(v - fv);
     // On a texel centre (a layer in place, or moved by whole pixels) the weights are 1 and 0:
     // the texel itself, the same value the general formula gives, without three more reads.
-    if (a == 0.0f && b == 0.0f) return texel(l, x0, y0);
+    if (a == 0.0f && b == 0.0f) return texel(l, x0, y0, reads);
     if (x0 >= 0 && y0 >= 0 && x0 + 1 < l.width && y0 + 1 < l.height) {
+        reads += 4;
         const std::uint8_t* p = l.rgba + (static_cast<std::size_t>(y0) * l.width + x0) * 4;
         const std::uint8_t* q = p + static_cast<std::size_t>(l.width) * 4;
         const auto at = [](const std::uint8_t* t) {
@@ -156,8 +192,9 @@ glm::vec4 sample_bilinear(const LayerImage& l, double x, double y) {
         const glm::vec4 bottom = (1.0f - a) * at(q) + a * at(q + 4);
         return (1.0f - b) * top + b * bottom;
     }
-    const glm::vec4 top = (1.0f - a) * texel(l, x0, y0) + a * texel(l, x0 + 1, y0);
-    const glm::vec4 bottom = (1.0f - a) * texel(l, x0, y0 + 1) + a * texel(l, x0 + 1, y0 + 1);
+    const glm::vec4 top = (1.0f - a) * texel(l, x0, y0, reads) + a * texel(l, x0 + 1, y0, reads);
+    const glm::vec4 bottom =
+        (1.0f - a) * texel(l, x0, y0 + 1, reads) + a * texel(l, x0 + 1, y0 + 1, reads);
     return (1.0f - b) * top + b * bottom;
 }
 
@@ -172,7 +209,8 @@ CompositorCounters composite_layers(std::span<const LayerImage> layers, const gl
         mark_occupied(p);
     });
     const int cx = (width + chunk - 1) / chunk, cy = (height + chunk - 1) / chunk;
-    tbb::combinable<CompositorCounters> counters;
+    tbb::combinable<CompositorCounters> counters(
+        [&] { return CompositorCounters{.layers = std::vector<LayerCounters>(layers.size())}; });
     tbb::parallel_for(0, cx * cy, [&](int c) {
         CompositorCounters& k = counters.local();
         const int x0 = (c % cx) * chunk, y0 = (c / cx) * chunk;
@@ -190,8 +228,10 @@ CompositorCounters composite_layers(std::span<const LayerImage> layers, const gl
                     const PreparedLayer& p = prepared[i];
                     if (!p.image->by_depth) {
                         if (active[i]) {
-                            acc = over(filtered(*p.image, p.inv, p.taps, x, y), acc);
-                            k.taps += static_cast<std::uint64_t>(p.taps.x * p.taps.y);
+                            const glm::vec4 v = filtered(*p.image, p.inv, p.taps, x, y,
+                                                         k.layers[i].texels_read);
+                            acc = over(v, acc);
+                            count_sample(k.layers[i], p, v);
                         }
                         ++i;
                         continue;
@@ -200,10 +240,13 @@ CompositorCounters composite_layers(std::span<const LayerImage> layers, const gl
                     for (; i < prepared.size() && prepared[i].image->by_depth; ++i) {
                         const PreparedLayer& q = prepared[i];
                         if (!active[i]) continue;
+                        LayerCounters& lk = k.layers[i];
                         const glm::dvec2 centre = apply(q.inv, x + 0.5, y + 0.5);
-                        run.emplace_back(depth_at(*q.image, centre.x, centre.y),
-                                         filtered(*q.image, q.inv, q.taps, x, y));
-                        k.taps += static_cast<std::uint64_t>(q.taps.x * q.taps.y);
+                        const float depth = depth_at(*q.image, centre.x, centre.y, lk.depth_reads);
+                        const glm::vec4 v = filtered(*q.image, q.inv, q.taps, x, y, lk.texels_read);
+                        run.emplace_back(depth, v);
+                        count_sample(lk, q, v);
+                        ++k.depth_lookups;
                         // Far first; equal depths keep their priority order (insertion: stable).
                         for (std::size_t j = run.size() - 1;
                              j > 0 && run[j - 1].first < run[j].first; --j)
@@ -219,10 +262,23 @@ CompositorCounters composite_layers(std::span<const LayerImage> layers, const gl
             }
     });
     CompositorCounters total;
+    total.layers.resize(layers.size());
+    for (std::size_t i = 0; i < layers.size(); ++i) {
+        total.layers[i].footprint_texels = footprint_texels(prepared[i].inv, chunk);
+        total.texels_scanned += static_cast<std::uint64_t>(layers[i].width) * layers[i].height;
+    }
     counters.combine_each([&](const CompositorCounters& k) {
-        total.taps += k.taps;
         total.pixels += k.pixels;
+        total.depth_lookups += k.depth_lookups;
+        for (std::size_t i = 0; i < layers.size(); ++i) total.layers[i] += k.layers[i];
     });
+    for (const LayerCounters& l : total.layers) {
+        total.taps += l.taps;
+        total.samples += l.samples;
+        total.covered += l.covered;
+        total.texels_read += l.texels_read;
+        total.depth_reads += l.depth_reads;
+    }
     return total;
 }
 

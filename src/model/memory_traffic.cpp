@@ -40,6 +40,19 @@ std::vector<MemoryFigure> memory_per_unit(const Stats& s, const Options& o) {
     if (s.shadow_maps)
         out.push_back({"shadow maps (frame)", s.shadow_map_bytes,
                        "every shadowing light's maps, a float depth a texel (docs/shadows.md)"});
+    if (s.layers) {
+        std::uint64_t footprint = 0;
+        for (const LayerFigures& l : s.layer_figures)
+            footprint = std::max(footprint, l.footprint_bytes);
+        out.push_back({"layer images (frame)", s.layer_image_bytes,
+                       "each layer's kept rendering: RGBA8 and a float depth a pixel"});
+        out.push_back({"compositor accumulator", pixels * 4,
+                       "chunk pixels x RGBA8, as a hardware compositor streaming the layers "
+                       "holds it (docs/layers.md)"});
+        out.push_back({"compositor layer footprint, largest", footprint,
+                       "RGBA8 texels one chunk samples from a layer: (chunk (|j00| + |j01|) + 2) x "
+                       "(chunk (|j10| + |j11|) + 2) for the inverse warp's J"});
+    }
     return out;
 }
 
@@ -65,6 +78,15 @@ std::vector<TrafficFigure> traffic_per_frame(const Stats& s, const Options& o) {
                        s.shadow_map_bytes,
                        "the maps' depths written by the shadow pass; their texels read by the "
                        "shading stage's percentage-closer filter"});
+    if (s.layers) {
+        out.push_back({"compositor, layer texels",
+                       (s.compositor_texels_read + s.compositor_depth_reads) * 4, 0,
+                       "the taps' RGBA8 texels and the depth layers' float depths read"});
+        out.push_back({"compositor, occupancy scan", s.compositor_texels_scanned * 4, 0,
+                       "every layer's image read once to find its empty tiles"});
+        out.push_back({"compositor, frame", 0, s.compositor_pixels * 4,
+                       "the output image, RGBA8 (the frame buffer row is the layers' images)"});
+    }
     return out;
 }
 

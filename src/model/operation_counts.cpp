@@ -66,6 +66,7 @@ std::string_view to_string(OpStage s) {
         case OpStage::TextureMap: return "texture_map";
         case OpStage::Blend: return "blend";
         case OpStage::FrameBuffer: return "framebuffer";
+        case OpStage::Compositor: return "compositor";
         case OpStage::Count: break;
     }
     return "?";
@@ -143,6 +144,19 @@ constexpr Ops kFastPhongLight = op(13, 11, 0, 0, 4, 2);
 constexpr Ops kFragment = op(5, 7, 0, 0, 1);
 // Frame buffer, a pixel: four channels scaled and rounded (4M 4A), clamped (8C).
 constexpr Ops kFramePixel = op(4, 4, 0, 0, 8);
+// Compositor (compositor.cpp), a bilinear tap: the pixel's point mapped by the inverse warp
+// (4M 6A), u and v (2A), their floors and the range test (6C), the weights (2A), the
+// texel-centre and interior tests (6C), four texels read (4 look-ups) and made float (16M),
+// two rows and a column lerped over four channels (24M 15A). A layer's sample laid over the
+// accumulator: 1 - a (1A) and four channels (4M 4A). A depth layer's depth: the centre mapped
+// (4M 6A), floors and range test (6C), the read, one comparison of the sort (1C). An output
+// pixel: over the background (4M 5A) and packed as the frame buffer's (4M 4A 8C). The occupancy
+// pass, a layer texel: four bytes read and one test.
+constexpr Ops kCompositorTap = op(25, 44, 0, 0, 12, 4);
+constexpr Ops kCompositorSample = op(5, 4);
+constexpr Ops kCompositorDepth = op(6, 4, 0, 0, 7, 1);
+constexpr Ops kCompositorPixel = op(9, 8, 0, 0, 8);
+constexpr Ops kCompositorScan = op(0, 0, 0, 0, 1, 4);
 
 }  // namespace
 
@@ -304,6 +318,21 @@ OperationTable operation_table(const Stats& s) {
     fb.ours_how = "pixels x (4M 4A 8C)";
     fb.thesis_how = "4.9: no figure";
     fb.why = "the thesis gives no count for the frame buffer";
+
+    StageOps& co = row(OpStage::Compositor);
+    co.ours = kCompositorTap * s.compositor_taps + kCompositorSample * s.compositor_samples +
+              kCompositorDepth * s.compositor_depth_lookups +
+              kCompositorPixel * s.compositor_pixels + kCompositorScan * s.compositor_texels_scanned;
+    co.thesis = Ops{};
+    co.ours_how =
+        "bilinear taps x (44M 25A 12C 4 look-ups) + layer samples x (4M 5A) + depth samples x "
+        "(4M 6A 7C 1 look-up) + output pixels x (8M 9A 8C) + layer texels scanned x (1C 4 "
+        "look-ups)";
+    co.thesis_how = "1.2.1: no figure (Talisman's compositor is described, not counted)";
+    co.why =
+        "the thesis gives no count for the compositor; a frame without layers has none. The "
+        "supersampled taps' spread over the pixel (2D 4A a tap) and the per-chunk skip test are "
+        "not counted";
     return t;
 }
 
