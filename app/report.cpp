@@ -203,7 +203,7 @@ json sweep(Scene s) {
     FrameBuffer fb;
     for (const int size : {8, 16, 32, 64, 128}) {
         s.options.chunk_size = size;
-        r.render(s, fb);  // warm: the frame memory is sized
+        r.render(s, fb);   // warm: the frame memory is sized
         r.reset_layers();  // image layers: every layer rendered, none re-used from the warm frame
         const Stats st = r.render(s, fb);
         std::uint64_t total = 0;

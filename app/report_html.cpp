@@ -191,10 +191,10 @@ std::string compositor_section(const json& st) {
             "<td class=\"n\">{}</td><td class=\"n\">{}</td><td class=\"n\">{}</td></tr>",
             escape(l["name"].get<std::string>()), l["priority"].get<int>(),
             l["depth"].get<bool>() ? " (depth)" : "",
-            l["rendered"].get<bool>() ? "rendered" : "re-used", human(l["pixels_shaded"].get<double>()),
-            human(l["samples"].get<double>()), human(l["covered"].get<double>()),
-            human(l["taps"].get<double>()), human(l["texels_read"].get<double>()),
-            human(l["image_bytes"].get<double>(), "B"),
+            l["rendered"].get<bool>() ? "rendered" : "re-used",
+            human(l["pixels_shaded"].get<double>()), human(l["samples"].get<double>()),
+            human(l["covered"].get<double>()), human(l["taps"].get<double>()),
+            human(l["texels_read"].get<double>()), human(l["image_bytes"].get<double>(), "B"),
             human(l["footprint_bytes"].get<double>(), "B"));
     return h + "</table>";
 }

@@ -140,8 +140,7 @@ std::string format_stats_text(const Stats& s) {
              fmt::format("{} pixels written from {} layer samples ({} composited), {} layer "
                          "texels read, {} depths; layer images {} bytes",
                          s.compositor_pixels, s.compositor_samples, s.compositor_layer_pixels,
-                         s.compositor_texels_read, s.compositor_depth_reads,
-                         s.layer_image_bytes));
+                         s.compositor_texels_read, s.compositor_depth_reads, s.layer_image_bytes));
     if (s.organisation.units)
         line("organisation", fmt::format("{} units of {} pixels, {} primitives read {} times",
                                          s.organisation.units, s.organisation.unit_pixels,

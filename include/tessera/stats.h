@@ -125,13 +125,13 @@ struct Stats {
     std::uint64_t layers_rendered = 0;  // rendered in this frame; the others re-used warped
     std::uint64_t compositor_taps = 0;  // bilinear samples the compositor took
     // the compositor's work and memory (docs/architecture-model.md): zero without layers
-    std::uint64_t layers_reused = 0;            // their last rendering warped, not rendered
-    std::uint64_t compositor_pixels = 0;        // output pixels written, 4 bytes each
-    std::uint64_t compositor_samples = 0;       // (output pixel, layer) pairs sampled
-    std::uint64_t compositor_layer_pixels = 0;  // of those, not transparent: pixels composited
-    std::uint64_t compositor_texels_read = 0;   // layer texels the taps read, 4 bytes each
-    std::uint64_t compositor_depth_lookups = 0;  // depth samples of runs of depth layers
-    std::uint64_t compositor_depth_reads = 0;    // of those, inside the layer: 4 bytes read
+    std::uint64_t layers_reused = 0;              // their last rendering warped, not rendered
+    std::uint64_t compositor_pixels = 0;          // output pixels written, 4 bytes each
+    std::uint64_t compositor_samples = 0;         // (output pixel, layer) pairs sampled
+    std::uint64_t compositor_layer_pixels = 0;    // of those, not transparent: pixels composited
+    std::uint64_t compositor_texels_read = 0;     // layer texels the taps read, 4 bytes each
+    std::uint64_t compositor_depth_lookups = 0;   // depth samples of runs of depth layers
+    std::uint64_t compositor_depth_reads = 0;     // of those, inside the layer: 4 bytes read
     std::uint64_t compositor_texels_scanned = 0;  // read by the occupancy pass, 4 bytes each
     std::uint64_t layer_image_bytes = 0;  // the layers' kept renderings (not a sum: the frame's)
     std::vector<LayerFigures> layer_figures;  // by the scene's layers, whole frame only

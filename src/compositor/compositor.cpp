@@ -228,8 +228,8 @@ CompositorCounters composite_layers(std::span<const LayerImage> layers, const gl
                     const PreparedLayer& p = prepared[i];
                     if (!p.image->by_depth) {
                         if (active[i]) {
-                            const glm::vec4 v = filtered(*p.image, p.inv, p.taps, x, y,
-                                                         k.layers[i].texels_read);
+                            const glm::vec4 v =
+                                filtered(*p.image, p.inv, p.taps, x, y, k.layers[i].texels_read);
                             acc = over(v, acc);
                             count_sample(k.layers[i], p, v);
                         }

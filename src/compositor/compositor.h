@@ -26,11 +26,11 @@ struct LayerImage {
 
 // One layer's part of the compositor's work (docs/architecture-model.md, the compositor).
 struct LayerCounters {
-    std::uint64_t samples = 0;      // output pixels the layer was sampled at (its chunks not skipped)
-    std::uint64_t covered = 0;      // of those, the sample not transparent: pixels composited
-    std::uint64_t taps = 0;         // bilinear samples taken
-    std::uint64_t texels_read = 0;  // its texels those taps read (outside the image: none)
-    std::uint64_t depth_reads = 0;  // depth texels read to sort a run of depth layers
+    std::uint64_t samples = 0;  // output pixels the layer was sampled at (its chunks not skipped)
+    std::uint64_t covered = 0;  // of those, the sample not transparent: pixels composited
+    std::uint64_t taps = 0;     // bilinear samples taken
+    std::uint64_t texels_read = 0;       // its texels those taps read (outside the image: none)
+    std::uint64_t depth_reads = 0;       // depth texels read to sort a run of depth layers
     std::uint64_t footprint_texels = 0;  // texels one chunk's pixels sample: (32 (|j00| + |j01|)
                                          // + 2) x (32 (|j10| + |j11|) + 2) for a 32-pixel chunk
     LayerCounters& operator+=(const LayerCounters& o);

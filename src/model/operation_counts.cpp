@@ -322,7 +322,8 @@ OperationTable operation_table(const Stats& s) {
     StageOps& co = row(OpStage::Compositor);
     co.ours = kCompositorTap * s.compositor_taps + kCompositorSample * s.compositor_samples +
               kCompositorDepth * s.compositor_depth_lookups +
-              kCompositorPixel * s.compositor_pixels + kCompositorScan * s.compositor_texels_scanned;
+              kCompositorPixel * s.compositor_pixels +
+              kCompositorScan * s.compositor_texels_scanned;
     co.thesis = Ops{};
     co.ours_how =
         "bilinear taps x (44M 25A 12C 4 look-ups) + layer samples x (4M 5A) + depth samples x "
