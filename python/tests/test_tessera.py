@@ -122,7 +122,8 @@ def test_counters_reach_the_stats_dict():
     work = stats["work"]
     assert work["frame_pixels"] == 64 * 64
     ops = {row["stage"]: row for row in stats["operations"]}
-    assert len(ops) == 14
+    assert len(ops) == 15  # the pipeline's 14 stages and the compositor (image layers)
+    assert ops["compositor"]["ours"]["add"] == 0  # no layers: nothing composited
     # 3.1.2: 9A 9M per vertex and as many again per normal: three of each.
     assert ops["modeling"]["thesis"]["add"] == 54 and ops["modeling"]["thesis"]["mul"] == 54
     # 4.2.2: 1A per pixel rasterized, 6A per primitive, 5A per scan line.
