@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "raster/blend.h"
 #include "raster/coverage.h"
 #include "raster/depth_check.h"
 #include "raster/framebuffer.h"
@@ -293,6 +294,45 @@ TEST(SimdKernels, ShadeChunkToFrameIsShadeChunkThenWriteChunk) {
             ++chunks;
         }
         EXPECT_EQ(chunks, 60);
+    });
+}
+
+// Classify's kernel against classify_pixel, on every target: IDs all equal or one differing at
+// any sample, and depths with ties, both zeros, NaN and infinities at any sample (where the
+// minimum of lanes and the running std::min could part), over regions of chunks.
+TEST(SimdKernels, ClassifyPixelsIsClassifyPixelBitForBit) {
+    for_each_simd_target([] {
+        std::mt19937 rng(31);
+        const float specials[] = {0.0f,
+                                  -0.0f,
+                                  std::numeric_limits<float>::quiet_NaN(),
+                                  std::numeric_limits<float>::infinity(),
+                                  0.5f,
+                                  1.0f};
+        for (int n : {8, 16}) {
+            const ChunkRect rect{0, 0, 32, 7};
+            std::vector<std::uint32_t> id(rect.w * rect.h * n);
+            std::vector<float> depth(id.size());
+            for (int p = 0; p < rect.w * rect.h; ++p) {
+                const std::uint32_t base = static_cast<std::uint32_t>(rng() % 4);
+                for (int s = 0; s < n; ++s) {
+                    id[p * n + s] =
+                        p % 3 == 0 && s == static_cast<int>(rng() % n) ? base + 1 : base;
+                    depth[p * n + s] = rng() % 4 == 0 ? specials[rng() % 6]
+                                                      : static_cast<float>(rng() % 5) * 0.25f;
+                }
+            }
+            const DepthChunk dc{rect, depth.data(), id.data(), n};
+            for (const ChunkRect region : {rect, ChunkRect{3, 2, 17, 4}}) {
+                std::vector<std::uint32_t> s1(rect.w * rect.h, 7), s2(s1);
+                std::vector<float> d1(s1.size(), 9.0f), d2(d1);
+                classify_pixels(dc, region, s1.data(), d1.data());
+                classify_pixels_reference(dc, region, s2.data(), d2.data());
+                ASSERT_EQ(s1, s2) << n << " samples";
+                ASSERT_EQ(0, std::memcmp(d1.data(), d2.data(), d1.size() * sizeof(float)))
+                    << n << " samples";
+            }
+        }
     });
 }
 

@@ -1,11 +1,22 @@
-// Alpha blending (section 4.8): the per-sample, front-to-back resolve.
+// Alpha blending (section 4.8): the per-sample, front-to-back resolve; classify's dispatch to the
+// vector kernel of blend-inl.h.
 #include "raster/blend.h"
 
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "raster/blend.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+#include <hwy/highway.h>
+
+#include "raster/blend-inl.h"
+
+#if HWY_ONCE
 #include <algorithm>
 
 #include "raster/surface.h"
 
 namespace tessera {
+
+HWY_EXPORT(ClassifyPixels);
 namespace {
 
 // Fragments meet at a sample in depth order; equal depths are ordered by colour, never by
@@ -111,27 +122,35 @@ glm::vec4 composite_pixel(const FragmentPool& pool, const std::uint32_t* frag, i
 
 }  // namespace
 
-void classify_pixels(const DepthChunk& dc, const ChunkRect& region, std::uint32_t* surface,
-                     float* depth_out) {
+void classify_pixel(const std::uint32_t* sid, const float* sdepth, int n, std::uint32_t& surface,
+                    float& depth) {
+    std::uint32_t differ = 0;  // branch-free: any bit set where an ID differs from the first
+    float nearest = sdepth[0];
+    for (int s = 1; s < n; ++s) {
+        differ |= sid[s] ^ sid[0];
+        nearest = std::min(nearest, sdepth[s]);
+    }
+    surface = differ == 0 ? sid[0] : kMixedSurface;
+    depth = nearest;
+}
+
+void classify_pixels_reference(const DepthChunk& dc, const ChunkRect& region,
+                               std::uint32_t* surface, float* depth_out) {
     const ChunkRect& r = dc.rect;
     const int n = dc.samples;
     const int xa = region.x0 - r.x0, xb = xa + region.w;
-    for (int y = region.y0 - r.y0; y < region.y0 - r.y0 + region.h; ++y) {
+    for (int y = region.y0 - r.y0; y < region.y0 - r.y0 + region.h; ++y)
         for (int x = xa; x < xb; ++x) {
             const int pixel = y * r.w + x;
-            const std::uint32_t* sid = dc.id + pixel * n;
-            const float* sdepth = dc.depth + pixel * n;
-            std::uint32_t differ =
-                0;  // branch-free: any bit set where an ID differs from the first
-            float nearest = sdepth[0];
-            for (int s = 1; s < n; ++s) {
-                differ |= sid[s] ^ sid[0];
-                nearest = std::min(nearest, sdepth[s]);
-            }
-            surface[pixel] = differ == 0 ? sid[0] : kMixedSurface;
-            depth_out[pixel] = nearest;
+            classify_pixel(dc.id + pixel * n, dc.depth + pixel * n, n, surface[pixel],
+                           depth_out[pixel]);
         }
-    }
+}
+
+void classify_pixels(const DepthChunk& dc, const ChunkRect& region, std::uint32_t* surface,
+                     float* depth_out) {
+    if (!HWY_DYNAMIC_DISPATCH(ClassifyPixels)(dc, region, surface, depth_out))
+        classify_pixels_reference(dc, region, surface, depth_out);
 }
 
 namespace {
@@ -212,3 +231,4 @@ void composite(const DepthChunk& dc, const ChunkRect& region, const FragmentPool
 }
 
 }  // namespace tessera
+#endif  // HWY_ONCE

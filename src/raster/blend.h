@@ -18,6 +18,12 @@ namespace tessera {
 // `surface`, and the nearest sample depth into `depth_out`, both laid out as the chunk is.
 void classify_pixels(const DepthChunk& dc, const ChunkRect& region, std::uint32_t* surface,
                      float* depth_out);
+// The per-pixel reference: one pixel's n sample IDs and depths, the nearest by std::min in
+// sample order; and classify_pixels by it alone, for the tests of the vector kernel.
+void classify_pixel(const std::uint32_t* sid, const float* sdepth, int n, std::uint32_t& surface,
+                    float& depth);
+void classify_pixels_reference(const DepthChunk& dc, const ChunkRect& region,
+                               std::uint32_t* surface, float* depth_out);
 
 // Step two, after shading: every pixel of `region` into `out`. A pixel of one surface and no
 // fragment is that surface's colour (`colour`, opaque); the rest composite their fragments
