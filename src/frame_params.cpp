@@ -160,11 +160,29 @@ OutputTarget output_view(const Scene& scene, const ViewTransform& view) {
     return t;
 }
 
-FogParams fog_params(const Fog& fog, const OutputTarget& view) {
+FogParams fog_params(const Fog& fog, const OutputTarget& view, const Camera& camera) {
     FogParams f;
     f.fog = fog;
     f.window_to_vrc = view.window_to_vrc;
     f.eye = view.prp;
+    // VRC -> world: view_orientation's rotation transposed (its rows u, v, n become columns), then
+    // the VRP back; in double from the basis itself rather than a float matrix's inverse.
+    const ViewBasis b = view_basis(camera);
+    glm::dmat4 vrc_to_world(1.0);
+    vrc_to_world[0] = glm::dvec4(glm::dvec3(b.u), 0.0);
+    vrc_to_world[1] = glm::dvec4(glm::dvec3(b.v), 0.0);
+    vrc_to_world[2] = glm::dvec4(glm::dvec3(b.n), 0.0);
+    vrc_to_world[3] = glm::dvec4(glm::dvec3(camera.vrp), 1.0);
+    f.window_to_world = vrc_to_world * view.window_to_vrc;
+    f.prp_world = glm::dvec3(vrc_to_world * glm::dvec4(view.prp, 1.0));
+    f.up = glm::normalize(glm::dvec3(fog.up));
+    f.parallel = camera.projection == Projection::Parallel;
+    f.vpn = glm::dvec3(b.n);
+    // The direction of projection (window centre - PRP, section 3.5.1), scaled to vpn . back = 1.
+    const glm::dvec3 centre(0.5 * (double(camera.umin) + camera.umax),
+                            0.5 * (double(camera.vmin) + camera.vmax), 0.0);
+    const glm::dvec3 dop = glm::dmat3(vrc_to_world) * (centre - view.prp);
+    f.back = dop / glm::dot(f.vpn, dop);
     return f;
 }
 

@@ -40,7 +40,8 @@ RasterParams raster_params(const Scene& scene);
 // the images and primitives are left for the caller.
 OutputTarget output_view(const Scene& scene, const ViewTransform& view);
 
-// The fog in raster form: its window-to-eye map from `view` (output_view's).
-FogParams fog_params(const Fog& fog, const OutputTarget& view);
+// The fog in raster form: its window-to-eye map from `view` (output_view's), and for ground fog
+// on to the world by the camera's orientation undone.
+FogParams fog_params(const Fog& fog, const OutputTarget& view, const Camera& camera);
 
 }  // namespace tessera

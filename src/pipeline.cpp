@@ -410,7 +410,7 @@ Stats render_frame(const Scene& retained, const RenderOutputs& outputs, FrameMem
     output_target.normal = data_or_null(fb.normal);
     output_target.coverage_object = data_or_null(fb.coverage_object);
     output_target.coverage = data_or_null(fb.coverage);
-    if (scene.fog) rp.fog = fog_params(*scene.fog, output_target);
+    if (scene.fog) rp.fog = fog_params(*scene.fog, output_target, scene.camera);
     const bool reflective =
         std::any_of(m.materials.begin(), m.materials.end(),
                     [](const RasterMaterial& r) { return r.environment != nullptr; });

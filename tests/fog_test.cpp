@@ -189,11 +189,44 @@ TEST(Fog, SceneKeysAreReadAndBadOnesRefused) {
           {"{\"density\": -1}", "fog.density"},
           {"{\"mode\": \"linear\", \"start\": 3, \"end\": 3}", "fog.end"},
           {"{\"colour\": [2, 0, 0]}", "fog.colour"},
-          {"{\"start\": 1, \"far\": 2}", "far"}}) {
+          {"{\"start\": 1, \"far\": 2}", "far"},
+          {"{\"mode\": \"ground\"}", "height or layer"},
+          {"{\"mode\": \"height\", \"scale_height\": 0}", "fog.scale_height"},
+          {"{\"mode\": \"height\", \"scale_height\": -2}", "fog.scale_height"},
+          {"{\"mode\": \"height\", \"scale_height\": 1e39}", "fog.scale_height"},
+          {"{\"mode\": \"layer\", \"height\": -1e40}", "fog.height"},
+          {"{\"mode\": \"height\", \"up\": [0, 0, 0]}", "fog.up"},
+          {"{\"mode\": \"height\", \"up\": [0, 1]}", "fog.up"}}) {
         const std::string text = scene(fog);  // a lambda may not capture a structured binding
         const std::string e = error_message([&] { parse_scene(text, "f.json", "."); });
         EXPECT_NE(e.find("f.json"), std::string::npos) << e;
         EXPECT_NE(e.find(key), std::string::npos) << fog << ": " << e;
+    }
+    const Scene g = parse_scene(scene("{\"mode\": \"height\", \"density\": 0.5, \"height\": "
+                                      "-2, \"scale_height\": 3, \"up\": [0, 0, 2]}"),
+                                "f.json", ".");
+    ASSERT_TRUE(g.fog);
+    EXPECT_EQ(g.fog->mode, FogMode::Height);
+    EXPECT_EQ(g.fog->density, 0.5f);
+    EXPECT_EQ(g.fog->height, -2.0f);
+    EXPECT_EQ(g.fog->scale_height, 3.0f);
+    EXPECT_EQ(g.fog->up, glm::vec3(0, 0, 2));  // the raster half takes its direction
+    EXPECT_EQ(parse_scene(scene("{\"mode\": \"layer\"}"), "f.json", ".").fog->mode,
+              FogMode::Layer);
+    // Scenes built in code are checked too: a zero scale height or up, a non-finite height.
+    for (int k = 0; k < 3; ++k) {
+        Scene bad = quad_scene(1.0f);
+        bad.fog = Fog{};
+        bad.fog->mode = FogMode::Height;
+        if (k == 0) bad.fog->scale_height = 0.0f;
+        if (k == 1) bad.fog->up = glm::vec3(0.0f);
+        if (k == 2) bad.fog->height = INFINITY;
+        const std::string e = error_message([&] {
+            Renderer r;
+            FrameBuffer fb;
+            r.render(bad, fb);
+        });
+        EXPECT_NE(e.find("fog"), std::string::npos) << k << ": " << e;
     }
     Scene fixed = quad_scene(1.0f);
     fixed.fog = Fog{};

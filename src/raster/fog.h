@@ -1,6 +1,7 @@
 // Fog (OpenGL 1.x section 3.10), after shading and texture mapping and before blending: each
 // visible pixel's (or fragment's) colour blended towards the fog colour by the fog factor of its
-// eye distance, found per pixel from its window position and depth (docs/fog.md).
+// eye distance, or by ground fog's transmittance along its eye ray, found per pixel from its
+// window position and depth (docs/fog.md).
 #pragma once
 
 #include <cstdint>
@@ -21,13 +22,31 @@ struct FogParams {
     // coordinates.
     glm::dmat4 window_to_vrc{1.0};
     glm::dvec3 eye{0.0};
+    // Ground fog's rays, in world coordinates: window -> homogeneous world (window_to_vrc, then
+    // the view's orientation undone); the PRP; the unit up. A perspective ray starts at the PRP;
+    // a parallel view's projector starts where it crosses the PRP's plane (normal VPN): at
+    // p + back (vpn . (prp - p)), `back` along the projector towards the viewer, vpn . back = 1.
+    glm::dmat4 window_to_world{1.0};
+    glm::dvec3 prp_world{0.0};
+    glm::dvec3 up{0.0, 1.0, 0.0};
+    bool parallel = false;
+    glm::dvec3 vpn{0.0, 0.0, 1.0};
+    glm::dvec3 back{0.0, 0.0, 1.0};
 };
 
 // The fog coordinate at the centre of pixel (px, py) of window depth `depth`: |z| in eye
-// coordinates or the distance from the eye (Fog::coordinate), in eye units.
+// coordinates or the distance from the eye (Fog::coordinate), in eye units; for ground fog, the
+// optical depth of its eye ray (below).
 float fog_coordinate(const FogParams& fp, int px, int py, float depth);
 
-// OpenGL's fog factor f of coordinate c, clamped to [0, 1]: 1 leaves the colour, 0 is all fog.
+// Ground fog's optical depth (dimensionless): the integral of the fog's density along the segment
+// from a to b (world coordinates), heights measured along the unit vector `up`; in closed form,
+// stable for level segments (docs/fog.md, the error model).
+double ground_fog_depth(const Fog& fog, const glm::dvec3& up, const glm::dvec3& a,
+                        const glm::dvec3& b);
+
+// The fog factor f of coordinate c, clamped to [0, 1]: 1 leaves the colour, 0 is all fog.
+// OpenGL's equations, or ground fog's transmittance e^-c.
 float fog_factor(const Fog& fog, float c);
 
 // C' = f C + (1 - f) Cfog on RGB; alpha kept.

@@ -204,8 +204,11 @@ void validate(const Scene& s, const std::string& where) {
     if (s.fog) {
         const Fog& f = *s.fog;
         const auto fw = [&] { return fmt::format("{}: fog", where); };
-        require(finite(f.start) && finite(f.end) && finite(f.density) && finite(f.colour), fw,
-                [] { return "has a number that is not finite"; });
+        require(finite(f.start) && finite(f.end) && finite(f.density) && finite(f.colour) &&
+                    finite(f.height) && finite(f.scale_height) && finite(f.up),
+                fw, [] { return "has a number that is not finite"; });
+        require(f.scale_height > 0, fw, [] { return "scale_height must be > 0"; });
+        require(!is_zero(f.up), fw, [] { return "up must not be zero"; });
         require(f.density >= 0, fw, [] { return "density must be >= 0"; });
         require(f.mode != FogMode::Linear || f.end - f.start != 0.0f, fw,
                 [] { return "linear fog's end must differ from its start"; });

@@ -205,6 +205,7 @@ std::vector<GalleryScene> gallery(int width, int height) {
             highlight_gouraud_phong(width, height),
             wireframe_lines(width, height),
             fog_colonnade(width, height),
+            ground_fog(width, height),
             stencil_mirror(width, height),
             shadow_courtyard(width, height),
             environment_maps(width, height)};

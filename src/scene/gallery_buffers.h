@@ -7,6 +7,7 @@
 namespace tessera {
 
 GalleryScene fog_colonnade(int width, int height);
+GalleryScene ground_fog(int width, int height);
 GalleryScene stencil_mirror(int width, int height);
 
 }  // namespace tessera

@@ -2,6 +2,7 @@
 // fragment (GL_FOG_HINT nicest), its coordinate |z| in eye coordinates (GL's default) or, through
 // NV_fog_distance, the radial distance.
 #include <cstring>
+#include <string>
 
 #include "reference_impl.h"
 
@@ -13,6 +14,9 @@ void set_fog(const Scene& scene) {
         return;
     }
     const Fog& f = *scene.fog;
+    if (is_ground_fog(f.mode))
+        throw Error("reference: fixed-function GL has no ground fog (mode " +
+                    std::string(to_string(f.mode)) + ")");
     glEnable(GL_FOG);
     glHint(GL_FOG_HINT, GL_NICEST);
     const GLint mode = f.mode == FogMode::Linear ? GL_LINEAR

@@ -63,6 +63,11 @@ TEST_P(Gallery, MatchesLlvmpipe) {
         bool shadowed = false;
         for (Light& l : s.lights) shadowed = std::exchange(l.shadow, std::nullopt) || shadowed;
         if (shadowed) label += " (no shadows)";
+        // Nor ground fog: compared without it (tests/fog_test.cpp checks it against quadrature).
+        if (s.fog && is_ground_fog(s.fog->mode)) {
+            s.fog.reset();
+            label += " (no ground fog)";
+        }
         expect_within(s, label, gallery_threshold(g.name));
         return;
     }
