@@ -211,8 +211,7 @@ TEST(Fog, SceneKeysAreReadAndBadOnesRefused) {
     EXPECT_EQ(g.fog->height, -2.0f);
     EXPECT_EQ(g.fog->scale_height, 3.0f);
     EXPECT_EQ(g.fog->up, glm::vec3(0, 0, 2));  // the raster half takes its direction
-    EXPECT_EQ(parse_scene(scene("{\"mode\": \"layer\"}"), "f.json", ".").fog->mode,
-              FogMode::Layer);
+    EXPECT_EQ(parse_scene(scene("{\"mode\": \"layer\"}"), "f.json", ".").fog->mode, FogMode::Layer);
     // Scenes built in code are checked too: a zero scale height or up, a non-finite height.
     for (int k = 0; k < 3; ++k) {
         Scene bad = quad_scene(1.0f);

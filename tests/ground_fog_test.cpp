@@ -55,7 +55,8 @@ double quadrature(const Fog& f, glm::dvec3 up, glm::dvec3 a, glm::dvec3 b, int n
         for (int i = 0; i < kLayerSteps; ++i) sum += g((i + 0.5) / kLayerSteps);
         return length * sum / kLayerSteps;
     }
-    for (int i = 0; i <= n; ++i) sum += (i == 0 || i == n ? 1.0 : i % 2 ? 4.0 : 2.0) * g(double(i) / n);
+    for (int i = 0; i <= n; ++i)
+        sum += (i == 0 || i == n ? 1.0 : i % 2 ? 4.0 : 2.0) * g(double(i) / n);
     return length * sum / (3.0 * n);
 }
 
@@ -154,8 +155,8 @@ TEST(GroundFog, StageFactorAtPixelsMatchesQuadratureAlongTheEyeRay) {
                             {{0.0f, 1.0f, 0.0f}, {0.0f, 1.0f, -1.0f}, height_fog(0.3f, 0.2f, 1.5f)},
                             {{0.5f, 1.8f, 3.0f}, {0.0f, 0.9f, -6.0f}, layer_fog(0.3f, 1.2f)}};
     for (const Setup& st : setups) {
-        const Camera cam = look_at(st.eye, st.target, {0, 1, 0}, kFovy, float(kW) / float(kH),
-                                   kNear, kFar);
+        const Camera cam =
+            look_at(st.eye, st.target, {0, 1, 0}, kFovy, float(kW) / float(kH), kNear, kFar);
         const FogParams fp = params_for(st.fog, cam);
         const View v = view_of(st.eye, st.target);
         for (const int py : {0, 7, kH / 2, 22, kH - 1})
@@ -239,8 +240,8 @@ Scene wall_scene(const Fog& fog, float alpha) {
     Object o;
     o.name = "wall";
     o.mesh = mesh;
-    o.transform = glm::scale(
-        glm::translate(glm::mat4(1.0f), kEye + glm::vec3(0, 0, -float(kWall))), glm::vec3(12.0f));
+    o.transform = glm::scale(glm::translate(glm::mat4(1.0f), kEye + glm::vec3(0, 0, -float(kWall))),
+                             glm::vec3(12.0f));
     s.objects.push_back(o);
     s.fog = fog;
     return s;
@@ -250,7 +251,8 @@ Scene wall_scene(const Fog& fog, float alpha) {
 // density written out: d0 L H (rho(lo) - rho(hi)) / (hi - lo) for the exponential (d0 L rho on
 // the level row), d0 L times the fraction below the top for the layer.
 double analytic_depth(const Fog& f, int px, int py) {
-    const glm::dvec3 p = perspective_point(view_of(kEye, kEye + glm::vec3(0, 0, -1)), px, py, kWall);
+    const glm::dvec3 p =
+        perspective_point(view_of(kEye, kEye + glm::vec3(0, 0, -1)), px, py, kWall);
     const double length = glm::length(p - glm::dvec3(kEye));
     const double lo = std::min(p.y, double(kEye.y)), hi = std::max(p.y, double(kEye.y));
     if (f.mode == FogMode::Layer) {
@@ -270,9 +272,11 @@ void expect_wall(const FrameBuffer& fb, const Fog& f, float alpha, const std::st
             const double fog = std::exp(-analytic_depth(f, x, y));
             const glm::dvec3 fogged =
                 fog * glm::dvec3(kColour) + (1.0 - fog) * glm::dvec3(f.colour);
-            const glm::dvec3 want = double(alpha) * fogged + (1.0 - alpha) * glm::dvec3(kBackground);
+            const glm::dvec3 want =
+                double(alpha) * fogged + (1.0 - alpha) * glm::dvec3(kBackground);
             for (int k = 0; k < 3; ++k) {
-                const double e = std::abs(fb.rgba[(std::size_t(y) * kW + x) * 4 + k] - 255.0 * want[k]);
+                const double e =
+                    std::abs(fb.rgba[(std::size_t(y) * kW + x) * 4 + k] - 255.0 * want[k]);
                 if (e > worst) worst = e, wx = x, wy = y;
             }
         }
@@ -296,8 +300,8 @@ TEST(GroundFog, RenderedWallMatchesTheAnalyticIntegral) {
                 FrameBuffer fb;
                 r.render(s, fb);
                 expect_wall(fb, f, 1.0f,
-                            std::string(to_string(f.mode)) + " " + std::string(to_string(o)) +
-                                " " + std::string(to_string(aa)));
+                            std::string(to_string(f.mode)) + " " + std::string(to_string(o)) + " " +
+                                std::string(to_string(aa)));
             }
         // Fogged before blending, over a background that is not.
         Renderer r;

@@ -35,7 +35,7 @@ struct Fog {
     float height = 0.0f;
     float scale_height = 1.0f;
     glm::vec3 up{0.0f, 1.0f, 0.0f};
-    glm::vec3 colour{0.0f};          // linear RGB in [0,1]; the fragment's alpha is kept
+    glm::vec3 colour{0.0f};  // linear RGB in [0,1]; the fragment's alpha is kept
 };
 
 // Whether f is a ground fog's transmittance (height, layer) rather than a function of c.

@@ -13,10 +13,10 @@ namespace tessera {
 namespace {
 
 constexpr NameTable<FogMode, 5> kModeNames{{{FogMode::Linear, "linear"},
-                                             {FogMode::Exp, "exp"},
-                                             {FogMode::Exp2, "exp2"},
-                                             {FogMode::Height, "height"},
-                                             {FogMode::Layer, "layer"}}};
+                                            {FogMode::Exp, "exp"},
+                                            {FogMode::Exp2, "exp2"},
+                                            {FogMode::Height, "height"},
+                                            {FogMode::Layer, "layer"}}};
 
 // Below this x = (rise of the segment) / scale_height, (1 - e^-x) / x is 1 - x/2 to within
 // x^2/6 < 2e-17, under double's rounding; above it expm1 keeps the quotient to a few ulps, where

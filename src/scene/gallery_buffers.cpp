@@ -62,20 +62,21 @@ namespace {
 // The valley's ground height at (x, z): a trough along z between hills that rise to either side
 // and at the far end, with low swells on the valley floor.
 float valley_height(float x, float z) {
-    const float sides = 2.6f * (1.0f - std::exp(-(x * x) / 40.0f));
-    const float far_end = 1.8f / (1.0f + std::exp((z + 34.0f) / 4.0f));
+    const float sides = 5.0f * (1.0f - std::exp(-(x * x) / 60.0f));
+    const float far_end = 2.0f / (1.0f + std::exp((z + 40.0f) / 4.0f));
     const float swells = 0.35f * std::sin(0.45f * x + 0.25f * z) * std::cos(0.3f * z - 0.2f * x);
     return sides + far_end + swells - 0.2f;
 }
 
 // The valley's ground: make_plane's grid laid flat (x, y) -> (x, height, -y) over
-// [-half.x, half.x] x [-2 half.y, 0], its normals from the height's gradient by central
+// [-half.x, half.x] x [front - 2 half.y, front], its normals from the height's gradient by central
 // differences.
-Mesh valley_ground(glm::vec2 half, int nx, int ny) {
+Mesh valley_ground(glm::vec2 half, float front, int nx, int ny) {
     Mesh m = make_plane(nx, ny);
     constexpr float e = 0.01f;
     for (std::size_t i = 0; i < m.positions.size(); ++i) {
-        const float x = m.positions[i].x * half.x, z = (m.positions[i].y - 1.0f) * half.y;
+        const float x = m.positions[i].x * half.x;
+        const float z = front + (m.positions[i].y - 1.0f) * half.y;
         m.positions[i] = {x, valley_height(x, z), z};
         const float dx = (valley_height(x + e, z) - valley_height(x - e, z)) / (2 * e);
         const float dz = (valley_height(x, z + e) - valley_height(x, z - e)) / (2 * e);
@@ -91,22 +92,22 @@ GalleryScene ground_fog(int w, int h) {
     s.width = w;
     s.height = h;
     s.background = {0.5f, 0.64f, 0.82f};
-    s.camera = look_at({1.5f, 3.4f, 4.0f}, {-0.5f, 1.2f, -20.0f}, {0, 1, 0}, 50.0f,
+    s.camera = look_at({5.0f, 4.2f, 6.0f}, {-1.5f, 0.8f, -18.0f}, {0, 1, 0}, 50.0f,
                        float(w) / float(h), 0.3f, 150.0f);
     Light ambient;
     ambient.type = LightType::Ambient;
     ambient.colour = {0.22f, 0.24f, 0.3f};
     Light sun;
     sun.type = LightType::Directional;
-    sun.direction = glm::normalize(glm::vec3(0.7f, -0.45f, 0.3f));
+    sun.direction = glm::normalize(glm::vec3(0.5f, -0.6f, -0.6f));
     sun.colour = {1.0f, 0.86f, 0.66f};
     s.lights = {ambient, sun};
     s.options.antialias = Antialias::ABuffer8;
     Fog fog;
     fog.mode = FogMode::Height;
-    fog.density = 0.4f;
+    fog.density = 0.35f;
     fog.height = 0.0f;
-    fog.scale_height = 0.7f;
+    fog.scale_height = 1.0f;
     fog.colour = {0.86f, 0.87f, 0.9f};
     s.fog = fog;
 
@@ -119,22 +120,21 @@ GalleryScene ground_fog(int w, int h) {
     pine.od = {0.12f, 0.3f, 0.16f};
     s.materials.push_back(pine);
     s.objects.push_back({"ground",
-                         std::make_shared<const Mesh>(valley_ground({16.0f, 24.0f}, 96, 144)),
-                         glm::mat4(1.0f), 0});
+                         std::make_shared<const Mesh>(valley_ground({16.0f, 28.0f}, 8.0f, 96, 168)),
+                         glm::mat4(1.0f), 1});
 
     // Pines on the valley floor and up its sides, placed by a fixed scatter so that the gallery
     // is the same image every run.
     auto tree = std::make_shared<const Mesh>(make_cone(0.5f, 2.2f, 16, true));
-    for (int k = 0; k < 48; ++k) {
-        const float x = -11.0f + 22.0f * std::fmod(0.618034f * float(k) + 0.13f, 1.0f);
-        const float z = -2.0f - 40.0f * std::fmod(0.754878f * float(k) + 0.41f, 1.0f);
-        if (std::abs(x - 1.2f) < 1.5f && z > -9.0f) continue;  // keep the view down the valley
+    for (int k = 0; k < 90; ++k) {
+        const float x = -14.0f + 28.0f * std::fmod(0.618034f * float(k) + 0.13f, 1.0f);
+        const float z = 2.0f - 46.0f * std::fmod(0.754878f * float(k) + 0.41f, 1.0f);
+        if (z > -3.0f || (x > 1.0f && z > -6.0f)) continue;  // none just in front of the eye
         const float size = 0.7f + 0.6f * std::fmod(0.569840f * float(k), 1.0f);
-        const glm::mat4 t =
-            glm::scale(glm::translate(glm::mat4(1.0f),
-                                      {x, valley_height(x, z) + 1.0f * size - 0.1f, z}),
-                       glm::vec3(size, size, size));
-        s.objects.push_back({"pine", tree, t, 1});
+        const glm::mat4 t = glm::scale(
+            glm::translate(glm::mat4(1.0f), {x, valley_height(x, z) + 1.0f * size - 0.1f, z}),
+            glm::vec3(size, size, size));
+        s.objects.push_back({"pine", tree, t, 2});
     }
     return {"ground_fog", "ground fog: a valley filled with fog that thins with height", s};
 }

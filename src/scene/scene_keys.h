@@ -36,9 +36,8 @@ inline constexpr std::array kPass{"objects"sv,    "transforms"sv, "colour_write"
 inline constexpr std::array kLineStipple{"factor"sv, "pattern"sv};
 
 // OpenGL's fog (tessera/fog.h).
-inline constexpr std::array kFog{"mode"sv,    "coordinate"sv, "start"sv,        "end"sv,
-                                 "density"sv, "colour"sv,     "height"sv,       "scale_height"sv,
-                                 "up"sv};
+inline constexpr std::array kFog{"mode"sv,   "coordinate"sv, "start"sv,        "end"sv, "density"sv,
+                                 "colour"sv, "height"sv,     "scale_height"sv, "up"sv};
 
 // Many frames (tessera/animation.h): how many, and the camera's turntable orbit.
 inline constexpr std::array kAnimation{"frames"sv, "orbit"sv, "interpolation"sv, "camera"sv,
