@@ -4,11 +4,9 @@
 // and the scene keys' refusals.
 #include <algorithm>
 #include <cmath>
-#include <memory>
 #include <string>
 
 #include <gtest/gtest.h>
-#include <glm/gtc/matrix_transform.hpp>
 
 #include "tessera/tessera.h"
 #include "test_util.h"
@@ -24,27 +22,10 @@ const glm::vec3 kFogColour{0.2f, 0.4f, 0.7f};
 const glm::vec3 kBackground{0.1f, 0.1f, 0.1f};
 
 // The eye at the origin looking down -z; a quad at z = -kDepth filling the view, one unlit
-// colour (no normals: Ia ka C with an ambient light of 1), alpha `alpha`.
+// colour, alpha `alpha`.
 Scene quad_scene(float alpha) {
-    Scene s;
-    s.width = kW;
-    s.height = kH;
-    s.background = kBackground;
-    s.camera = look_at({0, 0, 0}, {0, 0, -1}, {0, 1, 0}, kFovy, float(kW) / float(kH), 0.5f, 50.0f);
-    Light ambient;
-    ambient.type = LightType::Ambient;
-    ambient.colour = glm::vec3(1.0f);
-    s.lights = {ambient};
-    auto mesh = std::make_shared<Mesh>(make_plane(4, 4));
-    mesh->normals.clear();
-    mesh->colours.assign(mesh->positions.size(), glm::vec4(glm::vec3(kColour), alpha));
-    Object o;
-    o.name = "quad";
-    o.mesh = mesh;
-    o.transform = glm::scale(glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -float(kDepth))),
-                             glm::vec3(10.0f));
-    s.objects.push_back(o);
-    return s;
+    return facing_quad_scene({kW, kH, glm::vec3(0.0f), float(kDepth), 10.0f, kFovy, 0.5f, 50.0f,
+                              glm::vec4(glm::vec3(kColour), alpha), kBackground});
 }
 
 // OpenGL's fog factor, in double, clamped.

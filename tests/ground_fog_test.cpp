@@ -6,11 +6,9 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
-#include <memory>
 #include <string>
 
 #include <gtest/gtest.h>
-#include <glm/gtc/matrix_transform.hpp>
 
 #include "frame_params.h"
 #include "geometry/viewing.h"
@@ -224,25 +222,8 @@ const glm::vec3 kEye{0.0f, 1.0f, 0.0f};
 // The eye 1 unit up looking level down -z at a wall at z = -kWall filling the view (heights
 // about -1.8 to 3.8), one unlit colour of alpha `alpha`.
 Scene wall_scene(const Fog& fog, float alpha) {
-    Scene s;
-    s.width = kW;
-    s.height = kH;
-    s.background = kBackground;
-    s.camera = look_at(kEye, kEye + glm::vec3(0, 0, -1), {0, 1, 0}, kFovy, float(kW) / float(kH),
-                       kNear, kFar);
-    Light ambient;
-    ambient.type = LightType::Ambient;
-    ambient.colour = glm::vec3(1.0f);
-    s.lights = {ambient};
-    auto mesh = std::make_shared<Mesh>(make_plane(4, 4));
-    mesh->normals.clear();
-    mesh->colours.assign(mesh->positions.size(), glm::vec4(glm::vec3(kColour), alpha));
-    Object o;
-    o.name = "wall";
-    o.mesh = mesh;
-    o.transform = glm::scale(glm::translate(glm::mat4(1.0f), kEye + glm::vec3(0, 0, -float(kWall))),
-                             glm::vec3(12.0f));
-    s.objects.push_back(o);
+    Scene s = facing_quad_scene({kW, kH, kEye, float(kWall), 12.0f, kFovy, kNear, kFar,
+                                 glm::vec4(glm::vec3(kColour), alpha), kBackground});
     s.fog = fog;
     return s;
 }

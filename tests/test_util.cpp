@@ -1,4 +1,4 @@
-// Helpers the tests share: scratch files, and catching tessera::Error messages.
+// Helpers the tests share: scratch files, catching tessera::Error messages, small scenes.
 #include "test_util.h"
 
 #include "raster/depth_check.h"
@@ -9,9 +9,12 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <mutex>
 #include <stdexcept>
 #include <vector>
+
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "tessera/error.h"
 
@@ -88,6 +91,29 @@ tessera::Scene parallel_ambient_scene(int w, int h) {
     ambient.type = tessera::LightType::Ambient;
     ambient.colour = {1, 1, 1};
     s.lights = {ambient};
+    return s;
+}
+
+tessera::Scene facing_quad_scene(const FacingQuad& q) {
+    tessera::Scene s;
+    s.width = q.width;
+    s.height = q.height;
+    s.background = q.background;
+    s.camera = tessera::look_at(q.eye, q.eye + glm::vec3(0, 0, -1), {0, 1, 0}, q.fovy,
+                                float(q.width) / float(q.height), q.near_distance, q.far_distance);
+    tessera::Light ambient;
+    ambient.type = tessera::LightType::Ambient;
+    ambient.colour = glm::vec3(1.0f);
+    s.lights = {ambient};
+    auto mesh = std::make_shared<tessera::Mesh>(tessera::make_plane(4, 4));
+    mesh->normals.clear();
+    mesh->colours.assign(mesh->positions.size(), q.colour);
+    tessera::Object o;
+    o.name = "quad";
+    o.mesh = mesh;
+    o.transform = glm::scale(glm::translate(glm::mat4(1.0f), q.eye + glm::vec3(0, 0, -q.distance)),
+                             glm::vec3(q.half));
+    s.objects.push_back(o);
     return s;
 }
 

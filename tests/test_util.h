@@ -38,6 +38,18 @@ tessera::FrameBuffer render_at(tessera::Scene s, int chunk, int threads);
 // default.
 tessera::Scene parallel_ambient_scene(int w, int h);
 
+// A scene looking level down -z from `eye` at a square of side 2 half centred `distance` ahead,
+// one unlit colour (vertex colours and no normals: Ia ka C with an ambient light of 1).
+struct FacingQuad {
+    int width, height;
+    glm::vec3 eye;
+    float distance, half;
+    float fovy, near_distance, far_distance;
+    glm::vec4 colour;  // RGBA; alpha below 1 makes the quad transparent
+    glm::vec3 background;
+};
+tessera::Scene facing_quad_scene(const FacingQuad& q);
+
 // A triangle in window coordinates (pixels, y down).
 using ScreenTriangle = std::array<glm::vec2, 3>;
 

@@ -11,49 +11,64 @@
 #include <memory>
 
 namespace tessera {
+namespace {
 
-GalleryScene fog_colonnade(int w, int h) {
+// An outdoor w x h scene, anti-aliased: the sky's colour behind, an ambient light and a sun
+// shining along `sun_direction`, and `fog`.
+Scene outdoor_scene(int w, int h, glm::vec3 sky, glm::vec3 ambient_colour, glm::vec3 sun_direction,
+                    glm::vec3 sun_colour, const Fog& fog) {
     Scene s;
     s.width = w;
     s.height = h;
-    const glm::vec3 sky{0.62f, 0.66f, 0.72f};
     s.background = sky;
-    s.camera = look_at({0, 1.6f, 6.0f}, {0, 1.2f, -10.0f}, {0, 1, 0}, 45.0f, float(w) / float(h),
-                       0.5f, 100.0f);
     Light ambient;
     ambient.type = LightType::Ambient;
-    ambient.colour = {0.25f, 0.25f, 0.25f};
+    ambient.colour = ambient_colour;
     Light sun;
     sun.type = LightType::Directional;
-    sun.direction = glm::normalize(glm::vec3(-0.6f, -1.0f, -0.4f));
-    sun.colour = {0.85f, 0.8f, 0.7f};
+    sun.direction = glm::normalize(sun_direction);
+    sun.colour = sun_colour;
     s.lights = {ambient, sun};
     s.options.antialias = Antialias::ABuffer8;
+    s.fog = fog;
+    return s;
+}
+
+// A diffuse material of colour od; returns its index.
+std::uint32_t add_diffuse(Scene& s, const char* name, glm::vec3 od) {
+    Material m;
+    m.name = name;
+    m.od = od;
+    s.materials.push_back(m);
+    return static_cast<std::uint32_t>(s.materials.size() - 1);
+}
+
+}  // namespace
+
+GalleryScene fog_colonnade(int w, int h) {
+    const glm::vec3 sky{0.62f, 0.66f, 0.72f};
     Fog fog;
     fog.mode = FogMode::Exp2;
     fog.density = 0.08f;
     fog.colour = sky;
-    s.fog = fog;
+    Scene s =
+        outdoor_scene(w, h, sky, glm::vec3(0.25f), {-0.6f, -1.0f, -0.4f}, {0.85f, 0.8f, 0.7f}, fog);
+    s.camera = look_at({0, 1.6f, 6.0f}, {0, 1.2f, -10.0f}, {0, 1, 0}, 45.0f, float(w) / float(h),
+                       0.5f, 100.0f);
 
-    Material stone;
-    stone.name = "column";
-    stone.od = {0.85f, 0.78f, 0.66f};
-    s.materials.push_back(stone);
-    Material floor;
-    floor.name = "floor";
-    floor.od = {0.45f, 0.5f, 0.42f};
-    s.materials.push_back(floor);
+    const std::uint32_t stone = add_diffuse(s, "column", {0.85f, 0.78f, 0.66f});
+    const std::uint32_t floor = add_diffuse(s, "floor", {0.45f, 0.5f, 0.42f});
 
     auto column = std::make_shared<const Mesh>(make_cylinder(0.3f, 3.0f, 24, true));
     for (int k = 0; k < 10; ++k)
         for (const float x : {-1.8f, 1.8f}) {
             const glm::mat4 t =
                 glm::translate(glm::mat4(1.0f), glm::vec3(x, 1.5f, 2.0f - 4.0f * float(k)));
-            s.objects.push_back({"column", column, t, 1});
+            s.objects.push_back({"column", column, t, stone});
         }
     const glm::mat4 ground = glm::rotate(glm::scale(glm::mat4(1.0f), {8, 1, 40}),
                                          glm::radians(-90.0f), glm::vec3(1, 0, 0));
-    s.objects.push_back({"floor", std::make_shared<const Mesh>(make_plane(16, 80)), ground, 2});
+    s.objects.push_back({"floor", std::make_shared<const Mesh>(make_plane(16, 80)), ground, floor});
     return {"fog_colonnade", "fog: a colonnade fading into exp2 fog the colour of the sky", s};
 }
 
@@ -88,40 +103,22 @@ Mesh valley_ground(glm::vec2 half, float front, int nx, int ny) {
 }  // namespace
 
 GalleryScene ground_fog(int w, int h) {
-    Scene s;
-    s.width = w;
-    s.height = h;
-    s.background = {0.5f, 0.64f, 0.82f};
-    s.camera = look_at({5.0f, 4.2f, 6.0f}, {-1.5f, 0.8f, -18.0f}, {0, 1, 0}, 50.0f,
-                       float(w) / float(h), 0.3f, 150.0f);
-    Light ambient;
-    ambient.type = LightType::Ambient;
-    ambient.colour = {0.22f, 0.24f, 0.3f};
-    Light sun;
-    sun.type = LightType::Directional;
-    sun.direction = glm::normalize(glm::vec3(0.5f, -0.6f, -0.6f));
-    sun.colour = {1.0f, 0.86f, 0.66f};
-    s.lights = {ambient, sun};
-    s.options.antialias = Antialias::ABuffer8;
     Fog fog;
     fog.mode = FogMode::Height;
     fog.density = 0.35f;
     fog.height = 0.0f;
     fog.scale_height = 1.0f;
     fog.colour = {0.86f, 0.87f, 0.9f};
-    s.fog = fog;
+    Scene s = outdoor_scene(w, h, {0.5f, 0.64f, 0.82f}, {0.22f, 0.24f, 0.3f}, {0.5f, -0.6f, -0.6f},
+                            {1.0f, 0.86f, 0.66f}, fog);
+    s.camera = look_at({5.0f, 4.2f, 6.0f}, {-1.5f, 0.8f, -18.0f}, {0, 1, 0}, 50.0f,
+                       float(w) / float(h), 0.3f, 150.0f);
 
-    Material grass;
-    grass.name = "ground";
-    grass.od = {0.36f, 0.46f, 0.25f};
-    s.materials.push_back(grass);
-    Material pine;
-    pine.name = "pine";
-    pine.od = {0.12f, 0.3f, 0.16f};
-    s.materials.push_back(pine);
+    const std::uint32_t grass = add_diffuse(s, "ground", {0.36f, 0.46f, 0.25f});
+    const std::uint32_t pine = add_diffuse(s, "pine", {0.12f, 0.3f, 0.16f});
     s.objects.push_back({"ground",
                          std::make_shared<const Mesh>(valley_ground({16.0f, 28.0f}, 8.0f, 96, 168)),
-                         glm::mat4(1.0f), 1});
+                         glm::mat4(1.0f), grass});
 
     // Pines on the valley floor and up its sides, placed by a fixed scatter so that the gallery
     // is the same image every run.
@@ -134,7 +131,7 @@ GalleryScene ground_fog(int w, int h) {
         const glm::mat4 t = glm::scale(
             glm::translate(glm::mat4(1.0f), {x, valley_height(x, z) + 1.0f * size - 0.1f, z}),
             glm::vec3(size, size, size));
-        s.objects.push_back({"pine", tree, t, 2});
+        s.objects.push_back({"pine", tree, t, pine});
     }
     return {"ground_fog", "ground fog: a valley filled with fog that thins with height", s};
 }
