@@ -49,6 +49,8 @@ std::vector<Case> cases() {
             fixed_function = fixed_function && m.model == LightingModel::Phong && !m.shading;
         // The reference draws passes from the client arrays only (reference_stencil.cpp).
         if (!fixed_function || !s.passes.empty()) continue;
+        // Nor has it ground fog: the geometry is what this test compares.
+        if (s.fog && is_ground_fog(s.fog->mode)) s.fog.reset();
         out.push_back({"gallery:" + g.name, s, {}});
         // The per-primitive level of detail draws each triangle alone with its own level (not on
         // the checker plane: it crosses the eye plane, which the reference refuses).
