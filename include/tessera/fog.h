@@ -29,13 +29,13 @@ struct Fog {
     FogCoordinate coordinate = FogCoordinate::Depth;
     float start = 0.0f, end = 1.0f;  // linear: eye units; end != start
     float density = 1.0f;            // exp, exp2: per eye unit, >= 0; height, layer: at `height`
+    glm::vec3 colour{0.0f};          // linear RGB in [0,1]; the fragment's alpha is kept
     // Ground fog (height, layer), in world units: the base of the exponential, or the layer's top;
     // the height over which the exponential falls by e (> 0); the world's up (not zero; its
     // length does not matter).
     float height = 0.0f;
     float scale_height = 1.0f;
     glm::vec3 up{0.0f, 1.0f, 0.0f};
-    glm::vec3 colour{0.0f};  // linear RGB in [0,1]; the fragment's alpha is kept
 };
 
 // Whether f is a ground fog's transmittance (height, layer) rather than a function of c.

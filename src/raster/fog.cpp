@@ -18,9 +18,12 @@ constexpr NameTable<FogMode, 5> kModeNames{{{FogMode::Linear, "linear"},
                                             {FogMode::Height, "height"},
                                             {FogMode::Layer, "layer"}}};
 
+constexpr NameTable<FogCoordinate, 2> kCoordinateNames{
+    {{FogCoordinate::Depth, "depth"}, {FogCoordinate::Distance, "distance"}}};
+
 // Below this x = (rise of the segment) / scale_height, (1 - e^-x) / x is 1 - x/2 to within
 // x^2/6 < 2e-17, under double's rounding; above it expm1 keeps the quotient to a few ulps, where
-// 1 - exp(-x) would lose all but x / 2^-53 of its bits (docs/fog.md, the error model).
+// 1 - exp(-x) would err by up to 2^-53 / x relatively (docs/fog.md, the error model).
 constexpr double kLevelRise = 1e-8;
 
 float ground_fog_coordinate(const FogParams& fp, const glm::dvec4& q) {
@@ -30,8 +33,6 @@ float ground_fog_coordinate(const FogParams& fp, const glm::dvec4& q) {
         fp.parallel ? p + fp.back * glm::dot(fp.vpn, fp.prp_world - p) : fp.prp_world;
     return static_cast<float>(ground_fog_depth(fp.fog, fp.up, eye, p));
 }
-constexpr NameTable<FogCoordinate, 2> kCoordinateNames{
-    {{FogCoordinate::Depth, "depth"}, {FogCoordinate::Distance, "distance"}}};
 
 }  // namespace
 
