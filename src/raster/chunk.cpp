@@ -89,10 +89,16 @@ void raster_chunk_opaque(const BinnedFrame& frame, const RasterParams& params,
         textured = texture_level(dc, frame.primitives, params.shading.materials, footprints);
         st.pixels_textured += textured;
     }
+    // Where shading is the last stage to touch the colours, its kernel writes the frame's RGBA8
+    // itself (and the frame buffer's time is then the depths' alone).
+    const bool shading_last = !textured && !params.shading.environment && !params.shading.fog;
     {
         ScopedTimer t(st.stage_ms.shade);
-        add_shade_counters(shade_chunk(dc, frame.primitives, params.shading, params.background, cc),
-                           st);
+        add_shade_counters(
+            shading_last
+                ? shade_chunk_to_frame(dc, frame.primitives, params.shading, params.background, fb)
+                : shade_chunk(dc, frame.primitives, params.shading, params.background, cc),
+            st);
     }
     if (textured) {
         ScopedTimer t(st.stage_ms.texture_map);
@@ -114,7 +120,10 @@ void raster_chunk_opaque(const BinnedFrame& frame, const RasterParams& params,
     reflect_and_fog(dc, frame.primitives, params, cc, st);
     {
         ScopedTimer t(st.stage_ms.framebuffer);
-        write_chunk(cc, dc.depth, fb);
+        if (shading_last)
+            write_chunk_depth(rect, dc.depth, fb);
+        else
+            write_chunk(cc, dc.depth, fb);
         if (params.outputs) write_chunk_outputs(dc, *params.outputs);
     }
 }
@@ -253,9 +262,28 @@ void raster_chunk_fragments(const BinnedFrame& frame, const RasterParams& params
     }
 }
 
+// A depth-only frame's chunk (the shadow pass's maps): section 4.2's depth chunk alone, every
+// listed primitive depth-tested and the depths written; no shading, texture or colour.
+void raster_chunk_depth(const BinnedFrame& frame, const RasterParams& params, const ChunkRect& rect,
+                        int chunk, ChunkScratch& cs, const FrameTarget& fb, Stats& st) {
+    DepthChunk dc{rect, cs.depth.data(), cs.id.data(), 1};
+    {
+        ScopedTimer t(st.stage_ms.depth_check);
+        clear_depth_chunk(dc);
+        DepthCheckCounters counters;
+        for (const SliceBins& slice : frame.slices)
+            depth_check_list(frame.primitives, slice.chunk(chunk), params.depth_func,
+                             params.depth_clip, dc, counters);
+        add_depth_counters(counters, st);
+    }
+    ScopedTimer t(st.stage_ms.framebuffer);
+    write_chunk_depth(rect, dc.depth, fb);
+}
+
 void raster_chunk_work(const BinnedFrame& frame, const RasterParams& params, int chunk,
                        ChunkScratch& cs, const FrameTarget& fb, Stats& st) {
     const ChunkRect rect = params.grid.rect(chunk);
+    if (params.depth_only) return raster_chunk_depth(frame, params, rect, chunk, cs, fb, st);
     bool transparent = false, empty = true;
     for (const SliceBins& slice : frame.slices) {
         empty = empty && slice.chunk(chunk).empty();
