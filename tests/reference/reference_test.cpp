@@ -72,6 +72,11 @@ TEST_P(Gallery, MatchesLlvmpipe) {
             for (Object& o : s.objects) o.layer = 0;
             label += " (one layer)";
         }
+        // Nor ground fog: compared without it (tests/fog_test.cpp checks it against quadrature).
+        if (s.fog && is_ground_fog(s.fog->mode)) {
+            s.fog.reset();
+            label += " (no ground fog)";
+        }
         expect_within(s, label, gallery_threshold(g.name));
         return;
     }
