@@ -42,37 +42,32 @@ struct Point {
     double x, y;
 };
 
-// A triangle's attributes at its three (wound) vertices, one plane each, gathered so that the
-// planes are computed in one loop over them: the compiler runs it several planes at a time (the
-// divisions above all), each plane with the same operations as alone.
-struct PlaneInputs {
-    static constexpr int kMax = 16;
-    int n = 0;
-    double f0[kMax], f1[kMax], f2[kMax];
-    PlaneEquation out[kMax];
+// Planes f(px, py) affine in the snapped screen positions p, from the values f0, f1, f2 at them,
+// anchored at the reference pixel (ox, oy). One plane at a time as setup asks for it: gathering
+// the attributes first for a loop over them (which the compiler runs two planes a time) made
+// each pair's load wait for the two stores that wrote it, longer than the divisions it saved.
+class PlaneMaker {
+  public:
+    PlaneMaker(const Point p[3], double det, int ox, int oy)
+        : e1x_(p[1].x - p[0].x),
+          e1y_(p[1].y - p[0].y),
+          e2x_(p[2].x - p[0].x),
+          e2y_(p[2].y - p[0].y),
+          cx_(ox + 0.5 - p[0].x),
+          cy_(oy + 0.5 - p[0].y),
+          det_(det) {}
 
-    int add(double a, double b, double c) {
-        f0[n] = a;
-        f1[n] = b;
-        f2[n] = c;
-        return n++;
+    PlaneEquation operator()(double f0, double f1, double f2) const {
+        const double d1 = f1 - f0, d2 = f2 - f0;
+        const double a = (d1 * e2y_ - d2 * e1y_) / det_;
+        const double b = (d2 * e1x_ - d1 * e2x_) / det_;
+        const double c = f0 + a * cx_ + b * cy_;
+        return {static_cast<float>(a), static_cast<float>(b), static_cast<float>(c)};
     }
+
+  private:
+    double e1x_, e1y_, e2x_, e2y_, cx_, cy_, det_;
 };
-
-// f(px, py) affine in the snapped screen positions p, with values f0, f1, f2 at them; the plane
-// is anchored at the reference pixel (ox, oy).
-void make_planes(const Point p[3], double det, int ox, int oy, PlaneInputs& in) {
-    const double e1x = p[1].x - p[0].x, e1y = p[1].y - p[0].y;
-    const double e2x = p[2].x - p[0].x, e2y = p[2].y - p[0].y;
-    const double cx = ox + 0.5 - p[0].x, cy = oy + 0.5 - p[0].y;
-    for (int k = 0; k < in.n; ++k) {
-        const double d1 = in.f1[k] - in.f0[k], d2 = in.f2[k] - in.f0[k];
-        const double a = (d1 * e2y - d2 * e1y) / det;
-        const double b = (d2 * e1x - d1 * e2x) / det;
-        const double c = in.f0[k] + a * cx + b * cy;
-        in.out[k] = {static_cast<float>(a), static_cast<float>(b), static_cast<float>(c)};
-    }
-}
 
 }  // namespace
 
@@ -151,61 +146,33 @@ SetupResult setup_triangle(const ScreenVertex v[3], const VertexAttributes attrs
     const VertexAttributes& a0 = attrs[order[0]];
     const VertexAttributes& a1 = attrs[order[1]];
     const VertexAttributes& a2 = attrs[order[2]];
+    const PlaneMaker plane(p, det, out.ox, out.oy);
+    // Each attribute weighted by 1/w at its vertex.
     const auto weighted = [&](float x0, float x1, float x2) {
-        return std::array<double, 3>{static_cast<double>(x0) * q[0], static_cast<double>(x1) * q[1],
-                                     static_cast<double>(x2) * q[2]};
+        return plane(static_cast<double>(x0) * q[0], static_cast<double>(x1) * q[1],
+                     static_cast<double>(x2) * q[2]);
     };
-    PlaneInputs in;
-    const int z = in.add(v[order[0]].z, v[order[1]].z, v[order[2]].z);
-    const int inv_w = in.add(q[0], q[1], q[2]);
+    out.z = plane(v[order[0]].z, v[order[1]].z, v[order[2]].z);
+    out.inv_w = plane(q[0], q[1], q[2]);
     out.flat = flat_colour != nullptr;
-    int colour = -1, normal = -1, position = -1, uv = -1;
-    if (!out.flat) {
-        colour = in.n;
-        for (int k = 0; k < 4; ++k) {
-            const auto f = weighted(a0.colour[k], a1.colour[k], a2.colour[k]);
-            in.add(f[0], f[1], f[2]);
-        }
-    }
+    if (!out.flat)
+        for (int k = 0; k < 4; ++k)
+            out.colour_w[k] = weighted(a0.colour[k], a1.colour[k], a2.colour[k]);
     if (lit) {
-        normal = in.n;
         for (int k = 0; k < 3; ++k) {
-            const auto f = weighted(a0.normal[k], a1.normal[k], a2.normal[k]);
-            in.add(f[0], f[1], f[2]);
-        }
-        position = in.n;
-        for (int k = 0; k < 3; ++k) {
-            const auto f = weighted(a0.position[k], a1.position[k], a2.position[k]);
-            in.add(f[0], f[1], f[2]);
+            lit->normal_w[k] = weighted(a0.normal[k], a1.normal[k], a2.normal[k]);
+            lit->position_w[k] = weighted(a0.position[k], a1.position[k], a2.position[k]);
         }
     }
     out.textured = texture_size != nullptr;
-    if (out.textured) {
-        uv = in.n;
-        for (int k = 0; k < 2; ++k) {
-            const auto f = weighted(a0.uv[k], a1.uv[k], a2.uv[k]);
-            in.add(f[0], f[1], f[2]);
-        }
-    }
-    make_planes(p, det, out.ox, out.oy, in);
-    out.z = in.out[z];
-    out.inv_w = in.out[inv_w];
+    if (out.textured)
+        for (int k = 0; k < 2; ++k) out.uv_w[k] = weighted(a0.uv[k], a1.uv[k], a2.uv[k]);
     out.transparent =
         out.flat ? flat_colour->a < 1.0f
                  : std::min({attrs[0].colour.a, attrs[1].colour.a, attrs[2].colour.a}) < 1.0f;
-    if (out.flat)
-        out.flat_colour = *flat_colour;
-    else
-        for (int k = 0; k < 4; ++k) out.colour_w[k] = in.out[colour + k];
+    if (out.flat) out.flat_colour = *flat_colour;
     out.lit = lit ? PixelLit::Phong : PixelLit::None;
-    if (lit) {
-        for (int k = 0; k < 3; ++k) {
-            lit->normal_w[k] = in.out[normal + k];
-            lit->position_w[k] = in.out[position + k];
-        }
-    }
     if (out.textured) {
-        for (int k = 0; k < 2; ++k) out.uv_w[k] = in.out[uv + k];
         // The primitive rule of section 4.3.1: the ratio of the triangle's area in level-0
         // texels to its area in pixels.
         const glm::dvec2 t0(a0.uv), t1(a1.uv), t2(a2.uv);
