@@ -44,8 +44,9 @@ struct Point {
 
 // Planes f(px, py) affine in the snapped screen positions p, from the values f0, f1, f2 at them,
 // anchored at the reference pixel (ox, oy). One plane at a time as setup asks for it: gathering
-// the attributes first for a loop over them (which the compiler runs two planes a time) made
-// each pair's load wait for the two stores that wrote it, longer than the divisions it saved.
+// the attributes first for one loop over them (which the compiler ran two planes at a time) was
+// slower, most of all with two workers, where the loop's loads of what had just been stored
+// held half of setup's time in a profile.
 class PlaneMaker {
   public:
     PlaneMaker(const Point p[3], double det, int ox, int oy)
