@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "scene/gallery_buffers.h"
+#include "scene/gallery_build.h"
 #include "scene/gallery_environment.h"
 #include "scene/gallery_layers.h"
 #include "scene/gallery_lines.h"
@@ -20,22 +21,10 @@ namespace tessera {
 namespace {
 
 Scene base_scene(int width, int height, glm::vec3 eye, glm::vec3 target) {
-    Scene s;
-    s.width = width;
-    s.height = height;
-    s.background = {0.05f, 0.05f, 0.08f};
-    s.camera = look_at(eye, target, {0, 1, 0}, 45.0f, float(width) / float(height), 0.5f, 100.0f);
-    Light ambient;
-    ambient.type = LightType::Ambient;
-    ambient.colour = {0.2f, 0.2f, 0.2f};
-    Light key;
-    key.type = LightType::Point;
-    key.position = {-3.0f, 4.0f, 6.0f};
-    key.colour = {0.9f, 0.9f, 0.85f};
-    key.specular = {1.0f, 1.0f, 1.0f};
-    key.attenuation = {1.0f, 0.01f, 0.001f};
-    s.lights = {ambient, key};
-    s.options.antialias = Antialias::ABuffer8;  // the thesis's modified A-buffer
+    Scene s = gallery_frame(width, height, {0.05f, 0.05f, 0.08f}, eye, target, 45.0f, 0.5f, 100.0f,
+                            glm::vec3(0.2f));
+    s.lights.push_back(point_light({-3.0f, 4.0f, 6.0f}, {0.9f, 0.9f, 0.85f}, glm::vec3(1.0f),
+                                   {1.0f, 0.01f, 0.001f}));
     return s;
 }
 

@@ -5,6 +5,7 @@
 // clear of it under the open sky. A mirror masked by the stencil
 // buffer: the scene reflected in the mirror's plane appears only where the mirror is.
 #include "scene/gallery_buffers.h"
+#include "scene/gallery_build.h"
 
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
@@ -21,14 +22,8 @@ Scene outdoor_scene(int w, int h, glm::vec3 sky, glm::vec3 ambient_colour, glm::
     s.width = w;
     s.height = h;
     s.background = sky;
-    Light ambient;
-    ambient.type = LightType::Ambient;
-    ambient.colour = ambient_colour;
-    Light sun;
-    sun.type = LightType::Directional;
-    sun.direction = glm::normalize(sun_direction);
-    sun.colour = sun_colour;
-    s.lights = {ambient, sun};
+    s.lights = {ambient_light(ambient_colour),
+                directional_light(glm::normalize(sun_direction), sun_colour)};
     s.options.antialias = Antialias::ABuffer8;
     s.fog = fog;
     return s;

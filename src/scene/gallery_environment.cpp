@@ -2,6 +2,7 @@
 // and a chrome torus over a cube map of the same procedural surroundings (sky, sun, a skyline,
 // a checkered ground), so that the gallery still needs no files.
 #include "scene/gallery_environment.h"
+#include "scene/gallery_build.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -104,21 +105,9 @@ std::shared_ptr<const Texture> sphere_map(const ViewBasis& b, int n) {
 }  // namespace
 
 GalleryScene environment_maps(int w, int h) {
-    Scene s;
-    s.width = w;
-    s.height = h;
-    s.background = kHorizon;
-    s.camera = look_at({0.0f, 0.9f, 4.6f}, {0.0f, -0.1f, 0.0f}, {0, 1, 0}, 45.0f,
-                       float(w) / float(h), 0.5f, 100.0f);
-    Light ambient;
-    ambient.type = LightType::Ambient;
-    ambient.colour = {0.3f, 0.3f, 0.3f};
-    Light sun;
-    sun.type = LightType::Directional;
-    sun.direction = -kSun;
-    sun.colour = {0.9f, 0.85f, 0.75f};
-    s.lights = {ambient, sun};
-    s.options.antialias = Antialias::ABuffer8;
+    Scene s = gallery_frame(w, h, kHorizon, {0.0f, 0.9f, 4.6f}, {0.0f, -0.1f, 0.0f}, 45.0f, 0.5f,
+                            100.0f, glm::vec3(0.3f));
+    s.lights.push_back(directional_light(-kSun, {0.9f, 0.85f, 0.75f}));
     s.options.cull = CullMode::Back;
 
     Material floor;

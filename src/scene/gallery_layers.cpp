@@ -3,6 +3,7 @@
 // them, and a ring cube rendered full size in its own layer and composited shrunk and turned
 // into the top-right corner by its affine warp (minified: the compositor's footprint taps).
 #include "scene/gallery_layers.h"
+#include "scene/gallery_build.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -12,25 +13,12 @@
 namespace tessera {
 
 GalleryScene layers_composited(int w, int h) {
-    Scene s;
-    s.width = w;
-    s.height = h;
-    s.background = {0.42f, 0.52f, 0.68f};
-    s.camera = look_at({0.0f, 2.0f, 7.0f}, {0.0f, 0.1f, 0.0f}, {0, 1, 0}, 42.0f,
-                       float(w) / float(h), 0.5f, 60.0f);
-    Light ambient;
-    ambient.type = LightType::Ambient;
-    ambient.colour = {0.18f, 0.18f, 0.2f};
-    Light key;
-    key.type = LightType::Point;
-    key.position = {-3.0f, 5.0f, 6.0f};
-    key.colour = {0.95f, 0.92f, 0.85f};
-    key.specular = {1.0f, 1.0f, 1.0f};
-    key.attenuation = {1.0f, 0.01f, 0.001f};
-    s.lights = {ambient, key};
+    Scene s = gallery_frame(w, h, {0.42f, 0.52f, 0.68f}, {0.0f, 2.0f, 7.0f}, {0.0f, 0.1f, 0.0f},
+                            42.0f, 0.5f, 60.0f, {0.18f, 0.18f, 0.2f});
+    s.lights.push_back(point_light({-3.0f, 5.0f, 6.0f}, {0.95f, 0.92f, 0.85f}, glm::vec3(1.0f),
+                                   {1.0f, 0.01f, 0.001f}));
     s.options.shading = Shading::Phong;
     s.options.cull = CullMode::Back;
-    s.options.antialias = Antialias::ABuffer8;
 
     Material floor;
     floor.name = "floor";

@@ -3,6 +3,7 @@
 // depth-checked against the sphere and each other, Gouraud-coloured along their length and,
 // with the gallery's anti-aliasing, covered exactly by their rectangles.
 #include "scene/gallery_lines.h"
+#include "scene/gallery_build.h"
 
 #include <algorithm>
 #include <cmath>
@@ -35,21 +36,10 @@ Mesh wireframe(const Mesh& solid, Colour colour) {
 }  // namespace
 
 GalleryScene wireframe_lines(int w, int h) {
-    Scene s;
-    s.width = w;
-    s.height = h;
-    s.background = {0.05f, 0.05f, 0.08f};
-    s.camera =
-        look_at({0, 2.2f, 5.2f}, {0, 0, 0}, {0, 1, 0}, 45.0f, float(w) / float(h), 0.5f, 100.0f);
-    Light ambient;
-    ambient.type = LightType::Ambient;
-    ambient.colour = {0.2f, 0.2f, 0.2f};
-    Light key;
-    key.type = LightType::Directional;
-    key.direction = glm::normalize(glm::vec3(-1.0f, -1.5f, -1.0f));
-    key.colour = {0.85f, 0.85f, 0.8f};
-    s.lights = {ambient, key};
-    s.options.antialias = Antialias::ABuffer8;
+    Scene s = gallery_frame(w, h, {0.05f, 0.05f, 0.08f}, {0, 2.2f, 5.2f}, {0, 0, 0}, 45.0f, 0.5f,
+                            100.0f, glm::vec3(0.2f));
+    s.lights.push_back(
+        directional_light(glm::normalize(glm::vec3(-1.0f, -1.5f, -1.0f)), {0.85f, 0.85f, 0.8f}));
 
     Material ball;
     ball.name = "ball";

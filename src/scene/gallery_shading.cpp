@@ -2,6 +2,7 @@
 // per reflection model, under two coloured point lights; and a low-polygon sphere three times,
 // Gouraud, Phong and Fast Phong shaded, under one light whose highlight falls inside a face.
 #include "scene/gallery_shading.h"
+#include "scene/gallery_build.h"
 
 #include <memory>
 
@@ -11,25 +12,11 @@ namespace tessera {
 namespace {
 
 Scene two_light_scene(int width, int height, glm::vec3 eye) {
-    Scene s;
-    s.width = width;
-    s.height = height;
-    s.background = {0.05f, 0.05f, 0.08f};
-    s.camera =
-        look_at(eye, {0, 0, 0}, {0, 1, 0}, 40.0f, float(width) / float(height), 0.5f, 100.0f);
-    Light ambient;
-    ambient.type = LightType::Ambient;
-    ambient.colour = {0.08f, 0.08f, 0.08f};
-    Light warm;
-    warm.type = LightType::Point;
-    warm.position = {-6.0f, 4.0f, 6.0f};
-    warm.colour = warm.specular = {1.0f, 0.55f, 0.3f};
-    Light cool;
-    cool.type = LightType::Point;
-    cool.position = {6.0f, 3.0f, 5.0f};
-    cool.colour = cool.specular = {0.3f, 0.5f, 1.0f};
-    s.lights = {ambient, warm, cool};
-    s.options.antialias = Antialias::ABuffer8;
+    Scene s = gallery_frame(width, height, {0.05f, 0.05f, 0.08f}, eye, {0, 0, 0}, 40.0f, 0.5f,
+                            100.0f, glm::vec3(0.08f));
+    const glm::vec3 warm(1.0f, 0.55f, 0.3f), cool(0.3f, 0.5f, 1.0f);
+    s.lights.push_back(point_light({-6.0f, 4.0f, 6.0f}, warm, warm));
+    s.lights.push_back(point_light({6.0f, 3.0f, 5.0f}, cool, cool));
     s.options.cull = CullMode::Back;
     return s;
 }

@@ -2,6 +2,7 @@
 // three shadowing lights at once, a low sun (directional, orthographic map, 3x3 filter), a warm
 // spot light (perspective map) and a blue lamp among the columns (point light, cube map).
 #include "scene/gallery_shadows.h"
+#include "scene/gallery_build.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <memory>
@@ -9,19 +10,11 @@
 namespace tessera {
 
 GalleryScene shadow_courtyard(int w, int h) {
-    Scene s;
-    s.width = w;
-    s.height = h;
-    s.background = {0.05f, 0.06f, 0.09f};
-    s.camera = look_at({0.0f, 4.4f, 7.5f}, {0.0f, 0.3f, 0.0f}, {0, 1, 0}, 45.0f,
-                       float(w) / float(h), 0.5f, 60.0f);
-    Light ambient;
-    ambient.type = LightType::Ambient;
-    ambient.colour = {0.12f, 0.12f, 0.14f};
-    Light sun;
-    sun.type = LightType::Directional;
-    sun.direction = glm::normalize(glm::vec3(-0.8f, -1.0f, -0.5f));
-    sun.colour = sun.specular = {0.55f, 0.52f, 0.45f};
+    Scene s = gallery_frame(w, h, {0.05f, 0.06f, 0.09f}, {0.0f, 4.4f, 7.5f}, {0.0f, 0.3f, 0.0f},
+                            45.0f, 0.5f, 60.0f, {0.12f, 0.12f, 0.14f});
+    const glm::vec3 sunlight(0.55f, 0.52f, 0.45f), lamplight(0.25f, 0.45f, 1.0f);
+    Light sun =
+        directional_light(glm::normalize(glm::vec3(-0.8f, -1.0f, -0.5f)), sunlight, sunlight);
     LightShadow sun_map;
     sun_map.size = 1024;
     sun_map.pcf = 3;
@@ -37,18 +30,13 @@ GalleryScene shadow_courtyard(int w, int h) {
     LightShadow spot_map;
     spot_map.size = 512;
     spot.shadow = spot_map;
-    Light lamp;
-    lamp.type = LightType::Point;
-    lamp.position = {-1.6f, 1.0f, -0.9f};
-    lamp.colour = lamp.specular = {0.25f, 0.45f, 1.0f};
-    lamp.attenuation = {1.0f, 0.2f, 0.25f};
+    Light lamp = point_light({-1.6f, 1.0f, -0.9f}, lamplight, lamplight, {1.0f, 0.2f, 0.25f});
     LightShadow lamp_map;
     lamp_map.size = 256;
     lamp.shadow = lamp_map;
-    s.lights = {ambient, sun, spot, lamp};
+    s.lights.insert(s.lights.end(), {sun, spot, lamp});
     s.options.shading = Shading::Phong;
     s.options.cull = CullMode::Back;
-    s.options.antialias = Antialias::ABuffer8;
 
     Material floor;
     floor.name = "floor";

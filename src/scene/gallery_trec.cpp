@@ -3,6 +3,7 @@
 // and what it smears) on four panels, stored as rgba8, bc7, trec at quality 75 and trec at 20,
 // magnified so that each 8x8 tile's ringing and blocking is seen.
 #include "scene/gallery_trec.h"
+#include "scene/gallery_build.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -41,17 +42,8 @@ std::shared_ptr<const Texture> test_card(int n) {
 }  // namespace
 
 GalleryScene trec_textures(int w, int h) {
-    Scene s;
-    s.width = w;
-    s.height = h;
-    s.background = {0.08f, 0.08f, 0.1f};
-    s.camera = look_at({0.0f, 0.0f, 5.6f}, {0.0f, 0.0f, 0.0f}, {0, 1, 0}, 45.0f,
-                       float(w) / float(h), 0.5f, 50.0f);
-    Light ambient;
-    ambient.type = LightType::Ambient;
-    ambient.colour = {1.0f, 1.0f, 1.0f};
-    s.lights = {ambient};
-    s.options.antialias = Antialias::ABuffer8;
+    Scene s = gallery_frame(w, h, {0.08f, 0.08f, 0.1f}, {0.0f, 0.0f, 5.6f}, {0.0f, 0.0f, 0.0f},
+                            45.0f, 0.5f, 50.0f, glm::vec3(1.0f));
 
     const std::shared_ptr<const Texture> card = test_card(64);
     const std::shared_ptr<const Texture> stored[4] = {
