@@ -67,7 +67,7 @@ HWY_INLINE void GouraudRunRow(const Primitive& p, float inv_w_row, const float c
     const hn::RebindToSigned<decltype(df)> di;
     const int lanes = static_cast<int>(hn::Lanes(df));
     const auto lane = hn::Iota(di, 0);
-    const GouraudPlanes planes(df, p, inv_w_row, colour_row);
+    const GouraudPlanes<decltype(df)> planes(df, p, inv_w_row, colour_row);
     HWY_ALIGN float tail[4 * 16];
     for (int j = 0; j < n; j += lanes) {
         const auto fx = hn::ConvertTo(df, hn::Add(hn::Set(di, fx0 + j), lane));  // exact below 2^24
@@ -94,7 +94,7 @@ HWY_INLINE void GouraudRunRowPacked(const Primitive& p, float inv_w_row, const f
     const hn::RebindToUnsigned<decltype(df)> du;
     const int lanes = static_cast<int>(hn::Lanes(df));
     const auto lane = hn::Iota(di, 0);
-    const GouraudPlanes planes(df, p, inv_w_row, colour_row);
+    const GouraudPlanes<decltype(df)> planes(df, p, inv_w_row, colour_row);
     for (int j = 0; j < n; j += lanes) {
         const auto fx = hn::ConvertTo(df, hn::Add(hn::Set(di, fx0 + j), lane));
         hn::Vec<decltype(df)> c[4];
