@@ -38,6 +38,16 @@ glm::vec2 cube_face_coordinates(int face, const glm::vec3& r) {
     return {(a.x / ma + 1.0f) * 0.5f, (a.y / ma + 1.0f) * 0.5f};
 }
 
+glm::vec3 cube_face_direction(int face, float sc, float tc) {
+    static const glm::vec3 kMajor[6] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
+                                        {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
+    static const glm::vec3 kS[6] = {{0, 0, -1}, {0, 0, 1}, {1, 0, 0},
+                                    {1, 0, 0},  {1, 0, 0}, {-1, 0, 0}};
+    static const glm::vec3 kT[6] = {{0, -1, 0}, {0, -1, 0}, {0, 0, 1},
+                                    {0, 0, -1}, {0, -1, 0}, {0, -1, 0}};
+    return kMajor[face] + sc * kS[face] + tc * kT[face];
+}
+
 CubeLookup cube_map_coordinates(const glm::vec3& r) {
     const float ax = std::abs(r.x), ay = std::abs(r.y), az = std::abs(r.z);
     int face;

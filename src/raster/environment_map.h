@@ -43,6 +43,10 @@ CubeLookup cube_map_coordinates(const glm::vec3& r);
 // (s, t) of r on `face` whatever r's major axis (the projection onto the face's plane), for the
 // derivatives of a pixel whose neighbour's reflection points into another face.
 glm::vec2 cube_face_coordinates(int face, const glm::vec3& r);
+// Table 3.21 read backwards: the direction (not normalized) that reaches `face` at
+// sc / |ma| = sc, tc / |ma| = tc (each in [-1, 1]), ma = 1: for building a cube map's faces
+// texel by texel.
+glm::vec3 cube_face_direction(int face, float sc, float tc);
 
 // Primitive p's pixels mirror its material's environment: it has one and p is lit per pixel
 // (the reflection needs the interpolated normal and position).

@@ -5,11 +5,12 @@
 // clear of it under the open sky. A mirror masked by the stencil
 // buffer: the scene reflected in the mirror's plane appears only where the mirror is.
 #include "scene/gallery_buffers.h"
-#include "scene/gallery_build.h"
 
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 #include <memory>
+
+#include "scene/gallery_build.h"
 
 namespace tessera {
 namespace {

@@ -2,7 +2,6 @@
 // and a chrome torus over a cube map of the same procedural surroundings (sky, sun, a skyline,
 // a checkered ground), so that the gallery still needs no files.
 #include "scene/gallery_environment.h"
-#include "scene/gallery_build.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -12,6 +11,8 @@
 #include <vector>
 
 #include "geometry/viewing.h"
+#include "raster/environment_map.h"
+#include "scene/gallery_build.h"
 
 namespace tessera {
 namespace {
@@ -64,19 +65,13 @@ void put(std::vector<std::uint8_t>& rgba, const glm::vec3& c) {
 // Face f of the cube map: texel (i, k), k from the top, looks along major + sc S + tc T
 // (OpenGL 2.1 table 3.21 read backwards).
 std::shared_ptr<const Texture> cube_face(int f, int n) {
-    static const glm::vec3 kMajor[6] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
-                                        {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
-    static const glm::vec3 kS[6] = {{0, 0, -1}, {0, 0, 1}, {1, 0, 0},
-                                    {1, 0, 0},  {1, 0, 0}, {-1, 0, 0}};
-    static const glm::vec3 kT[6] = {{0, -1, 0}, {0, -1, 0}, {0, 0, 1},
-                                    {0, 0, -1}, {0, -1, 0}, {0, -1, 0}};
     std::vector<std::uint8_t> rgba;
     rgba.reserve(static_cast<std::size_t>(n) * n * 4);
     for (int k = 0; k < n; ++k)
         for (int i = 0; i < n; ++i) {
             const float sc = 2.0f * (static_cast<float>(i) + 0.5f) / static_cast<float>(n) - 1.0f;
             const float tc = 2.0f * (static_cast<float>(k) + 0.5f) / static_cast<float>(n) - 1.0f;
-            put(rgba, surroundings(glm::normalize(kMajor[f] + sc * kS[f] + tc * kT[f])));
+            put(rgba, surroundings(glm::normalize(cube_face_direction(f, sc, tc))));
         }
     return Texture::create("surroundings cube face", n, n, rgba);
 }

@@ -3,12 +3,13 @@
 // them, and a ring cube rendered full size in its own layer and composited shrunk and turned
 // into the top-right corner by its affine warp (minified: the compositor's footprint taps).
 #include "scene/gallery_layers.h"
-#include "scene/gallery_build.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
 #include <memory>
+
+#include "scene/gallery_build.h"
 
 namespace tessera {
 

@@ -3,7 +3,6 @@
 // depth-checked against the sphere and each other, Gouraud-coloured along their length and,
 // with the gallery's anti-aliasing, covered exactly by their rectangles.
 #include "scene/gallery_lines.h"
-#include "scene/gallery_build.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,6 +11,8 @@
 #include <numbers>
 #include <set>
 #include <utility>
+
+#include "scene/gallery_build.h"
 
 namespace tessera {
 

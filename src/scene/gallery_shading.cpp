@@ -2,11 +2,12 @@
 // per reflection model, under two coloured point lights; and a low-polygon sphere three times,
 // Gouraud, Phong and Fast Phong shaded, under one light whose highlight falls inside a face.
 #include "scene/gallery_shading.h"
-#include "scene/gallery_build.h"
 
 #include <memory>
 
 #include <glm/gtc/matrix_transform.hpp>
+
+#include "scene/gallery_build.h"
 
 namespace tessera {
 namespace {

@@ -2,10 +2,11 @@
 // three shadowing lights at once, a low sun (directional, orthographic map, 3x3 filter), a warm
 // spot light (perspective map) and a blue lamp among the columns (point light, cube map).
 #include "scene/gallery_shadows.h"
-#include "scene/gallery_build.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <memory>
+
+#include "scene/gallery_build.h"
 
 namespace tessera {
 

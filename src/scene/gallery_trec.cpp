@@ -3,7 +3,6 @@
 // and what it smears) on four panels, stored as rgba8, bc7, trec at quality 75 and trec at 20,
 // magnified so that each 8x8 tile's ringing and blocking is seen.
 #include "scene/gallery_trec.h"
-#include "scene/gallery_build.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -11,6 +10,8 @@
 #include <cmath>
 #include <memory>
 #include <vector>
+
+#include "scene/gallery_build.h"
 
 namespace tessera {
 namespace {

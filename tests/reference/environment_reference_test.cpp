@@ -14,6 +14,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "differential.h"
+#include "raster/environment_map.h"
 
 namespace tessera::reference {
 namespace {
@@ -23,18 +24,12 @@ namespace {
 // so that a pixel whose reflection lies on an edge reads nearly one colour whichever face the two
 // renderers' rounding picks there.
 std::shared_ptr<const Texture> face(int f, int n) {
-    static const glm::vec3 kMajor[6] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
-                                        {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
-    static const glm::vec3 kS[6] = {{0, 0, -1}, {0, 0, 1}, {1, 0, 0},
-                                    {1, 0, 0},  {1, 0, 0}, {-1, 0, 0}};
-    static const glm::vec3 kT[6] = {{0, -1, 0}, {0, -1, 0}, {0, 0, 1},
-                                    {0, 0, -1}, {0, -1, 0}, {0, -1, 0}};
     std::vector<std::uint8_t> rgba;
     for (int row = 0; row < n; ++row)
         for (int x = 0; x < n; ++x) {
             const float sc = 2.0f * (float(x) + 0.5f) / float(n) - 1.0f;
             const float tc = 2.0f * (float(row) + 0.5f) / float(n) - 1.0f;
-            const glm::vec3 d = glm::normalize(kMajor[f] + sc * kS[f] + tc * kT[f]);
+            const glm::vec3 d = glm::normalize(cube_face_direction(f, sc, tc));
             for (int k = 0; k < 3; ++k)
                 rgba.push_back(std::uint8_t(std::lround((d[k] + 1.0f) * 127.5f)));
             rgba.push_back(255);
