@@ -15,6 +15,7 @@
 #include <tbb/task_arena.h>
 
 #include "core/frame_array.h"
+#include "core/stream_store.h"
 #include "core/timer.h"
 #include "frame_params.h"
 #include "geometry/clip.h"
@@ -256,10 +257,11 @@ void geometry(const Object& object, Shading shading, const GeometryParams& gp, G
 
 // Setup and binning of the frame's triangles [begin, end) (global indices) into one slice.
 // `objects` are the scene's when the frame has outputs (each primitive's source is recorded),
-// else empty.
+// else empty. With `stream` (more than one worker) the primitives are stored past the caches:
+// the other workers' raster read the same lines in the frame before (core/stream_store.h).
 void setup_and_bin(FrameMemory& m, const SetupParams& params, const ChunkGrid& grid,
                    std::span<const Object> objects, std::size_t begin, std::size_t end,
-                   bool count_work, bool stippled, SliceBins& bins, Stats& st) {
+                   bool count_work, bool stippled, bool stream, SliceBins& bins, Stats& st) {
     bins.clear();
     auto obj = std::upper_bound(m.first_triangle.begin(), m.first_triangle.end(), begin) - 1;
     std::size_t o = static_cast<std::size_t>(obj - m.first_triangle.begin());
@@ -272,7 +274,7 @@ void setup_and_bin(FrameMemory& m, const SetupParams& params, const ChunkGrid& g
         auto id = static_cast<std::uint32_t>(begin);
         for (std::size_t g = begin; g < end; ++g) {
             while (g >= m.first_triangle[o + 1]) ++o;
-            Primitive& p = m.primitives[id];
+            Primitive p;
             switch (setup_primitive(m.objects[o], g - m.first_triangle[o], id, params, p,
                                     m.lit_planes.span(), m.fast_terms.span())) {
                 case SetupResult::Culled: ++st.triangles_culled; continue;
@@ -301,9 +303,14 @@ void setup_and_bin(FrameMemory& m, const SetupParams& params, const ChunkGrid& g
                                            ? go.stipple_starts[k - go.quads_from]
                                            : kNoStipple;
             }
+            if (stream)
+                stream_store(&m.primitives[id], p);
+            else
+                m.primitives[id] = p;
             ++id;
             st.bin_entries += static_cast<std::uint64_t>(entries);
         }
+        stream_fence();
     }
     {
         ScopedTimer t(bin_ms);
@@ -483,7 +490,7 @@ Stats render_frame(const Scene& retained, const RenderOutputs& outputs, FrameMem
             while (m.slices.size() < slices) m.slices.emplace_back(&m.heap);
             tbb::parallel_for(std::size_t{0}, slices, [&](std::size_t s) {
                 setup_and_bin(m, sp, rp.grid, source_objects, n * s / slices, n * (s + 1) / slices,
-                              rp.count_work, stippled, m.slices[s], m.stats.local());
+                              rp.count_work, stippled, threads > 1, m.slices[s], m.stats.local());
             });
         }
         // Rasterization half, per chunk.

@@ -142,19 +142,23 @@ SetupResult setup_triangle(const ScreenVertex v[3], const VertexAttributes attrs
     // Perspective-correct interpolation weights each attribute by 1/w and divides by the
     // interpolated 1/w; affine interpolation is the same with w = 1 everywhere.
     const bool affine = params.interpolation == Interpolation::Affine;
-    double q[3];
-    for (int i = 0; i < 3; ++i) q[i] = affine ? 1.0 : v[order[i]].inv_w;
+    // Three scalars, not an array: the compiler loaded an array's last two as one pair just after
+    // storing them one by one, a load that waits for both stores (most of setup's time with two
+    // workers, whose stacks put the pair across a cache line).
+    const double q0 = affine ? 1.0 : v[order[0]].inv_w;
+    const double q1 = affine ? 1.0 : v[order[1]].inv_w;
+    const double q2 = affine ? 1.0 : v[order[2]].inv_w;
     const VertexAttributes& a0 = attrs[order[0]];
     const VertexAttributes& a1 = attrs[order[1]];
     const VertexAttributes& a2 = attrs[order[2]];
     const PlaneMaker plane(p, det, out.ox, out.oy);
     // Each attribute weighted by 1/w at its vertex.
     const auto weighted = [&](float x0, float x1, float x2) {
-        return plane(static_cast<double>(x0) * q[0], static_cast<double>(x1) * q[1],
-                     static_cast<double>(x2) * q[2]);
+        return plane(static_cast<double>(x0) * q0, static_cast<double>(x1) * q1,
+                     static_cast<double>(x2) * q2);
     };
     out.z = plane(v[order[0]].z, v[order[1]].z, v[order[2]].z);
-    out.inv_w = plane(q[0], q[1], q[2]);
+    out.inv_w = plane(q0, q1, q2);
     out.flat = flat_colour != nullptr;
     if (!out.flat)
         for (int k = 0; k < 4; ++k)
