@@ -232,8 +232,8 @@ int render(const RenderArgs& a) {
             finish_stdout();
             return;
         }
+        Renderer renderer;  // first: its workers start while the scene loads
         Scene scene = load_input(a.input, a.overrides);
-        Renderer renderer;
         FrameBuffer fb;
         const Stats& st = renderer.render(scene, fb, outputs.extra);
         const std::string out = a.output.value_or("out.png");
