@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "test_util.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -21,14 +23,17 @@ struct RunResult {
     std::string out, err;
 };
 
+// ctest runs each test in its own process, several at once: one folder per process, removed
+// when the process ends (make_temp_dir).
+const fs::path& process_dir() {
+    static const fs::path dir = make_temp_dir();
+    return dir;
+}
+
 // Runs a shell command line, its output captured.
 RunResult run_shell(const std::string& command) {
-    // ctest runs each test in its own process, several at once: one folder per process.
     static int calls = 0;
-    const fs::path dir =
-        fs::temp_directory_path() / ("tessera_cli_test_" + std::to_string(getpid()));
-    fs::create_directories(dir);
-    const std::string stem = (dir / std::to_string(calls++)).string();
+    const std::string stem = (process_dir() / std::to_string(calls++)).string();
     const std::string out = stem + ".out", err = stem + ".err";
     const std::string cmd = "{ " + command + "; } >" + out + " 2>" + err;
     const int raw = std::system(cmd.c_str());
@@ -43,8 +48,7 @@ RunResult run_shell(const std::string& command) {
 RunResult run(const std::string& args) { return run_shell(std::string(TESSERA_CLI) + " " + args); }
 
 fs::path scratch(const std::string& name) {
-    const fs::path dir =
-        fs::temp_directory_path() / ("tessera_cli_test_" + std::to_string(getpid())) / name;
+    const fs::path dir = process_dir() / name;
     fs::remove_all(dir);
     fs::create_directories(dir);
     return dir;
