@@ -1,15 +1,73 @@
 // Lighting at vertices and faces (section 3.3, equations 3.1 and 3.2), with the material's
-// reflection model of section 1.8 (lighting/reflectance.cpp).
+// reflection model of section 1.8 (lighting/reflectance.cpp); the vertices of the common case in
+// the vector kernel of lighting-inl.h.
 #include "geometry/lighting.h"
 
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "geometry/lighting.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+#include <hwy/highway.h>
+
+#include "geometry/lighting-inl.h"
+
+#if HWY_ONCE
 #include <algorithm>
 
 namespace tessera {
+
+HWY_EXPORT(LightBlock);
+HWY_EXPORT(LightBlockLanes);
+
+namespace {
+
+// What the vector kernel does: Phong's and Blinn's models under point and directional lights
+// that have neither a cone nor a shadow map.
+bool kernel_lights(const LightingMaterial& m, const LightingEnvironment& env) {
+    if (m.model != LightingModel::Phong && m.model != LightingModel::Blinn) return false;
+    return std::none_of(env.lights.begin(), env.lights.end(), [&](const LightSource& light) {
+        return light.spot || (light.shadow >= 0 && env.shadows != nullptr);
+    });
+}
+
+}  // namespace
 
 std::uint64_t light_vertices(std::span<const glm::vec3> positions,
                              std::span<const glm::vec3> normals, std::span<const glm::vec4> colours,
                              std::span<const std::uint8_t> used, const LightingMaterial& m,
                              const LightingEnvironment& env, std::span<glm::vec4> out) {
+    if (normals.empty() || !kernel_lights(m, env))
+        return light_vertices_reference(positions, normals, colours, used, m, env, out);
+    const std::size_t lanes = HWY_DYNAMIC_DISPATCH(LightBlockLanes)();
+    const std::size_t whole = positions.size() / lanes * lanes;
+    std::uint64_t lit = 0;
+    alignas(64) float block[4 * 16];
+    for (std::size_t i = 0; i < whole; i += lanes) {
+        const auto first = used.begin() + static_cast<std::ptrdiff_t>(i);
+        if (std::none_of(first, first + static_cast<std::ptrdiff_t>(lanes),
+                         [](std::uint8_t u) { return u != 0; }))
+            continue;
+        HWY_DYNAMIC_DISPATCH(LightBlock)
+        (positions.data() + i, normals.data() + i, colours.empty() ? nullptr : colours.data() + i,
+         m, env, block);
+        for (std::size_t k = 0; k < lanes; ++k) {
+            if (!used[i + k]) continue;
+            ++lit;
+            out[i + k] =
+                glm::vec4(block[4 * k], block[4 * k + 1], block[4 * k + 2], block[4 * k + 3]);
+        }
+    }
+    // The last part block, a vertex at a time.
+    const auto tail = [&](auto s) { return s.empty() ? s : s.subspan(whole); };
+    return lit + light_vertices_reference(tail(positions), tail(normals), tail(colours), tail(used),
+                                          m, env, tail(out));
+}
+
+std::uint64_t light_vertices_reference(std::span<const glm::vec3> positions,
+                                       std::span<const glm::vec3> normals,
+                                       std::span<const glm::vec4> colours,
+                                       std::span<const std::uint8_t> used,
+                                       const LightingMaterial& m, const LightingEnvironment& env,
+                                       std::span<glm::vec4> out) {
     const glm::vec4 material_od(m.od, 1.0f);
     std::uint64_t lit = 0;
     for (std::size_t i = 0; i < positions.size(); ++i) {
@@ -79,3 +137,4 @@ void vertex_attributes(const Mesh& mesh, const WorldMesh& world, std::span<const
 }
 
 }  // namespace tessera
+#endif  // HWY_ONCE

@@ -21,6 +21,14 @@ std::uint64_t light_vertices(std::span<const glm::vec3> positions,
                              std::span<const glm::vec3> normals, std::span<const glm::vec4> colours,
                              std::span<const std::uint8_t> used, const LightingMaterial& m,
                              const LightingEnvironment& env, std::span<glm::vec4> out);
+// The same a vertex at a time: the reference the vector kernel (lighting-inl.h) is tested
+// against, and what lights the cases it leaves (other models, spot lights, shadow maps).
+std::uint64_t light_vertices_reference(std::span<const glm::vec3> positions,
+                                       std::span<const glm::vec3> normals,
+                                       std::span<const glm::vec4> colours,
+                                       std::span<const std::uint8_t> used,
+                                       const LightingMaterial& m, const LightingEnvironment& env,
+                                       std::span<glm::vec4> out);
 
 // The vertices marked in `used` of a mesh with neither faces nor normals (lines and points alone,
 // as a wireframe or a point cloud comes): not lit, their colour is Od (per vertex, else the
