@@ -284,10 +284,19 @@ void raster_chunk_work(const BinnedFrame& frame, const RasterParams& params, int
                        ChunkScratch& cs, const FrameTarget& fb, Stats& st) {
     const ChunkRect rect = params.grid.rect(chunk);
     if (params.depth_only) return raster_chunk_depth(frame, params, rect, chunk, cs, fb, st);
+    // The listed primitives' lines are asked for here, all at once, so that the stages after
+    // find them in the cache: a frame's primitives outgrow it, and the depth check waiting on
+    // each one's first load took a fifth of its time at a million triangles.
     bool transparent = false, empty = true;
     for (const SliceBins& slice : frame.slices) {
         empty = empty && slice.chunk(chunk).empty();
-        for (std::uint32_t id : slice.chunk(chunk)) transparent |= frame.primitives[id].transparent;
+        for (std::uint32_t id : slice.chunk(chunk)) {
+            const Primitive& p = frame.primitives[id];
+            const char* bytes = reinterpret_cast<const char*>(&p);
+            for (std::size_t line = 0; line < sizeof(Primitive); line += 64)
+                __builtin_prefetch(bytes + line);
+            transparent |= p.transparent;
+        }
     }
     if (empty) {  // nothing to depth-test, shade or blend: the background, at frame-buffer speed
         ScopedTimer t(st.stage_ms.framebuffer);
