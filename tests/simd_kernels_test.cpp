@@ -3,6 +3,7 @@
 // and for large ones), every depth function, chunks of every size, with and without depth clip.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <limits>
 #include <random>
@@ -12,9 +13,11 @@
 #include "raster/blend.h"
 #include "raster/coverage.h"
 #include "raster/depth_check.h"
+#include "raster/fragment.h"
 #include "raster/framebuffer.h"
 #include "raster/setup.h"
 #include "raster/shade.h"
+#include "raster/surface.h"
 #include "raster/texture_sample.h"
 #include "tessera/loaders.h"
 #include "tessera/simd.h"
@@ -333,6 +336,118 @@ TEST(SimdKernels, ClassifyPixelsIsClassifyPixelBitForBit) {
                     << n << " samples";
             }
         }
+    });
+}
+
+// Each channel's bits the same, or both NaN: which of two NaNs a sum keeps (x86 keeps its first
+// operand's) follows the order the compiler gives an addition's operands, in the scalar code as in
+// the vector code; no output keeps a NaN's sign or payload (the frame buffer quantizes NaN to 0).
+bool same_bits_or_both_nan(const glm::vec4& a, const glm::vec4& b) {
+    for (int k = 0; k < 4; ++k)
+        if (std::memcmp(&a[k], &b[k], sizeof a[k]) != 0 && !(std::isnan(a[k]) && std::isnan(b[k])))
+            return false;
+    return true;
+}
+
+// Composite's kernel (the pixels without fragments) against composite_reference, on every
+// target: mixed pixels whose samples are all equal (the first sample exactly) and not (the sum in
+// sample order over n: a sum in another order, or of fewer samples, rounds differently in most of
+// them), one surface's pixels and empty ones, each channel 0, -0, 1, past 1, negative, NaN, an
+// infinity or a subnormal that the mean takes to 0; opaque sample opacities and transparent ones
+// over a layer's background; beside pixels with fragments, which the scalar pass resolves after
+// the kernel; over regions of chunks, written apart from the colours and over them.
+TEST(SimdKernels, CompositeIsTheScalarReferenceBitForBit) {
+    const float nan = std::numeric_limits<float>::quiet_NaN(),
+                inf = std::numeric_limits<float>::infinity(),
+                tiny = std::numeric_limits<float>::denorm_min();
+    const float specials[] = {0.0f, -0.0f, 1.0f, 1.75f, -0.25f, nan, inf, -inf, tiny, -tiny};
+    for_each_simd_target([&] {
+        std::mt19937 rng(47);
+        std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+        auto channel = [&] { return rng() % 5 == 0 ? specials[rng() % 10] : unit(rng); };
+        int mixed = 0, alike_off_mean = 0;
+        for (Antialias mode : {Antialias::ABuffer8, Antialias::ABuffer16}) {
+            const SamplePattern& pattern = sample_pattern(mode);
+            const int n = pattern.count;
+            for (const glm::vec4 background :
+                 {glm::vec4(0.05f, 0.05f, 0.08f, 1.0f), glm::vec4(0.0f)}) {
+                for (const bool fragments : {false, true}) {
+                    const ChunkRect rect{64, 32, 37, 6};
+                    const int pixels = rect.w * rect.h;
+                    std::vector<std::uint32_t> surface(pixels);
+                    std::vector<glm::vec4> colour(pixels), sample_colour(pixels * n);
+                    FragmentPool pool;
+                    pool.reset(pixels, pixels);
+                    FragmentCounters counters;
+                    for (int p = 0; p < pixels; ++p) {
+                        const int kind = static_cast<int>(rng() % 8);
+                        surface[p] = kind < 5    ? kMixedSurface
+                                     : kind == 5 ? kNoPrimitive
+                                                 : static_cast<std::uint32_t>(rng() % 50);
+                        colour[p] = {channel(), channel(), channel(), channel()};
+                        for (int s = 0; s < n; ++s) {
+                            glm::vec4& c = sample_colour[p * n + s];
+                            c = {channel(), channel(), channel(), rng() % 3 ? 1.0f : channel()};
+                            if (background.a == 0.0f && rng() % 4 == 0) c = background;
+                        }
+                        if (surface[p] == kMixedSurface && rng() % 4 == 0) {
+                            // All samples alike: some in colour and opacity, some in colour only.
+                            for (int s = 1; s < n; ++s)
+                                sample_colour[p * n + s] = sample_colour[p * n];
+                            if (rng() % 3 == 0)
+                                sample_colour[p * n + rng() % n].a = 1.0f - sample_colour[p * n].a;
+                        }
+                        if (fragments && rng() % 6 == 0) {
+                            const std::uint32_t f = static_cast<std::uint32_t>(pool.used());
+                            pool.add(
+                                p, kNoPrimitive, unit(rng),
+                                static_cast<CoverageMask>(1 + rng() % ((1u << n) - 1)),
+                                [](Fragment&) {}, counters);
+                            pool.at(f).colour = {unit(rng), unit(rng), unit(rng), unit(rng)};
+                            pool.at(f).shaded = true;
+                        }
+                    }
+                    pool.order_by_pixel();
+                    for (int p = 0; p < pixels; ++p) {
+                        if (surface[p] != kMixedSurface || pool.count(p)) continue;
+                        ++mixed;
+                        // The samples alike where their mean is not the first's colour: the
+                        // pixels that tell the exact first sample from the mean.
+                        const glm::vec4 first = sample_colour[p * n];
+                        glm::vec4 sum(0.0f);
+                        bool alike = true;
+                        for (int s = 0; s < n; ++s) {
+                            sum += sample_colour[p * n + s];
+                            alike = alike && sample_colour[p * n + s] == first;
+                        }
+                        alike_off_mean += alike && sum / static_cast<float>(n) != first;
+                    }
+                    const DepthChunk dc{rect, nullptr, nullptr, n};
+                    for (const ChunkRect region : {rect, ChunkRect{67, 33, 29, 4}}) {
+                        for (const bool in_place : {false, true}) {
+                            std::vector<glm::vec4> a(
+                                in_place ? colour : std::vector<glm::vec4>(pixels, glm::vec4(7))),
+                                b(a);
+                            composite(dc, region, pool, pattern, nullptr, surface.data(),
+                                      in_place ? a.data() : colour.data(), sample_colour.data(),
+                                      background, a.data());
+                            composite_reference(dc, region, pool, pattern, nullptr, surface.data(),
+                                                in_place ? b.data() : colour.data(),
+                                                sample_colour.data(), background, b.data());
+                            for (int p = 0; p < pixels; ++p)
+                                ASSERT_TRUE(same_bits_or_both_nan(a[p], b[p]))
+                                    << n << " samples, background alpha " << background.a
+                                    << ", pixel " << p << " surface " << surface[p] << " fragments "
+                                    << pool.count(p) << ": " << a[p].r << " " << a[p].g << " "
+                                    << a[p].b << " " << a[p].a << " != " << b[p].r << " " << b[p].g
+                                    << " " << b[p].b << " " << b[p].a;
+                        }
+                    }
+                }
+            }
+        }
+        EXPECT_GT(mixed, 900);
+        EXPECT_GT(alike_off_mean, 100);
     });
 }
 

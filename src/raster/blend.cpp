@@ -1,5 +1,5 @@
-// Alpha blending (section 4.8): the per-sample, front-to-back resolve; classify's dispatch to the
-// vector kernel of blend-inl.h.
+// Alpha blending (section 4.8): the per-sample, front-to-back resolve; the dispatch of classify,
+// and of composite's pixels without fragments, to the vector kernels of blend-inl.h.
 #include "raster/blend.h"
 
 #undef HWY_TARGET_INCLUDE
@@ -17,6 +17,7 @@
 namespace tessera {
 
 HWY_EXPORT(ClassifyPixels);
+HWY_EXPORT(CompositeOpaque);
 namespace {
 
 // Fragments meet at a sample in depth order; equal depths are ordered by colour, never by
@@ -178,12 +179,14 @@ void composite_one_sample(const DepthChunk& dc, const ChunkRect& region, const F
     }
 }
 
+// composite with several samples a pixel; with `fragments_only`, the pixels with fragments alone
+// (CompositeOpaque has done the rest).
 template <bool kLayer>
 void composite_samples(const DepthChunk& dc, const ChunkRect& region, const FragmentPool& pool,
                        const SamplePattern& pattern, const Primitive* primitives,
                        const std::uint32_t* surface, const glm::vec4* colour,
                        const glm::vec4* sample_colour, const glm::vec4& background,
-                       glm::vec4* out) {
+                       bool fragments_only, glm::vec4* out) {
     const ChunkRect& r = dc.rect;
     const int n = dc.samples;
     const int xa = region.x0 - r.x0, xb = xa + region.w;
@@ -192,6 +195,7 @@ void composite_samples(const DepthChunk& dc, const ChunkRect& region, const Frag
             const int pixel = y * r.w + x;
             const std::uint32_t id = surface[pixel];
             const int nf = pool.count(pixel);
+            if (fragments_only && nf == 0) continue;
             if (id != kMixedSurface && nf == 0) {  // most pixels
                 out[pixel] =
                     id == kNoPrimitive
@@ -213,10 +217,11 @@ void composite_samples(const DepthChunk& dc, const ChunkRect& region, const Frag
 
 }  // namespace
 
-void composite(const DepthChunk& dc, const ChunkRect& region, const FragmentPool& pool,
-               const SamplePattern& pattern, const Primitive* primitives,
-               const std::uint32_t* surface, const glm::vec4* colour,
-               const glm::vec4* sample_colour, const glm::vec4& background, glm::vec4* out) {
+void composite_reference(const DepthChunk& dc, const ChunkRect& region, const FragmentPool& pool,
+                         const SamplePattern& pattern, const Primitive* primitives,
+                         const std::uint32_t* surface, const glm::vec4* colour,
+                         const glm::vec4* sample_colour, const glm::vec4& background,
+                         glm::vec4* out) {
     const bool layer = background.a == 0.0f;
     if (dc.samples == 1) {
         if (layer)
@@ -225,9 +230,25 @@ void composite(const DepthChunk& dc, const ChunkRect& region, const FragmentPool
     }
     if (layer)
         return composite_samples<true>(dc, region, pool, pattern, primitives, surface, colour,
-                                       sample_colour, background, out);
+                                       sample_colour, background, false, out);
     composite_samples<false>(dc, region, pool, pattern, primitives, surface, colour, sample_colour,
-                             background, out);
+                             background, false, out);
+}
+
+void composite(const DepthChunk& dc, const ChunkRect& region, const FragmentPool& pool,
+               const SamplePattern& pattern, const Primitive* primitives,
+               const std::uint32_t* surface, const glm::vec4* colour,
+               const glm::vec4* sample_colour, const glm::vec4& background, glm::vec4* out) {
+    if (!HWY_DYNAMIC_DISPATCH(CompositeOpaque)(dc, region, pool, surface, colour, sample_colour,
+                                               background, out))
+        return composite_reference(dc, region, pool, pattern, primitives, surface, colour,
+                                   sample_colour, background, out);
+    if (pool.used() == 0) return;  // no pixel has a fragment
+    if (background.a == 0.0f)
+        return composite_samples<true>(dc, region, pool, pattern, primitives, surface, colour,
+                                       sample_colour, background, true, out);
+    composite_samples<false>(dc, region, pool, pattern, primitives, surface, colour, sample_colour,
+                             background, true, out);
 }
 
 }  // namespace tessera

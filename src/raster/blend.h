@@ -34,5 +34,12 @@ void composite(const DepthChunk& dc, const ChunkRect& region, const FragmentPool
                const SamplePattern& pattern, const Primitive* primitives,
                const std::uint32_t* surface, const glm::vec4* colour,
                const glm::vec4* sample_colour, const glm::vec4& background, glm::vec4* out);
+// composite in scalar code alone, for the tests of the vector kernel that does the pixels without
+// fragments of chunks with several samples a pixel.
+void composite_reference(const DepthChunk& dc, const ChunkRect& region, const FragmentPool& pool,
+                         const SamplePattern& pattern, const Primitive* primitives,
+                         const std::uint32_t* surface, const glm::vec4* colour,
+                         const glm::vec4* sample_colour, const glm::vec4& background,
+                         glm::vec4* out);
 
 }  // namespace tessera
