@@ -82,6 +82,22 @@ template <bool kLayer>
 glm::vec4 composite_pixel(const FragmentPool& pool, const std::uint32_t* frag, int nf,
                           const SamplePattern& pattern, const Primitive* primitives, int px, int py,
                           const glm::vec4* opaque, int n) {
+    // Each fragment's depth at every sample, a primitive's plane evaluated sample after sample in
+    // one loop (which the compiler gives vector lanes), before the samples sort them.
+    float at_sample[kMaxFragmentsPerPixel][16];
+    for (int i = 0; i < nf; ++i) {
+        const Fragment& f = pool.at(frag[i]);
+        float* z = at_sample[i];
+        if (f.prim == kNoPrimitive) {
+            std::fill_n(z, n, f.depth);
+            continue;
+        }
+        const PlaneEquation plane = primitives[f.prim].z;
+        const float fx = static_cast<float>(px - primitives[f.prim].ox),
+                    fy = static_cast<float>(py - primitives[f.prim].oy);
+        for (int s = 0; s < n; ++s)
+            z[s] = plane.at(plane.row(fy + pattern.fy[s]), fx + pattern.fx[s]);
+    }
     glm::vec4 sum(0.0f);
     glm::vec3 first(0.0f);
     float first_alpha = 1.0f;
@@ -94,17 +110,9 @@ glm::vec4 composite_pixel(const FragmentPool& pool, const std::uint32_t* frag, i
             float depth[kMaxFragmentsPerPixel];
             std::uint32_t order[kMaxFragmentsPerPixel];
             int m = 0;
-            for (int i = 0; i < nf; ++i) {
-                const Fragment& f = pool.at(frag[i]);
-                if (!(f.mask & (1u << s))) continue;
-                float z = f.depth;
-                if (f.prim != kNoPrimitive) {
-                    const Primitive& p = primitives[f.prim];
-                    z = p.z.at(p.z.row(static_cast<float>(py - p.oy) + pattern.fy[s]),
-                               static_cast<float>(px - p.ox) + pattern.fx[s]);
-                }
-                insert_by_depth(pool, frag[i], z, depth, order, m++);
-            }
+            for (int i = 0; i < nf; ++i)
+                if (pool.at(frag[i]).mask & (1u << s))
+                    insert_by_depth(pool, frag[i], at_sample[i][s], depth, order, m++);
             for (int i = 0; i < m && a < 1.0f; ++i) {
                 const glm::vec4& fragment = pool.at(order[i]).colour;
                 c += (1.0f - a) * fragment.a * glm::vec3(fragment);
