@@ -125,6 +125,7 @@ void CompositeOpaqueRows(const DepthChunk& dc, const ChunkRect& region, const Fr
     }
 }
 
+// A pool without fragments (every anti-aliased chunk without transparency) has no count to read.
 template <bool kLayer, int N>
 void CompositeOpaqueChunk(const DepthChunk& dc, const ChunkRect& region, const FragmentPool& pool,
                           const std::uint32_t* surface, const glm::vec4* colour,
