@@ -1,5 +1,5 @@
-// Alpha blending (section 4.8): the per-sample, front-to-back resolve; classify's dispatch to the
-// vector kernel of blend-inl.h.
+// Alpha blending (section 4.8): the per-sample, front-to-back resolve; the dispatch of classify,
+// and of composite's pixels without fragments, to the vector kernels of blend-inl.h.
 #include "raster/blend.h"
 
 #undef HWY_TARGET_INCLUDE
@@ -17,6 +17,7 @@
 namespace tessera {
 
 HWY_EXPORT(ClassifyPixels);
+HWY_EXPORT(CompositeOpaque);
 namespace {
 
 // Fragments meet at a sample in depth order; equal depths are ordered by colour, never by
@@ -81,6 +82,22 @@ template <bool kLayer>
 glm::vec4 composite_pixel(const FragmentPool& pool, const std::uint32_t* frag, int nf,
                           const SamplePattern& pattern, const Primitive* primitives, int px, int py,
                           const glm::vec4* opaque, int n) {
+    // Each fragment's depth at every sample, a primitive's plane evaluated sample after sample in
+    // one loop (which the compiler gives vector lanes), before the samples sort them.
+    float at_sample[kMaxFragmentsPerPixel][16];
+    for (int i = 0; i < nf; ++i) {
+        const Fragment& f = pool.at(frag[i]);
+        float* z = at_sample[i];
+        if (f.prim == kNoPrimitive) {
+            std::fill_n(z, n, f.depth);
+            continue;
+        }
+        const PlaneEquation plane = primitives[f.prim].z;
+        const float fx = static_cast<float>(px - primitives[f.prim].ox),
+                    fy = static_cast<float>(py - primitives[f.prim].oy);
+        for (int s = 0; s < n; ++s)
+            z[s] = plane.at(plane.row(fy + pattern.fy[s]), fx + pattern.fx[s]);
+    }
     glm::vec4 sum(0.0f);
     glm::vec3 first(0.0f);
     float first_alpha = 1.0f;
@@ -93,17 +110,9 @@ glm::vec4 composite_pixel(const FragmentPool& pool, const std::uint32_t* frag, i
             float depth[kMaxFragmentsPerPixel];
             std::uint32_t order[kMaxFragmentsPerPixel];
             int m = 0;
-            for (int i = 0; i < nf; ++i) {
-                const Fragment& f = pool.at(frag[i]);
-                if (!(f.mask & (1u << s))) continue;
-                float z = f.depth;
-                if (f.prim != kNoPrimitive) {
-                    const Primitive& p = primitives[f.prim];
-                    z = p.z.at(p.z.row(static_cast<float>(py - p.oy) + pattern.fy[s]),
-                               static_cast<float>(px - p.ox) + pattern.fx[s]);
-                }
-                insert_by_depth(pool, frag[i], z, depth, order, m++);
-            }
+            for (int i = 0; i < nf; ++i)
+                if (pool.at(frag[i]).mask & (1u << s))
+                    insert_by_depth(pool, frag[i], at_sample[i][s], depth, order, m++);
             for (int i = 0; i < m && a < 1.0f; ++i) {
                 const glm::vec4& fragment = pool.at(order[i]).colour;
                 c += (1.0f - a) * fragment.a * glm::vec3(fragment);
@@ -178,12 +187,14 @@ void composite_one_sample(const DepthChunk& dc, const ChunkRect& region, const F
     }
 }
 
+// composite with several samples a pixel; with `fragments_only`, the pixels with fragments alone
+// (CompositeOpaque has done the rest).
 template <bool kLayer>
 void composite_samples(const DepthChunk& dc, const ChunkRect& region, const FragmentPool& pool,
                        const SamplePattern& pattern, const Primitive* primitives,
                        const std::uint32_t* surface, const glm::vec4* colour,
                        const glm::vec4* sample_colour, const glm::vec4& background,
-                       glm::vec4* out) {
+                       bool fragments_only, glm::vec4* out) {
     const ChunkRect& r = dc.rect;
     const int n = dc.samples;
     const int xa = region.x0 - r.x0, xb = xa + region.w;
@@ -192,6 +203,7 @@ void composite_samples(const DepthChunk& dc, const ChunkRect& region, const Frag
             const int pixel = y * r.w + x;
             const std::uint32_t id = surface[pixel];
             const int nf = pool.count(pixel);
+            if (fragments_only && nf == 0) continue;
             if (id != kMixedSurface && nf == 0) {  // most pixels
                 out[pixel] =
                     id == kNoPrimitive
@@ -213,10 +225,11 @@ void composite_samples(const DepthChunk& dc, const ChunkRect& region, const Frag
 
 }  // namespace
 
-void composite(const DepthChunk& dc, const ChunkRect& region, const FragmentPool& pool,
-               const SamplePattern& pattern, const Primitive* primitives,
-               const std::uint32_t* surface, const glm::vec4* colour,
-               const glm::vec4* sample_colour, const glm::vec4& background, glm::vec4* out) {
+void composite_reference(const DepthChunk& dc, const ChunkRect& region, const FragmentPool& pool,
+                         const SamplePattern& pattern, const Primitive* primitives,
+                         const std::uint32_t* surface, const glm::vec4* colour,
+                         const glm::vec4* sample_colour, const glm::vec4& background,
+                         glm::vec4* out) {
     const bool layer = background.a == 0.0f;
     if (dc.samples == 1) {
         if (layer)
@@ -225,9 +238,25 @@ void composite(const DepthChunk& dc, const ChunkRect& region, const FragmentPool
     }
     if (layer)
         return composite_samples<true>(dc, region, pool, pattern, primitives, surface, colour,
-                                       sample_colour, background, out);
+                                       sample_colour, background, false, out);
     composite_samples<false>(dc, region, pool, pattern, primitives, surface, colour, sample_colour,
-                             background, out);
+                             background, false, out);
+}
+
+void composite(const DepthChunk& dc, const ChunkRect& region, const FragmentPool& pool,
+               const SamplePattern& pattern, const Primitive* primitives,
+               const std::uint32_t* surface, const glm::vec4* colour,
+               const glm::vec4* sample_colour, const glm::vec4& background, glm::vec4* out) {
+    if (!HWY_DYNAMIC_DISPATCH(CompositeOpaque)(dc, region, pool, surface, colour, sample_colour,
+                                               background, out))
+        return composite_reference(dc, region, pool, pattern, primitives, surface, colour,
+                                   sample_colour, background, out);
+    if (pool.used() == 0) return;  // no pixel has a fragment
+    if (background.a == 0.0f)
+        return composite_samples<true>(dc, region, pool, pattern, primitives, surface, colour,
+                                       sample_colour, background, true, out);
+    composite_samples<false>(dc, region, pool, pattern, primitives, surface, colour, sample_colour,
+                             background, true, out);
 }
 
 }  // namespace tessera
