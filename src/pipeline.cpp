@@ -496,6 +496,9 @@ Stats render_frame(const Scene& retained, const RenderOutputs& outputs, FrameMem
             for (std::size_t i = 0; i < scene.objects.size(); ++i)
                 m.first_triangle.push_back(m.first_triangle.back() + m.objects[i].triangles.size());
             const std::size_t n = m.first_triangle.back();
+            // Streamed stores only into memory a frame before touched: into fresh pages they
+            // cost more than they save (each page's fault and zeroing, then the store past it).
+            const bool stream = threads > 1 && m.primitives.capacity() >= n;
             m.primitives.ensure(n);
             prepare_pixel_lighting(m, scene, n);
             const bool stippled =
@@ -528,7 +531,7 @@ Stats render_frame(const Scene& retained, const RenderOutputs& outputs, FrameMem
             while (m.slices.size() < slices) m.slices.emplace_back(&m.heap);
             tbb::parallel_for(std::size_t{0}, slices, [&](std::size_t s) {
                 setup_and_bin(m, sp, rp.grid, source_objects, n * s / slices, n * (s + 1) / slices,
-                              rp.count_work, stippled, threads > 1, m.slices[s], m.stats.local());
+                              rp.count_work, stippled, stream, m.slices[s], m.stats.local());
             });
         }
         // Rasterization half, per chunk.
