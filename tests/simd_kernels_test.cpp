@@ -273,16 +273,18 @@ TEST(SimdKernels, ShadeChunkToFrameIsShadeChunkThenWriteChunk) {
             const int w = 1 + static_cast<int>(rng() % 64), h = 1 + static_cast<int>(rng() % 8);
             const ChunkRect rect{static_cast<int>(rng() % (fw - w)),
                                  static_cast<int>(rng() % (fh - h)), w, h};
-            std::vector<std::uint32_t> id(static_cast<std::size_t>(w) * h);
-            for (std::size_t i = 0; i < id.size();) {
+            // Padded as DepthChunk says, with IDs that must not be read as the chunk's.
+            const std::size_t pixels = static_cast<std::size_t>(w) * h;
+            std::vector<std::uint32_t> id(pixels + kMaxSimdLanes, 3);
+            for (std::size_t i = 0; i < pixels;) {
                 const std::size_t run = 1 + rng() % (trial % 3 == 0 ? 64 : 6);
                 const std::uint32_t pick = static_cast<std::uint32_t>(rng() % (prims.size() + 1));
-                for (std::size_t j = 0; j < run && i < id.size(); ++j, ++i)
+                for (std::size_t j = 0; j < run && i < pixels; ++j, ++i)
                     id[i] = pick == prims.size() ? kNoPrimitive : pick;
             }
-            std::vector<float> depth(id.size() + kMaxSimdLanes, 0.5f);
+            std::vector<float> depth(pixels + kMaxSimdLanes, 0.5f);
             const DepthChunk dc{rect, depth.data(), id.data(), 1};
-            std::vector<glm::vec4> colours(id.size());
+            std::vector<glm::vec4> colours(pixels);
             ColourChunk cc{rect, colours.data()};
             std::vector<std::uint8_t> want(fw * fh * 4, 0xCD), got(fw * fh * 4, 0xCD);
             std::vector<float> want_depth(fw * fh, 7.0f), got_depth(fw * fh, 7.0f);

@@ -122,7 +122,9 @@ struct IntoColourChunk {
     float* row = nullptr;
 
     void start_row(int y) { row = &cc.colour[y * cc.rect.w].x; }
-    void put_background(int x) { Put(row + 4 * x, &background.x); }
+    void put_background(int x, int n) {
+        for (int k = x; k < x + n; ++k) Put(row + 4 * k, &background.x);
+    }
     void put(int x, const glm::vec4& c) { Put(row + 4 * x, &c.x); }
     void gouraud(int x, const Primitive& p, float inv_w_row, const float colour_row[4], int fx0,
                  int n) {
@@ -141,7 +143,16 @@ struct IntoFrame {
     void start_row(int y) {
         row = fb.rgba + (static_cast<std::size_t>(rect.y0 + y) * fb.width + rect.x0) * 4;
     }
-    void put_background(int x) { std::memcpy(row + 4 * x, &background, 4); }
+    void put_background(int x, int n) {
+        const hn::ScalableTag<std::uint32_t> du;
+        const int lanes = static_cast<int>(hn::Lanes(du));
+        auto* out = reinterpret_cast<std::uint32_t*>(row) + x;
+        const auto b = hn::Set(du, background);
+        int k = 0;
+        for (; k + lanes <= n; k += lanes) hn::StoreU(b, du, out + k);
+        if (k < n)
+            hn::BlendedStore(b, hn::FirstN(du, static_cast<std::size_t>(n - k)), du, out + k);
+    }
     void put(int x, const glm::vec4& c) {
         const std::uint32_t packed = pack_rgba8(c);
         std::memcpy(row + 4 * x, &packed, 4);
@@ -153,6 +164,19 @@ struct IntoFrame {
                             reinterpret_cast<std::uint32_t*>(row) + x);
     }
 };
+
+// The end of the run of `id` along a row of `w` IDs that starts at x, a vector of IDs at a time
+// (the depth chunk is padded by a vector past its last row, so the last load stays inside it).
+HWY_INLINE int RunEnd(const std::uint32_t* row, int x, int w, std::uint32_t id) {
+    const hn::ScalableTag<std::uint32_t> du;
+    const int lanes = static_cast<int>(hn::Lanes(du));
+    const auto same = hn::Set(du, id);
+    for (int e = x + 1; e < w; e += lanes) {
+        const std::intptr_t first = hn::FindFirstTrue(du, hn::Ne(hn::LoadU(du, row + e), same));
+        if (first >= 0) return std::min(e + static_cast<int>(first), w);
+    }
+    return w;
+}
 
 template <class Into>
 ShadeCounters ShadeChunkInto(const DepthChunk& dc, const Primitive* primitives,
@@ -171,7 +195,9 @@ ShadeCounters ShadeChunkInto(const DepthChunk& dc, const Primitive* primitives,
             const int i = y * r.w + x;
             const std::uint32_t id = dc.id[i];
             if (id == kNoPrimitive) {
-                out.put_background(x);
+                const int end = RunEnd(dc.id + y * r.w, x, r.w, id);
+                out.put_background(x, end - x);
+                x = end - 1;
                 continue;
             }
             ++shaded;
@@ -204,8 +230,7 @@ ShadeCounters ShadeChunkInto(const DepthChunk& dc, const Primitive* primitives,
                 continue;
             }
             // Gouraud: the whole run of this primitive along the row at once.
-            int end = x + 1;
-            while (end < r.w && dc.id[y * r.w + end] == id) ++end;
+            const int end = RunEnd(dc.id + y * r.w, x, r.w, id);
             out.gouraud(x, *p, inv_w_row, colour_row, r.x0 + x - p->ox, end - x);
             shaded += static_cast<std::uint64_t>(end - x - 1);
             x = end - 1;
