@@ -7,9 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstddef>
 #include <optional>
-#include <span>
 #include <vector>
 
 #include <tbb/enumerable_thread_specific.h>
@@ -96,10 +94,6 @@ struct FrameMemory {
     tbb::enumerable_thread_specific<Stats> stats;
     std::unique_ptr<tbb::task_arena> arena;
     int arena_threads = -1;
-    // The frame-buffer storage already faulted in (prefault_frame_memory): a reused frame
-    // buffer is not faulted in again.
-    const void* faulted_rgba = nullptr;
-    const void* faulted_depth = nullptr;
     // The instrumented model's, only with counters: figures and texture lines by chunk.
     std::vector<ChunkFigures> figures;
     std::vector<std::vector<std::uint64_t>> chunk_lines;
@@ -362,14 +356,6 @@ void prepare_pixel_lighting(FrameMemory& m, const Scene& scene, std::size_t prim
     }
 }
 
-// The pages of the frame-buffer images not yet faulted in: `seen` is the storage last faulted.
-template <typename Image>
-void note_fresh(Image& image, const void*& seen, std::vector<std::span<std::byte>>& fresh) {
-    if (image.empty() || image.data() == seen) return;
-    fresh.push_back(std::as_writable_bytes(std::span(image.data(), image.size())));
-    seen = image.data();
-}
-
 }  // namespace
 
 Stats render_frame(const Scene& retained, const RenderOutputs& outputs, FrameMemory& m,
@@ -406,9 +392,6 @@ Stats render_frame(const Scene& retained, const RenderOutputs& outputs, FrameMem
     fb.depth.resize(pixels);
     const FrameTarget target{depth_only ? nullptr : fb.rgba.data(), fb.depth.data(), fb.width,
                              fb.height};
-    std::vector<std::span<std::byte>> fresh;
-    note_fresh(fb.rgba, m.faulted_rgba, fresh);
-    note_fresh(fb.depth, m.faulted_depth, fresh);
     fb.eye_depth.resize(outputs.depth ? pixels : 0);
     fb.object_id.resize(outputs.object_id ? pixels : 0);
     fb.primitive_id.resize(outputs.primitive_id ? pixels : 0);
@@ -468,15 +451,6 @@ Stats render_frame(const Scene& retained, const RenderOutputs& outputs, FrameMem
 
     std::size_t slices = 0;  // of the frame's triangles, each set up and binned by one worker
     m.arena->execute([&] {
-        // A fresh frame buffer's pages, faulted in by every worker at once (core/frame_array.h).
-        for (const std::span<std::byte> image : fresh) {
-            const std::size_t blocks = (image.size() + kPrefaultBlock - 1) / kPrefaultBlock;
-            tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
-                const std::size_t from = b * kPrefaultBlock;
-                prefault_frame_memory(image.data() + from,
-                                      std::min(kPrefaultBlock, image.size() - from));
-            });
-        }
         // Geometry half, per object.
         {
             ScopedTimer t(total.geometry_ms);

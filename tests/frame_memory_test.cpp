@@ -1,8 +1,7 @@
 // The frame's memory helpers: what they promise about contents, independent of how they get
-// their speed (streamed stores, pages faulted in ahead).
+// their speed (streamed stores).
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -25,22 +24,6 @@ static_assert(sizeof(Record) % 16 == 0);
 struct Odd {  // not a multiple of 16: always copied plainly
     std::uint8_t v[13];
 };
-
-TEST(FrameMemory, PrefaultKeepsEveryByteWritten) {
-    // Three huge pages and a piece, with a pattern written first: faulting the pages in for
-    // writing must not change what they hold, even where the range starts mid-page.
-    const std::size_t bytes = 3 * kPrefaultBlock + 12345;
-    FrameArray<std::uint8_t> a;
-    a.ensure(bytes);
-    for (std::size_t i = 0; i < bytes; ++i) a[i] = static_cast<std::uint8_t>(i * 131 + 7);
-    prefault_frame_memory(a.data() + 100, bytes - 100);
-    for (std::size_t b = 0; b * kPrefaultBlock < bytes; ++b)
-        prefault_frame_memory(a.data() + b * kPrefaultBlock,
-                              std::min(kPrefaultBlock, bytes - b * kPrefaultBlock));
-    std::size_t wrong = 0;
-    for (std::size_t i = 0; i < bytes; ++i) wrong += a[i] != static_cast<std::uint8_t>(i * 131 + 7);
-    EXPECT_EQ(wrong, 0u);
-}
 
 TEST(FrameMemory, StreamedStoresAreSeenWholeByAnotherThreadAfterTheFence) {
     // One thread streams records into aligned slots (and, 8 bytes off, unaligned ones), fences,

@@ -43,18 +43,6 @@ void* map_frame_memory(std::size_t bytes) {
     return p;
 }
 
-void prefault_frame_memory(void* p, std::size_t bytes) {
-#ifdef MADV_POPULATE_WRITE
-    // madvise wants a page-aligned start; the partial page before it is left to the writes.
-    const auto start = (reinterpret_cast<std::uintptr_t>(p) + 4095) / 4096 * 4096;
-    const auto end = reinterpret_cast<std::uintptr_t>(p) + bytes;
-    if (end > start) madvise(reinterpret_cast<void*>(start), end - start, MADV_POPULATE_WRITE);
-#else
-    (void)p;
-    (void)bytes;
-#endif
-}
-
 void unmap_frame_memory(void* p, std::size_t bytes) {
     if (p) munmap(p, bytes == 0 ? 4096 : bytes);
 }

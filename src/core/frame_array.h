@@ -19,13 +19,6 @@ void* map_frame_memory(std::size_t bytes);
 void unmap_frame_memory(void* p, std::size_t bytes);
 // The size map_frame_memory rounds `bytes` up to.
 std::size_t frame_memory_size(std::size_t bytes);
-// Faults in the pages of [p, p + bytes) for writing, their contents kept, where the kernel can
-// (Linux 5.14 on); elsewhere nothing, and the first writes fault them in as before. The frame
-// buffer's fresh huge pages are faulted in by all workers at once this way: the raster's first
-// writes took them one at a time, the two workers waiting on each other's faults.
-void prefault_frame_memory(void* p, std::size_t bytes);
-// The block size in which to share prefault_frame_memory among workers: one huge page.
-inline constexpr std::size_t kPrefaultBlock = std::size_t{2} << 20;
 
 template <typename T>
 class FrameArray {
