@@ -207,6 +207,22 @@ HWY_NOINLINE bool DepthCheckSampleRows(const Primitive& p, std::uint32_t id, boo
                 static_cast<std::int32_t>(ax * pattern.dx[samp[i]] + ay * pattern.dy[samp[i]]);
         }
     }
+    // Each lane's part of the edge values that no row or period changes: its pixel's step and
+    // its sample's offset (loaded once here; stores to the chunk's IDs may alias `pix`, so the
+    // compiler would load them again every period).
+    constexpr int kMaxVectors = 16;
+    const int vectors = period / lanes;
+    if (vectors > kMaxVectors) return false;
+    hn::Vec<decltype(di)> lane_edge[3][kMaxVectors], lane_pix[kMaxVectors];
+    hn::Vec<decltype(df)> lane_fx[kMaxVectors];
+    for (int v = 0; v < vectors; ++v) {
+        lane_pix[v] = hn::Load(di, pix + v * lanes);
+        lane_fx[v] = hn::Load(df, pfx + v * lanes);
+        for (int k = 0; k < 3; ++k)
+            lane_edge[k][v] =
+                hn::Add(hn::Mul(lane_pix[v], hn::Set(di, static_cast<std::int32_t>(p.edge[k].dx))),
+                        hn::Load(di, off[k] + v * lanes));
+    }
     const auto zero_i = hn::Zero(di), minus_one = hn::Set(di, -1);
     const auto a = hn::Set(df, p.z.a);
     const auto id_v = hn::Set(du, id);
@@ -236,21 +252,21 @@ HWY_NOINLINE bool DepthCheckSampleRows(const Primitive& p, std::uint32_t id, boo
             std::uint32_t* ids = dc.id + static_cast<std::ptrdiff_t>(row + xp) * n;
             std::uint32_t any_inside = 0, any_pass = 0;  // bit per lane of the period
             for (int v = 0; v < period; v += lanes) {
-                const auto pv = hn::Load(di, pix + v);
+                const int vi = v / lanes;
+                const auto pv = lane_pix[vi];
                 auto all = zero_i;
                 for (int k = 0; k < 3; ++k) {
-                    const auto e = hn::Add(
-                        hn::Set(di,
-                                e_row[k] + static_cast<std::int32_t>(p.edge[k].dx) * (xp - box.x0)),
-                        hn::Add(hn::Mul(pv, hn::Set(di, static_cast<std::int32_t>(p.edge[k].dx))),
-                                hn::Load(di, off[k] + v)));
+                    const auto e =
+                        hn::Add(hn::Set(di, e_row[k] + static_cast<std::int32_t>(p.edge[k].dx) *
+                                                           (xp - box.x0)),
+                                lane_edge[k][vi]);
                     all = hn::Or(all, e);
                 }
                 const auto in_box = hn::Lt(hn::Add(pv, hn::Set(di, xp)), hn::Set(di, box.x1 + 1));
                 const auto inside = hn::RebindMask(df, hn::And(hn::Gt(all, minus_one), in_box));
                 if (hn::AllFalse(df, inside)) continue;  // half a small primitive's box, about
-                const auto fx = hn::Add(hn::ConvertTo(df, hn::Add(pv, hn::Set(di, xp - p.ox))),
-                                        hn::Load(df, pfx + v));
+                const auto fx =
+                    hn::Add(hn::ConvertTo(df, hn::Add(pv, hn::Set(di, xp - p.ox))), lane_fx[vi]);
                 const auto z = hn::Add(hn::Load(df, zr + v), hn::Mul(a, fx));
                 const auto stored = hn::LoadU(df, depth + v);
                 auto pass = hn::And(inside, DepthPasses<F>(df, z, stored));
