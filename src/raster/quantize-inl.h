@@ -16,13 +16,16 @@ namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
 // Channels to their 8-bit values as int32 lanes: clamped to [0, 1] (NaN to 0), then c * 255 + 1/2
-// truncated; that lies in [0.5, 255.5], so the signed conversion is quantize()'s.
+// truncated, quantize()'s steps. That lies in [0.5, 255.5], so its truncation is a small whole
+// number: added to 2^23 it is exact, and the sum's low mantissa bits are the number, read
+// without the general conversion's handling of lanes out of range.
 template <class DF, class V>
 HWY_INLINE hn::Vec<hn::RebindToSigned<DF>> Quantize(DF df, V c) {
     const hn::RebindToSigned<DF> di;
     c = hn::IfThenElse(hn::Gt(c, hn::Zero(df)), c, hn::Zero(df));  // NaN too
     c = hn::IfThenElse(hn::Lt(hn::Set(df, 1.0f), c), hn::Set(df, 1.0f), c);
-    return hn::ConvertTo(di, hn::Add(hn::Mul(c, hn::Set(df, 255.0f)), hn::Set(df, 0.5f)));
+    const V whole = hn::Trunc(hn::Add(hn::Mul(c, hn::Set(df, 255.0f)), hn::Set(df, 0.5f)));
+    return hn::And(hn::BitCast(di, hn::Add(whole, hn::Set(df, 8388608.0f))), hn::Set(di, 0xFF));
 }
 
 // Four channels' lanes to pack_rgba8's words: R in the low byte.
