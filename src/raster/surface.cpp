@@ -7,6 +7,7 @@
 #include "core/timer.h"
 #include "raster/environment_map.h"
 #include "raster/fog.h"
+#include "raster/shade.h"
 #include "raster/texture_level.h"
 #include "raster/texture_map.h"
 
@@ -126,7 +127,10 @@ void shade_surfaces(const DepthChunk& dc, const ChunkRect& region, const std::ui
                             continue;
                         }
                         const Primitive& p = primitives[sid[s]];
-                        sc[s] = surface_colour(p, sid[s], r.x0 + k, r.y0 + y, ctx, samples);
+                        // surface_colour of a primitive neither lit, textured nor fogged.
+                        sc[s] = p.lit == PixelLit::None && !p.textured && !ctx.fog
+                                    ? shade_pixel(p, r.x0 + k, r.y0 + y)
+                                    : surface_colour(p, sid[s], r.x0 + k, r.y0 + y, ctx, samples);
                         count(p, 1, false, ctx, counters);
                     }
                 }
