@@ -91,12 +91,17 @@ SetupInput setup_input(const Primitive& p, std::uint32_t id, const ShadingContex
     const std::span<const RasterMaterial> materials = shading.materials;
     SetupInput in;
     in.primitive = p;
+    // Setup leaves unspecified what a primitive does not use (its texture planes when untextured,
+    // its colour planes when flat, its flat colour otherwise): zero, so that its vector line is
+    // the same bits in every run and from every compiler.
     if (!p.textured) {
-        // Unspecified in an untextured primitive (the frame's arrays are not cleared): zero, so
-        // that its vector line is the same bits in every run.
         in.primitive.uv_w[0] = in.primitive.uv_w[1] = PlaneEquation{};
         in.primitive.texel_area_ratio = 0;
     }
+    if (p.flat)
+        for (PlaneEquation& q : in.primitive.colour_w) q = PlaneEquation{};
+    else
+        in.primitive.flat_colour = glm::vec4(0.0f);
     const RasterMaterial& m = materials[p.material];
     if (p.textured && m.texture) {
         FixedTexture& t = in.texture;
