@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <numbers>
 #include <random>
+#include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -15,6 +17,7 @@
 #include "raster/setup.h"
 #include "tessera/loaders.h"
 #include "tessera/renderer.h"
+#include "test_util.h"
 
 namespace tessera {
 namespace {
@@ -288,6 +291,45 @@ Tri sphere_triangle(float size_pixels, float angle_degrees) {
         t.a[i].position = dirs[i];
     }
     return t;
+}
+
+// Phong along a row (its lighting in vector lanes, geometry/lighting.h) against phong_pixel at
+// each pixel, on every SIMD target: runs from one pixel to a row of 70, both projections, with
+// and without a specular term, and a spot light (which the lanes leave to phong_pixel).
+TEST(PixelShading, PhongRunIsPhongPixelBitForBit) {
+    for_each_simd_target([] {
+        int compared = 0;
+        for (const Tri& t : {flat_triangle(), sphere_triangle(60.0f, 30.0f)}) {
+            Primitive p{};
+            LitPlanes planes;
+            setup_lit(t, p, planes);
+            for (int variant = 0; variant < 4; ++variant) {
+                LightingEnvironment env = directional_env(variant % 2 == 0);
+                LightSource point;
+                point.position = {0.5f, 0.8f, 3.0f};
+                point.attenuation = {1.0f, 0.1f, 0.02f};
+                env.lights.push_back(point);
+                if (variant == 3) {
+                    env.lights[1].spot = true;
+                    env.lights[1].spot_cos_cutoff = 0.9f;
+                }
+                LightingMaterial m;
+                m.kd = 0.8f, m.ks = variant == 1 ? 0.0f : 0.6f, m.n = 15.0f;
+                const int y = (p.ymin + p.ymax) / 2;
+                for (const int n : {1, 3, 15, 16, 17, 70}) {
+                    std::vector<glm::vec4> run(n);
+                    phong_run(p, planes, p.xmin, y, n, m, env, run.data());
+                    for (int j = 0; j < n; ++j) {
+                        const glm::vec4 one = phong_pixel(p, planes, p.xmin + j, y, m, env);
+                        ASSERT_EQ(0, std::memcmp(&one, &run[j], sizeof one))
+                            << "variant " << variant << " run " << n << " pixel " << j;
+                        ++compared;
+                    }
+                }
+            }
+        }
+        EXPECT_EQ(compared, 2 * 4 * (1 + 3 + 15 + 16 + 17 + 70));
+    });
 }
 
 // The error bound: on triangles up to 50 pixels of area whose vertex normals differ by up to

@@ -111,6 +111,28 @@ TEST(VertexLighting, KernelIsLightPointBitForBitOnEveryTarget) {
     });
 }
 
+TEST(VertexLighting, LightPointsIsLightPointAtEveryCountBitForBit) {
+    // Counts 1 to 40: whole vectors and every part block (the last points' lanes stand-ins).
+    for_each_simd_target([] {
+        std::mt19937 rng(99);
+        for (int trial = 0; trial < 12; ++trial) {
+            const LightingEnvironment env = random_environment(rng, trial);
+            const LightingMaterial m = random_material(rng, trial);
+            if (!lit_in_lanes(m, env)) continue;
+            const Vertices v = random_vertices(rng, 40, env.lights[0].position);
+            for (std::size_t n = 1; n <= 40; ++n) {
+                std::vector<glm::vec4> got(n, glm::vec4(-7.0f));
+                light_points(v.positions.data(), v.normals.data(), v.colours.data(), n, m, env,
+                             got.data());
+                for (std::size_t i = 0; i < n; ++i)
+                    ASSERT_TRUE(same_bits(
+                        got[i], light_point(v.positions[i], v.normals[i], v.colours[i], m, env)))
+                        << "trial " << trial << " count " << n << " point " << i;
+            }
+        }
+    });
+}
+
 TEST(VertexLighting, TheReferenceIsLightPointAtEachUsedVertexAndLeavesTheOthers) {
     // The reference against light_point itself, and the kernel's fallbacks (a spot light, Cook
     // and Torrance's model) against the reference.

@@ -63,9 +63,11 @@ HWY_INLINE VF Clamp01(VF x) {
     return hn::IfThenElse(hn::Lt(one, lo), one, lo);
 }
 
-// light_point for the `lanes` vertices from `first` (all of them real), into `out` as RGBA.
+// light_point for a vector's lanes of vertices into `out` as RGBA; the lanes from `live` on are
+// stand-ins whose results are dropped (their specular power is not worked out).
 void LightBlock(const glm::vec3* positions, const glm::vec3* normals, const glm::vec4* colours,
-                const LightingMaterial& m, const LightingEnvironment& env, float* out) {
+                const LightingMaterial& m, const LightingEnvironment& env, std::size_t live,
+                float* out) {
     const DF df;
     const std::size_t lanes = hn::Lanes(df);
     V3 p, n;
@@ -137,7 +139,7 @@ void LightBlock(const glm::vec3* positions, const glm::vec3* normals, const glm:
             HWY_ALIGN float flag[16];
             hn::Store(hn::IfThenElseZero(shiny, one), df, flag);
             for (std::size_t k = 0; k < lanes; ++k)
-                power[k] = flag[k] != 0.0f ? std::pow(cos_alpha[k], m.n) : 0.0f;
+                power[k] = k < live && flag[k] != 0.0f ? std::pow(cos_alpha[k], m.n) : 0.0f;
             pw = hn::Load(df, power);
         }
         const MF specular_lit = has_specular ? shiny : hn::FirstN(df, 0);

@@ -18,24 +18,41 @@ namespace tessera {
 HWY_EXPORT(LightBlock);
 HWY_EXPORT(LightBlockLanes);
 
-namespace {
-
-// What the vector kernel does: Phong's and Blinn's models under point and directional lights
-// that have neither a cone nor a shadow map.
-bool kernel_lights(const LightingMaterial& m, const LightingEnvironment& env) {
+bool lit_in_lanes(const LightingMaterial& m, const LightingEnvironment& env) {
     if (m.model != LightingModel::Phong && m.model != LightingModel::Blinn) return false;
     return std::none_of(env.lights.begin(), env.lights.end(), [&](const LightSource& light) {
         return light.spot || (light.shadow >= 0 && env.shadows != nullptr);
     });
 }
 
-}  // namespace
+void light_points(const glm::vec3* positions, const glm::vec3* normals, const glm::vec4* od,
+                  std::size_t n, const LightingMaterial& m, const LightingEnvironment& env,
+                  glm::vec4* out) {
+    const std::size_t lanes = HWY_DYNAMIC_DISPATCH(LightBlockLanes)();
+    std::size_t i = 0;
+    for (; i + lanes <= n; i += lanes)
+        HWY_DYNAMIC_DISPATCH(LightBlock)
+        (positions + i, normals + i, od + i, m, env, lanes, &out[i].x);
+    if (i == n) return;
+    // The last part block (a run along a row is mostly shorter than a vector): its points in a
+    // whole block, the last one repeated in the lanes past them, whose results are dropped.
+    glm::vec3 p[16], nrm[16];
+    glm::vec4 o[16], lit[16];
+    for (std::size_t k = 0; k < lanes; ++k) {
+        const std::size_t from = std::min(i + k, n - 1);
+        p[k] = positions[from];
+        nrm[k] = normals[from];
+        o[k] = od[from];
+    }
+    HWY_DYNAMIC_DISPATCH(LightBlock)(p, nrm, o, m, env, n - i, &lit[0].x);
+    std::copy(lit, lit + (n - i), out + i);
+}
 
 std::uint64_t light_vertices(std::span<const glm::vec3> positions,
                              std::span<const glm::vec3> normals, std::span<const glm::vec4> colours,
                              std::span<const std::uint8_t> used, const LightingMaterial& m,
                              const LightingEnvironment& env, std::span<glm::vec4> out) {
-    if (normals.empty() || !kernel_lights(m, env))
+    if (normals.empty() || !lit_in_lanes(m, env))
         return light_vertices_reference(positions, normals, colours, used, m, env, out);
     const std::size_t lanes = HWY_DYNAMIC_DISPATCH(LightBlockLanes)();
     const std::size_t whole = positions.size() / lanes * lanes;
@@ -48,7 +65,7 @@ std::uint64_t light_vertices(std::span<const glm::vec3> positions,
             continue;
         HWY_DYNAMIC_DISPATCH(LightBlock)
         (positions.data() + i, normals.data() + i, colours.empty() ? nullptr : colours.data() + i,
-         m, env, block);
+         m, env, lanes, block);
         for (std::size_t k = 0; k < lanes; ++k) {
             if (!used[i + k]) continue;
             ++lit;

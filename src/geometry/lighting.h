@@ -4,6 +4,7 @@
 // only vertices of triangles that may be seen are lit.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <span>
 
@@ -21,6 +22,15 @@ std::uint64_t light_vertices(std::span<const glm::vec3> positions,
                              std::span<const glm::vec3> normals, std::span<const glm::vec4> colours,
                              std::span<const std::uint8_t> used, const LightingMaterial& m,
                              const LightingEnvironment& env, std::span<glm::vec4> out);
+// Whether light_points takes material m under env's lights: Phong's or Blinn's model, point and
+// directional lights with neither a cone nor a shadow map (what lighting-inl.h's kernel does).
+bool lit_in_lanes(const LightingMaterial& m, const LightingEnvironment& env);
+// light_point at n points (normals unit, od's alpha taken as light_point takes it), a vector of
+// points at a time: light_point's bits at each. Only where lit_in_lanes(m, env).
+void light_points(const glm::vec3* positions, const glm::vec3* normals, const glm::vec4* od,
+                  std::size_t n, const LightingMaterial& m, const LightingEnvironment& env,
+                  glm::vec4* out);
+
 // The same a vertex at a time: the reference the vector kernel (lighting-inl.h) is tested
 // against, and what lights the cases it leaves (other models, spot lights, shadow maps).
 std::uint64_t light_vertices_reference(std::span<const glm::vec3> positions,

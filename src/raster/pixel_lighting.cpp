@@ -1,6 +1,8 @@
 // Phong and Fast Phong shading at visible pixels (sections 1.15.2, 1.15.3, 4.5).
 #include "raster/pixel_lighting.h"
 
+#include "geometry/lighting.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -171,8 +173,17 @@ bool fast_phong_setup(const ScreenVertex v[3], const VertexAttributes a[3], cons
     return true;
 }
 
-glm::vec4 phong_pixel(const Primitive& p, const LitPlanes& planes, int px, int py,
-                      const LightingMaterial& m, const LightingEnvironment& env) {
+namespace {
+
+// What Phong shading lights at a pixel: the interpolated position, the unit normal and Od (alpha
+// 1: the pixel's own alpha is kept apart, `alpha`).
+struct PhongInputs {
+    glm::vec3 position, normal;
+    glm::vec4 od;
+    float alpha;
+};
+
+PhongInputs phong_inputs(const Primitive& p, const LitPlanes& planes, int px, int py) {
     const float w = 1.0f / p.eval(p.inv_w, px, py);
     glm::vec3 normal, position;
     for (int k = 0; k < 3; ++k) {
@@ -183,9 +194,41 @@ glm::vec4 phong_pixel(const Primitive& p, const LitPlanes& planes, int px, int p
     // The normal/w is renormalized directly: w > 0, so it points where the normal does.
     const float len = glm::length(normal);
     const glm::vec3 n = len > 0.0f ? normal / len : glm::vec3(0.0f);
-    glm::vec4 c = light_point(position, n, glm::vec4(glm::vec3(od), 1.0f), m, env);
-    c.a = std::clamp(od.a, 0.0f, 1.0f);
+    return {position, n, glm::vec4(glm::vec3(od), 1.0f), od.a};
+}
+
+}  // namespace
+
+glm::vec4 phong_pixel(const Primitive& p, const LitPlanes& planes, int px, int py,
+                      const LightingMaterial& m, const LightingEnvironment& env) {
+    const PhongInputs in = phong_inputs(p, planes, px, py);
+    glm::vec4 c = light_point(in.position, in.normal, in.od, m, env);
+    c.a = std::clamp(in.alpha, 0.0f, 1.0f);
     return c;
+}
+
+void phong_run(const Primitive& p, const LitPlanes& planes, int px0, int py, int n,
+               const LightingMaterial& m, const LightingEnvironment& env, glm::vec4* out) {
+    if (!lit_in_lanes(m, env)) {
+        for (int j = 0; j < n; ++j) out[j] = phong_pixel(p, planes, px0 + j, py, m, env);
+        return;
+    }
+    constexpr int kPiece = 64;
+    glm::vec3 positions[kPiece], normals[kPiece];
+    glm::vec4 od[kPiece];
+    float alpha[kPiece];
+    for (int j0 = 0; j0 < n; j0 += kPiece) {
+        const int k = std::min(kPiece, n - j0);
+        for (int j = 0; j < k; ++j) {
+            const PhongInputs in = phong_inputs(p, planes, px0 + j0 + j, py);
+            positions[j] = in.position;
+            normals[j] = in.normal;
+            od[j] = in.od;
+            alpha[j] = in.alpha;
+        }
+        light_points(positions, normals, od, static_cast<std::size_t>(k), m, env, out + j0);
+        for (int j = 0; j < k; ++j) out[j0 + j].a = std::clamp(alpha[j], 0.0f, 1.0f);
+    }
 }
 
 void fast_phong_advance(const FastPhongTerms& t, int px, int py, FastPhongState& s) {

@@ -80,6 +80,10 @@ bool fast_phong_setup(const ScreenVertex v[3], const VertexAttributes a[3], cons
 // Phong shading: the material's model at the pixel's interpolated position and unit normal.
 glm::vec4 phong_pixel(const Primitive& p, const LitPlanes& planes, int px, int py,
                       const LightingMaterial& m, const LightingEnvironment& env);
+// phong_pixel along a row's pixels px0 .. px0 + n - 1, their lighting in vector lanes where the
+// material and lights allow (geometry/lighting.h's light_points): the same bits.
+void phong_run(const Primitive& p, const LitPlanes& planes, int px0, int py, int n,
+               const LightingMaterial& m, const LightingEnvironment& env, glm::vec4* out);
 
 // Forward differences along a row. The differences restart from a direct evaluation at every
 // pixel whose x is a multiple of 8 (every chunk size is one), so a pixel's value depends only on

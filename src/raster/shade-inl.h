@@ -224,9 +224,16 @@ ShadeCounters ShadeChunkInto(const DepthChunk& dc, const Primitive* primitives,
                 continue;
             }
             if (p->lit == PixelLit::Phong) {
-                out.put(x, phong_pixel(*p, ctx.planes[id], r.x0 + x, r.y0 + y,
-                                       ctx.materials[p->material].lighting, *ctx.lighting));
-                ++lit;
+                // The run of this primitive along the row, lit together (phong_run).
+                constexpr int kRun = 64;
+                const int end = std::min(RunEnd(dc.id + y * r.w, x, r.w, id), x + kRun);
+                glm::vec4 colours[kRun];
+                phong_run(*p, ctx.planes[id], r.x0 + x, r.y0 + y, end - x,
+                          ctx.materials[p->material].lighting, *ctx.lighting, colours);
+                for (int k = x; k < end; ++k) out.put(k, colours[k - x]);
+                lit += static_cast<std::uint64_t>(end - x);
+                shaded += static_cast<std::uint64_t>(end - x - 1);
+                x = end - 1;
                 continue;
             }
             // Gouraud: the whole run of this primitive along the row at once.
