@@ -30,9 +30,8 @@ void light_points(const glm::vec3* positions, const glm::vec3* normals, const gl
                   glm::vec4* out) {
     const std::size_t lanes = HWY_DYNAMIC_DISPATCH(LightBlockLanes)();
     std::size_t i = 0;
-    for (; i + lanes <= n; i += lanes)
-        HWY_DYNAMIC_DISPATCH(LightBlock)
-        (positions + i, normals + i, od + i, m, env, lanes, &out[i].x);
+    for (; i + lanes <= n; i += lanes) HWY_DYNAMIC_DISPATCH(LightBlock)
+    (positions + i, normals + i, od + i, m, env, lanes, &out[i].x);
     if (i == n) return;
     // The last part block (a run along a row is mostly shorter than a vector): its points in a
     // whole block, the last one repeated in the lanes past them, whose results are dropped.

@@ -1,10 +1,10 @@
 // Phong and Fast Phong shading at visible pixels (sections 1.15.2, 1.15.3, 4.5).
 #include "raster/pixel_lighting.h"
 
-#include "geometry/lighting.h"
-
 #include <algorithm>
 #include <cmath>
+
+#include "geometry/lighting.h"
 
 namespace tessera {
 
