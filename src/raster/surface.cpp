@@ -7,7 +7,6 @@
 #include "core/timer.h"
 #include "raster/environment_map.h"
 #include "raster/fog.h"
-#include "raster/shade.h"
 #include "raster/texture_level.h"
 #include "raster/texture_map.h"
 
@@ -15,6 +14,9 @@ namespace tessera {
 
 glm::vec4 surface_colour(const Primitive& p, std::uint32_t id, int px, int py,
                          const ShadingContext& ctx, SampleCounters& counters) {
+    // Neither lit per pixel, textured nor fogged: shading's colour is all (reflection needs
+    // per-pixel lighting), without the tests and calls below.
+    if (p.lit == PixelLit::None && !p.textured && !ctx.fog) return shade_pixel(p, px, py);
     glm::vec4 c = p.lit != PixelLit::None ? lit_pixel(p, id, px, py, ctx) : shade_pixel(p, px, py);
     if (p.textured) {
         const RasterMaterial& m = ctx.materials[p.material];
@@ -127,10 +129,7 @@ void shade_surfaces(const DepthChunk& dc, const ChunkRect& region, const std::ui
                             continue;
                         }
                         const Primitive& p = primitives[sid[s]];
-                        // surface_colour of a primitive neither lit, textured nor fogged.
-                        sc[s] = p.lit == PixelLit::None && !p.textured && !ctx.fog
-                                    ? shade_pixel(p, r.x0 + k, r.y0 + y)
-                                    : surface_colour(p, sid[s], r.x0 + k, r.y0 + y, ctx, samples);
+                        sc[s] = surface_colour(p, sid[s], r.x0 + k, r.y0 + y, ctx, samples);
                         count(p, 1, false, ctx, counters);
                     }
                 }
