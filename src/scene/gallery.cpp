@@ -69,11 +69,7 @@ GalleryScene transparent_quad(int w, int h) {
 // Figure 5.2: a lit cone.
 GalleryScene cone(int w, int h) {
     Scene s = base_scene(w, h, {0, 1.2f, 4.0f}, {0, 0, 0});
-    Material m;
-    m.name = "cone";
-    m.od = {0.85f, 0.45f, 0.2f};
-    m.ks = 0.5f;
-    m.n = 30.0f;
+    Material m = phong_material("cone", {0.85f, 0.45f, 0.2f}, 0.5f, 30.0f);
     const glm::mat4 t = glm::rotate(glm::mat4(1.0f), glm::radians(-15.0f), glm::vec3(1, 0, 0));
     s.objects.push_back(object("cone", make_cone(1.0f, 2.0f, 48, true), t, add_material(s, m)));
     s.options.cull = CullMode::Back;
@@ -83,11 +79,7 @@ GalleryScene cone(int w, int h) {
 // Figure 5.4: a cube with a red ring on each face, textured.
 GalleryScene ring_cube(int w, int h) {
     Scene s = base_scene(w, h, {2.6f, 2.2f, 3.4f}, {0, 0, 0});
-    Material m;
-    m.name = "ring";
-    m.od = {1, 1, 1};
-    m.ks = 0.3f;
-    m.n = 20.0f;
+    Material m = phong_material("ring", {1, 1, 1}, 0.3f, 20.0f);
     m.texture = make_procedural_texture("rings", 256);
     s.objects.push_back(object("ring_cube", make_cube(1), glm::mat4(1.0f), add_material(s, m)));
     s.options.cull = CullMode::Back;

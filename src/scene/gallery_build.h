@@ -1,13 +1,26 @@
 // The parts the gallery's scenes are built from (scene/gallery*.cpp), so that each builder
-// states only what is its own: the frame and camera, the ambient light, point and directional
-// lights.
+// states only what is its own: the frame and camera, Phong materials, the ambient light, point
+// and directional lights.
 #pragma once
+
+#include <string>
+#include <utility>
 
 #include <glm/glm.hpp>
 
 #include "tessera/scene.h"
 
 namespace tessera {
+
+// A material by its name, Od and Phong's specular term (ks, n); the rest Material's defaults.
+inline Material phong_material(std::string name, glm::vec3 od, float ks, float n) {
+    Material m;
+    m.name = std::move(name);
+    m.od = od;
+    m.ks = ks;
+    m.n = n;
+    return m;
+}
 
 inline Light ambient_light(glm::vec3 colour) {
     Light l;

@@ -25,26 +25,14 @@ GalleryScene layers_composited(int w, int h) {
     floor.name = "floor";
     floor.od = {1, 1, 1};
     floor.texture = make_procedural_texture("checker", 256);
-    Material gold;
-    gold.name = "gold";
-    gold.od = {0.9f, 0.68f, 0.2f};
-    gold.ks = 0.6f;
-    gold.n = 30.0f;
-    Material ball;
-    ball.name = "ball";
-    ball.od = {0.25f, 0.45f, 0.9f};
-    ball.ks = 0.7f;
-    ball.n = 50.0f;
+    Material gold = phong_material("gold", {0.9f, 0.68f, 0.2f}, 0.6f, 30.0f);
+    Material ball = phong_material("ball", {0.25f, 0.45f, 0.9f}, 0.7f, 50.0f);
     Material glass;
     glass.name = "glass";
     glass.od = {0.3f, 0.9f, 0.5f};
     glass.alpha = 0.45f;
     glass.ka = 2.0f;  // it faces the camera, half away from the key light: lift it by ambient
-    Material ring;
-    ring.name = "ring";
-    ring.od = {1, 1, 1};
-    ring.ks = 0.3f;
-    ring.n = 20.0f;
+    Material ring = phong_material("ring", {1, 1, 1}, 0.3f, 20.0f);
     ring.texture = make_procedural_texture("rings", 256);
     s.materials = {floor, gold, ball, glass, ring};
 

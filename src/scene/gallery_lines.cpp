@@ -42,11 +42,7 @@ GalleryScene wireframe_lines(int w, int h) {
     s.lights.push_back(
         directional_light(glm::normalize(glm::vec3(-1.0f, -1.5f, -1.0f)), {0.85f, 0.85f, 0.8f}));
 
-    Material ball;
-    ball.name = "ball";
-    ball.od = {0.85f, 0.55f, 0.25f};
-    ball.ks = 0.5f;
-    ball.n = 30.0f;
+    Material ball = phong_material("ball", {0.85f, 0.55f, 0.25f}, 0.5f, 30.0f);
     s.materials.push_back(ball);
     s.objects.push_back(
         {"ball", std::make_shared<const Mesh>(make_sphere(0.8f, 24, 48)), glm::mat4(1.0f), 1});

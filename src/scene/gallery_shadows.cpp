@@ -39,21 +39,9 @@ GalleryScene shadow_courtyard(int w, int h) {
     s.options.shading = Shading::Phong;
     s.options.cull = CullMode::Back;
 
-    Material floor;
-    floor.name = "floor";
-    floor.od = {0.75f, 0.74f, 0.7f};
-    floor.ks = 0.1f;
-    floor.n = 8.0f;
-    Material stone;
-    stone.name = "stone";
-    stone.od = {0.85f, 0.8f, 0.7f};
-    stone.ks = 0.2f;
-    stone.n = 20.0f;
-    Material shiny;
-    shiny.name = "shiny";
-    shiny.od = {0.8f, 0.8f, 0.85f};
-    shiny.ks = 0.7f;
-    shiny.n = 60.0f;
+    Material floor = phong_material("floor", {0.75f, 0.74f, 0.7f}, 0.1f, 8.0f);
+    Material stone = phong_material("stone", {0.85f, 0.8f, 0.7f}, 0.2f, 20.0f);
+    Material shiny = phong_material("shiny", {0.8f, 0.8f, 0.85f}, 0.7f, 60.0f);
     s.materials = {floor, stone, shiny};
 
     const glm::mat4 ground = glm::rotate(glm::scale(glm::mat4(1.0f), {6, 1, 6}),
