@@ -119,7 +119,11 @@ bool depth_check_transparent_centre(const Primitive& p, std::uint32_t id, DepthF
     return with_depth_func(func, [&](auto f) {
         constexpr DepthFunc F = decltype(f)::value;
         // Each row's pixels that pass, then their fragments: the test loop has no call in it.
-        int pass_x[kMaxChunkSize];
+        // A merge shades the pixel's fragments, found from the fragment's own pixel.
+        const auto shade_at = [&](Fragment& fr) {
+            shade(fr, r.x0 + fr.pixel % r.w, r.y0 + fr.pixel / r.w);
+        };
+        int pass_pixel[kMaxChunkSize];
         float pass_z[kMaxChunkSize];
         for (int y = box.y0; y <= box.y1; ++y) {
             const Span span = row_span(p, box.x0, y, last, none);
@@ -133,26 +137,23 @@ bool depth_check_transparent_centre(const Primitive& p, std::uint32_t id, DepthF
                 const float z = p.z.at(z_row, static_cast<float>(x - ox));
                 const bool pass =
                     (!clip || (z >= 0.0f && z <= 1.0f)) && depth_passes<F>(z, stored[row + x]);
-                pass_x[n] = x;
+                pass_pixel[n] = row + x;
                 pass_z[n] = z;
                 n += pass ? 1 : 0;
             }
             fragments.discarded_early +=
                 static_cast<std::uint64_t>(xend - box.x0 - static_cast<int>(span.first) - n);
             counters.passed += static_cast<std::uint64_t>(n);
-            for (int i = 0; i < n; ++i) {
-                const int x = pass_x[i];
-                if (!pool.add(
-                        row + x, id, pass_z[i], CoverageMask{1},
-                        [&](Fragment& fr) { shade(fr, x, y); }, fragments)) {
-                    // The counts stop at this pixel, as a walk that stopped here would.
-                    const int beyond = xend - 1 - x, passing_beyond = n - 1 - i;
-                    counters.rasterized -= static_cast<std::uint64_t>(beyond);
-                    counters.passed -= static_cast<std::uint64_t>(passing_beyond);
-                    fragments.discarded_early -=
-                        static_cast<std::uint64_t>(beyond - passing_beyond);
-                    return false;
-                }
+            const int added =
+                pool.add_row(pass_pixel, pass_z, n, id, CoverageMask{1}, shade_at, fragments);
+            if (added < n) {
+                // The counts stop at this pixel, as a walk that stopped here would.
+                const int x = pass_pixel[added] - row;
+                const int beyond = xend - 1 - x, passing_beyond = n - 1 - added;
+                counters.rasterized -= static_cast<std::uint64_t>(beyond);
+                counters.passed -= static_cast<std::uint64_t>(passing_beyond);
+                fragments.discarded_early -= static_cast<std::uint64_t>(beyond - passing_beyond);
+                return false;
             }
         }
         return true;

@@ -43,6 +43,13 @@ class FragmentPool {
     template <typename Shade>
     bool add(int pixel, std::uint32_t prim, float depth, CoverageMask mask, Shade&& shade,
              FragmentCounters& counters);
+    // add() for pixels[0 .. n) in turn, all of primitive `prim` with one mask, depths[i] each:
+    // the same fragments, merges and counts as n calls. Returns how many were added, n unless the
+    // pool ran out first. The pool's arrays stay in registers across the row, where the calls'
+    // stores through them would have them loaded again each time.
+    template <typename Shade>
+    int add_row(const int* pixels, const float* depths, int n, std::uint32_t prim,
+                CoverageMask mask, Shade&& shade, FragmentCounters& counters);
     std::uint32_t head(int pixel) const { return head_[pixel]; }
     int count(int pixel) const { return count_[pixel]; }
     // The most fragments any pixel holds now; a pixel's count only falls in a merge that an add
@@ -99,6 +106,38 @@ bool FragmentPool::add(int pixel, std::uint32_t prim, float depth, CoverageMask 
     ++count_[pixel];
     ++counters.made;
     return true;
+}
+
+template <typename Shade>
+int FragmentPool::add_row(const int* pixels, const float* depths, int n, std::uint32_t prim,
+                          CoverageMask mask, Shade&& shade, FragmentCounters& counters) {
+    Fragment* const frags = frags_.data();
+    std::uint32_t* const head = head_.data();
+    std::uint16_t* const count = count_.data();
+    int used = used_;
+    std::uint64_t made = 0;
+    int i = 0;
+    for (; i < n; ++i) {
+        const int pixel = pixels[i];
+        // A merge: add() itself, rarely. (The slot a merge frees is taken by the add that made
+        // it, so the free list is empty between adds.)
+        if (count[pixel] >= kMaxFragmentsPerPixel) {
+            used_ = used;
+            if (!add(pixel, prim, depths[i], mask, shade, counters)) break;
+            used = used_;
+            continue;
+        }
+        if (used == capacity_) break;
+        const auto slot = static_cast<std::uint32_t>(used++);
+        frags[slot] = {prim,  head[pixel],    depths[i], mask, static_cast<std::uint16_t>(pixel),
+                       false, glm::vec4(0.0f)};
+        head[pixel] = slot;
+        ++count[pixel];
+        ++made;
+    }
+    used_ = used;
+    counters.made += made;
+    return i;
 }
 
 template <typename Shade>
