@@ -314,7 +314,7 @@ TEST(SimdKernels, ClassifyPixelsIsClassifyPixelBitForBit) {
                                   std::numeric_limits<float>::infinity(),
                                   0.5f,
                                   1.0f};
-        for (int n : {8, 16}) {
+        for (int n : {1, 8, 16}) {
             const ChunkRect rect{0, 0, 32, 7};
             std::vector<std::uint32_t> id(rect.w * rect.h * n);
             std::vector<float> depth(id.size());

@@ -158,6 +158,15 @@ void classify_pixels_reference(const DepthChunk& dc, const ChunkRect& region,
 
 void classify_pixels(const DepthChunk& dc, const ChunkRect& region, std::uint32_t* surface,
                      float* depth_out) {
+    if (dc.samples == 1) {  // a pixel is its one sample: classify_pixel's answer is a copy
+        const ChunkRect& r = dc.rect;
+        for (int y = region.y0 - r.y0; y < region.y0 - r.y0 + region.h; ++y) {
+            const int first = y * r.w + (region.x0 - r.x0);
+            std::copy_n(dc.id + first, region.w, surface + first);
+            std::copy_n(dc.depth + first, region.w, depth_out + first);
+        }
+        return;
+    }
     if (!HWY_DYNAMIC_DISPATCH(ClassifyPixels)(dc, region, surface, depth_out))
         classify_pixels_reference(dc, region, surface, depth_out);
 }
