@@ -136,7 +136,8 @@ void choose_simd(const Overrides& o) {
                     *o.simd, names));
 }
 
-Scene load_input(const std::string& input, const Overrides& o) {
+Scene load_input(const std::string& input, const Overrides& o,
+                 const std::function<void(int, int)>& on_viewport = {}) {
     choose_simd(o);
     Scene s;
     if (input.rfind("gallery:", 0) == 0) {
@@ -160,6 +161,7 @@ Scene load_input(const std::string& input, const Overrides& o) {
         lo.width = o.width;
         lo.height = o.height;
         lo.max_memory = max_memory(o);
+        lo.on_viewport = on_viewport;
         s = load_scene(input, lo);
     }
     apply(o, s);
@@ -232,8 +234,11 @@ int render(const RenderArgs& a) {
             finish_stdout();
             return;
         }
-        Renderer renderer;  // first: its workers start while the scene loads
-        Scene scene = load_input(a.input, a.overrides);
+        // The renderer first: its workers start, and the frame's memory is made ready, while
+        // the scene loads.
+        Renderer renderer;
+        Scene scene =
+            load_input(a.input, a.overrides, [&](int w, int h) { renderer.prepare(w, h); });
         FrameBuffer fb;
         const Stats& st = renderer.render(scene, fb, outputs.extra);
         const std::string out = a.output.value_or("out.png");

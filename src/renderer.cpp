@@ -5,6 +5,7 @@
 #include <tbb/info.h>
 
 #include <optional>
+#include <thread>
 
 #include "layers.h"
 #include "pipeline.h"
@@ -16,7 +17,41 @@ struct Renderer::Impl {
     FrameMemoryPtr memory = make_frame_memory();
     LayerMemory layers;  // each layer's last rendering, for reuse across frames
     Stats stats;
+    FrameBuffer prepared;  // prepare()'s colour and depth, made by `preparing`
+    std::thread preparing;
+    ~Impl() { finish_preparing(); }
+    void finish_preparing() {
+        if (preparing.joinable()) preparing.join();
+    }
 };
+
+namespace {
+
+// One write a page: the kernel maps (and zeroes) each page at its first write. The values are
+// left for the frame, which writes every pixel.
+template <typename T>
+void touch_pages(ImageVector<T>& v) {
+    auto* bytes = reinterpret_cast<unsigned char*>(v.data());
+    const std::size_t n = v.size() * sizeof(T);
+    for (std::size_t i = 0; i < n; i += 4096) bytes[i] = 0;
+}
+
+}  // namespace
+
+void Renderer::prepare(int width, int height) {
+    impl_->finish_preparing();
+    impl_->prepared = FrameBuffer{};
+    if (width < 1 || height < 1 || width > kMaxViewport || height > kMaxViewport) return;
+    impl_->preparing = std::thread([fb = &impl_->prepared, width, height] {
+        const std::size_t pixels = static_cast<std::size_t>(width) * height;
+        fb->width = width;
+        fb->height = height;
+        fb->rgba.resize(pixels * 4);
+        fb->depth.resize(pixels);
+        touch_pages(fb->rgba);
+        touch_pages(fb->depth);
+    });
+}
 
 Renderer::Renderer() : impl_(std::make_unique<Impl>()) {}
 Renderer::~Renderer() = default;
@@ -27,6 +62,15 @@ const Stats& Renderer::render(const Scene& scene, FrameBuffer& out) {
 
 const Stats& Renderer::render(const Scene& scene, FrameBuffer& out, const RenderOutputs& outputs) {
     validate(scene, "scene");
+    if (impl_->preparing.joinable()) {
+        impl_->finish_preparing();
+        FrameBuffer& p = impl_->prepared;
+        if (out.rgba.empty() && p.width == scene.width && p.height == scene.height) {
+            out.rgba = std::move(p.rgba);
+            out.depth = std::move(p.depth);
+        }
+        p = FrameBuffer{};
+    }
     if (scene.options.arithmetic == Arithmetic::Fixed && outputs.any())
         throw Error("scene: options.arithmetic: fixed does not support outputs besides rgb");
     // More threads than cores is the caller's choice (Options::threads allows 1024): without

@@ -10,6 +10,8 @@
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "tessera/error.h"
 #include "tessera/loaders.h"
@@ -134,6 +136,27 @@ TEST(MemoryLimits, MaxMemoryIsCheckedBeforeAllocating) {
     // What fits, loads.
     EXPECT_NO_THROW(
         parse_scene(R"({"objects": [{"mesh": {"generator": "sphere"}}]})", "s.json", ".", small));
+}
+
+// LoadOptions::on_viewport, with which the CLI prepares the frame's memory, comes after the
+// checks that refuse a scene before anything is allocated, and gives the size the overrides make.
+TEST(MemoryLimits, TheViewportIsAnnouncedOnlyOnceTheSceneFits) {
+    std::vector<std::pair<int, int>> calls;
+    LoadOptions small;
+    small.max_memory = 200ull << 20;
+    small.on_viewport = [&](int w, int h) { calls.emplace_back(w, h); };
+    EXPECT_THROW(parse_scene(R"({"viewport": {"width": 8192, "height": 8192}, "objects": []})",
+                             "v.json", ".", small),
+                 Error);
+    EXPECT_THROW(parse_scene(R"({"objects": [{"mesh": {"generator": "plane", "nx": 2048}}]})",
+                             "p.json", ".", small),
+                 Error);
+    EXPECT_TRUE(calls.empty());
+    small.width = 300;
+    parse_scene(R"({"viewport": {"width": 100, "height": 70},
+                    "objects": [{"mesh": {"generator": "sphere"}}]})",
+                "s.json", ".", small);
+    EXPECT_EQ(calls, (std::vector<std::pair<int, int>>{{300, 70}}));
 }
 
 TEST(MemoryLimits, TexturesTogetherAreWithinTheLimit) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -21,6 +22,11 @@ struct LoadOptions {
     // Bytes the scene may need to load and render, estimated before anything is allocated
     // (docs/scene-format.md, "Limits"); 0: default_max_memory().
     std::uint64_t max_memory = 0;
+    // Called with the frame's size once the viewport is read and the frame's and the meshes'
+    // memory are checked against max_memory (textures are checked as they load, later), before
+    // any mesh or texture is loaded: a caller may prepare the frame meanwhile
+    // (Renderer::prepare).
+    std::function<void(int width, int height)> on_viewport;
 };
 
 // Half the machine's physical memory.

@@ -67,6 +67,12 @@ class Renderer {
     const Stats& render(const Scene& scene, FrameBuffer& out);
     // The same, and the outputs asked for in `outputs`; the colour is bit for bit the same.
     const Stats& render(const Scene& scene, FrameBuffer& out, const RenderOutputs& outputs);
+    // Makes a width x height frame's colour and depth memory ready on another thread, its pages
+    // faulted in (which a fresh process's first frame would otherwise wait for), and returns at
+    // once. The next render() of a frame that size into a FrameBuffer without colour takes it.
+    // For a caller that knows the size before its scene is ready, as the CLI does from the
+    // viewport (LoadOptions::on_viewport): the page faults then overlap the loading.
+    void prepare(int width, int height);
     const Stats& stats() const;
     // Forgets the layers' last renderings (docs/layers.md), so that the next frame renders every
     // layer: for a caller that changed what the reuse test cannot see (materials, lights).

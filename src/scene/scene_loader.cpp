@@ -68,6 +68,7 @@ class Loader {
         const Value objects = root["objects"];
         const std::size_t n = objects.array_size();
         plan_meshes(objects);
+        if (overrides.on_viewport) overrides.on_viewport(scene_.width, scene_.height);
         read_textures(root);
         read_materials(root);
         read_lights(root);
