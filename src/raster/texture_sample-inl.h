@@ -71,6 +71,24 @@ HWY_INLINE void Unpack(hn::Vec<DU> t, VF c[4]) {
     c[3] = hn::ConvertTo(df, hn::BitCast(DI(), hn::ShiftRight<24>(t)));
 }
 
+// Each lane's level's first texel, t.first_texel[l]: with a vector of 16 lanes or 8, a lane
+// permutation of the 16-entry table (twice for 8, choosing by l's top bit), where a gather would
+// load it lane by lane; elsewhere the gather.
+HWY_INLINE VI FirstTexel(const LevelTables& t, VI l) {
+    const DI di;
+    constexpr std::size_t kLanes = hn::MaxLanes(DI());
+    if constexpr (kLanes == 16) {
+        return hn::TableLookupLanes(hn::Load(di, t.first_texel), hn::IndicesFromVec(di, l));
+    } else if constexpr (kLanes == 8) {
+        const auto low = hn::IndicesFromVec(di, hn::And(l, hn::Set(di, 7)));
+        const VI lo = hn::TableLookupLanes(hn::Load(di, t.first_texel), low);
+        const VI hi = hn::TableLookupLanes(hn::Load(di, t.first_texel + 8), low);
+        return hn::IfThenElse(hn::Gt(l, hn::Set(di, 7)), hi, lo);
+    } else {
+        return hn::GatherIndex(di, t.first_texel, l);
+    }
+}
+
 // linear() at level `l` of each lane: the 2x2 texels around (u w - 1/2, v h - 1/2), wrapped,
 // blended by two lerps along u and one along v. Lanes outside `active` read texel 0.
 HWY_INLINE void Linear(const LevelTables& t, const std::uint32_t* texels, const Sampler& sm, VI l,
@@ -83,7 +101,7 @@ HWY_INLINE void Linear(const LevelTables& t, const std::uint32_t* texels, const 
     const VI h = hn::Max(hn::Set(di, t.height[0]) >> l, hn::Set(di, 1));
     const VF fw = hn::ConvertTo(df, w), fh = hn::ConvertTo(df, h);
     const VI tiles_x = hn::ShiftRight<kTileShift>(hn::Add(w, hn::Set(di, kTileMask)));
-    const VI first = hn::GatherIndex(di, t.first_texel, l);
+    const VI first = FirstTexel(t, l);
     VF a, b;
     const auto half = hn::Set(df, 0.5f);
     VI i0 = Split(df, hn::Sub(hn::Mul(u, fw), half), a);
