@@ -9,6 +9,7 @@
 #define TESSERA_RASTER_DEPTH_CHECK_INL_H_
 #endif
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <span>
@@ -162,135 +163,192 @@ void DepthCheckOpaque(const Primitive& p, std::uint32_t id, DepthFunc func, bool
 // edge values at the samples, exact) and depths as depth_check_samples_scalar.
 constexpr int kSampleBlockMaxPixels = 32;
 
-template <DepthFunc F>
+// The kernel's vectors, whose lane count it knows at compile time (its loops over a period then
+// unroll); scalable vectors take a 128-bit part.
+#if HWY_HAVE_SCALABLE
+using SampleTag = hn::FixedTag<float, 4>;
+#else
+using SampleTag = hn::ScalableTag<float>;
+#endif
+
+// Vector v of a period: lane i holds table[i % N], the per-sample value of its sample.
+template <int N, class D, typename T>
+HWY_INLINE hn::Vec<D> SampleLanes(D d, const T* table, int v) {
+    constexpr int kLanes = static_cast<int>(hn::MaxLanes(D()));
+#if HWY_TARGET != HWY_SCALAR  // one lane: never more lanes than samples
+    if constexpr (kLanes > N) {
+        static_assert(kLanes == 2 * N, "a period of two pixels");
+        const hn::Half<D> dh;
+        const auto half = hn::LoadU(dh, table);
+        return hn::Combine(d, half, half);
+    }
+#endif
+    return hn::LoadU(d, table + v * kLanes);
+}
+
+// Vector v of a period: lane i holds i / N, its pixel's offset from the period's first pixel.
+template <int N, class D>
+HWY_INLINE hn::Vec<D> PixelLanes(D d, int v) {
+    constexpr int kLanes = static_cast<int>(hn::MaxLanes(D()));
+#if HWY_TARGET != HWY_SCALAR
+    if constexpr (kLanes > N) {
+        const hn::Half<D> dh;
+        return hn::Combine(d, hn::Set(dh, 1), hn::Zero(dh));
+    }
+#endif
+    return hn::Set(d, v * kLanes / N);
+}
+
+// The offsets [first, end) of a row's pixels, from x0, that may have a sample inside all three
+// edges: a superset (the vectors test each sample exactly), found by a multiply per edge. `e` are
+// the edge values at x0 plus the samples' reach, `inv` each edge's -1 / dx (0 for dx = 0). The
+// quotients are within 2^-20 of -e / dx (|e| < 2^31), so a pixel's margin covers their error.
+HWY_INLINE Span MaybeSpan(const Primitive& p, const std::int64_t e[3], const double inv[3],
+                          int width) {
+    int first = 0, end = width;
+    const double w = static_cast<double>(width);
+    for (int k = 0; k < 3; ++k) {
+        const double t = static_cast<double>(e[k]) * inv[k];
+        if (p.edge[k].dx > 0) {  // entering at the first offset >= t
+            if (t > 0.0) first = t >= w ? width : std::max(first, static_cast<int>(t));
+        } else if (p.edge[k].dx < 0) {  // leaving after the last offset <= t
+            end = t < -2.0 ? 0 : t >= w ? end : std::min(end, static_cast<int>(t + 2.0));
+        } else if (e[k] < 0) {
+            end = 0;
+        }
+    }
+    return {first, end};
+}
+
+template <DepthFunc F, int N>
 HWY_NOINLINE bool DepthCheckSampleRows(const Primitive& p, std::uint32_t id, bool depth_clip,
                                        const SamplePattern& pattern, DepthChunk& dc,
                                        DepthCheckCounters& counters) {
-    const hn::ScalableTag<float> df;
+    const SampleTag df;
     const hn::RebindToSigned<decltype(df)> di;
     const hn::RebindToUnsigned<decltype(df)> du;
-    const int lanes = static_cast<int>(hn::Lanes(df));
-    const int n = dc.samples;  // 8 or 16
+    constexpr int kLanes = static_cast<int>(hn::MaxLanes(SampleTag()));
+    // A period: the lanes of one or more vectors covering whole pixels (kPerPeriod of them).
+    constexpr int kPeriod = N > kLanes ? N : kLanes;
+    constexpr int kPerPeriod = kPeriod / N;
+    constexpr int kVectors = kPeriod / kLanes;
     const ChunkRect& r = dc.rect;
     const PixelBox box = overlap(p, r);
     if (box.x1 < box.x0 || box.y1 < box.y0) return true;
-    // A period: the lanes of one or more vectors covering whole pixels (per_period of them).
-    const int period = n > lanes ? n : lanes;
-    const int per_period = period / n;
     const int width = box.x1 - box.x0 + 1;
     if (width > kSampleBlockMaxPixels) return false;
-    // The last pixel a period can reach: a row's periods start where its samples may be inside.
-    const int xe = box.x1 + per_period - 1;
-    // 32-bit lanes are exact when every edge value at a sample of the box's pixels fits.
-    constexpr std::int64_t lo = std::numeric_limits<std::int32_t>::min() / 2;
-    constexpr std::int64_t hi = std::numeric_limits<std::int32_t>::max() / 2;
-    for (const EdgeFunction& e :
-         p.small ? std::span<const EdgeFunction>() : std::span<const EdgeFunction>(p.edge)) {
-        const std::int64_t reach = e.reach(pattern.margin);
-        for (const std::int64_t v :
-             {e.at(box.x0, box.y0), e.at(xe, box.y0), e.at(box.x0, box.y1), e.at(xe, box.y1)})
-            if (v - reach < lo || v + reach > hi) return false;
-        if (e.dx * per_period < lo || e.dx * per_period > hi) return false;
-    }
-    // Per lane of a period: its sample, its pixel within the period, and the sample's offsets.
-    HWY_ALIGN std::int32_t pix[16], off[3][16];
-    HWY_ALIGN float pfx[16], zr[16];
-    int samp[16];
-    for (int i = 0; i < period; ++i) {
-        samp[i] = i % n;
-        pix[i] = i / n;
-        pfx[i] = pattern.fx[samp[i]];
+    std::int64_t reach[3];
+    for (int k = 0; k < 3; ++k) reach[k] = p.edge[k].reach(pattern.margin);
+    if (!p.small) {
+        // 32-bit lanes are exact when every edge value at a sample of the pixels a period can
+        // reach fits, with room for one more step.
+        const int xe = box.x1 + kPerPeriod - 1;
+        constexpr std::int64_t lo = std::numeric_limits<std::int32_t>::min() / 2;
+        constexpr std::int64_t hi = std::numeric_limits<std::int32_t>::max() / 2;
         for (int k = 0; k < 3; ++k) {
-            const std::int64_t ax = p.edge[k].dx >> kSubpixelBits,
-                               ay = p.edge[k].dy >> kSubpixelBits;
-            off[k][i] =
-                static_cast<std::int32_t>(ax * pattern.dx[samp[i]] + ay * pattern.dy[samp[i]]);
+            const EdgeFunction& e = p.edge[k];
+            for (const std::int64_t v :
+                 {e.at(box.x0, box.y0), e.at(xe, box.y0), e.at(box.x0, box.y1), e.at(xe, box.y1)})
+                if (v - reach[k] < lo || v + reach[k] > hi) return false;
+            if (e.dx * kPerPeriod < lo || e.dx * kPerPeriod > hi) return false;
         }
     }
-    // Each lane's part of the edge values that no row or period changes: its pixel's step and
-    // its sample's offset (loaded once here; stores to the chunk's IDs may alias `pix`, so the
-    // compiler would load them again every period).
-    constexpr int kMaxVectors = 16;
-    const int vectors = period / lanes;
-    if (vectors > kMaxVectors) return false;
-    hn::Vec<decltype(di)> lane_edge[3][kMaxVectors], lane_pix[kMaxVectors];
-    hn::Vec<decltype(df)> lane_fx[kMaxVectors];
-    for (int v = 0; v < vectors; ++v) {
-        lane_pix[v] = hn::Load(di, pix + v * lanes);
-        lane_fx[v] = hn::Load(df, pfx + v * lanes);
-        for (int k = 0; k < 3; ++k)
+    // Each lane's part of the edge values that no row or period changes: its pixel's step and its
+    // sample's offset (exact in 32 bits: each product is at most the reach).
+    hn::Vec<decltype(di)> lane_edge[3][kVectors], lane_pix[kVectors], step[3];
+    hn::Vec<decltype(df)> lane_fx[kVectors], lane_fy[kVectors];
+    for (int v = 0; v < kVectors; ++v) {
+        lane_pix[v] = PixelLanes<N>(di, v);
+        lane_fx[v] = SampleLanes<N>(df, pattern.fx.data(), v);
+        lane_fy[v] = SampleLanes<N>(df, pattern.fy.data(), v);
+        const auto sdx = SampleLanes<N>(di, pattern.dx.data(), v);
+        const auto sdy = SampleLanes<N>(di, pattern.dy.data(), v);
+        for (int k = 0; k < 3; ++k) {
+            const auto ax = hn::Set(di, static_cast<std::int32_t>(p.edge[k].dx >> kSubpixelBits));
+            const auto ay = hn::Set(di, static_cast<std::int32_t>(p.edge[k].dy >> kSubpixelBits));
+            const auto offset = hn::Add(hn::Mul(ax, sdx), hn::Mul(ay, sdy));
             lane_edge[k][v] =
-                hn::Add(hn::Mul(lane_pix[v], hn::Set(di, static_cast<std::int32_t>(p.edge[k].dx))),
-                        hn::Load(di, off[k] + v * lanes));
+                kPerPeriod == 1
+                    ? offset
+                    : hn::Add(hn::Mul(lane_pix[v],
+                                      hn::Set(di, static_cast<std::int32_t>(p.edge[k].dx))),
+                              offset);
+        }
     }
-    const auto zero_i = hn::Zero(di), minus_one = hn::Set(di, -1);
-    const auto a = hn::Set(df, p.z.a);
+    std::int64_t e_x0[3];  // at (box.x0, y), the row's
+    double inv[3];
+    for (int k = 0; k < 3; ++k) {
+        step[k] = hn::Set(di, static_cast<std::int32_t>(p.edge[k].dx * kPerPeriod));
+        e_x0[k] = p.edge[k].at(box.x0, box.y0);
+        inv[k] = p.edge[k].dx != 0 ? -1.0 / static_cast<double>(p.edge[k].dx) : 0.0;
+    }
+    const auto minus_one = hn::Set(di, -1);
+    const auto a = hn::Set(df, p.z.a), b = hn::Set(df, p.z.b), c = hn::Set(df, p.z.c);
     const auto id_v = hn::Set(du, id);
+    const auto x_limit = hn::Set(di, box.x1 + 1 - p.ox);
     std::uint64_t rasterized = 0, passed = 0;
-    std::int64_t whole_shift[3], maybe_shift[3];
-    sample_reach_shifts(p, pattern, whole_shift, maybe_shift);
     for (int y = box.y0; y <= box.y1; ++y) {
         // Only the pixels of the row that may have a sample inside: the rest of the box, about
-        // half of it, would be vectors of samples all outside. Not in a box of two periods or
-        // less, where the span's divisions cost more than the vectors they save.
-        const Span maybe = width <= 2 * per_period
-                               ? Span{0, width}
-                               : row_span(p, box.x0, y, box.x1 - box.x0, maybe_shift);
+        // half of it, would be vectors of samples all outside.
+        std::int64_t e_reach[3];
+        for (int k = 0; k < 3; ++k) e_reach[k] = e_x0[k] + reach[k];
+        const Span maybe = MaybeSpan(p, e_reach, inv, width);
+        std::int64_t e_first[3];
+        for (int k = 0; k < 3; ++k) {
+            e_first[k] = e_x0[k] + p.edge[k].dx * maybe.first;
+            e_x0[k] += p.edge[k].dy;
+        }
         if (maybe.first >= maybe.end) continue;
         const int xs = box.x0 + static_cast<int>(maybe.first);
-        const int periods = static_cast<int>(maybe.end - maybe.first + per_period - 1) / per_period;
-        const float fy = static_cast<float>(y - p.oy);
-        float zrow[16];
-        for (int s = 0; s < n; ++s) zrow[s] = p.z.row(fy + pattern.fy[s]);
-        for (int i = 0; i < period; ++i) zr[i] = zrow[samp[i]];
-        std::int32_t e_row[3];
-        for (int k = 0; k < 3; ++k) e_row[k] = static_cast<std::int32_t>(p.edge[k].at(box.x0, y));
-        const int row = (y - r.y0) * r.w - r.x0;
-        for (int q = 0; q < periods; ++q) {
-            const int xp = xs + q * per_period;  // the period's first pixel
-            float* depth = dc.depth + static_cast<std::ptrdiff_t>(row + xp) * n;
-            std::uint32_t* ids = dc.id + static_cast<std::ptrdiff_t>(row + xp) * n;
+        const int periods = static_cast<int>(maybe.end - maybe.first + kPerPeriod - 1) / kPerPeriod;
+        const auto fy = hn::Set(df, static_cast<float>(y - p.oy));
+        hn::Vec<decltype(di)> e[3][kVectors], x[kVectors];
+        hn::Vec<decltype(df)> zr[kVectors];
+        for (int v = 0; v < kVectors; ++v) {
+            for (int k = 0; k < 3; ++k)
+                e[k][v] =
+                    hn::Add(hn::Set(di, static_cast<std::int32_t>(e_first[k])), lane_edge[k][v]);
+            x[v] = hn::Add(hn::Set(di, xs - p.ox), lane_pix[v]);
+            zr[v] = hn::Add(c, hn::Mul(b, hn::Add(fy, lane_fy[v])));
+        }
+        float* depth = dc.depth + (static_cast<std::ptrdiff_t>((y - r.y0) * r.w) + xs - r.x0) * N;
+        std::uint32_t* ids = dc.id + (depth - dc.depth);
+        for (int q = 0; q < periods; ++q, depth += kPeriod, ids += kPeriod) {
             std::uint32_t any_inside = 0, any_pass = 0;  // bit per lane of the period
-            for (int v = 0; v < period; v += lanes) {
-                const int vi = v / lanes;
-                const auto pv = lane_pix[vi];
-                auto all = zero_i;
-                for (int k = 0; k < 3; ++k) {
-                    const auto e =
-                        hn::Add(hn::Set(di, e_row[k] + static_cast<std::int32_t>(p.edge[k].dx) *
-                                                           (xp - box.x0)),
-                                lane_edge[k][vi]);
-                    all = hn::Or(all, e);
+            for (int v = 0; v < kVectors; ++v) {
+                auto inside_i = hn::Gt(hn::Or(hn::Or(e[0][v], e[1][v]), e[2][v]), minus_one);
+                if constexpr (kPerPeriod > 1) inside_i = hn::And(inside_i, hn::Lt(x[v], x_limit));
+                const auto inside = hn::RebindMask(df, inside_i);
+                if (!hn::AllFalse(df, inside)) {
+                    const auto fx = hn::Add(hn::ConvertTo(df, x[v]), lane_fx[v]);
+                    const auto z = hn::Add(zr[v], hn::Mul(a, fx));
+                    const auto stored = hn::LoadU(df, depth + v * kLanes);
+                    auto pass = hn::And(inside, DepthPasses<F>(df, z, stored));
+                    if (depth_clip)
+                        pass = hn::And(
+                            pass, hn::And(hn::Ge(z, hn::Zero(df)), hn::Le(z, hn::Set(df, 1.0f))));
+                    hn::StoreU(hn::IfThenElse(pass, z, stored), df, depth + v * kLanes);
+                    hn::StoreU(hn::IfThenElse(hn::RebindMask(du, pass), id_v,
+                                              hn::LoadU(du, ids + v * kLanes)),
+                               du, ids + v * kLanes);
+                    std::uint8_t bits[8] = {};
+                    hn::StoreMaskBits(df, inside, bits);
+                    const std::uint32_t in_bits = static_cast<std::uint32_t>(bits[0]) |
+                                                  static_cast<std::uint32_t>(bits[1]) << 8;
+                    hn::StoreMaskBits(df, pass, bits);
+                    const std::uint32_t pass_bits = static_cast<std::uint32_t>(bits[0]) |
+                                                    static_cast<std::uint32_t>(bits[1]) << 8;
+                    any_inside |= in_bits << (v * kLanes);
+                    any_pass |= pass_bits << (v * kLanes);
                 }
-                const auto in_box = hn::Lt(hn::Add(pv, hn::Set(di, xp)), hn::Set(di, box.x1 + 1));
-                const auto inside = hn::RebindMask(df, hn::And(hn::Gt(all, minus_one), in_box));
-                if (hn::AllFalse(df, inside)) continue;  // half a small primitive's box, about
-                const auto fx =
-                    hn::Add(hn::ConvertTo(df, hn::Add(pv, hn::Set(di, xp - p.ox))), lane_fx[vi]);
-                const auto z = hn::Add(hn::Load(df, zr + v), hn::Mul(a, fx));
-                const auto stored = hn::LoadU(df, depth + v);
-                auto pass = hn::And(inside, DepthPasses<F>(df, z, stored));
-                if (depth_clip)
-                    pass = hn::And(pass,
-                                   hn::And(hn::Ge(z, hn::Zero(df)), hn::Le(z, hn::Set(df, 1.0f))));
-                hn::StoreU(hn::IfThenElse(pass, z, stored), df, depth + v);
-                hn::StoreU(hn::IfThenElse(hn::RebindMask(du, pass), id_v, hn::LoadU(du, ids + v)),
-                           du, ids + v);
-                std::uint8_t bits[8] = {};
-                hn::StoreMaskBits(df, inside, bits);
-                const std::uint32_t in_bits =
-                    static_cast<std::uint32_t>(bits[0]) | static_cast<std::uint32_t>(bits[1]) << 8;
-                hn::StoreMaskBits(df, pass, bits);
-                const std::uint32_t pass_bits =
-                    static_cast<std::uint32_t>(bits[0]) | static_cast<std::uint32_t>(bits[1]) << 8;
-                any_inside |= in_bits << v;
-                any_pass |= pass_bits << v;
+                for (int k = 0; k < 3; ++k) e[k][v] = hn::Add(e[k][v], step[k]);
+                x[v] = hn::Add(x[v], hn::Set(di, kPerPeriod));
             }
             // A pixel is rasterized when a sample of it is covered, passed when one passes.
-            const std::uint32_t group = n >= 32 ? ~0u : (1u << n) - 1u;
-            for (int k = 0; k < per_period; ++k) {
-                rasterized += ((any_inside >> (k * n)) & group) != 0;
-                passed += ((any_pass >> (k * n)) & group) != 0;
+            constexpr std::uint32_t kGroup = N >= 32 ? ~0u : (1u << N) - 1u;
+            for (int k = 0; k < kPerPeriod; ++k) {
+                rasterized += ((any_inside >> (k * N)) & kGroup) != 0;
+                passed += ((any_pass >> (k * N)) & kGroup) != 0;
             }
         }
     }
@@ -306,7 +364,10 @@ bool DepthCheckSamplesSmall(const Primitive& p, std::uint32_t id, DepthFunc func
                             DepthCheckCounters& counters) {
     if (dc.samples != 8 && dc.samples != 16) return false;
     return with_depth_func(func, [&](auto f) {
-        return DepthCheckSampleRows<decltype(f)::value>(p, id, depth_clip, pattern, dc, counters);
+        constexpr DepthFunc F = decltype(f)::value;
+        return dc.samples == 8
+                   ? DepthCheckSampleRows<F, 8>(p, id, depth_clip, pattern, dc, counters)
+                   : DepthCheckSampleRows<F, 16>(p, id, depth_clip, pattern, dc, counters);
     });
 }
 
