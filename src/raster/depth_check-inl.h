@@ -199,26 +199,39 @@ HWY_INLINE hn::Vec<D> PixelLanes(D d, int v) {
     return hn::Set(d, v * kLanes / N);
 }
 
-// The offsets [first, end) of a row's pixels, from x0, that may have a sample inside all three
-// edges: a superset (the vectors test each sample exactly), found by a multiply per edge. `e` are
-// the edge values at x0 plus the samples' reach, `inv` each edge's -1 / dx (0 for dx = 0). The
-// quotients are within 2^-20 of -e / dx (|e| < 2^31), so a pixel's margin covers their error.
-HWY_INLINE Span MaybeSpan(const Primitive& p, const std::int64_t e[3], const double inv[3],
-                          int width) {
-    int first = 0, end = width;
-    const double w = static_cast<double>(width);
-    for (int k = 0; k < 3; ++k) {
-        const double t = static_cast<double>(e[k]) * inv[k];
-        if (p.edge[k].dx > 0) {  // entering at the first offset >= t
-            if (t > 0.0) first = t >= w ? width : std::max(first, static_cast<int>(t));
-        } else if (p.edge[k].dx < 0) {  // leaving after the last offset <= t
-            end = t < -2.0 ? 0 : t >= w ? end : std::min(end, static_cast<int>(t + 2.0));
-        } else if (e[k] < 0) {
-            end = 0;
+// The pixels of a row that may have a sample inside all three edges, as offsets [first, end) from
+// the box's first column: a superset (the vectors test each sample exactly), found by a multiply
+// per edge and no branch. Edge k bounds the offset o by e + o dx >= 0, e its value at the row's
+// first pixel plus the samples' reach: from below at -e/dx when it enters (dx > 0), from above
+// when it leaves; along the row (dx = 0) it lets all of it through or none, as the sign of e
+// gives: a bound from below at -e 2^100. The quotients are within 2^-20 of -e/dx (|e| < 2^31),
+// so a pixel's margin each side covers their error.
+struct MaybeSpans {
+    double first_scale[3];  // -1/dx for an entering edge, -2^100 along the row, else 0
+    double end_scale[3];    // -1/dx for a leaving edge, else 0
+    double end_bias[3];     // 2 for a leaving edge (the margin and the span's open end), else width
+    double width;
+
+    MaybeSpans(const Primitive& p, int w) : width(w) {
+        for (int k = 0; k < 3; ++k) {
+            const std::int64_t dx = p.edge[k].dx;
+            const double inv = dx != 0 ? -1.0 / static_cast<double>(dx) : 0.0;
+            first_scale[k] = dx > 0 ? inv : dx == 0 ? -0x1p100 : 0.0;
+            end_scale[k] = dx < 0 ? inv : 0.0;
+            end_bias[k] = dx < 0 ? 2.0 : width;
         }
     }
-    return {first, end};
-}
+    Span at(const std::int64_t e[3]) const {
+        double first = 0.0, end = width;
+        for (int k = 0; k < 3; ++k) {
+            const double ek = static_cast<double>(e[k]);
+            first = std::max(first, ek * first_scale[k]);
+            end = std::min(end, ek * end_scale[k] + end_bias[k]);
+        }
+        return {static_cast<std::int64_t>(std::min(first, width)),
+                static_cast<std::int64_t>(std::max(end, 0.0))};
+    }
+};
 
 template <DepthFunc F, int N>
 HWY_NOINLINE bool DepthCheckSampleRows(const Primitive& p, std::uint32_t id, bool depth_clip,
@@ -275,12 +288,11 @@ HWY_NOINLINE bool DepthCheckSampleRows(const Primitive& p, std::uint32_t id, boo
                               offset);
         }
     }
+    const MaybeSpans spans(p, width);
     std::int64_t e_x0[3];  // at (box.x0, y), the row's
-    double inv[3];
     for (int k = 0; k < 3; ++k) {
         step[k] = hn::Set(di, static_cast<std::int32_t>(p.edge[k].dx * kPerPeriod));
         e_x0[k] = p.edge[k].at(box.x0, box.y0);
-        inv[k] = p.edge[k].dx != 0 ? -1.0 / static_cast<double>(p.edge[k].dx) : 0.0;
     }
     const auto minus_one = hn::Set(di, -1);
     const auto a = hn::Set(df, p.z.a), b = hn::Set(df, p.z.b), c = hn::Set(df, p.z.c);
@@ -292,7 +304,7 @@ HWY_NOINLINE bool DepthCheckSampleRows(const Primitive& p, std::uint32_t id, boo
         // half of it, would be vectors of samples all outside.
         std::int64_t e_reach[3];
         for (int k = 0; k < 3; ++k) e_reach[k] = e_x0[k] + reach[k];
-        const Span maybe = MaybeSpan(p, e_reach, inv, width);
+        const Span maybe = spans.at(e_reach);
         std::int64_t e_first[3];
         for (int k = 0; k < 3; ++k) {
             e_first[k] = e_x0[k] + p.edge[k].dx * maybe.first;
