@@ -331,28 +331,34 @@ HWY_NOINLINE bool DepthCheckSampleRows(const Primitive& p, std::uint32_t id, boo
                 auto inside_i = hn::Gt(hn::Or(hn::Or(e[0][v], e[1][v]), e[2][v]), minus_one);
                 if constexpr (kPerPeriod > 1) inside_i = hn::And(inside_i, hn::Lt(x[v], x_limit));
                 const auto inside = hn::RebindMask(df, inside_i);
-                if (!hn::AllFalse(df, inside)) {
-                    const auto fx = hn::Add(hn::ConvertTo(df, x[v]), lane_fx[v]);
-                    const auto z = hn::Add(zr[v], hn::Mul(a, fx));
-                    const auto stored = hn::LoadU(df, depth + v * kLanes);
-                    auto pass = hn::And(inside, DepthPasses<F>(df, z, stored));
-                    if (depth_clip)
-                        pass = hn::And(
-                            pass, hn::And(hn::Ge(z, hn::Zero(df)), hn::Le(z, hn::Set(df, 1.0f))));
-                    hn::StoreU(hn::IfThenElse(pass, z, stored), df, depth + v * kLanes);
-                    hn::StoreU(hn::IfThenElse(hn::RebindMask(du, pass), id_v,
-                                              hn::LoadU(du, ids + v * kLanes)),
-                               du, ids + v * kLanes);
-                    std::uint8_t bits[8] = {};
-                    hn::StoreMaskBits(df, inside, bits);
-                    const std::uint32_t in_bits = static_cast<std::uint32_t>(bits[0]) |
-                                                  static_cast<std::uint32_t>(bits[1]) << 8;
-                    hn::StoreMaskBits(df, pass, bits);
-                    const std::uint32_t pass_bits = static_cast<std::uint32_t>(bits[0]) |
-                                                    static_cast<std::uint32_t>(bits[1]) << 8;
-                    any_inside |= in_bits << (v * kLanes);
-                    any_pass |= pass_bits << (v * kLanes);
-                }
+                // Not skipped when no sample is inside: that branch would be mispredicted
+                // more often than the work it saves costs.
+                const auto fx = hn::Add(hn::ConvertTo(df, x[v]), lane_fx[v]);
+                const auto z = hn::Add(zr[v], hn::Mul(a, fx));
+                float* const dv = depth + v * kLanes;
+                std::uint32_t* const iv = ids + v * kLanes;
+                const auto stored = hn::LoadU(df, dv);
+                auto pass = hn::And(inside, DepthPasses<F>(df, z, stored));
+                if (depth_clip)
+                    pass = hn::And(pass,
+                                   hn::And(hn::Ge(z, hn::Zero(df)), hn::Le(z, hn::Set(df, 1.0f))));
+#if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX3
+                hn::BlendedStore(z, pass, df, dv);
+                hn::BlendedStore(id_v, hn::RebindMask(du, pass), du, iv);
+#else
+                hn::StoreU(hn::IfThenElse(pass, z, stored), df, dv);
+                hn::StoreU(hn::IfThenElse(hn::RebindMask(du, pass), id_v, hn::LoadU(du, iv)), du,
+                           iv);
+#endif
+                std::uint8_t bits[8] = {};
+                hn::StoreMaskBits(df, inside, bits);
+                const std::uint32_t in_bits =
+                    static_cast<std::uint32_t>(bits[0]) | static_cast<std::uint32_t>(bits[1]) << 8;
+                hn::StoreMaskBits(df, pass, bits);
+                const std::uint32_t pass_bits =
+                    static_cast<std::uint32_t>(bits[0]) | static_cast<std::uint32_t>(bits[1]) << 8;
+                any_inside |= in_bits << (v * kLanes);
+                any_pass |= pass_bits << (v * kLanes);
                 for (int k = 0; k < 3; ++k) e[k][v] = hn::Add(e[k][v], step[k]);
                 x[v] = hn::Add(x[v], hn::Set(di, kPerPeriod));
             }
