@@ -162,6 +162,9 @@ void DepthCheckOpaque(const Primitive& p, std::uint32_t id, DepthFunc func, bool
 // and depth at its own sample position, in 32-bit lanes where they fit. The same coverage (the
 // edge values at the samples, exact) and depths as depth_check_samples_scalar.
 constexpr int kSampleBlockMaxPixels = 32;
+// Boxes narrower than this test whole rows: the span's multiplies and branch cost more than the
+// vectors they save there (at 1M triangles a third of the kernel's time).
+constexpr int kSpanMinPixels = 17;
 
 // The kernel's vectors, whose lane count it knows at compile time (its loops over a period then
 // unroll); scalable vectors take a 128-bit part.
@@ -304,7 +307,7 @@ HWY_NOINLINE bool DepthCheckSampleRows(const Primitive& p, std::uint32_t id, boo
         // half of it, would be vectors of samples all outside.
         std::int64_t e_reach[3];
         for (int k = 0; k < 3; ++k) e_reach[k] = e_x0[k] + reach[k];
-        const Span maybe = spans.at(e_reach);
+        const Span maybe = width < kSpanMinPixels ? Span{0, width} : spans.at(e_reach);
         std::int64_t e_first[3];
         for (int k = 0; k < 3; ++k) {
             e_first[k] = e_x0[k] + p.edge[k].dx * maybe.first;
