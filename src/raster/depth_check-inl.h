@@ -215,6 +215,7 @@ struct MaybeSpans {
     double end_bias[3];     // 2 for a leaving edge (the margin and the span's open end), else width
     double width;
 
+    MaybeSpans() = default;
     MaybeSpans(const Primitive& p, int w) : width(w) {
         for (int k = 0; k < 3; ++k) {
             const std::int64_t dx = p.edge[k].dx;
@@ -291,7 +292,12 @@ HWY_NOINLINE bool DepthCheckSampleRows(const Primitive& p, std::uint32_t id, boo
                               offset);
         }
     }
-    const MaybeSpans spans(p, width);
+    // Only the pixels of a row that may have a sample inside: the rest of the box, about half of
+    // it, would be vectors of samples all outside. Not in a narrow box, where the span costs more
+    // than the vectors it saves.
+    const bool span_rows = width >= kSpanMinPixels;
+    MaybeSpans spans;
+    if (span_rows) spans = MaybeSpans(p, width);
     std::int64_t e_x0[3];  // at (box.x0, y), the row's
     for (int k = 0; k < 3; ++k) {
         step[k] = hn::Set(di, static_cast<std::int32_t>(p.edge[k].dx * kPerPeriod));
@@ -303,11 +309,9 @@ HWY_NOINLINE bool DepthCheckSampleRows(const Primitive& p, std::uint32_t id, boo
     const auto x_limit = hn::Set(di, box.x1 + 1 - p.ox);
     std::uint64_t rasterized = 0, passed = 0;
     for (int y = box.y0; y <= box.y1; ++y) {
-        // Only the pixels of the row that may have a sample inside: the rest of the box, about
-        // half of it, would be vectors of samples all outside.
         std::int64_t e_reach[3];
         for (int k = 0; k < 3; ++k) e_reach[k] = e_x0[k] + reach[k];
-        const Span maybe = width < kSpanMinPixels ? Span{0, width} : spans.at(e_reach);
+        const Span maybe = span_rows ? spans.at(e_reach) : Span{0, width};
         std::int64_t e_first[3];
         for (int k = 0; k < 3; ++k) {
             e_first[k] = e_x0[k] + p.edge[k].dx * maybe.first;
