@@ -163,7 +163,7 @@ void DepthCheckOpaque(const Primitive& p, std::uint32_t id, DepthFunc func, bool
 // edge values at the samples, exact) and depths as depth_check_samples_scalar.
 constexpr int kSampleBlockMaxPixels = 32;
 // Boxes narrower than this test whole rows: the span's multiplies and branch cost more than the
-// vectors they save there (at 1M triangles a third of the kernel's time).
+// vectors they save there (at 1M triangles a third of the depth check's time).
 constexpr int kSpanMinPixels = 17;
 
 // The kernel's vectors, whose lane count it knows at compile time (its loops over a period then
@@ -237,7 +237,8 @@ struct MaybeSpans {
     }
 };
 
-template <DepthFunc F, int N>
+// kSpans: rows by their maybe span, for boxes kSpanMinPixels wide and more.
+template <DepthFunc F, int N, bool kSpans>
 HWY_NOINLINE bool DepthCheckSampleRows(const Primitive& p, std::uint32_t id, bool depth_clip,
                                        const SamplePattern& pattern, DepthChunk& dc,
                                        DepthCheckCounters& counters) {
@@ -293,11 +294,9 @@ HWY_NOINLINE bool DepthCheckSampleRows(const Primitive& p, std::uint32_t id, boo
         }
     }
     // Only the pixels of a row that may have a sample inside: the rest of the box, about half of
-    // it, would be vectors of samples all outside. Not in a narrow box, where the span costs more
-    // than the vectors it saves.
-    const bool span_rows = width >= kSpanMinPixels;
+    // it, would be vectors of samples all outside.
     MaybeSpans spans;
-    if (span_rows) spans = MaybeSpans(p, width);
+    if constexpr (kSpans) spans = MaybeSpans(p, width);
     std::int64_t e_x0[3];  // at (box.x0, y), the row's
     for (int k = 0; k < 3; ++k) {
         step[k] = hn::Set(di, static_cast<std::int32_t>(p.edge[k].dx * kPerPeriod));
@@ -309,14 +308,15 @@ HWY_NOINLINE bool DepthCheckSampleRows(const Primitive& p, std::uint32_t id, boo
     const auto x_limit = hn::Set(di, box.x1 + 1 - p.ox);
     std::uint64_t rasterized = 0, passed = 0;
     for (int y = box.y0; y <= box.y1; ++y) {
-        std::int64_t e_reach[3];
-        for (int k = 0; k < 3; ++k) e_reach[k] = e_x0[k] + reach[k];
-        const Span maybe = span_rows ? spans.at(e_reach) : Span{0, width};
-        std::int64_t e_first[3];
-        for (int k = 0; k < 3; ++k) {
-            e_first[k] = e_x0[k] + p.edge[k].dx * maybe.first;
-            e_x0[k] += p.edge[k].dy;
+        Span maybe{0, width};
+        std::int64_t e_first[3] = {e_x0[0], e_x0[1], e_x0[2]};
+        if constexpr (kSpans) {
+            std::int64_t e_reach[3];
+            for (int k = 0; k < 3; ++k) e_reach[k] = e_x0[k] + reach[k];
+            maybe = spans.at(e_reach);
+            for (int k = 0; k < 3; ++k) e_first[k] += p.edge[k].dx * maybe.first;
         }
+        for (int k = 0; k < 3; ++k) e_x0[k] += p.edge[k].dy;
         if (maybe.first >= maybe.end) continue;
         const int xs = box.x0 + static_cast<int>(maybe.first);
         const int periods = static_cast<int>(maybe.end - maybe.first + kPerPeriod - 1) / kPerPeriod;
@@ -390,9 +390,15 @@ bool DepthCheckSamplesSmall(const Primitive& p, std::uint32_t id, DepthFunc func
     if (dc.samples != 8 && dc.samples != 16) return false;
     return with_depth_func(func, [&](auto f) {
         constexpr DepthFunc F = decltype(f)::value;
+        const PixelBox box = overlap(p, dc.rect);
+        if (box.x1 - box.x0 + 1 >= kSpanMinPixels)
+            return dc.samples == 8
+                       ? DepthCheckSampleRows<F, 8, true>(p, id, depth_clip, pattern, dc, counters)
+                       : DepthCheckSampleRows<F, 16, true>(p, id, depth_clip, pattern, dc,
+                                                           counters);
         return dc.samples == 8
-                   ? DepthCheckSampleRows<F, 8>(p, id, depth_clip, pattern, dc, counters)
-                   : DepthCheckSampleRows<F, 16>(p, id, depth_clip, pattern, dc, counters);
+                   ? DepthCheckSampleRows<F, 8, false>(p, id, depth_clip, pattern, dc, counters)
+                   : DepthCheckSampleRows<F, 16, false>(p, id, depth_clip, pattern, dc, counters);
     });
 }
 
