@@ -203,7 +203,7 @@ TEST(SimdKernels, SampleDepthCheckOnAxisAlignedThinAndLargePrimitives) {
             std::uint64_t rasterized = 0;
             int wide = 0, narrow = 0, large_fits = 0, large_overflows = 0, flat = 0;
             for (int trial = 0; trial < 120; ++trial) {
-                const int size = trial % 3 == 0 ? 64 : 32;
+                const int size = trial % 6 == 0 ? 128 : trial % 3 == 0 ? 64 : 32;
                 const int x0 = static_cast<int>(rng() % (512 / size)) * size;
                 const int y0 = static_cast<int>(rng() % (512 / size)) * size;
                 const ChunkRect rect{x0, y0, size, size};

@@ -157,13 +157,8 @@ void DepthCheckOpaque(const Primitive& p, std::uint32_t id, DepthFunc func, bool
         func, [&](auto f) { DepthCheckRows<decltype(f)::value>(p, id, depth_clip, dc, counters); });
 }
 
-// The per-sample depth check (anti-aliasing) of a small primitive: lanes over a row's samples,
-// pixel after pixel (the depth chunk keeps a pixel's samples together), each lane's edge values
-// and depth at its own sample position, in 32-bit lanes where they fit. The same coverage (the
-// edge values at the samples, exact) and depths as depth_check_samples_scalar.
-constexpr int kSampleBlockMaxPixels = 32;
-// Boxes narrower than this test whole rows: the span's multiplies and branch cost more than the
-// vectors they save there (at 1M triangles a third of the depth check's time).
+// In the per-sample depth check, boxes narrower than this test whole rows: a row's span costs more
+// there than the vectors it saves (at 1M triangles a third of the depth check's time).
 constexpr int kSpanMinPixels = 17;
 
 // The kernel's vectors, whose lane count it knows at compile time (its loops over a period then
@@ -237,7 +232,14 @@ struct MaybeSpans {
     }
 };
 
-// kSpans: rows by their maybe span, for boxes kSpanMinPixels wide and more.
+// The per-sample depth check of a primitive over the chunk, N samples a pixel: lanes over a row's
+// samples, pixel after pixel (the depth chunk keeps a pixel's samples together), each lane's edge
+// values and depth at its own sample position, in 32-bit lanes (false when the edge values do
+// not fit). The same coverage (the edge values at the samples, exact), depths and counts as
+// depth_check_samples_scalar. The sample count and lane count are constants, so that the loop
+// over a period's vectors unrolls; edge values are stepped from period to period (exact
+// integers), depths evaluated at each sample as the scalar reference does. kSpans: each row's
+// pixels by their maybe span (MaybeSpans), else the whole row of the box.
 template <DepthFunc F, int N, bool kSpans>
 HWY_NOINLINE bool DepthCheckSampleRows(const Primitive& p, std::uint32_t id, bool depth_clip,
                                        const SamplePattern& pattern, DepthChunk& dc,
@@ -254,7 +256,6 @@ HWY_NOINLINE bool DepthCheckSampleRows(const Primitive& p, std::uint32_t id, boo
     const PixelBox box = overlap(p, r);
     if (box.x1 < box.x0 || box.y1 < box.y0) return true;
     const int width = box.x1 - box.x0 + 1;
-    if (width > kSampleBlockMaxPixels) return false;
     std::int64_t reach[3];
     for (int k = 0; k < 3; ++k) reach[k] = p.edge[k].reach(pattern.margin);
     if (!p.small) {
@@ -382,11 +383,11 @@ HWY_NOINLINE bool DepthCheckSampleRows(const Primitive& p, std::uint32_t id, boo
     return true;
 }
 
-// True when the primitive was done here; false leaves it to the scalar walk (a wide box, or edge
-// values past 32 bits).
-bool DepthCheckSamplesSmall(const Primitive& p, std::uint32_t id, DepthFunc func, bool depth_clip,
-                            const SamplePattern& pattern, DepthChunk& dc,
-                            DepthCheckCounters& counters) {
+// True when the primitive was done here; false leaves it to the scalar walk (edge values past 32
+// bits).
+bool DepthCheckSamplesInLanes(const Primitive& p, std::uint32_t id, DepthFunc func, bool depth_clip,
+                              const SamplePattern& pattern, DepthChunk& dc,
+                              DepthCheckCounters& counters) {
     if (dc.samples != 8 && dc.samples != 16) return false;
     return with_depth_func(func, [&](auto f) {
         constexpr DepthFunc F = decltype(f)::value;

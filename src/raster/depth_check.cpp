@@ -95,13 +95,13 @@ void rasterize_samples(const Primitive& p, std::uint32_t id, bool depth_clip,
 
 }  // namespace
 
-HWY_EXPORT(DepthCheckSamplesSmall);
+HWY_EXPORT(DepthCheckSamplesInLanes);
 
 void depth_check_samples(const Primitive& p, std::uint32_t id, DepthFunc func, bool depth_clip,
                          const SamplePattern& pattern, DepthChunk& dc,
                          DepthCheckCounters& counters) {
-    if (HWY_DYNAMIC_DISPATCH(DepthCheckSamplesSmall)(p, id, func, depth_clip, pattern, dc,
-                                                     counters))
+    if (HWY_DYNAMIC_DISPATCH(DepthCheckSamplesInLanes)(p, id, func, depth_clip, pattern, dc,
+                                                       counters))
         return;
     depth_check_samples_scalar(p, id, func, depth_clip, pattern, dc, counters);
 }

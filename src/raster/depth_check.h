@@ -46,7 +46,8 @@ void depth_check_samples(const Primitive& p, std::uint32_t id, DepthFunc func, b
                          const SamplePattern& pattern, DepthChunk& dc,
                          DepthCheckCounters& counters);
 
-// depth_check_samples' scalar reference (and its path for wide or huge primitives).
+// depth_check_samples' scalar reference (and its path for primitives whose edge values over the
+// chunk do not fit 32 bits).
 void depth_check_samples_scalar(const Primitive& p, std::uint32_t id, DepthFunc func,
                                 bool depth_clip, const SamplePattern& pattern, DepthChunk& dc,
                                 DepthCheckCounters& counters);
