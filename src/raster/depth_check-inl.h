@@ -306,7 +306,7 @@ HWY_NOINLINE bool DepthCheckSampleRows(const Primitive& p, std::uint32_t id, boo
     const auto minus_one = hn::Set(di, -1);
     const auto a = hn::Set(df, p.z.a), b = hn::Set(df, p.z.b), c = hn::Set(df, p.z.c);
     const auto id_v = hn::Set(du, id);
-    const auto x_limit = hn::Set(di, box.x1 + 1 - p.ox);
+    const auto x_limit = hn::Set(df, static_cast<float>(box.x1 + 1 - p.ox));
     std::uint64_t rasterized = 0, passed = 0;
     for (int y = box.y0; y <= box.y1; ++y) {
         Span maybe{0, width};
@@ -322,13 +322,14 @@ HWY_NOINLINE bool DepthCheckSampleRows(const Primitive& p, std::uint32_t id, boo
         const int xs = box.x0 + static_cast<int>(maybe.first);
         const int periods = static_cast<int>(maybe.end - maybe.first + kPerPeriod - 1) / kPerPeriod;
         const auto fy = hn::Set(df, static_cast<float>(y - p.oy));
-        hn::Vec<decltype(di)> e[3][kVectors], x[kVectors];
+        hn::Vec<decltype(di)> e[3][kVectors];
+        hn::Vec<decltype(df)> x[kVectors];  // exact: integers below 2^24
         hn::Vec<decltype(df)> zr[kVectors];
         for (int v = 0; v < kVectors; ++v) {
             for (int k = 0; k < 3; ++k)
                 e[k][v] =
                     hn::Add(hn::Set(di, static_cast<std::int32_t>(e_first[k])), lane_edge[k][v]);
-            x[v] = hn::Add(hn::Set(di, xs - p.ox), lane_pix[v]);
+            x[v] = hn::ConvertTo(df, hn::Add(hn::Set(di, xs - p.ox), lane_pix[v]));
             zr[v] = hn::Add(c, hn::Mul(b, hn::Add(fy, lane_fy[v])));
         }
         float* depth = dc.depth + (static_cast<std::ptrdiff_t>((y - r.y0) * r.w) + xs - r.x0) * N;
@@ -337,11 +338,11 @@ HWY_NOINLINE bool DepthCheckSampleRows(const Primitive& p, std::uint32_t id, boo
             std::uint32_t any_inside = 0, any_pass = 0;  // bit per lane of the period
             for (int v = 0; v < kVectors; ++v) {
                 auto inside_i = hn::Gt(hn::Or(hn::Or(e[0][v], e[1][v]), e[2][v]), minus_one);
-                if constexpr (kPerPeriod > 1) inside_i = hn::And(inside_i, hn::Lt(x[v], x_limit));
-                const auto inside = hn::RebindMask(df, inside_i);
+                auto inside = hn::RebindMask(df, inside_i);
+                if constexpr (kPerPeriod > 1) inside = hn::And(inside, hn::Lt(x[v], x_limit));
                 // Not skipped when no sample is inside: that branch would be mispredicted
                 // more often than the work it saves costs.
-                const auto fx = hn::Add(hn::ConvertTo(df, x[v]), lane_fx[v]);
+                const auto fx = hn::Add(x[v], lane_fx[v]);
                 const auto z = hn::Add(zr[v], hn::Mul(a, fx));
                 float* const dv = depth + v * kLanes;
                 std::uint32_t* const iv = ids + v * kLanes;
@@ -368,7 +369,7 @@ HWY_NOINLINE bool DepthCheckSampleRows(const Primitive& p, std::uint32_t id, boo
                 any_inside |= in_bits << (v * kLanes);
                 any_pass |= pass_bits << (v * kLanes);
                 for (int k = 0; k < 3; ++k) e[k][v] = hn::Add(e[k][v], step[k]);
-                x[v] = hn::Add(x[v], hn::Set(di, kPerPeriod));
+                x[v] = hn::Add(x[v], hn::Set(df, static_cast<float>(kPerPeriod)));
             }
             // A pixel is rasterized when a sample of it is covered, passed when one passes.
             constexpr std::uint32_t kGroup = N >= 32 ? ~0u : (1u << N) - 1u;
