@@ -136,6 +136,39 @@ TEST(SimdKernels, DepthCheckIsTheScalarReferenceBitForBit) {
     });
 }
 
+// Two depth chunks of one rectangle (buffers for a chunk `size` pixels square), one drawn by
+// depth_check_samples and one by its scalar reference, with their counts.
+struct SampleChunkPair {
+    std::size_t len;
+    std::vector<float> depth_a, depth_b;
+    std::vector<std::uint32_t> id_a, id_b;
+    DepthChunk a, b;
+    DepthCheckCounters ca, cb;
+
+    SampleChunkPair(const ChunkRect& rect, int size, int n)
+        : len(static_cast<std::size_t>(size) * size * n + kMaxSimdLanes),
+          depth_a(len, 1.0f),
+          depth_b(len, 1.0f),
+          id_a(len, kNoPrimitive),
+          id_b(len, kNoPrimitive),
+          a{rect, depth_a.data(), id_a.data(), n},
+          b{rect, depth_b.data(), id_b.data(), n} {}
+    SampleChunkPair(const SampleChunkPair&) = delete;
+
+    void draw(const Primitive& p, std::uint32_t id, DepthFunc f, bool clip,
+              const SamplePattern& pattern) {
+        depth_check_samples(p, id, f, clip, pattern, a, ca);
+        depth_check_samples_scalar(p, id, f, clip, pattern, b, cb);
+    }
+    // The same depths, IDs and counts.
+    void expect_same(const std::string& where) const {
+        ASSERT_EQ(0, std::memcmp(depth_a.data(), depth_b.data(), len * sizeof(float))) << where;
+        ASSERT_EQ(id_a, id_b) << where;
+        ASSERT_EQ(ca.rasterized, cb.rasterized) << where;
+        ASSERT_EQ(ca.passed, cb.passed) << where;
+    }
+};
+
 TEST(SimdKernels, SampleDepthCheckIsTheScalarReferenceBitForBit) {
     const DepthFunc funcs[] = {DepthFunc::Less, DepthFunc::LessEqual, DepthFunc::Greater,
                                DepthFunc::NotEqual, DepthFunc::Always};
@@ -154,27 +187,17 @@ TEST(SimdKernels, SampleDepthCheckIsTheScalarReferenceBitForBit) {
                 const int y0 = static_cast<int>(rng() % (512 / size)) * size;
                 const ChunkRect rect{x0, y0, std::min(size, 500 - x0), std::min(size, 500 - y0)};
                 if (rect.w <= 0 || rect.h <= 0) continue;
-                const std::size_t len = static_cast<std::size_t>(size) * size * n + kMaxSimdLanes;
-                std::vector<float> depth_a(len, 1.0f), depth_b(len, 1.0f);
-                std::vector<std::uint32_t> id_a(len, kNoPrimitive), id_b(len, kNoPrimitive);
-                DepthChunk a{rect, depth_a.data(), id_a.data(), n},
-                    b{rect, depth_b.data(), id_b.data(), n};
+                SampleChunkPair chunks(rect, size, n);
                 const DepthFunc func = funcs[trial % 5];
                 const bool clip = trial % 3 == 0;
-                DepthCheckCounters ca, cb;
                 for (std::uint32_t id = 0; id < 30; ++id) {
                     Primitive p{};
                     if (!random.next(p)) continue;
-                    const DepthFunc f = id % 2 ? func : DepthFunc::Less;
-                    depth_check_samples(p, id, f, clip, pattern, a, ca);
-                    depth_check_samples_scalar(p, id, f, clip, pattern, b, cb);
+                    chunks.draw(p, id, id % 2 ? func : DepthFunc::Less, clip, pattern);
                 }
-                ASSERT_EQ(0, std::memcmp(depth_a.data(), depth_b.data(), len * sizeof(float)))
-                    << n << " samples, trial " << trial;
-                ASSERT_EQ(id_a, id_b) << n << " samples, trial " << trial;
-                ASSERT_EQ(ca.rasterized, cb.rasterized) << n << " samples, trial " << trial;
-                ASSERT_EQ(ca.passed, cb.passed) << n << " samples, trial " << trial;
-                rasterized += ca.rasterized;
+                ASSERT_NO_FATAL_FAILURE(chunks.expect_same(std::to_string(n) + " samples, trial " +
+                                                           std::to_string(trial)));
+                rasterized += chunks.ca.rasterized;
             }
             EXPECT_GT(rasterized, 10000u);
         }
@@ -207,14 +230,9 @@ TEST(SimdKernels, SampleDepthCheckOnAxisAlignedThinAndLargePrimitives) {
                 const int x0 = static_cast<int>(rng() % (512 / size)) * size;
                 const int y0 = static_cast<int>(rng() % (512 / size)) * size;
                 const ChunkRect rect{x0, y0, size, size};
-                const std::size_t len = static_cast<std::size_t>(size) * size * n + kMaxSimdLanes;
-                std::vector<float> depth_a(len, 1.0f), depth_b(len, 1.0f);
-                std::vector<std::uint32_t> id_a(len, kNoPrimitive), id_b(len, kNoPrimitive);
-                DepthChunk a{rect, depth_a.data(), id_a.data(), n},
-                    b{rect, depth_b.data(), id_b.data(), n};
+                SampleChunkPair chunks(rect, size, n);
                 const DepthFunc func = funcs[trial % 4];
                 const bool clip = trial % 2 == 0;
-                DepthCheckCounters ca, cb;
                 for (std::uint32_t id = 0; id < 24; ++id) {
                     const float cx = grid(x0 - 8.0f, x0 + size + 8.0f),
                                 cy = grid(y0 - 8.0f, y0 + size + 8.0f);
@@ -269,16 +287,11 @@ TEST(SimdKernels, SampleDepthCheckOnAxisAlignedThinAndLargePrimitives) {
                         }
                         flat += p.edge[0].dx == 0 || p.edge[1].dx == 0 || p.edge[2].dx == 0;
                     }
-                    const DepthFunc f = id % 2 ? func : DepthFunc::Less;
-                    depth_check_samples(p, id, f, clip, pattern, a, ca);
-                    depth_check_samples_scalar(p, id, f, clip, pattern, b, cb);
+                    chunks.draw(p, id, id % 2 ? func : DepthFunc::Less, clip, pattern);
                 }
-                ASSERT_EQ(0, std::memcmp(depth_a.data(), depth_b.data(), len * sizeof(float)))
-                    << n << " samples, trial " << trial;
-                ASSERT_EQ(id_a, id_b) << n << " samples, trial " << trial;
-                ASSERT_EQ(ca.rasterized, cb.rasterized) << n << " samples, trial " << trial;
-                ASSERT_EQ(ca.passed, cb.passed) << n << " samples, trial " << trial;
-                rasterized += ca.rasterized;
+                ASSERT_NO_FATAL_FAILURE(chunks.expect_same(std::to_string(n) + " samples, trial " +
+                                                           std::to_string(trial)));
+                rasterized += chunks.ca.rasterized;
             }
             // Every path taken, often.
             EXPECT_GT(wide, 200);
