@@ -9,6 +9,7 @@
 #define TESSERA_RASTER_DEPTH_CHECK_INL_H_
 #endif
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <span>
@@ -156,126 +157,208 @@ void DepthCheckOpaque(const Primitive& p, std::uint32_t id, DepthFunc func, bool
         func, [&](auto f) { DepthCheckRows<decltype(f)::value>(p, id, depth_clip, dc, counters); });
 }
 
-// The per-sample depth check (anti-aliasing) of a small primitive: lanes over a row's samples,
-// pixel after pixel (the depth chunk keeps a pixel's samples together), each lane's edge values
-// and depth at its own sample position, in 32-bit lanes where they fit. The same coverage (the
-// edge values at the samples, exact) and depths as depth_check_samples_scalar.
-constexpr int kSampleBlockMaxPixels = 32;
+// In the per-sample depth check, boxes narrower than this test whole rows: a row's span costs more
+// there than the vectors it saves (at 1M triangles a third of the depth check's time).
+constexpr int kSpanMinPixels = 17;
 
-template <DepthFunc F>
+// The kernel's vectors, whose lane count it knows at compile time (its loops over a period then
+// unroll); scalable vectors take a 128-bit part.
+#if HWY_HAVE_SCALABLE
+using SampleTag = hn::FixedTag<float, 4>;
+#else
+using SampleTag = hn::ScalableTag<float>;
+#endif
+
+// Vector v of a period: lane i holds table[i % N], the per-sample value of its sample.
+template <int N, class D, typename T>
+HWY_INLINE hn::Vec<D> SampleLanes(D d, const T* table, int v) {
+    constexpr int kLanes = static_cast<int>(hn::MaxLanes(D()));
+#if HWY_TARGET != HWY_SCALAR  // one lane: never more lanes than samples
+    if constexpr (kLanes > N) {
+        static_assert(kLanes == 2 * N, "a period of two pixels");
+        const hn::Half<D> dh;
+        const auto half = hn::LoadU(dh, table);
+        return hn::Combine(d, half, half);
+    }
+#endif
+    return hn::LoadU(d, table + v * kLanes);
+}
+
+// Vector v of a period: lane i holds i / N, its pixel's offset from the period's first pixel.
+template <int N, class D>
+HWY_INLINE hn::Vec<D> PixelLanes(D d, int v) {
+    constexpr int kLanes = static_cast<int>(hn::MaxLanes(D()));
+#if HWY_TARGET != HWY_SCALAR
+    if constexpr (kLanes > N) {
+        const hn::Half<D> dh;
+        return hn::Combine(d, hn::Set(dh, 1), hn::Zero(dh));
+    }
+#endif
+    return hn::Set(d, v * kLanes / N);
+}
+
+// The pixels of a row that may have a sample inside all three edges, as offsets [first, end) from
+// the box's first column: a superset (the vectors test each sample exactly), found by a multiply
+// per edge and no branch. Edge k bounds the offset o by e + o dx >= 0, e its value at the row's
+// first pixel plus the samples' reach: from below at -e/dx when it enters (dx > 0), from above
+// when it leaves; along the row (dx = 0) it lets all of it through or none, as the sign of e
+// gives: a bound from below at -e 2^100. The quotients are within 2^-20 of -e/dx (|e| < 2^31),
+// so a pixel's margin each side covers their error.
+struct MaybeSpans {
+    double first_scale[3];  // -1/dx for an entering edge, -2^100 along the row, else 0
+    double end_scale[3];    // -1/dx for a leaving edge, else 0
+    double end_bias[3];     // 2 for a leaving edge (the margin and the span's open end), else width
+    double width;
+
+    MaybeSpans() = default;
+    MaybeSpans(const Primitive& p, int w) : width(w) {
+        for (int k = 0; k < 3; ++k) {
+            const std::int64_t dx = p.edge[k].dx;
+            const double inv = dx != 0 ? -1.0 / static_cast<double>(dx) : 0.0;
+            first_scale[k] = dx > 0 ? inv : dx == 0 ? -0x1p100 : 0.0;
+            end_scale[k] = dx < 0 ? inv : 0.0;
+            end_bias[k] = dx < 0 ? 2.0 : width;
+        }
+    }
+    Span at(const std::int64_t e[3]) const {
+        double first = 0.0, end = width;
+        for (int k = 0; k < 3; ++k) {
+            const double ek = static_cast<double>(e[k]);
+            first = std::max(first, ek * first_scale[k]);
+            end = std::min(end, ek * end_scale[k] + end_bias[k]);
+        }
+        return {static_cast<std::int64_t>(std::min(first, width)),
+                static_cast<std::int64_t>(std::max(end, 0.0))};
+    }
+};
+
+// The per-sample depth check of a primitive over the chunk, N samples a pixel: lanes over a row's
+// samples, pixel after pixel (the depth chunk keeps a pixel's samples together), each lane's edge
+// values and depth at its own sample position, in 32-bit lanes (false when the edge values do
+// not fit). The same coverage (the edge values at the samples, exact), depths and counts as
+// depth_check_samples_scalar. The sample count and lane count are constants, so that the loop
+// over a period's vectors unrolls; edge values are stepped from period to period (exact
+// integers), depths evaluated at each sample as the scalar reference does. kSpans: each row's
+// pixels by their maybe span (MaybeSpans), else the whole row of the box.
+template <DepthFunc F, int N, bool kSpans>
 HWY_NOINLINE bool DepthCheckSampleRows(const Primitive& p, std::uint32_t id, bool depth_clip,
                                        const SamplePattern& pattern, DepthChunk& dc,
                                        DepthCheckCounters& counters) {
-    const hn::ScalableTag<float> df;
+    const SampleTag df;
     const hn::RebindToSigned<decltype(df)> di;
     const hn::RebindToUnsigned<decltype(df)> du;
-    const int lanes = static_cast<int>(hn::Lanes(df));
-    const int n = dc.samples;  // 8 or 16
+    constexpr int kLanes = static_cast<int>(hn::MaxLanes(SampleTag()));
+    // A period: the lanes of one or more vectors covering whole pixels (kPerPeriod of them).
+    constexpr int kPeriod = N > kLanes ? N : kLanes;
+    constexpr int kPerPeriod = kPeriod / N;
+    constexpr int kVectors = kPeriod / kLanes;
     const ChunkRect& r = dc.rect;
     const PixelBox box = overlap(p, r);
     if (box.x1 < box.x0 || box.y1 < box.y0) return true;
-    // A period: the lanes of one or more vectors covering whole pixels (per_period of them).
-    const int period = n > lanes ? n : lanes;
-    const int per_period = period / n;
     const int width = box.x1 - box.x0 + 1;
-    if (width > kSampleBlockMaxPixels) return false;
-    // The last pixel a period can reach: a row's periods start where its samples may be inside.
-    const int xe = box.x1 + per_period - 1;
-    // 32-bit lanes are exact when every edge value at a sample of the box's pixels fits.
-    constexpr std::int64_t lo = std::numeric_limits<std::int32_t>::min() / 2;
-    constexpr std::int64_t hi = std::numeric_limits<std::int32_t>::max() / 2;
-    for (const EdgeFunction& e :
-         p.small ? std::span<const EdgeFunction>() : std::span<const EdgeFunction>(p.edge)) {
-        const std::int64_t reach = e.reach(pattern.margin);
-        for (const std::int64_t v :
-             {e.at(box.x0, box.y0), e.at(xe, box.y0), e.at(box.x0, box.y1), e.at(xe, box.y1)})
-            if (v - reach < lo || v + reach > hi) return false;
-        if (e.dx * per_period < lo || e.dx * per_period > hi) return false;
-    }
-    // Per lane of a period: its sample, its pixel within the period, and the sample's offsets.
-    HWY_ALIGN std::int32_t pix[16], off[3][16];
-    HWY_ALIGN float pfx[16], zr[16];
-    int samp[16];
-    for (int i = 0; i < period; ++i) {
-        samp[i] = i % n;
-        pix[i] = i / n;
-        pfx[i] = pattern.fx[samp[i]];
+    std::int64_t reach[3];
+    for (int k = 0; k < 3; ++k) reach[k] = p.edge[k].reach(pattern.margin);
+    if (!p.small) {
+        // 32-bit lanes are exact when every edge value at a sample of the pixels a period can
+        // reach fits, with room for one more step.
+        const int xe = box.x1 + kPerPeriod - 1;
+        constexpr std::int64_t lo = std::numeric_limits<std::int32_t>::min() / 2;
+        constexpr std::int64_t hi = std::numeric_limits<std::int32_t>::max() / 2;
         for (int k = 0; k < 3; ++k) {
-            const std::int64_t ax = p.edge[k].dx >> kSubpixelBits,
-                               ay = p.edge[k].dy >> kSubpixelBits;
-            off[k][i] =
-                static_cast<std::int32_t>(ax * pattern.dx[samp[i]] + ay * pattern.dy[samp[i]]);
+            const EdgeFunction& e = p.edge[k];
+            for (const std::int64_t v :
+                 {e.at(box.x0, box.y0), e.at(xe, box.y0), e.at(box.x0, box.y1), e.at(xe, box.y1)})
+                if (v - reach[k] < lo || v + reach[k] > hi) return false;
+            if (e.dx * kPerPeriod < lo || e.dx * kPerPeriod > hi) return false;
         }
     }
-    // Each lane's part of the edge values that no row or period changes: its pixel's step and
-    // its sample's offset (loaded once here; stores to the chunk's IDs may alias `pix`, so the
-    // compiler would load them again every period).
-    constexpr int kMaxVectors = 16;
-    const int vectors = period / lanes;
-    if (vectors > kMaxVectors) return false;
-    hn::Vec<decltype(di)> lane_edge[3][kMaxVectors], lane_pix[kMaxVectors];
-    hn::Vec<decltype(df)> lane_fx[kMaxVectors];
-    for (int v = 0; v < vectors; ++v) {
-        lane_pix[v] = hn::Load(di, pix + v * lanes);
-        lane_fx[v] = hn::Load(df, pfx + v * lanes);
-        for (int k = 0; k < 3; ++k)
+    // Each lane's part of the edge values that no row or period changes: its pixel's step and its
+    // sample's offset (exact in 32 bits: each product is at most the reach).
+    hn::Vec<decltype(di)> lane_edge[3][kVectors], lane_pix[kVectors], step[3];
+    hn::Vec<decltype(df)> lane_fx[kVectors], lane_fy[kVectors];
+    for (int v = 0; v < kVectors; ++v) {
+        lane_pix[v] = PixelLanes<N>(di, v);
+        lane_fx[v] = SampleLanes<N>(df, pattern.fx.data(), v);
+        lane_fy[v] = SampleLanes<N>(df, pattern.fy.data(), v);
+        const auto sdx = SampleLanes<N>(di, pattern.dx.data(), v);
+        const auto sdy = SampleLanes<N>(di, pattern.dy.data(), v);
+        for (int k = 0; k < 3; ++k) {
+            const auto ax = hn::Set(di, static_cast<std::int32_t>(p.edge[k].dx >> kSubpixelBits));
+            const auto ay = hn::Set(di, static_cast<std::int32_t>(p.edge[k].dy >> kSubpixelBits));
+            const auto offset = hn::Add(hn::Mul(ax, sdx), hn::Mul(ay, sdy));
             lane_edge[k][v] =
-                hn::Add(hn::Mul(lane_pix[v], hn::Set(di, static_cast<std::int32_t>(p.edge[k].dx))),
-                        hn::Load(di, off[k] + v * lanes));
+                kPerPeriod == 1
+                    ? offset
+                    : hn::Add(hn::Mul(lane_pix[v],
+                                      hn::Set(di, static_cast<std::int32_t>(p.edge[k].dx))),
+                              offset);
+        }
     }
-    const auto zero_i = hn::Zero(di), minus_one = hn::Set(di, -1);
-    const auto a = hn::Set(df, p.z.a);
+    // Only the pixels of a row that may have a sample inside: the rest of the box, about half of
+    // it, would be vectors of samples all outside.
+    MaybeSpans spans;
+    if constexpr (kSpans) spans = MaybeSpans(p, width);
+    std::int64_t e_x0[3];  // at (box.x0, y), the row's
+    for (int k = 0; k < 3; ++k) {
+        step[k] = hn::Set(di, static_cast<std::int32_t>(p.edge[k].dx * kPerPeriod));
+        e_x0[k] = p.edge[k].at(box.x0, box.y0);
+    }
+    const auto minus_one = hn::Set(di, -1);
+    const auto a = hn::Set(df, p.z.a), b = hn::Set(df, p.z.b), c = hn::Set(df, p.z.c);
     const auto id_v = hn::Set(du, id);
+    const auto x_limit = hn::Set(df, static_cast<float>(box.x1 + 1 - p.ox));
     std::uint64_t rasterized = 0, passed = 0;
-    std::int64_t whole_shift[3], maybe_shift[3];
-    sample_reach_shifts(p, pattern, whole_shift, maybe_shift);
     for (int y = box.y0; y <= box.y1; ++y) {
-        // Only the pixels of the row that may have a sample inside: the rest of the box, about
-        // half of it, would be vectors of samples all outside. Not in a box of two periods or
-        // less, where the span's divisions cost more than the vectors they save.
-        const Span maybe = width <= 2 * per_period
-                               ? Span{0, width}
-                               : row_span(p, box.x0, y, box.x1 - box.x0, maybe_shift);
+        Span maybe{0, width};
+        std::int64_t e_first[3] = {e_x0[0], e_x0[1], e_x0[2]};
+        if constexpr (kSpans) {
+            std::int64_t e_reach[3];
+            for (int k = 0; k < 3; ++k) e_reach[k] = e_x0[k] + reach[k];
+            maybe = spans.at(e_reach);
+            for (int k = 0; k < 3; ++k) e_first[k] += p.edge[k].dx * maybe.first;
+        }
+        for (int k = 0; k < 3; ++k) e_x0[k] += p.edge[k].dy;
         if (maybe.first >= maybe.end) continue;
         const int xs = box.x0 + static_cast<int>(maybe.first);
-        const int periods = static_cast<int>(maybe.end - maybe.first + per_period - 1) / per_period;
-        const float fy = static_cast<float>(y - p.oy);
-        float zrow[16];
-        for (int s = 0; s < n; ++s) zrow[s] = p.z.row(fy + pattern.fy[s]);
-        for (int i = 0; i < period; ++i) zr[i] = zrow[samp[i]];
-        std::int32_t e_row[3];
-        for (int k = 0; k < 3; ++k) e_row[k] = static_cast<std::int32_t>(p.edge[k].at(box.x0, y));
-        const int row = (y - r.y0) * r.w - r.x0;
-        for (int q = 0; q < periods; ++q) {
-            const int xp = xs + q * per_period;  // the period's first pixel
-            float* depth = dc.depth + static_cast<std::ptrdiff_t>(row + xp) * n;
-            std::uint32_t* ids = dc.id + static_cast<std::ptrdiff_t>(row + xp) * n;
+        const int periods = static_cast<int>(maybe.end - maybe.first + kPerPeriod - 1) / kPerPeriod;
+        const auto fy = hn::Set(df, static_cast<float>(y - p.oy));
+        hn::Vec<decltype(di)> e[3][kVectors];
+        hn::Vec<decltype(df)> x[kVectors];  // exact: integers below 2^24
+        hn::Vec<decltype(df)> zr[kVectors];
+        for (int v = 0; v < kVectors; ++v) {
+            for (int k = 0; k < 3; ++k)
+                e[k][v] =
+                    hn::Add(hn::Set(di, static_cast<std::int32_t>(e_first[k])), lane_edge[k][v]);
+            x[v] = hn::ConvertTo(df, hn::Add(hn::Set(di, xs - p.ox), lane_pix[v]));
+            zr[v] = hn::Add(c, hn::Mul(b, hn::Add(fy, lane_fy[v])));
+        }
+        float* depth = dc.depth + (static_cast<std::ptrdiff_t>((y - r.y0) * r.w) + xs - r.x0) * N;
+        std::uint32_t* ids = dc.id + (depth - dc.depth);
+        for (int q = 0; q < periods; ++q, depth += kPeriod, ids += kPeriod) {
             std::uint32_t any_inside = 0, any_pass = 0;  // bit per lane of the period
-            for (int v = 0; v < period; v += lanes) {
-                const int vi = v / lanes;
-                const auto pv = lane_pix[vi];
-                auto all = zero_i;
-                for (int k = 0; k < 3; ++k) {
-                    const auto e =
-                        hn::Add(hn::Set(di, e_row[k] + static_cast<std::int32_t>(p.edge[k].dx) *
-                                                           (xp - box.x0)),
-                                lane_edge[k][vi]);
-                    all = hn::Or(all, e);
-                }
-                const auto in_box = hn::Lt(hn::Add(pv, hn::Set(di, xp)), hn::Set(di, box.x1 + 1));
-                const auto inside = hn::RebindMask(df, hn::And(hn::Gt(all, minus_one), in_box));
-                if (hn::AllFalse(df, inside)) continue;  // half a small primitive's box, about
-                const auto fx =
-                    hn::Add(hn::ConvertTo(df, hn::Add(pv, hn::Set(di, xp - p.ox))), lane_fx[vi]);
-                const auto z = hn::Add(hn::Load(df, zr + v), hn::Mul(a, fx));
-                const auto stored = hn::LoadU(df, depth + v);
+            for (int v = 0; v < kVectors; ++v) {
+                auto inside_i = hn::Gt(hn::Or(hn::Or(e[0][v], e[1][v]), e[2][v]), minus_one);
+                auto inside = hn::RebindMask(df, inside_i);
+                if constexpr (kPerPeriod > 1) inside = hn::And(inside, hn::Lt(x[v], x_limit));
+                // Not skipped when no sample is inside: that branch would be mispredicted
+                // more often than the work it saves costs.
+                const auto fx = hn::Add(x[v], lane_fx[v]);
+                const auto z = hn::Add(zr[v], hn::Mul(a, fx));
+                float* const dv = depth + v * kLanes;
+                std::uint32_t* const iv = ids + v * kLanes;
+                const auto stored = hn::LoadU(df, dv);
                 auto pass = hn::And(inside, DepthPasses<F>(df, z, stored));
                 if (depth_clip)
                     pass = hn::And(pass,
                                    hn::And(hn::Ge(z, hn::Zero(df)), hn::Le(z, hn::Set(df, 1.0f))));
-                hn::StoreU(hn::IfThenElse(pass, z, stored), df, depth + v);
-                hn::StoreU(hn::IfThenElse(hn::RebindMask(du, pass), id_v, hn::LoadU(du, ids + v)),
-                           du, ids + v);
+#if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX3
+                hn::BlendedStore(z, pass, df, dv);
+                hn::BlendedStore(id_v, hn::RebindMask(du, pass), du, iv);
+#else
+                hn::StoreU(hn::IfThenElse(pass, z, stored), df, dv);
+                hn::StoreU(hn::IfThenElse(hn::RebindMask(du, pass), id_v, hn::LoadU(du, iv)), du,
+                           iv);
+#endif
                 std::uint8_t bits[8] = {};
                 hn::StoreMaskBits(df, inside, bits);
                 const std::uint32_t in_bits =
@@ -283,14 +366,16 @@ HWY_NOINLINE bool DepthCheckSampleRows(const Primitive& p, std::uint32_t id, boo
                 hn::StoreMaskBits(df, pass, bits);
                 const std::uint32_t pass_bits =
                     static_cast<std::uint32_t>(bits[0]) | static_cast<std::uint32_t>(bits[1]) << 8;
-                any_inside |= in_bits << v;
-                any_pass |= pass_bits << v;
+                any_inside |= in_bits << (v * kLanes);
+                any_pass |= pass_bits << (v * kLanes);
+                for (int k = 0; k < 3; ++k) e[k][v] = hn::Add(e[k][v], step[k]);
+                x[v] = hn::Add(x[v], hn::Set(df, static_cast<float>(kPerPeriod)));
             }
             // A pixel is rasterized when a sample of it is covered, passed when one passes.
-            const std::uint32_t group = n >= 32 ? ~0u : (1u << n) - 1u;
-            for (int k = 0; k < per_period; ++k) {
-                rasterized += ((any_inside >> (k * n)) & group) != 0;
-                passed += ((any_pass >> (k * n)) & group) != 0;
+            constexpr std::uint32_t kGroup = N >= 32 ? ~0u : (1u << N) - 1u;
+            for (int k = 0; k < kPerPeriod; ++k) {
+                rasterized += ((any_inside >> (k * N)) & kGroup) != 0;
+                passed += ((any_pass >> (k * N)) & kGroup) != 0;
             }
         }
     }
@@ -299,14 +384,23 @@ HWY_NOINLINE bool DepthCheckSampleRows(const Primitive& p, std::uint32_t id, boo
     return true;
 }
 
-// True when the primitive was done here; false leaves it to the scalar walk (a wide box, or edge
-// values past 32 bits).
-bool DepthCheckSamplesSmall(const Primitive& p, std::uint32_t id, DepthFunc func, bool depth_clip,
-                            const SamplePattern& pattern, DepthChunk& dc,
-                            DepthCheckCounters& counters) {
+// True when the primitive was done here; false leaves it to the scalar walk (edge values past 32
+// bits).
+bool DepthCheckSamplesInLanes(const Primitive& p, std::uint32_t id, DepthFunc func, bool depth_clip,
+                              const SamplePattern& pattern, DepthChunk& dc,
+                              DepthCheckCounters& counters) {
     if (dc.samples != 8 && dc.samples != 16) return false;
     return with_depth_func(func, [&](auto f) {
-        return DepthCheckSampleRows<decltype(f)::value>(p, id, depth_clip, pattern, dc, counters);
+        constexpr DepthFunc F = decltype(f)::value;
+        const PixelBox box = overlap(p, dc.rect);
+        if (box.x1 - box.x0 + 1 >= kSpanMinPixels)
+            return dc.samples == 8
+                       ? DepthCheckSampleRows<F, 8, true>(p, id, depth_clip, pattern, dc, counters)
+                       : DepthCheckSampleRows<F, 16, true>(p, id, depth_clip, pattern, dc,
+                                                           counters);
+        return dc.samples == 8
+                   ? DepthCheckSampleRows<F, 8, false>(p, id, depth_clip, pattern, dc, counters)
+                   : DepthCheckSampleRows<F, 16, false>(p, id, depth_clip, pattern, dc, counters);
     });
 }
 
