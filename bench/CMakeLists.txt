@@ -40,6 +40,9 @@ target_compile_options(layer_reuse PRIVATE ${TESSERA_WARNINGS})
 target_link_libraries(layer_reuse PRIVATE tessera fmt::fmt)
 
 # A cache line's write after another core read it, plain and streamed (docs/benchmarks.md).
+add_executable(page_faults page_faults.cpp)
+target_compile_options(page_faults PRIVATE ${TESSERA_WARNINGS})
+
 add_executable(shared_lines shared_lines.cpp)
 target_compile_options(shared_lines PRIVATE ${TESSERA_WARNINGS})
 target_include_directories(shared_lines PRIVATE ${PROJECT_SOURCE_DIR}/src)
