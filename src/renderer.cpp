@@ -4,6 +4,7 @@
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 
+#include <new>
 #include <optional>
 #include <thread>
 
@@ -43,13 +44,18 @@ void Renderer::prepare(int width, int height) {
     impl_->prepared = FrameBuffer{};
     if (width < 1 || height < 1 || width > kMaxViewport || height > kMaxViewport) return;
     impl_->preparing = std::thread([fb = &impl_->prepared, width, height] {
-        const std::size_t pixels = static_cast<std::size_t>(width) * height;
-        fb->width = width;
-        fb->height = height;
-        fb->rgba.resize(pixels * 4);
-        fb->depth.resize(pixels);
-        touch_pages(fb->rgba);
-        touch_pages(fb->depth);
+        try {
+            const std::size_t pixels = static_cast<std::size_t>(width) * height;
+            fb->rgba.resize(pixels * 4);
+            fb->depth.resize(pixels);
+            touch_pages(fb->rgba);
+            touch_pages(fb->depth);
+            fb->width = width;
+            fb->height = height;
+        } catch (const std::bad_alloc&) {
+            // Nothing prepared: the frame allocates its own memory, and says so if it cannot.
+            *fb = FrameBuffer{};
+        }
     });
 }
 
