@@ -14,10 +14,9 @@ namespace {
 
 // A merge needs both fragments' colours: a made-up colour from the primitive and the pixel, so
 // that merged colours differ from fragment to fragment.
-void shade_for_merge(Fragment& f) {
-    f.colour = {static_cast<float>(f.prim % 7) / 7.0f, static_cast<float>(f.pixel % 5) / 5.0f,
-                0.25f, 0.5f};
-    f.shaded = true;
+void shade_for_merge(const Fragment& f, glm::vec4& colour) {
+    colour = {static_cast<float>(f.prim % 7) / 7.0f, static_cast<float>(f.pixel % 5) / 5.0f, 0.25f,
+              0.5f};
 }
 
 void expect_same_pools(const FragmentPool& a, const FragmentPool& b, int pixels,
@@ -31,8 +30,11 @@ void expect_same_pools(const FragmentPool& a, const FragmentPool& b, int pixels,
         ASSERT_EQ(0, std::memcmp(&x.depth, &y.depth, sizeof x.depth)) << "fragment " << i;
         ASSERT_EQ(x.mask, y.mask) << "fragment " << i;
         ASSERT_EQ(x.pixel, y.pixel) << "fragment " << i;
-        ASSERT_EQ(x.shaded, y.shaded) << "fragment " << i;
-        ASSERT_EQ(0, std::memcmp(&x.colour, &y.colour, sizeof x.colour)) << "fragment " << i;
+        // A colour is defined once a merge made it (the fragment then has no primitive).
+        if (x.prim == kNoPrimitive)
+            ASSERT_EQ(0, std::memcmp(&a.colour(static_cast<std::uint32_t>(i)),
+                                     &b.colour(static_cast<std::uint32_t>(i)), sizeof(glm::vec4)))
+                << "fragment " << i;
     }
     for (int p = 0; p < pixels; ++p) {
         ASSERT_EQ(a.head(p), b.head(p)) << "pixel " << p;

@@ -335,9 +335,8 @@ TEST(SimdKernels, CompositeIsTheScalarReferenceBitForBit) {
                             pool.add(
                                 p, kNoPrimitive, unit(rng),
                                 static_cast<CoverageMask>(1 + rng() % ((1u << n) - 1)),
-                                [](Fragment&) {}, counters);
-                            pool.at(f).colour = {unit(rng), unit(rng), unit(rng), unit(rng)};
-                            pool.at(f).shaded = true;
+                                [](Fragment&, glm::vec4&) {}, counters);
+                            pool.colour(f) = {unit(rng), unit(rng), unit(rng), unit(rng)};
                         }
                     }
                     pool.order_by_pixel();

@@ -48,7 +48,7 @@ inline constexpr int kMaxClippedVertices = 9;
 // per pixel of the chunk on average, so its memory is fixed per chunk whatever the screen size
 // (as the thesis and Talisman intend). A chunk that needs more is rendered again in two halves,
 // each with the whole pool (docs/antialiasing.md). 8 per pixel: 32x32 chunk, 8192 fragments of
-// 36 bytes = 288 KiB, within L2 (1 MiB a core here); the transparent bench scene (4.7 fragments
+// 32 bytes = 256 KiB, within L2 (1 MiB a core here); the transparent bench scene (4.7 fragments
 // a pixel on average) then needs no split, where with 4 a quarter of its chunks split and made
 // a third more fragments.
 inline constexpr int kFragmentPoolPerPixel = 8;

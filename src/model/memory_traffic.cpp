@@ -24,7 +24,7 @@ std::vector<MemoryFigure> memory_per_unit(const Stats& s, const Options& o) {
          "chunk pixels x samples x (4-byte depth + 4-byte primitive ID)"},
         {"colour chunk", pixels * sizeof(glm::vec4), "chunk pixels x RGBA as 4 floats"},
         {"fragment pool", std::uint64_t{kFragmentPoolPerPixel} * pixels * sizeof(Fragment),
-         "kFragmentPoolPerPixel x chunk pixels x 36-byte fragments (limits.h)"},
+         "kFragmentPoolPerPixel x chunk pixels x 32-byte fragments (limits.h)"},
         {"fragment pool, peak use", s.peak_fragments_per_chunk * sizeof(Fragment),
          "the frame's fullest chunk's fragments"},
         {"coverage masks", pixels * sizeof(CoverageMask), "one 16-bit mask per chunk pixel"},

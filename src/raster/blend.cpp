@@ -33,11 +33,11 @@ bool before(float da, const glm::vec4& ca, float db, const glm::vec4& cb) {
 // (depth, colour).
 inline void insert_by_depth(const FragmentPool& pool, std::uint32_t f, float z, float* depth,
                             std::uint32_t* order, int m) {
-    const glm::vec4& colour = pool.at(f).colour;
+    const glm::vec4& colour = pool.colour(f);
     int j = m;
     while (j > 0 &&
            (z < depth[j - 1] ||
-            (z == depth[j - 1] && before(z, colour, depth[j - 1], pool.at(order[j - 1]).colour)))) {
+            (z == depth[j - 1] && before(z, colour, depth[j - 1], pool.colour(order[j - 1]))))) {
         depth[j] = depth[j - 1];
         order[j] = order[j - 1];
         --j;
@@ -68,7 +68,7 @@ glm::vec4 composite_centre(const FragmentPool& pool, const std::uint32_t* frag, 
     glm::vec3 c(0.0f);
     float a = 0.0f;
     for (int i = 0; i < nf && a < 1.0f; ++i) {
-        const glm::vec4& fragment = pool.at(order[i]).colour;
+        const glm::vec4& fragment = pool.colour(order[i]);
         c += (1.0f - a) * fragment.a * glm::vec3(fragment);
         a += (1.0f - a) * fragment.a;
     }
@@ -114,7 +114,7 @@ glm::vec4 composite_pixel(const FragmentPool& pool, const std::uint32_t* frag, i
                 if (pool.at(frag[i]).mask & (1u << s))
                     insert_by_depth(pool, frag[i], at_sample[i][s], depth, order, m++);
             for (int i = 0; i < m && a < 1.0f; ++i) {
-                const glm::vec4& fragment = pool.at(order[i]).colour;
+                const glm::vec4& fragment = pool.colour(order[i]);
                 c += (1.0f - a) * fragment.a * glm::vec3(fragment);
                 a += (1.0f - a) * fragment.a;
             }

@@ -121,8 +121,8 @@ bool depth_check_transparent_centre(const Primitive& p, std::uint32_t id, DepthF
         constexpr DepthFunc F = decltype(f)::value;
         // Each row's pixels that pass, then their fragments: the test loop has no call in it.
         // A merge shades the pixel's fragments, found from the fragment's own pixel.
-        const auto shade_at = [&](Fragment& fr) {
-            shade(fr, r.x0 + fr.pixel % r.w, r.y0 + fr.pixel / r.w);
+        const auto shade_at = [&](Fragment& fr, glm::vec4& colour) {
+            shade(fr, colour, r.x0 + fr.pixel % r.w, r.y0 + fr.pixel / r.w);
         };
         int pass_pixel[kMaxChunkSize];
         float pass_z[kMaxChunkSize];
@@ -200,8 +200,8 @@ bool depth_check_transparent(const Primitive& p, std::uint32_t id, DepthFunc fun
             }
             ++counters.passed;
             return pool.add(
-                pixel, id, p.z.at(centre_row, fx), visible, [&](Fragment& fr) { shade(fr, x, y); },
-                fragments);
+                pixel, id, p.z.at(centre_row, fx), visible,
+                [&](Fragment& fr, glm::vec4& colour) { shade(fr, colour, x, y); }, fragments);
         });
     });
 }

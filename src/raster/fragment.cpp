@@ -8,8 +8,10 @@
 namespace tessera {
 
 void FragmentPool::reset(int pixels, int capacity) {
-    if (static_cast<int>(frags_.size()) < capacity)
+    if (static_cast<int>(frags_.size()) < capacity) {
         frags_.resize(static_cast<std::size_t>(capacity));
+        colours_.resize(static_cast<std::size_t>(capacity));
+    }
     head_.assign(static_cast<std::size_t>(pixels), kNoFragment);
     count_.assign(static_cast<std::size_t>(pixels), 0);
     free_ = kNoFragment;

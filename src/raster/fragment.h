@@ -17,18 +17,20 @@ namespace tessera {
 
 inline constexpr std::uint32_t kNoFragment = 0xffffffffu;
 
+// A fragment's record; its colour (straight, not premultiplied, RGBA) is kept beside the records
+// (FragmentPool::colour), so that the depth check writes 16 bytes a fragment and shading writes a
+// run of colours in place. The colour is valid once a merge made it (prim is then kNoPrimitive)
+// or shading has run.
 struct Fragment {
-    std::uint32_t prim;  // primitive ID; kNoPrimitive for a merged fragment, whose colour is set
-    std::uint32_t next;  // the pixel's next fragment, kNoFragment at the end
-    float depth;         // at the pixel centre (merged: the nearer one's)
-    CoverageMask mask;   // samples it covers that were not hidden by the opaque surface
-    std::uint16_t
-        pixel;    // its pixel's index in the chunk, y * width + x (chunks are at most 128 x 128)
-    bool shaded;  // colour is valid
-    glm::vec4 colour;  // straight (not premultiplied) RGBA
+    std::uint32_t prim;   // primitive ID; kNoPrimitive for a merged fragment, whose colour is set
+    std::uint32_t next;   // the pixel's next fragment, kNoFragment at the end
+    float depth;          // at the pixel centre (merged: the nearer one's)
+    CoverageMask mask;    // samples it covers that were not hidden by the opaque surface
+    std::uint16_t pixel;  // its pixel's index in the chunk, y * width + x (at most 128 x 128)
 };
-// limits.h budgets the pool at this size (kFragmentPoolPerPixel).
-static_assert(sizeof(Fragment) == 36, "the fragment pool's budget assumes 36-byte fragments");
+// limits.h budgets the pool at this size (kFragmentPoolPerPixel): a record and a colour.
+static_assert(sizeof(Fragment) + sizeof(glm::vec4) == 32,
+              "the fragment pool's budget assumes 32 bytes a fragment");
 
 struct FragmentCounters {
     std::uint64_t made = 0, merged = 0, discarded_early = 0;
@@ -39,7 +41,8 @@ class FragmentPool {
     // Prepares for a chunk of `pixels` pixels with a pool of `capacity` fragments.
     void reset(int pixels, int capacity);
     // Adds a fragment to pixel i. Returns false when the pool is exhausted (the chunk must be
-    // rendered in parts). `shade` fills in a fragment's colour when a merge needs it.
+    // rendered in parts). `shade(fragment, colour)` fills in a fragment's colour when a merge
+    // needs it.
     template <typename Shade>
     bool add(int pixel, std::uint32_t prim, float depth, CoverageMask mask, Shade&& shade,
              FragmentCounters& counters);
@@ -62,15 +65,22 @@ class FragmentPool {
     const std::uint32_t* of_pixel(int pixel) const { return by_pixel_.data() + first_[pixel]; }
     Fragment& at(std::uint32_t i) { return frags_[i]; }
     const Fragment& at(std::uint32_t i) const { return frags_[i]; }
+    // Fragment i's colour (valid once merged or shaded); consecutive fragments' colours are
+    // consecutive.
+    glm::vec4& colour(std::uint32_t i) { return colours_[i]; }
+    const glm::vec4& colour(std::uint32_t i) const { return colours_[i]; }
     int used() const { return used_; }
     int capacity() const { return capacity_; }
-    std::size_t bytes() const { return static_cast<std::size_t>(capacity_) * sizeof(Fragment); }
+    std::size_t bytes() const {
+        return static_cast<std::size_t>(capacity_) * (sizeof(Fragment) + sizeof(glm::vec4));
+    }
 
   private:
     template <typename Shade>
     void merge_farthest_pair(int pixel, Shade&& shade);
 
     std::vector<Fragment> frags_;
+    std::vector<glm::vec4> colours_;  // indexed as frags_
     std::vector<std::uint32_t> head_;
     // Not a char type: stores through a char may alias anything, which would make the compiler
     // reload every pointer of the pool after each add.
@@ -100,8 +110,7 @@ bool FragmentPool::add(int pixel, std::uint32_t prim, float depth, CoverageMask 
         if (used_ == capacity_) return false;
         slot = static_cast<std::uint32_t>(used_++);
     }
-    frags_[slot] = {prim,  head_[pixel],   depth, mask, static_cast<std::uint16_t>(pixel),
-                    false, glm::vec4(0.0f)};
+    frags_[slot] = {prim, head_[pixel], depth, mask, static_cast<std::uint16_t>(pixel)};
     head_[pixel] = slot;
     ++count_[pixel];
     ++counters.made;
@@ -129,8 +138,7 @@ int FragmentPool::add_row(const int* pixels, const float* depths, int n, std::ui
         }
         if (used == capacity_) break;
         const auto slot = static_cast<std::uint32_t>(used++);
-        frags[slot] = {prim,  head[pixel],    depths[i], mask, static_cast<std::uint16_t>(pixel),
-                       false, glm::vec4(0.0f)};
+        frags[slot] = {prim, head[pixel], depths[i], mask, static_cast<std::uint16_t>(pixel)};
         head[pixel] = slot;
         ++count[pixel];
         ++made;
@@ -156,9 +164,11 @@ void FragmentPool::merge_farthest_pair(int pixel, Shade&& shade) {
     const int best = n - 2;
     Fragment& front = frags_[order[best]];
     Fragment& back = frags_[order[best + 1]];
-    if (!front.shaded) shade(front);
-    if (!back.shaded) shade(back);
-    front.colour = merge_colours(front.colour, front.mask, back.colour, back.mask);
+    // A merged fragment (no primitive) has its colour already.
+    if (front.prim != kNoPrimitive) shade(front, colours_[order[best]]);
+    if (back.prim != kNoPrimitive) shade(back, colours_[order[best + 1]]);
+    colours_[order[best]] =
+        merge_colours(colours_[order[best]], front.mask, colours_[order[best + 1]], back.mask);
     front.mask = static_cast<CoverageMask>(front.mask | back.mask);
     front.prim = kNoPrimitive;
     // Unlink `back` and put it on the free list.
@@ -172,8 +182,7 @@ void FragmentPool::merge_farthest_pair(int pixel, Shade&& shade) {
     }
     frags_[gone].next = free_;
     frags_[gone].prim = kNoPrimitive;  // free: nothing to shade
-    frags_[gone].shaded = true;
-    frags_[gone].mask = 0;  // and in no pixel's run (order_by_pixel)
+    frags_[gone].mask = 0;             // and in no pixel's run (order_by_pixel)
     free_ = gone;
     --count_[pixel];
 }

@@ -63,10 +63,9 @@ void count(const Primitive& p, std::uint64_t n, bool fragments, const ShadingCon
 void shade_fragments(FragmentPool& pool, const ChunkRect& rect,
                      std::span<const Primitive> primitives, const ShadingContext& ctx,
                      SampleCounters& samples, ShadeCounters& counters) {
-    glm::vec4 colours[64];
     for (int i = 0; i < pool.used();) {
         const Fragment& f = pool.at(static_cast<std::uint32_t>(i));
-        if (f.shaded || f.prim == kNoPrimitive) {
+        if (f.prim == kNoPrimitive) {  // merged (coloured by the merge) or freed
             ++i;
             continue;
         }
@@ -76,17 +75,13 @@ void shade_fragments(FragmentPool& pool, const ChunkRect& rect,
         int end = i + 1;
         while (end < last) {
             const Fragment& g = pool.at(static_cast<std::uint32_t>(end));
-            if (g.shaded || g.prim != f.prim || g.pixel != f.pixel + (end - i)) break;
+            if (g.prim != f.prim || g.pixel != f.pixel + (end - i)) break;
             ++end;
         }
         const Primitive& p = primitives[f.prim];
+        // The run's colours are consecutive in the pool: shaded in place.
         surface_run(p, f.prim, rect.x0 + f.pixel % rect.w, rect.y0 + f.pixel / rect.w, end - i, ctx,
-                    samples, colours);
-        for (int k = i; k < end; ++k) {
-            Fragment& g = pool.at(static_cast<std::uint32_t>(k));
-            g.colour = colours[k - i];
-            g.shaded = true;
-        }
+                    samples, &pool.colour(static_cast<std::uint32_t>(i)));
         count(p, static_cast<std::uint64_t>(end - i), true, ctx, counters);
         i = end;
     }
@@ -139,11 +134,10 @@ void shade_surfaces(const DepthChunk& dc, const ChunkRect& region, const std::ui
     }
 }
 
-void FragmentShader::operator()(Fragment& f, int px, int py) {
+void FragmentShader::operator()(Fragment& f, glm::vec4& colour, int px, int py) {
     ScopedTimer t(ms_);
     const Primitive& p = primitives_[f.prim];
-    f.colour = surface_colour(p, f.prim, px, py, ctx_, samples_);
-    f.shaded = true;
+    colour = surface_colour(p, f.prim, px, py, ctx_, samples_);
     count(p, 1, true, ctx_, counters_);
 }
 
