@@ -173,11 +173,22 @@ void classify_pixels(const DepthChunk& dc, const ChunkRect& region, std::uint32_
 
 namespace {
 
+// A pixel's fragments from its list, newest first, into `frag`. With one sample a pixel the
+// list's order is as good as any (the sort's ties are fragments of one depth and one colour),
+// and following it is cheaper than laying the pool out by pixel first.
+inline const std::uint32_t* pixel_fragments(const FragmentPool& pool, int pixel,
+                                            std::uint32_t* frag) {
+    int m = 0;
+    for (std::uint32_t f = pool.head(pixel); f != kNoFragment; f = pool.at(f).next) frag[m++] = f;
+    return frag;
+}
+
 // composite with one sample a pixel: never a mixed pixel.
 template <bool kLayer>
 void composite_one_sample(const DepthChunk& dc, const ChunkRect& region, const FragmentPool& pool,
                           const std::uint32_t* surface, const glm::vec4* colour,
                           const glm::vec4& background, glm::vec4* out) {
+    std::uint32_t frag[kMaxFragmentsPerPixel];
     const ChunkRect& r = dc.rect;
     const int xa = region.x0 - r.x0, xb = xa + region.w;
     for (int y = region.y0 - r.y0; y < region.y0 - r.y0 + region.h; ++y) {
@@ -190,8 +201,8 @@ void composite_one_sample(const DepthChunk& dc, const ChunkRect& region, const F
                         ? background
                         : glm::clamp(glm::vec4(glm::vec3(colour[pixel]), 1.0f), 0.0f, 1.0f);
             else
-                out[pixel] =
-                    composite_centre<kLayer>(pool, pool.of_pixel(pixel), nf, colour[pixel]);
+                out[pixel] = composite_centre<kLayer>(pool, pixel_fragments(pool, pixel, frag), nf,
+                                                      colour[pixel]);
         }
     }
 }

@@ -29,7 +29,8 @@ void classify_pixels_reference(const DepthChunk& dc, const ChunkRect& region,
 // fragment is that surface's colour (`colour`, opaque); the rest composite their fragments
 // (shaded: surface.h's shade_fragments) over the opaque colour at each sample (`colour`, or
 // `sample_colour` at mixed pixels), sample by sample; `pool` laid out by pixel
-// (FragmentPool::order_by_pixel). `out` may be `colour`.
+// (FragmentPool::order_by_pixel) where dc.samples > 1 (one sample a pixel follows the pixels'
+// lists). `out` may be `colour`.
 void composite(const DepthChunk& dc, const ChunkRect& region, const FragmentPool& pool,
                const SamplePattern& pattern, const Primitive* primitives,
                const std::uint32_t* surface, const glm::vec4* colour,

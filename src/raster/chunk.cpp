@@ -206,7 +206,7 @@ void resolve_region(const BinnedFrame& frame, const RasterParams& params, const 
     }
     {
         ScopedTimer t(st.stage_ms.blend);
-        cs.pool.order_by_pixel();
+        if (pattern.count > 1) cs.pool.order_by_pixel();  // what composite reads (blend.h)
         composite(dc, region, cs.pool, pattern, frame.primitives.data(), cs.surface.data(),
                   cc.colour, cs.sample_colour.data(), params.background, cc.colour);
     }
