@@ -58,9 +58,10 @@ class FragmentPool {
     // The most fragments any pixel holds now; a pixel's count only falls in a merge that an add
     // follows at once, so after the depth check this is the peak over the whole pass.
     int peak_per_pixel() const;
-    // Lays each pixel's fragments out as one contiguous run of indices, for the resolve: its
-    // reads are then independent, where walking a list waits for each load before the next.
-    // Valid until the next add or merge; of_pixel only for a pixel with fragments.
+    // Lays each pixel's fragments out as one contiguous run of indices, in the order they came,
+    // for the anti-aliased resolve (composite_pixel); the one-sample resolve follows the lists,
+    // which measured faster with 16-byte records. Valid until the next add or merge; of_pixel
+    // only for a pixel with fragments.
     void order_by_pixel();
     const std::uint32_t* of_pixel(int pixel) const { return by_pixel_.data() + first_[pixel]; }
     Fragment& at(std::uint32_t i) { return frags_[i]; }
