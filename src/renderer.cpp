@@ -68,9 +68,8 @@ const Stats& Renderer::render(const Scene& scene, FrameBuffer& out) {
 
 const Stats& Renderer::render(const Scene& scene, FrameBuffer& out, const RenderOutputs& outputs) {
     validate(scene, "scene");
-    if (impl_->preparing.joinable()) {
-        impl_->finish_preparing();
-        FrameBuffer& p = impl_->prepared;
+    impl_->finish_preparing();
+    if (FrameBuffer& p = impl_->prepared; p.width > 0) {  // prepare()'s, taken or given up
         if (out.rgba.empty() && p.width == scene.width && p.height == scene.height) {
             out.rgba = std::move(p.rgba);
             out.depth = std::move(p.depth);

@@ -2,6 +2,7 @@
 // (tests/simd_kernels_test.cpp, tests/sample_depth_check_test.cpp).
 #pragma once
 
+#include <algorithm>
 #include <random>
 
 #include "raster/setup.h"
@@ -32,5 +33,13 @@ struct RandomPrimitives {
         return setup_triangle(v, a, nullptr, nullptr, params, p) == SetupResult::Ok;
     }
 };
+
+// A chunk of a `size`-pixel grid over RandomPrimitives' viewport, chosen at random, cut short by a
+// frame edge at 500 pixels (so that some chunks are partial); empty when the edge leaves none.
+inline ChunkRect random_chunk(std::mt19937& rng, int size) {
+    const int x0 = static_cast<int>(rng() % static_cast<unsigned>(512 / size)) * size;
+    const int y0 = static_cast<int>(rng() % static_cast<unsigned>(512 / size)) * size;
+    return {x0, y0, std::min(size, 500 - x0), std::min(size, 500 - y0)};
+}
 
 }  // namespace tessera

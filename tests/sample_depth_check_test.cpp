@@ -65,9 +65,7 @@ TEST(SimdKernels, SampleDepthCheckIsTheScalarReferenceBitForBit) {
             std::uint64_t rasterized = 0;
             for (int trial = 0; trial < 200; ++trial) {
                 const int size = sizes[trial % 4];
-                const int x0 = static_cast<int>(rng() % (512 / size)) * size;
-                const int y0 = static_cast<int>(rng() % (512 / size)) * size;
-                const ChunkRect rect{x0, y0, std::min(size, 500 - x0), std::min(size, 500 - y0)};
+                const ChunkRect rect = random_chunk(rng, size);
                 if (rect.w <= 0 || rect.h <= 0) continue;
                 SampleChunkPair chunks(rect, size, n);
                 const DepthFunc func = funcs[trial % 5];

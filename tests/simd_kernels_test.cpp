@@ -79,10 +79,7 @@ TEST(SimdKernels, DepthCheckIsTheScalarReferenceBitForBit) {
         int tested = 0;
         for (int trial = 0; trial < 300; ++trial) {
             const int size = sizes[trial % 5];
-            // A chunk of the grid, the frame's last ones cut short by its edge.
-            const int x0 = static_cast<int>(rng() % (512 / size)) * size;
-            const int y0 = static_cast<int>(rng() % (512 / size)) * size;
-            const ChunkRect rect{x0, y0, std::min(size, 500 - x0), std::min(size, 500 - y0)};
+            const ChunkRect rect = random_chunk(rng, size);
             if (rect.w <= 0 || rect.h <= 0) continue;
             const std::size_t n = static_cast<std::size_t>(size) * size + kMaxSimdLanes;
             std::vector<float> depth_a(n, 1.0f), depth_b(n, 1.0f);
@@ -335,7 +332,7 @@ TEST(SimdKernels, CompositeIsTheScalarReferenceBitForBit) {
                             pool.add(
                                 p, kNoPrimitive, unit(rng),
                                 static_cast<CoverageMask>(1 + rng() % ((1u << n) - 1)),
-                                [](Fragment&, glm::vec4&) {}, counters);
+                                [](const Fragment&, glm::vec4&) {}, counters);
                             pool.colour(f) = {unit(rng), unit(rng), unit(rng), unit(rng)};
                         }
                     }

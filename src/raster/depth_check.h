@@ -121,7 +121,7 @@ bool depth_check_transparent_centre(const Primitive& p, std::uint32_t id, DepthF
         constexpr DepthFunc F = decltype(f)::value;
         // Each row's pixels that pass, then their fragments: the test loop has no call in it.
         // A merge shades the pixel's fragments, found from the fragment's own pixel.
-        const auto shade_at = [&](Fragment& fr, glm::vec4& colour) {
+        const auto shade_at = [&](const Fragment& fr, glm::vec4& colour) {
             shade(fr, colour, r.x0 + fr.pixel % r.w, r.y0 + fr.pixel / r.w);
         };
         int pass_pixel[kMaxChunkSize];
@@ -201,7 +201,7 @@ bool depth_check_transparent(const Primitive& p, std::uint32_t id, DepthFunc fun
             ++counters.passed;
             return pool.add(
                 pixel, id, p.z.at(centre_row, fx), visible,
-                [&](Fragment& fr, glm::vec4& colour) { shade(fr, colour, x, y); }, fragments);
+                [&](const Fragment& fr, glm::vec4& colour) { shade(fr, colour, x, y); }, fragments);
         });
     });
 }

@@ -134,7 +134,7 @@ void shade_surfaces(const DepthChunk& dc, const ChunkRect& region, const std::ui
     }
 }
 
-void FragmentShader::operator()(Fragment& f, glm::vec4& colour, int px, int py) {
+void FragmentShader::operator()(const Fragment& f, glm::vec4& colour, int px, int py) {
     ScopedTimer t(ms_);
     const Primitive& p = primitives_[f.prim];
     colour = surface_colour(p, f.prim, px, py, ctx_, samples_);

@@ -53,7 +53,7 @@ class FragmentShader {
     FragmentShader(std::span<const Primitive> primitives, const ShadingContext& ctx,
                    SampleCounters& samples)
         : primitives_(primitives), ctx_(ctx), samples_(samples) {}
-    void operator()(Fragment& f, glm::vec4& colour, int px, int py);
+    void operator()(const Fragment& f, glm::vec4& colour, int px, int py);
     const ShadeCounters& counters() const { return counters_; }
     double ms() const { return ms_; }
 
