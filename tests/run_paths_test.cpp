@@ -118,6 +118,10 @@ TEST(RunPaths, SampleRunIsSampleBitForBit) {
     std::uniform_real_distribution<float> coord(-4.0f, 4.0f), lambda(-1.5f, 10.0f),
         axis(-0.05f, 0.05f);
     std::uniform_int_distribution<int> taps(1, 6);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    constexpr TextureMode kModes[] = {TextureMode::Replace, TextureMode::Blend, TextureMode::Decal,
+                                      TextureMode::Off};
+    int modes = 0;
     const auto checker = make_procedural_texture("checker", 256);
     const auto stone = make_procedural_texture("stone", 96);  // not a power of two
     for (const auto& texture : {checker, stone}) {
@@ -134,18 +138,24 @@ TEST(RunPaths, SampleRunIsSampleBitForBit) {
                     one = {coord(rng), coord(rng), lambda(rng), axis(rng), axis(rng), 1};
                     if (filter == TextureFilter::Anisotropic) one.taps = taps(rng);
                 }
-                glm::vec4 run[64];
+                // Each run combined by the next mode with shaded colours drawn per pixel.
+                const TextureMode mode = kModes[modes++ % 4];
+                glm::vec4 shaded[64], run[64];
+                for (glm::vec4& c : shaded) c = {unit(rng), unit(rng), unit(rng), unit(rng)};
+                std::copy_n(shaded, 64, run);
                 SampleCounters run_counters, one_counters;
-                sample_run(*texture, s, f, 64, run, run_counters);
+                sample_run(*texture, s, f, 64, mode, run, run_counters);
                 for (int j = 0; j < 64; ++j) {
-                    const glm::vec4 one =
+                    const glm::vec4 texel =
                         f[j].taps > 1
                             ? sample_anisotropic(*texture, s, f[j].u, f[j].v, f[j].lambda,
                                                  {f[j].axis_u, f[j].axis_v}, f[j].taps,
                                                  one_counters)
                             : sample(*texture, s, f[j].u, f[j].v, f[j].lambda, one_counters);
+                    const glm::vec4 one = combine(mode, shaded[j], texel);
                     ASSERT_TRUE(same_bits(&one, &run[j], sizeof one))
-                        << to_string(filter) << " " << to_string(wrap) << " pixel " << j;
+                        << to_string(filter) << " " << to_string(wrap) << " " << to_string(mode)
+                        << " pixel " << j;
                 }
                 EXPECT_EQ(run_counters.texels, one_counters.texels);
             }

@@ -3,6 +3,7 @@
 // and for large ones), every depth function, chunks of every size, with and without depth clip.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -381,8 +382,9 @@ TEST(SimdKernels, CompositeIsTheScalarReferenceBitForBit) {
 }
 
 // Trilinear runs in power-of-two textures (square and not, a 1x1 one) against one sample() per
-// footprint: every wrap, levels of detail from magnified to past the last level, exact level
-// boundaries, coordinates far outside the texture and NaN.
+// footprint and combine() with a shaded colour: every texture mode, every wrap, levels of detail
+// from magnified to past the last level, exact level boundaries, coordinates far outside the
+// texture and NaN.
 TEST(SimdKernels, TrilinearRunIsSampleBitForBit) {
     const auto checker = make_procedural_texture("checker", 256);
     std::vector<std::uint8_t> wide(64 * 16 * 4);
@@ -392,7 +394,11 @@ TEST(SimdKernels, TrilinearRunIsSampleBitForBit) {
     const auto one = Texture::create("one", 1, 1, {10, 200, 30, 255});
     for_each_simd_target([&] {
         std::mt19937 rng(17);
-        std::uniform_real_distribution<float> coord(-6.0f, 6.0f), lambda(-2.0f, 12.0f);
+        std::uniform_real_distribution<float> coord(-6.0f, 6.0f), lambda(-2.0f, 12.0f),
+            unit(0.0f, 1.0f);
+        constexpr TextureMode kModes[] = {TextureMode::Blend, TextureMode::Decal,
+                                          TextureMode::Replace, TextureMode::Off};
+        int modes = 0;
         for (const auto& texture : {checker, rect, one}) {
             for (TextureWrap wrap :
                  {TextureWrap::Repeat, TextureWrap::Clamp, TextureWrap::Mirror}) {
@@ -409,15 +415,22 @@ TEST(SimdKernels, TrilinearRunIsSampleBitForBit) {
                     if (j == 21) f[j].lambda = std::numeric_limits<float>::quiet_NaN();
                 }
                 for (int n : {1, 7, 16, 33, 64}) {
-                    glm::vec4 run[64];
+                    // Each run combined by the next mode with shaded colours drawn per pixel;
+                    // the pixels past the run must keep theirs.
+                    const TextureMode mode = kModes[modes++ % 4];
+                    glm::vec4 shaded[64], run[64];
+                    for (glm::vec4& c : shaded) c = {unit(rng), unit(rng), unit(rng), unit(rng)};
+                    std::copy_n(shaded, 64, run);
                     SampleCounters run_counters, one_counters;
-                    sample_run(*texture, s, f, n, run, run_counters);
-                    for (int j = 0; j < n; ++j) {
-                        const glm::vec4 want =
-                            sample(*texture, s, f[j].u, f[j].v, f[j].lambda, one_counters);
+                    sample_run(*texture, s, f, n, mode, run, run_counters);
+                    for (int j = 0; j < 64; ++j) {
+                        const glm::vec4 want = j < n ? combine(mode, shaded[j],
+                                                               sample(*texture, s, f[j].u, f[j].v,
+                                                                      f[j].lambda, one_counters))
+                                                     : shaded[j];
                         ASSERT_EQ(0, std::memcmp(&want, &run[j], sizeof want))
-                            << texture->name() << " " << to_string(wrap) << " n " << n << " pixel "
-                            << j;
+                            << texture->name() << " " << to_string(wrap) << " " << to_string(mode)
+                            << " n " << n << " pixel " << j;
                     }
                     ASSERT_EQ(run_counters.texels, one_counters.texels);
                     for (int l = 0; l < kMaxMipLevels; ++l)

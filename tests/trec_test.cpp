@@ -380,13 +380,13 @@ TEST(Trec, DecodedTilesKeptChangeNoTexel) {
     SampleCounters full;
     ASSERT_EQ(full.blocks.trec_capacity, kTrecTiles);
     for (std::size_t k = 0; k < fp.size(); k += 48)
-        sample_run(*t, sm, fp.data() + k, 48, want.data() + k, full);
+        sample_run(*t, sm, fp.data() + k, 48, TextureMode::Replace, want.data() + k, full);
     for (int capacity : {1, 2}) {
         SampleCounters few;
         few.blocks.trec_capacity = capacity;
         std::vector<glm::vec4> got(fp.size());
         for (std::size_t k = 0; k < fp.size(); k += 48)
-            sample_run(*t, sm, fp.data() + k, 48, got.data() + k, few);
+            sample_run(*t, sm, fp.data() + k, 48, TextureMode::Replace, got.data() + k, few);
         int differ = 0;
         for (std::size_t k = 0; k < fp.size(); ++k)
             differ += std::memcmp(&got[k], &want[k], sizeof(glm::vec4)) != 0;

@@ -38,10 +38,8 @@ void surface_run(const Primitive& p, std::uint32_t id, int px0, int py, int n,
     if (p.textured) {
         const RasterMaterial& m = ctx.materials[p.material];
         TexelFootprint footprints[64];
-        glm::vec4 texels[64];
         footprint_run(p, px0, py, n, m.sampler, m.texture_size, footprints);
-        sample_run(*m.texture, m.sampler, footprints, n, texels, counters);
-        for (int j = 0; j < n; ++j) out[j] = combine(m.sampler.mode, out[j], texels[j]);
+        sample_run(*m.texture, m.sampler, footprints, n, m.sampler.mode, out, counters);
     }
     if (ctx.fog) fog_run(p, px0, py, n, *ctx.fog, out);
 }

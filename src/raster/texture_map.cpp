@@ -16,7 +16,6 @@ void texture_map(const DepthChunk& dc, const FootprintChunk& footprints,
                  std::span<const Primitive> primitives, std::span<const RasterMaterial> materials,
                  ColourChunk& colour, SampleCounters& counters) {
     const int n = dc.rect.w * dc.rect.h;
-    glm::vec4 texels[64];
     for (int i = 0; i < n;) {
         const std::uint32_t id = dc.id[i];
         if (id == kNoPrimitive || !primitives[id].textured) {
@@ -27,9 +26,8 @@ void texture_map(const DepthChunk& dc, const FootprintChunk& footprints,
         int end = i + 1;
         while (end < n && end - i < 64 && dc.id[end] == id) ++end;
         const RasterMaterial& m = materials[primitives[id].material];
-        sample_run(*m.texture, m.sampler, footprints.footprint + i, end - i, texels, counters);
-        for (int k = i; k < end; ++k)
-            colour.colour[k] = combine(m.sampler.mode, colour.colour[k], texels[k - i]);
+        sample_run(*m.texture, m.sampler, footprints.footprint + i, end - i, m.sampler.mode,
+                   colour.colour + i, counters);
         i = end;
     }
 }

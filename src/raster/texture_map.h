@@ -10,17 +10,6 @@
 
 namespace tessera {
 
-// The texture environment: shaded colour `cf` and texel `ct` -> the pixel's colour.
-inline glm::vec4 combine(TextureMode mode, const glm::vec4& cf, const glm::vec4& ct) {
-    switch (mode) {
-        case TextureMode::Off: return cf;
-        case TextureMode::Replace: return ct;
-        case TextureMode::Blend: return {glm::vec3(cf) * glm::vec3(ct), cf.a};
-        case TextureMode::Decal: return {glm::mix(glm::vec3(cf), glm::vec3(ct), ct.a), cf.a};
-    }
-    return cf;
-}
-
 // One pixel: the texel at footprint `f` of material m's texture, filtered by its sampler and
 // combined with the shaded colour `cf`.
 glm::vec4 map_texel(const RasterMaterial& m, const TexelFootprint& f, const glm::vec4& cf,

@@ -11,6 +11,7 @@
 #define TESSERA_RASTER_TEXTURE_SAMPLE_INL_H_
 #endif
 
+#include <algorithm>
 #include <cstdint>
 
 #include <hwy/highway.h>
@@ -134,28 +135,73 @@ HWY_INLINE void Linear(const LevelTables& t, const std::uint32_t* texels, const 
     }
 }
 
-// trilinear() for footprints f[0 .. n) into texels[0 .. n), counting the texels read.
+// The footprints' u, v and lambda of lanes f[0 .. m), the last repeated in the lanes past m:
+// loaded with a stride, since lanes filled one by one and read back as a vector wait for every
+// store.
+HWY_INLINE void LoadFootprints(const TexelFootprint* f, int m, VF& u, VF& v, VF& lambda) {
+    const DF df;
+    const DI di;
+    static_assert(sizeof(TexelFootprint) == 6 * sizeof(float));
+    const VI at = hn::Mul(hn::Min(hn::Iota(di, 0), hn::Set(di, m - 1)), hn::Set(di, 6));
+    u = hn::GatherIndex(df, &f->u, at);
+    v = hn::GatherIndex(df, &f->v, at);
+    lambda = hn::GatherIndex(df, &f->lambda, at);
+}
+
+// combine() of each lane's texel t with the shaded colour cf, channel by channel, in place in cf;
+// the same operations in the same order as the scalar function.
+HWY_INLINE void Combine(TextureMode mode, const VF t[4], VF cf[4]) {
+    const DF df;
+    switch (mode) {
+        case TextureMode::Off: return;
+        case TextureMode::Replace:
+            for (int k = 0; k < 4; ++k) cf[k] = t[k];
+            return;
+        case TextureMode::Blend:
+            for (int k = 0; k < 3; ++k) cf[k] = hn::Mul(cf[k], t[k]);
+            return;
+        case TextureMode::Decal: {
+            const VF keep = hn::Sub(hn::Set(df, 1.0f), t[3]);  // glm::mix(x, y, a)
+            for (int k = 0; k < 3; ++k) cf[k] = hn::Add(hn::Mul(cf[k], keep), hn::Mul(t[k], t[3]));
+            return;
+        }
+    }
+}
+
+// Counts lanes `active` reading level d1 and, where `second`, level d1 + 1: four texels each.
+HWY_INLINE void CountReads(VI d1, hn::Mask<DI> active, hn::Mask<DI> second,
+                           SampleCounters& counters) {
+    const DI di;
+    const std::uint64_t firsts = hn::CountTrue(di, active);
+    const std::uint64_t seconds = hn::CountTrue(di, second);
+    counters.texels += 4 * (firsts + seconds);
+    const VI none = hn::Set(di, kMaxMipLevels);
+    const int lo = hn::GetLane(hn::MinOfLanes(di, hn::IfThenElse(active, d1, none)));
+    const int hi = hn::GetLane(hn::MaxOfLanes(di, hn::IfThenElseZero(active, d1)));
+    for (int l = lo; l <= hi; ++l) {
+        const auto at = hn::Eq(d1, hn::Set(di, l));
+        counters.level_reads[l] += 4 * hn::CountTrue(di, hn::And(at, active));
+        if (l + 1 < kMaxMipLevels)
+            counters.level_reads[l + 1] += 4 * hn::CountTrue(di, hn::And(at, second));
+    }
+}
+
+// trilinear() for footprints f[0 .. n), each texel combined by `mode` with colour[j], into
+// colour[j]; counting the texels read.
 void TrilinearRun(const Texture::Storage& s, const Sampler& sm, const TexelFootprint* f, int n,
-                  glm::vec4* texels, SampleCounters& counters) {
+                  TextureMode mode, glm::vec4* colour, SampleCounters& counters) {
     const DF df;
     const DI di;
     const int lanes = static_cast<int>(hn::Lanes(df));
     const LevelTables& t = s.tables;
     const auto* texel_base = reinterpret_cast<const std::uint32_t*>(s.tiles.data());
     const int last = s.levels - 1;
-    HWY_ALIGN float us[16], vs[16], ls[16], out[4 * 16];
-    HWY_ALIGN std::int32_t d1s[16];
-    HWY_ALIGN float fs[16];
+    HWY_ALIGN float part[4 * 16];
     for (int j0 = 0; j0 < n; j0 += lanes) {
         const int m = n - j0 < lanes ? n - j0 : lanes;
-        for (int k = 0; k < lanes; ++k) {
-            const TexelFootprint& p = f[j0 + (k < m ? k : 0)];
-            us[k] = p.u;
-            vs[k] = p.v;
-            ls[k] = p.lambda;
-        }
+        VF u, v, lambda;
+        LoadFootprints(f + j0, m, u, v, lambda);
         const auto active = hn::FirstN(di, static_cast<std::size_t>(m));
-        const VF u = hn::Load(df, us), v = hn::Load(df, vs), lambda = hn::Load(df, ls);
         // Level d1 and the weight f of level d1 + 1: magnified (lambda <= 0, or NaN) level 0
         // alone, past the last level the last alone, else floor(lambda) and its fraction.
         const auto mag = hn::Not(hn::Gt(lambda, hn::Zero(df)));
@@ -170,36 +216,30 @@ void TrilinearRun(const Texture::Storage& s, const Sampler& sm, const TexelFootp
         VF t1[4], t2[4];
         Linear(t, texel_base, sm, d1, u, v, active, t1);
         const auto blend = hn::Not(hn::Eq(fw, hn::Zero(df)));
-        Linear(t, texel_base, sm, d2, u, v, hn::And(active, hn::RebindMask(di, blend)), t2);
-        const VF one_minus = hn::Sub(hn::Set(df, 1.0f), fw);
+        const auto second = hn::And(active, hn::RebindMask(di, blend));
         const auto scale = hn::Set(df, 255.0f);
         VF c[4];
-        for (int k = 0; k < 4; ++k) {
-            const VF mixed = hn::Add(hn::Mul(t1[k], one_minus), hn::Mul(t2[k], fw));
-            c[k] = hn::Div(hn::IfThenElse(blend, mixed, t1[k]), scale);
-        }
-        if (m == lanes) {
-            hn::StoreInterleaved4(c[0], c[1], c[2], c[3], df, &texels[j0].x);
+        if (hn::AllFalse(di, second)) {  // no lane between two levels (magnified, most often)
+            for (int k = 0; k < 4; ++k) c[k] = hn::Div(t1[k], scale);
         } else {
-            hn::StoreInterleaved4(c[0], c[1], c[2], c[3], df, out);
-            for (int k = 0; k < m; ++k) {
-                float* dst = &texels[j0 + k].x;
-                dst[0] = out[4 * k];
-                dst[1] = out[4 * k + 1];
-                dst[2] = out[4 * k + 2];
-                dst[3] = out[4 * k + 3];
+            Linear(t, texel_base, sm, d2, u, v, second, t2);
+            const VF one_minus = hn::Sub(hn::Set(df, 1.0f), fw);
+            for (int k = 0; k < 4; ++k) {
+                const VF mixed = hn::Add(hn::Mul(t1[k], one_minus), hn::Mul(t2[k], fw));
+                c[k] = hn::Div(hn::IfThenElse(blend, mixed, t1[k]), scale);
             }
         }
-        hn::Store(d1, di, d1s);
-        hn::Store(fw, df, fs);
-        for (int k = 0; k < m; ++k) {
-            counters.level_reads[d1s[k]] += 4;
-            counters.texels += 4;
-            if (fs[k] != 0.0f) {
-                counters.level_reads[d1s[k] + 1] += 4;
-                counters.texels += 4;
-            }
-        }
+        CountReads(d1, active, second, counters);
+        if (mode == TextureMode::Off) continue;
+        // The shaded colours, combined in lanes; a short last vector through `part`, since a
+        // whole vector's load or store would pass the run's end.
+        float* at = m == lanes ? &colour[j0].x : part;
+        if (m < lanes) std::copy_n(&colour[j0].x, 4 * m, part);
+        VF cf[4];
+        if (mode != TextureMode::Replace) hn::LoadInterleaved4(df, at, cf[0], cf[1], cf[2], cf[3]);
+        Combine(mode, c, cf);
+        hn::StoreInterleaved4(cf[0], cf[1], cf[2], cf[3], df, at);
+        if (m < lanes) std::copy_n(part, 4 * m, &colour[j0].x);
     }
 }
 

@@ -205,7 +205,7 @@ glm::vec4 sample(const Texture& texture, const Sampler& sampler, float u, float 
 HWY_EXPORT(TrilinearRun);
 
 void sample_run(const Texture& texture, const Sampler& sampler, const TexelFootprint* f, int n,
-                glm::vec4* texels, SampleCounters& counters) {
+                TextureMode mode, glm::vec4* colour, SampleCounters& counters) {
     bool one_probe = true;
     for (int j = 0; j < n; ++j) one_probe = one_probe && f[j].taps <= 1;
     if (one_probe && (sampler.filter == TextureFilter::Trilinear ||
@@ -215,21 +215,24 @@ void sample_run(const Texture& texture, const Sampler& sampler, const TexelFootp
         // the wraps are masks (sides that are powers of two); else inlined here.
         const auto pow2 = [](int x) { return (x & (x - 1)) == 0; };
         if (pow2(texture.width()) && pow2(texture.height()) && s.format == TextureFormat::RGBA8) {
-            HWY_DYNAMIC_DISPATCH(TrilinearRun)(s, sampler, f, n, texels, counters);
+            HWY_DYNAMIC_DISPATCH(TrilinearRun)(s, sampler, f, n, mode, colour, counters);
             return;
         }
         with_source(s, counters, [&](const auto& src) {
-            for (int j = 0; j < n; ++j)
-                texels[j] = to_vec4(trilinear(src, sampler, f[j].u, f[j].v, f[j].lambda, counters) /
-                                    255.0f);
+            for (int j = 0; j < n; ++j) {
+                const Lanes t = trilinear(src, sampler, f[j].u, f[j].v, f[j].lambda, counters);
+                colour[j] = combine(mode, colour[j], to_vec4(t / 255.0f));
+            }
         });
         return;
     }
-    for (int j = 0; j < n; ++j)
-        texels[j] = f[j].taps > 1
-                        ? sample_anisotropic(texture, sampler, f[j].u, f[j].v, f[j].lambda,
-                                             {f[j].axis_u, f[j].axis_v}, f[j].taps, counters)
-                        : sample(texture, sampler, f[j].u, f[j].v, f[j].lambda, counters);
+    for (int j = 0; j < n; ++j) {
+        const glm::vec4 t =
+            f[j].taps > 1 ? sample_anisotropic(texture, sampler, f[j].u, f[j].v, f[j].lambda,
+                                               {f[j].axis_u, f[j].axis_v}, f[j].taps, counters)
+                          : sample(texture, sampler, f[j].u, f[j].v, f[j].lambda, counters);
+        colour[j] = combine(mode, colour[j], t);
+    }
 }
 
 glm::vec4 sample_anisotropic(const Texture& texture, const Sampler& sampler, float u, float v,

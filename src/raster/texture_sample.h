@@ -37,6 +37,18 @@ inline int wrap(TextureWrap mode, int i, int size) {
     return 0;
 }
 
+// The texture environment of texture mapping (section 4.7): shaded colour `cf` and texel `ct` ->
+// the pixel's colour. Beside the sampler because sample_run combines in the same pass.
+inline glm::vec4 combine(TextureMode mode, const glm::vec4& cf, const glm::vec4& ct) {
+    switch (mode) {
+        case TextureMode::Off: return cf;
+        case TextureMode::Replace: return ct;
+        case TextureMode::Blend: return {glm::vec3(cf) * glm::vec3(ct), cf.a};
+        case TextureMode::Decal: return {glm::mix(glm::vec3(cf), glm::vec3(ct), ct.a), cf.a};
+    }
+    return cf;
+}
+
 struct SampleCounters {
     std::uint64_t texels = 0;                       // texel reads, every probe of every filter
     std::uint64_t level_reads[kMaxMipLevels] = {};  // texel reads per mip level
@@ -64,9 +76,10 @@ glm::vec4 sample_anisotropic(const Texture& texture, const Sampler& sampler, flo
                              float lambda, glm::vec2 axis, int taps, SampleCounters& counters);
 
 // sample, or sample_anisotropic where a footprint has more than one tap, for `n` pixels of one
-// primitive (one texture, one sampler): texels[j] for footprints[j]. The same values as calling
-// them one by one; the filter is chosen once for the run.
+// primitive (one texture, one sampler), each texel combined by `mode` with colour[j] into
+// colour[j] (TextureMode::Replace: the texels themselves). The same values as calling them one by
+// one and combine() after; the filter is chosen once for the run.
 void sample_run(const Texture& texture, const Sampler& sampler, const TexelFootprint* footprints,
-                int n, glm::vec4* texels, SampleCounters& counters);
+                int n, TextureMode mode, glm::vec4* colour, SampleCounters& counters);
 
 }  // namespace tessera
