@@ -100,12 +100,16 @@ TEST(RunPaths, FootprintRunIsTexelFootprintBitForBit) {
             s.lod = trial % 11 == 0 ? LodRule::Primitive : LodRule::Pixel;
             const int py = (p.ymin + p.ymax) / 2, px0 = p.xmin,
                       n = std::min(64, p.xmax - p.xmin + 1);
-            TexelFootprint run[64];
-            footprint_run(p, px0, py, n, s, size, run);
-            for (int j = 0; j < n; ++j) {
-                const TexelFootprint one = texel_footprint(p, px0 + j, py, s, size);
-                ASSERT_TRUE(same_bits(&one, &run[j], sizeof one))
-                    << "trial " << trial << " pixel " << j;
+            // The pixels past the run keep what they held: the next run's, in a chunk.
+            const TexelFootprint past{-1.0f, -2.0f, -3.0f, -4.0f, -5.0f, 77};
+            FootprintArray<64> run;
+            for (std::size_t j = 0; j < 64; ++j) run.view().set(j, past);
+            footprint_run(p, px0, py, n, s, size, run.view());
+            for (int j = 0; j < 64; ++j) {
+                const TexelFootprint one = j < n ? texel_footprint(p, px0 + j, py, s, size) : past;
+                const TexelFootprint got = run.view()[static_cast<std::size_t>(j)];
+                ASSERT_TRUE(same_bits(&one, &got, sizeof one))
+                    << "trial " << trial << " pixel " << j << " of " << n;
             }
             ++runs;
         }
@@ -134,9 +138,11 @@ TEST(RunPaths, SampleRunIsSampleBitForBit) {
                 s.wrap_s = wrap;
                 s.wrap_t = wrap == TextureWrap::Repeat ? TextureWrap::Mirror : wrap;
                 TexelFootprint f[64];
-                for (TexelFootprint& one : f) {
-                    one = {coord(rng), coord(rng), lambda(rng), axis(rng), axis(rng), 1};
-                    if (filter == TextureFilter::Anisotropic) one.taps = taps(rng);
+                FootprintArray<64> run_f;
+                for (int j = 0; j < 64; ++j) {
+                    f[j] = {coord(rng), coord(rng), lambda(rng), axis(rng), axis(rng), 1};
+                    if (filter == TextureFilter::Anisotropic) f[j].taps = taps(rng);
+                    run_f.view().set(static_cast<std::size_t>(j), f[j]);
                 }
                 // Each run combined by the next mode with shaded colours drawn per pixel.
                 const TextureMode mode = kModes[modes++ % 4];
@@ -144,7 +150,7 @@ TEST(RunPaths, SampleRunIsSampleBitForBit) {
                 for (glm::vec4& c : shaded) c = {unit(rng), unit(rng), unit(rng), unit(rng)};
                 std::copy_n(shaded, 64, run);
                 SampleCounters run_counters, one_counters;
-                sample_run(*texture, s, f, 64, mode, run, run_counters);
+                sample_run(*texture, s, run_f.view(), 64, mode, run, run_counters);
                 for (int j = 0; j < 64; ++j) {
                     const glm::vec4 texel =
                         f[j].taps > 1

@@ -407,12 +407,14 @@ TEST(SimdKernels, TrilinearRunIsSampleBitForBit) {
                 s.wrap_s = wrap;
                 s.wrap_t = wrap == TextureWrap::Clamp ? TextureWrap::Mirror : wrap;
                 TexelFootprint f[64];
+                FootprintArray<64> run_f;
                 for (int j = 0; j < 64; ++j) {
                     f[j] = {coord(rng), coord(rng), lambda(rng), 0.0f, 0.0f, 1};
                     if (j % 9 == 0) f[j].lambda = static_cast<float>(j % 5);  // on a level
                     if (j % 13 == 0) f[j].u = 3.0e9f * (j % 2 ? 1.0f : -1.0f);
                     if (j == 20) f[j].v = std::numeric_limits<float>::quiet_NaN();
                     if (j == 21) f[j].lambda = std::numeric_limits<float>::quiet_NaN();
+                    run_f.view().set(static_cast<std::size_t>(j), f[j]);
                 }
                 for (int n : {1, 7, 16, 33, 64}) {
                     // Each run combined by the next mode with shaded colours drawn per pixel;
@@ -422,7 +424,7 @@ TEST(SimdKernels, TrilinearRunIsSampleBitForBit) {
                     for (glm::vec4& c : shaded) c = {unit(rng), unit(rng), unit(rng), unit(rng)};
                     std::copy_n(shaded, 64, run);
                     SampleCounters run_counters, one_counters;
-                    sample_run(*texture, s, f, n, mode, run, run_counters);
+                    sample_run(*texture, s, run_f.view(), n, mode, run, run_counters);
                     for (int j = 0; j < 64; ++j) {
                         const glm::vec4 want = j < n ? combine(mode, shaded[j],
                                                                sample(*texture, s, f[j].u, f[j].v,

@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
+#include <memory>
 #include <numeric>
 #include <random>
 
@@ -366,7 +367,9 @@ TEST(Trec, DecodedTilesKeptChangeNoTexel) {
     const auto t = Texture::compress(photo(128, 128), TextureFormat::TREC, 50);
     Sampler sm;
     sm.filter = TextureFilter::Trilinear;
-    std::vector<TexelFootprint> fp;
+    constexpr std::size_t kPixels = 48 * 48;
+    auto fields = std::make_unique<FootprintArray<kPixels>>();
+    const Footprints run = fields->view();
     for (int j = 0; j < 48; ++j)
         for (int i = 0; i < 48; ++i) {
             TexelFootprint f{};
@@ -374,21 +377,21 @@ TEST(Trec, DecodedTilesKeptChangeNoTexel) {
             f.v = std::pow((float(j) + 0.5f) / 48.0f, 0.5f);
             f.lambda = 3.0f * float(j) / 47.0f;
             f.taps = 1;
-            fp.push_back(f);
+            run.set(static_cast<std::size_t>(j * 48 + i), f);
         }
-    std::vector<glm::vec4> want(fp.size());
+    std::vector<glm::vec4> want(kPixels);
     SampleCounters full;
     ASSERT_EQ(full.blocks.trec_capacity, kTrecTiles);
-    for (std::size_t k = 0; k < fp.size(); k += 48)
-        sample_run(*t, sm, fp.data() + k, 48, TextureMode::Replace, want.data() + k, full);
+    for (std::size_t k = 0; k < kPixels; k += 48)
+        sample_run(*t, sm, run.from(k), 48, TextureMode::Replace, want.data() + k, full);
     for (int capacity : {1, 2}) {
         SampleCounters few;
         few.blocks.trec_capacity = capacity;
-        std::vector<glm::vec4> got(fp.size());
-        for (std::size_t k = 0; k < fp.size(); k += 48)
-            sample_run(*t, sm, fp.data() + k, 48, TextureMode::Replace, got.data() + k, few);
+        std::vector<glm::vec4> got(kPixels);
+        for (std::size_t k = 0; k < kPixels; k += 48)
+            sample_run(*t, sm, run.from(k), 48, TextureMode::Replace, got.data() + k, few);
         int differ = 0;
-        for (std::size_t k = 0; k < fp.size(); ++k)
+        for (std::size_t k = 0; k < kPixels; ++k)
             differ += std::memcmp(&got[k], &want[k], sizeof(glm::vec4)) != 0;
         EXPECT_EQ(differ, 0) << capacity << " tiles kept";
         EXPECT_GT(few.blocks.misses, full.blocks.misses) << capacity << " tiles kept";

@@ -31,7 +31,7 @@ void record_opaque_pixels(const DepthChunk& dc, const FootprintChunk& footprints
             ++out.shaded[o];
             const Primitive& p = primitives[id];
             if (p.textured)
-                out.lambda[o] = level_read(materials[p.material], footprints.footprint[i].lambda);
+                out.lambda[o] = level_read(materials[p.material], footprints.footprint.lambda[i]);
         }
 }
 

@@ -14,10 +14,11 @@
 namespace tessera {
 
 struct RegionBuffers {
-    std::vector<float> depth;       // pixels + kMaxSimdLanes: the kernels may read past a row
-    std::vector<std::uint32_t> id;  // likewise
-    std::vector<glm::vec4> colour;  // pixels
-    std::vector<TexelFootprint> footprint;
+    std::vector<float> depth;             // pixels + kMaxSimdLanes: the kernels may read past a row
+    std::vector<std::uint32_t> id;        // likewise
+    std::vector<glm::vec4> colour;        // pixels
+    std::vector<float> footprint_fields;  // Footprints::in
+    std::vector<std::int32_t> footprint_taps;
 
     // Grows the buffers to hold `pixels` (never shrinks them).
     void ensure(std::size_t pixels) {
@@ -25,7 +26,8 @@ struct RegionBuffers {
         depth.resize(pixels + kMaxSimdLanes);
         id.resize(pixels + kMaxSimdLanes);
         colour.resize(pixels);
-        footprint.resize(pixels);
+        footprint_fields.resize(5 * pixels);
+        footprint_taps.resize(pixels);
     }
     // Bytes of the depth, ID and colour buffers, as allocated: what the unit holds on chip.
     std::uint64_t bytes() const {
@@ -33,7 +35,10 @@ struct RegionBuffers {
     }
     DepthChunk depth_chunk(const ChunkRect& r) { return {r, depth.data(), id.data(), 1}; }
     ColourChunk colour_chunk(const ChunkRect& r) { return {r, colour.data()}; }
-    FootprintChunk footprint_chunk(const ChunkRect& r) { return {r, footprint.data()}; }
+    FootprintChunk footprint_chunk(const ChunkRect& r) {
+        return {r, Footprints::in(footprint_fields.data(), footprint_taps.data(),
+                                  footprint_taps.size())};
+    }
 };
 
 }  // namespace tessera

@@ -67,7 +67,7 @@ void raster_chunk_opaque(const BinnedFrame& frame, const RasterParams& params,
                          Stats& st) {
     DepthChunk dc{rect, cs.depth.data(), cs.id.data(), 1};
     ColourChunk cc{rect, cs.colour.data()};
-    FootprintChunk footprints{rect, cs.footprint.data()};
+    FootprintChunk footprints{rect, cs.footprints()};
     {
         ScopedTimer t(st.stage_ms.depth_check);
         clear_depth_chunk(dc);

@@ -27,7 +27,8 @@ struct ChunkScratch {
         : depth(kPixels + kMaxSimdLanes, FrameAllocator<float>(heap)),
           id(kPixels + kMaxSimdLanes, FrameAllocator<std::uint32_t>(heap)),
           colour(kPixels, FrameAllocator<glm::vec4>(heap)),
-          footprint(kPixels, FrameAllocator<TexelFootprint>(heap)),
+          footprint_fields(5 * kPixels, FrameAllocator<float>(heap)),
+          footprint_taps(kPixels, FrameAllocator<std::int32_t>(heap)),
           sample_depth(FrameAllocator<float>(heap)),
           sample_id(FrameAllocator<std::uint32_t>(heap)),
           sample_colour(FrameAllocator<glm::vec4>(heap)),
@@ -39,7 +40,11 @@ struct ChunkScratch {
     FrameVector<float> depth;
     FrameVector<std::uint32_t> id;
     FrameVector<glm::vec4> colour;
-    FrameVector<TexelFootprint> footprint;
+    FrameVector<float> footprint_fields;  // Footprints::in
+    FrameVector<std::int32_t> footprint_taps;
+    Footprints footprints() {
+        return Footprints::in(footprint_fields.data(), footprint_taps.data(), kPixels);
+    }
     // The anti-aliased and transparent path, sized when first needed: per-sample depth, IDs and
     // (at edge pixels) opaque colours; the fragment pool; per pixel the surface its samples show
     // and the resolved depth.

@@ -37,9 +37,9 @@ void surface_run(const Primitive& p, std::uint32_t id, int px0, int py, int n,
     shade_run(p, px0, py, n, out);
     if (p.textured) {
         const RasterMaterial& m = ctx.materials[p.material];
-        TexelFootprint footprints[64];
-        footprint_run(p, px0, py, n, m.sampler, m.texture_size, footprints);
-        sample_run(*m.texture, m.sampler, footprints, n, m.sampler.mode, out, counters);
+        FootprintArray<64> footprints;
+        footprint_run(p, px0, py, n, m.sampler, m.texture_size, footprints.view());
+        sample_run(*m.texture, m.sampler, footprints.view(), n, m.sampler.mode, out, counters);
     }
     if (ctx.fog) fog_run(p, px0, py, n, *ctx.fog, out);
 }

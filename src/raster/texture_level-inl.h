@@ -51,7 +51,7 @@ HWY_INLINE V MaxAsStd(V a, V b) {
 }
 
 void IsotropicRun(const Primitive& p, int px0, int py, int n, const Sampler& sampler,
-                  glm::vec2 size, TexelFootprint* out) {
+                  glm::vec2 size, const Footprints& out) {
     const hn::ScalableTag<float> df;
     const hn::RebindToSigned<decltype(df)> di;
     const int lanes = static_cast<int>(hn::Lanes(df));
@@ -65,7 +65,6 @@ void IsotropicRun(const Primitive& p, int px0, int py, int n, const Sampler& sam
     const auto tiny = hn::Set(df, 1e-30f), bias = hn::Set(df, sampler.lod_bias),
                lo = hn::Set(df, sampler.min_lod), hi = hn::Set(df, sampler.max_lod);
     const auto lane = hn::Iota(di, 0);
-    HWY_ALIGN float us[16], vs[16], ls[16];
     for (int j = 0; j < n; j += lanes) {
         const auto fx = hn::ConvertTo(df, hn::Add(hn::Set(di, px0 + j - p.ox), lane));
         const auto q = hn::Add(q_row, hn::Mul(qa, fx));
@@ -83,11 +82,14 @@ void IsotropicRun(const Primitive& p, int px0, int py, int n, const Sampler& sam
         // std::clamp(lambda, lo, hi): lo where lambda < lo, else hi where hi < lambda.
         lambda =
             hn::IfThenElse(hn::Lt(lambda, lo), lo, hn::IfThenElse(hn::Lt(hi, lambda), hi, lambda));
-        hn::Store(u, df, us);
-        hn::Store(v, df, vs);
-        hn::Store(lambda, df, ls);
-        const int m = n - j < lanes ? n - j : lanes;
-        for (int k = 0; k < m; ++k) out[j + k] = {us[k], vs[k], ls[k], 0.0f, 0.0f, 1};
+        // A short last vector stores its lanes alone: the run's end may be the array's.
+        const auto keep = hn::FirstN(df, static_cast<std::size_t>(n - j));
+        hn::BlendedStore(u, keep, df, out.u + j);
+        hn::BlendedStore(v, keep, df, out.v + j);
+        hn::BlendedStore(lambda, keep, df, out.lambda + j);
+        hn::BlendedStore(hn::Zero(df), keep, df, out.axis_u + j);
+        hn::BlendedStore(hn::Zero(df), keep, df, out.axis_v + j);
+        hn::BlendedStore(hn::Set(di, 1), hn::RebindMask(di, keep), di, out.taps + j);
     }
 }
 

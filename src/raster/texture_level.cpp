@@ -88,12 +88,12 @@ TexelFootprint texel_footprint(const Primitive& p, int px, int py, const Sampler
 }
 
 void footprint_run(const Primitive& p, int px0, int py, int n, const Sampler& sampler,
-                   glm::vec2 size, TexelFootprint* out) {
+                   glm::vec2 size, const Footprints& out) {
     if (sampler.lod == LodRule::Pixel && sampler.filter != TextureFilter::Anisotropic) {
         HWY_DYNAMIC_DISPATCH(IsotropicRun)(p, px0, py, n, sampler, size, out);
         return;
     }
-    for (int j = 0; j < n; ++j) out[j] = texel_footprint(p, px0 + j, py, sampler, size);
+    for (int j = 0; j < n; ++j) out.set(j, texel_footprint(p, px0 + j, py, sampler, size));
 }
 
 std::uint64_t texture_level(const DepthChunk& dc, std::span<const Primitive> primitives,
@@ -114,7 +114,7 @@ std::uint64_t texture_level(const DepthChunk& dc, std::span<const Primitive> pri
             int end = x + 1;
             while (end < r.w && end - x < 64 && dc.id[y * r.w + end] == id) ++end;
             footprint_run(p, r.x0 + x, r.y0 + y, end - x, m.sampler, m.texture_size,
-                          out.footprint + i);
+                          out.footprint.from(i));
             done += static_cast<std::uint64_t>(end - x);
             x = end;
         }

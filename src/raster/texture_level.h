@@ -50,7 +50,7 @@ float isotropic_lambda(float du_dx, float dv_dx, float du_dy, float dv_dy, glm::
 // texel_footprint for pixels px0 .. px0 + n - 1 of row py (n <= 64), into out[0 .. n-1]: the same
 // values, in vector code for the per-pixel rule with an isotropic filter.
 void footprint_run(const Primitive& p, int px0, int py, int n, const Sampler& sampler,
-                   glm::vec2 size, TexelFootprint* out);
+                   glm::vec2 size, const Footprints& out);
 
 // Fills `out` for every pixel of the chunk whose primitive is textured; returns their number.
 std::uint64_t texture_level(const DepthChunk& dc, std::span<const Primitive> primitives,

@@ -26,7 +26,7 @@ void texture_map(const DepthChunk& dc, const FootprintChunk& footprints,
         int end = i + 1;
         while (end < n && end - i < 64 && dc.id[end] == id) ++end;
         const RasterMaterial& m = materials[primitives[id].material];
-        sample_run(*m.texture, m.sampler, footprints.footprint + i, end - i, m.sampler.mode,
+        sample_run(*m.texture, m.sampler, footprints.footprint.from(i), end - i, m.sampler.mode,
                    colour.colour + i, counters);
         i = end;
     }

@@ -135,19 +135,6 @@ HWY_INLINE void Linear(const LevelTables& t, const std::uint32_t* texels, const 
     }
 }
 
-// The footprints' u, v and lambda of lanes f[0 .. m), the last repeated in the lanes past m:
-// loaded with a stride, since lanes filled one by one and read back as a vector wait for every
-// store.
-HWY_INLINE void LoadFootprints(const TexelFootprint* f, int m, VF& u, VF& v, VF& lambda) {
-    const DF df;
-    const DI di;
-    static_assert(sizeof(TexelFootprint) == 6 * sizeof(float));
-    const VI at = hn::Mul(hn::Min(hn::Iota(di, 0), hn::Set(di, m - 1)), hn::Set(di, 6));
-    u = hn::GatherIndex(df, &f->u, at);
-    v = hn::GatherIndex(df, &f->v, at);
-    lambda = hn::GatherIndex(df, &f->lambda, at);
-}
-
 // combine() of each lane's texel t with the shaded colour cf, channel by channel, in place in cf;
 // the same operations in the same order as the scalar function.
 HWY_INLINE void Combine(TextureMode mode, const VF t[4], VF cf[4]) {
@@ -188,7 +175,7 @@ HWY_INLINE void CountReads(VI d1, hn::Mask<DI> active, hn::Mask<DI> second,
 
 // trilinear() for footprints f[0 .. n), each texel combined by `mode` with colour[j], into
 // colour[j]; counting the texels read.
-void TrilinearRun(const Texture::Storage& s, const Sampler& sm, const TexelFootprint* f, int n,
+void TrilinearRun(const Texture::Storage& s, const Sampler& sm, const Footprints& f, int n,
                   TextureMode mode, glm::vec4* colour, SampleCounters& counters) {
     const DF df;
     const DI di;
@@ -199,9 +186,12 @@ void TrilinearRun(const Texture::Storage& s, const Sampler& sm, const TexelFootp
     HWY_ALIGN float part[4 * 16];
     for (int j0 = 0; j0 < n; j0 += lanes) {
         const int m = n - j0 < lanes ? n - j0 : lanes;
-        VF u, v, lambda;
-        LoadFootprints(f + j0, m, u, v, lambda);
         const auto active = hn::FirstN(di, static_cast<std::size_t>(m));
+        // A short last vector loads its lanes alone (the others are zero): the run's end may be
+        // the array's.
+        const auto load = hn::RebindMask(df, active);
+        const VF u = hn::MaskedLoad(load, df, f.u + j0), v = hn::MaskedLoad(load, df, f.v + j0),
+                 lambda = hn::MaskedLoad(load, df, f.lambda + j0);
         // Level d1 and the weight f of level d1 + 1: magnified (lambda <= 0, or NaN) level 0
         // alone, past the last level the last alone, else floor(lambda) and its fraction.
         const auto mag = hn::Not(hn::Gt(lambda, hn::Zero(df)));

@@ -204,10 +204,10 @@ glm::vec4 sample(const Texture& texture, const Sampler& sampler, float u, float 
 
 HWY_EXPORT(TrilinearRun);
 
-void sample_run(const Texture& texture, const Sampler& sampler, const TexelFootprint* f, int n,
+void sample_run(const Texture& texture, const Sampler& sampler, const Footprints& f, int n,
                 TextureMode mode, glm::vec4* colour, SampleCounters& counters) {
     bool one_probe = true;
-    for (int j = 0; j < n; ++j) one_probe = one_probe && f[j].taps <= 1;
+    for (int j = 0; j < n; ++j) one_probe = one_probe && f.taps[j] <= 1;
     if (one_probe && (sampler.filter == TextureFilter::Trilinear ||
                       sampler.filter == TextureFilter::Anisotropic)) {
         const Storage& s = texture.storage();
@@ -220,7 +220,7 @@ void sample_run(const Texture& texture, const Sampler& sampler, const TexelFootp
         }
         with_source(s, counters, [&](const auto& src) {
             for (int j = 0; j < n; ++j) {
-                const Lanes t = trilinear(src, sampler, f[j].u, f[j].v, f[j].lambda, counters);
+                const Lanes t = trilinear(src, sampler, f.u[j], f.v[j], f.lambda[j], counters);
                 colour[j] = combine(mode, colour[j], to_vec4(t / 255.0f));
             }
         });
@@ -228,9 +228,9 @@ void sample_run(const Texture& texture, const Sampler& sampler, const TexelFootp
     }
     for (int j = 0; j < n; ++j) {
         const glm::vec4 t =
-            f[j].taps > 1 ? sample_anisotropic(texture, sampler, f[j].u, f[j].v, f[j].lambda,
-                                               {f[j].axis_u, f[j].axis_v}, f[j].taps, counters)
-                          : sample(texture, sampler, f[j].u, f[j].v, f[j].lambda, counters);
+            f.taps[j] > 1 ? sample_anisotropic(texture, sampler, f.u[j], f.v[j], f.lambda[j],
+                                               {f.axis_u[j], f.axis_v[j]}, f.taps[j], counters)
+                          : sample(texture, sampler, f.u[j], f.v[j], f.lambda[j], counters);
         colour[j] = combine(mode, colour[j], t);
     }
 }

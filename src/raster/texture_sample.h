@@ -79,7 +79,7 @@ glm::vec4 sample_anisotropic(const Texture& texture, const Sampler& sampler, flo
 // primitive (one texture, one sampler), each texel combined by `mode` with colour[j] into
 // colour[j] (TextureMode::Replace: the texels themselves). The same values as calling them one by
 // one and combine() after; the filter is chosen once for the run.
-void sample_run(const Texture& texture, const Sampler& sampler, const TexelFootprint* footprints,
-                int n, TextureMode mode, glm::vec4* colour, SampleCounters& counters);
+void sample_run(const Texture& texture, const Sampler& sampler, const Footprints& footprints, int n,
+                TextureMode mode, glm::vec4* colour, SampleCounters& counters);
 
 }  // namespace tessera

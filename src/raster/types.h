@@ -207,9 +207,49 @@ struct TexelFootprint {
     int taps;              // anisotropic probes along the axis (1 = isotropic)
 };
 
+// The footprints of consecutive pixels (a run's, or a chunk's in its pixel order), a field per
+// array, so that the vector kernels of texture level determination and sampling store and load a
+// field a vector at a time. A view of arrays held elsewhere (FootprintArray, a chunk's scratch).
+struct Footprints {
+    float* u;
+    float* v;
+    float* lambda;
+    float* axis_u;
+    float* axis_v;
+    std::int32_t* taps;
+
+    TexelFootprint operator[](std::size_t i) const {
+        return {u[i], v[i], lambda[i], axis_u[i], axis_v[i], taps[i]};
+    }
+    void set(std::size_t i, const TexelFootprint& f) const {
+        u[i] = f.u;
+        v[i] = f.v;
+        lambda[i] = f.lambda;
+        axis_u[i] = f.axis_u;
+        axis_v[i] = f.axis_v;
+        taps[i] = f.taps;
+    }
+    // The footprints from pixel i on.
+    Footprints from(std::size_t i) const {
+        return {u + i, v + i, lambda + i, axis_u + i, axis_v + i, taps + i};
+    }
+    // Footprints over `n` pixels in `fields` (5 n floats) and `taps` (n).
+    static Footprints in(float* fields, std::int32_t* taps, std::size_t n) {
+        return {fields, fields + n, fields + 2 * n, fields + 3 * n, fields + 4 * n, taps};
+    }
+};
+
+// Room for n footprints (a run's).
+template <std::size_t N>
+struct FootprintArray {
+    float fields[5 * N];
+    std::int32_t taps[N];
+    Footprints view() { return Footprints::in(fields, taps, N); }
+};
+
 struct FootprintChunk {
     ChunkRect rect;
-    TexelFootprint* footprint;  // valid where the pixel's primitive is textured
+    Footprints footprint;  // valid where the pixel's primitive is textured
 };
 
 }  // namespace tessera
