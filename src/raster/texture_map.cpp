@@ -24,7 +24,7 @@ void texture_map(const DepthChunk& dc, const FootprintChunk& footprints,
         }
         // The run of this primitive (in the chunk's pixel order): one texture, one sampler.
         int end = i + 1;
-        while (end < n && end - i < 64 && dc.id[end] == id) ++end;
+        while (end < n && dc.id[end] == id) ++end;
         const RasterMaterial& m = materials[primitives[id].material];
         sample_run(*m.texture, m.sampler, footprints.footprint.from(i), end - i, m.sampler.mode,
                    colour.colour + i, counters);

@@ -32,17 +32,15 @@ using VI = hn::Vec<DI>;
 
 using LevelTables = Texture::Storage::LevelTables;
 
-// split(): x clamped to +-2^30 (NaN to -2^30), floor(x) by truncation, and the fraction.
+// split(): x clamped to +-2^30 (NaN to -2^30), floor(x) and the fraction. Floor rounds in
+// float, exactly (beyond 2^24 every float is whole), so it is the int that split() truncates to.
 HWY_INLINE VI Split(DF df, VF x, VF& frac) {
     const DI di;
     const auto k = hn::Set(df, 1073741824.0f);
-    x = hn::IfThenElse(hn::Gt(x, hn::Neg(k)), x, hn::Neg(k));
-    x = hn::IfThenElse(hn::Gt(x, k), k, x);
-    VI i = hn::ConvertTo(di, x);
-    i = hn::IfThenElse(hn::RebindMask(di, hn::Lt(x, hn::ConvertTo(df, i))),
-                       hn::Sub(i, hn::Set(di, 1)), i);
-    frac = hn::Sub(x, hn::ConvertTo(df, i));
-    return i;
+    x = hn::Min(hn::IfThenElse(hn::Gt(x, hn::Neg(k)), x, hn::Neg(k)), k);
+    const VF whole = hn::Floor(x);
+    frac = hn::Sub(x, whole);
+    return hn::ConvertTo(di, whole);
 }
 
 // wrap() for power-of-two sizes, per lane.
@@ -91,9 +89,10 @@ HWY_INLINE VI FirstTexel(const LevelTables& t, VI l) {
 }
 
 // linear() at level `l` of each lane: the 2x2 texels around (u w - 1/2, v h - 1/2), wrapped,
-// blended by two lerps along u and one along v. Lanes outside `active` read texel 0.
+// blended by two lerps along u and one along v. Every lane reads inside the level, whatever its
+// u and v (NaN included): the wraps keep each index there.
 HWY_INLINE void Linear(const LevelTables& t, const std::uint32_t* texels, const Sampler& sm, VI l,
-                       VF u, VF v, hn::Mask<DI> active, VF out[4]) {
+                       VF u, VF v, VF out[4]) {
     const DF df;
     const DI di;
     const DU du;
@@ -120,7 +119,7 @@ HWY_INLINE void Linear(const LevelTables& t, const std::uint32_t* texels, const 
         const VI tile = hn::ShiftLeft<4>(hn::ShiftRight<kTileShift>(i));
         const VI in = hn::Add(hn::ShiftLeft<kTileShift>(hn::And(j, hn::Set(di, kTileMask))),
                               hn::And(i, hn::Set(di, kTileMask)));
-        return hn::IfThenElseZero(active, hn::Add(hn::Add(row, tile), in));
+        return hn::Add(hn::Add(row, tile), in);
     };
     const VI row0 = tile_row(j0), row1 = tile_row(j1);
     VF t00[4], t10[4], t01[4], t11[4];
@@ -204,7 +203,7 @@ void TrilinearRun(const Texture::Storage& s, const Sampler& sm, const Footprints
         const VF fw = hn::IfThenElse(alone, hn::Zero(df), frac);
         const VI d2 = hn::Min(hn::Add(d1, hn::Set(di, 1)), hn::Set(di, last));
         VF t1[4], t2[4];
-        Linear(t, texel_base, sm, d1, u, v, active, t1);
+        Linear(t, texel_base, sm, d1, u, v, t1);
         const auto blend = hn::Not(hn::Eq(fw, hn::Zero(df)));
         const auto second = hn::And(active, hn::RebindMask(di, blend));
         const auto scale = hn::Set(df, 255.0f);
@@ -212,7 +211,7 @@ void TrilinearRun(const Texture::Storage& s, const Sampler& sm, const Footprints
         if (hn::AllFalse(di, second)) {  // no lane between two levels (magnified, most often)
             for (int k = 0; k < 4; ++k) c[k] = hn::Div(t1[k], scale);
         } else {
-            Linear(t, texel_base, sm, d2, u, v, second, t2);
+            Linear(t, texel_base, sm, d2, u, v, t2);
             const VF one_minus = hn::Sub(hn::Set(df, 1.0f), fw);
             for (int k = 0; k < 4; ++k) {
                 const VF mixed = hn::Add(hn::Mul(t1[k], one_minus), hn::Mul(t2[k], fw));

@@ -206,10 +206,13 @@ HWY_EXPORT(TrilinearRun);
 
 void sample_run(const Texture& texture, const Sampler& sampler, const Footprints& f, int n,
                 TextureMode mode, glm::vec4* colour, SampleCounters& counters) {
-    bool one_probe = true;
-    for (int j = 0; j < n; ++j) one_probe = one_probe && f.taps[j] <= 1;
-    if (one_probe && (sampler.filter == TextureFilter::Trilinear ||
-                      sampler.filter == TextureFilter::Anisotropic)) {
+    const bool anisotropic = sampler.filter == TextureFilter::Anisotropic;
+    const auto one_probe = [&] {
+        int most = 1;
+        for (int j = 0; j < n; ++j) most = std::max(most, f.taps[j]);
+        return most <= 1;
+    };
+    if (sampler.filter == TextureFilter::Trilinear || (anisotropic && one_probe())) {
         const Storage& s = texture.storage();
         // The common case: trilinear (or its magnified bilinear) per pixel, in vector code where
         // the wraps are masks (sides that are powers of two); else inlined here.
@@ -228,9 +231,10 @@ void sample_run(const Texture& texture, const Sampler& sampler, const Footprints
     }
     for (int j = 0; j < n; ++j) {
         const glm::vec4 t =
-            f.taps[j] > 1 ? sample_anisotropic(texture, sampler, f.u[j], f.v[j], f.lambda[j],
-                                               {f.axis_u[j], f.axis_v[j]}, f.taps[j], counters)
-                          : sample(texture, sampler, f.u[j], f.v[j], f.lambda[j], counters);
+            anisotropic && f.taps[j] > 1
+                ? sample_anisotropic(texture, sampler, f.u[j], f.v[j], f.lambda[j],
+                                     {f.axis_u[j], f.axis_v[j]}, f.taps[j], counters)
+                : sample(texture, sampler, f.u[j], f.v[j], f.lambda[j], counters);
         colour[j] = combine(mode, colour[j], t);
     }
 }
