@@ -161,6 +161,13 @@ HWY_INLINE void CountReads(VI d1, hn::Mask<DI> active, hn::Mask<DI> second,
     const std::uint64_t firsts = hn::CountTrue(di, active);
     const std::uint64_t seconds = hn::CountTrue(di, second);
     counters.texels += 4 * (firsts + seconds);
+    const int first = hn::GetLane(d1);  // lane 0 is always active
+    if (hn::AllTrue(di, hn::Or(hn::Eq(d1, hn::Set(di, first)), hn::Not(active)))) {
+        // Every lane at one level, most often.
+        counters.level_reads[first] += 4 * firsts;
+        if (first + 1 < kMaxMipLevels) counters.level_reads[first + 1] += 4 * seconds;
+        return;
+    }
     const VI none = hn::Set(di, kMaxMipLevels);
     const int lo = hn::GetLane(hn::MinOfLanes(di, hn::IfThenElse(active, d1, none)));
     const int hi = hn::GetLane(hn::MaxOfLanes(di, hn::IfThenElseZero(active, d1)));
