@@ -88,14 +88,24 @@ HWY_INLINE VI FirstTexel(const LevelTables& t, VI l) {
     }
 }
 
-// linear() at level `l` of each lane: the 2x2 texels around (u w - 1/2, v h - 1/2), wrapped,
-// blended by two lerps along u and one along v. Every lane reads inside the level, whatever its
-// u and v (NaN included): the wraps keep each index there.
-HWY_INLINE void Linear(const LevelTables& t, const std::uint32_t* texels, const Sampler& sm, VI l,
-                       VF u, VF v, VF out[4]) {
+// The most lanes of a vector on any target, and the vectors of a block of TrilinearRun.
+constexpr int kMaxLanes = 16;
+constexpr int kBlock = 8;
+
+// Where linear() at one level reads, for the lanes of one vector: the four texels' indices
+// (t00, t10, t01, t11) and the weights along u and v.
+struct alignas(64) LinearProbe {
+    std::int32_t texel[4][kMaxLanes];
+    float a[kMaxLanes], b[kMaxLanes];
+};
+
+// linear()'s addresses at level `l` of each lane: the 2x2 texels around (u w - 1/2, v h - 1/2),
+// wrapped. Every lane reads inside the level, whatever its u and v (NaN included): the wraps keep
+// each index there.
+HWY_INLINE void LinearAddress(const LevelTables& t, const Sampler& sm, VI l, VF u, VF v,
+                              LinearProbe& out) {
     const DF df;
     const DI di;
-    const DU du;
     // The level's sizes from level 0's: each level halves, rounded down, at least 1 (texture.cpp).
     const VI w = hn::Max(hn::Set(di, t.width[0]) >> l, hn::Set(di, 1));
     const VI h = hn::Max(hn::Set(di, t.height[0]) >> l, hn::Set(di, 1));
@@ -122,11 +132,25 @@ HWY_INLINE void Linear(const LevelTables& t, const std::uint32_t* texels, const 
         return hn::Add(hn::Add(row, tile), in);
     };
     const VI row0 = tile_row(j0), row1 = tile_row(j1);
+    hn::Store(index(row0, i0, j0), di, out.texel[0]);
+    hn::Store(index(row0, i1, j0), di, out.texel[1]);
+    hn::Store(index(row1, i0, j1), di, out.texel[2]);
+    hn::Store(index(row1, i1, j1), di, out.texel[3]);
+    hn::Store(a, df, out.a);
+    hn::Store(b, df, out.b);
+}
+
+// linear() from its addresses: the four texels blended by two lerps along u and one along v.
+HWY_INLINE void LinearFilter(const std::uint32_t* texels, const LinearProbe& p, VF out[4]) {
+    const DF df;
+    const DI di;
+    const DU du;
     VF t00[4], t10[4], t01[4], t11[4];
-    Unpack(hn::GatherIndex(du, texels, index(row0, i0, j0)), t00);
-    Unpack(hn::GatherIndex(du, texels, index(row0, i1, j0)), t10);
-    Unpack(hn::GatherIndex(du, texels, index(row1, i0, j1)), t01);
-    Unpack(hn::GatherIndex(du, texels, index(row1, i1, j1)), t11);
+    Unpack(hn::GatherIndex(du, texels, hn::Load(di, p.texel[0])), t00);
+    Unpack(hn::GatherIndex(du, texels, hn::Load(di, p.texel[1])), t10);
+    Unpack(hn::GatherIndex(du, texels, hn::Load(di, p.texel[2])), t01);
+    Unpack(hn::GatherIndex(du, texels, hn::Load(di, p.texel[3])), t11);
+    const VF a = hn::Load(df, p.a), b = hn::Load(df, p.b);
     for (int k = 0; k < 4; ++k) {
         const VF bottom = hn::Add(t00[k], hn::Mul(hn::Sub(t10[k], t00[k]), a));
         const VF top = hn::Add(t01[k], hn::Mul(hn::Sub(t11[k], t01[k]), a));
@@ -180,7 +204,9 @@ HWY_INLINE void CountReads(VI d1, hn::Mask<DI> active, hn::Mask<DI> second,
 }
 
 // trilinear() for footprints f[0 .. n), each texel combined by `mode` with colour[j], into
-// colour[j]; counting the texels read.
+// colour[j]; counting the texels read. In blocks of vectors: first every vector's addresses, then
+// every vector's texels, so that a gather waits on a load, not on the arithmetic that made its
+// address.
 void TrilinearRun(const Texture::Storage& s, const Sampler& sm, const Footprints& f, int n,
                   TextureMode mode, glm::vec4* colour, SampleCounters& counters) {
     const DF df;
@@ -189,53 +215,73 @@ void TrilinearRun(const Texture::Storage& s, const Sampler& sm, const Footprints
     const LevelTables& t = s.tables;
     const auto* texel_base = reinterpret_cast<const std::uint32_t*>(s.tiles.data());
     const int last = s.levels - 1;
-    HWY_ALIGN float part[4 * 16];
-    for (int j0 = 0; j0 < n; j0 += lanes) {
-        const int m = n - j0 < lanes ? n - j0 : lanes;
-        const auto active = hn::FirstN(di, static_cast<std::size_t>(m));
-        // A short last vector loads its lanes alone (the others are zero): the run's end may be
-        // the array's.
-        const auto load = hn::RebindMask(df, active);
-        const VF u = hn::MaskedLoad(load, df, f.u + j0), v = hn::MaskedLoad(load, df, f.v + j0),
-                 lambda = hn::MaskedLoad(load, df, f.lambda + j0);
-        // Level d1 and the weight f of level d1 + 1: magnified (lambda <= 0, or NaN) level 0
-        // alone, past the last level the last alone, else floor(lambda) and its fraction.
-        const auto mag = hn::Not(hn::Gt(lambda, hn::Zero(df)));
-        const auto top = hn::Ge(lambda, hn::Set(df, static_cast<float>(last)));
-        VF frac;
-        const VI fl = Split(df, lambda, frac);
-        const auto alone = hn::Or(mag, top);
-        VI d1 = hn::IfThenElse(hn::RebindMask(di, mag), hn::Zero(di),
+    LinearProbe probe[kBlock][2];
+    HWY_ALIGN float level_weight[kBlock][kMaxLanes];
+    bool two[kBlock];
+    HWY_ALIGN float part[4 * kMaxLanes];
+    for (int b0 = 0; b0 < n; b0 += kBlock * lanes) {
+        const int vectors = std::min(kBlock, (n - b0 + lanes - 1) / lanes);
+        for (int k = 0; k < vectors; ++k) {
+            const int j0 = b0 + k * lanes;
+            const int m = n - j0 < lanes ? n - j0 : lanes;
+            const auto active = hn::FirstN(di, static_cast<std::size_t>(m));
+            // A short last vector loads its lanes alone (the others are zero): the run's end may
+            // be the array's.
+            const auto load = hn::RebindMask(df, active);
+            const VF u = hn::MaskedLoad(load, df, f.u + j0), v = hn::MaskedLoad(load, df, f.v + j0),
+                     lambda = hn::MaskedLoad(load, df, f.lambda + j0);
+            // Level d1 and the weight f of level d1 + 1: magnified (lambda <= 0, or NaN) level 0
+            // alone, past the last level the last alone, else floor(lambda) and its fraction.
+            const auto mag = hn::Not(hn::Gt(lambda, hn::Zero(df)));
+            const auto top = hn::Ge(lambda, hn::Set(df, static_cast<float>(last)));
+            VF frac;
+            const VI fl = Split(df, lambda, frac);
+            const auto alone = hn::Or(mag, top);
+            const VI d1 =
+                hn::IfThenElse(hn::RebindMask(di, mag), hn::Zero(di),
                                hn::IfThenElse(hn::RebindMask(di, top), hn::Set(di, last), fl));
-        const VF fw = hn::IfThenElse(alone, hn::Zero(df), frac);
-        const VI d2 = hn::Min(hn::Add(d1, hn::Set(di, 1)), hn::Set(di, last));
-        VF t1[4], t2[4];
-        Linear(t, texel_base, sm, d1, u, v, t1);
-        const auto blend = hn::Not(hn::Eq(fw, hn::Zero(df)));
-        const auto second = hn::And(active, hn::RebindMask(di, blend));
-        const auto scale = hn::Set(df, 255.0f);
-        VF c[4];
-        if (hn::AllFalse(di, second)) {  // no lane between two levels (magnified, most often)
-            for (int k = 0; k < 4; ++k) c[k] = hn::Div(t1[k], scale);
-        } else {
-            Linear(t, texel_base, sm, d2, u, v, t2);
-            const VF one_minus = hn::Sub(hn::Set(df, 1.0f), fw);
-            for (int k = 0; k < 4; ++k) {
-                const VF mixed = hn::Add(hn::Mul(t1[k], one_minus), hn::Mul(t2[k], fw));
-                c[k] = hn::Div(hn::IfThenElse(blend, mixed, t1[k]), scale);
+            const VF fw = hn::IfThenElse(alone, hn::Zero(df), frac);
+            const auto second = hn::And(active, hn::RebindMask(di, hn::Ne(fw, hn::Zero(df))));
+            LinearAddress(t, sm, d1, u, v, probe[k][0]);
+            two[k] = !hn::AllFalse(di, second);  // some lane between two levels
+            if (two[k]) {
+                const VI d2 = hn::Min(hn::Add(d1, hn::Set(di, 1)), hn::Set(di, last));
+                LinearAddress(t, sm, d2, u, v, probe[k][1]);
             }
+            hn::Store(fw, df, level_weight[k]);
+            CountReads(d1, active, second, counters);
         }
-        CountReads(d1, active, second, counters);
         if (mode == TextureMode::Off) continue;
-        // The shaded colours, combined in lanes; a short last vector through `part`, since a
-        // whole vector's load or store would pass the run's end.
-        float* at = m == lanes ? &colour[j0].x : part;
-        if (m < lanes) std::copy_n(&colour[j0].x, 4 * m, part);
-        VF cf[4];
-        if (mode != TextureMode::Replace) hn::LoadInterleaved4(df, at, cf[0], cf[1], cf[2], cf[3]);
-        Combine(mode, c, cf);
-        hn::StoreInterleaved4(cf[0], cf[1], cf[2], cf[3], df, at);
-        if (m < lanes) std::copy_n(part, 4 * m, &colour[j0].x);
+        for (int k = 0; k < vectors; ++k) {
+            const int j0 = b0 + k * lanes;
+            const int m = n - j0 < lanes ? n - j0 : lanes;
+            VF t1[4], c[4];
+            LinearFilter(texel_base, probe[k][0], t1);
+            const auto scale = hn::Set(df, 255.0f);
+            if (!two[k]) {
+                for (int ch = 0; ch < 4; ++ch) c[ch] = hn::Div(t1[ch], scale);
+            } else {
+                VF t2[4];
+                LinearFilter(texel_base, probe[k][1], t2);
+                const VF fw = hn::Load(df, level_weight[k]);
+                const auto blend = hn::Ne(fw, hn::Zero(df));
+                const VF one_minus = hn::Sub(hn::Set(df, 1.0f), fw);
+                for (int ch = 0; ch < 4; ++ch) {
+                    const VF mixed = hn::Add(hn::Mul(t1[ch], one_minus), hn::Mul(t2[ch], fw));
+                    c[ch] = hn::Div(hn::IfThenElse(blend, mixed, t1[ch]), scale);
+                }
+            }
+            // The shaded colours, combined in lanes; a short last vector through `part`, since
+            // a whole vector's load or store would pass the run's end.
+            float* at = m == lanes ? &colour[j0].x : part;
+            if (m < lanes) std::copy_n(&colour[j0].x, 4 * m, part);
+            VF cf[4];
+            if (mode != TextureMode::Replace)
+                hn::LoadInterleaved4(df, at, cf[0], cf[1], cf[2], cf[3]);
+            Combine(mode, c, cf);
+            hn::StoreInterleaved4(cf[0], cf[1], cf[2], cf[3], df, at);
+            if (m < lanes) std::copy_n(part, 4 * m, &colour[j0].x);
+        }
     }
 }
 
