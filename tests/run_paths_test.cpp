@@ -4,9 +4,11 @@
 // against its scalar reference bit for bit).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <random>
+#include <vector>
 
 #include "raster/edge_span.h"
 #include "raster/setup.h"
@@ -114,6 +116,64 @@ TEST(RunPaths, FootprintRunIsTexelFootprintBitForBit) {
             ++runs;
         }
         EXPECT_GT(runs, 300);
+    });
+}
+
+// A whole chunk through texture_level, which hands its per-pixel isotropic runs to the vector
+// kernel in batches: every textured pixel's footprint is texel_footprint's at that pixel, under
+// four materials (per-pixel trilinear, with a bias, the primitive rule, anisotropic) and between
+// untextured and empty pixels. The chunk's rows are 48 pixels with runs cut at 64, so the
+// batches of 64 runs fill and flush several times a chunk.
+TEST(RunPaths, TextureLevelIsTexelFootprintPerPixel) {
+    for_each_simd_target([] {
+        RandomTriangles t;
+        std::mt19937 rng(5);
+        const glm::vec2 size(256, 128);
+        std::vector<Primitive> prims;
+        std::vector<RasterMaterial> materials(4);
+        materials[1].sampler.lod_bias = 0.75f;
+        materials[2].sampler.lod = LodRule::Primitive;
+        materials[3].sampler.filter = TextureFilter::Anisotropic;
+        for (RasterMaterial& m : materials) m.texture_size = size;
+        while (prims.size() < 40) {
+            Primitive p{};
+            const bool textured = prims.size() % 5 != 4;
+            if (!t.next(p, textured, size)) continue;
+            p.material = static_cast<std::uint32_t>(prims.size() % materials.size());
+            prims.push_back(p);
+        }
+        const ChunkRect rect{96, 80, 48, 40};
+        const int pixels = rect.w * rect.h;
+        std::vector<float> depth(static_cast<std::size_t>(pixels));
+        std::vector<std::uint32_t> id(static_cast<std::size_t>(pixels));
+        // Runs of random length, each of one primitive or none.
+        for (int i = 0; i < pixels;) {
+            const int n = 1 + static_cast<int>(rng() % 70);
+            const std::uint32_t which =
+                rng() % 8 == 0 ? kNoPrimitive : static_cast<std::uint32_t>(rng() % prims.size());
+            for (int k = i; k < std::min(pixels, i + n); ++k)
+                id[static_cast<std::size_t>(k)] = which;
+            i += n;
+        }
+        const DepthChunk dc{rect, depth.data(), id.data(), 1};
+        std::vector<float> fields(5 * static_cast<std::size_t>(pixels));
+        std::vector<std::int32_t> taps(static_cast<std::size_t>(pixels));
+        FootprintChunk out{
+            rect, Footprints::in(fields.data(), taps.data(), static_cast<std::size_t>(pixels))};
+        const std::uint64_t done = texture_level(dc, prims, materials, out);
+        std::uint64_t textured = 0;
+        for (int i = 0; i < pixels; ++i) {
+            const std::uint32_t which = id[static_cast<std::size_t>(i)];
+            if (which == kNoPrimitive || !prims[which].textured) continue;
+            ++textured;
+            const Primitive& p = prims[which];
+            const TexelFootprint want = texel_footprint(
+                p, rect.x0 + i % rect.w, rect.y0 + i / rect.w, materials[p.material].sampler, size);
+            const TexelFootprint got = out.footprint[static_cast<std::size_t>(i)];
+            ASSERT_TRUE(same_bits(&want, &got, sizeof want)) << "pixel " << i;
+        }
+        EXPECT_EQ(done, textured);
+        EXPECT_GT(textured, 1000u);
     });
 }
 

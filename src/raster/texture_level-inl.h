@@ -50,8 +50,8 @@ HWY_INLINE V MaxAsStd(V a, V b) {
     return hn::IfThenElse(hn::Lt(a, b), b, a);
 }
 
-void IsotropicRun(const Primitive& p, int px0, int py, int n, const Sampler& sampler,
-                  glm::vec2 size, const Footprints& out) {
+HWY_INLINE void Isotropic(const Primitive& p, int px0, int py, int n, const Sampler& sampler,
+                          glm::vec2 size, const Footprints& out) {
     const hn::ScalableTag<float> df;
     const hn::RebindToSigned<decltype(df)> di;
     const int lanes = static_cast<int>(hn::Lanes(df));
@@ -90,6 +90,18 @@ void IsotropicRun(const Primitive& p, int px0, int py, int n, const Sampler& sam
         hn::BlendedStore(hn::Zero(df), keep, df, out.axis_u + j);
         hn::BlendedStore(hn::Zero(df), keep, df, out.axis_v + j);
         hn::BlendedStore(hn::Set(di, 1), hn::RebindMask(di, keep), di, out.taps + j);
+    }
+}
+
+void IsotropicRun(const Primitive& p, int px0, int py, int n, const Sampler& sampler,
+                  glm::vec2 size, const Footprints& out) {
+    Isotropic(p, px0, py, n, sampler, size, out);
+}
+
+void IsotropicRuns(const LevelRun* runs, int count) {
+    for (int k = 0; k < count; ++k) {
+        const LevelRun& r = runs[k];
+        Isotropic(*r.p, r.px0, r.py, r.n, *r.sampler, r.size, r.out);
     }
 }
 

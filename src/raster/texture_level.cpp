@@ -16,6 +16,7 @@
 namespace tessera {
 
 HWY_EXPORT(IsotropicRun);
+HWY_EXPORT(IsotropicRuns);
 
 namespace {
 
@@ -100,6 +101,8 @@ std::uint64_t texture_level(const DepthChunk& dc, std::span<const Primitive> pri
                             std::span<const RasterMaterial> materials, FootprintChunk& out) {
     const ChunkRect& r = dc.rect;
     std::uint64_t done = 0;
+    LevelRun runs[64];
+    int listed = 0;
     for (int y = 0; y < r.h; ++y) {
         for (int x = 0; x < r.w;) {
             const int i = y * r.w + x;
@@ -113,12 +116,21 @@ std::uint64_t texture_level(const DepthChunk& dc, std::span<const Primitive> pri
             // The run of this primitive along the row (neighbours mostly show the same one).
             int end = x + 1;
             while (end < r.w && end - x < 64 && dc.id[y * r.w + end] == id) ++end;
-            footprint_run(p, r.x0 + x, r.y0 + y, end - x, m.sampler, m.texture_size,
-                          out.footprint.from(i));
+            const Footprints at = out.footprint.from(static_cast<std::size_t>(i));
+            if (m.sampler.lod == LodRule::Pixel && m.sampler.filter != TextureFilter::Anisotropic) {
+                runs[listed++] = {&p, &m.sampler, m.texture_size, r.x0 + x, r.y0 + y, end - x, at};
+                if (listed == 64) {
+                    HWY_DYNAMIC_DISPATCH(IsotropicRuns)(runs, listed);
+                    listed = 0;
+                }
+            } else {
+                footprint_run(p, r.x0 + x, r.y0 + y, end - x, m.sampler, m.texture_size, at);
+            }
             done += static_cast<std::uint64_t>(end - x);
             x = end;
         }
     }
+    if (listed > 0) HWY_DYNAMIC_DISPATCH(IsotropicRuns)(runs, listed);
     return done;
 }
 

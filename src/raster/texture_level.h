@@ -52,6 +52,17 @@ float isotropic_lambda(float du_dx, float dv_dx, float du_dy, float dv_dy, glm::
 void footprint_run(const Primitive& p, int px0, int py, int n, const Sampler& sampler,
                    glm::vec2 size, const Footprints& out);
 
+// A run of one primitive's pixels along a row under the per-pixel isotropic rule: footprint_run's
+// arguments. texture_level lists a chunk's runs and hands them to the vector kernel together, so
+// that one run's arithmetic overlaps the next's (a run is a chunk row at most, two vectors).
+struct LevelRun {
+    const Primitive* p;
+    const Sampler* sampler;
+    glm::vec2 size;
+    int px0, py, n;
+    Footprints out;
+};
+
 // Fills `out` for every pixel of the chunk whose primitive is textured; returns their number.
 std::uint64_t texture_level(const DepthChunk& dc, std::span<const Primitive> primitives,
                             std::span<const RasterMaterial> materials, FootprintChunk& out);
