@@ -14,6 +14,7 @@
 #include "raster/setup.h"
 #include "raster/shade.h"
 #include "raster/texture_level.h"
+#include "raster/texture_map.h"
 #include "raster/texture_sample.h"
 #include "tessera/tessera.h"
 #include "test_util.h"
@@ -174,6 +175,78 @@ TEST(RunPaths, TextureLevelIsTexelFootprintPerPixel) {
         }
         EXPECT_EQ(done, textured);
         EXPECT_GT(textured, 1000u);
+    });
+}
+
+// A whole chunk through texture_map, whose runs are the pixels of one material whichever
+// primitive shows them: every textured pixel is map_texel's colour at its footprint, every other
+// pixel keeps its colour, and the texel counts are the pixels' one by one. Two primitives share
+// each material, and materials differ in texture (a power of two or not), mode and filter.
+TEST(RunPaths, TextureMapIsMapTexelPerPixel) {
+    const auto checker = make_procedural_texture("checker", 256);
+    const auto stone = make_procedural_texture("stone", 96);
+    for_each_simd_target([&] {
+        RandomTriangles t;
+        std::mt19937 rng(8);
+        std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+        std::vector<RasterMaterial> materials(4);
+        materials[0].texture = checker.get();
+        materials[1].texture = checker.get();
+        materials[1].sampler.mode = TextureMode::Decal;
+        materials[2].texture = stone.get();
+        materials[3].texture = checker.get();
+        materials[3].sampler.filter = TextureFilter::Anisotropic;
+        for (RasterMaterial& m : materials)
+            m.texture_size = {m.texture->width(), m.texture->height()};
+        std::vector<Primitive> prims;
+        while (prims.size() < 10) {
+            const std::size_t k = prims.size();
+            // The untextured ones (4 and 9) share materials 1 and 0 with textured ones.
+            const std::uint32_t material = static_cast<std::uint32_t>(k == 4   ? 1
+                                                                      : k == 9 ? 0
+                                                                               : k % 4);
+            Primitive p{};
+            if (!t.next(p, k % 5 != 4, materials[material].texture_size)) continue;
+            p.material = material;
+            prims.push_back(p);
+        }
+        const ChunkRect rect{64, 96, 32, 32};
+        const int pixels = rect.w * rect.h;
+        std::vector<float> depth(static_cast<std::size_t>(pixels));
+        std::vector<std::uint32_t> id(static_cast<std::size_t>(pixels));
+        for (int i = 0; i < pixels;) {
+            const int n = 1 + static_cast<int>(rng() % 40);
+            const std::uint32_t which =
+                rng() % 8 == 0 ? kNoPrimitive : static_cast<std::uint32_t>(rng() % prims.size());
+            for (int k = i; k < std::min(pixels, i + n); ++k)
+                id[static_cast<std::size_t>(k)] = which;
+            i += n;
+        }
+        const DepthChunk dc{rect, depth.data(), id.data(), 1};
+        // Footprints where texture_level writes none: what a pixel wrongly sampled would read.
+        std::vector<float> fields(5 * static_cast<std::size_t>(pixels), 0.37f);
+        std::vector<std::int32_t> taps(static_cast<std::size_t>(pixels), 1);
+        FootprintChunk footprints{
+            rect, Footprints::in(fields.data(), taps.data(), static_cast<std::size_t>(pixels))};
+        texture_level(dc, prims, materials, footprints);
+        std::vector<glm::vec4> before(static_cast<std::size_t>(pixels));
+        for (glm::vec4& c : before) c = {unit(rng), unit(rng), unit(rng), unit(rng)};
+        std::vector<glm::vec4> colour = before;
+        ColourChunk cc{rect, colour.data()};
+        SampleCounters chunk_counters, one_counters;
+        texture_map(dc, footprints, prims, materials, cc, chunk_counters);
+        int textured = 0;
+        for (std::size_t i = 0; i < colour.size(); ++i) {
+            glm::vec4 want = before[i];
+            if (id[i] != kNoPrimitive && prims[id[i]].textured) {
+                ++textured;
+                want = map_texel(materials[prims[id[i]].material], footprints.footprint[i],
+                                 before[i], one_counters);
+            }
+            ASSERT_TRUE(same_bits(&want, &colour[i], sizeof want)) << "pixel " << i;
+        }
+        EXPECT_EQ(chunk_counters.texels, one_counters.texels);
+        EXPECT_GT(textured, 500);
     });
 }
 

@@ -82,6 +82,15 @@ HWY_INLINE void Isotropic(const Primitive& p, int px0, int py, int n, const Samp
         // std::clamp(lambda, lo, hi): lo where lambda < lo, else hi where hi < lambda.
         lambda =
             hn::IfThenElse(hn::Lt(lambda, lo), lo, hn::IfThenElse(hn::Lt(hi, lambda), hi, lambda));
+        if (n - j >= lanes) {
+            hn::StoreU(u, df, out.u + j);
+            hn::StoreU(v, df, out.v + j);
+            hn::StoreU(lambda, df, out.lambda + j);
+            hn::StoreU(hn::Zero(df), df, out.axis_u + j);
+            hn::StoreU(hn::Zero(df), df, out.axis_v + j);
+            hn::StoreU(hn::Set(di, 1), di, out.taps + j);
+            continue;
+        }
         // A short last vector stores its lanes alone: the run's end may be the array's.
         const auto keep = hn::FirstN(df, static_cast<std::size_t>(n - j));
         hn::BlendedStore(u, keep, df, out.u + j);

@@ -22,10 +22,16 @@ void texture_map(const DepthChunk& dc, const FootprintChunk& footprints,
             ++i;
             continue;
         }
-        // The run of this primitive (in the chunk's pixel order): one texture, one sampler.
+        // The run of this material (in the chunk's pixel order), whichever primitives show it:
+        // one texture, one sampler, and the footprints already found per pixel.
+        const std::uint32_t material = primitives[id].material;
+        const auto same = [&](std::uint32_t other) {
+            return other == id || (other != kNoPrimitive && primitives[other].textured &&
+                                   primitives[other].material == material);
+        };
         int end = i + 1;
-        while (end < n && dc.id[end] == id) ++end;
-        const RasterMaterial& m = materials[primitives[id].material];
+        while (end < n && same(dc.id[end])) ++end;
+        const RasterMaterial& m = materials[material];
         sample_run(*m.texture, m.sampler, footprints.footprint.from(i), end - i, m.sampler.mode,
                    colour.colour + i, counters);
         i = end;

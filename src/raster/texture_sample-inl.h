@@ -203,6 +203,17 @@ HWY_INLINE void CountReads(VI d1, hn::Mask<DI> active, hn::Mask<DI> second,
     }
 }
 
+// p[0 .. m) in the first m lanes, zero in the rest. A short vector goes through the stack: the
+// run's end may be its array's, and a masked load may read a whole vector (and on some targets
+// needs it aligned).
+HWY_INLINE VF LoadFirst(const float* p, int m) {
+    const DF df;
+    if (m == static_cast<int>(hn::Lanes(df))) return hn::LoadU(df, p);
+    HWY_ALIGN float part[kMaxLanes] = {};
+    std::copy_n(p, m, part);
+    return hn::Load(df, part);
+}
+
 // trilinear() for footprints f[0 .. n), each texel combined by `mode` with colour[j], into
 // colour[j]; counting the texels read. In blocks of vectors: first every vector's addresses, then
 // every vector's texels, so that a gather waits on a load, not on the arithmetic that made its
@@ -225,11 +236,8 @@ void TrilinearRun(const Texture::Storage& s, const Sampler& sm, const Footprints
             const int j0 = b0 + k * lanes;
             const int m = n - j0 < lanes ? n - j0 : lanes;
             const auto active = hn::FirstN(di, static_cast<std::size_t>(m));
-            // A short last vector loads its lanes alone (the others are zero): the run's end may
-            // be the array's.
-            const auto load = hn::RebindMask(df, active);
-            const VF u = hn::MaskedLoad(load, df, f.u + j0), v = hn::MaskedLoad(load, df, f.v + j0),
-                     lambda = hn::MaskedLoad(load, df, f.lambda + j0);
+            const VF u = LoadFirst(f.u + j0, m), v = LoadFirst(f.v + j0, m),
+                     lambda = LoadFirst(f.lambda + j0, m);
             // Level d1 and the weight f of level d1 + 1: magnified (lambda <= 0, or NaN) level 0
             // alone, past the last level the last alone, else floor(lambda) and its fraction.
             const auto mag = hn::Not(hn::Gt(lambda, hn::Zero(df)));
