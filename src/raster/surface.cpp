@@ -3,6 +3,7 @@
 #include "raster/surface.h"
 
 #include <algorithm>
+#include <bit>
 
 #include "core/timer.h"
 #include "raster/environment_map.h"
@@ -45,6 +46,13 @@ void surface_run(const Primitive& p, std::uint32_t id, int px0, int py, int n,
 }
 
 namespace {
+
+// The samples of sid[0 .. n) that name `id`, as bits (n <= 16).
+std::uint32_t samples_of(const std::uint32_t* sid, int n, std::uint32_t id) {
+    std::uint32_t bits = 0;
+    for (int s = 0; s < n; ++s) bits |= static_cast<std::uint32_t>(sid[s] == id) << s;
+    return bits;
+}
 
 void count(const Primitive& p, std::uint64_t n, bool fragments, const ShadingContext& ctx,
            ShadeCounters& counters) {
@@ -110,20 +118,20 @@ void shade_surfaces(const DepthChunk& dc, const ChunkRect& region, const std::ui
                     const int pixel = y * r.w + k;
                     const std::uint32_t* sid = dc.id + pixel * n;
                     glm::vec4* sc = sample_colour + pixel * n;
-                    for (int s = 0; s < n; ++s) {
-                        if (sid[s] == kNoPrimitive) {
-                            sc[s] = background;
-                            continue;
+                    // Each surface the samples show, once: the samples naming it found by one
+                    // comparison each (as bits), not by a search per sample.
+                    std::uint32_t left = (std::uint32_t{1} << n) - 1;
+                    while (left != 0) {
+                        const std::uint32_t shown = sid[std::countr_zero(left)];
+                        const std::uint32_t its = samples_of(sid, n, shown);
+                        glm::vec4 c = background;
+                        if (shown != kNoPrimitive) {
+                            const Primitive& p = primitives[shown];
+                            c = surface_colour(p, shown, r.x0 + k, r.y0 + y, ctx, samples);
+                            count(p, 1, false, ctx, counters);
                         }
-                        int first = 0;  // the first sample naming this primitive: shaded there
-                        while (sid[first] != sid[s]) ++first;
-                        if (first < s) {
-                            sc[s] = sc[first];
-                            continue;
-                        }
-                        const Primitive& p = primitives[sid[s]];
-                        sc[s] = surface_colour(p, sid[s], r.x0 + k, r.y0 + y, ctx, samples);
-                        count(p, 1, false, ctx, counters);
+                        for (std::uint32_t b = its; b != 0; b &= b - 1) sc[std::countr_zero(b)] = c;
+                        left &= ~its;
                     }
                 }
             }
