@@ -3,7 +3,7 @@
 // SIMD target (tessera/simd.h). Lanes are pixels, each with its own level of detail: its levels'
 // sizes and tiles are looked up per lane, its four texels per level gathered. Every step is the
 // scalar sampler's (the clamp and floor of split(), the wrap, the two lerps per level, the lerp
-// between levels, the division by 255), so every target gives its bits.
+// between levels, the division by 255) and then combine()'s, so every target gives its bits.
 #if defined(TESSERA_RASTER_TEXTURE_SAMPLE_INL_H_) == defined(HWY_TARGET_TOGGLE)
 #ifdef TESSERA_RASTER_TEXTURE_SAMPLE_INL_H_
 #undef TESSERA_RASTER_TEXTURE_SAMPLE_INL_H_
@@ -16,6 +16,7 @@
 
 #include <hwy/highway.h>
 
+#include "core/limits.h"
 #include "raster/texture_sample.h"
 #include "raster/texture_storage.h"
 
@@ -88,15 +89,14 @@ HWY_INLINE VI FirstTexel(const LevelTables& t, VI l) {
     }
 }
 
-// The most lanes of a vector on any target, and the vectors of a block of TrilinearRun.
-constexpr int kMaxLanes = 16;
+// The vectors of a block of TrilinearRun: eight measured fastest here (four and sixteen slower).
 constexpr int kBlock = 8;
 
 // Where linear() at one level reads, for the lanes of one vector: the four texels' indices
 // (t00, t10, t01, t11) and the weights along u and v.
 struct alignas(64) LinearProbe {
-    std::int32_t texel[4][kMaxLanes];
-    float a[kMaxLanes], b[kMaxLanes];
+    std::int32_t texel[4][kMaxSimdLanes];
+    float a[kMaxSimdLanes], b[kMaxSimdLanes];
 };
 
 // linear()'s addresses at level `l` of each lane: the 2x2 texels around (u w - 1/2, v h - 1/2),
@@ -209,7 +209,7 @@ HWY_INLINE void CountReads(VI d1, hn::Mask<DI> active, hn::Mask<DI> second,
 HWY_INLINE VF LoadFirst(const float* p, int m) {
     const DF df;
     if (m == static_cast<int>(hn::Lanes(df))) return hn::LoadU(df, p);
-    HWY_ALIGN float part[kMaxLanes] = {};
+    HWY_ALIGN float part[kMaxSimdLanes] = {};
     std::copy_n(p, m, part);
     return hn::Load(df, part);
 }
@@ -227,9 +227,9 @@ void TrilinearRun(const Texture::Storage& s, const Sampler& sm, const Footprints
     const auto* texel_base = reinterpret_cast<const std::uint32_t*>(s.tiles.data());
     const int last = s.levels - 1;
     LinearProbe probe[kBlock][2];
-    HWY_ALIGN float level_weight[kBlock][kMaxLanes];
+    HWY_ALIGN float level_weight[kBlock][kMaxSimdLanes];
     bool two[kBlock];
-    HWY_ALIGN float part[4 * kMaxLanes];
+    HWY_ALIGN float part[4 * kMaxSimdLanes];
     for (int b0 = 0; b0 < n; b0 += kBlock * lanes) {
         const int vectors = std::min(kBlock, (n - b0 + lanes - 1) / lanes);
         for (int k = 0; k < vectors; ++k) {
