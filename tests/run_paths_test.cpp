@@ -47,6 +47,31 @@ struct RandomTriangles {
     }
 };
 
+// A chunk's primitive IDs in pixel order: runs of 1 to `longest` pixels, each of one of
+// `primitives` primitives or (one in eight) of none.
+std::vector<std::uint32_t> random_runs(std::mt19937& rng, int pixels, int longest,
+                                       std::size_t primitives) {
+    std::vector<std::uint32_t> id(static_cast<std::size_t>(pixels));
+    for (int i = 0; i < pixels;) {
+        const int n = 1 + static_cast<int>(rng() % static_cast<unsigned>(longest));
+        const std::uint32_t which =
+            rng() % 8 == 0 ? kNoPrimitive : static_cast<std::uint32_t>(rng() % primitives);
+        for (int k = i; k < std::min(pixels, i + n); ++k) id[static_cast<std::size_t>(k)] = which;
+        i += n;
+    }
+    return id;
+}
+
+// Room for a chunk's footprints, every field `fill` (the probe counts 1).
+struct ChunkFootprints {
+    explicit ChunkFootprints(int pixels, float fill = 0.0f)
+        : fields(5 * static_cast<std::size_t>(pixels), fill),
+          taps(static_cast<std::size_t>(pixels), 1) {}
+    Footprints view() { return Footprints::in(fields.data(), taps.data(), taps.size()); }
+    std::vector<float> fields;
+    std::vector<std::int32_t> taps;
+};
+
 TEST(RowSpans, InsideSpanHoldsExactlyThePixelsWhoseEdgeValueIsNonNegative) {
     std::mt19937_64 rng(7);
     std::uniform_int_distribution<std::int64_t> big(-(std::int64_t{1} << 46),
@@ -146,21 +171,10 @@ TEST(RunPaths, TextureLevelIsTexelFootprintPerPixel) {
         const ChunkRect rect{96, 80, 48, 40};
         const int pixels = rect.w * rect.h;
         std::vector<float> depth(static_cast<std::size_t>(pixels));
-        std::vector<std::uint32_t> id(static_cast<std::size_t>(pixels));
-        // Runs of random length, each of one primitive or none.
-        for (int i = 0; i < pixels;) {
-            const int n = 1 + static_cast<int>(rng() % 70);
-            const std::uint32_t which =
-                rng() % 8 == 0 ? kNoPrimitive : static_cast<std::uint32_t>(rng() % prims.size());
-            for (int k = i; k < std::min(pixels, i + n); ++k)
-                id[static_cast<std::size_t>(k)] = which;
-            i += n;
-        }
+        std::vector<std::uint32_t> id = random_runs(rng, pixels, 70, prims.size());
         const DepthChunk dc{rect, depth.data(), id.data(), 1};
-        std::vector<float> fields(5 * static_cast<std::size_t>(pixels));
-        std::vector<std::int32_t> taps(static_cast<std::size_t>(pixels));
-        FootprintChunk out{
-            rect, Footprints::in(fields.data(), taps.data(), static_cast<std::size_t>(pixels))};
+        ChunkFootprints storage(pixels);
+        FootprintChunk out{rect, storage.view()};
         const std::uint64_t done = texture_level(dc, prims, materials, out);
         std::uint64_t textured = 0;
         for (int i = 0; i < pixels; ++i) {
@@ -213,21 +227,11 @@ TEST(RunPaths, TextureMapIsMapTexelPerPixel) {
         const ChunkRect rect{64, 96, 32, 32};
         const int pixels = rect.w * rect.h;
         std::vector<float> depth(static_cast<std::size_t>(pixels));
-        std::vector<std::uint32_t> id(static_cast<std::size_t>(pixels));
-        for (int i = 0; i < pixels;) {
-            const int n = 1 + static_cast<int>(rng() % 40);
-            const std::uint32_t which =
-                rng() % 8 == 0 ? kNoPrimitive : static_cast<std::uint32_t>(rng() % prims.size());
-            for (int k = i; k < std::min(pixels, i + n); ++k)
-                id[static_cast<std::size_t>(k)] = which;
-            i += n;
-        }
+        std::vector<std::uint32_t> id = random_runs(rng, pixels, 40, prims.size());
         const DepthChunk dc{rect, depth.data(), id.data(), 1};
         // Footprints where texture_level writes none: what a pixel wrongly sampled would read.
-        std::vector<float> fields(5 * static_cast<std::size_t>(pixels), 0.37f);
-        std::vector<std::int32_t> taps(static_cast<std::size_t>(pixels), 1);
-        FootprintChunk footprints{
-            rect, Footprints::in(fields.data(), taps.data(), static_cast<std::size_t>(pixels))};
+        ChunkFootprints storage(pixels, 0.37f);
+        FootprintChunk footprints{rect, storage.view()};
         texture_level(dc, prims, materials, footprints);
         std::vector<glm::vec4> before(static_cast<std::size_t>(pixels));
         for (glm::vec4& c : before) c = {unit(rng), unit(rng), unit(rng), unit(rng)};

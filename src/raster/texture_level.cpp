@@ -88,9 +88,21 @@ TexelFootprint texel_footprint(const Primitive& p, int px, int py, const Sampler
     return f;
 }
 
+namespace {
+
+// Whether the vector kernel finds a sampler's footprints: the per-pixel rule, one probe each.
+bool isotropic_per_pixel(const Sampler& sampler) {
+    return sampler.lod == LodRule::Pixel && sampler.filter != TextureFilter::Anisotropic;
+}
+
+// Runs handed to the vector kernel at a time.
+constexpr int kListed = 64;
+
+}  // namespace
+
 void footprint_run(const Primitive& p, int px0, int py, int n, const Sampler& sampler,
                    glm::vec2 size, const Footprints& out) {
-    if (sampler.lod == LodRule::Pixel && sampler.filter != TextureFilter::Anisotropic) {
+    if (isotropic_per_pixel(sampler)) {
         HWY_DYNAMIC_DISPATCH(IsotropicRun)(p, px0, py, n, sampler, size, out);
         return;
     }
@@ -101,7 +113,7 @@ std::uint64_t texture_level(const DepthChunk& dc, std::span<const Primitive> pri
                             std::span<const RasterMaterial> materials, FootprintChunk& out) {
     const ChunkRect& r = dc.rect;
     std::uint64_t done = 0;
-    LevelRun runs[64];
+    LevelRun runs[kListed];
     int listed = 0;
     for (int y = 0; y < r.h; ++y) {
         for (int x = 0; x < r.w;) {
@@ -117,9 +129,9 @@ std::uint64_t texture_level(const DepthChunk& dc, std::span<const Primitive> pri
             int end = x + 1;
             while (end < r.w && end - x < 64 && dc.id[y * r.w + end] == id) ++end;
             const Footprints at = out.footprint.from(static_cast<std::size_t>(i));
-            if (m.sampler.lod == LodRule::Pixel && m.sampler.filter != TextureFilter::Anisotropic) {
+            if (isotropic_per_pixel(m.sampler)) {
                 runs[listed++] = {&p, &m.sampler, m.texture_size, r.x0 + x, r.y0 + y, end - x, at};
-                if (listed == 64) {
+                if (listed == kListed) {
                     HWY_DYNAMIC_DISPATCH(IsotropicRuns)(runs, listed);
                     listed = 0;
                 }

@@ -54,7 +54,7 @@ void footprint_run(const Primitive& p, int px0, int py, int n, const Sampler& sa
 
 // A run of one primitive's pixels along a row under the per-pixel isotropic rule: footprint_run's
 // arguments. texture_level lists a chunk's runs and hands them to the vector kernel together, so
-// that one run's arithmetic overlaps the next's (a run is a chunk row at most, two vectors).
+// that one run's arithmetic overlaps the next's (a run alone is 64 pixels at most, a few vectors).
 struct LevelRun {
     const Primitive* p;
     const Sampler* sampler;
