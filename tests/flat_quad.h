@@ -1,5 +1,5 @@
 // A planar quadrilateral as a mesh, for tests that need a few flat faces with known corners
-// (shadow_test.cpp and reference/shadow_reference_test.cpp).
+// (shadow_scene.h and reference/shadow_reference_test.cpp).
 #pragma once
 
 #include <memory>
