@@ -10,6 +10,7 @@
 #include <random>
 #include <vector>
 
+#include "organisation/region_buffers.h"
 #include "raster/edge_span.h"
 #include "raster/setup.h"
 #include "raster/shade.h"
@@ -47,30 +48,18 @@ struct RandomTriangles {
     }
 };
 
-// A chunk's primitive IDs in pixel order: runs of 1 to `longest` pixels, each of one of
-// `primitives` primitives or (one in eight) of none.
-std::vector<std::uint32_t> random_runs(std::mt19937& rng, int pixels, int longest,
-                                       std::size_t primitives) {
-    std::vector<std::uint32_t> id(static_cast<std::size_t>(pixels));
+// A chunk's primitive IDs in pixel order, into id[0 .. pixels): runs of 1 to `longest` pixels,
+// each of one of `primitives` primitives or (one in eight) of none.
+void random_runs(std::mt19937& rng, int longest, std::size_t primitives, std::uint32_t* id,
+                 int pixels) {
     for (int i = 0; i < pixels;) {
         const int n = 1 + static_cast<int>(rng() % static_cast<unsigned>(longest));
         const std::uint32_t which =
             rng() % 8 == 0 ? kNoPrimitive : static_cast<std::uint32_t>(rng() % primitives);
-        for (int k = i; k < std::min(pixels, i + n); ++k) id[static_cast<std::size_t>(k)] = which;
+        std::fill(id + i, id + std::min(pixels, i + n), which);
         i += n;
     }
-    return id;
 }
-
-// Room for a chunk's footprints, every field `fill` (the probe counts 1).
-struct ChunkFootprints {
-    explicit ChunkFootprints(int pixels, float fill = 0.0f)
-        : fields(5 * static_cast<std::size_t>(pixels), fill),
-          taps(static_cast<std::size_t>(pixels), 1) {}
-    Footprints view() { return Footprints::in(fields.data(), taps.data(), taps.size()); }
-    std::vector<float> fields;
-    std::vector<std::int32_t> taps;
-};
 
 TEST(RowSpans, InsideSpanHoldsExactlyThePixelsWhoseEdgeValueIsNonNegative) {
     std::mt19937_64 rng(7);
@@ -170,11 +159,12 @@ TEST(RunPaths, TextureLevelIsTexelFootprintPerPixel) {
         }
         const ChunkRect rect{96, 80, 48, 40};
         const int pixels = rect.w * rect.h;
-        std::vector<float> depth(static_cast<std::size_t>(pixels));
-        std::vector<std::uint32_t> id = random_runs(rng, pixels, 70, prims.size());
-        const DepthChunk dc{rect, depth.data(), id.data(), 1};
-        ChunkFootprints storage(pixels);
-        FootprintChunk out{rect, storage.view()};
+        RegionBuffers chunk;  // a raster unit's buffers, the chunk's own kind
+        chunk.ensure(static_cast<std::size_t>(pixels));
+        random_runs(rng, 70, prims.size(), chunk.id.data(), pixels);
+        const std::vector<std::uint32_t>& id = chunk.id;
+        const DepthChunk dc = chunk.depth_chunk(rect);
+        FootprintChunk out = chunk.footprint_chunk(rect);
         const std::uint64_t done = texture_level(dc, prims, materials, out);
         std::uint64_t textured = 0;
         for (int i = 0; i < pixels; ++i) {
@@ -226,12 +216,15 @@ TEST(RunPaths, TextureMapIsMapTexelPerPixel) {
         }
         const ChunkRect rect{64, 96, 32, 32};
         const int pixels = rect.w * rect.h;
-        std::vector<float> depth(static_cast<std::size_t>(pixels));
-        std::vector<std::uint32_t> id = random_runs(rng, pixels, 40, prims.size());
-        const DepthChunk dc{rect, depth.data(), id.data(), 1};
+        RegionBuffers chunk;
+        chunk.ensure(static_cast<std::size_t>(pixels));
+        random_runs(rng, 40, prims.size(), chunk.id.data(), pixels);
+        const std::vector<std::uint32_t>& id = chunk.id;
+        const DepthChunk dc = chunk.depth_chunk(rect);
         // Footprints where texture_level writes none: what a pixel wrongly sampled would read.
-        ChunkFootprints storage(pixels, 0.37f);
-        FootprintChunk footprints{rect, storage.view()};
+        std::fill(chunk.footprint_fields.begin(), chunk.footprint_fields.end(), 0.37f);
+        std::fill(chunk.footprint_taps.begin(), chunk.footprint_taps.end(), 1);
+        FootprintChunk footprints = chunk.footprint_chunk(rect);
         texture_level(dc, prims, materials, footprints);
         std::vector<glm::vec4> before(static_cast<std::size_t>(pixels));
         for (glm::vec4& c : before) c = {unit(rng), unit(rng), unit(rng), unit(rng)};
@@ -240,7 +233,7 @@ TEST(RunPaths, TextureMapIsMapTexelPerPixel) {
         SampleCounters chunk_counters, one_counters;
         texture_map(dc, footprints, prims, materials, cc, chunk_counters);
         int textured = 0;
-        for (std::size_t i = 0; i < colour.size(); ++i) {
+        for (std::size_t i = 0; i < before.size(); ++i) {
             glm::vec4 want = before[i];
             if (id[i] != kNoPrimitive && prims[id[i]].textured) {
                 ++textured;

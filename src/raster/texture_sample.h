@@ -76,7 +76,7 @@ glm::vec4 sample_anisotropic(const Texture& texture, const Sampler& sampler, flo
                              float lambda, glm::vec2 axis, int taps, SampleCounters& counters);
 
 // sample, or under the anisotropic filter sample_anisotropic where a footprint has more than one
-// tap (only that filter's footprints have, texture_level.h), for `n` pixels of one primitive (one
+// tap (only that filter's footprints have, texture_level.h), for `n` pixels of one material (one
 // texture, one sampler), each texel combined by `mode` with colour[j] into colour[j]
 // (TextureMode::Replace: the texels themselves). The same values as calling them one by one and
 // combine() after; the filter is chosen once for the run.
