@@ -1,5 +1,6 @@
 // Depth check (section 4.2.1) by edge functions and a depth plane equation: the scalar
-// reference, and the dispatch to the vector kernels of depth_check-inl.h.
+// reference, and the dispatch to the vector kernels of depth_check-inl.h and
+// depth_check_transparent-inl.h.
 #include "raster/depth_check.h"
 
 #undef HWY_TARGET_INCLUDE
@@ -8,6 +9,7 @@
 #include <hwy/highway.h>
 
 #include "raster/depth_check-inl.h"
+#include "raster/depth_check_transparent-inl.h"
 
 #if HWY_ONCE
 #include <algorithm>
@@ -112,6 +114,17 @@ void depth_check_samples_scalar(const Primitive& p, std::uint32_t id, DepthFunc 
     with_depth_func(func, [&](auto f) {
         rasterize_samples<decltype(f)::value>(p, id, depth_clip, pattern, dc, counters);
     });
+}
+
+HWY_EXPORT(DepthCheckTransparentCentre);
+
+TransparentStop depth_check_transparent_rows(const Primitive& p, std::uint32_t id, DepthFunc func,
+                                             bool depth_clip, const DepthChunk& dc,
+                                             const PixelBox& box, int y_from, FragmentPool& pool,
+                                             DepthCheckCounters& counters,
+                                             FragmentCounters& fragments) {
+    return HWY_DYNAMIC_DISPATCH(DepthCheckTransparentCentre)(p, id, func, depth_clip, dc, box,
+                                                             y_from, pool, counters, fragments);
 }
 
 HWY_EXPORT(DepthCheckOpaque);

@@ -99,14 +99,32 @@ inline bool depth_passes(DepthFunc func, float z, float stored) {
                            [&](auto f) { return depth_passes<decltype(f)::value>(z, stored); });
 }
 
+// Where the vector depth check of a transparent primitive stopped (depth_check_transparent_rows):
+// rows before y are done; row y's pixels from x on (from its span's start, if x lies before it)
+// are left to the scalar loop. y past the primitive's box: every row is done.
+struct TransparentStop {
+    int y, x;
+};
+
+// depth_check_transparent_centre's rows of `box` from y_from on, in vector lanes, as far as they
+// go without a merge or the pool running out: the same fragments, in the same order, and the
+// same counts as the scalar loop.
+TransparentStop depth_check_transparent_rows(const Primitive& p, std::uint32_t id, DepthFunc func,
+                                             bool depth_clip, const DepthChunk& dc,
+                                             const PixelBox& box, int y_from, FragmentPool& pool,
+                                             DepthCheckCounters& counters,
+                                             FragmentCounters& fragments);
+
 // depth_check_transparent with one sample at the pixel centre (no anti-aliasing): a pixel is
 // covered exactly when its centre is inside, so each row is one span and each pixel one test, and
-// the fragment's depth is the sample's.
+// the fragment's depth is the sample's. Rows go to the vector kernel, and the rest of a row where
+// a pixel must merge or the pool runs out to the scalar loop; `in_lanes` false gives every row to
+// the scalar loop, the kernel's reference.
 template <typename Shade>
 bool depth_check_transparent_centre(const Primitive& p, std::uint32_t id, DepthFunc func,
                                     bool depth_clip, const DepthChunk& dc, const ChunkRect& region,
                                     FragmentPool& pool, Shade&& shade, DepthCheckCounters& counters,
-                                    FragmentCounters& fragments) {
+                                    FragmentCounters& fragments, bool in_lanes = true) {
     const ChunkRect& r = dc.rect;
     const PixelBox box = overlap(p, region);
     if (box.x1 < box.x0) return true;
@@ -126,15 +144,17 @@ bool depth_check_transparent_centre(const Primitive& p, std::uint32_t id, DepthF
         };
         int pass_pixel[kMaxChunkSize];
         float pass_z[kMaxChunkSize];
-        for (int y = box.y0; y <= box.y1; ++y) {
+        // Row y from pixel x_from on; false when the pool ran out.
+        const auto scalar_row = [&](int y, int x_from) {
             const Span span = row_span(p, box.x0, y, last, none);
-            if (span.first >= span.end) continue;
-            counters.rasterized += static_cast<std::uint64_t>(span.end - span.first);
+            const int xs = std::max(box.x0 + static_cast<int>(span.first), x_from);
+            const int xend = box.x0 + static_cast<int>(span.end);
+            if (xs >= xend) return true;
+            counters.rasterized += static_cast<std::uint64_t>(xend - xs);
             const float z_row = p.z.row(static_cast<float>(y - p.oy));
             const int row = (y - r.y0) * r.w - r.x0;
-            const int xend = box.x0 + static_cast<int>(span.end);
             int n = 0;
-            for (int x = box.x0 + static_cast<int>(span.first); x < xend; ++x) {
+            for (int x = xs; x < xend; ++x) {
                 const float z = p.z.at(z_row, static_cast<float>(x - ox));
                 const bool pass =
                     (!clip || (z >= 0.0f && z <= 1.0f)) && depth_passes<F>(z, stored[row + x]);
@@ -142,8 +162,7 @@ bool depth_check_transparent_centre(const Primitive& p, std::uint32_t id, DepthF
                 pass_z[n] = z;
                 n += pass ? 1 : 0;
             }
-            fragments.discarded_early +=
-                static_cast<std::uint64_t>(xend - box.x0 - static_cast<int>(span.first) - n);
+            fragments.discarded_early += static_cast<std::uint64_t>(xend - xs - n);
             counters.passed += static_cast<std::uint64_t>(n);
             const int added =
                 pool.add_row(pass_pixel, pass_z, n, id, CoverageMask{1}, shade_at, fragments);
@@ -156,7 +175,18 @@ bool depth_check_transparent_centre(const Primitive& p, std::uint32_t id, DepthF
                 fragments.discarded_early -= static_cast<std::uint64_t>(beyond - passing_beyond);
                 return false;
             }
+            return true;
+        };
+        int y = box.y0;
+        while (in_lanes && y <= box.y1) {
+            const TransparentStop stop =
+                depth_check_transparent_rows(p, id, F, clip, dc, box, y, pool, counters, fragments);
+            if (stop.y > box.y1) return true;
+            if (!scalar_row(stop.y, stop.x)) return false;
+            y = stop.y + 1;
         }
+        for (; y <= box.y1; ++y)
+            if (!scalar_row(y, box.x0)) return false;
         return true;
     });
 }

@@ -8,12 +8,15 @@
 namespace tessera {
 
 void FragmentPool::reset(int pixels, int capacity) {
-    if (static_cast<int>(frags_.size()) < capacity) {
-        frags_.resize(static_cast<std::size_t>(capacity));
-        colours_.resize(static_cast<std::size_t>(capacity));
+    // Padded for the vector depth check (FragmentRows).
+    const auto records = static_cast<std::size_t>(capacity + kMaxSimdLanes);
+    if (frags_.size() < records) {
+        frags_.resize(records);
+        colours_.resize(records);
     }
-    head_.assign(static_cast<std::size_t>(pixels), kNoFragment);
-    count_.assign(static_cast<std::size_t>(pixels), 0);
+    head_.assign(static_cast<std::size_t>(pixels + kMaxSimdLanes), kNoFragment);
+    count_.assign(static_cast<std::size_t>(pixels + kMaxSimdLanes), 0);
+    pixels_ = pixels;
     free_ = kNoFragment;
     used_ = 0;
     capacity_ = capacity;
@@ -22,14 +25,14 @@ void FragmentPool::reset(int pixels, int capacity) {
 int FragmentPool::peak_per_pixel() const {
     if (used_ == 0) return 0;  // the anti-aliased opaque chunks: no scan
     int peak = 0;
-    for (const std::uint16_t c : count_) peak = std::max<int>(peak, c);
+    for (int i = 0; i < pixels_; ++i) peak = std::max<int>(peak, count_[i]);
     return peak;
 }
 
 void FragmentPool::order_by_pixel() {
     if (used_ == 0) return;  // no run to lay out (of_pixel is only asked of pixels with some)
     // A counting sort by pixel, in the order fragments arrived.
-    const std::size_t pixels = count_.size();
+    const auto pixels = static_cast<std::size_t>(pixels_);
     first_.resize(pixels + 1);
     std::uint32_t sum = 0;
     for (std::size_t i = 0; i < pixels; ++i) {

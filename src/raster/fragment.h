@@ -32,6 +32,18 @@ struct Fragment {
 static_assert(sizeof(Fragment) + sizeof(glm::vec4) == 32,
               "the fragment pool's budget assumes 32 bytes a fragment");
 
+// The pool's arrays as the vector depth check appends a row of fragments to them
+// (depth_check_transparent-inl.h), making the records, heads and counts add_row would. Each array
+// is padded by kMaxSimdLanes elements past `capacity` records and the chunk's pixels, so that a
+// vector may be loaded and stored whole past a row's end (what lies there is written back
+// unchanged, or is a record past `used`, which nothing reads).
+struct FragmentRows {
+    Fragment* frags;
+    std::uint32_t* head;
+    std::uint16_t* count;
+    int used, capacity;
+};
+
 struct FragmentCounters {
     std::uint64_t made = 0, merged = 0, discarded_early = 0;
 };
@@ -53,6 +65,11 @@ class FragmentPool {
     template <typename Shade>
     int add_row(const int* pixels, const float* depths, int n, std::uint32_t prim,
                 CoverageMask mask, Shade&& shade, FragmentCounters& counters);
+    // For the vector depth check: the arrays, valid while no merge has freed a slot (the slot a
+    // merge frees is taken by the add that made it, so between adds there is none); `commit`
+    // takes back how many records it used.
+    FragmentRows rows() { return {frags_.data(), head_.data(), count_.data(), used_, capacity_}; }
+    void commit(const FragmentRows& rows) { used_ = rows.used; }
     std::uint32_t head(int pixel) const { return head_[pixel]; }
     int count(int pixel) const { return count_[pixel]; }
     // The most fragments any pixel holds now; a pixel's count only falls in a merge that an add
@@ -88,7 +105,7 @@ class FragmentPool {
     std::vector<std::uint16_t> count_;
     std::vector<std::uint32_t> first_, by_pixel_, cursor_;  // order_by_pixel's runs
     std::uint32_t free_ = kNoFragment;                      // fragments freed by merges
-    int used_ = 0, capacity_ = 0;
+    int pixels_ = 0, used_ = 0, capacity_ = 0;
 };
 
 // Front-over-back composition of two fragments where both cover a sample, weighted by how many
