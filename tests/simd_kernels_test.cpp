@@ -270,16 +270,6 @@ TEST(SimdKernels, ClassifyPixelsIsClassifyPixelBitForBit) {
     });
 }
 
-// Each channel's bits the same, or both NaN: which of two NaNs a sum keeps (x86 keeps its first
-// operand's) follows the order the compiler gives an addition's operands, in the scalar code as in
-// the vector code; no output keeps a NaN's sign or payload (the frame buffer quantizes NaN to 0).
-bool same_bits_or_both_nan(const glm::vec4& a, const glm::vec4& b) {
-    for (int k = 0; k < 4; ++k)
-        if (std::memcmp(&a[k], &b[k], sizeof a[k]) != 0 && !(std::isnan(a[k]) && std::isnan(b[k])))
-            return false;
-    return true;
-}
-
 // Composite's kernel (the pixels without fragments) against composite_reference, on every
 // target: mixed pixels whose samples are all equal (the first sample exactly) and not (the sum in
 // sample order over n: a sum in another order, or of fewer samples, rounds differently in most of

@@ -7,6 +7,8 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -187,4 +189,11 @@ void for_each_simd_target(const std::function<void()>& body) {
         body();
     }
     tessera::use_simd_target("");
+}
+
+bool same_bits_or_both_nan(const glm::vec4& a, const glm::vec4& b) {
+    for (int k = 0; k < 4; ++k)
+        if (std::memcmp(&a[k], &b[k], sizeof a[k]) != 0 && !(std::isnan(a[k]) && std::isnan(b[k])))
+            return false;
+    return true;
 }

@@ -66,3 +66,8 @@ std::vector<ScreenTriangle> grid_triangles(const std::vector<glm::vec2>& grid, i
 // Runs `body` once per SIMD target this build and machine have (tessera/simd.h), with the
 // kernels' dispatch restricted to it, then restores the best target.
 void for_each_simd_target(const std::function<void()>& body);
+
+// Each channel's bits the same, or both NaN: which of two NaNs a sum keeps (x86 keeps its first
+// operand's) follows the order the compiler gives an addition's operands, in the scalar code as in
+// the vector code; no output keeps a NaN's sign or payload (the frame buffer quantizes NaN to 0).
+bool same_bits_or_both_nan(const glm::vec4& a, const glm::vec4& b);

@@ -59,7 +59,6 @@ void ClassifyRows(const DepthChunk& dc, const ChunkRect& region, std::uint32_t* 
     }
 }
 
-#if HWY_TARGET != HWY_SCALAR  // the composite kernel's lanes are a pixel's four channels
 // glm::clamp(v, 0, 1) as glm computes it, (v < 0 ? 0 : v), then (1 < v ? 1 : v): NaN and -0 pass
 // through, where a vector Max or Min may give 0 for either.
 template <class D, class V>
@@ -68,6 +67,7 @@ HWY_INLINE V Clamp01(D d, V v) {
     return hn::IfThenElse(hn::Lt(hn::Set(d, 1.0f), v), hn::Set(d, 1.0f), v);
 }
 
+#if HWY_TARGET != HWY_SCALAR  // the composite kernel's lanes are a pixel's four channels
 // One sample as composite_pixel resolves it with no fragment in front: 0 + its colour (which
 // makes -0 +0, as there), opaque, or (kLayer) transparent where the sample's opacity is 0.
 template <bool kLayer, class D, class M>
@@ -138,6 +138,165 @@ void CompositeOpaqueChunk(const DepthChunk& dc, const ChunkRect& region, const F
                                          background, out);
 }
 #endif
+
+// One sample a pixel: composite_centre for a vector of pixels at once, a pixel a lane. Each
+// pixel's fragments are gathered down its list into layers (layer k: every lane's k-th
+// fragment), sorted by depth in lanes (an insertion network: the adjacent pairs' compare and
+// exchange, strict, so that it sorts as composite_centre's insertion does), and composited front
+// to back with its operations in its order. Where two of a pixel's fragments share a depth
+// (composite_centre orders them by colour) or one is NaN, the pixel is left for the scalar code:
+// its bit in `redo` is set and its output is not written.
+template <bool kLayer>
+void CompositeCentreRows(const DepthChunk& dc, const ChunkRect& region, const FragmentPool& pool,
+                         const std::uint32_t* surface, const glm::vec4* colour,
+                         const glm::vec4& background, glm::vec4* out, std::uint64_t* redo) {
+    const hn::ScalableTag<float> df;
+    const hn::RebindToSigned<decltype(df)> di;
+    const hn::RebindToUnsigned<decltype(df)> du;
+    const hn::Rebind<std::uint16_t, decltype(di)> d16;
+    constexpr int kMax = kMaxFragmentsPerPixel;
+    const int lanes = static_cast<int>(hn::Lanes(df));
+    const auto zero = hn::Zero(df), one = hn::Set(df, 1.0f);
+    const auto lane = hn::Iota(di, 0);
+    const auto back_r = hn::Set(df, background.r), back_g = hn::Set(df, background.g),
+               back_b = hn::Set(df, background.b), back_a = hn::Set(df, background.a);
+    const bool any_fragments = pool.used() > 0;
+    const float* const frag_words = reinterpret_cast<const float*>(&pool.at(0));
+    const std::int32_t* const frag_ints = reinterpret_cast<const std::int32_t*>(&pool.at(0));
+    const float* const colours = &pool.colour(0).x;
+    // A group's inputs and outputs pass through here where it is shorter than a vector (the
+    // chunk's colour and surface arrays are not padded).
+    HWY_ALIGN float in[4 * kMaxSimdLanes], result[4 * kMaxSimdLanes];
+    HWY_ALIGN std::uint32_t ids[kMaxSimdLanes];
+    hn::Vec<decltype(df)> depth[kMax], cr[kMax], cg[kMax], cb[kMax], ca[kMax];
+    const int w = dc.rect.w, xa = region.x0 - dc.rect.x0, xb = xa + region.w;
+    for (int y = region.y0 - dc.rect.y0; y < region.y0 - dc.rect.y0 + region.h; ++y) {
+        for (int x = xa; x < xb; x += lanes) {
+            const int pixel = y * w + x;
+            const int n = std::min(lanes, xb - x);
+            const bool whole = n == lanes;
+            const auto in_group = hn::FirstN(di, static_cast<std::size_t>(n));
+            const float* const c_in = whole ? &colour[pixel].x : in;
+            if (!whole) {
+                std::copy_n(&colour[pixel].x, 4 * n, in);
+                std::copy_n(surface + pixel, n, ids);
+            }
+            hn::Vec<decltype(df)> o_r, o_g, o_b, o_a;
+            hn::LoadInterleaved4(df, c_in, o_r, o_g, o_b, o_a);
+            const auto id = hn::LoadU(du, whole ? surface + pixel : ids);
+            auto count = hn::Zero(di);
+            if (any_fragments)
+                count = hn::IfThenElseZero(
+                    in_group, hn::PromoteTo(di, hn::LoadU(d16, pool.counts() + pixel)));
+            const int layers = any_fragments ? hn::GetLane(hn::MaxOfLanes(di, count)) : 0;
+            // No fragment: the surface's colour, opaque, or the background.
+            const auto none = hn::RebindMask(df, hn::Eq(id, hn::Set(du, kNoPrimitive)));
+            auto r = hn::IfThenElse(none, back_r, Clamp01(df, o_r));
+            auto g = hn::IfThenElse(none, back_g, Clamp01(df, o_g));
+            auto b = hn::IfThenElse(none, back_b, Clamp01(df, o_b));
+            auto a = hn::IfThenElse(none, back_a, one);
+            hn::Mask<decltype(df)> left = hn::FirstN(df, 0);
+            if (layers > 0) {
+                auto f = hn::BitCast(di, hn::LoadU(du, pool.heads() + pixel));
+                for (int k = 0; k < layers; ++k) {
+                    const auto in_layer = hn::Gt(count, hn::Set(di, k));
+                    // Where one primitive's row of fragments makes the layer (consecutive
+                    // records for consecutive pixels, the common case), the layer is loaded;
+                    // elsewhere gathered. Lanes past a pixel's count are never read.
+                    const std::int32_t first = hn::GetLane(f);
+                    if (hn::AllTrue(di, hn::Or(hn::Not(in_layer),
+                                               hn::Eq(f, hn::Add(hn::Set(di, first), lane)))) &&
+                        hn::GetLane(count) > k) {
+                        hn::Vec<decltype(df)> prim_words, next_words, mask_words;
+                        hn::LoadInterleaved4(df, frag_words + 4 * first, prim_words, next_words,
+                                             depth[k], mask_words);
+                        hn::LoadInterleaved4(df, colours + 4 * first, cr[k], cg[k], cb[k], ca[k]);
+                        f = hn::BitCast(di, next_words);
+                        continue;
+                    }
+                    const auto word = hn::ShiftLeft<2>(hn::IfThenElseZero(in_layer, f));
+                    depth[k] = hn::GatherIndex(df, frag_words + 2, word);
+                    cr[k] = hn::GatherIndex(df, colours, word);
+                    cg[k] = hn::GatherIndex(df, colours + 1, word);
+                    cb[k] = hn::GatherIndex(df, colours + 2, word);
+                    ca[k] = hn::GatherIndex(df, colours + 3, word);
+                    if (k + 1 < layers) f = hn::GatherIndex(di, frag_ints + 1, word);
+                }
+                for (int i = 1; i < layers; ++i) {
+                    for (int j = i; j > 0; --j) {
+                        const auto swap = hn::And(hn::RebindMask(df, hn::Gt(count, hn::Set(di, j))),
+                                                  hn::Lt(depth[j], depth[j - 1]));
+                        if (hn::AllFalse(df, swap)) continue;
+                        const auto exchange = [&](hn::Vec<decltype(df)>* v) {
+                            const auto lo = hn::IfThenElse(swap, v[j], v[j - 1]);
+                            v[j] = hn::IfThenElse(swap, v[j - 1], v[j]);
+                            v[j - 1] = lo;
+                        };
+                        exchange(depth), exchange(cr), exchange(cg), exchange(cb), exchange(ca);
+                    }
+                }
+                // Ties (equal neighbours once sorted, +0 and -0 among them) and NaN: the scalar
+                // code's.
+                auto odd =
+                    hn::And(hn::RebindMask(df, hn::Gt(count, hn::Zero(di))), hn::IsNaN(depth[0]));
+                for (int k = 1; k < layers; ++k) {
+                    const auto in_layer = hn::RebindMask(df, hn::Gt(count, hn::Set(di, k)));
+                    odd = hn::Or(odd, hn::And(in_layer, hn::Or(hn::IsNaN(depth[k]),
+                                                               hn::Eq(depth[k], depth[k - 1]))));
+                }
+                left = odd;
+                auto sr = zero, sg = zero, sb = zero, sa = zero;
+                for (int k = 0; k < layers; ++k) {
+                    const auto take =
+                        hn::And(hn::RebindMask(df, hn::Gt(count, hn::Set(di, k))), hn::Lt(sa, one));
+                    // (1 - a) * alpha, then times each channel, as composite_centre groups them.
+                    const auto t = hn::Mul(hn::Sub(one, sa), ca[k]);
+                    sr = hn::IfThenElse(take, hn::Add(sr, hn::Mul(t, cr[k])), sr);
+                    sg = hn::IfThenElse(take, hn::Add(sg, hn::Mul(t, cg[k])), sg);
+                    sb = hn::IfThenElse(take, hn::Add(sb, hn::Mul(t, cb[k])), sb);
+                    sa = hn::IfThenElse(take, hn::Add(sa, t), sa);
+                }
+                const auto rest = hn::Sub(one, sa);
+                sr = hn::Add(sr, hn::Mul(rest, o_r));
+                sg = hn::Add(sg, hn::Mul(rest, o_g));
+                sb = hn::Add(sb, hn::Mul(rest, o_b));
+                const auto opacity = kLayer ? hn::IfThenElse(hn::Eq(o_a, zero), sa, one) : one;
+                const auto some = hn::RebindMask(df, hn::Gt(count, hn::Zero(di)));
+                r = hn::IfThenElse(some, Clamp01(df, sr), r);
+                g = hn::IfThenElse(some, Clamp01(df, sg), g);
+                b = hn::IfThenElse(some, Clamp01(df, sb), b);
+                a = hn::IfThenElse(some, Clamp01(df, opacity), a);
+            }
+            const bool all_done = hn::AllFalse(df, left);
+            if (whole && all_done) {
+                hn::StoreInterleaved4(r, g, b, a, df, &out[pixel].x);
+                continue;
+            }
+            hn::StoreInterleaved4(r, g, b, a, df, result);
+            std::uint64_t left_bits = 0;
+            if (!all_done) hn::StoreMaskBits(df, left, reinterpret_cast<std::uint8_t*>(&left_bits));
+            for (int i = 0; i < n; ++i) {
+                if (left_bits >> i & 1) {
+                    redo[(pixel + i) / 64] |= std::uint64_t{1} << ((pixel + i) % 64);
+                    continue;
+                }
+                std::copy_n(result + 4 * i, 4, &out[pixel + i].x);
+            }
+        }
+    }
+}
+
+// False where the target's vectors are wider than the pool's padding: composite then runs its
+// reference alone.
+bool CompositeCentre(const DepthChunk& dc, const ChunkRect& region, const FragmentPool& pool,
+                     const std::uint32_t* surface, const glm::vec4* colour,
+                     const glm::vec4& background, glm::vec4* out, std::uint64_t* redo) {
+    if (hn::Lanes(hn::ScalableTag<float>()) > static_cast<std::size_t>(kMaxSimdLanes)) return false;
+    (background.a == 0.0f
+         ? CompositeCentreRows<true>
+         : CompositeCentreRows<false>)(dc, region, pool, surface, colour, background, out, redo);
+    return true;
+}
 
 // False where the kernel has no lanes for the sample count or the target (one sample a pixel has
 // no mixed pixel; the scalar target has no four lanes): composite then runs its reference alone.

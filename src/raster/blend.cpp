@@ -11,6 +11,7 @@
 
 #if HWY_ONCE
 #include <algorithm>
+#include <bit>
 
 #include "raster/surface.h"
 
@@ -18,6 +19,7 @@ namespace tessera {
 
 HWY_EXPORT(ClassifyPixels);
 HWY_EXPORT(CompositeOpaque);
+HWY_EXPORT(CompositeCentre);
 namespace {
 
 // Fragments meet at a sample in depth order; equal depths are ordered by colour, never by
@@ -267,6 +269,27 @@ void composite(const DepthChunk& dc, const ChunkRect& region, const FragmentPool
                const SamplePattern& pattern, const Primitive* primitives,
                const std::uint32_t* surface, const glm::vec4* colour,
                const glm::vec4* sample_colour, const glm::vec4& background, glm::vec4* out) {
+    if (dc.samples == 1) {
+        // The kernel leaves the pixels whose fragments tie in depth to composite_centre.
+        constexpr int kWords = kMaxChunkSize * kMaxChunkSize / 64;
+        std::uint64_t redo[kWords] = {};
+        if (!HWY_DYNAMIC_DISPATCH(CompositeCentre)(dc, region, pool, surface, colour, background,
+                                                   out, redo))
+            return composite_reference(dc, region, pool, pattern, primitives, surface, colour,
+                                       sample_colour, background, out);
+        std::uint32_t frag[kMaxFragmentsPerPixel];
+        const int words = (dc.rect.w * dc.rect.h + 63) / 64;
+        for (int word = 0; word < words; ++word)
+            for (std::uint64_t bits = redo[word]; bits != 0; bits &= bits - 1) {
+                const int pixel = word * 64 + std::countr_zero(bits);
+                out[pixel] = background.a == 0.0f
+                                 ? composite_centre<true>(pool, pixel_fragments(pool, pixel, frag),
+                                                          pool.count(pixel), colour[pixel])
+                                 : composite_centre<false>(pool, pixel_fragments(pool, pixel, frag),
+                                                           pool.count(pixel), colour[pixel]);
+            }
+        return;
+    }
     if (!HWY_DYNAMIC_DISPATCH(CompositeOpaque)(dc, region, pool, surface, colour, sample_colour,
                                                background, out))
         return composite_reference(dc, region, pool, pattern, primitives, surface, colour,

@@ -164,6 +164,7 @@ bool depth_check_transparent_centre(const Primitive& p, std::uint32_t id, DepthF
             }
             fragments.discarded_early += static_cast<std::uint64_t>(xend - xs - n);
             counters.passed += static_cast<std::uint64_t>(n);
+            if (n == 0) return true;
             const int added =
                 pool.add_row(pass_pixel, pass_z, n, id, CoverageMask{1}, shade_at, fragments);
             if (added < n) {

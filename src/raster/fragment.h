@@ -71,6 +71,9 @@ class FragmentPool {
     FragmentRows rows() { return {frags_.data(), head_.data(), count_.data(), used_, capacity_}; }
     void commit(const FragmentRows& rows) { used_ = rows.used; }
     std::uint32_t head(int pixel) const { return head_[pixel]; }
+    // Every pixel's head and count, padded as FragmentRows says, for the vector resolve.
+    const std::uint32_t* heads() const { return head_.data(); }
+    const std::uint16_t* counts() const { return count_.data(); }
     int count(int pixel) const { return count_[pixel]; }
     // The most fragments any pixel holds now; a pixel's count only falls in a merge that an add
     // follows at once, so after the depth check this is the peak over the whole pass.
