@@ -146,6 +146,13 @@ TEST(SimdKernels, WriteChunkQuantizesAsQuantize) {
     });
 }
 
+// A random Gouraud primitive whose colours leave [0, 1] as well, so that the clamp matters.
+bool random_gouraud(RandomPrimitives& random, Primitive& p) {
+    if (!random.next(p)) return false;
+    for (int k = 0; k < 4; ++k) p.colour_w[k] = {0.01f * (k - 1.5f), -0.004f * k, 0.3f * k - 0.2f};
+    return true;
+}
+
 // Gouraud runs of every length against the per-pixel reference.
 TEST(SimdKernels, ShadeRunIsShadePixelBitForBit) {
     for_each_simd_target([] {
@@ -154,10 +161,7 @@ TEST(SimdKernels, ShadeRunIsShadePixelBitForBit) {
         int runs = 0;
         for (int trial = 0; trial < 400; ++trial) {
             Primitive p{};
-            if (!random.next(p)) continue;
-            // Colours outside [0, 1] as well, so that the clamp matters.
-            for (int k = 0; k < 4; ++k)
-                p.colour_w[k] = {0.01f * (k - 1.5f), -0.004f * k, 0.3f * k - 0.2f};
+            if (!random_gouraud(random, p)) continue;
             const int py = (p.ymin + p.ymax) / 2, px0 = p.xmin,
                       n = 1 + static_cast<int>(rng() % 64);
             glm::vec4 run[64];
@@ -167,6 +171,43 @@ TEST(SimdKernels, ShadeRunIsShadePixelBitForBit) {
                 ASSERT_EQ(0, std::memcmp(&one, &run[j], sizeof one))
                     << "trial " << trial << " pixel " << j;
             }
+            ++runs;
+        }
+        EXPECT_GT(runs, 300);
+    });
+}
+
+// Runs of one primitive's fragments, each at its own pixel of a chunk of any width (the pixel's
+// row found by a division in lanes), against shade_pixel at that pixel; the colours past the run
+// are left as they were.
+TEST(SimdKernels, ShadeFragmentRunIsShadePixelBitForBit) {
+    for_each_simd_target([] {
+        RandomPrimitives random;
+        std::mt19937 rng(81);
+        const int widths[] = {1, 7, 24, 32, 37, 64, 100, 128};
+        int runs = 0;
+        for (int trial = 0; trial < 400; ++trial) {
+            Primitive p{};
+            if (!random_gouraud(random, p)) continue;
+            const int w = widths[trial % 8], h = 1 + static_cast<int>(rng() % 128);
+            const ChunkRect rect{static_cast<int>(rng() % 400), static_cast<int>(rng() % 400), w,
+                                 h};
+            const int n = 1 + static_cast<int>(rng() % 100);
+            std::vector<Fragment> fragments(static_cast<std::size_t>(n + kMaxSimdLanes));
+            for (Fragment& f : fragments)
+                f = {3, kNoFragment, 0.5f, 1,
+                     static_cast<std::uint16_t>(rng() % static_cast<unsigned>(w * h))};
+            std::vector<glm::vec4> out(fragments.size(), glm::vec4(7.0f));
+            shade_fragment_run(p, fragments.data(), n, rect, out.data());
+            for (int j = 0; j < n; ++j) {
+                const int pixel = fragments[static_cast<std::size_t>(j)].pixel;
+                const glm::vec4 one =
+                    shade_pixel(p, rect.x0 + pixel % rect.w, rect.y0 + pixel / rect.w);
+                ASSERT_EQ(0, std::memcmp(&one, &out[static_cast<std::size_t>(j)], sizeof one))
+                    << "trial " << trial << " fragment " << j << " pixel " << pixel;
+            }
+            for (std::size_t j = static_cast<std::size_t>(n); j < out.size(); ++j)
+                ASSERT_EQ(out[j], glm::vec4(7.0f)) << "trial " << trial;
             ++runs;
         }
         EXPECT_GT(runs, 300);

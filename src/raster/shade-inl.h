@@ -15,6 +15,7 @@
 
 #include <hwy/highway.h>
 
+#include "raster/fragment.h"
 #include "raster/framebuffer.h"
 #include "raster/quantize-inl.h"
 #include "raster/shade.h"
@@ -112,6 +113,57 @@ void ShadeRunGouraud(const Primitive& p, int px0, int py, int n, glm::vec4* out)
     float colour_row[4];
     for (int k = 0; k < 4; ++k) colour_row[k] = p.colour_w[k].row(fy);
     GouraudRunRow(p, p.inv_w.row(fy), colour_row, px0 - p.ox, n, &out[0].x);
+}
+
+// A run of one Gouraud primitive's fragments (consecutive records, any pixels of the chunk
+// `rect`): each fragment's colour as shade_pixel gives it at its pixel, into out[0 .. n). A
+// lane's pixel comes from its record; the planes are evaluated with its row's term and its column,
+// the operations shade_pixel makes.
+void ShadeFragmentsGouraud(const Primitive& p, const Fragment* fragments, int n,
+                           const ChunkRect& rect, glm::vec4* out) {
+    const hn::ScalableTag<float> df;
+    const hn::RebindToSigned<decltype(df)> di;
+    const hn::RebindToUnsigned<decltype(df)> du;
+    const int lanes = static_cast<int>(hn::Lanes(df));
+    const auto width = hn::Set(di, rect.w);
+    const auto width_f = hn::Set(df, static_cast<float>(rect.w));
+    const auto x0 = hn::Set(di, rect.x0 - p.ox), y0 = hn::Set(di, rect.y0 - p.oy);
+    const auto a_q = hn::Set(df, p.inv_w.a), b_q = hn::Set(df, p.inv_w.b),
+               c_q = hn::Set(df, p.inv_w.c);
+    hn::Vec<decltype(df)> a_c[4], b_c[4], c_c[4];
+    for (int k = 0; k < 4; ++k) {
+        a_c[k] = hn::Set(df, p.colour_w[k].a);
+        b_c[k] = hn::Set(df, p.colour_w[k].b);
+        c_c[k] = hn::Set(df, p.colour_w[k].c);
+    }
+    HWY_ALIGN float tail[4 * 16];
+    const auto* words = reinterpret_cast<const std::uint32_t*>(fragments);
+    for (int j = 0; j < n; j += lanes) {
+        // The records' fourth words (mask | pixel << 16); records past the run are read, not
+        // used (the pool is padded by a vector).
+        hn::Vec<decltype(du)> prim, next, depth, mask_pixel;
+        hn::LoadInterleaved4(du, words + 4 * j, prim, next, depth, mask_pixel);
+        const auto pixel = hn::BitCast(di, hn::ShiftRight<16>(mask_pixel));
+        // pixel / w by a float division, exact: a remainder moves the quotient at least 1/w
+        // (>= 1/128) from the next whole number, far more than the rounding below 2^14.
+        const auto row = hn::ConvertTo(di, hn::Floor(hn::Div(hn::ConvertTo(df, pixel), width_f)));
+        const auto column = hn::Sub(pixel, hn::Mul(row, width));
+        const auto fx = hn::ConvertTo(df, hn::Add(column, x0));
+        const auto fy = hn::ConvertTo(df, hn::Add(row, y0));
+        const auto w =
+            hn::Div(hn::Set(df, 1.0f), hn::Add(hn::Add(c_q, hn::Mul(b_q, fy)), hn::Mul(a_q, fx)));
+        hn::Vec<decltype(df)> c[4];
+        for (int k = 0; k < 4; ++k)
+            c[k] = ClampUnit(
+                df, hn::Mul(hn::Add(hn::Add(c_c[k], hn::Mul(b_c[k], fy)), hn::Mul(a_c[k], fx)), w));
+        if (j + lanes <= n) {
+            hn::StoreInterleaved4(c[0], c[1], c[2], c[3], df, &out[j].x);
+        } else {
+            // Past the run are other fragments' colours, a merge's among them.
+            hn::StoreInterleaved4(c[0], c[1], c[2], c[3], df, tail);
+            for (int t = 0; t < n - j; ++t) Put(&out[j + t].x, tail + 4 * t);
+        }
+    }
 }
 
 // Where ShadeChunk puts a row's colours: the chunk's float colours, for the stages after

@@ -13,6 +13,7 @@
 namespace tessera {
 
 HWY_EXPORT(ShadeRunGouraud);
+HWY_EXPORT(ShadeFragmentsGouraud);
 HWY_EXPORT(ShadeChunk);
 HWY_EXPORT(ShadeChunkToFrame);
 
@@ -26,6 +27,11 @@ void shade_run(const Primitive& p, int px0, int py, int n, glm::vec4* out) {
         return;
     }
     HWY_DYNAMIC_DISPATCH(ShadeRunGouraud)(p, px0, py, n, out);
+}
+
+void shade_fragment_run(const Primitive& p, const Fragment* fragments, int n, const ChunkRect& rect,
+                        glm::vec4* out) {
+    HWY_DYNAMIC_DISPATCH(ShadeFragmentsGouraud)(p, fragments, n, rect, out);
 }
 
 ShadeCounters shade_chunk(const DepthChunk& dc, std::span<const Primitive> primitives,

@@ -10,6 +10,7 @@
 
 #include <glm/glm.hpp>
 
+#include "raster/fragment.h"
 #include "raster/pixel_lighting.h"
 #include "raster/types.h"
 
@@ -21,6 +22,12 @@ glm::vec4 shade_pixel(const Primitive& p, int px, int py);
 // shade_pixel for pixels px0 .. px0 + n - 1 of row py, into out[0 .. n-1]: the same values, in
 // vector code where p is Gouraud-shaded (not flat).
 void shade_run(const Primitive& p, int px0, int py, int n, glm::vec4* out);
+
+// shade_pixel for the n fragments (consecutive records) of Gouraud-shaded, not flat, primitive p
+// in the chunk `rect`, each at its own pixel, into out[0 .. n): in vector code, a fragment a lane.
+// The records are read a vector at a time past the n-th (the pool is padded for it).
+void shade_fragment_run(const Primitive& p, const Fragment* fragments, int n, const ChunkRect& rect,
+                        glm::vec4* out);
 
 struct ShadeCounters {
     std::uint64_t shaded = 0;            // (primitive, pixel) colours computed: visible ones only

@@ -75,6 +75,17 @@ void shade_fragments(FragmentPool& pool, const ChunkRect& rect,
             ++i;
             continue;
         }
+        const Primitive& p = primitives[f.prim];
+        if (!p.flat && p.lit == PixelLit::None && !p.textured && !ctx.fog) {
+            // Gouraud alone: the primitive's next fragments, whatever their pixels, at once.
+            int end = i + 1;
+            while (end < pool.used() && pool.at(static_cast<std::uint32_t>(end)).prim == f.prim)
+                ++end;
+            shade_fragment_run(p, &f, end - i, rect, &pool.colour(static_cast<std::uint32_t>(i)));
+            count(p, static_cast<std::uint64_t>(end - i), true, ctx, counters);
+            i = end;
+            continue;
+        }
         // A run: the primitive's next fragments at the next pixels of the same row.
         const int row_end = (f.pixel / rect.w + 1) * rect.w;
         const int last = std::min({pool.used(), i + 64, i + (row_end - f.pixel)});
@@ -84,7 +95,6 @@ void shade_fragments(FragmentPool& pool, const ChunkRect& rect,
             if (g.prim != f.prim || g.pixel != f.pixel + (end - i)) break;
             ++end;
         }
-        const Primitive& p = primitives[f.prim];
         // The run's colours are consecutive in the pool: shaded in place.
         surface_run(p, f.prim, rect.x0 + f.pixel % rect.w, rect.y0 + f.pixel / rect.w, end - i, ctx,
                     samples, &pool.colour(static_cast<std::uint32_t>(i)));
