@@ -500,8 +500,11 @@ Stats render_frame(const Scene& retained, const RenderOutputs& outputs, FrameMem
             sp.height = scene.height;
             sp.sample_margin = rp.grid.sample_margin;
             sp.shading = rp.shading;
-            slices = std::min<std::size_t>(static_cast<std::size_t>(threads) * 4,
-                                           std::max<std::size_t>(1, n / 4096 + 1));
+            // A slice per 4096 triangles, at most four a worker, in a whole number a worker:
+            // three slices on two workers would leave one idle for a third of the phase.
+            const auto workers = static_cast<std::size_t>(threads);
+            const std::size_t wanted = std::min(workers * 4, n / 4096 + 1);
+            slices = (wanted + workers - 1) / workers * workers;
             while (m.slices.size() < slices) m.slices.emplace_back(&m.heap);
             tbb::parallel_for(std::size_t{0}, slices, [&](std::size_t s) {
                 setup_and_bin(m, sp, rp.grid, source_objects, n * s / slices, n * (s + 1) / slices,
