@@ -47,6 +47,12 @@ void surface_run(const Primitive& p, std::uint32_t id, int px0, int py, int n,
 
 namespace {
 
+// A primitive whose colour is its Gouraud planes' alone: not flat, lit per pixel, textured or
+// fogged (nor reflective, which needs per-pixel lighting).
+bool gouraud_alone(const Primitive& p, const ShadingContext& ctx) {
+    return !p.flat && p.lit == PixelLit::None && !p.textured && !ctx.fog;
+}
+
 // The samples of sid[0 .. n) that name `id`, as bits (n <= 16).
 std::uint32_t samples_of(const std::uint32_t* sid, int n, std::uint32_t id) {
     std::uint32_t bits = 0;
@@ -76,7 +82,7 @@ void shade_fragments(FragmentPool& pool, const ChunkRect& rect,
             continue;
         }
         const Primitive& p = primitives[f.prim];
-        if (!p.flat && p.lit == PixelLit::None && !p.textured && !ctx.fog) {
+        if (gouraud_alone(p, ctx)) {
             // Gouraud alone: the primitive's next fragments, whatever their pixels, at once.
             int end = i + 1;
             while (end < pool.used() && pool.at(static_cast<std::uint32_t>(end)).prim == f.prim)
@@ -137,7 +143,11 @@ void shade_surfaces(const DepthChunk& dc, const ChunkRect& region, const std::ui
                         glm::vec4 c = background;
                         if (shown != kNoPrimitive) {
                             const Primitive& p = primitives[shown];
-                            c = surface_colour(p, shown, r.x0 + k, r.y0 + y, ctx, samples);
+                            // Gouraud alone: shade_pixel's expression in place, whose call
+                            // returned its colour through the stack.
+                            c = gouraud_alone(p, ctx)
+                                    ? glm::clamp(p.colour_at(r.x0 + k, r.y0 + y), 0.0f, 1.0f)
+                                    : surface_colour(p, shown, r.x0 + k, r.y0 + y, ctx, samples);
                             count(p, 1, false, ctx, counters);
                         }
                         for (std::uint32_t b = its; b != 0; b &= b - 1) sc[std::countr_zero(b)] = c;
