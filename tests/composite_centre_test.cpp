@@ -97,10 +97,10 @@ TEST(CompositeCentre, IsTheScalarReferenceBitForBit) {
                                      : std::vector<glm::vec4>(colour.size(), glm::vec4(7.0f))),
                             b(a);
                         composite(dc, region, pool, pattern, nullptr, surface.data(),
-                                  in_place ? a.data() : colour.data(), nullptr, background,
+                                  in_place ? a.data() : colour.data(), MixedColours{}, background,
                                   a.data());
                         composite_reference(dc, region, pool, pattern, nullptr, surface.data(),
-                                            in_place ? b.data() : colour.data(), nullptr,
+                                            in_place ? b.data() : colour.data(), MixedColours{},
                                             background, b.data());
                         for (int p = 0; p < pixels; ++p)
                             ASSERT_TRUE(same_bits_or_both_nan(a[p], b[p]))

@@ -369,6 +369,21 @@ TEST(SimdKernels, CompositeIsTheScalarReferenceBitForBit) {
                         }
                     }
                     pool.order_by_pixel();
+                    // The mixed pixels' colours as shading leaves them (MixedColours): slots in
+                    // another order than the pixels', and each slot's colours in another order
+                    // than its samples' (sample s shows entry 3s + 1 mod n, a permutation).
+                    std::vector<std::uint16_t> slot(pixels);
+                    std::vector<glm::vec4> slot_colour(pixels * n);
+                    std::vector<std::uint8_t> entry(pixels * n);
+                    for (int p = 0; p < pixels; ++p) {
+                        slot[p] = static_cast<std::uint16_t>(pixels - 1 - p);
+                        for (int s = 0; s < n; ++s) {
+                            const int e = (3 * s + 1) % n;
+                            entry[slot[p] * n + s] = static_cast<std::uint8_t>(e);
+                            slot_colour[slot[p] * n + e] = sample_colour[p * n + s];
+                        }
+                    }
+                    const MixedColours mixed_colours{slot.data(), slot_colour.data(), entry.data()};
                     for (int p = 0; p < pixels; ++p) {
                         if (surface[p] != kMixedSurface || pool.count(p)) continue;
                         ++mixed;
@@ -390,11 +405,11 @@ TEST(SimdKernels, CompositeIsTheScalarReferenceBitForBit) {
                                 in_place ? colour : std::vector<glm::vec4>(pixels, glm::vec4(7))),
                                 b(a);
                             composite(dc, region, pool, pattern, nullptr, surface.data(),
-                                      in_place ? a.data() : colour.data(), sample_colour.data(),
+                                      in_place ? a.data() : colour.data(), mixed_colours,
                                       background, a.data());
                             composite_reference(dc, region, pool, pattern, nullptr, surface.data(),
-                                                in_place ? b.data() : colour.data(),
-                                                sample_colour.data(), background, b.data());
+                                                in_place ? b.data() : colour.data(), mixed_colours,
+                                                background, b.data());
                             for (int p = 0; p < pixels; ++p)
                                 ASSERT_TRUE(same_bits_or_both_nan(a[p], b[p]))
                                     << n << " samples, background alpha " << background.a

@@ -79,15 +79,16 @@ HWY_INLINE hn::Vec<D> OpaqueSample(D d, M rgb, const glm::vec4& sample) {
 }
 
 // A mixed pixel without fragments: the first sample itself where every sample equals it (NaN
-// equals nothing), else the samples' sum, from 0 in sample order, over N; clamped.
+// equals nothing), else the samples' sum, from 0 in sample order, over N; clamped. Sample s
+// shows colour[entry[s]].
 template <bool kLayer, int N, class D, class M>
-HWY_INLINE hn::Vec<D> MixedPixel(D d, M rgb, const glm::vec4* samples) {
-    const auto first = OpaqueSample<kLayer>(d, rgb, samples[0]);
-    const auto second = OpaqueSample<kLayer>(d, rgb, samples[1]);
+HWY_INLINE hn::Vec<D> MixedPixel(D d, M rgb, const glm::vec4* colour, const std::uint8_t* entry) {
+    const auto first = OpaqueSample<kLayer>(d, rgb, colour[entry[0]]);
+    const auto second = OpaqueSample<kLayer>(d, rgb, colour[entry[1]]);
     auto sum = hn::Add(hn::Add(hn::Zero(d), first), second);
     auto same = hn::Eq(second, first);
     for (int s = 2; s < N; ++s) {
-        const auto v = OpaqueSample<kLayer>(d, rgb, samples[s]);
+        const auto v = OpaqueSample<kLayer>(d, rgb, colour[entry[s]]);
         sum = hn::Add(sum, v);
         same = hn::And(same, hn::Eq(v, first));
     }
@@ -100,8 +101,7 @@ HWY_INLINE hn::Vec<D> MixedPixel(D d, M rgb, const glm::vec4* samples) {
 template <bool kLayer, int N, bool kFragments>
 void CompositeOpaqueRows(const DepthChunk& dc, const ChunkRect& region, const FragmentPool& pool,
                          const std::uint32_t* surface, const glm::vec4* colour,
-                         const glm::vec4* sample_colour, const glm::vec4& background,
-                         glm::vec4* out) {
+                         const MixedColours& mixed, const glm::vec4& background, glm::vec4* out) {
     const hn::FixedTag<float, 4> d;
     const auto rgb = hn::Lt(hn::Iota(d, 0.0f), hn::Set(d, 3.0f));
     const auto one = hn::Set(d, 1.0f);
@@ -115,7 +115,9 @@ void CompositeOpaqueRows(const DepthChunk& dc, const ChunkRect& region, const Fr
             const std::uint32_t id = surface[pixel];
             float* o = &out[pixel].x;
             if (id == kMixedSurface)
-                hn::StoreU(MixedPixel<kLayer, N>(d, rgb, sample_colour + pixel * N), d, o);
+                hn::StoreU(MixedPixel<kLayer, N>(d, rgb, mixed.colour + mixed.slot[pixel] * N,
+                                                 mixed.entry + mixed.slot[pixel] * N),
+                           d, o);
             else if (id == kNoPrimitive)
                 hn::StoreU(back, d, o);
             else
@@ -129,13 +131,11 @@ void CompositeOpaqueRows(const DepthChunk& dc, const ChunkRect& region, const Fr
 template <bool kLayer, int N>
 void CompositeOpaqueChunk(const DepthChunk& dc, const ChunkRect& region, const FragmentPool& pool,
                           const std::uint32_t* surface, const glm::vec4* colour,
-                          const glm::vec4* sample_colour, const glm::vec4& background,
-                          glm::vec4* out) {
+                          const MixedColours& mixed, const glm::vec4& background, glm::vec4* out) {
     if (pool.used() == 0)
-        return CompositeOpaqueRows<kLayer, N, false>(dc, region, pool, surface, colour,
-                                                     sample_colour, background, out);
-    CompositeOpaqueRows<kLayer, N, true>(dc, region, pool, surface, colour, sample_colour,
-                                         background, out);
+        return CompositeOpaqueRows<kLayer, N, false>(dc, region, pool, surface, colour, mixed,
+                                                     background, out);
+    CompositeOpaqueRows<kLayer, N, true>(dc, region, pool, surface, colour, mixed, background, out);
 }
 #endif
 
@@ -302,23 +302,23 @@ bool CompositeCentre(const DepthChunk& dc, const ChunkRect& region, const Fragme
 // no mixed pixel; the scalar target has no four lanes): composite then runs its reference alone.
 bool CompositeOpaque(const DepthChunk& dc, const ChunkRect& region, const FragmentPool& pool,
                      const std::uint32_t* surface, const glm::vec4* colour,
-                     const glm::vec4* sample_colour, const glm::vec4& background, glm::vec4* out) {
+                     const MixedColours& mixed, const glm::vec4& background, glm::vec4* out) {
 #if HWY_TARGET == HWY_SCALAR
-    (void)dc, (void)region, (void)pool, (void)surface, (void)colour, (void)sample_colour,
-        (void)background, (void)out;
+    (void)dc, (void)region, (void)pool, (void)surface, (void)colour, (void)mixed, (void)background,
+        (void)out;
     return false;
 #else
     const bool layer = background.a == 0.0f;
     switch (dc.samples) {
         case 8:
             (layer ? CompositeOpaqueChunk<true, 8>
-                   : CompositeOpaqueChunk<false, 8>)(dc, region, pool, surface, colour,
-                                                     sample_colour, background, out);
+                   : CompositeOpaqueChunk<false, 8>)(dc, region, pool, surface, colour, mixed,
+                                                     background, out);
             return true;
         case 16:
             (layer ? CompositeOpaqueChunk<true, 16>
-                   : CompositeOpaqueChunk<false, 16>)(dc, region, pool, surface, colour,
-                                                      sample_colour, background, out);
+                   : CompositeOpaqueChunk<false, 16>)(dc, region, pool, surface, colour, mixed,
+                                                      background, out);
             return true;
         default: return false;
     }

@@ -215,8 +215,8 @@ template <bool kLayer>
 void composite_samples(const DepthChunk& dc, const ChunkRect& region, const FragmentPool& pool,
                        const SamplePattern& pattern, const Primitive* primitives,
                        const std::uint32_t* surface, const glm::vec4* colour,
-                       const glm::vec4* sample_colour, const glm::vec4& background,
-                       bool fragments_only, glm::vec4* out) {
+                       const MixedColours& mixed, const glm::vec4& background, bool fragments_only,
+                       glm::vec4* out) {
     const ChunkRect& r = dc.rect;
     const int n = dc.samples;
     const int xa = region.x0 - r.x0, xb = xa + region.w;
@@ -235,7 +235,7 @@ void composite_samples(const DepthChunk& dc, const ChunkRect& region, const Frag
             }
             glm::vec4 opaque[16];
             if (id == kMixedSurface)
-                std::copy_n(sample_colour + pixel * n, n, opaque);
+                for (int s = 0; s < n; ++s) opaque[s] = mixed.at(pixel, n, s);
             else
                 std::fill_n(opaque, n, colour[pixel]);
             out[pixel] =
@@ -250,8 +250,7 @@ void composite_samples(const DepthChunk& dc, const ChunkRect& region, const Frag
 void composite_reference(const DepthChunk& dc, const ChunkRect& region, const FragmentPool& pool,
                          const SamplePattern& pattern, const Primitive* primitives,
                          const std::uint32_t* surface, const glm::vec4* colour,
-                         const glm::vec4* sample_colour, const glm::vec4& background,
-                         glm::vec4* out) {
+                         const MixedColours& mixed, const glm::vec4& background, glm::vec4* out) {
     const bool layer = background.a == 0.0f;
     if (dc.samples == 1) {
         if (layer)
@@ -260,15 +259,15 @@ void composite_reference(const DepthChunk& dc, const ChunkRect& region, const Fr
     }
     if (layer)
         return composite_samples<true>(dc, region, pool, pattern, primitives, surface, colour,
-                                       sample_colour, background, false, out);
-    composite_samples<false>(dc, region, pool, pattern, primitives, surface, colour, sample_colour,
+                                       mixed, background, false, out);
+    composite_samples<false>(dc, region, pool, pattern, primitives, surface, colour, mixed,
                              background, false, out);
 }
 
 void composite(const DepthChunk& dc, const ChunkRect& region, const FragmentPool& pool,
                const SamplePattern& pattern, const Primitive* primitives,
-               const std::uint32_t* surface, const glm::vec4* colour,
-               const glm::vec4* sample_colour, const glm::vec4& background, glm::vec4* out) {
+               const std::uint32_t* surface, const glm::vec4* colour, const MixedColours& mixed,
+               const glm::vec4& background, glm::vec4* out) {
     if (dc.samples == 1) {
         // The kernel leaves the pixels whose fragments tie in depth to composite_centre.
         constexpr int kWords = kMaxChunkSize * kMaxChunkSize / 64;
@@ -276,7 +275,7 @@ void composite(const DepthChunk& dc, const ChunkRect& region, const FragmentPool
         if (!HWY_DYNAMIC_DISPATCH(CompositeCentre)(dc, region, pool, surface, colour, background,
                                                    out, redo))
             return composite_reference(dc, region, pool, pattern, primitives, surface, colour,
-                                       sample_colour, background, out);
+                                       mixed, background, out);
         std::uint32_t frag[kMaxFragmentsPerPixel];
         const int words = (dc.rect.w * dc.rect.h + 63) / 64;
         for (int word = 0; word < words; ++word)
@@ -290,15 +289,15 @@ void composite(const DepthChunk& dc, const ChunkRect& region, const FragmentPool
             }
         return;
     }
-    if (!HWY_DYNAMIC_DISPATCH(CompositeOpaque)(dc, region, pool, surface, colour, sample_colour,
-                                               background, out))
-        return composite_reference(dc, region, pool, pattern, primitives, surface, colour,
-                                   sample_colour, background, out);
+    if (!HWY_DYNAMIC_DISPATCH(CompositeOpaque)(dc, region, pool, surface, colour, mixed, background,
+                                               out))
+        return composite_reference(dc, region, pool, pattern, primitives, surface, colour, mixed,
+                                   background, out);
     if (pool.used() == 0) return;  // no pixel has a fragment
     if (background.a == 0.0f)
         return composite_samples<true>(dc, region, pool, pattern, primitives, surface, colour,
-                                       sample_colour, background, true, out);
-    composite_samples<false>(dc, region, pool, pattern, primitives, surface, colour, sample_colour,
+                                       mixed, background, true, out);
+    composite_samples<false>(dc, region, pool, pattern, primitives, surface, colour, mixed,
                              background, true, out);
 }
 

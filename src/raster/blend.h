@@ -28,19 +28,18 @@ void classify_pixels_reference(const DepthChunk& dc, const ChunkRect& region,
 // Step two, after shading: every pixel of `region` into `out`. A pixel of one surface and no
 // fragment is that surface's colour (`colour`, opaque); the rest composite their fragments
 // (shaded: surface.h's shade_fragments) over the opaque colour at each sample (`colour`, or
-// `sample_colour` at mixed pixels), sample by sample; `pool` laid out by pixel
+// `mixed` at mixed pixels), sample by sample; `pool` laid out by pixel
 // (FragmentPool::order_by_pixel) where dc.samples > 1 (one sample a pixel follows the pixels'
 // lists). `out` may be `colour`.
 void composite(const DepthChunk& dc, const ChunkRect& region, const FragmentPool& pool,
                const SamplePattern& pattern, const Primitive* primitives,
-               const std::uint32_t* surface, const glm::vec4* colour,
-               const glm::vec4* sample_colour, const glm::vec4& background, glm::vec4* out);
+               const std::uint32_t* surface, const glm::vec4* colour, const MixedColours& mixed,
+               const glm::vec4& background, glm::vec4* out);
 // composite in scalar code alone, for the tests of the vector kernel that does the pixels without
 // fragments of chunks with several samples a pixel.
 void composite_reference(const DepthChunk& dc, const ChunkRect& region, const FragmentPool& pool,
                          const SamplePattern& pattern, const Primitive* primitives,
                          const std::uint32_t* surface, const glm::vec4* colour,
-                         const glm::vec4* sample_colour, const glm::vec4& background,
-                         glm::vec4* out);
+                         const MixedColours& mixed, const glm::vec4& background, glm::vec4* out);
 
 }  // namespace tessera

@@ -200,15 +200,14 @@ void resolve_region(const BinnedFrame& frame, const RasterParams& params, const 
         ScopedTimer t(st.stage_ms.shade);
         ShadeCounters counters;
         shade_surfaces(dc, region, cs.surface.data(), frame.primitives, params.shading,
-                       params.background, cc.colour, cs.sample_colour.data(), texture_counters,
-                       counters);
+                       params.background, cc.colour, cs.mixed(), texture_counters, counters);
         add_shade_counters(counters, st);
     }
     {
         ScopedTimer t(st.stage_ms.blend);
         if (pattern.count > 1) cs.pool.order_by_pixel();  // what composite reads (blend.h)
         composite(dc, region, cs.pool, pattern, frame.primitives.data(), cs.surface.data(),
-                  cc.colour, cs.sample_colour.data(), params.background, cc.colour);
+                  cc.colour, cs.mixed(), params.background, cc.colour);
     }
     if (params.count_work) count_blend_work(cs.pool, dc.rect.w * dc.rect.h, st.work);
     if (params.pixels)
@@ -313,7 +312,8 @@ void raster_chunk_work(const BinnedFrame& frame, const RasterParams& params, int
     if (cs.sample_depth.size() < need + kMaxSimdLanes) {
         cs.sample_depth.resize(need + kMaxSimdLanes);
         cs.sample_id.resize(need + kMaxSimdLanes);
-        cs.sample_colour.resize(need);
+        cs.mixed_colour.resize(need);
+        cs.mixed_entry.resize(need);
     }
     raster_chunk_fragments(frame, params, rect, chunk, cs, fb, st);
 }

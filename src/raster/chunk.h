@@ -31,7 +31,9 @@ struct ChunkScratch {
           footprint_taps(kPixels, FrameAllocator<std::int32_t>(heap)),
           sample_depth(FrameAllocator<float>(heap)),
           sample_id(FrameAllocator<std::uint32_t>(heap)),
-          sample_colour(FrameAllocator<glm::vec4>(heap)),
+          mixed_slot(kPixels, FrameAllocator<std::uint16_t>(heap)),
+          mixed_colour(FrameAllocator<glm::vec4>(heap)),
+          mixed_entry(FrameAllocator<std::uint8_t>(heap)),
           surface(kPixels, FrameAllocator<std::uint32_t>(heap)),
           resolved_depth(kPixels, FrameAllocator<float>(heap)),
           stencil(FrameAllocator<std::uint8_t>(heap)) {}
@@ -45,12 +47,15 @@ struct ChunkScratch {
     Footprints footprints() {
         return Footprints::in(footprint_fields.data(), footprint_taps.data(), kPixels);
     }
-    // The anti-aliased and transparent path, sized when first needed: per-sample depth, IDs and
-    // (at edge pixels) opaque colours; the fragment pool; per pixel the surface its samples show
-    // and the resolved depth.
+    // The anti-aliased and transparent path, sized when first needed: per-sample depth and IDs;
+    // the mixed pixels' opaque colours (MixedColours); the fragment pool; per pixel the surface
+    // its samples show and the resolved depth.
     FrameVector<float> sample_depth;
     FrameVector<std::uint32_t> sample_id;
-    FrameVector<glm::vec4> sample_colour;
+    FrameVector<std::uint16_t> mixed_slot;
+    FrameVector<glm::vec4> mixed_colour;
+    FrameVector<std::uint8_t> mixed_entry;
+    MixedColours mixed() { return {mixed_slot.data(), mixed_colour.data(), mixed_entry.data()}; }
     FragmentPool pool;
     FrameVector<std::uint32_t> surface;
     FrameVector<float> resolved_depth;

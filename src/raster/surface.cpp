@@ -3,7 +3,9 @@
 #include "raster/surface.h"
 
 #include <algorithm>
+#include <array>
 #include <bit>
+#include <cstring>
 
 #include "core/timer.h"
 #include "raster/environment_map.h"
@@ -53,11 +55,42 @@ bool gouraud_alone(const Primitive& p, const ShadingContext& ctx) {
     return !p.flat && p.lit == PixelLit::None && !p.textured && !ctx.fog;
 }
 
-// The samples of sid[0 .. n) that name `id`, as bits (n <= 16).
+// The samples of sid[0 .. n) that name `id`, as bits (n <= 16); the two sample counts there
+// are as loops of known length, which the compiler unrolls.
+template <int N>
+std::uint32_t samples_of(const std::uint32_t* sid, std::uint32_t id) {
+    std::uint32_t bits = 0;
+    for (int s = 0; s < N; ++s) bits |= static_cast<std::uint32_t>(sid[s] == id) << s;
+    return bits;
+}
+
 std::uint32_t samples_of(const std::uint32_t* sid, int n, std::uint32_t id) {
+    if (n == 8) return samples_of<8>(sid, id);
+    if (n == 16) return samples_of<16>(sid, id);
     std::uint32_t bits = 0;
     for (int s = 0; s < n; ++s) bits |= static_cast<std::uint32_t>(sid[s] == id) << s;
     return bits;
+}
+
+// Bit s of the index -> byte s of the word: eight samples' entries at once.
+constexpr std::array<std::uint64_t, 256> kBytesOfBits = [] {
+    std::array<std::uint64_t, 256> t{};
+    for (int bits = 0; bits < 256; ++bits)
+        for (int s = 0; s < 8; ++s)
+            if (bits >> s & 1) t[bits] |= std::uint64_t{1} << (8 * s);
+    return t;
+}();
+
+// entry[s] = e for the samples s in `its`, without a branch a sample (the loop over a mask's bits
+// mispredicts at most mixed pixels): eight entries a word. Entries start 0, so adding e * the
+// samples' bytes sets them.
+void set_entries(std::uint8_t* entry, int n, std::uint32_t its, std::uint8_t e) {
+    for (int s = 0; s < n; s += 8) {
+        std::uint64_t word;
+        std::memcpy(&word, entry + s, 8);
+        word += kBytesOfBits[its >> s & 0xff] * e;
+        std::memcpy(entry + s, &word, 8);
+    }
 }
 
 void count(const Primitive& p, std::uint64_t n, bool fragments, const ShadingContext& ctx,
@@ -111,10 +144,11 @@ void shade_fragments(FragmentPool& pool, const ChunkRect& rect,
 
 void shade_surfaces(const DepthChunk& dc, const ChunkRect& region, const std::uint32_t* surface,
                     std::span<const Primitive> primitives, const ShadingContext& ctx,
-                    const glm::vec4& background, glm::vec4* colour, glm::vec4* sample_colour,
+                    const glm::vec4& background, glm::vec4* colour, const MixedColours& mixed,
                     SampleCounters& samples, ShadeCounters& counters) {
     const ChunkRect& r = dc.rect;
     const int n = dc.samples;
+    int slots = 0;
     const int xa = region.x0 - r.x0, xb = xa + region.w;  // the region's columns in the chunk
     for (int y = region.y0 - r.y0; y < region.y0 - r.y0 + region.h; ++y) {
         const std::uint32_t* row = surface + y * r.w;
@@ -133,11 +167,15 @@ void shade_surfaces(const DepthChunk& dc, const ChunkRect& region, const std::ui
                 for (int k = x; k < end; ++k) {
                     const int pixel = y * r.w + k;
                     const std::uint32_t* sid = dc.id + pixel * n;
-                    glm::vec4* sc = sample_colour + pixel * n;
+                    const int slot = slots++;
+                    mixed.slot[pixel] = static_cast<std::uint16_t>(slot);
+                    glm::vec4* const shown_colour = mixed.colour + slot * n;
+                    std::uint8_t* const entry = mixed.entry + slot * n;
+                    std::fill_n(entry, n, std::uint8_t{0});
                     // Each surface the samples show, once: the samples naming it found by one
                     // comparison each (as bits), not by a search per sample.
                     std::uint32_t left = (std::uint32_t{1} << n) - 1;
-                    while (left != 0) {
+                    for (std::uint8_t e = 0; left != 0; ++e) {
                         const std::uint32_t shown = sid[std::countr_zero(left)];
                         const std::uint32_t its = samples_of(sid, n, shown);
                         glm::vec4 c = background;
@@ -150,7 +188,8 @@ void shade_surfaces(const DepthChunk& dc, const ChunkRect& region, const std::ui
                                     : surface_colour(p, shown, r.x0 + k, r.y0 + y, ctx, samples);
                             count(p, 1, false, ctx, counters);
                         }
-                        for (std::uint32_t b = its; b != 0; b &= b - 1) sc[std::countr_zero(b)] = c;
+                        shown_colour[e] = c;
+                        set_entries(entry, n, its, e);
                         left &= ~its;
                     }
                 }

@@ -38,11 +38,12 @@ void shade_fragments(FragmentPool& pool, const ChunkRect& rect,
 // The opaque surface of each pixel of `region`, from `surface` (per pixel of the chunk: the
 // primitive all its samples name, kNoPrimitive, or kMixedSurface): `colour` gets the colour of
 // the single primitive (runs of it along a row at once) or `background`; at a mixed pixel each
-// distinct primitive among the samples is shaded once and `sample_colour` (dc.samples a pixel)
-// gets every sample's colour. Both are laid out as the chunk is.
+// distinct primitive among the samples is shaded once into `mixed`, the pixel's slot there
+// (counted from 0 in each call) saying which sample shows which. `colour` is laid out as the
+// chunk is.
 void shade_surfaces(const DepthChunk& dc, const ChunkRect& region, const std::uint32_t* surface,
                     std::span<const Primitive> primitives, const ShadingContext& ctx,
-                    const glm::vec4& background, glm::vec4* colour, glm::vec4* sample_colour,
+                    const glm::vec4& background, glm::vec4* colour, const MixedColours& mixed,
                     SampleCounters& samples, ShadeCounters& counters);
 
 // Colours fragments on demand for the depth check, when a pixel past its budget merges two

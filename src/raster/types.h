@@ -192,6 +192,24 @@ struct DepthChunk {
     int samples = 1;
 };
 
+// The opaque colours of a chunk's mixed pixels (whose samples show more than one surface), from
+// shading (surface.h) to the resolve (blend.h). Mixed pixels take slots in the order shading
+// meets them: slot[pixel] is a mixed pixel's, colour[slot * samples + e] the colour of the e-th
+// surface its samples show (in the order of their first samples), entry[slot * samples + s] the
+// surface sample s shows. Two colours and a byte a sample in most mixed pixels, in a few cache
+// lines, where a colour a sample would be stored and loaded again across the chunk's buffer.
+struct MixedColours {
+    std::uint16_t* slot;
+    glm::vec4* colour;
+    std::uint8_t* entry;
+
+    // The colour sample s of mixed pixel `pixel` shows, with `samples` samples a pixel.
+    const glm::vec4& at(int pixel, int samples, int s) const {
+        const int base = slot[pixel] * samples;
+        return colour[base + entry[base + s]];
+    }
+};
+
 // Shaded (and textured) colours of a chunk, RGBA in [0,1], before the frame buffer quantizes them.
 struct ColourChunk {
     ChunkRect rect;
