@@ -13,6 +13,8 @@
 #include "geometry/viewing.h"
 #include "geometry/viewport.h"
 #include "lighting_reference.h"
+#include "tessera/simd.h"
+#include "test_util.h"
 
 namespace tessera {
 namespace {
@@ -21,6 +23,66 @@ void expect_near(glm::vec3 a, glm::vec3 b, float tol = 1e-5f) {
     EXPECT_NEAR(a.x, b.x, tol);
     EXPECT_NEAR(a.y, b.y, tol);
     EXPECT_NEAR(a.z, b.z, tol);
+}
+
+// The vertices' outcodes in vector lanes against outcode() of glm's own product, on every SIMD
+// target: a perspective camera's matrix and random ones, vertices anywhere (and counts that
+// leave a part vector), vertices exactly on the planes (an identity matrix puts clip x, y and z
+// where the test chooses: 1, -1, 0, just past them), NaN and infinities, with and without the
+// scissor mode's guard band.
+TEST(TrivialReject, OutcodesInLanesAreOutcodeOfTheProduct) {
+    const Camera cam = look_at({0, 1, 5}, {0, 0, 0}, {0, 1, 0}, 60.0f, 1.5f, 0.5f, 50.0f);
+    const float specials[] = {
+        0.0f, -0.0f, 1.0f, -1.0f,   std::nextafter(1.0f, 2.0f), std::nextafter(-1.0f, -2.0f),
+        0.5f, -3.0f, NAN,  INFINITY};
+    for_each_simd_target([&] {
+        std::mt19937 rng(3);
+        std::uniform_real_distribution<float> any(-8.0f, 8.0f);
+        int outside = 0, telling = 0;
+        for (int trial = 0; trial < 60; ++trial) {
+            glm::mat4 m(1.0f);
+            if (trial % 3 == 1) m = view_transform(cam).world_to_clip;
+            if (trial % 3 == 2)
+                for (int c = 0; c < 4; ++c)
+                    for (int r = 0; r < 4; ++r) m[c][r] = any(rng) / 4.0f;
+            std::vector<glm::vec3> world(1 + rng() % 70);
+            for (glm::vec3& v : world) {
+                for (int k = 0; k < 3; ++k) v[k] = trial % 3 == 0 ? specials[rng() % 10] : any(rng);
+                // Half the others moved onto the plane x = w (clip space), a few ulps either
+                // side: where the sum's association decides the outcode.
+                const float slope = m[0][0] - m[0][3];
+                if (trial % 3 != 0 && rng() % 2 && std::abs(slope) > 0.01f) {
+                    const float rest =
+                        (m[1][0] - m[1][3]) * v.y + (m[2][0] - m[2][3]) * v.z + (m[3][0] - m[3][3]);
+                    v.x = -rest / slope;
+                    for (int u = static_cast<int>(rng() % 7); u > 0; --u)
+                        v.x = std::nextafter(v.x, rng() % 2 ? 100.0f : -100.0f);
+                }
+            }
+            const ClipMode mode = trial % 2 ? ClipMode::Scissor : ClipMode::Clip;
+            const ClipPlanes planes = clip_planes(mode, 640, 480, m);
+            std::vector<std::uint8_t> codes(world.size());
+            outcode_vertices(world, m, planes, codes);
+            for (std::size_t i = 0; i < world.size(); ++i) {
+                const glm::vec4 p = m * glm::vec4(world[i], 1.0f);
+                std::uint8_t want = outcode(p);
+                if (mode == ClipMode::Scissor &&
+                    (outcode(p, planes.xy_extent) & (kLeft | kRight | kBottom | kTop)) != 0)
+                    want |= kGuard;
+                ASSERT_EQ(codes[i], want) << "trial " << trial << " vertex " << i;
+                outside += want != 0;
+                // The same product summed in another order, ((m0 x + m1 y) + m2 z) + m3: the
+                // vertices where it gives another code are those that tell the orders apart.
+                glm::vec4 q;
+                for (int r = 0; r < 4; ++r)
+                    q[r] = ((m[0][r] * world[i].x + m[1][r] * world[i].y) + m[2][r] * world[i].z) +
+                           m[3][r];
+                telling += outcode(q) != outcode(p);
+            }
+        }
+        EXPECT_GT(outside, 500);
+        EXPECT_GT(telling, 10);
+    });
 }
 
 TEST(Modeling, CompositeMatrixAndNormalsByInverseTranspose) {

@@ -1,19 +1,26 @@
-// Trivial accept/reject (section 3.2): outcodes, AND = reject, OR = needs clipping.
+// Trivial accept/reject (section 3.2): outcodes, AND = reject, OR = needs clipping; the
+// vertices' outcodes by the vector kernel of trivial_reject-inl.h.
 #include "geometry/trivial_reject.h"
 
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "geometry/trivial_reject.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+#include <hwy/highway.h>
+
+#include "geometry/trivial_reject-inl.h"
+
+#if HWY_ONCE
 #include <algorithm>
 
 namespace tessera {
 
-std::uint8_t outcode(const glm::vec4& p, float e) {
-    std::uint8_t code = 0;
-    if (p.x < -e * p.w) code |= kLeft;
-    if (p.x > e * p.w) code |= kRight;
-    if (p.y < -e * p.w) code |= kBottom;
-    if (p.y > e * p.w) code |= kTop;
-    if (p.z < -p.w) code |= kBack;
-    if (p.z > 0.0f) code |= kFront;
-    return code;
+HWY_EXPORT(OutcodeVertices);
+
+void outcode_vertices(std::span<const glm::vec3> world, const glm::mat4& world_to_clip,
+                      const ClipPlanes& planes, std::span<std::uint8_t> codes) {
+    HWY_DYNAMIC_DISPATCH(OutcodeVertices)
+    (world.data(), world.size(), world_to_clip, planes.mode == ClipMode::Scissor, planes.xy_extent,
+     codes.data());
 }
 
 TrivialRejectResult trivial_reject(std::span<const glm::vec3> world,
@@ -21,16 +28,8 @@ TrivialRejectResult trivial_reject(std::span<const glm::vec3> world,
                                    const glm::mat4& world_to_clip, const ClipPlanes& planes,
                                    std::span<std::uint8_t> codes, std::span<TriangleClass> classes,
                                    std::span<std::uint8_t> used) {
-    // Bits 0-5: the view volume (for rejection). When scissoring, bit 6 says the vertex lies
-    // outside the guard band, the only x/y planes that mode clips against.
     const bool scissor = planes.mode == ClipMode::Scissor;
-    for (std::size_t i = 0; i < world.size(); ++i) {
-        const glm::vec4 p = world_to_clip * glm::vec4(world[i], 1.0f);
-        std::uint8_t c = outcode(p, 1.0f);
-        if (scissor && (outcode(p, planes.xy_extent) & (kLeft | kRight | kBottom | kTop)) != 0)
-            c |= kGuard;
-        codes[i] = c;
-    }
+    outcode_vertices(world, world_to_clip, planes, codes);
     std::fill(used.begin(), used.end(), std::uint8_t{0});
     const std::uint8_t clip_bits = scissor ? (kFront | kGuard) : 0x3f;
     TrivialRejectResult r;
@@ -51,3 +50,4 @@ TrivialRejectResult trivial_reject(std::span<const glm::vec3> world,
 }
 
 }  // namespace tessera
+#endif  // HWY_ONCE

@@ -26,7 +26,21 @@ enum OutcodeBit : std::uint8_t {
 
 // The planes a vertex is tested against. `extent` scales the x and y planes: 1 for the view
 // volume, the guard band's size for the scissor mode's clipping planes.
-std::uint8_t outcode(const glm::vec4& clip, float xy_extent = 1.0f);
+inline std::uint8_t outcode(const glm::vec4& clip, float xy_extent = 1.0f) {
+    // Branch-free: a vertex's six comparisons as bits.
+    const float e = xy_extent;
+    return static_cast<std::uint8_t>(
+        (clip.x < -e * clip.w ? kLeft : 0) | (clip.x > e * clip.w ? kRight : 0) |
+        (clip.y < -e * clip.w ? kBottom : 0) | (clip.y > e * clip.w ? kTop : 0) |
+        (clip.z < -clip.w ? kBack : 0) | (clip.z > 0.0f ? kFront : 0));
+}
+
+// Each vertex's outcode, world space to clip coordinates by `world_to_clip`: bits 0-5 the view
+// volume (for rejection); when scissoring, bit 6 (kGuard) where the vertex lies outside the guard
+// band, the only x/y planes that mode clips against. The same codes as outcode() of glm's
+// product for every vertex, in vector lanes.
+void outcode_vertices(std::span<const glm::vec3> world, const glm::mat4& world_to_clip,
+                      const ClipPlanes& planes, std::span<std::uint8_t> codes);
 
 struct TrivialRejectResult {
     std::uint64_t rejected = 0, accepted = 0, clipped = 0;
