@@ -1,5 +1,6 @@
 // The geometry stages against values computed by hand or by the thesis's formulas in the test.
 #include <cmath>
+#include <cstring>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -82,6 +83,75 @@ TEST(TrivialReject, OutcodesInLanesAreOutcodeOfTheProduct) {
         }
         EXPECT_GT(outside, 500);
         EXPECT_GT(telling, 10);
+    });
+}
+
+// The modeling kernels against glm's own products, bit for bit, on every SIMD target: random
+// transforms (scales that change normals' lengths among them), vertex counts that leave a part
+// vector, zero normals (which stay zero), NaN and infinities.
+TEST(Modeling, TransformInLanesIsGlmsProductBitForBit) {
+    for_each_simd_target([] {
+        std::mt19937 rng(11);
+        std::uniform_real_distribution<float> any(-4.0f, 4.0f);
+        const float odd[] = {0.0f, -0.0f, NAN, INFINITY, 1e-30f};
+        for (int trial = 0; trial < 40; ++trial) {
+            glm::mat4 t(1.0f);
+            for (int c = 0; c < 4; ++c)
+                for (int r = 0; r < 3; ++r) t[c][r] = any(rng);
+            const ModelingMatrices m = modeling_matrices(t);
+            Mesh mesh;
+            const std::size_t n = 1 + rng() % 60;
+            for (std::size_t i = 0; i < n; ++i) {
+                glm::vec3 p(any(rng), any(rng), any(rng)), q(any(rng), any(rng), any(rng));
+                if (rng() % 8 == 0) p[rng() % 3] = odd[rng() % 5];
+                if (rng() % 8 == 0) q = glm::vec3(odd[rng() % 5]);
+                mesh.positions.push_back(p);
+                mesh.normals.push_back(q);
+            }
+            WorldMesh out;
+            modeling_transform(mesh, m, out);
+            for (std::size_t i = 0; i < n; ++i) {
+                const glm::vec3 p = glm::vec3(m.position * glm::vec4(mesh.positions[i], 1.0f));
+                const glm::vec3 w = m.normal * mesh.normals[i];
+                const float len = glm::length(w);
+                const glm::vec3 q = len > 0.0f ? w / len : glm::vec3(0.0f);
+                for (int k = 0; k < 3; ++k) {
+                    ASSERT_TRUE(std::memcmp(&p[k], &out.positions[i][k], 4) == 0 ||
+                                (std::isnan(p[k]) && std::isnan(out.positions[i][k])))
+                        << "trial " << trial << " vertex " << i;
+                    ASSERT_TRUE(std::memcmp(&q[k], &out.normals[i][k], 4) == 0 ||
+                                (std::isnan(q[k]) && std::isnan(out.normals[i][k])))
+                        << "trial " << trial << " normal " << i;
+                }
+            }
+        }
+    });
+}
+
+// The viewport kernel against to_screen for the vertices marked used, every other vertex's
+// screen vertex left as it was; on every SIMD target, counts that leave a part vector.
+TEST(Viewport, MappingInLanesIsToScreenForUsedVertices) {
+    for_each_simd_target([] {
+        std::mt19937 rng(12);
+        std::uniform_real_distribution<float> any(-3.0f, 3.0f), w(0.1f, 4.0f);
+        for (int trial = 0; trial < 40; ++trial) {
+            const std::size_t n = 1 + rng() % 70;
+            std::vector<glm::vec4> clip(n);
+            std::vector<std::uint8_t> used(n);
+            for (std::size_t i = 0; i < n; ++i) {
+                clip[i] = {any(rng), any(rng), any(rng), rng() % 10 ? w(rng) : -w(rng)};
+                used[i] = rng() % 4 != 0;
+            }
+            const ScreenVertex before{7.0f, 8.0f, 9.0f, 10.0f};
+            std::vector<ScreenVertex> out(n, before);
+            viewport_transform(clip, used, 640 + trial, 480 - trial, out);
+            for (std::size_t i = 0; i < n; ++i) {
+                const ScreenVertex want =
+                    used[i] ? to_screen(clip[i], 640 + trial, 480 - trial) : before;
+                ASSERT_EQ(0, std::memcmp(&want, &out[i], sizeof want))
+                    << "trial " << trial << " vertex " << i << " used " << int{used[i]};
+            }
+        }
     });
 }
 

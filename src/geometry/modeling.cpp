@@ -1,9 +1,21 @@
-// Modeling transformation (section 3.1): object space -> world space.
+// Modeling transformation (section 3.1): object space -> world space; the vertices and normals
+// by the vector kernels of modeling-inl.h.
 #include "geometry/modeling.h"
 
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "geometry/modeling.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+#include <hwy/highway.h>
+
+#include "geometry/modeling-inl.h"
+
+#if HWY_ONCE
 #include <glm/gtc/matrix_inverse.hpp>
 
 namespace tessera {
+
+HWY_EXPORT(ModelPositions);
+HWY_EXPORT(ModelNormals);
 
 ModelingMatrices modeling_matrices(const glm::mat4& transform) {
     return {transform, glm::inverseTranspose(glm::mat3(transform))};
@@ -12,16 +24,13 @@ ModelingMatrices modeling_matrices(const glm::mat4& transform) {
 void modeling_transform(const Mesh& mesh, const ModelingMatrices& m, WorldMesh& out) {
     const std::size_t n = mesh.positions.size();
     out.positions.resize(n);
-    for (std::size_t i = 0; i < n; ++i)
-        out.positions[i] = glm::vec3(m.position * glm::vec4(mesh.positions[i], 1.0f));
+    HWY_DYNAMIC_DISPATCH(ModelPositions)
+    (mesh.positions.data(), n, m.position, out.positions.data());
+    // Normals re-normalized: a scale in the transform changes their length, and lighting needs
+    // unit normals.
     out.normals.resize(mesh.normals.size());
-    for (std::size_t i = 0; i < mesh.normals.size(); ++i) {
-        // Re-normalize: a scale in the transform changes the normal's length, and lighting
-        // needs unit normals.
-        const glm::vec3 w = m.normal * mesh.normals[i];
-        const float len = glm::length(w);
-        out.normals[i] = len > 0.0f ? w / len : glm::vec3(0.0f);
-    }
+    HWY_DYNAMIC_DISPATCH(ModelNormals)
+    (mesh.normals.data(), mesh.normals.size(), m.normal, out.normals.data());
 }
 
 glm::vec3 world_face_normal(const Mesh& mesh, std::size_t t, const glm::mat4& transform) {
@@ -36,3 +45,4 @@ glm::vec3 world_face_normal(const Mesh& mesh, std::size_t t, const glm::mat4& tr
 }
 
 }  // namespace tessera
+#endif  // HWY_ONCE

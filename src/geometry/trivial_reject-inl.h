@@ -16,6 +16,7 @@
 
 #include "core/limits.h"
 #include "geometry/trivial_reject.h"
+#include "geometry/vec3_lanes-inl.h"
 
 HWY_BEFORE_NAMESPACE();
 namespace tessera {
@@ -49,15 +50,8 @@ void OutcodeVertices(const glm::vec3* world, std::size_t n, const glm::mat4& m, 
     HWY_ALIGN float tail[3 * kMaxSimdLanes];
     HWY_ALIGN std::uint8_t tail_codes[kMaxSimdLanes];
     for (std::size_t i = 0; i < n; i += lanes) {
-        const std::size_t count = std::min(lanes, n - i);
-        const float* from = &world[i].x;
-        if (count < lanes) {
-            std::fill(tail, tail + 3 * lanes, 0.0f);
-            std::copy_n(from, 3 * count, tail);
-            from = tail;
-        }
         hn::Vec<decltype(df)> x, y, z;
-        hn::LoadInterleaved3(df, from, x, y, z);
+        const std::size_t count = LoadVec3Lanes(df, world, i, n, tail, x, y, z);
         hn::Vec<decltype(df)> p[4];
         for (int row = 0; row < 4; ++row)
             p[row] = hn::Add(hn::Add(hn::Mul(c[0][row], x), hn::Mul(c[1][row], y)),

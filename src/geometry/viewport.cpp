@@ -1,7 +1,18 @@
-// Division by w and viewport mapping (section 3.6).
+// Division by w and viewport mapping (section 3.6); a frame's vertices by the vector kernel of
+// viewport-inl.h.
 #include "geometry/viewport.h"
 
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "geometry/viewport.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+#include <hwy/highway.h>
+
+#include "geometry/viewport-inl.h"
+
+#if HWY_ONCE
 namespace tessera {
+
+HWY_EXPORT(ViewportVertices);
 
 ScreenVertex to_screen(const glm::vec4& clip, int width, int height) {
     const float inv_w = 1.0f / clip.w;
@@ -14,8 +25,9 @@ ScreenVertex to_screen(const glm::vec4& clip, int width, int height) {
 
 void viewport_transform(std::span<const glm::vec4> clip, std::span<const std::uint8_t> used,
                         int width, int height, std::span<ScreenVertex> out) {
-    for (std::size_t i = 0; i < clip.size(); ++i)
-        if (used[i]) out[i] = to_screen(clip[i], width, height);
+    HWY_DYNAMIC_DISPATCH(ViewportVertices)
+    (clip.data(), used.data(), clip.size(), width, height, out.data());
 }
 
 }  // namespace tessera
+#endif  // HWY_ONCE
