@@ -140,139 +140,165 @@ void CompositeOpaqueChunk(const DepthChunk& dc, const ChunkRect& region, const F
 #endif
 
 // One sample a pixel: composite_centre for a vector of pixels at once, a pixel a lane. Each
-// pixel's fragments are gathered down its list into layers (layer k: every lane's k-th
-// fragment), sorted by depth in lanes (an insertion network: the adjacent pairs' compare and
-// exchange, strict, so that it sorts as composite_centre's insertion does), and composited front
-// to back with its operations in its order. Where two of a pixel's fragments share a depth
-// (composite_centre orders them by colour) or one is NaN, the pixel is left for the scalar code:
-// its bit in `redo` is set and its output is not written.
+// pixel's fragments are taken down its list into layers (layer k: every lane's k-th fragment),
+// sorted by depth in lanes and composited front to back with composite_centre's operations in its
+// order. Where two of a pixel's fragments share a depth (composite_centre orders them by colour)
+// or one is NaN, the pixel is left for the scalar code: its bit in `redo` is set and its output is
+// not written.
+
+// A vector of pixels' fragments, layer by layer: depth and straight RGBA.
+template <class DF>
+struct CentreLayers {
+    hn::Vec<DF> depth[kMaxFragmentsPerPixel], r[kMaxFragmentsPerPixel], g[kMaxFragmentsPerPixel],
+        b[kMaxFragmentsPerPixel], a[kMaxFragmentsPerPixel];
+};
+
+// Layers 0 .. layers-1 of the pixels whose lists start at `head` and hold `count` fragments. A
+// layer that is one primitive's consecutive records for consecutive pixels (the common case: the
+// depth check appends a primitive's row of fragments in order) is loaded; any other is gathered.
+// Lanes past a pixel's count are never read.
+template <class DF, class VI>
+HWY_INLINE void TakeLayers(DF df, const FragmentPool& pool, VI head, VI count, int layers,
+                           CentreLayers<DF>& l) {
+    const hn::RebindToSigned<DF> di;
+    const auto lane = hn::Iota(di, 0);
+    const float* const words = reinterpret_cast<const float*>(&pool.at(0));
+    const std::int32_t* const ints = reinterpret_cast<const std::int32_t*>(&pool.at(0));
+    const float* const colours = &pool.colour(0).x;
+    auto f = head;
+    for (int k = 0; k < layers; ++k) {
+        const auto in_layer = hn::Gt(count, hn::Set(di, k));
+        const std::int32_t first = hn::GetLane(f);
+        if (hn::GetLane(count) > k &&
+            hn::AllTrue(di,
+                        hn::Or(hn::Not(in_layer), hn::Eq(f, hn::Add(hn::Set(di, first), lane))))) {
+            hn::Vec<DF> prim, next, mask_pixel;
+            hn::LoadInterleaved4(df, words + 4 * first, prim, next, l.depth[k], mask_pixel);
+            hn::LoadInterleaved4(df, colours + 4 * first, l.r[k], l.g[k], l.b[k], l.a[k]);
+            f = hn::BitCast(di, next);
+            continue;
+        }
+        const auto word = hn::ShiftLeft<2>(hn::IfThenElseZero(in_layer, f));
+        l.depth[k] = hn::GatherIndex(df, words + 2, word);
+        l.r[k] = hn::GatherIndex(df, colours, word);
+        l.g[k] = hn::GatherIndex(df, colours + 1, word);
+        l.b[k] = hn::GatherIndex(df, colours + 2, word);
+        l.a[k] = hn::GatherIndex(df, colours + 3, word);
+        if (k + 1 < layers) f = hn::GatherIndex(di, ints + 1, word);
+    }
+}
+
+// The layers in depth order, each lane's own: an insertion network (every adjacent pair's strict
+// compare and exchange), which orders distinct depths as composite_centre's insertion does.
+// Returns the lanes that the scalar code must take instead: two equal depths (+0 and -0 among
+// them; neighbours once sorted) or a NaN.
+template <class DF, class VI>
+HWY_INLINE hn::Mask<DF> SortLayers(DF df, VI count, int layers, CentreLayers<DF>& l) {
+    const hn::RebindToSigned<DF> di;
+    const auto in_layer = [&](int k) { return hn::RebindMask(df, hn::Gt(count, hn::Set(di, k))); };
+    for (int i = 1; i < layers; ++i) {
+        for (int j = i; j > 0; --j) {
+            const auto swap = hn::And(in_layer(j), hn::Lt(l.depth[j], l.depth[j - 1]));
+            if (hn::AllFalse(df, swap)) continue;
+            const auto exchange = [&](hn::Vec<DF>* v) {
+                const auto lower = hn::IfThenElse(swap, v[j], v[j - 1]);
+                v[j] = hn::IfThenElse(swap, v[j - 1], v[j]);
+                v[j - 1] = lower;
+            };
+            exchange(l.depth), exchange(l.r), exchange(l.g), exchange(l.b), exchange(l.a);
+        }
+    }
+    auto odd = hn::And(in_layer(0), hn::IsNaN(l.depth[0]));
+    for (int k = 1; k < layers; ++k)
+        odd = hn::Or(odd, hn::And(in_layer(k), hn::Or(hn::IsNaN(l.depth[k]),
+                                                      hn::Eq(l.depth[k], l.depth[k - 1]))));
+    return odd;
+}
+
+// composite_centre's front-to-back sum over the sorted layers, then over the opaque colour o:
+// clamped RGBA into c.
+template <bool kLayer, class DF, class VI>
+HWY_INLINE void FrontToBack(DF df, VI count, int layers, const CentreLayers<DF>& l,
+                            const hn::Vec<DF> o[4], hn::Vec<DF> c[4]) {
+    const hn::RebindToSigned<DF> di;
+    const auto zero = hn::Zero(df), one = hn::Set(df, 1.0f);
+    auto r = zero, g = zero, b = zero, a = zero;
+    for (int k = 0; k < layers; ++k) {
+        const auto take =
+            hn::And(hn::RebindMask(df, hn::Gt(count, hn::Set(di, k))), hn::Lt(a, one));
+        // (1 - a) * alpha, then times each channel, as composite_centre groups them.
+        const auto t = hn::Mul(hn::Sub(one, a), l.a[k]);
+        r = hn::IfThenElse(take, hn::Add(r, hn::Mul(t, l.r[k])), r);
+        g = hn::IfThenElse(take, hn::Add(g, hn::Mul(t, l.g[k])), g);
+        b = hn::IfThenElse(take, hn::Add(b, hn::Mul(t, l.b[k])), b);
+        a = hn::IfThenElse(take, hn::Add(a, t), a);
+    }
+    const auto rest = hn::Sub(one, a);
+    c[0] = Clamp01(df, hn::Add(r, hn::Mul(rest, o[0])));
+    c[1] = Clamp01(df, hn::Add(g, hn::Mul(rest, o[1])));
+    c[2] = Clamp01(df, hn::Add(b, hn::Mul(rest, o[2])));
+    c[3] = Clamp01(df, kLayer ? hn::IfThenElse(hn::Eq(o[3], zero), a, one) : one);
+}
+
 template <bool kLayer>
 void CompositeCentreRows(const DepthChunk& dc, const ChunkRect& region, const FragmentPool& pool,
                          const std::uint32_t* surface, const glm::vec4* colour,
                          const glm::vec4& background, glm::vec4* out, std::uint64_t* redo) {
-    const hn::ScalableTag<float> df;
-    const hn::RebindToSigned<decltype(df)> di;
+    using DF = hn::ScalableTag<float>;
+    const DF df;
+    const hn::RebindToSigned<DF> di;
     const hn::RebindToUnsigned<decltype(df)> du;
     const hn::Rebind<std::uint16_t, decltype(di)> d16;
-    constexpr int kMax = kMaxFragmentsPerPixel;
     const int lanes = static_cast<int>(hn::Lanes(df));
-    const auto zero = hn::Zero(df), one = hn::Set(df, 1.0f);
-    const auto lane = hn::Iota(di, 0);
-    const auto back_r = hn::Set(df, background.r), back_g = hn::Set(df, background.g),
-               back_b = hn::Set(df, background.b), back_a = hn::Set(df, background.a);
+    const auto one = hn::Set(df, 1.0f);
+    const hn::Vec<decltype(df)> back[4] = {hn::Set(df, background.r), hn::Set(df, background.g),
+                                           hn::Set(df, background.b), hn::Set(df, background.a)};
     const bool any_fragments = pool.used() > 0;
-    const float* const frag_words = reinterpret_cast<const float*>(&pool.at(0));
-    const std::int32_t* const frag_ints = reinterpret_cast<const std::int32_t*>(&pool.at(0));
-    const float* const colours = &pool.colour(0).x;
     // A group's inputs and outputs pass through here where it is shorter than a vector (the
     // chunk's colour and surface arrays are not padded).
     HWY_ALIGN float in[4 * kMaxSimdLanes], result[4 * kMaxSimdLanes];
     HWY_ALIGN std::uint32_t ids[kMaxSimdLanes];
-    hn::Vec<decltype(df)> depth[kMax], cr[kMax], cg[kMax], cb[kMax], ca[kMax];
+    CentreLayers<DF> layers;
     const int w = dc.rect.w, xa = region.x0 - dc.rect.x0, xb = xa + region.w;
     for (int y = region.y0 - dc.rect.y0; y < region.y0 - dc.rect.y0 + region.h; ++y) {
         for (int x = xa; x < xb; x += lanes) {
             const int pixel = y * w + x;
             const int n = std::min(lanes, xb - x);
             const bool whole = n == lanes;
-            const auto in_group = hn::FirstN(di, static_cast<std::size_t>(n));
-            const float* const c_in = whole ? &colour[pixel].x : in;
             if (!whole) {
                 std::copy_n(&colour[pixel].x, 4 * n, in);
                 std::copy_n(surface + pixel, n, ids);
             }
-            hn::Vec<decltype(df)> o_r, o_g, o_b, o_a;
-            hn::LoadInterleaved4(df, c_in, o_r, o_g, o_b, o_a);
+            hn::Vec<decltype(df)> o[4];
+            hn::LoadInterleaved4(df, whole ? &colour[pixel].x : in, o[0], o[1], o[2], o[3]);
             const auto id = hn::LoadU(du, whole ? surface + pixel : ids);
             auto count = hn::Zero(di);
             if (any_fragments)
-                count = hn::IfThenElseZero(
-                    in_group, hn::PromoteTo(di, hn::LoadU(d16, pool.counts() + pixel)));
-            const int layers = any_fragments ? hn::GetLane(hn::MaxOfLanes(di, count)) : 0;
+                count =
+                    hn::IfThenElseZero(hn::FirstN(di, static_cast<std::size_t>(n)),
+                                       hn::PromoteTo(di, hn::LoadU(d16, pool.counts() + pixel)));
+            const int deepest = any_fragments ? hn::GetLane(hn::MaxOfLanes(di, count)) : 0;
             // No fragment: the surface's colour, opaque, or the background.
             const auto none = hn::RebindMask(df, hn::Eq(id, hn::Set(du, kNoPrimitive)));
-            auto r = hn::IfThenElse(none, back_r, Clamp01(df, o_r));
-            auto g = hn::IfThenElse(none, back_g, Clamp01(df, o_g));
-            auto b = hn::IfThenElse(none, back_b, Clamp01(df, o_b));
-            auto a = hn::IfThenElse(none, back_a, one);
+            hn::Vec<decltype(df)> c[4];
+            for (int k = 0; k < 3; ++k) c[k] = hn::IfThenElse(none, back[k], Clamp01(df, o[k]));
+            c[3] = hn::IfThenElse(none, back[3], one);
             hn::Mask<decltype(df)> left = hn::FirstN(df, 0);
-            if (layers > 0) {
-                auto f = hn::BitCast(di, hn::LoadU(du, pool.heads() + pixel));
-                for (int k = 0; k < layers; ++k) {
-                    const auto in_layer = hn::Gt(count, hn::Set(di, k));
-                    // Where one primitive's row of fragments makes the layer (consecutive
-                    // records for consecutive pixels, the common case), the layer is loaded;
-                    // elsewhere gathered. Lanes past a pixel's count are never read.
-                    const std::int32_t first = hn::GetLane(f);
-                    if (hn::AllTrue(di, hn::Or(hn::Not(in_layer),
-                                               hn::Eq(f, hn::Add(hn::Set(di, first), lane)))) &&
-                        hn::GetLane(count) > k) {
-                        hn::Vec<decltype(df)> prim_words, next_words, mask_words;
-                        hn::LoadInterleaved4(df, frag_words + 4 * first, prim_words, next_words,
-                                             depth[k], mask_words);
-                        hn::LoadInterleaved4(df, colours + 4 * first, cr[k], cg[k], cb[k], ca[k]);
-                        f = hn::BitCast(di, next_words);
-                        continue;
-                    }
-                    const auto word = hn::ShiftLeft<2>(hn::IfThenElseZero(in_layer, f));
-                    depth[k] = hn::GatherIndex(df, frag_words + 2, word);
-                    cr[k] = hn::GatherIndex(df, colours, word);
-                    cg[k] = hn::GatherIndex(df, colours + 1, word);
-                    cb[k] = hn::GatherIndex(df, colours + 2, word);
-                    ca[k] = hn::GatherIndex(df, colours + 3, word);
-                    if (k + 1 < layers) f = hn::GatherIndex(di, frag_ints + 1, word);
-                }
-                for (int i = 1; i < layers; ++i) {
-                    for (int j = i; j > 0; --j) {
-                        const auto swap = hn::And(hn::RebindMask(df, hn::Gt(count, hn::Set(di, j))),
-                                                  hn::Lt(depth[j], depth[j - 1]));
-                        if (hn::AllFalse(df, swap)) continue;
-                        const auto exchange = [&](hn::Vec<decltype(df)>* v) {
-                            const auto lo = hn::IfThenElse(swap, v[j], v[j - 1]);
-                            v[j] = hn::IfThenElse(swap, v[j - 1], v[j]);
-                            v[j - 1] = lo;
-                        };
-                        exchange(depth), exchange(cr), exchange(cg), exchange(cb), exchange(ca);
-                    }
-                }
-                // Ties (equal neighbours once sorted, +0 and -0 among them) and NaN: the scalar
-                // code's.
-                auto odd =
-                    hn::And(hn::RebindMask(df, hn::Gt(count, hn::Zero(di))), hn::IsNaN(depth[0]));
-                for (int k = 1; k < layers; ++k) {
-                    const auto in_layer = hn::RebindMask(df, hn::Gt(count, hn::Set(di, k)));
-                    odd = hn::Or(odd, hn::And(in_layer, hn::Or(hn::IsNaN(depth[k]),
-                                                               hn::Eq(depth[k], depth[k - 1]))));
-                }
-                left = odd;
-                auto sr = zero, sg = zero, sb = zero, sa = zero;
-                for (int k = 0; k < layers; ++k) {
-                    const auto take =
-                        hn::And(hn::RebindMask(df, hn::Gt(count, hn::Set(di, k))), hn::Lt(sa, one));
-                    // (1 - a) * alpha, then times each channel, as composite_centre groups them.
-                    const auto t = hn::Mul(hn::Sub(one, sa), ca[k]);
-                    sr = hn::IfThenElse(take, hn::Add(sr, hn::Mul(t, cr[k])), sr);
-                    sg = hn::IfThenElse(take, hn::Add(sg, hn::Mul(t, cg[k])), sg);
-                    sb = hn::IfThenElse(take, hn::Add(sb, hn::Mul(t, cb[k])), sb);
-                    sa = hn::IfThenElse(take, hn::Add(sa, t), sa);
-                }
-                const auto rest = hn::Sub(one, sa);
-                sr = hn::Add(sr, hn::Mul(rest, o_r));
-                sg = hn::Add(sg, hn::Mul(rest, o_g));
-                sb = hn::Add(sb, hn::Mul(rest, o_b));
-                const auto opacity = kLayer ? hn::IfThenElse(hn::Eq(o_a, zero), sa, one) : one;
+            if (deepest > 0) {
+                TakeLayers(df, pool, hn::BitCast(di, hn::LoadU(du, pool.heads() + pixel)), count,
+                           deepest, layers);
+                left = SortLayers(df, count, deepest, layers);
+                hn::Vec<decltype(df)> blended[4];
+                FrontToBack<kLayer>(df, count, deepest, layers, o, blended);
                 const auto some = hn::RebindMask(df, hn::Gt(count, hn::Zero(di)));
-                r = hn::IfThenElse(some, Clamp01(df, sr), r);
-                g = hn::IfThenElse(some, Clamp01(df, sg), g);
-                b = hn::IfThenElse(some, Clamp01(df, sb), b);
-                a = hn::IfThenElse(some, Clamp01(df, opacity), a);
+                for (int k = 0; k < 4; ++k) c[k] = hn::IfThenElse(some, blended[k], c[k]);
             }
             const bool all_done = hn::AllFalse(df, left);
             if (whole && all_done) {
-                hn::StoreInterleaved4(r, g, b, a, df, &out[pixel].x);
+                hn::StoreInterleaved4(c[0], c[1], c[2], c[3], df, &out[pixel].x);
                 continue;
             }
-            hn::StoreInterleaved4(r, g, b, a, df, result);
+            hn::StoreInterleaved4(c[0], c[1], c[2], c[3], df, result);
             std::uint64_t left_bits = 0;
             if (!all_done) hn::StoreMaskBits(df, left, reinterpret_cast<std::uint8_t*>(&left_bits));
             for (int i = 0; i < n; ++i) {

@@ -82,8 +82,9 @@ constexpr std::array<std::uint64_t, 256> kBytesOfBits = [] {
 }();
 
 // entry[s] = e for the samples s in `its`, without a branch a sample (the loop over a mask's bits
-// mispredicts at most mixed pixels): eight entries a word. Entries start 0, so adding e * the
-// samples' bytes sets them.
+// mispredicts at most mixed pixels): eight entries a word, n a multiple of eight (the A-buffer's
+// 8 or 16 samples: only they make mixed pixels). Entries start 0, so adding e * the samples'
+// bytes sets them.
 void set_entries(std::uint8_t* entry, int n, std::uint32_t its, std::uint8_t e) {
     for (int s = 0; s < n; s += 8) {
         std::uint64_t word;
