@@ -287,54 +287,58 @@ TEST(Transparency, ResolveMatchesAPerSampleReference) {
 // 1000 full-screen transparent layers: every pixel far past its fragment budget and every
 // chunk past its pool. Merging keeps the fragments within the fixed pool; the chunks are rendered
 // in parts; and because every layer covers every sample, each merge is an exact "over", so the
-// result stays within 2/255 of the exact composite.
+// result stays within 2/255 of the exact composite. With one sample a pixel as with eight: the
+// vector depth check hands every pixel that must merge to the scalar loop, and the vector resolve
+// meets pools that ran out.
 TEST(Transparency, ThousandLayersStayWithinTheFixedPool) {
-    for (bool shuffled : {false, true}) {
-        const int w = 40, h = 40, layers = 1000;
-        Scene s = flat_scene(w, h, Antialias::ABuffer8);
-        std::mt19937 rng(3);
-        std::uniform_real_distribution<float> uc(0, 1);
-        std::vector<std::pair<float, glm::vec4>> stack;  // depth (world z), colour + alpha
-        for (int i = 0; i < layers; ++i) {
-            const float z = -0.98f + 0.96f * float(i) / layers;
-            const glm::vec4 c(uc(rng), uc(rng), uc(rng), 0.01f + 0.02f * uc(rng));
-            stack.push_back({z, c});
+    for (const Antialias mode : {Antialias::ABuffer8, Antialias::None})
+        for (bool shuffled : {false, true}) {
+            SCOPED_TRACE(to_string(mode));
+            const int w = 40, h = 40, layers = 1000;
+            Scene s = flat_scene(w, h, mode);
+            std::mt19937 rng(3);
+            std::uniform_real_distribution<float> uc(0, 1);
+            std::vector<std::pair<float, glm::vec4>> stack;  // depth (world z), colour + alpha
+            for (int i = 0; i < layers; ++i) {
+                const float z = -0.98f + 0.96f * float(i) / layers;
+                const glm::vec4 c(uc(rng), uc(rng), uc(rng), 0.01f + 0.02f * uc(rng));
+                stack.push_back({z, c});
+            }
+            if (shuffled) std::shuffle(stack.begin(), stack.end(), rng);
+            for (const auto& [z, c] : stack) {
+                Mesh quad;
+                quad.positions = {{-1, -1, z},
+                                  {float(w) + 1, -1, z},
+                                  {float(w) + 1, float(h) + 1, z},
+                                  {-1, float(h) + 1, z}};
+                quad.triangles = {{{0, 1, 2}}, {{0, 2, 3}}};
+                s.objects.push_back({"layer", std::make_shared<const Mesh>(std::move(quad)),
+                                     glm::mat4(1.0f), add_colour(s, glm::vec3(c), c.a)});
+            }
+            Renderer r;
+            FrameBuffer fb;
+            const Stats st = r.render(s, fb);
+            EXPECT_GT(st.fragments_merged, 0u);
+            EXPECT_GT(st.chunk_splits, 0u);
+            EXPECT_LE(st.peak_fragments_per_pixel, 16u);
+            // Exact: back to front in double over the black background.
+            std::sort(stack.begin(), stack.end(),
+                      [](const auto& a, const auto& b) { return a.first < b.first; });
+            glm::dvec3 want(0);
+            for (const auto& [z, c] : stack)
+                want = glm::mix(want, glm::dvec3(glm::vec3(c)), double(c.a));
+            double worst = 0;
+            for (int i = 0; i < w * h; ++i)
+                for (int k = 0; k < 3; ++k)
+                    worst = std::max(worst,
+                                     std::abs(fb.rgba[std::size_t(i) * 4 + k] / 255.0 - want[k]));
+            // Given in depth order, every merge joins neighbours no later fragment falls between:
+            // exact up to rounding. Shuffled, later fragments fall inside merged depth ranges and
+            // are ordered by the range's front: measured 13.3/255 at worst, bounded here at 16/255
+            // (docs/antialiasing.md).
+            EXPECT_LE(worst, (shuffled ? 16.0 : 2.0) / 255)
+                << (shuffled ? "shuffled" : "in depth order");
         }
-        if (shuffled) std::shuffle(stack.begin(), stack.end(), rng);
-        for (const auto& [z, c] : stack) {
-            Mesh quad;
-            quad.positions = {{-1, -1, z},
-                              {float(w) + 1, -1, z},
-                              {float(w) + 1, float(h) + 1, z},
-                              {-1, float(h) + 1, z}};
-            quad.triangles = {{{0, 1, 2}}, {{0, 2, 3}}};
-            s.objects.push_back({"layer", std::make_shared<const Mesh>(std::move(quad)),
-                                 glm::mat4(1.0f), add_colour(s, glm::vec3(c), c.a)});
-        }
-        Renderer r;
-        FrameBuffer fb;
-        const Stats st = r.render(s, fb);
-        EXPECT_GT(st.fragments_merged, 0u);
-        EXPECT_GT(st.chunk_splits, 0u);
-        EXPECT_LE(st.peak_fragments_per_pixel, 16u);
-        // Exact: back to front in double over the black background.
-        std::sort(stack.begin(), stack.end(),
-                  [](const auto& a, const auto& b) { return a.first < b.first; });
-        glm::dvec3 want(0);
-        for (const auto& [z, c] : stack)
-            want = glm::mix(want, glm::dvec3(glm::vec3(c)), double(c.a));
-        double worst = 0;
-        for (int i = 0; i < w * h; ++i)
-            for (int k = 0; k < 3; ++k)
-                worst =
-                    std::max(worst, std::abs(fb.rgba[std::size_t(i) * 4 + k] / 255.0 - want[k]));
-        // Given in depth order, every merge joins neighbours no later fragment falls between: exact
-        // up to rounding. Shuffled, later fragments fall inside merged depth ranges and are ordered
-        // by the range's front: measured 13.3/255 at worst, bounded here at 16/255
-        // (docs/antialiasing.md).
-        EXPECT_LE(worst, (shuffled ? 16.0 : 2.0) / 255)
-            << (shuffled ? "shuffled" : "in depth order");
-    }
 }
 
 // Two opaque planes crossing inside pixels: per sample, the nearer one at that sample wins, so a
