@@ -196,8 +196,9 @@ struct DepthChunk {
 // shading (surface.h) to the resolve (blend.h). Mixed pixels take slots in the order shading
 // meets them: slot[pixel] is a mixed pixel's, colour[slot * samples + e] the colour of the e-th
 // surface its samples show (in the order of their first samples), entry[slot * samples + s] the
-// surface sample s shows. Two colours and a byte a sample in most mixed pixels, in a few cache
-// lines, where a colour a sample would be stored and loaded again across the chunk's buffer.
+// surface sample s shows. Each surface's colour is stored once and each sample's byte set
+// without a branch a sample (surface.cpp), where a colour a sample was stored by a loop over each
+// surface's sample bits, whose trip counts mispredict at most mixed pixels.
 struct MixedColours {
     std::uint16_t* slot;
     glm::vec4* colour;
