@@ -155,6 +155,35 @@ TEST(Viewport, MappingInLanesIsToScreenForUsedVertices) {
     });
 }
 
+// The viewing kernel against glm's product for the vertices marked used, every other vertex's
+// clip coordinates left as they were; on every SIMD target, counts that leave a part vector.
+TEST(Viewing, TransformInLanesIsGlmsProductForUsedVertices) {
+    for_each_simd_target([] {
+        std::mt19937 rng(13);
+        std::uniform_real_distribution<float> any(-6.0f, 6.0f);
+        for (int trial = 0; trial < 40; ++trial) {
+            glm::mat4 m;
+            for (int c = 0; c < 4; ++c)
+                for (int r = 0; r < 4; ++r) m[c][r] = any(rng) / 3.0f;
+            const std::size_t n = 1 + rng() % 70;
+            std::vector<glm::vec3> world(n);
+            std::vector<std::uint8_t> used(n);
+            for (std::size_t i = 0; i < n; ++i) {
+                world[i] = {any(rng), any(rng), any(rng)};
+                used[i] = rng() % 4 != 0;
+            }
+            const glm::vec4 before(7.0f, 8.0f, 9.0f, 10.0f);
+            std::vector<glm::vec4> clip(n, before);
+            viewing_transform(world, used, m, clip);
+            for (std::size_t i = 0; i < n; ++i) {
+                const glm::vec4 want = used[i] ? m * glm::vec4(world[i], 1.0f) : before;
+                ASSERT_EQ(0, std::memcmp(&want, &clip[i], sizeof want))
+                    << "trial " << trial << " vertex " << i << " used " << int{used[i]};
+            }
+        }
+    });
+}
+
 TEST(Modeling, CompositeMatrixAndNormalsByInverseTranspose) {
     // Scale x by 2, then rotate 90 degrees about z, then translate by (1, 2, 3).
     glm::mat4 m = glm::translate(glm::mat4(1.0f), glm::vec3(1, 2, 3)) *

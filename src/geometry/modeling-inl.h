@@ -45,15 +45,11 @@ HWY_INLINE void Vec3Lanes(DF df, const glm::vec3* in, std::size_t n, glm::vec3* 
 
 void ModelPositions(const glm::vec3* in, std::size_t n, const glm::mat4& m, glm::vec3* out) {
     const hn::ScalableTag<float> df;
-    hn::Vec<decltype(df)> c[4][3];
-    for (int col = 0; col < 4; ++col)
-        for (int row = 0; row < 3; ++row) c[col][row] = hn::Set(df, m[col][row]);
+    const MatrixLanes<hn::ScalableTag<float>> matrix(df, m);
     Vec3Lanes(df, in, n, out, [&](auto& x, auto& y, auto& z) {
-        hn::Vec<decltype(df)> p[3];
-        for (int row = 0; row < 3; ++row)  // m3 * 1 is m3
-            p[row] = hn::Add(hn::Add(hn::Mul(c[0][row], x), hn::Mul(c[1][row], y)),
-                             hn::Add(hn::Mul(c[2][row], z), c[3][row]));
-        x = p[0], y = p[1], z = p[2];
+        const auto px = matrix.Row(0, x, y, z), py = matrix.Row(1, x, y, z),
+                   pz = matrix.Row(2, x, y, z);
+        x = px, y = py, z = pz;
     });
 }
 

@@ -43,9 +43,7 @@ void OutcodeVertices(const glm::vec3* world, std::size_t n, const glm::mat4& m, 
     const hn::RebindToSigned<decltype(df)> di;
     const hn::Rebind<std::uint8_t, decltype(di)> d8;
     const std::size_t lanes = hn::Lanes(df);
-    hn::Vec<decltype(df)> c[4][4];
-    for (int col = 0; col < 4; ++col)
-        for (int row = 0; row < 4; ++row) c[col][row] = hn::Set(df, m[col][row]);
+    const MatrixLanes<hn::ScalableTag<float>> matrix(df, m);
     // The last vertices pass through here, a vector being longer than what is left.
     HWY_ALIGN float tail[3 * kMaxSimdLanes];
     HWY_ALIGN std::uint8_t tail_codes[kMaxSimdLanes];
@@ -53,9 +51,7 @@ void OutcodeVertices(const glm::vec3* world, std::size_t n, const glm::mat4& m, 
         hn::Vec<decltype(df)> x, y, z;
         const std::size_t count = LoadVec3Lanes(df, world, i, n, tail, x, y, z);
         hn::Vec<decltype(df)> p[4];
-        for (int row = 0; row < 4; ++row)
-            p[row] = hn::Add(hn::Add(hn::Mul(c[0][row], x), hn::Mul(c[1][row], y)),
-                             hn::Add(hn::Mul(c[2][row], z), c[3][row]));
+        for (int row = 0; row < 4; ++row) p[row] = matrix.Row(row, x, y, z);
         auto code = OutcodeLanes(df, p[0], p[1], p[2], p[3], 1.0f);
         if (scissor) {
             const auto outside = hn::And(OutcodeLanes(df, p[0], p[1], p[2], p[3], xy_extent),

@@ -1,8 +1,19 @@
 // Viewing transformation (section 3.4) and normalization to the canonical view volume (3.5.1).
-// The matrices follow Foley et al. 2nd ed. section 6.5, which the thesis cites for them.
+// The matrices follow Foley et al. 2nd ed. section 6.5, which the thesis cites for them; the
+// vertices go through the vector kernel of viewing-inl.h.
 #include "geometry/viewing.h"
 
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "geometry/viewing.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+#include <hwy/highway.h>
+
+#include "geometry/viewing-inl.h"
+
+#if HWY_ONCE
 namespace tessera {
+
+HWY_EXPORT(ViewVertices);
 
 ViewBasis view_basis(const Camera& c) {
     const glm::vec3 n = glm::normalize(c.vpn);
@@ -81,8 +92,9 @@ ViewTransform view_transform(const Camera& c) {
 
 void viewing_transform(std::span<const glm::vec3> world, std::span<const std::uint8_t> used,
                        const glm::mat4& world_to_clip, std::span<glm::vec4> clip) {
-    for (std::size_t i = 0; i < world.size(); ++i)
-        if (used[i]) clip[i] = world_to_clip * glm::vec4(world[i], 1.0f);
+    HWY_DYNAMIC_DISPATCH(ViewVertices)
+    (world.data(), used.data(), world.size(), world_to_clip, clip.data());
 }
 
 }  // namespace tessera
+#endif  // HWY_ONCE
