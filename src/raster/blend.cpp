@@ -209,6 +209,20 @@ void composite_one_sample(const DepthChunk& dc, const ChunkRect& region, const F
     }
 }
 
+// composite_centre for the pixels whose bits are set in redo[0 .. words): those the vector
+// kernel left, whose fragments tie in depth.
+template <bool kLayer>
+void composite_left(const FragmentPool& pool, const std::uint64_t* redo, int words,
+                    const glm::vec4* colour, glm::vec4* out) {
+    std::uint32_t frag[kMaxFragmentsPerPixel];
+    for (int word = 0; word < words; ++word)
+        for (std::uint64_t bits = redo[word]; bits != 0; bits &= bits - 1) {
+            const int pixel = word * 64 + std::countr_zero(bits);
+            out[pixel] = composite_centre<kLayer>(pool, pixel_fragments(pool, pixel, frag),
+                                                  pool.count(pixel), colour[pixel]);
+        }
+}
+
 // composite with several samples a pixel; with `fragments_only`, the pixels with fragments alone
 // (CompositeOpaque has done the rest).
 template <bool kLayer>
@@ -276,18 +290,9 @@ void composite(const DepthChunk& dc, const ChunkRect& region, const FragmentPool
                                                    out, redo))
             return composite_reference(dc, region, pool, pattern, primitives, surface, colour,
                                        mixed, background, out);
-        std::uint32_t frag[kMaxFragmentsPerPixel];
         const int words = (dc.rect.w * dc.rect.h + 63) / 64;
-        for (int word = 0; word < words; ++word)
-            for (std::uint64_t bits = redo[word]; bits != 0; bits &= bits - 1) {
-                const int pixel = word * 64 + std::countr_zero(bits);
-                out[pixel] = background.a == 0.0f
-                                 ? composite_centre<true>(pool, pixel_fragments(pool, pixel, frag),
-                                                          pool.count(pixel), colour[pixel])
-                                 : composite_centre<false>(pool, pixel_fragments(pool, pixel, frag),
-                                                           pool.count(pixel), colour[pixel]);
-            }
-        return;
+        if (background.a == 0.0f) return composite_left<true>(pool, redo, words, colour, out);
+        return composite_left<false>(pool, redo, words, colour, out);
     }
     if (!HWY_DYNAMIC_DISPATCH(CompositeOpaque)(dc, region, pool, surface, colour, mixed, background,
                                                out))

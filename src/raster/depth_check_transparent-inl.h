@@ -116,8 +116,9 @@ HWY_NOINLINE TransparentStop TransparentCentreRows(const Primitive& p, std::uint
     return stop;
 }
 
-// TransparentCentreRows with the depth function known at run time; a target whose vectors are
-// wider than the pool's padding leaves every row to the scalar loop.
+// TransparentCentreRows with the depth function known at run time. A target whose vectors are
+// wider than the pool's padding stops at once, at the row's start, so the scalar loop does each
+// row (calling back here for the next).
 HWY_INLINE TransparentStop DepthCheckTransparentCentre(const Primitive& p, std::uint32_t id,
                                                        DepthFunc func, bool depth_clip,
                                                        const DepthChunk& dc, const PixelBox& box,

@@ -136,7 +136,7 @@ void ShadeFragmentsGouraud(const Primitive& p, const Fragment* fragments, int n,
         b_c[k] = hn::Set(df, p.colour_w[k].b);
         c_c[k] = hn::Set(df, p.colour_w[k].c);
     }
-    HWY_ALIGN float tail[4 * 16];
+    HWY_ALIGN float tail[4 * kMaxSimdLanes];
     const auto* words = reinterpret_cast<const std::uint32_t*>(fragments);
     for (int j = 0; j < n; j += lanes) {
         // The records' fourth words (mask | pixel << 16); records past the run are read, not

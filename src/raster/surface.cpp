@@ -55,8 +55,8 @@ bool gouraud_alone(const Primitive& p, const ShadingContext& ctx) {
     return !p.flat && p.lit == PixelLit::None && !p.textured && !ctx.fog;
 }
 
-// The samples of sid[0 .. n) that name `id`, as bits (n <= 16); the two sample counts there
-// are as loops of known length, which the compiler unrolls.
+// The samples of sid[0 .. n) that name `id`, as bits: n is 8 or 16 (the A-buffer's counts, the
+// only ones that make mixed pixels), each a loop of known length, which the compiler unrolls.
 template <int N>
 std::uint32_t samples_of(const std::uint32_t* sid, std::uint32_t id) {
     std::uint32_t bits = 0;
@@ -65,11 +65,7 @@ std::uint32_t samples_of(const std::uint32_t* sid, std::uint32_t id) {
 }
 
 std::uint32_t samples_of(const std::uint32_t* sid, int n, std::uint32_t id) {
-    if (n == 8) return samples_of<8>(sid, id);
-    if (n == 16) return samples_of<16>(sid, id);
-    std::uint32_t bits = 0;
-    for (int s = 0; s < n; ++s) bits |= static_cast<std::uint32_t>(sid[s] == id) << s;
-    return bits;
+    return n == 8 ? samples_of<8>(sid, id) : samples_of<16>(sid, id);
 }
 
 // Bit s of the index -> byte s of the word: eight samples' entries at once.
@@ -82,9 +78,8 @@ constexpr std::array<std::uint64_t, 256> kBytesOfBits = [] {
 }();
 
 // entry[s] = e for the samples s in `its`, without a branch a sample (the loop over a mask's bits
-// mispredicts at most mixed pixels): eight entries a word, n a multiple of eight (the A-buffer's
-// 8 or 16 samples: only they make mixed pixels). Entries start 0, so adding e * the samples'
-// bytes sets them.
+// mispredicts at most mixed pixels): eight entries a word, n 8 or 16 as for samples_of. Entries
+// start 0, so adding e * the samples' bytes sets them.
 void set_entries(std::uint8_t* entry, int n, std::uint32_t its, std::uint8_t e) {
     for (int s = 0; s < n; s += 8) {
         std::uint64_t word;
